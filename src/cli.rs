@@ -1,0 +1,194 @@
+//! Command-line definitions (clap) and their conversion into the library's typed options.
+//! No logic beyond checking that options fit together.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use splinefig::{ColumnRef, EndCondition, FitOptions, Parameterization, ReadOptions};
+
+/// Smooth parametric cubic splines through points, as tables, samples and figures.
+#[derive(Debug, Parser)]
+#[command(name = "splinefig", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Fit splines and print their coefficients (t, value, S'', a, b, c, d per coordinate).
+    Fit(FitArgs),
+    /// Fit splines and print points sampled on them.
+    Sample(SampleArgs),
+}
+
+/// Options shared by every command that fits: the input and the fit.
+#[derive(Debug, Args)]
+pub struct InputArgs {
+    /// Point file (CSV, TSV or whitespace columns; blank lines separate curves); `-` reads stdin.
+    pub file: PathBuf,
+
+    /// Columns for x,y[,z]: header names or 1-based numbers (default: columns named x, y, z,
+    /// else the first two or three).
+    #[arg(long, value_delimiter = ',', num_args = 1, value_name = "A,B[,C]")]
+    pub columns: Option<Vec<ColumnRef>>,
+
+    /// Parameterization: t_i = i (uniform), cumulative chord length, its square root
+    /// (centripetal), or the file's `t` column.
+    #[arg(long, value_enum, default_value_t = ParamArg::Uniform)]
+    pub param: ParamArg,
+
+    /// End condition ("boundary"): natural (S'' = 0), not-a-knot, clamped (needs
+    /// --start-tangent/--end-tangent) or periodic (a closed curve).
+    #[arg(long, value_enum)]
+    pub bc: Option<BcArg>,
+
+    /// Close the curve: the same as --bc periodic.
+    #[arg(long)]
+    pub closed: bool,
+
+    /// dP/dt at the first point, for --bc clamped.
+    #[arg(long, value_delimiter = ',', num_args = 1, value_name = "X,Y[,Z]", allow_negative_numbers = true)]
+    pub start_tangent: Option<Vec<f64>>,
+
+    /// dP/dt at the last point, for --bc clamped.
+    #[arg(long, value_delimiter = ',', num_args = 1, value_name = "X,Y[,Z]", allow_negative_numbers = true)]
+    pub end_tangent: Option<Vec<f64>>,
+}
+
+/// `--param`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ParamArg {
+    /// t_i = i (the article's choice).
+    Uniform,
+    /// t_i = t_{i-1} + |P_i - P_{i-1}|.
+    Chord,
+    /// t_i = t_{i-1} + |P_i - P_{i-1}|^0.5.
+    Centripetal,
+    /// t from the column named t.
+    Column,
+}
+
+/// `--bc`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum BcArg {
+    /// S'' = 0 at both ends.
+    Natural,
+    /// Third derivative continuous at the second and second-to-last knots.
+    NotAKnot,
+    /// End tangents given.
+    Clamped,
+    /// Closed curve, C2 across the seam.
+    Periodic,
+}
+
+/// `splinefig fit`.
+#[derive(Debug, Args)]
+pub struct FitArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = FitFormatArg::Table)]
+    pub format: FitFormatArg,
+}
+
+/// `fit --format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FitFormatArg {
+    /// Readable tables, one per curve and coordinate.
+    Table,
+    /// One JSON object with every curve's knots, S'' and segment coefficients.
+    Json,
+    /// One row per segment and coordinate.
+    Csv,
+}
+
+/// `splinefig sample`.
+#[derive(Debug, Args)]
+pub struct SampleArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+
+    /// Equal parameter steps per segment (the article uses 4).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    pub per_segment: u32,
+
+    /// Add dP/dt columns.
+    #[arg(long)]
+    pub derivatives: bool,
+
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = SampleFormatArg::Csv)]
+    pub format: SampleFormatArg,
+}
+
+/// `sample --format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SampleFormatArg {
+    /// curve,segment,t,x,y[,z][,dx,dy[,dz]]
+    Csv,
+    /// {"curves":[{"curve":0,"samples":[...]}]}
+    Json,
+}
+
+impl InputArgs {
+    /// How to read the file.
+    pub fn read_options(&self) -> ReadOptions {
+        ReadOptions {
+            columns: self.columns.clone(),
+            t_column: self.param == ParamArg::Column,
+        }
+    }
+
+    /// The fit options, or a usage error naming the flags that do not fit together.
+    pub fn fit_options(&self) -> Result<FitOptions, String> {
+        let parameterization = match self.param {
+            ParamArg::Uniform => Parameterization::Uniform,
+            ParamArg::Chord => Parameterization::ChordLength,
+            ParamArg::Centripetal => Parameterization::Centripetal,
+            ParamArg::Column => Parameterization::Column,
+        };
+        let bc = match (self.bc, self.closed) {
+            (None, true) | (Some(BcArg::Periodic), _) => BcArg::Periodic,
+            (Some(other), true) => {
+                return Err(format!(
+                    "--closed means --bc periodic; it cannot be combined with --bc {}",
+                    other.to_possible_value().map(|v| v.get_name().to_string()).unwrap_or_default()
+                ));
+            }
+            (Some(b), false) => b,
+            (None, false) => BcArg::Natural,
+        };
+        let tangent = |flag: &str, v: &Option<Vec<f64>>| -> Result<[f64; 3], String> {
+            match v {
+                None => Err(format!("--bc clamped needs {flag} X,Y[,Z]")),
+                Some(v) if !(2..=3).contains(&v.len()) => {
+                    Err(format!("{flag} takes 2 or 3 numbers (X,Y[,Z]), got {}", v.len()))
+                }
+                Some(v) if v.iter().any(|x| !x.is_finite()) => {
+                    Err(format!("{flag} must be finite numbers"))
+                }
+                Some(v) => Ok([v[0], v[1], v.get(2).copied().unwrap_or(0.0)]),
+            }
+        };
+        let end_condition = match bc {
+            BcArg::Natural => EndCondition::Natural,
+            BcArg::NotAKnot => EndCondition::NotAKnot,
+            BcArg::Periodic => EndCondition::Periodic,
+            BcArg::Clamped => EndCondition::Clamped {
+                start: tangent("--start-tangent", &self.start_tangent)?,
+                end: tangent("--end-tangent", &self.end_tangent)?,
+            },
+        };
+        if bc != BcArg::Clamped && (self.start_tangent.is_some() || self.end_tangent.is_some()) {
+            return Err("--start-tangent and --end-tangent need --bc clamped".into());
+        }
+        Ok(FitOptions {
+            parameterization,
+            end_condition,
+        })
+    }
+}

@@ -1,0 +1,109 @@
+//! The one error type of the library.
+
+use std::path::PathBuf;
+
+/// Every failure a user of the library can cause.
+///
+/// Input errors carry the source (file name, or `<stdin>`), the 1-based line and,
+/// where one field is at fault, the 1-based column, so a message can point at the
+/// exact place. The CLI maps [`Error::is_input_error`] to exit code 2.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A file could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What the operating system said.
+        #[source]
+        source: std::io::Error,
+    },
+
+    /// A point file is malformed at one place (bad number, ragged row, binary data...).
+    #[error("{source_name}:{line}{}: {message}", column.map(|c| format!(":{c}")).unwrap_or_default())]
+    Parse {
+        /// File name or `<stdin>`.
+        source_name: String,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column (field) number, when one field is at fault.
+        column: Option<usize>,
+        /// What was expected and what was found.
+        message: String,
+    },
+
+    /// A point file holds no data rows at all (empty, comments only, or header only).
+    #[error("{source_name}: {message}")]
+    NoData {
+        /// File name or `<stdin>`.
+        source_name: String,
+        /// What the file held instead.
+        message: String,
+    },
+
+    /// No curve of a file has two distinct points, so there is nothing to fit.
+    #[error(
+        "{source_name}:{line}: a curve needs at least 2 distinct points, found {found} (no block of the file has 2)"
+    )]
+    TooFewPoints {
+        /// File name or `<stdin>`.
+        source_name: String,
+        /// First line of the (first) curve.
+        line: usize,
+        /// Number of distinct points found in that curve.
+        found: usize,
+    },
+
+    /// A periodic (closed) curve needs at least 3 distinct points.
+    #[error(
+        "{source_name}:{line}: a closed (periodic) curve needs at least 3 distinct points, found {found}"
+    )]
+    TooFewPointsForClosed {
+        /// File name or `<stdin>`.
+        source_name: String,
+        /// First line of the curve.
+        line: usize,
+        /// Number of distinct points found.
+        found: usize,
+    },
+
+    /// `--columns` or `--param column` names a column the file does not have.
+    #[error("{source_name}: {message}")]
+    Column {
+        /// File name or `<stdin>`.
+        source_name: String,
+        /// Which column was asked for and which exist.
+        message: String,
+    },
+
+    /// An option value is out of its domain (tolerance, tangent dimension, conflicting options...).
+    #[error("{0}")]
+    InvalidOption(String),
+
+    /// The arithmetic of a fit or a sampling left the range of `f64` (inputs too extreme).
+    #[error("{source_name}:{line}: {message}")]
+    Numeric {
+        /// File name or `<stdin>`.
+        source_name: String,
+        /// First line of the curve concerned.
+        line: usize,
+        /// What overflowed.
+        message: String,
+    },
+
+    /// A computation would exceed a documented safety limit (e.g. vertices per curve).
+    #[error("{0}")]
+    LimitExceeded(String),
+}
+
+impl Error {
+    /// True for errors caused by the input data or options (exit code 2 in the CLI),
+    /// false for I/O failures and limits.
+    pub fn is_input_error(&self) -> bool {
+        !matches!(self, Error::Io { .. } | Error::LimitExceeded(_))
+    }
+}
+
+/// The library's result type.
+pub type Result<T, E = Error> = std::result::Result<T, E>;

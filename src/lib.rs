@@ -1,0 +1,78 @@
+//! # splinefig
+//!
+//! Smooth curves through points: read point files, fit parametric cubic splines
+//! (x(t), y(t) and for 3D z(t) in one common parameter t), sample or flatten them, and
+//! draw them into PNG figures.
+//!
+//! The method is that of the reference article "How to make a cubic spline curve
+//! (parametric version)": knots t = 0..N, natural end conditions, a tridiagonal solve for
+//! the second derivatives and per-segment coefficients a, b, c, d; done for the full
+//! system (the article's worked example drops one equation) and extended with chord-length
+//! and centripetal parameters, clamped, not-a-knot and periodic ends, closed curves and 3D.
+//!
+//! ```
+//! use splinefig::{parse_points, fit_curve, FitOptions, ReadOptions};
+//!
+//! let file = parse_points(b"x,y\n0,0\n1,1\n2,0\n", "example.csv", &ReadOptions::default())?;
+//! let fitted = fit_curve(&file.curves[0], &file.source_name, FitOptions::default())?;
+//! let p = fitted.spline.eval(1.0); // the middle point: t = 0, 1, 2
+//! assert!((p[0] - 1.0).abs() < 1e-12 && (p[1] - 1.0).abs() < 1e-12);
+//! # Ok::<(), splinefig::Error>(())
+//! ```
+
+mod error;
+mod flatten;
+mod points;
+mod report;
+mod spline;
+#[cfg(test)]
+mod test_util;
+
+pub use error::{Error, Result};
+pub use flatten::{Sample, sample_per_segment};
+pub use points::{
+    ColumnRef, Curve, MAX_ABS_VALUE, PointFile, ReadOptions, Warning, parse_points, read_points,
+};
+pub use report::{SampleFormat, TableFormat, write_fit, write_samples};
+pub use spline::{
+    CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, Parameterization,
+    Segment, SplineSystem, SystemShape, Thomas, fit_curve,
+};
+
+/// A point file with every curve fitted.
+#[derive(Clone, Debug)]
+pub struct FittedFile {
+    /// File name or `<stdin>`.
+    pub source_name: String,
+    /// One fitted spline per curve (block) of the file, lone points included.
+    pub curves: Vec<FittedCurve>,
+    /// Everything worth telling the user, in file order (reader and fit warnings).
+    pub warnings: Vec<Warning>,
+}
+
+/// Reads a point file (`-` for standard input) and fits every curve in it.
+pub fn fit_file(
+    path: &std::path::Path,
+    read: &ReadOptions,
+    options: FitOptions,
+) -> Result<FittedFile> {
+    let file = read_points(path, read)?;
+    fit_point_file(&file, options)
+}
+
+/// Fits every curve of an already read point file.
+pub fn fit_point_file(file: &PointFile, options: FitOptions) -> Result<FittedFile> {
+    let mut warnings = file.warnings.clone();
+    let mut curves = Vec::with_capacity(file.curves.len());
+    for curve in &file.curves {
+        let fitted = fit_curve(curve, &file.source_name, options)?;
+        warnings.extend(fitted.warnings.iter().cloned());
+        curves.push(fitted);
+    }
+    warnings.sort_by_key(|w| w.line);
+    Ok(FittedFile {
+        source_name: file.source_name.clone(),
+        curves,
+        warnings,
+    })
+}

@@ -1,0 +1,95 @@
+//! The `splinefig` command: parse arguments, call the library, map errors to exit codes.
+
+mod cli;
+
+use std::io::{self, Write};
+use std::process::ExitCode;
+
+use anyhow::Context;
+use clap::Parser;
+
+use cli::{Cli, Command, FitFormatArg, InputArgs, SampleFormatArg};
+use splinefig::{FittedFile, SampleFormat, TableFormat};
+
+/// Exit code for bad input or usage (as clap uses).
+const EXIT_USAGE: u8 = 2;
+/// Exit code for other failures (I/O, limits).
+const EXIT_FAILURE: u8 = 1;
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            if is_broken_pipe(&err) {
+                return ExitCode::SUCCESS;
+            }
+            eprintln!("error: {err:#}");
+            let input = err
+                .chain()
+                .any(|e| matches!(e.downcast_ref::<splinefig::Error>(), Some(e) if e.is_input_error()))
+                || err.downcast_ref::<UsageError>().is_some();
+            ExitCode::from(if input { EXIT_USAGE } else { EXIT_FAILURE })
+        }
+    }
+}
+
+/// A combination of options that does not fit together.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+struct UsageError(String);
+
+fn is_broken_pipe(err: &anyhow::Error) -> bool {
+    err.chain().any(|e| {
+        e.downcast_ref::<io::Error>()
+            .is_some_and(|e| e.kind() == io::ErrorKind::BrokenPipe)
+    })
+}
+
+fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Fit(args) => {
+            let file = fit(&args.input)?;
+            let format = match args.format {
+                FitFormatArg::Table => TableFormat::Table,
+                FitFormatArg::Json => TableFormat::Json,
+                FitFormatArg::Csv => TableFormat::Csv,
+            };
+            write_stdout(|out| splinefig::write_fit(out, &file, format))
+        }
+        Command::Sample(args) => {
+            let file = fit(&args.input)?;
+            let samples: Vec<_> = file
+                .curves
+                .iter()
+                .map(|c| splinefig::sample_per_segment(&c.spline, args.per_segment as usize))
+                .collect();
+            let dim = file.curves.first().map_or(2, |c| c.spline.dim());
+            let format = match args.format {
+                SampleFormatArg::Csv => SampleFormat::Csv,
+                SampleFormatArg::Json => SampleFormat::Json,
+            };
+            write_stdout(|out| {
+                splinefig::write_samples(out, &samples, dim, args.derivatives, format)
+            })
+        }
+    }
+}
+
+/// Reads and fits the input, printing warnings to stderr.
+fn fit(input: &InputArgs) -> anyhow::Result<FittedFile> {
+    let options = input.fit_options().map_err(UsageError)?;
+    let file = splinefig::fit_file(&input.file, &input.read_options(), options)?;
+    for w in &file.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(file)
+}
+
+fn write_stdout(f: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> anyhow::Result<()> {
+    let stdout = io::stdout();
+    let mut out = io::BufWriter::new(stdout.lock());
+    f(&mut out)
+        .and_then(|()| out.flush())
+        .context("writing to standard output")
+}

@@ -1,0 +1,318 @@
+//! Text output of `fit` and `sample`: readable tables, JSON and CSV.
+//!
+//! JSON and CSV numbers are printed in the shortest form that reads back to the same
+//! `f64` (round-trip exact); tables round to 10 significant digits for reading.
+
+use std::io::{self, Write};
+
+use serde::Serialize;
+
+use crate::FittedFile;
+use crate::flatten::Sample;
+use crate::spline::FittedCurve;
+
+/// Output format of `fit`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum TableFormat {
+    /// One readable table per curve and coordinate, like the article's.
+    #[default]
+    Table,
+    /// `{"curves":[...]}`, see [`write_fit`].
+    Json,
+    /// `curve,segment,coordinate,t0,t1,a,b,c,d`.
+    Csv,
+}
+
+/// Output format of `sample`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum SampleFormat {
+    /// `curve,segment,t,x,y[,z][,dx,dy[,dz]]`.
+    #[default]
+    Csv,
+    /// `{"curves":[{"curve":0,"samples":[{"segment":0,"t":0.0,"point":[..],"derivative":[..]}]}]}`.
+    Json,
+}
+
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+#[derive(Serialize)]
+struct FitJson<'a> {
+    curves: Vec<CurveJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct CurveJson<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    name: Option<&'a str>,
+    dimension: usize,
+    parameterization: &'static str,
+    boundary: &'static str,
+    closed: bool,
+    knots: &'a [f64],
+    points: Vec<Vec<f64>>,
+    second_derivatives: Vec<Vec<f64>>,
+    segments: Vec<SegmentJson>,
+}
+
+#[derive(Serialize)]
+struct SegmentJson {
+    t0: f64,
+    t1: f64,
+    a: Vec<f64>,
+    b: Vec<f64>,
+    c: Vec<f64>,
+    d: Vec<f64>,
+}
+
+fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
+    let s = &c.spline;
+    let dim = s.dim();
+    let cut = |v: [f64; 3]| v[..dim].to_vec();
+    let knots = s.knots();
+    CurveJson {
+        name: c.name.as_deref(),
+        dimension: dim,
+        parameterization: s.options().parameterization.name(),
+        boundary: s.options().end_condition.name(),
+        closed: s.is_closed(),
+        knots,
+        points: (0..knots.len()).map(|i| cut(s.point(i))).collect(),
+        second_derivatives: (0..knots.len())
+            .map(|i| cut(s.second_derivative(i)))
+            .collect(),
+        segments: s
+            .segments()
+            .map(|g| SegmentJson {
+                t0: g.t0,
+                t1: g.t1,
+                a: cut(g.a),
+                b: cut(g.b),
+                c: cut(g.c),
+                d: cut(g.d),
+            })
+            .collect(),
+    }
+}
+
+/// Writes the coefficients of every curve of `file` in `format`.
+///
+/// JSON shape (a contract read by other tools):
+/// `{"curves":[{"dimension":2,"parameterization":"uniform","boundary":"natural","closed":false,
+/// "knots":[...],"points":[[x,y],...],"second_derivatives":[[sx,sy],...],
+/// "segments":[{"t0":0,"t1":1,"a":[ax,ay],"b":[...],"c":[...],"d":[...]}, ...]}]}`,
+/// plus `"name"` when the file names the curve.
+pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) -> io::Result<()> {
+    match format {
+        TableFormat::Json => {
+            let json = FitJson {
+                curves: file.curves.iter().map(curve_json).collect(),
+            };
+            serde_json::to_writer(&mut *out, &json)?;
+            writeln!(out)
+        }
+        TableFormat::Csv => {
+            writeln!(out, "curve,segment,coordinate,t0,t1,a,b,c,d")?;
+            let mut buf = ryu::Buffer::new();
+            for (ci, c) in file.curves.iter().enumerate() {
+                for (si, g) in c.spline.segments().enumerate() {
+                    for k in 0..c.spline.dim() {
+                        write!(out, "{ci},{si},{}", AXES[k])?;
+                        for v in [g.t0, g.t1, g.a[k], g.b[k], g.c[k], g.d[k]] {
+                            write!(out, ",{}", buf.format(v))?;
+                        }
+                        writeln!(out)?;
+                    }
+                }
+            }
+            Ok(())
+        }
+        TableFormat::Table => {
+            for (ci, c) in file.curves.iter().enumerate() {
+                if ci > 0 {
+                    writeln!(out)?;
+                }
+                write_table(out, ci, c)?;
+            }
+            Ok(())
+        }
+    }
+}
+
+fn write_table(out: &mut dyn Write, index: usize, c: &FittedCurve) -> io::Result<()> {
+    let s = &c.spline;
+    let n = s.segment_count();
+    let name = c
+        .name
+        .as_deref()
+        .map(|n| format!(" \"{n}\""))
+        .unwrap_or_default();
+    writeln!(
+        out,
+        "curve {}{name}: {} points, {} segments, {}D, parameterization {}, boundary {}{} (line {})",
+        index + 1,
+        s.knots().len(),
+        n,
+        s.dim(),
+        s.options().parameterization.name(),
+        s.options().end_condition.name(),
+        if s.is_closed() { ", closed" } else { "" },
+        c.lines.first().copied().unwrap_or(0),
+    )?;
+    if n == 0 {
+        let p = s.point(0);
+        let coords: Vec<String> = p[..s.dim()].iter().map(|&v| fmt_sig(v)).collect();
+        return writeln!(out, "  lone point ({}): no segments", coords.join(", "));
+    }
+    for (k, axis) in AXES.iter().enumerate().take(s.dim()) {
+        writeln!(out)?;
+        writeln!(
+            out,
+            "{:>4} {:>16} {:>16} {:>16} {:>16} {:>16} {:>16} {:>16}",
+            "n", "t", axis, "S''", "a", "b", "c", "d"
+        )?;
+        for i in 0..=n {
+            write!(
+                out,
+                "{i:>4} {:>16} {:>16} {:>16}",
+                fmt_sig(s.knots()[i]),
+                fmt_sig(s.point(i)[k]),
+                fmt_sig(s.second_derivative(i)[k])
+            )?;
+            if i < n {
+                let g = s.segment(i);
+                write!(
+                    out,
+                    " {:>16} {:>16} {:>16} {:>16}",
+                    fmt_sig(g.a[k]),
+                    fmt_sig(g.b[k]),
+                    fmt_sig(g.c[k]),
+                    fmt_sig(g.d[k])
+                )?;
+            }
+            writeln!(out)?;
+        }
+    }
+    Ok(())
+}
+
+/// Formats a number to 10 significant digits without trailing zeros, switching to
+/// exponent form outside 1e-4 ..= 1e15.
+pub(crate) fn fmt_sig(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if !(1e-4..1e15).contains(&a) {
+        let s = format!("{v:.9e}");
+        let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = trim_zeros(mantissa);
+        return format!("{mantissa}e{exp}");
+    }
+    let digits = 10 - 1 - a.log10().floor() as i32;
+    let s = format!("{v:.*}", digits.max(0) as usize);
+    let s = trim_zeros(&s);
+    if s == "-0" { "0".into() } else { s }
+}
+
+fn trim_zeros(s: &str) -> String {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+#[derive(Serialize)]
+struct SamplesJson {
+    curves: Vec<CurveSamplesJson>,
+}
+
+#[derive(Serialize)]
+struct CurveSamplesJson {
+    curve: usize,
+    samples: Vec<SampleJson>,
+}
+
+#[derive(Serialize)]
+struct SampleJson {
+    segment: usize,
+    t: f64,
+    point: Vec<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    derivative: Option<Vec<f64>>,
+}
+
+/// Writes sampled points of every curve: `samples[i]` belongs to curve `i` of dimension `dim`.
+pub fn write_samples(
+    out: &mut dyn Write,
+    samples: &[Vec<Sample>],
+    dim: usize,
+    derivatives: bool,
+    format: SampleFormat,
+) -> io::Result<()> {
+    match format {
+        SampleFormat::Csv => {
+            write!(out, "curve,segment,t,{}", AXES[..dim].join(","))?;
+            if derivatives {
+                for axis in &AXES[..dim] {
+                    write!(out, ",d{axis}")?;
+                }
+            }
+            writeln!(out)?;
+            let mut buf = ryu::Buffer::new();
+            for (ci, curve) in samples.iter().enumerate() {
+                for s in curve {
+                    write!(out, "{ci},{},{}", s.segment, buf.format(s.t))?;
+                    for v in &s.point[..dim] {
+                        write!(out, ",{}", buf.format(*v))?;
+                    }
+                    if derivatives {
+                        for v in &s.deriv[..dim] {
+                            write!(out, ",{}", buf.format(*v))?;
+                        }
+                    }
+                    writeln!(out)?;
+                }
+            }
+            Ok(())
+        }
+        SampleFormat::Json => {
+            let json = SamplesJson {
+                curves: samples
+                    .iter()
+                    .enumerate()
+                    .map(|(ci, curve)| CurveSamplesJson {
+                        curve: ci,
+                        samples: curve
+                            .iter()
+                            .map(|s| SampleJson {
+                                segment: s.segment,
+                                t: s.t,
+                                point: s.point[..dim].to_vec(),
+                                derivative: derivatives.then(|| s.deriv[..dim].to_vec()),
+                            })
+                            .collect(),
+                    })
+                    .collect(),
+            };
+            serde_json::to_writer(&mut *out, &json)?;
+            writeln!(out)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmt_sig;
+
+    #[test]
+    fn numbers_in_tables_have_ten_significant_digits() {
+        assert_eq!(fmt_sig(274.34571428571), "274.3457143");
+        assert_eq!(fmt_sig(2041.68), "2041.68");
+        assert_eq!(fmt_sig(0.0), "0");
+        assert_eq!(fmt_sig(-1e-9), "-1e-9");
+        assert_eq!(fmt_sig(1234567.891234), "1234567.891");
+        assert_eq!(fmt_sig(2.5e20), "2.5e20");
+        assert_eq!(fmt_sig(-0.00012), "-0.00012");
+    }
+}

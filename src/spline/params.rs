@@ -1,0 +1,91 @@
+//! Parameterizations (points -> knots) and end conditions (the first and last rows of the system).
+
+/// How the parameter values `t_i` of the points are chosen.
+///
+/// None is normalised to [0, 1]: `t_0 = 0` and the knots keep their natural scale
+/// (point index, data units of length, or the file's own values).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Parameterization {
+    /// `t_i = i`, the reference article's choice. Every `h_i = 1`.
+    #[default]
+    Uniform,
+    /// `t_i = t_{i-1} + |P_i - P_{i-1}|`: parameter proportional to chord length, so the
+    /// parametric speed is close to constant on evenly curved data.
+    ChordLength,
+    /// `t_i = t_{i-1} + |P_i - P_{i-1}|^(1/2)` (Lee 1989): avoids cusps, self-intersections
+    /// and overshoot on unevenly spaced points (Yuksel, Schaefer and Keyser 2011).
+    Centripetal,
+    /// `t_i` from the point file's `t` column; must increase strictly.
+    Column,
+}
+
+impl Parameterization {
+    /// The name used on the command line and in JSON (`uniform`, `chord`, `centripetal`, `column`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Parameterization::Uniform => "uniform",
+            Parameterization::ChordLength => "chord",
+            Parameterization::Centripetal => "centripetal",
+            Parameterization::Column => "column",
+        }
+    }
+
+    /// True when coincident consecutive points would give a zero-length parameter step.
+    pub fn needs_distinct_points(self) -> bool {
+        matches!(
+            self,
+            Parameterization::ChordLength | Parameterization::Centripetal
+        )
+    }
+
+    /// The parameter step between two consecutive points.
+    pub(crate) fn step(self, p: &[f64; 3], q: &[f64; 3]) -> f64 {
+        match self {
+            Parameterization::Uniform | Parameterization::Column => 1.0,
+            Parameterization::ChordLength => distance(p, q),
+            Parameterization::Centripetal => distance(p, q).sqrt(),
+        }
+    }
+}
+
+/// What the spline does at its two ends.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub enum EndCondition {
+    /// `S''(t_0) = S''(t_N) = 0` (the article's choice): the curve leaves its ends straight.
+    #[default]
+    Natural,
+    /// The third derivative is continuous at `t_1` and `t_{N-1}`: the first two and the last
+    /// two segments are one cubic each. With 3 points the result is the one parabola through them.
+    NotAKnot,
+    /// Given end tangents `dP/dt` at `t_0` and `t_N` (in data units per unit of t).
+    Clamped {
+        /// `dP/dt` at the first point (z ignored for 2D).
+        start: [f64; 3],
+        /// `dP/dt` at the last point (z ignored for 2D).
+        end: [f64; 3],
+    },
+    /// A closed curve, C2 everywhere including where it joins itself. The closing segment
+    /// from the last point back to the first is added unless the last point repeats the first.
+    Periodic,
+}
+
+impl EndCondition {
+    /// The name used on the command line and in JSON (`natural`, `not-a-knot`, `clamped`, `periodic`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            EndCondition::Natural => "natural",
+            EndCondition::NotAKnot => "not-a-knot",
+            EndCondition::Clamped { .. } => "clamped",
+            EndCondition::Periodic => "periodic",
+        }
+    }
+}
+
+/// Euclidean distance, computed on differences (no loss for survey-scale coordinates).
+/// Inputs are bounded by [`crate::MAX_ABS_VALUE`], so the squares cannot overflow.
+pub(crate) fn distance(p: &[f64; 3], q: &[f64; 3]) -> f64 {
+    let dx = q[0] - p[0];
+    let dy = q[1] - p[1];
+    let dz = q[2] - p[2];
+    (dx * dx + dy * dy + dz * dz).sqrt()
+}
