@@ -10,7 +10,7 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// A file could not be read or written.
+    /// An input file could not be read.
     #[error("{}: {source}", path.display())]
     Io {
         /// The file.
@@ -44,7 +44,7 @@ pub enum Error {
 
     /// No curve of a file has two distinct points, so there is nothing to fit.
     #[error(
-        "{source_name}:{line}: a curve needs at least 2 distinct points, found {found} (no block of the file has 2)"
+        "{source_name}:{line}: a curve needs at least 2 distinct points, found {found}"
     )]
     TooFewPoints {
         /// File name or `<stdin>`.
@@ -98,10 +98,10 @@ pub enum Error {
 }
 
 impl Error {
-    /// True for errors caused by the input data or options (exit code 2 in the CLI),
-    /// false for I/O failures and limits.
+    /// True for errors caused by the input data, the input files or the options (exit
+    /// code 2 in the CLI), false for limits.
     pub fn is_input_error(&self) -> bool {
-        !matches!(self, Error::Io { .. } | Error::LimitExceeded(_))
+        !matches!(self, Error::LimitExceeded(_))
     }
 }
 

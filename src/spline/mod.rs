@@ -26,6 +26,8 @@ pub(crate) mod solve;
 pub use params::{EndCondition, Parameterization};
 pub use solve::{Cyclic, Thomas};
 
+use std::borrow::Cow;
+
 use crate::error::{Error, Result};
 use crate::points::{Curve, Warning};
 
@@ -102,12 +104,12 @@ pub struct CubicSpline {
     dim: usize,
     options: FitOptions,
     knots: Vec<f64>,
-    /// `S''` at every knot, `dim` values each.
-    second: Vec<f64>,
-    /// Per segment and coordinate: `[a, b, c, d]`.
+    /// Per segment and coordinate: `[a, b, c, d]` (`d` is the point, `2 b` is `S''`).
     coeffs: Vec<[f64; 4]>,
-    /// Values at the knots, `dim` each (the last one for the end of the last segment).
-    values: Vec<f64>,
+    /// The point at the last knot.
+    end_point: [f64; 3],
+    /// `S''` at the last knot.
+    end_second: [f64; 3],
 }
 
 /// Why a low-level fit failed; [`fit_curve`] turns it into an [`Error`] with line numbers.
@@ -121,22 +123,16 @@ pub enum FitFailure {
     NonFinite,
 }
 
-/// The tridiagonal system of one fit: its matrix (shared by all coordinates) and one
-/// right-hand side per coordinate. `explain` prints exactly this.
+/// The tridiagonal system of one fit: its rows (one matrix, shared by all coordinates) and
+/// one right-hand side per coordinate, computed from the knots and points on demand so
+/// that fitting never stores the matrix. `explain` prints exactly these rows.
 #[derive(Clone, Debug)]
-pub struct SplineSystem {
-    /// Which unknowns the rows stand for.
-    pub shape: SystemShape,
-    /// The parameter steps `h_n`.
-    pub h: Vec<f64>,
-    /// Sub-diagonal (`sub[0]` is the corner entry of a cyclic system, else unused).
-    pub sub: Vec<f64>,
-    /// Diagonal.
-    pub diag: Vec<f64>,
-    /// Super-diagonal (`sup[last]` is the corner entry of a cyclic system, else unused).
-    pub sup: Vec<f64>,
-    /// Right-hand sides, one per coordinate.
-    pub rhs: Vec<Vec<f64>>,
+pub struct SplineSystem<'a> {
+    shape: SystemShape,
+    knots: &'a [f64],
+    values: &'a [[f64; 3]],
+    dim: usize,
+    end: EndCondition,
 }
 
 /// The unknowns of a [`SplineSystem`] and how `S''` at all knots follows from them.
@@ -149,186 +145,222 @@ pub enum SystemShape {
     /// Not-a-knot with 3 points: one unknown, the parabola's constant `S''`.
     Parabola,
     /// Not-a-knot: unknowns `S''_1 .. S''_{N-1}` with first and last rows changed by
-    /// eliminating `S''_0` and `S''_N`, which are recovered from the third-derivative conditions.
+    /// eliminating `S''_0 = ((h_0 + h_1) S''_1 - h_0 S''_2) / h_1` and its mirror image at
+    /// the end (the third-derivative conditions at `t_1` and `t_{N-1}`).
     NotAKnot,
-    /// Clamped: unknowns `S''_0 .. S''_N`, first and last rows from the end tangents.
+    /// Clamped: unknowns `S''_0 .. S''_N`, first and last rows from the end tangents:
+    /// `2 h_0 S''_0 + h_0 S''_1 = 6 ((v_1 - v_0) / h_0 - v'_0)` and its mirror image.
     Full,
-    /// Periodic: unknowns `S''_0 .. S''_{N-1}` in a cyclic system, `S''_N = S''_0`.
+    /// Periodic: unknowns `S''_0 .. S''_{N-1}` in a cyclic system (indices modulo N),
+    /// `S''_N = S''_0`.
     Cyclic,
 }
 
-impl SplineSystem {
-    /// Builds the system for knots `t` and values `v` (`dim` coordinates per point,
-    /// `v[n] == v[0]` for periodic).
-    pub fn build(
-        t: &[f64],
-        v: &[[f64; 3]],
+impl<'a> SplineSystem<'a> {
+    /// The system for knots `t` and values `v` (`dim` coordinates per point,
+    /// `v[N] == v[0]` for periodic). Checks that the knots increase strictly.
+    pub fn new(
+        t: &'a [f64],
+        v: &'a [[f64; 3]],
         dim: usize,
-        end: &EndCondition,
-    ) -> Result<SplineSystem, FitFailure> {
+        end: EndCondition,
+    ) -> Result<SplineSystem<'a>, FitFailure> {
         let n = t.len().saturating_sub(1);
-        if n == 0 {
+        if n == 0 || v.len() != t.len() {
             return Err(FitFailure::TooFewPoints);
         }
-        let mut h = Vec::with_capacity(n);
         for i in 0..n {
             let step = t[i + 1] - t[i];
-            if !(step > 0.0) || !step.is_finite() {
+            if !(step > 0.0 && step.is_finite()) {
                 return Err(FitFailure::KnotsNotIncreasing(i + 1));
             }
-            h.push(step);
         }
-        let slope = |k: usize, i: usize| (v[i + 1][k] - v[i][k]) / h[i];
-        let interior_rhs = |k: usize, i: usize| 6.0 * (slope(k, i) - slope(k, i - 1));
-
-        let (shape, rows) = match end {
-            EndCondition::Natural if n == 1 => (SystemShape::Line, 0),
-            EndCondition::NotAKnot if n == 1 => (SystemShape::Line, 0),
-            EndCondition::Natural => (SystemShape::Interior, n - 1),
-            EndCondition::NotAKnot if n == 2 => (SystemShape::Parabola, 1),
-            EndCondition::NotAKnot => (SystemShape::NotAKnot, n - 1),
-            EndCondition::Clamped { .. } => (SystemShape::Full, n + 1),
+        let shape = match end {
+            EndCondition::Natural | EndCondition::NotAKnot if n == 1 => SystemShape::Line,
+            EndCondition::Natural => SystemShape::Interior,
+            EndCondition::NotAKnot if n == 2 => SystemShape::Parabola,
+            EndCondition::NotAKnot => SystemShape::NotAKnot,
+            EndCondition::Clamped { .. } => SystemShape::Full,
             EndCondition::Periodic if n < 3 => return Err(FitFailure::TooFewPoints),
-            EndCondition::Periodic => (SystemShape::Cyclic, n),
+            EndCondition::Periodic => SystemShape::Cyclic,
         };
-        let mut sub = vec![0.0; rows];
-        let mut diag = vec![0.0; rows];
-        let mut sup = vec![0.0; rows];
-        let mut rhs = vec![vec![0.0; rows]; dim];
-        match shape {
-            SystemShape::Line => {}
-            SystemShape::Parabola => {
-                diag[0] = 3.0 * (h[0] + h[1]);
-                for (k, r) in rhs.iter_mut().enumerate() {
-                    r[0] = interior_rhs(k, 1);
-                }
-            }
-            SystemShape::Interior | SystemShape::NotAKnot => {
-                for j in 0..rows {
-                    let i = j + 1;
-                    sub[j] = h[i - 1];
-                    diag[j] = 2.0 * (h[i - 1] + h[i]);
-                    sup[j] = h[i];
-                }
-                for (k, r) in rhs.iter_mut().enumerate() {
-                    for (j, rj) in r.iter_mut().enumerate() {
-                        *rj = interior_rhs(k, j + 1);
-                    }
-                }
-                if shape == SystemShape::NotAKnot {
-                    let (h0, h1) = (h[0], h[1]);
-                    diag[0] = (h0 + h1) * (h0 + 2.0 * h1) / h1;
-                    sup[0] = (h1 * h1 - h0 * h0) / h1;
-                    let (a, b) = (h[n - 2], h[n - 1]);
-                    let last = rows - 1;
-                    sub[last] = (a * a - b * b) / a;
-                    diag[last] = (a + b) * (2.0 * a + b) / a;
-                }
-                sub[0] = 0.0;
-                sup[rows - 1] = 0.0;
-            }
-            SystemShape::Full => {
-                let (start, end_tangent) = match end {
-                    EndCondition::Clamped { start, end } => (start, end),
-                    _ => unreachable!("Full is only built for clamped ends"),
-                };
-                diag[0] = 2.0 * h[0];
-                sup[0] = h[0];
-                for i in 1..n {
-                    sub[i] = h[i - 1];
-                    diag[i] = 2.0 * (h[i - 1] + h[i]);
-                    sup[i] = h[i];
-                }
-                sub[n] = h[n - 1];
-                diag[n] = 2.0 * h[n - 1];
-                for (k, r) in rhs.iter_mut().enumerate() {
-                    r[0] = 6.0 * (slope(k, 0) - start[k]);
-                    for (i, ri) in r.iter_mut().enumerate().take(n).skip(1) {
-                        *ri = interior_rhs(k, i);
-                    }
-                    r[n] = 6.0 * (end_tangent[k] - slope(k, n - 1));
-                }
-            }
-            SystemShape::Cyclic => {
-                for i in 0..n {
-                    let prev = if i == 0 { n - 1 } else { i - 1 };
-                    sub[i] = h[prev];
-                    diag[i] = 2.0 * (h[prev] + h[i]);
-                    sup[i] = h[i];
-                }
-                for (k, r) in rhs.iter_mut().enumerate() {
-                    for (i, ri) in r.iter_mut().enumerate() {
-                        let prev = if i == 0 { n - 1 } else { i - 1 };
-                        *ri = 6.0 * (slope(k, i) - slope(k, prev));
-                    }
-                }
-            }
-        }
         Ok(SplineSystem {
             shape,
-            h,
-            sub,
-            diag,
-            sup,
-            rhs,
+            knots: t,
+            values: v,
+            dim,
+            end,
         })
     }
 
-    /// Solves the system and returns `S''` at every knot (`N + 1` rows of `dim` values).
-    pub fn solve(&self) -> Result<Vec<f64>, FitFailure> {
-        let n = self.h.len();
-        let dim = self.rhs.len();
-        let mut m = vec![0.0; (n + 1) * dim];
-        let mut work = vec![0.0; self.diag.len()];
-        let thomas = match self.shape {
-            SystemShape::Line | SystemShape::Cyclic => None,
-            _ => Some(Thomas::new(&self.sub, &self.diag, &self.sup).ok_or(FitFailure::NonFinite)?),
-        };
-        let cyclic = match self.shape {
+    /// Which unknowns the rows stand for.
+    pub fn shape(&self) -> SystemShape {
+        self.shape
+    }
+
+    /// Number of segments N.
+    pub fn segments(&self) -> usize {
+        self.knots.len() - 1
+    }
+
+    /// The parameter step `h_i = t_{i+1} - t_i`.
+    pub fn h(&self, i: usize) -> f64 {
+        self.knots[i + 1] - self.knots[i]
+    }
+
+    /// `(v_{i+1} - v_i) / h_i` for coordinate `k`.
+    pub fn slope(&self, k: usize, i: usize) -> f64 {
+        (self.values[i + 1][k] - self.values[i][k]) / self.h(i)
+    }
+
+    /// `k_i = 6 ((v_{i+1} - v_i) / h_i - (v_i - v_{i-1}) / h_{i-1})`, the right side of the
+    /// equation at interior knot `i` (the article's `k_n`).
+    pub fn k(&self, k: usize, i: usize) -> f64 {
+        6.0 * (self.slope(k, i) - self.slope(k, i - 1))
+    }
+
+    /// Number of rows (unknowns).
+    pub fn len(&self) -> usize {
+        let n = self.segments();
+        match self.shape {
+            SystemShape::Line => 0,
+            SystemShape::Parabola => 1,
+            SystemShape::Interior | SystemShape::NotAKnot => n - 1,
+            SystemShape::Full => n + 1,
+            SystemShape::Cyclic => n,
+        }
+    }
+
+    /// True when there is nothing to solve (a straight segment).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The knot whose `S''` row `j` solves for (for [`SystemShape::Parabola`], all of them).
+    pub fn unknown_knot(&self, j: usize) -> usize {
+        match self.shape {
+            SystemShape::Interior | SystemShape::NotAKnot | SystemShape::Parabola => j + 1,
+            _ => j,
+        }
+    }
+
+    /// Row `j` of the matrix as `[sub, diag, sup]`. In a cyclic system `sub` of row 0 and
+    /// `sup` of the last row are the corner entries; otherwise they are 0.
+    pub fn row(&self, j: usize) -> [f64; 3] {
+        let n = self.segments();
+        let last = self.len().saturating_sub(1);
+        let h = |i: usize| self.h(i);
+        match self.shape {
+            SystemShape::Line => [0.0; 3],
+            SystemShape::Parabola => [0.0, 3.0 * (h(0) + h(1)), 0.0],
+            SystemShape::Interior | SystemShape::NotAKnot => {
+                let i = j + 1;
+                let mut r = [h(i - 1), 2.0 * (h(i - 1) + h(i)), h(i)];
+                if self.shape == SystemShape::NotAKnot && j == 0 {
+                    let (h0, h1) = (h(0), h(1));
+                    r[1] = (h0 + h1) * (h0 + 2.0 * h1) / h1;
+                    r[2] = (h1 * h1 - h0 * h0) / h1;
+                }
+                if self.shape == SystemShape::NotAKnot && j == last {
+                    let (a, b) = (h(n - 2), h(n - 1));
+                    r[0] = (a * a - b * b) / a;
+                    r[1] = (a + b) * (2.0 * a + b) / a;
+                }
+                if j == 0 {
+                    r[0] = 0.0;
+                }
+                if j == last {
+                    r[2] = 0.0;
+                }
+                r
+            }
+            SystemShape::Full if j == 0 => [0.0, 2.0 * h(0), h(0)],
+            SystemShape::Full if j == n => [h(n - 1), 2.0 * h(n - 1), 0.0],
+            SystemShape::Full => [h(j - 1), 2.0 * (h(j - 1) + h(j)), h(j)],
             SystemShape::Cyclic => {
-                Some(Cyclic::new(&self.sub, &self.diag, &self.sup).ok_or(FitFailure::NonFinite)?)
+                let prev = if j == 0 { n - 1 } else { j - 1 };
+                [h(prev), 2.0 * (h(prev) + h(j)), h(j)]
             }
-            _ => None,
-        };
+        }
+    }
+
+    /// The right-hand side of row `j` for coordinate `k`.
+    pub fn rhs(&self, j: usize, k: usize) -> f64 {
+        let n = self.segments();
+        match (self.shape, &self.end) {
+            (SystemShape::Line, _) => 0.0,
+            (SystemShape::Parabola, _) => self.k(k, 1),
+            (SystemShape::Interior | SystemShape::NotAKnot, _) => self.k(k, j + 1),
+            (SystemShape::Full, EndCondition::Clamped { start, .. }) if j == 0 => {
+                6.0 * (self.slope(k, 0) - start[k])
+            }
+            (SystemShape::Full, EndCondition::Clamped { end, .. }) if j == n => {
+                6.0 * (end[k] - self.slope(k, n - 1))
+            }
+            (SystemShape::Full, _) => self.k(k, j),
+            (SystemShape::Cyclic, _) => {
+                let prev = if j == 0 { n - 1 } else { j - 1 };
+                6.0 * (self.slope(k, j) - self.slope(k, prev))
+            }
+        }
+    }
+
+    /// Factors the (non-cyclic) matrix for the Thomas algorithm.
+    pub fn factor(&self) -> Option<Thomas> {
+        Thomas::from_rows(self.len(), |j| self.row(j))
+    }
+
+    /// Solves the system and returns `S''` at every knot: `N + 1` rows of `dim` values,
+    /// interleaved (`m[i * dim + k]`). O(N).
+    pub fn solve(&self) -> Result<Vec<f64>, FitFailure> {
+        let n = self.segments();
+        let dim = self.dim;
+        let rows = self.len();
+        let mut m = vec![0.0; (n + 1) * dim];
+        if rows == 0 {
+            return Ok(m);
+        }
+        let first = self.unknown_knot(0);
+        let unknowns = &mut m[first * dim..(first + rows) * dim];
+        for (j, chunk) in unknowns.chunks_exact_mut(dim).enumerate() {
+            for (k, x) in chunk.iter_mut().enumerate() {
+                *x = self.rhs(j, k);
+            }
+        }
+        if self.shape == SystemShape::Cyclic {
+            let mut sub = Vec::with_capacity(rows);
+            let mut diag = Vec::with_capacity(rows);
+            let mut sup = Vec::with_capacity(rows);
+            for j in 0..rows {
+                let [a, b, c] = self.row(j);
+                sub.push(a);
+                diag.push(b);
+                sup.push(c);
+            }
+            Cyclic::new(&sub, &diag, &sup)
+                .ok_or(FitFailure::NonFinite)?
+                .solve_strided(unknowns, dim);
+        } else {
+            self.factor()
+                .ok_or(FitFailure::NonFinite)?
+                .solve_strided(unknowns, dim);
+        }
         for k in 0..dim {
-            work.copy_from_slice(&self.rhs[k]);
-            if let Some(t) = &thomas {
-                t.solve(&mut work);
-            }
-            if let Some(c) = &cyclic {
-                c.solve(&mut work);
-            }
-            let mut set = |i: usize, value: f64| m[i * dim + k] = value;
+            let at = |m: &[f64], i: usize| m[i * dim + k];
             match self.shape {
-                SystemShape::Line => {}
-                SystemShape::Parabola => (0..=n).for_each(|i| set(i, work[0])),
-                SystemShape::Interior => {
-                    for (j, &w) in work.iter().enumerate() {
-                        set(j + 1, w);
-                    }
+                SystemShape::Parabola => {
+                    let c = at(&m, 1);
+                    m[k] = c;
+                    m[2 * dim + k] = c;
                 }
                 SystemShape::NotAKnot => {
-                    for (j, &w) in work.iter().enumerate() {
-                        set(j + 1, w);
-                    }
-                    let h = &self.h;
-                    let first = ((h[0] + h[1]) * work[0] - h[0] * work[1]) / h[1];
-                    let last =
-                        ((h[n - 1] + h[n - 2]) * work[n - 2] - h[n - 1] * work[n - 3]) / h[n - 2];
-                    set(0, first);
-                    set(n, last);
+                    let (h0, h1) = (self.h(0), self.h(1));
+                    m[k] = ((h0 + h1) * at(&m, 1) - h0 * at(&m, 2)) / h1;
+                    let (a, b) = (self.h(n - 2), self.h(n - 1));
+                    m[n * dim + k] = ((a + b) * at(&m, n - 1) - b * at(&m, n - 2)) / a;
                 }
-                SystemShape::Full => {
-                    for (i, &w) in work.iter().enumerate() {
-                        set(i, w);
-                    }
-                }
-                SystemShape::Cyclic => {
-                    for (i, &w) in work.iter().enumerate() {
-                        set(i, w);
-                    }
-                    set(n, work[0]);
-                }
+                SystemShape::Cyclic => m[n * dim + k] = at(&m, 0),
+                _ => {}
             }
         }
         if m.iter().all(|x| x.is_finite()) {
@@ -349,7 +381,7 @@ impl CubicSpline {
     pub fn fit(
         points: &[[f64; 3]],
         dim: usize,
-        knots: &[f64],
+        knots: Vec<f64>,
         options: FitOptions,
     ) -> Result<CubicSpline, FitFailure> {
         assert!(
@@ -357,43 +389,48 @@ impl CubicSpline {
             "CubicSpline::fit: dim must be 2 or 3 and there must be one knot per point"
         );
         let n = points.len().saturating_sub(1);
-        let system = SplineSystem::build(knots, points, dim, &options.end_condition)?;
+        let system = SplineSystem::new(&knots, points, dim, options.end_condition)?;
         let second = system.solve()?;
-        let h = &system.h;
         let mut coeffs = Vec::with_capacity(n * dim);
         for i in 0..n {
+            let h = knots[i + 1] - knots[i];
+            let (m0, m1) = (&second[i * dim..], &second[(i + 1) * dim..]);
             for k in 0..dim {
-                let (m0, m1) = (second[i * dim + k], second[(i + 1) * dim + k]);
                 let (v0, v1) = (points[i][k], points[i + 1][k]);
-                let a = (m1 - m0) / (6.0 * h[i]);
-                let b = m0 / 2.0;
-                let c = (v1 - v0) / h[i] - h[i] * (2.0 * m0 + m1) / 6.0;
-                if !(a.is_finite() && c.is_finite()) {
-                    return Err(FitFailure::NonFinite);
-                }
+                let a = (m1[k] - m0[k]) / (6.0 * h);
+                let b = m0[k] / 2.0;
+                let c = (v1 - v0) / h - h * (2.0 * m0[k] + m1[k]) / 6.0;
                 coeffs.push([a, b, c, v0]);
             }
         }
-        let values = points.iter().flat_map(|p| p[..dim].iter().copied()).collect();
+        if !coeffs.iter().all(|c| c[0].is_finite() && c[2].is_finite()) {
+            return Err(FitFailure::NonFinite);
+        }
+        let mut end_point = [0.0; 3];
+        let mut end_second = [0.0; 3];
+        end_point[..dim].copy_from_slice(&points[n][..dim]);
+        end_second[..dim].copy_from_slice(&second[n * dim..]);
         Ok(CubicSpline {
             dim,
             options,
-            knots: knots.to_vec(),
-            second,
+            knots,
             coeffs,
-            values,
+            end_point,
+            end_second,
         })
     }
 
     /// A spline of one knot and no segments: a lone point, drawn as a marker only.
     pub fn lone_point(point: [f64; 3], dim: usize, t: f64, options: FitOptions) -> CubicSpline {
+        let mut end_point = [0.0; 3];
+        end_point[..dim].copy_from_slice(&point[..dim]);
         CubicSpline {
             dim,
             options,
             knots: vec![t],
-            second: vec![0.0; dim],
             coeffs: Vec::new(),
-            values: point[..dim].to_vec(),
+            end_point,
+            end_second: [0.0; 3],
         }
     }
 
@@ -422,18 +459,33 @@ impl CubicSpline {
         self.knots.len() - 1
     }
 
-    /// The point at knot `i` (z = 0 for 2D).
+    /// The point at knot `i` (z = 0 for 2D): exactly the input point.
     pub fn point(&self, i: usize) -> [f64; 3] {
-        let mut p = [0.0; 3];
-        p[..self.dim].copy_from_slice(&self.values[i * self.dim..(i + 1) * self.dim]);
-        p
+        if i == self.segment_count() {
+            return self.end_point;
+        }
+        std::array::from_fn(|k| {
+            if k < self.dim {
+                self.coeffs[i * self.dim + k][3]
+            } else {
+                0.0
+            }
+        })
     }
 
-    /// `S''` (second derivative `d2P/dt2`) at knot `i` (z = 0 for 2D).
+    /// `S''` (second derivative `d2P/dt2`) at knot `i` (z = 0 for 2D): exactly the solved
+    /// value (stored as `b = S''/2`, which is exact in binary floating point).
     pub fn second_derivative(&self, i: usize) -> [f64; 3] {
-        let mut p = [0.0; 3];
-        p[..self.dim].copy_from_slice(&self.second[i * self.dim..(i + 1) * self.dim]);
-        p
+        if i == self.segment_count() {
+            return self.end_second;
+        }
+        std::array::from_fn(|k| {
+            if k < self.dim {
+                2.0 * self.coeffs[i * self.dim + k][1]
+            } else {
+                0.0
+            }
+        })
     }
 
     /// Segment `i` (`0 <= i < N`).
@@ -599,10 +651,20 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         }
     }
 
-    let mut points: Vec<[f64; 3]> = keep.iter().map(|&i| curve.points[i]).collect();
-    let mut lines: Vec<usize> = keep.iter().map(|&i| curve.lines[i]).collect();
+    let all_kept = keep.len() == curve.points.len();
+    let mut points: Cow<'_, [[f64; 3]]> = if all_kept {
+        Cow::Borrowed(&curve.points)
+    } else {
+        Cow::Owned(keep.iter().map(|&i| curve.points[i]).collect())
+    };
+    let mut lines: Cow<'_, [usize]> = if all_kept {
+        Cow::Borrowed(&curve.lines)
+    } else {
+        Cow::Owned(keep.iter().map(|&i| curve.lines[i]).collect())
+    };
     let mut knots: Vec<f64> = Vec::with_capacity(points.len() + 1);
     match column_t {
+        Some(t) if all_kept => knots.extend_from_slice(t),
         Some(t) => knots.extend(keep.iter().map(|&i| t[i])),
         None => {
             let mut acc = 0.0;
@@ -620,27 +682,30 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             None => knots[knots.len() - 1] + param.step(&points[points.len() - 1], &first),
         };
         knots.push(closing);
-        points.push(first);
-        lines.push(lines[0]);
+        points.to_mut().push(first);
+        let l0 = lines[0];
+        lines.to_mut().push(l0);
     }
 
-    let spline = CubicSpline::fit(&points, curve.dim, &knots, options).map_err(|f| match f {
-        FitFailure::TooFewPoints => Error::TooFewPoints {
+    if let Some(i) = (1..knots.len()).find(|&i| !(knots[i] > knots[i - 1])) {
+        return Err(Error::Parse {
             source_name: source_name.to_string(),
-            line: first_line,
-            found: points.len(),
-        },
-        FitFailure::KnotsNotIncreasing(i) => Error::Parse {
-            source_name: source_name.to_string(),
-            line: lines[i.min(lines.len() - 1)],
+            line: lines[i],
             column: None,
             message: format!(
                 "parameter t must increase strictly: {} follows {}",
                 knots[i],
                 knots[i - 1]
             ),
+        });
+    }
+    let spline = CubicSpline::fit(&points, curve.dim, knots, options).map_err(|f| match f {
+        FitFailure::TooFewPoints => Error::TooFewPoints {
+            source_name: source_name.to_string(),
+            line: first_line,
+            found: points.len(),
         },
-        FitFailure::NonFinite => Error::Numeric {
+        FitFailure::KnotsNotIncreasing(_) | FitFailure::NonFinite => Error::Numeric {
             source_name: source_name.to_string(),
             line: first_line,
             message: "the fit overflowed the range of f64 (parameter steps too small for these values?)".into(),
@@ -648,7 +713,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
     })?;
     Ok(FittedCurve {
         spline,
-        lines,
+        lines: lines.into_owned(),
         name: curve.name.clone(),
         warnings,
     })

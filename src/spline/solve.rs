@@ -26,24 +26,36 @@ impl Thomas {
     /// Factors the matrix with diagonals `sub`, `diag`, `sup` (all of length n; `sub[0]`
     /// and `sup[n-1]` are ignored). Returns `None` when a pivot is zero or not finite.
     pub fn new(sub: &[f64], diag: &[f64], sup: &[f64]) -> Option<Thomas> {
-        let n = diag.len();
-        let mut u = vec![0.0; n];
-        let mut d = vec![0.0; n];
+        Thomas::from_rows(diag.len(), |i| [sub[i], diag[i], sup[i]])
+    }
+
+    /// Factors the n x n matrix whose row `i` is `row(i) = [sub, diag, sup]`, without
+    /// materialising the matrix first. `None` when a pivot is zero or not finite.
+    pub fn from_rows(n: usize, row: impl Fn(usize) -> [f64; 3]) -> Option<Thomas> {
+        let mut u = Vec::with_capacity(n);
+        let mut d = Vec::with_capacity(n);
+        let mut sup = Vec::with_capacity(n);
         if n == 0 {
-            return Some(Thomas { u, d, sup: vec![] });
+            return Some(Thomas { u, d, sup });
         }
-        d[0] = diag[0];
+        let [_, d0, s0] = row(0);
+        u.push(0.0);
+        d.push(d0);
+        sup.push(s0);
         for i in 1..n {
-            if d[i - 1] == 0.0 || !d[i - 1].is_finite() {
+            let prev = d[i - 1];
+            if prev == 0.0 || !prev.is_finite() {
                 return None;
             }
-            u[i] = sub[i] / d[i - 1];
-            d[i] = diag[i] - u[i] * sup[i - 1];
+            let [sb, dg, sp] = row(i);
+            let ui = sb / prev;
+            u.push(ui);
+            d.push(dg - ui * sup[i - 1]);
+            sup.push(sp);
         }
         if d[n - 1] == 0.0 || !d[n - 1].is_finite() {
             return None;
         }
-        let mut sup = sup.to_vec();
         sup[n - 1] = 0.0;
         Some(Thomas { u, d, sup })
     }
@@ -60,27 +72,54 @@ impl Thomas {
 
     /// Forward elimination on a right-hand side, in place.
     pub fn forward(&self, r: &mut [f64]) {
-        for i in 1..r.len() {
-            r[i] -= self.u[i] * r[i - 1];
-        }
+        self.forward_strided(r, 1);
     }
 
     /// Back substitution on an eliminated right-hand side, in place: it becomes the solution.
     pub fn back(&self, r: &mut [f64]) {
-        let n = r.len();
-        if n == 0 {
-            return;
-        }
-        r[n - 1] /= self.d[n - 1];
-        for i in (0..n - 1).rev() {
-            r[i] = (r[i] - self.sup[i] * r[i + 1]) / self.d[i];
-        }
+        self.back_strided(r, 1);
     }
 
     /// Solves `A x = r` in place.
     pub fn solve(&self, r: &mut [f64]) {
-        self.forward(r);
-        self.back(r);
+        self.solve_strided(r, 1);
+    }
+
+    /// Solves `stride` systems at once, in place: `r[i * stride + k]` is row `i` of right
+    /// side `k` (x, y, z interleaved as the points are). One pass over the factors serves
+    /// every coordinate.
+    pub fn solve_strided(&self, r: &mut [f64], stride: usize) {
+        self.forward_strided(r, stride);
+        self.back_strided(r, stride);
+    }
+
+    fn forward_strided(&self, r: &mut [f64], stride: usize) {
+        let n = self.len().min(r.len() / stride);
+        for i in 1..n {
+            let u = self.u[i];
+            let (done, rest) = r.split_at_mut(i * stride);
+            let prev = &done[(i - 1) * stride..];
+            for (x, p) in rest[..stride].iter_mut().zip(prev) {
+                *x -= u * p;
+            }
+        }
+    }
+
+    fn back_strided(&self, r: &mut [f64], stride: usize) {
+        let n = self.len().min(r.len() / stride);
+        if n == 0 {
+            return;
+        }
+        for x in &mut r[(n - 1) * stride..n * stride] {
+            *x /= self.d[n - 1];
+        }
+        for i in (0..n - 1).rev() {
+            let (s, d) = (self.sup[i], self.d[i]);
+            let (head, next) = r.split_at_mut((i + 1) * stride);
+            for (x, q) in head[i * stride..].iter_mut().zip(&next[..stride]) {
+                *x = (*x - s * q) / d;
+            }
+        }
     }
 }
 
@@ -135,11 +174,18 @@ impl Cyclic {
 
     /// Solves `A x = r` in place.
     pub fn solve(&self, r: &mut [f64]) {
-        let n = r.len();
-        self.inner.solve(r);
-        let fact = (r[0] + self.beta * r[n - 1] / self.gamma) / self.denom;
-        for (x, z) in r.iter_mut().zip(&self.z) {
-            *x -= fact * z;
+        self.solve_strided(r, 1);
+    }
+
+    /// Solves `stride` interleaved systems at once, in place (see [`Thomas::solve_strided`]).
+    pub fn solve_strided(&self, r: &mut [f64], stride: usize) {
+        let n = self.z.len();
+        self.inner.solve_strided(r, stride);
+        for k in 0..stride {
+            let fact = (r[k] + self.beta * r[(n - 1) * stride + k] / self.gamma) / self.denom;
+            for (i, z) in self.z.iter().enumerate() {
+                r[i * stride + k] -= fact * z;
+            }
         }
     }
 }

@@ -17,23 +17,26 @@ fn uniform(n: usize) -> Vec<f64> {
 }
 
 fn seed_spline() -> CubicSpline {
-    CubicSpline::fit(&SEED, 2, &uniform(6), FitOptions::default()).unwrap()
+    CubicSpline::fit(&SEED, 2, uniform(6), FitOptions::default()).unwrap()
 }
 
 #[test]
 fn k_values_match_the_article() {
-    let s = SplineSystem::build(&uniform(6), &SEED, 2, &EndCondition::Natural).unwrap();
-    assert_eq!(s.shape, SystemShape::Interior);
+    let knots = uniform(6);
+    let s = SplineSystem::new(&knots, &SEED, 2, EndCondition::Natural).unwrap();
+    assert_eq!(s.shape(), SystemShape::Interior);
     let kx = [390.42, -2088.9, 1151.46, -1102.44];
     let ky = [-6730.08, -892.56, 5052.66, 3558.18];
+    assert_eq!(s.len(), 4);
     for i in 0..4 {
-        assert_close(s.rhs[0][i], kx[i], 1e-9);
-        assert_close(s.rhs[1][i], ky[i], 1e-9);
+        assert_close(s.rhs(i, 0), kx[i], 1e-9);
+        assert_close(s.rhs(i, 1), ky[i], 1e-9);
+        assert_close(s.k(0, i + 1), kx[i], 1e-9);
     }
     // The full 4x4 system has rows [1 4 1] (the article keeps only three of them).
-    assert_eq!(s.diag, vec![4.0; 4]);
-    assert_eq!(&s.sub[1..], &[1.0; 3]);
-    assert_eq!(&s.sup[..3], &[1.0; 3]);
+    assert_eq!(s.row(0), [0.0, 4.0, 1.0]);
+    assert_eq!(s.row(1), [1.0, 4.0, 1.0]);
+    assert_eq!(s.row(3), [1.0, 4.0, 0.0]);
 }
 
 #[test]
@@ -78,7 +81,7 @@ fn two_points_give_the_straight_segment() {
         let s = CubicSpline::fit(
             &pts,
             2,
-            &[0.0, 5.0],
+            vec![0.0, 5.0],
             FitOptions {
                 end_condition: end,
                 ..Default::default()
@@ -101,7 +104,7 @@ fn three_points_not_a_knot_give_the_parabola() {
         end_condition: EndCondition::NotAKnot,
         ..Default::default()
     };
-    let s = CubicSpline::fit(&pts, 2, &[0.0, 1.0, 3.0], opts).unwrap();
+    let s = CubicSpline::fit(&pts, 2, vec![0.0, 1.0, 3.0], opts).unwrap();
     for t in [0.3, 1.7, 2.5] {
         let p = s.eval(t);
         assert_close(p[0], t, 1e-12);
@@ -119,7 +122,7 @@ fn not_a_knot_reproduces_a_cubic_exactly() {
             end_condition: EndCondition::NotAKnot,
             ..Default::default()
         };
-        let s = CubicSpline::fit(&pts, 2, &knots, opts).unwrap();
+        let s = CubicSpline::fit(&pts, 2, knots.clone(), opts).unwrap();
         let tmax = knots[n - 1];
         for j in 0..=20 {
             let t = tmax * j as f64 / 20.0;
@@ -143,7 +146,7 @@ fn clamped_ends_have_the_given_tangents_and_reproduce_a_cubic() {
         },
         ..Default::default()
     };
-    let s = CubicSpline::fit(&pts, 3, &knots, opts).unwrap();
+    let s = CubicSpline::fit(&pts, 3, knots.to_vec(), opts).unwrap();
     for k in 0..3 {
         assert_close(s.deriv(0.0)[k], df(0.0)[k], 1e-10);
         assert_close(s.deriv(3.0)[k], df(3.0)[k], 1e-10);
@@ -166,7 +169,7 @@ fn periodic_spline_is_c2_across_the_seam_and_close_to_a_circle() {
         end_condition: EndCondition::Periodic,
         ..Default::default()
     };
-    let s = CubicSpline::fit(&pts, 2, &knots, opts).unwrap();
+    let s = CubicSpline::fit(&pts, 2, knots.clone(), opts).unwrap();
     let last = s.segment(n - 1);
     let first = s.segment(0);
     for k in 0..2 {
@@ -290,7 +293,7 @@ fn survey_scale_offsets_do_not_change_the_shape() {
         .iter()
         .map(|p| [p[0] + offset[0], p[1] + offset[1], 0.0])
         .collect();
-    let s = CubicSpline::fit(&shifted, 2, &uniform(6), FitOptions::default()).unwrap();
+    let s = CubicSpline::fit(&shifted, 2, uniform(6), FitOptions::default()).unwrap();
     for i in 0..5 {
         let (p, q) = (base.segment(i), s.segment(i));
         for k in 0..2 {
@@ -303,5 +306,36 @@ fn survey_scale_offsets_do_not_change_the_shape() {
         let (p, q) = (base.eval(t), s.eval(t));
         assert_close(q[0] - offset[0], p[0], 1e-6);
         assert_close(q[1] - offset[1], p[1], 1e-6);
+    }
+}
+
+/// Reference values computed independently with scipy.interpolate.CubicSpline on the
+/// article's points with chord-length knots (evaluated 30 % into segment 2, and S'' at t_2).
+#[test]
+fn chord_length_fits_match_scipy() {
+    let cases = [
+        (EndCondition::Natural, [3838.187779572929, 1699.3762455674735], [-0.0007168225693228823, -0.000653096711810116]),
+        (EndCondition::NotAKnot, [3838.5650332267696, 1704.5576975891886], [-0.0006002580620504141, -0.0007494187001228819]),
+        (EndCondition::Periodic, [3836.5781057886215, 1698.2648034929193], [-0.0005389880280091766, -0.0005108039300597888]),
+    ];
+    let c = Curve {
+        name: None,
+        points: SEED.to_vec(),
+        dim: 2,
+        t: None,
+        lines: (2..8).collect(),
+    };
+    for (end, at, m2) in cases {
+        let opts = FitOptions {
+            parameterization: Parameterization::ChordLength,
+            end_condition: end,
+        };
+        let s = fit_curve(&c, "seed.csv", opts).unwrap().spline;
+        let g = s.segment(2);
+        let p = g.eval_local(0.3 * g.h());
+        for k in 0..2 {
+            assert_close(p[k], at[k], 1e-9);
+            assert_close(s.second_derivative(2)[k], m2[k], 1e-15);
+        }
     }
 }

@@ -1,0 +1,201 @@
+//! The `fit` and `sample` commands, run as a user would.
+
+mod common;
+use common::*;
+
+#[test]
+fn fit_prints_the_article_style_table_for_the_seed_example() {
+    let out = ok(&run(&["fit", "examples/seed.csv"]));
+    insta::assert_snapshot!("fit_seed_table", out);
+}
+
+#[test]
+fn fit_json_has_the_documented_shape() {
+    let out = ok(&run(&["fit", "examples/seed.csv", "--format", "json"]));
+    insta::assert_snapshot!("fit_seed_json", out);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let c = &v["curves"][0];
+    assert_eq!(c["dimension"], 2);
+    assert_eq!(c["parameterization"], "uniform");
+    assert_eq!(c["boundary"], "natural");
+    assert_eq!(c["closed"], false);
+    assert_eq!(c["knots"].as_array().unwrap().len(), 6);
+    assert_eq!(c["segments"].as_array().unwrap().len(), 5);
+    let s1 = c["second_derivatives"][1][0].as_f64().unwrap();
+    assert!((s1 - 281.843541).abs() < 1e-6, "{s1}");
+}
+
+#[test]
+fn fit_csv_has_one_row_per_segment_and_coordinate() {
+    let out = ok(&run(&["fit", "examples/seed.csv", "--format", "csv"]));
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "curve,segment,coordinate,t0,t1,a,b,c,d");
+    assert_eq!(lines.len(), 1 + 5 * 2);
+    assert!(lines[1].starts_with("0,0,x,0.0,1.0,"));
+}
+
+#[test]
+fn sample_reproduces_the_corrected_values_at_four_per_interval() {
+    let out = ok(&run(&["sample", "examples/seed.csv"]));
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "curve,segment,t,x,y");
+    assert_eq!(lines.len(), 1 + 5 * 4 + 1);
+    let row = |t: &str| -> Vec<f64> {
+        let l = lines
+            .iter()
+            .find(|l| l.split(',').nth(2) == Some(t))
+            .unwrap();
+        l.split(',').map(|f| f.parse().unwrap()).collect()
+    };
+    let r = row("0.25");
+    assert!((r[3] - 2227.960487).abs() < 1e-6 && (r[4] - 1821.265736).abs() < 1e-6);
+    let r = row("4.5");
+    assert!((r[3] - 5172.507392).abs() < 1e-6 && (r[4] - 2054.922769).abs() < 1e-6);
+    assert_eq!(r[1], 4.0);
+    assert_eq!(lines[21], "0,4,5.0,5403.39,2536.84");
+}
+
+#[test]
+fn sample_with_derivatives_adds_columns_and_json_works() {
+    let out = ok(&run(&["sample", "examples/seed.csv", "--derivatives", "--per-segment", "2"]));
+    assert!(out.starts_with("curve,segment,t,x,y,dx,dy\n"));
+    assert_eq!(out.lines().count(), 1 + 5 * 2 + 1);
+    let out = ok(&run(&["sample", "examples/seed.csv", "--format", "json"]));
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["curves"][0]["samples"].as_array().unwrap().len(), 21);
+}
+
+#[test]
+fn reads_standard_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = run_in(dir.path(), &["fit", "-", "--format", "csv"], Some(b"0 0\n1 1\n2 0\n"));
+    assert!(ok(&o).lines().count() == 1 + 2 * 2);
+}
+
+#[test]
+fn every_parameterization_and_end_condition_runs() {
+    for param in ["uniform", "chord", "centripetal"] {
+        for bc in ["natural", "not-a-knot", "periodic"] {
+            let o = run(&["fit", "examples/seed.csv", "--param", param, "--bc", bc, "--format", "json"]);
+            let v: serde_json::Value = serde_json::from_str(&ok(&o)).unwrap();
+            assert_eq!(v["curves"][0]["boundary"], bc);
+        }
+        let o = run(&[
+            "fit", "examples/seed.csv", "--param", param, "--bc", "clamped",
+            "--start-tangent", "1,-1", "--end-tangent", "0,1",
+        ]);
+        ok(&o);
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&ok(&run(&["fit", "examples/seed.csv", "--closed", "--format", "json"]))).unwrap();
+    assert_eq!(v["curves"][0]["closed"], true);
+    assert_eq!(v["curves"][0]["segments"].as_array().unwrap().len(), 6);
+}
+
+#[test]
+fn column_parameter_uses_the_t_column() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("t.csv"), "t,x,y\n0,0,0\n0.5,1,1\n3,2,0\n").unwrap();
+    let out = ok(&run_in(dir.path(), &["fit", "t.csv", "--param", "column", "--format", "json"], None));
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["curves"][0]["knots"], serde_json::json!([0.0, 0.5, 3.0]));
+}
+
+#[test]
+fn three_d_files_fit_three_coordinates() {
+    let out = ok(&run(&["fit", "tests/data/hull.dat", "--format", "json"]));
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["curves"][0]["dimension"], 3);
+    assert_eq!(v["curves"][0]["points"][0].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn the_gnuplot_world_file_fits_with_lone_point_warnings() {
+    let o = run(&["fit", "tests/data/world.dat", "--format", "json"]);
+    let out = ok(&o);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let curves = v["curves"].as_array().unwrap();
+    // Every block is kept: no row is dropped.
+    let blocks = std::fs::read_to_string(root().join("tests/data/world.dat"))
+        .unwrap()
+        .split('\n')
+        .collect::<Vec<_>>()
+        .split(|l| l.trim().is_empty())
+        .filter(|b| b.iter().any(|l| !l.trim().starts_with('#')))
+        .count();
+    assert_eq!(curves.len(), blocks);
+    assert!(stderr(&o).contains("world.dat:182: a block of 1 point is kept as a lone point"));
+    for param in ["chord", "centripetal"] {
+        ok(&run(&["fit", "tests/data/world.dat", "--param", param]));
+    }
+}
+
+#[test]
+fn the_gnuplot_hull_file_fits_with_every_parameterization() {
+    for param in ["uniform", "chord", "centripetal"] {
+        ok(&run(&["fit", "tests/data/hull.dat", "--param", param]));
+    }
+}
+
+/// Runs `fit` on `content` saved as `name` and returns (exit code, stderr).
+fn fit_bad(name: &str, content: &[u8], extra: &[&str]) -> (i32, String) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join(name), content).unwrap();
+    let mut args = vec!["fit", name];
+    args.extend_from_slice(extra);
+    let o = run_in(dir.path(), &args, None);
+    assert!(o.stdout.is_empty(), "no partial output on error");
+    (o.status.code().unwrap(), stderr(&o))
+}
+
+#[test]
+fn bad_inputs_get_clear_errors_and_exit_code_2() {
+    let cases: &[(&str, &str, &[u8], &[&str])] = &[
+        ("empty_file", "empty.csv", b"", &[]),
+        ("header_only", "header.csv", b"x,y\n", &[]),
+        ("comments_only", "comments.csv", b"# nothing\n# here\n", &[]),
+        ("non_numeric_field", "bad.csv", b"x,y\n1,2\n3,abc\n", &[]),
+        ("nan_value", "nan.csv", b"x,y\n1,2\nNaN,3\n", &[]),
+        ("inf_value", "inf.csv", b"1 2\n3 inf\n", &[]),
+        ("ragged_row", "ragged.csv", b"x,y\n1,2\n3\n4,5\n", &[]),
+        ("one_point", "one.csv", b"x,y\n1,2\n", &[]),
+        ("coincident_points", "same.csv", b"1 2\n1 2\n", &[]),
+        ("unknown_column", "cols.csv", b"a,b\n1,2\n3,4\n", &["--columns", "a,q"]),
+        ("binary_file", "binary.dat", b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", &[]),
+        ("invalid_utf8", "latin1.csv", b"x,y\n1,2\n3,4 # caf\xe9\n", &[]),
+        ("huge_value", "huge.csv", b"1 2\n1e200 3\n", &[]),
+        ("overflow_in_fit", "tiny_t.csv", b"t,x,y\n0,0,0\n1e-300,1e100,1\n1,0,2\n", &["--param", "column"]),
+        ("t_not_increasing", "t.csv", b"t,x,y\n0,0,0\n2,1,1\n1,2,0\n", &["--param", "column"]),
+        ("no_t_column", "not.csv", b"x,y\n0,0\n1,1\n", &["--param", "column"]),
+        ("closed_needs_three_points", "two.csv", b"0 0\n1 1\n", &["--closed"]),
+        ("clamped_without_tangents", "c.csv", b"0 0\n1 1\n2 0\n", &["--bc", "clamped"]),
+        ("closed_conflicts_with_bc", "c.csv", b"0 0\n1 1\n2 0\n", &["--closed", "--bc", "natural"]),
+        ("tangent_of_wrong_size", "c.csv", b"0 0\n1 1\n2 0\n", &["--bc", "clamped", "--start-tangent", "1", "--end-tangent", "1,2"]),
+        ("one_column", "col.txt", b"1\n2\n3\n", &[]),
+    ];
+    let mut report = String::new();
+    for (case, name, content, extra) in cases {
+        let (code, err) = fit_bad(name, content, extra);
+        assert_eq!(code, 2, "{case}: {err}");
+        assert!(!err.contains("panicked"), "{case}: {err}");
+        report.push_str(&format!("{case}: {err}"));
+    }
+    insta::assert_snapshot!("bad_input_errors", report);
+}
+
+#[test]
+fn a_missing_file_is_an_error_naming_it() {
+    let (code, err) = {
+        let o = run(&["fit", "no/such/file.csv"]);
+        (o.status.code().unwrap(), stderr(&o))
+    };
+    assert_eq!(code, 2);
+    assert!(err.contains("no/such/file.csv"), "{err}");
+}
+
+#[test]
+fn unknown_options_are_usage_errors() {
+    let o = run(&["fit", "examples/seed.csv", "--param", "bogus"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("invalid value 'bogus'"));
+}
