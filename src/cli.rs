@@ -50,11 +50,23 @@ pub struct InputArgs {
     pub closed: bool,
 
     /// dP/dt at the first point, for --bc clamped.
-    #[arg(long, value_delimiter = ',', num_args = 1, value_name = "X,Y[,Z]", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 1,
+        value_name = "X,Y[,Z]",
+        allow_negative_numbers = true
+    )]
     pub start_tangent: Option<Vec<f64>>,
 
     /// dP/dt at the last point, for --bc clamped.
-    #[arg(long, value_delimiter = ',', num_args = 1, value_name = "X,Y[,Z]", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 1,
+        value_name = "X,Y[,Z]",
+        allow_negative_numbers = true
+    )]
     pub end_tangent: Option<Vec<f64>>,
 }
 
@@ -156,7 +168,10 @@ impl InputArgs {
             (Some(other), true) => {
                 return Err(format!(
                     "--closed means --bc periodic; it cannot be combined with --bc {}",
-                    other.to_possible_value().map(|v| v.get_name().to_string()).unwrap_or_default()
+                    other
+                        .to_possible_value()
+                        .map(|v| v.get_name().to_string())
+                        .unwrap_or_default()
                 ));
             }
             (Some(b), false) => b,
@@ -165,9 +180,10 @@ impl InputArgs {
         let tangent = |flag: &str, v: &Option<Vec<f64>>| -> Result<[f64; 3], String> {
             match v {
                 None => Err(format!("--bc clamped needs {flag} X,Y[,Z]")),
-                Some(v) if !(2..=3).contains(&v.len()) => {
-                    Err(format!("{flag} takes 2 or 3 numbers (X,Y[,Z]), got {}", v.len()))
-                }
+                Some(v) if !(2..=3).contains(&v.len()) => Err(format!(
+                    "{flag} takes 2 or 3 numbers (X,Y[,Z]), got {}",
+                    v.len()
+                )),
                 Some(v) if v.iter().any(|x| !x.is_finite()) => {
                     Err(format!("{flag} must be finite numbers"))
                 }

@@ -43,9 +43,7 @@ pub enum Error {
     },
 
     /// No curve of a file has two distinct points, so there is nothing to fit.
-    #[error(
-        "{source_name}:{line}: a curve needs at least 2 distinct points, found {found}"
-    )]
+    #[error("{source_name}:{line}: a curve needs at least 2 distinct points, found {found}")]
     TooFewPoints {
         /// File name or `<stdin>`.
         source_name: String,

@@ -36,7 +36,7 @@ pub use points::{
 pub use report::{SampleFormat, TableFormat, write_fit, write_samples};
 pub use spline::{
     CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, Parameterization,
-    Segment, SplineSystem, SystemShape, Thomas, fit_curve,
+    Segment, SplineSystem, SystemShape, Thomas, fit_curve, rows_of,
 };
 
 /// A point file with every curve fitted.

@@ -25,10 +25,9 @@ fn main() -> ExitCode {
                 return ExitCode::SUCCESS;
             }
             eprintln!("error: {err:#}");
-            let input = err
-                .chain()
-                .any(|e| matches!(e.downcast_ref::<splinefig::Error>(), Some(e) if e.is_input_error()))
-                || err.downcast_ref::<UsageError>().is_some();
+            let input = err.chain().any(
+                |e| matches!(e.downcast_ref::<splinefig::Error>(), Some(e) if e.is_input_error()),
+            ) || err.downcast_ref::<UsageError>().is_some();
             ExitCode::from(if input { EXIT_USAGE } else { EXIT_FAILURE })
         }
     }

@@ -459,9 +459,8 @@ fn make_layout(
         cols.iter()
             .map(|c| match c {
                 ColumnRef::Index(i) => Ok(i - 1),
-                ColumnRef::Name(n) => find(n).ok_or_else(|| {
-                    column_err(format!("no column named \"{n}\"; {}", available()))
-                }),
+                ColumnRef::Name(n) => find(n)
+                    .ok_or_else(|| column_err(format!("no column named \"{n}\"; {}", available()))),
             })
             .collect::<Result<_>>()?
     } else if let (Some(x), Some(y)) = (find("x"), find("y")) {
@@ -538,7 +537,8 @@ mod tests {
 
     #[test]
     fn blank_lines_separate_blocks_and_comments_do_not() {
-        let f = parse("1 2\n3 4 # inline\n# comment\n5 6\n \t \n\n# name: second\n7 8\n9 10\n").unwrap();
+        let f = parse("1 2\n3 4 # inline\n# comment\n5 6\n \t \n\n# name: second\n7 8\n9 10\n")
+            .unwrap();
         assert_eq!(f.curves.len(), 2);
         assert_eq!(f.curves[0].points.len(), 3);
         assert_eq!(f.curves[1].name.as_deref(), Some("second"));
@@ -561,18 +561,30 @@ mod tests {
         let e = parse("x,y\n1,2\n3,abc\n").unwrap_err().to_string();
         assert_eq!(e, "test.csv:3:2: expected a number, found \"abc\"");
         let e = parse("1,2\n3\n").unwrap_err().to_string();
-        assert_eq!(e, "test.csv:2:2: expected 2 columns (up to column 2), found 1");
+        assert_eq!(
+            e,
+            "test.csv:2:2: expected 2 columns (up to column 2), found 1"
+        );
         let e = parse("1,2\nnan,2\n").unwrap_err().to_string();
         assert_eq!(e, "test.csv:2:1: expected a finite number, found \"nan\"");
         assert!(matches!(parse(""), Err(Error::NoData { .. })));
         assert!(matches!(parse("x,y\n"), Err(Error::NoData { .. })));
         assert!(matches!(parse("1,2\n"), Err(Error::TooFewPoints { .. })));
-        assert!(matches!(parse("1,2\n\n3,4\n"), Err(Error::TooFewPoints { .. })));
-        assert!(matches!(parse("1,2\n1,2\n"), Err(Error::TooFewPoints { .. })));
+        assert!(matches!(
+            parse("1,2\n\n3,4\n"),
+            Err(Error::TooFewPoints { .. })
+        ));
+        assert!(matches!(
+            parse("1,2\n1,2\n"),
+            Err(Error::TooFewPoints { .. })
+        ));
         let e = parse_points(b"1,2\x00", "b", &ReadOptions::default()).unwrap_err();
         assert!(e.to_string().contains("binary"), "{e}");
         let e = parse_points(b"1,2\n\xff\xfe", "b", &ReadOptions::default()).unwrap_err();
-        assert_eq!(e.to_string(), "b:2: not valid UTF-8 text: expected a text file of numbers in columns");
+        assert_eq!(
+            e.to_string(),
+            "b:2: not valid UTF-8 text: expected a text file of numbers in columns"
+        );
     }
 
     #[test]

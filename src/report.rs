@@ -115,8 +115,8 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
             let mut buf = ryu::Buffer::new();
             for (ci, c) in file.curves.iter().enumerate() {
                 for (si, g) in c.spline.segments().enumerate() {
-                    for k in 0..c.spline.dim() {
-                        write!(out, "{ci},{si},{}", AXES[k])?;
+                    for (k, axis) in AXES.iter().enumerate().take(c.spline.dim()) {
+                        write!(out, "{ci},{si},{axis}")?;
                         for v in [g.t0, g.t1, g.a[k], g.b[k], g.c[k], g.d[k]] {
                             write!(out, ",{}", buf.format(v))?;
                         }

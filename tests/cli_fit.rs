@@ -57,7 +57,13 @@ fn sample_reproduces_the_corrected_values_at_four_per_interval() {
 
 #[test]
 fn sample_with_derivatives_adds_columns_and_json_works() {
-    let out = ok(&run(&["sample", "examples/seed.csv", "--derivatives", "--per-segment", "2"]));
+    let out = ok(&run(&[
+        "sample",
+        "examples/seed.csv",
+        "--derivatives",
+        "--per-segment",
+        "2",
+    ]));
     assert!(out.starts_with("curve,segment,t,x,y,dx,dy\n"));
     assert_eq!(out.lines().count(), 1 + 5 * 2 + 1);
     let out = ok(&run(&["sample", "examples/seed.csv", "--format", "json"]));
@@ -68,7 +74,11 @@ fn sample_with_derivatives_adds_columns_and_json_works() {
 #[test]
 fn reads_standard_input() {
     let dir = tempfile::tempdir().unwrap();
-    let o = run_in(dir.path(), &["fit", "-", "--format", "csv"], Some(b"0 0\n1 1\n2 0\n"));
+    let o = run_in(
+        dir.path(),
+        &["fit", "-", "--format", "csv"],
+        Some(b"0 0\n1 1\n2 0\n"),
+    );
     assert!(ok(&o).lines().count() == 1 + 2 * 2);
 }
 
@@ -76,18 +86,41 @@ fn reads_standard_input() {
 fn every_parameterization_and_end_condition_runs() {
     for param in ["uniform", "chord", "centripetal"] {
         for bc in ["natural", "not-a-knot", "periodic"] {
-            let o = run(&["fit", "examples/seed.csv", "--param", param, "--bc", bc, "--format", "json"]);
+            let o = run(&[
+                "fit",
+                "examples/seed.csv",
+                "--param",
+                param,
+                "--bc",
+                bc,
+                "--format",
+                "json",
+            ]);
             let v: serde_json::Value = serde_json::from_str(&ok(&o)).unwrap();
             assert_eq!(v["curves"][0]["boundary"], bc);
         }
         let o = run(&[
-            "fit", "examples/seed.csv", "--param", param, "--bc", "clamped",
-            "--start-tangent", "1,-1", "--end-tangent", "0,1",
+            "fit",
+            "examples/seed.csv",
+            "--param",
+            param,
+            "--bc",
+            "clamped",
+            "--start-tangent",
+            "1,-1",
+            "--end-tangent",
+            "0,1",
         ]);
         ok(&o);
     }
-    let v: serde_json::Value =
-        serde_json::from_str(&ok(&run(&["fit", "examples/seed.csv", "--closed", "--format", "json"]))).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&ok(&run(&[
+        "fit",
+        "examples/seed.csv",
+        "--closed",
+        "--format",
+        "json",
+    ])))
+    .unwrap();
     assert_eq!(v["curves"][0]["closed"], true);
     assert_eq!(v["curves"][0]["segments"].as_array().unwrap().len(), 6);
 }
@@ -96,7 +129,11 @@ fn every_parameterization_and_end_condition_runs() {
 fn column_parameter_uses_the_t_column() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("t.csv"), "t,x,y\n0,0,0\n0.5,1,1\n3,2,0\n").unwrap();
-    let out = ok(&run_in(dir.path(), &["fit", "t.csv", "--param", "column", "--format", "json"], None));
+    let out = ok(&run_in(
+        dir.path(),
+        &["fit", "t.csv", "--param", "column", "--format", "json"],
+        None,
+    ));
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["curves"][0]["knots"], serde_json::json!([0.0, 0.5, 3.0]));
 }
@@ -160,17 +197,74 @@ fn bad_inputs_get_clear_errors_and_exit_code_2() {
         ("ragged_row", "ragged.csv", b"x,y\n1,2\n3\n4,5\n", &[]),
         ("one_point", "one.csv", b"x,y\n1,2\n", &[]),
         ("coincident_points", "same.csv", b"1 2\n1 2\n", &[]),
-        ("unknown_column", "cols.csv", b"a,b\n1,2\n3,4\n", &["--columns", "a,q"]),
-        ("binary_file", "binary.dat", b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", &[]),
-        ("invalid_utf8", "latin1.csv", b"x,y\n1,2\n3,4 # caf\xe9\n", &[]),
+        (
+            "unknown_column",
+            "cols.csv",
+            b"a,b\n1,2\n3,4\n",
+            &["--columns", "a,q"],
+        ),
+        (
+            "binary_file",
+            "binary.dat",
+            b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR",
+            &[],
+        ),
+        (
+            "invalid_utf8",
+            "latin1.csv",
+            b"x,y\n1,2\n3,4 # caf\xe9\n",
+            &[],
+        ),
         ("huge_value", "huge.csv", b"1 2\n1e200 3\n", &[]),
-        ("overflow_in_fit", "tiny_t.csv", b"t,x,y\n0,0,0\n1e-300,1e100,1\n1,0,2\n", &["--param", "column"]),
-        ("t_not_increasing", "t.csv", b"t,x,y\n0,0,0\n2,1,1\n1,2,0\n", &["--param", "column"]),
-        ("no_t_column", "not.csv", b"x,y\n0,0\n1,1\n", &["--param", "column"]),
-        ("closed_needs_three_points", "two.csv", b"0 0\n1 1\n", &["--closed"]),
-        ("clamped_without_tangents", "c.csv", b"0 0\n1 1\n2 0\n", &["--bc", "clamped"]),
-        ("closed_conflicts_with_bc", "c.csv", b"0 0\n1 1\n2 0\n", &["--closed", "--bc", "natural"]),
-        ("tangent_of_wrong_size", "c.csv", b"0 0\n1 1\n2 0\n", &["--bc", "clamped", "--start-tangent", "1", "--end-tangent", "1,2"]),
+        (
+            "overflow_in_fit",
+            "tiny_t.csv",
+            b"t,x,y\n0,0,0\n1e-300,1e100,1\n1,0,2\n",
+            &["--param", "column"],
+        ),
+        (
+            "t_not_increasing",
+            "t.csv",
+            b"t,x,y\n0,0,0\n2,1,1\n1,2,0\n",
+            &["--param", "column"],
+        ),
+        (
+            "no_t_column",
+            "not.csv",
+            b"x,y\n0,0\n1,1\n",
+            &["--param", "column"],
+        ),
+        (
+            "closed_needs_three_points",
+            "two.csv",
+            b"0 0\n1 1\n",
+            &["--closed"],
+        ),
+        (
+            "clamped_without_tangents",
+            "c.csv",
+            b"0 0\n1 1\n2 0\n",
+            &["--bc", "clamped"],
+        ),
+        (
+            "closed_conflicts_with_bc",
+            "c.csv",
+            b"0 0\n1 1\n2 0\n",
+            &["--closed", "--bc", "natural"],
+        ),
+        (
+            "tangent_of_wrong_size",
+            "c.csv",
+            b"0 0\n1 1\n2 0\n",
+            &[
+                "--bc",
+                "clamped",
+                "--start-tangent",
+                "1",
+                "--end-tangent",
+                "1,2",
+            ],
+        ),
         ("one_column", "col.txt", b"1\n2\n3\n", &[]),
     ];
     let mut report = String::new();

@@ -49,8 +49,16 @@ fn case() -> impl Strategy<Value = Case> {
                 },
                 _ => EndCondition::Periodic,
             };
-            let n = if end == EndCondition::Periodic { n.max(3) } else { n };
-            let mut p = [next() * 3.0 * scale, next() * 3.0 * scale, next() * 3.0 * scale];
+            let n = if end == EndCondition::Periodic {
+                n.max(3)
+            } else {
+                n
+            };
+            let mut p = [
+                next() * 3.0 * scale,
+                next() * 3.0 * scale,
+                next() * 3.0 * scale,
+            ];
             let mut points = Vec::with_capacity(n);
             let mut t = Vec::with_capacity(n);
             let mut tv = next() * 10.0;
@@ -73,7 +81,14 @@ fn case() -> impl Strategy<Value = Case> {
                 points.push(points[0]);
                 t.push(tv);
             }
-            Case { points, t, dim, scale, param, end }
+            Case {
+                points,
+                t,
+                dim,
+                scale,
+                param,
+                end,
+            }
         })
 }
 

@@ -4,11 +4,15 @@
 use proptest::prelude::*;
 use splinefig::{FitOptions, ReadOptions, fit_point_file, parse_points};
 
-const VALID: &str = "x,y\n2041.68,1575.59\n2830.84,2298.99 # c\n\n3685.07,1900.71\n4191.15,1353.67\n";
+const VALID: &str =
+    "x,y\n2041.68,1575.59\n2830.84,2298.99 # c\n\n3685.07,1900.71\n4191.15,1353.67\n";
 
 fn exercise(bytes: &[u8]) {
     for t_column in [false, true] {
-        let opts = ReadOptions { columns: None, t_column };
+        let opts = ReadOptions {
+            columns: None,
+            t_column,
+        };
         if let Ok(file) = parse_points(bytes, "fuzz", &opts) {
             for curve in &file.curves {
                 assert_eq!(curve.points.len(), curve.lines.len());

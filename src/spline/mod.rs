@@ -24,7 +24,7 @@ mod params;
 pub(crate) mod solve;
 
 pub use params::{EndCondition, Parameterization};
-pub use solve::{Cyclic, Thomas};
+pub use solve::{Cyclic, Thomas, rows_of};
 
 use std::borrow::Cow;
 
@@ -66,16 +66,19 @@ impl Segment {
     }
 
     /// Position at local parameter `u = t - t0`.
+    #[inline]
     pub fn eval_local(&self, u: f64) -> [f64; 3] {
         std::array::from_fn(|k| ((self.a[k] * u + self.b[k]) * u + self.c[k]) * u + self.d[k])
     }
 
     /// First derivative `dP/dt` at local parameter `u`.
+    #[inline]
     pub fn deriv_local(&self, u: f64) -> [f64; 3] {
         std::array::from_fn(|k| (3.0 * self.a[k] * u + 2.0 * self.b[k]) * u + self.c[k])
     }
 
     /// Second derivative `d2P/dt2` at local parameter `u`.
+    #[inline]
     pub fn deriv2_local(&self, u: f64) -> [f64; 3] {
         std::array::from_fn(|k| 6.0 * self.a[k] * u + 2.0 * self.b[k])
     }
@@ -85,15 +88,16 @@ impl Segment {
     /// Exact up to floating-point rounding.
     pub fn to_bezier(&self) -> [[f64; 3]; 4] {
         let h = self.h();
-        let mut p = [[0.0; 3]; 4];
-        for k in 0..3 {
-            let (a, b, c, d) = (self.a[k] * h * h * h, self.b[k] * h * h, self.c[k] * h, self.d[k]);
-            p[0][k] = d;
-            p[1][k] = d + c / 3.0;
-            p[2][k] = d + (2.0 * c + b) / 3.0;
-            p[3][k] = d + c + b + a;
-        }
-        p
+        let a = self.a.map(|a| a * h * h * h);
+        let b = self.b.map(|b| b * h * h);
+        let c = self.c.map(|c| c * h);
+        let d = self.d;
+        [
+            d,
+            std::array::from_fn(|k| d[k] + c[k] / 3.0),
+            std::array::from_fn(|k| d[k] + (2.0 * c[k] + b[k]) / 3.0),
+            std::array::from_fn(|k| d[k] + c[k] + b[k] + a[k]),
+        ]
     }
 }
 
@@ -104,12 +108,12 @@ pub struct CubicSpline {
     dim: usize,
     options: FitOptions,
     knots: Vec<f64>,
-    /// Per segment and coordinate: `[a, b, c, d]` (`d` is the point, `2 b` is `S''`).
-    coeffs: Vec<[f64; 4]>,
-    /// The point at the last knot.
-    end_point: [f64; 3],
-    /// `S''` at the last knot.
-    end_second: [f64; 3],
+    /// The points at the knots, `dim` values each, interleaved.
+    values: Vec<f64>,
+    /// `S''` at the knots, `dim` values each, interleaved. The coefficients of a segment
+    /// follow from these three arrays in a few operations, so they are not stored: a fit
+    /// touches less memory, and every consumer sees the same numbers.
+    second: Vec<f64>,
 }
 
 /// Why a low-level fit failed; [`fit_curve`] turns it into an [`Error`] with line numbers.
@@ -204,17 +208,20 @@ impl<'a> SplineSystem<'a> {
     }
 
     /// The parameter step `h_i = t_{i+1} - t_i`.
+    #[inline]
     pub fn h(&self, i: usize) -> f64 {
         self.knots[i + 1] - self.knots[i]
     }
 
     /// `(v_{i+1} - v_i) / h_i` for coordinate `k`.
+    #[inline]
     pub fn slope(&self, k: usize, i: usize) -> f64 {
         (self.values[i + 1][k] - self.values[i][k]) / self.h(i)
     }
 
     /// `k_i = 6 ((v_{i+1} - v_i) / h_i - (v_i - v_{i-1}) / h_{i-1})`, the right side of the
     /// equation at interior knot `i` (the article's `k_n`).
+    #[inline]
     pub fn k(&self, k: usize, i: usize) -> f64 {
         6.0 * (self.slope(k, i) - self.slope(k, i - 1))
     }
@@ -246,6 +253,7 @@ impl<'a> SplineSystem<'a> {
 
     /// Row `j` of the matrix as `[sub, diag, sup]`. In a cyclic system `sub` of row 0 and
     /// `sup` of the last row are the corner entries; otherwise they are 0.
+    #[inline(always)]
     pub fn row(&self, j: usize) -> [f64; 3] {
         let n = self.segments();
         let last = self.len().saturating_sub(1);
@@ -285,6 +293,7 @@ impl<'a> SplineSystem<'a> {
     }
 
     /// The right-hand side of row `j` for coordinate `k`.
+    #[inline]
     pub fn rhs(&self, j: usize, k: usize) -> f64 {
         let n = self.segments();
         match (self.shape, &self.end) {
@@ -305,11 +314,6 @@ impl<'a> SplineSystem<'a> {
         }
     }
 
-    /// Factors the (non-cyclic) matrix for the Thomas algorithm.
-    pub fn factor(&self) -> Option<Thomas> {
-        Thomas::from_rows(self.len(), |j| self.row(j))
-    }
-
     /// Solves the system and returns `S''` at every knot: `N + 1` rows of `dim` values,
     /// interleaved (`m[i * dim + k]`). O(N).
     pub fn solve(&self) -> Result<Vec<f64>, FitFailure> {
@@ -327,23 +331,15 @@ impl<'a> SplineSystem<'a> {
                 *x = self.rhs(j, k);
             }
         }
+        let row = |j: usize| self.row(j);
         if self.shape == SystemShape::Cyclic {
-            let mut sub = Vec::with_capacity(rows);
-            let mut diag = Vec::with_capacity(rows);
-            let mut sup = Vec::with_capacity(rows);
-            for j in 0..rows {
-                let [a, b, c] = self.row(j);
-                sub.push(a);
-                diag.push(b);
-                sup.push(c);
-            }
-            Cyclic::new(&sub, &diag, &sup)
+            Cyclic::factor(rows, row)
                 .ok_or(FitFailure::NonFinite)?
-                .solve_strided(unknowns, dim);
+                .solve(row, unknowns, dim);
         } else {
-            self.factor()
+            Thomas::eliminate(rows, row, unknowns, dim)
                 .ok_or(FitFailure::NonFinite)?
-                .solve_strided(unknowns, dim);
+                .back(row, unknowns, dim);
         }
         for k in 0..dim {
             let at = |m: &[f64], i: usize| m[i * dim + k];
@@ -388,49 +384,50 @@ impl CubicSpline {
             (2..=3).contains(&dim) && points.len() == knots.len(),
             "CubicSpline::fit: dim must be 2 or 3 and there must be one knot per point"
         );
-        let n = points.len().saturating_sub(1);
         let system = SplineSystem::new(&knots, points, dim, options.end_condition)?;
         let second = system.solve()?;
-        let mut coeffs = Vec::with_capacity(n * dim);
-        for i in 0..n {
-            let h = knots[i + 1] - knots[i];
-            let (m0, m1) = (&second[i * dim..], &second[(i + 1) * dim..]);
-            for k in 0..dim {
-                let (v0, v1) = (points[i][k], points[i + 1][k]);
-                let a = (m1[k] - m0[k]) / (6.0 * h);
-                let b = m0[k] / 2.0;
-                let c = (v1 - v0) / h - h * (2.0 * m0[k] + m1[k]) / 6.0;
-                coeffs.push([a, b, c, v0]);
-            }
+        let mut values = Vec::with_capacity(points.len() * dim);
+        for p in points {
+            values.extend_from_slice(&p[..dim]);
         }
-        if !coeffs.iter().all(|c| c[0].is_finite() && c[2].is_finite()) {
-            return Err(FitFailure::NonFinite);
-        }
-        let mut end_point = [0.0; 3];
-        let mut end_second = [0.0; 3];
-        end_point[..dim].copy_from_slice(&points[n][..dim]);
-        end_second[..dim].copy_from_slice(&second[n * dim..]);
-        Ok(CubicSpline {
+        let spline = CubicSpline {
             dim,
             options,
             knots,
-            coeffs,
-            end_point,
-            end_second,
+            values,
+            second,
+        };
+        if spline.coefficients_are_finite() {
+            Ok(spline)
+        } else {
+            Err(FitFailure::NonFinite)
+        }
+    }
+
+    /// True when every `a_n` and `c_n` is finite, checked with multiplications only
+    /// (`|x / h| <= MAX` as `|x| <= h MAX`); `S''` and the points are finite already.
+    fn coefficients_are_finite(&self) -> bool {
+        let dim = self.dim;
+        (0..self.segment_count()).all(|i| {
+            let h = self.knots[i + 1] - self.knots[i];
+            let v = &self.values[i * dim..(i + 2) * dim];
+            let m = &self.second[i * dim..(i + 2) * dim];
+            (0..dim).all(|k| {
+                (m[dim + k] - m[k]).abs() <= 6.0 * h * f64::MAX
+                    && (v[dim + k] - v[k]).abs() <= h * f64::MAX
+                    && (h * (2.0 * m[k] + m[dim + k])).is_finite()
+            })
         })
     }
 
     /// A spline of one knot and no segments: a lone point, drawn as a marker only.
     pub fn lone_point(point: [f64; 3], dim: usize, t: f64, options: FitOptions) -> CubicSpline {
-        let mut end_point = [0.0; 3];
-        end_point[..dim].copy_from_slice(&point[..dim]);
         CubicSpline {
             dim,
             options,
             knots: vec![t],
-            coeffs: Vec::new(),
-            end_point,
-            end_second: [0.0; 3],
+            values: point[..dim].to_vec(),
+            second: vec![0.0; dim],
         }
     }
 
@@ -446,7 +443,7 @@ impl CubicSpline {
 
     /// True for a periodic (closed) curve.
     pub fn is_closed(&self) -> bool {
-        self.options.end_condition == EndCondition::Periodic && !self.coeffs.is_empty()
+        self.options.end_condition == EndCondition::Periodic && self.knots.len() > 1
     }
 
     /// The knots `t_0 .. t_N` (for a closed curve `t_N` closes the loop).
@@ -461,49 +458,41 @@ impl CubicSpline {
 
     /// The point at knot `i` (z = 0 for 2D): exactly the input point.
     pub fn point(&self, i: usize) -> [f64; 3] {
-        if i == self.segment_count() {
-            return self.end_point;
-        }
-        std::array::from_fn(|k| {
-            if k < self.dim {
-                self.coeffs[i * self.dim + k][3]
-            } else {
-                0.0
-            }
-        })
+        let mut p = [0.0; 3];
+        p[..self.dim].copy_from_slice(&self.values[i * self.dim..(i + 1) * self.dim]);
+        p
     }
 
-    /// `S''` (second derivative `d2P/dt2`) at knot `i` (z = 0 for 2D): exactly the solved
-    /// value (stored as `b = S''/2`, which is exact in binary floating point).
+    /// `S''` (second derivative `d2P/dt2`) at knot `i` (z = 0 for 2D).
     pub fn second_derivative(&self, i: usize) -> [f64; 3] {
-        if i == self.segment_count() {
-            return self.end_second;
-        }
-        std::array::from_fn(|k| {
-            if k < self.dim {
-                2.0 * self.coeffs[i * self.dim + k][1]
-            } else {
-                0.0
-            }
-        })
+        let mut p = [0.0; 3];
+        p[..self.dim].copy_from_slice(&self.second[i * self.dim..(i + 1) * self.dim]);
+        p
     }
 
-    /// Segment `i` (`0 <= i < N`).
+    /// Segment `i` (`0 <= i < N`), its coefficients computed from the knots, points and
+    /// `S''` by the formulas in the module documentation.
+    #[inline]
     pub fn segment(&self, i: usize) -> Segment {
+        let (t0, t1) = (self.knots[i], self.knots[i + 1]);
+        let h = t1 - t0;
+        let dim = self.dim;
         let mut s = Segment {
-            t0: self.knots[i],
-            t1: self.knots[i + 1],
+            t0,
+            t1,
             a: [0.0; 3],
             b: [0.0; 3],
             c: [0.0; 3],
             d: [0.0; 3],
         };
-        for k in 0..self.dim {
-            let [a, b, c, d] = self.coeffs[i * self.dim + k];
-            s.a[k] = a;
-            s.b[k] = b;
-            s.c[k] = c;
-            s.d[k] = d;
+        let v = &self.values[i * dim..(i + 2) * dim];
+        let m = &self.second[i * dim..(i + 2) * dim];
+        for k in 0..dim {
+            let (v0, v1, m0, m1) = (v[k], v[dim + k], m[k], m[dim + k]);
+            s.a[k] = (m1 - m0) / (6.0 * h);
+            s.b[k] = m0 / 2.0;
+            s.c[k] = (v1 - v0) / h - h * (2.0 * m0 + m1) / 6.0;
+            s.d[k] = v0;
         }
         s
     }
@@ -606,41 +595,62 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         });
     }
 
-    // Keep indices of the points that make knots.
-    let mut keep: Vec<usize> = Vec::with_capacity(curve.points.len() + 1);
-    for (i, p) in curve.points.iter().enumerate() {
-        if let Some(&last) = keep.last() {
-            if param.needs_distinct_points() && curve.points[last] == *p {
+    // The points that make knots: all of them unless coincident neighbours must merge.
+    let merge = param.needs_distinct_points() && curve.points.windows(2).any(|w| w[0] == w[1]);
+    let (mut points, mut lines, mut column_t): (Cow<'_, [[f64; 3]]>, Cow<'_, [usize]>, _) = if merge
+    {
+        let mut points = Vec::with_capacity(curve.points.len());
+        let mut lines = Vec::with_capacity(curve.points.len());
+        let mut ts = column_t.map(|_| Vec::with_capacity(curve.points.len()));
+        for (i, p) in curve.points.iter().enumerate() {
+            if let (Some(last), Some(&last_line)) = (points.last(), lines.last())
+                && last == p
+            {
                 warn(
                     &mut warnings,
                     curve.lines[i],
                     format!(
-                        "repeats the point of line {}: coincident points merged ({} parameter steps must be positive)",
-                        curve.lines[last],
+                        "repeats the point of line {last_line}: coincident points merged ({} parameter steps must be positive)",
                         param.name()
                     ),
                 );
                 continue;
             }
+            points.push(*p);
+            lines.push(curve.lines[i]);
+            if let (Some(ts), Some(t)) = (ts.as_mut(), column_t) {
+                ts.push(t[i]);
+            }
         }
-        keep.push(i);
-    }
+        (Cow::Owned(points), Cow::Owned(lines), ts.map(Cow::Owned))
+    } else {
+        (
+            Cow::Borrowed(curve.points.as_slice()),
+            Cow::Borrowed(curve.lines.as_slice()),
+            column_t.map(Cow::Borrowed),
+        )
+    };
     let mut period_t = None;
     if closed {
-        let (first, last) = (keep[0], keep[keep.len() - 1]);
-        if keep.len() > 1 && curve.points[first] == curve.points[last] {
-            period_t = column_t.map(|t| t[last]);
-            keep.pop();
+        let len = points.len();
+        if len > 1 && points[0] == points[len - 1] {
+            period_t = column_t.as_ref().map(|t| t[len - 1]);
+            truncate(&mut points, len - 1);
+            truncate(&mut lines, len - 1);
+            if let Some(t) = column_t.as_mut() {
+                truncate(t, len - 1);
+            }
         } else if column_t.is_some() {
             return Err(Error::InvalidOption(format!(
                 "{source_name}:{first_line}: a closed curve with --param column needs its last row to repeat the first point (its t closes the period)"
             )));
         }
-        let distinct = {
-            let mut d: Vec<[f64; 3]> = keep.iter().map(|&i| curve.points[i]).collect();
-            d.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
-            d.dedup();
-            d.len()
+        // At least 3 distinct points: p0, a point q != p0, and a third point off both.
+        let p0 = points[0];
+        let distinct = match points.iter().find(|&&q| q != p0) {
+            None => 1,
+            Some(&q) if points.iter().any(|&r| r != p0 && r != q) => 3,
+            Some(_) => 2,
         };
         if distinct < 3 {
             return Err(Error::TooFewPointsForClosed {
@@ -651,21 +661,9 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         }
     }
 
-    let all_kept = keep.len() == curve.points.len();
-    let mut points: Cow<'_, [[f64; 3]]> = if all_kept {
-        Cow::Borrowed(&curve.points)
-    } else {
-        Cow::Owned(keep.iter().map(|&i| curve.points[i]).collect())
-    };
-    let mut lines: Cow<'_, [usize]> = if all_kept {
-        Cow::Borrowed(&curve.lines)
-    } else {
-        Cow::Owned(keep.iter().map(|&i| curve.lines[i]).collect())
-    };
     let mut knots: Vec<f64> = Vec::with_capacity(points.len() + 1);
-    match column_t {
-        Some(t) if all_kept => knots.extend_from_slice(t),
-        Some(t) => knots.extend(keep.iter().map(|&i| t[i])),
+    match &column_t {
+        Some(t) => knots.extend_from_slice(t),
         None => {
             let mut acc = 0.0;
             knots.push(0.0);
@@ -687,7 +685,9 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         lines.to_mut().push(l0);
     }
 
-    if let Some(i) = (1..knots.len()).find(|&i| !(knots[i] > knots[i - 1])) {
+    if let Some(i) = (1..knots.len())
+        .find(|&i| knots[i].partial_cmp(&knots[i - 1]) != Some(std::cmp::Ordering::Greater))
+    {
         return Err(Error::Parse {
             source_name: source_name.to_string(),
             line: lines[i],
@@ -708,7 +708,9 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         FitFailure::KnotsNotIncreasing(_) | FitFailure::NonFinite => Error::Numeric {
             source_name: source_name.to_string(),
             line: first_line,
-            message: "the fit overflowed the range of f64 (parameter steps too small for these values?)".into(),
+            message:
+                "the fit overflowed the range of f64 (parameter steps too small for these values?)"
+                    .into(),
         },
     })?;
     Ok(FittedCurve {
@@ -717,6 +719,14 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         name: curve.name.clone(),
         warnings,
     })
+}
+
+/// Shortens a possibly borrowed slice without copying it.
+fn truncate<T: Clone>(v: &mut Cow<'_, [T]>, len: usize) {
+    match v {
+        Cow::Borrowed(s) => *s = &s[..len],
+        Cow::Owned(o) => o.truncate(len),
+    }
 }
 
 #[cfg(test)]

@@ -116,7 +116,9 @@ fn three_points_not_a_knot_give_the_parabola() {
 fn not_a_knot_reproduces_a_cubic_exactly() {
     let f = |t: f64| [t * t * t - 2.0 * t, 0.5 * t * t * t + t * t, 0.0];
     for n in [4, 5, 9] {
-        let knots: Vec<f64> = (0..n).map(|i| (i as f64) * 0.7 + (i * i) as f64 * 0.1).collect();
+        let knots: Vec<f64> = (0..n)
+            .map(|i| (i as f64) * 0.7 + (i * i) as f64 * 0.1)
+            .collect();
         let pts: Vec<[f64; 3]> = knots.iter().map(|&t| f(t)).collect();
         let opts = FitOptions {
             end_condition: EndCondition::NotAKnot,
@@ -282,7 +284,10 @@ fn fit_curve_rejects_a_decreasing_t_column_naming_the_line() {
         ..Default::default()
     };
     let e = fit_curve(&c, "f.csv", opts).unwrap_err().to_string();
-    assert_eq!(e, "f.csv:6: parameter t must increase strictly: 1.5 follows 2");
+    assert_eq!(
+        e,
+        "f.csv:6: parameter t must increase strictly: 1.5 follows 2"
+    );
 }
 
 #[test]
@@ -314,9 +319,21 @@ fn survey_scale_offsets_do_not_change_the_shape() {
 #[test]
 fn chord_length_fits_match_scipy() {
     let cases = [
-        (EndCondition::Natural, [3838.187779572929, 1699.3762455674735], [-0.0007168225693228823, -0.000653096711810116]),
-        (EndCondition::NotAKnot, [3838.5650332267696, 1704.5576975891886], [-0.0006002580620504141, -0.0007494187001228819]),
-        (EndCondition::Periodic, [3836.5781057886215, 1698.2648034929193], [-0.0005389880280091766, -0.0005108039300597888]),
+        (
+            EndCondition::Natural,
+            [3838.187779572929, 1699.3762455674735],
+            [-0.0007168225693228823, -0.000653096711810116],
+        ),
+        (
+            EndCondition::NotAKnot,
+            [3838.5650332267696, 1704.5576975891886],
+            [-0.0006002580620504141, -0.0007494187001228819],
+        ),
+        (
+            EndCondition::Periodic,
+            [3836.5781057886215, 1698.2648034929193],
+            [-0.0005389880280091766, -0.0005108039300597888],
+        ),
     ];
     let c = Curve {
         name: None,
