@@ -124,9 +124,33 @@ pub struct SampleArgs {
     #[command(flatten)]
     pub input: InputArgs,
 
-    /// Equal parameter steps per segment (the article uses 4).
-    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
-    pub per_segment: u32,
+    /// Equal parameter steps per segment (the article uses 4; the default).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1_000_000),
+          conflicts_with_all = ["tolerance", "arc_step", "arc_count"])]
+    pub per_segment: Option<u32>,
+
+    /// Flatten instead: the fewest points (near enough) whose polyline stays within T data
+    /// units of the curve.
+    #[arg(long, value_name = "T", allow_negative_numbers = true, conflicts_with_all = ["arc_step", "arc_count"])]
+    pub tolerance: Option<f64>,
+
+    /// With --tolerance: print the vertex count, the optimal estimate and the largest
+    /// deviation to stderr.
+    #[arg(long, requires = "tolerance")]
+    pub stats: bool,
+
+    /// Points every S data units along the curve (by arc length), and the end point.
+    #[arg(
+        long,
+        value_name = "S",
+        allow_negative_numbers = true,
+        conflicts_with = "arc_count"
+    )]
+    pub arc_step: Option<f64>,
+
+    /// N points evenly spaced along the curve by arc length, ends included.
+    #[arg(long, value_name = "N")]
+    pub arc_count: Option<usize>,
 
     /// Add dP/dt columns.
     #[arg(long)]
@@ -135,6 +159,32 @@ pub struct SampleArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = SampleFormatArg::Csv)]
     pub format: SampleFormatArg,
+}
+
+/// How `sample` places its points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SampleMode {
+    /// Equal parameter steps per segment.
+    PerSegment(usize),
+    /// Flattening within a tolerance (data units).
+    Tolerance(f64),
+    /// Even spacing along the curve.
+    Arc(splinefig::ArcSpacing),
+}
+
+impl SampleArgs {
+    /// The sampling mode from the (mutually exclusive) flags.
+    pub fn mode(&self) -> SampleMode {
+        if let Some(t) = self.tolerance {
+            SampleMode::Tolerance(t)
+        } else if let Some(s) = self.arc_step {
+            SampleMode::Arc(splinefig::ArcSpacing::Step(s))
+        } else if let Some(n) = self.arc_count {
+            SampleMode::Arc(splinefig::ArcSpacing::Count(n))
+        } else {
+            SampleMode::PerSegment(self.per_segment.unwrap_or(4) as usize)
+        }
+    }
 }
 
 /// `sample --format`.

@@ -1,6 +1,16 @@
-//! Turning splines into points: fixed sampling per segment (the article's tables).
+//! Turning splines into points: fixed sampling per segment (the article's tables),
+//! flattening into polylines within a guaranteed tolerance, and arc length.
 
-use crate::spline::CubicSpline;
+use crate::error::{Error, Result};
+use crate::spline::{CubicSpline, Segment};
+
+/// Default flattening tolerance for rendering: 0.1 device pixel.
+pub const DEFAULT_TOLERANCE: f64 = 0.1;
+
+/// Safety cap on the vertices of one flattened curve. A tolerance so small that a curve
+/// would need more is refused with [`Error::LimitExceeded`] instead of exhausting memory
+/// (10 million vertices are about 360 MB).
+pub const MAX_VERTICES: usize = 10_000_000;
 
 /// One point sampled on a spline.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -34,22 +44,699 @@ pub fn sample_per_segment(spline: &CubicSpline, per_segment: usize) -> Vec<Sampl
             });
         }
     }
-    match n {
-        0 => out.push(Sample {
+    out.push(last_sample(spline));
+    out
+}
+
+/// The sample at the last knot (the lone point itself for a spline without segments).
+fn last_sample(spline: &CubicSpline) -> Sample {
+    let n = spline.segment_count();
+    if n == 0 {
+        return Sample {
             segment: 0,
             t: spline.knots()[0],
             point: spline.point(0),
             deriv: [0.0; 3],
-        }),
-        _ => {
-            let last = spline.segment(n - 1);
-            out.push(Sample {
-                segment: n - 1,
-                t: last.t1,
-                point: spline.point(n),
-                deriv: last.deriv_local(last.h()),
-            });
+        };
+    }
+    let last = spline.segment(n - 1);
+    Sample {
+        segment: n - 1,
+        t: last.t1,
+        point: spline.point(n),
+        deriv: last.deriv_local(last.h()),
+    }
+}
+
+/// An affine map from data coordinates to output coordinates: `p' = L p + T` with a 3x3
+/// linear part (row-major) and a translation. For rendering, the output is device pixels
+/// and the third row is zero (a projection onto the image plane).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Affine {
+    /// Linear part, `linear[row][column]`.
+    pub linear: [[f64; 3]; 3],
+    /// Translation.
+    pub translation: [f64; 3],
+}
+
+impl Affine {
+    /// The identity: output units are data units.
+    pub const IDENTITY: Affine = Affine {
+        linear: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        translation: [0.0; 3],
+    };
+
+    /// Applies the linear part only (to a direction or a polynomial coefficient).
+    #[inline]
+    pub fn apply_linear(&self, v: [f64; 3]) -> [f64; 3] {
+        std::array::from_fn(|r| {
+            self.linear[r][0] * v[0] + self.linear[r][1] * v[1] + self.linear[r][2] * v[2]
+        })
+    }
+
+    /// Applies the map to a point.
+    #[inline]
+    pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
+        let l = self.apply_linear(p);
+        std::array::from_fn(|r| l[r] + self.translation[r])
+    }
+}
+
+/// A flattened curve: vertices in output units with the spline parameter of each.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Polyline {
+    /// Vertices in output units (for rendering: device pixels; z is 0 after projection).
+    pub points: Vec<[f64; 3]>,
+    /// The spline parameter t of each vertex.
+    pub t: Vec<f64>,
+    /// The 0-based segment of each vertex (a segment's end vertex belongs to it).
+    pub segment: Vec<u32>,
+}
+
+impl Polyline {
+    /// Number of vertices.
+    pub fn len(&self) -> usize {
+        self.points.len()
+    }
+
+    /// True when there are no vertices.
+    pub fn is_empty(&self) -> bool {
+        self.points.is_empty()
+    }
+
+    fn push(&mut self, p: [f64; 3], t: f64, segment: usize) {
+        self.points.push(p);
+        self.t.push(t);
+        self.segment.push(segment as u32);
+    }
+
+    fn truncate(&mut self, len: usize) {
+        self.points.truncate(len);
+        self.t.truncate(len);
+        self.segment.truncate(len);
+    }
+}
+
+/// What [`flatten`] achieved, for `sample --stats`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FlattenStats {
+    /// Vertices produced.
+    pub vertices: usize,
+    /// Line segments produced (vertices - 1 per curve with segments).
+    pub segments: usize,
+    /// The optimal-count estimate: per spline segment
+    /// `ceil((8 tol)^-1/2 * integral of sqrt(|C' x C''| / |C'|) dt)`, summed.
+    pub optimal_estimate: usize,
+    /// Uniform subdivision by Wang's bound, `ceil(sqrt(max|C''| / (8 tol)))` per segment, summed.
+    pub wang_count: usize,
+    /// The largest deviation bound of an accepted chord, in output units (<= tolerance).
+    pub max_deviation: f64,
+}
+
+impl FlattenStats {
+    /// Adds another curve's numbers.
+    pub fn add(&mut self, other: &FlattenStats) {
+        self.vertices += other.vertices;
+        self.segments += other.segments;
+        self.optimal_estimate += other.optimal_estimate;
+        self.wang_count += other.wang_count;
+        self.max_deviation = self.max_deviation.max(other.max_deviation);
+    }
+}
+
+/// A cubic in output units over `s` in [0, 1]: `P(s) = a s^3 + b s^2 + c s + d`.
+#[derive(Clone, Copy, Debug)]
+struct Cubic {
+    a: [f64; 3],
+    b: [f64; 3],
+    c: [f64; 3],
+    d: [f64; 3],
+}
+
+impl Cubic {
+    /// Segment `seg` mapped by `m`, reparameterized to s = u / h. The map is applied to
+    /// the coefficients exactly (an affine map of a polynomial curve is the polynomial of
+    /// the mapped coefficients), in f64.
+    fn from_segment(seg: &Segment, m: &Affine) -> Cubic {
+        let h = seg.h();
+        let scale = |v: [f64; 3], f: f64| v.map(|x| x * f);
+        Cubic {
+            a: m.apply_linear(scale(seg.a, h * h * h)),
+            b: m.apply_linear(scale(seg.b, h * h)),
+            c: m.apply_linear(scale(seg.c, h)),
+            d: m.apply(seg.d),
         }
+    }
+
+    #[inline]
+    fn eval(&self, s: f64) -> [f64; 3] {
+        std::array::from_fn(|k| ((self.a[k] * s + self.b[k]) * s + self.c[k]) * s + self.d[k])
+    }
+
+    #[inline]
+    fn deriv(&self, s: f64) -> [f64; 3] {
+        std::array::from_fn(|k| (3.0 * self.a[k] * s + 2.0 * self.b[k]) * s + self.c[k])
+    }
+
+    #[inline]
+    fn deriv2(&self, s: f64) -> [f64; 3] {
+        std::array::from_fn(|k| 6.0 * self.a[k] * s + 2.0 * self.b[k])
+    }
+
+    /// Wang's bound: uniform subdivision into `ceil(sqrt(max|P''| / (8 tol)))` pieces keeps
+    /// every chord within `tol` of the curve. `P''` is linear in s, so its largest norm is
+    /// at an end.
+    fn wang_count(&self, tol: f64) -> f64 {
+        let m = norm(self.deriv2(0.0)).max(norm(self.deriv2(1.0)));
+        (m / (8.0 * tol)).sqrt().ceil().max(1.0)
+    }
+
+    /// The optimal-density integrand `sqrt(|P' x P''| / |P'|)` (0 where `P' = 0`).
+    #[inline]
+    fn density(&self, s: f64) -> f64 {
+        let d1 = self.deriv(s);
+        let speed = norm(d1);
+        if speed == 0.0 {
+            return 0.0;
+        }
+        (norm(cross(d1, self.deriv2(s))) / speed).sqrt()
+    }
+
+    /// The deviation bound of the chord from `P(s0)` to `P(s1)`; see [`chord_deviation`].
+    fn chord_deviation(&self, s0: f64, s1: f64) -> f64 {
+        // Re-expand around s0 over r in [0, 1]: q(r) = P(s0 + w r) - P(s0).
+        let w = s1 - s0;
+        let alpha = self.a.map(|x| x * w * w * w);
+        let beta: [f64; 3] = std::array::from_fn(|k| (3.0 * self.a[k] * s0 + self.b[k]) * w * w);
+        let gamma = self.deriv(s0).map(|x| x * w);
+        chord_deviation(alpha, beta, gamma)
+    }
+}
+
+#[inline]
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[inline]
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+#[inline]
+fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// The largest and smallest value over r in [0, 1] of `f(r) = a r^3 + b r^2 + c r`, from
+/// its ends and the roots of `f'(r) = 3a r^2 + 2b r + c` (a quadratic, solved stably).
+fn cubic_range(a: f64, b: f64, c: f64) -> (f64, f64) {
+    let f = |r: f64| ((a * r + b) * r + c) * r;
+    let end = f(1.0);
+    let (mut lo, mut hi) = (end.min(0.0), end.max(0.0));
+    let mut visit = |r: f64| {
+        if r > 0.0 && r < 1.0 {
+            let v = f(r);
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    };
+    let (qa, qb, qc) = (3.0 * a, 2.0 * b, c);
+    if qa == 0.0 {
+        if qb != 0.0 {
+            visit(-qc / qb);
+        }
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc >= 0.0 {
+            let q = -0.5 * (qb + qb.signum() * disc.sqrt());
+            if q != 0.0 {
+                visit(q / qa);
+                visit(qc / q);
+            } else {
+                visit(0.0);
+            }
+        }
+    }
+    (lo, hi)
+}
+
+/// An upper bound on the distance from the cubic piece `q(r) = alpha r^3 + beta r^2 +
+/// gamma r` (r in [0, 1], relative to its start) to its chord from `0` to `q(1)`, which is
+/// also the two-sided Hausdorff distance between piece and chord.
+///
+/// In an orthonormal frame `(e, n1, n2)` with `e` along the chord, each coordinate of `q`
+/// is a cubic in r whose extremes are exact ([`cubic_range`]). The distance from `q(r)` to
+/// the chord segment is at most `sqrt(p1^2 + p2^2 + o^2)`, where `p1`, `p2` are the largest
+/// perpendicular coordinates and `o` the largest overshoot of the along-chord coordinate
+/// beyond `[0, L]`. For planar curves `n1` lies in the plane, `p2 = 0`, and with no overshoot
+/// the bound is the exact maximum distance. The other direction is implied: the along-chord
+/// coordinate moves continuously from 0 to L, so every chord point has a curve point at
+/// most the bound away.
+fn chord_deviation(alpha: [f64; 3], beta: [f64; 3], gamma: [f64; 3]) -> f64 {
+    let end: [f64; 3] = std::array::from_fn(|k| alpha[k] + beta[k] + gamma[k]);
+    let len = norm(end);
+    if len < 1e-300 {
+        // A closed or degenerate piece: the convex hull of its Bezier points bounds it.
+        let p1 = gamma.map(|x| x / 3.0);
+        let p2: [f64; 3] = std::array::from_fn(|k| (2.0 * gamma[k] + beta[k]) / 3.0);
+        return norm(p1).max(norm(p2)).max(len);
+    }
+    let e = end.map(|x| x / len);
+    // n1: towards the piece's middle, away from the chord (any perpendicular if on it).
+    let mid: [f64; 3] = std::array::from_fn(|k| 0.125 * alpha[k] + 0.25 * beta[k] + 0.5 * gamma[k]);
+    let along_mid = dot(mid, e);
+    let off: [f64; 3] = std::array::from_fn(|k| mid[k] - along_mid * e[k]);
+    let off_len = norm(off);
+    let n1 = if off_len > 1e-12 * len {
+        off.map(|x| x / off_len)
+    } else {
+        let guess = if e[2].abs() < 0.9 {
+            [0.0, 0.0, 1.0]
+        } else {
+            [1.0, 0.0, 0.0]
+        };
+        let v = cross(cross(e, guess), e);
+        let l = norm(v);
+        v.map(|x| x / l)
+    };
+    let n2 = cross(e, n1);
+    let range = |v: [f64; 3]| cubic_range(dot(alpha, v), dot(beta, v), dot(gamma, v));
+    let (lo1, hi1) = range(n1);
+    let (lo2, hi2) = range(n2);
+    let (lo, hi) = range(e);
+    let p1 = lo1.abs().max(hi1.abs());
+    let p2 = lo2.abs().max(hi2.abs());
+    let overshoot = (-lo).max(hi - len).max(0.0);
+    (p1 * p1 + p2 * p2 + overshoot * overshoot).sqrt()
+}
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (5 points).
+const GL5: [(f64, f64); 5] = [
+    (0.0, 0.568_888_888_888_888_9),
+    (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+    (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+    (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
+    (0.906_179_845_938_664, 0.236_926_885_056_189_1),
+];
+
+/// Sub-intervals of the running density integral per spline segment, at most.
+const MAX_DENSITY_STEPS: usize = 64;
+
+/// Vertices per segment are placed for this fraction of the tolerance, so that few chords
+/// need a split after the exact check (measured: fewest vertices in total on spline data).
+const PLACEMENT_MARGIN: f64 = 1.02;
+
+/// Re-placements of a segment's vertices before failing chords are split.
+const PLACEMENT_RETRIES: usize = 2;
+
+/// Fills `params` with `target + 1` parameters (0 and 1 included) at equal steps of the
+/// tabulated running integral `cumulative` (linear between its nodes).
+fn place(cumulative: &[f64], target: usize, params: &mut Vec<f64>) {
+    let steps = cumulative.len() - 1;
+    let integral = cumulative[steps];
+    params.clear();
+    params.push(0.0);
+    let mut j = 0;
+    for v in 1..target {
+        let y = integral * v as f64 / target as f64;
+        while j + 1 < steps && cumulative[j + 1] < y {
+            j += 1;
+        }
+        let (c0, c1) = (cumulative[j], cumulative[j + 1]);
+        let frac = if c1 > c0 { (y - c0) / (c1 - c0) } else { 0.5 };
+        params.push((j as f64 + frac.clamp(0.0, 1.0)) / steps as f64);
+    }
+    params.push(1.0);
+}
+
+/// Flattens every segment of `spline`, mapped by `transform`, into one polyline whose
+/// two-sided Hausdorff distance from the mapped curve is at most `tolerance` (output units:
+/// pixels when `transform` maps to the device).
+///
+/// # Algorithm
+///
+/// Per segment (a cubic `C(s)`, s in [0, 1], after the map):
+/// 1. Wang's bound `n_w = ceil(sqrt(max|C''| / (8 tol)))` (Wang 1984; see also Levien,
+///    "Flattening quadratic Beziers", 2019) is computed; `n_w = 1` means the chord is
+///    already within tolerance.
+/// 2. Otherwise the running integral of the optimal density `sqrt(|C' x C''| / |C'|)`
+///    (Levien: chord error ~ kappa ds^2 / 8, so `integral sqrt(kappa) ds / sqrt(8 tol)`
+///    chords are needed) is tabulated with 5-point Gauss-Legendre on up to 64 sub-intervals,
+///    and `n = ceil(integral / sqrt(8 tol))` vertices are placed at equal steps of it.
+/// 3. Every chord is then checked exactly (see the deviation bound in the source: the
+///    coordinates of the cubic in the chord's frame are cubics whose extremes come from a
+///    quadratic's roots). If `f` chords fail, the vertices are placed again with `n + f`
+///    (twice at most); chords that still fail are split in half until they pass.
+/// 4. If that gives more chords than `n_w`, the segment is divided uniformly into `n_w`
+///    chords instead, which Wang's bound guarantees.
+///
+/// # Guarantee and cost
+///
+/// Every accepted chord is within `tolerance` (up to floating-point rounding of the
+/// check), for cusps, loops, inflections, degenerate and huge-offset segments alike; the
+/// count is near `n_opt` on smooth data (it tends to scale as the inverse square root of the
+/// tolerance) and never more than `n_w`. Cost: O(segments + vertices).
+///
+/// # Errors
+///
+/// [`Error::InvalidOption`] for a tolerance that is not a positive finite number;
+/// [`Error::LimitExceeded`] when the curve would need more than [`MAX_VERTICES`].
+pub fn flatten(
+    spline: &CubicSpline,
+    transform: &Affine,
+    tolerance: f64,
+) -> Result<(Polyline, FlattenStats)> {
+    check_tolerance(tolerance)?;
+    let mut out = Polyline::default();
+    let mut stats = FlattenStats::default();
+    let n = spline.segment_count();
+    if n == 0 {
+        out.push(transform.apply(spline.point(0)), spline.knots()[0], 0);
+        stats.vertices = 1;
+        return Ok((out, stats));
+    }
+    let sqrt8tol = (8.0 * tolerance).sqrt();
+    let mut cumulative = [0.0f64; MAX_DENSITY_STEPS + 1];
+    let mut params: Vec<f64> = Vec::new();
+    for (i, seg) in spline.segments().enumerate() {
+        let cubic = Cubic::from_segment(&seg, transform);
+        let h = seg.h();
+        if i == 0 {
+            out.push(cubic.eval(0.0), seg.t0, 0);
+        }
+        let wang = cubic.wang_count(tolerance);
+        if !wang.is_finite() || wang > MAX_VERTICES as f64 {
+            return Err(too_many(tolerance));
+        }
+        let wang = wang as usize;
+        stats.wang_count += wang;
+        let start = out.len();
+
+        // Density integral and the optimal estimate.
+        let steps = (2 * wang).clamp(8, MAX_DENSITY_STEPS);
+        cumulative[0] = 0.0;
+        for j in 0..steps {
+            let (s0, w) = (j as f64 / steps as f64, 1.0 / steps as f64);
+            let part: f64 = GL5
+                .iter()
+                .map(|&(x, wt)| wt * cubic.density(s0 + 0.5 * w * (x + 1.0)))
+                .sum::<f64>()
+                * 0.5
+                * w;
+            cumulative[j + 1] = cumulative[j] + part;
+        }
+        let integral = cumulative[steps];
+        let optimal = (integral / sqrt8tol).ceil().max(1.0);
+        stats.optimal_estimate += optimal as usize;
+
+        let mut max_dev = 0.0f64;
+        let mut ok = false;
+        if wang > 1 {
+            let mut target = ((integral / sqrt8tol) * PLACEMENT_MARGIN).ceil().max(1.0) as usize;
+            // Place evenly in the density integral; if chords fail the exact check, place
+            // again with that many more (spreading them beats splitting locally), and
+            // after a few tries split what still fails.
+            for attempt in 0..=PLACEMENT_RETRIES {
+                if target >= wang {
+                    break;
+                }
+                place(&cumulative[..=steps], target, &mut params);
+                let failures = params
+                    .windows(2)
+                    .filter(|w| cubic.chord_deviation(w[0], w[1]) > tolerance)
+                    .count();
+                if failures > 0 && attempt < PLACEMENT_RETRIES {
+                    target += failures;
+                    continue;
+                }
+                ok = refine(&cubic, &params, tolerance, wang, &mut |s, dev| {
+                    max_dev = max_dev.max(dev);
+                    out.push(cubic.eval(s), seg.t0 + s * h, i);
+                });
+                if !ok {
+                    out.truncate(start);
+                    max_dev = 0.0;
+                }
+                break;
+            }
+        }
+        if !ok {
+            // Uniform subdivision by Wang's bound (guaranteed).
+            for j in 1..=wang {
+                let (s0, s1) = ((j - 1) as f64 / wang as f64, j as f64 / wang as f64);
+                // Wang's bound guarantees the chord; the frame bound may be looser.
+                max_dev = max_dev.max(cubic.chord_deviation(s0, s1).min(tolerance));
+                out.push(cubic.eval(s1), seg.t0 + s1 * h, i);
+            }
+        }
+        // The segment ends exactly at the knot (closed curves end where they start).
+        let last = out.len() - 1;
+        out.points[last] = transform.apply(spline.point(i + 1));
+        out.t[last] = seg.t1;
+        stats.max_deviation = stats.max_deviation.max(max_dev);
+        if out.len() > MAX_VERTICES {
+            return Err(too_many(tolerance));
+        }
+    }
+    stats.vertices = out.len();
+    stats.segments = out.len() - 1;
+    Ok((out, stats))
+}
+
+/// Checks the chords between consecutive `params`, splitting failures in half; emits the
+/// end of every accepted chord in order. Returns false (having emitted a partial list) as
+/// soon as more than `limit` chords would be needed.
+fn refine(
+    cubic: &Cubic,
+    params: &[f64],
+    tol: f64,
+    limit: usize,
+    emit: &mut impl FnMut(f64, f64),
+) -> bool {
+    let mut count = 0usize;
+    let mut stack: Vec<(f64, f64)> = Vec::new();
+    for w in params.windows(2) {
+        stack.push((w[0], w[1]));
+        while let Some((s0, s1)) = stack.pop() {
+            let dev = cubic.chord_deviation(s0, s1);
+            if dev <= tol || s1 - s0 <= f64::EPSILON * 4.0 {
+                count += 1;
+                if count > limit {
+                    return false;
+                }
+                emit(s1, dev);
+            } else {
+                let mid = 0.5 * (s0 + s1);
+                stack.push((mid, s1));
+                stack.push((s0, mid));
+            }
+        }
+    }
+    true
+}
+
+fn check_tolerance(tolerance: f64) -> Result<()> {
+    if tolerance.is_finite() && tolerance > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::InvalidOption(format!(
+            "tolerance must be a positive number, got {tolerance}"
+        )))
+    }
+}
+
+fn too_many(tolerance: f64) -> Error {
+    Error::LimitExceeded(format!(
+        "tolerance {tolerance} would need more than {MAX_VERTICES} vertices for one curve; use a larger tolerance"
+    ))
+}
+
+/// Flattens in data units (the identity map) and returns the vertices as samples, with
+/// `dP/dt` at each: what `sample --tolerance` prints.
+pub fn sample_by_tolerance(
+    spline: &CubicSpline,
+    tolerance: f64,
+) -> Result<(Vec<Sample>, FlattenStats)> {
+    let (line, stats) = flatten(spline, &Affine::IDENTITY, tolerance)?;
+    let samples = (0..line.len())
+        .map(|j| {
+            let segment = line.segment[j] as usize;
+            let deriv = if spline.segment_count() == 0 {
+                [0.0; 3]
+            } else {
+                let seg = spline.segment(segment);
+                seg.deriv_local(line.t[j] - seg.t0)
+            };
+            Sample {
+                segment,
+                t: line.t[j],
+                point: line.points[j],
+                deriv,
+            }
+        })
+        .collect();
+    Ok((samples, stats))
+}
+
+/// The fixed mode as a polyline: `per_segment` equal parameter steps per segment (exactly
+/// the points of [`sample_per_segment`]), mapped by `transform`.
+pub fn flatten_per_segment(
+    spline: &CubicSpline,
+    transform: &Affine,
+    per_segment: usize,
+) -> Polyline {
+    let mut out = Polyline::default();
+    for s in sample_per_segment(spline, per_segment) {
+        out.push(transform.apply(s.point), s.t, s.segment);
     }
     out
 }
+
+/// The arc length of a segment, `integral over [t0, t1] of |P'(t)| dt`, in data units, by
+/// adaptive 5-point Gauss-Legendre quadrature (each interval is halved until the halves
+/// agree with the whole to 1e-13 relative); relative error well under 1e-10.
+pub fn segment_arc_length(seg: &Segment) -> f64 {
+    arc_length_between(seg, 0.0, seg.h())
+}
+
+/// Arc length of a segment between local parameters `u0 <= u1`.
+fn arc_length_between(seg: &Segment, u0: f64, u1: f64) -> f64 {
+    let gl = |a: f64, b: f64| -> f64 {
+        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+        GL5.iter()
+            .map(|&(x, w)| w * norm(seg.deriv_local(mid + half * x)))
+            .sum::<f64>()
+            * half
+    };
+    fn adapt(gl: &impl Fn(f64, f64) -> f64, a: f64, b: f64, whole: f64, depth: u32) -> f64 {
+        let m = 0.5 * (a + b);
+        let (l, r) = (gl(a, m), gl(m, b));
+        let both = l + r;
+        if depth == 0 || (both - whole).abs() <= 1e-13 * both.abs().max(f64::MIN_POSITIVE) {
+            both
+        } else {
+            adapt(gl, a, m, l, depth - 1) + adapt(gl, m, b, r, depth - 1)
+        }
+    }
+    adapt(&gl, u0, u1, gl(u0, u1), 40)
+}
+
+/// Arc length of every segment of a spline, data units.
+pub fn arc_lengths(spline: &CubicSpline) -> Vec<f64> {
+    spline.segments().map(|s| segment_arc_length(&s)).collect()
+}
+
+/// How to space samples along the curve by arc length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ArcSpacing {
+    /// A sample every `step` data units from the start, and the end point.
+    Step(f64),
+    /// `count` samples (at least 2) evenly spaced from start to end.
+    Count(usize),
+}
+
+/// Samples the curve at points evenly spaced by arc length (data units). Each point is
+/// found by Newton's method on the segment's arc-length function, safeguarded by bisection,
+/// to 1e-12 of the segment's length.
+pub fn sample_by_arc_length(spline: &CubicSpline, spacing: ArcSpacing) -> Result<Vec<Sample>> {
+    let lengths = arc_lengths(spline);
+    let total: f64 = lengths.iter().sum();
+    let count = match spacing {
+        ArcSpacing::Step(step) => {
+            if !(step.is_finite() && step > 0.0) {
+                return Err(Error::InvalidOption(format!(
+                    "--arc-step must be a positive number, got {step}"
+                )));
+            }
+            let n = (total / step).floor();
+            if n > MAX_VERTICES as f64 {
+                return Err(Error::LimitExceeded(format!(
+                    "--arc-step {step} would give more than {MAX_VERTICES} samples for a curve of length {total}"
+                )));
+            }
+            n as usize + 1
+        }
+        ArcSpacing::Count(n) => {
+            if !(2..=MAX_VERTICES).contains(&n) {
+                return Err(Error::InvalidOption(format!(
+                    "--arc-count must be between 2 and {MAX_VERTICES}, got {n}"
+                )));
+            }
+            n
+        }
+    };
+    if spline.segment_count() == 0 || total == 0.0 {
+        return Ok(vec![last_sample(spline)]);
+    }
+    let at = |j: usize| match spacing {
+        ArcSpacing::Step(step) => j as f64 * step,
+        ArcSpacing::Count(n) => total * j as f64 / (n - 1) as f64,
+    };
+    let mut out = Vec::with_capacity(count + 1);
+    let mut seg_index = 0;
+    let mut before = 0.0; // arc length before segment `seg_index`
+    for j in 0..count {
+        let target = at(j);
+        while seg_index + 1 < lengths.len() && before + lengths[seg_index] < target {
+            before += lengths[seg_index];
+            seg_index += 1;
+        }
+        let seg = spline.segment(seg_index);
+        let want = (target - before).clamp(0.0, lengths[seg_index]);
+        let u = invert_arc_length(&seg, want, lengths[seg_index]);
+        out.push(Sample {
+            segment: seg_index,
+            t: seg.t0 + u,
+            point: seg.eval_local(u),
+            deriv: seg.deriv_local(u),
+        });
+    }
+    // The end point closes a --arc-step sampling unless the last step landed on it.
+    let end = last_sample(spline);
+    if matches!(spacing, ArcSpacing::Step(_)) && total - at(count - 1) > 1e-12 * total {
+        out.push(end);
+    } else if let Some(last) = out.last_mut() {
+        *last = end;
+    }
+    Ok(out)
+}
+
+/// The local parameter u in [0, h] where the arc length from the segment start is `want`.
+fn invert_arc_length(seg: &Segment, want: f64, length: f64) -> f64 {
+    let h = seg.h();
+    if length == 0.0 {
+        return 0.0;
+    }
+    let (mut lo, mut hi) = (0.0, h);
+    let mut u = h * want / length;
+    for _ in 0..100 {
+        let f = arc_length_between(seg, 0.0, u) - want;
+        if f.abs() <= 1e-12 * length {
+            break;
+        }
+        if f > 0.0 {
+            hi = u;
+        } else {
+            lo = u;
+        }
+        let speed = norm(seg.deriv_local(u));
+        let newton = u - f / speed;
+        u = if speed > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if hi - lo <= 1e-15 * h {
+            break;
+        }
+    }
+    u
+}
+
+#[cfg(test)]
+mod tests;

@@ -29,7 +29,11 @@ mod spline;
 mod test_util;
 
 pub use error::{Error, Result};
-pub use flatten::{Sample, sample_per_segment};
+pub use flatten::{
+    Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES, Polyline, Sample,
+    arc_lengths, flatten, flatten_per_segment, sample_by_arc_length, sample_by_tolerance,
+    sample_per_segment, segment_arc_length,
+};
 pub use points::{
     ColumnRef, Curve, MAX_ABS_VALUE, PointFile, ReadOptions, Warning, parse_points, read_points,
 };

@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use anyhow::Context;
 use clap::Parser;
 
-use cli::{Cli, Command, FitFormatArg, InputArgs, SampleFormatArg};
+use cli::{Cli, Command, FitFormatArg, InputArgs, SampleFormatArg, SampleMode};
 use splinefig::{FittedFile, SampleFormat, TableFormat};
 
 /// Exit code for bad input or usage (as clap uses).
@@ -58,11 +58,34 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Sample(args) => {
             let file = fit(&args.input)?;
-            let samples: Vec<_> = file
-                .curves
-                .iter()
-                .map(|c| splinefig::sample_per_segment(&c.spline, args.per_segment as usize))
-                .collect();
+            let mut stats = splinefig::FlattenStats::default();
+            let mut samples = Vec::with_capacity(file.curves.len());
+            for (i, c) in file.curves.iter().enumerate() {
+                let curve_context = || format!("{}: curve {}", file.source_name, i + 1);
+                samples.push(match args.mode() {
+                    SampleMode::PerSegment(n) => splinefig::sample_per_segment(&c.spline, n),
+                    SampleMode::Tolerance(tol) => {
+                        let (s, st) = splinefig::sample_by_tolerance(&c.spline, tol)
+                            .with_context(curve_context)?;
+                        stats.add(&st);
+                        s
+                    }
+                    SampleMode::Arc(spacing) => splinefig::sample_by_arc_length(&c.spline, spacing)
+                        .with_context(curve_context)?,
+                });
+            }
+            if args.stats {
+                let tol = args.tolerance.unwrap_or_default();
+                eprintln!(
+                    "vertices: {}, segments: {}, optimal estimate: {} ({:.3}x), Wang uniform: {}, largest deviation: {:.6e} (tolerance {tol})",
+                    stats.vertices,
+                    stats.segments,
+                    stats.optimal_estimate,
+                    stats.segments as f64 / stats.optimal_estimate.max(1) as f64,
+                    stats.wang_count,
+                    stats.max_deviation,
+                );
+            }
             let dim = file.curves.first().map_or(2, |c| c.spline.dim());
             let format = match args.format {
                 SampleFormatArg::Csv => SampleFormat::Csv,

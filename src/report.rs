@@ -49,6 +49,8 @@ struct CurveJson<'a> {
     boundary: &'static str,
     closed: bool,
     knots: &'a [f64],
+    /// Total arc length, data units.
+    arc_length: f64,
     points: Vec<Vec<f64>>,
     second_derivatives: Vec<Vec<f64>>,
     segments: Vec<SegmentJson>,
@@ -62,6 +64,8 @@ struct SegmentJson {
     b: Vec<f64>,
     c: Vec<f64>,
     d: Vec<f64>,
+    /// Arc length of the segment, data units.
+    arc_length: f64,
 }
 
 fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
@@ -69,6 +73,7 @@ fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
     let dim = s.dim();
     let cut = |v: [f64; 3]| v[..dim].to_vec();
     let knots = s.knots();
+    let lengths = crate::flatten::arc_lengths(s);
     CurveJson {
         name: c.name.as_deref(),
         dimension: dim,
@@ -76,19 +81,22 @@ fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
         boundary: s.options().end_condition.name(),
         closed: s.is_closed(),
         knots,
+        arc_length: lengths.iter().sum(),
         points: (0..knots.len()).map(|i| cut(s.point(i))).collect(),
         second_derivatives: (0..knots.len())
             .map(|i| cut(s.second_derivative(i)))
             .collect(),
         segments: s
             .segments()
-            .map(|g| SegmentJson {
+            .zip(&lengths)
+            .map(|(g, &arc_length)| SegmentJson {
                 t0: g.t0,
                 t1: g.t1,
                 a: cut(g.a),
                 b: cut(g.b),
                 c: cut(g.c),
                 d: cut(g.d),
+                arc_length,
             })
             .collect(),
     }
@@ -100,7 +108,8 @@ fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
 /// `{"curves":[{"dimension":2,"parameterization":"uniform","boundary":"natural","closed":false,
 /// "knots":[...],"points":[[x,y],...],"second_derivatives":[[sx,sy],...],
 /// "segments":[{"t0":0,"t1":1,"a":[ax,ay],"b":[...],"c":[...],"d":[...]}, ...]}]}`,
-/// plus `"name"` when the file names the curve.
+/// plus `"name"` when the file names the curve and `"arc_length"` (data units) per curve
+/// and per segment.
 pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) -> io::Result<()> {
     match format {
         TableFormat::Json => {

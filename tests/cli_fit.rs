@@ -293,3 +293,120 @@ fn unknown_options_are_usage_errors() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("invalid value 'bogus'"));
 }
+
+#[test]
+fn sample_with_a_tolerance_flattens_and_reports_stats() {
+    let o = run(&[
+        "sample",
+        "examples/seed.csv",
+        "--tolerance",
+        "0.5",
+        "--stats",
+    ]);
+    let out = ok(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "curve,segment,t,x,y");
+    assert_eq!(lines[1], "0,0,0.0,2041.68,1575.59");
+    assert_eq!(*lines.last().unwrap(), "0,4,5.0,5403.39,2536.84");
+    let err = stderr(&o);
+    let count: usize = err
+        .split("segments: ")
+        .nth(1)
+        .and_then(|s| s.split(',').next())
+        .and_then(|s| s.parse().ok())
+        .expect("stats name the segment count");
+    assert_eq!(count, lines.len() - 2);
+    assert!(
+        err.contains("optimal estimate: ") && err.contains("largest deviation: "),
+        "{err}"
+    );
+    // A tighter tolerance needs more points; JSON works too.
+    let fine = ok(&run(&[
+        "sample",
+        "examples/seed.csv",
+        "--tolerance",
+        "0.05",
+    ]));
+    assert!(fine.lines().count() > lines.len());
+    let v: serde_json::Value = serde_json::from_str(&ok(&run(&[
+        "sample",
+        "examples/seed.csv",
+        "--tolerance",
+        "0.5",
+        "--format",
+        "json",
+    ])))
+    .unwrap();
+    assert_eq!(
+        v["curves"][0]["samples"].as_array().unwrap().len(),
+        lines.len() - 1
+    );
+}
+
+#[test]
+fn sample_rejects_bad_tolerances_and_conflicting_modes() {
+    for tol in ["0", "-1", "nan"] {
+        let o = run(&["sample", "examples/seed.csv", "--tolerance", tol]);
+        assert_eq!(o.status.code(), Some(2), "{tol}");
+        assert!(
+            stderr(&o).contains("tolerance must be a positive number"),
+            "{}",
+            stderr(&o)
+        );
+    }
+    let o = run(&["sample", "examples/seed.csv", "--tolerance", "1e-12"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("more than 10000000 vertices"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run(&[
+        "sample",
+        "examples/seed.csv",
+        "--tolerance",
+        "1",
+        "--per-segment",
+        "3",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = run(&["sample", "examples/seed.csv", "--stats"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn sample_by_arc_length_spaces_points_evenly() {
+    let out = ok(&run(&["sample", "examples/seed.csv", "--arc-count", "11"]));
+    let pts: Vec<(f64, f64)> = out
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            (f[3], f[4])
+        })
+        .collect();
+    assert_eq!(pts.len(), 11);
+    let json: serde_json::Value =
+        serde_json::from_str(&ok(&run(&["fit", "examples/seed.csv", "--format", "json"]))).unwrap();
+    let total = json["curves"][0]["arc_length"].as_f64().unwrap();
+    let per_segment: f64 = json["curves"][0]["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["arc_length"].as_f64().unwrap())
+        .sum();
+    assert!((total - per_segment).abs() < 1e-9 * total);
+    // Chords of evenly spaced points are a little shorter than the arc step.
+    for w in pts.windows(2) {
+        let chord = ((w[1].0 - w[0].0).powi(2) + (w[1].1 - w[0].1).powi(2)).sqrt();
+        assert!(
+            chord <= total / 10.0 * (1.0 + 1e-9) && chord > total / 10.0 * 0.95,
+            "{chord}"
+        );
+    }
+    let out = ok(&run(&["sample", "examples/seed.csv", "--arc-step", "500"]));
+    assert_eq!(
+        out.lines().count(),
+        1 + (total / 500.0).floor() as usize + 2
+    );
+}
