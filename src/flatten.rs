@@ -344,8 +344,19 @@ const GL5: [(f64, f64); 5] = [
     (0.906_179_845_938_664, 0.236_926_885_056_189_1),
 ];
 
+/// Gauss-Legendre nodes and weights on [-1, 1] (3 points), for the density integral: it
+/// only places vertices (the exact check guarantees the result), so 3 points suffice.
+const GL3: [(f64, f64); 3] = [
+    (0.0, 0.888_888_888_888_888_9),
+    (-0.774_596_669_241_483_4, 0.555_555_555_555_555_6),
+    (0.774_596_669_241_483_4, 0.555_555_555_555_555_6),
+];
+
 /// Sub-intervals of the running density integral per spline segment, at most.
 const MAX_DENSITY_STEPS: usize = 64;
+
+/// Sub-intervals of the running density integral per spline segment, at least.
+const DENSITY_STEPS_MIN: usize = 4;
 
 /// Vertices per segment are placed for this fraction of the tolerance, so that few chords
 /// need a split after the exact check (measured: fewest vertices in total on spline data).
@@ -386,7 +397,8 @@ fn place(cumulative: &[f64], target: usize, params: &mut Vec<f64>) {
 ///    already within tolerance.
 /// 2. Otherwise the running integral of the optimal density `sqrt(|C' x C''| / |C'|)`
 ///    (Levien: chord error ~ kappa ds^2 / 8, so `integral sqrt(kappa) ds / sqrt(8 tol)`
-///    chords are needed) is tabulated with 5-point Gauss-Legendre on up to 64 sub-intervals,
+///    chords are needed) is tabulated with 3-point Gauss-Legendre on `n_w` (4 to 64)
+///    sub-intervals,
 ///    and `n = ceil(integral / sqrt(8 tol))` vertices are placed at equal steps of it.
 /// 3. Every chord is then checked exactly (see the deviation bound in the source: the
 ///    coordinates of the cubic in the chord's frame are cubics whose extremes come from a
@@ -423,6 +435,7 @@ pub fn flatten(
     let sqrt8tol = (8.0 * tolerance).sqrt();
     let mut cumulative = [0.0f64; MAX_DENSITY_STEPS + 1];
     let mut params: Vec<f64> = Vec::new();
+    let mut devs: Vec<f64> = Vec::new();
     for (i, seg) in spline.segments().enumerate() {
         let cubic = Cubic::from_segment(&seg, transform);
         let h = seg.h();
@@ -438,11 +451,11 @@ pub fn flatten(
         let start = out.len();
 
         // Density integral and the optimal estimate.
-        let steps = (2 * wang).clamp(8, MAX_DENSITY_STEPS);
+        let steps = wang.clamp(DENSITY_STEPS_MIN, MAX_DENSITY_STEPS);
         cumulative[0] = 0.0;
         for j in 0..steps {
             let (s0, w) = (j as f64 / steps as f64, 1.0 / steps as f64);
-            let part: f64 = GL5
+            let part: f64 = GL3
                 .iter()
                 .map(|&(x, wt)| wt * cubic.density(s0 + 0.5 * w * (x + 1.0)))
                 .sum::<f64>()
@@ -466,15 +479,14 @@ pub fn flatten(
                     break;
                 }
                 place(&cumulative[..=steps], target, &mut params);
-                let failures = params
-                    .windows(2)
-                    .filter(|w| cubic.chord_deviation(w[0], w[1]) > tolerance)
-                    .count();
+                devs.clear();
+                devs.extend(params.windows(2).map(|w| cubic.chord_deviation(w[0], w[1])));
+                let failures = devs.iter().filter(|&&d| d > tolerance).count();
                 if failures > 0 && attempt < PLACEMENT_RETRIES {
                     target += failures;
                     continue;
                 }
-                ok = refine(&cubic, &params, tolerance, wang, &mut |s, dev| {
+                ok = refine(&cubic, &params, &devs, tolerance, wang, &mut |s, dev| {
                     max_dev = max_dev.max(dev);
                     out.push(cubic.eval(s), seg.t0 + s * h, i);
                 });
@@ -508,22 +520,23 @@ pub fn flatten(
     Ok((out, stats))
 }
 
-/// Checks the chords between consecutive `params`, splitting failures in half; emits the
-/// end of every accepted chord in order. Returns false (having emitted a partial list) as
-/// soon as more than `limit` chords would be needed.
+/// Emits the chords between consecutive `params` (whose deviations are `devs`), splitting
+/// failures in half until they pass; emits the end of every accepted chord in order.
+/// Returns false (having emitted a partial list) as soon as more than `limit` chords would
+/// be needed.
 fn refine(
     cubic: &Cubic,
     params: &[f64],
+    devs: &[f64],
     tol: f64,
     limit: usize,
     emit: &mut impl FnMut(f64, f64),
 ) -> bool {
     let mut count = 0usize;
-    let mut stack: Vec<(f64, f64)> = Vec::new();
-    for w in params.windows(2) {
-        stack.push((w[0], w[1]));
-        while let Some((s0, s1)) = stack.pop() {
-            let dev = cubic.chord_deviation(s0, s1);
+    let mut stack: Vec<(f64, f64, f64)> = Vec::new();
+    for (w, &dev) in params.windows(2).zip(devs) {
+        stack.push((w[0], w[1], dev));
+        while let Some((s0, s1, dev)) = stack.pop() {
             if dev <= tol || s1 - s0 <= f64::EPSILON * 4.0 {
                 count += 1;
                 if count > limit {
@@ -532,8 +545,8 @@ fn refine(
                 emit(s1, dev);
             } else {
                 let mid = 0.5 * (s0 + s1);
-                stack.push((mid, s1));
-                stack.push((s0, mid));
+                stack.push((mid, s1, cubic.chord_deviation(mid, s1)));
+                stack.push((s0, mid, cubic.chord_deviation(s0, mid)));
             }
         }
     }
