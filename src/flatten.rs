@@ -347,9 +347,9 @@ const GL5: [(f64, f64); 5] = [
 /// Gauss-Legendre nodes and weights on [-1, 1] (3 points), for the density integral: it
 /// only places vertices (the exact check guarantees the result), so 3 points suffice.
 const GL3: [(f64, f64); 3] = [
-    (0.0, 0.888_888_888_888_888_9),
-    (-0.774_596_669_241_483_4, 0.555_555_555_555_555_6),
-    (0.774_596_669_241_483_4, 0.555_555_555_555_555_6),
+    (0.0, 8.0 / 9.0),
+    (-0.774_596_669_241_483_4, 5.0 / 9.0),
+    (0.774_596_669_241_483_4, 5.0 / 9.0),
 ];
 
 /// Sub-intervals of the running density integral per spline segment, at most.
