@@ -93,7 +93,7 @@ fn wang_flatten(cubics: &[CubicBez], out: &mut Vec<Vec<Point>>) {
     out.clear();
     for c in cubics {
         let dd =
-            |a: Point, b: Point, c: Point| ((a.x - 2.0 * b.x + c.x).hypot(a.y - 2.0 * b.y + c.y));
+            |a: Point, b: Point, c: Point| (a.x - 2.0 * b.x + c.x).hypot(a.y - 2.0 * b.y + c.y);
         let m = dd(c.p0, c.p1, c.p2).max(dd(c.p1, c.p2, c.p3));
         let n = ((6.0 * m / (8.0 * TOL)).sqrt().ceil() as usize).max(1);
         let mut pts = Vec::with_capacity(n + 1);
@@ -140,6 +140,9 @@ fn worst_deviation(cubics: &[CubicBez], polylines: &[Vec<Point>]) -> f64 {
     worst
 }
 
+/// A flattener filling one polyline per cubic.
+type Method<'a> = dyn Fn(&mut Vec<Vec<Point>>) + 'a;
+
 fn median_time(mut f: impl FnMut()) -> f64 {
     let mut times: Vec<f64> = (0..21)
         .map(|_| {
@@ -162,7 +165,7 @@ fn comparison_table() {
         let (s, m) = figure(n);
         let cubics = beziers(&s, &m);
         let mut buf = Vec::new();
-        let rows: [(&str, Box<dyn Fn(&mut Vec<Vec<Point>>)>); 3] = [
+        let rows: [(&str, Box<Method>); 3] = [
             (
                 "splinefig",
                 Box::new(|o: &mut Vec<Vec<Point>>| ours(&s, &m, o)),
