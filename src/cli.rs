@@ -4,7 +4,10 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use splinefig::{ColumnRef, EndCondition, FitOptions, Parameterization, ReadOptions};
+use splinefig::{
+    Aspect, Color, ColumnRef, Compression, EndCondition, FitOptions, MarkerShape, Parameterization,
+    ReadOptions, Style, View,
+};
 
 /// Smooth parametric cubic splines through points, as tables, samples and figures.
 #[derive(Debug, Parser)]
@@ -22,6 +25,8 @@ pub enum Command {
     Fit(FitArgs),
     /// Fit splines and print points sampled on them.
     Sample(SampleArgs),
+    /// Fit splines and draw them, with markers at the points, into a PNG figure.
+    Render(RenderArgs),
 }
 
 /// Options shared by every command that fits: the input and the fit.
@@ -255,6 +260,248 @@ impl InputArgs {
         Ok(FitOptions {
             parameterization,
             end_condition,
+        })
+    }
+}
+
+/// `splinefig render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+
+    /// Output PNG file; `-` writes to standard output.
+    #[arg(short = 'o', long = "output", value_name = "OUT.png")]
+    pub output: PathBuf,
+
+    /// Image width, pixels.
+    #[arg(long, default_value_t = 1600)]
+    pub width: u32,
+
+    /// Image height, pixels.
+    #[arg(long, default_value_t = 1200)]
+    pub height: u32,
+
+    /// Resolution written into the PNG (pHYs), dots per inch.
+    #[arg(long, default_value_t = 96.0)]
+    pub dpi: f64,
+
+    /// Empty space around the plot area, pixels.
+    #[arg(long, default_value_t = 40.0)]
+    pub margin: f64,
+
+    /// Background colour (#rgb, #rrggbb, #rrggbbaa, a CSS name) or `transparent`.
+    #[arg(long, value_name = "COLOR", value_parser = Color::parse, default_value = "white")]
+    pub background: Color,
+
+    /// Curve colour (default: a colour-blind-safe palette, one colour per curve).
+    #[arg(long, value_name = "COLOR", value_parser = Color::parse)]
+    pub stroke_color: Option<Color>,
+
+    /// Curve width, pixels.
+    #[arg(long, default_value_t = 3.0)]
+    pub stroke_width: f64,
+
+    /// Flattening tolerance, device pixels.
+    #[arg(long, default_value_t = splinefig::DEFAULT_TOLERANCE)]
+    pub tolerance: f64,
+
+    /// Draw N equal parameter steps per segment instead (the article's fixed mode).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub per_segment: Option<u32>,
+
+    /// Marker at each control point.
+    #[arg(long, value_enum, default_value_t = MarkerArg::Circle)]
+    pub marker: MarkerArg,
+
+    /// Marker full width, pixels.
+    #[arg(long, default_value_t = 12.0)]
+    pub marker_size: f64,
+
+    /// Marker fill colour (default: the curve colour).
+    #[arg(long, value_name = "COLOR", value_parser = Color::parse)]
+    pub marker_color: Option<Color>,
+
+    /// Marker outline colour, or `none`.
+    #[arg(long, value_name = "COLOR|none", value_parser = parse_optional_color, default_value = "white")]
+    pub marker_outline: OptionalColor,
+
+    /// A different marker for the first point of each curve.
+    #[arg(long, value_enum, value_name = "SHAPE")]
+    pub mark_start: Option<MarkerArg>,
+
+    /// Draw the control polygon (thin dashed lines through the points).
+    #[arg(long)]
+    pub polygon: bool,
+
+    /// Projection of 3D data (default: iso for 3D, xy for 2D).
+    #[arg(long, value_enum, conflicts_with_all = ["azimuth", "elevation"])]
+    pub view: Option<ViewArg>,
+
+    /// Orthographic view from this azimuth, degrees from +x towards +y (default 45).
+    #[arg(long, allow_negative_numbers = true)]
+    pub azimuth: Option<f64>,
+
+    /// Orthographic view from this elevation above the xy plane, degrees (default 35.26).
+    #[arg(long, allow_negative_numbers = true)]
+    pub elevation: Option<f64>,
+
+    /// Equal scales on both axes, or stretch to fill the plot area.
+    #[arg(long, value_enum, default_value_t = AspectArg::Equal)]
+    pub aspect: AspectArg,
+
+    /// Fixed data window along the image's horizontal axis; what is outside is clipped.
+    #[arg(
+        long,
+        value_name = "A,B",
+        value_delimiter = ',',
+        num_args = 1,
+        allow_negative_numbers = true
+    )]
+    pub xlim: Option<Vec<f64>>,
+
+    /// Fixed data window along the image's vertical axis; what is outside is clipped.
+    #[arg(
+        long,
+        value_name = "C,D",
+        value_delimiter = ',',
+        num_args = 1,
+        allow_negative_numbers = true
+    )]
+    pub ylim: Option<Vec<f64>>,
+
+    /// PNG compression: fast (default), default or best.
+    #[arg(long, value_enum, default_value_t = CompressionArg::Fast)]
+    pub compression: CompressionArg,
+}
+
+/// A colour or `none`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OptionalColor(pub Option<Color>);
+
+fn parse_optional_color(s: &str) -> Result<OptionalColor, String> {
+    if s.trim().eq_ignore_ascii_case("none") {
+        Ok(OptionalColor(None))
+    } else {
+        Color::parse(s).map(|c| OptionalColor(Some(c)))
+    }
+}
+
+/// `--marker`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MarkerArg {
+    /// Filled disc.
+    Circle,
+    /// Filled square.
+    Square,
+    /// Filled square on its corner.
+    Diamond,
+    /// Filled triangle.
+    Triangle,
+    /// Diagonal cross.
+    Cross,
+    /// Plus sign.
+    Plus,
+    /// No markers.
+    None,
+}
+
+/// `--view`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ViewArg {
+    /// x right, y up.
+    Xy,
+    /// x right, z up.
+    Xz,
+    /// y right, z up.
+    Yz,
+    /// Isometric.
+    Iso,
+}
+
+/// `--aspect`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum AspectArg {
+    /// One data unit is as long on both axes.
+    Equal,
+    /// Fill the plot area.
+    Fill,
+}
+
+/// `--compression`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum CompressionArg {
+    /// Fastest, larger files.
+    Fast,
+    /// Balanced.
+    Default,
+    /// Smallest, slowest.
+    Best,
+}
+
+impl MarkerArg {
+    fn shape(self) -> MarkerShape {
+        match self {
+            MarkerArg::Circle => MarkerShape::Circle,
+            MarkerArg::Square => MarkerShape::Square,
+            MarkerArg::Diamond => MarkerShape::Diamond,
+            MarkerArg::Triangle => MarkerShape::Triangle,
+            MarkerArg::Cross => MarkerShape::Cross,
+            MarkerArg::Plus => MarkerShape::Plus,
+            MarkerArg::None => MarkerShape::None,
+        }
+    }
+}
+
+impl RenderArgs {
+    /// The style, or a usage error naming the flag.
+    pub fn style(&self) -> Result<Style, String> {
+        let lim = |v: &Option<Vec<f64>>, flag: &str| -> Result<Option<[f64; 2]>, String> {
+            match v {
+                None => Ok(None),
+                Some(v) if v.len() == 2 => Ok(Some([v[0], v[1]])),
+                Some(v) => Err(format!("{flag} takes two numbers A,B, got {}", v.len())),
+            }
+        };
+        let view = match (self.view, self.azimuth, self.elevation) {
+            (Some(ViewArg::Xy), ..) => Some(View::Xy),
+            (Some(ViewArg::Xz), ..) => Some(View::Xz),
+            (Some(ViewArg::Yz), ..) => Some(View::Yz),
+            (Some(ViewArg::Iso), ..) => Some(View::Iso),
+            (None, None, None) => None,
+            (None, a, e) => Some(View::Angles {
+                azimuth: a.unwrap_or(45.0),
+                elevation: e.unwrap_or((1.0 / 2f64.sqrt()).atan().to_degrees()),
+            }),
+        };
+        Ok(Style {
+            width: self.width,
+            height: self.height,
+            dpi: self.dpi,
+            margin: self.margin,
+            background: self.background,
+            stroke_color: self.stroke_color,
+            stroke_width: self.stroke_width,
+            tolerance: self.tolerance,
+            per_segment: self.per_segment.map(|n| n as usize),
+            marker: self.marker.shape(),
+            marker_size: self.marker_size,
+            marker_color: self.marker_color,
+            marker_outline: self.marker_outline.0,
+            mark_start: self.mark_start.map(MarkerArg::shape),
+            polygon: self.polygon,
+            view,
+            aspect: match self.aspect {
+                AspectArg::Equal => Aspect::Equal,
+                AspectArg::Fill => Aspect::Fill,
+            },
+            xlim: lim(&self.xlim, "--xlim")?,
+            ylim: lim(&self.ylim, "--ylim")?,
+            compression: match self.compression {
+                CompressionArg::Fast => Compression::Fast,
+                CompressionArg::Default => Compression::Default,
+                CompressionArg::Best => Compression::Best,
+            },
         })
     }
 }

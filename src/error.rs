@@ -20,6 +20,16 @@ pub enum Error {
         source: std::io::Error,
     },
 
+    /// An output file could not be written (nothing is left behind; an existing file is untouched).
+    #[error("{}: {source}", path.display())]
+    Output {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong.
+        #[source]
+        source: std::io::Error,
+    },
+
     /// A point file is malformed at one place (bad number, ragged row, binary data...).
     #[error("{source_name}:{line}{}: {message}", column.map(|c| format!(":{c}")).unwrap_or_default())]
     Parse {
@@ -97,9 +107,9 @@ pub enum Error {
 
 impl Error {
     /// True for errors caused by the input data, the input files or the options (exit
-    /// code 2 in the CLI), false for limits.
+    /// code 2 in the CLI), false for limits and output failures.
     pub fn is_input_error(&self) -> bool {
-        !matches!(self, Error::LimitExceeded(_))
+        !matches!(self, Error::LimitExceeded(_) | Error::Output { .. })
     }
 }
 

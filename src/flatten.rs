@@ -2,6 +2,7 @@
 //! flattening into polylines within a guaranteed tolerance, and arc length.
 
 use crate::error::{Error, Result};
+use crate::poly::cubic_range;
 use crate::spline::{CubicSpline, Segment};
 
 /// Default flattening tolerance for rendering: 0.1 device pixel.
@@ -252,39 +253,6 @@ fn norm(a: [f64; 3]) -> f64 {
     dot(a, a).sqrt()
 }
 
-/// The largest and smallest value over r in [0, 1] of `f(r) = a r^3 + b r^2 + c r`, from
-/// its ends and the roots of `f'(r) = 3a r^2 + 2b r + c` (a quadratic, solved stably).
-fn cubic_range(a: f64, b: f64, c: f64) -> (f64, f64) {
-    let f = |r: f64| ((a * r + b) * r + c) * r;
-    let end = f(1.0);
-    let (mut lo, mut hi) = (end.min(0.0), end.max(0.0));
-    let mut visit = |r: f64| {
-        if r > 0.0 && r < 1.0 {
-            let v = f(r);
-            lo = lo.min(v);
-            hi = hi.max(v);
-        }
-    };
-    let (qa, qb, qc) = (3.0 * a, 2.0 * b, c);
-    if qa == 0.0 {
-        if qb != 0.0 {
-            visit(-qc / qb);
-        }
-    } else {
-        let disc = qb * qb - 4.0 * qa * qc;
-        if disc >= 0.0 {
-            let q = -0.5 * (qb + qb.signum() * disc.sqrt());
-            if q != 0.0 {
-                visit(q / qa);
-                visit(qc / q);
-            } else {
-                visit(0.0);
-            }
-        }
-    }
-    (lo, hi)
-}
-
 /// An upper bound on the distance from the cubic piece `q(r) = alpha r^3 + beta r^2 +
 /// gamma r` (r in [0, 1], relative to its start) to its chord from `0` to `q(1)`, which is
 /// also the two-sided Hausdorff distance between piece and chord.
@@ -325,7 +293,7 @@ fn chord_deviation(alpha: [f64; 3], beta: [f64; 3], gamma: [f64; 3]) -> f64 {
         v.map(|x| x / l)
     };
     let n2 = cross(e, n1);
-    let range = |v: [f64; 3]| cubic_range(dot(alpha, v), dot(beta, v), dot(gamma, v));
+    let range = |v: [f64; 3]| cubic_range(dot(alpha, v), dot(beta, v), dot(gamma, v), 0.0, 1.0);
     let (lo1, hi1) = range(n1);
     let (lo2, hi2) = range(n2);
     let (lo, hi) = range(e);

@@ -21,27 +21,42 @@
 //! ```
 
 mod error;
+mod figure;
 mod flatten;
+mod png_out;
 mod points;
+mod poly;
+mod raster;
+mod render;
 mod report;
 mod spline;
+mod style;
 #[cfg(test)]
 mod test_util;
+mod view;
 
 pub use error::{Error, Result};
+pub use figure::{Figure, FigureCurve, build_figure, file_viewport};
 pub use flatten::{
     Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES, Polyline, Sample,
     arc_lengths, flatten, flatten_per_segment, sample_by_arc_length, sample_by_tolerance,
     sample_per_segment, segment_arc_length,
 };
+pub use png_out::{encode_png, write_atomic};
 pub use points::{
     ColumnRef, Curve, MAX_ABS_VALUE, PointFile, ReadOptions, Warning, parse_points, read_points,
 };
+pub use raster::Image;
+pub use render::render;
 pub use report::{SampleFormat, TableFormat, write_fit, write_samples};
 pub use spline::{
     CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, Parameterization,
     Segment, SplineSystem, SystemShape, Thomas, fit_curve, rows_of,
 };
+pub use style::{
+    Aspect, Color, Compression, MAX_PIXELS, MAX_SIDE, MarkerShape, PALETTE, Style, View,
+};
+pub use view::{Projection, Viewport, viewport};
 
 /// A point file with every curve fitted.
 #[derive(Clone, Debug)]
@@ -52,6 +67,11 @@ pub struct FittedFile {
     pub curves: Vec<FittedCurve>,
     /// Everything worth telling the user, in file order (reader and fit warnings).
     pub warnings: Vec<Warning>,
+}
+
+/// Draws every curve of a fitted file into an image: [`build_figure`], then [`render`].
+pub fn render_file(file: &FittedFile, style: &Style) -> Result<Image> {
+    render(&build_figure(file, style)?, style)
 }
 
 /// Reads a point file (`-` for standard input) and fits every curve in it.

@@ -56,6 +56,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             };
             write_stdout(|out| splinefig::write_fit(out, &file, format))
         }
+        Command::Render(args) => render(&args),
         Command::Sample(args) => {
             let file = fit(&args.input)?;
             let mut stats = splinefig::FlattenStats::default();
@@ -96,6 +97,18 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             })
         }
     }
+}
+
+/// `render`: fit, draw, encode, write atomically.
+fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
+    let style = args.style().map_err(UsageError)?;
+    style.validate()?;
+    let file = fit(&args.input)?;
+    let image = splinefig::render_file(&file, &style)
+        .with_context(|| format!("rendering {}", file.source_name))?;
+    let png = splinefig::encode_png(&image, style.dpi, style.compression)?;
+    splinefig::write_atomic(&args.output, &png)?;
+    Ok(())
 }
 
 /// Reads and fits the input, printing warnings to stderr.

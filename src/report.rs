@@ -51,6 +51,8 @@ struct CurveJson<'a> {
     knots: &'a [f64],
     /// Total arc length, data units.
     arc_length: f64,
+    /// Exact bounding box per coordinate: `[[xmin, xmax], [ymin, ymax](, [zmin, zmax])]`.
+    bbox: Vec<[f64; 2]>,
     points: Vec<Vec<f64>>,
     second_derivatives: Vec<Vec<f64>>,
     segments: Vec<SegmentJson>,
@@ -82,6 +84,7 @@ fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
         closed: s.is_closed(),
         knots,
         arc_length: lengths.iter().sum(),
+        bbox: s.bbox()[..dim].to_vec(),
         points: (0..knots.len()).map(|i| cut(s.point(i))).collect(),
         second_derivatives: (0..knots.len())
             .map(|i| cut(s.second_derivative(i)))
@@ -108,8 +111,8 @@ fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
 /// `{"curves":[{"dimension":2,"parameterization":"uniform","boundary":"natural","closed":false,
 /// "knots":[...],"points":[[x,y],...],"second_derivatives":[[sx,sy],...],
 /// "segments":[{"t0":0,"t1":1,"a":[ax,ay],"b":[...],"c":[...],"d":[...]}, ...]}]}`,
-/// plus `"name"` when the file names the curve and `"arc_length"` (data units) per curve
-/// and per segment.
+/// plus `"name"` when the file names the curve, `"arc_length"` (data units) per curve
+/// and per segment, and the exact bounding box `"bbox"` per curve.
 pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) -> io::Result<()> {
     match format {
         TableFormat::Json => {

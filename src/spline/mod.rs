@@ -83,6 +83,13 @@ impl Segment {
         std::array::from_fn(|k| 6.0 * self.a[k] * u + 2.0 * self.b[k])
     }
 
+    /// The smallest and largest value of `dir . P(t)` on the segment, exact (from the ends
+    /// and the roots of the derivative, a quadratic).
+    pub fn range_along(&self, dir: [f64; 3]) -> (f64, f64) {
+        let dot = |v: [f64; 3]| v[0] * dir[0] + v[1] * dir[1] + v[2] * dir[2];
+        crate::poly::cubic_range(dot(self.a), dot(self.b), dot(self.c), dot(self.d), self.h())
+    }
+
     /// The same cubic as Bezier control points `[P0, P1, P2, P3]` over `s = u / h` in [0, 1]:
     /// `P0 = d`, `P1 = d + c h / 3`, `P2 = d + (2 c h + b h^2) / 3`, `P3 = d + c h + b h^2 + a h^3`.
     /// Exact up to floating-point rounding.
@@ -500,6 +507,28 @@ impl CubicSpline {
     /// All segments in order.
     pub fn segments(&self) -> impl ExactSizeIterator<Item = Segment> + '_ {
         (0..self.segment_count()).map(|i| self.segment(i))
+    }
+
+    /// The smallest and largest value of `dir . P(t)` over the whole curve (the points
+    /// for a lone point), exact: the curve's extent in any direction, including its
+    /// overshoot beyond the control points.
+    pub fn range_along(&self, dir: [f64; 3]) -> (f64, f64) {
+        let dot = |v: [f64; 3]| v[0] * dir[0] + v[1] * dir[1] + v[2] * dir[2];
+        let start = dot(self.point(0));
+        self.segments()
+            .map(|s| s.range_along(dir))
+            .fold((start, start), |(lo, hi), (a, b)| (lo.min(a), hi.max(b)))
+    }
+
+    /// The exact bounding box, `[[xmin, xmax], [ymin, ymax], [zmin, zmax]]` (z only
+    /// meaningful for 3D), from the extrema of every segment's cubics.
+    pub fn bbox(&self) -> [[f64; 2]; 3] {
+        std::array::from_fn(|k| {
+            let mut dir = [0.0; 3];
+            dir[k] = 1.0;
+            let (lo, hi) = self.range_along(dir);
+            [lo, hi]
+        })
     }
 
     /// The segment containing `t` and `t`'s local offset in it. Outside `[t_0, t_N]` an open

@@ -1,0 +1,140 @@
+//! PNG encoding with resolution and metadata, and atomic file writes.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use crate::error::{Error, Result};
+use crate::raster::Image;
+use crate::style::Compression;
+
+/// Encodes `image` as PNG: RGB when every pixel is opaque, else RGBA, 8 bits; a pHYs
+/// chunk for `dpi` (pixels per metre = dpi / 0.0254); a tEXt `Software` entry naming this
+/// version; no timestamp, so the same image gives the same bytes on every run.
+pub fn encode_png(image: &Image, dpi: f64, compression: Compression) -> Result<Vec<u8>> {
+    let mut out = Vec::with_capacity(image.data.len() / 8 + 1024);
+    let opaque = image.is_opaque();
+    {
+        let mut enc = png::Encoder::new(&mut out, image.width, image.height);
+        enc.set_color(if opaque {
+            png::ColorType::Rgb
+        } else {
+            png::ColorType::Rgba
+        });
+        enc.set_depth(png::BitDepth::Eight);
+        enc.set_compression(match compression {
+            Compression::Fast => png::Compression::Fast,
+            Compression::Default => png::Compression::Balanced,
+            Compression::Best => png::Compression::High,
+        });
+        let ppm = (dpi / 0.0254).round() as u32;
+        enc.set_pixel_dims(Some(png::PixelDimensions {
+            xppu: ppm,
+            yppu: ppm,
+            unit: png::Unit::Meter,
+        }));
+        enc.add_text_chunk(
+            "Software".to_string(),
+            format!("splinefig {}", env!("CARGO_PKG_VERSION")),
+        )
+        .map_err(encode_error)?;
+        let mut writer = enc.write_header().map_err(encode_error)?;
+        if opaque {
+            let rgb: Vec<u8> = image
+                .data
+                .chunks_exact(4)
+                .flat_map(|p| [p[0], p[1], p[2]])
+                .collect();
+            writer.write_image_data(&rgb).map_err(encode_error)?;
+        } else {
+            writer.write_image_data(&image.data).map_err(encode_error)?;
+        }
+        writer.finish().map_err(encode_error)?;
+    }
+    Ok(out)
+}
+
+fn encode_error(e: png::EncodingError) -> Error {
+    Error::Output {
+        path: PathBuf::from("<png encoder>"),
+        source: std::io::Error::other(e),
+    }
+}
+
+/// Writes `bytes` to `path` atomically: into a temporary file in the same folder, flushed
+/// and synced, then renamed over `path`. On any failure the temporary file is removed and
+/// an existing `path` is untouched. `-` writes to standard output.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let err = |source: std::io::Error| Error::Output {
+        path: path.to_path_buf(),
+        source,
+    };
+    if path.as_os_str() == "-" {
+        let mut out = std::io::stdout().lock();
+        return out.write_all(bytes).and_then(|()| out.flush()).map_err(err);
+    }
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let mut tmp = tempfile::Builder::new()
+        .prefix(&format!(".{name}."))
+        .suffix(".tmp")
+        .tempfile_in(dir)
+        .map_err(err)?;
+    tmp.write_all(bytes).map_err(err)?;
+    tmp.as_file().sync_all().map_err(err)?;
+    tmp.persist(path).map_err(|e| err(e.error))?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tiny(alpha: u8) -> Image {
+        Image {
+            width: 2,
+            height: 1,
+            data: vec![255, 0, 0, alpha, 0, 0, 255, 255],
+        }
+    }
+
+    #[test]
+    fn png_has_phys_and_software_and_round_trips() {
+        let bytes = encode_png(&tiny(255), 300.0, Compression::Fast).unwrap();
+        let decoder = png::Decoder::new(std::io::Cursor::new(&bytes));
+        let reader = decoder.read_info().unwrap();
+        let info = reader.info();
+        assert_eq!(info.color_type, png::ColorType::Rgb);
+        let dims = info.pixel_dims.unwrap();
+        assert_eq!(dims.xppu, (300.0f64 / 0.0254).round() as u32);
+        assert!(
+            info.uncompressed_latin1_text
+                .iter()
+                .any(|t| t.keyword == "Software" && t.text.starts_with("splinefig "))
+        );
+        let again = encode_png(&tiny(255), 300.0, Compression::Fast).unwrap();
+        assert_eq!(bytes, again);
+        let rgba = encode_png(&tiny(128), 96.0, Compression::Best).unwrap();
+        let reader = png::Decoder::new(std::io::Cursor::new(&rgba))
+            .read_info()
+            .unwrap();
+        assert_eq!(reader.info().color_type, png::ColorType::Rgba);
+    }
+
+    #[test]
+    fn atomic_write_replaces_and_leaves_no_temporary_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("out.png");
+        std::fs::write(&path, b"old").unwrap();
+        write_atomic(&path, b"new").unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"new");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+        let missing = dir.path().join("no/such/dir/out.png");
+        assert!(write_atomic(&missing, b"x").is_err());
+    }
+}

@@ -1,0 +1,503 @@
+//! Every visual option of a figure, with its default in one place.
+//!
+//! Units: sizes are device pixels unless a field says otherwise.
+
+use crate::error::{Error, Result};
+use crate::flatten::DEFAULT_TOLERANCE;
+
+/// An sRGB colour with straight (not premultiplied) alpha.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Color {
+    /// Red, 0-255.
+    pub r: u8,
+    /// Green, 0-255.
+    pub g: u8,
+    /// Blue, 0-255.
+    pub b: u8,
+    /// Alpha, 0 (transparent) to 255 (opaque).
+    pub a: u8,
+}
+
+impl Color {
+    /// Fully transparent.
+    pub const TRANSPARENT: Color = Color::rgba(0, 0, 0, 0);
+    /// Opaque white.
+    pub const WHITE: Color = Color::rgb(255, 255, 255);
+    /// Opaque black.
+    pub const BLACK: Color = Color::rgb(0, 0, 0);
+
+    /// An opaque colour.
+    pub const fn rgb(r: u8, g: u8, b: u8) -> Color {
+        Color { r, g, b, a: 255 }
+    }
+
+    /// A colour with alpha.
+    pub const fn rgba(r: u8, g: u8, b: u8, a: u8) -> Color {
+        Color { r, g, b, a }
+    }
+
+    const fn hex(v: u32) -> Color {
+        Color::rgb((v >> 16) as u8, (v >> 8) as u8, v as u8)
+    }
+
+    /// Parses `#rgb`, `#rrggbb`, `#rrggbbaa`, a CSS named colour (any case) or `transparent`.
+    pub fn parse(s: &str) -> std::result::Result<Color, String> {
+        let t = s.trim();
+        if let Some(hex) = t.strip_prefix('#') {
+            let digits: Option<Vec<u8>> = hex
+                .chars()
+                .map(|c| c.to_digit(16).map(|d| d as u8))
+                .collect();
+            let bad = || {
+                format!(
+                    "\"{s}\" is not a colour: expected #rgb, #rrggbb, #rrggbbaa or a CSS colour name"
+                )
+            };
+            let d = digits.ok_or_else(bad)?;
+            let pair = |i: usize| d[i] * 16 + d[i + 1];
+            return match d.len() {
+                3 => Ok(Color::rgb(d[0] * 17, d[1] * 17, d[2] * 17)),
+                6 => Ok(Color::rgb(pair(0), pair(2), pair(4))),
+                8 => Ok(Color::rgba(pair(0), pair(2), pair(4), pair(6))),
+                _ => Err(bad()),
+            };
+        }
+        let lower = t.to_ascii_lowercase();
+        if lower == "transparent" {
+            return Ok(Color::TRANSPARENT);
+        }
+        CSS_COLORS
+            .binary_search_by(|(name, _)| name.cmp(&lower.as_str()))
+            .map(|i| Color::hex(CSS_COLORS[i].1))
+            .map_err(|_| {
+                format!("\"{s}\" is not a colour: expected #rgb, #rrggbb, #rrggbbaa or a CSS colour name")
+            })
+    }
+
+    /// `#rrggbb` or `#rrggbbaa`.
+    pub fn to_hex(self) -> String {
+        if self.a == 255 {
+            format!("#{:02x}{:02x}{:02x}", self.r, self.g, self.b)
+        } else {
+            format!("#{:02x}{:02x}{:02x}{:02x}", self.r, self.g, self.b, self.a)
+        }
+    }
+}
+
+impl std::str::FromStr for Color {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Color, String> {
+        Color::parse(s)
+    }
+}
+
+/// The Okabe-Ito colour-blind-safe palette (Okabe and Ito 2008), in the order curves get
+/// it: blue, vermillion, bluish green, orange, reddish purple, sky blue, yellow, black.
+pub const PALETTE: [Color; 8] = [
+    Color::hex(0x0072b2),
+    Color::hex(0xd55e00),
+    Color::hex(0x009e73),
+    Color::hex(0xe69f00),
+    Color::hex(0xcc79a7),
+    Color::hex(0x56b4e9),
+    Color::hex(0xf0e442),
+    Color::hex(0x000000),
+];
+
+/// The shape drawn at each control point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MarkerShape {
+    /// A filled disc.
+    Circle,
+    /// A filled axis-aligned square.
+    Square,
+    /// A filled square on its corner.
+    Diamond,
+    /// A filled triangle, point up.
+    Triangle,
+    /// Two diagonal strokes.
+    Cross,
+    /// A horizontal and a vertical stroke.
+    Plus,
+    /// Nothing (lone points still get a dot).
+    None,
+}
+
+/// How the data is projected onto the image plane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum View {
+    /// x right, y up (the default for 2D data).
+    Xy,
+    /// x right, z up.
+    Xz,
+    /// y right, z up.
+    Yz,
+    /// Isometric: azimuth 45 degrees, elevation atan(1/sqrt 2) = 35.26 degrees (the
+    /// default for 3D data).
+    Iso,
+    /// Orthographic from azimuth and elevation in degrees (azimuth from +x towards +y,
+    /// elevation above the xy plane).
+    Angles {
+        /// Degrees.
+        azimuth: f64,
+        /// Degrees.
+        elevation: f64,
+    },
+}
+
+/// How the data window maps to the plot area.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Aspect {
+    /// One data unit is as long on both axes (the default): circles stay round.
+    Equal,
+    /// Each axis stretched to fill the plot area.
+    Fill,
+}
+
+/// PNG compression: speed against file size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Compression {
+    /// Fastest encoding, larger files.
+    #[default]
+    Fast,
+    /// Balanced.
+    Default,
+    /// Smallest files, slowest.
+    Best,
+}
+
+/// Largest accepted image side, pixels.
+pub const MAX_SIDE: u32 = 32_768;
+/// Largest accepted image area, pixels (16384 x 16384).
+pub const MAX_PIXELS: u64 = 268_435_456;
+
+/// Every visual option of a figure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Style {
+    /// Image width, pixels.
+    pub width: u32,
+    /// Image height, pixels.
+    pub height: u32,
+    /// Resolution written into the PNG (pHYs), dots per inch.
+    pub dpi: f64,
+    /// Space left empty around the plot area on every side, pixels.
+    pub margin: f64,
+    /// Background; [`Color::TRANSPARENT`] for none.
+    pub background: Color,
+    /// Curve colour; `None` takes the palette colour of each curve.
+    pub stroke_color: Option<Color>,
+    /// Curve width, pixels.
+    pub stroke_width: f64,
+    /// Flattening tolerance, device pixels.
+    pub tolerance: f64,
+    /// Fixed mode: this many equal parameter steps per segment instead of a tolerance.
+    pub per_segment: Option<usize>,
+    /// Marker at every control point.
+    pub marker: MarkerShape,
+    /// Marker full width, pixels.
+    pub marker_size: f64,
+    /// Marker fill; `None` takes the curve colour.
+    pub marker_color: Option<Color>,
+    /// Marker outline (1 px); `None` for no outline.
+    pub marker_outline: Option<Color>,
+    /// A different marker for the first point of each curve.
+    pub mark_start: Option<MarkerShape>,
+    /// Draw the control polygon (thin dashed lines through the points).
+    pub polygon: bool,
+    /// Projection; `None` for xy (2D data) or iso (3D data).
+    pub view: Option<View>,
+    /// Axis scales.
+    pub aspect: Aspect,
+    /// Fixed data window along the image's horizontal axis (projected units).
+    pub xlim: Option<[f64; 2]>,
+    /// Fixed data window along the image's vertical axis (projected units).
+    pub ylim: Option<[f64; 2]>,
+    /// PNG compression.
+    pub compression: Compression,
+}
+
+impl Default for Style {
+    fn default() -> Style {
+        Style {
+            width: 1600,
+            height: 1200,
+            dpi: 96.0,
+            margin: 40.0,
+            background: Color::WHITE,
+            stroke_color: None,
+            stroke_width: 3.0,
+            tolerance: DEFAULT_TOLERANCE,
+            per_segment: None,
+            marker: MarkerShape::Circle,
+            marker_size: 12.0,
+            marker_color: None,
+            marker_outline: Some(Color::WHITE),
+            mark_start: None,
+            polygon: false,
+            view: None,
+            aspect: Aspect::Equal,
+            xlim: None,
+            ylim: None,
+            compression: Compression::Fast,
+        }
+    }
+}
+
+impl Style {
+    /// Checks every value for its domain, naming the flag of the first that is not.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |m: String| Err(Error::InvalidOption(m));
+        if self.width == 0 || self.height == 0 || self.width > MAX_SIDE || self.height > MAX_SIDE {
+            return bad(format!(
+                "--width and --height must be between 1 and {MAX_SIDE} pixels, got {}x{}",
+                self.width, self.height
+            ));
+        }
+        if u64::from(self.width) * u64::from(self.height) > MAX_PIXELS {
+            return bad(format!(
+                "{}x{} is {} pixels, more than the limit of {MAX_PIXELS} (16384x16384)",
+                self.width,
+                self.height,
+                u64::from(self.width) * u64::from(self.height)
+            ));
+        }
+        let positive = |v: f64, flag: &str| -> Result<()> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(Error::InvalidOption(format!(
+                    "{flag} must be a positive number, got {v}"
+                )))
+            }
+        };
+        positive(self.dpi, "--dpi")?;
+        positive(self.stroke_width, "--stroke-width")?;
+        positive(self.marker_size, "--marker-size")?;
+        positive(self.tolerance, "--tolerance")?;
+        if !(self.margin.is_finite() && self.margin >= 0.0) {
+            return bad(format!("--margin must be 0 or more, got {}", self.margin));
+        }
+        if 2.0 * self.margin >= f64::from(self.width.min(self.height)) {
+            return bad(format!(
+                "--margin {} leaves no room for the plot in a {}x{} image",
+                self.margin, self.width, self.height
+            ));
+        }
+        for (lim, flag) in [(self.xlim, "--xlim"), (self.ylim, "--ylim")] {
+            if let Some([a, b]) = lim
+                && !(a.is_finite() && b.is_finite() && a < b)
+            {
+                return bad(format!(
+                    "{flag} needs two finite numbers A,B with A < B, got {a},{b}"
+                ));
+            }
+        }
+        if let Some(View::Angles { azimuth, elevation }) = self.view
+            && !(azimuth.is_finite() && elevation.is_finite())
+        {
+            return bad("--azimuth and --elevation must be finite numbers".into());
+        }
+        Ok(())
+    }
+}
+
+/// CSS Color Module Level 4 named colours, sorted by name.
+const CSS_COLORS: [(&str, u32); 148] = [
+    ("aliceblue", 0xf0f8ff),
+    ("antiquewhite", 0xfaebd7),
+    ("aqua", 0x00ffff),
+    ("aquamarine", 0x7fffd4),
+    ("azure", 0xf0ffff),
+    ("beige", 0xf5f5dc),
+    ("bisque", 0xffe4c4),
+    ("black", 0x000000),
+    ("blanchedalmond", 0xffebcd),
+    ("blue", 0x0000ff),
+    ("blueviolet", 0x8a2be2),
+    ("brown", 0xa52a2a),
+    ("burlywood", 0xdeb887),
+    ("cadetblue", 0x5f9ea0),
+    ("chartreuse", 0x7fff00),
+    ("chocolate", 0xd2691e),
+    ("coral", 0xff7f50),
+    ("cornflowerblue", 0x6495ed),
+    ("cornsilk", 0xfff8dc),
+    ("crimson", 0xdc143c),
+    ("cyan", 0x00ffff),
+    ("darkblue", 0x00008b),
+    ("darkcyan", 0x008b8b),
+    ("darkgoldenrod", 0xb8860b),
+    ("darkgray", 0xa9a9a9),
+    ("darkgreen", 0x006400),
+    ("darkgrey", 0xa9a9a9),
+    ("darkkhaki", 0xbdb76b),
+    ("darkmagenta", 0x8b008b),
+    ("darkolivegreen", 0x556b2f),
+    ("darkorange", 0xff8c00),
+    ("darkorchid", 0x9932cc),
+    ("darkred", 0x8b0000),
+    ("darksalmon", 0xe9967a),
+    ("darkseagreen", 0x8fbc8f),
+    ("darkslateblue", 0x483d8b),
+    ("darkslategray", 0x2f4f4f),
+    ("darkslategrey", 0x2f4f4f),
+    ("darkturquoise", 0x00ced1),
+    ("darkviolet", 0x9400d3),
+    ("deeppink", 0xff1493),
+    ("deepskyblue", 0x00bfff),
+    ("dimgray", 0x696969),
+    ("dimgrey", 0x696969),
+    ("dodgerblue", 0x1e90ff),
+    ("firebrick", 0xb22222),
+    ("floralwhite", 0xfffaf0),
+    ("forestgreen", 0x228b22),
+    ("fuchsia", 0xff00ff),
+    ("gainsboro", 0xdcdcdc),
+    ("ghostwhite", 0xf8f8ff),
+    ("gold", 0xffd700),
+    ("goldenrod", 0xdaa520),
+    ("gray", 0x808080),
+    ("green", 0x008000),
+    ("greenyellow", 0xadff2f),
+    ("grey", 0x808080),
+    ("honeydew", 0xf0fff0),
+    ("hotpink", 0xff69b4),
+    ("indianred", 0xcd5c5c),
+    ("indigo", 0x4b0082),
+    ("ivory", 0xfffff0),
+    ("khaki", 0xf0e68c),
+    ("lavender", 0xe6e6fa),
+    ("lavenderblush", 0xfff0f5),
+    ("lawngreen", 0x7cfc00),
+    ("lemonchiffon", 0xfffacd),
+    ("lightblue", 0xadd8e6),
+    ("lightcoral", 0xf08080),
+    ("lightcyan", 0xe0ffff),
+    ("lightgoldenrodyellow", 0xfafad2),
+    ("lightgray", 0xd3d3d3),
+    ("lightgreen", 0x90ee90),
+    ("lightgrey", 0xd3d3d3),
+    ("lightpink", 0xffb6c1),
+    ("lightsalmon", 0xffa07a),
+    ("lightseagreen", 0x20b2aa),
+    ("lightskyblue", 0x87cefa),
+    ("lightslategray", 0x778899),
+    ("lightslategrey", 0x778899),
+    ("lightsteelblue", 0xb0c4de),
+    ("lightyellow", 0xffffe0),
+    ("lime", 0x00ff00),
+    ("limegreen", 0x32cd32),
+    ("linen", 0xfaf0e6),
+    ("magenta", 0xff00ff),
+    ("maroon", 0x800000),
+    ("mediumaquamarine", 0x66cdaa),
+    ("mediumblue", 0x0000cd),
+    ("mediumorchid", 0xba55d3),
+    ("mediumpurple", 0x9370db),
+    ("mediumseagreen", 0x3cb371),
+    ("mediumslateblue", 0x7b68ee),
+    ("mediumspringgreen", 0x00fa9a),
+    ("mediumturquoise", 0x48d1cc),
+    ("mediumvioletred", 0xc71585),
+    ("midnightblue", 0x191970),
+    ("mintcream", 0xf5fffa),
+    ("mistyrose", 0xffe4e1),
+    ("moccasin", 0xffe4b5),
+    ("navajowhite", 0xffdead),
+    ("navy", 0x000080),
+    ("oldlace", 0xfdf5e6),
+    ("olive", 0x808000),
+    ("olivedrab", 0x6b8e23),
+    ("orange", 0xffa500),
+    ("orangered", 0xff4500),
+    ("orchid", 0xda70d6),
+    ("palegoldenrod", 0xeee8aa),
+    ("palegreen", 0x98fb98),
+    ("paleturquoise", 0xafeeee),
+    ("palevioletred", 0xdb7093),
+    ("papayawhip", 0xffefd5),
+    ("peachpuff", 0xffdab9),
+    ("peru", 0xcd853f),
+    ("pink", 0xffc0cb),
+    ("plum", 0xdda0dd),
+    ("powderblue", 0xb0e0e6),
+    ("purple", 0x800080),
+    ("rebeccapurple", 0x663399),
+    ("red", 0xff0000),
+    ("rosybrown", 0xbc8f8f),
+    ("royalblue", 0x4169e1),
+    ("saddlebrown", 0x8b4513),
+    ("salmon", 0xfa8072),
+    ("sandybrown", 0xf4a460),
+    ("seagreen", 0x2e8b57),
+    ("seashell", 0xfff5ee),
+    ("sienna", 0xa0522d),
+    ("silver", 0xc0c0c0),
+    ("skyblue", 0x87ceeb),
+    ("slateblue", 0x6a5acd),
+    ("slategray", 0x708090),
+    ("slategrey", 0x708090),
+    ("snow", 0xfffafa),
+    ("springgreen", 0x00ff7f),
+    ("steelblue", 0x4682b4),
+    ("tan", 0xd2b48c),
+    ("teal", 0x008080),
+    ("thistle", 0xd8bfd8),
+    ("tomato", 0xff6347),
+    ("turquoise", 0x40e0d0),
+    ("violet", 0xee82ee),
+    ("wheat", 0xf5deb3),
+    ("white", 0xffffff),
+    ("whitesmoke", 0xf5f5f5),
+    ("yellow", 0xffff00),
+    ("yellowgreen", 0x9acd32),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_hex_and_named_colours() {
+        assert_eq!(Color::parse("#fff"), Ok(Color::WHITE));
+        assert_eq!(Color::parse("#0072B2"), Ok(Color::rgb(0, 0x72, 0xb2)));
+        assert_eq!(
+            Color::parse("#11223344"),
+            Ok(Color::rgba(0x11, 0x22, 0x33, 0x44))
+        );
+        assert_eq!(
+            Color::parse("RebeccaPurple"),
+            Ok(Color::rgb(0x66, 0x33, 0x99))
+        );
+        assert_eq!(Color::parse("transparent"), Ok(Color::TRANSPARENT));
+        assert!(Color::parse("#12").is_err());
+        assert!(Color::parse("#ggg").is_err());
+        assert!(Color::parse("blurple").is_err());
+    }
+
+    #[test]
+    fn the_colour_table_is_sorted_for_binary_search() {
+        assert!(CSS_COLORS.windows(2).all(|w| w[0].0 < w[1].0));
+    }
+
+    #[test]
+    fn absurd_sizes_are_refused() {
+        let s = Style {
+            width: 40_000,
+            ..Style::default()
+        };
+        assert!(s.validate().is_err());
+        let s = Style {
+            width: 20_000,
+            height: 20_000,
+            ..Style::default()
+        };
+        assert!(
+            s.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("more than the limit")
+        );
+        assert!(Style::default().validate().is_ok());
+    }
+}
