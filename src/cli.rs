@@ -283,11 +283,11 @@ pub struct RenderArgs {
     pub height: u32,
 
     /// Resolution written into the PNG (pHYs), dots per inch.
-    #[arg(long, default_value_t = 96.0)]
+    #[arg(long, default_value_t = 96.0, allow_negative_numbers = true)]
     pub dpi: f64,
 
     /// Empty space around the plot area, pixels.
-    #[arg(long, default_value_t = 40.0)]
+    #[arg(long, default_value_t = 40.0, allow_negative_numbers = true)]
     pub margin: f64,
 
     /// Background colour (#rgb, #rrggbb, #rrggbbaa, a CSS name) or `transparent`.
@@ -299,11 +299,11 @@ pub struct RenderArgs {
     pub stroke_color: Option<Color>,
 
     /// Curve width, pixels.
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = 3.0, allow_negative_numbers = true)]
     pub stroke_width: f64,
 
     /// Flattening tolerance, device pixels.
-    #[arg(long, default_value_t = splinefig::DEFAULT_TOLERANCE)]
+    #[arg(long, default_value_t = splinefig::DEFAULT_TOLERANCE, allow_negative_numbers = true)]
     pub tolerance: f64,
 
     /// Draw N equal parameter steps per segment instead (the article's fixed mode).
@@ -315,7 +315,7 @@ pub struct RenderArgs {
     pub marker: MarkerArg,
 
     /// Marker full width, pixels.
-    #[arg(long, default_value_t = 12.0)]
+    #[arg(long, default_value_t = 12.0, allow_negative_numbers = true)]
     pub marker_size: f64,
 
     /// Marker fill colour (default: the curve colour).

@@ -401,6 +401,7 @@ pub fn flatten(
         return Ok((out, stats));
     }
     let sqrt8tol = (8.0 * tolerance).sqrt();
+    refuse_absurd_counts(spline, transform, tolerance)?;
     let mut cumulative = [0.0f64; MAX_DENSITY_STEPS + 1];
     let mut params: Vec<f64> = Vec::new();
     let mut devs: Vec<f64> = Vec::new();
@@ -437,8 +438,13 @@ pub fn flatten(
 
         let mut max_dev = 0.0f64;
         let mut ok = false;
+        let estimate = ((integral / sqrt8tol) * PLACEMENT_MARGIN).ceil().max(1.0);
+        // Refuse before generating what the cap would reject anyway.
+        if out.len() as f64 + estimate.min(wang as f64) > MAX_VERTICES as f64 {
+            return Err(too_many(tolerance));
+        }
         if wang > 1 {
-            let mut target = ((integral / sqrt8tol) * PLACEMENT_MARGIN).ceil().max(1.0) as usize;
+            let mut target = estimate as usize;
             // Place evenly in the density integral; if chords fail the exact check, place
             // again with that many more (spreading them beats splitting locally), and
             // after a few tries split what still fails.
@@ -465,6 +471,9 @@ pub fn flatten(
                 break;
             }
         }
+        if !ok && out.len() + wang > MAX_VERTICES {
+            return Err(too_many(tolerance));
+        }
         if !ok {
             // Uniform subdivision by Wang's bound (guaranteed).
             for j in 1..=wang {
@@ -486,6 +495,36 @@ pub fn flatten(
     stats.vertices = out.len();
     stats.segments = out.len() - 1;
     Ok((out, stats))
+}
+
+/// Refuses, before any vertex is made, a tolerance whose vertex count would exceed
+/// [`MAX_VERTICES`]: when Wang's counts (cheap, an upper bound) sum past the cap, a coarse
+/// estimate of the optimal count (4 x 3-point Gauss-Legendre per segment) decides.
+fn refuse_absurd_counts(spline: &CubicSpline, transform: &Affine, tolerance: f64) -> Result<()> {
+    let cubics = || {
+        spline
+            .segments()
+            .map(|seg| Cubic::from_segment(&seg, transform))
+    };
+    let wang: f64 = cubics().map(|c| c.wang_count(tolerance)).sum();
+    if wang <= MAX_VERTICES as f64 {
+        return Ok(());
+    }
+    let estimate: f64 = cubics()
+        .map(|c| {
+            let integral: f64 = (0..4)
+                .flat_map(|j| GL3.iter().map(move |&(x, w)| (j, x, w)))
+                .map(|(j, x, w)| w * c.density((j as f64 + 0.5 * (x + 1.0)) / 4.0))
+                .sum::<f64>()
+                / 8.0;
+            (integral / (8.0 * tolerance).sqrt()).ceil()
+        })
+        .sum();
+    if estimate > MAX_VERTICES as f64 || !estimate.is_finite() {
+        Err(too_many(tolerance))
+    } else {
+        Ok(())
+    }
 }
 
 /// Emits the chords between consecutive `params` (whose deviations are `devs`), splitting

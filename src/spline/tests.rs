@@ -356,3 +356,24 @@ fn chord_length_fits_match_scipy() {
         }
     }
 }
+
+#[test]
+fn bounding_box_is_exact_including_overshoot() {
+    let s = seed_spline();
+    let bbox = s.bbox();
+    let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
+    for j in 0..=50_000 {
+        let p = s.eval(5.0 * j as f64 / 50_000.0);
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    for k in 0..2 {
+        assert!(bbox[k][0] <= lo[k] && bbox[k][1] >= hi[k]);
+        assert_close(bbox[k][0], lo[k], 1e-6);
+        assert_close(bbox[k][1], hi[k], 1e-6);
+    }
+    // The curve dips below its lowest control point (y = 1353.67) between t = 3 and 4.
+    assert!(bbox[1][0] < 1353.67 - 1.0);
+}

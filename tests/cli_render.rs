@@ -1,0 +1,168 @@
+//! The `render` command, run as a user would.
+
+mod common;
+use common::*;
+
+fn decode(bytes: &[u8]) -> image::RgbaImage {
+    image::load_from_memory(bytes).expect("a PNG").to_rgba8()
+}
+
+#[test]
+fn renders_the_seed_example_to_a_png_with_the_requested_size_and_dpi() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("seed.png");
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "-o",
+        out.to_str().unwrap(),
+        "--dpi",
+        "300",
+    ]);
+    ok(&o);
+    let bytes = std::fs::read(&out).unwrap();
+    let img = decode(&bytes);
+    assert_eq!(img.dimensions(), (1600, 1200));
+    let reader = png::Decoder::new(std::io::Cursor::new(&bytes))
+        .read_info()
+        .unwrap();
+    let dims = reader.info().pixel_dims.unwrap();
+    assert_eq!(dims.xppu, 11811); // 300 dpi in pixels per metre
+    assert!(
+        reader
+            .info()
+            .uncompressed_latin1_text
+            .iter()
+            .any(|t| t.keyword == "Software")
+    );
+    // Nothing else is left in the folder (no temporary files).
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn the_same_input_gives_byte_identical_pngs_and_stdout_matches() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.png"), dir.path().join("b.png"));
+    for p in [&a, &b] {
+        ok(&run(&[
+            "render",
+            "tests/data/blocks.txt",
+            "-o",
+            p.to_str().unwrap(),
+            "--polygon",
+        ]));
+    }
+    let bytes = std::fs::read(&a).unwrap();
+    assert_eq!(bytes, std::fs::read(&b).unwrap());
+    let o = run(&["render", "tests/data/blocks.txt", "-o", "-", "--polygon"]);
+    assert!(o.status.success());
+    assert_eq!(o.stdout, bytes);
+}
+
+#[test]
+fn real_gnuplot_files_render() {
+    let dir = tempfile::tempdir().unwrap();
+    for (input, extra) in [
+        ("tests/data/world.dat", vec![]),
+        ("tests/data/hull.dat", vec!["--view", "iso"]),
+        (
+            "tests/data/hull.dat",
+            vec!["--azimuth", "30", "--elevation", "-20"],
+        ),
+    ] {
+        let out = dir.path().join("x.png");
+        let mut args = vec!["render", input, "-o", out.to_str().unwrap()];
+        args.extend(extra);
+        ok(&run(&args));
+        assert_eq!(
+            decode(&std::fs::read(&out).unwrap()).dimensions(),
+            (1600, 1200)
+        );
+    }
+}
+
+#[test]
+fn transparent_backgrounds_are_kept() {
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "-o",
+        "-",
+        "--background",
+        "transparent",
+        "--width",
+        "200",
+        "--height",
+        "150",
+    ]);
+    let img = decode(&o.stdout);
+    assert_eq!(img.get_pixel(0, 0).0, [0, 0, 0, 0]);
+}
+
+#[test]
+fn a_failed_render_leaves_no_file_and_keeps_an_existing_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "x,y\n1,2\n3,oops\n").unwrap();
+    let out = dir.path().join("out.png");
+    let o = run(&["render", bad.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!out.exists());
+    std::fs::write(&out, b"previous").unwrap();
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "-o",
+        out.to_str().unwrap(),
+        "--tolerance",
+        "1e-12",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&out).unwrap(), b"previous");
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "-o",
+        dir.path().join("no/such/dir/x.png").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+}
+
+#[test]
+fn render_help_is_stable() {
+    insta::assert_snapshot!("render_help", ok(&run(&["render", "--help"])));
+}
+
+#[test]
+fn bad_render_options_are_usage_errors_naming_the_flag() {
+    let cases: &[(&str, &[&str])] = &[
+        ("bad_colour", &["--stroke-color", "blurple"]),
+        ("bad_hex_colour", &["--background", "#12345"]),
+        ("bad_marker", &["--marker", "star"]),
+        ("too_wide", &["--width", "40000"]),
+        (
+            "too_many_pixels",
+            &["--width", "20000", "--height", "20000"],
+        ),
+        ("zero_height", &["--height", "0"]),
+        ("negative_stroke", &["--stroke-width", "-1"]),
+        ("huge_margin", &["--margin", "700"]),
+        ("bad_xlim", &["--xlim", "5,1"]),
+        ("xlim_one_number", &["--xlim", "5"]),
+        ("bad_tolerance", &["--tolerance", "0"]),
+        ("view_and_azimuth", &["--view", "xy", "--azimuth", "10"]),
+    ];
+    let mut report = String::new();
+    for (case, extra) in cases {
+        let mut args = vec!["render", "examples/seed.csv", "-o", "-"];
+        args.extend_from_slice(extra);
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(2), "{case}: {}", stderr(&o));
+        assert!(o.stdout.is_empty(), "{case}: no partial output");
+        let err = stderr(&o);
+        let first = err.lines().next().unwrap_or_default();
+        report.push_str(&format!("{case}: {first}\n"));
+    }
+    insta::assert_snapshot!("render_option_errors", report);
+}

@@ -1,0 +1,228 @@
+//! Golden images of the renderer: `golden/render/<case>.png` for the test `render::<case>`.
+//! Small figures (400x300) of the shipped example and of tests/data.
+
+mod common;
+
+use std::path::Path;
+
+use common::golden::assert_golden;
+use common::root;
+use splinefig::{
+    Color, EndCondition, FitOptions, MarkerShape, Parameterization, ReadOptions, Style, View,
+    encode_png, fit_file, render_file,
+};
+
+fn small() -> Style {
+    Style {
+        width: 400,
+        height: 300,
+        margin: 20.0,
+        ..Style::default()
+    }
+}
+
+fn render_case(case: &str, input: &str, fit: FitOptions, style: Style) {
+    let file = fit_file(&root().join(input), &ReadOptions::default(), fit).unwrap();
+    let image = render_file(&file, &style).unwrap();
+    let png = encode_png(&image, style.dpi, style.compression).unwrap();
+    assert_golden(&format!("render/{case}"), &png);
+}
+
+fn natural() -> FitOptions {
+    FitOptions::default()
+}
+
+mod render {
+    use super::*;
+
+    #[test]
+    fn seed_default() {
+        render_case("seed_default", "examples/seed.csv", natural(), small());
+    }
+
+    fn marker(case: &str, shape: MarkerShape) {
+        let style = Style {
+            marker: shape,
+            marker_size: 16.0,
+            marker_color: Some(Color::rgb(213, 94, 0)),
+            ..small()
+        };
+        render_case(case, "examples/seed.csv", natural(), style);
+    }
+
+    #[test]
+    fn marker_circle() {
+        marker("marker_circle", MarkerShape::Circle);
+    }
+    #[test]
+    fn marker_square() {
+        marker("marker_square", MarkerShape::Square);
+    }
+    #[test]
+    fn marker_diamond() {
+        marker("marker_diamond", MarkerShape::Diamond);
+    }
+    #[test]
+    fn marker_triangle() {
+        marker("marker_triangle", MarkerShape::Triangle);
+    }
+    #[test]
+    fn marker_cross() {
+        marker("marker_cross", MarkerShape::Cross);
+    }
+    #[test]
+    fn marker_plus() {
+        marker("marker_plus", MarkerShape::Plus);
+    }
+
+    #[test]
+    fn mark_start() {
+        let style = Style {
+            mark_start: Some(MarkerShape::Square),
+            marker_size: 14.0,
+            ..small()
+        };
+        render_case("mark_start", "examples/seed.csv", natural(), style);
+    }
+
+    #[test]
+    fn control_polygon() {
+        render_case(
+            "control_polygon",
+            "examples/seed.csv",
+            natural(),
+            Style {
+                polygon: true,
+                ..small()
+            },
+        );
+    }
+
+    #[test]
+    fn closed_curve() {
+        let fit = FitOptions {
+            end_condition: EndCondition::Periodic,
+            ..natural()
+        };
+        render_case(
+            "closed_curve",
+            "tests/data/pentagon.csv",
+            fit,
+            Style {
+                polygon: true,
+                ..small()
+            },
+        );
+    }
+
+    fn param(case: &str, p: Parameterization) {
+        let fit = FitOptions {
+            parameterization: p,
+            ..natural()
+        };
+        render_case(
+            case,
+            "tests/data/uneven.csv",
+            fit,
+            Style {
+                polygon: true,
+                ..small()
+            },
+        );
+    }
+
+    #[test]
+    fn uneven_uniform() {
+        param("uneven_uniform", Parameterization::Uniform);
+    }
+    #[test]
+    fn uneven_chord() {
+        param("uneven_chord", Parameterization::ChordLength);
+    }
+    #[test]
+    fn uneven_centripetal() {
+        param("uneven_centripetal", Parameterization::Centripetal);
+    }
+
+    #[test]
+    fn helix_iso() {
+        let style = Style {
+            view: Some(View::Iso),
+            marker_size: 8.0,
+            ..small()
+        };
+        render_case("helix_iso", "tests/data/helix.txt", natural(), style);
+    }
+
+    #[test]
+    fn several_curves() {
+        render_case(
+            "several_curves",
+            "tests/data/blocks.txt",
+            natural(),
+            small(),
+        );
+    }
+
+    #[test]
+    fn thick_stroke() {
+        render_case(
+            "thick_stroke",
+            "examples/seed.csv",
+            natural(),
+            Style {
+                stroke_width: 14.0,
+                ..small()
+            },
+        );
+    }
+
+    #[test]
+    fn transparent_background() {
+        render_case(
+            "transparent_background",
+            "examples/seed.csv",
+            natural(),
+            Style {
+                background: Color::TRANSPARENT,
+                ..small()
+            },
+        );
+    }
+
+    #[test]
+    fn survey_coordinates() {
+        render_case(
+            "survey_coordinates",
+            "tests/data/survey.csv",
+            natural(),
+            small(),
+        );
+    }
+
+    #[test]
+    fn fixed_window_clips() {
+        let style = Style {
+            xlim: Some([2500.0, 4500.0]),
+            ylim: Some([1200.0, 2400.0]),
+            ..small()
+        };
+        render_case("fixed_window_clips", "examples/seed.csv", natural(), style);
+    }
+}
+
+#[test]
+fn every_golden_has_a_test() {
+    let dir = root().join("golden/render");
+    let src = std::fs::read_to_string(root().join("tests/golden_render.rs")).unwrap();
+    for entry in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if let Some(case) = name.strip_suffix(".png") {
+            assert!(
+                src.contains(&format!("\"{case}\"")),
+                "golden {} has no test",
+                Path::new(&name).display()
+            );
+        }
+    }
+}
