@@ -105,7 +105,7 @@ pub const PALETTE: [Color; 8] = [
 ];
 
 /// The shape drawn at each control point.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum MarkerShape {
     /// A filled disc.
     Circle,

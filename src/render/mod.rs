@@ -4,6 +4,7 @@
 //! identity transform; drawing never panics (paths tiny-skia refuses are skipped).
 
 mod marker;
+mod sprite;
 
 use tiny_skia::{
     FillRule, LineCap, LineJoin, Mask, Paint, PathBuilder, Pixmap, Rect, Stroke, StrokeDash,
@@ -14,7 +15,9 @@ use crate::error::{Error, Result};
 use crate::figure::Figure;
 use crate::raster::Image;
 use crate::style::{Color, MarkerShape, Style};
-use marker::{MarkerPaint, marker_path};
+
+/// Vertices per stroked chunk of a long opaque curve.
+const STROKE_CHUNK: usize = 512;
 
 /// Colour of the control polygon.
 const POLYGON_COLOR: Color = Color::rgba(96, 96, 96, 200);
@@ -79,33 +82,42 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
     };
     for c in &figure.curves {
         let paint = paint(c.color);
+        // tiny-skia sorts all edges of a path, so a path of millions of vertices costs
+        // O(E log E) and much memory: opaque curves are stroked in overlapping chunks,
+        // which covers the same pixels (only anti-aliased edge pixels at a seam can
+        // differ by a level). Translucent curves are stroked whole, so no seam shows.
+        let chunk = if c.color.a == 255 {
+            STROKE_CHUNK
+        } else {
+            usize::MAX
+        };
         for (k, path) in c.paths.iter().enumerate() {
-            let Some(first) = path.first() else { continue };
-            let mut pb = PathBuilder::new();
-            pb.move_to(first[0] as f32, first[1] as f32);
-            for p in &path[1..] {
-                pb.line_to(p[0] as f32, p[1] as f32);
-            }
-            if c.closed && k == 0 {
-                pb.close();
-            }
-            if let Some(path) = pb.finish() {
-                pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), mask);
+            let whole_loop = c.closed && k == 0 && path.len() <= chunk;
+            let mut start = 0;
+            while start + 1 < path.len() || (start == 0 && path.len() == 1) {
+                let end = start.saturating_add(chunk).min(path.len() - 1);
+                let mut pb = PathBuilder::new();
+                pb.move_to(path[start][0] as f32, path[start][1] as f32);
+                for p in &path[start + 1..=end] {
+                    pb.line_to(p[0] as f32, p[1] as f32);
+                }
+                if whole_loop {
+                    pb.close();
+                }
+                if let Some(path) = pb.finish() {
+                    pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), mask);
+                }
+                if end <= start {
+                    break;
+                }
+                start = end;
             }
         }
     }
 
-    let outline = style.marker_outline.map(|o| {
-        (
-            paint(o),
-            Stroke {
-                width: 1.0,
-                ..Stroke::default()
-            },
-        )
-    });
+    let mut sprites = sprite::SpriteCache::default();
     for c in &figure.curves {
-        let fill = paint(style.marker_color.unwrap_or(c.color));
+        let fill = style.marker_color.unwrap_or(c.color);
         for (i, p) in c.points.iter().enumerate() {
             let mut shape = if i == 0 {
                 style.mark_start.unwrap_or(style.marker)
@@ -118,24 +130,16 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
                 shape = MarkerShape::Circle;
                 size = (2.0 * style.stroke_width).max(3.0);
             }
-            let (x, y) = (p[0] as f32, p[1] as f32);
-            match marker_path(shape, x, y, size as f32) {
-                Some(MarkerPaint::Fill(path)) => {
-                    pixmap.fill_path(&path, &fill, FillRule::Winding, Transform::identity(), mask);
-                    if let Some((paint, stroke)) = &outline {
-                        pixmap.stroke_path(&path, paint, stroke, Transform::identity(), mask);
-                    }
-                }
-                Some(MarkerPaint::Stroke(path, width)) => {
-                    let s = Stroke {
-                        width,
-                        line_cap: LineCap::Round,
-                        ..Stroke::default()
-                    };
-                    pixmap.stroke_path(&path, &fill, &s, Transform::identity(), mask);
-                }
-                None => {}
+            if shape == MarkerShape::None {
+                continue;
             }
+            let key = sprite::MarkerKey {
+                shape,
+                size: size.to_bits(),
+                fill,
+                outline: style.marker_outline,
+            };
+            sprites.draw(&mut pixmap, key, p[0], p[1], mask);
         }
     }
 
