@@ -130,12 +130,6 @@ impl Polyline {
         self.t.push(t);
         self.segment.push(segment as u32);
     }
-
-    fn truncate(&mut self, len: usize) {
-        self.points.truncate(len);
-        self.t.truncate(len);
-        self.segment.truncate(len);
-    }
 }
 
 /// What [`flatten`] achieved, for `sample --stats`.
@@ -370,8 +364,9 @@ fn place(cumulative: &[f64], target: usize, params: &mut Vec<f64>) {
 ///    and `n = ceil(integral / sqrt(8 tol))` vertices are placed at equal steps of it.
 /// 3. Every chord is then checked exactly (see the deviation bound in the source: the
 ///    coordinates of the cubic in the chord's frame are cubics whose extremes come from a
-///    quadratic's roots). If `f` chords fail, the vertices are placed again with `n + f`
-///    (twice at most); chords that still fail are split in half until they pass.
+///    quadratic's roots). Failing chords are split in half until they pass; if `f`
+///    failed, the placement is also tried with `n + f` vertices (twice at most) and the
+///    attempt with the fewest chords is kept.
 /// 4. If that gives more chords than `n_w`, the segment is divided uniformly into `n_w`
 ///    chords instead, which Wang's bound guarantees.
 ///
@@ -405,6 +400,8 @@ pub fn flatten(
     let mut cumulative = [0.0f64; MAX_DENSITY_STEPS + 1];
     let mut params: Vec<f64> = Vec::new();
     let mut devs: Vec<f64> = Vec::new();
+    let mut trial: Vec<(f64, f64)> = Vec::new();
+    let mut best: Option<Vec<(f64, f64)>> = None;
     for (i, seg) in spline.segments().enumerate() {
         let cubic = Cubic::from_segment(&seg, transform);
         let h = seg.h();
@@ -417,7 +414,6 @@ pub fn flatten(
         }
         let wang = wang as usize;
         stats.wang_count += wang;
-        let start = out.len();
 
         // Density integral and the optimal estimate.
         let steps = wang.clamp(DENSITY_STEPS_MIN, MAX_DENSITY_STEPS);
@@ -448,7 +444,11 @@ pub fn flatten(
             // Place evenly in the density integral; if chords fail the exact check, place
             // again with that many more (spreading them beats splitting locally), and
             // after a few tries split what still fails.
-            for attempt in 0..=PLACEMENT_RETRIES {
+            // Place evenly in the density integral. If chords fail the exact check, the
+            // failures are split in half until they pass, and the placement is also tried
+            // again with that many more vertices (spreading them often beats splitting);
+            // the attempt with the fewest chords wins.
+            for _ in 0..=PLACEMENT_RETRIES {
                 if target >= wang {
                     break;
                 }
@@ -456,19 +456,24 @@ pub fn flatten(
                 devs.clear();
                 devs.extend(params.windows(2).map(|w| cubic.chord_deviation(w[0], w[1])));
                 let failures = devs.iter().filter(|&&d| d > tolerance).count();
-                if failures > 0 && attempt < PLACEMENT_RETRIES {
-                    target += failures;
-                    continue;
+                let limit = best
+                    .as_ref()
+                    .map_or(wang, |b: &Vec<(f64, f64)>| b.len() - 1);
+                trial.clear();
+                if refine(&cubic, &params, &devs, tolerance, limit, &mut trial) {
+                    best = Some(std::mem::take(&mut trial));
                 }
-                ok = refine(&cubic, &params, &devs, tolerance, wang, &mut |s, dev| {
+                if failures == 0 {
+                    break;
+                }
+                target += failures;
+            }
+            if let Some(chords) = best.take() {
+                for &(s, dev) in &chords {
                     max_dev = max_dev.max(dev);
                     out.push(cubic.eval(s), seg.t0 + s * h, i);
-                });
-                if !ok {
-                    out.truncate(start);
-                    max_dev = 0.0;
                 }
-                break;
+                ok = true;
             }
         }
         if !ok && out.len() + wang > MAX_VERTICES {
@@ -527,29 +532,26 @@ fn refuse_absurd_counts(spline: &CubicSpline, transform: &Affine, tolerance: f64
     }
 }
 
-/// Emits the chords between consecutive `params` (whose deviations are `devs`), splitting
-/// failures in half until they pass; emits the end of every accepted chord in order.
-/// Returns false (having emitted a partial list) as soon as more than `limit` chords would
-/// be needed.
+/// Collects into `out` the chord ends `(s, deviation)` between consecutive `params`
+/// (whose deviations are `devs`), splitting failures in half until they pass. Returns
+/// false as soon as more than `limit` chords would be needed.
 fn refine(
     cubic: &Cubic,
     params: &[f64],
     devs: &[f64],
     tol: f64,
     limit: usize,
-    emit: &mut impl FnMut(f64, f64),
+    out: &mut Vec<(f64, f64)>,
 ) -> bool {
-    let mut count = 0usize;
     let mut stack: Vec<(f64, f64, f64)> = Vec::new();
     for (w, &dev) in params.windows(2).zip(devs) {
         stack.push((w[0], w[1], dev));
         while let Some((s0, s1, dev)) = stack.pop() {
             if dev <= tol || s1 - s0 <= f64::EPSILON * 4.0 {
-                count += 1;
-                if count > limit {
+                if out.len() >= limit {
                     return false;
                 }
-                emit(s1, dev);
+                out.push((s1, dev));
             } else {
                 let mid = 0.5 * (s0 + s1);
                 stack.push((mid, s1, cubic.chord_deviation(mid, s1)));

@@ -39,16 +39,20 @@ pub fn encode_png(image: &Image, dpi: f64, compression: Compression) -> Result<V
         .map_err(encode_error)?;
         let mut writer = enc.write_header().map_err(encode_error)?;
         if opaque {
-            let rgb: Vec<u8> = image
-                .data
-                .chunks_exact(4)
-                .flat_map(|p| [p[0], p[1], p[2]])
-                .collect();
-            writer.write_image_data(&rgb).map_err(encode_error)?;
+            // Rows streamed through one row buffer: no RGB copy of the whole image.
+            let mut stream = writer.stream_writer().map_err(encode_error)?;
+            let mut row = vec![0u8; 3 * image.width as usize];
+            for src in image.data.chunks_exact(4 * image.width as usize) {
+                for (d, s) in row.chunks_exact_mut(3).zip(src.chunks_exact(4)) {
+                    d.copy_from_slice(&s[..3]);
+                }
+                stream.write_all(&row).map_err(|e| encode_error(e.into()))?;
+            }
+            stream.finish().map_err(encode_error)?;
         } else {
             writer.write_image_data(&image.data).map_err(encode_error)?;
+            writer.finish().map_err(encode_error)?;
         }
-        writer.finish().map_err(encode_error)?;
     }
     Ok(out)
 }
@@ -60,8 +64,9 @@ fn encode_error(e: png::EncodingError) -> Error {
     }
 }
 
-/// Writes `bytes` to `path` atomically: into a temporary file in the same folder, flushed
-/// and synced, then renamed over `path`. On any failure the temporary file is removed and
+/// Writes `bytes` to `path` atomically: into a temporary file in the same folder, then
+/// renamed over `path`, so readers see the old file or the whole new one, never a part.
+/// (No fsync: a batch of thousands of figures would wait on the disk for each.) On any failure the temporary file is removed and
 /// an existing `path` is untouched. `-` writes to standard output.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let err = |source: std::io::Error| Error::Output {
@@ -86,7 +91,6 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         .tempfile_in(dir)
         .map_err(err)?;
     tmp.write_all(bytes).map_err(err)?;
-    tmp.as_file().sync_all().map_err(err)?;
     tmp.persist(path).map_err(|e| err(e.error))?;
     Ok(())
 }

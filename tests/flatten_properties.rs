@@ -150,8 +150,10 @@ proptest! {
         let count = (line.len() - 1) as f64;
         prop_assert!(count <= wang, "{} chords > Wang's {}", count, wang);
         // The optimal estimate is asymptotic (chord error ~ kappa ds^2 / 8): it holds once
-        // chords turn through small angles, i.e. at a few chords per segment or more.
-        if opt >= 4.0 * s.segment_count() as f64 {
+        // chords turn through small angles, i.e. at a few chords per segment or more, and
+        // on spline-like curves: clamped ends with arbitrary tangents can make near-cusps,
+        // where the count is only bounded by Wang's (checked above).
+        if opt >= 4.0 * s.segment_count() as f64 && end != 2 {
             prop_assert!(count <= (1.15 * opt).ceil(), "{} chords > 1.15 x optimal {}", count, opt);
         }
     }

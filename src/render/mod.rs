@@ -143,19 +143,30 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
         }
     }
 
-    let data = pixmap
-        .pixels()
-        .iter()
-        .flat_map(|p| {
-            let c = p.demultiply();
-            [c.red(), c.green(), c.blue(), c.alpha()]
-        })
-        .collect();
+    let data = demultiply(pixmap.take());
     Ok(Image {
         width: figure.width,
         height: figure.height,
         data,
     })
+}
+
+/// Premultiplied to straight alpha in place; opaque and empty pixels, the most common,
+/// take no division.
+fn demultiply(mut data: Vec<u8>) -> Vec<u8> {
+    for px in data.chunks_exact_mut(4) {
+        let a = u32::from(px[3]);
+        match a {
+            255 => {}
+            0 => px[..3].fill(0),
+            _ => {
+                for c in &mut px[..3] {
+                    *c = ((u32::from(*c) * 255 + a / 2) / a).min(255) as u8;
+                }
+            }
+        }
+    }
+    data
 }
 
 fn paint(c: Color) -> Paint<'static> {

@@ -1,0 +1,79 @@
+"""Whole-process timing (start to PNG on disk, 1600x1200) of splinefig render and of
+what a user would otherwise run: a matplotlib + scipy script and gnuplot 5.4 (pngcairo).
+Peers that are not installed are skipped. Prints a Markdown table.
+
+Usage: python3 benches/peers/whole_process.py [--runs N] [--big]   (from the repository root,
+after `cargo build --release`; --big adds the 1 000 000-point case)"""
+import argparse
+import os
+import random
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def walk(path, n, seed=1):
+    rnd = random.Random(seed)
+    x = y = 0.0
+    with open(path, "w") as f:
+        f.write("x,y\n")
+        for _ in range(n):
+            x += rnd.uniform(-0.5, 0.5)
+            y += rnd.uniform(-0.5, 0.5)
+            f.write(f"{x:.6f},{y:.6f}\n")
+
+
+def timed(cmd, runs):
+    times = []
+    for _ in range(runs):
+        t = time.perf_counter()
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--big", action="store_true")
+    args = ap.parse_args()
+    tmp = tempfile.mkdtemp()
+    inputs = [("article example (6 points)", os.path.join(ROOT, "examples", "seed.csv"))]
+    walk(os.path.join(tmp, "walk10k.csv"), 10_000)
+    inputs.append(("10 000 points", os.path.join(tmp, "walk10k.csv")))
+    if args.big:
+        walk(os.path.join(tmp, "walk1m.csv"), 1_000_000)
+        inputs.append(("1 000 000 points", os.path.join(tmp, "walk1m.csv")))
+    exe = os.path.join(ROOT, "target", "release", "splinefig")
+    out = os.path.join(tmp, "out.png")
+    tools = [("splinefig", lambda i: [exe, "render", i, "-o", out])]
+    try:
+        import matplotlib  # noqa: F401
+        import scipy  # noqa: F401
+
+        tools.append(("matplotlib + scipy", lambda i: [sys.executable, os.path.join(HERE, "matplotlib_spline.py"), i, out]))
+    except ImportError:
+        print("(matplotlib/scipy not installed: skipped)", file=sys.stderr)
+    if shutil.which("gnuplot"):
+        tools.append(("gnuplot 5.4 pngcairo", lambda i: ["gnuplot", "-e", f"infile='{i}'; outfile='{out}'", os.path.join(HERE, "gnuplot_spline.gp")]))
+    else:
+        print("(gnuplot not installed: skipped)", file=sys.stderr)
+    print("| input | tool | median time | vs splinefig |")
+    print("|---|---|---|---|")
+    for name, path in inputs:
+        base = None
+        for tool, cmd in tools:
+            runs = 1 if ("1 000 000" in name and tool != "splinefig") else args.runs
+            t = timed(cmd(path), runs)
+            base = base or t
+            print(f"| {name} | {tool} | {t * 1000:.1f} ms | {t / base:.1f}x |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
