@@ -7,6 +7,7 @@ after `cargo build --release`; --big adds the 1 000 000-point case)"""
 import argparse
 import os
 import random
+import shlex
 import shutil
 import statistics
 import subprocess
@@ -30,6 +31,18 @@ def walk(path, n, seed=1):
 
 
 def timed(cmd, runs):
+    """Median wall time; through hyperfine (no shell, warm-up runs) when it is installed."""
+    if shutil.which("hyperfine") and runs > 1:
+        import json
+
+        with tempfile.NamedTemporaryFile(suffix=".json") as f:
+            subprocess.run(
+                ["hyperfine", "-N", "-w", "2", "-r", str(runs), "--export-json", f.name, "--", shlex.join(cmd)],
+                check=True,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
+            return json.load(open(f.name))["results"][0]["median"]
     times = []
     for _ in range(runs):
         t = time.perf_counter()
