@@ -27,6 +27,68 @@ pub enum Command {
     Sample(SampleArgs),
     /// Fit splines and draw them, with markers at the points, into a PNG figure.
     Render(RenderArgs),
+    /// Show the article's worked calculation for a point file, step by step.
+    Explain(ExplainArgs),
+}
+
+/// `splinefig explain`.
+#[derive(Debug, Args)]
+pub struct ExplainArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+
+    /// Samples per segment in the last table (the article uses 4).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub per_segment: u32,
+
+    /// Which coordinate to explain.
+    #[arg(long, value_enum, default_value_t = CoordArg::All)]
+    pub coord: CoordArg,
+
+    /// Plain text, or Markdown with LaTeX formulas for reports.
+    #[arg(long, value_enum, default_value_t = ExplainFormatArg::Text)]
+    pub format: ExplainFormatArg,
+}
+
+/// `explain --coord`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum CoordArg {
+    /// x only.
+    X,
+    /// y only.
+    Y,
+    /// z only (3D files).
+    Z,
+    /// Every coordinate.
+    All,
+}
+
+/// `explain --format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ExplainFormatArg {
+    /// Aligned text tables.
+    Text,
+    /// Markdown tables with LaTeX formulas.
+    Markdown,
+}
+
+impl ExplainArgs {
+    /// The explain options.
+    pub fn options(&self) -> splinefig::ExplainOptions {
+        splinefig::ExplainOptions {
+            per_segment: self.per_segment as usize,
+            coord: match self.coord {
+                CoordArg::X => Some(0),
+                CoordArg::Y => Some(1),
+                CoordArg::Z => Some(2),
+                CoordArg::All => None,
+            },
+            format: match self.format {
+                ExplainFormatArg::Text => splinefig::ExplainFormat::Text,
+                ExplainFormatArg::Markdown => splinefig::ExplainFormat::Markdown,
+            },
+        }
+    }
 }
 
 /// Options shared by every command that fits: the input and the fit.

@@ -21,6 +21,7 @@
 //! ```
 
 mod error;
+mod explain;
 mod figure;
 mod flatten;
 mod png_out;
@@ -36,6 +37,7 @@ mod test_util;
 mod view;
 
 pub use error::{Error, Result};
+pub use explain::{ExplainFormat, ExplainOptions, explain};
 pub use figure::{Figure, FigureCurve, build_figure, file_viewport};
 pub use flatten::{
     Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES, Polyline, Sample,

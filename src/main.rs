@@ -57,6 +57,17 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             write_stdout(|out| splinefig::write_fit(out, &file, format))
         }
         Command::Render(args) => render(&args),
+        Command::Explain(args) => {
+            let file = fit(&args.input)?;
+            let options = args.options();
+            if options.coord == Some(2) && file.curves.iter().any(|c| c.spline.dim() < 3) {
+                return Err(
+                    UsageError("--coord z needs a 3D point file (x y z columns)".into()).into(),
+                );
+            }
+            let text = splinefig::explain(&file.curves, &file.source_name, &options);
+            write_stdout(|out| out.write_all(text.as_bytes()))
+        }
         Command::Sample(args) => {
             let file = fit(&args.input)?;
             let mut stats = splinefig::FlattenStats::default();

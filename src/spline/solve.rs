@@ -142,8 +142,27 @@ pub struct Cyclic {
 impl Cyclic {
     /// The rows of `A'`: the cyclic rows without corners, with `diag[0] - gamma` and
     /// `diag[n-1] - alpha beta / gamma`.
-    fn inner_row(&self, row: impl Fn(usize) -> [f64; 3], n: usize, i: usize) -> [f64; 3] {
+    /// Row `i` of the tridiagonal part `A'` (n rows), from the cyclic rows `row`.
+    pub fn inner_row(&self, row: impl Fn(usize) -> [f64; 3], n: usize, i: usize) -> [f64; 3] {
         modified_row(&row, n, i, self.alpha, self.beta, self.gamma)
+    }
+
+    /// The shared solution `z` of `A' z = u`.
+    pub fn z(&self) -> &[f64] {
+        &self.z
+    }
+
+    /// `gamma = -diag[0]`, the rank-one update's scale.
+    pub fn gamma(&self) -> f64 {
+        self.gamma
+    }
+
+    /// The Sherman-Morrison correction factor for a right side whose `A' y = r` solution is
+    /// `y` (`stride` interleaved, component `k`): `(y_0 + beta y_{n-1} / gamma) /
+    /// (1 + z_0 + beta z_{n-1} / gamma)`; the solution is `y - factor z`.
+    pub fn correction(&self, y: &[f64], stride: usize, k: usize) -> f64 {
+        let n = self.z.len();
+        (y[k] + self.beta * y[(n - 1) * stride + k] / self.gamma) / self.denom
     }
 
     /// Factors the cyclic matrix with rows `row(i)`; `None` if n < 3 or it is singular.
@@ -179,7 +198,7 @@ impl Cyclic {
         let n = self.z.len();
         self.inner.solve(|i| self.inner_row(&row, n, i), r, stride);
         for k in 0..stride {
-            let fact = (r[k] + self.beta * r[(n - 1) * stride + k] / self.gamma) / self.denom;
+            let fact = self.correction(r, stride, k);
             for (i, z) in self.z.iter().enumerate() {
                 r[i * stride + k] -= fact * z;
             }
