@@ -20,10 +20,12 @@
 //! # Ok::<(), splinefig::Error>(())
 //! ```
 
+mod diff;
 mod error;
 mod explain;
 mod figure;
 mod flatten;
+pub mod golden;
 mod png_out;
 mod points;
 mod poly;
@@ -36,6 +38,10 @@ mod style;
 mod test_util;
 mod view;
 
+pub use diff::{
+    Comparison, DiffBudget, DiffOptions, DiffReport, DiffStyle, METRIC, compare, decode_image,
+    diff_files, parse_rect, read_mask, report_text,
+};
 pub use error::{Error, Result};
 pub use explain::{ExplainFormat, ExplainOptions, explain};
 pub use figure::{Figure, FigureCurve, build_figure, file_viewport};

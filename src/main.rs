@@ -24,6 +24,9 @@ fn main() -> ExitCode {
             if is_broken_pipe(&err) {
                 return ExitCode::SUCCESS;
             }
+            if err.downcast_ref::<Different>().is_some() {
+                return ExitCode::from(EXIT_DIFFERENT);
+            }
             eprintln!("error: {err:#}");
             let input = err.chain().any(
                 |e| matches!(e.downcast_ref::<splinefig::Error>(), Some(e) if e.is_input_error()),
@@ -57,6 +60,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             write_stdout(|out| splinefig::write_fit(out, &file, format))
         }
         Command::Render(args) => render(&args),
+        Command::Diff(args) => diff(&args),
+        Command::Golden(args) => golden(&args),
         Command::Explain(args) => {
             let file = fit(&args.input)?;
             let options = args.options();
@@ -106,6 +111,111 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             write_stdout(|out| {
                 splinefig::write_samples(out, &samples, dim, args.derivatives, format)
             })
+        }
+    }
+}
+
+/// Exit code of `diff` when the images differ.
+const EXIT_DIFFERENT: u8 = 1;
+
+/// `diff`: the exit code says the result; errors still map to 2.
+fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
+    if !(0.0..=1.0).contains(&args.threshold) {
+        return Err(UsageError(format!(
+            "--threshold must be between 0 and 1, got {}",
+            args.threshold
+        ))
+        .into());
+    }
+    if let Some(r) = args.max_diff_ratio
+        && !(0.0..=1.0).contains(&r)
+    {
+        return Err(
+            UsageError(format!("--max-diff-ratio must be between 0 and 1, got {r}")).into(),
+        );
+    }
+    let mut options = args.options();
+    if let Some(mask) = &args.ignore_mask {
+        options.ignore_mask = Some(splinefig::read_mask(mask)?);
+    }
+    let budget = splinefig::DiffBudget {
+        max_diff_pixels: args.max_diff_pixels,
+        max_diff_ratio: args.max_diff_ratio,
+    };
+    let report = splinefig::diff_files(
+        &args.expected,
+        &args.actual,
+        &options,
+        budget,
+        args.output.as_deref(),
+    )?;
+    if !args.quiet {
+        match args.format {
+            cli::DiffFormatArg::Json => {
+                let json = serde_json::to_string_pretty(&report)?;
+                write_stdout(|out| writeln!(out, "{json}"))?;
+            }
+            cli::DiffFormatArg::Text => {
+                let text = splinefig::report_text(&report);
+                write_stdout(|out| writeln!(out, "{text}"))?;
+            }
+        }
+    }
+    if report.result == "fail" {
+        return Err(Different.into());
+    }
+    Ok(())
+}
+
+/// `diff` found a difference: exit 1 without an error message.
+#[derive(Debug, thiserror::Error)]
+#[error("images differ")]
+struct Different;
+
+/// `golden review|accept|reject`.
+fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
+    use cli::GoldenAction;
+    let pending = splinefig::golden::pending(&args.dir)?;
+    let select = |names: &[String], all: bool| -> anyhow::Result<Vec<String>> {
+        if all {
+            return Ok(pending.clone());
+        }
+        if names.is_empty() {
+            return Err(UsageError("name the goldens to act on, or pass --all".into()).into());
+        }
+        for n in names {
+            if !pending.contains(n) {
+                return Err(
+                    UsageError(format!("no pending golden {n} in {}", args.dir.display())).into(),
+                );
+            }
+        }
+        Ok(names.to_vec())
+    };
+    match &args.action {
+        GoldenAction::Review => {
+            let mut lines = Vec::new();
+            for name in &pending {
+                lines.push(splinefig::golden::review_line(&args.dir, name)?);
+            }
+            if lines.is_empty() {
+                lines.push(format!("no pending goldens in {}", args.dir.display()));
+            }
+            write_stdout(|out| lines.iter().try_for_each(|l| writeln!(out, "{l}")))
+        }
+        GoldenAction::Accept { names, all } => {
+            for name in select(names, *all)? {
+                splinefig::golden::accept(&args.dir, &name)?;
+                eprintln!("accepted {name}");
+            }
+            Ok(())
+        }
+        GoldenAction::Reject { names, all } => {
+            for name in select(names, *all)? {
+                splinefig::golden::reject(&args.dir, &name)?;
+                eprintln!("rejected {name}");
+            }
+            Ok(())
         }
     }
 }

@@ -1,15 +1,16 @@
 //! Golden images of the renderer: `golden/render/<case>.png` for the test `render::<case>`.
-//! Small figures (400x300) of the shipped example and of tests/data.
+//! Small figures (400x300) of the shipped example and of tests/data, through the library's
+//! golden helper (`UPDATE_GOLDEN=1` or `=new` to update; see `splinefig::golden`).
 
 mod common;
 
 use std::path::Path;
 
-use common::golden::assert_golden;
 use common::root;
+use splinefig::golden::{GoldenTolerance, assert_matches};
 use splinefig::{
     Color, EndCondition, FitOptions, MarkerShape, Parameterization, ReadOptions, Style, View,
-    encode_png, fit_file, render_file,
+    fit_file, render_file,
 };
 
 fn small() -> Style {
@@ -24,8 +25,7 @@ fn small() -> Style {
 fn render_case(case: &str, input: &str, fit: FitOptions, style: Style) {
     let file = fit_file(&root().join(input), &ReadOptions::default(), fit).unwrap();
     let image = render_file(&file, &style).unwrap();
-    let png = encode_png(&image, style.dpi, style.compression).unwrap();
-    assert_golden(&format!("render/{case}"), &png);
+    assert_matches(&format!("render/{case}"), &image, GoldenTolerance::Exact);
 }
 
 fn natural() -> FitOptions {

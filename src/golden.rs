@@ -1,0 +1,294 @@
+//! Golden-image assertions for tests: ours, and those of users' visual regression suites.
+//!
+//! `assert_matches("render/seed", &image, GoldenTolerance::Exact)` compares `image` with
+//! `<golden dir>/render/seed.png` as decoded pixels, never bytes. On a mismatch it writes
+//! `expected.png`, `actual.png`, `diff.png` and `report.json` into
+//! `<target dir>/golden-failures/render/seed/` and panics with the numbers and that path.
+//!
+//! Updating: `UPDATE_GOLDEN=1` writes the new golden in place, `UPDATE_GOLDEN=new` writes
+//! `<name>.png.new` beside it for review (`splinefig golden review|accept|reject`); either
+//! way the run still fails, so that nobody ships an unreviewed golden by accident. When the
+//! `CI` variable is set goldens are never written and a missing golden fails.
+//!
+//! The golden folder is `$SPLINEFIG_GOLDEN_DIR`, else `$CARGO_MANIFEST_DIR/golden`, else
+//! `./golden`; the failure folder lives under `$CARGO_TARGET_DIR`, else
+//! `$CARGO_MANIFEST_DIR/target`, else `./target`.
+
+use std::path::{Path, PathBuf};
+
+use crate::diff::{DiffOptions, compare, decode_image};
+use crate::error::{Error, Result};
+use crate::png_out::{encode_png, write_atomic};
+use crate::raster::Image;
+use crate::style::Compression;
+
+/// When an image matches its golden.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum GoldenTolerance {
+    /// Every pixel equal to within 1 in every channel (two fully transparent pixels are
+    /// equal): the default for splinefig's own goldens.
+    Exact,
+    /// The perceptual metric of [`crate::compare`] with a threshold and a pixel budget.
+    Perceptual {
+        /// YIQ threshold, 0 to 1.
+        threshold: f64,
+        /// Differing pixels allowed.
+        max_diff_pixels: u64,
+    },
+}
+
+fn manifest_dir() -> Option<PathBuf> {
+    std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from)
+}
+
+/// The golden folder (see the module docs).
+pub fn golden_dir() -> PathBuf {
+    std::env::var_os("SPLINEFIG_GOLDEN_DIR")
+        .map(PathBuf::from)
+        .or_else(|| manifest_dir().map(|d| d.join("golden")))
+        .unwrap_or_else(|| PathBuf::from("golden"))
+}
+
+/// Where failure reports go (see the module docs).
+pub fn failure_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .or_else(|| manifest_dir().map(|d| d.join("target")))
+        .unwrap_or_else(|| PathBuf::from("target"))
+        .join("golden-failures")
+}
+
+/// Number of pixels that differ by more than 1 in some channel (both fully transparent
+/// counts as equal). Images must have the same size.
+pub fn exact_differences(a: &Image, b: &Image) -> u64 {
+    a.data
+        .chunks_exact(4)
+        .zip(b.data.chunks_exact(4))
+        .filter(|(p, q)| {
+            !(p[3] == 0 && q[3] == 0) && p.iter().zip(q.iter()).any(|(x, y)| x.abs_diff(*y) > 1)
+        })
+        .count() as u64
+}
+
+/// Compares `image` with the golden `name`; `Err` with a message naming the numbers and
+/// the failure folder when it does not match (see the module docs for updates).
+pub fn check(
+    name: &str,
+    image: &Image,
+    tolerance: GoldenTolerance,
+) -> std::result::Result<(), String> {
+    let path = golden_dir().join(format!("{name}.png"));
+    let mode = if std::env::var_os("CI").is_some() {
+        None
+    } else {
+        match std::env::var("UPDATE_GOLDEN").as_deref() {
+            Ok("1") => Some(false),
+            Ok("new") => Some(true),
+            _ => None,
+        }
+    };
+    let write_new = |why: &str| -> std::result::Result<(), String> {
+        let png = encode_png(image, 96.0, Compression::Best).map_err(|e| e.to_string())?;
+        let target = match mode {
+            Some(true) => PathBuf::from(format!("{}.new", path.display())),
+            _ => path.clone(),
+        };
+        if let Some(dir) = target.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+        }
+        write_atomic(&target, &png).map_err(|e| e.to_string())?;
+        Err(format!(
+            "golden {name}: {why}; wrote {} (look at it, then rerun)",
+            target.display()
+        ))
+    };
+    let expected = match std::fs::read(&path) {
+        Ok(bytes) => decode_image(&bytes, &path).map_err(|e| e.to_string())?,
+        Err(_) if mode.is_some() => return write_new("missing"),
+        Err(e) => {
+            return Err(format!(
+                "golden {} is missing ({e}); run with UPDATE_GOLDEN=1 (or =new) to create it",
+                path.display()
+            ));
+        }
+    };
+    let (diff, aa) = if (expected.width, expected.height) != (image.width, image.height) {
+        (u64::from(image.width) * u64::from(image.height), 0)
+    } else {
+        match tolerance {
+            GoldenTolerance::Exact => (exact_differences(&expected, image), 0),
+            GoldenTolerance::Perceptual { threshold, .. } => {
+                let c = compare(
+                    &expected,
+                    image,
+                    &DiffOptions {
+                        threshold,
+                        ..DiffOptions::default()
+                    },
+                );
+                (c.diff_pixels, c.aa_pixels)
+            }
+        }
+    };
+    let allowed = match tolerance {
+        GoldenTolerance::Exact => 0,
+        GoldenTolerance::Perceptual {
+            max_diff_pixels, ..
+        } => max_diff_pixels,
+    };
+    if diff <= allowed {
+        return Ok(());
+    }
+    if mode.is_some() {
+        return write_new(&format!("{diff} pixels changed"));
+    }
+    let folder = failure_dir().join(name);
+    let report = write_failure(&folder, &expected, image, diff, aa, tolerance).map_err(|e| {
+        format!("golden {name}: {diff} pixels differ; writing the report failed: {e}")
+    })?;
+    Err(format!(
+        "golden {name}: {diff} pixels differ from {} ({} x {} image, {aa} anti-aliased, {tolerance:?}); expected, actual, diff and {} are in {}",
+        path.display(),
+        image.width,
+        image.height,
+        report
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_default(),
+        folder.display()
+    ))
+}
+
+/// [`check`], panicking on a mismatch: for `#[test]`s.
+#[track_caller]
+pub fn assert_matches(name: &str, image: &Image, tolerance: GoldenTolerance) {
+    if let Err(message) = check(name, image, tolerance) {
+        panic!("{message}");
+    }
+}
+
+fn write_failure(
+    folder: &Path,
+    expected: &Image,
+    actual: &Image,
+    diff: u64,
+    aa: u64,
+    tolerance: GoldenTolerance,
+) -> Result<PathBuf> {
+    std::fs::create_dir_all(folder).map_err(|source| Error::Output {
+        path: folder.to_path_buf(),
+        source,
+    })?;
+    let save = |file: &str, img: &Image| -> Result<()> {
+        write_atomic(
+            &folder.join(file),
+            &encode_png(img, 96.0, Compression::Fast)?,
+        )
+    };
+    save("expected.png", expected)?;
+    save("actual.png", actual)?;
+    let overlay = compare(
+        expected,
+        actual,
+        &DiffOptions {
+            want_image: true,
+            allow_size_mismatch: true,
+            ..DiffOptions::default()
+        },
+    );
+    if let Some(img) = &overlay.image {
+        save("diff.png", img)?;
+    }
+    let report = serde_json::json!({
+        "diff_pixels": diff,
+        "aa_pixels": aa,
+        "tolerance": format!("{tolerance:?}"),
+        "expected_size": [expected.width, expected.height],
+        "actual_size": [actual.width, actual.height],
+        "bbox": overlay.bbox,
+        "max_channel_delta": overlay.max_channel_delta,
+        "rms": overlay.rms,
+    });
+    let path = folder.join("report.json");
+    write_atomic(&path, format!("{report:#}\n").as_bytes())?;
+    Ok(path)
+}
+
+/// Names (paths under `dir` without `.png`) of the pending `.png.new` goldens, sorted.
+pub fn pending(dir: &Path) -> Result<Vec<String>> {
+    fn walk(root: &Path, dir: &Path, out: &mut Vec<String>) -> std::io::Result<()> {
+        for entry in std::fs::read_dir(dir)? {
+            let path = entry?.path();
+            if path.is_dir() {
+                walk(root, &path, out)?;
+            } else if let Some(rel) = path.strip_prefix(root).ok().and_then(|p| p.to_str())
+                && let Some(name) = rel.strip_suffix(".png.new")
+            {
+                out.push(name.replace('\\', "/"));
+            }
+        }
+        Ok(())
+    }
+    let mut out = Vec::new();
+    if dir.is_dir() {
+        walk(dir, dir, &mut out).map_err(|source| Error::Io {
+            path: dir.to_path_buf(),
+            source,
+        })?;
+    }
+    out.sort();
+    Ok(out)
+}
+
+/// One line about a pending golden: new, or how many pixels changed.
+pub fn review_line(dir: &Path, name: &str) -> Result<String> {
+    let new_path = dir.join(format!("{name}.png.new"));
+    let old_path = dir.join(format!("{name}.png"));
+    let read = |p: &Path| -> Result<Image> {
+        let bytes = std::fs::read(p).map_err(|source| Error::Io {
+            path: p.to_path_buf(),
+            source,
+        })?;
+        decode_image(&bytes, p)
+    };
+    let new = read(&new_path)?;
+    if !old_path.exists() {
+        return Ok(format!("{name}: new golden, {}x{}", new.width, new.height));
+    }
+    let old = read(&old_path)?;
+    if (old.width, old.height) != (new.width, new.height) {
+        return Ok(format!(
+            "{name}: size {}x{} -> {}x{}",
+            old.width, old.height, new.width, new.height
+        ));
+    }
+    let c = compare(&old, &new, &DiffOptions::default());
+    Ok(format!(
+        "{name}: {} pixels differ by more than 1, {} perceptually ({} anti-aliased), bbox {}",
+        exact_differences(&old, &new),
+        c.diff_pixels,
+        c.aa_pixels,
+        c.bbox.map_or_else(
+            || "none".into(),
+            |b| format!("{}:{}-{}:{}", b[0], b[1], b[2], b[3])
+        )
+    ))
+}
+
+/// Replaces the golden `name` by its pending `.png.new`.
+pub fn accept(dir: &Path, name: &str) -> Result<()> {
+    let new_path = dir.join(format!("{name}.png.new"));
+    std::fs::rename(&new_path, dir.join(format!("{name}.png"))).map_err(|source| Error::Output {
+        path: new_path,
+        source,
+    })
+}
+
+/// Deletes the pending `.png.new` of `name`.
+pub fn reject(dir: &Path, name: &str) -> Result<()> {
+    let new_path = dir.join(format!("{name}.png.new"));
+    std::fs::remove_file(&new_path).map_err(|source| Error::Output {
+        path: new_path,
+        source,
+    })
+}
