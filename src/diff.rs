@@ -266,15 +266,35 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
             Some([x1, y1, x2, y2]) => [x1.min(x), y1.min(y), x2.max(x), y2.max(y)],
         });
     };
+    let any_ignore = !opts.ignore.is_empty() || opts.ignore_mask.is_some();
+    // Unchanged pixels are mostly one colour (the background): remember the last fade.
+    let mut last_faded: Option<(u32, [u8; 4])> = None;
     for y in 0..h {
+        let row_e = &expected.data[4 * (y * expected.width) as usize..][..4 * w as usize];
+        let row_a = &actual.data[4 * (y * actual.width) as usize..][..4 * w as usize];
         for x in 0..w {
-            let (ie, ia) = (
-                (y * expected.width + x) as usize,
-                (y * actual.width + x) as usize,
-            );
-            let (pe, pa) = (px(expected, ie), px(actual, ia));
+            let j = 4 * x as usize;
+            let pe: [u8; 4] = [row_e[j], row_e[j + 1], row_e[j + 2], row_e[j + 3]];
+            let pa: [u8; 4] = [row_a[j], row_a[j + 1], row_a[j + 2], row_a[j + 3]];
             let oi = 4 * (y as usize * uw as usize + x as usize);
-            let same = px_u32(expected, ie) == px_u32(actual, ia);
+            let same = pe == pa;
+            compared += 1;
+            let ignore_here = any_ignore && ignored_at(x, y);
+            if same && !ignore_here {
+                if let Some(o) = out.as_mut() {
+                    let key = u32::from_ne_bytes(pe);
+                    let f = match last_faded {
+                        Some((k, f)) if k == key && pe[3] == 255 => f,
+                        _ => {
+                            let f = faded(pe, x, y);
+                            last_faded = Some((key, f));
+                            f
+                        }
+                    };
+                    o[oi..oi + 4].copy_from_slice(&f);
+                }
+                continue;
+            }
             if !same {
                 let m = pe
                     .iter()
@@ -289,15 +309,14 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
                     .map(|(a, b)| (f64::from(*a) - f64::from(*b)).powi(2))
                     .sum::<f64>();
             }
-            compared += 1;
-            if ignored_at(x, y) {
+            if ignore_here {
                 ignored += 1;
                 if let Some(o) = out.as_mut() {
                     o[oi..oi + 4].copy_from_slice(&faded(pe, x, y));
                 }
                 continue;
             }
-            let delta = if same { 0.0 } else { color_delta(pe, pa, x, y) };
+            let delta = color_delta(pe, pa, x, y);
             let colour = if delta.abs() > max_delta {
                 if !opts.include_aa
                     && (is_antialiased(expected, x, y, actual)

@@ -30,14 +30,14 @@ def walk(path, n, seed=1):
             f.write(f"{x:.6f},{y:.6f}\n")
 
 
-def timed(cmd, runs):
+def timed(cmd, runs, ok_codes=(0,)):
     """Median wall time; through hyperfine (no shell, warm-up runs) when it is installed."""
     if shutil.which("hyperfine") and runs > 1:
         import json
 
         with tempfile.NamedTemporaryFile(suffix=".json") as f:
             subprocess.run(
-                ["hyperfine", "-N", "-w", "2", "-r", str(runs), "--export-json", f.name, "--", shlex.join(cmd)],
+                ["hyperfine", "-N", "-w", "2", "-r", str(runs), "-i", "--export-json", f.name, "--", shlex.join(cmd)],
                 check=True,
                 stdout=subprocess.DEVNULL,
                 stderr=subprocess.DEVNULL,
@@ -46,7 +46,9 @@ def timed(cmd, runs):
     times = []
     for _ in range(runs):
         t = time.perf_counter()
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        if r.returncode not in ok_codes:
+            raise SystemExit(f"{cmd[0]} failed with exit code {r.returncode}")
         times.append(time.perf_counter() - t)
     return statistics.median(times)
 
