@@ -27,6 +27,8 @@ pub enum Command {
     Sample(SampleArgs),
     /// Fit splines and draw them, with markers at the points, into a PNG figure.
     Render(RenderArgs),
+    /// Render many point files to PNGs in parallel (exit 1 if any failed).
+    Batch(BatchArgs),
     /// Show the article's worked calculation for a point file, step by step.
     Explain(ExplainArgs),
     /// Compare two images perceptually (exit 0 same, 1 different, 2 error).
@@ -223,12 +225,31 @@ impl ExplainArgs {
     }
 }
 
-/// Options shared by every command that fits: the input and the fit.
+/// Options shared by every command that fits one file: the input and the fit.
 #[derive(Debug, Args)]
 pub struct InputArgs {
     /// Point file (CSV, TSV or whitespace columns; blank lines separate curves); `-` reads stdin.
     pub file: PathBuf,
 
+    #[command(flatten)]
+    pub fit: FitOpts,
+}
+
+impl InputArgs {
+    /// How to read the file.
+    pub fn read_options(&self) -> ReadOptions {
+        self.fit.read_options()
+    }
+
+    /// The fit options, or a usage error naming the flags that do not fit together.
+    pub fn fit_options(&self) -> Result<FitOptions, String> {
+        self.fit.fit_options()
+    }
+}
+
+/// How to read columns and fit: shared by every command that fits.
+#[derive(Debug, Args)]
+pub struct FitOpts {
     /// Columns for x,y[,z]: header names or 1-based numbers (default: columns named x, y, z,
     /// else the first two or three).
     #[arg(long, value_delimiter = ',', num_args = 1, value_name = "A,B[,C]")]
@@ -395,8 +416,8 @@ pub enum SampleFormatArg {
     Json,
 }
 
-impl InputArgs {
-    /// How to read the file.
+impl FitOpts {
+    /// How to read the files.
     pub fn read_options(&self) -> ReadOptions {
         ReadOptions {
             columns: self.columns.clone(),
@@ -468,6 +489,72 @@ pub struct RenderArgs {
     #[arg(short = 'o', long = "output", value_name = "OUT.png")]
     pub output: PathBuf,
 
+    #[command(flatten)]
+    pub style: StyleArgs,
+}
+
+/// `splinefig batch`.
+#[derive(Debug, Args)]
+pub struct BatchArgs {
+    /// Point files, folders (their .csv .tsv .txt .dat files) or glob patterns.
+    #[arg(required = true, value_name = "INPUT")]
+    pub inputs: Vec<PathBuf>,
+
+    /// Where the PNGs go, mirroring the inputs' paths below the folder given.
+    #[arg(long, value_name = "DIR")]
+    pub out_dir: PathBuf,
+
+    /// Worker threads (default: all cores).
+    #[arg(short = 'j', long = "jobs", value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub jobs: Option<u32>,
+
+    /// Also take point files from subfolders of folder inputs.
+    #[arg(long)]
+    pub recursive: bool,
+
+    /// Skip inputs whose output is newer than the input (like make).
+    #[arg(long)]
+    pub skip_up_to_date: bool,
+
+    /// Render only shard K of N (a stable hash of each input's relative path).
+    #[arg(long, value_name = "K/N", value_parser = parse_shard)]
+    pub shard: Option<(u32, u32)>,
+
+    /// Write a JSON manifest: input, output, status, error, SHA-256 and time per file.
+    #[arg(long, value_name = "FILE.json")]
+    pub manifest: Option<PathBuf>,
+
+    /// One data window for every figure (computed from all inputs first).
+    #[arg(long)]
+    pub shared_axes: bool,
+
+    /// No progress and no summary; only errors and the exit code.
+    #[arg(short, long)]
+    pub quiet: bool,
+
+    #[command(flatten)]
+    pub fit: FitOpts,
+
+    #[command(flatten)]
+    pub style: StyleArgs,
+}
+
+fn parse_shard(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("\"{s}\" is not a shard: expected K/N with 1 <= K <= N");
+    let (k, n) = s.split_once('/').ok_or_else(bad)?;
+    let (k, n): (u32, u32) = (
+        k.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if k == 0 || n == 0 || k > n {
+        return Err(bad());
+    }
+    Ok((k, n))
+}
+
+/// Every visual option of a figure (shared by `render` and `batch`).
+#[derive(Debug, Args)]
+pub struct StyleArgs {
     /// Image width, pixels.
     #[arg(long, default_value_t = 1600)]
     pub width: u32,
@@ -647,7 +734,7 @@ impl MarkerArg {
     }
 }
 
-impl RenderArgs {
+impl StyleArgs {
     /// The style, or a usage error naming the flag.
     pub fn style(&self) -> Result<Style, String> {
         let lim = |v: &Option<Vec<f64>>, flag: &str| -> Result<Option<[f64; 2]>, String> {

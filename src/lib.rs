@@ -20,6 +20,7 @@
 //! # Ok::<(), splinefig::Error>(())
 //! ```
 
+pub mod batch;
 mod diff;
 mod error;
 mod explain;

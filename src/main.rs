@@ -24,7 +24,7 @@ fn main() -> ExitCode {
             if is_broken_pipe(&err) {
                 return ExitCode::SUCCESS;
             }
-            if err.downcast_ref::<Different>().is_some() {
+            if err.downcast_ref::<ExitOne>().is_some() {
                 return ExitCode::from(EXIT_DIFFERENT);
             }
             eprintln!("error: {err:#}");
@@ -60,6 +60,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             write_stdout(|out| splinefig::write_fit(out, &file, format))
         }
         Command::Render(args) => render(&args),
+        Command::Batch(args) => batch(&args),
         Command::Diff(args) => diff(&args),
         Command::Golden(args) => golden(&args),
         Command::Explain(args) => {
@@ -115,6 +116,91 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
+/// `batch`: plan, render in parallel with progress, summarise, write the manifest.
+fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
+    use splinefig::batch::{self, Status};
+    use std::io::IsTerminal;
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+    let style = args.style.style().map_err(UsageError)?;
+    style.validate()?;
+    let fit = args.fit.fit_options().map_err(UsageError)?;
+    let mut jobs = batch::plan(&args.inputs, args.recursive, &args.out_dir)?;
+    if let Some((k, n)) = args.shard {
+        jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
+    }
+    let options = batch::BatchOptions {
+        jobs: args.jobs.map(|n| n as usize),
+        skip_up_to_date: args.skip_up_to_date,
+        shared_axes: args.shared_axes,
+        read: args.fit.read_options(),
+        fit,
+        style,
+    };
+    let cancel = Arc::new(AtomicBool::new(false));
+    {
+        let cancel = Arc::clone(&cancel);
+        // Ctrl-C: finish the files being written (atomically), start no more.
+        let _ = ctrlc::set_handler(move || cancel.store(true, Ordering::Relaxed));
+    }
+    let total = jobs.len();
+    let done = AtomicUsize::new(0);
+    let bar = (!args.quiet && std::io::stderr().is_terminal()).then(|| {
+        let bar = indicatif::ProgressBar::new(total as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} files, {per_sec}, ETA {eta} {msg}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        bar
+    });
+    let step = (total / 10).max(1);
+    let progress = |_: &batch::Entry| {
+        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+        match &bar {
+            Some(bar) => bar.inc(1),
+            // Plain lines for logs: every tenth of the batch.
+            None if !args.quiet && (n % step == 0 || n == total) => {
+                eprintln!("batch: {n}/{total} files");
+            }
+            None => {}
+        }
+    };
+    let entries = batch::run(&jobs, &options, &progress, &cancel)?;
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    let count = |s: Status| entries.iter().filter(|e| e.status == s).count();
+    let (rendered, up_to_date, failed) = (
+        count(Status::Rendered),
+        count(Status::UpToDate),
+        count(Status::Failed),
+    );
+    if let Some(path) = &args.manifest {
+        splinefig::write_atomic(path, batch::manifest_json(&entries).as_bytes())?;
+    }
+    if !args.quiet {
+        eprintln!("{rendered} rendered, {up_to_date} up to date, {failed} failed");
+    }
+    for e in entries.iter().filter(|e| e.status == Status::Failed) {
+        let why = e.error.as_deref().unwrap_or("unknown error");
+        if why.starts_with(&e.input) {
+            eprintln!("failed: {why}");
+        } else {
+            eprintln!("failed: {}: {why}", e.input);
+        }
+    }
+    if cancel.load(Ordering::Relaxed) {
+        eprintln!("interrupted: finished files were kept");
+    }
+    if failed > 0 {
+        return Err(ExitOne.into());
+    }
+    Ok(())
+}
+
 /// Exit code of `diff` when the images differ.
 const EXIT_DIFFERENT: u8 = 1;
 
@@ -162,15 +248,15 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
         }
     }
     if report.result == "fail" {
-        return Err(Different.into());
+        return Err(ExitOne.into());
     }
     Ok(())
 }
 
-/// `diff` found a difference: exit 1 without an error message.
+/// Exit 1 without an error message: `diff` found a difference, or a `batch` file failed.
 #[derive(Debug, thiserror::Error)]
-#[error("images differ")]
-struct Different;
+#[error("exit 1")]
+struct ExitOne;
 
 /// `golden review|accept|reject`.
 fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
@@ -222,7 +308,7 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
 
 /// `render`: fit, draw, encode, write atomically.
 fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
-    let style = args.style().map_err(UsageError)?;
+    let style = args.style.style().map_err(UsageError)?;
     style.validate()?;
     let file = fit(&args.input)?;
     let image = splinefig::render_file(&file, &style)

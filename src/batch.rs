@@ -1,0 +1,377 @@
+//! Batch rendering: many point files to PNGs in parallel, one failure never costing the rest.
+//!
+//! [`plan`] turns files, folders and glob patterns into jobs whose outputs mirror the
+//! inputs' paths below the folder given (`data/a/x.csv` -> `OUT/a/x.png`) and refuses two
+//! inputs that would write the same output. [`run`] renders the jobs on a thread pool; each
+//! job reads, fits, renders and writes its PNG atomically, and only its [`Entry`] (a few
+//! strings) is kept, so memory does not grow with the number of files.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Instant, SystemTime};
+
+use rayon::prelude::*;
+use serde::Serialize;
+use sha2::{Digest, Sha256};
+
+use crate::error::{Error, Result};
+use crate::points::{ReadOptions, read_points};
+use crate::spline::FitOptions;
+use crate::style::{Style, View};
+use crate::view::Projection;
+use crate::{fit_point_file, png_out, render_file};
+
+/// Extensions of point files taken from folders.
+pub const POINT_EXTENSIONS: [&str; 4] = ["csv", "tsv", "txt", "dat"];
+
+/// One file to render.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Job {
+    /// The point file.
+    pub input: PathBuf,
+    /// Its path relative to the folder (or glob base) it was found under, `/`-separated.
+    pub relative: String,
+    /// The PNG to write.
+    pub output: PathBuf,
+}
+
+/// What happened to a job.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Status {
+    /// Rendered and written.
+    Rendered,
+    /// Skipped: the output is newer than the input.
+    UpToDate,
+    /// Not rendered; see the error.
+    Failed,
+}
+
+/// The record of one job (an entry of the manifest).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Entry {
+    /// The point file.
+    pub input: String,
+    /// The PNG.
+    pub output: String,
+    /// What happened.
+    pub status: Status,
+    /// Why it failed.
+    pub error: Option<String>,
+    /// SHA-256 of the PNG written (or found up to date), hex.
+    pub sha256: Option<String>,
+    /// Time spent on this file, milliseconds.
+    pub ms: f64,
+}
+
+/// How to run a batch.
+#[derive(Clone, Debug)]
+pub struct BatchOptions {
+    /// Worker threads; `None` for all cores.
+    pub jobs: Option<usize>,
+    /// Skip inputs whose output is newer than the input.
+    pub skip_up_to_date: bool,
+    /// One data window for all figures, from a first pass over every input.
+    pub shared_axes: bool,
+    /// How to read the files.
+    pub read: ReadOptions,
+    /// How to fit.
+    pub fit: FitOptions,
+    /// How to draw.
+    pub style: Style,
+}
+
+fn has_glob(s: &str) -> bool {
+    s.contains(['*', '?', '['])
+}
+
+fn is_point_file(p: &Path) -> bool {
+    p.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| POINT_EXTENSIONS.iter().any(|x| x.eq_ignore_ascii_case(e)))
+}
+
+fn relative(path: &Path, base: &Path) -> String {
+    let rel = path.strip_prefix(base).unwrap_or(path);
+    rel.components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect::<Vec<_>>()
+        .join("/")
+}
+
+fn walk(dir: &Path, recursive: bool, out: &mut Vec<PathBuf>) -> Result<()> {
+    let io = |source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    };
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(io)?
+        .map(|e| e.map(|e| e.path()))
+        .collect::<std::io::Result<_>>()
+        .map_err(io)?;
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            if recursive {
+                walk(&p, recursive, out)?;
+            }
+        } else if is_point_file(&p) {
+            out.push(p);
+        }
+    }
+    Ok(())
+}
+
+/// The jobs for `inputs` (files, folders, glob patterns), outputs under `out_dir`.
+///
+/// # Errors
+/// An input that names nothing, a glob that matches nothing, no point files at all, or two
+/// inputs with the same output ([`Error::InvalidOption`], a usage error).
+pub fn plan(inputs: &[PathBuf], recursive: bool, out_dir: &Path) -> Result<Vec<Job>> {
+    let mut found: Vec<(PathBuf, String)> = Vec::new();
+    for input in inputs {
+        let text = input.to_string_lossy();
+        if has_glob(&text) {
+            let base: PathBuf = input
+                .components()
+                .take_while(|c| !has_glob(&c.as_os_str().to_string_lossy()))
+                .collect();
+            let paths = glob::glob(&text)
+                .map_err(|e| Error::InvalidOption(format!("bad glob pattern \"{text}\": {e}")))?;
+            let mut matched = 0;
+            for p in paths.flatten() {
+                if p.is_file() {
+                    found.push((p.clone(), relative(&p, &base)));
+                    matched += 1;
+                }
+            }
+            if matched == 0 {
+                return Err(Error::InvalidOption(format!("\"{text}\" matches no files")));
+            }
+        } else if input.is_dir() {
+            let mut files = Vec::new();
+            walk(input, recursive, &mut files)?;
+            found.extend(files.into_iter().map(|p| {
+                let rel = relative(&p, input);
+                (p, rel)
+            }));
+        } else if input.is_file() {
+            let name = input
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            found.push((input.clone(), name));
+        } else {
+            return Err(Error::InvalidOption(format!(
+                "{}: no such file or folder",
+                input.display()
+            )));
+        }
+    }
+    if found.is_empty() {
+        return Err(Error::InvalidOption(format!(
+            "no point files ({}) found in the inputs",
+            POINT_EXTENSIONS.map(|e| format!(".{e}")).join(" ")
+        )));
+    }
+    let mut seen: HashMap<PathBuf, PathBuf> = HashMap::new();
+    let mut jobs = Vec::with_capacity(found.len());
+    for (input, rel) in found {
+        let output = out_dir.join(Path::new(&rel).with_extension("png"));
+        if let Some(other) = seen.insert(output.clone(), input.clone()) {
+            if other == input {
+                continue; // the same file named twice
+            }
+            return Err(Error::InvalidOption(format!(
+                "{} and {} would both write {}",
+                other.display(),
+                input.display(),
+                output.display()
+            )));
+        }
+        jobs.push(Job {
+            input,
+            relative: rel,
+            output,
+        });
+    }
+    Ok(jobs)
+}
+
+/// The 1-based shard of `relative` among `n`: a stable FNV-1a hash of the relative path,
+/// the same on every machine and run, so shards need no coordination.
+pub fn shard_of(relative: &str, n: u32) -> u32 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in relative.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    (h % u64::from(n.max(1))) as u32 + 1
+}
+
+fn modified(p: &Path) -> Option<SystemTime> {
+    std::fs::metadata(p).and_then(|m| m.modified()).ok()
+}
+
+fn sha256_hex(bytes: &[u8]) -> String {
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
+fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
+    let start = Instant::now();
+    let mut entry = Entry {
+        input: job.input.display().to_string(),
+        output: job.output.display().to_string(),
+        status: Status::Failed,
+        error: None,
+        sha256: None,
+        ms: 0.0,
+    };
+    if opts.skip_up_to_date
+        && let (Some(i), Some(o)) = (modified(&job.input), modified(&job.output))
+        && o > i
+    {
+        entry.status = Status::UpToDate;
+        entry.sha256 = std::fs::read(&job.output).ok().map(|b| sha256_hex(&b));
+        entry.ms = start.elapsed().as_secs_f64() * 1e3;
+        return entry;
+    }
+    let result = (|| -> Result<String> {
+        let file = read_points(&job.input, &opts.read)?;
+        let fitted = fit_point_file(&file, opts.fit)?;
+        let image = render_file(&fitted, style)?;
+        let png = png_out::encode_png(&image, style.dpi, style.compression)?;
+        if let Some(dir) = job.output.parent() {
+            std::fs::create_dir_all(dir).map_err(|source| Error::Output {
+                path: dir.to_path_buf(),
+                source,
+            })?;
+        }
+        png_out::write_atomic(&job.output, &png)?;
+        Ok(sha256_hex(&png))
+    })();
+    match result {
+        Ok(sha) => {
+            entry.status = Status::Rendered;
+            entry.sha256 = Some(sha);
+        }
+        Err(e) => entry.error = Some(e.to_string()),
+    }
+    entry.ms = start.elapsed().as_secs_f64() * 1e3;
+    entry
+}
+
+/// The data window shared by all inputs: the union of every curve's exact extent along
+/// the projection's axes. Files that fail here fail again, with their reason, when rendered.
+fn shared_window(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2])> {
+    let extent = |job: &Job| -> Option<([f64; 2], [f64; 2])> {
+        let file = read_points(&job.input, &opts.read).ok()?;
+        let fitted = fit_point_file(&file, opts.fit).ok()?;
+        let dim = fitted.curves.first()?.spline.dim();
+        let view = opts
+            .style
+            .view
+            .unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
+        let proj = Projection::of(view);
+        let mut x = [f64::INFINITY, f64::NEG_INFINITY];
+        let mut y = x;
+        for c in &fitted.curves {
+            let (a, b) = c.spline.range_along(proj.right);
+            let (p, q) = c.spline.range_along(proj.up);
+            x = [x[0].min(a), x[1].max(b)];
+            y = [y[0].min(p), y[1].max(q)];
+        }
+        Some((x, y))
+    };
+    jobs.par_iter()
+        .filter_map(extent)
+        .reduce_with(|(a, b), (c, d)| {
+            (
+                [a[0].min(c[0]), a[1].max(c[1])],
+                [b[0].min(d[0]), b[1].max(d[1])],
+            )
+        })
+}
+
+/// Renders `jobs` in parallel. `progress` is called once per finished job (from worker
+/// threads); a set `cancel` stops starting new jobs (they are reported as failed,
+/// "interrupted"), while finished outputs stay. Entries come back in job order.
+pub fn run(
+    jobs: &[Job],
+    opts: &BatchOptions,
+    progress: &(dyn Fn(&Entry) + Sync),
+    cancel: &AtomicBool,
+) -> Result<Vec<Entry>> {
+    opts.style.validate()?;
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = opts.jobs {
+        builder = builder.num_threads(n);
+    }
+    let pool = builder.build().map_err(|e| {
+        Error::InvalidOption(format!("cannot start {:?} worker threads: {e}", opts.jobs))
+    })?;
+    pool.install(|| {
+        let mut style = opts.style.clone();
+        if opts.shared_axes
+            && style.xlim.is_none()
+            && style.ylim.is_none()
+            && let Some((x, y)) = shared_window(jobs, opts)
+            && x[0] < x[1]
+            && y[0] < y[1]
+        {
+            style.xlim = Some(x);
+            style.ylim = Some(y);
+        }
+        Ok(jobs
+            .par_iter()
+            .map(|job| {
+                let entry = if cancel.load(Ordering::Relaxed) {
+                    Entry {
+                        input: job.input.display().to_string(),
+                        output: job.output.display().to_string(),
+                        status: Status::Failed,
+                        error: Some("interrupted before rendering".into()),
+                        sha256: None,
+                        ms: 0.0,
+                    }
+                } else {
+                    render_job(job, opts, &style)
+                };
+                progress(&entry);
+                entry
+            })
+            .collect())
+    })
+}
+
+/// The manifest: `{"entries":[{"input","output","status","error","sha256","ms"}, ...]}`.
+pub fn manifest_json(entries: &[Entry]) -> String {
+    #[derive(Serialize)]
+    struct Manifest<'a> {
+        entries: &'a [Entry],
+    }
+    serde_json::to_string_pretty(&Manifest { entries }).unwrap_or_default() + "\n"
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_are_stable_and_cover_everything() {
+        assert_eq!(shard_of("a/x.csv", 3), shard_of("a/x.csv", 3));
+        let names: Vec<String> = (0..300)
+            .map(|i| format!("dir{}/file{i}.csv", i % 7))
+            .collect();
+        let mut counts = [0; 3];
+        for n in &names {
+            counts[shard_of(n, 3) as usize - 1] += 1;
+        }
+        assert!(counts.iter().all(|&c| c > 60), "{counts:?}");
+        assert_eq!(counts.iter().sum::<i32>(), 300);
+    }
+}
