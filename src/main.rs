@@ -162,7 +162,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         match &bar {
             Some(bar) => bar.inc(1),
             // Plain lines for logs: every tenth of the batch.
-            None if !args.quiet && (n % step == 0 || n == total) => {
+            None if !args.quiet && (n.is_multiple_of(step) || n == total) => {
                 eprintln!("batch: {n}/{total} files");
             }
             None => {}
