@@ -25,6 +25,7 @@ impl Image {
 
     /// True when every pixel is fully opaque.
     pub fn is_opaque(&self) -> bool {
-        self.data.chunks_exact(4).all(|p| p[3] == 255)
+        // A fold without early exit vectorises; images are mostly opaque anyway.
+        self.data.chunks_exact(4).fold(255u8, |acc, p| acc & p[3]) == 255
     }
 }

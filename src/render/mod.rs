@@ -25,14 +25,29 @@ const POLYGON_COLOR: Color = Color::rgba(96, 96, 96, 200);
 /// Draws the figure: background, control polygons (dashed), curves (round caps and
 /// joins), then markers on top, in file order.
 pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
-    let mut pixmap = Pixmap::new(figure.width, figure.height).ok_or_else(|| {
-        Error::InvalidOption(format!(
-            "cannot allocate a {}x{} image",
-            figure.width, figure.height
-        ))
-    })?;
+    // The background, premultiplied, written once while allocating (no clear-then-fill).
     let bg = style.background;
-    pixmap.fill(tiny_skia::Color::from_rgba8(bg.r, bg.g, bg.b, bg.a));
+    let premultiplied = tiny_skia::ColorU8::from_rgba(bg.r, bg.g, bg.b, bg.a).premultiply();
+    let pixel = [
+        premultiplied.red(),
+        premultiplied.green(),
+        premultiplied.blue(),
+        premultiplied.alpha(),
+    ];
+    let size = tiny_skia::IntSize::from_wh(figure.width, figure.height);
+    let mut pixmap = size
+        .and_then(|size| {
+            Pixmap::from_vec(
+                pixel.repeat(size.width() as usize * size.height() as usize),
+                size,
+            )
+        })
+        .ok_or_else(|| {
+            Error::InvalidOption(format!(
+                "cannot allocate a {}x{} image",
+                figure.width, figure.height
+            ))
+        })?;
 
     let mask = if figure.clipped {
         let [l, t, r, b] = figure.plot.map(|v| v as f32);
@@ -143,7 +158,13 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
         }
     }
 
-    let data = demultiply(pixmap.take());
+    // Source-over onto an opaque background keeps every pixel opaque, and opaque
+    // premultiplied pixels are already straight: no pass needed.
+    let data = if bg.a == 255 {
+        pixmap.take()
+    } else {
+        demultiply(pixmap.take())
+    };
     Ok(Image {
         width: figure.width,
         height: figure.height,
