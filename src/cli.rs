@@ -654,6 +654,30 @@ pub struct StyleArgs {
     /// PNG compression: fast (default), default or best.
     #[arg(long, value_enum, default_value_t = CompressionArg::Fast)]
     pub compression: CompressionArg,
+
+    /// Draw a frame with ticks and tick labels (xy, xz, yz views).
+    #[arg(long)]
+    pub axes: bool,
+
+    /// Light grid lines at the ticks (implies --axes).
+    #[arg(long)]
+    pub grid: bool,
+
+    /// Title above the plot.
+    #[arg(long)]
+    pub title: Option<String>,
+
+    /// Label of the horizontal axis.
+    #[arg(long)]
+    pub xlabel: Option<String>,
+
+    /// Label of the vertical axis.
+    #[arg(long)]
+    pub ylabel: Option<String>,
+
+    /// Text size in points (1/72 inch, scaled by --dpi).
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
+    pub font_size: f64,
 }
 
 /// A colour or `none`.
@@ -783,6 +807,12 @@ impl StyleArgs {
                 CompressionArg::Default => Compression::Default,
                 CompressionArg::Best => Compression::Best,
             },
+            axes: self.axes,
+            grid: self.grid,
+            title: self.title.clone(),
+            xlabel: self.xlabel.clone(),
+            ylabel: self.ylabel.clone(),
+            font_size: self.font_size,
         })
     }
 }

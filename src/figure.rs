@@ -2,10 +2,12 @@
 //! ready to be drawn. All numerics happen here, none in the renderer.
 
 use crate::FittedFile;
+use crate::axes;
 use crate::error::Result;
 use crate::flatten::{Affine, flatten, flatten_per_segment};
-use crate::style::{Color, PALETTE, Style};
-use crate::view::{Viewport, viewport};
+use crate::style::{Color, PALETTE, Style, View};
+use crate::text;
+use crate::view::{Viewport, viewport, viewport_in};
 
 /// One curve of a figure, in device pixels.
 #[derive(Clone, Debug, PartialEq)]
@@ -22,6 +24,35 @@ pub struct FigureCurve {
     pub lone: bool,
 }
 
+/// Axes, grid and titles in device pixels: what the renderer draws around the plot.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FigureAxes {
+    /// The frame `[left, top, right, bottom]` (the plot area), or `None` without axes.
+    pub frame: Option<[f64; 4]>,
+    /// Ticks along the bottom: pixel column and label.
+    pub x_ticks: Vec<(f64, String)>,
+    /// Ticks along the left: pixel row and label.
+    pub y_ticks: Vec<(f64, String)>,
+    /// A common factor of the x labels ("x 1e7"), shown at the axis end.
+    pub x_exponent: Option<String>,
+    /// A common factor of the y labels.
+    pub y_exponent: Option<String>,
+    /// Grid lines at the ticks.
+    pub grid: bool,
+    /// Text size, pixels per em.
+    pub font_px: f64,
+    /// Tick length, pixels.
+    pub tick_len: f64,
+    /// Width of frame, tick and grid lines, pixels (0.75 pt).
+    pub line_width: f64,
+    /// Title above the plot.
+    pub title: Option<String>,
+    /// Label below the x tick labels.
+    pub xlabel: Option<String>,
+    /// Label left of the y tick labels (rotated).
+    pub ylabel: Option<String>,
+}
+
 /// Everything to draw, in device pixels.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figure {
@@ -35,6 +66,8 @@ pub struct Figure {
     pub clipped: bool,
     /// The curves in file order.
     pub curves: Vec<FigureCurve>,
+    /// Axes and titles, when asked for.
+    pub axes: Option<FigureAxes>,
 }
 
 /// Builds the figure of every curve of `file`: the viewport from their exact extent (or
@@ -44,7 +77,7 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
     style.validate()?;
     let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
     let dim = splines.first().map_or(2, |s| s.dim());
-    let vp = viewport(&splines, dim, style)?;
+    let (vp, axes) = layout(&splines, dim, style)?;
     let pad = style.stroke_width + style.marker_size + 2.0;
     let bounds = if vp.clipped {
         [
@@ -100,7 +133,140 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
         plot: vp.plot,
         clipped: vp.clipped,
         curves,
+        axes,
     })
+}
+
+/// Gaps around text, in ems.
+const TEXT_GAP: f64 = 0.4;
+
+/// The viewport, and the axes when asked for: margins grow to fit the tick labels and
+/// titles, the ticks come from the window the plot area actually shows (two passes, since
+/// the labels' size moves the plot area and equal scales move the window).
+fn layout(
+    splines: &[&crate::spline::CubicSpline],
+    dim: usize,
+    style: &Style,
+) -> Result<(Viewport, Option<FigureAxes>)> {
+    let wants_axes = style.axes || style.grid;
+    let has_text = wants_axes || style.title.is_some();
+    if !has_text {
+        return Ok((viewport(splines, dim, style)?, None));
+    }
+    let (view, _) = crate::view::projection(style, dim);
+    let plane = matches!(view, View::Xy | View::Xz | View::Yz);
+    let draw_axes = wants_axes && plane;
+    let font = style.pt(style.font_size);
+    let line = text::ascent(font) + text::descent(font);
+    let gap = TEXT_GAP * font;
+    let tick_len = 0.5 * font;
+    let width = |s: &str| text::text_width(s, font);
+    let (w, h) = (f64::from(style.width), f64::from(style.height));
+    let m = style.margin;
+
+    // Inside a frame the curve keeps clear of it by half a marker.
+    let pad = if draw_axes {
+        0.5 * style.marker_size.max(style.stroke_width) + 2.0
+    } else {
+        0.0
+    };
+    let mut plot = [m, m, w - m, h - m];
+    let mut result = None;
+    for _ in 0..3 {
+        let inner = [plot[0] + pad, plot[1] + pad, plot[2] - pad, plot[3] - pad];
+        let vp = viewport_in(splines, dim, style, inner)?;
+        let (xw, yw) = vp.window_of(plot);
+        let (x_len, y_len) = (plot[2] - plot[0], plot[3] - plot[1]);
+        // About one tick per five ems across and three and a half down; the overlap check
+        // thins them where labels are wide.
+        let target = |len: f64, ems: f64| ((len / (ems * font)).round() as usize).clamp(3, 10);
+        let xt = draw_axes
+            .then(|| axes::ticks(xw[0], xw[1], target(x_len, 5.0), x_len, 2.0 * gap, &width));
+        // Vertical labels only need their height to fit.
+        let yt =
+            draw_axes.then(|| axes::ticks(yw[0], yw[1], target(y_len, 3.5), y_len, gap, &|_| line));
+        let label_w = yt.as_ref().map_or(0.0, |t| {
+            t.ticks.iter().map(|k| width(&k.label)).fold(0.0, f64::max)
+        });
+        let left =
+            m + if draw_axes {
+                tick_len + gap + label_w
+            } else {
+                0.0
+            } + if draw_axes && style.ylabel.is_some() {
+                line + gap
+            } else {
+                0.0
+            };
+        let bottom =
+            m + if draw_axes {
+                tick_len + gap + line
+            } else {
+                0.0
+            } + if draw_axes && style.xlabel.is_some() {
+                line + gap
+            } else {
+                0.0
+            };
+        let exp_line = yt.as_ref().is_some_and(|t| t.exponent != 0);
+        let top =
+            m + if style.title.is_some() {
+                1.2 * line + gap
+            } else {
+                0.0
+            } + if draw_axes { 0.5 * line } else { 0.0 }
+                + if exp_line { line } else { 0.0 };
+        let last_x = xt
+            .as_ref()
+            .and_then(|t| t.ticks.last())
+            .map_or(0.0, |k| width(&k.label) / 2.0);
+        let x_exp_w = xt
+            .as_ref()
+            .filter(|t| t.exponent != 0)
+            .map_or(0.0, |t| width(&exponent_text(t.exponent)) + gap);
+        let right = m + last_x.max(x_exp_w);
+        let next = [left, top, w - right, h - bottom];
+        let settled = next.iter().zip(&plot).all(|(a, b)| (a - b).abs() < 0.5);
+        let to_px = |t: &Option<axes::AxisTicks>, f: &dyn Fn(f64) -> f64| -> Vec<(f64, String)> {
+            t.as_ref().map_or_else(Vec::new, |t| {
+                t.ticks
+                    .iter()
+                    .map(|k| (f(k.value), k.label.clone()))
+                    .collect()
+            })
+        };
+        let fig_axes = FigureAxes {
+            frame: draw_axes.then_some(plot),
+            x_ticks: to_px(&xt, &|v| vp.x_px(v)),
+            y_ticks: to_px(&yt, &|v| vp.y_px(v)),
+            x_exponent: xt
+                .as_ref()
+                .filter(|t| t.exponent != 0)
+                .map(|t| exponent_text(t.exponent)),
+            y_exponent: yt
+                .as_ref()
+                .filter(|t| t.exponent != 0)
+                .map(|t| exponent_text(t.exponent)),
+            grid: style.grid && draw_axes,
+            font_px: font,
+            tick_len,
+            line_width: style.pt(0.75).max(1.0),
+            title: style.title.clone(),
+            xlabel: style.xlabel.clone().filter(|_| draw_axes),
+            ylabel: style.ylabel.clone().filter(|_| draw_axes),
+        };
+        result = Some((vp, fig_axes));
+        if settled {
+            break;
+        }
+        plot = next;
+    }
+    let (vp, a) = result.expect("the layout loop runs at least once");
+    Ok((vp, Some(a)))
+}
+
+fn exponent_text(e: i32) -> String {
+    format!("\u{d7}1e{e}")
 }
 
 /// The viewport of a file's curves under a style (for tests and tools that map data to

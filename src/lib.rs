@@ -20,6 +20,7 @@
 //! # Ok::<(), splinefig::Error>(())
 //! ```
 
+mod axes;
 pub mod batch;
 mod diff;
 mod error;
@@ -37,15 +38,17 @@ mod spline;
 mod style;
 #[cfg(test)]
 mod test_util;
+mod text;
 mod view;
 
+pub use axes::{AxisTicks, Tick, nice_number, ticks};
 pub use diff::{
     Comparison, DiffBudget, DiffOptions, DiffReport, DiffStyle, METRIC, compare, decode_image,
     diff_files, parse_rect, read_mask, report_text,
 };
 pub use error::{Error, Result};
 pub use explain::{ExplainFormat, ExplainOptions, explain};
-pub use figure::{Figure, FigureCurve, build_figure, file_viewport};
+pub use figure::{Figure, FigureAxes, FigureCurve, build_figure, file_viewport};
 pub use flatten::{
     Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES, Polyline, Sample,
     arc_lengths, flatten, flatten_per_segment, sample_by_arc_length, sample_by_tolerance,

@@ -214,6 +214,25 @@ pub struct Style {
     pub ylim: Option<[f64; 2]>,
     /// PNG compression.
     pub compression: Compression,
+    /// Draw a frame with ticks and tick labels (views xy, xz, yz; none for iso or angles).
+    pub axes: bool,
+    /// Light grid lines at the ticks (implies `axes`).
+    pub grid: bool,
+    /// Title above the plot.
+    pub title: Option<String>,
+    /// Label of the horizontal axis.
+    pub xlabel: Option<String>,
+    /// Label of the vertical axis.
+    pub ylabel: Option<String>,
+    /// Text size in points (1/72 inch), scaled by `dpi`.
+    pub font_size: f64,
+}
+
+impl Style {
+    /// Points to pixels at this style's resolution.
+    pub fn pt(&self, points: f64) -> f64 {
+        points * self.dpi / 72.0
+    }
 }
 
 impl Default for Style {
@@ -239,6 +258,12 @@ impl Default for Style {
             xlim: None,
             ylim: None,
             compression: Compression::Fast,
+            axes: false,
+            grid: false,
+            title: None,
+            xlabel: None,
+            ylabel: None,
+            font_size: 10.0,
         }
     }
 }
@@ -274,6 +299,7 @@ impl Style {
         positive(self.stroke_width, "--stroke-width")?;
         positive(self.marker_size, "--marker-size")?;
         positive(self.tolerance, "--tolerance")?;
+        positive(self.font_size, "--font-size")?;
         if !(self.margin.is_finite() && self.margin >= 0.0) {
             return bad(format!("--margin must be 0 or more, got {}", self.margin));
         }

@@ -15,6 +15,39 @@ pub struct Projection {
     pub up: [f64; 3],
 }
 
+impl Viewport {
+    /// The data window along the projection's right and up axes that the plot area shows:
+    /// `([left, right], [bottom, top])` in data units.
+    pub fn window(&self) -> ([f64; 2], [f64; 2]) {
+        self.window_of(self.plot)
+    }
+
+    /// The data window shown by the pixel rectangle `[left, top, right, bottom]`.
+    pub fn window_of(&self, rect: [f64; 4]) -> ([f64; 2], [f64; 2]) {
+        let sx = norm(self.transform.linear[0]);
+        let sy = norm(self.transform.linear[1]);
+        let (tx, ty) = (self.transform.translation[0], self.transform.translation[1]);
+        (
+            [(rect[0] - tx) / sx, (rect[2] - tx) / sx],
+            [(ty - rect[3]) / sy, (ty - rect[1]) / sy],
+        )
+    }
+
+    /// Pixel column of data value `v` along the right axis.
+    pub fn x_px(&self, v: f64) -> f64 {
+        self.transform.translation[0] + norm(self.transform.linear[0]) * v
+    }
+
+    /// Pixel row of data value `v` along the up axis.
+    pub fn y_px(&self, v: f64) -> f64 {
+        self.transform.translation[1] - norm(self.transform.linear[1]) * v
+    }
+}
+
+fn norm(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
 impl Projection {
     /// The projection of a view. For [`View::Angles`], the camera looks from direction
     /// `(cos E cos A, cos E sin A, sin E)` at the origin: right is `(-sin A, cos A, 0)` and
@@ -65,6 +98,31 @@ pub struct Viewport {
 /// of the style, mapped into the plot area, centred, with equal scales unless
 /// [`Aspect::Fill`], and y up.
 pub fn viewport(splines: &[&CubicSpline], dim: usize, style: &Style) -> Result<Viewport> {
+    let m = style.margin;
+    let plot = [
+        m,
+        m,
+        f64::from(style.width) - m,
+        f64::from(style.height) - m,
+    ];
+    viewport_in(splines, dim, style, plot)
+}
+
+/// The projection the style selects for data of dimension `dim`.
+pub fn projection(style: &Style, dim: usize) -> (View, Projection) {
+    let view = style
+        .view
+        .unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
+    (view, Projection::of(view))
+}
+
+/// [`viewport`] into a given plot area `[left, top, right, bottom]` (pixels).
+pub fn viewport_in(
+    splines: &[&CubicSpline],
+    dim: usize,
+    style: &Style,
+    plot: [f64; 4],
+) -> Result<Viewport> {
     let view = style
         .view
         .unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
@@ -86,14 +144,13 @@ pub fn viewport(splines: &[&CubicSpline], dim: usize, style: &Style) -> Result<V
             "nothing to draw: no curve has a point".into(),
         ));
     }
-    let m = style.margin;
-    let plot = [
-        m,
-        m,
-        f64::from(style.width) - m,
-        f64::from(style.height) - m,
-    ];
     let (pw, ph) = (plot[2] - plot[0], plot[3] - plot[1]);
+    if !(pw > 1.0 && ph > 1.0) {
+        return Err(Error::InvalidOption(format!(
+            "no room left for the plot in a {}x{} image (margins and labels take it all)",
+            style.width, style.height
+        )));
+    }
     let (mut w, mut h) = (x.1 - x.0, y.1 - y.0);
     // A degenerate extent (all points on a vertical or horizontal line, or one point) is
     // given the other's span, or 1 data unit.

@@ -211,11 +211,102 @@ mod render {
     }
 }
 
+mod axes {
+    use super::*;
+
+    fn with_axes() -> Style {
+        Style {
+            axes: true,
+            grid: true,
+            marker_size: 8.0,
+            stroke_width: 2.0,
+            ..small()
+        }
+    }
+
+    fn case(name: &str, input: &str, style: Style) {
+        let file = fit_file(
+            &root().join(input),
+            &ReadOptions::default(),
+            FitOptions::default(),
+        )
+        .unwrap();
+        let image = render_file(&file, &style).unwrap();
+        assert_matches(&format!("axes/{name}"), &image, GoldenTolerance::Exact);
+    }
+
+    #[test]
+    fn seed_axes_grid_labels() {
+        let style = Style {
+            title: Some("The article's six points".into()),
+            xlabel: Some("x".into()),
+            ylabel: Some("y".into()),
+            ..with_axes()
+        };
+        case("seed_axes_grid_labels", "examples/seed.csv", style);
+    }
+
+    #[test]
+    fn survey_scale() {
+        case(
+            "survey_scale",
+            "tests/data/survey.csv",
+            Style {
+                xlabel: Some("east (m)".into()),
+                ..with_axes()
+            },
+        );
+    }
+
+    #[test]
+    fn tiny_range() {
+        case("tiny_range", "tests/data/tiny_range.csv", with_axes());
+    }
+
+    #[test]
+    fn negative_range() {
+        case("negative_range", "tests/data/negative.csv", with_axes());
+    }
+
+    #[test]
+    fn dpi_100() {
+        case(
+            "dpi_100",
+            "examples/seed.csv",
+            Style {
+                dpi: 100.0,
+                title: Some("100 dpi".into()),
+                ..with_axes()
+            },
+        );
+    }
+
+    #[test]
+    fn dpi_300() {
+        let style = Style {
+            dpi: 300.0,
+            width: 1200,
+            height: 900,
+            margin: 60.0,
+            stroke_width: 6.0,
+            marker_size: 24.0,
+            title: Some("300 dpi".into()),
+            ..with_axes()
+        };
+        case("dpi_300", "examples/seed.csv", style);
+    }
+}
+
 #[test]
 fn every_golden_has_a_test() {
-    let dir = root().join("golden/render");
     let src = std::fs::read_to_string(root().join("tests/golden_render.rs")).unwrap();
-    for entry in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
+    let entries = ["golden/render", "golden/axes"].iter().flat_map(|d| {
+        std::fs::read_dir(root().join(d))
+            .into_iter()
+            .flatten()
+            .flatten()
+    });
+    for entry in entries {
         let name = entry.file_name().to_string_lossy().into_owned();
         if let Some(case) = name.strip_suffix(".png") {
             assert!(

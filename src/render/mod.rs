@@ -12,9 +12,10 @@ use tiny_skia::{
 };
 
 use crate::error::{Error, Result};
-use crate::figure::Figure;
+use crate::figure::{Figure, FigureAxes};
 use crate::raster::Image;
 use crate::style::{Color, MarkerShape, Style};
+use crate::text;
 
 /// Vertices per stroked chunk of a long opaque curve.
 const STROKE_CHUNK: usize = 512;
@@ -66,6 +67,10 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
         None
     };
     let mask = mask.as_ref();
+
+    if let Some(axes) = &figure.axes {
+        draw_grid(&mut pixmap, axes);
+    }
 
     if style.polygon {
         let stroke = Stroke {
@@ -158,6 +163,10 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
         }
     }
 
+    if let Some(axes) = &figure.axes {
+        draw_axes(&mut pixmap, axes, figure);
+    }
+
     // Source-over onto an opaque background keeps every pixel opaque, and opaque
     // premultiplied pixels are already straight: no pass needed.
     let data = if bg.a == 255 {
@@ -170,6 +179,234 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
         height: figure.height,
         data,
     })
+}
+
+/// Colour of frames, ticks and text.
+const INK: Color = Color::rgb(34, 34, 34);
+/// Colour of grid lines.
+const GRID: Color = Color::rgb(222, 222, 222);
+
+fn line(pixmap: &mut Pixmap, a: [f64; 2], b: [f64; 2], width: f32, color: Color) {
+    let mut pb = PathBuilder::new();
+    pb.move_to(a[0] as f32, a[1] as f32);
+    pb.line_to(b[0] as f32, b[1] as f32);
+    if let Some(path) = pb.finish() {
+        let stroke = Stroke {
+            width,
+            line_cap: LineCap::Butt,
+            ..Stroke::default()
+        };
+        pixmap.stroke_path(&path, &paint(color), &stroke, Transform::identity(), None);
+    }
+}
+
+/// Snaps a line to the pixel grid so that it stays crisp: odd widths on pixel centres,
+/// even widths on pixel edges.
+fn snap(v: f64, width: f64) -> f64 {
+    if (width.round() as i64) % 2 == 1 {
+        v.floor() + 0.5
+    } else {
+        v.round()
+    }
+}
+
+fn draw_grid(pixmap: &mut Pixmap, axes: &FigureAxes) {
+    let (Some([l, t, r, b]), true) = (axes.frame, axes.grid) else {
+        return;
+    };
+    let w = axes.line_width.round().max(1.0);
+    let crisp = |v: f64| snap(v, w);
+    for (x, _) in &axes.x_ticks {
+        line(pixmap, [crisp(*x), t], [crisp(*x), b], w as f32, GRID);
+    }
+    for (y, _) in &axes.y_ticks {
+        line(pixmap, [l, crisp(*y)], [r, crisp(*y)], w as f32, GRID);
+    }
+}
+
+/// Anchor of a text box relative to its position.
+#[derive(Clone, Copy)]
+enum Anchor {
+    /// Centred horizontally, top at the position.
+    TopCentre,
+    /// Right end at the position, centred vertically.
+    MiddleRight,
+    /// Centred horizontally, bottom at the position.
+    BottomCentre,
+    /// Left end at the position, bottom at the position.
+    BottomLeft,
+}
+
+fn draw_text(
+    pixmap: &mut Pixmap,
+    s: &str,
+    at: [f64; 2],
+    size: f64,
+    anchor: Anchor,
+    vertical: bool,
+) {
+    let (w, asc, desc) = (
+        text::text_width(s, size),
+        text::ascent(size),
+        text::descent(size),
+    );
+    let h = asc + desc;
+    // Baseline origin in the text's own frame, then rotated for vertical text.
+    let (dx, dy) = match anchor {
+        Anchor::TopCentre => (-w / 2.0, asc),
+        Anchor::MiddleRight => (-w, asc - h / 2.0),
+        Anchor::BottomCentre => (-w / 2.0, -desc),
+        Anchor::BottomLeft => (0.0, -desc),
+    };
+    let (origin, angle) = if vertical {
+        // Reading bottom to top: the text's x runs up the image, its y runs right.
+        ([at[0] + dy, at[1] - dx], -90.0)
+    } else {
+        ([at[0] + dx, at[1] + dy], 0.0)
+    };
+    let mut pb = PathBuilder::new();
+    for op in text::text_path(s, origin, size, angle) {
+        let f = |p: [f64; 2]| (p[0] as f32, p[1] as f32);
+        match op {
+            text::PathOp::Move(p) => {
+                let (x, y) = f(p);
+                pb.move_to(x, y)
+            }
+            text::PathOp::Line(p) => {
+                let (x, y) = f(p);
+                pb.line_to(x, y)
+            }
+            text::PathOp::Quad(c, p) => {
+                let ((a, b), (x, y)) = (f(c), f(p));
+                pb.quad_to(a, b, x, y)
+            }
+            text::PathOp::Cubic(c1, c2, p) => {
+                let ((a, b), (c, d), (x, y)) = (f(c1), f(c2), f(p));
+                pb.cubic_to(a, b, c, d, x, y)
+            }
+            text::PathOp::Close => pb.close(),
+        }
+    }
+    if let Some(path) = pb.finish() {
+        pixmap.fill_path(
+            &path,
+            &paint(INK),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+    }
+}
+
+fn draw_axes(pixmap: &mut Pixmap, axes: &FigureAxes, figure: &Figure) {
+    let font = axes.font_px;
+    let gap = 0.4 * font;
+    let line_h = text::ascent(font) + text::descent(font);
+    let w = axes.line_width.round().max(1.0);
+    let crisp = |v: f64| snap(v, w);
+    if let Some([l, t, r, b]) = axes.frame {
+        let (cl, ct, cr, cb) = (crisp(l), crisp(t), crisp(r), crisp(b));
+        let half = w / 2.0;
+        for (p, q) in [
+            ([cl - half, ct], [cr + half, ct]),
+            ([cr, ct], [cr, cb]),
+            ([cr + half, cb], [cl - half, cb]),
+            ([cl, cb], [cl, ct]),
+        ] {
+            line(pixmap, p, q, w as f32, INK);
+        }
+        for (x, label) in &axes.x_ticks {
+            line(
+                pixmap,
+                [crisp(*x), cb],
+                [crisp(*x), cb + axes.tick_len],
+                w as f32,
+                INK,
+            );
+            draw_text(
+                pixmap,
+                label,
+                [*x, cb + axes.tick_len + gap],
+                font,
+                Anchor::TopCentre,
+                false,
+            );
+        }
+        let mut widest = 0.0f64;
+        for (y, label) in &axes.y_ticks {
+            line(
+                pixmap,
+                [cl - axes.tick_len, crisp(*y)],
+                [cl, crisp(*y)],
+                w as f32,
+                INK,
+            );
+            draw_text(
+                pixmap,
+                label,
+                [cl - axes.tick_len - gap, *y],
+                font,
+                Anchor::MiddleRight,
+                false,
+            );
+            widest = widest.max(text::text_width(label, font));
+        }
+        if let Some(e) = &axes.x_exponent {
+            draw_text(
+                pixmap,
+                e,
+                [cr + gap, cb + axes.tick_len + gap + line_h],
+                font,
+                Anchor::BottomLeft,
+                false,
+            );
+        }
+        if let Some(e) = &axes.y_exponent {
+            draw_text(pixmap, e, [cl, ct - gap], font, Anchor::BottomLeft, false);
+        }
+        if let Some(xl) = &axes.xlabel {
+            let y = cb + axes.tick_len + 2.0 * gap + line_h;
+            draw_text(
+                pixmap,
+                xl,
+                [(l + r) / 2.0, y],
+                font,
+                Anchor::TopCentre,
+                false,
+            );
+        }
+        if let Some(yl) = &axes.ylabel {
+            let x = cl - axes.tick_len - 2.0 * gap - widest;
+            // Vertical, reading upwards, centred on the frame; its bottom (right side) at x.
+            draw_text(
+                pixmap,
+                yl,
+                [x, (t + b) / 2.0],
+                font,
+                Anchor::BottomCentre,
+                true,
+            );
+        }
+    }
+    if let Some(title) = &axes.title {
+        let top = axes.frame.map_or(figure.plot[1], |f| f[1]);
+        let exp_line = if axes.y_exponent.is_some() {
+            line_h
+        } else {
+            0.0
+        };
+        draw_text(
+            pixmap,
+            title,
+            [
+                figure.width as f64 / 2.0,
+                top - gap - 0.5 * line_h - exp_line,
+            ],
+            1.2 * font,
+            Anchor::BottomCentre,
+            false,
+        );
+    }
 }
 
 /// Premultiplied to straight alpha in place; opaque and empty pixels, the most common,
