@@ -35,6 +35,16 @@ pub enum Command {
     Diff(DiffArgs),
     /// Review, accept or reject pending golden images (`*.png.new`).
     Golden(GoldenArgs),
+    /// Print the default style as a TOML style file to start from.
+    Style(StyleCmdArgs),
+}
+
+/// `splinefig style`.
+#[derive(Debug, Args)]
+pub struct StyleCmdArgs {
+    /// Print the default style (every key of a style file).
+    #[arg(long, required = true)]
+    pub default: bool,
 }
 
 /// `splinefig diff`.
@@ -555,6 +565,11 @@ fn parse_shard(s: &str) -> Result<(u32, u32), String> {
 /// Every visual option of a figure (shared by `render` and `batch`).
 #[derive(Debug, Args)]
 pub struct StyleArgs {
+    /// Take options from a TOML style file (keys named as these flags); flags given here
+    /// override it. `splinefig style --default` prints every key.
+    #[arg(long = "style", value_name = "FILE.toml")]
+    pub style_file: Option<PathBuf>,
+
     /// Image width, pixels.
     #[arg(long, default_value_t = 1600)]
     pub width: u32,
@@ -759,8 +774,47 @@ impl MarkerArg {
 }
 
 impl StyleArgs {
-    /// The style, or a usage error naming the flag.
-    pub fn style(&self) -> Result<Style, String> {
+    /// The style: defaults, then the style file, then the flags given on the command line
+    /// (`matches` tells which were given); a usage error names the flag or the key.
+    pub fn style(&self, matches: &clap::ArgMatches) -> Result<Style, String> {
+        let flags = self.flags()?;
+        let Some(path) = &self.style_file else {
+            return Ok(flags);
+        };
+        let mut style = Style::default();
+        splinefig::StyleFile::read(path)
+            .and_then(|f| f.apply(&mut style, &path.display().to_string()))
+            .map_err(|e| e.to_string())?;
+        let given = |id: &str| {
+            matches!(
+                matches.value_source(id),
+                Some(clap::parser::ValueSource::CommandLine)
+            )
+        };
+        macro_rules! flag {
+            ($($id:literal => $field:ident),* $(,)?) => {
+                $( if given($id) { style.$field = flags.$field.clone(); } )*
+            };
+        }
+        flag!(
+            "width" => width, "height" => height, "dpi" => dpi, "margin" => margin,
+            "background" => background, "stroke_color" => stroke_color,
+            "stroke_width" => stroke_width, "tolerance" => tolerance,
+            "per_segment" => per_segment, "marker" => marker, "marker_size" => marker_size,
+            "marker_color" => marker_color, "marker_outline" => marker_outline,
+            "mark_start" => mark_start, "polygon" => polygon, "aspect" => aspect,
+            "xlim" => xlim, "ylim" => ylim, "compression" => compression, "axes" => axes,
+            "grid" => grid, "title" => title, "xlabel" => xlabel, "ylabel" => ylabel,
+            "font_size" => font_size,
+        );
+        if given("view") || given("azimuth") || given("elevation") {
+            style.view = flags.view;
+        }
+        Ok(style)
+    }
+
+    /// The style from the flags alone.
+    fn flags(&self) -> Result<Style, String> {
         let lim = |v: &Option<Vec<f64>>, flag: &str| -> Result<Option<[f64; 2]>, String> {
             match v {
                 None => Ok(None),

@@ -36,6 +36,7 @@ mod render;
 mod report;
 mod spline;
 mod style;
+mod style_file;
 #[cfg(test)]
 mod test_util;
 mod text;
@@ -68,6 +69,7 @@ pub use spline::{
 pub use style::{
     Aspect, Color, Compression, MAX_PIXELS, MAX_SIDE, MarkerShape, PALETTE, Style, View,
 };
+pub use style_file::StyleFile;
 pub use view::{Projection, Viewport, viewport};
 
 /// A point file with every curve fitted.

@@ -6,7 +6,6 @@ use std::io::{self, Write};
 use std::process::ExitCode;
 
 use anyhow::Context;
-use clap::Parser;
 
 use cli::{Cli, Command, FitFormatArg, InputArgs, SampleFormatArg, SampleMode};
 use splinefig::{FittedFile, SampleFormat, TableFormat};
@@ -17,8 +16,16 @@ const EXIT_USAGE: u8 = 2;
 const EXIT_FAILURE: u8 = 1;
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match run(cli) {
+    let matches = <Cli as clap::CommandFactory>::command().get_matches();
+    let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&matches) {
+        Ok(cli) => cli,
+        Err(e) => e.exit(),
+    };
+    let sub = matches
+        .subcommand()
+        .map(|(_, m)| m.clone())
+        .unwrap_or_default();
+    match run(cli, &sub) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
             if is_broken_pipe(&err) {
@@ -48,7 +55,7 @@ fn is_broken_pipe(err: &anyhow::Error) -> bool {
     })
 }
 
-fn run(cli: Cli) -> anyhow::Result<()> {
+fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
     match cli.command {
         Command::Fit(args) => {
             let file = fit(&args.input)?;
@@ -59,8 +66,26 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             };
             write_stdout(|out| splinefig::write_fit(out, &file, format))
         }
-        Command::Render(args) => render(&args),
-        Command::Batch(args) => batch(&args),
+        Command::Render(args) => render(&args, matches),
+        Command::Batch(args) => batch(&args, matches),
+        Command::Style(_) => {
+            let text = splinefig::StyleFile::from_style(&splinefig::Style::default()).to_toml();
+            write_stdout(|out| {
+                writeln!(
+                    out,
+                    "# splinefig default style: every key is optional; flags override the file."
+                )?;
+                writeln!(
+                    out,
+                    "# Also: stroke-color, marker-color, mark-start, per-segment, view (xy xz yz iso),"
+                )?;
+                writeln!(
+                    out,
+                    "# azimuth, elevation, xlim = [a, b], ylim = [c, d], title, xlabel, ylabel."
+                )?;
+                out.write_all(text.as_bytes())
+            })
+        }
         Command::Diff(args) => diff(&args),
         Command::Golden(args) => golden(&args),
         Command::Explain(args) => {
@@ -117,13 +142,13 @@ fn run(cli: Cli) -> anyhow::Result<()> {
 }
 
 /// `batch`: plan, render in parallel with progress, summarise, write the manifest.
-fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
+fn batch(args: &cli::BatchArgs, matches: &clap::ArgMatches) -> anyhow::Result<()> {
     use splinefig::batch::{self, Status};
     use std::io::IsTerminal;
     use std::sync::Arc;
     use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-    let style = args.style.style().map_err(UsageError)?;
+    let style = args.style.style(matches).map_err(UsageError)?;
     style.validate()?;
     let fit = args.fit.fit_options().map_err(UsageError)?;
     let mut jobs = batch::plan(&args.inputs, args.recursive, &args.out_dir)?;
@@ -307,8 +332,8 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
 }
 
 /// `render`: fit, draw, encode, write atomically.
-fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
-    let style = args.style.style().map_err(UsageError)?;
+fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<()> {
+    let style = args.style.style(matches).map_err(UsageError)?;
     style.validate()?;
     let file = fit(&args.input)?;
     let image = splinefig::render_file(&file, &style)

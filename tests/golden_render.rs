@@ -269,6 +269,16 @@ mod axes {
     }
 
     #[test]
+    fn style_file() {
+        let mut style = Style::default();
+        splinefig::StyleFile::read(&root().join("tests/data/styles/report.toml"))
+            .unwrap()
+            .apply(&mut style, "report.toml")
+            .unwrap();
+        case("style_file", "examples/seed.csv", style);
+    }
+
+    #[test]
     fn dpi_100() {
         case(
             "dpi_100",
