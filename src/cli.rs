@@ -693,6 +693,35 @@ pub struct StyleArgs {
     /// Text size in points (1/72 inch, scaled by --dpi).
     #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
     pub font_size: f64,
+
+    /// Short arrows of dP/dt at the knots.
+    #[arg(long)]
+    pub tangents: bool,
+
+    /// Normals scaled by curvature along the curve, with their envelope.
+    #[arg(long)]
+    pub curvature_comb: bool,
+
+    /// Small ticks across the curve at the knots.
+    #[arg(long)]
+    pub knots: bool,
+
+    /// A label next to each control point: P0, P1, ... (index) or the coordinates.
+    #[arg(long, value_enum)]
+    pub labels: Option<LabelsArg>,
+
+    /// A legend of the curves (names from `# name:` lines, else "curve N").
+    #[arg(long)]
+    pub legend: bool,
+}
+
+/// `--labels`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum LabelsArg {
+    /// P0, P1, ...
+    Index,
+    /// (x, y)
+    Coords,
 }
 
 /// A colour or `none`.
@@ -805,7 +834,9 @@ impl StyleArgs {
             "mark_start" => mark_start, "polygon" => polygon, "aspect" => aspect,
             "xlim" => xlim, "ylim" => ylim, "compression" => compression, "axes" => axes,
             "grid" => grid, "title" => title, "xlabel" => xlabel, "ylabel" => ylabel,
-            "font_size" => font_size,
+            "font_size" => font_size, "tangents" => tangents,
+            "curvature_comb" => curvature_comb, "knots" => knots, "labels" => labels,
+            "legend" => legend,
         );
         if given("view") || given("azimuth") || given("elevation") {
             style.view = flags.view;
@@ -867,6 +898,14 @@ impl StyleArgs {
             xlabel: self.xlabel.clone(),
             ylabel: self.ylabel.clone(),
             font_size: self.font_size,
+            tangents: self.tangents,
+            curvature_comb: self.curvature_comb,
+            knots: self.knots,
+            labels: self.labels.map(|l| match l {
+                LabelsArg::Index => splinefig::PointLabels::Index,
+                LabelsArg::Coords => splinefig::PointLabels::Coords,
+            }),
+            legend: self.legend,
         })
     }
 }

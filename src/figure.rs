@@ -22,6 +22,12 @@ pub struct FigureCurve {
     pub color: Color,
     /// A lone point: no curve, only its marker.
     pub lone: bool,
+    /// Diagnostic overlays (tangent arrows, curvature comb, knot ticks): thin polylines.
+    pub overlays: Vec<Vec<[f64; 2]>>,
+    /// Point labels: the centre of each label and its text.
+    pub labels: Vec<([f64; 2], String)>,
+    /// The curve's name for a legend.
+    pub name: String,
 }
 
 /// Axes, grid and titles in device pixels: what the renderer draws around the plot.
@@ -68,6 +74,12 @@ pub struct Figure {
     pub curves: Vec<FigureCurve>,
     /// Axes and titles, when asked for.
     pub axes: Option<FigureAxes>,
+    /// The legend box `[left, top, right, bottom]`, in the plot corner the curves cross least.
+    pub legend: Option<[f64; 4]>,
+    /// Text size for labels and the legend, pixels per em.
+    pub font_px: f64,
+    /// Width of overlay lines, pixels.
+    pub overlay_width: f64,
 }
 
 /// Builds the figure of every curve of `file`: the viewport from their exact extent (or
@@ -119,14 +131,21 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
             let p = &paths[0];
             p[0] == p[p.len() - 1]
         };
+        let overlays = overlays(s, &vp, style, lone);
+        let labels = point_labels(s, &vp, style, vp.clipped);
+        let name = c.name.clone().unwrap_or_else(|| format!("curve {}", i + 1));
         curves.push(FigureCurve {
             paths,
             closed,
             points,
             color,
             lone,
+            overlays,
+            labels,
+            name,
         });
     }
+    let legend = (style.legend && curves.len() > 1).then(|| legend_box(&curves, vp.plot, style));
     Ok(Figure {
         width: style.width,
         height: style.height,
@@ -134,7 +153,228 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
         clipped: vp.clipped,
         curves,
         axes,
+        legend,
+        font_px: style.pt(style.font_size),
+        overlay_width: style.pt(0.75).max(1.0),
     })
+}
+
+/// The legend's size from its entries, placed in the plot corner with the fewest curve
+/// vertices under it (top right on a tie).
+fn legend_box(curves: &[FigureCurve], plot: [f64; 4], style: &Style) -> [f64; 4] {
+    let font = style.pt(style.font_size);
+    let line = text::ascent(font) + text::descent(font);
+    let pad = 0.5 * font;
+    let widest = curves
+        .iter()
+        .map(|c| text::text_width(&c.name, font))
+        .fold(0.0, f64::max);
+    let w = 3.0 * pad + 2.0 * font + widest;
+    let h = 2.0 * pad + curves.len() as f64 * (line + 0.3 * font) - 0.3 * font;
+    let [l, t, r, b] = plot;
+    let corners = [
+        [r - pad - w, t + pad],
+        [l + pad, t + pad],
+        [r - pad - w, b - pad - h],
+        [l + pad, b - pad - h],
+    ];
+    let under = |c: &[f64; 2]| {
+        let rect = [c[0], c[1], c[0] + w, c[1] + h];
+        curves
+            .iter()
+            .flat_map(|k| k.paths.iter().flatten().chain(&k.points))
+            .filter(|p| inside(**p, rect))
+            .count()
+    };
+    let best = corners
+        .iter()
+        .min_by_key(|c| under(c))
+        .copied()
+        .unwrap_or(corners[0]);
+    [best[0], best[1], best[0] + w, best[1] + h]
+}
+
+/// Length of the longest tangent arrow and comb tooth, as a fraction of the plot diagonal.
+const OVERLAY_SCALE: f64 = 0.08;
+
+/// Pixel-space derivatives of segment `seg` at local parameter `u`.
+fn px_derivs(
+    vp: &Viewport,
+    seg: &crate::spline::Segment,
+    u: f64,
+) -> ([f64; 2], [f64; 2], [f64; 2]) {
+    let p = vp.transform.apply(seg.eval_local(u));
+    let d = vp.transform.apply_linear(seg.deriv_local(u));
+    let dd = vp.transform.apply_linear(seg.deriv2_local(u));
+    ([p[0], p[1]], [d[0], d[1]], [dd[0], dd[1]])
+}
+
+/// Tangent arrows at the knots, a curvature comb and knot ticks, in pixels.
+fn overlays(
+    s: &crate::spline::CubicSpline,
+    vp: &Viewport,
+    style: &Style,
+    lone: bool,
+) -> Vec<Vec<[f64; 2]>> {
+    let mut out = Vec::new();
+    if lone {
+        return out;
+    }
+    let diag = (vp.plot[2] - vp.plot[0]).hypot(vp.plot[3] - vp.plot[1]);
+    let n = s.segment_count();
+    // (point, derivative) at every knot, pixels.
+    let at_knots: Vec<([f64; 2], [f64; 2])> = (0..=n)
+        .map(|i| {
+            let (seg, u) = if i < n {
+                (s.segment(i), 0.0)
+            } else {
+                let g = s.segment(n - 1);
+                let h = g.h();
+                (g, h)
+            };
+            let (p, d, _) = px_derivs(vp, &seg, u);
+            (p, d)
+        })
+        .collect();
+    if style.tangents {
+        let longest = at_knots
+            .iter()
+            .map(|(_, d)| d[0].hypot(d[1]))
+            .fold(0.0, f64::max);
+        if longest > 0.0 {
+            let scale = OVERLAY_SCALE * diag / longest;
+            let head = 0.25 * style.pt(style.font_size);
+            for (p, d) in &at_knots {
+                let tip = [p[0] + d[0] * scale, p[1] + d[1] * scale];
+                let len = d[0].hypot(d[1]) * scale;
+                if len < 1.0 {
+                    continue;
+                }
+                let (ux, uy) = (d[0] / d[0].hypot(d[1]), d[1] / d[0].hypot(d[1]));
+                let back = [tip[0] - ux * head * 1.6, tip[1] - uy * head * 1.6];
+                out.push(vec![*p, tip]);
+                out.push(vec![
+                    [back[0] - uy * head, back[1] + ux * head],
+                    tip,
+                    [back[0] + uy * head, back[1] - ux * head],
+                ]);
+            }
+        }
+    }
+    if style.curvature_comb {
+        const TEETH: usize = 24;
+        let mut teeth: Vec<([f64; 2], [f64; 2])> = Vec::new(); // (base, normal * curvature)
+        for i in 0..n {
+            let seg = s.segment(i);
+            let last = if i + 1 == n { TEETH } else { TEETH - 1 };
+            for j in 0..=last {
+                let u = seg.h() * j as f64 / TEETH as f64;
+                let (p, d, dd) = px_derivs(vp, &seg, u);
+                let speed = d[0].hypot(d[1]);
+                if speed == 0.0 {
+                    continue;
+                }
+                let k = (d[0] * dd[1] - d[1] * dd[0]) / speed.powi(3);
+                // The comb points away from the centre of curvature.
+                let normal = [d[1] / speed, -d[0] / speed];
+                teeth.push((p, [normal[0] * k, normal[1] * k]));
+            }
+        }
+        let biggest = teeth
+            .iter()
+            .map(|(_, v)| v[0].hypot(v[1]))
+            .fold(0.0, f64::max);
+        if biggest > 0.0 {
+            let scale = OVERLAY_SCALE * diag / biggest;
+            let tips: Vec<[f64; 2]> = teeth
+                .iter()
+                .map(|(p, v)| [p[0] + v[0] * scale, p[1] + v[1] * scale])
+                .collect();
+            for ((p, _), tip) in teeth.iter().zip(&tips) {
+                out.push(vec![*p, *tip]);
+            }
+            out.push(tips);
+        }
+    }
+    if style.knots {
+        let half = style.stroke_width + 0.4 * style.pt(style.font_size);
+        for (p, d) in &at_knots {
+            let speed = d[0].hypot(d[1]);
+            if speed > 0.0 {
+                let nrm = [-d[1] / speed * half, d[0] / speed * half];
+                out.push(vec![
+                    [p[0] - nrm[0], p[1] - nrm[1]],
+                    [p[0] + nrm[0], p[1] + nrm[1]],
+                ]);
+            }
+        }
+    }
+    out
+}
+
+/// Labels beside the control points, on the outer side of the curve's bend (away from
+/// the centre of curvature, where the curve is not) and clear of the marker.
+fn point_labels(
+    s: &crate::spline::CubicSpline,
+    vp: &Viewport,
+    style: &Style,
+    clipped: bool,
+) -> Vec<([f64; 2], String)> {
+    let Some(mode) = style.labels else {
+        return Vec::new();
+    };
+    let font = style.pt(style.font_size);
+    let line = text::ascent(font) + text::descent(font);
+    let n = s.segment_count();
+    let shown = if s.is_closed() { n } else { n + 1 };
+    let mut out = Vec::new();
+    for i in 0..shown {
+        let point = s.point(i);
+        let label = match mode {
+            crate::style::PointLabels::Index => format!("P{i}"),
+            crate::style::PointLabels::Coords => {
+                let c: Vec<String> = point[..s.dim()]
+                    .iter()
+                    .map(|&v| crate::report::fmt_sig6(v))
+                    .collect();
+                format!("({})", c.join(", "))
+            }
+        };
+        let (p, d, dd) = if n == 0 {
+            let q = vp.transform.apply(point);
+            ([q[0], q[1]], [1.0, 0.0], [0.0, 0.0])
+        } else if i < n {
+            px_derivs(vp, &s.segment(i), 0.0)
+        } else {
+            let g = s.segment(n - 1);
+            let h = g.h();
+            px_derivs(vp, &g, h)
+        };
+        if clipped && !inside(p, vp.plot) {
+            continue;
+        }
+        let speed = d[0].hypot(d[1]).max(1e-300);
+        let cross = d[0] * dd[1] - d[1] * dd[0];
+        // Normal pointing away from the centre of curvature (or "up" on the screen for a straight piece).
+        let mut nrm = [d[1] / speed, -d[0] / speed];
+        if cross < 0.0 || (cross == 0.0 && nrm[1] > 0.0) {
+            nrm = [-nrm[0], -nrm[1]];
+        }
+        let w = text::text_width(&label, font);
+        // Distance from the point to the label box's edge along the normal, then to its centre.
+        let half_extent = (nrm[0].abs() * w + nrm[1].abs() * line) / 2.0;
+        let dist = style.marker_size / 2.0 + 0.4 * font + half_extent;
+        // Kept inside the image: nothing is clipped.
+        let (iw, ih) = (f64::from(style.width), f64::from(style.height));
+        let cx =
+            (p[0] + nrm[0] * dist).clamp(w / 2.0 + 1.0, (iw - w / 2.0 - 1.0).max(w / 2.0 + 1.0));
+        let cy = (p[1] + nrm[1] * dist).clamp(
+            line / 2.0 + 1.0,
+            (ih - line / 2.0 - 1.0).max(line / 2.0 + 1.0),
+        );
+        out.push(([cx, cy], label));
+    }
+    out
 }
 
 /// Gaps around text, in ems.

@@ -67,7 +67,8 @@ pub use spline::{
     Segment, SplineSystem, SystemShape, Thomas, fit_curve, rows_of,
 };
 pub use style::{
-    Aspect, Color, Compression, MAX_PIXELS, MAX_SIDE, MarkerShape, PALETTE, Style, View,
+    Aspect, Color, Compression, MAX_PIXELS, MAX_SIDE, MarkerShape, PALETTE, PointLabels, Style,
+    View,
 };
 pub use style_file::StyleFile;
 pub use view::{Projection, Viewport, viewport};

@@ -226,6 +226,18 @@ pub(crate) fn fmt_sig(v: f64) -> String {
     if s == "-0" { "0".into() } else { s }
 }
 
+/// Like [`fmt_sig`] with 6 significant digits (labels on figures).
+pub(crate) fn fmt_sig6(v: f64) -> String {
+    let s = fmt_sig(v);
+    match s.parse::<f64>() {
+        Ok(x) if x != 0.0 && (1e-4..1e15).contains(&x.abs()) => {
+            let digits = (6 - 1 - x.abs().log10().floor() as i32).max(0) as usize;
+            trim_zeros(&format!("{x:.digits$}"))
+        }
+        _ => s,
+    }
+}
+
 fn trim_zeros(s: &str) -> String {
     if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()

@@ -226,6 +226,25 @@ pub struct Style {
     pub ylabel: Option<String>,
     /// Text size in points (1/72 inch), scaled by `dpi`.
     pub font_size: f64,
+    /// Short arrows of dP/dt at the knots.
+    pub tangents: bool,
+    /// Normals scaled by curvature along the curve, with their envelope.
+    pub curvature_comb: bool,
+    /// Small ticks across the curve at the knots.
+    pub knots: bool,
+    /// A label next to each control point.
+    pub labels: Option<PointLabels>,
+    /// A legend of the curves (names from `# name:` lines, else "curve N").
+    pub legend: bool,
+}
+
+/// What `--labels` writes next to each control point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PointLabels {
+    /// P0, P1, ... in file order.
+    Index,
+    /// The point's coordinates.
+    Coords,
 }
 
 impl Style {
@@ -264,6 +283,11 @@ impl Default for Style {
             xlabel: None,
             ylabel: None,
             font_size: 10.0,
+            tangents: false,
+            curvature_comb: false,
+            knots: false,
+            labels: None,
+            legend: false,
         }
     }
 }

@@ -17,7 +17,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::style::{Aspect, Color, Compression, MarkerShape, Style, View};
+use crate::style::{Aspect, Color, Compression, MarkerShape, PointLabels, Style, View};
 
 /// The keys of a style file; every one optional.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -52,6 +52,11 @@ pub struct StyleFile {
     pub xlabel: Option<String>,
     pub ylabel: Option<String>,
     pub font_size: Option<f64>,
+    pub tangents: Option<bool>,
+    pub curvature_comb: Option<bool>,
+    pub knots: Option<bool>,
+    pub labels: Option<String>,
+    pub legend: Option<bool>,
 }
 
 fn marker_name(m: MarkerShape) -> &'static str {
@@ -175,6 +180,14 @@ impl StyleFile {
             xlabel: s.xlabel.clone(),
             ylabel: s.ylabel.clone(),
             font_size: Some(s.font_size),
+            tangents: Some(s.tangents),
+            curvature_comb: Some(s.curvature_comb),
+            knots: Some(s.knots),
+            labels: s.labels.map(|l| match l {
+                PointLabels::Index => "index".into(),
+                PointLabels::Coords => "coords".into(),
+            }),
+            legend: Some(s.legend),
         }
     }
 

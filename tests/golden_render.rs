@@ -279,6 +279,72 @@ mod axes {
     }
 
     #[test]
+    fn legend_three_curves() {
+        case(
+            "legend_three_curves",
+            "tests/data/blocks.txt",
+            Style {
+                legend: true,
+                ..with_axes()
+            },
+        );
+    }
+
+    #[test]
+    fn point_labels() {
+        let style = Style {
+            labels: Some(splinefig::PointLabels::Index),
+            axes: false,
+            grid: false,
+            ..with_axes()
+        };
+        case("point_labels", "examples/seed.csv", style);
+    }
+
+    #[test]
+    fn overlay_tangents() {
+        case(
+            "overlay_tangents",
+            "examples/seed.csv",
+            Style {
+                tangents: true,
+                axes: false,
+                grid: false,
+                ..with_axes()
+            },
+        );
+    }
+
+    #[test]
+    fn overlay_curvature_comb() {
+        case(
+            "overlay_curvature_comb",
+            "examples/seed.csv",
+            Style {
+                curvature_comb: true,
+                axes: false,
+                grid: false,
+                ..with_axes()
+            },
+        );
+    }
+
+    #[test]
+    fn overlay_knots() {
+        case(
+            "overlay_knots",
+            "tests/data/uneven.csv",
+            Style {
+                knots: true,
+                marker: MarkerShape::None,
+                axes: false,
+                grid: false,
+                ..with_axes()
+            },
+        );
+    }
+
+    #[test]
     fn dpi_100() {
         case(
             "dpi_100",

@@ -135,6 +135,27 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
         }
     }
 
+    // Diagnostic overlays above the curves, below the markers.
+    let overlay_stroke = Stroke {
+        width: figure.overlay_width as f32,
+        line_cap: LineCap::Round,
+        line_join: LineJoin::Round,
+        ..Stroke::default()
+    };
+    for c in &figure.curves {
+        let paint = paint(Color { a: 200, ..c.color });
+        for ov in c.overlays.iter().filter(|o| o.len() > 1) {
+            let mut pb = PathBuilder::new();
+            pb.move_to(ov[0][0] as f32, ov[0][1] as f32);
+            for p in &ov[1..] {
+                pb.line_to(p[0] as f32, p[1] as f32);
+            }
+            if let Some(path) = pb.finish() {
+                pixmap.stroke_path(&path, &paint, &overlay_stroke, Transform::identity(), mask);
+            }
+        }
+    }
+
     let mut sprites = sprite::SpriteCache::default();
     for c in &figure.curves {
         let fill = style.marker_color.unwrap_or(c.color);
@@ -165,6 +186,21 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
 
     if let Some(axes) = &figure.axes {
         draw_axes(&mut pixmap, axes, figure);
+    }
+    for c in &figure.curves {
+        for (at, label) in &c.labels {
+            draw_text(
+                &mut pixmap,
+                label,
+                *at,
+                figure.font_px,
+                Anchor::Centre,
+                false,
+            );
+        }
+    }
+    if let Some(rect) = figure.legend {
+        draw_legend(&mut pixmap, figure, style, rect);
     }
 
     // Source-over onto an opaque background keeps every pixel opaque, and opaque
@@ -235,6 +271,10 @@ enum Anchor {
     BottomCentre,
     /// Left end at the position, bottom at the position.
     BottomLeft,
+    /// Centred both ways.
+    Centre,
+    /// Left end at the position, centred vertically.
+    MiddleLeft,
 }
 
 fn draw_text(
@@ -257,6 +297,8 @@ fn draw_text(
         Anchor::MiddleRight => (-w, asc - h / 2.0),
         Anchor::BottomCentre => (-w / 2.0, -desc),
         Anchor::BottomLeft => (0.0, -desc),
+        Anchor::Centre => (-w / 2.0, asc - h / 2.0),
+        Anchor::MiddleLeft => (0.0, asc - h / 2.0),
     };
     let (origin, angle) = if vertical {
         // Reading bottom to top: the text's x runs up the image, its y runs right.
@@ -404,6 +446,48 @@ fn draw_axes(pixmap: &mut Pixmap, axes: &FigureAxes, figure: &Figure) {
             ],
             1.2 * font,
             Anchor::BottomCentre,
+            false,
+        );
+    }
+}
+
+/// The legend box: a line sample and the name per curve.
+fn draw_legend(pixmap: &mut Pixmap, figure: &Figure, style: &Style, rect: [f64; 4]) {
+    let font = figure.font_px;
+    let line_h = text::ascent(font) + text::descent(font);
+    let pad = 0.5 * font;
+    let sample = 2.0 * font;
+    let (x0, y0, w, h) = (rect[0], rect[1], rect[2] - rect[0], rect[3] - rect[1]);
+    if let Some(rect) = Rect::from_xywh(x0 as f32, y0 as f32, w as f32, h as f32) {
+        let path = PathBuilder::from_rect(rect);
+        pixmap.fill_path(
+            &path,
+            &paint(Color::rgba(255, 255, 255, 230)),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+        let stroke = Stroke {
+            width: figure.overlay_width as f32,
+            ..Stroke::default()
+        };
+        pixmap.stroke_path(&path, &paint(GRID), &stroke, Transform::identity(), None);
+    }
+    for (i, c) in figure.curves.iter().enumerate() {
+        let cy = y0 + pad + line_h / 2.0 + i as f64 * (line_h + 0.3 * font);
+        line(
+            pixmap,
+            [x0 + pad, cy],
+            [x0 + pad + sample, cy],
+            style.stroke_width as f32,
+            c.color,
+        );
+        draw_text(
+            pixmap,
+            &c.name,
+            [x0 + 2.0 * pad + sample, cy],
+            font,
+            Anchor::MiddleLeft,
             false,
         );
     }
