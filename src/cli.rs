@@ -578,13 +578,17 @@ pub struct StyleArgs {
     #[arg(long, default_value_t = 1200)]
     pub height: u32,
 
+    /// Image size with units, converted to pixels at --dpi: 16cmx12cm, 6inx4in, 800x600.
+    #[arg(long, value_name = "WxH", value_parser = parse_size, conflicts_with_all = ["width", "height"])]
+    pub size: Option<(Length, Length)>,
+
     /// Resolution written into the PNG (pHYs), dots per inch.
     #[arg(long, default_value_t = 96.0, allow_negative_numbers = true)]
     pub dpi: f64,
 
-    /// Empty space around the plot area, pixels.
-    #[arg(long, default_value_t = 40.0, allow_negative_numbers = true)]
-    pub margin: f64,
+    /// Empty space around the plot area: pixels, or with a unit (pt, mm, cm, in) at --dpi.
+    #[arg(long, default_value = "40", value_parser = parse_length, allow_negative_numbers = true)]
+    pub margin: Length,
 
     /// Background colour (#rgb, #rrggbb, #rrggbbaa, a CSS name) or `transparent`.
     #[arg(long, value_name = "COLOR", value_parser = Color::parse, default_value = "white")]
@@ -594,9 +598,9 @@ pub struct StyleArgs {
     #[arg(long, value_name = "COLOR", value_parser = Color::parse)]
     pub stroke_color: Option<Color>,
 
-    /// Curve width, pixels.
-    #[arg(long, default_value_t = 3.0, allow_negative_numbers = true)]
-    pub stroke_width: f64,
+    /// Curve width: pixels, or with a unit (1.5pt, 0.5mm) at --dpi.
+    #[arg(long, default_value = "3", value_parser = parse_length, allow_negative_numbers = true)]
+    pub stroke_width: Length,
 
     /// Flattening tolerance, device pixels.
     #[arg(long, default_value_t = splinefig::DEFAULT_TOLERANCE, allow_negative_numbers = true)]
@@ -610,9 +614,9 @@ pub struct StyleArgs {
     #[arg(long, value_enum, default_value_t = MarkerArg::Circle)]
     pub marker: MarkerArg,
 
-    /// Marker full width, pixels.
-    #[arg(long, default_value_t = 12.0, allow_negative_numbers = true)]
-    pub marker_size: f64,
+    /// Marker full width: pixels, or with a unit (6pt, 2mm) at --dpi.
+    #[arg(long, default_value = "12", value_parser = parse_length, allow_negative_numbers = true)]
+    pub marker_size: Length,
 
     /// Marker fill colour (default: the curve colour).
     #[arg(long, value_name = "COLOR", value_parser = Color::parse)]
@@ -724,6 +728,60 @@ pub enum LabelsArg {
     Coords,
 }
 
+/// A length: pixels, or points, millimetres, centimetres or inches (converted at the dpi).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Length {
+    /// The number given.
+    pub value: f64,
+    /// Inches per unit (0 for pixels).
+    pub inches: f64,
+}
+
+impl Length {
+    /// In pixels at `dpi`.
+    pub fn px(self, dpi: f64) -> f64 {
+        if self.inches == 0.0 {
+            self.value
+        } else {
+            self.value * self.inches * dpi
+        }
+    }
+}
+
+fn parse_length(s: &str) -> Result<Length, String> {
+    let t = s.trim();
+    let units = [
+        ("px", 0.0),
+        ("pt", 1.0 / 72.0),
+        ("mm", 1.0 / 25.4),
+        ("cm", 1.0 / 2.54),
+        ("in", 1.0),
+    ];
+    let (number, inches) = units
+        .iter()
+        .find_map(|(u, i)| t.strip_suffix(u).map(|n| (n, *i)))
+        .unwrap_or((t, 0.0));
+    let value: f64 = number.trim().parse().map_err(|_| {
+        format!(
+            "\"{s}\" is not a length: expected a number of pixels or a number with pt, mm, cm or in"
+        )
+    })?;
+    if !value.is_finite() {
+        return Err(format!("\"{s}\" is not a finite length"));
+    }
+    Ok(Length { value, inches })
+}
+
+fn parse_size(s: &str) -> Result<(Length, Length), String> {
+    let (w, h) = s
+        .split_once('x')
+        .filter(|(w, _)| !w.is_empty())
+        .ok_or_else(|| {
+            format!("\"{s}\" is not a size: expected WxH, e.g. 16cmx12cm, 6inx4in or 800x600")
+        })?;
+    Ok((parse_length(w)?, parse_length(h)?))
+}
+
 /// A colour or `none`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OptionalColor(pub Option<Color>);
@@ -826,7 +884,8 @@ impl StyleArgs {
             };
         }
         flag!(
-            "width" => width, "height" => height, "dpi" => dpi, "margin" => margin,
+            "width" => width, "height" => height, "size" => width, "size" => height,
+            "dpi" => dpi, "margin" => margin,
             "background" => background, "stroke_color" => stroke_color,
             "stroke_width" => stroke_width, "tolerance" => tolerance,
             "per_segment" => per_segment, "marker" => marker, "marker_size" => marker_size,
@@ -865,17 +924,23 @@ impl StyleArgs {
             }),
         };
         Ok(Style {
-            width: self.width,
-            height: self.height,
+            width: match self.size {
+                Some((w, _)) => w.px(self.dpi).round().max(0.0).min(u32::MAX as f64) as u32,
+                None => self.width,
+            },
+            height: match self.size {
+                Some((_, h)) => h.px(self.dpi).round().max(0.0).min(u32::MAX as f64) as u32,
+                None => self.height,
+            },
             dpi: self.dpi,
-            margin: self.margin,
+            margin: self.margin.px(self.dpi),
             background: self.background,
             stroke_color: self.stroke_color,
-            stroke_width: self.stroke_width,
+            stroke_width: self.stroke_width.px(self.dpi),
             tolerance: self.tolerance,
             per_segment: self.per_segment.map(|n| n as usize),
             marker: self.marker.shape(),
-            marker_size: self.marker_size,
+            marker_size: self.marker_size.px(self.dpi),
             marker_color: self.marker_color,
             marker_outline: self.marker_outline.0,
             mark_start: self.mark_start.map(MarkerArg::shape),

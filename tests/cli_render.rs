@@ -166,3 +166,74 @@ fn bad_render_options_are_usage_errors_naming_the_flag() {
     }
     insta::assert_snapshot!("render_option_errors", report);
 }
+
+#[test]
+fn sizes_and_lengths_take_units_at_the_dpi() {
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "-o",
+        "-",
+        "--size",
+        "6inx4in",
+        "--dpi",
+        "100",
+        "--stroke-width",
+        "1.5pt",
+        "--margin",
+        "5mm",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = decode(&o.stdout);
+    assert_eq!(img.dimensions(), (600, 400));
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "-o",
+        "-",
+        "--size",
+        "16cmx12cm",
+        "--dpi",
+        "300",
+    ]);
+    assert_eq!(decode(&o.stdout).dimensions(), (1890, 1417));
+    for bad in [
+        vec!["--size", "16cm"],
+        vec!["--stroke-width", "3furlongs"],
+        vec!["--size", "10x10", "--width", "5"],
+    ] {
+        let mut args = vec!["render", "examples/seed.csv", "-o", "-"];
+        args.extend(bad.iter().copied());
+        assert_eq!(run(&args).status.code(), Some(2), "{bad:?}");
+    }
+}
+
+#[test]
+fn axes_titles_labels_overlays_and_legend_render() {
+    let o = run(&[
+        "render",
+        "tests/data/blocks.txt",
+        "-o",
+        "-",
+        "--axes",
+        "--grid",
+        "--title",
+        "T",
+        "--xlabel",
+        "x",
+        "--ylabel",
+        "y",
+        "--legend",
+        "--labels",
+        "coords",
+        "--tangents",
+        "--curvature-comb",
+        "--knots",
+        "--width",
+        "800",
+        "--height",
+        "600",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(decode(&o.stdout).dimensions(), (800, 600));
+}
