@@ -70,7 +70,7 @@ pub struct Entry {
 pub struct BatchOptions {
     /// Worker threads; `None` for all cores.
     pub jobs: Option<usize>,
-    /// Skip inputs whose output is newer than the input.
+    /// Skip inputs whose output is not older than the input (like make).
     pub skip_up_to_date: bool,
     /// One data window for all figures, from a first pass over every input.
     pub shared_axes: bool,
@@ -231,9 +231,11 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         sha256: None,
         ms: 0.0,
     };
+    // As make: out of date only when the input is newer (file times are coarse, so an
+    // output written in the same tick as its input counts as up to date).
     if opts.skip_up_to_date
         && let (Some(i), Some(o)) = (modified(&job.input), modified(&job.output))
-        && o > i
+        && o >= i
     {
         entry.status = Status::UpToDate;
         entry.sha256 = std::fs::read(&job.output).ok().map(|b| sha256_hex(&b));
