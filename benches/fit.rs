@@ -28,6 +28,7 @@ pub fn random_walk(n: usize) -> Curve {
         points,
         dim: 2,
         t: None,
+        labels: None,
         lines: (1..=n).collect(),
     }
 }

@@ -32,6 +32,7 @@ fn random_walk(n: usize) -> Curve {
         points,
         dim: 2,
         t: None,
+        labels: None,
         lines: (1..=n).collect(),
     }
 }

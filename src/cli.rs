@@ -432,6 +432,7 @@ impl FitOpts {
         ReadOptions {
             columns: self.columns.clone(),
             t_column: self.param == ParamArg::Column,
+            label_column: None,
         }
     }
 
@@ -710,22 +711,22 @@ pub struct StyleArgs {
     #[arg(long)]
     pub knots: bool,
 
-    /// A label next to each control point: P0, P1, ... (index) or the coordinates.
-    #[arg(long, value_enum)]
-    pub labels: Option<LabelsArg>,
+    /// A label next to each control point: `index` (P0, P1, ...), `coords`, or the text of
+    /// a column of the point file (header name or 1-based number).
+    #[arg(long, value_name = "index|coords|COLUMN", value_parser = parse_labels)]
+    pub labels: Option<splinefig::PointLabels>,
 
     /// A legend of the curves (names from `# name:` lines, else "curve N").
     #[arg(long)]
     pub legend: bool,
 }
 
-/// `--labels`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum LabelsArg {
-    /// P0, P1, ...
-    Index,
-    /// (x, y)
-    Coords,
+fn parse_labels(s: &str) -> Result<splinefig::PointLabels, String> {
+    Ok(match s.trim() {
+        "index" => splinefig::PointLabels::Index,
+        "coords" => splinefig::PointLabels::Coords,
+        other => splinefig::PointLabels::Column(other.parse::<ColumnRef>()?),
+    })
 }
 
 /// A length: pixels, or points, millimetres, centimetres or inches (converted at the dpi).
@@ -966,10 +967,7 @@ impl StyleArgs {
             tangents: self.tangents,
             curvature_comb: self.curvature_comb,
             knots: self.knots,
-            labels: self.labels.map(|l| match l {
-                LabelsArg::Index => splinefig::PointLabels::Index,
-                LabelsArg::Coords => splinefig::PointLabels::Coords,
-            }),
+            labels: self.labels.clone(),
             legend: self.legend,
         })
     }

@@ -132,7 +132,7 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
             p[0] == p[p.len() - 1]
         };
         let overlays = overlays(s, &vp, style, lone);
-        let labels = point_labels(s, &vp, style, vp.clipped);
+        let labels = point_labels(s, c.labels.as_deref(), &vp, style, vp.clipped);
         let name = c.name.clone().unwrap_or_else(|| format!("curve {}", i + 1));
         curves.push(FigureCurve {
             paths,
@@ -316,11 +316,12 @@ fn overlays(
 /// the centre of curvature, where the curve is not) and clear of the marker.
 fn point_labels(
     s: &crate::spline::CubicSpline,
+    column: Option<&[String]>,
     vp: &Viewport,
     style: &Style,
     clipped: bool,
 ) -> Vec<([f64; 2], String)> {
-    let Some(mode) = style.labels else {
+    let Some(mode) = &style.labels else {
         return Vec::new();
     };
     let font = style.pt(style.font_size);
@@ -339,7 +340,13 @@ fn point_labels(
                     .collect();
                 format!("({})", c.join(", "))
             }
+            crate::style::PointLabels::Column(_) => {
+                column.and_then(|c| c.get(i)).cloned().unwrap_or_default()
+            }
         };
+        if label.is_empty() {
+            continue;
+        }
         let (p, d, dd) = if n == 0 {
             let q = vp.transform.apply(point);
             ([q[0], q[1]], [1.0, 0.0], [0.0, 0.0])

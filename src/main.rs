@@ -159,7 +159,10 @@ fn batch(args: &cli::BatchArgs, matches: &clap::ArgMatches) -> anyhow::Result<()
         jobs: args.jobs.map(|n| n as usize),
         skip_up_to_date: args.skip_up_to_date,
         shared_axes: args.shared_axes,
-        read: args.fit.read_options(),
+        read: splinefig::ReadOptions {
+            label_column: style.labels.as_ref().and_then(|l| l.column()),
+            ..args.fit.read_options()
+        },
         fit,
         style,
     };
@@ -335,7 +338,9 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
 fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<()> {
     let style = args.style.style(matches).map_err(UsageError)?;
     style.validate()?;
-    let file = fit(&args.input)?;
+    let mut read = args.input.read_options();
+    read.label_column = style.labels.as_ref().and_then(|l| l.column());
+    let file = fit_with(&args.input, &read)?;
     let image = splinefig::render_file(&file, &style)
         .with_context(|| format!("rendering {}", file.source_name))?;
     let png = splinefig::encode_png(&image, style.dpi, style.compression)?;
@@ -345,8 +350,13 @@ fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<
 
 /// Reads and fits the input, printing warnings to stderr.
 fn fit(input: &InputArgs) -> anyhow::Result<FittedFile> {
+    fit_with(input, &input.read_options())
+}
+
+/// [`fit`] with given read options.
+fn fit_with(input: &InputArgs, read: &splinefig::ReadOptions) -> anyhow::Result<FittedFile> {
     let options = input.fit_options().map_err(UsageError)?;
-    let file = splinefig::fit_file(&input.file, &input.read_options(), options)?;
+    let file = splinefig::fit_file(&input.file, read, options)?;
     for w in &file.warnings {
         eprintln!("warning: {w}");
     }

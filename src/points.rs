@@ -31,6 +31,8 @@ pub struct Curve {
     pub dim: usize,
     /// Parameter values from the file's `t` column, when asked for.
     pub t: Option<Vec<f64>>,
+    /// The text of the label column for every point, when asked for (`--labels COLUMN`).
+    pub labels: Option<Vec<String>>,
     /// The 1-based source line of every point.
     pub lines: Vec<usize>,
 }
@@ -74,6 +76,8 @@ pub struct ReadOptions {
     pub columns: Option<Vec<ColumnRef>>,
     /// Read parameter values from the column named `t`.
     pub t_column: bool,
+    /// Keep the text of this column (header name or 1-based number) as point labels.
+    pub label_column: Option<ColumnRef>,
 }
 
 /// Something in the input worth telling the user that did not stop the work.
@@ -193,6 +197,7 @@ struct Layout {
     delimiter: Delimiter,
     coords: Vec<usize>,
     t: Option<usize>,
+    label: Option<usize>,
     /// Columns a row must have.
     needed: usize,
 }
@@ -283,6 +288,7 @@ pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> R
 
         let mut coords = [0.0f64; 3];
         let mut t = None;
+        let mut label: Option<&str> = None;
         let mut found = 0usize;
         // Walk the fields once; pick out the ones the layout wants.
         let mut values = [f64::NAN; 4];
@@ -294,6 +300,9 @@ pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> R
         ];
         for (col, field) in layout.delimiter.fields(content).enumerate() {
             found = col + 1;
+            if layout.label == Some(col) {
+                label = Some(field);
+            }
             for (slot, want) in wanted.iter().enumerate() {
                 if *want == Some(col) {
                     let v = parse_number(field)
@@ -325,10 +334,14 @@ pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> R
             points: Vec::new(),
             dim: layout.coords.len(),
             t: layout.t.map(|_| Vec::new()),
+            labels: layout.label.map(|_| Vec::new()),
             lines: Vec::new(),
         });
         block.points.push(coords);
         block.lines.push(line_no);
+        if let Some(labels) = block.labels.as_mut() {
+            labels.push(label.unwrap_or_default().to_string());
+        }
         if let (Some(ts), Some(tv)) = (block.t.as_mut(), t) {
             ts.push(tv);
         }
@@ -375,6 +388,9 @@ pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> R
         block.lines.truncate(1);
         if let Some(t) = block.t.as_mut() {
             t.truncate(1);
+        }
+        if let Some(l) = block.labels.as_mut() {
+            l.truncate(1);
         }
     }
 
@@ -482,11 +498,27 @@ fn make_layout(
         }
         candidates.into_iter().take(3).collect()
     };
-    let needed = coords.iter().chain(t.iter()).max().map_or(0, |m| m + 1);
+    let label = match &options.label_column {
+        None => None,
+        Some(ColumnRef::Index(i)) => Some(i - 1),
+        Some(ColumnRef::Name(n)) => Some(find(n).ok_or_else(|| {
+            column_err(format!(
+                "--labels: no column named \"{n}\"; {}",
+                available()
+            ))
+        })?),
+    };
+    let needed = coords
+        .iter()
+        .chain(t.iter())
+        .chain(label.iter())
+        .max()
+        .map_or(0, |m| m + 1);
     Ok(Layout {
         delimiter,
         coords,
         t,
+        label,
         needed,
     })
 }
@@ -530,6 +562,7 @@ mod tests {
         let opts = ReadOptions {
             columns: Some(vec![ColumnRef::Index(3), ColumnRef::Name("a".into())]),
             t_column: false,
+            label_column: None,
         };
         let f = parse_points(b"a,b,c\n1,2,3\n4,5,6\n", "f", &opts).unwrap();
         assert_eq!(f.curves[0].points[1], [6.0, 4.0, 0.0]);
@@ -592,10 +625,29 @@ mod tests {
         let opts = ReadOptions {
             columns: None,
             t_column: true,
+            label_column: None,
         };
         let f = parse_points(b"t,x,y\n0,1,2\n0.5,3,4\n", "f", &opts).unwrap();
         assert_eq!(f.curves[0].t, Some(vec![0.0, 0.5]));
         assert!(parse_points(b"x,y\n0,1\n1,2\n", "f", &opts).is_err());
+    }
+
+    #[test]
+    fn a_label_column_is_kept_as_text() {
+        let opts = ReadOptions {
+            label_column: Some(ColumnRef::Name("Name".into())),
+            ..ReadOptions::default()
+        };
+        let f = parse_points(b"x,y,name\n0,0,start\n1,1,\"peak\"\n2,0,end\n", "f", &opts).unwrap();
+        assert_eq!(
+            f.curves[0].labels,
+            Some(vec!["start".into(), "peak".into(), "end".into()])
+        );
+        let bad = ReadOptions {
+            label_column: Some(ColumnRef::Name("q".into())),
+            ..ReadOptions::default()
+        };
+        assert!(parse_points(b"x,y\n0,0\n1,1\n", "f", &bad).is_err());
     }
 
     #[test]

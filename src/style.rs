@@ -239,12 +239,24 @@ pub struct Style {
 }
 
 /// What `--labels` writes next to each control point.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PointLabels {
     /// P0, P1, ... in file order.
     Index,
     /// The point's coordinates.
     Coords,
+    /// The text of a column of the point file (read with `ReadOptions::label_column`).
+    Column(crate::points::ColumnRef),
+}
+
+impl PointLabels {
+    /// The column the reader must keep, if any.
+    pub fn column(&self) -> Option<crate::points::ColumnRef> {
+        match self {
+            PointLabels::Column(c) => Some(c.clone()),
+            _ => None,
+        }
+    }
 }
 
 impl Style {

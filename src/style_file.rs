@@ -183,9 +183,11 @@ impl StyleFile {
             tangents: Some(s.tangents),
             curvature_comb: Some(s.curvature_comb),
             knots: Some(s.knots),
-            labels: s.labels.map(|l| match l {
+            labels: s.labels.as_ref().map(|l| match l {
                 PointLabels::Index => "index".into(),
                 PointLabels::Coords => "coords".into(),
+                PointLabels::Column(crate::points::ColumnRef::Name(n)) => n.clone(),
+                PointLabels::Column(crate::points::ColumnRef::Index(i)) => i.to_string(),
             }),
             legend: Some(s.legend),
         }

@@ -237,3 +237,40 @@ fn axes_titles_labels_overlays_and_legend_render() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(decode(&o.stdout).dimensions(), (800, 600));
 }
+
+#[test]
+fn labels_can_come_from_a_named_column() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("l.csv"),
+        "x,y,name\n0,0,start\n1,2,peak\n2,1,\n3,2.5,end\n",
+    )
+    .unwrap();
+    let with = run_in(
+        dir.path(),
+        &[
+            "render", "l.csv", "-o", "-", "--labels", "name", "--width", "300", "--height", "200",
+        ],
+        None,
+    );
+    let without = run_in(
+        dir.path(),
+        &[
+            "render", "l.csv", "-o", "-", "--width", "300", "--height", "200",
+        ],
+        None,
+    );
+    assert!(with.status.success(), "{}", stderr(&with));
+    assert_ne!(decode(&with.stdout), decode(&without.stdout));
+    let o = run_in(
+        dir.path(),
+        &["render", "l.csv", "-o", "-", "--labels", "nope"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("no column named \"nope\""),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -84,6 +84,7 @@ fn random_curve(n: usize, dim: usize, seed: u64, scale: f64) -> Curve {
         points,
         dim,
         t: None,
+        labels: None,
         lines: (1..=n).collect(),
     }
 }

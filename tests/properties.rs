@@ -106,6 +106,7 @@ proptest! {
             points: c.points.clone(),
             dim: c.dim,
             t: Some(c.t.clone()),
+            labels: None,
             lines: (1..=c.points.len()).collect(),
         };
         let options = FitOptions { parameterization: c.param, end_condition: c.end };

@@ -12,6 +12,7 @@ fn exercise(bytes: &[u8]) {
         let opts = ReadOptions {
             columns: None,
             t_column,
+            label_column: None,
         };
         if let Ok(file) = parse_points(bytes, "fuzz", &opts) {
             for curve in &file.curves {

@@ -584,6 +584,8 @@ pub struct FittedCurve {
     pub lines: Vec<usize>,
     /// The curve's name from the file, if any.
     pub name: Option<String>,
+    /// The label-column text of the point at each knot, when the file was read with one.
+    pub labels: Option<Vec<String>>,
     /// What was adjusted (merged duplicates...).
     pub warnings: Vec<Warning>,
 }
@@ -620,6 +622,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             spline: CubicSpline::lone_point(curve.points[0], curve.dim, t_at(0), options),
             lines: vec![first_line],
             name: curve.name.clone(),
+            labels: curve.labels.as_ref().map(|l| l[..1].to_vec()),
             warnings,
         });
     }
@@ -742,10 +745,25 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
                     .into(),
         },
     })?;
+    // Labels follow the knots: the source line of each knot names its row.
+    let labels = curve.labels.as_ref().map(|all| {
+        lines
+            .iter()
+            .map(|l| {
+                // Source lines increase through a block: binary search.
+                curve
+                    .lines
+                    .binary_search(l)
+                    .map(|i| all[i].clone())
+                    .unwrap_or_default()
+            })
+            .collect()
+    });
     Ok(FittedCurve {
         spline,
         lines: lines.into_owned(),
         name: curve.name.clone(),
+        labels,
         warnings,
     })
 }

@@ -231,6 +231,7 @@ fn curve(points: &[[f64; 2]]) -> Curve {
         points: points.iter().map(|p| [p[0], p[1], 0.0]).collect(),
         dim: 2,
         t: None,
+        labels: None,
         lines: (1..=points.len()).collect(),
     }
 }
@@ -340,6 +341,7 @@ fn chord_length_fits_match_scipy() {
         points: SEED.to_vec(),
         dim: 2,
         t: None,
+        labels: None,
         lines: (2..8).collect(),
     };
     for (end, at, m2) in cases {
