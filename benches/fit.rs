@@ -4,34 +4,11 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use splinefig::{Curve, FitOptions, Parameterization, fit_curve};
+use splinefig::{FitOptions, Parameterization, fit_curve};
 
-/// A deterministic 2D random walk of `n` points.
-pub fn random_walk(n: usize) -> Curve {
-    let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut next = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
-    let mut p = [0.0f64; 3];
-    let points = (0..n)
-        .map(|_| {
-            p[0] += next();
-            p[1] += next();
-            p
-        })
-        .collect();
-    Curve {
-        name: None,
-        points,
-        dim: 2,
-        t: None,
-        labels: None,
-        lines: (1..=n).collect(),
-    }
-}
+#[path = "common/mod.rs"]
+mod common;
+use common::random_walk;
 
 fn bench_fit(c: &mut Criterion) {
     let options = FitOptions {

@@ -7,35 +7,13 @@ use std::time::Instant;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use kurbo::{CubicBez, ParamCurveNearest, PathEl, Point};
-use splinefig::{Affine, CubicSpline, Curve, FitOptions, Parameterization, fit_curve, flatten};
+use splinefig::{Affine, CubicSpline, FitOptions, Parameterization, fit_curve, flatten};
+
+#[path = "common/mod.rs"]
+mod common;
+use common::random_walk;
 
 const TOL: f64 = 0.1;
-
-fn random_walk(n: usize) -> Curve {
-    let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut next = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
-    let mut p = [0.0f64; 3];
-    let points = (0..n)
-        .map(|_| {
-            p[0] += next();
-            p[1] += next();
-            p
-        })
-        .collect();
-    Curve {
-        name: None,
-        points,
-        dim: 2,
-        t: None,
-        labels: None,
-        lines: (1..=n).collect(),
-    }
-}
 
 /// A spline through `n` random-walk points and the map that fits its points into a
 /// 1600x1200 figure (y up, 40 px margin), as a renderer would.

@@ -1,0 +1,30 @@
+//! Data shared by the benches.
+
+use splinefig::Curve;
+
+/// A deterministic 2D random walk of `n` points (steps uniform in [-0.5, 0.5] per axis).
+pub fn random_walk(n: usize) -> Curve {
+    let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut p = [0.0f64; 3];
+    let points = (0..n)
+        .map(|_| {
+            p[0] += next();
+            p[1] += next();
+            p
+        })
+        .collect();
+    Curve {
+        name: None,
+        points,
+        dim: 2,
+        t: None,
+        labels: None,
+        lines: (1..=n).collect(),
+    }
+}
