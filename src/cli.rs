@@ -587,8 +587,9 @@ pub struct StyleArgs {
     #[arg(long, default_value_t = 96.0, allow_negative_numbers = true)]
     pub dpi: f64,
 
-    /// Empty space around the plot area: pixels, or with a unit (pt, mm, cm, in) at --dpi.
-    #[arg(long, default_value = "40", value_parser = parse_length, allow_negative_numbers = true)]
+    /// Empty space around the plot area: pixels, or with a unit (pt, mm, cm, in) at --dpi
+    /// [default: 30pt, 40 pixels at 96 dpi].
+    #[arg(long, default_value = "30pt", hide_default_value = true, value_parser = parse_length, allow_negative_numbers = true)]
     pub margin: Length,
 
     /// Background colour (#rgb, #rrggbb, #rrggbbaa, a CSS name) or `transparent`.
@@ -599,8 +600,9 @@ pub struct StyleArgs {
     #[arg(long, value_name = "COLOR", value_parser = Color::parse)]
     pub stroke_color: Option<Color>,
 
-    /// Curve width: pixels, or with a unit (1.5pt, 0.5mm) at --dpi.
-    #[arg(long, default_value = "3", value_parser = parse_length, allow_negative_numbers = true)]
+    /// Curve width: pixels, or with a unit (1.5pt, 0.5mm) at --dpi [default: 2.25pt, 3 pixels
+    /// at 96 dpi].
+    #[arg(long, default_value = "2.25pt", hide_default_value = true, value_parser = parse_length, allow_negative_numbers = true)]
     pub stroke_width: Length,
 
     /// Flattening tolerance, device pixels.
@@ -615,8 +617,9 @@ pub struct StyleArgs {
     #[arg(long, value_enum, default_value_t = MarkerArg::Circle)]
     pub marker: MarkerArg,
 
-    /// Marker full width: pixels, or with a unit (6pt, 2mm) at --dpi.
-    #[arg(long, default_value = "12", value_parser = parse_length, allow_negative_numbers = true)]
+    /// Marker full width: pixels, or with a unit (6pt, 2mm) at --dpi [default: 9pt, 12 pixels
+    /// at 96 dpi].
+    #[arg(long, default_value = "9pt", hide_default_value = true, value_parser = parse_length, allow_negative_numbers = true)]
     pub marker_size: Length,
 
     /// Marker fill colour (default: the curve colour).
@@ -900,6 +903,18 @@ impl StyleArgs {
         );
         if given("view") || given("azimuth") || given("elevation") {
             style.view = flags.view;
+        }
+        // Lengths set by neither the file nor a flag are the defaults in points, at the
+        // final resolution, so a 300 dpi figure looks like the 96 dpi one.
+        let file = splinefig::StyleFile::read(path).map_err(|e| e.to_string())?;
+        if file.margin.is_none() && !given("margin") {
+            style.margin = self.margin.px(style.dpi);
+        }
+        if file.stroke_width.is_none() && !given("stroke_width") {
+            style.stroke_width = self.stroke_width.px(style.dpi);
+        }
+        if file.marker_size.is_none() && !given("marker_size") {
+            style.marker_size = self.marker_size.px(style.dpi);
         }
         Ok(style)
     }
