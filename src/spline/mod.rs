@@ -327,17 +327,21 @@ impl<'a> SplineSystem<'a> {
         let n = self.segments();
         let dim = self.dim;
         let rows = self.len();
-        let mut m = vec![0.0; (n + 1) * dim];
         if rows == 0 {
-            return Ok(m);
+            return Ok(vec![0.0; (n + 1) * dim]);
         }
+        // Filled in one pass by pushing (a zeroed allocation would be a fresh mapping whose
+        // every page faults on first touch, and then be written twice).
         let first = self.unknown_knot(0);
-        let unknowns = &mut m[first * dim..(first + rows) * dim];
-        for (j, chunk) in unknowns.chunks_exact_mut(dim).enumerate() {
-            for (k, x) in chunk.iter_mut().enumerate() {
-                *x = self.rhs(j, k);
+        let mut m = Vec::with_capacity((n + 1) * dim);
+        m.resize(first * dim, 0.0);
+        for j in 0..rows {
+            for k in 0..dim {
+                m.push(self.rhs(j, k));
             }
         }
+        m.resize((n + 1) * dim, 0.0);
+        let unknowns = &mut m[first * dim..(first + rows) * dim];
         let row = |j: usize| self.row(j);
         if self.shape == SystemShape::Cyclic {
             Cyclic::factor(rows, row)
