@@ -80,6 +80,9 @@ pub struct BatchOptions {
     pub fit: FitOptions,
     /// How to draw.
     pub style: Style,
+    /// The style file the style came from: with `skip_up_to_date`, an output older than it
+    /// is re-rendered too.
+    pub style_file: Option<PathBuf>,
 }
 
 fn has_glob(s: &str) -> bool {
@@ -233,9 +236,11 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
     };
     // As make: out of date only when the input is newer (file times are coarse, so an
     // output written in the same tick as its input counts as up to date).
+    let style_time = opts.style_file.as_deref().and_then(modified);
     if opts.skip_up_to_date
         && let (Some(i), Some(o)) = (modified(&job.input), modified(&job.output))
         && o >= i
+        && style_time.is_none_or(|s| o >= s)
     {
         entry.status = Status::UpToDate;
         entry.sha256 = std::fs::read(&job.output).ok().map(|b| sha256_hex(&b));

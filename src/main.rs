@@ -165,6 +165,7 @@ fn batch(args: &cli::BatchArgs, matches: &clap::ArgMatches) -> anyhow::Result<()
         },
         fit,
         style,
+        style_file: args.style.style_file.clone(),
     };
     let cancel = Arc::new(AtomicBool::new(false));
     {
