@@ -570,9 +570,14 @@ fn coefficient_tables(out: &mut Out, s: &CubicSpline, k: usize, o: &ExplainOptio
         &format!("Samples at {} equal steps per segment:", o.per_segment),
         "t = t_n + j h_n / N_{steps}, \\quad j = 0 \\ldots N_{steps} - 1",
     );
-    let rows: Vec<Vec<String>> = sample_per_segment(s, o.per_segment)
-        .iter()
-        .map(|p| vec![p.segment.to_string(), fmt_sig(p.t), fmt_sig(p.point[k])])
-        .collect();
-    out.table(&[h("segment"), h("t"), h(axis)], &rows);
+    match sample_per_segment(s, o.per_segment) {
+        Ok(samples) => {
+            let rows: Vec<Vec<String>> = samples
+                .iter()
+                .map(|p| vec![p.segment.to_string(), fmt_sig(p.t), fmt_sig(p.point[k])])
+                .collect();
+            out.table(&[h("segment"), h("t"), h(axis)], &rows);
+        }
+        Err(e) => out.note(&e.to_string()),
+    }
 }

@@ -121,7 +121,7 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
             Vec::new()
         } else {
             let line = match style.per_segment {
-                Some(n) => flatten_per_segment(s, &vp.transform, n),
+                Some(n) => flatten_per_segment(s, &vp.transform, n)?,
                 None => flatten(s, &vp.transform, style.tolerance)?.0,
             };
             let pts: Vec<[f64; 2]> = line.points.iter().map(|p| [p[0], p[1]]).collect();

@@ -29,10 +29,19 @@ pub struct Sample {
 /// Samples `per_segment` equal parameter steps on every segment, as the article's table:
 /// `t_n + j h_n / per_segment` for `j = 0 .. per_segment - 1`, then the last knot.
 /// A lone point gives one sample. `per_segment` must be at least 1.
-pub fn sample_per_segment(spline: &CubicSpline, per_segment: usize) -> Vec<Sample> {
+///
+/// # Errors
+/// [`Error::LimitExceeded`] when that would be more than [`MAX_VERTICES`] samples.
+pub fn sample_per_segment(spline: &CubicSpline, per_segment: usize) -> Result<Vec<Sample>> {
     let per_segment = per_segment.max(1);
     let n = spline.segment_count();
-    let mut out = Vec::with_capacity(n * per_segment + 1);
+    let total = n.checked_mul(per_segment).filter(|&t| t < MAX_VERTICES);
+    let Some(total) = total else {
+        return Err(Error::LimitExceeded(format!(
+            "{per_segment} samples per segment on {n} segments is more than {MAX_VERTICES} samples for one curve"
+        )));
+    };
+    let mut out = Vec::with_capacity(total + 1);
     for (i, seg) in spline.segments().enumerate() {
         let h = seg.h();
         for j in 0..per_segment {
@@ -46,7 +55,7 @@ pub fn sample_per_segment(spline: &CubicSpline, per_segment: usize) -> Vec<Sampl
         }
     }
     out.push(last_sample(spline));
-    out
+    Ok(out)
 }
 
 /// The sample at the last knot (the lone point itself for a spline without segments).
@@ -611,12 +620,12 @@ pub fn flatten_per_segment(
     spline: &CubicSpline,
     transform: &Affine,
     per_segment: usize,
-) -> Polyline {
+) -> Result<Polyline> {
     let mut out = Polyline::default();
-    for s in sample_per_segment(spline, per_segment) {
+    for s in sample_per_segment(spline, per_segment)? {
         out.push(transform.apply(s.point), s.t, s.segment);
     }
-    out
+    Ok(out)
 }
 
 /// The arc length of a segment, `integral over [t0, t1] of |P'(t)| dt`, in data units, by

@@ -106,7 +106,9 @@ fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
             for (i, c) in file.curves.iter().enumerate() {
                 let curve_context = || format!("{}: curve {}", file.source_name, i + 1);
                 samples.push(match args.mode() {
-                    SampleMode::PerSegment(n) => splinefig::sample_per_segment(&c.spline, n),
+                    SampleMode::PerSegment(n) => {
+                        splinefig::sample_per_segment(&c.spline, n).with_context(curve_context)?
+                    }
                     SampleMode::Tolerance(tol) => {
                         let (s, st) = splinefig::sample_by_tolerance(&c.spline, tol)
                             .with_context(curve_context)?;

@@ -205,8 +205,12 @@ fn fixed_mode_reproduces_sample_per_segment() {
         [4.0, 4.0, 0.0],
     ];
     let s = CubicSpline::fit(&pts, 2, vec![0.0, 1.0, 2.0, 3.0], FitOptions::default()).unwrap();
-    let line = flatten_per_segment(&s, &Affine::IDENTITY, 4);
-    let samples = sample_per_segment(&s, 4);
+    let line = flatten_per_segment(&s, &Affine::IDENTITY, 4).unwrap();
+    let samples = sample_per_segment(&s, 4).unwrap();
+    assert!(matches!(
+        sample_per_segment(&s, usize::MAX),
+        Err(Error::LimitExceeded(_))
+    ));
     assert_eq!(line.len(), samples.len());
     for (p, q) in line.points.iter().zip(&samples) {
         assert_eq!(*p, q.point);
