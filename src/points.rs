@@ -286,6 +286,24 @@ pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> R
             }
         };
 
+        // A block may open with its own header row, as gnuplot's `columnheader` reads it:
+        // a row with no number in it names the block (its y column, else its first field).
+        if current.is_none() {
+            let fields: Vec<&str> = layout.delimiter.fields(content).collect();
+            if !fields.is_empty() && fields.iter().all(|f| parse_number(f).is_err()) {
+                if pending_name.is_none() {
+                    let y = layout.coords.get(1).copied().unwrap_or(0);
+                    let name = fields
+                        .get(y)
+                        .or(fields.first())
+                        .copied()
+                        .unwrap_or_default();
+                    pending_name = Some(name.to_string()).filter(|n| !n.is_empty());
+                }
+                continue;
+            }
+        }
+
         let mut coords = [0.0f64; 3];
         let mut t = None;
         let mut label: Option<&str> = None;
@@ -576,6 +594,18 @@ mod tests {
         assert_eq!(f.curves[0].points.len(), 3);
         assert_eq!(f.curves[1].name.as_deref(), Some("second"));
         assert_eq!(f.curves[1].lines, vec![8, 9]);
+    }
+
+    #[test]
+    fn a_header_row_opening_a_block_names_it() {
+        let f = parse("x y\n0 0\n1 1\n\nx Africa\n2 2\n3 3\n\n# name: Asia\nx Europe\n4 4\n5 5\n")
+            .unwrap();
+        assert_eq!(f.curves.len(), 3);
+        assert_eq!(f.curves[0].name, None);
+        assert_eq!(f.curves[1].name.as_deref(), Some("Africa"));
+        assert_eq!(f.curves[2].name.as_deref(), Some("Asia"), "# name: wins");
+        // A row with a number in it is data, and a bad one still an error.
+        assert!(parse("0 0\n1 1\n\n2 abc\n3 3\n").is_err());
     }
 
     #[test]
