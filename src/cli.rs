@@ -873,8 +873,8 @@ impl StyleArgs {
             return Ok(flags);
         };
         let mut style = Style::default();
-        splinefig::StyleFile::read(path)
-            .and_then(|f| f.apply(&mut style, &path.display().to_string()))
+        let file = splinefig::StyleFile::read(path).map_err(|e| e.to_string())?;
+        file.apply(&mut style, &path.display().to_string())
             .map_err(|e| e.to_string())?;
         let given = |id: &str| {
             matches!(
@@ -906,7 +906,6 @@ impl StyleArgs {
         }
         // Lengths set by neither the file nor a flag are the defaults in points, at the
         // final resolution, so a 300 dpi figure looks like the 96 dpi one.
-        let file = splinefig::StyleFile::read(path).map_err(|e| e.to_string())?;
         if file.margin.is_none() && !given("margin") {
             style.margin = self.margin.px(style.dpi);
         }
