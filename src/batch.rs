@@ -16,7 +16,7 @@ use serde::Serialize;
 use sha2::{Digest, Sha256};
 
 use crate::error::{Error, Result};
-use crate::points::{ReadOptions, read_points};
+use crate::input::{ReadOptions, read_points};
 use crate::spline::FitOptions;
 use crate::style::{Style, View};
 use crate::view::Projection;

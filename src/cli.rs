@@ -5,8 +5,8 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use splinefig::{
-    Aspect, Color, ColumnRef, Compression, EndCondition, FitOptions, MarkerShape, Parameterization,
-    ReadOptions, Style, View,
+    Aspect, Color, ColumnRef, Compression, Delimiter, EndCondition, FitOptions, IndexSelection,
+    MarkerShape, Parameterization, ReadOptions, Style, View,
 };
 
 /// Smooth parametric cubic splines through points, as tables, samples and figures.
@@ -260,10 +260,33 @@ impl InputArgs {
 /// How to read columns and fit: shared by every command that fits.
 #[derive(Debug, Args)]
 pub struct FitOpts {
-    /// Columns for x,y[,z]: header names or 1-based numbers (default: columns named x, y, z,
-    /// else the first two or three).
+    /// Columns for x,y[,z]: header names or 1-based numbers (default: the columns named x and
+    /// y, and z when the header names one; else the first two).
     #[arg(long, value_delimiter = ',', num_args = 1, value_name = "A,B[,C]")]
     pub columns: Option<Vec<ColumnRef>>,
+
+    /// 3D data: x, y, z from the columns named so, else the first three (a file is 2D
+    /// unless its header names z, --columns names three, or this is given).
+    #[arg(long = "3d")]
+    pub three_d: bool,
+
+    /// Which data sets to read (blocks after two blank lines start a new one), 0-based as
+    /// gnuplot's `index`: N, N:M, N:M:P, or the name of a series.
+    #[arg(long, value_name = "N[:M[:P]]|NAME")]
+    pub index: Option<IndexSelection>,
+
+    /// Another marker of a missing value, besides an empty field, `?` and NaN (repeatable).
+    /// A row with a missing coordinate breaks the curve there.
+    #[arg(long, value_name = "STR")]
+    pub missing: Vec<String>,
+
+    /// Numbers use a decimal comma (`1,5`), as European spreadsheets export them with `;`.
+    #[arg(long)]
+    pub decimal_comma: bool,
+
+    /// Field separator (default: detected from the data lines).
+    #[arg(long, value_enum, default_value_t = DelimiterArg::Auto)]
+    pub delimiter: DelimiterArg,
 
     /// Parameterization: t_i = i (uniform), cumulative chord length, its square root
     /// (centripetal), or the file's `t` column.
@@ -298,6 +321,21 @@ pub struct FitOpts {
         allow_negative_numbers = true
     )]
     pub end_tangent: Option<Vec<f64>>,
+}
+
+/// `--delimiter`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum DelimiterArg {
+    /// Detect it: `;` or `,` when most data lines have one, else whitespace.
+    Auto,
+    /// `,` (CSV, RFC 4180 quoting).
+    Comma,
+    /// `;`.
+    Semicolon,
+    /// Every tab separates (TSV: two tabs make an empty field).
+    Tab,
+    /// Any run of spaces and tabs (gnuplot).
+    Whitespace,
 }
 
 /// `--param`.
@@ -433,6 +471,17 @@ impl FitOpts {
             columns: self.columns.clone(),
             t_column: self.param == ParamArg::Column,
             label_column: None,
+            three_d: self.three_d,
+            missing: self.missing.clone(),
+            decimal_comma: self.decimal_comma,
+            delimiter: match self.delimiter {
+                DelimiterArg::Auto => None,
+                DelimiterArg::Comma => Some(Delimiter::Comma),
+                DelimiterArg::Semicolon => Some(Delimiter::Semicolon),
+                DelimiterArg::Tab => Some(Delimiter::Tab),
+                DelimiterArg::Whitespace => Some(Delimiter::Whitespace),
+            },
+            index: self.index.clone(),
         }
     }
 
@@ -468,7 +517,8 @@ impl FitOpts {
                 Some(v) if v.iter().any(|x| !x.is_finite()) => {
                     Err(format!("{flag} must be finite numbers"))
                 }
-                Some(v) => Ok([v[0], v[1], v.get(2).copied().unwrap_or(0.0)]),
+                // A z not given is NaN: the fit refuses it for 3D data.
+                Some(v) => Ok([v[0], v[1], v.get(2).copied().unwrap_or(f64::NAN)]),
             }
         };
         let end_condition = match bc {

@@ -53,7 +53,7 @@ pub enum Error {
     },
 
     /// No curve of a file has two distinct points, so there is nothing to fit.
-    #[error("{source_name}:{line}: a curve needs at least 2 distinct points, found {found}")]
+    #[error("{source_name}:{line}: a curve needs at least 2 distinct points, found {found}{note}")]
     TooFewPoints {
         /// File name or `<stdin>`.
         source_name: String,
@@ -61,6 +61,8 @@ pub enum Error {
         line: usize,
         /// Number of distinct points found in that curve.
         found: usize,
+        /// Why, when the file says more (missing values that broke the curve), else empty.
+        note: String,
     },
 
     /// A periodic (closed) curve needs at least 3 distinct points.

@@ -76,6 +76,8 @@ pub struct Figure {
     pub axes: Option<FigureAxes>,
     /// The legend box `[left, top, right, bottom]`, in the plot corner the curves cross least.
     pub legend: Option<[f64; 4]>,
+    /// The legend's entries: one per series, its name and colour.
+    pub legend_entries: Vec<(String, Color)>,
     /// Text size for labels and the legend, pixels per em.
     pub font_px: f64,
     /// Width of overlay lines, pixels.
@@ -87,6 +89,17 @@ pub struct Figure {
 /// `style.per_segment` steps), clipped, with palette colours unless one is given.
 pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
     style.validate()?;
+    // A file's name line (an airfoil's name, say) titles a figure with axes.
+    let titled;
+    let style = if style.title.is_none() && (style.axes || style.grid) && file.title.is_some() {
+        titled = Style {
+            title: file.title.clone(),
+            ..style.clone()
+        };
+        &titled
+    } else {
+        style
+    };
     let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
     let dim = splines.first().map_or(2, |s| s.dim());
     let (vp, axes) = layout(&splines, dim, style)?;
@@ -107,9 +120,9 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
         ]
     };
     let mut curves = Vec::with_capacity(file.curves.len());
-    for (i, c) in file.curves.iter().enumerate() {
+    for c in &file.curves {
         let s = &c.spline;
-        let color = style.stroke_color.unwrap_or(PALETTE[i % PALETTE.len()]);
+        let color = series_color(style, c.series);
         let knots = s.knots().len();
         let shown = if s.is_closed() { knots - 1 } else { knots };
         let points: Vec<[f64; 2]> = (0..shown)
@@ -133,7 +146,7 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
         };
         let overlays = overlays(s, &vp, style, lone);
         let labels = point_labels(s, c.labels.as_deref(), &vp, style, vp.clipped);
-        let name = c.name.clone().unwrap_or_else(|| format!("curve {}", i + 1));
+        let name = series_name(file, c.series);
         curves.push(FigureCurve {
             paths,
             closed,
@@ -145,7 +158,12 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
             name,
         });
     }
-    let legend = (style.legend && curves.len() > 1).then(|| legend_box(&curves, vp.plot, style));
+    let series_count = file.curves.iter().map(|c| c.series + 1).max().unwrap_or(0);
+    let legend_entries: Vec<(String, Color)> = (0..series_count)
+        .map(|s| (series_name(file, s), series_color(style, s)))
+        .collect();
+    let legend = (style.legend && legend_entries.len() > 1)
+        .then(|| legend_box(&legend_entries, &curves, vp.plot, style));
     Ok(Figure {
         width: style.width,
         height: style.height,
@@ -154,23 +172,42 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
         curves,
         axes,
         legend,
+        legend_entries,
         font_px: style.pt(style.font_size),
         overlay_width: style.pt(0.75).max(1.0),
     })
 }
 
+/// The colour of series `s`: the style's, or the palette's.
+fn series_color(style: &Style, s: usize) -> Color {
+    style.stroke_color.unwrap_or(PALETTE[s % PALETTE.len()])
+}
+
+/// The legend name of series `s`: from the file, else "curve N".
+fn series_name(file: &FittedFile, s: usize) -> String {
+    file.series
+        .get(s)
+        .and_then(|x| x.name.clone())
+        .unwrap_or_else(|| format!("curve {}", s + 1))
+}
+
 /// The legend's size from its entries, placed in the plot corner with the fewest curve
 /// vertices under it (top right on a tie).
-fn legend_box(curves: &[FigureCurve], plot: [f64; 4], style: &Style) -> [f64; 4] {
+fn legend_box(
+    entries: &[(String, Color)],
+    curves: &[FigureCurve],
+    plot: [f64; 4],
+    style: &Style,
+) -> [f64; 4] {
     let font = style.pt(style.font_size);
     let line = text::ascent(font) + text::descent(font);
     let pad = 0.5 * font;
-    let widest = curves
+    let widest = entries
         .iter()
-        .map(|c| text::text_width(&c.name, font))
+        .map(|(name, _)| text::text_width(name, font))
         .fold(0.0, f64::max);
     let w = 3.0 * pad + 2.0 * font + widest;
-    let h = 2.0 * pad + curves.len() as f64 * (line + 0.3 * font) - 0.3 * font;
+    let h = 2.0 * pad + entries.len() as f64 * (line + 0.3 * font) - 0.3 * font;
     let [l, t, r, b] = plot;
     let corners = [
         [r - pad - w, t + pad],

@@ -28,8 +28,8 @@ mod explain;
 mod figure;
 mod flatten;
 pub mod golden;
+mod input;
 mod png_out;
-mod points;
 mod poly;
 mod raster;
 mod render;
@@ -55,10 +55,11 @@ pub use flatten::{
     arc_lengths, flatten, flatten_per_segment, sample_by_arc_length, sample_by_tolerance,
     sample_per_segment, segment_arc_length,
 };
-pub use png_out::{encode_png, write_atomic};
-pub use points::{
-    ColumnRef, Curve, MAX_ABS_VALUE, PointFile, ReadOptions, Warning, parse_points, read_points,
+pub use input::{
+    ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, PointFile,
+    ReadOptions, Series, Warning, parse_points, read_points,
 };
+pub use png_out::{encode_png, write_atomic};
 pub use raster::Image;
 pub use render::render;
 pub use report::{SampleFormat, TableFormat, write_fit, write_samples};
@@ -78,7 +79,11 @@ pub use view::{Projection, Viewport, viewport};
 pub struct FittedFile {
     /// File name or `<stdin>`.
     pub source_name: String,
-    /// One fitted spline per curve (block) of the file, lone points included.
+    /// The file's name line, if any (a default title).
+    pub title: Option<String>,
+    /// The series of the file (each curve names its own by index).
+    pub series: Vec<Series>,
+    /// One fitted spline per curve (piece of a series) of the file, lone points included.
     pub curves: Vec<FittedCurve>,
     /// Everything worth telling the user, in file order (reader and fit warnings).
     pub warnings: Vec<Warning>,
@@ -111,6 +116,8 @@ pub fn fit_point_file(file: &PointFile, options: FitOptions) -> Result<FittedFil
     warnings.sort_by_key(|w| w.line);
     Ok(FittedFile {
         source_name: file.source_name.clone(),
+        title: file.title.clone(),
+        series: file.series.clone(),
         curves,
         warnings,
     })

@@ -131,13 +131,12 @@ fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
                     stats.max_deviation,
                 );
             }
-            let dim = file.curves.first().map_or(2, |c| c.spline.dim());
             let format = match args.format {
                 SampleFormatArg::Csv => SampleFormat::Csv,
                 SampleFormatArg::Json => SampleFormat::Json,
             };
             write_stdout(|out| {
-                splinefig::write_samples(out, &samples, dim, args.derivatives, format)
+                splinefig::write_samples(out, &file, &samples, args.derivatives, format)
             })
         }
     }

@@ -26,10 +26,10 @@ pub enum TableFormat {
 /// Output format of `sample`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum SampleFormat {
-    /// `curve,segment,t,x,y[,z][,dx,dy[,dz]]`.
+    /// `curve,segment,t,x,y[,z][,dx,dy[,dz]],dataset,block`.
     #[default]
     Csv,
-    /// `{"curves":[{"curve":0,"samples":[{"segment":0,"t":0.0,"point":[..],"derivative":[..]}]}]}`.
+    /// `{"curves":[{"curve":0,"dataset":0,"block":0,"samples":[{"segment":0,"t":0.0,"point":[..],"derivative":[..]}]}]}`.
     Json,
 }
 
@@ -44,6 +44,13 @@ struct FitJson<'a> {
 struct CurveJson<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     name: Option<&'a str>,
+    /// Index of the curve's series (one colour and legend entry).
+    series: usize,
+    /// Data set (0-based, gnuplot's `index`) and block within it.
+    dataset: usize,
+    block: usize,
+    /// First source line.
+    line: usize,
     dimension: usize,
     parameterization: &'static str,
     boundary: &'static str,
@@ -78,6 +85,10 @@ fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
     let lengths = crate::flatten::arc_lengths(s);
     CurveJson {
         name: c.name.as_deref(),
+        series: c.series,
+        dataset: c.dataset,
+        block: c.block,
+        line: c.lines.first().copied().unwrap_or(0),
         dimension: dim,
         parameterization: s.options().parameterization.name(),
         boundary: s.options().end_condition.name(),
@@ -111,8 +122,10 @@ fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
 /// `{"curves":[{"dimension":2,"parameterization":"uniform","boundary":"natural","closed":false,
 /// "knots":[...],"points":[[x,y],...],"second_derivatives":[[sx,sy],...],
 /// "segments":[{"t0":0,"t1":1,"a":[ax,ay],"b":[...],"c":[...],"d":[...]}, ...]}]}`,
-/// plus `"name"` when the file names the curve, `"arc_length"` (data units) per curve
-/// and per segment, and the exact bounding box `"bbox"` per curve.
+/// plus `"name"` when the file names the curve, `"series"`, `"dataset"` and `"block"` (where
+/// the curve came from: its series, gnuplot data set and block, 0-based) and `"line"` (its
+/// first source line), `"arc_length"` (data units) per curve and per segment, and the exact
+/// bounding box `"bbox"` per curve. CSV rows end with the curve's `dataset,block`.
 pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) -> io::Result<()> {
     match format {
         TableFormat::Json => {
@@ -123,7 +136,7 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
             writeln!(out)
         }
         TableFormat::Csv => {
-            writeln!(out, "curve,segment,coordinate,t0,t1,a,b,c,d")?;
+            writeln!(out, "curve,segment,coordinate,t0,t1,a,b,c,d,dataset,block")?;
             let mut buf = ryu::Buffer::new();
             for (ci, c) in file.curves.iter().enumerate() {
                 for (si, g) in c.spline.segments().enumerate() {
@@ -132,7 +145,7 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
                         for v in [g.t0, g.t1, g.a[k], g.b[k], g.c[k], g.d[k]] {
                             write!(out, ",{}", buf.format(v))?;
                         }
-                        writeln!(out)?;
+                        writeln!(out, ",{},{}", c.dataset, c.block)?;
                     }
                 }
             }
@@ -160,7 +173,7 @@ fn write_table(out: &mut dyn Write, index: usize, c: &FittedCurve) -> io::Result
         .unwrap_or_default();
     writeln!(
         out,
-        "curve {}{name}: {} points, {} segments, {}D, parameterization {}, boundary {}{} (line {})",
+        "curve {}{name}: {} points, {} segments, {}D, parameterization {}, boundary {}{} (data set {}, block {}, line {})",
         index + 1,
         s.knots().len(),
         n,
@@ -168,6 +181,8 @@ fn write_table(out: &mut dyn Write, index: usize, c: &FittedCurve) -> io::Result
         s.options().parameterization.name(),
         s.options().end_condition.name(),
         if s.is_closed() { ", closed" } else { "" },
+        c.dataset,
+        c.block,
         c.lines.first().copied().unwrap_or(0),
     )?;
     if n == 0 {
@@ -254,6 +269,9 @@ struct SamplesJson {
 #[derive(Serialize)]
 struct CurveSamplesJson {
     curve: usize,
+    series: usize,
+    dataset: usize,
+    block: usize,
     samples: Vec<SampleJson>,
 }
 
@@ -266,14 +284,15 @@ struct SampleJson {
     derivative: Option<Vec<f64>>,
 }
 
-/// Writes sampled points of every curve: `samples[i]` belongs to curve `i` of dimension `dim`.
+/// Writes sampled points of every curve: `samples[i]` belongs to curve `i` of `file`.
 pub fn write_samples(
     out: &mut dyn Write,
+    file: &FittedFile,
     samples: &[Vec<Sample>],
-    dim: usize,
     derivatives: bool,
     format: SampleFormat,
 ) -> io::Result<()> {
+    let dim = file.curves.first().map_or(2, |c| c.spline.dim());
     match format {
         SampleFormat::Csv => {
             write!(out, "curve,segment,t,{}", AXES[..dim].join(","))?;
@@ -282,9 +301,9 @@ pub fn write_samples(
                     write!(out, ",d{axis}")?;
                 }
             }
-            writeln!(out)?;
+            writeln!(out, ",dataset,block")?;
             let mut buf = ryu::Buffer::new();
-            for (ci, curve) in samples.iter().enumerate() {
+            for (ci, (curve, c)) in samples.iter().zip(&file.curves).enumerate() {
                 for s in curve {
                     write!(out, "{ci},{},{}", s.segment, buf.format(s.t))?;
                     for v in &s.point[..dim] {
@@ -295,7 +314,7 @@ pub fn write_samples(
                             write!(out, ",{}", buf.format(*v))?;
                         }
                     }
-                    writeln!(out)?;
+                    writeln!(out, ",{},{}", c.dataset, c.block)?;
                 }
             }
             Ok(())
@@ -304,9 +323,13 @@ pub fn write_samples(
             let json = SamplesJson {
                 curves: samples
                     .iter()
+                    .zip(&file.curves)
                     .enumerate()
-                    .map(|(ci, curve)| CurveSamplesJson {
+                    .map(|(ci, (curve, c))| CurveSamplesJson {
                         curve: ci,
+                        series: c.series,
+                        dataset: c.dataset,
+                        block: c.block,
                         samples: curve
                             .iter()
                             .map(|s| SampleJson {

@@ -246,12 +246,12 @@ pub enum PointLabels {
     /// The point's coordinates.
     Coords,
     /// The text of a column of the point file (read with `ReadOptions::label_column`).
-    Column(crate::points::ColumnRef),
+    Column(crate::input::ColumnRef),
 }
 
 impl PointLabels {
     /// The column the reader must keep, if any.
-    pub fn column(&self) -> Option<crate::points::ColumnRef> {
+    pub fn column(&self) -> Option<crate::input::ColumnRef> {
         match self {
             PointLabels::Column(c) => Some(c.clone()),
             _ => None,

@@ -186,8 +186,8 @@ impl StyleFile {
             labels: s.labels.as_ref().map(|l| match l {
                 PointLabels::Index => "index".into(),
                 PointLabels::Coords => "coords".into(),
-                PointLabels::Column(crate::points::ColumnRef::Name(n)) => n.clone(),
-                PointLabels::Column(crate::points::ColumnRef::Index(i)) => i.to_string(),
+                PointLabels::Column(crate::input::ColumnRef::Name(n)) => n.clone(),
+                PointLabels::Column(crate::input::ColumnRef::Index(i)) => i.to_string(),
             }),
             legend: Some(s.legend),
         }

@@ -59,7 +59,7 @@ fn good_files_render_bad_ones_are_reported_and_the_manifest_lists_all() {
     let err = stderr(&o);
     assert!(err.contains("3 rendered, 0 up to date, 2 failed"), "{err}");
     assert!(
-        err.contains("failed: data/bad.csv:7:2: expected a number, found \"x12\""),
+        err.contains("failed: data/bad.csv:7:4: column 2 \"y\": expected a number, found \"x12\""),
         "{err}"
     );
     assert!(

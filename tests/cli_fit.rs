@@ -29,16 +29,20 @@ fn fit_json_has_the_documented_shape() {
 fn fit_csv_has_one_row_per_segment_and_coordinate() {
     let out = ok(&run(&["fit", "examples/seed.csv", "--format", "csv"]));
     let lines: Vec<&str> = out.lines().collect();
-    assert_eq!(lines[0], "curve,segment,coordinate,t0,t1,a,b,c,d");
+    assert_eq!(
+        lines[0],
+        "curve,segment,coordinate,t0,t1,a,b,c,d,dataset,block"
+    );
     assert_eq!(lines.len(), 1 + 5 * 2);
     assert!(lines[1].starts_with("0,0,x,0.0,1.0,"));
+    assert!(lines[1].ends_with(",0,0"));
 }
 
 #[test]
 fn sample_reproduces_the_corrected_values_at_four_per_interval() {
     let out = ok(&run(&["sample", "examples/seed.csv"]));
     let lines: Vec<&str> = out.lines().collect();
-    assert_eq!(lines[0], "curve,segment,t,x,y");
+    assert_eq!(lines[0], "curve,segment,t,x,y,dataset,block");
     assert_eq!(lines.len(), 1 + 5 * 4 + 1);
     let row = |t: &str| -> Vec<f64> {
         let l = lines
@@ -52,7 +56,7 @@ fn sample_reproduces_the_corrected_values_at_four_per_interval() {
     let r = row("4.5");
     assert!((r[3] - 5172.507392).abs() < 1e-6 && (r[4] - 2054.922769).abs() < 1e-6);
     assert_eq!(r[1], 4.0);
-    assert_eq!(lines[21], "0,4,5.0,5403.39,2536.84");
+    assert_eq!(lines[21], "0,4,5.0,5403.39,2536.84,0,0");
 }
 
 #[test]
@@ -64,7 +68,7 @@ fn sample_with_derivatives_adds_columns_and_json_works() {
         "--per-segment",
         "2",
     ]));
-    assert!(out.starts_with("curve,segment,t,x,y,dx,dy\n"));
+    assert!(out.starts_with("curve,segment,t,x,y,dx,dy,dataset,block\n"));
     assert_eq!(out.lines().count(), 1 + 5 * 2 + 1);
     let out = ok(&run(&["sample", "examples/seed.csv", "--format", "json"]));
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
@@ -139,11 +143,18 @@ fn column_parameter_uses_the_t_column() {
 }
 
 #[test]
-fn three_d_files_fit_three_coordinates() {
-    let out = ok(&run(&["fit", "tests/data/hull.dat", "--format", "json"]));
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+fn three_columns_fit_three_coordinates_only_with_3d() {
+    let json =
+        |args: &[&str]| -> serde_json::Value { serde_json::from_str(&ok(&run(args))).unwrap() };
+    // A third column of weights or error bars must not make a 3D curve.
+    let v = json(&["fit", "tests/data/hull.dat", "--format", "json"]);
+    assert_eq!(v["curves"][0]["dimension"], 2);
+    let v = json(&["fit", "tests/data/hull.dat", "--3d", "--format", "json"]);
     assert_eq!(v["curves"][0]["dimension"], 3);
     assert_eq!(v["curves"][0]["points"][0].as_array().unwrap().len(), 3);
+    // A header naming z makes a file 3D by itself.
+    let v = json(&["fit", "tests/data/helix.txt", "--format", "json"]);
+    assert_eq!(v["curves"][0]["dimension"], 3);
 }
 
 #[test]
@@ -192,7 +203,7 @@ fn bad_inputs_get_clear_errors_and_exit_code_2() {
         ("header_only", "header.csv", b"x,y\n", &[]),
         ("comments_only", "comments.csv", b"# nothing\n# here\n", &[]),
         ("non_numeric_field", "bad.csv", b"x,y\n1,2\n3,abc\n", &[]),
-        ("nan_value", "nan.csv", b"x,y\n1,2\nNaN,3\n", &[]),
+        ("nan_value", "nan.csv", b"x,y\n1,2\nNaN,3\n4,5\n", &[]),
         ("inf_value", "inf.csv", b"1 2\n3 inf\n", &[]),
         ("ragged_row", "ragged.csv", b"x,y\n1,2\n3\n4,5\n", &[]),
         ("one_point", "one.csv", b"x,y\n1,2\n", &[]),
@@ -210,9 +221,9 @@ fn bad_inputs_get_clear_errors_and_exit_code_2() {
             &[],
         ),
         (
-            "invalid_utf8",
+            "invalid_utf8_in_a_number",
             "latin1.csv",
-            b"x,y\n1,2\n3,4 # caf\xe9\n",
+            b"x,y\n1,2\n3,4\xe9\n",
             &[],
         ),
         ("huge_value", "huge.csv", b"1 2\n1e200 3\n", &[]),
@@ -305,9 +316,9 @@ fn sample_with_a_tolerance_flattens_and_reports_stats() {
     ]);
     let out = ok(&o);
     let lines: Vec<&str> = out.lines().collect();
-    assert_eq!(lines[0], "curve,segment,t,x,y");
-    assert_eq!(lines[1], "0,0,0.0,2041.68,1575.59");
-    assert_eq!(*lines.last().unwrap(), "0,4,5.0,5403.39,2536.84");
+    assert_eq!(lines[0], "curve,segment,t,x,y,dataset,block");
+    assert_eq!(lines[1], "0,0,0.0,2041.68,1575.59,0,0");
+    assert_eq!(*lines.last().unwrap(), "0,4,5.0,5403.39,2536.84,0,0");
     let err = stderr(&o);
     let count: usize = err
         .split("segments: ")

@@ -64,10 +64,11 @@ fn real_gnuplot_files_render() {
     let dir = tempfile::tempdir().unwrap();
     for (input, extra) in [
         ("tests/data/world.dat", vec![]),
-        ("tests/data/hull.dat", vec!["--view", "iso"]),
+        ("tests/data/hull.dat", vec![]),
+        ("tests/data/hull.dat", vec!["--3d", "--view", "iso"]),
         (
             "tests/data/hull.dat",
-            vec!["--azimuth", "30", "--elevation", "-20"],
+            vec!["--3d", "--azimuth", "30", "--elevation", "-20"],
         ),
     ] {
         let out = dir.path().join("x.png");

@@ -86,6 +86,7 @@ fn random_curve(n: usize, dim: usize, seed: u64, scale: f64) -> Curve {
         t: None,
         labels: None,
         lines: (1..=n).collect(),
+        ..Curve::default()
     }
 }
 

@@ -43,10 +43,14 @@ fn case() -> impl Strategy<Value = Case> {
             let end = match e {
                 0 => EndCondition::Natural,
                 1 => EndCondition::NotAKnot,
-                2 => EndCondition::Clamped {
-                    start: [next() * speed, next() * speed, next() * speed],
-                    end: [next() * speed, next() * speed, next() * speed],
-                },
+                2 => {
+                    // 2D tangents have no z (NaN: not given).
+                    let z = |v: f64| if dim == 2 { f64::NAN } else { v };
+                    EndCondition::Clamped {
+                        start: [next() * speed, next() * speed, z(next() * speed)],
+                        end: [next() * speed, next() * speed, z(next() * speed)],
+                    }
+                }
                 _ => EndCondition::Periodic,
             };
             let n = if end == EndCondition::Periodic {
@@ -108,6 +112,7 @@ proptest! {
             t: Some(c.t.clone()),
             labels: None,
             lines: (1..=c.points.len()).collect(),
+            ..Curve::default()
         };
         let options = FitOptions { parameterization: c.param, end_condition: c.end };
         let fitted = fit_curve(&curve, "random", options).unwrap();

@@ -2,17 +2,25 @@
 //! Longer runs: the cargo-fuzz target in tests/fuzz (see README).
 
 use proptest::prelude::*;
-use splinefig::{FitOptions, ReadOptions, fit_point_file, parse_points};
+use splinefig::{Delimiter, FitOptions, ReadOptions, fit_point_file, parse_points};
 
 const VALID: &str =
     "x,y\n2041.68,1575.59\n2830.84,2298.99 # c\n\n3685.07,1900.71\n4191.15,1353.67\n";
 
 fn exercise(bytes: &[u8]) {
-    for t_column in [false, true] {
+    for (t_column, three_d, delimiter) in [
+        (false, false, None),
+        (true, false, None),
+        (false, true, Some(Delimiter::Comma)),
+        (false, false, Some(Delimiter::Tab)),
+    ] {
         let opts = ReadOptions {
-            columns: None,
             t_column,
-            label_column: None,
+            three_d,
+            delimiter,
+            label_column: Some(splinefig::ColumnRef::Index(1)),
+            missing: vec!["NA".into()],
+            ..ReadOptions::default()
         };
         if let Ok(file) = parse_points(bytes, "fuzz", &opts) {
             for curve in &file.curves {
@@ -50,7 +58,7 @@ proptest! {
 
     #[test]
     fn mutated_text_from_the_format_alphabet_never_panics(
-        s in "[0-9eE+\\-., \t#\nxyzt\r]{0,300}"
+        s in "[0-9eE+\\-., \t#\nxyzt\r\";?]{0,300}"
     ) {
         exercise(s.as_bytes());
     }

@@ -26,5 +26,6 @@ pub fn random_walk(n: usize) -> Curve {
         t: None,
         labels: None,
         lines: (1..=n).collect(),
+        ..Curve::default()
     }
 }

@@ -473,18 +473,18 @@ fn draw_legend(pixmap: &mut Pixmap, figure: &Figure, style: &Style, rect: [f64; 
         };
         pixmap.stroke_path(&path, &paint(GRID), &stroke, Transform::identity(), None);
     }
-    for (i, c) in figure.curves.iter().enumerate() {
+    for (i, (name, color)) in figure.legend_entries.iter().enumerate() {
         let cy = y0 + pad + line_h / 2.0 + i as f64 * (line_h + 0.3 * font);
         line(
             pixmap,
             [x0 + pad, cy],
             [x0 + pad + sample, cy],
             style.stroke_width as f32,
-            c.color,
+            *color,
         );
         draw_text(
             pixmap,
-            &c.name,
+            name,
             [x0 + 2.0 * pad + sample, cy],
             font,
             Anchor::MiddleLeft,

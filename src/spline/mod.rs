@@ -29,7 +29,7 @@ pub use solve::{Cyclic, Thomas, rows_of};
 use std::borrow::Cow;
 
 use crate::error::{Error, Result};
-use crate::points::{Curve, Warning};
+use crate::input::{Curve, Warning};
 
 /// How to fit a spline.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -586,18 +586,30 @@ pub struct FittedCurve {
     /// The 1-based source line of the point at each knot (a closed curve's last knot
     /// names the first point's line).
     pub lines: Vec<usize>,
-    /// The curve's name from the file, if any.
+    /// The curve's (series') name from the file, if any.
     pub name: Option<String>,
     /// The label-column text of the point at each knot, when the file was read with one.
     pub labels: Option<Vec<String>>,
     /// What was adjusted (merged duplicates...).
     pub warnings: Vec<Warning>,
+    /// Index of its series in the file ([`crate::PointFile::series`]).
+    pub series: usize,
+    /// The data set it came from (0-based, gnuplot's `index`).
+    pub dataset: usize,
+    /// The block of the data set it came from (0-based).
+    pub block: usize,
 }
 
+/// Consecutive points closer than this fraction of the curve's size (the largest side of
+/// its bounding box) are merged for chord-length and centripetal knots: a step that short
+/// is rounding noise, and its direction would bend the curve into a hook.
+pub const NEAR_DUPLICATE: f64 = 1e-9;
+
 /// Fits one curve of a point file: computes the knots for the parameterization, merges
-/// consecutive coincident points where chord-length or centripetal knots would coincide
-/// (with a warning naming the lines), closes periodic curves (not doubling a last point
-/// that repeats the first), and maps failures to errors that name the file and line.
+/// consecutive points that coincide or lie closer than [`NEAR_DUPLICATE`] of the curve's
+/// size where chord-length or centripetal knots need distinct points (with a warning naming
+/// the lines), closes periodic curves (not doubling a last point that repeats the first),
+/// and maps failures to errors that name the file and line.
 pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Result<FittedCurve> {
     let mut warnings = Vec::new();
     let warn = |warnings: &mut Vec<Warning>, line: usize, message: String| {
@@ -620,72 +632,107 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         _ => None,
     };
     let t_at = |i: usize| column_t.map_or(0.0, |t| t[i]);
-
-    if curve.is_lone_point() {
-        return Ok(FittedCurve {
-            spline: CubicSpline::lone_point(curve.points[0], curve.dim, t_at(0), options),
-            lines: vec![first_line],
-            name: curve.name.clone(),
-            labels: curve.labels.as_ref().map(|l| l[..1].to_vec()),
-            warnings,
-        });
-    }
-
-    // The points that make knots: all of them unless coincident neighbours must merge.
-    let merge = param.needs_distinct_points() && curve.points.windows(2).any(|w| w[0] == w[1]);
-    let (mut points, mut lines, mut column_t): (Cow<'_, [[f64; 3]]>, Cow<'_, [usize]>, _) = if merge
-    {
-        let mut points = Vec::with_capacity(curve.points.len());
-        let mut lines = Vec::with_capacity(curve.points.len());
-        let mut ts = column_t.map(|_| Vec::with_capacity(curve.points.len()));
-        for (i, p) in curve.points.iter().enumerate() {
-            if let (Some(last), Some(&last_line)) = (points.last(), lines.last())
-                && last == p
-            {
-                warn(
-                    &mut warnings,
-                    curve.lines[i],
-                    format!(
-                        "repeats the point of line {last_line}: coincident points merged ({} parameter steps must be positive)",
-                        param.name()
-                    ),
-                );
-                continue;
+    if let EndCondition::Clamped { start, end } = options.end_condition {
+        for (flag, v) in [("--start-tangent", start), ("--end-tangent", end)] {
+            if curve.dim == 3 && v[2].is_nan() {
+                return Err(Error::InvalidOption(format!(
+                    "{source_name}:{first_line}: the data is 3D (x y z): {flag} needs three components X,Y,Z"
+                )));
             }
-            points.push(*p);
-            lines.push(curve.lines[i]);
-            if let (Some(ts), Some(t)) = (ts.as_mut(), column_t) {
-                ts.push(t[i]);
+            if curve.dim == 2 && !v[2].is_nan() && v[2] != 0.0 {
+                return Err(Error::InvalidOption(format!(
+                    "{source_name}:{first_line}: {flag} has a z component but the data is 2D (x y); give X,Y, or read three columns with --3d"
+                )));
             }
         }
-        (Cow::Owned(points), Cow::Owned(lines), ts.map(Cow::Owned))
-    } else {
-        (
-            Cow::Borrowed(curve.points.as_slice()),
-            Cow::Borrowed(curve.lines.as_slice()),
-            column_t.map(Cow::Borrowed),
-        )
+    }
+    let done = |spline: CubicSpline, lines: Vec<usize>, labels, warnings| FittedCurve {
+        spline,
+        lines,
+        name: curve.name.clone(),
+        labels,
+        warnings,
+        series: curve.series,
+        dataset: curve.dataset,
+        block: curve.block,
     };
+
+    if curve.is_lone_point() {
+        return Ok(done(
+            CubicSpline::lone_point(curve.points[0], curve.dim, t_at(0), options),
+            vec![first_line],
+            curve.labels.as_ref().map(|l| l[..1].to_vec()),
+            warnings,
+        ));
+    }
+
+    // Points closer than this are one point.
+    let size = {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in &curve.points {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
+    };
+    let eps = NEAR_DUPLICATE * size;
+    let close = |p: &[f64; 3], q: &[f64; 3]| p == q || params::distance(p, q) <= eps;
+
+    // The points that make knots: all of them unless close neighbours must merge.
+    let merge =
+        param.needs_distinct_points() && curve.points.windows(2).any(|w| close(&w[0], &w[1]));
+    // The indices of the kept points, when some are merged away.
+    let kept: Option<Vec<usize>> = merge.then(|| {
+        let mut kept: Vec<usize> = Vec::with_capacity(curve.points.len());
+        for (i, p) in curve.points.iter().enumerate() {
+            if let Some(&last) = kept.last() {
+                let q = &curve.points[last];
+                if close(q, p) {
+                    let what = if q == p {
+                        "repeats the point".to_string()
+                    } else {
+                        format!(
+                            "is {:.1e} from the point (closer than {NEAR_DUPLICATE:e} of the curve's size)",
+                            params::distance(q, p)
+                        )
+                    };
+                    warn(
+                        &mut warnings,
+                        curve.lines[i],
+                        format!(
+                            "{what} of line {}: coincident points merged ({} parameter steps must be positive)",
+                            curve.lines[last],
+                            param.name()
+                        ),
+                    );
+                    continue;
+                }
+            }
+            kept.push(i);
+        }
+        kept
+    });
+    let idx = |j: usize| kept.as_ref().map_or(j, |k| k[j]);
+    let point = |j: usize| &curve.points[idx(j)];
+    let mut count = kept.as_ref().map_or(curve.points.len(), Vec::len);
     let mut period_t = None;
     if closed {
-        let len = points.len();
-        if len > 1 && points[0] == points[len - 1] {
-            period_t = column_t.as_ref().map(|t| t[len - 1]);
-            truncate(&mut points, len - 1);
-            truncate(&mut lines, len - 1);
-            if let Some(t) = column_t.as_mut() {
-                truncate(t, len - 1);
-            }
+        if count > 1 && close(point(0), point(count - 1)) {
+            period_t = column_t.map(|t| t[idx(count - 1)]);
+            count -= 1;
         } else if column_t.is_some() {
             return Err(Error::InvalidOption(format!(
                 "{source_name}:{first_line}: a closed curve with --param column needs its last row to repeat the first point (its t closes the period)"
             )));
         }
         // At least 3 distinct points: p0, a point q != p0, and a third point off both.
-        let p0 = points[0];
-        let distinct = match points.iter().find(|&&q| q != p0) {
+        let p0 = *point(0);
+        let distinct = match (0..count).map(point).find(|&&q| q != p0) {
             None => 1,
-            Some(&q) if points.iter().any(|&r| r != p0 && r != q) => 3,
+            Some(&q) if (0..count).map(point).any(|&r| r != p0 && r != q) => 3,
             Some(_) => 2,
         };
         if distinct < 3 {
@@ -697,10 +744,19 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         }
     }
 
-    let mut knots: Vec<f64> = Vec::with_capacity(points.len() + 1);
-    match &column_t {
-        Some(t) => knots.extend_from_slice(t),
-        None => {
+    let mut points: Cow<'_, [[f64; 3]]> = match &kept {
+        None => Cow::Borrowed(&curve.points[..count]),
+        Some(k) => Cow::Owned(k[..count].iter().map(|&i| curve.points[i]).collect()),
+    };
+    let mut lines: Vec<usize> = match &kept {
+        None => curve.lines[..count].to_vec(),
+        Some(k) => k[..count].iter().map(|&i| curve.lines[i]).collect(),
+    };
+    let mut knots: Vec<f64> = Vec::with_capacity(count + 1);
+    match (column_t, &kept) {
+        (Some(t), None) => knots.extend_from_slice(&t[..count]),
+        (Some(t), Some(k)) => knots.extend(k[..count].iter().map(|&i| t[i])),
+        (None, _) => {
             let mut acc = 0.0;
             knots.push(0.0);
             for w in points.windows(2) {
@@ -717,8 +773,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         };
         knots.push(closing);
         points.to_mut().push(first);
-        let l0 = lines[0];
-        lines.to_mut().push(l0);
+        lines.push(lines[0]);
     }
 
     if let Some(i) = (1..knots.len())
@@ -740,6 +795,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             source_name: source_name.to_string(),
             line: first_line,
             found: points.len(),
+            note: String::new(),
         },
         FitFailure::KnotsNotIncreasing(_) | FitFailure::NonFinite => Error::Numeric {
             source_name: source_name.to_string(),
@@ -749,35 +805,13 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
                     .into(),
         },
     })?;
-    // Labels follow the knots: the source line of each knot names its row.
+    // Labels follow the knots (a closed curve's last knot is its first point).
     let labels = curve.labels.as_ref().map(|all| {
-        lines
-            .iter()
-            .map(|l| {
-                // Source lines increase through a block: binary search.
-                curve
-                    .lines
-                    .binary_search(l)
-                    .map(|i| all[i].clone())
-                    .unwrap_or_default()
-            })
+        (0..lines.len())
+            .map(|j| all[idx(if j < count { j } else { 0 })].clone())
             .collect()
     });
-    Ok(FittedCurve {
-        spline,
-        lines: lines.into_owned(),
-        name: curve.name.clone(),
-        labels,
-        warnings,
-    })
-}
-
-/// Shortens a possibly borrowed slice without copying it.
-fn truncate<T: Clone>(v: &mut Cow<'_, [T]>, len: usize) {
-    match v {
-        Cow::Borrowed(s) => *s = &s[..len],
-        Cow::Owned(o) => o.truncate(len),
-    }
+    Ok(done(spline, lines, labels, warnings))
 }
 
 #[cfg(test)]

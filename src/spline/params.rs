@@ -58,10 +58,13 @@ pub enum EndCondition {
     /// two segments are one cubic each. With 3 points the result is the one parabola through them.
     NotAKnot,
     /// Given end tangents `dP/dt` at `t_0` and `t_N` (in data units per unit of t).
+    ///
+    /// A z component of NaN means "not given": [`crate::fit_curve`] refuses it for a 3D
+    /// curve, and refuses a non-zero z for a 2D one, so that no component is silently ignored.
     Clamped {
-        /// `dP/dt` at the first point (z ignored for 2D).
+        /// `dP/dt` at the first point.
         start: [f64; 3],
-        /// `dP/dt` at the last point (z ignored for 2D).
+        /// `dP/dt` at the last point.
         end: [f64; 3],
     },
     /// A closed curve, C2 everywhere including where it joins itself. The closing segment

@@ -233,6 +233,7 @@ fn curve(points: &[[f64; 2]]) -> Curve {
         t: None,
         labels: None,
         lines: (1..=points.len()).collect(),
+        ..Curve::default()
     }
 }
 
@@ -343,6 +344,7 @@ fn chord_length_fits_match_scipy() {
         t: None,
         labels: None,
         lines: (2..8).collect(),
+        ..Curve::default()
     };
     for (end, at, m2) in cases {
         let opts = FitOptions {

@@ -1,0 +1,1192 @@
+//! Reading point files into [`Curve`]s, the way people write them.
+//!
+//! # Fields
+//! CSV (RFC 4180 quoting), `;`-separated, TSV, and whitespace columns; see
+//! [`lexer`](self) rules in [`Delimiter`]. The delimiter is detected from the data lines
+//! (a title line may differ), or given. `#` outside quotes starts a comment (gnuplot).
+//! UTF-8 with or without BOM (text that is not UTF-8, in names and labels, is read as
+//! Latin-1 with a warning; comments are never decoded), LF, CRLF or CR line ends.
+//!
+//! # Rows
+//! - A **header** is a first row with at least one field that is not a number of any kind
+//!   (`nan`, `inf` and `1e999` are numbers, only not allowed ones). A row of numbers is data.
+//! - A first row is a **name line** (the curve's title, as airfoil files start) rather than
+//!   a header when the data rows do not have its field count, or, in a whitespace file, when
+//!   one of its fields starts like a number (`NACA 2412`, `FX 60-126`).
+//! - Values: finite and at most [`MAX_ABS_VALUE`] in magnitude. An empty field, `?`, a
+//!   `--missing` marker or `NaN` in a used column is a **missing value**: the curve breaks
+//!   there (as gnuplot draws it) with a warning naming the line. Infinite or too large
+//!   values are errors.
+//! - A row without a used column is an error naming the line and column.
+//!
+//! # Blocks, data sets and series (gnuplot's data model)
+//! One blank line ends a block; two end a **data set** (gnuplot's `index`). Each data set is
+//! one **series** (one colour, one legend entry) whose blocks are its pieces; a block named
+//! by a `# name: ...` comment before it, or by a header row opening it (gnuplot's
+//! `columnheader`), starts the series of that name (blocks of the same name are one series).
+//!
+//! # Columns
+//! 2D by default: x and y from the columns named `x` and `y` (any case), else the first two
+//! columns (a column named `t` is never a coordinate). A file is 3D only when its header names
+//! a `z` column, `--columns` names three, or `--3d` is given.
+//!
+//! # Airfoils
+//! Selig files (a name line, then x y rows over the upper surface and back) need nothing
+//! special. Lednicer files (a name line, a count line such as `61. 61.`, then the upper and
+//! the lower surface from the leading edge, each after a blank line) are read as one contour
+//! from the trailing edge over the upper surface and back, as Selig files are.
+//!
+//! Every row is used, or reported: no row is dropped silently.
+
+mod airfoil;
+mod lexer;
+mod number;
+
+use std::collections::HashMap;
+use std::io::Read;
+use std::path::Path;
+
+pub use lexer::Delimiter;
+pub use number::MAX_ABS_VALUE;
+
+use crate::error::{Error, Result};
+use lexer::{Field, Kind, Lexer};
+use number::{NumberFormat, Value, classify};
+
+/// Largest number of points read from one file (about 1.2 GB of coordinates); a bigger
+/// file is refused before its memory is taken.
+pub const MAX_POINTS: usize = 50_000_000;
+
+/// One curve read from a point file: a piece of a series (a block, or the part of a block
+/// between missing values).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Curve {
+    /// The name of its series, if the file names it.
+    pub name: Option<String>,
+    /// The points in file order, in data units; `z` is 0 for 2D curves.
+    pub points: Vec<[f64; 3]>,
+    /// 2 or 3.
+    pub dim: usize,
+    /// Parameter values from the file's `t` column, when asked for.
+    pub t: Option<Vec<f64>>,
+    /// The text of the label column for every point, when asked for (`--labels COLUMN`).
+    pub labels: Option<Vec<String>>,
+    /// The 1-based source line of every point.
+    pub lines: Vec<usize>,
+    /// Index of its series in [`PointFile::series`].
+    pub series: usize,
+    /// Its data set (0-based, as gnuplot's `index` counts).
+    pub dataset: usize,
+    /// Its block within the data set (0-based).
+    pub block: usize,
+}
+
+impl Curve {
+    /// A 2D or 3D curve of `points` on lines 1, 2, ..., in series 0.
+    pub fn new(points: Vec<[f64; 3]>, dim: usize) -> Curve {
+        Curve {
+            lines: (1..=points.len()).collect(),
+            points,
+            dim,
+            ..Curve::default()
+        }
+    }
+
+    /// True when the curve is a lone point: one point, or points that all coincide.
+    /// It has no segments; the renderer draws only its marker.
+    pub fn is_lone_point(&self) -> bool {
+        self.points.len() < 2 || self.points.iter().all(|p| *p == self.points[0])
+    }
+}
+
+/// A series: what gets one colour and one legend entry.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Series {
+    /// From a `# name:` line, a header row opening a block, or the file's name line.
+    pub name: Option<String>,
+    /// The data set it starts in.
+    pub dataset: usize,
+}
+
+/// A column of the point file, as given to `--columns`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ColumnRef {
+    /// 1-based column number.
+    Index(usize),
+    /// A header name, matched case-insensitively.
+    Name(String),
+}
+
+impl std::str::FromStr for ColumnRef {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let s = s.trim();
+        if s.is_empty() {
+            return Err("empty column name".into());
+        }
+        match s.parse::<usize>() {
+            Ok(0) => Err("column numbers start at 1".into()),
+            Ok(i) => Ok(ColumnRef::Index(i)),
+            Err(_) => Ok(ColumnRef::Name(s.to_string())),
+        }
+    }
+}
+
+/// Which data sets to read (`--index`), as gnuplot's `index m:n:p` (0-based, inclusive).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum IndexSelection {
+    /// Data sets `first`, `first + step`, ... up to `last` (to the end when `None`).
+    Range {
+        /// First data set.
+        first: usize,
+        /// Last data set, inclusive.
+        last: Option<usize>,
+        /// Step, at least 1.
+        step: usize,
+    },
+    /// The series of this name.
+    Name(String),
+}
+
+impl IndexSelection {
+    fn selects(&self, dataset: usize) -> bool {
+        match *self {
+            IndexSelection::Range { first, last, step } => {
+                dataset >= first
+                    && last.is_none_or(|l| dataset <= l)
+                    && (dataset - first).is_multiple_of(step.max(1))
+            }
+            IndexSelection::Name(_) => true,
+        }
+    }
+}
+
+impl std::str::FromStr for IndexSelection {
+    type Err = String;
+    /// `N`, `N:M`, `N:M:P` (gnuplot's `index`), or a series name.
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let s = s.trim();
+        if s.is_empty() {
+            return Err("empty --index".into());
+        }
+        if !s.starts_with(|c: char| c.is_ascii_digit()) {
+            return Ok(IndexSelection::Name(s.to_string()));
+        }
+        let parts: Vec<&str> = s.split(':').collect();
+        let num = |p: &str| {
+            p.trim().parse::<usize>().map_err(|_| {
+                format!("\"{s}\" is not an index: expected N, N:M or N:M:P (0-based data sets)")
+            })
+        };
+        match parts.as_slice() {
+            [n] => {
+                let n = num(n)?;
+                Ok(IndexSelection::Range {
+                    first: n,
+                    last: Some(n),
+                    step: 1,
+                })
+            }
+            [a, b] | [a, b, _] => {
+                let first = num(a)?;
+                let last = if b.trim().is_empty() {
+                    None
+                } else {
+                    Some(num(b)?)
+                };
+                let step = match parts.get(2) {
+                    Some(p) => num(p)?,
+                    None => 1,
+                };
+                if step == 0 || last.is_some_and(|l| l < first) {
+                    return Err(format!(
+                        "\"{s}\" is not an index: expected N:M with N <= M and a step of at least 1"
+                    ));
+                }
+                Ok(IndexSelection::Range { first, last, step })
+            }
+            _ => Err(format!(
+                "\"{s}\" is not an index: expected N, N:M or N:M:P (0-based data sets)"
+            )),
+        }
+    }
+}
+
+/// How to read a point file.
+#[derive(Clone, Debug, Default)]
+pub struct ReadOptions {
+    /// Columns to use for x, y and optionally z; `None` picks them as the module docs say.
+    pub columns: Option<Vec<ColumnRef>>,
+    /// Read parameter values from the column named `t`.
+    pub t_column: bool,
+    /// Keep the text of this column (header name or 1-based number) as point labels.
+    pub label_column: Option<ColumnRef>,
+    /// Read x, y and z (`--3d`): the columns named so, else the first three.
+    pub three_d: bool,
+    /// More missing-value markers (`--missing`), besides the empty field, `?` and `NaN`.
+    pub missing: Vec<String>,
+    /// `1,5` means 1.5 (`--decimal-comma`); the delimiter is then never a comma.
+    pub decimal_comma: bool,
+    /// The field separator; `None` detects it.
+    pub delimiter: Option<Delimiter>,
+    /// Read only these data sets (`--index`).
+    pub index: Option<IndexSelection>,
+}
+
+/// Something in the input worth telling the user that did not stop the work.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Warning {
+    /// File name or `<stdin>`.
+    pub source_name: String,
+    /// The 1-based line the warning is about.
+    pub line: usize,
+    /// What happened.
+    pub message: String,
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}:{}: {}", self.source_name, self.line, self.message)
+    }
+}
+
+/// What kind of file it was.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileKind {
+    /// Rows of numbers, with or without a header.
+    Plain,
+    /// A name line, then rows (Selig airfoil files, titled data).
+    Titled,
+    /// A Lednicer airfoil file: name line, count line, upper and lower surface.
+    Lednicer,
+}
+
+/// The contents of a point file.
+#[derive(Clone, Debug)]
+pub struct PointFile {
+    /// File name, or `<stdin>` for standard input.
+    pub source_name: String,
+    /// The header names, if the file has a header row.
+    pub header: Option<Vec<String>>,
+    /// The file's name line, if it has one (a default title).
+    pub title: Option<String>,
+    /// What kind of file it was.
+    pub kind: FileKind,
+    /// The delimiter used.
+    pub delimiter: Delimiter,
+    /// The curves (pieces of series), in file order; lone points included.
+    pub curves: Vec<Curve>,
+    /// The series, in order of appearance.
+    pub series: Vec<Series>,
+    /// Number of data sets in the file (before any `--index` selection).
+    pub datasets: usize,
+    /// Things that did not stop reading (missing values, lone points...).
+    pub warnings: Vec<Warning>,
+}
+
+/// Reads a point file; `-` reads standard input.
+pub fn read_points(path: &Path, options: &ReadOptions) -> Result<PointFile> {
+    let io = |source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let (bytes, name) = if path.as_os_str() == "-" {
+        (
+            read_bounded(std::io::stdin().lock(), 0).map_err(io)?,
+            "<stdin>".to_string(),
+        )
+    } else {
+        let file = std::fs::File::open(path).map_err(io)?;
+        let len = file.metadata().map(|m| m.len()).unwrap_or(0);
+        (
+            read_bounded(file, len).map_err(io)?,
+            path.display().to_string(),
+        )
+    };
+    parse_points(&bytes, &name, options)
+}
+
+/// Reads everything, taking memory with `try_reserve` so that a file too big for memory is
+/// an error, not an abort.
+fn read_bounded(mut r: impl Read, hint: u64) -> std::io::Result<Vec<u8>> {
+    let too_big = || {
+        std::io::Error::new(
+            std::io::ErrorKind::OutOfMemory,
+            "the file is too large to read into memory",
+        )
+    };
+    let mut buf: Vec<u8> = Vec::new();
+    buf.try_reserve_exact(
+        usize::try_from(hint)
+            .map_err(|_| too_big())?
+            .saturating_add(1),
+    )
+    .map_err(|_| too_big())?;
+    loop {
+        if buf.len() == buf.capacity() {
+            buf.try_reserve(buf.len().max(64 * 1024))
+                .map_err(|_| too_big())?;
+        }
+        let len = buf.len();
+        let spare = buf.capacity() - len;
+        buf.resize(len + spare, 0);
+        match r.read(&mut buf[len..]) {
+            Ok(0) => {
+                buf.truncate(len);
+                return Ok(buf);
+            }
+            Ok(n) => buf.truncate(len + n),
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => buf.truncate(len),
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+/// Which fields of a row hold x, y, (z), t and the label.
+#[derive(Debug)]
+struct Layout {
+    coords: Vec<usize>,
+    t: Option<usize>,
+    label: Option<usize>,
+    /// Columns a row must have.
+    needed: usize,
+}
+
+/// A text from the file for people to read: UTF-8, else Latin-1.
+fn decode(b: &[u8]) -> (String, bool) {
+    match std::str::from_utf8(b) {
+        Ok(s) => (s.to_string(), true),
+        Err(_) => (b.iter().map(|&c| char::from(c)).collect(), false),
+    }
+}
+
+/// A field as shown in a message: at most 40 characters, control characters escaped.
+/// Bytes that are not UTF-8 show as `\xNN`.
+pub(crate) fn shown(b: &[u8]) -> String {
+    let mut out = String::new();
+    let mut n = 0;
+    for chunk in b.utf8_chunks() {
+        for c in chunk.valid().chars() {
+            if n == 40 {
+                out.push_str("...");
+                return out;
+            }
+            n += 1;
+            if c.is_control() {
+                out.extend(c.escape_default());
+            } else {
+                out.push(c);
+            }
+        }
+        for byte in chunk.invalid() {
+            if n == 40 {
+                out.push_str("...");
+                return out;
+            }
+            n += 1;
+            out.push_str(&format!("\\x{byte:02x}"));
+        }
+    }
+    out
+}
+
+/// A point being collected.
+struct Piece {
+    points: Vec<[f64; 3]>,
+    lines: Vec<usize>,
+    t: Option<Vec<f64>>,
+    labels: Option<Vec<String>>,
+    series: usize,
+    dataset: usize,
+    block: usize,
+}
+
+/// How many missing-value warnings are given one by one; the rest are counted.
+const MISSING_WARNINGS: usize = 10;
+
+/// Parses the bytes of a point file. `source_name` is used in messages.
+pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> Result<PointFile> {
+    Reader::new(bytes, source_name, options)?.read()
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    source_name: &'a str,
+    options: &'a ReadOptions,
+    eol: u8,
+    delimiter: Delimiter,
+    format: NumberFormat,
+    warnings: Vec<Warning>,
+    latin1_warned: bool,
+}
+
+impl<'a> Reader<'a> {
+    fn new(bytes: &'a [u8], source_name: &'a str, options: &'a ReadOptions) -> Result<Reader<'a>> {
+        if let Some(pos) = memchr::memchr(0, bytes) {
+            let line = 1 + memchr::memchr_iter(b'\n', &bytes[..pos]).count();
+            return Err(Error::Parse {
+                source_name: source_name.to_string(),
+                line,
+                column: None,
+                message: "binary data (a NUL byte): expected a text file of numbers in columns"
+                    .into(),
+            });
+        }
+        let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
+        let eol = lexer::line_end(bytes);
+        let delimiter = match options.delimiter {
+            Some(Delimiter::Comma) if options.decimal_comma => {
+                return Err(Error::InvalidOption(
+                    "--decimal-comma cannot be used with --delimiter comma".into(),
+                ));
+            }
+            Some(d) => d,
+            None => lexer::detect(bytes, eol, options.decimal_comma),
+        };
+        Ok(Reader {
+            bytes,
+            source_name,
+            options,
+            eol,
+            delimiter,
+            format: NumberFormat {
+                decimal_comma: options.decimal_comma,
+                missing: options
+                    .missing
+                    .iter()
+                    .map(|m| number::trim(m.as_bytes()).to_vec())
+                    .filter(|m| !m.is_empty())
+                    .collect(),
+            },
+            warnings: Vec::new(),
+            latin1_warned: false,
+        })
+    }
+
+    fn err(&self, line: usize, column: Option<usize>, message: String) -> Error {
+        Error::Parse {
+            source_name: self.source_name.to_string(),
+            line,
+            column,
+            message,
+        }
+    }
+
+    fn warn(&mut self, line: usize, message: String) {
+        self.warnings.push(Warning {
+            source_name: self.source_name.to_string(),
+            line,
+            message,
+        });
+    }
+
+    /// Text for names and labels, warning once when it is not UTF-8.
+    fn text(&mut self, b: &[u8], line: usize) -> String {
+        let (s, utf8) = decode(b);
+        if !utf8 && !self.latin1_warned {
+            self.latin1_warned = true;
+            self.warn(
+                line,
+                "text that is not UTF-8 was read as Latin-1 (save the file as UTF-8 to avoid this)"
+                    .into(),
+            );
+        }
+        s
+    }
+
+    fn lexer(&self) -> Lexer<'a> {
+        Lexer::new(self.bytes, self.delimiter, self.eol, 1)
+    }
+
+    /// The next record, with lexing errors turned into messages.
+    fn next(
+        &self,
+        lx: &mut Lexer<'a>,
+        fields: &mut Vec<Field<'a>>,
+    ) -> Result<Option<lexer::Record<'a>>> {
+        lx.next_record(fields).map_err(|q| {
+            let (line, col) = lexer::position(self.bytes, self.eol, 0, 1, q.at);
+            self.err(
+                line,
+                Some(col),
+                "a quoted field opens here and never closes: expected a closing \"".into(),
+            )
+        })
+    }
+
+    fn read(mut self) -> Result<PointFile> {
+        let opening = self.opening()?;
+        let layout = self.layout(&opening)?;
+        let mut lx = self.lexer();
+        let mut fields: Vec<Field<'a>> = Vec::new();
+        let mut record_index = 0usize; // content records seen
+        let mut pieces: Vec<Piece> = Vec::new();
+        let mut current: Option<Piece> = None;
+        let mut series: Vec<Series> = Vec::new();
+        let mut by_name: HashMap<String, usize> = HashMap::new();
+        let mut current_series: Option<usize> = None;
+        let mut pending_name: Option<String> = opening.title.clone();
+        let (mut dataset, mut block) = (0usize, 0usize);
+        let mut blank_run = 0usize;
+        let mut started = false;
+        let mut at_block_start = true;
+        let mut missing_warned = 0usize;
+        let mut missing_more: Option<(usize, usize)> = None; // (count, last line)
+        let mut first_data: Option<(usize, usize)> = None; // (line, field count)
+        let mut wide_warned = false;
+        let mut total = 0usize;
+        let dim = layout.coords.len();
+        let names = opening.header.as_deref();
+
+        while let Some(rec) = self.next(&mut lx, &mut fields)? {
+            let line = rec.line;
+            match rec.kind {
+                Kind::Blank => {
+                    blank_run += 1;
+                    if let Some(p) = current.take() {
+                        pieces.push(p);
+                    }
+                    continue;
+                }
+                Kind::Comment(c) => {
+                    let c = number::trim(c);
+                    if let Some(name) = c.strip_prefix(b"name:") {
+                        let name = self.text(number::trim(name), line);
+                        if !name.is_empty() {
+                            pending_name = Some(name);
+                        }
+                    }
+                    continue;
+                }
+                Kind::Data => {}
+            }
+            record_index += 1;
+            if record_index == 1 && (opening.header.is_some() || opening.title.is_some()) {
+                continue;
+            }
+            if record_index == 2 && opening.lednicer.is_some() {
+                continue;
+            }
+            if started && blank_run > 0 {
+                if let Some(p) = current.take() {
+                    pieces.push(p);
+                }
+                if blank_run >= 2 {
+                    dataset += 1;
+                    block = 0;
+                    current_series = None;
+                } else {
+                    block += 1;
+                }
+                at_block_start = true;
+            }
+            blank_run = 0;
+            // A block may open with its own header row (gnuplot's `columnheader`): no
+            // number of any kind in any field.
+            if at_block_start
+                && started
+                && fields
+                    .iter()
+                    .all(|f| !classify(&f.text, &self.format).is_numeric())
+                && fields
+                    .iter()
+                    .any(|f| classify(&f.text, &self.format) == Value::Text)
+            {
+                if pending_name.is_none() {
+                    let y = layout.coords.get(1).copied().unwrap_or(0);
+                    let f = fields.get(y).or(fields.first());
+                    let name = f.map(|f| f.text.to_vec()).unwrap_or_default();
+                    let name = self.text(number::trim(&name), line);
+                    pending_name = Some(name).filter(|n| !n.is_empty());
+                }
+                continue;
+            }
+            started = true;
+            if fields.len() < layout.needed {
+                let name = column_label(names, layout.needed - 1);
+                let (l, col) = lexer::position(
+                    self.bytes,
+                    self.eol,
+                    rec.start,
+                    line,
+                    self.record_end(&fields, rec.start),
+                );
+                return Err(self.err(
+                    l,
+                    Some(col),
+                    format!(
+                        "expected {} columns (up to {name}), found {}",
+                        layout.needed,
+                        fields.len()
+                    ),
+                ));
+            }
+            match first_data {
+                None => first_data = Some((line, fields.len())),
+                Some((first_line, n))
+                    if !wide_warned
+                        && fields.len() > n
+                        && fields[n..]
+                            .iter()
+                            .any(|f| !number::trim(&f.text).is_empty()) =>
+                {
+                    wide_warned = true;
+                    self.warn(
+                        line,
+                        format!(
+                            "{} fields where the first data row (line {first_line}) has {n}; the extra fields are not used{}",
+                            fields.len(),
+                            if dim == 2 && n == 2 {
+                                " (--3d or --columns x,y,z reads a third column)"
+                            } else {
+                                ""
+                            }
+                        ),
+                    );
+                }
+                _ => {}
+            }
+            // The values this row gives.
+            let mut p = [0.0f64; 3];
+            let mut gap: Option<(usize, &'static str)> = None;
+            for (k, &col) in layout.coords.iter().enumerate() {
+                match self.value(&fields[col], col, names, &rec)? {
+                    Some(v) => p[k] = v,
+                    None => {
+                        gap.get_or_insert((col, self.missing_kind(&fields[col])));
+                    }
+                }
+            }
+            let mut t = 0.0;
+            if let Some(col) = layout.t {
+                match self.value(&fields[col], col, names, &rec)? {
+                    Some(v) => t = v,
+                    None => {
+                        gap.get_or_insert((col, self.missing_kind(&fields[col])));
+                    }
+                }
+            }
+            if let Some((col, what)) = gap {
+                // A missing value breaks the curve here.
+                if let Some(piece) = current.take() {
+                    pieces.push(piece);
+                }
+                if missing_warned < MISSING_WARNINGS {
+                    missing_warned += 1;
+                    let name = column_label(names, col);
+                    self.warn(
+                        line,
+                        format!("{name} is missing ({what}): the curve is broken here"),
+                    );
+                } else {
+                    let (n, _) = missing_more.unwrap_or((0, line));
+                    missing_more = Some((n + 1, line));
+                }
+                continue;
+            }
+            total += 1;
+            if total > MAX_POINTS {
+                return Err(Error::LimitExceeded(format!(
+                    "{}: more than {MAX_POINTS} points; split the file",
+                    self.source_name
+                )));
+            }
+            let label = layout.label.map(|col| {
+                fields
+                    .get(col)
+                    .map(|f| number::trim(&f.text).to_vec())
+                    .unwrap_or_default()
+            });
+            let piece = match &mut current {
+                Some(piece) => piece,
+                None => {
+                    let s = if at_block_start {
+                        match pending_name.take() {
+                            Some(name) => *by_name.entry(name.clone()).or_insert_with(|| {
+                                series.push(Series {
+                                    name: Some(name),
+                                    dataset,
+                                });
+                                series.len() - 1
+                            }),
+                            None => match current_series {
+                                Some(s) => s,
+                                None => {
+                                    series.push(Series {
+                                        name: None,
+                                        dataset,
+                                    });
+                                    series.len() - 1
+                                }
+                            },
+                        }
+                    } else {
+                        current_series.unwrap_or(0)
+                    };
+                    current_series = Some(s);
+                    current.insert(Piece {
+                        points: Vec::new(),
+                        lines: Vec::new(),
+                        t: layout.t.map(|_| Vec::new()),
+                        labels: layout.label.map(|_| Vec::new()),
+                        series: s,
+                        dataset,
+                        block,
+                    })
+                }
+            };
+            at_block_start = false;
+            push(&mut piece.points, p, self.source_name)?;
+            push(&mut piece.lines, line, self.source_name)?;
+            if let Some(ts) = piece.t.as_mut() {
+                push(ts, t, self.source_name)?;
+            }
+            if let (Some(labels), Some(label)) = (piece.labels.as_mut(), label) {
+                let text = self.text(&label, line);
+                // A fresh borrow: `self.text` needed `self` mutably.
+                labels.push(text);
+            }
+        }
+        if let Some(p) = current.take() {
+            pieces.push(p);
+        }
+        if let Some((n, last)) = missing_more {
+            self.warn(
+                last,
+                format!("and {n} more rows with missing values (the last on this line)"),
+            );
+        }
+        let datasets = if started { dataset + 1 } else { 0 };
+
+        if pieces.is_empty() {
+            let message = if record_index > 0 && !started && opening.header.is_some() {
+                "a header row but no data rows: expected rows of numbers".to_string()
+            } else if record_index > 0 && !started && opening.title.is_some() {
+                "a name line but no data rows: expected rows of numbers".to_string()
+            } else if started {
+                "every row has a missing value: nothing to draw".to_string()
+            } else if memchr::memchr(b'#', self.bytes).is_some() {
+                "only comments, no data rows: expected rows of numbers".to_string()
+            } else {
+                "the file is empty: expected rows of numbers (x y, or x y z)".to_string()
+            };
+            return Err(Error::NoData {
+                source_name: self.source_name.to_string(),
+                message,
+            });
+        }
+
+        let mut kind = if opening.title.is_some() {
+            FileKind::Titled
+        } else {
+            FileKind::Plain
+        };
+        if let Some(counts) = opening.lednicer {
+            pieces = airfoil::join_lednicer(pieces, counts, opening.count_line, self.source_name)?;
+            kind = FileKind::Lednicer;
+        }
+
+        let mut curves: Vec<Curve> = pieces
+            .into_iter()
+            .map(|p| Curve {
+                name: series[p.series].name.clone(),
+                points: p.points,
+                dim,
+                t: p.t,
+                labels: p.labels,
+                lines: p.lines,
+                series: p.series,
+                dataset: p.dataset,
+                block: p.block,
+            })
+            .collect();
+
+        if let Some(sel) = &self.options.index {
+            let keep = |c: &Curve| match sel {
+                IndexSelection::Name(n) => c.name.as_deref() == Some(n.as_str()),
+                _ => sel.selects(c.dataset),
+            };
+            curves.retain(keep);
+            if curves.is_empty() {
+                let names: Vec<String> = series
+                    .iter()
+                    .filter_map(|s| s.name.as_deref())
+                    .take(20)
+                    .map(|n| format!("\"{}\"", shown(n.as_bytes())))
+                    .collect();
+                return Err(Error::InvalidOption(match sel {
+                    IndexSelection::Name(n) => format!(
+                        "--index: {} has no series named \"{}\"{}",
+                        self.source_name,
+                        shown(n.as_bytes()),
+                        if names.is_empty() {
+                            String::new()
+                        } else {
+                            format!("; it has {}", names.join(", "))
+                        }
+                    ),
+                    _ => format!(
+                        "--index selects no data set: {} has {datasets} (0 to {})",
+                        self.source_name,
+                        datasets.saturating_sub(1)
+                    ),
+                }));
+            }
+            // Renumber the series that are left.
+            let mut renumber: HashMap<usize, usize> = HashMap::new();
+            let mut kept = Vec::new();
+            for c in &mut curves {
+                let n = *renumber.entry(c.series).or_insert_with(|| {
+                    kept.push(series[c.series].clone());
+                    kept.len() - 1
+                });
+                c.series = n;
+            }
+            series = kept;
+        }
+
+        if curves.iter().all(Curve::is_lone_point) {
+            let first = &curves[0];
+            let broken: Vec<String> = self
+                .warnings
+                .iter()
+                .filter(|w| w.message.contains("is missing"))
+                .map(|w| w.line.to_string())
+                .collect();
+            return Err(Error::TooFewPoints {
+                source_name: self.source_name.to_string(),
+                line: first.lines[0],
+                found: 1,
+                note: if broken.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        " (missing values broke the curve on line {})",
+                        broken.join(", ")
+                    )
+                },
+            });
+        }
+        for curve in curves.iter_mut().filter(|b| b.is_lone_point()) {
+            let what = if curve.points.len() == 1 {
+                "a block of 1 point".to_string()
+            } else {
+                format!("a block of {} coincident points", curve.points.len())
+            };
+            self.warnings.push(Warning {
+                source_name: self.source_name.to_string(),
+                line: curve.lines[0],
+                message: format!("{what} is kept as a lone point (marker only, no curve)"),
+            });
+            curve.points.truncate(1);
+            curve.lines.truncate(1);
+            if let Some(t) = curve.t.as_mut() {
+                t.truncate(1);
+            }
+            if let Some(l) = curve.labels.as_mut() {
+                l.truncate(1);
+            }
+        }
+        self.warnings.sort_by_key(|w| w.line);
+        Ok(PointFile {
+            source_name: self.source_name.to_string(),
+            header: opening.header,
+            title: opening.title,
+            kind,
+            delimiter: self.delimiter,
+            curves,
+            series,
+            datasets,
+            warnings: self.warnings,
+        })
+    }
+
+    /// Byte offset just past the last field of a record (for "found N columns" positions).
+    fn record_end(&self, fields: &[Field<'_>], start: usize) -> usize {
+        fields.last().map_or(start, |f| {
+            let mut end = f.at + f.text.len();
+            // A quoted field's closing quote.
+            if self.bytes.get(f.at) == Some(&b'"') {
+                end += 2;
+            }
+            end
+        })
+    }
+
+    fn missing_kind(&self, f: &Field<'_>) -> &'static str {
+        match classify(&f.text, &self.format) {
+            Value::NaN => "NaN",
+            _ if number::trim(&f.text).is_empty() => "an empty field",
+            _ if number::trim(&f.text) == b"?" => "?",
+            _ => "a missing-value marker",
+        }
+    }
+
+    /// The number in field `f` (column `col`), `None` for a missing value, or the error.
+    #[inline]
+    fn value(
+        &self,
+        f: &Field<'_>,
+        col: usize,
+        names: Option<&[String]>,
+        rec: &lexer::Record<'_>,
+    ) -> Result<Option<f64>> {
+        let v = classify(&f.text, &self.format);
+        if let Value::Number(x) = v {
+            return Ok(Some(x));
+        }
+        if matches!(v, Value::Missing | Value::NaN) {
+            return Ok(None);
+        }
+        let (line, c) = lexer::position(self.bytes, self.eol, rec.start, rec.line, f.at);
+        let name = column_label(names, col);
+        let text = shown(number::trim(&f.text));
+        let message = match v {
+            Value::Infinite => format!("{name}: expected a finite number, found \"{text}\""),
+            Value::TooLarge => {
+                format!("{name}: value {text} is too large: expected a magnitude of at most 1e150")
+            }
+            _ => {
+                let hint = if !self.format.decimal_comma
+                    && f.text.contains(&b',')
+                    && matches!(
+                        classify(
+                            &f.text,
+                            &NumberFormat {
+                                decimal_comma: true,
+                                missing: Vec::new()
+                            }
+                        ),
+                        Value::Number(_)
+                    ) {
+                    " (a decimal comma? use --decimal-comma)"
+                } else {
+                    ""
+                };
+                format!("{name}: expected a number, found \"{text}\"{hint}")
+            }
+        };
+        Err(self.err(line, Some(c), message))
+    }
+
+    /// Looks at the first content rows: header, name line, Lednicer count line.
+    fn opening(&mut self) -> Result<Opening> {
+        let mut lx = self.lexer();
+        let mut fields = Vec::new();
+        // Up to three content records, and whether a blank line followed the second.
+        let mut rows: Vec<(usize, Vec<Vec<u8>>)> = Vec::new();
+        let mut blank_after_second = false;
+        while rows.len() < 3 {
+            let Some(rec) = self.next(&mut lx, &mut fields)? else {
+                break;
+            };
+            match rec.kind {
+                Kind::Blank if rows.len() == 2 => blank_after_second = true,
+                Kind::Data => {
+                    rows.push((rec.line, fields.iter().map(|f| f.text.to_vec()).collect()))
+                }
+                _ => {}
+            }
+        }
+        let mut out = Opening::default();
+        let Some((line0, first)) = rows.first() else {
+            return Ok(out);
+        };
+        let values: Vec<Value> = first.iter().map(|f| classify(f, &self.format)).collect();
+        if !values.contains(&Value::Text) {
+            out.first_data = Some((*line0, first.len()));
+            return Ok(out);
+        }
+        out.first_data = rows.get(1).map(|(l, r)| (*l, r.len()));
+        let data_count = rows.get(1).map(|r| r.1.len());
+        let number_like = |f: &[u8]| {
+            let f = number::trim(f);
+            let f = f.strip_prefix(b"-").or(f.strip_prefix(b"+")).unwrap_or(f);
+            let f = f.strip_prefix(b".").unwrap_or(f);
+            f.first().is_some_and(u8::is_ascii_digit)
+        };
+        let is_name_line = data_count.is_some_and(|n| n != first.len())
+            || (self.delimiter == Delimiter::Whitespace
+                && data_count.is_some()
+                && first.iter().any(|f| number_like(f)));
+        if !is_name_line {
+            let names = first
+                .iter()
+                .map(|f| self.text(number::trim(f), *line0))
+                .collect();
+            out.header = Some(names);
+            return Ok(out);
+        }
+        // The name line is the whole line's text (fields joined as written).
+        let title = first
+            .iter()
+            .map(|f| self.text(number::trim(f), *line0))
+            .collect::<Vec<_>>()
+            .join(" ");
+        out.title = Some(title).filter(|t| !t.is_empty());
+        // Lednicer: a count line of two whole numbers, a blank line, then the surfaces.
+        if let (Some((line1, counts)), true) = (rows.get(1), blank_after_second)
+            && counts.len() == 2
+        {
+            let whole = |f: &[u8]| match classify(f, &self.format) {
+                Value::Number(v) if v >= 2.0 && v <= MAX_POINTS as f64 && v.fract() == 0.0 => {
+                    Some(v as usize)
+                }
+                _ => None,
+            };
+            if let (Some(a), Some(b)) = (whole(&counts[0]), whole(&counts[1])) {
+                out.lednicer = Some((a, b));
+                out.count_line = *line1;
+                out.first_data = rows.get(2).map(|(l, r)| (*l, r.len()));
+            }
+        }
+        Ok(out)
+    }
+
+    fn layout(&self, opening: &Opening) -> Result<Layout> {
+        let options = self.options;
+        let header = opening.header.as_deref();
+        let source_name = self.source_name;
+        let column_err = |message: String| Error::Column {
+            source_name: source_name.to_string(),
+            message,
+        };
+        let find = |name: &str| -> Option<usize> {
+            header.and_then(|h| h.iter().position(|c| c.eq_ignore_ascii_case(name)))
+        };
+        let field_count = opening.first_data.map_or(0, |(_, n)| n);
+        let available = || match header {
+            Some(h) => {
+                let mut names: Vec<String> =
+                    h.iter().take(20).map(|n| shown(n.as_bytes())).collect();
+                if h.len() > 20 {
+                    names.push(format!("... ({} in all)", h.len()));
+                }
+                format!("the header has: {}", names.join(", "))
+            }
+            None => format!("the file has no header row and {field_count} columns"),
+        };
+        let t = if options.t_column {
+            match find("t") {
+                Some(i) => Some(i),
+                None => {
+                    return Err(column_err(format!(
+                        "--param column needs a column named \"t\"; {}",
+                        available()
+                    )));
+                }
+            }
+        } else {
+            None
+        };
+        let resolve = |c: &ColumnRef, what: &str| -> Result<usize> {
+            match c {
+                ColumnRef::Index(i) => Ok(i - 1),
+                ColumnRef::Name(n) => find(n).ok_or_else(|| {
+                    column_err(format!(
+                        "{what}no column named \"{}\"; {}",
+                        shown(n.as_bytes()),
+                        available()
+                    ))
+                }),
+            }
+        };
+        let coords: Vec<usize> = if let Some(cols) = &options.columns {
+            if !(2..=3).contains(&cols.len()) {
+                return Err(Error::InvalidOption(format!(
+                    "--columns takes 2 or 3 columns (x,y or x,y,z), got {}",
+                    cols.len()
+                )));
+            }
+            if options.three_d && cols.len() == 2 {
+                return Err(Error::InvalidOption(
+                    "--3d needs three columns: give --columns X,Y,Z".into(),
+                ));
+            }
+            cols.iter().map(|c| resolve(c, "")).collect::<Result<_>>()?
+        } else if let (Some(x), Some(y)) = (find("x"), find("y")) {
+            let mut c = vec![x, y];
+            match find("z") {
+                Some(z) => c.push(z),
+                None if options.three_d => {
+                    return Err(column_err(format!(
+                        "--3d: the header names x and y but no z column; {}",
+                        available()
+                    )));
+                }
+                None => {}
+            }
+            c
+        } else {
+            let want = if options.three_d { 3 } else { 2 };
+            let candidates: Vec<usize> = (0..field_count.max(want))
+                .filter(|&i| Some(i) != t && (find("t") != Some(i) || options.t_column))
+                .filter(|&i| Some(i) != t)
+                .take(want)
+                .collect();
+            let usable = (0..field_count).filter(|i| candidates.contains(i)).count();
+            if usable < want && field_count > 0 {
+                return Err(Error::Parse {
+                    source_name: source_name.to_string(),
+                    line: opening.first_data.map_or(1, |(l, _)| l),
+                    column: None,
+                    message: if want == 3 {
+                        format!("--3d expects at least 3 columns (x y z), found {usable}")
+                    } else {
+                        format!("expected at least 2 columns (x y), found {usable}")
+                    },
+                });
+            }
+            candidates
+        };
+        let label = match &options.label_column {
+            None => None,
+            Some(c) => Some(resolve(c, "--labels: ")?),
+        };
+        let needed = coords.iter().chain(t.iter()).max().map_or(0, |m| m + 1);
+        Ok(Layout {
+            coords,
+            t,
+            label,
+            needed,
+        })
+    }
+}
+
+/// What the first rows say about the file.
+#[derive(Debug, Default)]
+struct Opening {
+    header: Option<Vec<String>>,
+    title: Option<String>,
+    /// Point counts of the upper and lower surface of a Lednicer file.
+    lednicer: Option<(usize, usize)>,
+    /// The line of the Lednicer count line.
+    count_line: usize,
+    /// Line and field count of the first data row.
+    first_data: Option<(usize, usize)>,
+}
+
+/// Pushes with a fallible reservation: running out of memory is an error, not an abort.
+#[inline]
+fn push<T>(v: &mut Vec<T>, item: T, source_name: &str) -> Result<()> {
+    if v.len() == v.capacity() && v.try_reserve(v.len().max(64)).is_err() {
+        return Err(Error::LimitExceeded(format!(
+            "{source_name}: out of memory after {} points",
+            v.len()
+        )));
+    }
+    v.push(item);
+    Ok(())
+}
+
+fn column_label(header: Option<&[String]>, index: usize) -> String {
+    match header.and_then(|h| h.get(index)) {
+        Some(name) if !name.is_empty() => {
+            format!("column {} \"{}\"", index + 1, shown(name.as_bytes()))
+        }
+        _ => format!("column {}", index + 1),
+    }
+}
+
+#[cfg(test)]
+mod tests;
