@@ -29,3 +29,23 @@ pub fn random_walk(n: usize) -> Curve {
         ..Curve::default()
     }
 }
+
+/// The random walk of [`random_walk`] as CSV text (`x,y` header, six decimals, as
+/// instruments and spreadsheets write them).
+/// With `full`, every number in its shortest round-trip form (up to 17 digits).
+#[allow(dead_code)]
+pub fn random_walk_csv(n: usize, full: bool) -> Vec<u8> {
+    use std::io::Write;
+    let curve = random_walk(n);
+    let mut out = Vec::with_capacity(n * 40);
+    out.extend_from_slice(b"x,y\n");
+    for p in &curve.points {
+        let (x, y) = (p[0] * 1000.0, p[1] * 1000.0);
+        if full {
+            writeln!(out, "{x:?},{y:?}").unwrap();
+        } else {
+            writeln!(out, "{x:.6},{y:.6}").unwrap();
+        }
+    }
+    out
+}

@@ -135,6 +135,22 @@ impl<'a> Lexer<'a> {
         }
     }
 
+    /// Byte offset of the next record.
+    pub fn pos(&self) -> usize {
+        self.pos
+    }
+
+    /// Line of the next record.
+    pub fn line(&self) -> usize {
+        self.line
+    }
+
+    /// Skips one line that the caller read itself, ending before byte `next`.
+    pub fn skip_line(&mut self, next: usize) {
+        self.pos = next;
+        self.line += 1;
+    }
+
     /// The next record, its fields in `fields` (cleared first) when it is data.
     pub fn next_record(
         &mut self,

@@ -517,35 +517,46 @@ impl<'a> Reader<'a> {
     fn read(mut self) -> Result<PointFile> {
         let opening = self.opening()?;
         let layout = self.layout(&opening)?;
+        let names = opening.header.clone();
+        let names = names.as_deref();
+        let dim = layout.coords.len();
         let mut lx = self.lexer();
         let mut fields: Vec<Field<'a>> = Vec::new();
-        let mut record_index = 0usize; // content records seen
-        let mut pieces: Vec<Piece> = Vec::new();
-        let mut current: Option<Piece> = None;
-        let mut series: Vec<Series> = Vec::new();
-        let mut by_name: HashMap<String, usize> = HashMap::new();
-        let mut current_series: Option<usize> = None;
-        let mut pending_name: Option<String> = opening.title.clone();
-        let (mut dataset, mut block) = (0usize, 0usize);
-        let mut blank_run = 0usize;
-        let mut started = false;
-        let mut at_block_start = true;
-        let mut missing_warned = 0usize;
-        let mut missing_more: Option<(usize, usize)> = None; // (count, last line)
+        let mut asm = Assembly::new(opening.title.clone(), &layout);
+        // The opening rows that are not data: a header or name line, a Lednicer count line.
+        let skip = usize::from(opening.header.is_some() || opening.title.is_some())
+            + usize::from(opening.lednicer.is_some());
+        let mut content = 0usize;
         let mut first_data: Option<(usize, usize)> = None; // (line, field count)
         let mut wide_warned = false;
-        let mut total = 0usize;
-        let dim = layout.coords.len();
-        let names = opening.header.as_deref();
+        let mut missing_warned = 0usize;
+        let mut missing_more: Option<(usize, usize)> = None; // (count, last line)
+        let fast = FastRow::new(&layout, self.delimiter, self.options.decimal_comma);
+        let mut values = [0.0f64; 4];
 
-        while let Some(rec) = self.next(&mut lx, &mut fields)? {
+        loop {
+            // Plain rows in one pass; anything else takes the general path below.
+            if let (Some(f), Some((_, width))) = (&fast, first_data)
+                && content >= skip
+                && let Some((n, next)) = f.read(self.bytes, lx.pos(), self.eol, &mut values)
+                && n <= width
+            {
+                let line = lx.line();
+                lx.skip_line(next);
+                content += 1;
+                asm.row();
+                asm.started = true;
+                let p = [values[0], values[1], if dim == 3 { values[2] } else { 0.0 }];
+                asm.point(line, p, values[3], None, self.source_name)?;
+                continue;
+            }
+            let Some(rec) = self.next(&mut lx, &mut fields)? else {
+                break;
+            };
             let line = rec.line;
             match rec.kind {
                 Kind::Blank => {
-                    blank_run += 1;
-                    if let Some(p) = current.take() {
-                        pieces.push(p);
-                    }
+                    asm.blank();
                     continue;
                 }
                 Kind::Comment(c) => {
@@ -553,55 +564,34 @@ impl<'a> Reader<'a> {
                     if let Some(name) = c.strip_prefix(b"name:") {
                         let name = self.text(number::trim(name), line);
                         if !name.is_empty() {
-                            pending_name = Some(name);
+                            asm.pending_name = Some(name);
                         }
                     }
                     continue;
                 }
                 Kind::Data => {}
             }
-            record_index += 1;
-            if record_index == 1 && (opening.header.is_some() || opening.title.is_some()) {
+            content += 1;
+            if content <= skip {
                 continue;
             }
-            if record_index == 2 && opening.lednicer.is_some() {
-                continue;
-            }
-            if started && blank_run > 0 {
-                if let Some(p) = current.take() {
-                    pieces.push(p);
-                }
-                if blank_run >= 2 {
-                    dataset += 1;
-                    block = 0;
-                    current_series = None;
-                } else {
-                    block += 1;
-                }
-                at_block_start = true;
-            }
-            blank_run = 0;
+            asm.row();
             // A block may open with its own header row (gnuplot's `columnheader`): no
             // number of any kind in any field.
-            if at_block_start
-                && started
-                && fields
-                    .iter()
-                    .all(|f| !classify(&f.text, &self.format).is_numeric())
-                && fields
-                    .iter()
-                    .any(|f| classify(&f.text, &self.format) == Value::Text)
-            {
-                if pending_name.is_none() {
-                    let y = layout.coords.get(1).copied().unwrap_or(0);
-                    let f = fields.get(y).or(fields.first());
-                    let name = f.map(|f| f.text.to_vec()).unwrap_or_default();
-                    let name = self.text(number::trim(&name), line);
-                    pending_name = Some(name).filter(|n| !n.is_empty());
+            if asm.at_block_start && asm.started {
+                let kinds = || fields.iter().map(|f| classify(&f.text, &self.format));
+                if kinds().all(|v| !v.is_numeric()) && kinds().any(|v| v == Value::Text) {
+                    if asm.pending_name.is_none() {
+                        let y = layout.coords.get(1).copied().unwrap_or(0);
+                        let f = fields.get(y).or(fields.first());
+                        let name = f.map(|f| f.text.to_vec()).unwrap_or_default();
+                        let name = self.text(number::trim(&name), line);
+                        asm.pending_name = Some(name).filter(|n| !n.is_empty());
+                    }
+                    continue;
                 }
-                continue;
             }
-            started = true;
+            asm.started = true;
             if fields.len() < layout.needed {
                 let name = column_label(names, layout.needed - 1);
                 let (l, col) = lexer::position(
@@ -668,9 +658,7 @@ impl<'a> Reader<'a> {
             }
             if let Some((col, what)) = gap {
                 // A missing value breaks the curve here.
-                if let Some(piece) = current.take() {
-                    pieces.push(piece);
-                }
+                asm.end_piece();
                 if missing_warned < MISSING_WARNINGS {
                     missing_warned += 1;
                     let name = column_label(names, col);
@@ -684,84 +672,34 @@ impl<'a> Reader<'a> {
                 }
                 continue;
             }
-            total += 1;
-            if total > MAX_POINTS {
-                return Err(Error::LimitExceeded(format!(
-                    "{}: more than {MAX_POINTS} points; split the file",
-                    self.source_name
-                )));
-            }
             let label = layout.label.map(|col| {
-                fields
+                let raw = fields
                     .get(col)
                     .map(|f| number::trim(&f.text).to_vec())
-                    .unwrap_or_default()
+                    .unwrap_or_default();
+                self.text(&raw, line)
             });
-            let piece = match &mut current {
-                Some(piece) => piece,
-                None => {
-                    let s = if at_block_start {
-                        match pending_name.take() {
-                            Some(name) => *by_name.entry(name.clone()).or_insert_with(|| {
-                                series.push(Series {
-                                    name: Some(name),
-                                    dataset,
-                                });
-                                series.len() - 1
-                            }),
-                            None => match current_series {
-                                Some(s) => s,
-                                None => {
-                                    series.push(Series {
-                                        name: None,
-                                        dataset,
-                                    });
-                                    series.len() - 1
-                                }
-                            },
-                        }
-                    } else {
-                        current_series.unwrap_or(0)
-                    };
-                    current_series = Some(s);
-                    current.insert(Piece {
-                        points: Vec::new(),
-                        lines: Vec::new(),
-                        t: layout.t.map(|_| Vec::new()),
-                        labels: layout.label.map(|_| Vec::new()),
-                        series: s,
-                        dataset,
-                        block,
-                    })
-                }
-            };
-            at_block_start = false;
-            push(&mut piece.points, p, self.source_name)?;
-            push(&mut piece.lines, line, self.source_name)?;
-            if let Some(ts) = piece.t.as_mut() {
-                push(ts, t, self.source_name)?;
-            }
-            if let (Some(labels), Some(label)) = (piece.labels.as_mut(), label) {
-                let text = self.text(&label, line);
-                // A fresh borrow: `self.text` needed `self` mutably.
-                labels.push(text);
-            }
+            asm.point(line, p, t, label, self.source_name)?;
         }
-        if let Some(p) = current.take() {
-            pieces.push(p);
-        }
+        asm.end_piece();
         if let Some((n, last)) = missing_more {
             self.warn(
                 last,
                 format!("and {n} more rows with missing values (the last on this line)"),
             );
         }
-        let datasets = if started { dataset + 1 } else { 0 };
+        let started = asm.started;
+        let datasets = if started { asm.dataset + 1 } else { 0 };
+        let Assembly {
+            mut pieces,
+            mut series,
+            ..
+        } = asm;
 
         if pieces.is_empty() {
-            let message = if record_index > 0 && !started && opening.header.is_some() {
+            let message = if content > 0 && !started && opening.header.is_some() {
                 "a header row but no data rows: expected rows of numbers".to_string()
-            } else if record_index > 0 && !started && opening.title.is_some() {
+            } else if content > 0 && !started && opening.title.is_some() {
                 "a name line but no data rows: expected rows of numbers".to_string()
             } else if started {
                 "every row has a missing value: nothing to draw".to_string()
@@ -1150,6 +1088,283 @@ impl<'a> Reader<'a> {
             label,
             needed,
         })
+    }
+}
+
+/// Curves being assembled from rows: gnuplot's blocks, data sets and series.
+struct Assembly {
+    pieces: Vec<Piece>,
+    current: Option<Piece>,
+    series: Vec<Series>,
+    by_name: HashMap<String, usize>,
+    current_series: Option<usize>,
+    /// A name for the next block (`# name:`, a header row, the name line).
+    pending_name: Option<String>,
+    dataset: usize,
+    block: usize,
+    /// Blank lines since the last data row.
+    blank_run: usize,
+    /// A data row has been seen (blank lines before it end nothing).
+    started: bool,
+    at_block_start: bool,
+    total: usize,
+    has_t: bool,
+    has_labels: bool,
+}
+
+impl Assembly {
+    fn new(name: Option<String>, layout: &Layout) -> Assembly {
+        Assembly {
+            pieces: Vec::new(),
+            current: None,
+            series: Vec::new(),
+            by_name: HashMap::new(),
+            current_series: None,
+            pending_name: name,
+            dataset: 0,
+            block: 0,
+            blank_run: 0,
+            started: false,
+            at_block_start: true,
+            total: 0,
+            has_t: layout.t.is_some(),
+            has_labels: layout.label.is_some(),
+        }
+    }
+
+    fn end_piece(&mut self) {
+        if let Some(p) = self.current.take() {
+            self.pieces.push(p);
+        }
+    }
+
+    fn blank(&mut self) {
+        self.blank_run += 1;
+        self.end_piece();
+    }
+
+    /// A data row arrives: the blank lines before it end a block (one) or a data set (two).
+    #[inline]
+    fn row(&mut self) {
+        if self.started && self.blank_run > 0 {
+            self.end_piece();
+            if self.blank_run >= 2 {
+                self.dataset += 1;
+                self.block = 0;
+                self.current_series = None;
+            } else {
+                self.block += 1;
+            }
+            self.at_block_start = true;
+        }
+        self.blank_run = 0;
+    }
+
+    /// A point of the current piece (a new piece starts its block's series).
+    #[inline]
+    fn point(
+        &mut self,
+        line: usize,
+        p: [f64; 3],
+        t: f64,
+        label: Option<String>,
+        source_name: &str,
+    ) -> Result<()> {
+        self.total += 1;
+        if self.total > MAX_POINTS {
+            return Err(Error::LimitExceeded(format!(
+                "{source_name}: more than {MAX_POINTS} points; split the file"
+            )));
+        }
+        if self.current.is_none() {
+            let s = match (
+                self.at_block_start,
+                self.pending_name.take(),
+                self.current_series,
+            ) {
+                (true, Some(name), _) => match self.by_name.get(&name) {
+                    Some(&s) => s,
+                    None => {
+                        self.series.push(Series {
+                            name: Some(name.clone()),
+                            dataset: self.dataset,
+                        });
+                        self.by_name.insert(name, self.series.len() - 1);
+                        self.series.len() - 1
+                    }
+                },
+                (_, name, Some(s)) => {
+                    // Not at a block start: keep the name for the next block.
+                    if !self.at_block_start {
+                        self.pending_name = name;
+                    }
+                    s
+                }
+                (_, name, None) => {
+                    if !self.at_block_start {
+                        self.pending_name = name;
+                    }
+                    self.series.push(Series {
+                        name: None,
+                        dataset: self.dataset,
+                    });
+                    self.series.len() - 1
+                }
+            };
+            self.current_series = Some(s);
+            self.current = Some(Piece {
+                points: Vec::new(),
+                lines: Vec::new(),
+                t: self.has_t.then(Vec::new),
+                labels: self.has_labels.then(Vec::new),
+                series: s,
+                dataset: self.dataset,
+                block: self.block,
+            });
+        }
+        self.at_block_start = false;
+        let Some(piece) = self.current.as_mut() else {
+            return Ok(());
+        };
+        push(&mut piece.points, p, source_name)?;
+        push(&mut piece.lines, line, source_name)?;
+        if let Some(ts) = piece.t.as_mut() {
+            push(ts, t, source_name)?;
+        }
+        if let (Some(labels), Some(label)) = (piece.labels.as_mut(), label) {
+            push(labels, label, source_name)?;
+        }
+        Ok(())
+    }
+}
+
+/// The one-pass reader of plain rows: numbers the exact fast path reads, separated by the
+/// delimiter, with no quotes, comments, empty fields or label column. Anything else (and
+/// every row it declines) goes through the lexer and [`classify`].
+struct FastRow {
+    /// The value slot of each column (x, y, z, t), or `NONE`.
+    slot: [u8; 32],
+    whitespace: bool,
+    delimiter: u8,
+    point: u8,
+    needed: usize,
+}
+
+impl FastRow {
+    const NONE: u8 = u8::MAX;
+
+    fn new(layout: &Layout, delimiter: Delimiter, decimal_comma: bool) -> Option<FastRow> {
+        if layout.label.is_some() || layout.needed > 32 {
+            return None;
+        }
+        let mut slot = [FastRow::NONE; 32];
+        for (k, &c) in layout.coords.iter().enumerate() {
+            slot[c] = k as u8;
+        }
+        if let Some(t) = layout.t {
+            slot[t] = 3;
+        }
+        Some(FastRow {
+            slot,
+            whitespace: delimiter == Delimiter::Whitespace,
+            delimiter: match delimiter {
+                Delimiter::Comma => b',',
+                Delimiter::Semicolon => b';',
+                Delimiter::Tab => b'\t',
+                Delimiter::Whitespace => b' ',
+            },
+            point: if decimal_comma { b',' } else { b'.' },
+            needed: layout.needed,
+        })
+    }
+
+    /// The row starting at `b[i]`: its values into `out` by slot, and `(fields, next line)`;
+    /// `None` for anything but a plain row (nothing is changed then).
+    #[inline]
+    fn read(&self, b: &[u8], mut i: usize, eol: u8, out: &mut [f64; 4]) -> Option<(usize, usize)> {
+        let n = b.len();
+        let is_blank = |c: u8| c == b' ' || c == b'\t';
+        if self.whitespace {
+            while i < n && is_blank(b[i]) {
+                i += 1;
+            }
+        }
+        let mut field = 0usize;
+        loop {
+            // An empty line, or an empty (missing) field: the general path decides.
+            if i >= n || b[i] == eol || b[i] == b'\r' {
+                return None;
+            }
+            let slot = self.slot.get(field).copied().unwrap_or(FastRow::NONE);
+            if slot != FastRow::NONE {
+                let (v, j) = match number::scan_number(b, i, self.point) {
+                    Some(found) => found,
+                    // Long mantissas and big exponents: fast-float2 (finite, allowed values
+                    // only; the general path words everything else).
+                    None if self.point == b'.' => {
+                        let (v, len) = fast_float2::parse_partial::<f64, _>(&b[i..]).ok()?;
+                        if !(v.is_finite() && v.abs() <= MAX_ABS_VALUE) || len == 0 {
+                            return None;
+                        }
+                        (v, i + len)
+                    }
+                    None => return None,
+                };
+                out[usize::from(slot)] = v;
+                i = j;
+            } else {
+                while i < n {
+                    let c = b[i];
+                    if c == self.delimiter
+                        || c == eol
+                        || c == b'\r'
+                        || (self.whitespace && c == b'\t')
+                    {
+                        break;
+                    }
+                    if c == b'"' || c == b'#' {
+                        return None;
+                    }
+                    i += 1;
+                }
+            }
+            field += 1;
+            // What ends the field.
+            let end_of_line = |i: usize| -> Option<Option<usize>> {
+                if i >= n {
+                    return Some(Some(n));
+                }
+                if b[i] == eol {
+                    return Some(Some(i + 1));
+                }
+                if b[i] == b'\r' && eol == b'\n' {
+                    return Some((i + 1 >= n || b[i + 1] == b'\n').then_some((i + 2).min(n)));
+                }
+                None
+            };
+            if let Some(next) = end_of_line(i) {
+                return next
+                    .filter(|_| field >= self.needed)
+                    .map(|next| (field, next));
+            }
+            if self.whitespace {
+                if !is_blank(b[i]) {
+                    return None;
+                }
+                while i < n && is_blank(b[i]) {
+                    i += 1;
+                }
+                if let Some(next) = end_of_line(i) {
+                    return next
+                        .filter(|_| field >= self.needed)
+                        .map(|next| (field, next));
+                }
+            } else if b[i] == self.delimiter {
+                i += 1;
+            } else {
+                return None;
+            }
+        }
     }
 }
 

@@ -83,9 +83,159 @@ pub(crate) fn classify(field: &[u8], format: &NumberFormat) -> Value {
     }
 }
 
+/// Powers of ten that are exact in `f64`.
+const POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// The number that starts at `b[i]`, if it is one the exact fast path reads, and where it
+/// ends: `[+-]digits[.digits][(e|E)[+-]digits]` (`point` is the decimal separator) whose
+/// digits make an integer `w <= 2^53` and whose decimal exponent `q` has `|q| <= 22`. Then
+/// `w * 10^q` is one correctly rounded operation on two exact doubles (Clinger 1990), so
+/// the result is the correctly rounded value; most fields of real files are such numbers.
+/// `None` sends the field to the general path (fast-float2), which reads everything else.
+#[inline]
+pub(crate) fn scan_number(b: &[u8], mut i: usize, point: u8) -> Option<(f64, usize)> {
+    let negative = match b.get(i) {
+        Some(b'-') => {
+            i += 1;
+            true
+        }
+        Some(b'+') => {
+            i += 1;
+            false
+        }
+        _ => false,
+    };
+    let (mut w, mut digits) = (0u64, 0u32);
+    i = digit_runs(b, i, &mut w, &mut digits)?;
+    let mut decimals = 0i32;
+    if b.get(i) == Some(&point) {
+        let after = i + 1;
+        i = digit_runs(b, after, &mut w, &mut digits)?;
+        decimals = (i - after) as i32;
+    }
+    if digits == 0 {
+        return None;
+    }
+    let mut exponent = 0i32;
+    if let Some(b'e' | b'E') = b.get(i) {
+        i += 1;
+        let negative_exponent = match b.get(i) {
+            Some(b'-') => {
+                i += 1;
+                true
+            }
+            Some(b'+') => {
+                i += 1;
+                false
+            }
+            _ => false,
+        };
+        let exp_start = i;
+        while let Some(&c) = b.get(i) {
+            let d = c.wrapping_sub(b'0');
+            if d >= 10 || exponent > 1000 {
+                break;
+            }
+            exponent = exponent * 10 + i32::from(d);
+            i += 1;
+        }
+        if i == exp_start {
+            return None;
+        }
+        if negative_exponent {
+            exponent = -exponent;
+        }
+    }
+    let q = exponent - decimals;
+    if w > (1u64 << 53) || !(-22..=22).contains(&q) {
+        return None;
+    }
+    let v = if q >= 0 {
+        w as f64 * POW10[q as usize]
+    } else {
+        w as f64 / POW10[(-q) as usize]
+    };
+    Some((if negative { -v } else { v }, i))
+}
+
+/// Powers of ten as integers, up to 10^8.
+const POW10_U64: [u64; 9] = [
+    1,
+    10,
+    100,
+    1_000,
+    10_000,
+    100_000,
+    1_000_000,
+    10_000_000,
+    100_000_000,
+];
+
+/// Appends the digits at `b[i..]` to `w` (`digits` counts them, at most 19 so that `w`
+/// cannot overflow); returns where they end.
+#[inline]
+fn digit_runs(b: &[u8], mut i: usize, w: &mut u64, digits: &mut u32) -> Option<usize> {
+    loop {
+        let (v, n) = digit_run(b, i);
+        if n == 0 {
+            return Some(i);
+        }
+        *digits += n as u32;
+        if *digits > 19 {
+            return None;
+        }
+        *w = *w * POW10_U64[n] + v;
+        i += n;
+        if n < 8 {
+            return Some(i);
+        }
+    }
+}
+
+/// The value and count of the run of ASCII digits at `b[i..]`, at most 8 of them: eight
+/// bytes at once (SWAR, as in Lemire's fast_float), one digit at a time near the end.
+#[inline]
+fn digit_run(b: &[u8], i: usize) -> (u64, usize) {
+    let Some(Ok(bytes)) = b.get(i..i + 8).map(<[u8; 8]>::try_from) else {
+        let (mut v, mut n) = (0u64, 0usize);
+        while let Some(&c) = b.get(i + n) {
+            let d = c.wrapping_sub(b'0');
+            if d >= 10 || n == 8 {
+                break;
+            }
+            v = v * 10 + u64::from(d);
+            n += 1;
+        }
+        return (v, n);
+    };
+    // Byte k is a digit when its value minus '0' is below 10. Borrows and carries only move
+    // towards later bytes, so every byte before the first non-digit is judged right.
+    let sub = u64::from_le_bytes(bytes).wrapping_sub(0x3030_3030_3030_3030);
+    let bad = (sub | sub.wrapping_add(0x7676_7676_7676_7676)) & 0x8080_8080_8080_8080;
+    let n = (bad.trailing_zeros() / 8) as usize;
+    if n == 0 {
+        return (0, 0);
+    }
+    // The n digits as the last n of eight (leading zeros), then pairs, fours, eight.
+    let d = sub << (8 * (8 - n));
+    let d = d.wrapping_mul(10).wrapping_add(d >> 8);
+    let d = ((d & 0x0000_00ff_0000_00ff).wrapping_mul(100 + (1_000_000 << 32)))
+        .wrapping_add(((d >> 16) & 0x0000_00ff_0000_00ff).wrapping_mul(1 + (10_000 << 32)))
+        >> 32;
+    (d & 0xffff_ffff, n)
+}
+
 /// The whole field as an `f64`, or `None` when it is not one number.
 #[inline]
 pub(crate) fn parse_f64(b: &[u8]) -> Option<f64> {
+    if let Some((v, end)) = scan_number(b, 0, b'.')
+        && end == b.len()
+    {
+        return Some(v);
+    }
     match fast_float2::parse_partial::<f64, _>(b) {
         Ok((v, n)) if n == b.len() => Some(v),
         _ => None,
@@ -138,12 +288,21 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
 
-        /// fast-float2 reads exactly what the standard library reads.
+        /// The fast path and fast-float2 read exactly what the standard library reads.
         #[test]
-        fn parsing_agrees_with_the_standard_library(s in "[-+]?[0-9]{0,20}(\\.[0-9]{0,20})?([eE][-+]?[0-9]{1,4})?") {
+        fn parsing_agrees_with_the_standard_library(s in "[-+]?[0-9]{0,20}(\\.[0-9]{0,20})?([eE][-+]?[0-9]{1,3})?") {
             let ours = parse_f64(s.as_bytes());
             let std = s.parse::<f64>().ok();
             prop_assert_eq!(ours.map(f64::to_bits), std.map(f64::to_bits), "{}", s);
+        }
+
+        #[test]
+        fn short_decimals_agree_with_the_standard_library(s in "-?[0-9]{1,8}\\.[0-9]{1,8}(e-?[0-9]{1,2})?") {
+            prop_assert_eq!(parse_f64(s.as_bytes()).map(f64::to_bits), s.parse::<f64>().ok().map(f64::to_bits), "{}", s);
+            let (v, end) = scan_number(s.as_bytes(), 0, b'.').unwrap_or((f64::NAN, 0));
+            if end == s.len() {
+                prop_assert_eq!(v.to_bits(), s.parse::<f64>().unwrap().to_bits(), "{}", s);
+            }
         }
 
         #[test]

@@ -520,3 +520,52 @@ mod against_the_csv_crate {
         }
     }
 }
+
+mod fast_path {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn number() -> impl Strategy<Value = String> {
+        prop_oneof![
+            (-1e6f64..1e6).prop_map(|v| format!("{v:.6}")),
+            (-1e6f64..1e6).prop_map(|v| format!("{v}")),
+            (-1e3f64..1e3).prop_map(|v| format!("{v:e}")),
+            "-?[0-9]{1,12}(\\.[0-9]{0,12})?",
+            "[0-9]{1,25}",
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+        /// The one-pass reader of plain rows gives exactly what the general path gives (a
+        /// label column turns the fast path off).
+        #[test]
+        fn plain_rows_read_the_same_either_way(
+            rows in proptest::collection::vec((number(), number(), number()), 2..40),
+            sep in prop_oneof![Just(","), Just(" "), Just("\t"), Just(";"), Just("  \t ")],
+            crlf in any::<bool>(),
+        ) {
+            let eol = if crlf { "\r\n" } else { "\n" };
+            let mut text = String::new();
+            for (i, (a, b, c)) in rows.iter().enumerate() {
+                text.push_str(&format!("{a}{sep}{b}{sep}{c}{sep}{i}{eol}"));
+            }
+            let fast = parse_points(text.as_bytes(), "f", &ReadOptions::default());
+            let general = parse_points(
+                text.as_bytes(),
+                "f",
+                &ReadOptions { label_column: Some(ColumnRef::Index(4)), ..ReadOptions::default() },
+            );
+            match (fast, general) {
+                (Ok(f), Ok(g)) => {
+                    let pts = |f: &PointFile| f.curves.iter().map(|c| (c.points.clone(), c.lines.clone())).collect::<Vec<_>>();
+                    prop_assert_eq!(pts(&f), pts(&g));
+                    prop_assert_eq!(f.warnings, g.warnings);
+                }
+                (Err(a), Err(b)) => prop_assert_eq!(a.to_string(), b.to_string()),
+                (a, b) => prop_assert!(false, "{:?} vs {:?}", a.map(|_| ()), b.map(|_| ())),
+            }
+        }
+    }
+}
