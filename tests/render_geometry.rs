@@ -169,3 +169,32 @@ fn the_whole_curve_is_inside_the_margins_even_where_it_overshoots() {
     // ...and touches the plot area on the constraining axis.
     assert!((lo[0] - 30.0).abs() < 0.01 || (lo[1] - 30.0).abs() < 0.01);
 }
+
+#[test]
+fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
+    let file = fit_file(
+        &root().join("tests/data/world.dat"),
+        &ReadOptions::default(),
+        FitOptions::default(),
+    )
+    .unwrap();
+    let style = Style {
+        legend: true,
+        ..Style::default()
+    };
+    let fig = splinefig::build_figure(&file, &style).unwrap();
+    assert!(fig.curves.len() > 100);
+    assert!(fig.curves.iter().all(|c| c.color == fig.curves[0].color));
+    assert_eq!(fig.legend_entries.len(), 1);
+    // Named blocks keep a colour and an entry each.
+    let file = fit_file(
+        &root().join("tests/data/blocks.txt"),
+        &ReadOptions::default(),
+        FitOptions::default(),
+    )
+    .unwrap();
+    let fig = splinefig::build_figure(&file, &style).unwrap();
+    let names: Vec<&str> = fig.legend_entries.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["first", "second", "third"]);
+    assert!(fig.curves[0].color != fig.curves[1].color);
+}

@@ -5,8 +5,13 @@ use libfuzzer_sys::fuzz_target;
 use splinefig::{FitOptions, ReadOptions, fit_point_file, parse_points};
 
 fuzz_target!(|data: &[u8]| {
-    for t_column in [false, true] {
-        let opts = ReadOptions { columns: None, t_column, label_column: None };
+    for (t_column, three_d) in [(false, false), (true, false), (false, true)] {
+        let opts = ReadOptions {
+            t_column,
+            three_d,
+            missing: vec!["NA".into()],
+            ..ReadOptions::default()
+        };
         if let Ok(file) = parse_points(data, "fuzz", &opts) {
             let _ = fit_point_file(&file, FitOptions::default());
         }
