@@ -20,7 +20,7 @@ use crate::input::{ReadOptions, read_points};
 use crate::spline::FitOptions;
 use crate::style::{Style, View};
 use crate::view::Projection;
-use crate::{fit_point_file, png_out, render_file};
+use crate::{fit_point_file, output, png_out, render_file};
 
 /// Extensions of point files taken from folders.
 pub const POINT_EXTENSIONS: [&str; 4] = ["csv", "tsv", "txt", "dat"];
@@ -103,29 +103,6 @@ fn relative(path: &Path, base: &Path) -> String {
         .join("/")
 }
 
-fn walk(dir: &Path, recursive: bool, out: &mut Vec<PathBuf>) -> Result<()> {
-    let io = |source| Error::Io {
-        path: dir.to_path_buf(),
-        source,
-    };
-    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map_err(io)?
-        .map(|e| e.map(|e| e.path()))
-        .collect::<std::io::Result<_>>()
-        .map_err(io)?;
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            if recursive {
-                walk(&p, recursive, out)?;
-            }
-        } else if is_point_file(&p) {
-            out.push(p);
-        }
-    }
-    Ok(())
-}
-
 /// The jobs for `inputs` (files, folders, glob patterns), outputs under `out_dir`.
 ///
 /// # Errors
@@ -153,8 +130,7 @@ pub fn plan(inputs: &[PathBuf], recursive: bool, out_dir: &Path) -> Result<Vec<J
                 return Err(Error::InvalidOption(format!("\"{text}\" matches no files")));
             }
         } else if input.is_dir() {
-            let mut files = Vec::new();
-            walk(input, recursive, &mut files)?;
+            let files = crate::walk::files(input, recursive, &is_point_file)?;
             found.extend(files.into_iter().map(|p| {
                 let rel = relative(&p, input);
                 (p, rel)
@@ -248,6 +224,8 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         return entry;
     }
     let result = (|| -> Result<String> {
+        let inputs = [Some(job.input.as_path()), opts.style_file.as_deref()];
+        output::refuse_overwriting_inputs(&job.output, inputs.into_iter().flatten())?;
         let file = read_points(&job.input, &opts.read)?;
         let fitted = fit_point_file(&file, opts.fit)?;
         let image = render_file(&fitted, style)?;
@@ -258,7 +236,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
                 source,
             })?;
         }
-        png_out::write_atomic(&job.output, &png)?;
+        output::write_atomic(&job.output, &png)?;
         Ok(sha256_hex(&png))
     })();
     match result {

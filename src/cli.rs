@@ -429,20 +429,10 @@ pub struct SampleArgs {
     pub format: SampleFormatArg,
 }
 
-/// How `sample` places its points.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum SampleMode {
-    /// Equal parameter steps per segment.
-    PerSegment(usize),
-    /// Flattening within a tolerance (data units).
-    Tolerance(f64),
-    /// Even spacing along the curve.
-    Arc(splinefig::ArcSpacing),
-}
-
 impl SampleArgs {
     /// The sampling mode from the (mutually exclusive) flags.
-    pub fn mode(&self) -> SampleMode {
+    pub fn mode(&self) -> splinefig::SampleMode {
+        use splinefig::SampleMode;
         if let Some(t) = self.tolerance {
             SampleMode::Tolerance(t)
         } else if let Some(s) = self.arc_step {

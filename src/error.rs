@@ -6,7 +6,7 @@ use std::path::PathBuf;
 ///
 /// Input errors carry the source (file name, or `<stdin>`), the 1-based line and,
 /// where one field is at fault, the 1-based column, so a message can point at the
-/// exact place. The CLI maps [`Error::is_input_error`] to exit code 2.
+/// exact place. The CLI reports every error with exit code 2.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {

@@ -4,7 +4,7 @@
 use crate::FittedFile;
 use crate::axes;
 use crate::error::Result;
-use crate::flatten::{Affine, flatten, flatten_per_segment};
+use crate::flatten::{Affine, MAX_VERTICES, flatten_limited, flatten_per_segment_limited};
 use crate::style::{Color, PALETTE, Style, View};
 use crate::text;
 use crate::view::{Viewport, viewport, viewport_in};
@@ -120,6 +120,8 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
         ]
     };
     let mut curves = Vec::with_capacity(file.curves.len());
+    // Every curve of the figure shares one budget of vertices.
+    let mut budget = MAX_VERTICES;
     for c in &file.curves {
         let s = &c.spline;
         let color = series_color(style, c.series);
@@ -134,9 +136,10 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
             Vec::new()
         } else {
             let line = match style.per_segment {
-                Some(n) => flatten_per_segment(s, &vp.transform, n)?,
-                None => flatten(s, &vp.transform, style.tolerance)?.0,
+                Some(n) => flatten_per_segment_limited(s, &vp.transform, n, budget)?,
+                None => flatten_limited(s, &vp.transform, style.tolerance, budget)?.0,
             };
+            budget = budget.saturating_sub(line.len());
             let pts: Vec<[f64; 2]> = line.points.iter().map(|p| [p[0], p[1]]).collect();
             clip_polyline(&pts, bounds)
         };

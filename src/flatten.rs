@@ -8,9 +8,10 @@ use crate::spline::{CubicSpline, Segment};
 /// Default flattening tolerance for rendering: 0.1 device pixel.
 pub const DEFAULT_TOLERANCE: f64 = 0.1;
 
-/// Safety cap on the vertices of one flattened curve. A tolerance so small that a curve
-/// would need more is refused with [`Error::LimitExceeded`] instead of exhausting memory
-/// (10 million vertices are about 360 MB).
+/// Safety cap on the vertices and samples of one run (every curve of a figure or of a
+/// `sample` together). A tolerance or sampling that would need more is refused with
+/// [`Error::LimitExceeded`] before the memory is taken (10 million vertices are about 360 MB
+/// while flattening).
 pub const MAX_VERTICES: usize = 10_000_000;
 
 /// One point sampled on a spline.
@@ -33,15 +34,25 @@ pub struct Sample {
 /// # Errors
 /// [`Error::LimitExceeded`] when that would be more than [`MAX_VERTICES`] samples.
 pub fn sample_per_segment(spline: &CubicSpline, per_segment: usize) -> Result<Vec<Sample>> {
+    sample_per_segment_limited(spline, per_segment, MAX_VERTICES)
+}
+
+/// [`sample_per_segment`] with at most `limit` samples (what is left of a run's budget).
+pub fn sample_per_segment_limited(
+    spline: &CubicSpline,
+    per_segment: usize,
+    limit: usize,
+) -> Result<Vec<Sample>> {
     let per_segment = per_segment.max(1);
     let n = spline.segment_count();
-    let total = n.checked_mul(per_segment).filter(|&t| t < MAX_VERTICES);
+    let total = n.checked_mul(per_segment).filter(|&t| t < limit);
     let Some(total) = total else {
         return Err(Error::LimitExceeded(format!(
-            "{per_segment} samples per segment on {n} segments is more than {MAX_VERTICES} samples for one curve"
+            "{per_segment} samples per segment on {n} segments would take the run past its limit of {MAX_VERTICES} samples"
         )));
     };
-    let mut out = Vec::with_capacity(total + 1);
+    let mut out = Vec::new();
+    out.try_reserve(total + 1).map_err(|_| out_of_memory(total))?;
     for (i, seg) in spline.segments().enumerate() {
         let h = seg.h();
         for j in 0..per_segment {
@@ -306,6 +317,36 @@ fn chord_deviation(alpha: [f64; 3], beta: [f64; 3], gamma: [f64; 3]) -> f64 {
     (p1 * p1 + p2 * p2 + overshoot * overshoot).sqrt()
 }
 
+/// How `sample` places its points on a curve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SampleMode {
+    /// Equal parameter steps per segment (the article's table).
+    PerSegment(usize),
+    /// Flattening within a tolerance, data units.
+    Tolerance(f64),
+    /// Even spacing along the curve.
+    Arc(ArcSpacing),
+}
+
+/// Samples one curve in `mode`, at most `limit` samples (what is left of a run's budget);
+/// the flattening statistics for [`SampleMode::Tolerance`].
+pub fn sample_curve(
+    spline: &CubicSpline,
+    mode: SampleMode,
+    limit: usize,
+) -> Result<(Vec<Sample>, FlattenStats)> {
+    match mode {
+        SampleMode::PerSegment(n) => {
+            Ok((sample_per_segment_limited(spline, n, limit)?, FlattenStats::default()))
+        }
+        SampleMode::Tolerance(t) => sample_by_tolerance_limited(spline, t, limit),
+        SampleMode::Arc(a) => Ok((
+            sample_by_arc_length_limited(spline, a, limit)?,
+            FlattenStats::default(),
+        )),
+    }
+}
+
 /// Gauss-Legendre nodes and weights on [-1, 1] (5 points).
 const GL5: [(f64, f64); 5] = [
     (0.0, 0.568_888_888_888_888_9),
@@ -395,7 +436,27 @@ pub fn flatten(
     transform: &Affine,
     tolerance: f64,
 ) -> Result<(Polyline, FlattenStats)> {
+    flatten_limited(spline, transform, tolerance, MAX_VERTICES)
+}
+
+/// An upper bound on the vertices [`flatten`] makes: one plus Wang's count of every
+/// segment (flattening never exceeds it). Cheap: a few operations per segment.
+pub fn vertex_bound(spline: &CubicSpline, transform: &Affine, tolerance: f64) -> f64 {
+    1.0 + spline
+        .segments()
+        .map(|seg| Cubic::from_segment(&seg, transform).wang_count(tolerance))
+        .sum::<f64>()
+}
+
+/// [`flatten`] with at most `limit` vertices (what is left of a run's budget).
+pub fn flatten_limited(
+    spline: &CubicSpline,
+    transform: &Affine,
+    tolerance: f64,
+    limit: usize,
+) -> Result<(Polyline, FlattenStats)> {
     check_tolerance(tolerance)?;
+    let refuse = || too_many(tolerance);
     let mut out = Polyline::default();
     let mut stats = FlattenStats::default();
     let n = spline.segment_count();
@@ -405,7 +466,7 @@ pub fn flatten(
         return Ok((out, stats));
     }
     let sqrt8tol = (8.0 * tolerance).sqrt();
-    refuse_absurd_counts(spline, transform, tolerance)?;
+    refuse_absurd_counts(spline, transform, tolerance, limit)?;
     let mut cumulative = [0.0f64; MAX_DENSITY_STEPS + 1];
     let mut params: Vec<f64> = Vec::new();
     let mut devs: Vec<f64> = Vec::new();
@@ -418,8 +479,8 @@ pub fn flatten(
             out.push(cubic.eval(0.0), seg.t0, 0);
         }
         let wang = cubic.wang_count(tolerance);
-        if !wang.is_finite() || wang > MAX_VERTICES as f64 {
-            return Err(too_many(tolerance));
+        if !wang.is_finite() || wang > limit as f64 {
+            return Err(refuse());
         }
         let wang = wang as usize;
         stats.wang_count += wang;
@@ -445,8 +506,8 @@ pub fn flatten(
         let mut ok = false;
         let estimate = ((integral / sqrt8tol) * PLACEMENT_MARGIN).ceil().max(1.0);
         // Refuse before generating what the cap would reject anyway.
-        if out.len() as f64 + estimate.min(wang as f64) > MAX_VERTICES as f64 {
-            return Err(too_many(tolerance));
+        if out.len() as f64 + estimate.min(wang as f64) > limit as f64 {
+            return Err(refuse());
         }
         if wang > 1 {
             let mut target = estimate as usize;
@@ -485,8 +546,8 @@ pub fn flatten(
                 ok = true;
             }
         }
-        if !ok && out.len() + wang > MAX_VERTICES {
-            return Err(too_many(tolerance));
+        if !ok && out.len() + wang > limit {
+            return Err(refuse());
         }
         if !ok {
             // Uniform subdivision by Wang's bound (guaranteed).
@@ -502,8 +563,8 @@ pub fn flatten(
         out.points[last] = transform.apply(spline.point(i + 1));
         out.t[last] = seg.t1;
         stats.max_deviation = stats.max_deviation.max(max_dev);
-        if out.len() > MAX_VERTICES {
-            return Err(too_many(tolerance));
+        if out.len() > limit {
+            return Err(refuse());
         }
     }
     stats.vertices = out.len();
@@ -514,14 +575,19 @@ pub fn flatten(
 /// Refuses, before any vertex is made, a tolerance whose vertex count would exceed
 /// [`MAX_VERTICES`]: when Wang's counts (cheap, an upper bound) sum past the cap, a coarse
 /// estimate of the optimal count (4 x 3-point Gauss-Legendre per segment) decides.
-fn refuse_absurd_counts(spline: &CubicSpline, transform: &Affine, tolerance: f64) -> Result<()> {
+fn refuse_absurd_counts(
+    spline: &CubicSpline,
+    transform: &Affine,
+    tolerance: f64,
+    limit: usize,
+) -> Result<()> {
     let cubics = || {
         spline
             .segments()
             .map(|seg| Cubic::from_segment(&seg, transform))
     };
     let wang: f64 = cubics().map(|c| c.wang_count(tolerance)).sum();
-    if wang <= MAX_VERTICES as f64 {
+    if wang <= limit as f64 {
         return Ok(());
     }
     let estimate: f64 = cubics()
@@ -534,7 +600,7 @@ fn refuse_absurd_counts(spline: &CubicSpline, transform: &Affine, tolerance: f64
             (integral / (8.0 * tolerance).sqrt()).ceil()
         })
         .sum();
-    if estimate > MAX_VERTICES as f64 || !estimate.is_finite() {
+    if estimate > limit as f64 || !estimate.is_finite() {
         Err(too_many(tolerance))
     } else {
         Ok(())
@@ -576,14 +642,17 @@ fn check_tolerance(tolerance: f64) -> Result<()> {
         Ok(())
     } else {
         Err(Error::InvalidOption(format!(
-            "tolerance must be a positive number, got {tolerance}"
+            "tolerance must be a positive number, got {}",
+            crate::report::fmt_num(tolerance)
         )))
     }
 }
 
+/// The run as a whole (every curve together) would need more than [`MAX_VERTICES`].
 fn too_many(tolerance: f64) -> Error {
     Error::LimitExceeded(format!(
-        "tolerance {tolerance} would need more than {MAX_VERTICES} vertices for one curve; use a larger tolerance"
+        "tolerance {} would need more than {MAX_VERTICES} vertices (the limit of a run, all curves together); use a larger tolerance",
+        crate::report::fmt_num(tolerance),
     ))
 }
 
@@ -593,7 +662,16 @@ pub fn sample_by_tolerance(
     spline: &CubicSpline,
     tolerance: f64,
 ) -> Result<(Vec<Sample>, FlattenStats)> {
-    let (line, stats) = flatten(spline, &Affine::IDENTITY, tolerance)?;
+    sample_by_tolerance_limited(spline, tolerance, MAX_VERTICES)
+}
+
+/// [`sample_by_tolerance`] with at most `limit` samples (what is left of a run's budget).
+pub fn sample_by_tolerance_limited(
+    spline: &CubicSpline,
+    tolerance: f64,
+    limit: usize,
+) -> Result<(Vec<Sample>, FlattenStats)> {
+    let (line, stats) = flatten_limited(spline, &Affine::IDENTITY, tolerance, limit)?;
     let samples = (0..line.len())
         .map(|j| {
             let segment = line.segment[j] as usize;
@@ -621,45 +699,246 @@ pub fn flatten_per_segment(
     transform: &Affine,
     per_segment: usize,
 ) -> Result<Polyline> {
+    flatten_per_segment_limited(spline, transform, per_segment, MAX_VERTICES)
+}
+
+/// [`flatten_per_segment`] with at most `limit` vertices.
+pub fn flatten_per_segment_limited(
+    spline: &CubicSpline,
+    transform: &Affine,
+    per_segment: usize,
+    limit: usize,
+) -> Result<Polyline> {
     let mut out = Polyline::default();
-    for s in sample_per_segment(spline, per_segment)? {
+    for s in sample_per_segment_limited(spline, per_segment, limit)? {
         out.push(transform.apply(s.point), s.t, s.segment);
     }
     Ok(out)
 }
 
-/// The arc length of a segment, `integral over [t0, t1] of |P'(t)| dt`, in data units, by
-/// adaptive 5-point Gauss-Legendre quadrature (each interval is halved until the halves
-/// agree with the whole to 1e-13 relative); relative error well under 1e-10.
+/// Relative accuracy of arc lengths: each segment's length (and every point placed by
+/// arc length) is within this fraction of the segment's length.
+pub const ARC_LENGTH_TOLERANCE: f64 = 1e-11;
+
+/// Sub-intervals of one segment's arc-length table, at most: the work budget that keeps
+/// any request bounded (a segment of a curve with absurd end tangents included).
+const ARC_MAX_PIECES: usize = 256;
+
+/// One segment's arc length tabulated over its local parameter `u` in `[0, h]`: breakpoints
+/// `u` and the length `s` from the segment's start to each.
+#[derive(Debug, Default)]
+struct ArcTable {
+    u: Vec<f64>,
+    s: Vec<f64>,
+}
+
+/// 5-point Gauss-Legendre estimate of the length of `seg` between local parameters `a`, `b`.
+#[inline]
+fn gl5(seg: &Segment, a: f64, b: f64) -> f64 {
+    let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+    GL5.iter()
+        .map(|&(x, w)| w * norm(seg.deriv_local(mid + half * x)))
+        .sum::<f64>()
+        * half
+}
+
+/// The roots in `(0, h)` of `c[3] u^3 + c[2] u^2 + c[1] u + c[0]`: the cubic's monotone
+/// pieces (split at the roots of its derivative) are bisected where their ends differ in
+/// sign. Scale-free and never fails; roots are found to the last bit.
+fn cubic_roots_in(c: [f64; 4], h: f64, out: &mut Vec<f64>) {
+    let f = |u: f64| ((c[3] * u + c[2]) * u + c[1]) * u + c[0];
+    let mut cuts = [0.0, h, h, h];
+    let (qa, qb, qc) = (3.0 * c[3], 2.0 * c[2], c[1]);
+    let mut n = 1;
+    let mut add = |u: f64| {
+        if u > 0.0 && u < h && n < 3 {
+            cuts[n] = u;
+            n += 1;
+        }
+    };
+    if qa == 0.0 {
+        if qb != 0.0 {
+            add(-qc / qb);
+        }
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc >= 0.0 {
+            let q = -0.5 * (qb + qb.signum() * disc.sqrt());
+            if q != 0.0 {
+                add(q / qa);
+                add(qc / q);
+            }
+        }
+    }
+    cuts[n] = h;
+    cuts[..=n].sort_by(f64::total_cmp);
+    for w in cuts[..=n].windows(2) {
+        let (mut a, mut b) = (w[0], w[1]);
+        let (fa, fb) = (f(a), f(b));
+        if fa == 0.0 && a > 0.0 {
+            out.push(a);
+            continue;
+        }
+        if !(fa.is_finite() && fb.is_finite()) || fa.signum() == fb.signum() || fb == 0.0 {
+            continue;
+        }
+        for _ in 0..200 {
+            let m = 0.5 * (a + b);
+            if m <= a || m >= b {
+                break;
+            }
+            if f(m).signum() == fa.signum() {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        out.push(0.5 * (a + b));
+    }
+}
+
+impl ArcTable {
+    /// Tabulates `seg`: breakpoints where the speed `|P'|` has its extrema (the roots of
+    /// `P' . P''`, so a near-cusp sits at an interval's end, where quadrature converges
+    /// fast), then each interval halved until two 5-point Gauss-Legendre estimates of its
+    /// halves agree with the whole to [`ARC_LENGTH_TOLERANCE`] of the segment's length
+    /// (shared out by parameter width), or [`ARC_MAX_PIECES`] is reached.
+    fn build(&mut self, seg: &Segment) {
+        let h = seg.h();
+        self.u.clear();
+        self.s.clear();
+        self.u.push(0.0);
+        self.s.push(0.0);
+        // P' . P'' as a cubic in u.
+        let mut c = [0.0f64; 4];
+        for k in 0..3 {
+            let (d2, d1, d0) = (3.0 * seg.a[k], 2.0 * seg.b[k], seg.c[k]);
+            let (e1, e0) = (6.0 * seg.a[k], 2.0 * seg.b[k]);
+            c[3] += d2 * e1;
+            c[2] += d2 * e0 + d1 * e1;
+            c[1] += d1 * e0 + d0 * e1;
+            c[0] += d0 * e0;
+        }
+        let mut cuts = Vec::with_capacity(5);
+        cuts.push(0.0);
+        cubic_roots_in(c, h, &mut cuts);
+        cuts.push(h);
+        let estimate: f64 = cuts.windows(2).map(|w| gl5(seg, w[0], w[1])).sum();
+        if !(estimate > 0.0 && estimate.is_finite()) {
+            self.u.push(h);
+            self.s.push(if estimate.is_finite() { estimate.max(0.0) } else { f64::MAX });
+            return;
+        }
+        let tol = ARC_LENGTH_TOLERANCE * estimate / h;
+        let mut pieces = cuts.len() - 1;
+        let mut total = 0.0;
+        let mut stack: Vec<(f64, f64, f64)> = Vec::new();
+        for w in cuts.windows(2).rev() {
+            stack.push((w[0], w[1], gl5(seg, w[0], w[1])));
+        }
+        while let Some((a, b, whole)) = stack.pop() {
+            let m = 0.5 * (a + b);
+            let (l, r) = (gl5(seg, a, m), gl5(seg, m, b));
+            if (l + r - whole).abs() <= tol * (b - a)
+                || pieces >= ARC_MAX_PIECES
+                || m <= a
+                || m >= b
+            {
+                total += l + r;
+                self.u.push(b);
+                self.s.push(total);
+            } else {
+                pieces += 1;
+                stack.push((m, b, r));
+                stack.push((a, m, l));
+            }
+        }
+    }
+
+    fn length(&self) -> f64 {
+        self.s.last().copied().unwrap_or(0.0)
+    }
+
+    /// The length from the segment's start to local parameter `u`.
+    #[cfg(test)]
+    fn length_to(&self, seg: &Segment, u: f64) -> f64 {
+        let i = self.u.partition_point(|&x| x <= u).clamp(1, self.u.len()) - 1;
+        if i + 1 >= self.u.len() {
+            return self.length();
+        }
+        self.s[i] + gl5(seg, self.u[i], u)
+    }
+
+    /// The local parameter where the length from the start is `want` (clamped to the
+    /// segment): Newton's method inside the table's interval, safeguarded by bisection.
+    fn invert(&self, seg: &Segment, want: f64) -> f64 {
+        let length = self.length();
+        if length == 0.0 || want <= 0.0 {
+            return 0.0;
+        }
+        if want >= length {
+            return seg.h();
+        }
+        let i = self.s.partition_point(|&x| x <= want).clamp(1, self.s.len() - 1) - 1;
+        let (mut lo, mut hi) = (self.u[i], self.u[i + 1]);
+        let (s0, s1) = (self.s[i], self.s[i + 1]);
+        let mut u = if s1 > s0 {
+            lo + (hi - lo) * (want - s0) / (s1 - s0)
+        } else {
+            lo
+        };
+        for _ in 0..60 {
+            let f = s0 + gl5(seg, self.u[i], u) - want;
+            if f.abs() <= 1e-12 * length {
+                break;
+            }
+            if f > 0.0 {
+                hi = u;
+            } else {
+                lo = u;
+            }
+            let speed = norm(seg.deriv_local(u));
+            let newton = u - f / speed;
+            u = if speed > 0.0 && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo <= 1e-15 * seg.h() {
+                break;
+            }
+        }
+        u
+    }
+}
+
+/// The arc length of a segment, `integral over [t0, t1] of |P'(t)| dt`, in data units,
+/// within [`ARC_LENGTH_TOLERANCE`] of it (relative): Gauss-Legendre quadrature between the
+/// speed's extrema, adaptive, with a bounded amount of work per segment.
 pub fn segment_arc_length(seg: &Segment) -> f64 {
-    arc_length_between(seg, 0.0, seg.h())
+    let mut t = ArcTable::default();
+    t.build(seg);
+    t.length()
 }
 
 /// Arc length of a segment between local parameters `u0 <= u1`.
+#[cfg(test)]
 fn arc_length_between(seg: &Segment, u0: f64, u1: f64) -> f64 {
-    let gl = |a: f64, b: f64| -> f64 {
-        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-        GL5.iter()
-            .map(|&(x, w)| w * norm(seg.deriv_local(mid + half * x)))
-            .sum::<f64>()
-            * half
-    };
-    fn adapt(gl: &impl Fn(f64, f64) -> f64, a: f64, b: f64, whole: f64, depth: u32) -> f64 {
-        let m = 0.5 * (a + b);
-        let (l, r) = (gl(a, m), gl(m, b));
-        let both = l + r;
-        if depth == 0 || (both - whole).abs() <= 1e-13 * both.abs().max(f64::MIN_POSITIVE) {
-            both
-        } else {
-            adapt(gl, a, m, l, depth - 1) + adapt(gl, m, b, r, depth - 1)
-        }
-    }
-    adapt(&gl, u0, u1, gl(u0, u1), 40)
+    let mut t = ArcTable::default();
+    t.build(seg);
+    t.length_to(seg, u1) - t.length_to(seg, u0)
 }
 
 /// Arc length of every segment of a spline, data units.
 pub fn arc_lengths(spline: &CubicSpline) -> Vec<f64> {
-    spline.segments().map(|s| segment_arc_length(&s)).collect()
+    let mut t = ArcTable::default();
+    spline
+        .segments()
+        .map(|s| {
+            t.build(&s);
+            t.length()
+        })
+        .collect()
 }
 
 /// How to space samples along the curve by arc length.
@@ -671,23 +950,34 @@ pub enum ArcSpacing {
     Count(usize),
 }
 
-/// Samples the curve at points evenly spaced by arc length (data units). Each point is
-/// found by Newton's method on the segment's arc-length function, safeguarded by bisection,
-/// to 1e-12 of the segment's length.
+/// Samples the curve at points evenly spaced by arc length (data units), each placed
+/// within [`ARC_LENGTH_TOLERANCE`] of the segment's length, at most [`MAX_VERTICES`] samples.
 pub fn sample_by_arc_length(spline: &CubicSpline, spacing: ArcSpacing) -> Result<Vec<Sample>> {
+    sample_by_arc_length_limited(spline, spacing, MAX_VERTICES)
+}
+
+/// [`sample_by_arc_length`] with at most `limit` samples (what is left of a run's budget).
+pub fn sample_by_arc_length_limited(
+    spline: &CubicSpline,
+    spacing: ArcSpacing,
+    limit: usize,
+) -> Result<Vec<Sample>> {
     let lengths = arc_lengths(spline);
     let total: f64 = lengths.iter().sum();
     let count = match spacing {
         ArcSpacing::Step(step) => {
             if !(step.is_finite() && step > 0.0) {
                 return Err(Error::InvalidOption(format!(
-                    "--arc-step must be a positive number, got {step}"
+                    "--arc-step must be a positive number, got {}",
+                    crate::report::fmt_num(step)
                 )));
             }
             let n = (total / step).floor();
-            if n > MAX_VERTICES as f64 {
+            if n >= limit as f64 {
                 return Err(Error::LimitExceeded(format!(
-                    "--arc-step {step} would give more than {MAX_VERTICES} samples for a curve of length {total}"
+                    "--arc-step {} would give more than {limit} samples for a curve of length {}",
+                    crate::report::fmt_num(step),
+                    crate::report::fmt_num(total)
                 )));
             }
             n as usize + 1
@@ -696,6 +986,11 @@ pub fn sample_by_arc_length(spline: &CubicSpline, spacing: ArcSpacing) -> Result
             if !(2..=MAX_VERTICES).contains(&n) {
                 return Err(Error::InvalidOption(format!(
                     "--arc-count must be between 2 and {MAX_VERTICES}, got {n}"
+                )));
+            }
+            if n > limit {
+                return Err(Error::LimitExceeded(format!(
+                    "--arc-count {n} would take the run past its limit of {MAX_VERTICES} samples"
                 )));
             }
             n
@@ -708,9 +1003,12 @@ pub fn sample_by_arc_length(spline: &CubicSpline, spacing: ArcSpacing) -> Result
         ArcSpacing::Step(step) => j as f64 * step,
         ArcSpacing::Count(n) => total * j as f64 / (n - 1) as f64,
     };
-    let mut out = Vec::with_capacity(count + 1);
+    let mut out = Vec::new();
+    out.try_reserve(count + 1).map_err(|_| out_of_memory(count))?;
     let mut seg_index = 0;
     let mut before = 0.0; // arc length before segment `seg_index`
+    let mut table = ArcTable::default();
+    let mut table_of = usize::MAX;
     for j in 0..count {
         let target = at(j);
         while seg_index + 1 < lengths.len() && before + lengths[seg_index] < target {
@@ -718,8 +1016,12 @@ pub fn sample_by_arc_length(spline: &CubicSpline, spacing: ArcSpacing) -> Result
             seg_index += 1;
         }
         let seg = spline.segment(seg_index);
+        if table_of != seg_index {
+            table.build(&seg);
+            table_of = seg_index;
+        }
         let want = (target - before).clamp(0.0, lengths[seg_index]);
-        let u = invert_arc_length(&seg, want, lengths[seg_index]);
+        let u = table.invert(&seg, want);
         out.push(Sample {
             segment: seg_index,
             t: seg.t0 + u,
@@ -737,36 +1039,8 @@ pub fn sample_by_arc_length(spline: &CubicSpline, spacing: ArcSpacing) -> Result
     Ok(out)
 }
 
-/// The local parameter u in [0, h] where the arc length from the segment start is `want`.
-fn invert_arc_length(seg: &Segment, want: f64, length: f64) -> f64 {
-    let h = seg.h();
-    if length == 0.0 {
-        return 0.0;
-    }
-    let (mut lo, mut hi) = (0.0, h);
-    let mut u = h * want / length;
-    for _ in 0..100 {
-        let f = arc_length_between(seg, 0.0, u) - want;
-        if f.abs() <= 1e-12 * length {
-            break;
-        }
-        if f > 0.0 {
-            hi = u;
-        } else {
-            lo = u;
-        }
-        let speed = norm(seg.deriv_local(u));
-        let newton = u - f / speed;
-        u = if speed > 0.0 && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if hi - lo <= 1e-15 * h {
-            break;
-        }
-    }
-    u
+fn out_of_memory(n: usize) -> Error {
+    Error::LimitExceeded(format!("out of memory for {n} samples"))
 }
 
 #[cfg(test)]

@@ -18,7 +18,8 @@ use std::path::{Path, PathBuf};
 
 use crate::diff::{DiffOptions, compare, decode_image};
 use crate::error::{Error, Result};
-use crate::png_out::{encode_png, write_atomic};
+use crate::output::write_atomic;
+use crate::png_out::encode_png;
 use crate::raster::Image;
 use crate::style::Compression;
 
@@ -215,29 +216,60 @@ fn write_failure(
 }
 
 /// Names (paths under `dir` without `.png`) of the pending `.png.new` goldens, sorted.
+///
+/// # Errors
+/// When `dir` is not a folder (missing, or a file).
 pub fn pending(dir: &Path) -> Result<Vec<String>> {
-    fn walk(root: &Path, dir: &Path, out: &mut Vec<String>) -> std::io::Result<()> {
-        for entry in std::fs::read_dir(dir)? {
-            let path = entry?.path();
-            if path.is_dir() {
-                walk(root, &path, out)?;
-            } else if let Some(rel) = path.strip_prefix(root).ok().and_then(|p| p.to_str())
-                && let Some(name) = rel.strip_suffix(".png.new")
-            {
-                out.push(name.replace('\\', "/"));
-            }
-        }
-        Ok(())
-    }
-    let mut out = Vec::new();
-    if dir.is_dir() {
-        walk(dir, dir, &mut out).map_err(|source| Error::Io {
+    if !dir.is_dir() {
+        return Err(Error::Io {
             path: dir.to_path_buf(),
-            source,
-        })?;
+            source: std::io::Error::new(
+                std::io::ErrorKind::NotFound,
+                if dir.exists() {
+                    "not a folder: --dir names the golden folder"
+                } else {
+                    "no such folder: --dir names the golden folder"
+                },
+            ),
+        });
     }
+    let files = crate::walk::files(dir, true, &|p| {
+        p.to_str().is_some_and(|s| s.ends_with(".png.new"))
+    })?;
+    let mut out: Vec<String> = files
+        .iter()
+        .filter_map(|p| p.strip_prefix(dir).ok()?.to_str()?.strip_suffix(".png.new").map(|n| n.replace('\\', "/")))
+        .collect();
     out.sort();
+    out.dedup();
     Ok(out)
+}
+
+/// The path of golden `name` with `suffix` (`.png`, `.png.new`) under `dir`, refused when
+/// it resolves outside the folder (a symlink to elsewhere, `..`).
+fn inside(dir: &Path, name: &str, suffix: &str) -> Result<PathBuf> {
+    let path = dir.join(format!("{name}{suffix}"));
+    let outside = |why: &str| Error::InvalidOption(format!(
+        "golden {name}: {} {why}; refusing to touch it",
+        path.display()
+    ));
+    let root = std::fs::canonicalize(dir).map_err(|source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    // The folder holding the file must resolve inside the golden folder, and so must the
+    // file itself when it exists (it may be a symlink).
+    let parent = path.parent().unwrap_or(dir);
+    let real_parent = std::fs::canonicalize(parent).map_err(|_| outside("is in no folder under the golden folder"))?;
+    if !real_parent.starts_with(&root) {
+        return Err(outside("resolves outside the golden folder"));
+    }
+    if let Ok(real) = std::fs::canonicalize(&path)
+        && !real.starts_with(&root)
+    {
+        return Err(outside("resolves outside the golden folder"));
+    }
+    Ok(path)
 }
 
 /// One line about a pending golden: new, or how many pixels changed.
@@ -275,18 +307,19 @@ pub fn review_line(dir: &Path, name: &str) -> Result<String> {
     ))
 }
 
-/// Replaces the golden `name` by its pending `.png.new`.
+/// Replaces the golden `name` by its pending `.png.new` (both must be inside `dir`).
 pub fn accept(dir: &Path, name: &str) -> Result<()> {
-    let new_path = dir.join(format!("{name}.png.new"));
-    std::fs::rename(&new_path, dir.join(format!("{name}.png"))).map_err(|source| Error::Output {
+    let new_path = inside(dir, name, ".png.new")?;
+    let old_path = inside(dir, name, ".png")?;
+    std::fs::rename(&new_path, old_path).map_err(|source| Error::Output {
         path: new_path,
         source,
     })
 }
 
-/// Deletes the pending `.png.new` of `name`.
+/// Deletes the pending `.png.new` of `name` (which must be inside `dir`).
 pub fn reject(dir: &Path, name: &str) -> Result<()> {
-    let new_path = dir.join(format!("{name}.png.new"));
+    let new_path = inside(dir, name, ".png.new")?;
     std::fs::remove_file(&new_path).map_err(|source| Error::Output {
         path: new_path,
         source,

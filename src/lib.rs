@@ -29,6 +29,7 @@ mod figure;
 mod flatten;
 pub mod golden;
 mod input;
+mod output;
 mod png_out;
 mod poly;
 mod raster;
@@ -41,6 +42,7 @@ mod style_file;
 mod test_util;
 mod text;
 mod view;
+pub mod walk;
 
 pub use axes::{AxisTicks, Tick, nice_number, ticks};
 pub use diff::{
@@ -51,18 +53,21 @@ pub use error::{Error, Result};
 pub use explain::{ExplainFormat, ExplainOptions, explain};
 pub use figure::{Figure, FigureAxes, FigureCurve, build_figure, file_viewport};
 pub use flatten::{
-    Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES, Polyline, Sample,
-    arc_lengths, flatten, flatten_per_segment, sample_by_arc_length, sample_by_tolerance,
-    sample_per_segment, segment_arc_length,
+    ARC_LENGTH_TOLERANCE, Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES,
+    Polyline, Sample, SampleMode, arc_lengths, flatten, flatten_limited, flatten_per_segment,
+    flatten_per_segment_limited, sample_by_arc_length, sample_by_arc_length_limited,
+    sample_by_tolerance, sample_by_tolerance_limited, sample_per_segment,
+    sample_curve, sample_per_segment_limited, segment_arc_length, vertex_bound,
 };
 pub use input::{
     ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, PointFile,
     ReadOptions, Series, Warning, parse_points, read_points,
 };
-pub use png_out::{encode_png, write_atomic};
+pub use output::{check_stdout_open, refuse_overwriting_inputs, same_file, write_atomic};
+pub use png_out::encode_png;
 pub use raster::Image;
 pub use render::render;
-pub use report::{SampleFormat, TableFormat, write_fit, write_samples};
+pub use report::{SampleFormat, TableFormat, write_fit, write_sampled_file, write_samples};
 pub use spline::{
     CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, Parameterization,
     Segment, SplineSystem, SystemShape, Thomas, fit_curve, rows_of,

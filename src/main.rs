@@ -7,15 +7,23 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 
-use cli::{Cli, Command, FitFormatArg, InputArgs, SampleFormatArg, SampleMode};
+use cli::{Cli, Command, FitFormatArg, InputArgs, SampleFormatArg};
 use splinefig::{FittedFile, SampleFormat, TableFormat};
 
-/// Exit code for bad input or usage (as clap uses).
-const EXIT_USAGE: u8 = 2;
-/// Exit code for other failures (I/O, limits).
-const EXIT_FAILURE: u8 = 1;
+/// Exit code of every error: bad input, a bad option, a refused limit, a failed write (as
+/// clap uses for usage errors). 1 means only "the images differ" (`diff`) or "some files
+/// failed" (`batch`).
+const EXIT_ERROR: u8 = 2;
+
+/// True when standard output was closed at start (`>&-`); its descriptor is then held by
+/// /dev/null so that no file opened later takes it, and commands that print refuse to run.
+static STDOUT_CLOSED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
 
 fn main() -> ExitCode {
+    // Before anything else is opened: a closed stdout must not hand its descriptor to a file.
+    let closed = splinefig::check_stdout_open().is_err();
+    let _placeholder = closed.then(|| std::fs::File::open("/dev/null"));
+    let _ = STDOUT_CLOSED.set(closed);
     let matches = <Cli as clap::CommandFactory>::command().get_matches();
     let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&matches) {
         Ok(cli) => cli,
@@ -34,13 +42,40 @@ fn main() -> ExitCode {
             if err.downcast_ref::<ExitOne>().is_some() {
                 return ExitCode::from(EXIT_DIFFERENT);
             }
-            eprintln!("error: {err:#}");
-            let input = err.chain().any(
-                |e| matches!(e.downcast_ref::<splinefig::Error>(), Some(e) if e.is_input_error()),
-            ) || err.downcast_ref::<UsageError>().is_some();
-            ExitCode::from(if input { EXIT_USAGE } else { EXIT_FAILURE })
+            eprintln!("error: {}", message(&err));
+            ExitCode::from(EXIT_ERROR)
         }
     }
+}
+
+/// The error and its causes on one line, each reason once (an I/O error's text is often in
+/// its context already), control characters escaped.
+fn message(err: &anyhow::Error) -> String {
+    let mut text = err.to_string();
+    for cause in err.chain().skip(1) {
+        let c = cause.to_string();
+        if !text.contains(&c) {
+            text.push_str(": ");
+            text.push_str(&c);
+        }
+    }
+    escape_controls(&text)
+}
+
+/// Control characters as escapes (a raw CR from a file would overwrite the line).
+fn escape_controls(s: &str) -> String {
+    if !s.chars().any(char::is_control) {
+        return s.to_string();
+    }
+    s.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// A combination of options that does not fit together.
@@ -101,24 +136,16 @@ fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
         }
         Command::Sample(args) => {
             let file = fit(&args.input)?;
-            let mut stats = splinefig::FlattenStats::default();
-            let mut samples = Vec::with_capacity(file.curves.len());
-            for (i, c) in file.curves.iter().enumerate() {
-                let curve_context = || format!("{}: curve {}", file.source_name, i + 1);
-                samples.push(match args.mode() {
-                    SampleMode::PerSegment(n) => {
-                        splinefig::sample_per_segment(&c.spline, n).with_context(curve_context)?
-                    }
-                    SampleMode::Tolerance(tol) => {
-                        let (s, st) = splinefig::sample_by_tolerance(&c.spline, tol)
-                            .with_context(curve_context)?;
-                        stats.add(&st);
-                        s
-                    }
-                    SampleMode::Arc(spacing) => splinefig::sample_by_arc_length(&c.spline, spacing)
-                        .with_context(curve_context)?,
-                });
-            }
+            let format = match args.format {
+                SampleFormatArg::Csv => SampleFormat::Csv,
+                SampleFormatArg::Json => SampleFormat::Json,
+            };
+            refuse_closed_stdout()?;
+            let stdout = io::stdout();
+            let mut out = io::BufWriter::new(stdout.lock());
+            let stats =
+                splinefig::write_sampled_file(&mut out, &file, args.mode(), args.derivatives, format)?;
+            out.flush().context("writing to standard output")?;
             if args.stats {
                 let tol = args.tolerance.unwrap_or_default();
                 eprintln!(
@@ -131,13 +158,7 @@ fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
                     stats.max_deviation,
                 );
             }
-            let format = match args.format {
-                SampleFormatArg::Csv => SampleFormat::Csv,
-                SampleFormatArg::Json => SampleFormat::Json,
-            };
-            write_stdout(|out| {
-                splinefig::write_samples(out, &file, &samples, args.derivatives, format)
-            })
+            Ok(())
         }
     }
 }
@@ -250,6 +271,14 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
             UsageError(format!("--max-diff-ratio must be between 0 and 1, got {r}")).into(),
         );
     }
+    if let Some(out) = &args.output {
+        let inputs = [
+            Some(args.expected.as_path()),
+            Some(args.actual.as_path()),
+            args.ignore_mask.as_deref(),
+        ];
+        splinefig::refuse_overwriting_inputs(out, inputs.into_iter().flatten())?;
+    }
     let mut options = args.options();
     if let Some(mask) = &args.ignore_mask {
         options.ignore_mask = Some(splinefig::read_mask(mask)?);
@@ -338,6 +367,11 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
 
 /// `render`: fit, draw, encode, write atomically.
 fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<()> {
+    if args.output.as_os_str() == "-" {
+        refuse_closed_stdout()?;
+    }
+    let inputs = [Some(args.input.file.as_path()), args.style.style_file.as_deref()];
+    splinefig::refuse_overwriting_inputs(&args.output, inputs.into_iter().flatten())?;
     let style = args.style.style(matches).map_err(UsageError)?;
     style.validate()?;
     let mut read = args.input.read_options();
@@ -366,9 +400,18 @@ fn fit_with(input: &InputArgs, read: &splinefig::ReadOptions) -> anyhow::Result<
 }
 
 fn write_stdout(f: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> anyhow::Result<()> {
+    refuse_closed_stdout()?;
     let stdout = io::stdout();
     let mut out = io::BufWriter::new(stdout.lock());
     f(&mut out)
         .and_then(|()| out.flush())
         .context("writing to standard output")
+}
+
+/// An error when standard output was closed at start.
+fn refuse_closed_stdout() -> anyhow::Result<()> {
+    if STDOUT_CLOSED.get().copied().unwrap_or(false) {
+        anyhow::bail!("standard output is closed: nothing could be printed");
+    }
+    Ok(())
 }

@@ -1,7 +1,7 @@
-//! PNG encoding with resolution and metadata, and atomic file writes.
+//! PNG encoding with resolution and metadata.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use crate::error::{Error, Result};
 use crate::raster::Image;
@@ -93,37 +93,6 @@ fn encode_error(e: png::EncodingError) -> Error {
     }
 }
 
-/// Writes `bytes` to `path` atomically: into a temporary file in the same folder, then
-/// renamed over `path`, so readers see the old file or the whole new one, never a part.
-/// (No fsync: a batch of thousands of figures would wait on the disk for each.) On any failure the temporary file is removed and
-/// an existing `path` is untouched. `-` writes to standard output.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let err = |source: std::io::Error| Error::Output {
-        path: path.to_path_buf(),
-        source,
-    };
-    if path.as_os_str() == "-" {
-        let mut out = std::io::stdout().lock();
-        return out.write_all(bytes).and_then(|()| out.flush()).map_err(err);
-    }
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let mut tmp = tempfile::Builder::new()
-        .prefix(&format!(".{name}."))
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(err)?;
-    tmp.write_all(bytes).map_err(err)?;
-    tmp.persist(path).map_err(|e| err(e.error))?;
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -171,17 +140,5 @@ mod tests {
             .read_info()
             .unwrap();
         assert_eq!(reader.info().color_type, png::ColorType::Rgba);
-    }
-
-    #[test]
-    fn atomic_write_replaces_and_leaves_no_temporary_file() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("out.png");
-        std::fs::write(&path, b"old").unwrap();
-        write_atomic(&path, b"new").unwrap();
-        assert_eq!(std::fs::read(&path).unwrap(), b"new");
-        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
-        let missing = dir.path().join("no/such/dir/out.png");
-        assert!(write_atomic(&missing, b"x").is_err());
     }
 }

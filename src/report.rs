@@ -8,7 +8,10 @@ use std::io::{self, Write};
 use serde::Serialize;
 
 use crate::FittedFile;
-use crate::flatten::Sample;
+use crate::error::{Error, Result};
+use crate::flatten::{
+    Affine, FlattenStats, MAX_VERTICES, Sample, SampleMode, sample_curve, vertex_bound,
+};
 use crate::spline::FittedCurve;
 
 /// Output format of `fit`.
@@ -241,6 +244,16 @@ pub(crate) fn fmt_sig(v: f64) -> String {
     if s == "-0" { "0".into() } else { s }
 }
 
+/// A number as a message shows it: plain for ordinary sizes, else in exponent form (never
+/// the 300 zeros of `1e-300` written out), at most 17 significant digits.
+pub(crate) fn fmt_num(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 /// Like [`fmt_sig`] with 6 significant digits (labels on figures).
 pub(crate) fn fmt_sig6(v: f64) -> String {
     let s = fmt_sig(v);
@@ -259,11 +272,6 @@ fn trim_zeros(s: &str) -> String {
     } else {
         s.to_string()
     }
-}
-
-#[derive(Serialize)]
-struct SamplesJson {
-    curves: Vec<CurveSamplesJson>,
 }
 
 #[derive(Serialize)]
@@ -292,59 +300,147 @@ pub fn write_samples(
     derivatives: bool,
     format: SampleFormat,
 ) -> io::Result<()> {
-    let dim = file.curves.first().map_or(2, |c| c.spline.dim());
-    match format {
-        SampleFormat::Csv => {
-            write!(out, "curve,segment,t,{}", AXES[..dim].join(","))?;
-            if derivatives {
-                for axis in &AXES[..dim] {
-                    write!(out, ",d{axis}")?;
-                }
-            }
-            writeln!(out, ",dataset,block")?;
-            let mut buf = ryu::Buffer::new();
-            for (ci, (curve, c)) in samples.iter().zip(&file.curves).enumerate() {
-                for s in curve {
-                    write!(out, "{ci},{},{}", s.segment, buf.format(s.t))?;
-                    for v in &s.point[..dim] {
-                        write!(out, ",{}", buf.format(*v))?;
+    let mut w = SampleWriter::begin(out, file, derivatives, format)?;
+    for (ci, curve) in samples.iter().enumerate() {
+        w.curve(ci, curve)?;
+    }
+    w.finish()
+}
+
+/// Samples every curve of `file` in `mode` and writes them as they come (one curve in
+/// memory at a time), with one budget of [`MAX_VERTICES`] samples for the whole run,
+/// checked before anything is written: an error leaves no partial output. Returns the
+/// flattening statistics (for `--stats`).
+pub fn write_sampled_file(
+    out: &mut dyn Write,
+    file: &FittedFile,
+    mode: SampleMode,
+    derivatives: bool,
+    format: SampleFormat,
+) -> Result<FlattenStats> {
+    // A cheap upper bound first; past the budget, an exact count (nothing kept).
+    let bound: f64 = file
+        .curves
+        .iter()
+        .map(|c| match mode {
+            SampleMode::PerSegment(n) => (c.spline.segment_count() * n.max(1) + 1) as f64,
+            SampleMode::Tolerance(t) => vertex_bound(&c.spline, &Affine::IDENTITY, t),
+            SampleMode::Arc(_) => f64::INFINITY,
+        })
+        .sum();
+    if bound > MAX_VERTICES as f64 {
+        let mut budget = MAX_VERTICES;
+        for c in &file.curves {
+            let (s, _) = sample_curve(&c.spline, mode, budget)?;
+            budget -= s.len().min(budget);
+        }
+    }
+    let io = |source| Error::Output {
+        path: "<standard output>".into(),
+        source,
+    };
+    let mut w = SampleWriter::begin(out, file, derivatives, format).map_err(io)?;
+    let mut stats = FlattenStats::default();
+    let mut budget = MAX_VERTICES;
+    for (ci, c) in file.curves.iter().enumerate() {
+        let (s, st) = sample_curve(&c.spline, mode, budget)?;
+        budget -= s.len().min(budget);
+        stats.add(&st);
+        w.curve(ci, &s).map_err(io)?;
+    }
+    w.finish().map_err(io)?;
+    Ok(stats)
+}
+
+/// Writes samples curve by curve.
+struct SampleWriter<'a> {
+    out: &'a mut dyn Write,
+    file: &'a FittedFile,
+    dim: usize,
+    derivatives: bool,
+    format: SampleFormat,
+    buf: ryu::Buffer,
+}
+
+impl<'a> SampleWriter<'a> {
+    fn begin(
+        out: &'a mut dyn Write,
+        file: &'a FittedFile,
+        derivatives: bool,
+        format: SampleFormat,
+    ) -> io::Result<SampleWriter<'a>> {
+        let dim = file.curves.first().map_or(2, |c| c.spline.dim());
+        match format {
+            SampleFormat::Csv => {
+                write!(out, "curve,segment,t,{}", AXES[..dim].join(","))?;
+                if derivatives {
+                    for axis in &AXES[..dim] {
+                        write!(out, ",d{axis}")?;
                     }
-                    if derivatives {
+                }
+                writeln!(out, ",dataset,block")?;
+            }
+            SampleFormat::Json => write!(out, "{{\"curves\":[")?,
+        }
+        Ok(SampleWriter {
+            out,
+            file,
+            dim,
+            derivatives,
+            format,
+            buf: ryu::Buffer::new(),
+        })
+    }
+
+    fn curve(&mut self, ci: usize, samples: &[Sample]) -> io::Result<()> {
+        let c = &self.file.curves[ci];
+        let dim = self.dim;
+        match self.format {
+            SampleFormat::Csv => {
+                for s in samples {
+                    write!(self.out, "{ci},{},{}", s.segment, self.buf.format(s.t))?;
+                    for v in &s.point[..dim] {
+                        write!(self.out, ",{}", self.buf.format(*v))?;
+                    }
+                    if self.derivatives {
                         for v in &s.deriv[..dim] {
-                            write!(out, ",{}", buf.format(*v))?;
+                            write!(self.out, ",{}", self.buf.format(*v))?;
                         }
                     }
-                    writeln!(out, ",{},{}", c.dataset, c.block)?;
+                    writeln!(self.out, ",{},{}", c.dataset, c.block)?;
                 }
+                Ok(())
             }
-            Ok(())
+            SampleFormat::Json => {
+                if ci > 0 {
+                    write!(self.out, ",")?;
+                }
+                let json = CurveSamplesJson {
+                    curve: ci,
+                    series: c.series,
+                    dataset: c.dataset,
+                    block: c.block,
+                    samples: samples
+                        .iter()
+                        .map(|s| SampleJson {
+                            segment: s.segment,
+                            t: s.t,
+                            point: s.point[..dim].to_vec(),
+                            derivative: self.derivatives.then(|| s.deriv[..dim].to_vec()),
+                        })
+                        .collect(),
+                };
+                serde_json::to_writer(&mut *self.out, &json)?;
+                Ok(())
+            }
         }
-        SampleFormat::Json => {
-            let json = SamplesJson {
-                curves: samples
-                    .iter()
-                    .zip(&file.curves)
-                    .enumerate()
-                    .map(|(ci, (curve, c))| CurveSamplesJson {
-                        curve: ci,
-                        series: c.series,
-                        dataset: c.dataset,
-                        block: c.block,
-                        samples: curve
-                            .iter()
-                            .map(|s| SampleJson {
-                                segment: s.segment,
-                                t: s.t,
-                                point: s.point[..dim].to_vec(),
-                                derivative: derivatives.then(|| s.deriv[..dim].to_vec()),
-                            })
-                            .collect(),
-                    })
-                    .collect(),
-            };
-            serde_json::to_writer(&mut *out, &json)?;
-            writeln!(out)
+    }
+
+    fn finish(self) -> io::Result<()> {
+        if self.format == SampleFormat::Json {
+            writeln!(self.out, "]}}")?;
         }
+        Ok(())
     }
 }
 

@@ -365,8 +365,10 @@ fn sample_rejects_bad_tolerances_and_conflicting_modes() {
             stderr(&o)
         );
     }
+    // A refused limit is an input error like any other: exit 2, and nothing on stdout.
     let o = run(&["sample", "examples/seed.csv", "--tolerance", "1e-12"]);
-    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(o.stdout.is_empty());
     assert!(
         stderr(&o).contains("more than 10000000 vertices"),
         "{}",

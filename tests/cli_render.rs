@@ -118,7 +118,7 @@ fn a_failed_render_leaves_no_file_and_keeps_an_existing_one() {
         "--tolerance",
         "1e-12",
     ]);
-    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert_eq!(std::fs::read(&out).unwrap(), b"previous");
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
     let o = run(&[

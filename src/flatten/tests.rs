@@ -253,3 +253,76 @@ fn arc_length_sampling_is_evenly_spaced() {
     assert_eq!(stepped.len(), total.floor() as usize + 2);
     assert_eq!(stepped.last().unwrap().point, [2.0, 4.0, 0.0]);
 }
+
+/// Composite 5-point Gauss-Legendre on `n` equal pieces: a brute-force reference.
+fn brute_length(seg: &Segment, u0: f64, u1: f64, n: usize) -> f64 {
+    (0..n)
+        .map(|i| {
+            let a = u0 + (u1 - u0) * i as f64 / n as f64;
+            let b = u0 + (u1 - u0) * (i + 1) as f64 / n as f64;
+            super::gl5(seg, a, b)
+        })
+        .sum()
+}
+
+/// Clamped ends with absurd tangents make loops whose speed nearly vanishes somewhere: the
+/// quadrature once recursed for minutes on these. Now bounded, and still accurate.
+#[test]
+fn arc_length_of_hostile_tangents_is_fast_and_accurate() {
+    let cases: [(&[[f64; 3]], [f64; 3], [f64; 3]); 3] = [
+        (&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], [1e6, 0.0, 0.0], [1.0, 1.0, 0.0]),
+        (
+            &[[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0], [3.0, 1.0, 0.0], [4.0, 0.0, 0.0]],
+            [1e4, 0.0, 0.0],
+            [1e4, 1e4, 0.0],
+        ),
+        // An exact cusp: P'(1/2) = 0.
+        (&[[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]], [1.0, 1.0, 0.0], [1.0, 1.0, 0.0]),
+    ];
+    for (points, start, end) in cases {
+        let opts = FitOptions {
+            end_condition: EndCondition::Clamped { start, end },
+            ..Default::default()
+        };
+        let knots = (0..points.len()).map(|i| i as f64).collect();
+        let s = CubicSpline::fit(points, 2, knots, opts).unwrap();
+        for seg in s.segments() {
+            let got = segment_arc_length(&seg);
+            let want = brute_length(&seg, 0.0, seg.h(), 200_000);
+            assert!(
+                (got - want).abs() <= 1e-10 * want.max(1e-300),
+                "{got} vs {want}"
+            );
+        }
+        let total: f64 = arc_lengths(&s).iter().sum();
+        let samples = sample_by_arc_length(&s, ArcSpacing::Count(11)).unwrap();
+        let lengths = arc_lengths(&s);
+        for (j, smp) in samples.iter().enumerate().take(10) {
+            let seg = s.segment(smp.segment);
+            let before = lengths[..smp.segment].iter().sum::<f64>();
+            let at = before + brute_length(&seg, 0.0, smp.t - seg.t0, 20_000);
+            assert!(
+                (at - total * j as f64 / 10.0).abs() <= 1e-9 * total,
+                "sample {j}: {at} vs {}",
+                total * j as f64 / 10.0
+            );
+        }
+    }
+}
+
+#[test]
+fn roots_of_cubics_are_found_in_the_open_interval() {
+    let mut r = Vec::new();
+    // (u - 0.25)(u - 0.5)(u - 0.75) = u^3 - 1.5 u^2 + 0.6875 u - 0.09375
+    super::cubic_roots_in([-0.09375, 0.6875, -1.5, 1.0], 1.0, &mut r);
+    assert_eq!(r.len(), 3);
+    for (got, want) in r.iter().zip([0.25, 0.5, 0.75]) {
+        assert_close(*got, want, 1e-15);
+    }
+    r.clear();
+    super::cubic_roots_in([1.0, 0.0, 0.0, 0.0], 1.0, &mut r);
+    assert!(r.is_empty());
+    super::cubic_roots_in([-1.0, 2.0, 0.0, 0.0], 1.0, &mut r);
+    assert_eq!(r.len(), 1);
+    assert_close(r[0], 0.5, 1e-15);
+}
