@@ -16,7 +16,7 @@ use serde::Serialize;
 use sha2::{Digest, Sha256};
 
 use crate::error::{Error, Result};
-use crate::input::{ReadOptions, read_points};
+use crate::input::{ReadOptions, parse_points, read_points, read_source};
 use crate::spline::FitOptions;
 use crate::style::{Style, View};
 use crate::view::Projection;
@@ -61,6 +61,9 @@ pub struct Entry {
     pub error: Option<String>,
     /// SHA-256 of the PNG written (or found up to date), hex.
     pub sha256: Option<String>,
+    /// SHA-256 of what the PNG is made from (this version, the effective options and the
+    /// input's bytes), hex; recorded in the PNG as the tEXt entry `splinefig-source`.
+    pub source_sha256: Option<String>,
     /// Time spent on this file, milliseconds.
     pub ms: f64,
 }
@@ -193,6 +196,23 @@ fn modified(p: &Path) -> Option<SystemTime> {
     std::fs::metadata(p).and_then(|m| m.modified()).ok()
 }
 
+/// The PNG tEXt keyword that records what a batch output was made from.
+pub const SOURCE_KEY: &str = "splinefig-source";
+
+/// SHA-256 of this version, the effective options and the input's bytes: equal hashes make
+/// equal figures.
+fn source_hash(bytes: &[u8], opts: &BatchOptions, style: &Style) -> String {
+    let mut h = Sha256::new();
+    h.update(format!(
+        "splinefig {}\n{style:?}\n{:?}\n{:?}\n",
+        env!("CARGO_PKG_VERSION"),
+        opts.fit,
+        opts.read
+    ));
+    h.update(bytes);
+    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
+}
+
 fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes)
         .iter()
@@ -208,28 +228,39 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         status: Status::Failed,
         error: None,
         sha256: None,
+        source_sha256: None,
         ms: 0.0,
     };
-    // As make: out of date only when the input is newer (file times are coarse, so an
-    // output written in the same tick as its input counts as up to date).
+    // Make's rule first (an output older than its input or style file is out of date; file
+    // times are coarse, so one written in the same tick counts as newer), then what the
+    // output records: made from these bytes with these options, and intact.
     let style_time = opts.style_file.as_deref().and_then(modified);
-    if opts.skip_up_to_date
-        && let (Some(i), Some(o)) = (modified(&job.input), modified(&job.output))
-        && o >= i
-        && style_time.is_none_or(|s| o >= s)
-    {
-        entry.status = Status::UpToDate;
-        entry.sha256 = std::fs::read(&job.output).ok().map(|b| sha256_hex(&b));
-        entry.ms = start.elapsed().as_secs_f64() * 1e3;
-        return entry;
-    }
-    let result = (|| -> Result<String> {
+    let newer = opts.skip_up_to_date
+        && matches!((modified(&job.input), modified(&job.output)), (Some(i), Some(o)) if o >= i && style_time.is_none_or(|s| o >= s));
+    let result = (|| -> Result<(String, String, bool)> {
         let inputs = [Some(job.input.as_path()), opts.style_file.as_deref()];
         output::refuse_overwriting_inputs(&job.output, inputs.into_iter().flatten())?;
-        let file = read_points(&job.input, &opts.read)?;
+        let (bytes, name) = read_source(&job.input)?;
+        let source = source_hash(&bytes, opts, style);
+        if newer
+            && let Ok(png) = std::fs::read(&job.output)
+            && let Ok(info) = png_out::walk_png(&png)
+            && info
+                .texts
+                .iter()
+                .any(|(k, v)| k == SOURCE_KEY && *v == source)
+        {
+            return Ok((sha256_hex(&png), source, false));
+        }
+        let file = parse_points(&bytes, &name, &opts.read)?;
         let fitted = fit_point_file(&file, opts.fit)?;
         let image = render_file(&fitted, style)?;
-        let png = png_out::encode_png(&image, style.dpi, style.compression)?;
+        let png = png_out::encode_png_with_text(
+            &image,
+            style.dpi,
+            style.compression,
+            &[(SOURCE_KEY, &source)],
+        )?;
         if let Some(dir) = job.output.parent() {
             std::fs::create_dir_all(dir).map_err(|source| Error::Output {
                 path: dir.to_path_buf(),
@@ -237,12 +268,17 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
             })?;
         }
         output::write_atomic(&job.output, &png)?;
-        Ok(sha256_hex(&png))
+        Ok((sha256_hex(&png), source, true))
     })();
     match result {
-        Ok(sha) => {
-            entry.status = Status::Rendered;
+        Ok((sha, source, rendered)) => {
+            entry.status = if rendered {
+                Status::Rendered
+            } else {
+                Status::UpToDate
+            };
             entry.sha256 = Some(sha);
+            entry.source_sha256 = Some(source);
         }
         Err(e) => entry.error = Some(e.to_string()),
     }
@@ -321,6 +357,7 @@ pub fn run(
                         status: Status::Failed,
                         error: Some("interrupted before rendering".into()),
                         sha256: None,
+                        source_sha256: None,
                         ms: 0.0,
                     }
                 } else {
@@ -333,7 +370,7 @@ pub fn run(
     })
 }
 
-/// The manifest: `{"entries":[{"input","output","status","error","sha256","ms"}, ...]}`.
+/// The manifest: `{"entries":[{"input","output","status","error","sha256","source_sha256","ms"}, ...]}`.
 pub fn manifest_json(entries: &[Entry]) -> String {
     #[derive(Serialize)]
     struct Manifest<'a> {

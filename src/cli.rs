@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use splinefig::{
     Aspect, Color, ColumnRef, Compression, Delimiter, EndCondition, FitOptions, IndexSelection,
-    MarkerShape, Parameterization, ReadOptions, Style, View,
+    Length, MarkerShape, Parameterization, ReadOptions, Style, View,
 };
 
 /// Smooth parametric cubic splines through points, as tables, samples and figures.
@@ -772,58 +772,12 @@ fn parse_labels(s: &str) -> Result<splinefig::PointLabels, String> {
     })
 }
 
-/// A length: pixels, or points, millimetres, centimetres or inches (converted at the dpi).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Length {
-    /// The number given.
-    pub value: f64,
-    /// Inches per unit (0 for pixels).
-    pub inches: f64,
-}
-
-impl Length {
-    /// In pixels at `dpi`.
-    pub fn px(self, dpi: f64) -> f64 {
-        if self.inches == 0.0 {
-            self.value
-        } else {
-            self.value * self.inches * dpi
-        }
-    }
-}
-
 fn parse_length(s: &str) -> Result<Length, String> {
-    let t = s.trim();
-    let units = [
-        ("px", 0.0),
-        ("pt", 1.0 / 72.0),
-        ("mm", 1.0 / 25.4),
-        ("cm", 1.0 / 2.54),
-        ("in", 1.0),
-    ];
-    let (number, inches) = units
-        .iter()
-        .find_map(|(u, i)| t.strip_suffix(u).map(|n| (n, *i)))
-        .unwrap_or((t, 0.0));
-    let value: f64 = number.trim().parse().map_err(|_| {
-        format!(
-            "\"{s}\" is not a length: expected a number of pixels or a number with pt, mm, cm or in"
-        )
-    })?;
-    if !value.is_finite() {
-        return Err(format!("\"{s}\" is not a finite length"));
-    }
-    Ok(Length { value, inches })
+    Length::parse(s)
 }
 
 fn parse_size(s: &str) -> Result<(Length, Length), String> {
-    let (w, h) = s
-        .split_once('x')
-        .filter(|(w, _)| !w.is_empty())
-        .ok_or_else(|| {
-            format!("\"{s}\" is not a size: expected WxH, e.g. 16cmx12cm, 6inx4in or 800x600")
-        })?;
-    Ok((parse_length(w)?, parse_length(h)?))
+    Length::parse_size(s)
 }
 
 /// A colour or `none`.
@@ -944,17 +898,18 @@ impl StyleArgs {
         if given("view") || given("azimuth") || given("elevation") {
             style.view = flags.view;
         }
-        // Lengths set by neither the file nor a flag are the defaults in points, at the
-        // final resolution, so a 300 dpi figure looks like the 96 dpi one.
-        if file.margin.is_none() && !given("margin") {
-            style.margin = self.margin.px(style.dpi);
-        }
-        if file.stroke_width.is_none() && !given("stroke_width") {
-            style.stroke_width = self.stroke_width.px(style.dpi);
-        }
-        if file.marker_size.is_none() && !given("marker_size") {
-            style.marker_size = self.marker_size.px(style.dpi);
-        }
+        // Lengths (from a flag, else the file, else the default in points) are converted at
+        // the final resolution, so a 300 dpi figure looks like the 96 dpi one.
+        let pick = |id: &str, flag: Length, from_file: Option<Length>| {
+            match from_file {
+                Some(l) if !given(id) => l,
+                _ => flag,
+            }
+            .to_px(style.dpi)
+        };
+        style.margin = pick("margin", self.margin, file.margin);
+        style.stroke_width = pick("stroke_width", self.stroke_width, file.stroke_width);
+        style.marker_size = pick("marker_size", self.marker_size, file.marker_size);
         Ok(style)
     }
 
@@ -980,22 +935,22 @@ impl StyleArgs {
         };
         Ok(Style {
             width: match self.size {
-                Some((w, _)) => w.px(self.dpi).round().max(0.0).min(u32::MAX as f64) as u32,
+                Some((w, _)) => w.to_px(self.dpi).round().max(0.0).min(u32::MAX as f64) as u32,
                 None => self.width,
             },
             height: match self.size {
-                Some((_, h)) => h.px(self.dpi).round().max(0.0).min(u32::MAX as f64) as u32,
+                Some((_, h)) => h.to_px(self.dpi).round().max(0.0).min(u32::MAX as f64) as u32,
                 None => self.height,
             },
             dpi: self.dpi,
-            margin: self.margin.px(self.dpi),
+            margin: self.margin.to_px(self.dpi),
             background: self.background,
             stroke_color: self.stroke_color,
-            stroke_width: self.stroke_width.px(self.dpi),
+            stroke_width: self.stroke_width.to_px(self.dpi),
             tolerance: self.tolerance,
             per_segment: self.per_segment.map(|n| n as usize),
             marker: self.marker.shape(),
-            marker_size: self.marker_size.px(self.dpi),
+            marker_size: self.marker_size.to_px(self.dpi),
             marker_color: self.marker_color,
             marker_outline: self.marker_outline.0,
             mark_start: self.mark_start.map(MarkerArg::shape),

@@ -528,11 +528,7 @@ pub fn decode_image(bytes: &[u8], path: &Path) -> Result<Image> {
         column: None,
         message: format!("not an image this tool can read ({e})"),
     };
-    let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
-        .with_guessed_format()
-        .map_err(|e| unreadable(e.into()))?;
-    let (w, h) = reader.into_dimensions().map_err(unreadable)?;
-    check_size(w, h, path)?;
+    header_dimensions(bytes, path)?;
     let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| unreadable(e.into()))?;
@@ -557,71 +553,45 @@ fn read(path: &Path) -> Result<Vec<u8>> {
     })
 }
 
-/// The size of a byte-identical pair, checked without decoding pixels: a PNG must have its
-/// signature, an IHDR within the size limits, chunks whose CRCs hold, and an IEND (a
-/// truncated file has none); other formats are decoded once.
+/// The size of a byte-identical pair, checked without decoding pixels: a PNG must pass
+/// [`crate::png_out::walk_png`] (signature, IHDR, CRCs, IEND) and have a size within the
+/// limits; other formats are decoded once.
 fn checked_dimensions(bytes: &[u8], path: &Path) -> Result<(u32, u32)> {
-    let bad = |what: String| Error::Parse {
+    if !bytes.starts_with(b"\x89PNG") {
+        let img = decode_image(bytes, path)?;
+        return Ok((img.width, img.height));
+    }
+    let info = crate::png_out::walk_png(bytes).map_err(|what| Error::Parse {
         source_name: path.display().to_string(),
         line: 1,
         column: None,
         message: what,
-    };
-    const SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
-    if !bytes.starts_with(SIGNATURE) {
-        let img = decode_image(bytes, path)?;
-        return Ok((img.width, img.height));
-    }
-    let mut at = SIGNATURE.len();
-    let mut size = None;
-    let mut idat = false;
-    loop {
-        let Some(head) = bytes.get(at..at + 8) else {
-            return Err(bad("a truncated PNG: it ends before its IEND chunk".into()));
-        };
-        let len = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as usize;
-        let kind = &head[4..8];
-        let Some(body) = bytes.get(at + 8..at + 8 + len) else {
-            return Err(bad("a truncated PNG: a chunk runs past the end of the file".into()));
-        };
-        let Some(crc) = bytes.get(at + 8 + len..at + 12 + len) else {
-            return Err(bad("a truncated PNG: a chunk's CRC is missing".into()));
-        };
-        let mut h = crc32fast::Hasher::new();
-        h.update(kind);
-        h.update(body);
-        if h.finalize() != u32::from_be_bytes([crc[0], crc[1], crc[2], crc[3]]) {
-            return Err(bad(format!(
-                "a damaged PNG: the CRC of its {} chunk is wrong",
-                String::from_utf8_lossy(kind)
-            )));
-        }
-        match kind {
-            b"IHDR" if body.len() == 13 && size.is_none() => {
-                let w = u32::from_be_bytes([body[0], body[1], body[2], body[3]]);
-                let h = u32::from_be_bytes([body[4], body[5], body[6], body[7]]);
-                check_size(w, h, path)?;
-                size = Some((w, h));
-            }
-            _ if size.is_none() => {
-                return Err(bad("not a PNG: its first chunk is not a valid IHDR".into()));
-            }
-            b"IDAT" => idat = true,
-            b"IEND" => break,
-            _ => {}
-        }
-        at += 12 + len;
-    }
-    if !idat {
-        return Err(bad("a PNG without image data (no IDAT chunk)".into()));
-    }
-    size.ok_or_else(|| bad("not a PNG".into()))
+    })?;
+    check_size(info.width, info.height, path)?;
+    Ok((info.width, info.height))
+}
+
+/// The size an image's header declares, refused beyond the limits.
+fn header_dimensions(bytes: &[u8], path: &Path) -> Result<(u32, u32)> {
+    let (w, h) = image::ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .ok()
+        .and_then(|r| r.into_dimensions().ok())
+        .ok_or_else(|| Error::Parse {
+            source_name: path.display().to_string(),
+            line: 1,
+            column: None,
+            message: "not an image this tool can read".into(),
+        })?;
+    check_size(w, h, path)?;
+    Ok((w, h))
 }
 
 /// Refuses an image beyond the size limits of every image this tool reads or writes
 /// ([`MAX_SIDE`] a side, [`MAX_PIXELS`] in all).
 fn check_size(w: u32, h: u32, path: &Path) -> Result<()> {
-    if w == 0 || h == 0 || w > MAX_SIDE || h > MAX_SIDE || u64::from(w) * u64::from(h) > MAX_PIXELS {
+    if w == 0 || h == 0 || w > MAX_SIDE || h > MAX_SIDE || u64::from(w) * u64::from(h) > MAX_PIXELS
+    {
         return Err(Error::LimitExceeded(format!(
             "{}: a {w}x{h} image is beyond the limits ({MAX_SIDE} pixels a side, {MAX_PIXELS} in all)",
             path.display()
@@ -675,6 +645,28 @@ pub fn diff_files(
         r.timing_ms.total = ms(start);
         return Ok(r);
     }
+    // Sizes from the headers first: nothing too big is decoded, or written.
+    let (ed, ad) = (
+        header_dimensions(&eb, expected)?,
+        header_dimensions(&ab, actual)?,
+    );
+    if diff_out.is_some() {
+        let (uw, uh) = (ed.0.max(ad.0), ed.1.max(ad.1));
+        let panels = if opts.style == DiffStyle::SideBySide {
+            3
+        } else {
+            1
+        };
+        check_size(uw.saturating_mul(panels), uh, diff_out.unwrap_or(Path::new("diff image")))
+            .map_err(|_| {
+                Error::LimitExceeded(format!(
+                    "the {}diff image would be {}x{uh} pixels, beyond the limits ({MAX_SIDE} a side, {MAX_PIXELS} in all){}",
+                    if panels == 3 { "side-by-side " } else { "" },
+                    u64::from(uw) * u64::from(panels),
+                    if panels == 3 { "; use --diff-style overlay or mask" } else { "" }
+                ))
+            })?;
+    }
     let (ei, ai) = std::thread::scope(|s| {
         let e = s.spawn(|| decode_image(&eb, expected));
         let a = decode_image(&ab, actual);
@@ -708,18 +700,6 @@ pub fn diff_files(
         r.diff_ratio = 1.0;
         r.timing_ms.total = ms(start);
         return Ok(r);
-    }
-    if diff_out.is_some() {
-        let (uw, uh) = (ei.width.max(ai.width), ei.height.max(ai.height));
-        let panels = if opts.style == DiffStyle::SideBySide { 3 } else { 1 };
-        check_size(uw.saturating_mul(panels), uh, diff_out.unwrap_or(Path::new("diff image")))
-            .map_err(|_| {
-                Error::LimitExceeded(format!(
-                    "the {} diff image would be {}x{uh} pixels, beyond the limits ({MAX_SIDE} a side, {MAX_PIXELS} in all); use --diff-style overlay or mask",
-                    if panels == 3 { "side-by-side" } else { "" },
-                    u64::from(uw) * u64::from(panels)
-                ))
-            })?;
     }
     let o = DiffOptions {
         want_image: diff_out.is_some(),

@@ -7,6 +7,8 @@
 
 use std::fmt::Write as _;
 
+use crate::error::{Error, Result};
+
 use crate::flatten::sample_per_segment;
 use crate::report::fmt_sig;
 use crate::spline::{
@@ -192,7 +194,31 @@ fn h(s: &str) -> String {
 }
 
 /// Explains the fit of every curve of `curves`, as the article does.
-pub fn explain(curves: &[FittedCurve], source_name: &str, options: &ExplainOptions) -> String {
+///
+/// # Errors
+/// [`Error::LimitExceeded`] for more than [`MAX_EXPLAIN_POINTS`] points in all, or more than
+/// [`MAX_EXPLAIN_SAMPLES`] rows in the sample tables: explain is for reading.
+pub fn explain(
+    curves: &[FittedCurve],
+    source_name: &str,
+    options: &ExplainOptions,
+) -> Result<String> {
+    let points: usize = curves.iter().map(|c| c.spline.knots().len()).sum();
+    if points > MAX_EXPLAIN_POINTS {
+        return Err(Error::LimitExceeded(format!(
+            "{source_name}: {points} points; explain prints the calculation for people to read, for at most {MAX_EXPLAIN_POINTS} points (use fit --format json or csv for the numbers)"
+        )));
+    }
+    let samples: usize = curves
+        .iter()
+        .map(|c| c.spline.segment_count() * options.per_segment + 1)
+        .sum();
+    if samples > MAX_EXPLAIN_SAMPLES {
+        return Err(Error::LimitExceeded(format!(
+            "--per-segment {} would print {samples} sample rows, more than {MAX_EXPLAIN_SAMPLES} (use sample for more)",
+            options.per_segment
+        )));
+    }
     let mut out = Out {
         text: String::new(),
         md: options.format == ExplainFormat::Markdown,
@@ -200,8 +226,14 @@ pub fn explain(curves: &[FittedCurve], source_name: &str, options: &ExplainOptio
     for (ci, c) in curves.iter().enumerate() {
         explain_curve(&mut out, ci, c, source_name, options);
     }
-    out.text.trim_start().to_string()
+    Ok(out.text.trim_start().to_string())
 }
+
+/// Most points `explain` takes (all curves together): its tables are for reading.
+pub const MAX_EXPLAIN_POINTS: usize = 10_000;
+
+/// Most rows of `explain`'s sample tables.
+pub const MAX_EXPLAIN_SAMPLES: usize = 100_000;
 
 fn explain_curve(out: &mut Out, ci: usize, c: &FittedCurve, source: &str, o: &ExplainOptions) {
     let s = &c.spline;

@@ -162,9 +162,24 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
         });
     }
     let series_count = file.curves.iter().map(|c| c.series + 1).max().unwrap_or(0);
-    let legend_entries: Vec<(String, Color)> = (0..series_count)
+    // As many entries as fit the plot's height; the rest are counted in a last line.
+    let font = style.pt(style.font_size);
+    let row = text::ascent(font) + text::descent(font) + 0.3 * font;
+    let fits = (((vp.plot[3] - vp.plot[1] - font) / row).floor().max(1.0)) as usize;
+    let shown = if series_count > fits {
+        fits - 1
+    } else {
+        series_count
+    };
+    let mut legend_entries: Vec<(String, Color)> = (0..shown)
         .map(|s| (series_name(file, s), series_color(style, s)))
         .collect();
+    if shown < series_count {
+        legend_entries.push((
+            format!("and {} more", series_count - shown),
+            Color::TRANSPARENT,
+        ));
+    }
     let legend = (style.legend && legend_entries.len() > 1)
         .then(|| legend_box(&legend_entries, &curves, vp.plot, style));
     Ok(Figure {
@@ -190,8 +205,23 @@ fn series_color(style: &Style, s: usize) -> Color {
 fn series_name(file: &FittedFile, s: usize) -> String {
     file.series
         .get(s)
-        .and_then(|x| x.name.clone())
+        .and_then(|x| x.name.as_deref())
+        .map(clip_text)
         .unwrap_or_else(|| format!("curve {}", s + 1))
+}
+
+/// Longest name or label drawn from a file, characters; longer ones end in an ellipsis.
+pub const MAX_LABEL: usize = 100;
+
+/// Text from a file cut to [`MAX_LABEL`] characters.
+fn clip_text(s: &str) -> String {
+    if s.chars().count() <= MAX_LABEL {
+        s.to_string()
+    } else {
+        let mut t: String = s.chars().take(MAX_LABEL - 1).collect();
+        t.push('\u{2026}');
+        t
+    }
 }
 
 /// The legend's size from its entries, placed in the plot corner with the fewest curve
@@ -380,9 +410,10 @@ fn point_labels(
                     .collect();
                 format!("({})", c.join(", "))
             }
-            crate::style::PointLabels::Column(_) => {
-                column.and_then(|c| c.get(i)).cloned().unwrap_or_default()
-            }
+            crate::style::PointLabels::Column(_) => column
+                .and_then(|c| c.get(i))
+                .map(|l| clip_text(l))
+                .unwrap_or_default(),
         };
         if label.is_empty() {
             continue;

@@ -52,7 +52,8 @@ pub fn sample_per_segment_limited(
         )));
     };
     let mut out = Vec::new();
-    out.try_reserve(total + 1).map_err(|_| out_of_memory(total))?;
+    out.try_reserve(total + 1)
+        .map_err(|_| out_of_memory(total))?;
     for (i, seg) in spline.segments().enumerate() {
         let h = seg.h();
         for j in 0..per_segment {
@@ -336,9 +337,10 @@ pub fn sample_curve(
     limit: usize,
 ) -> Result<(Vec<Sample>, FlattenStats)> {
     match mode {
-        SampleMode::PerSegment(n) => {
-            Ok((sample_per_segment_limited(spline, n, limit)?, FlattenStats::default()))
-        }
+        SampleMode::PerSegment(n) => Ok((
+            sample_per_segment_limited(spline, n, limit)?,
+            FlattenStats::default(),
+        )),
         SampleMode::Tolerance(t) => sample_by_tolerance_limited(spline, t, limit),
         SampleMode::Arc(a) => Ok((
             sample_by_arc_length_limited(spline, a, limit)?,
@@ -826,7 +828,11 @@ impl ArcTable {
         let estimate: f64 = cuts.windows(2).map(|w| gl5(seg, w[0], w[1])).sum();
         if !(estimate > 0.0 && estimate.is_finite()) {
             self.u.push(h);
-            self.s.push(if estimate.is_finite() { estimate.max(0.0) } else { f64::MAX });
+            self.s.push(if estimate.is_finite() {
+                estimate.max(0.0)
+            } else {
+                f64::MAX
+            });
             return;
         }
         let tol = ARC_LENGTH_TOLERANCE * estimate / h;
@@ -879,7 +885,11 @@ impl ArcTable {
         if want >= length {
             return seg.h();
         }
-        let i = self.s.partition_point(|&x| x <= want).clamp(1, self.s.len() - 1) - 1;
+        let i = self
+            .s
+            .partition_point(|&x| x <= want)
+            .clamp(1, self.s.len() - 1)
+            - 1;
         let (mut lo, mut hi) = (self.u[i], self.u[i + 1]);
         let (s0, s1) = (self.s[i], self.s[i + 1]);
         let mut u = if s1 > s0 {
@@ -1004,7 +1014,8 @@ pub fn sample_by_arc_length_limited(
         ArcSpacing::Count(n) => total * j as f64 / (n - 1) as f64,
     };
     let mut out = Vec::new();
-    out.try_reserve(count + 1).map_err(|_| out_of_memory(count))?;
+    out.try_reserve(count + 1)
+        .map_err(|_| out_of_memory(count))?;
     let mut seg_index = 0;
     let mut before = 0.0; // arc length before segment `seg_index`
     let mut table = ArcTable::default();

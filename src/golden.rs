@@ -238,7 +238,13 @@ pub fn pending(dir: &Path) -> Result<Vec<String>> {
     })?;
     let mut out: Vec<String> = files
         .iter()
-        .filter_map(|p| p.strip_prefix(dir).ok()?.to_str()?.strip_suffix(".png.new").map(|n| n.replace('\\', "/")))
+        .filter_map(|p| {
+            p.strip_prefix(dir)
+                .ok()?
+                .to_str()?
+                .strip_suffix(".png.new")
+                .map(|n| n.replace('\\', "/"))
+        })
         .collect();
     out.sort();
     out.dedup();
@@ -249,10 +255,12 @@ pub fn pending(dir: &Path) -> Result<Vec<String>> {
 /// it resolves outside the folder (a symlink to elsewhere, `..`).
 fn inside(dir: &Path, name: &str, suffix: &str) -> Result<PathBuf> {
     let path = dir.join(format!("{name}{suffix}"));
-    let outside = |why: &str| Error::InvalidOption(format!(
-        "golden {name}: {} {why}; refusing to touch it",
-        path.display()
-    ));
+    let outside = |why: &str| {
+        Error::InvalidOption(format!(
+            "golden {name}: {} {why}; refusing to touch it",
+            path.display()
+        ))
+    };
     let root = std::fs::canonicalize(dir).map_err(|source| Error::Io {
         path: dir.to_path_buf(),
         source,
@@ -260,7 +268,8 @@ fn inside(dir: &Path, name: &str, suffix: &str) -> Result<PathBuf> {
     // The folder holding the file must resolve inside the golden folder, and so must the
     // file itself when it exists (it may be a symlink).
     let parent = path.parent().unwrap_or(dir);
-    let real_parent = std::fs::canonicalize(parent).map_err(|_| outside("is in no folder under the golden folder"))?;
+    let real_parent = std::fs::canonicalize(parent)
+        .map_err(|_| outside("is in no folder under the golden folder"))?;
     if !real_parent.starts_with(&root) {
         return Err(outside("resolves outside the golden folder"));
     }

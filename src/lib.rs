@@ -50,21 +50,23 @@ pub use diff::{
     diff_files, parse_rect, read_mask, report_text,
 };
 pub use error::{Error, Result};
-pub use explain::{ExplainFormat, ExplainOptions, explain};
+pub use explain::{
+    ExplainFormat, ExplainOptions, MAX_EXPLAIN_POINTS, MAX_EXPLAIN_SAMPLES, explain,
+};
 pub use figure::{Figure, FigureAxes, FigureCurve, build_figure, file_viewport};
 pub use flatten::{
     ARC_LENGTH_TOLERANCE, Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES,
     Polyline, Sample, SampleMode, arc_lengths, flatten, flatten_limited, flatten_per_segment,
     flatten_per_segment_limited, sample_by_arc_length, sample_by_arc_length_limited,
-    sample_by_tolerance, sample_by_tolerance_limited, sample_per_segment,
-    sample_curve, sample_per_segment_limited, segment_arc_length, vertex_bound,
+    sample_by_tolerance, sample_by_tolerance_limited, sample_curve, sample_per_segment,
+    sample_per_segment_limited, segment_arc_length, vertex_bound,
 };
 pub use input::{
     ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, PointFile,
-    ReadOptions, Series, Warning, parse_points, read_points,
+    ReadOptions, Series, Warning, parse_points, read_points, read_source,
 };
 pub use output::{check_stdout_open, refuse_overwriting_inputs, same_file, write_atomic};
-pub use png_out::encode_png;
+pub use png_out::{encode_png, encode_png_with_text};
 pub use raster::Image;
 pub use render::render;
 pub use report::{SampleFormat, TableFormat, write_fit, write_sampled_file, write_samples};
@@ -73,8 +75,8 @@ pub use spline::{
     Segment, SplineSystem, SystemShape, Thomas, fit_curve, rows_of,
 };
 pub use style::{
-    Aspect, Color, Compression, MAX_PIXELS, MAX_SIDE, MarkerShape, PALETTE, PointLabels, Style,
-    View,
+    Aspect, Color, Compression, Length, MAX_PIXELS, MAX_SIDE, MAX_TEXT, MarkerShape, PALETTE,
+    PointLabels, Style, View,
 };
 pub use style_file::StyleFile;
 pub use view::{Projection, Viewport, viewport};

@@ -15,15 +15,13 @@ use splinefig::{FittedFile, SampleFormat, TableFormat};
 /// failed" (`batch`).
 const EXIT_ERROR: u8 = 2;
 
-/// True when standard output was closed at start (`>&-`); its descriptor is then held by
-/// /dev/null so that no file opened later takes it, and commands that print refuse to run.
+/// True when standard output was closed at start (`>&-`): commands that print refuse to
+/// run instead of losing their output. (Rust's runtime holds the descriptor with /dev/null,
+/// so no file opened later takes it.)
 static STDOUT_CLOSED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
 
 fn main() -> ExitCode {
-    // Before anything else is opened: a closed stdout must not hand its descriptor to a file.
-    let closed = splinefig::check_stdout_open().is_err();
-    let _placeholder = closed.then(|| std::fs::File::open("/dev/null"));
-    let _ = STDOUT_CLOSED.set(closed);
+    let _ = STDOUT_CLOSED.set(splinefig::check_stdout_open().is_err());
     let matches = <Cli as clap::CommandFactory>::command().get_matches();
     let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&matches) {
         Ok(cli) => cli,
@@ -124,14 +122,18 @@ fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
         Command::Diff(args) => diff(&args),
         Command::Golden(args) => golden(&args),
         Command::Explain(args) => {
-            let file = fit(&args.input)?;
+            let file = fit_at_most(
+                &args.input,
+                &args.input.read_options(),
+                splinefig::MAX_EXPLAIN_POINTS,
+            )?;
             let options = args.options();
             if options.coord == Some(2) && file.curves.iter().any(|c| c.spline.dim() < 3) {
                 return Err(
                     UsageError("--coord z needs a 3D point file (x y z columns)".into()).into(),
                 );
             }
-            let text = splinefig::explain(&file.curves, &file.source_name, &options);
+            let text = splinefig::explain(&file.curves, &file.source_name, &options)?;
             write_stdout(|out| out.write_all(text.as_bytes()))
         }
         Command::Sample(args) => {
@@ -143,8 +145,13 @@ fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
             refuse_closed_stdout()?;
             let stdout = io::stdout();
             let mut out = io::BufWriter::new(stdout.lock());
-            let stats =
-                splinefig::write_sampled_file(&mut out, &file, args.mode(), args.derivatives, format)?;
+            let stats = splinefig::write_sampled_file(
+                &mut out,
+                &file,
+                args.mode(),
+                args.derivatives,
+                format,
+            )?;
             out.flush().context("writing to standard output")?;
             if args.stats {
                 let tol = args.tolerance.unwrap_or_default();
@@ -229,19 +236,26 @@ fn batch(args: &cli::BatchArgs, matches: &clap::ArgMatches) -> anyhow::Result<()
         count(Status::UpToDate),
         count(Status::Failed),
     );
-    if let Some(path) = &args.manifest {
-        splinefig::write_atomic(path, batch::manifest_json(&entries).as_bytes())?;
-    }
+    // The manifest is written last; its failure is one more failure, never a lost summary.
+    let manifest_error = args.manifest.as_ref().and_then(|path| {
+        splinefig::write_atomic(path, batch::manifest_json(&entries).as_bytes())
+            .err()
+            .map(|e| escape_controls(&e.to_string()))
+    });
+    let failed = failed + usize::from(manifest_error.is_some());
     if !args.quiet {
         eprintln!("{rendered} rendered, {up_to_date} up to date, {failed} failed");
     }
     for e in entries.iter().filter(|e| e.status == Status::Failed) {
-        let why = e.error.as_deref().unwrap_or("unknown error");
+        let why = escape_controls(e.error.as_deref().unwrap_or("unknown error"));
         if why.starts_with(&e.input) {
             eprintln!("failed: {why}");
         } else {
-            eprintln!("failed: {}: {why}", e.input);
+            eprintln!("failed: {}: {why}", escape_controls(&e.input));
         }
+    }
+    if let Some(e) = &manifest_error {
+        eprintln!("failed: manifest: {e}");
     }
     if cancel.load(Ordering::Relaxed) {
         eprintln!("interrupted: finished files were kept");
@@ -370,7 +384,10 @@ fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<
     if args.output.as_os_str() == "-" {
         refuse_closed_stdout()?;
     }
-    let inputs = [Some(args.input.file.as_path()), args.style.style_file.as_deref()];
+    let inputs = [
+        Some(args.input.file.as_path()),
+        args.style.style_file.as_deref(),
+    ];
     splinefig::refuse_overwriting_inputs(&args.output, inputs.into_iter().flatten())?;
     let style = args.style.style(matches).map_err(UsageError)?;
     style.validate()?;
@@ -391,10 +408,27 @@ fn fit(input: &InputArgs) -> anyhow::Result<FittedFile> {
 
 /// [`fit`] with given read options.
 fn fit_with(input: &InputArgs, read: &splinefig::ReadOptions) -> anyhow::Result<FittedFile> {
+    fit_at_most(input, read, usize::MAX)
+}
+
+/// [`fit_with`], refusing a file of more than `max_points` points before fitting it.
+fn fit_at_most(
+    input: &InputArgs,
+    read: &splinefig::ReadOptions,
+    max_points: usize,
+) -> anyhow::Result<FittedFile> {
     let options = input.fit_options().map_err(UsageError)?;
-    let file = splinefig::fit_file(&input.file, read, options)?;
+    let points = splinefig::read_points(&input.file, read)?;
+    let count: usize = points.curves.iter().map(|c| c.points.len()).sum();
+    if count > max_points {
+        anyhow::bail!(
+            "{}: {count} points; explain prints the calculation for people to read, for at most {max_points} points (use fit --format json or csv for the numbers)",
+            points.source_name
+        );
+    }
+    let file = splinefig::fit_point_file(&points, options)?;
     for w in &file.warnings {
-        eprintln!("warning: {w}");
+        eprintln!("warning: {}", escape_controls(&w.to_string()));
     }
     Ok(file)
 }

@@ -101,7 +101,9 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         // The umask applied at creation: give the exact mode back.
         std::fs::set_permissions(tmp.path(), m.permissions()).map_err(err)?;
     }
-    tmp.write_all(bytes).and_then(|()| tmp.flush()).map_err(err)?;
+    tmp.write_all(bytes)
+        .and_then(|()| tmp.flush())
+        .map_err(err)?;
     tmp.persist(&target).map_err(|e| err(e.error))?;
     Ok(())
 }
@@ -113,22 +115,37 @@ fn write_stdout(bytes: &[u8]) -> std::io::Result<()> {
     out.write_all(bytes).and_then(|()| out.flush())
 }
 
-/// An error when standard output is closed (`>&-`): Rust's standard library would drop
-/// the output silently.
+/// An error when standard output was closed (`>&-`) when the process started.
+///
+/// Rust's runtime reopens a closed standard descriptor on `/dev/null` (read-write) before
+/// `main`, so output would be lost without a word. On Linux that placeholder is told apart
+/// from a shell's `> /dev/null` (write-only) by its access mode in `/proc/self/fdinfo/1`;
+/// elsewhere only a descriptor that is really closed is detected.
 pub fn check_stdout_open() -> std::io::Result<()> {
+    let closed =
+        || std::io::Error::new(std::io::ErrorKind::BrokenPipe, "standard output is closed");
     #[cfg(unix)]
     {
         use std::os::fd::AsFd;
-        std::io::stdout()
-            .as_fd()
-            .try_clone_to_owned()
-            .map(drop)
-            .map_err(|e| std::io::Error::new(e.kind(), "standard output is closed"))
+        if std::io::stdout().as_fd().try_clone_to_owned().is_err() {
+            return Err(closed());
+        }
     }
-    #[cfg(not(unix))]
+    #[cfg(target_os = "linux")]
     {
-        Ok(())
+        let is_null =
+            std::fs::read_link("/proc/self/fd/1").is_ok_and(|p| p == Path::new("/dev/null"));
+        let read_write = std::fs::read_to_string("/proc/self/fdinfo/1").is_ok_and(|info| {
+            info.lines()
+                .find_map(|l| l.strip_prefix("flags:"))
+                .and_then(|f| u32::from_str_radix(f.trim(), 8).ok())
+                .is_some_and(|flags| flags & 0o3 == 0o2)
+        });
+        if is_null && read_write {
+            return Err(closed());
+        }
     }
+    Ok(())
 }
 
 /// True when `a` and `b` are the same file (device and inode; through symlinks and hard
@@ -201,7 +218,12 @@ mod tests {
         let link = dir.path().join("link.png");
         std::os::unix::fs::symlink("sub/real.png", &link).unwrap();
         write_atomic(&link, b"new").unwrap();
-        assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
         assert_eq!(std::fs::read(&real).unwrap(), b"new");
         let mode = std::fs::metadata(&real).unwrap().permissions().mode() & 0o777;
         assert_eq!(mode, 0o640);
@@ -209,10 +231,18 @@ mod tests {
         let dangling = dir.path().join("dangling.png");
         std::os::unix::fs::symlink("sub/made.png", &dangling).unwrap();
         write_atomic(&dangling, b"made").unwrap();
-        assert_eq!(std::fs::read(dir.path().join("sub/made.png")).unwrap(), b"made");
+        assert_eq!(
+            std::fs::read(dir.path().join("sub/made.png")).unwrap(),
+            b"made"
+        );
         // A device is written directly, and its errors reported.
         write_atomic(Path::new("/dev/null"), b"x").unwrap();
-        assert!(std::fs::metadata("/dev/null").unwrap().file_type().is_file() == false);
+        assert!(
+            !std::fs::metadata("/dev/null")
+                .unwrap()
+                .file_type()
+                .is_file()
+        );
         if Path::new("/dev/full").exists() {
             let e = write_atomic(Path::new("/dev/full"), b"x").unwrap_err();
             assert!(e.to_string().contains("/dev/full"), "{e}");

@@ -13,6 +13,17 @@ use crate::style::Compression;
 /// chunk for `dpi` (pixels per metre = dpi / 0.0254); a tEXt `Software` entry naming this
 /// version; no timestamp, so the same image gives the same bytes on every run.
 pub fn encode_png(image: &Image, dpi: f64, compression: Compression) -> Result<Vec<u8>> {
+    encode_png_with_text(image, dpi, compression, &[])
+}
+
+/// [`encode_png`] with more tEXt entries `(keyword, text)` (Latin-1, keywords of 1 to 79
+/// characters), after `Software`.
+pub fn encode_png_with_text(
+    image: &Image,
+    dpi: f64,
+    compression: Compression,
+    texts: &[(&str, &str)],
+) -> Result<Vec<u8>> {
     let mut out = Vec::with_capacity(image.data.len() / 8 + 1024);
     let opaque = compression != Compression::Fast && image.is_opaque();
 
@@ -42,6 +53,10 @@ pub fn encode_png(image: &Image, dpi: f64, compression: Compression) -> Result<V
             format!("splinefig {}", env!("CARGO_PKG_VERSION")),
         )
         .map_err(encode_error)?;
+        for (key, text) in texts {
+            enc.add_text_chunk(key.to_string(), text.to_string())
+                .map_err(encode_error)?;
+        }
         let mut writer = enc.write_header().map_err(encode_error)?;
         if opaque {
             // Rows streamed through one row buffer: no RGB copy of the whole image.
@@ -86,6 +101,76 @@ fn rgba_to_rgb(src: &[u8], dst: &mut [u8]) {
     }
 }
 
+/// What a walk over a PNG's chunks found.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct PngInfo {
+    /// From IHDR.
+    pub width: u32,
+    /// From IHDR.
+    pub height: u32,
+    /// The tEXt entries, `(keyword, text)`.
+    pub texts: Vec<(String, String)>,
+}
+
+/// Checks a PNG without decoding its pixels: the signature, an IHDR first, every chunk's
+/// CRC, image data, and an IEND (a truncated file has none). With valid CRCs, the chunks
+/// are the bytes that were written. `Err` says what is wrong.
+pub(crate) fn walk_png(bytes: &[u8]) -> std::result::Result<PngInfo, String> {
+    const SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
+    if !bytes.starts_with(SIGNATURE) {
+        return Err("not a PNG (no PNG signature)".into());
+    }
+    let mut at = SIGNATURE.len();
+    let mut info: Option<PngInfo> = None;
+    let mut idat = false;
+    loop {
+        let Some(head) = bytes.get(at..at + 8) else {
+            return Err("a truncated PNG: it ends before its IEND chunk".into());
+        };
+        let len = u32::from_be_bytes([head[0], head[1], head[2], head[3]]) as usize;
+        let kind = &head[4..8];
+        let Some(body) = bytes.get(at + 8..(at + 8).saturating_add(len)) else {
+            return Err("a truncated PNG: a chunk runs past the end of the file".into());
+        };
+        let Some(crc) = bytes.get(at + 8 + len..at + 12 + len) else {
+            return Err("a truncated PNG: a chunk's CRC is missing".into());
+        };
+        let mut h = crc32fast::Hasher::new();
+        h.update(kind);
+        h.update(body);
+        if h.finalize() != u32::from_be_bytes([crc[0], crc[1], crc[2], crc[3]]) {
+            return Err(format!(
+                "a damaged PNG: the CRC of its {} chunk is wrong",
+                String::from_utf8_lossy(kind)
+            ));
+        }
+        match (kind, info.as_mut()) {
+            (b"IHDR", None) if body.len() == 13 => {
+                info = Some(PngInfo {
+                    width: u32::from_be_bytes([body[0], body[1], body[2], body[3]]),
+                    height: u32::from_be_bytes([body[4], body[5], body[6], body[7]]),
+                    texts: Vec::new(),
+                });
+            }
+            (_, None) => return Err("not a PNG: its first chunk is not a valid IHDR".into()),
+            (b"IDAT", Some(_)) => idat = true,
+            (b"tEXt", Some(i)) => {
+                if let Some(z) = body.iter().position(|&b| b == 0) {
+                    let latin1 = |b: &[u8]| b.iter().map(|&c| char::from(c)).collect::<String>();
+                    i.texts.push((latin1(&body[..z]), latin1(&body[z + 1..])));
+                }
+            }
+            (b"IEND", Some(_)) => break,
+            _ => {}
+        }
+        at += 12 + len;
+    }
+    if !idat {
+        return Err("a PNG without image data (no IDAT chunk)".into());
+    }
+    info.ok_or_else(|| "not a PNG".into())
+}
+
 fn encode_error(e: png::EncodingError) -> Error {
     Error::Output {
         path: PathBuf::from("<png encoder>"),
@@ -112,6 +197,28 @@ mod tests {
         rgba_to_rgb(&src, &mut dst);
         let want: Vec<u8> = src.chunks(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
         assert_eq!(dst, want);
+    }
+
+    #[test]
+    fn the_chunk_walk_finds_texts_and_refuses_damage() {
+        let bytes = encode_png_with_text(&tiny(255), 96.0, Compression::Fast, &[("Source", "abc")])
+            .unwrap();
+        let info = walk_png(&bytes).unwrap();
+        assert_eq!((info.width, info.height), (2, 1));
+        assert!(
+            info.texts
+                .contains(&("Source".to_string(), "abc".to_string()))
+        );
+        assert!(
+            walk_png(&bytes[..bytes.len() - 12])
+                .unwrap_err()
+                .contains("truncated")
+        );
+        let mut bad = bytes.clone();
+        let n = bad.len();
+        bad[n - 20] ^= 1;
+        assert!(walk_png(&bad).is_err());
+        assert!(walk_png(b"GIF89a").is_err());
     }
 
     #[test]

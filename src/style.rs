@@ -166,6 +166,119 @@ pub enum Compression {
     Best,
 }
 
+/// A length: pixels, or points, millimetres, centimetres or inches (converted at the dpi).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Length {
+    /// The number given.
+    pub value: f64,
+    /// Inches per unit (0 for pixels).
+    pub inches: f64,
+}
+
+impl Length {
+    /// A length in pixels.
+    pub const fn px(value: f64) -> Length {
+        Length { value, inches: 0.0 }
+    }
+
+    /// A length in points (1/72 inch).
+    pub const fn pt(value: f64) -> Length {
+        Length {
+            value,
+            inches: 1.0 / 72.0,
+        }
+    }
+
+    /// In pixels at `dpi`.
+    pub fn to_px(self, dpi: f64) -> f64 {
+        if self.inches == 0.0 {
+            self.value
+        } else {
+            self.value * self.inches * dpi
+        }
+    }
+
+    /// Parses `12`, `12px`, `1.5pt`, `2mm`, `0.5cm`, `0.1in`: the same for flags and style
+    /// files.
+    pub fn parse(s: &str) -> std::result::Result<Length, String> {
+        let t = s.trim();
+        let units = [
+            ("px", 0.0),
+            ("pt", 1.0 / 72.0),
+            ("mm", 1.0 / 25.4),
+            ("cm", 1.0 / 2.54),
+            ("in", 1.0),
+        ];
+        let (number, inches) = units
+            .iter()
+            .find_map(|(u, i)| t.strip_suffix(u).map(|n| (n, *i)))
+            .unwrap_or((t, 0.0));
+        let shown = crate::input::shown(s.as_bytes());
+        let value: f64 = number.trim().parse().map_err(|_| {
+            format!(
+                "\"{shown}\" is not a length: expected a number of pixels or a number with pt, mm, cm or in"
+            )
+        })?;
+        if !value.is_finite() {
+            return Err(format!("\"{shown}\" is not a finite length"));
+        }
+        Ok(Length { value, inches })
+    }
+
+    /// Parses `WxH` with [`Length::parse`] on each side: `16cmx12cm`, `6inx4in`, `800x600`.
+    pub fn parse_size(s: &str) -> std::result::Result<(Length, Length), String> {
+        let (w, h) = s
+            .split_once('x')
+            .filter(|(w, _)| !w.is_empty())
+            .ok_or_else(|| {
+                format!(
+                    "\"{}\" is not a size: expected WxH, e.g. 16cmx12cm, 6inx4in or 800x600",
+                    crate::input::shown(s.as_bytes())
+                )
+            })?;
+        Ok((Length::parse(w)?, Length::parse(h)?))
+    }
+}
+
+impl serde::Serialize for Length {
+    /// Pixels as a number, other units as text (`"1.5pt"`).
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let unit = [
+            (1.0 / 72.0, "pt"),
+            (1.0 / 25.4, "mm"),
+            (1.0 / 2.54, "cm"),
+            (1.0, "in"),
+        ]
+        .iter()
+        .find(|(i, _)| *i == self.inches)
+        .map(|(_, u)| *u);
+        match unit {
+            Some(u) => s.serialize_str(&format!("{}{u}", self.value)),
+            None => s.serialize_f64(self.value),
+        }
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Length {
+    /// A number of pixels, or a string with a unit, read as the flags read it.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Length, D::Error> {
+        #[derive(serde::Deserialize)]
+        #[serde(untagged)]
+        enum Raw {
+            Number(f64),
+            Text(String),
+        }
+        match Raw::deserialize(d)? {
+            Raw::Number(v) if v.is_finite() => Ok(Length::px(v)),
+            Raw::Number(_) => Err(serde::de::Error::custom("not a finite length")),
+            Raw::Text(t) => Length::parse(&t).map_err(serde::de::Error::custom),
+        }
+    }
+}
+
+/// Longest title, axis label or other text option, characters.
+pub const MAX_TEXT: usize = 1000;
+
 /// Largest accepted image side, pixels.
 pub const MAX_SIDE: u32 = 32_768;
 /// Largest accepted image area, pixels (16384 x 16384).
@@ -327,7 +440,8 @@ impl Style {
                 Ok(())
             } else {
                 Err(Error::InvalidOption(format!(
-                    "{flag} must be a positive number, got {v}"
+                    "{flag} must be a positive number, got {}",
+                    crate::report::fmt_num(v)
                 )))
             }
         };
@@ -336,13 +450,64 @@ impl Style {
         positive(self.marker_size, "--marker-size")?;
         positive(self.tolerance, "--tolerance")?;
         positive(self.font_size, "--font-size")?;
+        // Lengths are bounded by the image: nothing drawn may be bigger than the figure.
+        let side = f64::from(self.width.min(self.height));
+        for (v, flag) in [
+            (self.stroke_width, "--stroke-width"),
+            (self.marker_size, "--marker-size"),
+        ] {
+            if v > side {
+                return bad(format!(
+                    "{flag} {} px is larger than the {}x{} image",
+                    crate::report::fmt_num(v),
+                    self.width,
+                    self.height
+                ));
+            }
+        }
+        if self.pt(self.font_size) > side / 2.0 {
+            return bad(format!(
+                "--font-size {}pt is {} px at {} dpi, too large for a {}x{} image (at most half its smaller side)",
+                crate::report::fmt_num(self.font_size),
+                crate::report::fmt_num(self.pt(self.font_size)),
+                crate::report::fmt_num(self.dpi),
+                self.width,
+                self.height
+            ));
+        }
+        if let Some(n) = self.per_segment
+            && !(1..=100_000).contains(&n)
+        {
+            return bad(format!(
+                "--per-segment must be between 1 and 100000, got {n}"
+            ));
+        }
+        for (text, flag) in [
+            (&self.title, "--title"),
+            (&self.xlabel, "--xlabel"),
+            (&self.ylabel, "--ylabel"),
+        ] {
+            if let Some(t) = text
+                && t.chars().count() > MAX_TEXT
+            {
+                return bad(format!(
+                    "{flag} is {} characters long, more than {MAX_TEXT}",
+                    t.chars().count()
+                ));
+            }
+        }
         if !(self.margin.is_finite() && self.margin >= 0.0) {
-            return bad(format!("--margin must be 0 or more, got {}", self.margin));
+            return bad(format!(
+                "--margin must be 0 or more, got {}",
+                crate::report::fmt_num(self.margin)
+            ));
         }
         if 2.0 * self.margin >= f64::from(self.width.min(self.height)) {
             return bad(format!(
                 "--margin {} leaves no room for the plot in a {}x{} image",
-                self.margin, self.width, self.height
+                crate::report::fmt_num(self.margin),
+                self.width,
+                self.height
             ));
         }
         for (lim, flag) in [(self.xlim, "--xlim"), (self.ylim, "--ylim")] {
@@ -350,7 +515,9 @@ impl Style {
                 && !(a.is_finite() && b.is_finite() && a < b)
             {
                 return bad(format!(
-                    "{flag} needs two finite numbers A,B with A < B, got {a},{b}"
+                    "{flag} needs two finite numbers A,B with A < B, got {},{}",
+                    crate::report::fmt_num(a),
+                    crate::report::fmt_num(b)
                 ));
             }
         }

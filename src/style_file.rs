@@ -17,7 +17,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::style::{Aspect, Color, Compression, MarkerShape, PointLabels, Style, View};
+use crate::style::{Aspect, Color, Compression, Length, MarkerShape, PointLabels, Style, View};
 
 /// The keys of a style file; every one optional.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -27,14 +27,14 @@ pub struct StyleFile {
     pub width: Option<u32>,
     pub height: Option<u32>,
     pub dpi: Option<f64>,
-    pub margin: Option<f64>,
+    pub margin: Option<Length>,
     pub background: Option<String>,
     pub stroke_color: Option<String>,
-    pub stroke_width: Option<f64>,
+    pub stroke_width: Option<Length>,
     pub tolerance: Option<f64>,
     pub per_segment: Option<usize>,
     pub marker: Option<String>,
-    pub marker_size: Option<f64>,
+    pub marker_size: Option<Length>,
     pub marker_color: Option<String>,
     pub marker_outline: Option<String>,
     pub mark_start: Option<String>,
@@ -138,14 +138,14 @@ impl StyleFile {
             width: Some(s.width),
             height: Some(s.height),
             dpi: Some(s.dpi),
-            margin: Some(s.margin),
+            margin: Some(Length::px(s.margin)),
             background: Some(s.background.to_hex()),
             stroke_color: s.stroke_color.map(Color::to_hex),
-            stroke_width: Some(s.stroke_width),
+            stroke_width: Some(Length::px(s.stroke_width)),
             tolerance: Some(s.tolerance),
             per_segment: s.per_segment,
             marker: Some(marker_name(s.marker).into()),
-            marker_size: Some(s.marker_size),
+            marker_size: Some(Length::px(s.marker_size)),
             marker_color: s.marker_color.map(Color::to_hex),
             marker_outline: Some(
                 s.marker_outline
@@ -210,18 +210,18 @@ impl StyleFile {
             ($($field:ident),*) => { $( if let Some(v) = self.$field.clone() { style.$field = v; } )* };
         }
         copy!(
-            width,
-            height,
-            dpi,
-            margin,
-            stroke_width,
-            tolerance,
-            marker_size,
-            polygon,
-            axes,
-            grid,
-            font_size
+            width, height, dpi, tolerance, polygon, axes, grid, font_size
         );
+        // Lengths with units at the file's resolution (the CLI converts again at the final one).
+        for (field, value) in [
+            (&mut style.margin, self.margin),
+            (&mut style.stroke_width, self.stroke_width),
+            (&mut style.marker_size, self.marker_size),
+        ] {
+            if let Some(l) = value {
+                *field = l.to_px(style.dpi);
+            }
+        }
         if let Some(v) = self.per_segment {
             style.per_segment = Some(v);
         }

@@ -127,7 +127,11 @@ fn a_failed_render_leaves_no_file_and_keeps_an_existing_one() {
         "-o",
         dir.path().join("no/such/dir/x.png").to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(2), "a write error is an error like any other");
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "a write error is an error like any other"
+    );
     // The reason is printed once.
     let err = stderr(&o);
     assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");

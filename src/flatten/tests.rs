@@ -269,15 +269,31 @@ fn brute_length(seg: &Segment, u0: f64, u1: f64, n: usize) -> f64 {
 /// quadrature once recursed for minutes on these. Now bounded, and still accurate.
 #[test]
 fn arc_length_of_hostile_tangents_is_fast_and_accurate() {
-    let cases: [(&[[f64; 3]], [f64; 3], [f64; 3]); 3] = [
-        (&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], [1e6, 0.0, 0.0], [1.0, 1.0, 0.0]),
+    /// Points, start tangent, end tangent.
+    type Case<'a> = (&'a [[f64; 3]], [f64; 3], [f64; 3]);
+    let cases: [Case; 3] = [
         (
-            &[[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0], [3.0, 1.0, 0.0], [4.0, 0.0, 0.0]],
+            &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]],
+            [1e6, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+        ),
+        (
+            &[
+                [0.0, 0.0, 0.0],
+                [1.0, 1.0, 0.0],
+                [2.0, 0.0, 0.0],
+                [3.0, 1.0, 0.0],
+                [4.0, 0.0, 0.0],
+            ],
             [1e4, 0.0, 0.0],
             [1e4, 1e4, 0.0],
         ),
         // An exact cusp: P'(1/2) = 0.
-        (&[[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]], [1.0, 1.0, 0.0], [1.0, 1.0, 0.0]),
+        (
+            &[[0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+            [1.0, 1.0, 0.0],
+            [1.0, 1.0, 0.0],
+        ),
     ];
     for (points, start, end) in cases {
         let opts = FitOptions {

@@ -286,6 +286,13 @@ pub struct PointFile {
 
 /// Reads a point file; `-` reads standard input.
 pub fn read_points(path: &Path, options: &ReadOptions) -> Result<PointFile> {
+    let (bytes, name) = read_source(path)?;
+    parse_points(&bytes, &name, options)
+}
+
+/// The bytes of a point file (`-`: standard input) and its name for messages, read with
+/// fallible allocation (a file too big for memory is an error, not an abort).
+pub fn read_source(path: &Path) -> Result<(Vec<u8>, String)> {
     let io = |source| Error::Io {
         path: path.to_path_buf(),
         source,
@@ -303,7 +310,7 @@ pub fn read_points(path: &Path, options: &ReadOptions) -> Result<PointFile> {
             path.display().to_string(),
         )
     };
-    parse_points(&bytes, &name, options)
+    Ok((bytes, name))
 }
 
 /// Reads everything, taking memory with `try_reserve` so that a file too big for memory is

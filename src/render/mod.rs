@@ -35,20 +35,21 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
         premultiplied.blue(),
         premultiplied.alpha(),
     ];
-    let size = tiny_skia::IntSize::from_wh(figure.width, figure.height);
-    let mut pixmap = size
-        .and_then(|size| {
-            Pixmap::from_vec(
-                pixel.repeat(size.width() as usize * size.height() as usize),
-                size,
-            )
-        })
-        .ok_or_else(|| {
-            Error::InvalidOption(format!(
-                "cannot allocate a {}x{} image",
-                figure.width, figure.height
-            ))
-        })?;
+    let no_memory = || {
+        Error::LimitExceeded(format!(
+            "not enough memory for a {}x{} image",
+            figure.width, figure.height
+        ))
+    };
+    let size = tiny_skia::IntSize::from_wh(figure.width, figure.height).ok_or_else(no_memory)?;
+    // Taken fallibly: a big image on a small machine is an error, not an abort.
+    let bytes = 4 * size.width() as usize * size.height() as usize;
+    let mut buffer: Vec<u8> = Vec::new();
+    buffer.try_reserve_exact(bytes).map_err(|_| no_memory())?;
+    while buffer.len() < bytes {
+        buffer.extend_from_slice(&pixel);
+    }
+    let mut pixmap = Pixmap::from_vec(buffer, size).ok_or_else(no_memory)?;
 
     let mask = if figure.clipped {
         let [l, t, r, b] = figure.plot.map(|v| v as f32);

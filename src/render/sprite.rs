@@ -15,6 +15,10 @@ use crate::style::{Color, MarkerShape};
 /// Sub-pixel phases per axis.
 const PHASES: usize = 4;
 
+/// Largest marker drawn from sprites, pixels; bigger ones (few, since they must fit the
+/// image) are filled as paths, so no sprite ever takes more than a few hundred kilobytes.
+pub(super) const SPRITE_MAX: f64 = 96.0;
+
 /// What makes two markers look the same.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(super) struct MarkerKey {
@@ -50,6 +54,11 @@ impl SpriteCache {
         y: f64,
         mask: Option<&Mask>,
     ) {
+        let size = f64::from_bits(key.size);
+        if size > SPRITE_MAX {
+            draw_marker(pixmap, key, x as f32, y as f32, size as f32, mask);
+            return;
+        }
         let s = self
             .sprites
             .entry(key)
@@ -133,7 +142,7 @@ impl Sprites {
                 };
                 let cx = (centre + px as f64 / PHASES as f64) as f32;
                 let cy = (centre + py as f64 / PHASES as f64) as f32;
-                draw_marker(&mut pm, key, cx, cy, size as f32);
+                draw_marker(&mut pm, key, cx, cy, size as f32, None);
                 phases.push(
                     pm.pixels()
                         .iter()
@@ -150,7 +159,7 @@ impl Sprites {
     }
 }
 
-fn draw_marker(pm: &mut Pixmap, key: MarkerKey, x: f32, y: f32, size: f32) {
+fn draw_marker(pm: &mut Pixmap, key: MarkerKey, x: f32, y: f32, size: f32, mask: Option<&Mask>) {
     let paint = |c: Color| {
         let mut p = Paint::default();
         p.set_color_rgba8(c.r, c.g, c.b, c.a);
@@ -160,13 +169,13 @@ fn draw_marker(pm: &mut Pixmap, key: MarkerKey, x: f32, y: f32, size: f32) {
     let fill = paint(key.fill);
     match marker_path(key.shape, x, y, size) {
         Some(MarkerPaint::Fill(path)) => {
-            pm.fill_path(&path, &fill, FillRule::Winding, Transform::identity(), None);
+            pm.fill_path(&path, &fill, FillRule::Winding, Transform::identity(), mask);
             if let Some(o) = key.outline {
                 let stroke = Stroke {
                     width: 1.0,
                     ..Stroke::default()
                 };
-                pm.stroke_path(&path, &paint(o), &stroke, Transform::identity(), None);
+                pm.stroke_path(&path, &paint(o), &stroke, Transform::identity(), mask);
             }
         }
         Some(MarkerPaint::Stroke(path, width)) => {
@@ -175,7 +184,7 @@ fn draw_marker(pm: &mut Pixmap, key: MarkerKey, x: f32, y: f32, size: f32) {
                 line_cap: tiny_skia::LineCap::Round,
                 ..Stroke::default()
             };
-            pm.stroke_path(&path, &fill, &stroke, Transform::identity(), None);
+            pm.stroke_path(&path, &fill, &stroke, Transform::identity(), mask);
         }
         None => {}
     }
