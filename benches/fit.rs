@@ -1,10 +1,11 @@
-//! Fitting speed: chord-length natural splines through random-walk 2D points, and
-//! evaluation at 16 samples per segment. `cargo bench --bench fit`.
+//! Fitting speed: chord-length natural splines through random-walk 2D points (fresh, and
+//! refitted into reused memory), and evaluation at 16 samples per segment.
+//! `cargo bench --bench fit`.
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use splinefig::{FitOptions, Parameterization, fit_curve};
+use splinefig::{FitOptions, Parameterization, fit_curve, refit_curve};
 
 #[path = "common/mod.rs"]
 mod common;
@@ -24,6 +25,21 @@ fn bench_fit(c: &mut Criterion) {
         }
         group.bench_with_input(BenchmarkId::from_parameter(n), &curve, |b, curve| {
             b.iter(|| fit_curve(black_box(curve), "bench", options).unwrap())
+        });
+    }
+    group.finish();
+
+    // The same fits into one reused spline (no fresh memory after the first).
+    let mut group = c.benchmark_group("refit_chord_natural");
+    for n in [1_000usize, 100_000, 1_000_000] {
+        let curve = random_walk(n);
+        group.throughput(Throughput::Elements(n as u64));
+        if n >= 100_000 {
+            group.sample_size(20);
+        }
+        let mut fitted = fit_curve(&curve, "bench", options).unwrap();
+        group.bench_with_input(BenchmarkId::from_parameter(n), &curve, |b, curve| {
+            b.iter(|| refit_curve(&mut fitted, black_box(curve), "bench", options).unwrap())
         });
     }
     group.finish();

@@ -72,7 +72,7 @@ pub use render::render;
 pub use report::{SampleFormat, TableFormat, write_fit, write_sampled_file, write_samples};
 pub use spline::{
     CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, Parameterization,
-    Segment, SplineSystem, SystemShape, Thomas, fit_curve, rows_of,
+    Segment, SplineSystem, SystemShape, Thomas, fit_curve, refit_curve, rows_of,
 };
 pub use style::{
     Aspect, Color, Compression, Length, MAX_PIXELS, MAX_SIDE, MAX_TEXT, MarkerShape, PALETTE,

@@ -132,6 +132,8 @@ pub enum FitFailure {
     KnotsNotIncreasing(usize),
     /// The arithmetic left the range of f64.
     NonFinite,
+    /// The memory for the fit could not be had.
+    OutOfMemory,
 }
 
 /// The tridiagonal system of one fit: its rows (one matrix, shared by all coordinates) and
@@ -415,6 +417,196 @@ impl CubicSpline {
         }
     }
 
+    /// Fits a natural spline (`S''_0 = S''_N = 0`) through all of `points` into this
+    /// spline's own buffers, in two passes: the first computes each knot step, the row and
+    /// right side of the interior equation it completes, and eliminates it at once (the
+    /// Thomas algorithm); the second substitutes back. The same arithmetic as
+    /// [`SplineSystem::solve`] for [`SystemShape::Interior`], with no matrix, right side or
+    /// pivot array of its own (the pivots are kept in a per-thread buffer reused by every fit).
+    ///
+    /// `Ok(false)`, leaving the spline unusable, when consecutive points are closer than
+    /// [`NEAR_DUPLICATE`] of the curve's size for chord-length or centripetal knots, or column
+    /// knots do not increase: the general path merges or reports them.
+    fn fit_natural_fused(
+        &mut self,
+        points: &[[f64; 3]],
+        dim: usize,
+        param: Parameterization,
+        column_t: Option<&[f64]>,
+    ) -> Result<bool, FitFailure> {
+        // The knot step of each parameterization, chosen once (the loop is generic over it).
+        if dim == 3 {
+            self.fused_dim::<3>(points, param, column_t)
+        } else {
+            self.fused_dim::<2>(points, param, column_t)
+        }
+    }
+
+    /// [`CubicSpline::fit_natural_fused`] in `D` dimensions (so the per-point work stays in
+    /// registers).
+    fn fused_dim<const D: usize>(
+        &mut self,
+        points: &[[f64; 3]],
+        param: Parameterization,
+        column_t: Option<&[f64]>,
+    ) -> Result<bool, FitFailure> {
+        let distance = |i: usize| params::distance(&points[i], &points[i + 1]);
+        match (param, column_t) {
+            (_, Some(t)) => {
+                self.fused::<D>(points, |i| t[i + 1] - t[i], Some(t), None::<fn(f64) -> f64>)
+            }
+            (Parameterization::Uniform, _) => {
+                self.fused::<D>(points, |_| 1.0, None, None::<fn(f64) -> f64>)
+            }
+            (Parameterization::Centripetal, _) => {
+                self.fused::<D>(points, |i| distance(i).sqrt(), None, Some(|s: f64| s * s))
+            }
+            _ => self.fused::<D>(points, distance, None, Some(|s: f64| s)),
+        }
+    }
+
+    /// [`CubicSpline::fit_natural_fused`] for knot steps `step(i)`, or the knots of a `t`
+    /// column; `distance` (a step's length in data units) asks for the near-duplicate check.
+    #[inline]
+    fn fused<const D: usize>(
+        &mut self,
+        points: &[[f64; 3]],
+        step: impl Fn(usize) -> f64,
+        column: Option<&[f64]>,
+        distance: Option<impl Fn(f64) -> f64>,
+    ) -> Result<bool, FitFailure> {
+        thread_local! {
+            static PIVOTS: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
+        }
+        let n = points.len() - 1;
+        let reserve = |v: &mut Vec<f64>, len: usize| {
+            v.clear();
+            v.try_reserve_exact(len)
+                .map_err(|_| FitFailure::OutOfMemory)
+        };
+        // Local buffers (taken from the spline, given back): their lengths stay in registers.
+        let (mut knots, mut values, mut second) = (
+            std::mem::take(&mut self.knots),
+            std::mem::take(&mut self.values),
+            std::mem::take(&mut self.second),
+        );
+        let result = PIVOTS.with(|pivots| -> Result<bool, FitFailure> {
+            let mut inv_pivots = pivots.borrow_mut();
+            reserve(&mut knots, n + 1)?;
+            reserve(&mut values, (n + 1) * D)?;
+            reserve(&mut second, (n + 1) * D)?;
+            reserve(&mut inv_pivots, n + 1)?;
+            // Pass 1: knots, values, rows, forward elimination. Row i (interior knot i) is
+            // `h_{i-1} S''_{i-1} + 2 (h_{i-1} + h_i) S''_i + h_i S''_{i+1} = k_i`.
+            let mut t = column.map_or(0.0, |c| c[0]);
+            knots.push(t);
+            values.extend_from_slice(&points[0][..D]);
+            second.extend_from_slice(&[0.0; D]);
+            inv_pivots.push(0.0);
+            // The shortest step and the total of the steps, in data units.
+            let (mut shortest, mut total) = (f64::INFINITY, 0.0f64);
+            let mut h_prev = 0.0;
+            let mut slope_prev = [0.0f64; D];
+            // `u_next = h_{i-1} / pivot_{i-1}`: one division on the recurrence's chain; the
+            // reciprocals for pass 2 are off it.
+            let (mut u_next, mut r_prev) = (0.0f64, [0.0f64; D]);
+            for i in 0..n {
+                let step = step(i);
+                if let Some(d) = &distance {
+                    let d = d(step);
+                    shortest = shortest.min(d);
+                    total += d;
+                }
+                let previous = t;
+                t = match column {
+                    Some(c) => c[i + 1],
+                    None => t + step,
+                };
+                // The rows use knot differences, as every other consumer of the knots does.
+                let h = t - previous;
+                if !(h > 0.0 && h.is_finite()) {
+                    return Ok(false);
+                }
+                knots.push(t);
+                let (p, q) = (&points[i], &points[i + 1]);
+                let inv_h = 1.0 / h;
+                let mut slope = [0.0f64; D];
+                for k in 0..D {
+                    slope[k] = (q[k] - p[k]) * inv_h;
+                }
+                values.extend_from_slice(&q[..D]);
+                if i >= 1 {
+                    // Row i, now that h_i is known: eliminate it with row i - 1.
+                    let u = u_next;
+                    let pivot = 2.0 * (h_prev + h) - u * h_prev;
+                    if pivot == 0.0 || !pivot.is_finite() {
+                        return Err(FitFailure::NonFinite);
+                    }
+                    let mut r = [0.0f64; D];
+                    for k in 0..D {
+                        r[k] = 6.0 * (slope[k] - slope_prev[k]) - u * r_prev[k];
+                    }
+                    second.extend_from_slice(&r);
+                    r_prev = r;
+                    u_next = h / pivot;
+                    inv_pivots.push(1.0 / pivot);
+                }
+                h_prev = h;
+                slope_prev = slope;
+            }
+            // Close points make hooks with chord-length and centripetal knots: the general
+            // path merges them, with warnings. The curve's size is at most the total of its
+            // steps, so only a step that small calls for the exact size.
+            if distance.is_some() && shortest <= NEAR_DUPLICATE * total {
+                let mut lo = [f64::INFINITY; 3];
+                let mut hi = [f64::NEG_INFINITY; 3];
+                for p in points {
+                    for k in 0..3 {
+                        lo[k] = lo[k].min(p[k]);
+                        hi[k] = hi[k].max(p[k]);
+                    }
+                }
+                let size = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
+                let tiny = NEAR_DUPLICATE * size;
+                if (0..n).any(|i| params::distance(&points[i], &points[i + 1]) <= tiny) {
+                    return Ok(false);
+                }
+            }
+            second.extend_from_slice(&[0.0; D]);
+            // Pass 2: back substitution (S''_N = 0 already), checking that every coefficient
+            // stays finite: with S'' finite, a_n and c_n overflow only when a difference is
+            // beyond h_n f64::MAX (checked without dividing, as `coefficients_are_finite`).
+            let mut finite = true;
+            let mut next = [0.0f64; D];
+            for i in (0..n).rev() {
+                let h = knots[i + 1] - knots[i];
+                let inv = inv_pivots[i];
+                let v = &values[i * D..(i + 2) * D];
+                let m = &mut second[i * D..(i + 1) * D];
+                for k in 0..D {
+                    if i > 0 {
+                        m[k] = (m[k] - h * next[k]) * inv;
+                    }
+                    let (m0, m1) = (m[k], next[k]);
+                    finite &= m0.is_finite()
+                        && (m1 - m0).abs() <= 6.0 * h * f64::MAX
+                        && (v[D + k] - v[k]).abs() <= h * f64::MAX
+                        && (h * (2.0 * m0 + m1)).is_finite();
+                    next[k] = m0;
+                }
+            }
+            if !finite {
+                return Err(FitFailure::NonFinite);
+            }
+            Ok(true)
+        });
+        self.knots = knots;
+        self.values = values;
+        self.second = second;
+        self.dim = D;
+        result
+    }
+
     /// True when every `a_n` and `c_n` is finite, checked with multiplications only
     /// (`|x / h| <= MAX` as `|x| <= h MAX`); `S''` and the points are finite already.
     fn coefficients_are_finite(&self) -> bool {
@@ -666,6 +858,26 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         ));
     }
 
+    // Natural ends, the common case: two passes over the points, no merging needed.
+    if options.end_condition == EndCondition::Natural {
+        let mut spline = CubicSpline::lone_point([0.0; 3], curve.dim, 0.0, options);
+        match spline.fit_natural_fused(&curve.points, curve.dim, param, column_t) {
+            Ok(true) => {
+                let mut lines = Vec::new();
+                lines
+                    .try_reserve_exact(curve.lines.len())
+                    .map_err(|_| out_of_memory(source_name, first_line, curve.points.len()))?;
+                lines.extend_from_slice(&curve.lines);
+                return Ok(done(spline, lines, curve.labels.clone(), warnings));
+            }
+            Ok(false) => {} // close points, or knots to check: the general path says which
+            Err(FitFailure::OutOfMemory) => {
+                return Err(out_of_memory(source_name, first_line, curve.points.len()));
+            }
+            Err(_) => {} // the general path names the failure
+        }
+    }
+
     // Points closer than this are one point.
     let size = {
         let mut lo = [f64::INFINITY; 3];
@@ -797,6 +1009,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             found: points.len(),
             note: String::new(),
         },
+        FitFailure::OutOfMemory => out_of_memory(source_name, first_line, points.len()),
         FitFailure::KnotsNotIncreasing(_) | FitFailure::NonFinite => Error::Numeric {
             source_name: source_name.to_string(),
             line: first_line,
@@ -812,6 +1025,57 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             .collect()
     });
     Ok(done(spline, lines, labels, warnings))
+}
+
+/// Fits `curve` again into `fitted`, reusing its memory (no page is touched for the first
+/// time when the curve is no bigger than the last one): for callers that fit many curves.
+/// The result is the one [`fit_curve`] gives.
+pub fn refit_curve(
+    fitted: &mut FittedCurve,
+    curve: &Curve,
+    source_name: &str,
+    options: FitOptions,
+) -> Result<()> {
+    let column_t = match (options.parameterization, &curve.t) {
+        (Parameterization::Column, Some(t)) => Some(t.as_slice()),
+        _ => None,
+    };
+    let column_ok = options.parameterization != Parameterization::Column || column_t.is_some();
+    if options.end_condition == EndCondition::Natural
+        && column_ok
+        && !curve.is_lone_point()
+        && fitted.spline.dim == curve.dim
+    {
+        fitted.spline.options = options;
+        if let Ok(true) = fitted.spline.fit_natural_fused(
+            &curve.points,
+            curve.dim,
+            options.parameterization,
+            column_t,
+        ) {
+            fitted.lines.clear();
+            fitted
+                .lines
+                .try_reserve(curve.lines.len())
+                .map_err(|_| out_of_memory(source_name, curve.lines[0], curve.points.len()))?;
+            fitted.lines.extend_from_slice(&curve.lines);
+            fitted.labels.clone_from(&curve.labels);
+            fitted.name.clone_from(&curve.name);
+            fitted.warnings.clear();
+            fitted.series = curve.series;
+            fitted.dataset = curve.dataset;
+            fitted.block = curve.block;
+            return Ok(());
+        }
+    }
+    *fitted = fit_curve(curve, source_name, options)?;
+    Ok(())
+}
+
+fn out_of_memory(source_name: &str, line: usize, points: usize) -> Error {
+    Error::LimitExceeded(format!(
+        "{source_name}:{line}: not enough memory to fit {points} points"
+    ))
 }
 
 #[cfg(test)]

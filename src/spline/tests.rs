@@ -381,3 +381,81 @@ fn bounding_box_is_exact_including_overshoot() {
     // The curve dips below its lowest control point (y = 1353.67) between t = 3 and 4.
     assert!(bbox[1][0] < 1353.67 - 1.0);
 }
+
+/// The fused natural fit gives the general solver's S'' (the same rows, eliminated as
+/// they are built) for every parameterization, 2D and 3D.
+#[test]
+fn the_fused_natural_fit_equals_the_general_solver() {
+    let mut s = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    for n in [2usize, 3, 4, 7, 100, 1000] {
+        for dim in [2usize, 3] {
+            let mut p = [0.0f64; 3];
+            let points: Vec<[f64; 3]> = (0..n)
+                .map(|_| {
+                    for v in p.iter_mut().take(dim) {
+                        *v += next() * 10.0;
+                    }
+                    p
+                })
+                .collect();
+            let curve = Curve::new(points.clone(), dim);
+            for param in [
+                Parameterization::Uniform,
+                Parameterization::ChordLength,
+                Parameterization::Centripetal,
+            ] {
+                let opts = FitOptions {
+                    parameterization: param,
+                    ..FitOptions::default()
+                };
+                let fused = fit_curve(&curve, "f", opts).unwrap().spline;
+                let system =
+                    SplineSystem::new(fused.knots(), &points, dim, EndCondition::Natural).unwrap();
+                let general = system.solve().unwrap();
+                for i in 0..n {
+                    let m = fused.second_derivative(i);
+                    for k in 0..dim {
+                        let g = general[i * dim + k];
+                        assert!(
+                            (m[k] - g).abs() <= 1e-12 * (1.0 + g.abs()),
+                            "n {n} dim {dim} {param:?} knot {i}: {} vs {g}",
+                            m[k]
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn refitting_into_used_memory_gives_the_same_spline() {
+    let a = Curve::new(SEED.to_vec(), 2);
+    let b = Curve::new(SEED.iter().map(|p| [p[1], p[0], 0.0]).collect(), 2);
+    for param in [
+        Parameterization::Uniform,
+        Parameterization::ChordLength,
+        Parameterization::Centripetal,
+    ] {
+        let opts = FitOptions {
+            parameterization: param,
+            ..FitOptions::default()
+        };
+        let mut fitted = fit_curve(&a, "a", opts).unwrap();
+        refit_curve(&mut fitted, &b, "b", opts).unwrap();
+        assert_eq!(fitted.spline, fit_curve(&b, "b", opts).unwrap().spline);
+        // Other end conditions take the general path, into the same value.
+        let closed = FitOptions {
+            end_condition: EndCondition::Periodic,
+            ..opts
+        };
+        refit_curve(&mut fitted, &a, "a", closed).unwrap();
+        assert_eq!(fitted.spline, fit_curve(&a, "a", closed).unwrap().spline);
+    }
+}
