@@ -4,9 +4,12 @@
 use crate::FittedFile;
 use crate::axes;
 use crate::error::Result;
-use crate::flatten::{Affine, MAX_VERTICES, flatten_limited, flatten_per_segment_limited};
-use crate::style::{Color, PALETTE, Style, View};
+use crate::flatten::{
+    Affine, MAX_VERTICES, flatten_fast, flatten_fast_range, flatten_per_segment_limited,
+};
+use crate::style::{Color, MarkerShape, PALETTE, Style, View};
 use crate::text;
+use crate::timing::Timings;
 use crate::view::{Viewport, viewport, viewport_in};
 
 /// One curve of a figure, in device pixels.
@@ -88,6 +91,16 @@ pub struct Figure {
 /// the style's window), each curve flattened within `style.tolerance` pixels (or at
 /// `style.per_segment` steps), clipped, with palette colours unless one is given.
 pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
+    build_figure_timed(file, style, &mut Timings::default())
+}
+
+/// [`build_figure`], adding the time of the view and of flattening to `timings`.
+pub fn build_figure_timed(
+    file: &FittedFile,
+    style: &Style,
+    timings: &mut Timings,
+) -> Result<Figure> {
+    let mut clock = std::time::Instant::now();
     style.validate()?;
     // A file's name line (an airfoil's name, say) titles a figure with axes.
     let titled;
@@ -103,6 +116,7 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
     let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
     let dim = splines.first().map_or(2, |s| s.dim());
     let (vp, axes) = layout(&splines, dim, style)?;
+    timings.view += Timings::lap(&mut clock);
     let pad = style.stroke_width + style.marker_size + 2.0;
     let bounds = if vp.clipped {
         [
@@ -122,22 +136,81 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
     let mut curves = Vec::with_capacity(file.curves.len());
     // Every curve of the figure shares one budget of vertices.
     let mut budget = MAX_VERTICES;
-    for c in &file.curves {
+    // Where the markers go (pass 1), and which segments they hide (pass 2): the segments
+    // under one or two of their own markers' cores, then, when many are left, those under
+    // the union of every marker's core.
+    let markers: Vec<Vec<[f64; 2]>> = file
+        .curves
+        .iter()
+        .map(|c| {
+            let s = &c.spline;
+            let knots = s.knots().len();
+            let shown = if s.is_closed() { knots - 1 } else { knots };
+            (0..shown)
+                .map(|k| to_px(&vp.transform, s.point(k)))
+                .filter(|p| !vp.clipped || inside(*p, vp.plot))
+                .collect()
+        })
+        .collect();
+    let mut hidden: Vec<Option<Vec<bool>>> = file
+        .curves
+        .iter()
+        .map(|c| {
+            let color = series_color(style, c.series);
+            (style.per_segment.is_none() && c.spline.segment_count() > 0)
+                .then(|| hidden_segments(&c.spline, &vp, style, color))
+                .flatten()
+        })
+        .collect();
+    let visible: usize = file
+        .curves
+        .iter()
+        .zip(&hidden)
+        .map(|(c, h)| match h {
+            Some(h) => h.iter().filter(|&&x| !x).count(),
+            None => c.spline.segment_count(),
+        })
+        .sum();
+    if visible > COVER_WORTH_IT && style.per_segment.is_none() {
+        if let Some(cover) = MarkerCover::build(file, style, &markers) {
+            for (c, h) in file.curves.iter().zip(hidden.iter_mut()) {
+                if c.spline.segment_count() > 0 {
+                    cover.hide(&c.spline, &vp, style, h);
+                }
+            }
+        }
+    }
+    for ((c, points), hidden) in file.curves.iter().zip(markers).zip(hidden) {
         let s = &c.spline;
         let color = series_color(style, c.series);
-        let knots = s.knots().len();
-        let shown = if s.is_closed() { knots - 1 } else { knots };
-        let points: Vec<[f64; 2]> = (0..shown)
-            .map(|k| to_px(&vp.transform, s.point(k)))
-            .filter(|p| !vp.clipped || inside(*p, vp.plot))
-            .collect();
         let lone = s.segment_count() == 0;
         let paths = if lone {
             Vec::new()
+        } else if let Some(hidden) = hidden {
+            // Only the runs of segments that markers do not hide are flattened and stroked.
+            let mut paths = Vec::new();
+            let n = s.segment_count();
+            let mut i = 0;
+            while i < n {
+                if hidden[i] {
+                    i += 1;
+                    continue;
+                }
+                let start = i;
+                while i < n && !hidden[i] {
+                    i += 1;
+                }
+                let (line, _) =
+                    flatten_fast_range(s, &vp.transform, style.tolerance, budget, start..i)?;
+                budget = budget.saturating_sub(line.len());
+                let pts: Vec<[f64; 2]> = line.points.iter().map(|p| [p[0], p[1]]).collect();
+                paths.extend(clip_polyline(&pts, bounds));
+            }
+            paths
         } else {
             let line = match style.per_segment {
                 Some(n) => flatten_per_segment_limited(s, &vp.transform, n, budget)?,
-                None => flatten_limited(s, &vp.transform, style.tolerance, budget)?.0,
+                None => flatten_fast(s, &vp.transform, style.tolerance, budget)?.0,
             };
             budget = budget.saturating_sub(line.len());
             let pts: Vec<[f64; 2]> = line.points.iter().map(|p| [p[0], p[1]]).collect();
@@ -161,6 +234,7 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
             name,
         });
     }
+    timings.flatten += Timings::lap(&mut clock);
     let series_count = file.curves.iter().map(|c| c.series + 1).max().unwrap_or(0);
     // As many entries as fit the plot's height; the rest are counted in a last line.
     let font = style.pt(style.font_size);
@@ -194,6 +268,236 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
         font_px: style.pt(style.font_size),
         overlay_width: style.pt(0.75).max(1.0),
     })
+}
+
+/// The radius around a marker's centre within which every pixel is painted by the marker
+/// alone (fully covered by its opaque fill), or `None` when the marker hides nothing (no
+/// fill, a translucent fill, strokes only). The fill's inscribed circle, less half a pixel
+/// diagonal and the sprites' 1/8-pixel placement.
+fn marker_core(shape: MarkerShape, size: f64, fill: Color) -> Option<f64> {
+    if fill.a != 255 {
+        return None;
+    }
+    let r = size / 2.0;
+    let inscribed = match shape {
+        MarkerShape::Circle => r,
+        MarkerShape::Square => 0.886 * r,
+        MarkerShape::Diamond => r * std::f64::consts::FRAC_1_SQRT_2,
+        MarkerShape::Triangle => 0.5 * r,
+        MarkerShape::Cross | MarkerShape::Plus | MarkerShape::None => return None,
+    };
+    let core = inscribed - std::f64::consts::FRAC_1_SQRT_2 - 0.125 - 0.05;
+    (core > 0.0).then_some(core)
+}
+
+/// Which segments of `s` lie wholly under the opaque core of the marker at one of their
+/// ends, so that not one of their stroke's pixels would show: all four Bezier control
+/// points (the cubic lies in their hull) within the core less the stroke's half-width
+/// and half a pixel diagonal. `None` when no marker hides anything.
+fn hidden_segments(
+    s: &crate::spline::CubicSpline,
+    vp: &Viewport,
+    style: &Style,
+    color: Color,
+) -> Option<Vec<bool>> {
+    let fill = style.marker_color.unwrap_or(color);
+    let reach = style.stroke_width / 2.0 + std::f64::consts::FRAC_1_SQRT_2;
+    let limit = |shape: MarkerShape| {
+        marker_core(shape, style.marker_size, fill)
+            .map(|c| c - reach)
+            .filter(|&l| l > 0.0)
+    };
+    let usual = limit(style.marker);
+    let first = limit(style.mark_start.unwrap_or(style.marker));
+    if usual.is_none() && first.is_none() {
+        return None;
+    }
+    let n = s.segment_count();
+    let knots = n + 1;
+    let closed = s.is_closed();
+    let px: Vec<[f64; 2]> = (0..knots)
+        .map(|k| to_px(&vp.transform, s.point(k)))
+        .collect();
+    // The limit at knot k, when its marker is drawn.
+    let at = |k: usize| -> Option<f64> {
+        let k = if closed && k == n { 0 } else { k };
+        if vp.clipped && !inside(px[k], vp.plot) {
+            return None;
+        }
+        if k == 0 { first } else { usual }
+    };
+    let mut hidden = vec![false; n];
+    let mut any = false;
+    let d2 = |p: [f64; 2], c: [f64; 2]| (p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2);
+    for (i, h) in hidden.iter_mut().enumerate() {
+        let b = s.bezier(i).map(|p| to_px(&vp.transform, p));
+        let (la, lb) = (at(i), at(i + 1));
+        // Inside one marker's core.
+        let one = [(i, la), (i + 1, lb)]
+            .iter()
+            .any(|&(k, l)| l.is_some_and(|l| b.iter().all(|&p| d2(p, px[k]) <= l * l)));
+        // Inside the union of the two: it holds the capsule of half-width
+        // w = sqrt(core^2 - (D/2)^2) around the segment between the knots.
+        let both = || {
+            let (Some(la), Some(lb)) = (la, lb) else {
+                return false;
+            };
+            let core = la.min(lb) + reach;
+            let (c1, c2) = (px[i], px[i + 1]);
+            let half = d2(c1, c2).sqrt() / 2.0;
+            let w = (core * core - half * half).max(0.0).sqrt() - reach;
+            w > 0.0 && b.iter().all(|&p| segment_distance(p, c1, c2) <= w)
+        };
+        if one || both() {
+            *h = true;
+            any = true;
+        }
+    }
+    any.then_some(hidden)
+}
+
+/// Segments left visible by their own markers beyond which the union of every marker's
+/// core is worth building (a bit per pixel, a few rows per marker).
+const COVER_WORTH_IT: usize = 1000;
+
+/// The pixels that markers paint alone (their centres within some drawn marker's opaque
+/// core), a bit per pixel.
+struct MarkerCover {
+    words: usize,
+    width: usize,
+    height: usize,
+    bits: Vec<u64>,
+}
+
+impl MarkerCover {
+    /// The cover of every marker the figure draws, or `None` when no marker hides anything.
+    fn build(file: &FittedFile, style: &Style, markers: &[Vec<[f64; 2]>]) -> Option<MarkerCover> {
+        let (width, height) = (style.width as usize, style.height as usize);
+        let words = width.div_ceil(64);
+        let mut cover = MarkerCover {
+            words,
+            width,
+            height,
+            bits: vec![0; words * height],
+        };
+        let mut any = false;
+        for (c, points) in file.curves.iter().zip(markers) {
+            if c.spline.segment_count() == 0 {
+                continue; // lone points are drawn as dots of their own size
+            }
+            let fill = style.marker_color.unwrap_or(series_color(style, c.series));
+            for (i, p) in points.iter().enumerate() {
+                let shape = if i == 0 {
+                    style.mark_start.unwrap_or(style.marker)
+                } else {
+                    style.marker
+                };
+                if let Some(core) = marker_core(shape, style.marker_size, fill) {
+                    cover.disc(*p, core);
+                    any = true;
+                }
+            }
+        }
+        any.then_some(cover)
+    }
+
+    /// Marks the pixels whose centres are within `r` of `c`.
+    fn disc(&mut self, c: [f64; 2], r: f64) {
+        let y0 = (c[1] - r - 0.5).ceil().max(0.0) as usize;
+        let y1 = ((c[1] + r - 0.5).floor() + 1.0).clamp(0.0, self.height as f64) as usize;
+        for y in y0..y1 {
+            let dy = y as f64 + 0.5 - c[1];
+            let half = (r * r - dy * dy).max(0.0).sqrt();
+            let x0 = (c[0] - half - 0.5).ceil().max(0.0) as usize;
+            let x1 = ((c[0] + half - 0.5).floor() + 1.0).clamp(0.0, self.width as f64) as usize;
+            if x0 < x1 {
+                self.set(y, x0, x1);
+            }
+        }
+    }
+
+    fn set(&mut self, y: usize, x0: usize, x1: usize) {
+        let row = &mut self.bits[y * self.words..(y + 1) * self.words];
+        for (w, word) in row
+            .iter_mut()
+            .enumerate()
+            .take((x1 - 1) / 64 + 1)
+            .skip(x0 / 64)
+        {
+            let lo = x0.saturating_sub(w * 64).min(64);
+            let hi = (x1 - w * 64).min(64);
+            let mask = if hi - lo == 64 {
+                u64::MAX
+            } else {
+                ((1u64 << (hi - lo)) - 1) << lo
+            };
+            *word |= mask;
+        }
+    }
+
+    /// True when every pixel of the box `[x0, x1) x [y0, y1)` inside the image is covered.
+    fn covers(&self, x0: f64, y0: f64, x1: f64, y1: f64) -> bool {
+        let xa = x0.floor().max(0.0) as usize;
+        let ya = y0.floor().max(0.0) as usize;
+        let xb = (x1.ceil().max(0.0) as usize).min(self.width);
+        let yb = (y1.ceil().max(0.0) as usize).min(self.height);
+        if xa >= xb || ya >= yb {
+            return true; // nothing of it is in the image
+        }
+        (ya..yb).all(|y| {
+            let row = &self.bits[y * self.words..(y + 1) * self.words];
+            (xa / 64..=(xb - 1) / 64).all(|w| {
+                let lo = xa.saturating_sub(w * 64).min(64);
+                let hi = (xb - w * 64).min(64);
+                let mask = if hi - lo == 64 {
+                    u64::MAX
+                } else {
+                    ((1u64 << (hi - lo)) - 1) << lo
+                };
+                row[w] & mask == mask
+            })
+        })
+    }
+
+    /// Hides the segments of `s` every pixel of whose stroke (its control points' box,
+    /// widened by the half-width and half a pixel diagonal) the cover paints.
+    fn hide(
+        &self,
+        s: &crate::spline::CubicSpline,
+        vp: &Viewport,
+        style: &Style,
+        hidden: &mut Option<Vec<bool>>,
+    ) {
+        let n = s.segment_count();
+        let flags = hidden.get_or_insert_with(|| vec![false; n]);
+        let reach = style.stroke_width / 2.0 + std::f64::consts::FRAC_1_SQRT_2;
+        for (i, h) in flags.iter_mut().enumerate() {
+            if *h {
+                continue;
+            }
+            let b = s.bezier(i).map(|p| to_px(&vp.transform, p));
+            let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+            for p in b {
+                x0 = x0.min(p[0]);
+                y0 = y0.min(p[1]);
+                x1 = x1.max(p[0]);
+                y1 = y1.max(p[1]);
+            }
+            *h = self.covers(x0 - reach, y0 - reach, x1 + reach, y1 + reach);
+        }
+    }
+}
+
+/// Distance from `p` to the segment `a`-`b`.
+fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let l2 = dx * dx + dy * dy;
+    let s = if l2 == 0.0 {
+        0.0
+    } else {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
+    };
+    (p[0] - a[0] - s * dx).hypot(p[1] - a[1] - s * dy)
 }
 
 /// The colour of series `s`: the style's, or the palette's.
@@ -287,7 +591,7 @@ fn overlays(
     lone: bool,
 ) -> Vec<Vec<[f64; 2]>> {
     let mut out = Vec::new();
-    if lone {
+    if lone || !(style.tangents || style.curvature_comb || style.knots) {
         return out;
     }
     let diag = (vp.plot[2] - vp.plot[0]).hypot(vp.plot[3] - vp.plot[1]);

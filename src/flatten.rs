@@ -219,6 +219,16 @@ impl Cubic {
         std::array::from_fn(|k| 6.0 * self.a[k] * s + 2.0 * self.b[k])
     }
 
+    /// The length of the control polygon of the Bezier form (an upper bound of the arc).
+    fn hull_length(&self) -> f64 {
+        // Bezier points over s in [0, 1]: P0 = d, P1 = d + c/3, P2 = d + (2c + b)/3, P3 = ...
+        let p1: [f64; 3] = std::array::from_fn(|k| self.c[k] / 3.0);
+        let p2: [f64; 3] = std::array::from_fn(|k| (2.0 * self.c[k] + self.b[k]) / 3.0);
+        let p3: [f64; 3] = std::array::from_fn(|k| self.a[k] + self.b[k] + self.c[k]);
+        let d = |p: [f64; 3], q: [f64; 3]| norm(std::array::from_fn(|k| q[k] - p[k]));
+        norm(p1) + d(p1, p2) + d(p2, p3)
+    }
+
     /// Wang's bound: uniform subdivision into `ceil(sqrt(max|P''| / (8 tol)))` pieces keeps
     /// every chord within `tol` of the curve. `P''` is linear in s, so its largest norm is
     /// at an end.
@@ -366,6 +376,10 @@ const GL3: [(f64, f64); 3] = [
     (0.774_596_669_241_483_4, 5.0 / 9.0),
 ];
 
+/// Segments whose Wang count is at most this are cut uniformly (or left as one chord when
+/// it is within the tolerance): for so few chords, careful placement gains nothing.
+const SHORT_WANG: usize = 2;
+
 /// Sub-intervals of the running density integral per spline segment, at most.
 const MAX_DENSITY_STEPS: usize = 64;
 
@@ -457,6 +471,54 @@ pub fn flatten_limited(
     tolerance: f64,
     limit: usize,
 ) -> Result<(Polyline, FlattenStats)> {
+    flatten_with(spline, transform, tolerance, limit, 0.0, 0..usize::MAX)
+}
+
+/// Segments whose control polygon is shorter than this (output units) are cut by Wang's
+/// uniform subdivision in [`flatten_fast`].
+pub const SHORT_SEGMENT: f64 = 16.0;
+
+/// [`flatten_limited`] for drawing: the same guarantee (within `tolerance`), but a
+/// segment whose control polygon is shorter than [`SHORT_SEGMENT`] is cut uniformly by
+/// Wang's bound without placing vertices by the density integral: a few more vertices
+/// there (up to Wang's count), several times faster, which is what a rasteriser wants of
+/// the dense curves whose segments are a few pixels long.
+pub fn flatten_fast(
+    spline: &CubicSpline,
+    transform: &Affine,
+    tolerance: f64,
+    limit: usize,
+) -> Result<(Polyline, FlattenStats)> {
+    flatten_with(
+        spline,
+        transform,
+        tolerance,
+        limit,
+        SHORT_SEGMENT,
+        0..usize::MAX,
+    )
+}
+
+/// [`flatten_fast`] of the segments `range` only (one polyline from the start of the first
+/// to the end of the last): the visible runs of a curve partly hidden under markers.
+pub fn flatten_fast_range(
+    spline: &CubicSpline,
+    transform: &Affine,
+    tolerance: f64,
+    limit: usize,
+    range: std::ops::Range<usize>,
+) -> Result<(Polyline, FlattenStats)> {
+    flatten_with(spline, transform, tolerance, limit, SHORT_SEGMENT, range)
+}
+
+fn flatten_with(
+    spline: &CubicSpline,
+    transform: &Affine,
+    tolerance: f64,
+    limit: usize,
+    short: f64,
+    range: std::ops::Range<usize>,
+) -> Result<(Polyline, FlattenStats)> {
     check_tolerance(tolerance)?;
     let refuse = || too_many(tolerance);
     let mut out = Polyline::default();
@@ -467,18 +529,25 @@ pub fn flatten_limited(
         stats.vertices = 1;
         return Ok((out, stats));
     }
+    let range = range.start.min(n)..range.end.min(n);
+    if range.is_empty() {
+        return Ok((out, stats));
+    }
     let sqrt8tol = (8.0 * tolerance).sqrt();
-    refuse_absurd_counts(spline, transform, tolerance, limit)?;
+    if range.start == 0 && range.end == n {
+        refuse_absurd_counts(spline, transform, tolerance, limit)?;
+    }
     let mut cumulative = [0.0f64; MAX_DENSITY_STEPS + 1];
     let mut params: Vec<f64> = Vec::new();
     let mut devs: Vec<f64> = Vec::new();
     let mut trial: Vec<(f64, f64)> = Vec::new();
     let mut best: Option<Vec<(f64, f64)>> = None;
-    for (i, seg) in spline.segments().enumerate() {
+    for i in range.clone() {
+        let seg = spline.segment(i);
         let cubic = Cubic::from_segment(&seg, transform);
         let h = seg.h();
-        if i == 0 {
-            out.push(cubic.eval(0.0), seg.t0, 0);
+        if i == range.start {
+            out.push(cubic.eval(0.0), seg.t0, i);
         }
         let wang = cubic.wang_count(tolerance);
         if !wang.is_finite() || wang > limit as f64 {
@@ -486,6 +555,51 @@ pub fn flatten_limited(
         }
         let wang = wang as usize;
         stats.wang_count += wang;
+
+        // Short, gently curved segments (the many of a dense figure): one chord when it is
+        // within the tolerance, else Wang's uniform two, both exact; no placement needed.
+        if wang > SHORT_WANG && short > 0.0 && cubic.hull_length() < short {
+            if out.len() + wang > limit {
+                return Err(refuse());
+            }
+            stats.optimal_estimate += wang;
+            let mut max_dev = 0.0f64;
+            for j in 1..=wang {
+                let s1 = j as f64 / wang as f64;
+                // Wang's bound guarantees each chord.
+                max_dev = max_dev.max(tolerance);
+                out.push(cubic.eval(s1), seg.t0 + s1 * h, i);
+            }
+            let last = out.len() - 1;
+            out.points[last] = transform.apply(spline.point(i + 1));
+            out.t[last] = seg.t1;
+            stats.max_deviation = stats.max_deviation.max(max_dev);
+            continue;
+        }
+        if wang <= SHORT_WANG {
+            if out.len() + wang > limit {
+                return Err(refuse());
+            }
+            let one = cubic.chord_deviation(0.0, 1.0);
+            let pieces = if one <= tolerance { 1 } else { wang };
+            stats.optimal_estimate += 1;
+            let mut max_dev = 0.0f64;
+            for j in 1..=pieces {
+                let (s0, s1) = ((j - 1) as f64 / pieces as f64, j as f64 / pieces as f64);
+                let dev = if pieces == 1 {
+                    one
+                } else {
+                    cubic.chord_deviation(s0, s1).min(tolerance)
+                };
+                max_dev = max_dev.max(dev);
+                out.push(cubic.eval(s1), seg.t0 + s1 * h, i);
+            }
+            let last = out.len() - 1;
+            out.points[last] = transform.apply(spline.point(i + 1));
+            out.t[last] = seg.t1;
+            stats.max_deviation = stats.max_deviation.max(max_dev);
+            continue;
+        }
 
         // Density integral and the optimal estimate.
         let steps = wang.clamp(DENSITY_STEPS_MIN, MAX_DENSITY_STEPS);

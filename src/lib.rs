@@ -41,6 +41,7 @@ mod style_file;
 #[cfg(test)]
 mod test_util;
 mod text;
+mod timing;
 mod view;
 pub mod walk;
 
@@ -56,10 +57,10 @@ pub use explain::{
 pub use figure::{Figure, FigureAxes, FigureCurve, build_figure, file_viewport};
 pub use flatten::{
     ARC_LENGTH_TOLERANCE, Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES,
-    Polyline, Sample, SampleMode, arc_lengths, flatten, flatten_limited, flatten_per_segment,
-    flatten_per_segment_limited, sample_by_arc_length, sample_by_arc_length_limited,
-    sample_by_tolerance, sample_by_tolerance_limited, sample_curve, sample_per_segment,
-    sample_per_segment_limited, segment_arc_length, vertex_bound,
+    Polyline, SHORT_SEGMENT, Sample, SampleMode, arc_lengths, flatten, flatten_fast,
+    flatten_limited, flatten_per_segment, flatten_per_segment_limited, sample_by_arc_length,
+    sample_by_arc_length_limited, sample_by_tolerance, sample_by_tolerance_limited, sample_curve,
+    sample_per_segment, sample_per_segment_limited, segment_arc_length, vertex_bound,
 };
 pub use input::{
     ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, PointFile,
@@ -79,6 +80,7 @@ pub use style::{
     PointLabels, Style, View,
 };
 pub use style_file::StyleFile;
+pub use timing::Timings;
 pub use view::{Projection, Viewport, viewport};
 
 /// A point file with every curve fitted.
@@ -98,7 +100,13 @@ pub struct FittedFile {
 
 /// Draws every curve of a fitted file into an image: [`build_figure`], then [`render`].
 pub fn render_file(file: &FittedFile, style: &Style) -> Result<Image> {
-    render(&build_figure(file, style)?, style)
+    render_file_timed(file, style, &mut Timings::default())
+}
+
+/// [`render_file`], adding the time of each phase to `timings`.
+pub fn render_file_timed(file: &FittedFile, style: &Style, timings: &mut Timings) -> Result<Image> {
+    let figure = figure::build_figure_timed(file, style, timings)?;
+    render::render_timed(&figure, style, timings)
 }
 
 /// Reads a point file (`-` for standard input) and fits every curve in it.

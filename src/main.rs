@@ -393,11 +393,27 @@ fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<
     style.validate()?;
     let mut read = args.input.read_options();
     read.label_column = style.labels.as_ref().and_then(|l| l.column());
-    let file = fit_with(&args.input, &read)?;
-    let image = splinefig::render_file(&file, &style)
+    let mut timings = splinefig::Timings::default();
+    let mut clock = std::time::Instant::now();
+    let options = args.input.fit_options().map_err(UsageError)?;
+    let points = splinefig::read_points(&args.input.file, &read)?;
+    timings.parse = splinefig::Timings::lap(&mut clock);
+    let file = splinefig::fit_point_file(&points, options)?;
+    drop(points);
+    timings.fit = splinefig::Timings::lap(&mut clock);
+    for w in &file.warnings {
+        eprintln!("warning: {}", escape_controls(&w.to_string()));
+    }
+    let image = splinefig::render_file_timed(&file, &style, &mut timings)
         .with_context(|| format!("rendering {}", file.source_name))?;
+    clock = std::time::Instant::now();
     let png = splinefig::encode_png(&image, style.dpi, style.compression)?;
+    timings.encode = splinefig::Timings::lap(&mut clock);
     splinefig::write_atomic(&args.output, &png)?;
+    timings.write = splinefig::Timings::lap(&mut clock);
+    if args.stats || std::env::var_os("SPLINEFIG_TIMING").is_some() {
+        eprintln!("timing: {}", timings.report());
+    }
     Ok(())
 }
 

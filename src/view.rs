@@ -127,18 +127,23 @@ pub fn viewport_in(
         .view
         .unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
     let proj = Projection::of(view);
-    let extent = |dir: [f64; 3]| {
-        splines
-            .iter()
-            .map(|s| s.range_along(dir))
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (a, b)| {
-                (lo.min(a), hi.max(b))
-            })
+    // Both axes' exact extents in one pass over each spline's segments.
+    let (x, y) = match (style.xlim, style.ylim) {
+        (Some([a, b]), Some([c, d])) => ((a, b), (c, d)),
+        (xlim, ylim) => {
+            let mut e = [(f64::INFINITY, f64::NEG_INFINITY); 2];
+            for s in splines {
+                let r = s.ranges_along([proj.right, proj.up]);
+                for k in 0..2 {
+                    e[k] = (e[k].0.min(r[k].0), e[k].1.max(r[k].1));
+                }
+            }
+            (
+                xlim.map_or(e[0], |[a, b]| (a, b)),
+                ylim.map_or(e[1], |[c, d]| (c, d)),
+            )
+        }
     };
-    let x = style
-        .xlim
-        .map_or_else(|| extent(proj.right), |[a, b]| (a, b));
-    let y = style.ylim.map_or_else(|| extent(proj.up), |[a, b]| (a, b));
     if !(x.0.is_finite() && x.1.is_finite() && y.0.is_finite() && y.1.is_finite()) {
         return Err(Error::InvalidOption(
             "nothing to draw: no curve has a point".into(),

@@ -198,3 +198,70 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
     assert_eq!(names, ["first", "second", "third"]);
     assert!(fig.curves[0].color != fig.curves[1].color);
 }
+
+/// Curves hidden under opaque markers are not drawn, and the image is the same as if they
+/// were: a figure built with a translucent marker fill (nothing culled), drawn with the
+/// opaque one, gives identical bytes.
+#[test]
+fn culling_under_opaque_markers_changes_no_pixel() {
+    let mut s = 0x853c_49e6_748f_ea9bu64;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    for (n, closed, size) in [
+        (10_000usize, false, 12.0),
+        (2_000, true, 20.0),
+        (300, false, 12.0),
+    ] {
+        let mut p = [0.0f64; 3];
+        let points: Vec<[f64; 3]> = (0..n)
+            .map(|_| {
+                p[0] += next();
+                p[1] += next();
+                p
+            })
+            .collect();
+        let curve = splinefig::Curve::new(points, 2);
+        let options = FitOptions {
+            end_condition: if closed {
+                splinefig::EndCondition::Periodic
+            } else {
+                splinefig::EndCondition::Natural
+            },
+            ..FitOptions::default()
+        };
+        let fitted = splinefig::fit_curve(&curve, "walk", options).unwrap();
+        let file = FittedFile {
+            source_name: "walk".into(),
+            title: None,
+            series: vec![],
+            curves: vec![fitted],
+            warnings: vec![],
+        };
+        let opaque = Style {
+            marker_size: size,
+            marker_color: Some(Color::rgb(200, 30, 30)),
+            ..Style::default()
+        };
+        let translucent = Style {
+            marker_color: Some(Color::rgba(200, 30, 30, 254)),
+            ..opaque.clone()
+        };
+        let culled = splinefig::build_figure(&file, &opaque).unwrap();
+        let whole = splinefig::build_figure(&file, &translucent).unwrap();
+        let vertices =
+            |f: &splinefig::Figure| f.curves[0].paths.iter().map(Vec::len).sum::<usize>();
+        if n >= 2000 {
+            assert!(
+                vertices(&culled) < vertices(&whole),
+                "{n}: something is culled"
+            );
+        }
+        let a = splinefig::render(&culled, &opaque).unwrap();
+        let b = splinefig::render(&whole, &opaque).unwrap();
+        assert!(a == b, "{n} points: the culled figure differs");
+    }
+}

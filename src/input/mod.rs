@@ -329,22 +329,23 @@ fn read_bounded(mut r: impl Read, hint: u64) -> std::io::Result<Vec<u8>> {
             .saturating_add(1),
     )
     .map_err(|_| too_big())?;
+    // Into memory already reserved: for a file of known size one `read_to_end` fills it
+    // (never growing the buffer, which would abort when memory runs out); otherwise a chunk
+    // at a time into capacity reserved fallibly.
+    if hint > 0 {
+        r.read_to_end(&mut buf)?;
+        if buf.len() < buf.capacity() {
+            return Ok(buf);
+        }
+    }
     loop {
         if buf.len() == buf.capacity() {
             buf.try_reserve(buf.len().max(64 * 1024))
                 .map_err(|_| too_big())?;
         }
-        let len = buf.len();
-        let spare = buf.capacity() - len;
-        buf.resize(len + spare, 0);
-        match r.read(&mut buf[len..]) {
-            Ok(0) => {
-                buf.truncate(len);
-                return Ok(buf);
-            }
-            Ok(n) => buf.truncate(len + n),
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => buf.truncate(len),
-            Err(e) => return Err(e),
+        let room = (buf.capacity() - buf.len()) as u64;
+        if (&mut r).take(room).read_to_end(&mut buf)? == 0 {
+            return Ok(buf);
         }
     }
 }

@@ -3,6 +3,7 @@
 //! Everything arrives in device pixels (f64) and is converted to f32 only here, with an
 //! identity transform; drawing never panics (paths tiny-skia refuses are skipped).
 
+mod coverage;
 mod marker;
 mod sprite;
 
@@ -16,6 +17,7 @@ use crate::figure::{Figure, FigureAxes};
 use crate::raster::Image;
 use crate::style::{Color, MarkerShape, Style};
 use crate::text;
+use crate::timing::Timings;
 
 /// Vertices per stroked chunk of a long opaque curve.
 const STROKE_CHUNK: usize = 512;
@@ -26,6 +28,12 @@ const POLYGON_COLOR: Color = Color::rgba(96, 96, 96, 200);
 /// Draws the figure: background, control polygons (dashed), curves (round caps and
 /// joins), then markers on top, in file order.
 pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
+    render_timed(figure, style, &mut Timings::default())
+}
+
+/// [`render`], adding the time of strokes, markers and text to `timings`.
+pub fn render_timed(figure: &Figure, style: &Style, timings: &mut Timings) -> Result<Image> {
+    let mut clock = std::time::Instant::now();
     // The background, premultiplied, written once while allocating (no clear-then-fill).
     let bg = style.background;
     let premultiplied = tiny_skia::ColorU8::from_rgba(bg.r, bg.g, bg.b, bg.a).premultiply();
@@ -46,8 +54,11 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
     let bytes = 4 * size.width() as usize * size.height() as usize;
     let mut buffer: Vec<u8> = Vec::new();
     buffer.try_reserve_exact(bytes).map_err(|_| no_memory())?;
+    // One pixel, then copies of what is there, doubling: a few large copies.
+    buffer.extend_from_slice(&pixel);
     while buffer.len() < bytes {
-        buffer.extend_from_slice(&pixel);
+        let n = buffer.len().min(bytes - buffer.len());
+        buffer.extend_from_within(..n);
     }
     let mut pixmap = Pixmap::from_vec(buffer, size).ok_or_else(no_memory)?;
 
@@ -95,6 +106,140 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
         }
     }
 
+    let radius = style.stroke_width / 2.0;
+    if radius <= coverage::MAX_RADIUS {
+        // Our coverage rasteriser: each run of curves of one colour (the pieces of a series)
+        // is one union, composited once.
+        let mut canvas = coverage::MaskCanvas::new(figure.width, figure.height);
+        let clip = figure.clipped.then_some(figure.plot);
+        let curves = &figure.curves;
+        let mut i = 0;
+        while i < curves.len() {
+            let color = curves[i].color;
+            let mut j = i;
+            while j < curves.len() && curves[j].color == color {
+                for (k, path) in curves[j].paths.iter().enumerate() {
+                    canvas.stroke(path, radius, curves[j].closed && k == 0);
+                }
+                j += 1;
+            }
+            canvas.composite(pixmap.data_mut(), color, clip);
+            i = j;
+        }
+    } else {
+        stroke_with_tiny_skia(&mut pixmap, figure, style, mask);
+    }
+
+    // Diagnostic overlays above the curves, below the markers.
+    let overlay_stroke = Stroke {
+        width: figure.overlay_width as f32,
+        line_cap: LineCap::Round,
+        line_join: LineJoin::Round,
+        ..Stroke::default()
+    };
+    for c in &figure.curves {
+        let paint = paint(Color { a: 200, ..c.color });
+        for ov in c.overlays.iter().filter(|o| o.len() > 1) {
+            let mut pb = PathBuilder::new();
+            pb.move_to(ov[0][0] as f32, ov[0][1] as f32);
+            for p in &ov[1..] {
+                pb.line_to(p[0] as f32, p[1] as f32);
+            }
+            if let Some(path) = pb.finish() {
+                pixmap.stroke_path(&path, &paint, &overlay_stroke, Transform::identity(), mask);
+            }
+        }
+    }
+
+    timings.stroke += Timings::lap(&mut clock);
+    let mut sprites = sprite::SpriteCache::default();
+    let key_of = |c: &crate::figure::FigureCurve, i: usize| -> Option<sprite::MarkerKey> {
+        let mut shape = if i == 0 {
+            style.mark_start.unwrap_or(style.marker)
+        } else {
+            style.marker
+        };
+        let mut size = style.marker_size;
+        if shape == MarkerShape::None && c.lone {
+            // A lone point is only its marker: never let it vanish.
+            shape = MarkerShape::Circle;
+            size = (2.0 * style.stroke_width).max(3.0);
+        }
+        (shape != MarkerShape::None).then(|| sprite::MarkerKey {
+            shape,
+            size: size.to_bits(),
+            fill: style.marker_color.unwrap_or(c.color),
+            outline: style.marker_outline,
+        })
+    };
+    // Heavy overdraw (markers covering the image several times): front to back into a
+    // layer that skips what it has already made opaque, then the layer over the image.
+    let count: usize = figure.curves.iter().map(|c| c.points.len()).sum();
+    let side = style.marker_size + 5.0;
+    let (w, h) = (figure.width as usize, figure.height as usize);
+    let dense = count > 1000
+        && style.marker_size <= sprite::SPRITE_MAX
+        && count as f64 * side * side > 4.0 * (w * h) as f64;
+    let mut layer: Vec<u8> = Vec::new();
+    if dense && layer.try_reserve_exact(4 * w * h).is_ok() {
+        layer.resize(4 * w * h, 0);
+        let mask_data = mask.map(|m| m.data());
+        let mut cells = sprite::Cells::new(w, h);
+        for c in figure.curves.iter().rev() {
+            for (i, p) in c.points.iter().enumerate().rev() {
+                if let Some(key) = key_of(c, i) {
+                    sprites.draw_under(&mut layer, &mut cells, w, h, key, p[0], p[1], mask_data);
+                }
+            }
+        }
+        over(pixmap.data_mut(), &layer);
+    } else {
+        for c in &figure.curves {
+            for (i, p) in c.points.iter().enumerate() {
+                if let Some(key) = key_of(c, i) {
+                    sprites.draw(&mut pixmap, key, p[0], p[1], mask);
+                }
+            }
+        }
+    }
+
+    timings.markers += Timings::lap(&mut clock);
+    if let Some(axes) = &figure.axes {
+        draw_axes(&mut pixmap, axes, figure);
+    }
+    for c in &figure.curves {
+        for (at, label) in &c.labels {
+            draw_text(
+                &mut pixmap,
+                label,
+                *at,
+                figure.font_px,
+                Anchor::Centre,
+                false,
+            );
+        }
+    }
+    if let Some(rect) = figure.legend {
+        draw_legend(&mut pixmap, figure, style, rect);
+    }
+
+    timings.text += Timings::lap(&mut clock);
+    // Source-over onto an opaque background keeps every pixel opaque, and opaque
+    // premultiplied pixels are already straight: no pass needed.
+    let data = if bg.a == 255 {
+        pixmap.take()
+    } else {
+        demultiply(pixmap.take())
+    };
+    Ok(Image {
+        width: figure.width,
+        height: figure.height,
+        data,
+    })
+}
+
+/// Thick strokes (beyond the coverage rasteriser's half-width): tiny-skia's stroker.
+fn stroke_with_tiny_skia(pixmap: &mut Pixmap, figure: &Figure, style: &Style, mask: Option<&Mask>) {
     let stroke = Stroke {
         width: style.stroke_width as f32,
         line_cap: LineCap::Round,
@@ -135,87 +280,6 @@ pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
             }
         }
     }
-
-    // Diagnostic overlays above the curves, below the markers.
-    let overlay_stroke = Stroke {
-        width: figure.overlay_width as f32,
-        line_cap: LineCap::Round,
-        line_join: LineJoin::Round,
-        ..Stroke::default()
-    };
-    for c in &figure.curves {
-        let paint = paint(Color { a: 200, ..c.color });
-        for ov in c.overlays.iter().filter(|o| o.len() > 1) {
-            let mut pb = PathBuilder::new();
-            pb.move_to(ov[0][0] as f32, ov[0][1] as f32);
-            for p in &ov[1..] {
-                pb.line_to(p[0] as f32, p[1] as f32);
-            }
-            if let Some(path) = pb.finish() {
-                pixmap.stroke_path(&path, &paint, &overlay_stroke, Transform::identity(), mask);
-            }
-        }
-    }
-
-    let mut sprites = sprite::SpriteCache::default();
-    for c in &figure.curves {
-        let fill = style.marker_color.unwrap_or(c.color);
-        for (i, p) in c.points.iter().enumerate() {
-            let mut shape = if i == 0 {
-                style.mark_start.unwrap_or(style.marker)
-            } else {
-                style.marker
-            };
-            let mut size = style.marker_size;
-            if shape == MarkerShape::None && c.lone {
-                // A lone point is only its marker: never let it vanish.
-                shape = MarkerShape::Circle;
-                size = (2.0 * style.stroke_width).max(3.0);
-            }
-            if shape == MarkerShape::None {
-                continue;
-            }
-            let key = sprite::MarkerKey {
-                shape,
-                size: size.to_bits(),
-                fill,
-                outline: style.marker_outline,
-            };
-            sprites.draw(&mut pixmap, key, p[0], p[1], mask);
-        }
-    }
-
-    if let Some(axes) = &figure.axes {
-        draw_axes(&mut pixmap, axes, figure);
-    }
-    for c in &figure.curves {
-        for (at, label) in &c.labels {
-            draw_text(
-                &mut pixmap,
-                label,
-                *at,
-                figure.font_px,
-                Anchor::Centre,
-                false,
-            );
-        }
-    }
-    if let Some(rect) = figure.legend {
-        draw_legend(&mut pixmap, figure, style, rect);
-    }
-
-    // Source-over onto an opaque background keeps every pixel opaque, and opaque
-    // premultiplied pixels are already straight: no pass needed.
-    let data = if bg.a == 255 {
-        pixmap.take()
-    } else {
-        demultiply(pixmap.take())
-    };
-    Ok(Image {
-        width: figure.width,
-        height: figure.height,
-        data,
-    })
 }
 
 /// Colour of frames, ticks and text.
@@ -491,6 +555,23 @@ fn draw_legend(pixmap: &mut Pixmap, figure: &Figure, style: &Style, rect: [f64; 
             Anchor::MiddleLeft,
             false,
         );
+    }
+}
+
+/// The premultiplied `layer` over the premultiplied `image` (same size), in place.
+fn over(image: &mut [u8], layer: &[u8]) {
+    for (d, s) in image.chunks_exact_mut(4).zip(layer.chunks_exact(4)) {
+        match s[3] {
+            0 => {}
+            255 => d.copy_from_slice(s),
+            a => {
+                let inv = 255 - u32::from(a);
+                for k in 0..4 {
+                    let v = u32::from(d[k]) * inv;
+                    d[k] = (u32::from(s[k]) + ((v + 128 + ((v + 128) >> 8)) >> 8)).min(255) as u8;
+                }
+            }
+        }
     }
 }
 

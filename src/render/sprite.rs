@@ -5,8 +5,6 @@
 //! then composited source-over at each point. A figure of a million points draws its
 //! markers in a fraction of a second instead of filling a million paths.
 
-use std::collections::HashMap;
-
 use tiny_skia::{FillRule, Mask, Paint, Pixmap, Stroke, Transform};
 
 use super::marker::{MarkerPaint, marker_path};
@@ -36,12 +34,17 @@ struct Sprites {
     centre: f64,
     /// Premultiplied RGBA8 of each phase `py * PHASES + px`.
     phases: Vec<Vec<[u8; 4]>>,
+    /// Per phase and row, a bit per pixel that is not transparent (sprites up to 64 wide).
+    rows: Vec<Vec<u64>>,
 }
 
 /// Sprites rendered so far in a figure.
 #[derive(Default)]
 pub(super) struct SpriteCache {
-    sprites: HashMap<MarkerKey, Sprites>,
+    /// A few distinct markers per figure (shape, size and colours): a list, searched from
+    /// the last one used (markers come in long runs of one key), no hashing per marker.
+    sprites: Vec<(MarkerKey, Sprites)>,
+    last: usize,
 }
 
 impl SpriteCache {
@@ -59,64 +62,184 @@ impl SpriteCache {
             draw_marker(pixmap, key, x as f32, y as f32, size as f32, mask);
             return;
         }
-        let s = self
-            .sprites
-            .entry(key)
-            .or_insert_with(|| Sprites::render(key));
-        if s.phases.is_empty() || !(x.is_finite() && y.is_finite()) {
+        let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
+        let mask = mask.map(|m| m.data());
+        self.stamp(pixmap.data_mut(), w, h, key, x, y, mask, None);
+    }
+
+    /// Stamps the marker `key` at `(x, y)` *under* what the premultiplied `layer` already
+    /// holds (markers drawn front to back): pixels the layer has made opaque are skipped.
+    /// Composited over the image at the end, the layer gives what drawing the markers back
+    /// to front over it gives (source-over is associative), less the overdraw.
+    ///
+    /// `cells` counts the opaque pixels of each `CELL x CELL` block of the layer: a marker
+    /// whose box lies in blocks that are wholly opaque is skipped without a look at its
+    /// pixels (dense figures hide most markers under later ones).
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_under(
+        &mut self,
+        layer: &mut [u8],
+        cells: &mut Cells,
+        w: usize,
+        h: usize,
+        key: MarkerKey,
+        x: f64,
+        y: f64,
+        mask: Option<&[u8]>,
+    ) {
+        self.stamp(layer, w, h, key, x, y, mask, Some(cells));
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn stamp(
+        &mut self,
+        data: &mut [u8],
+        w: usize,
+        h: usize,
+        key: MarkerKey,
+        x: f64,
+        y: f64,
+        mask: Option<&[u8]>,
+        mut under: Option<&mut Cells>,
+    ) {
+        if self.sprites.get(self.last).is_none_or(|(k, _)| *k != key) {
+            self.last = match self.sprites.iter().position(|(k, _)| *k == key) {
+                Some(i) => i,
+                None => {
+                    self.sprites.push((key, Sprites::render(key)));
+                    self.sprites.len() - 1
+                }
+            };
+        }
+        let s = &self.sprites[self.last].1;
+        if s.phases.is_empty()
+            || !(x.is_finite() && y.is_finite())
+            || x.abs() > 1e9
+            || y.abs() > 1e9
+        {
             return;
         }
-        let (ox, oy) = (x - s.centre, y - s.centre);
-        let (fx, fy) = (ox.floor(), oy.floor());
-        let (mut px, mut py) = (
-            ((ox - fx) * PHASES as f64).round() as i64,
-            ((oy - fy) * PHASES as f64).round() as i64,
+        // The nearest 1/PHASES position (no libm: shifted to be positive, then truncated).
+        const SHIFT: f64 = 1_000_000_000.0;
+        let q = |v: f64| ((v - s.centre + SHIFT) * PHASES as f64 + 0.5) as i64;
+        let (qx, qy) = (q(x), q(y));
+        let base = SHIFT as i64;
+        let (ix, iy) = (
+            qx.div_euclid(PHASES as i64) - base,
+            qy.div_euclid(PHASES as i64) - base,
         );
-        let (mut ix, mut iy) = (fx as i64, fy as i64);
-        if px == PHASES as i64 {
-            px = 0;
-            ix += 1;
-        }
-        if py == PHASES as i64 {
-            py = 0;
-            iy += 1;
-        }
-        let sprite = &s.phases[py as usize * PHASES + px as usize];
-        let (w, h) = (i64::from(pixmap.width()), i64::from(pixmap.height()));
+        let (px, py) = (
+            qx.rem_euclid(PHASES as i64) as usize,
+            qy.rem_euclid(PHASES as i64) as usize,
+        );
+        let sprite = &s.phases[py * PHASES + px];
         let side = s.side as i64;
-        let width = pixmap.width() as usize;
-        let mask_data = mask.map(|m| m.data());
-        let data = pixmap.data_mut();
+        let (wi, hi) = (w as i64, h as i64);
+        if let Some(cells) = under.as_deref()
+            && side <= 64
+            && ix >= 0
+            && iy >= 0
+            && ix + side <= wi
+            && iy + side <= hi
+            && cells.covered(&s.rows[py * PHASES + px], ix as usize, iy as usize)
+        {
+            return;
+        }
         for sy in 0..side {
             let dy = iy + sy;
-            if dy < 0 || dy >= h {
+            if dy < 0 || dy >= hi {
                 continue;
             }
-            for sx in 0..side {
-                let dx = ix + sx;
-                if dx < 0 || dx >= w {
-                    continue;
-                }
+            let (x0, x1) = ((-ix).clamp(0, side), (wi - ix).clamp(0, side));
+            for sx in x0..x1 {
                 let mut src = sprite[(sy * side + sx) as usize];
                 if src[3] == 0 {
                     continue;
                 }
-                let at = dy as usize * width + dx as usize;
-                if let Some(m) = mask_data {
+                let at = dy as usize * w + (ix + sx) as usize;
+                if let Some(m) = mask {
                     let cov = u32::from(m[at]);
                     if cov == 0 {
                         continue;
                     }
-                    src = src.map(|v| div255(u32::from(v) * cov));
+                    if cov < 255 {
+                        src = src.map(|v| div255(u32::from(v) * cov));
+                    }
                 }
                 let dst = &mut data[4 * at..4 * at + 4];
-                let inv = 255 - u32::from(src[3]);
-                for k in 0..4 {
-                    dst[k] = (u32::from(src[k]) + u32::from(div255(u32::from(dst[k]) * inv)))
-                        .min(255) as u8;
+                if let Some(cells) = under.as_deref_mut() {
+                    // dst + src (1 - dst.a): nothing to add under an opaque pixel.
+                    let inv = 255 - u32::from(dst[3]);
+                    if inv == 0 {
+                        continue;
+                    }
+                    if inv == 255 {
+                        dst.copy_from_slice(&src);
+                    } else {
+                        for k in 0..4 {
+                            dst[k] = (u32::from(dst[k])
+                                + u32::from(div255(u32::from(src[k]) * inv)))
+                            .min(255) as u8;
+                        }
+                    }
+                    if dst[3] == 255 {
+                        cells.opaque((ix + sx) as usize, dy as usize);
+                    }
+                } else {
+                    // src + dst (1 - src.a): an opaque pixel is copied.
+                    let inv = 255 - u32::from(src[3]);
+                    if inv == 0 {
+                        dst.copy_from_slice(&src);
+                        continue;
+                    }
+                    for k in 0..4 {
+                        dst[k] = (u32::from(src[k]) + u32::from(div255(u32::from(dst[k]) * inv)))
+                            .min(255) as u8;
+                    }
                 }
             }
         }
+    }
+}
+
+/// Which pixels of a layer are opaque, a bit per pixel.
+pub(super) struct Cells {
+    words: usize,
+    bits: Vec<u64>,
+}
+
+impl Cells {
+    pub(super) fn new(w: usize, h: usize) -> Cells {
+        let words = w.div_ceil(64) + 1;
+        Cells {
+            words,
+            bits: vec![0; words * h],
+        }
+    }
+
+    fn opaque(&mut self, x: usize, y: usize) {
+        self.bits[y * self.words + x / 64] |= 1 << (x % 64);
+    }
+
+    /// The 64 bits of row `y` from column `x` on (columns past the image are 0).
+    fn row(&self, x: usize, y: usize) -> u64 {
+        let (i, shift) = (y * self.words + x / 64, x % 64);
+        let lo = self.bits[i] >> shift;
+        let hi = if shift == 0 {
+            0
+        } else {
+            self.bits[i + 1] << (64 - shift)
+        };
+        lo | hi
+    }
+
+    /// True when every pixel a sprite paints is opaque already: `rows[j]` has bit `i` for
+    /// sprite pixel `(i, j)`, placed at `(x0, y0)` (a sprite at most 64 pixels wide, wholly
+    /// inside the image).
+    fn covered(&self, rows: &[u64], x0: usize, y0: usize) -> bool {
+        rows.iter()
+            .enumerate()
+            .all(|(j, &m)| self.row(x0, y0 + j) & m == m)
     }
 }
 
@@ -130,7 +253,7 @@ impl Sprites {
         let size = f64::from_bits(key.size);
         let side = (size + 4.0).ceil() as usize + 1;
         let centre = (side as f64 - 1.0) / 2.0;
-        let mut phases = Vec::with_capacity(PHASES * PHASES);
+        let mut phases: Vec<Vec<[u8; 4]>> = Vec::with_capacity(PHASES * PHASES);
         for py in 0..PHASES {
             for px in 0..PHASES {
                 let Some(mut pm) = Pixmap::new(side as u32, side as u32) else {
@@ -138,6 +261,7 @@ impl Sprites {
                         side,
                         centre,
                         phases: Vec::new(),
+                        rows: Vec::new(),
                     };
                 };
                 let cx = (centre + px as f64 / PHASES as f64) as f32;
@@ -151,10 +275,27 @@ impl Sprites {
                 );
             }
         }
+        let rows = phases
+            .iter()
+            .map(|ph| {
+                (0..side)
+                    .map(|j| {
+                        (0..side.min(64)).fold(0u64, |m, i| {
+                            if ph[j * side + i][3] != 0 {
+                                m | (1 << i)
+                            } else {
+                                m
+                            }
+                        })
+                    })
+                    .collect()
+            })
+            .collect();
         Sprites {
             side,
             centre,
             phases,
+            rows,
         }
     }
 }

@@ -705,15 +705,63 @@ impl CubicSpline {
         (0..self.segment_count()).map(|i| self.segment(i))
     }
 
+    /// The Bezier control points of segment `i` (as [`Segment::to_bezier`]), straight from
+    /// the knots, points and `S''` with no division:
+    /// `P1 = v0 + (v1 - v0) / 3 - h^2 (2 m0 + m1) / 18`, `P2 = v1 - (v1 - v0) / 3 - h^2 (m0 + 2 m1) / 18`.
+    #[inline]
+    pub fn bezier(&self, i: usize) -> [[f64; 3]; 4] {
+        let dim = self.dim;
+        let h = self.knots[i + 1] - self.knots[i];
+        let h2 = h * h / 18.0;
+        let (mut p0, mut p1, mut p2, mut p3) = ([0.0; 3], [0.0; 3], [0.0; 3], [0.0; 3]);
+        for k in 0..dim {
+            let (v0, v1) = (self.values[i * dim + k], self.values[(i + 1) * dim + k]);
+            let (m0, m1) = (self.second[i * dim + k], self.second[(i + 1) * dim + k]);
+            let third = (v1 - v0) / 3.0;
+            p0[k] = v0;
+            p1[k] = v0 + third - h2 * (2.0 * m0 + m1);
+            p2[k] = v1 - third - h2 * (m0 + 2.0 * m1);
+            p3[k] = v1;
+        }
+        [p0, p1, p2, p3]
+    }
+
     /// The smallest and largest value of `dir . P(t)` over the whole curve (the points
     /// for a lone point), exact: the curve's extent in any direction, including its
     /// overshoot beyond the control points.
+    ///
+    /// The knots' own range comes first; only the segments whose Bezier control points reach
+    /// past it (a cubic lies in its control points' hull) need their extrema solved.
     pub fn range_along(&self, dir: [f64; 3]) -> (f64, f64) {
-        let dot = |v: [f64; 3]| v[0] * dir[0] + v[1] * dir[1] + v[2] * dir[2];
-        let start = dot(self.point(0));
-        self.segments()
-            .map(|s| s.range_along(dir))
-            .fold((start, start), |(lo, hi), (a, b)| (lo.min(a), hi.max(b)))
+        self.ranges_along([dir, dir])[0]
+    }
+
+    /// [`CubicSpline::range_along`] for two directions in one pass over the segments.
+    pub fn ranges_along(&self, dirs: [[f64; 3]; 2]) -> [(f64, f64); 2] {
+        let dot = |v: [f64; 3], d: [f64; 3]| v[0] * d[0] + v[1] * d[1] + v[2] * d[2];
+        let knots = self.knots.len();
+        let mut out = [(f64::INFINITY, f64::NEG_INFINITY); 2];
+        for i in 0..knots {
+            let p = self.point(i);
+            for (o, d) in out.iter_mut().zip(dirs) {
+                let v = dot(p, d);
+                *o = (o.0.min(v), o.1.max(v));
+            }
+        }
+        let knot_ranges = out;
+        for i in 0..self.segment_count() {
+            let b = self.bezier(i);
+            for (j, d) in dirs.iter().enumerate() {
+                let (lo, hi) = knot_ranges[j];
+                let (p1, p2) = (dot(b[1], *d), dot(b[2], *d));
+                if p1 >= lo && p1 <= hi && p2 >= lo && p2 <= hi {
+                    continue;
+                }
+                let (a, z) = self.segment(i).range_along(*d);
+                out[j] = (out[j].0.min(a), out[j].1.max(z));
+            }
+        }
+        out
     }
 
     /// The exact bounding box, `[[xmin, xmax], [ymin, ymax], [zmin, zmax]]` (z only

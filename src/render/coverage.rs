@@ -1,0 +1,813 @@
+//! The curve rasteriser: strokes of long polylines with the coverage of the union of their
+//! pieces, composited once per curve.
+//!
+//! # Coverage model
+//!
+//! A stroke of half-width `r` along a polyline is the set of points within `r` of it: the
+//! union of one rectangle per chord (`|dn| <= r`, `0 <= dt <= L` in the chord's frame) and,
+//! at every vertex, the circular sector that fills the gap on the outer side of the bend
+//! (round joins), with half discs at the two ends (round caps). A pixel's coverage is the
+//! fraction of that union over the pixel's square.
+//!
+//! It is measured on 64 sample points per pixel, the Hammersley points
+//! `((i + 1/2) / 64, (rev(i) + 1/2) / 64)` (a (0,6,2)-net: every elementary box of area 1/64
+//! of the pixel holds exactly one sample). Each piece is an intersection of half-planes, and
+//! the samples of a pixel on the inner side of a line come from a table (built by build.rs)
+//! indexed by the line's direction (256 steps) and its offset from the pixel centre (1/128
+//! pixel steps): a piece gives a 64-bit mask per pixel in a few operations, pixels well
+//! inside a piece get the full mask without a lookup. The union is the bitwise OR of the
+//! masks, so overlapping pieces and separate passes of the curve never count twice and never
+//! under-count (unlike a maximum of per-piece coverages); the curve is composited once with
+//! its colour, so a translucent stroke has no darker joins.
+//!
+//! Strokes up to 6 pixels wide (half-width up to 3) are built from disc stamps instead:
+//! discs of radius `r` at every vertex and every `sqrt(r / 8)` pixels along each chord,
+//! whose union differs from the stroke by scallops at most 1/64 pixel deep; each disc is an
+//! OR of masks computed once per 1/16-pixel position of its centre.
+//!
+//! # Error bound
+//!
+//! Against the exact area: the offset table adds at most 1/256 pixel of edge position, the
+//! direction table moves samples by at most 0.009 pixel, each arc of a join or cap is a fan
+//! of triangles of the sector's area whose chords stray from the arc by at most
+//! `r (1 - cos(D/2))` with `D` chosen so that each triangle's lens is below 1/512 pixel², and
+//! 64 samples resolve an edge to about 1/64 of the pixel. Measured against 16 x 16
+//! supersampling of the exact union (tests in this module and `tests/render_quality.rs`):
+//! mean absolute error near the stroke below 0.02, largest error below 0.2 (tiny-skia's own
+//! anti-aliasing quantizes coverage in steps of 1/4 and is off by up to 0.4 on the same cases).
+//!
+//! # Limits
+//!
+//! Half-widths up to [`MAX_RADIUS`] pixels; thicker strokes are left to tiny-skia. No dashes.
+
+use std::sync::OnceLock;
+
+use crate::style::Color;
+
+/// Directions in the half-plane table, over the full turn.
+const ANGLES: usize = 256;
+/// Offsets in the half-plane table.
+const OFFSETS: usize = 184;
+/// Offsets span `[-DMAX, DMAX]` pixels; every sample is nearer than this to the centre.
+const DMAX: f64 = 92.0 / 128.0;
+/// Every sample.
+const FULL: u64 = u64::MAX;
+/// Tiles of the mask buffer are `TILE x TILE` pixels.
+const TILE: usize = 32;
+/// Largest half-width drawn here, pixels.
+pub(super) const MAX_RADIUS: f64 = 16.0;
+/// Largest area lost between an arc and its chord in a join or cap, pixels².
+const ARC_LENS: f64 = 1.0 / 512.0;
+
+static TABLE_BYTES: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/coverage_lut.bin"));
+
+/// Entries per table row: no sample, the offset bins, every sample.
+const ROW: usize = OFFSETS + 2;
+
+/// The half-plane table: row `a` (`a * ROW`) holds, for the direction `u(a)` at angle
+/// `2 pi a / ANGLES`, first the empty mask, then for each offset bin `k` the mask of the
+/// samples `s` (relative to the pixel centre) with `s . u(a) <= d_k` (`d_k` the middle of the
+/// bin), then the full mask: an offset is looked up with a clamp and no branch.
+fn table() -> &'static [u64] {
+    static TABLE: OnceLock<Vec<u64>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let bins: Vec<u64> = TABLE_BYTES
+            .chunks_exact(8)
+            .map(|c| u64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
+            .collect();
+        let mut t = Vec::with_capacity(ANGLES * ROW);
+        for row in bins.chunks_exact(OFFSETS) {
+            t.push(0);
+            t.extend_from_slice(row);
+            t.push(FULL);
+        }
+        t
+    })
+}
+
+/// Row `row` of the table (its first entry's index) as an array, so that a clamped index
+/// needs no bounds check.
+#[inline]
+fn row_slice(table: &'static [u64], row: usize) -> &'static [u64; ROW] {
+    table
+        .get(row..row + ROW)
+        .and_then(|r| r.try_into().ok())
+        .unwrap_or_else(full_row)
+}
+
+/// A row whose every entry is the full mask (for the unused edges of a piece).
+#[inline]
+fn full_row() -> &'static [u64; ROW] {
+    static FULL_ROW: [u64; ROW] = [FULL; ROW];
+    &FULL_ROW
+}
+
+/// The table row of the direction `(x, y)` (a unit vector).
+#[inline]
+fn row_of(x: f64, y: f64) -> usize {
+    row_at(fast_angle(x, y))
+}
+
+/// The table row of the direction at angle `a` (radians, any value).
+#[inline]
+fn row_at(a: f64) -> usize {
+    // Nearest step, without libm (no rounding instruction in the baseline x86-64 target).
+    let steps = a * (ANGLES as f64 / std::f64::consts::TAU) + 0.5 + 1024.0 * ANGLES as f64;
+    ((steps as i64) as usize % ANGLES) * ROW
+}
+
+/// `atan2(y, x)` within 0.005 radian (a fifth of a table step): octant reduction and
+/// `atan z ~ z (pi/4 + 0.273 (1 - |z|))` (Rajan et al. 2006), with no libm call.
+#[inline]
+fn fast_angle(x: f64, y: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    let (ax, ay) = (x.abs(), y.abs());
+    if ax == 0.0 && ay == 0.0 {
+        return 0.0;
+    }
+    let (z, swap) = if ay > ax {
+        (ax / ay, true)
+    } else {
+        (ay / ax, false)
+    };
+    let mut a = z * (FRAC_PI_4 + 0.273 * (1.0 - z));
+    if swap {
+        a = FRAC_PI_2 - a;
+    }
+    if x < 0.0 {
+        a = PI - a;
+    }
+    if y < 0.0 { -a } else { a }
+}
+
+/// A line of a convex piece: samples with `s . u <= offset - (c . u)` are inside, for
+/// pixel centre `c`.
+#[derive(Clone, Copy, Debug)]
+struct Edge {
+    ux: f64,
+    uy: f64,
+    offset: f64,
+    row: usize,
+}
+
+impl Edge {
+    /// The half-plane `p . u <= offset` (u a unit vector) whose table row is `row`.
+    #[inline]
+    fn with_row(ux: f64, uy: f64, offset: f64, row: usize) -> Edge {
+        Edge {
+            ux,
+            uy,
+            offset,
+            row,
+        }
+    }
+
+    /// The half-plane `p . u <= offset` (u a unit vector).
+    fn new(ux: f64, uy: f64, offset: f64) -> Edge {
+        Edge::with_row(ux, uy, offset, row_of(ux, uy))
+    }
+
+    /// Signed room at pixel centre `(cx, cy)`: positive inside.
+    #[inline(always)]
+    fn room(&self, cx: f64, cy: f64) -> f64 {
+        self.offset - (cx * self.ux + cy * self.uy)
+    }
+}
+
+/// Sub-pixel positions of a disc stamp per axis (1/16 pixel).
+const PHASES: usize = 16;
+
+/// Largest half-width stroked with disc stamps; thicker strokes are chords and wedges.
+const STAMP_RADIUS: f64 = 3.0;
+
+/// The sample masks of a disc of radius `r` at each of `PHASES x PHASES` sub-pixel
+/// positions of its centre, made when first needed: a thin stroke is the union of such
+/// discs along the curve.
+struct Discs {
+    r: f64,
+    /// The disc's pixels start `reach` pixels left of (above) its centre's pixel.
+    reach: usize,
+    side: usize,
+    /// Per phase `py * PHASES + px`: the masks (`side x side`) and their non-empty box.
+    phases: Vec<Option<(Box<[u64]>, [usize; 4])>>,
+}
+
+impl Discs {
+    fn new(r: f64) -> Discs {
+        let reach = r.ceil() as usize + 1;
+        Discs {
+            r,
+            reach,
+            side: 2 * reach + 1,
+            phases: vec![None; PHASES * PHASES],
+        }
+    }
+
+    /// The masks of phase `(px, py)`: sample `k` of sprite pixel `(i, j)` is inside when
+    /// it is within `r` of the centre `(reach + px / 16, reach + py / 16)` (pixel units from
+    /// the sprite's corner).
+    fn phase(&mut self, px: usize, py: usize) -> &(Box<[u64]>, [usize; 4]) {
+        let i = py * PHASES + px;
+        if self.phases[i].is_none() {
+            let (side, r) = (self.side, self.r);
+            let c = [
+                self.reach as f64 + px as f64 / PHASES as f64,
+                self.reach as f64 + py as f64 / PHASES as f64,
+            ];
+            let mut masks = vec![0u64; side * side].into_boxed_slice();
+            let mut bx = [side, side, 0, 0];
+            for j in 0..side {
+                for i in 0..side {
+                    // The pixel square's nearest and farthest distances from the centre.
+                    let (x0, y0) = (i as f64, j as f64);
+                    let nx = c[0].clamp(x0, x0 + 1.0) - c[0];
+                    let ny = c[1].clamp(y0, y0 + 1.0) - c[1];
+                    if nx * nx + ny * ny > r * r {
+                        continue;
+                    }
+                    let fx = (c[0] - x0).abs().max((c[0] - x0 - 1.0).abs());
+                    let fy = (c[1] - y0).abs().max((c[1] - y0 - 1.0).abs());
+                    let mask = if fx * fx + fy * fy <= r * r {
+                        FULL
+                    } else {
+                        (0..64).fold(0u64, |m, k| {
+                            let (sx, sy) = sample(k);
+                            let (dx, dy) = (x0 + 0.5 + sx - c[0], y0 + 0.5 + sy - c[1]);
+                            if dx * dx + dy * dy <= r * r {
+                                m | (1 << k)
+                            } else {
+                                m
+                            }
+                        })
+                    };
+                    if mask != 0 {
+                        masks[j * side + i] = mask;
+                        bx = [
+                            bx[0].min(i),
+                            bx[1].min(j),
+                            bx[2].max(i + 1),
+                            bx[3].max(j + 1),
+                        ];
+                    }
+                }
+            }
+            self.phases[i] = Some((masks, bx));
+        }
+        self.phases[i]
+            .as_ref()
+            .unwrap_or_else(|| unreachable!("made above"))
+    }
+}
+
+/// Sample `k` of 64 relative to the pixel centre: the Hammersley points (as build.rs).
+fn sample(k: usize) -> (f64, f64) {
+    let rev = (k as u32).reverse_bits() >> 26;
+    (
+        (k as f64 + 0.5) / 64.0 - 0.5,
+        (f64::from(rev) + 0.5) / 64.0 - 0.5,
+    )
+}
+
+/// Per-pixel sample masks of one curve, in tiles allocated where the curve goes.
+pub(super) struct MaskCanvas {
+    width: usize,
+    height: usize,
+    tiles_x: usize,
+    /// Index into `pool` of each tile, or `u32::MAX`.
+    index: Vec<u32>,
+    pool: Vec<Box<[u64; TILE * TILE]>>,
+    /// Tiles of `pool` in use (the rest are spare, zeroed).
+    used: usize,
+    /// Tile numbers in use, in the order they were first touched.
+    touched: Vec<u32>,
+    /// Disc stamps of the last thin radius used.
+    discs: Option<Discs>,
+}
+
+impl MaskCanvas {
+    pub(super) fn new(width: u32, height: u32) -> MaskCanvas {
+        let (width, height) = (width as usize, height as usize);
+        let tiles_x = width.div_ceil(TILE);
+        let tiles_y = height.div_ceil(TILE);
+        MaskCanvas {
+            width,
+            height,
+            tiles_x,
+            index: vec![u32::MAX; tiles_x * tiles_y],
+            pool: Vec::new(),
+            used: 0,
+            touched: Vec::new(),
+            discs: None,
+        }
+    }
+
+    /// The masks of the tile holding pixel `(x, y)`, made when first touched.
+    #[inline(always)]
+    fn tile_mut(&mut self, x: usize, y: usize) -> &mut [u64; TILE * TILE] {
+        let t = (y / TILE) * self.tiles_x + x / TILE;
+        let mut i = self.index[t];
+        if i == u32::MAX {
+            if self.used == self.pool.len() {
+                self.pool.push(Box::new([0; TILE * TILE]));
+            }
+            i = self.used as u32;
+            self.used += 1;
+            self.index[t] = i;
+            self.touched.push(t as u32);
+        }
+        &mut self.pool[i as usize]
+    }
+
+    /// Adds a convex piece (the intersection of `edges`, at most four) within the pixel
+    /// box `[x0, x1) x [y0, y1)` widened by the samples' reach. Pieces are small (a chord of
+    /// a flattened curve is a pixel or two), so the box is walked whole, each edge's room
+    /// stepped in fixed point (1/65536 pixel) with integer adds only; the table index is
+    /// `room * 128 + DMAX * 128 + 1`, clamped to the row.
+    fn fill_convex(&mut self, table: &'static [u64], edges: &[Edge], bx: [f64; 4]) {
+        const ONE: f64 = 65536.0;
+        const BIAS: i64 = (DMAX * ONE) as i64;
+        // Truncation of non-negative values is the floor (no libm call).
+        let floor = |v: f64| v.max(0.0) as usize;
+        let x0 = floor(bx[0] - DMAX);
+        let y0 = floor(bx[1] - DMAX);
+        let x1 = (floor(bx[2] + DMAX) + 1).min(self.width);
+        let y1 = (floor(bx[3] + DMAX) + 1).min(self.height);
+        if x0 >= x1 || y0 >= y1 {
+            return;
+        }
+        let (cx0, cy0) = (x0 as f64 + 0.5, y0 as f64 + 0.5);
+        let mut start = [i64::MAX / 4; 4];
+        let mut dx = [0i64; 4];
+        let mut dy = [0i64; 4];
+        let mut rows: [&[u64; ROW]; 4] = [full_row(); 4];
+        for (k, e) in edges.iter().take(4).enumerate() {
+            start[k] = (e.room(cx0, cy0) * ONE) as i64 + BIAS;
+            dx[k] = (e.ux * ONE) as i64;
+            dy[k] = (e.uy * ONE) as i64;
+            rows[k] = row_slice(table, e.row);
+        }
+        let idx = |room: i64| ((room >> 9) + 1).clamp(0, ROW as i64 - 1) as usize;
+        for y in y0..y1 {
+            let tile_row = (y % TILE) * TILE;
+            let mut room = start;
+            let mut x = x0;
+            while x < x1 {
+                // One tile at a time: its memory is found once.
+                let tile_end = ((x / TILE + 1) * TILE).min(x1);
+                let tile = self.tile_mut(x, y);
+                for xi in x..tile_end {
+                    let mask = rows[0][idx(room[0])]
+                        & rows[1][idx(room[1])]
+                        & rows[2][idx(room[2])]
+                        & rows[3][idx(room[3])];
+                    tile[tile_row + xi % TILE] |= mask;
+                    for k in 0..4 {
+                        room[k] -= dx[k];
+                    }
+                }
+                x = tile_end;
+            }
+            for k in 0..4 {
+                start[k] -= dy[k];
+            }
+        }
+    }
+
+    /// The rectangle of chord `a`-`b` (length > 0) at half-width `r`.
+    fn chord(&mut self, table: &'static [u64], a: [f64; 2], b: [f64; 2], r: f64) {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let len = (dx * dx + dy * dy).sqrt();
+        let (tx, ty) = (dx / len, dy / len);
+        let (nx, ny) = (-ty, tx);
+        let an = a[0] * nx + a[1] * ny;
+        let at = a[0] * tx + a[1] * ty;
+        // One angle gives the four rows: n is t turned by a quarter.
+        let quarter = (ANGLES / 4) * ROW;
+        let t_row = row_of(tx, ty);
+        let turn = |k: usize| (t_row + k * quarter) % (ANGLES * ROW);
+        let edges = [
+            Edge::with_row(nx, ny, an + r, turn(1)),
+            Edge::with_row(-nx, -ny, -an + r, turn(3)),
+            Edge::with_row(-tx, -ty, -at, turn(2)),
+            Edge::with_row(tx, ty, at + len, turn(0)),
+        ];
+        let (ex, ey) = (r * nx.abs(), r * ny.abs());
+        let bx = [
+            a[0].min(b[0]) - ex,
+            a[1].min(b[1]) - ey,
+            a[0].max(b[0]) + ex,
+            a[1].max(b[1]) + ey,
+        ];
+        self.fill_convex(table, &edges, bx);
+    }
+
+    /// The sector of radius `r` around `v` from direction angle `from` turning by `sweep`
+    /// (radians, either sign), as a fan of triangles of the sector's area (their outer
+    /// corners at `r sqrt(D / sin D)`), each losing less than [`ARC_LENS`] to its arc.
+    fn sector(&mut self, table: &'static [u64], v: [f64; 2], r: f64, from: f64, sweep: f64) {
+        if sweep.abs() < 1e-9 {
+            return;
+        }
+        // r^2 (D - sin D) / 2 ~ r^2 D^3 / 12 <= ARC_LENS.
+        let d_max = (12.0 * ARC_LENS / (r * r))
+            .cbrt()
+            .min(std::f64::consts::FRAC_PI_4);
+        let pieces = (sweep.abs() / d_max).ceil().max(1.0) as usize;
+        let d = sweep / pieces as f64;
+        let reach = r * (d.abs() / d.abs().sin()).sqrt();
+        let (mut s0, mut c0) = from.sin_cos();
+        let (sd, cd) = d.sin_cos();
+        for _ in 0..pieces {
+            // The next direction by rotation: one sin_cos per sector.
+            let (s1, c1) = (s0 * cd + c0 * sd, c0 * cd - s0 * sd);
+            let p = [v[0] + reach * c0, v[1] + reach * s0];
+            let q = [v[0] + reach * c1, v[1] + reach * s1];
+            self.triangle(table, v, p, q);
+            (s0, c0) = (s1, c1);
+        }
+    }
+
+    /// The triangle `a b c` (either orientation).
+    fn triangle(&mut self, table: &'static [u64], a: [f64; 2], b: [f64; 2], c: [f64; 2]) {
+        let cross = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        if cross.abs() < 1e-12 {
+            return;
+        }
+        let pts = if cross > 0.0 { [a, b, c] } else { [a, c, b] };
+        let mut edges = [Edge::new(1.0, 0.0, 0.0); 3];
+        for k in 0..3 {
+            let (p, q) = (pts[k], pts[(k + 1) % 3]);
+            let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
+            let l = (ex * ex + ey * ey).sqrt();
+            // Outward normal of a counter-clockwise (in y-down pixels: clockwise on screen)
+            // edge; inside is `x . n <= p . n`.
+            let (nx, ny) = (ey / l, -ex / l);
+            edges[k] = Edge::new(nx, ny, p[0] * nx + p[1] * ny);
+        }
+        let bx = [
+            a[0].min(b[0]).min(c[0]),
+            a[1].min(b[1]).min(c[1]),
+            a[0].max(b[0]).max(c[0]),
+            a[1].max(b[1]).max(c[1]),
+        ];
+        self.fill_convex(table, &edges, bx);
+    }
+
+    /// ORs the disc of `discs` centred on `(cx, cy)` (pixels), its centre kept to 1/16 pixel.
+    #[inline]
+    fn stamp(&mut self, discs: &mut Discs, cx: f64, cy: f64) {
+        let (qx, qy) = (cx * PHASES as f64 + 0.5, cy * PHASES as f64 + 0.5);
+        if !(qx >= 0.0 && qy >= 0.0 && qx < 1e15 && qy < 1e15) {
+            return;
+        }
+        let (qx, qy) = (qx as usize, qy as usize);
+        let (ix, iy) = (qx / PHASES, qy / PHASES);
+        let reach = discs.reach;
+        let side = discs.side;
+        let (masks, bx) = discs.phase(qx % PHASES, qy % PHASES);
+        let bx = *bx;
+        // Image pixels of the disc's box (wrapping below 0 makes them huge, hence out).
+        let (x0, y0) = (
+            (ix + bx[0]).wrapping_sub(reach),
+            (iy + bx[1]).wrapping_sub(reach),
+        );
+        let (x1, y1) = (
+            (ix + bx[2]).wrapping_sub(reach),
+            (iy + bx[3]).wrapping_sub(reach),
+        );
+        if x1 <= self.width
+            && y1 <= self.height
+            && x0 < x1
+            && y0 < y1
+            && x0 / TILE == (x1 - 1) / TILE
+            && y0 / TILE == (y1 - 1) / TILE
+        {
+            // The common case: the whole disc in one tile.
+            let tile = self.tile_mut(x0, y0);
+            for (j, y) in (bx[1]..bx[3]).zip(y0..y1) {
+                let src = &masks[j * side + bx[0]..j * side + bx[2]];
+                let at = (y % TILE) * TILE + x0 % TILE;
+                for (d, m) in tile[at..at + src.len()].iter_mut().zip(src) {
+                    *d |= *m;
+                }
+            }
+            return;
+        }
+        let (w, h) = (self.width, self.height);
+        for j in bx[1]..bx[3] {
+            let y = (iy + j).wrapping_sub(reach);
+            if y >= h {
+                continue;
+            }
+            for i in bx[0]..bx[2] {
+                let x = (ix + i).wrapping_sub(reach);
+                if x < w {
+                    let m = masks[j * side + i];
+                    self.tile_mut(x, y)[(y % TILE) * TILE + x % TILE] |= m;
+                }
+            }
+        }
+    }
+
+    /// A thin stroke as disc stamps: at every vertex and along each chord every `spacing`
+    /// pixels, where the scallops between neighbouring discs, `spacing^2 / (8 r)` deep, stay
+    /// within 1/64 pixel.
+    fn stamp_polyline(&mut self, pts: &[[f64; 2]], r: f64, closed: bool) {
+        let mut discs = match self.discs.take() {
+            Some(d) if d.r == r => d,
+            _ => Discs::new(r),
+        };
+        let spacing = (8.0 * r / 64.0).sqrt();
+        self.stamp(&mut discs, pts[0][0], pts[0][1]);
+        let n = pts.len();
+        let chords = if closed && n > 2 { n } else { n - 1 };
+        for i in 0..chords {
+            let (a, b) = (pts[i], pts[(i + 1) % n]);
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len = (dx * dx + dy * dy).sqrt();
+            let steps = ((len / spacing) as usize + 1).min(1 << 20);
+            let inv = 1.0 / steps as f64;
+            for k in 1..=steps {
+                let f = k as f64 * inv;
+                self.stamp(&mut discs, a[0] + f * dx, a[1] + f * dy);
+            }
+        }
+        self.discs = Some(discs);
+    }
+
+    /// Strokes a polyline (pixels) at half-width `r`: chords, round joins and round caps
+    /// (a closed loop joins its ends). A single point is a dot.
+    pub(super) fn stroke(&mut self, path: &[[f64; 2]], r: f64, closed: bool) {
+        let table = table();
+        // Vertices that make a step (repeated points carry no direction).
+        let mut pts: Vec<[f64; 2]> = Vec::with_capacity(path.len());
+        for &p in path {
+            if !(p[0].is_finite() && p[1].is_finite()) {
+                continue;
+            }
+            if pts
+                .last()
+                .is_none_or(|q: &[f64; 2]| (q[0] - p[0]).abs() + (q[1] - p[1]).abs() > 1e-9)
+            {
+                pts.push(p);
+            }
+        }
+        if closed && pts.len() > 2 && pts[0] == pts[pts.len() - 1] {
+            pts.pop();
+        }
+        let n = pts.len();
+        if n == 0 {
+            return;
+        }
+        if r <= STAMP_RADIUS {
+            self.stamp_polyline(&pts, r, closed);
+            return;
+        }
+        if n == 1 {
+            self.sector(table, pts[0], r, 0.0, std::f64::consts::TAU);
+            return;
+        }
+        let chords = if closed && n > 2 { n } else { n - 1 };
+        let dir = |i: usize| {
+            let (a, b) = (pts[i % n], pts[(i + 1) % n]);
+            (b[1] - a[1]).atan2(b[0] - a[0])
+        };
+        // Chord directions once (each serves two joins).
+        for i in 0..chords {
+            self.chord(table, pts[i], pts[(i + 1) % n], r);
+        }
+        // Joins: the sector between the two chords' normals on the outer side of the bend.
+        let joins = if closed && n > 2 { 0..n } else { 1..n - 1 };
+        for j in joins {
+            let (before, after) = (dir((j + chords - 1) % chords), dir(j % chords));
+            let turn = wrap(after - before);
+            if turn.abs() < 1e-12 {
+                continue;
+            }
+            // Turning towards +angle (y down: clockwise on screen), the outer side is the
+            // one at -90 degrees from the direction.
+            let side = if turn > 0.0 {
+                -std::f64::consts::FRAC_PI_2
+            } else {
+                std::f64::consts::FRAC_PI_2
+            };
+            self.sector(table, pts[j], r, before + side, turn);
+        }
+        if !(closed && n > 2) {
+            let (first, last) = (dir(0), dir(n - 2));
+            let half = std::f64::consts::PI;
+            self.sector(table, pts[0], r, first + std::f64::consts::FRAC_PI_2, half);
+            self.sector(
+                table,
+                pts[n - 1],
+                r,
+                last - std::f64::consts::FRAC_PI_2,
+                half,
+            );
+        }
+    }
+
+    /// The coverage of pixel `(x, y)`, 0 to 64 samples.
+    #[cfg(test)]
+    pub(super) fn samples(&self, x: usize, y: usize) -> u32 {
+        let t = (y / TILE) * self.tiles_x + x / TILE;
+        match self.index[t] {
+            u32::MAX => 0,
+            i => self.pool[i as usize][(y % TILE) * TILE + x % TILE].count_ones(),
+        }
+    }
+
+    /// Composites the strokes so far with `color` onto premultiplied RGBA `pixels` (source
+    /// over), clipped to the rectangle `clip` `[left, top, right, bottom]` when given (its
+    /// coverage of each pixel multiplies the stroke's), then forgets them.
+    pub(super) fn composite(&mut self, pixels: &mut [u8], color: Color, clip: Option<[f64; 4]>) {
+        let (r, g, b, a) = (
+            u32::from(color.r),
+            u32::from(color.g),
+            u32::from(color.b),
+            u32::from(color.a),
+        );
+        let cover_1d = |lo: f64, hi: f64, p: usize| -> f64 {
+            let (p0, p1) = (p as f64, p as f64 + 1.0);
+            (p1.min(hi) - p0.max(lo)).clamp(0.0, 1.0)
+        };
+        let touched = std::mem::take(&mut self.touched);
+        for &t in &touched {
+            let t = t as usize;
+            let i = self.index[t] as usize;
+            self.index[t] = u32::MAX;
+            let (tx, ty) = ((t % self.tiles_x) * TILE, (t / self.tiles_x) * TILE);
+            let tile = &mut self.pool[i];
+            for dy in 0..TILE.min(self.height - ty) {
+                let y = ty + dy;
+                let fy = clip.map_or(1.0, |c| cover_1d(c[1], c[3], y));
+                if fy == 0.0 {
+                    tile[dy * TILE..(dy + 1) * TILE].fill(0);
+                    continue;
+                }
+                for dx in 0..TILE.min(self.width - tx) {
+                    let m = std::mem::take(&mut tile[dy * TILE + dx]);
+                    if m == 0 {
+                        continue;
+                    }
+                    let x = tx + dx;
+                    let mut cov = m.count_ones();
+                    if let Some(c) = clip {
+                        let f = fy * cover_1d(c[0], c[2], x);
+                        cov = (f64::from(cov) * f).round() as u32;
+                        if cov == 0 {
+                            continue;
+                        }
+                    }
+                    // alpha = a * cov / 64, straight colour premultiplied by it.
+                    let alpha = (a * cov + 32) >> 6;
+                    let o = 4 * (y * self.width + x);
+                    let px = &mut pixels[o..o + 4];
+                    if alpha == 255 {
+                        px.copy_from_slice(&[r as u8, g as u8, b as u8, 255]);
+                        continue;
+                    }
+                    let inv = 255 - alpha;
+                    for (k, c) in [r, g, b, 255].into_iter().enumerate() {
+                        let src = div255(c * alpha);
+                        px[k] = (src + div255(u32::from(px[k]) * inv)).min(255) as u8;
+                    }
+                }
+            }
+            // Any rows past the image (the last tiles) are zero already.
+        }
+        self.used = 0;
+        self.touched = touched;
+        self.touched.clear();
+    }
+}
+
+/// An angle in (-pi, pi].
+fn wrap(a: f64) -> f64 {
+    let t = a.rem_euclid(std::f64::consts::TAU);
+    if t > std::f64::consts::PI {
+        t - std::f64::consts::TAU
+    } else {
+        t
+    }
+}
+
+/// `v / 255` rounded, for `v <= 255 * 255`.
+#[inline]
+fn div255(v: u32) -> u32 {
+    (v + 128 + ((v + 128) >> 8)) >> 8
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// Exact-union reference: the fraction of `n x n` regular sub-samples of pixel `(x, y)`
+    /// within `r` of the polyline (distance to every chord).
+    pub(crate) fn reference(path: &[[f64; 2]], r: f64, x: usize, y: usize, n: usize) -> f64 {
+        let mut inside = 0;
+        for j in 0..n {
+            for i in 0..n {
+                let p = [
+                    x as f64 + (i as f64 + 0.5) / n as f64,
+                    y as f64 + (j as f64 + 0.5) / n as f64,
+                ];
+                let near = if path.len() == 1 {
+                    (p[0] - path[0][0]).hypot(p[1] - path[0][1]) <= r
+                } else {
+                    path.windows(2)
+                        .any(|w| segment_distance(p, w[0], w[1]) <= r)
+                };
+                inside += usize::from(near);
+            }
+        }
+        inside as f64 / (n * n) as f64
+    }
+
+    pub(crate) fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let l2 = dx * dx + dy * dy;
+        let s = if l2 == 0.0 {
+            0.0
+        } else {
+            (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
+        };
+        (p[0] - a[0] - s * dx).hypot(p[1] - a[1] - s * dy)
+    }
+
+    /// Mean and largest error over the pixels within 2 px of the stroke.
+    fn errors(path: &[[f64; 2]], r: f64, w: usize, h: usize) -> (f64, f64) {
+        let mut canvas = MaskCanvas::new(w as u32, h as u32);
+        canvas.stroke(path, r, false);
+        let (mut sum, mut max, mut count) = (0.0f64, 0.0f64, 0usize);
+        for y in 0..h {
+            for x in 0..w {
+                let c = [x as f64 + 0.5, y as f64 + 0.5];
+                let d = if path.len() == 1 {
+                    (c[0] - path[0][0]).hypot(c[1] - path[0][1])
+                } else {
+                    path.windows(2)
+                        .map(|s| segment_distance(c, s[0], s[1]))
+                        .fold(f64::INFINITY, f64::min)
+                };
+                if d > r + 2.0 {
+                    continue;
+                }
+                let ours = f64::from(canvas.samples(x, y)) / 64.0;
+                let exact = reference(path, r, x, y, 16);
+                let e = (ours - exact).abs();
+                sum += e;
+                max = max.max(e);
+                count += 1;
+            }
+        }
+        (sum / count as f64, max)
+    }
+
+    /// The table's mask for offset `d` (as `fill_convex` indexes it).
+    fn half_plane(t: &'static [u64], row: usize, d: f64) -> u64 {
+        let room = (d * 65536.0) as i64 + (DMAX * 65536.0) as i64;
+        row_slice(t, row)[((room >> 9) + 1).clamp(0, ROW as i64 - 1) as usize]
+    }
+
+    #[test]
+    fn the_table_has_the_samples_on_the_inner_side() {
+        let t = table();
+        assert_eq!(t.len(), ANGLES * ROW);
+        // A vertical line through the centre, inside to the left (u = +x): half the samples.
+        assert_eq!(half_plane(t, row_of(1.0, 0.0), 0.0).count_ones(), 32);
+        assert_eq!(half_plane(t, row_of(1.0, 0.0), 0.25).count_ones(), 48);
+        assert_eq!(half_plane(t, row_of(0.0, 1.0), -0.25).count_ones(), 16);
+        assert_eq!(half_plane(t, row_of(1.0, 1.0), 0.8), FULL);
+        assert_eq!(half_plane(t, row_of(1.0, 1.0), -0.8), 0);
+    }
+
+    #[test]
+    fn coverage_is_near_the_exact_union_on_hard_cases() {
+        let cases: Vec<(&str, Vec<[f64; 2]>, f64)> = vec![
+            ("diagonal", vec![[3.3, 4.1], [40.7, 27.9]], 1.5),
+            ("thin", vec![[3.3, 4.1], [40.7, 20.2]], 0.5),
+            (
+                "sharp bend",
+                vec![[5.2, 30.3], [25.1, 6.4], [44.8, 29.7]],
+                1.5,
+            ),
+            ("cusp", vec![[5.0, 20.0], [40.0, 20.5], [6.0, 21.5]], 1.5),
+            (
+                "two passes 2 px apart",
+                vec![[4.0, 10.0], [44.0, 10.0], [44.0, 13.5], [4.0, 13.5]],
+                1.0,
+            ),
+            ("dot", vec![[20.3, 20.6]], 2.0),
+            ("thick", vec![[8.0, 8.0], [40.0, 30.0], [12.0, 40.0]], 5.0),
+        ];
+        for (name, path, r) in cases {
+            let (mean, max) = errors(&path, r, 50, 48);
+            eprintln!("{name}: mean {mean:.4}, max {max:.4}");
+            assert!(
+                mean <= 0.02 && max <= 0.2,
+                "{name}: mean {mean:.4}, max {max:.4}"
+            );
+        }
+    }
+}
