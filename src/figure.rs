@@ -15,7 +15,8 @@ use crate::view::{Viewport, viewport, viewport_in};
 /// One curve of a figure, in device pixels.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FigureCurve {
-    /// Polylines to stroke (one, or several where clipping cut the curve).
+    /// Polylines to stroke (one, or several where clipping cut the curve, or where a
+    /// stretch lies wholly under opaque markers drawn over it and is left out).
     pub paths: Vec<Vec<[f64; 2]>>,
     /// True when the single path is a closed loop.
     pub closed: bool,
@@ -171,12 +172,13 @@ pub fn build_figure_timed(
             None => c.spline.segment_count(),
         })
         .sum();
-    if visible > COVER_WORTH_IT && style.per_segment.is_none() {
-        if let Some(cover) = MarkerCover::build(file, style, &markers) {
-            for (c, h) in file.curves.iter().zip(hidden.iter_mut()) {
-                if c.spline.segment_count() > 0 {
-                    cover.hide(&c.spline, &vp, style, h);
-                }
+    if visible > COVER_WORTH_IT
+        && style.per_segment.is_none()
+        && let Some(cover) = MarkerCover::build(file, style, &markers)
+    {
+        for (c, h) in file.curves.iter().zip(hidden.iter_mut()) {
+            if c.spline.segment_count() > 0 {
+                cover.hide(&c.spline, &vp, style, h);
             }
         }
     }
@@ -403,15 +405,26 @@ impl MarkerCover {
 
     /// Marks the pixels whose centres are within `r` of `c`.
     fn disc(&mut self, c: [f64; 2], r: f64) {
-        let y0 = (c[1] - r - 0.5).ceil().max(0.0) as usize;
-        let y1 = ((c[1] + r - 0.5).floor() + 1.0).clamp(0.0, self.height as f64) as usize;
+        // Pixel y's centre is y + 0.5: rows from ceil(cy - r - 0.5) to floor(cy + r - 0.5).
+        // Values are shifted to be positive before truncating (no libm rounding calls).
+        const SHIFT: f64 = 1_000_000.0;
+        let ceil = |v: f64| -> i64 {
+            let t = (v + SHIFT) as i64;
+            t - SHIFT as i64 + i64::from((t as f64) < v + SHIFT)
+        };
+        let floor = |v: f64| -> i64 { (v + SHIFT) as i64 - SHIFT as i64 };
+        if !(c[0].abs() < SHIFT / 2.0 && c[1].abs() < SHIFT / 2.0) {
+            return;
+        }
+        let y0 = ceil(c[1] - r - 0.5).max(0);
+        let y1 = (floor(c[1] + r - 0.5) + 1).min(self.height as i64);
         for y in y0..y1 {
             let dy = y as f64 + 0.5 - c[1];
             let half = (r * r - dy * dy).max(0.0).sqrt();
-            let x0 = (c[0] - half - 0.5).ceil().max(0.0) as usize;
-            let x1 = ((c[0] + half - 0.5).floor() + 1.0).clamp(0.0, self.width as f64) as usize;
+            let x0 = ceil(c[0] - half - 0.5).max(0);
+            let x1 = (floor(c[0] + half - 0.5) + 1).min(self.width as i64);
             if x0 < x1 {
-                self.set(y, x0, x1);
+                self.set(y as usize, x0 as usize, x1 as usize);
             }
         }
     }
@@ -437,10 +450,11 @@ impl MarkerCover {
 
     /// True when every pixel of the box `[x0, x1) x [y0, y1)` inside the image is covered.
     fn covers(&self, x0: f64, y0: f64, x1: f64, y1: f64) -> bool {
-        let xa = x0.floor().max(0.0) as usize;
-        let ya = y0.floor().max(0.0) as usize;
-        let xb = (x1.ceil().max(0.0) as usize).min(self.width);
-        let yb = (y1.ceil().max(0.0) as usize).min(self.height);
+        // Truncation of the non-negative values is the floor; +1 is at least the ceiling.
+        let xa = x0.max(0.0) as usize;
+        let ya = y0.max(0.0) as usize;
+        let xb = ((x1.max(0.0) as usize) + 1).min(self.width);
+        let yb = ((y1.max(0.0) as usize) + 1).min(self.height);
         if xa >= xb || ya >= yb {
             return true; // nothing of it is in the image
         }

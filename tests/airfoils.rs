@@ -6,8 +6,8 @@ mod common;
 use common::*;
 
 use splinefig::{
-    FileKind, FitOptions, Parameterization, ReadOptions, Style, build_figure, file_viewport,
-    fit_point_file, read_points,
+    FileKind, FitOptions, MarkerShape, Parameterization, ReadOptions, Style, build_figure,
+    file_viewport, fit_point_file, read_points,
 };
 
 /// The NACA 4-digit section `code` (closed trailing edge): upper and lower surface from
@@ -79,7 +79,12 @@ fn rendered_deviation(file: &str, code: &str, param: Parameterization) -> f64 {
         },
     )
     .unwrap();
-    let style = Style::default();
+    // No markers: the figure leaves out segments wholly hidden under opaque markers,
+    // and this measures the whole drawn curve.
+    let style = Style {
+        marker: MarkerShape::None,
+        ..Style::default()
+    };
     let figure = build_figure(&fitted, &style).unwrap();
     let vp = file_viewport(&fitted, &style).unwrap();
     // Pixels back to data units (the xy view: a scale and a flip).

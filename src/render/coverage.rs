@@ -21,8 +21,8 @@
 //! its colour, so a translucent stroke has no darker joins.
 //!
 //! Strokes up to 6 pixels wide (half-width up to 3) are built from disc stamps instead:
-//! discs of radius `r` at every vertex and every `sqrt(r / 8)` pixels along each chord,
-//! whose union differs from the stroke by scallops at most 1/64 pixel deep; each disc is an
+//! discs of radius `r` at every vertex and every `sqrt(r / 4)` pixels along each chord,
+//! whose union differs from the stroke by scallops at most 1/32 pixel deep; each disc is an
 //! OR of masks computed once per 1/16-pixel position of its centre.
 //!
 //! # Error bound
@@ -189,8 +189,12 @@ struct Discs {
     reach: usize,
     side: usize,
     /// Per phase `py * PHASES + px`: the masks (`side x side`) and their non-empty box.
-    phases: Vec<Option<(Box<[u64]>, [usize; 4])>>,
+    phases: Vec<Option<DiscPhase>>,
 }
+
+/// One phase of a disc: its sample masks (`side x side`) and the box
+/// `[x0, y0, x1, y1]` of its non-empty pixels.
+type DiscPhase = (Box<[u64]>, [usize; 4]);
 
 impl Discs {
     fn new(r: f64) -> Discs {
@@ -511,13 +515,13 @@ impl MaskCanvas {
 
     /// A thin stroke as disc stamps: at every vertex and along each chord every `spacing`
     /// pixels, where the scallops between neighbouring discs, `spacing^2 / (8 r)` deep, stay
-    /// within 1/64 pixel.
+    /// within 1/32 pixel (half a sample's share of a pixel's width).
     fn stamp_polyline(&mut self, pts: &[[f64; 2]], r: f64, closed: bool) {
         let mut discs = match self.discs.take() {
             Some(d) if d.r == r => d,
             _ => Discs::new(r),
         };
-        let spacing = (8.0 * r / 64.0).sqrt();
+        let spacing = (8.0 * r / 32.0).sqrt();
         self.stamp(&mut discs, pts[0][0], pts[0][1]);
         let n = pts.len();
         let chords = if closed && n > 2 { n } else { n - 1 };

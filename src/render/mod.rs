@@ -175,24 +175,20 @@ pub fn render_timed(figure: &Figure, style: &Style, timings: &mut Timings) -> Re
     // Heavy overdraw (markers covering the image several times): front to back into a
     // layer that skips what it has already made opaque, then the layer over the image.
     let count: usize = figure.curves.iter().map(|c| c.points.len()).sum();
-    let side = style.marker_size + 5.0;
     let (w, h) = (figure.width as usize, figure.height as usize);
-    let dense = count > 1000
-        && style.marker_size <= sprite::SPRITE_MAX
-        && count as f64 * side * side > 4.0 * (w * h) as f64;
-    let mut layer: Vec<u8> = Vec::new();
-    if dense && layer.try_reserve_exact(4 * w * h).is_ok() {
-        layer.resize(4 * w * h, 0);
+    let many = count >= 256 && style.marker_size <= 56.0;
+    if many {
         let mask_data = mask.map(|m| m.data());
         let mut cells = sprite::Cells::new(w, h);
+        let mut layer = sprite::TileLayer::new(w, h);
         for c in figure.curves.iter().rev() {
             for (i, p) in c.points.iter().enumerate().rev() {
                 if let Some(key) = key_of(c, i) {
-                    sprites.draw_under(&mut layer, &mut cells, w, h, key, p[0], p[1], mask_data);
+                    sprites.draw_under(&mut layer, &mut cells, key, p[0], p[1], mask_data);
                 }
             }
         }
-        over(pixmap.data_mut(), &layer);
+        layer.composite_over(pixmap.data_mut());
     } else {
         for c in &figure.curves {
             for (i, p) in c.points.iter().enumerate() {
@@ -555,23 +551,6 @@ fn draw_legend(pixmap: &mut Pixmap, figure: &Figure, style: &Style, rect: [f64; 
             Anchor::MiddleLeft,
             false,
         );
-    }
-}
-
-/// The premultiplied `layer` over the premultiplied `image` (same size), in place.
-fn over(image: &mut [u8], layer: &[u8]) {
-    for (d, s) in image.chunks_exact_mut(4).zip(layer.chunks_exact(4)) {
-        match s[3] {
-            0 => {}
-            255 => d.copy_from_slice(s),
-            a => {
-                let inv = 255 - u32::from(a);
-                for k in 0..4 {
-                    let v = u32::from(d[k]) * inv;
-                    d[k] = (u32::from(s[k]) + ((v + 128 + ((v + 128) >> 8)) >> 8)).min(255) as u8;
-                }
-            }
-        }
     }
 }
 

@@ -36,6 +36,8 @@ struct Sprites {
     phases: Vec<Vec<[u8; 4]>>,
     /// Per phase and row, a bit per pixel that is not transparent (sprites up to 64 wide).
     rows: Vec<Vec<u64>>,
+    /// Per phase and row, the stretch `[start, end)` of pixels that are not transparent.
+    spans: Vec<Vec<(u16, u16)>>,
 }
 
 /// Sprites rendered so far in a figure.
@@ -64,44 +66,110 @@ impl SpriteCache {
         }
         let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
         let mask = mask.map(|m| m.data());
-        self.stamp(pixmap.data_mut(), w, h, key, x, y, mask, None);
+        let Some((si, phase, ix, iy)) = self.place(key, x, y) else {
+            return;
+        };
+        let s = &self.sprites[si].1;
+        let sprite = &s.phases[phase];
+        let side = s.side as i64;
+        let data = pixmap.data_mut();
+        for sy in 0..side {
+            let dy = iy + sy;
+            if dy < 0 || dy >= h as i64 {
+                continue;
+            }
+            let (a, b) = s.spans[phase][sy as usize];
+            let x0 = (-ix).max(i64::from(a));
+            let x1 = (w as i64 - ix).min(i64::from(b));
+            for sx in x0..x1 {
+                let at = dy as usize * w + (ix + sx) as usize;
+                let Some(src) = masked(sprite[(sy * side + sx) as usize], mask, at) else {
+                    continue;
+                };
+                // src + dst (1 - src.a): an opaque pixel is copied.
+                let dst = &mut data[4 * at..4 * at + 4];
+                let inv = 255 - u32::from(src[3]);
+                if inv == 0 {
+                    dst.copy_from_slice(&src);
+                    continue;
+                }
+                for k in 0..4 {
+                    dst[k] = (u32::from(src[k]) + u32::from(div255(u32::from(dst[k]) * inv)))
+                        .min(255) as u8;
+                }
+            }
+        }
     }
 
     /// Stamps the marker `key` at `(x, y)` *under* what the premultiplied `layer` already
-    /// holds (markers drawn front to back): pixels the layer has made opaque are skipped.
-    /// Composited over the image at the end, the layer gives what drawing the markers back
-    /// to front over it gives (source-over is associative), less the overdraw.
-    ///
-    /// `cells` counts the opaque pixels of each `CELL x CELL` block of the layer: a marker
-    /// whose box lies in blocks that are wholly opaque is skipped without a look at its
-    /// pixels (dense figures hide most markers under later ones).
+    /// holds (markers drawn front to back): pixels the layer has made opaque are skipped,
+    /// and so is every marker whose pixels all lie under opaque ones already (`cells`, a
+    /// bit per pixel). Composited over the image at the end, the layer gives what drawing
+    /// the markers back to front gives (source-over is associative), less the overdraw.
     #[allow(clippy::too_many_arguments)]
     pub fn draw_under(
         &mut self,
-        layer: &mut [u8],
+        layer: &mut TileLayer,
         cells: &mut Cells,
-        w: usize,
-        h: usize,
         key: MarkerKey,
         x: f64,
         y: f64,
         mask: Option<&[u8]>,
     ) {
-        self.stamp(layer, w, h, key, x, y, mask, Some(cells));
+        let Some((si, phase, ix, iy)) = self.place(key, x, y) else {
+            return;
+        };
+        let (w, h) = (layer.width as i64, layer.height as i64);
+        let s = &self.sprites[si].1;
+        let sprite = &s.phases[phase];
+        let side = s.side as i64;
+        if side <= 64
+            && ix >= 0
+            && iy >= 0
+            && ix + side <= w
+            && iy + side <= h
+            && cells.covered(&s.rows[phase], ix as usize, iy as usize)
+        {
+            return;
+        }
+        let inside = side <= 64 && ix >= 0 && ix + side <= w;
+        for sy in 0..side {
+            let dy = iy + sy;
+            if dy < 0 || dy >= h {
+                continue;
+            }
+            let dyu = dy as usize;
+            let row = &sprite[(sy * side) as usize..((sy + 1) * side) as usize];
+            let blend = |sx: i64, cells: &mut Cells, layer: &mut TileLayer| {
+                under_pixel(
+                    row[sx as usize],
+                    mask,
+                    layer,
+                    cells,
+                    (ix + sx) as usize,
+                    dyu,
+                );
+            };
+            if inside {
+                // Only the pixels this row paints that are not opaque yet.
+                let mut need = s.rows[phase][sy as usize] & !cells.row(ix as usize, dyu);
+                while need != 0 {
+                    let sx = i64::from(need.trailing_zeros());
+                    need &= need - 1;
+                    blend(sx, cells, layer);
+                }
+            } else {
+                let (a, b) = s.spans[phase][sy as usize];
+                for sx in (-ix).max(i64::from(a))..(w - ix).min(i64::from(b)) {
+                    blend(sx, cells, layer);
+                }
+            }
+        }
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn stamp(
-        &mut self,
-        data: &mut [u8],
-        w: usize,
-        h: usize,
-        key: MarkerKey,
-        x: f64,
-        y: f64,
-        mask: Option<&[u8]>,
-        mut under: Option<&mut Cells>,
-    ) {
+    /// Where marker `key` centred on `(x, y)` goes: its sprite, the phase nearest the
+    /// centre's 1/PHASES position, and the image pixel of the sprite's corner.
+    fn place(&mut self, key: MarkerKey, x: f64, y: f64) -> Option<(usize, usize, i64, i64)> {
         if self.sprites.get(self.last).is_none_or(|(k, _)| *k != key) {
             self.last = match self.sprites.iter().position(|(k, _)| *k == key) {
                 Some(i) => i,
@@ -112,89 +180,131 @@ impl SpriteCache {
             };
         }
         let s = &self.sprites[self.last].1;
-        if s.phases.is_empty()
-            || !(x.is_finite() && y.is_finite())
-            || x.abs() > 1e9
-            || y.abs() > 1e9
-        {
-            return;
+        if s.phases.is_empty() || !(x.abs() <= 1e9 && y.abs() <= 1e9) {
+            return None;
         }
         // The nearest 1/PHASES position (no libm: shifted to be positive, then truncated).
         const SHIFT: f64 = 1_000_000_000.0;
         let q = |v: f64| ((v - s.centre + SHIFT) * PHASES as f64 + 0.5) as i64;
         let (qx, qy) = (q(x), q(y));
         let base = SHIFT as i64;
-        let (ix, iy) = (
-            qx.div_euclid(PHASES as i64) - base,
-            qy.div_euclid(PHASES as i64) - base,
-        );
-        let (px, py) = (
-            qx.rem_euclid(PHASES as i64) as usize,
-            qy.rem_euclid(PHASES as i64) as usize,
-        );
-        let sprite = &s.phases[py * PHASES + px];
-        let side = s.side as i64;
-        let (wi, hi) = (w as i64, h as i64);
-        if let Some(cells) = under.as_deref()
-            && side <= 64
-            && ix >= 0
-            && iy >= 0
-            && ix + side <= wi
-            && iy + side <= hi
-            && cells.covered(&s.rows[py * PHASES + px], ix as usize, iy as usize)
-        {
-            return;
+        let p = PHASES as i64;
+        Some((
+            self.last,
+            (qy.rem_euclid(p) * p + qx.rem_euclid(p)) as usize,
+            qx.div_euclid(p) - base,
+            qy.div_euclid(p) - base,
+        ))
+    }
+}
+
+/// One sprite pixel under the layer's pixel `(x, y)` (see [`SpriteCache::draw_under`]).
+#[inline(always)]
+fn under_pixel(
+    src: [u8; 4],
+    mask: Option<&[u8]>,
+    layer: &mut TileLayer,
+    cells: &mut Cells,
+    x: usize,
+    y: usize,
+) {
+    let Some(src) = masked(src, mask, y * layer.width + x) else {
+        return;
+    };
+    let dst = &mut layer.tile_mut(x, y)[(y % LAYER_TILE) * LAYER_TILE + x % LAYER_TILE];
+    // dst + src (1 - dst.a): nothing to add under an opaque pixel.
+    let inv = 255 - u32::from(dst[3]);
+    if inv == 0 {
+        return;
+    }
+    if inv == 255 {
+        *dst = src;
+    } else {
+        for c in 0..4 {
+            dst[c] =
+                (u32::from(dst[c]) + u32::from(div255(u32::from(src[c]) * inv))).min(255) as u8;
         }
-        for sy in 0..side {
-            let dy = iy + sy;
-            if dy < 0 || dy >= hi {
-                continue;
-            }
-            let (x0, x1) = ((-ix).clamp(0, side), (wi - ix).clamp(0, side));
-            for sx in x0..x1 {
-                let mut src = sprite[(sy * side + sx) as usize];
-                if src[3] == 0 {
-                    continue;
-                }
-                let at = dy as usize * w + (ix + sx) as usize;
-                if let Some(m) = mask {
-                    let cov = u32::from(m[at]);
-                    if cov == 0 {
-                        continue;
-                    }
-                    if cov < 255 {
-                        src = src.map(|v| div255(u32::from(v) * cov));
-                    }
-                }
-                let dst = &mut data[4 * at..4 * at + 4];
-                if let Some(cells) = under.as_deref_mut() {
-                    // dst + src (1 - dst.a): nothing to add under an opaque pixel.
-                    let inv = 255 - u32::from(dst[3]);
-                    if inv == 0 {
-                        continue;
-                    }
-                    if inv == 255 {
-                        dst.copy_from_slice(&src);
-                    } else {
-                        for k in 0..4 {
-                            dst[k] = (u32::from(dst[k])
-                                + u32::from(div255(u32::from(src[k]) * inv)))
-                            .min(255) as u8;
+    }
+    if dst[3] == 255 {
+        cells.opaque(x, y);
+    }
+}
+
+/// A sprite pixel seen through the clip mask at pixel `at`; `None` when nothing shows.
+#[inline]
+fn masked(src: [u8; 4], mask: Option<&[u8]>, at: usize) -> Option<[u8; 4]> {
+    if src[3] == 0 {
+        return None;
+    }
+    match mask.map(|m| u32::from(m[at])) {
+        None | Some(255) => Some(src),
+        Some(0) => None,
+        Some(cov) => Some(src.map(|v| div255(v as u32 * cov))),
+    }
+}
+
+/// Side of a tile of a [`TileLayer`], pixels.
+const LAYER_TILE: usize = 32;
+
+/// A premultiplied RGBA layer in tiles made where something is drawn: markers drawn front
+/// to back touch a small part of a large figure.
+pub(super) struct TileLayer {
+    width: usize,
+    height: usize,
+    tiles_x: usize,
+    index: Vec<u32>,
+    pool: Vec<Box<[[u8; 4]; LAYER_TILE * LAYER_TILE]>>,
+    touched: Vec<u32>,
+}
+
+impl TileLayer {
+    pub(super) fn new(width: usize, height: usize) -> TileLayer {
+        let tiles_x = width.div_ceil(LAYER_TILE);
+        TileLayer {
+            width,
+            height,
+            tiles_x,
+            index: vec![u32::MAX; tiles_x * height.div_ceil(LAYER_TILE)],
+            pool: Vec::new(),
+            touched: Vec::new(),
+        }
+    }
+
+    #[inline(always)]
+    fn tile_mut(&mut self, x: usize, y: usize) -> &mut [[u8; 4]; LAYER_TILE * LAYER_TILE] {
+        let t = (y / LAYER_TILE) * self.tiles_x + x / LAYER_TILE;
+        if self.index[t] == u32::MAX {
+            self.index[t] = self.pool.len() as u32;
+            self.pool.push(Box::new([[0; 4]; LAYER_TILE * LAYER_TILE]));
+            self.touched.push(t as u32);
+        }
+        &mut self.pool[self.index[t] as usize]
+    }
+
+    /// The layer over premultiplied RGBA `image` (the layer's size), in place.
+    pub(super) fn composite_over(&self, image: &mut [u8]) {
+        for &t in &self.touched {
+            let t = t as usize;
+            let tile = &self.pool[self.index[t] as usize];
+            let (tx, ty) = (
+                (t % self.tiles_x) * LAYER_TILE,
+                (t / self.tiles_x) * LAYER_TILE,
+            );
+            for dy in 0..LAYER_TILE.min(self.height - ty) {
+                for dx in 0..LAYER_TILE.min(self.width - tx) {
+                    let s = tile[dy * LAYER_TILE + dx];
+                    let at = 4 * ((ty + dy) * self.width + tx + dx);
+                    let d = &mut image[at..at + 4];
+                    match s[3] {
+                        0 => {}
+                        255 => d.copy_from_slice(&s),
+                        a => {
+                            let inv = 255 - u32::from(a);
+                            for k in 0..4 {
+                                d[k] = (u32::from(s[k]) + u32::from(div255(u32::from(d[k]) * inv)))
+                                    .min(255) as u8;
+                            }
                         }
-                    }
-                    if dst[3] == 255 {
-                        cells.opaque((ix + sx) as usize, dy as usize);
-                    }
-                } else {
-                    // src + dst (1 - src.a): an opaque pixel is copied.
-                    let inv = 255 - u32::from(src[3]);
-                    if inv == 0 {
-                        dst.copy_from_slice(&src);
-                        continue;
-                    }
-                    for k in 0..4 {
-                        dst[k] = (u32::from(src[k]) + u32::from(div255(u32::from(dst[k]) * inv)))
-                            .min(255) as u8;
                     }
                 }
             }
@@ -217,6 +327,7 @@ impl Cells {
         }
     }
 
+    #[inline(always)]
     fn opaque(&mut self, x: usize, y: usize) {
         self.bits[y * self.words + x / 64] |= 1 << (x % 64);
     }
@@ -262,6 +373,7 @@ impl Sprites {
                         centre,
                         phases: Vec::new(),
                         rows: Vec::new(),
+                        spans: Vec::new(),
                     };
                 };
                 let cx = (centre + px as f64 / PHASES as f64) as f32;
@@ -291,11 +403,25 @@ impl Sprites {
                     .collect()
             })
             .collect();
+        let spans = phases
+            .iter()
+            .map(|ph| {
+                (0..side)
+                    .map(|j| {
+                        let row = &ph[j * side..(j + 1) * side];
+                        let a = row.iter().position(|p| p[3] != 0).unwrap_or(0);
+                        let b = row.iter().rposition(|p| p[3] != 0).map_or(0, |b| b + 1);
+                        (a as u16, b.max(a) as u16)
+                    })
+                    .collect()
+            })
+            .collect();
         Sprites {
             side,
             centre,
             phases,
             rows,
+            spans,
         }
     }
 }
