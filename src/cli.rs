@@ -540,7 +540,7 @@ pub struct RenderArgs {
     #[arg(short = 'o', long = "output", value_name = "OUT.png")]
     pub output: PathBuf,
 
-    /// Print where the time went (parse, fit, view, flatten, stroke, markers, text,
+    /// Print where the time went (parse, fit, view, flatten, canvas, stroke, markers, text,
     /// encode, write) to stderr; the variable SPLINEFIG_TIMING=1 does the same.
     #[arg(long)]
     pub stats: bool,

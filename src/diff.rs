@@ -368,7 +368,7 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
             Image {
                 width: uw,
                 height: uh,
-                data,
+                data: data.into(),
             },
             expected,
             actual,
@@ -425,7 +425,7 @@ fn style_image(overlay: Image, expected: &Image, actual: &Image, style: DiffStyl
             Image {
                 width: 3 * w,
                 height: h,
-                data,
+                data: data.into(),
             }
         }
     }
@@ -542,7 +542,7 @@ pub fn decode_image(bytes: &[u8], path: &Path) -> Result<Image> {
     Ok(Image {
         width: rgba.width(),
         height: rgba.height(),
-        data: rgba.into_raw(),
+        data: rgba.into_raw().into(),
     })
 }
 
@@ -840,7 +840,7 @@ mod tests {
         Image {
             width: w,
             height: h,
-            data: c.repeat((w * h) as usize),
+            data: c.repeat((w * h) as usize).into(),
         }
     }
 

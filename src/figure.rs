@@ -4,9 +4,7 @@
 use crate::FittedFile;
 use crate::axes;
 use crate::error::Result;
-use crate::flatten::{
-    Affine, MAX_VERTICES, flatten_fast, flatten_fast_range, flatten_per_segment_limited,
-};
+use crate::flatten::{Affine, MAX_VERTICES, flatten_fast_points, flatten_per_segment_limited};
 use crate::style::{Color, MarkerShape, PALETTE, Style, View};
 use crate::text;
 use crate::timing::Timings;
@@ -202,21 +200,42 @@ pub fn build_figure_timed(
                 while i < n && !hidden[i] {
                     i += 1;
                 }
-                let (line, _) =
-                    flatten_fast_range(s, &vp.transform, style.tolerance, budget, start..i)?;
-                budget = budget.saturating_sub(line.len());
-                let pts: Vec<[f64; 2]> = line.points.iter().map(|p| [p[0], p[1]]).collect();
-                paths.extend(clip_polyline(&pts, bounds));
+                let mut pts = Vec::new();
+                let made = flatten_fast_points(
+                    s,
+                    &vp.transform,
+                    style.tolerance,
+                    budget,
+                    start..i,
+                    &mut pts,
+                )?;
+                budget = budget.saturating_sub(made);
+                clip_into(pts, bounds, &mut paths);
             }
             paths
         } else {
-            let line = match style.per_segment {
-                Some(n) => flatten_per_segment_limited(s, &vp.transform, n, budget)?,
-                None => flatten_fast(s, &vp.transform, style.tolerance, budget)?.0,
+            let pts = match style.per_segment {
+                Some(n) => {
+                    let line = flatten_per_segment_limited(s, &vp.transform, n, budget)?;
+                    line.points.iter().map(|p| [p[0], p[1]]).collect()
+                }
+                None => {
+                    let mut pts = Vec::new();
+                    flatten_fast_points(
+                        s,
+                        &vp.transform,
+                        style.tolerance,
+                        budget,
+                        0..usize::MAX,
+                        &mut pts,
+                    )?;
+                    pts
+                }
             };
-            budget = budget.saturating_sub(line.len());
-            let pts: Vec<[f64; 2]> = line.points.iter().map(|p| [p[0], p[1]]).collect();
-            clip_polyline(&pts, bounds)
+            budget = budget.saturating_sub(pts.len());
+            let mut paths = Vec::new();
+            clip_into(pts, bounds, &mut paths);
+            paths
         };
         let closed = s.is_closed() && paths.len() == 1 && paths[0].len() > 2 && {
             let p = &paths[0];
@@ -923,6 +942,19 @@ fn inside(p: [f64; 2], r: [f64; 4]) -> bool {
 
 /// Cuts a polyline to the rectangle `[left, top, right, bottom]` (Liang-Barsky on each
 /// chord), starting a new path wherever the curve leaves and re-enters.
+/// [`clip_polyline`] appending to `paths`, and taking `pts` as it is (no copy) when every
+/// vertex is inside: the common case.
+fn clip_into(pts: Vec<[f64; 2]>, r: [f64; 4], paths: &mut Vec<Vec<[f64; 2]>>) {
+    if pts.is_empty() {
+        return;
+    }
+    if pts.iter().all(|&p| inside(p, r)) {
+        paths.push(pts);
+    } else {
+        paths.extend(clip_polyline(&pts, r));
+    }
+}
+
 fn clip_polyline(pts: &[[f64; 2]], r: [f64; 4]) -> Vec<Vec<[f64; 2]>> {
     let mut paths: Vec<Vec<[f64; 2]>> = Vec::new();
     let mut current: Vec<[f64; 2]> = Vec::new();

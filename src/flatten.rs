@@ -153,6 +153,46 @@ impl Polyline {
     }
 }
 
+/// Where flattening puts its vertices: a full [`Polyline`] (points, parameters, segments)
+/// or only the 2D points a rasteriser needs (a third of the memory, no copy after).
+trait VertexSink {
+    fn vertex_count(&self) -> usize;
+    fn push_vertex(&mut self, p: [f64; 3], t: f64, segment: usize);
+    /// Replaces the last vertex (a segment ends exactly at its knot).
+    fn set_last(&mut self, p: [f64; 3], t: f64);
+}
+
+impl VertexSink for Polyline {
+    fn vertex_count(&self) -> usize {
+        self.points.len()
+    }
+    #[inline]
+    fn push_vertex(&mut self, p: [f64; 3], t: f64, segment: usize) {
+        self.push(p, t, segment);
+    }
+    fn set_last(&mut self, p: [f64; 3], t: f64) {
+        if let (Some(q), Some(u)) = (self.points.last_mut(), self.t.last_mut()) {
+            *q = p;
+            *u = t;
+        }
+    }
+}
+
+impl VertexSink for Vec<[f64; 2]> {
+    fn vertex_count(&self) -> usize {
+        self.len()
+    }
+    #[inline]
+    fn push_vertex(&mut self, p: [f64; 3], _t: f64, _segment: usize) {
+        self.push([p[0], p[1]]);
+    }
+    fn set_last(&mut self, p: [f64; 3], _t: f64) {
+        if let Some(q) = self.last_mut() {
+            *q = [p[0], p[1]];
+        }
+    }
+}
+
 /// What [`flatten`] achieved, for `sample --stats`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FlattenStats {
@@ -471,7 +511,17 @@ pub fn flatten_limited(
     tolerance: f64,
     limit: usize,
 ) -> Result<(Polyline, FlattenStats)> {
-    flatten_with(spline, transform, tolerance, limit, 0.0, 0..usize::MAX)
+    let mut out = Polyline::default();
+    let stats = flatten_with(
+        spline,
+        transform,
+        tolerance,
+        limit,
+        0.0,
+        0..usize::MAX,
+        &mut out,
+    )?;
+    Ok((out, stats))
 }
 
 /// Segments whose control polygon is shorter than this (output units) are cut by Wang's
@@ -489,49 +539,69 @@ pub fn flatten_fast(
     tolerance: f64,
     limit: usize,
 ) -> Result<(Polyline, FlattenStats)> {
-    flatten_with(
+    let mut out = Polyline::default();
+    let stats = flatten_with(
         spline,
         transform,
         tolerance,
         limit,
         SHORT_SEGMENT,
         0..usize::MAX,
-    )
+        &mut out,
+    )?;
+    Ok((out, stats))
 }
 
 /// [`flatten_fast`] of the segments `range` only (one polyline from the start of the first
-/// to the end of the last): the visible runs of a curve partly hidden under markers.
-pub fn flatten_fast_range(
+/// to the end of the last: a visible run of a curve partly hidden under markers), keeping
+/// only the points' x and y, appended to `out`: what the renderer strokes (device
+/// pixels), without the parameters and segment numbers it would never read. Returns the
+/// number of vertices appended.
+pub fn flatten_fast_points(
     spline: &CubicSpline,
     transform: &Affine,
     tolerance: f64,
     limit: usize,
     range: std::ops::Range<usize>,
-) -> Result<(Polyline, FlattenStats)> {
-    flatten_with(spline, transform, tolerance, limit, SHORT_SEGMENT, range)
+    out: &mut Vec<[f64; 2]>,
+) -> Result<usize> {
+    let before = out.len();
+    flatten_with(
+        spline,
+        transform,
+        tolerance,
+        limit.saturating_add(before),
+        SHORT_SEGMENT,
+        range,
+        out,
+    )?;
+    Ok(out.len() - before)
 }
 
-fn flatten_with(
+/// Flattens the segments `range` of `spline` into `out` (after what it holds; `limit`
+/// counts those too).
+fn flatten_with<S: VertexSink>(
     spline: &CubicSpline,
     transform: &Affine,
     tolerance: f64,
     limit: usize,
     short: f64,
     range: std::ops::Range<usize>,
-) -> Result<(Polyline, FlattenStats)> {
+    out: &mut S,
+) -> Result<FlattenStats> {
     check_tolerance(tolerance)?;
     let refuse = || too_many(tolerance);
-    let mut out = Polyline::default();
+    let first = out.vertex_count();
     let mut stats = FlattenStats::default();
     let n = spline.segment_count();
     if n == 0 {
-        out.push(transform.apply(spline.point(0)), spline.knots()[0], 0);
+        out.push_vertex(transform.apply(spline.point(0)), spline.knots()[0], 0);
         stats.vertices = 1;
-        return Ok((out, stats));
+        return Ok(stats);
     }
     let range = range.start.min(n)..range.end.min(n);
     if range.is_empty() {
-        return Ok((out, stats));
+        return Ok(stats);
     }
     let sqrt8tol = (8.0 * tolerance).sqrt();
     if range.start == 0 && range.end == n {
@@ -547,7 +617,7 @@ fn flatten_with(
         let cubic = Cubic::from_segment(&seg, transform);
         let h = seg.h();
         if i == range.start {
-            out.push(cubic.eval(0.0), seg.t0, i);
+            out.push_vertex(cubic.eval(0.0), seg.t0, i);
         }
         let wang = cubic.wang_count(tolerance);
         if !wang.is_finite() || wang > limit as f64 {
@@ -559,7 +629,7 @@ fn flatten_with(
         // Short, gently curved segments (the many of a dense figure): one chord when it is
         // within the tolerance, else Wang's uniform two, both exact; no placement needed.
         if wang > SHORT_WANG && short > 0.0 && cubic.hull_length() < short {
-            if out.len() + wang > limit {
+            if out.vertex_count() + wang > limit {
                 return Err(refuse());
             }
             stats.optimal_estimate += wang;
@@ -568,16 +638,14 @@ fn flatten_with(
                 let s1 = j as f64 / wang as f64;
                 // Wang's bound guarantees each chord.
                 max_dev = max_dev.max(tolerance);
-                out.push(cubic.eval(s1), seg.t0 + s1 * h, i);
+                out.push_vertex(cubic.eval(s1), seg.t0 + s1 * h, i);
             }
-            let last = out.len() - 1;
-            out.points[last] = transform.apply(spline.point(i + 1));
-            out.t[last] = seg.t1;
+            out.set_last(transform.apply(spline.point(i + 1)), seg.t1);
             stats.max_deviation = stats.max_deviation.max(max_dev);
             continue;
         }
         if wang <= SHORT_WANG {
-            if out.len() + wang > limit {
+            if out.vertex_count() + wang > limit {
                 return Err(refuse());
             }
             let one = cubic.chord_deviation(0.0, 1.0);
@@ -592,11 +660,9 @@ fn flatten_with(
                     cubic.chord_deviation(s0, s1).min(tolerance)
                 };
                 max_dev = max_dev.max(dev);
-                out.push(cubic.eval(s1), seg.t0 + s1 * h, i);
+                out.push_vertex(cubic.eval(s1), seg.t0 + s1 * h, i);
             }
-            let last = out.len() - 1;
-            out.points[last] = transform.apply(spline.point(i + 1));
-            out.t[last] = seg.t1;
+            out.set_last(transform.apply(spline.point(i + 1)), seg.t1);
             stats.max_deviation = stats.max_deviation.max(max_dev);
             continue;
         }
@@ -622,7 +688,7 @@ fn flatten_with(
         let mut ok = false;
         let estimate = ((integral / sqrt8tol) * PLACEMENT_MARGIN).ceil().max(1.0);
         // Refuse before generating what the cap would reject anyway.
-        if out.len() as f64 + estimate.min(wang as f64) > limit as f64 {
+        if out.vertex_count() as f64 + estimate.min(wang as f64) > limit as f64 {
             return Err(refuse());
         }
         if wang > 1 {
@@ -657,12 +723,12 @@ fn flatten_with(
             if let Some(chords) = best.take() {
                 for &(s, dev) in &chords {
                     max_dev = max_dev.max(dev);
-                    out.push(cubic.eval(s), seg.t0 + s * h, i);
+                    out.push_vertex(cubic.eval(s), seg.t0 + s * h, i);
                 }
                 ok = true;
             }
         }
-        if !ok && out.len() + wang > limit {
+        if !ok && out.vertex_count() + wang > limit {
             return Err(refuse());
         }
         if !ok {
@@ -671,21 +737,19 @@ fn flatten_with(
                 let (s0, s1) = ((j - 1) as f64 / wang as f64, j as f64 / wang as f64);
                 // Wang's bound guarantees the chord; the frame bound may be looser.
                 max_dev = max_dev.max(cubic.chord_deviation(s0, s1).min(tolerance));
-                out.push(cubic.eval(s1), seg.t0 + s1 * h, i);
+                out.push_vertex(cubic.eval(s1), seg.t0 + s1 * h, i);
             }
         }
         // The segment ends exactly at the knot (closed curves end where they start).
-        let last = out.len() - 1;
-        out.points[last] = transform.apply(spline.point(i + 1));
-        out.t[last] = seg.t1;
+        out.set_last(transform.apply(spline.point(i + 1)), seg.t1);
         stats.max_deviation = stats.max_deviation.max(max_dev);
-        if out.len() > limit {
+        if out.vertex_count() > limit {
             return Err(refuse());
         }
     }
-    stats.vertices = out.len();
-    stats.segments = out.len() - 1;
-    Ok((out, stats))
+    stats.vertices = out.vertex_count() - first;
+    stats.segments = stats.vertices.saturating_sub(1);
+    Ok(stats)
 }
 
 /// Refuses, before any vertex is made, a tolerance whose vertex count would exceed

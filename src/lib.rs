@@ -29,6 +29,7 @@ mod figure;
 mod flatten;
 pub mod golden;
 mod input;
+mod memory;
 mod output;
 mod png_out;
 mod poly;
@@ -58,9 +59,10 @@ pub use figure::{Figure, FigureAxes, FigureCurve, build_figure, file_viewport};
 pub use flatten::{
     ARC_LENGTH_TOLERANCE, Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES,
     Polyline, SHORT_SEGMENT, Sample, SampleMode, arc_lengths, flatten, flatten_fast,
-    flatten_limited, flatten_per_segment, flatten_per_segment_limited, sample_by_arc_length,
-    sample_by_arc_length_limited, sample_by_tolerance, sample_by_tolerance_limited, sample_curve,
-    sample_per_segment, sample_per_segment_limited, segment_arc_length, vertex_bound,
+    flatten_fast_points, flatten_limited, flatten_per_segment, flatten_per_segment_limited,
+    sample_by_arc_length, sample_by_arc_length_limited, sample_by_tolerance,
+    sample_by_tolerance_limited, sample_curve, sample_per_segment, sample_per_segment_limited,
+    segment_arc_length, vertex_bound,
 };
 pub use input::{
     ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, PointFile,
@@ -68,7 +70,7 @@ pub use input::{
 };
 pub use output::{check_stdout_open, refuse_overwriting_inputs, same_file, write_atomic};
 pub use png_out::{encode_png, encode_png_with_text};
-pub use raster::Image;
+pub use raster::{Image, Pixels};
 pub use render::render;
 pub use report::{SampleFormat, TableFormat, write_fit, write_sampled_file, write_samples};
 pub use spline::{

@@ -186,7 +186,7 @@ mod tests {
         Image {
             width: 2,
             height: 1,
-            data: vec![255, 0, 0, alpha, 0, 0, 255, 255],
+            data: vec![255, 0, 0, alpha, 0, 0, 255, 255].into(),
         }
     }
 

@@ -1,5 +1,8 @@
 //! A plain RGBA8 image, the hand-off between the renderer, PNG output and image diffs.
 
+use std::fmt;
+use std::ops::{Deref, DerefMut};
+
 /// An image of straight (not premultiplied) RGBA8 pixels, row-major, top row first.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Image {
@@ -8,7 +11,7 @@ pub struct Image {
     /// Height, pixels.
     pub height: u32,
     /// `4 * width * height` bytes: R, G, B, A per pixel.
-    pub data: Vec<u8>,
+    pub data: Pixels,
 }
 
 impl Image {
@@ -27,5 +30,169 @@ impl Image {
     pub fn is_opaque(&self) -> bool {
         // A fold without early exit vectorises; images are mostly opaque anyway.
         self.data.chunks_exact(4).fold(255u8, |acc, p| acc & p[3]) == 255
+    }
+}
+
+/// Images at least this big (bytes) are taken from the system in whole huge pages when it
+/// offers them.
+const HUGE_ENOUGH: usize = 4 << 20;
+
+/// The bytes of an [`Image`]: a plain slice to read and write (`Deref<Target = [u8]>`),
+/// owned either by a `Vec` or, for big images, by an anonymous memory map advised to use
+/// transparent huge pages.
+///
+/// A 1600 x 1200 figure is 7.7 MB; in 4 KiB pages, touching it the first time costs about
+/// 1 900 page faults (2-4 ms, more than stroking a small figure). In 2 MiB pages it is a
+/// handful. The map is only a hint to the kernel: where huge pages are not offered (or
+/// not on Linux) the bytes are the same, only slower to touch. Equality, hashing of the
+/// contents and [`Clone`] look at the bytes only.
+pub struct Pixels(Storage);
+
+enum Storage {
+    Heap(Vec<u8>),
+    Mapped {
+        map: memmap2::MmapMut,
+        start: usize,
+        len: usize,
+    },
+}
+
+impl Pixels {
+    /// `len` bytes of `pixel` repeated (`len` a multiple of 4), or `None` when the memory
+    /// cannot be had: an error to report, never an abort.
+    pub fn filled(len: usize, pixel: [u8; 4]) -> Option<Pixels> {
+        if len >= HUGE_ENOUGH
+            && let Some(mut p) = Pixels::mapped(len)
+        {
+            // A fresh map is zero: a transparent background needs no pass (and no page
+            // is touched until something is drawn there).
+            if pixel != [0; 4] {
+                fill(&mut p, pixel);
+            }
+            return Some(p);
+        }
+        let mut buffer: Vec<u8> = Vec::new();
+        buffer.try_reserve_exact(len).ok()?;
+        // One pixel, then copies of what is there, doubling: a few large copies, and the
+        // memory is written once (no clear-then-fill).
+        buffer.extend_from_slice(&pixel[..len.min(4)]);
+        while buffer.len() < len {
+            let n = buffer.len().min(len - buffer.len());
+            buffer.extend_from_within(..n);
+        }
+        Some(Pixels(Storage::Heap(buffer)))
+    }
+
+    /// `len` zero bytes in a map advised to use huge pages.
+    fn mapped(len: usize) -> Option<Pixels> {
+        let (map, start) = crate::memory::huge_map(len)?;
+        Some(Pixels(Storage::Mapped { map, start, len }))
+    }
+
+    /// The bytes as a `Vec` (a copy when they live in a map).
+    pub fn into_vec(self) -> Vec<u8> {
+        match self.0 {
+            Storage::Heap(v) => v,
+            Storage::Mapped { .. } => self.to_vec(),
+        }
+    }
+}
+
+/// Fills `bytes` with `pixel` by doubling copies.
+fn fill(bytes: &mut [u8], pixel: [u8; 4]) {
+    let len = bytes.len();
+    if len < 4 {
+        return;
+    }
+    bytes[..4].copy_from_slice(&pixel);
+    let mut done = 4;
+    while done < len {
+        let n = done.min(len - done);
+        bytes.copy_within(..n, done);
+        done += n;
+    }
+}
+
+impl Deref for Pixels {
+    type Target = [u8];
+
+    fn deref(&self) -> &[u8] {
+        match &self.0 {
+            Storage::Heap(v) => v,
+            Storage::Mapped { map, start, len } => &map[*start..*start + *len],
+        }
+    }
+}
+
+impl DerefMut for Pixels {
+    fn deref_mut(&mut self) -> &mut [u8] {
+        match &mut self.0 {
+            Storage::Heap(v) => v,
+            Storage::Mapped { map, start, len } => &mut map[*start..*start + *len],
+        }
+    }
+}
+
+impl From<Vec<u8>> for Pixels {
+    fn from(v: Vec<u8>) -> Pixels {
+        Pixels(Storage::Heap(v))
+    }
+}
+
+impl Clone for Pixels {
+    fn clone(&self) -> Pixels {
+        Pixels(Storage::Heap(self.to_vec()))
+    }
+}
+
+impl PartialEq for Pixels {
+    fn eq(&self, other: &Pixels) -> bool {
+        **self == **other
+    }
+}
+
+impl Eq for Pixels {}
+
+impl PartialEq<Vec<u8>> for Pixels {
+    fn eq(&self, other: &Vec<u8>) -> bool {
+        **self == other[..]
+    }
+}
+
+impl fmt::Debug for Pixels {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Pixels({} bytes)", self.len())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn filled_pixels_repeat_the_pixel_on_the_heap_and_in_a_map() {
+        for len in [0, 4, 12, 4096, HUGE_ENOUGH, HUGE_ENOUGH + 4 * 1001] {
+            let p = Pixels::filled(len, [1, 2, 3, 4]).unwrap();
+            assert_eq!(p.len(), len);
+            assert!(p.chunks_exact(4).all(|c| c == [1, 2, 3, 4]), "{len}");
+        }
+        let clear = Pixels::filled(HUGE_ENOUGH, [0; 4]).unwrap();
+        assert!(clear.iter().all(|&b| b == 0));
+    }
+
+    #[test]
+    fn mapped_pixels_start_on_a_huge_page_and_compare_by_content() {
+        let mut p = Pixels::filled(HUGE_ENOUGH, [9; 4]).unwrap();
+        assert_eq!(
+            p.as_ptr() as usize % crate::memory::HUGE_PAGE,
+            0,
+            "aligned for huge pages"
+        );
+        p[7] = 1;
+        let mut v = vec![9u8; HUGE_ENOUGH];
+        v[7] = 1;
+        assert_eq!(p, v);
+        assert_eq!(p.clone(), p);
+        assert_eq!(p.into_vec(), v);
     }
 }

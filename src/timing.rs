@@ -14,6 +14,9 @@ pub struct Timings {
     pub view: f64,
     /// Flattening the curves into polylines (and clipping them).
     pub flatten: f64,
+    /// Allocating the image and filling its background (mostly the page faults of
+    /// touching `4 x width x height` fresh bytes).
+    pub canvas: f64,
     /// Stroking the curves (and the control polygon and overlays).
     pub stroke: f64,
     /// Drawing the markers.
@@ -42,6 +45,7 @@ impl Timings {
             ("fit", self.fit),
             ("view", self.view),
             ("flatten", self.flatten),
+            ("canvas", self.canvas),
             ("stroke", self.stroke),
             ("markers", self.markers),
             ("text", self.text),

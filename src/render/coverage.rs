@@ -40,8 +40,7 @@
 //!
 //! Half-widths up to [`MAX_RADIUS`] pixels; thicker strokes are left to tiny-skia. No dashes.
 
-use std::sync::OnceLock;
-
+use crate::memory::Words;
 use crate::style::Color;
 
 /// Directions in the half-plane table, over the full turn.
@@ -59,7 +58,7 @@ pub(super) const MAX_RADIUS: f64 = 16.0;
 /// Largest area lost between an arc and its chord in a join or cap, pixels².
 const ARC_LENS: f64 = 1.0 / 512.0;
 
-static TABLE_BYTES: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/coverage_lut.bin"));
+include!(concat!(env!("OUT_DIR"), "/coverage_lut.rs"));
 
 /// Entries per table row: no sample, the offset bins, every sample.
 const ROW: usize = OFFSETS + 2;
@@ -69,20 +68,7 @@ const ROW: usize = OFFSETS + 2;
 /// samples `s` (relative to the pixel centre) with `s . u(a) <= d_k` (`d_k` the middle of the
 /// bin), then the full mask: an offset is looked up with a clamp and no branch.
 fn table() -> &'static [u64] {
-    static TABLE: OnceLock<Vec<u64>> = OnceLock::new();
-    TABLE.get_or_init(|| {
-        let bins: Vec<u64> = TABLE_BYTES
-            .chunks_exact(8)
-            .map(|c| u64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
-            .collect();
-        let mut t = Vec::with_capacity(ANGLES * ROW);
-        for row in bins.chunks_exact(OFFSETS) {
-            t.push(0);
-            t.extend_from_slice(row);
-            t.push(FULL);
-        }
-        t
-    })
+    &TABLE
 }
 
 /// Row `row` of the table (its first entry's index) as an array, so that a clamped index
@@ -173,6 +159,15 @@ impl Edge {
         self.offset - (cx * self.ux + cy * self.uy)
     }
 }
+
+/// Thin-stroke chords longer than this (pixels) are filled as rectangles, not stamped.
+const LONG_CHORD: f64 = 2.0;
+/// Longest rectangle piece of a thin-stroke chord, pixels: its pixel box, walked whole,
+/// stays small even for a diagonal chord.
+const PIECE: f64 = 8.0;
+/// How far each rectangle piece reaches into the next, pixels (more than the table's offset
+/// step, so that no sample falls in a crack between them).
+const OVERLAP: f64 = 1.0 / 64.0;
 
 /// Sub-pixel positions of a disc stamp per axis (1/16 pixel).
 const PHASES: usize = 16;
@@ -277,10 +272,12 @@ pub(super) struct MaskCanvas {
     width: usize,
     height: usize,
     tiles_x: usize,
-    /// Index into `pool` of each tile, or `u32::MAX`.
+    /// Index into the pool of each tile, or `u32::MAX`.
     index: Vec<u32>,
-    pool: Vec<Box<[u64; TILE * TILE]>>,
-    /// Tiles of `pool` in use (the rest are spare, zeroed).
+    /// The pool of tiles: slabs of [`SLAB_TILES`] tiles, each slab one huge page when the
+    /// system offers them (a fresh 8 KiB tile would otherwise cost two page faults).
+    slabs: Vec<Words>,
+    /// Tiles of the pool in use (the rest are spare, zeroed).
     used: usize,
     /// Tile numbers in use, in the order they were first touched.
     touched: Vec<u32>,
@@ -298,7 +295,7 @@ impl MaskCanvas {
             height,
             tiles_x,
             index: vec![u32::MAX; tiles_x * tiles_y],
-            pool: Vec::new(),
+            slabs: Vec::new(),
             used: 0,
             touched: Vec::new(),
             discs: None,
@@ -311,15 +308,17 @@ impl MaskCanvas {
         let t = (y / TILE) * self.tiles_x + x / TILE;
         let mut i = self.index[t];
         if i == u32::MAX {
-            if self.used == self.pool.len() {
-                self.pool.push(Box::new([0; TILE * TILE]));
+            if self.used == self.slabs.len() * SLAB_TILES {
+                let words = SLAB_TILES * TILE * TILE;
+                self.slabs
+                    .push(Words::zeroed(words).unwrap_or_else(|| Words::heap(words)));
             }
             i = self.used as u32;
             self.used += 1;
             self.index[t] = i;
             self.touched.push(t as u32);
         }
-        &mut self.pool[i as usize]
+        pool_tile(&mut self.slabs, i as usize)
     }
 
     /// Adds a convex piece (the intersection of `edges`, at most four) within the pixel
@@ -522,6 +521,7 @@ impl MaskCanvas {
             _ => Discs::new(r),
         };
         let spacing = (8.0 * r / 32.0).sqrt();
+        let table = table();
         self.stamp(&mut discs, pts[0][0], pts[0][1]);
         let n = pts.len();
         let chords = if closed && n > 2 { n } else { n - 1 };
@@ -529,6 +529,22 @@ impl MaskCanvas {
             let (a, b) = (pts[i], pts[(i + 1) % n]);
             let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
             let len = (dx * dx + dy * dy).sqrt();
+            if len > LONG_CHORD {
+                // A long chord: its rectangle, in pieces whose pixel boxes stay small, each
+                // reaching `OVERLAP` into the next so no sample falls between them; the
+                // disc at its end makes the join or the cap.
+                let pieces = ((len / PIECE).ceil() as usize).min(1 << 20);
+                let (ux, uy) = (dx / len, dy / len);
+                let step = 1.0 / pieces as f64;
+                for k in 0..pieces {
+                    let (f0, f1) = (k as f64 * step, (k + 1) as f64 * step);
+                    let p = [a[0] + f0 * dx, a[1] + f0 * dy];
+                    let q = [a[0] + f1 * dx + OVERLAP * ux, a[1] + f1 * dy + OVERLAP * uy];
+                    self.chord(table, p, q, r);
+                }
+                self.stamp(&mut discs, b[0], b[1]);
+                continue;
+            }
             let steps = ((len / spacing) as usize + 1).min(1 << 20);
             let inv = 1.0 / steps as f64;
             for k in 1..=steps {
@@ -543,28 +559,33 @@ impl MaskCanvas {
     /// (a closed loop joins its ends). A single point is a dot.
     pub(super) fn stroke(&mut self, path: &[[f64; 2]], r: f64, closed: bool) {
         let table = table();
-        // Vertices that make a step (repeated points carry no direction).
-        let mut pts: Vec<[f64; 2]> = Vec::with_capacity(path.len());
-        for &p in path {
-            if !(p[0].is_finite() && p[1].is_finite()) {
-                continue;
+        // Vertices that make a step (repeated points carry no direction): the path itself
+        // when it has none (the rule), else a cleaned copy.
+        let steps = |p: &[f64; 2], q: &[f64; 2]| (q[0] - p[0]).abs() + (q[1] - p[1]).abs() > 1e-9;
+        let finite = |p: &[f64; 2]| p[0].is_finite() && p[1].is_finite();
+        let clean = path.iter().all(finite) && path.windows(2).all(|w| steps(&w[0], &w[1]));
+        let cleaned: Vec<[f64; 2]>;
+        let mut pts: &[[f64; 2]] = if clean {
+            path
+        } else {
+            let mut v: Vec<[f64; 2]> = Vec::with_capacity(path.len());
+            for p in path.iter().filter(|p| finite(p)) {
+                if v.last().is_none_or(|q| steps(q, p)) {
+                    v.push(*p);
+                }
             }
-            if pts
-                .last()
-                .is_none_or(|q: &[f64; 2]| (q[0] - p[0]).abs() + (q[1] - p[1]).abs() > 1e-9)
-            {
-                pts.push(p);
-            }
-        }
+            cleaned = v;
+            &cleaned
+        };
         if closed && pts.len() > 2 && pts[0] == pts[pts.len() - 1] {
-            pts.pop();
+            pts = &pts[..pts.len() - 1];
         }
         let n = pts.len();
         if n == 0 {
             return;
         }
         if r <= STAMP_RADIUS {
-            self.stamp_polyline(&pts, r, closed);
+            self.stamp_polyline(pts, r, closed);
             return;
         }
         if n == 1 {
@@ -617,7 +638,11 @@ impl MaskCanvas {
         let t = (y / TILE) * self.tiles_x + x / TILE;
         match self.index[t] {
             u32::MAX => 0,
-            i => self.pool[i as usize][(y % TILE) * TILE + x % TILE].count_ones(),
+            i => {
+                let i = i as usize;
+                let slab = self.slabs[i / SLAB_TILES].as_ref();
+                slab[(i % SLAB_TILES) * TILE * TILE + (y % TILE) * TILE + x % TILE].count_ones()
+            }
         }
     }
 
@@ -641,7 +666,7 @@ impl MaskCanvas {
             let i = self.index[t] as usize;
             self.index[t] = u32::MAX;
             let (tx, ty) = ((t % self.tiles_x) * TILE, (t / self.tiles_x) * TILE);
-            let tile = &mut self.pool[i];
+            let tile = pool_tile(&mut self.slabs, i);
             for dy in 0..TILE.min(self.height - ty) {
                 let y = ty + dy;
                 let fy = clip.map_or(1.0, |c| cover_1d(c[1], c[3], y));
@@ -684,6 +709,19 @@ impl MaskCanvas {
         self.touched = touched;
         self.touched.clear();
     }
+}
+
+/// Tiles per slab of the pool: 2 MiB, one huge page.
+const SLAB_TILES: usize = 256;
+
+/// Tile `i` of the pool.
+#[inline(always)]
+fn pool_tile(slabs: &mut [Words], i: usize) -> &mut [u64; TILE * TILE] {
+    let slab = slabs[i / SLAB_TILES].as_mut();
+    let at = (i % SLAB_TILES) * TILE * TILE;
+    (&mut slab[at..at + TILE * TILE])
+        .try_into()
+        .unwrap_or_else(|_| unreachable!("a slab holds whole tiles"))
 }
 
 /// An angle in (-pi, pi].

@@ -8,13 +8,13 @@ mod marker;
 mod sprite;
 
 use tiny_skia::{
-    FillRule, LineCap, LineJoin, Mask, Paint, PathBuilder, Pixmap, Rect, Stroke, StrokeDash,
+    FillRule, LineCap, LineJoin, Mask, Paint, PathBuilder, PixmapMut, Rect, Stroke, StrokeDash,
     Transform,
 };
 
 use crate::error::{Error, Result};
 use crate::figure::{Figure, FigureAxes};
-use crate::raster::Image;
+use crate::raster::{Image, Pixels};
 use crate::style::{Color, MarkerShape, Style};
 use crate::text;
 use crate::timing::Timings;
@@ -49,18 +49,12 @@ pub fn render_timed(figure: &Figure, style: &Style, timings: &mut Timings) -> Re
             figure.width, figure.height
         ))
     };
-    let size = tiny_skia::IntSize::from_wh(figure.width, figure.height).ok_or_else(no_memory)?;
+    let bytes = 4 * figure.width as usize * figure.height as usize;
     // Taken fallibly: a big image on a small machine is an error, not an abort.
-    let bytes = 4 * size.width() as usize * size.height() as usize;
-    let mut buffer: Vec<u8> = Vec::new();
-    buffer.try_reserve_exact(bytes).map_err(|_| no_memory())?;
-    // One pixel, then copies of what is there, doubling: a few large copies.
-    buffer.extend_from_slice(&pixel);
-    while buffer.len() < bytes {
-        let n = buffer.len().min(bytes - buffer.len());
-        buffer.extend_from_within(..n);
-    }
-    let mut pixmap = Pixmap::from_vec(buffer, size).ok_or_else(no_memory)?;
+    let mut pixels = Pixels::filled(bytes, pixel).ok_or_else(no_memory)?;
+    let mut pixmap =
+        PixmapMut::from_bytes(&mut pixels, figure.width, figure.height).ok_or_else(no_memory)?;
+    timings.canvas += Timings::lap(&mut clock);
 
     let mask = if figure.clipped {
         let [l, t, r, b] = figure.plot.map(|v| v as f32);
@@ -222,20 +216,23 @@ pub fn render_timed(figure: &Figure, style: &Style, timings: &mut Timings) -> Re
     timings.text += Timings::lap(&mut clock);
     // Source-over onto an opaque background keeps every pixel opaque, and opaque
     // premultiplied pixels are already straight: no pass needed.
-    let data = if bg.a == 255 {
-        pixmap.take()
-    } else {
-        demultiply(pixmap.take())
-    };
+    if bg.a != 255 {
+        demultiply(pixmap.data_mut());
+    }
     Ok(Image {
         width: figure.width,
         height: figure.height,
-        data,
+        data: pixels,
     })
 }
 
 /// Thick strokes (beyond the coverage rasteriser's half-width): tiny-skia's stroker.
-fn stroke_with_tiny_skia(pixmap: &mut Pixmap, figure: &Figure, style: &Style, mask: Option<&Mask>) {
+fn stroke_with_tiny_skia(
+    pixmap: &mut PixmapMut<'_>,
+    figure: &Figure,
+    style: &Style,
+    mask: Option<&Mask>,
+) {
     let stroke = Stroke {
         width: style.stroke_width as f32,
         line_cap: LineCap::Round,
@@ -283,7 +280,7 @@ const INK: Color = Color::rgb(34, 34, 34);
 /// Colour of grid lines.
 const GRID: Color = Color::rgb(222, 222, 222);
 
-fn line(pixmap: &mut Pixmap, a: [f64; 2], b: [f64; 2], width: f32, color: Color) {
+fn line(pixmap: &mut PixmapMut<'_>, a: [f64; 2], b: [f64; 2], width: f32, color: Color) {
     let mut pb = PathBuilder::new();
     pb.move_to(a[0] as f32, a[1] as f32);
     pb.line_to(b[0] as f32, b[1] as f32);
@@ -307,7 +304,7 @@ fn snap(v: f64, width: f64) -> f64 {
     }
 }
 
-fn draw_grid(pixmap: &mut Pixmap, axes: &FigureAxes) {
+fn draw_grid(pixmap: &mut PixmapMut<'_>, axes: &FigureAxes) {
     let (Some([l, t, r, b]), true) = (axes.frame, axes.grid) else {
         return;
     };
@@ -339,7 +336,7 @@ enum Anchor {
 }
 
 fn draw_text(
-    pixmap: &mut Pixmap,
+    pixmap: &mut PixmapMut<'_>,
     s: &str,
     at: [f64; 2],
     size: f64,
@@ -401,7 +398,7 @@ fn draw_text(
     }
 }
 
-fn draw_axes(pixmap: &mut Pixmap, axes: &FigureAxes, figure: &Figure) {
+fn draw_axes(pixmap: &mut PixmapMut<'_>, axes: &FigureAxes, figure: &Figure) {
     let font = axes.font_px;
     let gap = 0.4 * font;
     let line_h = text::ascent(font) + text::descent(font);
@@ -513,7 +510,7 @@ fn draw_axes(pixmap: &mut Pixmap, axes: &FigureAxes, figure: &Figure) {
 }
 
 /// The legend box: a line sample and the name per curve.
-fn draw_legend(pixmap: &mut Pixmap, figure: &Figure, style: &Style, rect: [f64; 4]) {
+fn draw_legend(pixmap: &mut PixmapMut<'_>, figure: &Figure, style: &Style, rect: [f64; 4]) {
     let font = figure.font_px;
     let line_h = text::ascent(font) + text::descent(font);
     let pad = 0.5 * font;
@@ -556,7 +553,7 @@ fn draw_legend(pixmap: &mut Pixmap, figure: &Figure, style: &Style, rect: [f64; 
 
 /// Premultiplied to straight alpha in place; opaque and empty pixels, the most common,
 /// take no division.
-fn demultiply(mut data: Vec<u8>) -> Vec<u8> {
+fn demultiply(data: &mut [u8]) {
     for px in data.chunks_exact_mut(4) {
         let a = u32::from(px[3]);
         match a {
@@ -569,7 +566,6 @@ fn demultiply(mut data: Vec<u8>) -> Vec<u8> {
             }
         }
     }
-    data
 }
 
 fn paint(c: Color) -> Paint<'static> {

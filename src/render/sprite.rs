@@ -5,7 +5,7 @@
 //! then composited source-over at each point. A figure of a million points draws its
 //! markers in a fraction of a second instead of filling a million paths.
 
-use tiny_skia::{FillRule, Mask, Paint, Pixmap, Stroke, Transform};
+use tiny_skia::{FillRule, Mask, Paint, Pixmap, PixmapMut, Stroke, Transform};
 
 use super::marker::{MarkerPaint, marker_path};
 use crate::style::{Color, MarkerShape};
@@ -53,7 +53,7 @@ impl SpriteCache {
     /// Stamps the marker `key` centred on `(x, y)` (pixels) into `pixmap`, through `mask`.
     pub fn draw(
         &mut self,
-        pixmap: &mut Pixmap,
+        pixmap: &mut PixmapMut<'_>,
         key: MarkerKey,
         x: f64,
         y: f64,
@@ -378,7 +378,7 @@ impl Sprites {
                 };
                 let cx = (centre + px as f64 / PHASES as f64) as f32;
                 let cy = (centre + py as f64 / PHASES as f64) as f32;
-                draw_marker(&mut pm, key, cx, cy, size as f32, None);
+                draw_marker(&mut pm.as_mut(), key, cx, cy, size as f32, None);
                 phases.push(
                     pm.pixels()
                         .iter()
@@ -426,7 +426,14 @@ impl Sprites {
     }
 }
 
-fn draw_marker(pm: &mut Pixmap, key: MarkerKey, x: f32, y: f32, size: f32, mask: Option<&Mask>) {
+fn draw_marker(
+    pm: &mut PixmapMut<'_>,
+    key: MarkerKey,
+    x: f32,
+    y: f32,
+    size: f32,
+    mask: Option<&Mask>,
+) {
     let paint = |c: Color| {
         let mut p = Paint::default();
         p.set_color_rgba8(c.r, c.g, c.b, c.a);
