@@ -1,4 +1,5 @@
-//! Big zeroed buffers taken from the system in transparent huge pages where it offers them.
+//! Big zeroed buffers taken from the system in transparent huge pages where it offers them
+//! (the image, [`crate::Pixels`], and the rasteriser's tile slabs).
 //!
 //! Touching fresh memory costs a page fault per 4 KiB page (about 1.5 µs each on the
 //! machines measured): a 1600 x 1200 image is 1 900 of them, more than drawing a small
@@ -12,7 +13,8 @@ use memmap2::MmapMut;
 pub(crate) const HUGE_PAGE: usize = 2 << 20;
 
 /// An anonymous (zeroed) map holding `len` bytes from offset `start`, which is on a
-/// huge-page boundary, with the whole huge pages under them advised as such.
+/// huge-page boundary, with the whole huge pages under them advised as such. `None` when
+/// the system refuses the map.
 pub(crate) fn huge_map(len: usize) -> Option<(MmapMut, usize)> {
     // Whole huge pages for the bytes, and room to slide them to a boundary.
     let whole = len.checked_next_multiple_of(HUGE_PAGE)?.max(HUGE_PAGE);
@@ -27,80 +29,19 @@ pub(crate) fn huge_map(len: usize) -> Option<(MmapMut, usize)> {
     Some((map, start))
 }
 
-/// `len` zeroed 64-bit words, in huge pages when the system offers them, else on the heap.
-pub(crate) struct Words(WordStorage);
-
-enum WordStorage {
-    Heap(Vec<u64>),
-    Mapped {
-        map: MmapMut,
-        start: usize,
-        len: usize,
-    },
-}
-
-impl Words {
-    /// `len` zero words, or `None` when the memory cannot be had.
-    pub(crate) fn zeroed(len: usize) -> Option<Words> {
-        let bytes = len.checked_mul(8)?;
-        if let Some((map, start)) = huge_map(bytes) {
-            // Page-aligned, so the cast to words cannot fail; checked all the same.
-            let words = Words(WordStorage::Mapped { map, start, len });
-            if bytemuck::try_cast_slice::<u8, u64>(words.bytes()).is_ok() {
-                return Some(words);
-            }
-        }
-        let mut v: Vec<u64> = Vec::new();
-        v.try_reserve_exact(len).ok()?;
-        v.resize(len, 0);
-        Some(Words(WordStorage::Heap(v)))
-    }
-
-    /// `len` zero words on the heap (aborting when there is no memory, as `vec!` does).
-    pub(crate) fn heap(len: usize) -> Words {
-        Words(WordStorage::Heap(vec![0; len]))
-    }
-
-    fn bytes(&self) -> &[u8] {
-        match &self.0 {
-            WordStorage::Heap(v) => bytemuck::cast_slice(v),
-            WordStorage::Mapped { map, start, len } => &map[*start..*start + *len * 8],
-        }
-    }
-
-    /// The words.
-    pub(crate) fn as_mut(&mut self) -> &mut [u64] {
-        match &mut self.0 {
-            WordStorage::Heap(v) => v,
-            WordStorage::Mapped { map, start, len } => {
-                // Checked when made: aligned and a whole number of words.
-                bytemuck::try_cast_slice_mut(&mut map[*start..*start + *len * 8])
-                    .unwrap_or_default()
-            }
-        }
-    }
-
-    /// The words.
-    #[cfg(test)]
-    pub(crate) fn as_ref(&self) -> &[u64] {
-        bytemuck::try_cast_slice(self.bytes()).unwrap_or_default()
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn words_are_zero_aligned_and_writable() {
-        for len in [1, 1000, HUGE_PAGE / 8, HUGE_PAGE / 8 + 3] {
-            let mut w = Words::zeroed(len).unwrap();
-            assert_eq!(w.as_ref().len(), len);
-            assert!(w.as_ref().iter().all(|&x| x == 0));
-            w.as_mut()[len - 1] = 7;
-            assert_eq!(w.as_ref()[len - 1], 7);
+    fn maps_are_zero_aligned_and_hold_the_bytes() {
+        for len in [1, 1000, HUGE_PAGE, HUGE_PAGE + 3] {
+            let (mut map, start) = huge_map(len).unwrap();
+            assert_eq!((map.as_ptr() as usize + start) % HUGE_PAGE, 0);
+            assert!(map.len() >= start + len);
+            assert!(map[start..start + len].iter().all(|&b| b == 0));
+            map[start + len - 1] = 7;
+            assert_eq!(map[start + len - 1], 7);
         }
-        let (map, start) = huge_map(10).unwrap();
-        assert_eq!((map.as_ptr() as usize + start) % HUGE_PAGE, 0);
     }
 }

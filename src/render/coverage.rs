@@ -40,7 +40,6 @@
 //!
 //! Half-widths up to [`MAX_RADIUS`] pixels; thicker strokes are left to tiny-skia. No dashes.
 
-use crate::memory::Words;
 use crate::style::Color;
 
 /// Directions in the half-plane table, over the full turn.
@@ -274,9 +273,10 @@ pub(super) struct MaskCanvas {
     tiles_x: usize,
     /// Index into the pool of each tile, or `u32::MAX`.
     index: Vec<u32>,
-    /// The pool of tiles: slabs of [`SLAB_TILES`] tiles, each slab one huge page when the
-    /// system offers them (a fresh 8 KiB tile would otherwise cost two page faults).
-    slabs: Vec<Words>,
+    /// The pool of tiles: slabs of [`SLAB_TILES`] tiles (2 MiB), each one huge page when
+    /// the system offers them (a fresh 8 KiB tile would otherwise cost two page faults and
+    /// a clearing pass).
+    slabs: Vec<Slab>,
     /// Tiles of the pool in use (the rest are spare, zeroed).
     used: usize,
     /// Tile numbers in use, in the order they were first touched.
@@ -309,9 +309,7 @@ impl MaskCanvas {
         let mut i = self.index[t];
         if i == u32::MAX {
             if self.used == self.slabs.len() * SLAB_TILES {
-                let words = SLAB_TILES * TILE * TILE;
-                self.slabs
-                    .push(Words::zeroed(words).unwrap_or_else(|| Words::heap(words)));
+                self.slabs.push(Slab::new());
             }
             i = self.used as u32;
             self.used += 1;
@@ -640,8 +638,8 @@ impl MaskCanvas {
             u32::MAX => 0,
             i => {
                 let i = i as usize;
-                let slab = self.slabs[i / SLAB_TILES].as_ref();
-                slab[(i % SLAB_TILES) * TILE * TILE + (y % TILE) * TILE + x % TILE].count_ones()
+                self.slabs[i / SLAB_TILES].tile_ref(i % SLAB_TILES)[(y % TILE) * TILE + x % TILE]
+                    .count_ones()
             }
         }
     }
@@ -716,12 +714,51 @@ const SLAB_TILES: usize = 256;
 
 /// Tile `i` of the pool.
 #[inline(always)]
-fn pool_tile(slabs: &mut [Words], i: usize) -> &mut [u64; TILE * TILE] {
-    let slab = slabs[i / SLAB_TILES].as_mut();
-    let at = (i % SLAB_TILES) * TILE * TILE;
-    (&mut slab[at..at + TILE * TILE])
-        .try_into()
-        .unwrap_or_else(|_| unreachable!("a slab holds whole tiles"))
+fn pool_tile(slabs: &mut [Slab], i: usize) -> &mut [u64; TILE * TILE] {
+    slabs[i / SLAB_TILES].tile(i % SLAB_TILES)
+}
+
+/// [`SLAB_TILES`] zeroed tiles: a huge-page map where the system gives one, else the heap.
+enum Slab {
+    Mapped { map: memmap2::MmapMut, start: usize },
+    Heap(Box<[[u64; TILE * TILE]]>),
+}
+
+impl Slab {
+    fn new() -> Slab {
+        const BYTES: usize = SLAB_TILES * TILE * TILE * 8;
+        if let Some((map, start)) = crate::memory::huge_map(BYTES)
+            && bytemuck::try_cast_slice::<u8, u64>(&map[start..start + BYTES]).is_ok()
+        {
+            return Slab::Mapped { map, start };
+        }
+        Slab::Heap(vec![[0; TILE * TILE]; SLAB_TILES].into_boxed_slice())
+    }
+
+    #[inline(always)]
+    fn tile(&mut self, k: usize) -> &mut [u64; TILE * TILE] {
+        const TILE_BYTES: usize = TILE * TILE * 8;
+        match self {
+            Slab::Heap(tiles) => &mut tiles[k],
+            Slab::Mapped { map, start } => {
+                let at = *start + k * TILE_BYTES;
+                // Aligned and in bounds: checked when the slab was made.
+                bytemuck::from_bytes_mut(&mut map[at..at + TILE_BYTES])
+            }
+        }
+    }
+
+    #[cfg(test)]
+    fn tile_ref(&self, k: usize) -> &[u64; TILE * TILE] {
+        const TILE_BYTES: usize = TILE * TILE * 8;
+        match self {
+            Slab::Heap(tiles) => &tiles[k],
+            Slab::Mapped { map, start } => {
+                let at = *start + k * TILE_BYTES;
+                bytemuck::from_bytes(&map[at..at + TILE_BYTES])
+            }
+        }
+    }
 }
 
 /// An angle in (-pi, pi].

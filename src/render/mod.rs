@@ -146,52 +146,10 @@ pub fn render_timed(figure: &Figure, style: &Style, timings: &mut Timings) -> Re
     }
 
     timings.stroke += Timings::lap(&mut clock);
-    let mut sprites = sprite::SpriteCache::default();
-    let key_of = |c: &crate::figure::FigureCurve, i: usize| -> Option<sprite::MarkerKey> {
-        let mut shape = if i == 0 {
-            style.mark_start.unwrap_or(style.marker)
-        } else {
-            style.marker
-        };
-        let mut size = style.marker_size;
-        if shape == MarkerShape::None && c.lone {
-            // A lone point is only its marker: never let it vanish.
-            shape = MarkerShape::Circle;
-            size = (2.0 * style.stroke_width).max(3.0);
-        }
-        (shape != MarkerShape::None).then(|| sprite::MarkerKey {
-            shape,
-            size: size.to_bits(),
-            fill: style.marker_color.unwrap_or(c.color),
-            outline: style.marker_outline,
-        })
-    };
-    // Heavy overdraw (markers covering the image several times): front to back into a
-    // layer that skips what it has already made opaque, then the layer over the image.
-    let count: usize = figure.curves.iter().map(|c| c.points.len()).sum();
-    let (w, h) = (figure.width as usize, figure.height as usize);
-    let many = count >= 256 && style.marker_size <= 56.0;
-    if many {
-        let mask_data = mask.map(|m| m.data());
-        let mut cells = sprite::Cells::new(w, h);
-        let mut layer = sprite::TileLayer::new(w, h);
-        for c in figure.curves.iter().rev() {
-            for (i, p) in c.points.iter().enumerate().rev() {
-                if let Some(key) = key_of(c, i) {
-                    sprites.draw_under(&mut layer, &mut cells, key, p[0], p[1], mask_data);
-                }
-            }
-        }
-        layer.composite_over(pixmap.data_mut());
-    } else {
-        for c in &figure.curves {
-            for (i, p) in c.points.iter().enumerate() {
-                if let Some(key) = key_of(c, i) {
-                    sprites.draw(&mut pixmap, key, p[0], p[1], mask);
-                }
-            }
-        }
-    }
+    let front_to_back = marker_count(figure) >= 256
+        && style.marker_size <= 56.0
+        && marker_overdraw(figure, style.marker_size) >= HEAVY_OVERDRAW;
+    draw_markers(&mut pixmap, figure, style, mask, front_to_back);
 
     timings.markers += Timings::lap(&mut clock);
     if let Some(axes) = &figure.axes {
@@ -224,6 +182,96 @@ pub fn render_timed(figure: &Figure, style: &Style, timings: &mut Timings) -> Re
         height: figure.height,
         data: pixels,
     })
+}
+
+/// The markers of `figure` over `pixmap`. Back to front, each sprite straight onto the
+/// image; or, when `front_to_back` (heavy overdraw: markers covering the same place many
+/// times), front to back into a layer that skips what it has already made opaque, then the
+/// layer over the image. The two give the same picture (source-over is associative) up to
+/// 8-bit rounding: a level or two for opaque markers, a few where many translucent ones
+/// stack (each blend rounds once).
+fn draw_markers(
+    pixmap: &mut PixmapMut<'_>,
+    figure: &Figure,
+    style: &Style,
+    mask: Option<&Mask>,
+    front_to_back: bool,
+) {
+    let mut sprites = sprite::SpriteCache::default();
+    let key_of = |c: &crate::figure::FigureCurve, i: usize| -> Option<sprite::MarkerKey> {
+        let mut shape = if i == 0 {
+            style.mark_start.unwrap_or(style.marker)
+        } else {
+            style.marker
+        };
+        let mut size = style.marker_size;
+        if shape == MarkerShape::None && c.lone {
+            // A lone point is only its marker: never let it vanish.
+            shape = MarkerShape::Circle;
+            size = (2.0 * style.stroke_width).max(3.0);
+        }
+        (shape != MarkerShape::None).then(|| sprite::MarkerKey {
+            shape,
+            size: size.to_bits(),
+            fill: style.marker_color.unwrap_or(c.color),
+            outline: style.marker_outline,
+        })
+    };
+    let (w, h) = (figure.width as usize, figure.height as usize);
+    if front_to_back {
+        let mask_data = mask.map(|m| m.data());
+        let mut cells = sprite::Cells::new(w, h);
+        let mut layer = sprite::TileLayer::new(w, h);
+        for c in figure.curves.iter().rev() {
+            for (i, p) in c.points.iter().enumerate().rev() {
+                if let Some(key) = key_of(c, i) {
+                    sprites.draw_under(&mut layer, &mut cells, key, p[0], p[1], mask_data);
+                }
+            }
+        }
+        layer.composite_over(pixmap.data_mut());
+    } else {
+        for c in &figure.curves {
+            for (i, p) in c.points.iter().enumerate() {
+                if let Some(key) = key_of(c, i) {
+                    sprites.draw(pixmap, key, p[0], p[1], mask);
+                }
+            }
+        }
+    }
+}
+
+fn marker_count(figure: &Figure) -> usize {
+    figure.curves.iter().map(|c| c.points.len()).sum()
+}
+
+/// Markers per occupied cell (cells of the marker's size) above which drawing them front
+/// to back pays. Measured on random walks of 3 000 to 1 000 000 points (12 px markers):
+/// back to front was faster up to an overdraw of 6.4 (10 000 points: 4.2 against 5.2 ms),
+/// front to back from 19 (30 000 points: 7.6 against 11.7 ms; 1 000 000: 87 against 323).
+const HEAVY_OVERDRAW: f64 = 8.0;
+
+/// How many times, on average, the markers of `figure` land on the same place: markers
+/// per occupied cell of a grid whose cells are the marker's size.
+fn marker_overdraw(figure: &Figure, size: f64) -> f64 {
+    let cell = size.max(1.0);
+    let cols = (f64::from(figure.width) / cell).ceil() as usize + 1;
+    let rows = (f64::from(figure.height) / cell).ceil() as usize + 1;
+    let mut seen = vec![0u64; (cols * rows).div_ceil(64)];
+    let (mut count, mut occupied) = (0usize, 0usize);
+    for p in figure.curves.iter().flat_map(|c| &c.points) {
+        let (cx, cy) = ((p[0] / cell).floor(), (p[1] / cell).floor());
+        if !(cx >= 0.0 && cy >= 0.0 && (cx as usize) < cols && (cy as usize) < rows) {
+            continue;
+        }
+        let i = cy as usize * cols + cx as usize;
+        count += 1;
+        if seen[i / 64] & (1 << (i % 64)) == 0 {
+            seen[i / 64] |= 1 << (i % 64);
+            occupied += 1;
+        }
+    }
+    count as f64 / occupied.max(1) as f64
 }
 
 /// Thick strokes (beyond the coverage rasteriser's half-width): tiny-skia's stroker.
@@ -573,4 +621,72 @@ fn paint(c: Color) -> Paint<'static> {
     p.set_color_rgba8(c.r, c.g, c.b, c.a);
     p.anti_alias = true;
     p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::style::Color;
+    use crate::{FitOptions, ReadOptions, build_figure, fit_point_file, parse_points};
+
+    /// A dense cloud: 3 000 points on a small spiral, so that markers land on one another.
+    fn dense_figure(style: &Style) -> Figure {
+        let mut csv = String::from("x,y\n");
+        for i in 0..3000 {
+            let t = i as f64 * 0.05;
+            csv.push_str(&format!(
+                "{},{}\n",
+                t.cos() * (1.0 + 0.01 * t),
+                t.sin() * (1.0 + 0.01 * t)
+            ));
+        }
+        let points = parse_points(csv.as_bytes(), "dense.csv", &ReadOptions::default()).unwrap();
+        let fitted = fit_point_file(&points, FitOptions::default()).unwrap();
+        build_figure(&fitted, style).unwrap()
+    }
+
+    fn markers_only(figure: &Figure, style: &Style, front_to_back: bool) -> Vec<u8> {
+        let mut bytes = vec![255u8; 4 * figure.width as usize * figure.height as usize];
+        let mut pixmap = PixmapMut::from_bytes(&mut bytes, figure.width, figure.height).unwrap();
+        draw_markers(&mut pixmap, figure, style, None, front_to_back);
+        bytes
+    }
+
+    #[test]
+    fn both_marker_orders_paint_the_same_picture() {
+        for fill in [
+            None,
+            Some(Color {
+                r: 200,
+                g: 30,
+                b: 60,
+                a: 128,
+            }),
+        ] {
+            let style = Style {
+                width: 300,
+                height: 240,
+                marker_color: fill,
+                ..Style::default()
+            };
+            let figure = dense_figure(&style);
+            assert!(marker_overdraw(&figure, style.marker_size) >= HEAVY_OVERDRAW);
+            let back = markers_only(&figure, &style, false);
+            let front = markers_only(&figure, &style, true);
+            let worst = back
+                .iter()
+                .zip(&front)
+                .map(|(a, b)| a.abs_diff(*b))
+                .max()
+                .unwrap();
+            // Opaque markers round only at their edges; translucent ones stacked many deep
+            // round once per layer, in a different order.
+            let bound = if fill.is_some() { 6 } else { 2 };
+            assert!(
+                worst <= bound,
+                "{fill:?}: the orders differ by {worst} levels"
+            );
+            assert!(back.iter().any(|&v| v != 255), "markers were drawn");
+        }
+    }
 }
