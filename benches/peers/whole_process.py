@@ -79,6 +79,9 @@ def main():
         tools.append(("gnuplot 5.4 pngcairo", lambda i: ["gnuplot", "-e", f"infile='{i}'; outfile='{out}'", os.path.join(HERE, "gnuplot_spline.gp")]))
     else:
         print("(gnuplot not installed: skipped)", file=sys.stderr)
+    # The curve alone (no markers hide any of it): splinefig only, the peers' scripts
+    # always draw their markers.
+    extra = [("10 000 points, `--marker none`", os.path.join(tmp, "walk10k.csv"), ["--marker", "none"])]
     print("| input | tool | median time | vs splinefig |")
     print("|---|---|---|---|")
     for name, path in inputs:
@@ -88,6 +91,9 @@ def main():
             t = timed(cmd(path), runs)
             base = base or t
             print(f"| {name} | {tool} | {t * 1000:.1f} ms | {t / base:.1f}x |", flush=True)
+    for name, path, flags in extra:
+        t = timed(tools[0][1](path) + flags, args.runs)
+        print(f"| {name} | splinefig | {t * 1000:.1f} ms | 1.0x |", flush=True)
 
 
 if __name__ == "__main__":
