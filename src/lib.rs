@@ -55,6 +55,10 @@ pub use error::{Error, Result};
 pub use explain::{
     ExplainFormat, ExplainOptions, MAX_EXPLAIN_POINTS, MAX_EXPLAIN_SAMPLES, explain,
 };
+pub use figure::display::{
+    CurveItem, DisplayList, FillItem, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem,
+    TextItem, display_list,
+};
 pub use figure::{Figure, FigureAxes, FigureCurve, build_figure, file_viewport};
 pub use flatten::{
     ARC_LENGTH_TOLERANCE, Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES,
@@ -71,7 +75,7 @@ pub use input::{
 pub use output::{check_stdout_open, refuse_overwriting_inputs, same_file, write_atomic};
 pub use png_out::{encode_png, encode_png_with_text};
 pub use raster::{Image, Pixels};
-pub use render::render;
+pub use render::{render, render_display};
 pub use report::{SampleFormat, TableFormat, write_fit, write_sampled_file, write_samples};
 pub use spline::{
     CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, Parameterization,
@@ -82,6 +86,7 @@ pub use style::{
     PointLabels, Style, View,
 };
 pub use style_file::StyleFile;
+pub use text::{FontId, Glyph, ShapedText, Span, TextStyle};
 pub use timing::Timings;
 pub use view::{Projection, Viewport, viewport};
 

@@ -7,6 +7,8 @@ use crate::error::Result;
 use crate::flatten::{Affine, MAX_VERTICES, flatten_fast_points, flatten_per_segment_limited};
 use crate::style::{Color, MarkerShape, PALETTE, Style, View};
 use crate::text;
+
+pub mod display;
 use crate::timing::Timings;
 use crate::view::{Viewport, viewport, viewport_in};
 

@@ -1,0 +1,467 @@
+//! The raster backend: a [`DisplayList`] drawn into an RGBA image. The only module that
+//! imports tiny-skia.
+//!
+//! Curves go through our own coverage rasteriser ([`coverage`]; tiny-skia's stroker only
+//! for strokes wider than its limit), markers are stamped from sub-pixel sprites
+//! ([`sprite`]), and every other path (axes, grid, overlays, text outlines, the legend) is
+//! tiny-skia's. Everything arrives in device pixels (f64) and is converted to f32 only
+//! here, with an identity transform; drawing never panics (paths tiny-skia refuses are
+//! skipped).
+
+mod coverage;
+mod marker;
+mod sprite;
+
+use tiny_skia::{
+    FillRule, LineCap as SkCap, LineJoin as SkJoin, Mask, Paint, Path, PathBuilder, PixmapMut,
+    Rect, Stroke, StrokeDash, Transform,
+};
+
+use crate::error::{Error, Result};
+use crate::figure::display::{
+    CurveItem, DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem, TextItem,
+};
+use crate::raster::{Image, Pixels};
+use crate::style::Color;
+use crate::text;
+use crate::timing::Timings;
+
+/// Vertices per stroked chunk of a long opaque curve (tiny-skia's stroker).
+const STROKE_CHUNK: usize = 512;
+
+/// Draws `list` into an image, adding the time of strokes, markers and text to `timings`.
+pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
+    let mut clock = std::time::Instant::now();
+    // The background, premultiplied, written once while allocating (no clear-then-fill).
+    let bg = list.background;
+    let premultiplied = tiny_skia::ColorU8::from_rgba(bg.r, bg.g, bg.b, bg.a).premultiply();
+    let pixel = [
+        premultiplied.red(),
+        premultiplied.green(),
+        premultiplied.blue(),
+        premultiplied.alpha(),
+    ];
+    let no_memory = || {
+        Error::LimitExceeded(format!(
+            "not enough memory for a {}x{} image",
+            list.width, list.height
+        ))
+    };
+    let bytes = 4 * list.width as usize * list.height as usize;
+    // Taken fallibly: a big image on a small machine is an error, not an abort.
+    let mut pixels = Pixels::filled(bytes, pixel).ok_or_else(no_memory)?;
+    let mut pixmap =
+        PixmapMut::from_bytes(&mut pixels, list.width, list.height).ok_or_else(no_memory)?;
+    timings.canvas += Timings::lap(&mut clock);
+
+    let mask = match list.clip {
+        Some(clip) => {
+            let [l, t, r, b] = clip.map(|v| v as f32);
+            let mut mask = Mask::new(list.width, list.height)
+                .ok_or_else(|| Error::InvalidOption("cannot allocate the clip mask".into()))?;
+            if let Some(rect) = Rect::from_ltrb(l, t, r, b) {
+                mask.fill_path(
+                    &PathBuilder::from_rect(rect),
+                    FillRule::Winding,
+                    false,
+                    Transform::identity(),
+                );
+            }
+            Some(mask)
+        }
+        None => None,
+    };
+    let mask_for = |clipped: bool| if clipped { mask.as_ref() } else { None };
+
+    let mut canvas: Option<coverage::MaskCanvas> = None;
+    let items = &list.items;
+    let mut i = 0;
+    while i < items.len() {
+        match &items[i] {
+            Item::Curve(first) => {
+                // A run of curves of one colour and width (the pieces of a series) is one
+                // union, composited once.
+                let mut j = i;
+                let mut run: Vec<&CurveItem> = Vec::new();
+                while let Some(Item::Curve(c)) = items.get(j) {
+                    if c.color != first.color
+                        || c.width.to_bits() != first.width.to_bits()
+                        || c.clipped != first.clipped
+                    {
+                        break;
+                    }
+                    run.push(c);
+                    j += 1;
+                }
+                let radius = first.width / 2.0;
+                if radius <= coverage::MAX_RADIUS {
+                    let canvas = canvas
+                        .get_or_insert_with(|| coverage::MaskCanvas::new(list.width, list.height));
+                    for c in &run {
+                        for (k, path) in c.paths.iter().enumerate() {
+                            canvas.stroke(path, radius, c.closed && k == 0);
+                        }
+                    }
+                    let clip = if first.clipped { list.clip } else { None };
+                    canvas.composite(pixmap.data_mut(), first.color, clip);
+                } else {
+                    for c in &run {
+                        stroke_with_tiny_skia(&mut pixmap, c, mask_for(c.clipped));
+                    }
+                }
+                timings.stroke += Timings::lap(&mut clock);
+                i = j;
+            }
+            Item::Markers(_) => {
+                let mut j = i;
+                let mut run: Vec<&MarkerItem> = Vec::new();
+                while let Some(Item::Markers(m)) = items.get(j) {
+                    run.push(m);
+                    j += 1;
+                }
+                let count: usize = run.iter().map(|m| m.centres.len()).sum();
+                let size = run.iter().map(|m| m.size).fold(0.0, f64::max);
+                let front_to_back = count >= 256
+                    && size <= 56.0
+                    && marker_overdraw(&run, list.width, list.height, size) >= HEAVY_OVERDRAW;
+                draw_markers(&mut pixmap, &run, mask.as_ref(), front_to_back);
+                timings.markers += Timings::lap(&mut clock);
+                i = j;
+            }
+            Item::Stroke(st) => {
+                stroke_item(&mut pixmap, st, mask_for(st.clipped));
+                timings.stroke += Timings::lap(&mut clock);
+                i += 1;
+            }
+            Item::Fill(f) => {
+                if let Some(path) = sk_path(&f.path) {
+                    pixmap.fill_path(
+                        &path,
+                        &paint(f.color),
+                        FillRule::Winding,
+                        Transform::identity(),
+                        mask_for(f.clipped),
+                    );
+                }
+                timings.text += Timings::lap(&mut clock);
+                i += 1;
+            }
+            Item::Text(t) => {
+                draw_text(&mut pixmap, t);
+                timings.text += Timings::lap(&mut clock);
+                i += 1;
+            }
+        }
+    }
+
+    // Source-over onto an opaque background keeps every pixel opaque, and opaque
+    // premultiplied pixels are already straight: no pass needed.
+    if bg.a != 255 {
+        demultiply(pixmap.data_mut());
+    }
+    timings.text += Timings::lap(&mut clock);
+    Ok(Image {
+        width: list.width,
+        height: list.height,
+        data: pixels,
+    })
+}
+
+/// A display-list path as a tiny-skia path (`None` when tiny-skia refuses it: empty or
+/// not finite).
+fn sk_path(ops: &[PathOp]) -> Option<Path> {
+    let mut pb = PathBuilder::new();
+    let f = |p: [f64; 2]| (p[0] as f32, p[1] as f32);
+    for op in ops {
+        match *op {
+            PathOp::Move(p) => {
+                let (x, y) = f(p);
+                pb.move_to(x, y)
+            }
+            PathOp::Line(p) => {
+                let (x, y) = f(p);
+                pb.line_to(x, y)
+            }
+            PathOp::Quad(c, p) => {
+                let ((a, b), (x, y)) = (f(c), f(p));
+                pb.quad_to(a, b, x, y)
+            }
+            PathOp::Cubic(c1, c2, p) => {
+                let ((a, b), (c, d), (x, y)) = (f(c1), f(c2), f(p));
+                pb.cubic_to(a, b, c, d, x, y)
+            }
+            PathOp::Close => pb.close(),
+        }
+    }
+    pb.finish()
+}
+
+fn stroke_item(pixmap: &mut PixmapMut<'_>, st: &StrokeItem, mask: Option<&Mask>) {
+    let Some(path) = sk_path(&st.path) else {
+        return;
+    };
+    let stroke = Stroke {
+        width: st.width as f32,
+        line_cap: match st.cap {
+            LineCap::Butt => SkCap::Butt,
+            LineCap::Round => SkCap::Round,
+        },
+        line_join: match st.join {
+            LineJoin::Miter => SkJoin::Miter,
+            LineJoin::Round => SkJoin::Round,
+        },
+        dash: st
+            .dash
+            .as_ref()
+            .and_then(|d| StrokeDash::new(d.iter().map(|&v| v as f32).collect(), 0.0)),
+        ..Stroke::default()
+    };
+    pixmap.stroke_path(
+        &path,
+        &paint(st.color),
+        &stroke,
+        Transform::identity(),
+        mask,
+    );
+}
+
+fn draw_text(pixmap: &mut PixmapMut<'_>, t: &TextItem) {
+    let mut ops = Vec::new();
+    for g in &t.text.glyphs {
+        text::glyph_outline(g, t.origin, t.angle, &mut ops);
+    }
+    if let Some(path) = sk_path(&ops) {
+        pixmap.fill_path(
+            &path,
+            &paint(t.color),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+    }
+}
+
+/// The markers of `run` over `pixmap`. Back to front, each sprite straight onto the
+/// image; or, when `front_to_back` (heavy overdraw: markers covering the same place many
+/// times), front to back into a layer that skips what it has already made opaque, then the
+/// layer over the image. The two give the same picture (source-over is associative) up to
+/// 8-bit rounding: a level or two for opaque markers, a few where many translucent ones
+/// stack (each blend rounds once).
+fn draw_markers(
+    pixmap: &mut PixmapMut<'_>,
+    run: &[&MarkerItem],
+    mask: Option<&Mask>,
+    front_to_back: bool,
+) {
+    let mut sprites = sprite::SpriteCache::default();
+    let key_of = |m: &MarkerItem| sprite::MarkerKey {
+        shape: m.shape,
+        size: m.size.to_bits(),
+        fill: m.fill,
+        outline: m.outline,
+    };
+    let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
+    if front_to_back {
+        let mut cells = sprite::Cells::new(w, h);
+        let mut layer = sprite::TileLayer::new(w, h);
+        for m in run.iter().rev() {
+            let key = key_of(m);
+            let mask_data = mask.filter(|_| m.clipped).map(|m| m.data());
+            for p in m.centres.iter().rev() {
+                sprites.draw_under(&mut layer, &mut cells, key, p[0], p[1], mask_data);
+            }
+        }
+        layer.composite_over(pixmap.data_mut());
+    } else {
+        for m in run {
+            let key = key_of(m);
+            let mask = mask.filter(|_| m.clipped);
+            for p in &m.centres {
+                sprites.draw(pixmap, key, p[0], p[1], mask);
+            }
+        }
+    }
+}
+
+/// Markers per occupied cell (cells of the marker's size) above which drawing them front
+/// to back pays. Measured on random walks of 3 000 to 1 000 000 points (12 px markers):
+/// back to front was faster up to an overdraw of 6.4 (10 000 points: 4.2 against 5.2 ms),
+/// front to back from 19 (30 000 points: 7.6 against 11.7 ms; 1 000 000: 87 against 323).
+const HEAVY_OVERDRAW: f64 = 8.0;
+
+/// How many times, on average, the markers of `run` land on the same place: markers per
+/// occupied cell of a grid whose cells are the marker's size.
+fn marker_overdraw(run: &[&MarkerItem], width: u32, height: u32, size: f64) -> f64 {
+    let cell = size.max(1.0);
+    let cols = (f64::from(width) / cell).ceil() as usize + 1;
+    let rows = (f64::from(height) / cell).ceil() as usize + 1;
+    let mut seen = vec![0u64; (cols * rows).div_ceil(64)];
+    let (mut count, mut occupied) = (0usize, 0usize);
+    for p in run.iter().flat_map(|m| &m.centres) {
+        let (cx, cy) = ((p[0] / cell).floor(), (p[1] / cell).floor());
+        if !(cx >= 0.0 && cy >= 0.0 && (cx as usize) < cols && (cy as usize) < rows) {
+            continue;
+        }
+        let i = cy as usize * cols + cx as usize;
+        count += 1;
+        if seen[i / 64] & (1 << (i % 64)) == 0 {
+            seen[i / 64] |= 1 << (i % 64);
+            occupied += 1;
+        }
+    }
+    count as f64 / occupied.max(1) as f64
+}
+
+/// Thick strokes (beyond the coverage rasteriser's half-width): tiny-skia's stroker.
+fn stroke_with_tiny_skia(pixmap: &mut PixmapMut<'_>, c: &CurveItem, mask: Option<&Mask>) {
+    let stroke = Stroke {
+        width: c.width as f32,
+        line_cap: SkCap::Round,
+        line_join: SkJoin::Round,
+        ..Stroke::default()
+    };
+    let paint = paint(c.color);
+    // tiny-skia sorts all edges of a path, so a path of millions of vertices costs
+    // O(E log E) and much memory: opaque curves are stroked in overlapping chunks,
+    // which covers the same pixels (only anti-aliased edge pixels at a seam can
+    // differ by a level). Translucent curves are stroked whole, so no seam shows.
+    let chunk = if c.color.a == 255 {
+        STROKE_CHUNK
+    } else {
+        usize::MAX
+    };
+    for (k, path) in c.paths.iter().enumerate() {
+        let whole_loop = c.closed && k == 0 && path.len() <= chunk;
+        let mut start = 0;
+        while start + 1 < path.len() || (start == 0 && path.len() == 1) {
+            let end = start.saturating_add(chunk).min(path.len() - 1);
+            let mut pb = PathBuilder::new();
+            pb.move_to(path[start][0] as f32, path[start][1] as f32);
+            for p in &path[start + 1..=end] {
+                pb.line_to(p[0] as f32, p[1] as f32);
+            }
+            if whole_loop {
+                pb.close();
+            }
+            if let Some(path) = pb.finish() {
+                pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), mask);
+            }
+            if end <= start {
+                break;
+            }
+            start = end;
+        }
+    }
+}
+
+/// Premultiplied to straight alpha in place; opaque and empty pixels, the most common,
+/// take no division.
+fn demultiply(data: &mut [u8]) {
+    for px in data.chunks_exact_mut(4) {
+        let a = u32::from(px[3]);
+        match a {
+            255 => {}
+            0 => px[..3].fill(0),
+            _ => {
+                for c in &mut px[..3] {
+                    *c = ((u32::from(*c) * 255 + a / 2) / a).min(255) as u8;
+                }
+            }
+        }
+    }
+}
+
+fn paint(c: Color) -> Paint<'static> {
+    let mut p = Paint::default();
+    p.set_color_rgba8(c.r, c.g, c.b, c.a);
+    p.anti_alias = true;
+    p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::style::{Color, Style};
+    use crate::{
+        FitOptions, ReadOptions, build_figure, display_list, fit_point_file, parse_points,
+    };
+
+    /// A dense cloud: 3 000 points on a small spiral, so that markers land on one another.
+    fn dense_list(style: &Style) -> DisplayList {
+        let mut csv = String::from("x,y\n");
+        for i in 0..3000 {
+            let t = i as f64 * 0.05;
+            csv.push_str(&format!(
+                "{},{}\n",
+                t.cos() * (1.0 + 0.01 * t),
+                t.sin() * (1.0 + 0.01 * t)
+            ));
+        }
+        let points = parse_points(csv.as_bytes(), "dense.csv", &ReadOptions::default()).unwrap();
+        let fitted = fit_point_file(&points, FitOptions::default()).unwrap();
+        display_list(&build_figure(&fitted, style).unwrap(), style).unwrap()
+    }
+
+    fn markers_only(list: &DisplayList, front_to_back: bool) -> Vec<u8> {
+        let run: Vec<&MarkerItem> = list
+            .items
+            .iter()
+            .filter_map(|i| match i {
+                Item::Markers(m) => Some(m),
+                _ => None,
+            })
+            .collect();
+        let mut bytes = vec![255u8; 4 * list.width as usize * list.height as usize];
+        let mut pixmap = PixmapMut::from_bytes(&mut bytes, list.width, list.height).unwrap();
+        draw_markers(&mut pixmap, &run, None, front_to_back);
+        bytes
+    }
+
+    #[test]
+    fn both_marker_orders_paint_the_same_picture() {
+        for fill in [
+            None,
+            Some(Color {
+                r: 200,
+                g: 30,
+                b: 60,
+                a: 128,
+            }),
+        ] {
+            let style = Style {
+                width: 300,
+                height: 240,
+                marker_color: fill,
+                ..Style::default()
+            };
+            let list = dense_list(&style);
+            let run: Vec<&MarkerItem> = list
+                .items
+                .iter()
+                .filter_map(|i| match i {
+                    Item::Markers(m) => Some(m),
+                    _ => None,
+                })
+                .collect();
+            assert!(
+                marker_overdraw(&run, list.width, list.height, style.marker_size) >= HEAVY_OVERDRAW
+            );
+            let back = markers_only(&list, false);
+            let front = markers_only(&list, true);
+            let worst = back
+                .iter()
+                .zip(&front)
+                .map(|(a, b)| a.abs_diff(*b))
+                .max()
+                .unwrap();
+            // Opaque markers round only at their edges; translucent ones stacked many deep
+            // round once per layer, in a different order.
+            let bound = if fill.is_some() { 6 } else { 2 };
+            assert!(
+                worst <= bound,
+                "{fill:?}: the orders differ by {worst} levels"
+            );
+            assert!(back.iter().any(|&v| v != 255), "markers were drawn");
+        }
+    }
+}
