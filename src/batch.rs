@@ -20,7 +20,9 @@ use crate::input::{ReadOptions, parse_points, read_points, read_source};
 use crate::spline::FitOptions;
 use crate::style::{Style, View};
 use crate::view::Projection;
-use crate::{fit_point_file, output, png_out, render_file};
+use crate::{
+    OutputFormat, Timings, build_figure, display_list, encode, fit_point_file, output, png_out,
+};
 
 /// Extensions of point files taken from folders.
 pub const POINT_EXTENSIONS: [&str; 4] = ["csv", "tsv", "txt", "dat"];
@@ -86,6 +88,8 @@ pub struct BatchOptions {
     /// The style file the style came from: with `skip_up_to_date`, an output older than it
     /// is re-rendered too.
     pub style_file: Option<PathBuf>,
+    /// The figures' format (the outputs' extension follows it).
+    pub format: OutputFormat,
 }
 
 fn has_glob(s: &str) -> bool {
@@ -112,6 +116,16 @@ fn relative(path: &Path, base: &Path) -> String {
 /// An input that names nothing, a glob that matches nothing, no point files at all, or two
 /// inputs with the same output ([`Error::InvalidOption`], a usage error).
 pub fn plan(inputs: &[PathBuf], recursive: bool, out_dir: &Path) -> Result<Vec<Job>> {
+    plan_as(inputs, recursive, out_dir, OutputFormat::Png)
+}
+
+/// [`plan`] for figures of `format`: `data/a/x.csv` -> `OUT/a/x.svg` for SVG.
+pub fn plan_as(
+    inputs: &[PathBuf],
+    recursive: bool,
+    out_dir: &Path,
+    format: OutputFormat,
+) -> Result<Vec<Job>> {
     let mut found: Vec<(PathBuf, String)> = Vec::new();
     for input in inputs {
         let text = input.to_string_lossy();
@@ -160,7 +174,7 @@ pub fn plan(inputs: &[PathBuf], recursive: bool, out_dir: &Path) -> Result<Vec<J
     let mut seen: HashMap<PathBuf, PathBuf> = HashMap::new();
     let mut jobs = Vec::with_capacity(found.len());
     for (input, rel) in found {
-        let output = out_dir.join(Path::new(&rel).with_extension("png"));
+        let output = out_dir.join(Path::new(&rel).with_extension(format.extension()));
         if let Some(other) = seen.insert(output.clone(), input.clone()) {
             if other == input {
                 continue; // the same file named twice
@@ -198,6 +212,39 @@ fn modified(p: &Path) -> Option<SystemTime> {
 
 /// The PNG tEXt keyword that records what a batch output was made from.
 pub const SOURCE_KEY: &str = "splinefig-source";
+
+/// The source hash an earlier output recorded (PNG tEXt, SVG comment, PDF document
+/// information), if it is intact and has one.
+fn recorded_source(bytes: &[u8], format: OutputFormat) -> Option<String> {
+    match format {
+        OutputFormat::Png => {
+            let info = png_out::walk_png(bytes).ok()?;
+            info.texts
+                .into_iter()
+                .find(|(k, _)| k == SOURCE_KEY)
+                .map(|(_, v)| v)
+        }
+        OutputFormat::Svg => {
+            let text = std::str::from_utf8(bytes).ok()?;
+            if !text.trim_end().ends_with("</svg>") {
+                return None;
+            }
+            let key = format!("<!-- {SOURCE_KEY}: ");
+            let at = text.find(&key)? + key.len();
+            let hash = &text[at..];
+            Some(hash[..hash.find(' ')?].to_string())
+        }
+        OutputFormat::Pdf => {
+            if !bytes.trim_ascii_end().ends_with(b"%%EOF") {
+                return None;
+            }
+            let key = format!("/{SOURCE_KEY} (");
+            let at = bytes.windows(key.len()).position(|w| w == key.as_bytes())? + key.len();
+            let end = bytes[at..].iter().position(|&b| b == b')')?;
+            String::from_utf8(bytes[at..at + end].to_vec()).ok()
+        }
+    }
+}
 
 /// SHA-256 of this version, the effective options and the input's bytes: equal hashes make
 /// equal figures.
@@ -243,23 +290,21 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         let (bytes, name) = read_source(&job.input)?;
         let source = source_hash(&bytes, opts, style);
         if newer
-            && let Ok(png) = std::fs::read(&job.output)
-            && let Ok(info) = png_out::walk_png(&png)
-            && info
-                .texts
-                .iter()
-                .any(|(k, v)| k == SOURCE_KEY && *v == source)
+            && let Ok(old) = std::fs::read(&job.output)
+            && recorded_source(&old, opts.format).as_deref() == Some(source.as_str())
         {
-            return Ok((sha256_hex(&png), source, false));
+            return Ok((sha256_hex(&old), source, false));
         }
         let file = parse_points(&bytes, &name, &opts.read)?;
         let fitted = fit_point_file(&file, opts.fit)?;
-        let image = render_file(&fitted, style)?;
-        let png = png_out::encode_png_with_text(
-            &image,
-            style.dpi,
-            style.compression,
+        let figure = build_figure(&fitted, style)?;
+        let list = display_list(&figure, style)?;
+        let png = encode(
+            &list,
+            style,
+            opts.format,
             &[(SOURCE_KEY, &source)],
+            &mut Timings::default(),
         )?;
         if let Some(dir) = job.output.parent() {
             std::fs::create_dir_all(dir).map_err(|source| Error::Output {

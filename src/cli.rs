@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use splinefig::{
     Aspect, Color, ColumnRef, Compression, Delimiter, EndCondition, FitOptions, IndexSelection,
-    Length, MarkerShape, Parameterization, ReadOptions, Style, View,
+    Length, MarkerShape, OutputFormat, Parameterization, ReadOptions, Style, SvgText, View,
 };
 
 /// Smooth parametric cubic splines through points, as tables, samples and figures.
@@ -25,7 +25,7 @@ pub enum Command {
     Fit(FitArgs),
     /// Fit splines and print points sampled on them.
     Sample(SampleArgs),
-    /// Fit splines and draw them, with markers at the points, into a PNG figure.
+    /// Fit splines and draw them, with markers at the points, into a PNG, SVG or PDF figure.
     Render(RenderArgs),
     /// Render many point files to PNGs in parallel (exit 1 if any failed).
     Batch(BatchArgs),
@@ -536,9 +536,14 @@ pub struct RenderArgs {
     #[command(flatten)]
     pub input: InputArgs,
 
-    /// Output PNG file; `-` writes to standard output.
-    #[arg(short = 'o', long = "output", value_name = "OUT.png")]
+    /// Output file: .png, .svg or .pdf (any case) picks the format; `-` writes PNG to
+    /// standard output (or the --format given).
+    #[arg(short = 'o', long = "output", value_name = "OUT.png|svg|pdf")]
     pub output: PathBuf,
+
+    /// Output format, over the output's extension.
+    #[arg(long, value_enum)]
+    pub format: Option<FormatArg>,
 
     /// Print where the time went (parse, fit, view, flatten, canvas, stroke, markers, text,
     /// encode, write) to stderr; the variable SPLINEFIG_TIMING=1 does the same.
@@ -556,9 +561,13 @@ pub struct BatchArgs {
     #[arg(required = true, value_name = "INPUT")]
     pub inputs: Vec<PathBuf>,
 
-    /// Where the PNGs go, mirroring the inputs' paths below the folder given.
+    /// Where the figures go, mirroring the inputs' paths below the folder given.
     #[arg(long, value_name = "DIR")]
     pub out_dir: PathBuf,
+
+    /// The figures' format: png (the default), svg or pdf; the outputs' extension follows.
+    #[arg(long, value_enum, default_value_t = FormatArg::Png)]
+    pub format: FormatArg,
 
     /// Worker threads (default: all cores).
     #[arg(short = 'j', long = "jobs", value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1024))]
@@ -767,6 +776,51 @@ pub struct StyleArgs {
     /// A legend of the curves (names from `# name:` lines, else "curve N").
     #[arg(long)]
     pub legend: bool,
+
+    /// SVG output: text as glyph outlines (`paths`, the default: looks the same everywhere)
+    /// or as `<text>` elements (`text`: editable, needs the font).
+    #[arg(long, value_enum, default_value_t = SvgTextArg::Paths)]
+    pub svg_text: SvgTextArg,
+
+    /// A TrueType or OpenType font file for all text; DejaVu Sans (embedded) fills in the
+    /// glyphs it lacks.
+    #[arg(long, value_name = "FILE.ttf|otf")]
+    pub font: Option<PathBuf>,
+
+    /// Tick labels with the ASCII hyphen-minus instead of the minus sign.
+    #[arg(long)]
+    pub ascii_minus: bool,
+}
+
+/// `--format` of figures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    /// PNG image.
+    Png,
+    /// SVG 1.1 vector image.
+    Svg,
+    /// PDF document.
+    Pdf,
+}
+
+impl FormatArg {
+    /// The library's format.
+    pub fn format(self) -> OutputFormat {
+        match self {
+            FormatArg::Png => OutputFormat::Png,
+            FormatArg::Svg => OutputFormat::Svg,
+            FormatArg::Pdf => OutputFormat::Pdf,
+        }
+    }
+}
+
+/// `--svg-text`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SvgTextArg {
+    /// Glyph outlines.
+    Paths,
+    /// `<text>` elements.
+    Text,
 }
 
 fn parse_labels(s: &str) -> Result<splinefig::PointLabels, String> {
@@ -898,8 +952,16 @@ impl StyleArgs {
             "grid" => grid, "title" => title, "xlabel" => xlabel, "ylabel" => ylabel,
             "font_size" => font_size, "tangents" => tangents,
             "curvature_comb" => curvature_comb, "knots" => knots, "labels" => labels,
-            "legend" => legend,
+            "legend" => legend, "svg_text" => svg_text, "font" => font,
+            "ascii_minus" => ascii_minus,
         );
+        // A font named in a style file is relative to the file's folder.
+        if !given("font")
+            && let (Some(f), Some(dir)) = (&style.font, path.parent())
+            && f.is_relative()
+        {
+            style.font = Some(dir.join(f));
+        }
         if given("view") || given("azimuth") || given("elevation") {
             style.view = flags.view;
         }
@@ -983,6 +1045,12 @@ impl StyleArgs {
             knots: self.knots,
             labels: self.labels.clone(),
             legend: self.legend,
+            svg_text: match self.svg_text {
+                SvgTextArg::Paths => SvgText::Paths,
+                SvgTextArg::Text => SvgText::Text,
+            },
+            font: self.font.clone(),
+            ascii_minus: self.ascii_minus,
         })
     }
 }

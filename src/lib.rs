@@ -59,7 +59,9 @@ pub use figure::display::{
     CurveItem, DisplayList, FillItem, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem,
     TextItem, display_list,
 };
-pub use figure::{Figure, FigureAxes, FigureCurve, build_figure, file_viewport};
+pub use figure::{
+    Figure, FigureAxes, FigureCurve, build_figure, build_figure_timed, file_viewport,
+};
 pub use flatten::{
     ARC_LENGTH_TOLERANCE, Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES,
     Polyline, SHORT_SEGMENT, Sample, SampleMode, arc_lengths, flatten, flatten_fast,
@@ -75,7 +77,7 @@ pub use input::{
 pub use output::{check_stdout_open, refuse_overwriting_inputs, same_file, write_atomic};
 pub use png_out::{encode_png, encode_png_with_text};
 pub use raster::{Image, Pixels};
-pub use render::{render, render_display};
+pub use render::{OutputFormat, encode, render, render_display};
 pub use report::{SampleFormat, TableFormat, write_fit, write_sampled_file, write_samples};
 pub use spline::{
     CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, Parameterization,
@@ -83,7 +85,7 @@ pub use spline::{
 };
 pub use style::{
     Aspect, Color, Compression, Length, MAX_PIXELS, MAX_SIDE, MAX_TEXT, MarkerShape, PALETTE,
-    PointLabels, Style, View,
+    PointLabels, Style, SvgText, View,
 };
 pub use style_file::StyleFile;
 pub use text::{FontId, Glyph, ShapedText, Span, TextStyle};

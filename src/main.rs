@@ -180,7 +180,12 @@ fn batch(args: &cli::BatchArgs, matches: &clap::ArgMatches) -> anyhow::Result<()
     let style = args.style.style(matches).map_err(UsageError)?;
     style.validate()?;
     let fit = args.fit.fit_options().map_err(UsageError)?;
-    let mut jobs = batch::plan(&args.inputs, args.recursive, &args.out_dir)?;
+    let mut jobs = batch::plan_as(
+        &args.inputs,
+        args.recursive,
+        &args.out_dir,
+        args.format.format(),
+    )?;
     if let Some((k, n)) = args.shard {
         jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
     }
@@ -195,6 +200,7 @@ fn batch(args: &cli::BatchArgs, matches: &clap::ArgMatches) -> anyhow::Result<()
         fit,
         style,
         style_file: args.style.style_file.clone(),
+        format: args.format.format(),
     };
     let cancel = Arc::new(AtomicBool::new(false));
     {
@@ -389,6 +395,8 @@ fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<
         args.style.style_file.as_deref(),
     ];
     splinefig::refuse_overwriting_inputs(&args.output, inputs.into_iter().flatten())?;
+    let format = splinefig::OutputFormat::choose(args.format.map(|f| f.format()), &args.output)
+        .map_err(|e| UsageError(e.to_string()))?;
     let style = args.style.style(matches).map_err(UsageError)?;
     style.validate()?;
     let mut read = args.input.read_options();
@@ -404,12 +412,17 @@ fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<
     for w in &file.warnings {
         eprintln!("warning: {}", escape_controls(&w.to_string()));
     }
-    let image = splinefig::render_file_timed(&file, &style, &mut timings)
-        .with_context(|| format!("rendering {}", file.source_name))?;
+    let bytes = (|| {
+        let figure = splinefig::build_figure_timed(&file, &style, &mut timings)?;
+        let list = splinefig::display_list(&figure, &style)?;
+        for w in &list.warnings {
+            eprintln!("warning: {}", escape_controls(w));
+        }
+        splinefig::encode(&list, &style, format, &[], &mut timings)
+    })()
+    .with_context(|| format!("rendering {}", file.source_name))?;
     clock = std::time::Instant::now();
-    let png = splinefig::encode_png(&image, style.dpi, style.compression)?;
-    timings.encode = splinefig::Timings::lap(&mut clock);
-    splinefig::write_atomic(&args.output, &png)?;
+    splinefig::write_atomic(&args.output, &bytes)?;
     timings.write = splinefig::Timings::lap(&mut clock);
     if args.stats || std::env::var_os("SPLINEFIG_TIMING").is_some() {
         eprintln!("timing: {}", timings.report());

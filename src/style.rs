@@ -166,6 +166,17 @@ pub enum Compression {
     Best,
 }
 
+/// How SVG output writes text.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum SvgText {
+    /// Glyph outlines: the figure looks the same everywhere, with or without the font.
+    #[default]
+    Paths,
+    /// `<text>` elements, for editing the words (Inkscape, Illustrator); the viewer needs
+    /// the font.
+    Text,
+}
+
 /// A length: pixels, or points, millimetres, centimetres or inches (converted at the dpi).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Length {
@@ -349,6 +360,13 @@ pub struct Style {
     pub labels: Option<PointLabels>,
     /// A legend of the curves (names from `# name:` lines, else "curve N").
     pub legend: bool,
+    /// How SVG output writes text.
+    pub svg_text: SvgText,
+    /// A font file (TrueType or OpenType) for all text, the embedded DejaVu Sans filling in
+    /// the glyphs it lacks; `None` for DejaVu Sans alone.
+    pub font: Option<std::path::PathBuf>,
+    /// Tick labels with the ASCII hyphen-minus instead of the minus sign U+2212.
+    pub ascii_minus: bool,
 }
 
 /// What `--labels` writes next to each control point.
@@ -413,6 +431,9 @@ impl Default for Style {
             knots: false,
             labels: None,
             legend: false,
+            svg_text: SvgText::Paths,
+            font: None,
+            ascii_minus: false,
         }
     }
 }

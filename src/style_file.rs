@@ -17,7 +17,9 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::style::{Aspect, Color, Compression, Length, MarkerShape, PointLabels, Style, View};
+use crate::style::{
+    Aspect, Color, Compression, Length, MarkerShape, PointLabels, Style, SvgText, View,
+};
 
 /// The keys of a style file; every one optional.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -57,6 +59,9 @@ pub struct StyleFile {
     pub knots: Option<bool>,
     pub labels: Option<String>,
     pub legend: Option<bool>,
+    pub svg_text: Option<String>,
+    pub font: Option<std::path::PathBuf>,
+    pub ascii_minus: Option<bool>,
 }
 
 fn marker_name(m: MarkerShape) -> &'static str {
@@ -190,6 +195,15 @@ impl StyleFile {
                 PointLabels::Column(crate::input::ColumnRef::Index(i)) => i.to_string(),
             }),
             legend: Some(s.legend),
+            svg_text: Some(
+                match s.svg_text {
+                    SvgText::Paths => "paths",
+                    SvgText::Text => "text",
+                }
+                .into(),
+            ),
+            font: s.font.clone(),
+            ascii_minus: Some(s.ascii_minus),
         }
     }
 
@@ -210,8 +224,26 @@ impl StyleFile {
             ($($field:ident),*) => { $( if let Some(v) = self.$field.clone() { style.$field = v; } )* };
         }
         copy!(
-            width, height, dpi, tolerance, polygon, axes, grid, font_size
+            width,
+            height,
+            dpi,
+            tolerance,
+            polygon,
+            axes,
+            grid,
+            font_size,
+            ascii_minus
         );
+        if let Some(v) = &self.font {
+            style.font = Some(v.clone());
+        }
+        if let Some(v) = &self.svg_text {
+            style.svg_text = match v.as_str() {
+                "paths" => SvgText::Paths,
+                "text" => SvgText::Text,
+                _ => return Err(bad("svg-text", v, "paths or text")),
+            };
+        }
         // Lengths with units at the file's resolution (the CLI converts again at the final one).
         for (field, value) in [
             (&mut style.margin, self.margin),

@@ -230,6 +230,8 @@ pub struct DisplayList {
     pub clip: Option<[f64; 4]>,
     /// The primitives, back to front.
     pub items: Vec<Item>,
+    /// What the user should hear about (glyphs no font has, ...), each once.
+    pub warnings: Vec<String>,
 }
 
 /// Colour of frames, ticks and text.
@@ -310,6 +312,7 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
         background: style.background,
         clip: figure.clipped.then_some(figure.plot),
         items,
+        warnings: text_style.warnings(),
     })
 }
 

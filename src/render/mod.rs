@@ -3,10 +3,16 @@
 //! - [`raster`]: an RGBA image (tiny-skia, our curve rasteriser, marker sprites), for PNG;
 //! - [`svg`]: an SVG 1.1 document;
 //! - [`pdf`]: a one-page PDF with the fonts embedded.
+//!
+//! [`encode`] turns a display list into the bytes of a file of any of the formats.
 
+pub mod pdf;
 pub mod raster;
+pub mod svg;
 
-use crate::error::Result;
+use std::path::Path;
+
+use crate::error::{Error, Result};
 use crate::figure::Figure;
 use crate::figure::display::{DisplayList, display_list};
 use crate::raster::Image;
@@ -28,4 +34,104 @@ pub fn render_timed(figure: &Figure, style: &Style, timings: &mut Timings) -> Re
 /// Draws a display list into an image.
 pub fn render_display(list: &DisplayList) -> Result<Image> {
     raster::draw(list, &mut Timings::default())
+}
+
+/// A figure file's format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OutputFormat {
+    /// PNG (the raster backend).
+    Png,
+    /// SVG 1.1.
+    Svg,
+    /// PDF.
+    Pdf,
+}
+
+impl OutputFormat {
+    /// Every format, in the order messages list them.
+    pub const ALL: [OutputFormat; 3] = [OutputFormat::Png, OutputFormat::Svg, OutputFormat::Pdf];
+
+    /// The file extension (lower case, no dot).
+    pub fn extension(self) -> &'static str {
+        match self {
+            OutputFormat::Png => "png",
+            OutputFormat::Svg => "svg",
+            OutputFormat::Pdf => "pdf",
+        }
+    }
+
+    /// The format named `name` (`png`, `svg`, `pdf`, any case).
+    pub fn from_name(name: &str) -> Option<OutputFormat> {
+        OutputFormat::ALL
+            .into_iter()
+            .find(|f| f.extension().eq_ignore_ascii_case(name))
+    }
+
+    /// The format of an output path, by its extension (any case). A path without one (a
+    /// device, `-`) is `None`: PNG unless a format is given. Any other extension is an
+    /// error naming the supported ones.
+    pub fn of_path(path: &Path) -> Result<Option<OutputFormat>> {
+        let Some(ext) = path.extension() else {
+            return Ok(None);
+        };
+        let ext = ext.to_string_lossy();
+        OutputFormat::from_name(&ext).map(Some).ok_or_else(|| {
+            Error::InvalidOption(format!(
+                "{}: unsupported output extension .{ext}: use .png, .svg or .pdf (or --format png|svg|pdf)",
+                path.display()
+            ))
+        })
+    }
+
+    /// The format to write `path` in: `given` (a `--format`) wins over the extension; `-`
+    /// (standard output) and paths without an extension are PNG unless given.
+    pub fn choose(given: Option<OutputFormat>, path: &Path) -> Result<OutputFormat> {
+        if let Some(f) = given {
+            return Ok(f);
+        }
+        if path.as_os_str() == "-" {
+            return Ok(OutputFormat::Png);
+        }
+        Ok(OutputFormat::of_path(path)?.unwrap_or(OutputFormat::Png))
+    }
+}
+
+/// The bytes of `list` as a file of `format`, with `style`'s PNG compression and SVG text
+/// mode; `texts` are recorded in the file (PNG tEXt chunks, an SVG comment, PDF document
+/// information).
+pub fn encode(
+    list: &DisplayList,
+    style: &Style,
+    format: OutputFormat,
+    texts: &[(&str, &str)],
+    timings: &mut Timings,
+) -> Result<Vec<u8>> {
+    match format {
+        OutputFormat::Png => {
+            let image = raster::draw(list, timings)?;
+            let mut clock = std::time::Instant::now();
+            let png =
+                crate::png_out::encode_png_with_text(&image, list.dpi, style.compression, texts)?;
+            timings.encode += Timings::lap(&mut clock);
+            Ok(png)
+        }
+        OutputFormat::Svg => {
+            let mut clock = std::time::Instant::now();
+            let comment: Vec<String> = texts.iter().map(|(k, v)| format!("{k}: {v}")).collect();
+            let comment = comment.join("; ");
+            let svg = svg::svg(
+                list,
+                style.svg_text,
+                (!comment.is_empty()).then_some(comment.as_str()),
+            );
+            timings.encode += Timings::lap(&mut clock);
+            Ok(svg.into_bytes())
+        }
+        OutputFormat::Pdf => {
+            let mut clock = std::time::Instant::now();
+            let pdf = pdf::pdf(list, texts)?;
+            timings.encode += Timings::lap(&mut clock);
+            Ok(pdf)
+        }
+    }
 }

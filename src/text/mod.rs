@@ -16,7 +16,6 @@ static DEJAVU: &[u8] = include_bytes!("../render/fonts/DejaVuSans.ttf");
 
 /// A font in the registry: its bytes (alive for the whole run) and its names.
 #[derive(Debug)]
-#[allow(dead_code)] // the names are the vector backends', next
 pub struct FontData {
     /// The font file's bytes.
     pub data: &'static [u8],
@@ -206,6 +205,11 @@ impl TextStyle {
         }
     }
 
+    /// What went wrong while setting text so far (each once).
+    pub fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Width of `text` (with the markup) at `size`, pixels.
     pub fn width(&self, text: &str, size: f64) -> f64 {
         self.shape(text, size).width
@@ -269,7 +273,6 @@ pub fn glyph_outline(glyph: &Glyph, origin: [f64; 2], angle_degrees: f64, ops: &
 
 /// The outline of glyph `id` of `font` in font units (y up), for backends that define
 /// each glyph once and place it many times.
-#[allow(dead_code)] // the SVG backend's, next
 pub fn glyph_outline_units(font_id: FontId, id: u16) -> (Vec<PathOp>, f64) {
     let mut ops = Vec::new();
     let Some(f) = font(font_id).face() else {

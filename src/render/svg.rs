@@ -1,0 +1,479 @@
+//! The SVG backend: a [`DisplayList`] as an SVG 1.1 document.
+//!
+//! User units are the display list's pixels (`viewBox="0 0 W H"`); `width` and `height`
+//! give the physical size in points at the list's dpi. Curves are `<path>`s with round
+//! joins and caps (the pieces of one series in one path, so a translucent series has no
+//! darker overlaps, as in the PNG); markers are `<use>`s of one `<symbol>` per marker
+//! kind; text is glyph outlines by default (each glyph defined once, placed by a
+//! transform: the figure looks the same everywhere), or `<text>` for editing. Coordinates
+//! are written to 0.01 px. The output is deterministic: the same list gives the same bytes.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use crate::figure::display::{
+    CurveItem, DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, TextItem,
+};
+use crate::style::{Color, SvgText};
+use crate::text::{self, FontId};
+
+/// The SVG document of `list`, text written as `text_mode` says; `comment`, if any, goes
+/// into an XML comment at the top (batch records its source hash there).
+pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> String {
+    let mut w = Writer::default();
+    let pt = |px: u32| num(f64::from(px) * 72.0 / list.dpi);
+    let _ = writeln!(w.out, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
+    if let Some(c) = comment {
+        // "--" may not appear in a comment.
+        let _ = writeln!(w.out, "<!-- {} -->", c.replace("--", "- -"));
+    }
+    let _ = writeln!(
+        w.out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" version="1.1" width="{}pt" height="{}pt" viewBox="0 0 {} {}">"#,
+        pt(list.width),
+        pt(list.height),
+        list.width,
+        list.height
+    );
+
+    // Definitions first: the clip, the marker symbols, the glyphs.
+    let mut symbols: Vec<(String, &MarkerItem)> = Vec::new();
+    // Glyphs with an outline (a space has none, so it is neither defined nor placed).
+    let mut glyphs: BTreeMap<(FontId, u16), String> = BTreeMap::new();
+    for item in &list.items {
+        match item {
+            Item::Markers(m) if !symbols.iter().any(|(_, s)| same_symbol(s, m)) => {
+                symbols.push((format!("m{}", symbols.len()), m));
+            }
+            Item::Text(t) if text_mode == SvgText::Paths => {
+                for g in &t.text.glyphs {
+                    let key = (g.font, g.id);
+                    if !glyphs.contains_key(&key)
+                        && !text::glyph_outline_units(g.font, g.id).0.is_empty()
+                    {
+                        glyphs.insert(key, format!("g{}-{}", g.font.0, g.id));
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    let needs_clip = list.clip.is_some()
+        && list.items.iter().any(|i| match i {
+            Item::Stroke(s) => s.clipped,
+            Item::Fill(f) => f.clipped,
+            Item::Curve(c) => c.clipped,
+            Item::Markers(m) => m.clipped,
+            Item::Text(_) => false,
+        });
+    if needs_clip || !symbols.is_empty() || !glyphs.is_empty() {
+        w.out.push_str("<defs>\n");
+        if let (true, Some([l, t, r, b])) = (needs_clip, list.clip) {
+            let _ = writeln!(
+                w.out,
+                r#"<clipPath id="clip"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
+                num(l),
+                num(t),
+                num(r - l),
+                num(b - t)
+            );
+        }
+        for (id, m) in &symbols {
+            let d = path_data(&m.symbol_path());
+            let paint = if m.is_stroked() {
+                format!(
+                    r#"fill="none" {} stroke-width="{}" stroke-linecap="round""#,
+                    paint_attrs("stroke", m.fill),
+                    num(m.line_width())
+                )
+            } else {
+                let mut p = paint_attrs("fill", m.fill);
+                if let Some(o) = m.outline {
+                    let _ = write!(
+                        p,
+                        r#" {} stroke-width="{}""#,
+                        paint_attrs("stroke", o),
+                        num(m.outline_width())
+                    );
+                }
+                p
+            };
+            let _ = writeln!(
+                w.out,
+                r#"<symbol id="{id}" overflow="visible"><path d="{d}" {paint}/></symbol>"#
+            );
+        }
+        for ((font, gid), id) in &glyphs {
+            let (ops, _) = text::glyph_outline_units(*font, *gid);
+            if !ops.is_empty() {
+                let _ = writeln!(w.out, r#"<path id="{id}" d="{}"/>"#, path_data(&ops));
+            }
+        }
+        w.out.push_str("</defs>\n");
+    }
+
+    if list.background.a > 0 {
+        let _ = writeln!(
+            w.out,
+            r#"<rect width="{}" height="{}" {}/>"#,
+            list.width,
+            list.height,
+            paint_attrs("fill", list.background)
+        );
+    }
+
+    let items = &list.items;
+    let mut i = 0;
+    while i < items.len() {
+        w.clip(clipped(&items[i]));
+        match &items[i] {
+            Item::Curve(first) => {
+                // A run of one colour is one path: one shape, as in the raster output.
+                let mut d = String::new();
+                let mut j = i;
+                while let Some(Item::Curve(c)) = items.get(j) {
+                    if c.color != first.color
+                        || c.width.to_bits() != first.width.to_bits()
+                        || c.clipped != first.clipped
+                    {
+                        break;
+                    }
+                    curve_data(c, &mut d);
+                    j += 1;
+                }
+                if !d.is_empty() {
+                    let _ = writeln!(
+                        w.out,
+                        r#"<path d="{d}" fill="none" {} stroke-width="{}" stroke-linecap="round" stroke-linejoin="round"/>"#,
+                        paint_attrs("stroke", first.color),
+                        num(first.width)
+                    );
+                }
+                i = j;
+                continue;
+            }
+            Item::Stroke(s) => {
+                let mut attrs = format!(
+                    r#"fill="none" {} stroke-width="{}""#,
+                    paint_attrs("stroke", s.color),
+                    num(s.width)
+                );
+                if s.cap == LineCap::Round {
+                    attrs.push_str(r#" stroke-linecap="round""#);
+                }
+                if s.join == LineJoin::Round {
+                    attrs.push_str(r#" stroke-linejoin="round""#);
+                }
+                if let Some(dash) = &s.dash {
+                    let list: Vec<String> = dash.iter().map(|&v| num(v)).collect();
+                    let _ = write!(attrs, r#" stroke-dasharray="{}""#, list.join(" "));
+                }
+                let _ = writeln!(w.out, r#"<path d="{}" {attrs}/>"#, path_data(&s.path));
+            }
+            Item::Fill(f) => {
+                let _ = writeln!(
+                    w.out,
+                    r#"<path d="{}" {}/>"#,
+                    path_data(&f.path),
+                    paint_attrs("fill", f.color)
+                );
+            }
+            Item::Markers(m) => {
+                let id = symbols
+                    .iter()
+                    .find(|(_, s)| same_symbol(s, m))
+                    .map_or("m0", |(id, _)| id.as_str());
+                for c in &m.centres {
+                    let _ = writeln!(
+                        w.out,
+                        "<use xlink:href=\"#{id}\" x=\"{}\" y=\"{}\"/>",
+                        num(c[0]),
+                        num(c[1])
+                    );
+                }
+            }
+            Item::Text(t) => match text_mode {
+                SvgText::Paths => glyph_uses(&mut w.out, t, &glyphs),
+                SvgText::Text => text_element(&mut w.out, t),
+            },
+        }
+        i += 1;
+    }
+    w.clip(false);
+    w.out.push_str("</svg>\n");
+    w.out
+}
+
+/// The output so far, and whether a clip group is open.
+#[derive(Default)]
+struct Writer {
+    out: String,
+    in_clip: bool,
+}
+
+impl Writer {
+    /// Opens or closes the clip group so that what follows is clipped or not.
+    fn clip(&mut self, clipped: bool) {
+        if clipped && !self.in_clip {
+            self.out.push_str("<g clip-path=\"url(#clip)\">\n");
+        } else if !clipped && self.in_clip {
+            self.out.push_str("</g>\n");
+        }
+        self.in_clip = clipped;
+    }
+}
+
+fn clipped(item: &Item) -> bool {
+    match item {
+        Item::Stroke(s) => s.clipped,
+        Item::Fill(f) => f.clipped,
+        Item::Curve(c) => c.clipped,
+        Item::Markers(m) => m.clipped,
+        Item::Text(_) => false,
+    }
+}
+
+fn same_symbol(a: &MarkerItem, b: &MarkerItem) -> bool {
+    a.shape == b.shape
+        && a.size.to_bits() == b.size.to_bits()
+        && a.fill == b.fill
+        && a.outline == b.outline
+}
+
+/// A number to 0.01, without trailing zeros (and never `-0`).
+pub(super) fn num(v: f64) -> String {
+    if !v.is_finite() {
+        return "0".into();
+    }
+    let mut s = format!("{:.2}", v);
+    if s.contains('.') {
+        while s.ends_with('0') {
+            s.pop();
+        }
+        if s.ends_with('.') {
+            s.pop();
+        }
+    }
+    if s == "-0" { "0".into() } else { s }
+}
+
+/// `fill="#rrggbb"` (and `fill-opacity` when translucent) for `what` = fill or stroke.
+fn paint_attrs(what: &str, c: Color) -> String {
+    let mut s = format!(r##"{what}="#{:02x}{:02x}{:02x}""##, c.r, c.g, c.b);
+    if c.a < 255 {
+        let _ = write!(s, r#" {what}-opacity="{}""#, opacity(c.a));
+    }
+    s
+}
+
+fn opacity(a: u8) -> String {
+    let mut s = format!("{:.3}", f64::from(a) / 255.0);
+    while s.ends_with('0') {
+        s.pop();
+    }
+    if s.ends_with('.') {
+        s.pop();
+    }
+    s
+}
+
+/// Path data: absolute commands, numbers to 0.01.
+fn path_data(ops: &[PathOp]) -> String {
+    let mut d = String::new();
+    let p = |d: &mut String, q: [f64; 2]| {
+        let _ = write!(d, "{} {}", num(q[0]), num(q[1]));
+    };
+    for op in ops {
+        if !d.is_empty() {
+            d.push(' ');
+        }
+        match *op {
+            PathOp::Move(q) => {
+                d.push('M');
+                p(&mut d, q);
+            }
+            PathOp::Line(q) => {
+                d.push('L');
+                p(&mut d, q);
+            }
+            PathOp::Quad(c, q) => {
+                d.push('Q');
+                p(&mut d, c);
+                d.push(' ');
+                p(&mut d, q);
+            }
+            PathOp::Cubic(c1, c2, q) => {
+                d.push('C');
+                p(&mut d, c1);
+                d.push(' ');
+                p(&mut d, c2);
+                d.push(' ');
+                p(&mut d, q);
+            }
+            PathOp::Close => d.push('Z'),
+        }
+    }
+    d
+}
+
+/// Appends the polylines of a curve: `M x y L x y x y ...` (implicit line-tos), `Z` for a
+/// closed loop; a lone vertex is a zero-length line (drawn as a dot by the round cap).
+fn curve_data(c: &CurveItem, d: &mut String) {
+    for (k, path) in c.paths.iter().enumerate() {
+        let Some(first) = path.first() else { continue };
+        if !d.is_empty() {
+            d.push(' ');
+        }
+        let _ = write!(d, "M{} {}", num(first[0]), num(first[1]));
+        if path.len() == 1 {
+            let _ = write!(d, " L{} {}", num(first[0]), num(first[1]));
+            continue;
+        }
+        d.push_str(" L");
+        let mut last = (num(first[0]), num(first[1]));
+        let mut wrote = false;
+        for q in &path[1..] {
+            let next = (num(q[0]), num(q[1]));
+            // Vertices that round to the same 0.01 add nothing.
+            if next == last {
+                continue;
+            }
+            if wrote {
+                d.push(' ');
+            }
+            let _ = write!(d, "{} {}", next.0, next.1);
+            last = next;
+            wrote = true;
+        }
+        if !wrote {
+            let _ = write!(d, "{} {}", num(first[0]), num(first[1]));
+        }
+        if c.closed && k == 0 {
+            d.push_str(" Z");
+        }
+    }
+}
+
+/// Text as `<use>`s of glyph outlines, one per glyph, each placed by a matrix from font
+/// units (y up) to pixels.
+fn glyph_uses(out: &mut String, t: &TextItem, glyphs: &BTreeMap<(FontId, u16), String>) {
+    if t.text.glyphs.is_empty() {
+        return;
+    }
+    let _ = writeln!(out, "<g {}>", paint_attrs("fill", t.color));
+    let (sin, cos) = t.angle.to_radians().sin_cos();
+    for g in &t.text.glyphs {
+        let Some(id) = glyphs.get(&(g.font, g.id)) else {
+            continue;
+        };
+        let upem = text::font(g.font)
+            .face()
+            .map_or(1000.0, |f| f64::from(f.units_per_em()));
+        let s = g.size / upem;
+        // The glyph's origin on the page, then font units: along (cos, sin), up (sin, -cos).
+        let (u, v) = (g.x, g.rise);
+        let (x, y) = (
+            t.origin[0] + u * cos + v * sin,
+            t.origin[1] + u * sin - v * cos,
+        );
+        let _ = writeln!(
+            out,
+            "<use xlink:href=\"#{id}\" transform=\"matrix({} {} {} {} {} {})\"/>",
+            coef(s * cos),
+            coef(s * sin),
+            coef(s * sin),
+            coef(-s * cos),
+            num(x),
+            num(y)
+        );
+    }
+    out.push_str("</g>\n");
+}
+
+/// A matrix coefficient (a scale of font units): six significant digits.
+fn coef(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let mut s = format!("{:.6}", v);
+    while s.ends_with('0') {
+        s.pop();
+    }
+    if s.ends_with('.') {
+        s.pop();
+    }
+    if s == "-0" { "0".into() } else { s }
+}
+
+/// Text as a `<text>` element with a `<tspan>` per span (size and rise of the markup).
+fn text_element(out: &mut String, t: &TextItem) {
+    let family = t
+        .text
+        .glyphs
+        .first()
+        .map_or("DejaVu Sans", |g| text::font(g.font).family.as_str());
+    let transform = if t.angle != 0.0 {
+        format!(
+            r#" transform="rotate({} {} {})""#,
+            num(t.angle),
+            num(t.origin[0]),
+            num(t.origin[1])
+        )
+    } else {
+        String::new()
+    };
+    let _ = write!(
+        out,
+        r#"<text xml:space="preserve" x="{}" y="{}" font-family="{}, sans-serif" font-size="{}" {}{transform}>"#,
+        num(t.origin[0]),
+        num(t.origin[1]),
+        escape(family),
+        num(t.text.size),
+        paint_attrs("fill", t.color)
+    );
+    for s in &t.text.spans {
+        let _ = write!(
+            out,
+            r#"<tspan x="{}" y="{}" font-size="{}">{}</tspan>"#,
+            num(t.origin[0] + s.x),
+            num(t.origin[1] - s.rise),
+            num(s.size),
+            escape(&s.text)
+        );
+    }
+    out.push_str("</text>\n");
+}
+
+/// XML character data and attribute values: the five special characters escaped, and
+/// characters XML 1.0 does not allow dropped.
+fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\t' | '\n' | '\r' => out.push(c),
+            c if (c as u32) < 0x20 || c == '\u{fffe}' || c == '\u{ffff}' => {}
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_short() {
+        assert_eq!(num(1.0), "1");
+        assert_eq!(num(1.234), "1.23");
+        assert_eq!(num(-0.001), "0");
+        assert_eq!(num(12.5), "12.5");
+        assert_eq!(num(f64::NAN), "0");
+        assert_eq!(escape("a<b & \"c\"\u{1}"), "a&lt;b &amp; &quot;c&quot;");
+    }
+}
