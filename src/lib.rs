@@ -88,7 +88,7 @@ pub use style::{
     PointLabels, Style, SvgText, View,
 };
 pub use style_file::StyleFile;
-pub use text::{FontId, Glyph, ShapedText, Span, TextStyle};
+pub use text::{DEFAULT_FONT, FontId, Glyph, ShapedText, Span, TextStyle};
 pub use timing::Timings;
 pub use view::{Projection, Viewport, viewport};
 

@@ -523,22 +523,28 @@ fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Figure, ts: &Te
             ));
         }
     }
-    if let Some(title) = &axes.title {
+    if axes.title.is_some() {
         let top = axes.frame.map_or(figure.plot[1], |f| f[1]);
         let exp_line = if axes.y_exponent.is_some() {
             line_h
         } else {
             0.0
         };
-        items.push(text_at(
-            ts.shape(title, 1.2 * font),
-            [
-                f64::from(figure.width) / 2.0,
-                top - gap - 0.5 * line_h - exp_line,
-            ],
-            Anchor::BottomCentre,
-            false,
-        ));
+        let size = axes.title_px;
+        let title_line = text::ascent(size) + text::descent(size);
+        let bottom = top - gap - 0.5 * line_h - exp_line;
+        let n = axes.title_lines.len();
+        for (k, line) in axes.title_lines.iter().enumerate() {
+            items.push(text_at(
+                ts.shape(line, size),
+                [
+                    f64::from(figure.width) / 2.0,
+                    bottom - (n - 1 - k) as f64 * title_line,
+                ],
+                Anchor::BottomCentre,
+                false,
+            ));
+        }
     }
 }
 

@@ -6,7 +6,7 @@ use crate::axes;
 use crate::error::Result;
 use crate::flatten::{Affine, MAX_VERTICES, flatten_fast_points, flatten_per_segment_limited};
 use crate::style::{Color, MarkerShape, PALETTE, Style, View};
-use crate::text;
+use crate::text::{self, TextStyle};
 
 pub mod display;
 use crate::timing::Timings;
@@ -57,6 +57,11 @@ pub struct FigureAxes {
     pub line_width: f64,
     /// Title above the plot.
     pub title: Option<String>,
+    /// The title as set: one line, or two when it is wider than the image.
+    pub title_lines: Vec<String>,
+    /// The title's size, pixels per em (smaller than 1.2 x the font when even two lines
+    /// would not fit).
+    pub title_px: f64,
     /// Label below the x tick labels.
     pub xlabel: Option<String>,
     /// Label left of the y tick labels (rotated).
@@ -103,6 +108,7 @@ pub fn build_figure_timed(
 ) -> Result<Figure> {
     let mut clock = std::time::Instant::now();
     style.validate()?;
+    let ts = TextStyle::from_style(style)?;
     // A file's name line (an airfoil's name, say) titles a figure with axes.
     let titled;
     let style = if style.title.is_none() && (style.axes || style.grid) && file.title.is_some() {
@@ -116,7 +122,7 @@ pub fn build_figure_timed(
     };
     let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
     let dim = splines.first().map_or(2, |s| s.dim());
-    let (vp, axes) = layout(&splines, dim, style)?;
+    let (vp, axes) = layout(&splines, dim, style, &ts)?;
     timings.view += Timings::lap(&mut clock);
     let pad = style.stroke_width + style.marker_size + 2.0;
     let bounds = if vp.clipped {
@@ -244,7 +250,7 @@ pub fn build_figure_timed(
             p[0] == p[p.len() - 1]
         };
         let overlays = overlays(s, &vp, style, lone);
-        let labels = point_labels(s, c.labels.as_deref(), &vp, style, vp.clipped);
+        let labels = point_labels(s, c.labels.as_deref(), &vp, style, &ts, vp.clipped);
         let name = series_name(file, c.series);
         curves.push(FigureCurve {
             paths,
@@ -278,7 +284,7 @@ pub fn build_figure_timed(
         ));
     }
     let legend = (style.legend && legend_entries.len() > 1)
-        .then(|| legend_box(&legend_entries, &curves, vp.plot, style));
+        .then(|| legend_box(&legend_entries, &curves, vp.plot, style, &ts));
     Ok(Figure {
         width: style.width,
         height: style.height,
@@ -570,13 +576,14 @@ fn legend_box(
     curves: &[FigureCurve],
     plot: [f64; 4],
     style: &Style,
+    ts: &TextStyle,
 ) -> [f64; 4] {
     let font = style.pt(style.font_size);
     let line = text::ascent(font) + text::descent(font);
     let pad = 0.5 * font;
     let widest = entries
         .iter()
-        .map(|(name, _)| text::text_width(name, font))
+        .map(|(name, _)| ts.width(name, font))
         .fold(0.0, f64::max);
     let w = 3.0 * pad + 2.0 * font + widest;
     let h = 2.0 * pad + entries.len() as f64 * (line + 0.3 * font) - 0.3 * font;
@@ -728,6 +735,7 @@ fn point_labels(
     column: Option<&[String]>,
     vp: &Viewport,
     style: &Style,
+    ts: &TextStyle,
     clipped: bool,
 ) -> Vec<([f64; 2], String)> {
     let Some(mode) = &style.labels else {
@@ -777,7 +785,7 @@ fn point_labels(
         if cross < 0.0 || (cross == 0.0 && nrm[1] > 0.0) {
             nrm = [-nrm[0], -nrm[1]];
         }
-        let w = text::text_width(&label, font);
+        let w = ts.width(&label, font);
         // Distance from the point to the label box's edge along the normal, then to its centre.
         let half_extent = (nrm[0].abs() * w + nrm[1].abs() * line) / 2.0;
         let dist = style.marker_size / 2.0 + 0.4 * font + half_extent;
@@ -804,6 +812,7 @@ fn layout(
     splines: &[&crate::spline::CubicSpline],
     dim: usize,
     style: &Style,
+    ts: &TextStyle,
 ) -> Result<(Viewport, Option<FigureAxes>)> {
     let wants_axes = style.axes || style.grid;
     let has_text = wants_axes || style.title.is_some();
@@ -817,9 +826,25 @@ fn layout(
     let line = text::ascent(font) + text::descent(font);
     let gap = TEXT_GAP * font;
     let tick_len = 0.5 * font;
-    let width = |s: &str| text::text_width(s, font);
+    // Tick labels with the minus sign (U+2212), as they are drawn, unless ASCII is asked for.
+    let minus = |s: &str| {
+        if style.ascii_minus {
+            s.to_string()
+        } else {
+            s.replace('-', "\u{2212}")
+        }
+    };
+    let width = |s: &str| ts.width_plain(&minus(s), font);
     let (w, h) = (f64::from(style.width), f64::from(style.height));
     let m = style.margin;
+    // A title wider than the image is set on two lines, or smaller, never cut off.
+    let (title_lines, title_px) = style
+        .title
+        .as_deref()
+        .map_or((Vec::new(), 1.2 * font), |t| {
+            fit_title(ts, t, 1.2 * font, w - 2.0 * m)
+        });
+    let title_rows = title_lines.len().max(1) as f64;
 
     // Inside a frame the curve keeps clear of it by half a marker.
     let pad = if draw_axes {
@@ -868,7 +893,7 @@ fn layout(
         let exp_line = yt.as_ref().is_some_and(|t| t.exponent != 0);
         let top =
             m + if style.title.is_some() {
-                1.2 * line + gap
+                title_rows * 1.2 * line + gap
             } else {
                 0.0
             } + if draw_axes { 0.5 * line } else { 0.0 }
@@ -888,7 +913,7 @@ fn layout(
             t.as_ref().map_or_else(Vec::new, |t| {
                 t.ticks
                     .iter()
-                    .map(|k| (f(k.value), k.label.clone()))
+                    .map(|k| (f(k.value), minus(&k.label)))
                     .collect()
             })
         };
@@ -899,16 +924,18 @@ fn layout(
             x_exponent: xt
                 .as_ref()
                 .filter(|t| t.exponent != 0)
-                .map(|t| exponent_text(t.exponent)),
+                .map(|t| minus(&exponent_text(t.exponent))),
             y_exponent: yt
                 .as_ref()
                 .filter(|t| t.exponent != 0)
-                .map(|t| exponent_text(t.exponent)),
+                .map(|t| minus(&exponent_text(t.exponent))),
             grid: style.grid && draw_axes,
             font_px: font,
             tick_len,
             line_width: style.pt(0.75).max(1.0),
             title: style.title.clone(),
+            title_lines: title_lines.clone(),
+            title_px,
             xlabel: style.xlabel.clone().filter(|_| draw_axes),
             ylabel: style.ylabel.clone().filter(|_| draw_axes),
         };
@@ -920,6 +947,44 @@ fn layout(
     }
     let (vp, a) = result.expect("the layout loop runs at least once");
     Ok((vp, Some(a)))
+}
+
+/// The lines of a title and their size: `title` at `size` when it fits `avail` pixels,
+/// else on two lines broken at the space nearest its middle (outside markup groups), else
+/// smaller until it fits.
+fn fit_title(ts: &TextStyle, title: &str, size: f64, avail: f64) -> (Vec<String>, f64) {
+    let avail = avail.max(1.0);
+    if ts.width(title, size) <= avail {
+        return (vec![title.to_string()], size);
+    }
+    // Spaces outside `{...}`, where a break cannot split a group of the markup.
+    let mut depth = 0i32;
+    let mut escaped = false;
+    let mut spaces = Vec::new();
+    for (i, c) in title.char_indices() {
+        match c {
+            _ if escaped => escaped = false,
+            '\\' => escaped = true,
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            ' ' if depth == 0 => spaces.push(i),
+            _ => {}
+        }
+    }
+    let lines: Vec<String> = match spaces
+        .iter()
+        .min_by_key(|&&i| (2 * i).abs_diff(title.len()))
+    {
+        Some(&i) => vec![title[..i].trim().to_string(), title[i..].trim().to_string()],
+        None => vec![title.to_string()],
+    };
+    let widest = lines.iter().map(|l| ts.width(l, size)).fold(0.0, f64::max);
+    let size = if widest > avail {
+        size * avail / widest
+    } else {
+        size
+    };
+    (lines, size)
 }
 
 fn exponent_text(e: i32) -> String {

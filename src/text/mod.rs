@@ -4,11 +4,15 @@
 //! `src/render/fonts/`) is the default and the fallback for any glyph another font lacks;
 //! no system font is ever looked up, so a figure is the same on every machine. A text run
 //! is laid out once, here, into a [`ShapedText`] (glyph ids with positions along the
-//! baseline), which every backend draws as it is.
+//! baseline), which every backend draws as it is. Runs are shaped with rustybuzz
+//! (kerning and the font's standard ligatures); labels accept a small math markup
+//! ([`markup`]).
+
+pub mod markup;
 
 use std::sync::{Mutex, OnceLock};
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::figure::display::PathOp;
 use crate::style::Style;
 
@@ -147,83 +151,284 @@ impl ShapedText {
     }
 }
 
-/// How text is set for one figure: its fonts (a primary one, then the embedded default
-/// for what it lacks).
+/// Size of superscripts and subscripts, relative to the text's.
+const SCRIPT_SCALE: f64 = 0.7;
+/// Rise of a superscript's baseline, ems of the text.
+const SUPER_RISE: f64 = 0.36;
+/// Drop of a subscript's baseline, ems of the text.
+const SUB_DROP: f64 = 0.14;
+
+thread_local! {
+    /// Parsed shaping faces, per font (the data lives for the whole run).
+    static SHAPERS: std::cell::RefCell<Vec<Option<rustybuzz::Face<'static>>>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Runs `f` with the shaping face of `font` (`None` when it does not parse).
+fn with_shaper<R>(font: FontId, f: impl FnOnce(Option<&rustybuzz::Face<'static>>) -> R) -> R {
+    SHAPERS.with(|cell| {
+        let mut faces = cell.borrow_mut();
+        let i = usize::from(font.0);
+        if faces.len() <= i {
+            faces.resize_with(i + 1, || None);
+        }
+        if faces[i].is_none() {
+            let data = self::font(font);
+            faces[i] = rustybuzz::Face::from_slice(data.data, data.index);
+        }
+        f(faces[i].as_ref())
+    })
+}
+
+/// How text is set for one figure: its fonts (the one asked for, then the embedded
+/// default for what it lacks), and the characters no font had (each warned about once).
 #[derive(Clone, Debug)]
 pub struct TextStyle {
     fonts: Vec<FontId>,
+    missing: std::cell::RefCell<std::collections::BTreeSet<char>>,
 }
 
 impl TextStyle {
-    /// The text style of `style`.
-    pub fn from_style(_style: &Style) -> Result<TextStyle> {
-        Ok(TextStyle {
+    /// Text in the embedded DejaVu Sans alone.
+    pub fn dejavu() -> TextStyle {
+        TextStyle {
             fonts: vec![DEFAULT_FONT],
-        })
+            missing: Default::default(),
+        }
     }
 
-    /// Lays out `text` (with the label markup) at `size` pixels per em.
+    /// The text style of `style`: its `font` (loaded once per run) before DejaVu Sans.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidOption`] for a font file that cannot be read or is not a TrueType or
+    /// OpenType font.
+    pub fn from_style(style: &Style) -> Result<TextStyle> {
+        let mut ts = TextStyle::dejavu();
+        if let Some(path) = &style.font {
+            ts.fonts.insert(0, load_font(path)?);
+        }
+        Ok(ts)
+    }
+
+    /// Lays out `text` with the label markup (see [`markup`]) at `size` pixels per em.
     pub fn shape(&self, text: &str, size: f64) -> ShapedText {
-        self.shape_plain(text, size)
+        self.shape_spans(&markup::parse(text), size)
     }
 
     /// Lays out `text` as it is (no markup) at `size` pixels per em.
     pub fn shape_plain(&self, text: &str, size: f64) -> ShapedText {
-        let mut glyphs = Vec::new();
-        let mut pen = 0.0f64;
-        if let Some(f) = default_face() {
-            let s = scale_of(&f, size);
-            for c in text.chars() {
-                let Some(g) = f.glyph_index(c).or_else(|| f.glyph_index('?')) else {
-                    continue;
-                };
-                let advance = f.glyph_hor_advance(g).map_or(0.0, |a| f64::from(a) * s);
-                glyphs.push(Glyph {
-                    font: self.fonts[0],
-                    id: g.0,
-                    x: pen,
-                    rise: 0.0,
-                    size,
-                    advance,
-                    chars: c.to_string(),
-                });
-                pen += advance;
-            }
-        }
-        ShapedText {
-            glyphs,
-            spans: vec![Span {
-                text: text.to_string(),
-                x: 0.0,
-                rise: 0.0,
-                size,
-            }],
-            width: pen,
+        self.shape_spans(&[(text.to_string(), markup::Level::Base)], size)
+    }
+
+    fn shape_spans(&self, spans: &[(String, markup::Level)], size: f64) -> ShapedText {
+        let mut out = ShapedText {
+            glyphs: Vec::new(),
+            spans: Vec::new(),
+            width: 0.0,
             ascent: ascent(size),
             descent: descent(size),
             size,
+        };
+        let mut pen = 0.0f64;
+        for (text, level) in spans {
+            let (sz, rise) = match level {
+                markup::Level::Base => (size, 0.0),
+                markup::Level::Super => (SCRIPT_SCALE * size, SUPER_RISE * size),
+                markup::Level::Sub => (SCRIPT_SCALE * size, -SUB_DROP * size),
+            };
+            out.spans.push(Span {
+                text: text.clone(),
+                x: pen,
+                rise,
+                size: sz,
+            });
+            for (run, font) in self.font_runs(text) {
+                pen = shape_run(run, font, sz, rise, pen, &mut out.glyphs);
+            }
+            out.ascent = out.ascent.max(rise + ascent(sz));
+            out.descent = out.descent.max(descent(sz) - rise);
         }
+        out.width = pen;
+        out
     }
 
-    /// What went wrong while setting text so far (each once).
+    /// `text` cut into runs of one font: each character in the first font that has it (the
+    /// one asked for, then DejaVu Sans); one that none has stays in the first font, which
+    /// draws its .notdef box, and is remembered for a warning.
+    fn font_runs<'t>(&self, text: &'t str) -> Vec<(&'t str, FontId)> {
+        let mut runs: Vec<(&'t str, FontId)> = Vec::new();
+        let mut start = 0;
+        let mut current: Option<FontId> = None;
+        for (i, c) in text.char_indices() {
+            let font = self.font_for(c);
+            if current.is_some_and(|f| f != font) {
+                runs.push((&text[start..i], current.unwrap_or(DEFAULT_FONT)));
+                start = i;
+            }
+            current = Some(font);
+        }
+        if let Some(f) = current {
+            runs.push((&text[start..], f));
+        }
+        runs
+    }
+
+    fn font_for(&self, c: char) -> FontId {
+        if c.is_whitespace() || c.is_control() {
+            // Spaces come from the text's own font; controls draw nothing.
+            return self.fonts[0];
+        }
+        for &f in &self.fonts {
+            if font(f)
+                .face()
+                .is_some_and(|face| face.glyph_index(c).is_some())
+            {
+                return f;
+            }
+        }
+        self.missing.borrow_mut().insert(c);
+        self.fonts[0]
+    }
+
+    /// What went wrong while setting text so far: each character no font has, once.
     pub fn warnings(&self) -> Vec<String> {
-        Vec::new()
+        self.missing
+            .borrow()
+            .iter()
+            .map(|c| {
+                format!(
+                    "no font has a glyph for {c:?} (U+{:04X}): it is drawn as the font's missing-glyph box",
+                    u32::from(*c)
+                )
+            })
+            .collect()
     }
 
     /// Width of `text` (with the markup) at `size`, pixels.
     pub fn width(&self, text: &str, size: f64) -> f64 {
         self.shape(text, size).width
     }
+
+    /// Width of `text` as it is (no markup) at `size`, pixels.
+    pub fn width_plain(&self, text: &str, size: f64) -> f64 {
+        self.shape_plain(text, size).width
+    }
+}
+
+/// Shapes `run` in `font` (kerning and the font's default features) at `size` pixels per
+/// em, its baseline `rise` above the line, starting at `pen`; appends the glyphs and
+/// returns the pen after them.
+fn shape_run(run: &str, font: FontId, size: f64, rise: f64, pen: f64, out: &mut Vec<Glyph>) -> f64 {
+    // Controls (a stray tab or newline) are not drawn.
+    let clean: String = run.chars().filter(|c| !c.is_control()).collect();
+    if clean.is_empty() {
+        return pen;
+    }
+    with_shaper(font, |face| {
+        let Some(face) = face else { return pen };
+        let s = size / f64::from(face.units_per_em());
+        let mut buffer = rustybuzz::UnicodeBuffer::new();
+        buffer.push_str(&clean);
+        buffer.guess_segment_properties();
+        let shaped = rustybuzz::shape(face, &[], buffer);
+        let infos = shaped.glyph_infos();
+        let positions = shaped.glyph_positions();
+        let mut pen = pen;
+        for (k, (info, pos)) in infos.iter().zip(positions).enumerate() {
+            let start = info.cluster as usize;
+            // The characters of this glyph's cluster, given to its first glyph.
+            let first_of_cluster = k == 0 || infos[k - 1].cluster != info.cluster;
+            let end = infos[k + 1..]
+                .iter()
+                .map(|i| i.cluster as usize)
+                .find(|&c| c != start)
+                .filter(|&c| c > start)
+                .unwrap_or(clean.len());
+            let chars = if first_of_cluster && start <= end && end <= clean.len() {
+                clean.get(start..end).unwrap_or("").to_string()
+            } else {
+                String::new()
+            };
+            let advance = f64::from(pos.x_advance) * s;
+            out.push(Glyph {
+                font,
+                id: info.glyph_id as u16,
+                x: pen + f64::from(pos.x_offset) * s,
+                rise: rise + f64::from(pos.y_offset) * s,
+                size,
+                advance,
+                chars,
+            });
+            pen += advance;
+        }
+        pen
+    })
 }
 
 /// Width of `text` at `size` pixels per em in the default font, plain (no markup).
+#[cfg(test)]
 pub fn text_width(text: &str, size: f64) -> f64 {
-    TextStyle {
-        fonts: vec![DEFAULT_FONT],
-    }
-    .shape_plain(text, size)
-    .width
+    TextStyle::dejavu().shape_plain(text, size).width
 }
+
+/// Registers the font file at `path` (once per path and run) and returns its id.
+fn load_font(path: &std::path::Path) -> Result<FontId> {
+    let key = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+    static LOADED: OnceLock<Mutex<Vec<(std::path::PathBuf, FontId)>>> = OnceLock::new();
+    let loaded = LOADED.get_or_init(|| Mutex::new(Vec::new()));
+    let mut loaded = loaded.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, id)) = loaded.iter().find(|(p, _)| *p == key) {
+        return Ok(*id);
+    }
+    let bad = |why: String| Error::InvalidOption(format!("--font {}: {why}", path.display()));
+    let meta = std::fs::metadata(path).map_err(|e| bad(format!("cannot read it: {e}")))?;
+    if meta.len() > MAX_FONT_BYTES {
+        return Err(bad(format!(
+            "{} bytes is more than the {MAX_FONT_BYTES} a font file may have",
+            meta.len()
+        )));
+    }
+    let data = std::fs::read(path).map_err(|e| bad(format!("cannot read it: {e}")))?;
+    let (family, postscript) = {
+        let face = ttf_parser::Face::parse(&data, 0)
+            .map_err(|e| bad(format!("not a TrueType or OpenType font ({e})")))?;
+        let name = |id: u16| {
+            face.names()
+                .into_iter()
+                .filter(|n| n.name_id == id && n.is_unicode())
+                .find_map(|n| n.to_string())
+        };
+        let family = name(ttf_parser::name_id::FAMILY).unwrap_or_else(|| "sans-serif".into());
+        // A PDF name: printable ASCII without delimiters.
+        let postscript: String = name(ttf_parser::name_id::POST_SCRIPT_NAME)
+            .unwrap_or_else(|| family.clone())
+            .chars()
+            .filter(|c| c.is_ascii_alphanumeric() || *c == '-')
+            .collect();
+        (family, postscript)
+    };
+    let postscript = if postscript.is_empty() {
+        "Font".to_string()
+    } else {
+        postscript
+    };
+    let data: &'static [u8] = Box::leak(data.into_boxed_slice());
+    let font: &'static FontData = Box::leak(Box::new(FontData {
+        data,
+        index: 0,
+        postscript_name: postscript,
+        family,
+    }));
+    let mut fonts = registry().lock().unwrap_or_else(|e| e.into_inner());
+    let id = FontId(u16::try_from(fonts.len()).map_err(|_| bad("too many fonts".into()))?);
+    fonts.push(font);
+    loaded.push((key, id));
+    Ok(id)
+}
+
+/// Largest font file read, bytes (the largest CJK fonts are about 20 MB).
+const MAX_FONT_BYTES: u64 = 64 << 20;
 
 struct Builder<'a> {
     ops: &'a mut Vec<PathOp>,
@@ -298,9 +503,7 @@ mod tests {
         // DejaVu Sans digits are 0.636 em wide.
         assert!((w - 63.6).abs() < 0.5, "{w}");
         assert!(ascent(10.0) > 7.0 && descent(10.0) > 1.0);
-        let ts = TextStyle {
-            fonts: vec![DEFAULT_FONT],
-        };
+        let ts = TextStyle::dejavu();
         let shaped = ts.shape_plain("A", 10.0);
         let mut ops = Vec::new();
         glyph_outline(&shaped.glyphs[0], [0.0, 20.0], 0.0, &mut ops);
