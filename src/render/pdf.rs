@@ -115,12 +115,18 @@ pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
                 for cv in run {
                     for (k, path) in cv.paths.iter().enumerate() {
                         let Some(p0) = path.first() else { continue };
-                        c.move_to(p0[0] as f32, p0[1] as f32);
+                        c.move_to(r(p0[0]), r(p0[1]));
                         if path.len() == 1 {
-                            c.line_to(p0[0] as f32, p0[1] as f32);
+                            c.line_to(r(p0[0]), r(p0[1]));
                         }
+                        let mut last = (r(p0[0]), r(p0[1]));
                         for q in &path[1..] {
-                            c.line_to(q[0] as f32, q[1] as f32);
+                            // Vertices that round to the same 0.01 px add nothing.
+                            let next = (r(q[0]), r(q[1]));
+                            if next != last {
+                                c.line_to(next.0, next.1);
+                                last = next;
+                            }
                         }
                         if cv.closed && k == 0 {
                             c.close_path();
@@ -341,11 +347,11 @@ fn path(c: &mut Content, ops: &[PathOp]) {
     for op in ops {
         match *op {
             PathOp::Move(p) => {
-                c.move_to(p[0] as f32, p[1] as f32);
+                c.move_to(r(p[0]), r(p[1]));
                 at = p;
             }
             PathOp::Line(p) => {
-                c.line_to(p[0] as f32, p[1] as f32);
+                c.line_to(r(p[0]), r(p[1]));
                 at = p;
             }
             PathOp::Quad(q, p) => {
@@ -358,25 +364,11 @@ fn path(c: &mut Content, ops: &[PathOp]) {
                     p[0] + 2.0 / 3.0 * (q[0] - p[0]),
                     p[1] + 2.0 / 3.0 * (q[1] - p[1]),
                 ];
-                c.cubic_to(
-                    c1[0] as f32,
-                    c1[1] as f32,
-                    c2[0] as f32,
-                    c2[1] as f32,
-                    p[0] as f32,
-                    p[1] as f32,
-                );
+                c.cubic_to(r(c1[0]), r(c1[1]), r(c2[0]), r(c2[1]), r(p[0]), r(p[1]));
                 at = p;
             }
             PathOp::Cubic(c1, c2, p) => {
-                c.cubic_to(
-                    c1[0] as f32,
-                    c1[1] as f32,
-                    c2[0] as f32,
-                    c2[1] as f32,
-                    p[0] as f32,
-                    p[1] as f32,
-                );
+                c.cubic_to(r(c1[0]), r(c1[1]), r(c2[0]), r(c2[1]), r(p[0]), r(p[1]));
                 at = p;
             }
             PathOp::Close => {
@@ -386,6 +378,11 @@ fn path(c: &mut Content, ops: &[PathOp]) {
     }
 }
 
+/// A coordinate to 0.01 px (what the file needs, in a third fewer digits).
+fn r(v: f64) -> f32 {
+    ((v * 100.0).round() / 100.0) as f32
+}
+
 fn same_symbol(a: &MarkerItem, b: &MarkerItem) -> bool {
     a.shape == b.shape
         && a.size.to_bits() == b.size.to_bits()
@@ -393,9 +390,11 @@ fn same_symbol(a: &MarkerItem, b: &MarkerItem) -> bool {
         && a.outline == b.outline
 }
 
-/// zlib-deflated bytes (FlateDecode).
+/// zlib-deflated bytes (FlateDecode): level 6 for ordinary streams, level 1 for the
+/// megabytes of a dense figure (four times faster, files a quarter larger).
 fn deflate(data: &[u8]) -> Vec<u8> {
-    miniz_oxide::deflate::compress_to_vec_zlib(data, 6)
+    let level = if data.len() > 4 << 20 { 1 } else { 6 };
+    miniz_oxide::deflate::compress_to_vec_zlib(data, level)
 }
 
 /// The fonts of the text items: which glyphs of each are used (and what characters they
