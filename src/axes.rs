@@ -144,6 +144,133 @@ pub fn ticks(
     }
 }
 
+/// Minor tick values between the ticks of a linear axis with major `step`: fifths of a
+/// step of 1 or 5 (times a power of ten), quarters of a step of 2; the majors left out.
+pub fn minor_ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
+    if !(lo.is_finite() && hi.is_finite() && hi > lo && step > 0.0) {
+        return Vec::new();
+    }
+    let p = 10f64.powf(step.log10().floor());
+    let parts = if ((step / p).round() as i64) == 2 {
+        4
+    } else {
+        5
+    };
+    let minor = step / f64::from(parts);
+    let first = (lo / minor - 1e-9).ceil() as i64;
+    let last = (hi / minor + 1e-9).floor() as i64;
+    if last - first > 10_000 {
+        return Vec::new();
+    }
+    (first..=last)
+        .filter(|k| k.rem_euclid(i64::from(parts)) != 0)
+        .map(|k| k as f64 * minor)
+        .collect()
+}
+
+/// The ticks of a log axis. `lo` and `hi` are log10 of the window's ends; every tick value
+/// returned is log10 of its data value. With two or more decades inside the window the
+/// labelled ticks are decades (every one, or every 2nd, 3rd, ... when their labels would
+/// overlap), written `0.01` to `10000` and as `10⁻⁵`, `10⁶` beyond; the minor ticks are 2 to 9
+/// times each decade. With fewer, nice linear ticks of the data are labelled (and no minor
+/// ones).
+pub fn log_ticks(
+    lo: f64,
+    hi: f64,
+    length: f64,
+    gap: f64,
+    width: &dyn Fn(&str) -> f64,
+) -> (Vec<Tick>, Vec<f64>) {
+    if !(lo.is_finite() && hi.is_finite() && hi > lo) {
+        return (Vec::new(), Vec::new());
+    }
+    let first = (lo - 1e-9).ceil() as i64;
+    let last = (hi + 1e-9).floor() as i64;
+    let px_per_decade = length / (hi - lo);
+    if last - first + 1 >= 2 {
+        let label = |k: i64| decade_label(k);
+        let mut every = 1i64;
+        loop {
+            let ticks: Vec<i64> = (first..=last)
+                .filter(|k| k.rem_euclid(every) == 0)
+                .collect();
+            let fits = ticks.windows(2).all(|w| {
+                (width(&label(w[0])) + width(&label(w[1]))) / 2.0 + gap
+                    <= px_per_decade * (w[1] - w[0]) as f64
+            });
+            if fits || ticks.len() <= 2 || every > 1000 {
+                let major = ticks
+                    .iter()
+                    .map(|&k| Tick {
+                        value: k as f64,
+                        label: label(k),
+                    })
+                    .collect();
+                // Minor ticks only where a decade is long enough to hold them apart.
+                let minor = if px_per_decade >= 24.0 && every == 1 {
+                    (first - 1..=last)
+                        .flat_map(|k| (2..=9).map(move |m| k as f64 + f64::from(m).log10()))
+                        .filter(|v| *v >= lo - 1e-12 && *v <= hi + 1e-12)
+                        .collect()
+                } else {
+                    Vec::new()
+                };
+                return (major, minor);
+            }
+            every = match every {
+                1 => 2,
+                2 => 3,
+                3 => 5,
+                e => e * 2,
+            };
+        }
+    }
+    // Less than two decades: nice ticks of the data values themselves.
+    let (a, b) = (10f64.powf(lo), 10f64.powf(hi));
+    let t = ticks(a, b, 5, length, gap, &|_| 0.0);
+    let major = t
+        .ticks
+        .iter()
+        .filter(|k| k.value > 0.0)
+        .map(|k| Tick {
+            value: k.value.log10(),
+            label: crate::report::fmt_sig6(k.value),
+        })
+        .collect::<Vec<_>>();
+    // Labels on a log axis crowd at the top: keep those that fit after the last kept one.
+    let mut kept: Vec<Tick> = Vec::new();
+    for k in major {
+        let px = |v: f64| (v - lo) * px_per_decade;
+        if kept.last().is_none_or(|l| {
+            px(k.value) - px(l.value) >= (width(&l.label) + width(&k.label)) / 2.0 + gap
+        }) {
+            kept.push(k);
+        }
+    }
+    (kept, Vec::new())
+}
+
+/// The label of the decade 10^k: plain from 0.001 to 10000, else 10 with a superscript.
+pub fn decade_label(k: i64) -> String {
+    if (-3..=4).contains(&k) {
+        if k >= 0 {
+            format!("1{}", "0".repeat(k as usize))
+        } else {
+            format!("0.{}1", "0".repeat((-k - 1) as usize))
+        }
+    } else {
+        const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+        let mut s = String::from("10");
+        if k < 0 {
+            s.push('⁻');
+        }
+        for d in k.unsigned_abs().to_string().bytes() {
+            s.push(SUP[usize::from(d - b'0')]);
+        }
+        s
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -213,5 +340,35 @@ mod tests {
             ));
         }
         insta::assert_snapshot!(out);
+    }
+
+    #[test]
+    fn log_axes_have_decades_and_minor_ticks() {
+        let (major, minor) = log_ticks(-2.0, 3.0, 500.0, 4.0, &|l| 8.0 * l.len() as f64);
+        let labels: Vec<&str> = major.iter().map(|t| t.label.as_str()).collect();
+        assert_eq!(labels, ["0.01", "0.1", "1", "10", "100", "1000"]);
+        assert_eq!(minor.len(), 5 * 8);
+        assert!((minor[0] - 2f64.log10() + 2.0).abs() < 1e-12);
+        assert_eq!(decade_label(-7), "10⁻⁷");
+        assert_eq!(decade_label(12), "10¹²");
+        // Forty decades in 200 px: every 5th or so is labelled, and none overlap.
+        let (major, minor) =
+            log_ticks(-20.0, 20.0, 200.0, 4.0, &|l| 6.0 * l.chars().count() as f64);
+        assert!(major.len() < 10 && major.len() >= 2, "{major:?}");
+        assert!(minor.is_empty());
+        // Less than two decades: linear ticks of the values.
+        let (major, _) = log_ticks(0.0, 0.5, 300.0, 4.0, &|_| 10.0);
+        assert!(major.iter().all(|t| t.value >= 0.0 && t.value <= 0.5));
+        assert!(major.len() >= 2);
+    }
+
+    #[test]
+    fn minor_ticks_split_the_step() {
+        assert_eq!(
+            minor_ticks(0.0, 1.0, 1.0),
+            vec![0.2, 0.4, 0.6000000000000001, 0.8]
+        );
+        assert_eq!(minor_ticks(0.0, 2.0, 2.0).len(), 3);
+        assert_eq!(minor_ticks(0.0, 10.0, 5.0).len(), 8);
     }
 }

@@ -728,7 +728,7 @@ pub fn diff_files(
     if let (Some(img), Some(path)) = (&c.image, diff_out)
         && r.result == "fail"
     {
-        let png = crate::png_out::encode_png(img, 96.0, crate::style::Compression::Fast)?;
+        let png = crate::png_out::encode_png(img, 96.0, crate::png_out::Compression::Fast)?;
         crate::output::write_atomic(path, &png)?;
         r.diff_image = Some(path.display().to_string());
     }

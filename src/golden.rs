@@ -19,9 +19,9 @@ use std::path::{Path, PathBuf};
 use crate::diff::{DiffOptions, compare, decode_image};
 use crate::error::{Error, Result};
 use crate::output::write_atomic;
+use crate::png_out::Compression;
 use crate::png_out::encode_png;
 use crate::raster::Image;
-use crate::style::Compression;
 
 /// When an image matches its golden.
 #[derive(Clone, Copy, Debug, PartialEq)]

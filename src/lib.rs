@@ -30,7 +30,9 @@ mod flatten;
 pub mod golden;
 mod input;
 mod memory;
+mod options;
 mod output;
+mod pipeline;
 mod png_out;
 mod poly;
 mod raster;
@@ -38,7 +40,6 @@ mod render;
 mod report;
 mod spline;
 mod style;
-mod style_file;
 #[cfg(test)]
 mod test_util;
 mod text;
@@ -74,7 +75,12 @@ pub use input::{
     ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, PointFile,
     ReadOptions, Series, Warning, parse_points, read_points, read_source,
 };
+pub use options::{
+    Context, OPTIONS, OptionDef, Setting, StyleFile, default_style_toml, option, resolve,
+};
 pub use output::{check_stdout_open, refuse_overwriting_inputs, same_file, write_atomic};
+pub use pipeline::{FittedFile, fit_file, fit_point_file, render_file, render_file_timed};
+pub use png_out::Compression;
 pub use png_out::{encode_png, encode_png_with_text};
 pub use raster::{Image, Pixels};
 pub use render::{OutputFormat, encode, render, render_display};
@@ -84,65 +90,10 @@ pub use spline::{
     Segment, SplineSystem, SystemShape, Thomas, fit_curve, refit_curve, rows_of,
 };
 pub use style::{
-    Aspect, Color, Compression, Length, MAX_PIXELS, MAX_SIDE, MAX_TEXT, MarkerShape, PALETTE,
-    PointLabels, Style, SvgText, View,
+    AUTO_MARKER_SPACING, Aspect, Color, Dash, GREYS, Length, MAX_PIXELS, MAX_SIDE, MAX_TEXT,
+    MarkerShape, PALETTE, Palette, PointLabels, SERIES_DASHES, SERIES_MARKERS, Scale, SeriesStyle,
+    Style, SvgText, TABLEAU10, View,
 };
-pub use style_file::StyleFile;
 pub use text::{DEFAULT_FONT, FontId, Glyph, ShapedText, Span, TextStyle};
 pub use timing::Timings;
 pub use view::{Projection, Viewport, viewport};
-
-/// A point file with every curve fitted.
-#[derive(Clone, Debug)]
-pub struct FittedFile {
-    /// File name or `<stdin>`.
-    pub source_name: String,
-    /// The file's name line, if any (a default title).
-    pub title: Option<String>,
-    /// The series of the file (each curve names its own by index).
-    pub series: Vec<Series>,
-    /// One fitted spline per curve (piece of a series) of the file, lone points included.
-    pub curves: Vec<FittedCurve>,
-    /// Everything worth telling the user, in file order (reader and fit warnings).
-    pub warnings: Vec<Warning>,
-}
-
-/// Draws every curve of a fitted file into an image: [`build_figure`], then [`render`].
-pub fn render_file(file: &FittedFile, style: &Style) -> Result<Image> {
-    render_file_timed(file, style, &mut Timings::default())
-}
-
-/// [`render_file`], adding the time of each phase to `timings`.
-pub fn render_file_timed(file: &FittedFile, style: &Style, timings: &mut Timings) -> Result<Image> {
-    let figure = figure::build_figure_timed(file, style, timings)?;
-    render::render_timed(&figure, style, timings)
-}
-
-/// Reads a point file (`-` for standard input) and fits every curve in it.
-pub fn fit_file(
-    path: &std::path::Path,
-    read: &ReadOptions,
-    options: FitOptions,
-) -> Result<FittedFile> {
-    let file = read_points(path, read)?;
-    fit_point_file(&file, options)
-}
-
-/// Fits every curve of an already read point file.
-pub fn fit_point_file(file: &PointFile, options: FitOptions) -> Result<FittedFile> {
-    let mut warnings = file.warnings.clone();
-    let mut curves = Vec::with_capacity(file.curves.len());
-    for curve in &file.curves {
-        let fitted = fit_curve(curve, &file.source_name, options)?;
-        warnings.extend(fitted.warnings.iter().cloned());
-        curves.push(fitted);
-    }
-    warnings.sort_by_key(|w| w.line);
-    Ok(FittedFile {
-        source_name: file.source_name.clone(),
-        title: file.title.clone(),
-        series: file.series.clone(),
-        curves,
-        warnings,
-    })
-}

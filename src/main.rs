@@ -22,16 +22,8 @@ static STDOUT_CLOSED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
 
 fn main() -> ExitCode {
     let _ = STDOUT_CLOSED.set(splinefig::check_stdout_open().is_err());
-    let matches = <Cli as clap::CommandFactory>::command().get_matches();
-    let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&matches) {
-        Ok(cli) => cli,
-        Err(e) => e.exit(),
-    };
-    let sub = matches
-        .subcommand()
-        .map(|(_, m)| m.clone())
-        .unwrap_or_default();
-    match run(cli, &sub) {
+    let cli = <Cli as clap::Parser>::parse();
+    match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
             if is_broken_pipe(&err) {
@@ -88,7 +80,7 @@ fn is_broken_pipe(err: &anyhow::Error) -> bool {
     })
 }
 
-fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
+fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Fit(args) => {
             let file = fit(&args.input)?;
@@ -99,25 +91,11 @@ fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
             };
             write_stdout(|out| splinefig::write_fit(out, &file, format))
         }
-        Command::Render(args) => render(&args, matches),
-        Command::Batch(args) => batch(&args, matches),
+        Command::Render(args) => render(&args),
+        Command::Batch(args) => batch(&args),
         Command::Style(_) => {
-            let text = splinefig::StyleFile::from_style(&splinefig::Style::default()).to_toml();
-            write_stdout(|out| {
-                writeln!(
-                    out,
-                    "# splinefig default style: every key is optional; flags override the file."
-                )?;
-                writeln!(
-                    out,
-                    "# Also: stroke-color, marker-color, mark-start, per-segment, view (xy xz yz iso),"
-                )?;
-                writeln!(
-                    out,
-                    "# azimuth, elevation, xlim = [a, b], ylim = [c, d], title, xlabel, ylabel."
-                )?;
-                out.write_all(text.as_bytes())
-            })
+            let text = splinefig::default_style_toml();
+            write_stdout(|out| out.write_all(text.as_bytes()))
         }
         Command::Diff(args) => diff(&args),
         Command::Golden(args) => golden(&args),
@@ -171,13 +149,13 @@ fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
 }
 
 /// `batch`: plan, render in parallel with progress, summarise, write the manifest.
-fn batch(args: &cli::BatchArgs, matches: &clap::ArgMatches) -> anyhow::Result<()> {
+fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
     use splinefig::batch::{self, Status};
     use std::io::IsTerminal;
     use std::sync::Arc;
     use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-    let style = args.style.style(matches).map_err(UsageError)?;
+    let style = args.style.style().map_err(UsageError)?;
     style.validate()?;
     let fit = args.fit.fit_options().map_err(UsageError)?;
     let mut jobs = batch::plan_as(
@@ -386,7 +364,7 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
 }
 
 /// `render`: fit, draw, encode, write atomically.
-fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<()> {
+fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
     if args.output.as_os_str() == "-" {
         refuse_closed_stdout()?;
     }
@@ -397,7 +375,7 @@ fn render(args: &cli::RenderArgs, matches: &clap::ArgMatches) -> anyhow::Result<
     splinefig::refuse_overwriting_inputs(&args.output, inputs.into_iter().flatten())?;
     let format = splinefig::OutputFormat::choose(args.format.map(|f| f.format()), &args.output)
         .map_err(|e| UsageError(e.to_string()))?;
-    let style = args.style.style(matches).map_err(UsageError)?;
+    let style = args.style.style().map_err(UsageError)?;
     style.validate()?;
     let mut read = args.input.read_options();
     read.label_column = style.labels.as_ref().and_then(|l| l.column());

@@ -5,7 +5,18 @@ use std::path::PathBuf;
 
 use crate::error::{Error, Result};
 use crate::raster::Image;
-use crate::style::Compression;
+
+/// PNG compression: speed against file size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Compression {
+    /// Fastest encoding, larger files.
+    #[default]
+    Fast,
+    /// Balanced.
+    Default,
+    /// Smallest files, slowest.
+    Best,
+}
 
 /// Encodes `image` as PNG, 8 bits: RGBA with [`Compression::Fast`] (no conversion pass:
 /// 37 % faster per figure, files about 10 % larger, measured on 1600x1200 figures), and for

@@ -4,6 +4,7 @@
 
 use crate::error::{Error, Result};
 use crate::flatten::DEFAULT_TOLERANCE;
+use crate::png_out::Compression;
 
 /// An sRGB colour with straight (not premultiplied) alpha.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -121,6 +122,121 @@ pub enum MarkerShape {
     Plus,
     /// Nothing (lone points still get a dot).
     None,
+    /// Decided by density: the style's shape where consecutive points are on average at
+    /// least [`AUTO_MARKER_SPACING`] marker widths apart on the page, else none. A figure
+    /// resolves it before drawing; a backend never sees it.
+    Auto,
+}
+
+/// With `--marker auto`, markers are drawn when the mean distance between consecutive
+/// control points on the page is at least this many marker widths.
+pub const AUTO_MARKER_SPACING: f64 = 1.5;
+
+/// The marker shapes `--series-style auto` cycles through, series by series.
+pub const SERIES_MARKERS: [MarkerShape; 6] = [
+    MarkerShape::Circle,
+    MarkerShape::Square,
+    MarkerShape::Triangle,
+    MarkerShape::Diamond,
+    MarkerShape::Cross,
+    MarkerShape::Plus,
+];
+
+/// The line pattern of a curve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Dash {
+    /// A continuous line.
+    #[default]
+    Solid,
+    /// Dashes 3.7 line widths long with gaps of 1.6 (matplotlib's proportions).
+    Dashed,
+    /// Round dots one line width across, 2 line widths apart.
+    Dotted,
+    /// Dash, dot, dash, dot.
+    DashDot,
+}
+
+impl Dash {
+    /// The on/off pattern in multiples of the line width (on lengths are measured without
+    /// the round caps, which add half a width at each end), `None` for solid.
+    pub fn pattern(self) -> Option<&'static [f64]> {
+        match self {
+            Dash::Solid => None,
+            Dash::Dashed => Some(&[3.0, 2.6]),
+            Dash::Dotted => Some(&[0.0, 2.2]),
+            Dash::DashDot => Some(&[3.0, 2.2, 0.0, 2.2]),
+        }
+    }
+}
+
+/// The dash patterns `--series-style auto` cycles through.
+pub const SERIES_DASHES: [Dash; 4] = [Dash::Solid, Dash::Dashed, Dash::Dotted, Dash::DashDot];
+
+/// How series differ from each other.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum SeriesStyle {
+    /// By colour only: every series has the style's dash and marker.
+    #[default]
+    Color,
+    /// Colour, dash pattern and marker shape cycle together, so series stay distinct in
+    /// greyscale print.
+    Auto,
+}
+
+/// The colours series take in turn (unless `--stroke-color` names them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Palette {
+    /// Okabe and Ito's eight colour-blind-safe colours.
+    #[default]
+    OkabeIto,
+    /// Tableau 10 (matplotlib's default cycle).
+    Tableau10,
+    /// Five greys from black to light grey, for greyscale print.
+    Grey,
+}
+
+impl Palette {
+    /// The colours, in the order series take them.
+    pub fn colors(self) -> &'static [Color] {
+        match self {
+            Palette::OkabeIto => &PALETTE,
+            Palette::Tableau10 => &TABLEAU10,
+            Palette::Grey => &GREYS,
+        }
+    }
+}
+
+/// Tableau 10, as matplotlib's `tab10`.
+pub const TABLEAU10: [Color; 10] = [
+    Color::hex(0x1f77b4),
+    Color::hex(0xff7f0e),
+    Color::hex(0x2ca02c),
+    Color::hex(0xd62728),
+    Color::hex(0x9467bd),
+    Color::hex(0x8c564b),
+    Color::hex(0xe377c2),
+    Color::hex(0x7f7f7f),
+    Color::hex(0xbcbd22),
+    Color::hex(0x17becf),
+];
+
+/// Greys for print, darkest first.
+pub const GREYS: [Color; 5] = [
+    Color::hex(0x000000),
+    Color::hex(0x555555),
+    Color::hex(0x888888),
+    Color::hex(0x333333),
+    Color::hex(0xaaaaaa),
+];
+
+/// How an axis maps data to the page.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Scale {
+    /// Equal steps of data are equal steps on the page.
+    #[default]
+    Linear,
+    /// Base-10 logarithmic: equal ratios are equal steps; data must be positive.
+    Log,
 }
 
 /// How the data is projected onto the image plane.
@@ -152,18 +268,6 @@ pub enum Aspect {
     Equal,
     /// Each axis stretched to fill the plot area.
     Fill,
-}
-
-/// PNG compression: speed against file size.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Compression {
-    /// Fastest encoding, larger files.
-    #[default]
-    Fast,
-    /// Balanced.
-    Default,
-    /// Smallest files, slowest.
-    Best,
 }
 
 /// How SVG output writes text.
@@ -308,8 +412,14 @@ pub struct Style {
     pub margin: f64,
     /// Background; [`Color::TRANSPARENT`] for none.
     pub background: Color,
-    /// Curve colour; `None` takes the palette colour of each curve.
-    pub stroke_color: Option<Color>,
+    /// Curve colours, taken by the series in turn (cycling); empty takes the palette's.
+    pub stroke_colors: Vec<Color>,
+    /// Line pattern of the curves.
+    pub dash: Dash,
+    /// How series differ: colours only, or colours, dashes and markers.
+    pub series_style: SeriesStyle,
+    /// The colours series take when `stroke_colors` is empty.
+    pub palette: Palette,
     /// Curve width, pixels.
     pub stroke_width: f64,
     /// Flattening tolerance, device pixels.
@@ -336,6 +446,12 @@ pub struct Style {
     pub xlim: Option<[f64; 2]>,
     /// Fixed data window along the image's vertical axis (projected units).
     pub ylim: Option<[f64; 2]>,
+    /// Scale of the horizontal axis (2D views).
+    pub xscale: Scale,
+    /// Scale of the vertical axis (2D views).
+    pub yscale: Scale,
+    /// Minor ticks between the labelled ones (with axes).
+    pub minor_ticks: bool,
     /// PNG compression.
     pub compression: Compression,
     /// Draw a frame with ticks and tick labels (views xy, xz, yz; none for iso or angles).
@@ -403,13 +519,16 @@ impl Default for Style {
             width: 1600,
             height: 1200,
             dpi: 96.0,
-            margin: 40.0,
+            margin: 32.0 / 3.0,
             background: Color::WHITE,
-            stroke_color: None,
+            stroke_colors: Vec::new(),
+            dash: Dash::Solid,
+            series_style: SeriesStyle::Color,
+            palette: Palette::OkabeIto,
             stroke_width: 3.0,
             tolerance: DEFAULT_TOLERANCE,
             per_segment: None,
-            marker: MarkerShape::Circle,
+            marker: MarkerShape::Auto,
             marker_size: 12.0,
             marker_color: None,
             marker_outline: Some(Color::WHITE),
@@ -419,6 +538,9 @@ impl Default for Style {
             aspect: Aspect::Equal,
             xlim: None,
             ylim: None,
+            xscale: Scale::Linear,
+            yscale: Scale::Linear,
+            minor_ticks: false,
             compression: Compression::Fast,
             axes: false,
             grid: false,

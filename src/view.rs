@@ -4,7 +4,7 @@
 use crate::error::{Error, Result};
 use crate::flatten::Affine;
 use crate::spline::CubicSpline;
-use crate::style::{Aspect, Style, View};
+use crate::style::{Aspect, Scale, Style, View};
 
 /// An orthographic projection: the image's right and up directions in data space.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -85,65 +85,181 @@ impl Projection {
 /// Where the data goes in the image.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Viewport {
-    /// Data units -> device pixels (x right, y down; the third row is zero).
+    /// Axis coordinates -> device pixels (x right, y down; the third row is zero). On
+    /// linear axes the axis coordinates are the data themselves, so this maps data units to
+    /// pixels; on a log axis the coordinate is log10 of the value (see [`Viewport::map`]).
     pub transform: Affine,
     /// The plot area `[left, top, right, bottom]` in pixels (inside the margins).
     pub plot: [f64; 4],
     /// True when `--xlim`/`--ylim` fixed the window: what falls outside is clipped.
     pub clipped: bool,
+    /// Log scale on the horizontal and the vertical axis.
+    pub log: [bool; 2],
+    /// The projection (the image's right and up directions in data space).
+    pub projection: Projection,
+}
+
+/// What the geometry of a figure depends on: its size, margins, projection, aspect,
+/// window and scales (a part of the render [`Style`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewOptions {
+    /// Image width, pixels.
+    pub width: u32,
+    /// Image height, pixels.
+    pub height: u32,
+    /// Empty border, pixels.
+    pub margin: f64,
+    /// Projection; `None` for xy (2D data) or iso (3D data).
+    pub view: Option<View>,
+    /// Axis scales.
+    pub aspect: Aspect,
+    /// Fixed window along the horizontal axis, data units.
+    pub xlim: Option<[f64; 2]>,
+    /// Fixed window along the vertical axis, data units.
+    pub ylim: Option<[f64; 2]>,
+    /// Scale of the horizontal axis.
+    pub xscale: Scale,
+    /// Scale of the vertical axis.
+    pub yscale: Scale,
+}
+
+impl From<&Style> for ViewOptions {
+    fn from(s: &Style) -> ViewOptions {
+        ViewOptions {
+            width: s.width,
+            height: s.height,
+            margin: s.margin,
+            view: s.view,
+            aspect: s.aspect,
+            xlim: s.xlim,
+            ylim: s.ylim,
+            xscale: s.xscale,
+            yscale: s.yscale,
+        }
+    }
+}
+
+impl Viewport {
+    /// Pixels of data point `p`: the projection, the log of a log axis, the transform.
+    /// `None` where a log axis meets a value that is not positive.
+    pub fn map(&self, p: [f64; 3]) -> Option<[f64; 2]> {
+        if self.log == [false, false] {
+            let q = self.transform.apply(p);
+            return Some([q[0], q[1]]);
+        }
+        let a = self.axis_coords(p)?;
+        let q = self.transform.apply([a[0], a[1], 0.0]);
+        Some([q[0], q[1]])
+    }
+
+    /// The axis coordinates of `p` (log10 on a log axis).
+    fn axis_coords(&self, p: [f64; 3]) -> Option<[f64; 2]> {
+        let dot = |v: [f64; 3]| v[0] * p[0] + v[1] * p[1] + v[2] * p[2];
+        let f = |v: f64, log: bool| {
+            if !log {
+                Some(v)
+            } else if v > 0.0 {
+                Some(v.log10())
+            } else {
+                None
+            }
+        };
+        Some([
+            f(dot(self.projection.right), self.log[0])?,
+            f(dot(self.projection.up), self.log[1])?,
+        ])
+    }
+
+    /// True when both axes are linear: [`Viewport::transform`] maps data to pixels.
+    pub fn is_linear(&self) -> bool {
+        self.log == [false, false]
+    }
 }
 
 /// The viewport for `splines`: their exact extent along the projection's axes (extrema
 /// of every cubic, so overshoot between control points is inside), or the fixed window
-/// of the style, mapped into the plot area, centred, with equal scales unless
-/// [`Aspect::Fill`], and y up.
-pub fn viewport(splines: &[&CubicSpline], dim: usize, style: &Style) -> Result<Viewport> {
-    let m = style.margin;
-    let plot = [
-        m,
-        m,
-        f64::from(style.width) - m,
-        f64::from(style.height) - m,
-    ];
-    viewport_in(splines, dim, style, plot)
+/// of the options, mapped into the plot area, centred, with equal scales unless
+/// [`Aspect::Fill`] or a log axis, and y up.
+pub fn viewport(splines: &[&CubicSpline], dim: usize, opts: &ViewOptions) -> Result<Viewport> {
+    let m = opts.margin;
+    let plot = [m, m, f64::from(opts.width) - m, f64::from(opts.height) - m];
+    viewport_in(splines, dim, opts, plot, &[])
 }
 
-/// The projection the style selects for data of dimension `dim`.
-pub fn projection(style: &Style, dim: usize) -> (View, Projection) {
-    let view = style
-        .view
-        .unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
+/// The view and projection selected for data of dimension `dim`.
+pub fn projection(view: Option<View>, dim: usize) -> (View, Projection) {
+    let view = view.unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
     (view, Projection::of(view))
 }
 
-/// [`viewport`] into a given plot area `[left, top, right, bottom]` (pixels).
+/// [`viewport`] into a given plot area `[left, top, right, bottom]` (pixels), the extent
+/// also holding the data points `extra` (a 3D axis box, say).
 pub fn viewport_in(
     splines: &[&CubicSpline],
     dim: usize,
-    style: &Style,
+    opts: &ViewOptions,
     plot: [f64; 4],
+    extra: &[[f64; 3]],
 ) -> Result<Viewport> {
-    let view = style
-        .view
-        .unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
-    let proj = Projection::of(view);
-    // Both axes' exact extents in one pass over each spline's segments.
-    let (x, y) = match (style.xlim, style.ylim) {
-        (Some([a, b]), Some([c, d])) => ((a, b), (c, d)),
-        (xlim, ylim) => {
-            let mut e = [(f64::INFINITY, f64::NEG_INFINITY); 2];
-            for s in splines {
-                let r = s.ranges_along([proj.right, proj.up]);
-                for k in 0..2 {
-                    e[k] = (e[k].0.min(r[k].0), e[k].1.max(r[k].1));
-                }
-            }
-            (
-                xlim.map_or(e[0], |[a, b]| (a, b)),
-                ylim.map_or(e[1], |[c, d]| (c, d)),
-            )
-        }
+    let (view, proj) = projection(opts.view, dim);
+    let plane = matches!(view, View::Xy | View::Xz | View::Yz);
+    let log = [opts.xscale == Scale::Log, opts.yscale == Scale::Log];
+    if log != [false, false] && !plane {
+        return Err(Error::InvalidOption(
+            "--xscale log and --yscale log need a flat view (xy, xz or yz), not a 3D projection"
+                .into(),
+        ));
+    }
+    let axis_names = match view {
+        View::Xz => ["x", "z"],
+        View::Yz => ["y", "z"],
+        _ => ["x", "y"],
     };
+    // Both axes' exact extents in one pass over each spline's segments.
+    let mut e = [(f64::INFINITY, f64::NEG_INFINITY); 2];
+    let need_extent = opts.xlim.is_none() || opts.ylim.is_none() || log != [false, false];
+    if need_extent {
+        for s in splines {
+            let r = s.ranges_along([proj.right, proj.up]);
+            for k in 0..2 {
+                e[k] = (e[k].0.min(r[k].0), e[k].1.max(r[k].1));
+            }
+        }
+        for p in extra {
+            for (k, dir) in [proj.right, proj.up].iter().enumerate() {
+                let v = dir[0] * p[0] + dir[1] * p[1] + dir[2] * p[2];
+                e[k] = (e[k].0.min(v), e[k].1.max(v));
+            }
+        }
+    }
+    let lims = [opts.xlim, opts.ylim];
+    let flags = ["--xscale", "--yscale"];
+    let mut window = [(0.0, 0.0); 2];
+    for k in 0..2 {
+        if log[k] && lims[k].is_none() && e[k].0.is_finite() && e[k].0 <= 0.0 {
+            return Err(Error::InvalidOption(format!(
+                "{} log needs positive {} values, but the curve reaches {} = {}",
+                flags[k],
+                axis_names[k],
+                axis_names[k],
+                crate::report::fmt_sig6(e[k].0)
+            )));
+        }
+        let (lo, hi) = lims[k].map_or(e[k], |[a, b]| (a, b));
+        window[k] = if log[k] {
+            if lo <= 0.0 {
+                return Err(Error::InvalidOption(format!(
+                    "{} log needs a window of positive values, got {}",
+                    flags[k],
+                    crate::report::fmt_sig6(lo)
+                )));
+            }
+            (lo.log10(), hi.log10())
+        } else {
+            (lo, hi)
+        };
+    }
+    let [x, y] = window;
     if !(x.0.is_finite() && x.1.is_finite() && y.0.is_finite() && y.1.is_finite()) {
         return Err(Error::InvalidOption(
             "nothing to draw: no curve has a point".into(),
@@ -153,7 +269,7 @@ pub fn viewport_in(
     if !(pw > 1.0 && ph > 1.0) {
         return Err(Error::InvalidOption(format!(
             "no room left for the plot in a {}x{} image (margins and labels take it all)",
-            style.width, style.height
+            opts.width, opts.height
         )));
     }
     let (mut w, mut h) = (x.1 - x.0, y.1 - y.0);
@@ -167,27 +283,36 @@ pub fn viewport_in(
     } else if h <= 0.0 {
         h = w;
     }
-    let (sx, sy) = match style.aspect {
-        Aspect::Equal => {
-            let s = (pw / w).min(ph / h);
-            (s, s)
-        }
-        Aspect::Fill => (pw / w, ph / h),
+    let equal = opts.aspect == Aspect::Equal && log == [false, false];
+    let (sx, sy) = if equal {
+        // A window given on one axis only is shown exactly; the other axis adapts.
+        let s = match (opts.xlim, opts.ylim) {
+            (Some(_), None) => pw / w,
+            (None, Some(_)) => ph / h,
+            _ => (pw / w).min(ph / h),
+        };
+        (s, s)
+    } else {
+        (pw / w, ph / h)
     };
     let (xc, yc) = (0.5 * (x.0 + x.1), 0.5 * (y.0 + y.1));
     let (cx, cy) = (plot[0] + 0.5 * pw, plot[1] + 0.5 * ph);
+    let (right, up) = if log == [false, false] {
+        (proj.right, proj.up)
+    } else {
+        ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    };
     let transform = Affine {
-        linear: [
-            proj.right.map(|v| v * sx),
-            proj.up.map(|v| -v * sy),
-            [0.0; 3],
-        ],
+        linear: [right.map(|v| v * sx), up.map(|v| -v * sy), [0.0; 3]],
         translation: [cx - xc * sx, cy + yc * sy, 0.0],
     };
     Ok(Viewport {
         transform,
         plot,
-        clipped: style.xlim.is_some() || style.ylim.is_some(),
+        // A window on one axis with equal scales can leave data outside the other: clip.
+        clipped: opts.xlim.is_some() || opts.ylim.is_some(),
+        log,
+        projection: proj,
     })
 }
 
@@ -218,7 +343,7 @@ mod tests {
             margin: 20.0,
             ..Style::default()
         };
-        let v = viewport(&[&s], 2, &style).unwrap();
+        let v = viewport(&[&s], 2, &ViewOptions::from(&style)).unwrap();
         let (lo, hi) = (
             v.transform.apply([0.0, 0.0, 0.0]),
             v.transform.apply([20.0, 0.0, 0.0]),

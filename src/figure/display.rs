@@ -13,7 +13,7 @@ use crate::error::Result;
 use crate::style::{Color, MarkerShape, Style};
 use crate::text::{self, ShapedText, TextStyle};
 
-use super::{Figure, FigureAxes};
+use super::{Box3d, Figure, FigureAxes, OverlayKind};
 
 /// One path operation in pixels (y down).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -125,7 +125,7 @@ impl MarkerItem {
             ops
         };
         match self.shape {
-            MarkerShape::None => Vec::new(),
+            MarkerShape::None | MarkerShape::Auto => Vec::new(),
             MarkerShape::Circle => circle([0.0, 0.0], r),
             MarkerShape::Square => {
                 let s = r * 0.886; // same area as the circle
@@ -240,6 +240,20 @@ pub const INK: Color = Color::rgb(34, 34, 34);
 pub const GRID: Color = Color::rgb(222, 222, 222);
 /// Colour of the control polygon.
 pub const POLYGON_COLOR: Color = Color::rgba(96, 96, 96, 200);
+/// Colour of tangent arrows and knot ticks.
+pub const TANGENT_COLOR: Color = Color::rgb(40, 40, 40);
+/// Colour of the curvature comb's teeth: light and translucent.
+pub const COMB_COLOR: Color = Color::rgba(120, 120, 120, 110);
+/// Colour of the comb's envelope.
+pub const COMB_ENVELOPE_COLOR: Color = Color::rgba(90, 90, 90, 200);
+/// Colour of the hidden edges of a 3D axis box.
+pub const HIDDEN_EDGE: Color = Color::rgb(190, 190, 190);
+
+fn polyline_path(pts: &[[f64; 2]]) -> Vec<PathOp> {
+    let mut path = vec![PathOp::Move(pts[0])];
+    path.extend(pts[1..].iter().map(|&p| PathOp::Line(p)));
+    path
+}
 
 /// The display list of `figure` drawn with `style`: grid, control polygons (dashed), curves
 /// (round caps and joins), overlays, markers, then axes, point labels and the legend.
@@ -276,25 +290,58 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
             clipped: figure.clipped,
         }));
     }
-    // Diagnostic overlays above the curves, below the markers.
-    for c in &figure.curves {
-        for ov in c.overlays.iter().filter(|o| o.len() > 1) {
-            let mut path = vec![PathOp::Move(ov[0])];
-            path.extend(ov[1..].iter().map(|&p| PathOp::Line(p)));
-            items.push(Item::Stroke(StrokeItem {
-                path,
-                width: figure.overlay_width,
-                color: Color { a: 200, ..c.color },
-                cap: LineCap::Round,
-                join: LineJoin::Round,
-                dash: None,
-                clipped: figure.clipped,
-            }));
+    // Halos: where a 3D curve crosses itself, the nearer strand again over a gap.
+    if !figure.halos.is_empty() {
+        let bg = if style.background.a == 255 {
+            style.background
+        } else {
+            Color::WHITE
+        };
+        let gap = (0.5 * style.stroke_width).max(1.5);
+        for h in figure.halos.iter().filter(|h| h.points.len() > 1) {
+            let path = polyline_path(&h.points);
+            for (width, color) in [
+                (style.stroke_width + 2.0 * gap, bg),
+                (style.stroke_width, h.color),
+            ] {
+                items.push(Item::Stroke(StrokeItem {
+                    path: path.clone(),
+                    width,
+                    color,
+                    cap: LineCap::Butt,
+                    join: LineJoin::Round,
+                    dash: None,
+                    clipped: figure.clipped,
+                }));
+            }
         }
     }
     markers(&mut items, figure, style);
+    // Diagnostic overlays above the curves and markers, in colours of their own.
+    for c in &figure.curves {
+        for ov in c.overlays.iter().filter(|o| o.points.len() > 1) {
+            let (color, width) = match ov.kind {
+                OverlayKind::Tangent => (TANGENT_COLOR, figure.overlay_width * 1.5),
+                OverlayKind::CombTooth => (COMB_COLOR, figure.overlay_width),
+                OverlayKind::CombEnvelope => (COMB_ENVELOPE_COLOR, figure.overlay_width),
+                OverlayKind::KnotTick => (TANGENT_COLOR, figure.overlay_width * 1.5),
+            };
+            items.push(Item::Stroke(StrokeItem {
+                path: polyline_path(&ov.points),
+                width,
+                color,
+                cap: LineCap::Round,
+                join: LineJoin::Round,
+                dash: None,
+                clipped: true,
+            }));
+        }
+    }
     if let Some(axes) = &figure.axes {
         axes_items(&mut items, axes, figure, &text_style);
+    }
+    if let Some(b) = &figure.box3d {
+        box_items(&mut items, b, figure, &text_style);
     }
     for c in &figure.curves {
         for (at, label) in &c.labels {
@@ -305,14 +352,18 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
     if let Some(rect) = figure.legend {
         legend(&mut items, figure, style, rect, &text_style);
     }
+    let mut warnings = figure.warnings.clone();
+    warnings.extend(text_style.warnings());
+    // Overlays are clipped to the plot area always; curves and markers with a fixed window.
+    let overlays = figure.curves.iter().any(|c| !c.overlays.is_empty());
     Ok(DisplayList {
         width: figure.width,
         height: figure.height,
         dpi: style.dpi,
         background: style.background,
-        clip: figure.clipped.then_some(figure.plot),
+        clip: (figure.clipped || overlays).then_some(figure.plot),
         items,
-        warnings: text_style.warnings(),
+        warnings,
     })
 }
 
@@ -321,18 +372,14 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
 fn markers(items: &mut Vec<Item>, figure: &Figure, style: &Style) {
     for c in &figure.curves {
         for (i, p) in c.points.iter().enumerate() {
-            let mut shape = if i == 0 {
-                style.mark_start.unwrap_or(style.marker)
-            } else {
-                style.marker
-            };
+            let mut shape = if i == 0 { c.first_marker } else { c.marker };
             let mut size = style.marker_size;
-            if shape == MarkerShape::None && c.lone {
+            if matches!(shape, MarkerShape::None | MarkerShape::Auto) && c.lone {
                 // A lone point is only its marker: never let it vanish.
                 shape = MarkerShape::Circle;
                 size = (2.0 * style.stroke_width).max(3.0);
             }
-            if shape == MarkerShape::None {
+            if matches!(shape, MarkerShape::None | MarkerShape::Auto) {
                 continue;
             }
             let fill = style.marker_color.unwrap_or(c.color);
@@ -387,11 +434,17 @@ fn grid(items: &mut Vec<Item>, axes: &FigureAxes) {
     };
     let w = axes.line_width.round().max(1.0);
     let crisp = |v: f64| snap(v, w);
+    // No grid line where the frame is, or so close to it that it doubles the frame.
+    let clear = (0.4 * axes.font_px).max(3.0 * w);
     for (x, _) in &axes.x_ticks {
-        items.push(line_item([crisp(*x), t], [crisp(*x), b], w, GRID));
+        if (crisp(*x) - crisp(l)).abs() > clear && (crisp(r) - crisp(*x)).abs() > clear {
+            items.push(line_item([crisp(*x), t], [crisp(*x), b], w, GRID));
+        }
     }
     for (y, _) in &axes.y_ticks {
-        items.push(line_item([l, crisp(*y)], [r, crisp(*y)], w, GRID));
+        if (crisp(*y) - crisp(t)).abs() > clear && (crisp(b) - crisp(*y)).abs() > clear {
+            items.push(line_item([l, crisp(*y)], [r, crisp(*y)], w, GRID));
+        }
     }
 }
 
@@ -470,6 +523,22 @@ fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Figure, ts: &Te
                 false,
             ));
         }
+        for x in &axes.x_minor {
+            items.push(line_item(
+                [crisp(*x), cb],
+                [crisp(*x), cb + 0.5 * axes.tick_len],
+                w,
+                INK,
+            ));
+        }
+        for y in &axes.y_minor {
+            items.push(line_item(
+                [cl - 0.5 * axes.tick_len, crisp(*y)],
+                [cl, crisp(*y)],
+                w,
+                INK,
+            ));
+        }
         let mut widest = 0.0f64;
         for (y, label) in &axes.y_ticks {
             items.push(line_item(
@@ -490,7 +559,7 @@ fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Figure, ts: &Te
         if let Some(e) = &axes.x_exponent {
             items.push(text_at(
                 ts.shape_plain(e, font),
-                [cr + gap, cb + axes.tick_len + gap + line_h],
+                [axes.x_exponent_x, cb + axes.tick_len + gap + line_h],
                 Anchor::BottomLeft,
                 false,
             ));
@@ -553,7 +622,7 @@ fn legend(items: &mut Vec<Item>, figure: &Figure, style: &Style, rect: [f64; 4],
     let font = figure.font_px;
     let line_h = text::ascent(font) + text::descent(font);
     let pad = 0.5 * font;
-    let sample = 2.0 * font;
+    let sample = super::LEGEND_SAMPLE * font;
     let [x0, y0, x1, y1] = rect;
     if x1 > x0 && y1 > y0 {
         let path = vec![
@@ -578,19 +647,77 @@ fn legend(items: &mut Vec<Item>, figure: &Figure, style: &Style, rect: [f64; 4],
             clipped: false,
         }));
     }
-    for (i, (name, color)) in figure.legend_entries.iter().enumerate() {
+    for (i, e) in figure.legend_entries.iter().enumerate() {
         let cy = y0 + pad + line_h / 2.0 + i as f64 * (line_h + 0.3 * font);
-        items.push(line_item(
-            [x0 + pad, cy],
-            [x0 + pad + sample, cy],
-            style.stroke_width,
-            *color,
-        ));
+        if e.color.a > 0 {
+            let (a, b) = ([x0 + pad, cy], [x0 + pad + sample, cy]);
+            let paths = match e.dash.pattern() {
+                Some(p) => super::marks::dash_paths(&[vec![a, b]], p, style.stroke_width),
+                None => vec![vec![a, b]],
+            };
+            items.push(Item::Curve(CurveItem {
+                paths,
+                closed: false,
+                width: style.stroke_width,
+                color: e.color,
+                clipped: false,
+            }));
+            if !matches!(e.marker, MarkerShape::None | MarkerShape::Auto) {
+                items.push(Item::Markers(MarkerItem {
+                    shape: e.marker,
+                    size: style.marker_size.min(line_h),
+                    fill: style.marker_color.unwrap_or(e.color),
+                    outline: style.marker_outline,
+                    centres: vec![[x0 + pad + sample / 2.0, cy]],
+                    clipped: false,
+                }));
+            }
+        }
+        let name = fit_width(ts, &e.name, font, x1 - (x0 + 2.0 * pad + sample) - pad);
         items.push(text_at(
-            ts.shape(name, font),
+            ts.shape(&name, font),
             [x0 + 2.0 * pad + sample, cy],
             Anchor::MiddleLeft,
             false,
         ));
+    }
+}
+
+/// `text` cut with an ellipsis to at most `avail` pixels.
+fn fit_width(ts: &TextStyle, text: &str, size: f64, avail: f64) -> String {
+    if ts.width(text, size) <= avail {
+        return text.to_string();
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let mut n = chars.len();
+    while n > 1 {
+        n -= 1;
+        let t: String = chars[..n].iter().collect::<String>() + "\u{2026}";
+        if ts.width(&t, size) <= avail {
+            return t;
+        }
+    }
+    "\u{2026}".into()
+}
+
+/// The axis box of a 3D view: hidden edges light, the rest in ink; ticks; labels.
+fn box_items(items: &mut Vec<Item>, b: &Box3d, figure: &Figure, ts: &TextStyle) {
+    let font = figure.font_px;
+    for (p, q, hidden) in &b.edges {
+        items.push(line_item(
+            *p,
+            *q,
+            b.line_width,
+            if *hidden { HIDDEN_EDGE } else { INK },
+        ));
+    }
+    for (p, q) in &b.ticks {
+        items.push(line_item(*p, *q, b.line_width, INK));
+    }
+    for (c, t) in &b.labels {
+        items.push(text_at(ts.shape_plain(t, font), *c, Anchor::Centre, false));
+    }
+    for (c, t) in &b.names {
+        items.push(text_at(ts.shape(t, font), *c, Anchor::Centre, false));
     }
 }

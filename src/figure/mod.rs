@@ -1,22 +1,31 @@
 //! A figure in device pixels: the flattened, clipped curves and their control points,
 //! ready to be drawn. All numerics happen here, none in the renderer.
 
-use crate::FittedFile;
-use crate::axes;
-use crate::error::Result;
-use crate::flatten::{Affine, MAX_VERTICES, flatten_fast_points, flatten_per_segment_limited};
-use crate::style::{Color, MarkerShape, PALETTE, Style, View};
+use crate::error::{Error, Result};
+use crate::flatten::{MAX_VERTICES, flatten_fast_points, flatten_per_segment_limited};
+use crate::pipeline::FittedFile;
+use crate::style::{
+    AUTO_MARKER_SPACING, Color, Dash, MarkerShape, SERIES_DASHES, SERIES_MARKERS, Scale,
+    SeriesStyle, Style, View,
+};
 use crate::text::{self, TextStyle};
+use crate::timing::Timings;
+use crate::view::Viewport;
 
 pub mod display;
-use crate::timing::Timings;
-use crate::view::{Viewport, viewport, viewport_in};
+mod layout;
+mod marks;
+mod place;
+
+use layout::{Room, TEXT_GAP, layout};
+use place::{LabelRequest, Obstacles, Rect};
 
 /// One curve of a figure, in device pixels.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FigureCurve {
-    /// Polylines to stroke (one, or several where clipping cut the curve, or where a
-    /// stretch lies wholly under opaque markers drawn over it and is left out).
+    /// Polylines to stroke (one, or several where clipping cut the curve, where a dash
+    /// pattern breaks it, or where a stretch lies wholly under opaque markers drawn over it
+    /// and is left out).
     pub paths: Vec<Vec<[f64; 2]>>,
     /// True when the single path is a closed loop.
     pub closed: bool,
@@ -26,12 +35,79 @@ pub struct FigureCurve {
     pub color: Color,
     /// A lone point: no curve, only its marker.
     pub lone: bool,
-    /// Diagnostic overlays (tangent arrows, curvature comb, knot ticks): thin polylines.
-    pub overlays: Vec<Vec<[f64; 2]>>,
+    /// Diagnostic overlays (tangent arrows, curvature comb, knot ticks), clipped to the
+    /// plot area.
+    pub overlays: Vec<Overlay>,
     /// Point labels: the centre of each label and its text.
     pub labels: Vec<([f64; 2], String)>,
     /// The curve's name for a legend.
     pub name: String,
+    /// The marker at every control point but the first (never [`MarkerShape::Auto`]).
+    pub marker: MarkerShape,
+    /// The marker at the first control point.
+    pub first_marker: MarkerShape,
+    /// The curve's line pattern (already applied to `paths`).
+    pub dash: Dash,
+}
+
+/// What an overlay line shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OverlayKind {
+    /// A tangent arrow (shaft or head) at a knot.
+    Tangent,
+    /// A tooth of the curvature comb.
+    CombTooth,
+    /// The envelope through the comb's tips.
+    CombEnvelope,
+    /// A tick across the curve at a knot.
+    KnotTick,
+}
+
+/// A thin overlay polyline, pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Overlay {
+    /// What it shows (it sets the colour).
+    pub kind: OverlayKind,
+    /// The vertices.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// One line of the legend.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LegendEntry {
+    /// The series' name (or "and N more").
+    pub name: String,
+    /// Its colour; transparent for the "and N more" line, which has no sample.
+    pub color: Color,
+    /// Its line pattern.
+    pub dash: Dash,
+    /// Its marker.
+    pub marker: MarkerShape,
+}
+
+/// A piece of a curve drawn again over a strand that passes behind it in a 3D view,
+/// with a background-coloured border that opens a small gap in the farther strand.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Halo {
+    /// The nearer strand's piece at the crossing, pixels.
+    pub points: Vec<[f64; 2]>,
+    /// Its colour.
+    pub color: Color,
+}
+
+/// The axis box of a 3D view, pixels.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Box3d {
+    /// The twelve edges; `true` for the three hidden behind the box (drawn light).
+    pub edges: Vec<([f64; 2], [f64; 2], bool)>,
+    /// Tick marks.
+    pub ticks: Vec<([f64; 2], [f64; 2])>,
+    /// Tick labels: centre and text.
+    pub labels: Vec<([f64; 2], String)>,
+    /// Axis names (x, y, z or the axis labels): centre and text.
+    pub names: Vec<([f64; 2], String)>,
+    /// Line width, pixels.
+    pub line_width: f64,
 }
 
 /// Axes, grid and titles in device pixels: what the renderer draws around the plot.
@@ -43,8 +119,14 @@ pub struct FigureAxes {
     pub x_ticks: Vec<(f64, String)>,
     /// Ticks along the left: pixel row and label.
     pub y_ticks: Vec<(f64, String)>,
+    /// Minor (unlabelled) ticks along the bottom, pixel columns.
+    pub x_minor: Vec<f64>,
+    /// Minor ticks along the left, pixel rows.
+    pub y_minor: Vec<f64>,
     /// A common factor of the x labels ("x 1e7"), shown at the axis end.
     pub x_exponent: Option<String>,
+    /// Pixel column where the x factor starts (a gap right of the last tick label).
+    pub x_exponent_x: f64,
     /// A common factor of the y labels.
     pub y_exponent: Option<String>,
     /// Grid lines at the ticks.
@@ -83,14 +165,78 @@ pub struct Figure {
     pub curves: Vec<FigureCurve>,
     /// Axes and titles, when asked for.
     pub axes: Option<FigureAxes>,
-    /// The legend box `[left, top, right, bottom]`, in the plot corner the curves cross least.
+    /// The axis box of a 3D view with `--axes`.
+    pub box3d: Option<Box3d>,
+    /// Depth cues where curves cross in a 3D view.
+    pub halos: Vec<Halo>,
+    /// The legend box `[left, top, right, bottom]`: inside the plot where it covers no
+    /// curve and no marker, else right of the plot.
     pub legend: Option<[f64; 4]>,
-    /// The legend's entries: one per series, its name and colour.
-    pub legend_entries: Vec<(String, Color)>,
+    /// The legend's entries: one per series shown.
+    pub legend_entries: Vec<LegendEntry>,
     /// Text size for labels and the legend, pixels per em.
     pub font_px: f64,
     /// Width of overlay lines, pixels.
     pub overlay_width: f64,
+    /// What the user should hear about (labels left out for lack of room, ...).
+    pub warnings: Vec<String>,
+}
+
+/// How one curve is drawn: the look of its series.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Look {
+    pub color: Color,
+    pub dash: Dash,
+    pub marker: MarkerShape,
+    pub first_marker: MarkerShape,
+}
+
+/// The look of series `s`: colour from `--stroke-color` or the palette; dash and marker
+/// from the style, or cycled with `--series-style auto`; `--marker auto` already decided
+/// (`sparse`: the points are far enough apart for markers).
+fn look(style: &Style, s: usize, sparse: bool) -> Look {
+    let color = series_color(style, s);
+    let auto = style.series_style == SeriesStyle::Auto;
+    let dash = if auto {
+        SERIES_DASHES[s % SERIES_DASHES.len()]
+    } else {
+        style.dash
+    };
+    let marker = match style.marker {
+        MarkerShape::Auto if !sparse => MarkerShape::None,
+        MarkerShape::Auto if auto => SERIES_MARKERS[s % SERIES_MARKERS.len()],
+        MarkerShape::Auto => MarkerShape::Circle,
+        m => m,
+    };
+    Look {
+        color,
+        dash,
+        marker,
+        first_marker: style.mark_start.unwrap_or(marker),
+    }
+}
+
+/// The colour of series `s`: the style's (cycling), or the palette's.
+fn series_color(style: &Style, s: usize) -> Color {
+    if style.stroke_colors.is_empty() {
+        let p = style.palette.colors();
+        p[s % p.len()]
+    } else {
+        style.stroke_colors[s % style.stroke_colors.len()]
+    }
+}
+
+/// `--marker auto`: true when consecutive control points are on average at least
+/// [`AUTO_MARKER_SPACING`] marker widths apart on the page (or there are no pairs).
+fn sparse_enough(markers: &[Vec<[f64; 2]>], marker_size: f64) -> bool {
+    let (mut sum, mut n) = (0.0, 0usize);
+    for pts in markers {
+        for w in pts.windows(2) {
+            sum += (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
+            n += 1;
+        }
+    }
+    n == 0 || sum / n as f64 >= AUTO_MARKER_SPACING * marker_size
 }
 
 /// Builds the figure of every curve of `file`: the viewport from their exact extent (or
@@ -98,6 +244,48 @@ pub struct Figure {
 /// `style.per_segment` steps), clipped, with palette colours unless one is given.
 pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
     build_figure_timed(file, style, &mut Timings::default())
+}
+
+/// The control points of a log axis must be positive: the first that is not, by curve and
+/// point, as an error.
+fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> {
+    let (view, proj) = crate::view::projection(style.view, dim);
+    let names = match view {
+        View::Xz => ["x", "z"],
+        View::Yz => ["y", "z"],
+        _ => ["x", "y"],
+    };
+    for (k, (scale, flag)) in [(style.xscale, "--xscale"), (style.yscale, "--yscale")]
+        .into_iter()
+        .enumerate()
+    {
+        if scale != Scale::Log {
+            continue;
+        }
+        let dir = if k == 0 { proj.right } else { proj.up };
+        let lim = if k == 0 { style.xlim } else { style.ylim };
+        if lim.is_some() {
+            continue; // a window of positive values is checked, and the rest clipped
+        }
+        for (ci, c) in file.curves.iter().enumerate() {
+            let s = &c.spline;
+            for i in 0..s.knots().len() {
+                let p = s.point(i);
+                let v = dir[0] * p[0] + dir[1] * p[1] + dir[2] * p[2];
+                if v <= 0.0 || !v.is_finite() {
+                    return Err(Error::InvalidOption(format!(
+                        "{flag} log needs positive {} values: point {} of curve {} has {} = {}",
+                        names[k],
+                        i + 1,
+                        ci + 1,
+                        names[k],
+                        crate::report::fmt_sig6(v)
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// [`build_figure`], adding the time of the view and of flattening to `timings`.
@@ -122,8 +310,155 @@ pub fn build_figure_timed(
     };
     let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
     let dim = splines.first().map_or(2, |s| s.dim());
-    let (vp, axes) = layout(&splines, dim, style, &ts)?;
-    timings.view += Timings::lap(&mut clock);
+    check_log_points(file, style, dim)?;
+    let font = style.pt(style.font_size);
+    let series_count = file.curves.iter().map(|c| c.series + 1).max().unwrap_or(0);
+    let mut room = Room::default();
+    let mut legend_outside = false;
+    loop {
+        let (vp, axes, box3d) = layout_with_overlays(file, &splines, dim, style, &ts, &mut room)?;
+        timings.view += Timings::lap(&mut clock);
+        let (mut curves, looks) = build_curves(file, style, &vp, timings, &mut clock)?;
+        // The legend: inside the plot where it covers nothing, else outside on the right.
+        let plot_h = vp.plot[3] - vp.plot[1];
+        let entries = legend_entries(file, style, &looks, series_count, plot_h, font);
+        let mut legend = None;
+        if style.legend && !entries.is_empty() {
+            let (w, h) = legend_size(&entries, style, &ts);
+            let mut obstacles =
+                Obstacles::new(f64::from(style.width), f64::from(style.height), 32.0);
+            for c in &curves {
+                for p in &c.paths {
+                    obstacles.add_polyline(p);
+                }
+                let r = marker_reach(style, c);
+                for p in &c.points {
+                    obstacles.add_box([p[0] - r, p[1] - r, p[0] + r, p[1] + r]);
+                }
+                for o in &c.overlays {
+                    obstacles.add_polyline(&o.points);
+                }
+            }
+            let pad = 0.5 * font;
+            if !legend_outside && let Some(r) = place::free_spot(w, h, vp.plot, pad, &obstacles) {
+                legend = Some(r);
+            } else if !legend_outside {
+                legend_outside = true;
+                room.right = w + pad;
+                continue;
+            } else {
+                let x = vp.plot[2] + pad;
+                legend = Some([x, vp.plot[1], x + w, vp.plot[1] + h]);
+            }
+        }
+        let mut warnings = Vec::new();
+        place_point_labels(
+            file,
+            style,
+            &ts,
+            &vp,
+            axes.as_ref(),
+            box3d.as_ref(),
+            legend,
+            &mut curves,
+            &mut warnings,
+        );
+        let halos = marks::halos(file, &vp, style, dim, &curves)?;
+        timings.flatten += Timings::lap(&mut clock);
+        return Ok(Figure {
+            width: style.width,
+            height: style.height,
+            plot: vp.plot,
+            clipped: vp.clipped,
+            curves,
+            axes,
+            box3d,
+            halos,
+            legend,
+            legend_entries: if style.legend { entries } else { Vec::new() },
+            font_px: font,
+            overlay_width: style.pt(0.75).max(1.0),
+            warnings,
+        });
+    }
+}
+
+/// The layout, grown inside the plot until the overlays (tangent arrows, the comb) fit in
+/// it: they are part of the automatic data window.
+fn layout_with_overlays(
+    file: &FittedFile,
+    splines: &[&crate::spline::CubicSpline],
+    dim: usize,
+    style: &Style,
+    ts: &TextStyle,
+    room: &mut Room,
+) -> Result<(Viewport, Option<FigureAxes>, Option<Box3d>)> {
+    let mut result = layout(splines, dim, style, ts, *room)?;
+    if !(style.tangents || style.curvature_comb || style.knots) {
+        return Ok(result);
+    }
+    // A fixed window is shown as given: the overlays are clipped there instead.
+    let free = [style.xlim.is_none(), style.ylim.is_none()];
+    for _ in 0..4 {
+        let vp = &result.0;
+        let mut ext = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for c in &file.curves {
+            for o in marks::overlays(&c.spline, vp, style, c.spline.segment_count() == 0) {
+                for p in &o.points {
+                    ext = [
+                        ext[0].min(p[0]),
+                        ext[1].min(p[1]),
+                        ext[2].max(p[0]),
+                        ext[3].max(p[1]),
+                    ];
+                }
+            }
+        }
+        if !ext[0].is_finite() {
+            break;
+        }
+        let p = vp.plot;
+        let over = [p[0] - ext[0], p[1] - ext[1], ext[2] - p[2], ext[3] - p[3]];
+        let mut grew = false;
+        for k in 0..4 {
+            if free[k % 2] && over[k] > 0.5 {
+                room.inset[k] += over[k] + 1.0;
+                grew = true;
+            }
+        }
+        if !grew {
+            break;
+        }
+        result = layout(splines, dim, style, ts, *room)?;
+    }
+    Ok(result)
+}
+
+/// Half the size of what is drawn at a curve's points (for keeping text off them).
+fn marker_reach(style: &Style, c: &FigureCurve) -> f64 {
+    if c.lone {
+        (style.marker_size / 2.0).max(style.stroke_width)
+    } else if c.marker == MarkerShape::None && c.first_marker == MarkerShape::None {
+        style.stroke_width / 2.0
+    } else {
+        style.marker_size / 2.0 + 1.0
+    }
+}
+
+/// The curves in pixels: markers, flattened and clipped paths (dashed when asked), and
+/// overlays; with the looks of their series.
+fn build_curves(
+    file: &FittedFile,
+    style: &Style,
+    vp: &Viewport,
+    timings: &mut Timings,
+    clock: &mut std::time::Instant,
+) -> Result<(Vec<FigureCurve>, Vec<Look>)> {
     let pad = style.stroke_width + style.marker_size + 2.0;
     let bounds = if vp.clipped {
         [
@@ -154,18 +489,32 @@ pub fn build_figure_timed(
             let knots = s.knots().len();
             let shown = if s.is_closed() { knots - 1 } else { knots };
             (0..shown)
-                .map(|k| to_px(&vp.transform, s.point(k)))
+                .filter_map(|k| vp.map(s.point(k)))
                 .filter(|p| !vp.clipped || inside(*p, vp.plot))
                 .collect()
         })
         .collect();
+    let sparse = style.marker != MarkerShape::Auto || sparse_enough(&markers, style.marker_size);
+    let looks: Vec<Look> = file
+        .curves
+        .iter()
+        .map(|c| look(style, c.series, sparse))
+        .collect();
+    // Culling works on the linear map of solid curves only (a dash pattern's phase runs
+    // along the whole curve).
+    let cull = |c: &crate::spline::FittedCurve, l: &Look| {
+        vp.is_linear()
+            && style.per_segment.is_none()
+            && l.dash == Dash::Solid
+            && c.spline.segment_count() > 0
+    };
     let mut hidden: Vec<Option<Vec<bool>>> = file
         .curves
         .iter()
-        .map(|c| {
-            let color = series_color(style, c.series);
-            (style.per_segment.is_none() && c.spline.segment_count() > 0)
-                .then(|| hidden_segments(&c.spline, &vp, style, color))
+        .zip(&looks)
+        .map(|(c, l)| {
+            cull(c, l)
+                .then(|| hidden_segments(&c.spline, vp, style, l))
                 .flatten()
         })
         .collect();
@@ -179,24 +528,31 @@ pub fn build_figure_timed(
         })
         .sum();
     if visible > COVER_WORTH_IT
+        && vp.is_linear()
         && style.per_segment.is_none()
-        && let Some(cover) = MarkerCover::build(file, style, &markers)
+        && let Some(cover) = MarkerCover::build(file, style, &markers, &looks)
     {
-        for (c, h) in file.curves.iter().zip(hidden.iter_mut()) {
-            if c.spline.segment_count() > 0 {
-                cover.hide(&c.spline, &vp, style, h);
+        for ((c, h), l) in file.curves.iter().zip(hidden.iter_mut()).zip(&looks) {
+            if cull(c, l) {
+                cover.hide(&c.spline, vp, style, h);
             }
         }
     }
-    for ((c, points), hidden) in file.curves.iter().zip(markers).zip(hidden) {
+    timings.view += Timings::lap(clock);
+    for (((c, points), hidden), look) in file.curves.iter().zip(markers).zip(hidden).zip(&looks) {
         let s = &c.spline;
-        let color = series_color(style, c.series);
         let lone = s.segment_count() == 0;
-        let paths = if lone {
-            Vec::new()
+        let mut paths = Vec::new();
+        if lone {
+        } else if !vp.is_linear() {
+            let made = marks::flatten_mapped(s, vp, style.tolerance, budget, &mut paths)?;
+            budget = budget.saturating_sub(made);
+            let pieces = std::mem::take(&mut paths);
+            for p in pieces {
+                clip_into(p, bounds, &mut paths);
+            }
         } else if let Some(hidden) = hidden {
             // Only the runs of segments that markers do not hide are flattened and stroked.
-            let mut paths = Vec::new();
             let n = s.segment_count();
             let mut i = 0;
             while i < n {
@@ -220,7 +576,6 @@ pub fn build_figure_timed(
                 budget = budget.saturating_sub(made);
                 clip_into(pts, bounds, &mut paths);
             }
-            paths
         } else {
             let pts = match style.per_segment {
                 Some(n) => {
@@ -241,62 +596,289 @@ pub fn build_figure_timed(
                 }
             };
             budget = budget.saturating_sub(pts.len());
-            let mut paths = Vec::new();
             clip_into(pts, bounds, &mut paths);
-            paths
-        };
-        let closed = s.is_closed() && paths.len() == 1 && paths[0].len() > 2 && {
+        }
+        let mut closed = s.is_closed() && paths.len() == 1 && paths[0].len() > 2 && {
             let p = &paths[0];
             p[0] == p[p.len() - 1]
         };
-        let overlays = overlays(s, &vp, style, lone);
-        let labels = point_labels(s, c.labels.as_deref(), &vp, style, &ts, vp.clipped);
-        let name = series_name(file, c.series);
+        if let Some(pattern) = look.dash.pattern() {
+            paths = marks::dash_paths(&paths, pattern, style.stroke_width);
+            closed = false;
+        }
+        let mut overlays = Vec::new();
+        for o in marks::overlays(s, vp, style, lone) {
+            for piece in clip_polyline(&o.points, vp.plot) {
+                overlays.push(Overlay {
+                    kind: o.kind,
+                    points: piece,
+                });
+            }
+        }
         curves.push(FigureCurve {
             paths,
             closed,
             points,
-            color,
+            color: look.color,
             lone,
             overlays,
-            labels,
-            name,
+            labels: Vec::new(),
+            name: series_name(file, c.series),
+            marker: look.marker,
+            first_marker: look.first_marker,
+            dash: look.dash,
         });
     }
-    timings.flatten += Timings::lap(&mut clock);
-    let series_count = file.curves.iter().map(|c| c.series + 1).max().unwrap_or(0);
-    // As many entries as fit the plot's height; the rest are counted in a last line.
-    let font = style.pt(style.font_size);
+    Ok((curves, looks))
+}
+
+/// The legend's lines: one per series, as many as fit `height` pixels, the rest counted
+/// in a last line.
+fn legend_entries(
+    file: &FittedFile,
+    style: &Style,
+    looks: &[Look],
+    series_count: usize,
+    height: f64,
+    font: f64,
+) -> Vec<LegendEntry> {
     let row = text::ascent(font) + text::descent(font) + 0.3 * font;
-    let fits = (((vp.plot[3] - vp.plot[1] - font) / row).floor().max(1.0)) as usize;
+    let fits = (((height - font) / row).floor().max(1.0)) as usize;
     let shown = if series_count > fits {
         fits - 1
     } else {
         series_count
     };
-    let mut legend_entries: Vec<(String, Color)> = (0..shown)
-        .map(|s| (series_name(file, s), series_color(style, s)))
+    let look_of = |s: usize| {
+        file.curves
+            .iter()
+            .zip(looks)
+            .find(|(c, _)| c.series == s)
+            .map(|(_, l)| *l)
+            .unwrap_or_else(|| look(style, s, true))
+    };
+    let mut entries: Vec<LegendEntry> = (0..shown)
+        .map(|s| {
+            let l = look_of(s);
+            LegendEntry {
+                name: series_name(file, s),
+                color: l.color,
+                dash: l.dash,
+                marker: l.marker,
+            }
+        })
         .collect();
     if shown < series_count {
-        legend_entries.push((
-            format!("and {} more", series_count - shown),
-            Color::TRANSPARENT,
+        entries.push(LegendEntry {
+            name: format!("and {} more", series_count - shown),
+            color: Color::TRANSPARENT,
+            dash: Dash::Solid,
+            marker: MarkerShape::None,
+        });
+    }
+    entries
+}
+
+/// Width and height of the legend box, pixels: a sample, then the longest name (names cut
+/// to fit 40 % of the image's width).
+fn legend_size(entries: &[LegendEntry], style: &Style, ts: &TextStyle) -> (f64, f64) {
+    let font = style.pt(style.font_size);
+    let line = text::ascent(font) + text::descent(font);
+    let pad = 0.5 * font;
+    let widest = entries
+        .iter()
+        .map(|e| ts.width(&e.name, font))
+        .fold(0.0, f64::max)
+        .min(0.4 * f64::from(style.width));
+    let w = 3.0 * pad + LEGEND_SAMPLE * font + widest;
+    let h = 2.0 * pad + entries.len() as f64 * (line + 0.3 * font) - 0.3 * font;
+    (w, h)
+}
+
+/// Length of a legend line sample, ems.
+pub(crate) const LEGEND_SAMPLE: f64 = 2.5;
+
+/// Decimals that print every coordinate of the figure's points exactly, but no more than
+/// one beyond what tells the closest neighbours apart: one number format per figure.
+fn coordinate_decimals(file: &FittedFile) -> usize {
+    let mut exact = 0usize;
+    let mut apart = 0usize;
+    for c in &file.curves {
+        let s = &c.spline;
+        let n = s.knots().len();
+        for k in 0..s.dim() {
+            let mut min_gap = f64::INFINITY;
+            for i in 0..n {
+                let v = s.point(i)[k];
+                while exact < 12 && {
+                    let scale = 10f64.powi(exact as i32);
+                    ((v * scale).round() / scale - v).abs() > 1e-9 * v.abs().max(1.0)
+                } {
+                    exact += 1;
+                }
+                if i > 0 {
+                    let d = (v - s.point(i - 1)[k]).abs();
+                    if d > 0.0 {
+                        min_gap = min_gap.min(d);
+                    }
+                }
+            }
+            if min_gap.is_finite() {
+                apart = apart.max((-min_gap.log10()).ceil().clamp(0.0, 12.0) as usize);
+            }
+        }
+    }
+    exact.min(apart + 1)
+}
+
+/// Point labels, placed where they overlap no other label, no tick label, title, axis
+/// label, legend or marker, inside the frame (or the image); the ones with no free place
+/// are left out and counted in a warning.
+#[allow(clippy::too_many_arguments)]
+fn place_point_labels(
+    file: &FittedFile,
+    style: &Style,
+    ts: &TextStyle,
+    vp: &Viewport,
+    axes: Option<&FigureAxes>,
+    box3d: Option<&Box3d>,
+    legend: Option<Rect>,
+    curves: &mut [FigureCurve],
+    warnings: &mut Vec<String>,
+) {
+    let Some(mode) = &style.labels else {
+        return;
+    };
+    let font = style.pt(style.font_size);
+    let line = text::ascent(font) + text::descent(font);
+    let (iw, ih) = (f64::from(style.width), f64::from(style.height));
+    let mut obstacles = Obstacles::new(iw, ih, 32.0);
+    for c in curves.iter() {
+        let r = marker_reach(style, c);
+        for p in &c.points {
+            obstacles.add_box([p[0] - r, p[1] - r, p[0] + r, p[1] + r]);
+        }
+        for p in &c.paths {
+            obstacles.add_polyline(p);
+        }
+    }
+    if let Some(l) = legend {
+        obstacles.add_box(l);
+    }
+    let frame = axes.and_then(|a| a.frame);
+    // Inside the frame (so clear of ticks, tick labels, axis labels and title), else inside
+    // the image and below the title.
+    let region = match frame {
+        Some(f) => {
+            let w = axes.map_or(1.0, |a| a.line_width) + 1.0;
+            [f[0] + w, f[1] + w, f[2] - w, f[3] - w]
+        }
+        None => [1.0, 1.0, iw - 1.0, ih - 1.0],
+    };
+    if frame.is_none()
+        && let Some(a) = axes
+        && a.title.is_some()
+    {
+        obstacles.add_box([0.0, 0.0, iw, vp.plot[1] - TEXT_GAP * font]);
+    }
+    if let Some(b) = box3d {
+        for (c, t) in b.labels.iter().chain(&b.names) {
+            let w = ts.width_plain(t, font);
+            obstacles.add_box([
+                c[0] - w / 2.0,
+                c[1] - line / 2.0,
+                c[0] + w / 2.0,
+                c[1] + line / 2.0,
+            ]);
+        }
+    }
+    let decimals = coordinate_decimals(file);
+    let minus = |s: String| {
+        if style.ascii_minus {
+            s
+        } else {
+            s.replace('-', "\u{2212}")
+        }
+    };
+    let (mut total, mut dropped) = (0usize, 0usize);
+    for (c, fc) in file.curves.iter().zip(curves.iter_mut()) {
+        let s = &c.spline;
+        let n = s.segment_count();
+        let shown = if s.is_closed() { n } else { n + 1 };
+        let mut requests = Vec::new();
+        let mut texts = Vec::new();
+        for i in 0..shown {
+            let point = s.point(i);
+            let label = match mode {
+                crate::style::PointLabels::Index => format!("P{i}"),
+                crate::style::PointLabels::Coords => {
+                    let c: Vec<String> = point[..s.dim()]
+                        .iter()
+                        .map(|&v| {
+                            let t = format!("{v:.decimals$}");
+                            minus(if t.trim_start_matches(['-', '0', '.']).is_empty() {
+                                t.trim_start_matches('-').to_string()
+                            } else {
+                                t
+                            })
+                        })
+                        .collect();
+                    format!("({})", c.join(", "))
+                }
+                crate::style::PointLabels::Column(_) => c
+                    .labels
+                    .as_deref()
+                    .and_then(|c| c.get(i))
+                    .map(|l| clip_text(l))
+                    .unwrap_or_default(),
+            };
+            if label.is_empty() {
+                continue;
+            }
+            let Some(p) = vp.map(point) else { continue };
+            if vp.clipped && !inside(p, vp.plot) {
+                continue;
+            }
+            let (d, dd) = if n == 0 {
+                ([1.0, 0.0], [0.0, 0.0])
+            } else if i < n {
+                let (_, d, dd) = marks::px_derivs(vp, &s.segment(i), 0.0);
+                (d, dd)
+            } else {
+                let g = s.segment(n - 1);
+                let (_, d, dd) = marks::px_derivs(vp, &g, g.h());
+                (d, dd)
+            };
+            let speed = d[0].hypot(d[1]).max(1e-300);
+            let cross = d[0] * dd[1] - d[1] * dd[0];
+            // Away from the centre of curvature (or up on the page for a straight piece).
+            let mut nrm = [d[1] / speed, -d[0] / speed];
+            if cross < 0.0 || (cross == 0.0 && nrm[1] > 0.0) {
+                nrm = [-nrm[0], -nrm[1]];
+            }
+            total += 1;
+            requests.push(LabelRequest {
+                point: p,
+                normal: nrm,
+                width: ts.width(&label, font),
+                height: line,
+                clearance: marker_reach(style, fc) + 0.3 * font,
+            });
+            texts.push(label);
+        }
+        let placed = place::place_labels(&requests, &mut obstacles, region);
+        for (at, text) in placed.into_iter().zip(texts) {
+            match at {
+                Some(c) => fc.labels.push((c, text)),
+                None => dropped += 1,
+            }
+        }
+    }
+    if dropped > 0 {
+        warnings.push(format!(
+            "{dropped} of {total} point labels left out: no room for them without overlapping other text, markers or the plot's edge"
         ));
     }
-    let legend = (style.legend && legend_entries.len() > 1)
-        .then(|| legend_box(&legend_entries, &curves, vp.plot, style, &ts));
-    Ok(Figure {
-        width: style.width,
-        height: style.height,
-        plot: vp.plot,
-        clipped: vp.clipped,
-        curves,
-        axes,
-        legend,
-        legend_entries,
-        font_px: style.pt(style.font_size),
-        overlay_width: style.pt(0.75).max(1.0),
-    })
 }
 
 /// The radius around a marker's centre within which every pixel is painted by the marker
@@ -313,7 +895,9 @@ fn marker_core(shape: MarkerShape, size: f64, fill: Color) -> Option<f64> {
         MarkerShape::Square => 0.886 * r,
         MarkerShape::Diamond => r * std::f64::consts::FRAC_1_SQRT_2,
         MarkerShape::Triangle => 0.5 * r,
-        MarkerShape::Cross | MarkerShape::Plus | MarkerShape::None => return None,
+        MarkerShape::Cross | MarkerShape::Plus | MarkerShape::None | MarkerShape::Auto => {
+            return None;
+        }
     };
     let core = inscribed - std::f64::consts::FRAC_1_SQRT_2 - 0.125 - 0.05;
     (core > 0.0).then_some(core)
@@ -327,17 +911,17 @@ fn hidden_segments(
     s: &crate::spline::CubicSpline,
     vp: &Viewport,
     style: &Style,
-    color: Color,
+    look: &Look,
 ) -> Option<Vec<bool>> {
-    let fill = style.marker_color.unwrap_or(color);
+    let fill = style.marker_color.unwrap_or(look.color);
     let reach = style.stroke_width / 2.0 + std::f64::consts::FRAC_1_SQRT_2;
     let limit = |shape: MarkerShape| {
         marker_core(shape, style.marker_size, fill)
             .map(|c| c - reach)
             .filter(|&l| l > 0.0)
     };
-    let usual = limit(style.marker);
-    let first = limit(style.mark_start.unwrap_or(style.marker));
+    let usual = limit(look.marker);
+    let first = limit(look.first_marker);
     if usual.is_none() && first.is_none() {
         return None;
     }
@@ -400,7 +984,12 @@ struct MarkerCover {
 
 impl MarkerCover {
     /// The cover of every marker the figure draws, or `None` when no marker hides anything.
-    fn build(file: &FittedFile, style: &Style, markers: &[Vec<[f64; 2]>]) -> Option<MarkerCover> {
+    fn build(
+        file: &FittedFile,
+        style: &Style,
+        markers: &[Vec<[f64; 2]>],
+        looks: &[Look],
+    ) -> Option<MarkerCover> {
         let (width, height) = (style.width as usize, style.height as usize);
         let words = width.div_ceil(64);
         let mut cover = MarkerCover {
@@ -410,16 +999,16 @@ impl MarkerCover {
             bits: vec![0; words * height],
         };
         let mut any = false;
-        for (c, points) in file.curves.iter().zip(markers) {
+        for ((c, points), look) in file.curves.iter().zip(markers).zip(looks) {
             if c.spline.segment_count() == 0 {
                 continue; // lone points are drawn as dots of their own size
             }
-            let fill = style.marker_color.unwrap_or(series_color(style, c.series));
+            let fill = style.marker_color.unwrap_or(look.color);
             for (i, p) in points.iter().enumerate() {
                 let shape = if i == 0 {
-                    style.mark_start.unwrap_or(style.marker)
+                    look.first_marker
                 } else {
-                    style.marker
+                    look.marker
                 };
                 if let Some(core) = marker_core(shape, style.marker_size, fill) {
                     cover.disc(*p, core);
@@ -541,11 +1130,6 @@ fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     (p[0] - a[0] - s * dx).hypot(p[1] - a[1] - s * dy)
 }
 
-/// The colour of series `s`: the style's, or the palette's.
-fn series_color(style: &Style, s: usize) -> Color {
-    style.stroke_color.unwrap_or(PALETTE[s % PALETTE.len()])
-}
-
 /// The legend name of series `s`: from the file, else "curve N".
 fn series_name(file: &FittedFile, s: usize) -> String {
     file.series
@@ -569,390 +1153,10 @@ fn clip_text(s: &str) -> String {
     }
 }
 
-/// The legend's size from its entries, placed in the plot corner with the fewest curve
-/// vertices under it (top right on a tie).
-fn legend_box(
-    entries: &[(String, Color)],
-    curves: &[FigureCurve],
-    plot: [f64; 4],
-    style: &Style,
-    ts: &TextStyle,
-) -> [f64; 4] {
-    let font = style.pt(style.font_size);
-    let line = text::ascent(font) + text::descent(font);
-    let pad = 0.5 * font;
-    let widest = entries
-        .iter()
-        .map(|(name, _)| ts.width(name, font))
-        .fold(0.0, f64::max);
-    let w = 3.0 * pad + 2.0 * font + widest;
-    let h = 2.0 * pad + entries.len() as f64 * (line + 0.3 * font) - 0.3 * font;
-    let [l, t, r, b] = plot;
-    let corners = [
-        [r - pad - w, t + pad],
-        [l + pad, t + pad],
-        [r - pad - w, b - pad - h],
-        [l + pad, b - pad - h],
-    ];
-    let under = |c: &[f64; 2]| {
-        let rect = [c[0], c[1], c[0] + w, c[1] + h];
-        curves
-            .iter()
-            .flat_map(|k| k.paths.iter().flatten().chain(&k.points))
-            .filter(|p| inside(**p, rect))
-            .count()
-    };
-    let best = corners
-        .iter()
-        .min_by_key(|c| under(c))
-        .copied()
-        .unwrap_or(corners[0]);
-    [best[0], best[1], best[0] + w, best[1] + h]
-}
-
-/// Length of the longest tangent arrow and comb tooth, as a fraction of the plot diagonal.
-const OVERLAY_SCALE: f64 = 0.08;
-
-/// Pixel-space derivatives of segment `seg` at local parameter `u`.
-fn px_derivs(
-    vp: &Viewport,
-    seg: &crate::spline::Segment,
-    u: f64,
-) -> ([f64; 2], [f64; 2], [f64; 2]) {
-    let p = vp.transform.apply(seg.eval_local(u));
-    let d = vp.transform.apply_linear(seg.deriv_local(u));
-    let dd = vp.transform.apply_linear(seg.deriv2_local(u));
-    ([p[0], p[1]], [d[0], d[1]], [dd[0], dd[1]])
-}
-
-/// Tangent arrows at the knots, a curvature comb and knot ticks, in pixels.
-fn overlays(
-    s: &crate::spline::CubicSpline,
-    vp: &Viewport,
-    style: &Style,
-    lone: bool,
-) -> Vec<Vec<[f64; 2]>> {
-    let mut out = Vec::new();
-    if lone || !(style.tangents || style.curvature_comb || style.knots) {
-        return out;
-    }
-    let diag = (vp.plot[2] - vp.plot[0]).hypot(vp.plot[3] - vp.plot[1]);
-    let n = s.segment_count();
-    // (point, derivative) at every knot, pixels.
-    let at_knots: Vec<([f64; 2], [f64; 2])> = (0..=n)
-        .map(|i| {
-            let (seg, u) = if i < n {
-                (s.segment(i), 0.0)
-            } else {
-                let g = s.segment(n - 1);
-                let h = g.h();
-                (g, h)
-            };
-            let (p, d, _) = px_derivs(vp, &seg, u);
-            (p, d)
-        })
-        .collect();
-    if style.tangents {
-        let longest = at_knots
-            .iter()
-            .map(|(_, d)| d[0].hypot(d[1]))
-            .fold(0.0, f64::max);
-        if longest > 0.0 {
-            let scale = OVERLAY_SCALE * diag / longest;
-            let head = 0.25 * style.pt(style.font_size);
-            for (p, d) in &at_knots {
-                let tip = [p[0] + d[0] * scale, p[1] + d[1] * scale];
-                let len = d[0].hypot(d[1]) * scale;
-                if len < 1.0 {
-                    continue;
-                }
-                let (ux, uy) = (d[0] / d[0].hypot(d[1]), d[1] / d[0].hypot(d[1]));
-                let back = [tip[0] - ux * head * 1.6, tip[1] - uy * head * 1.6];
-                out.push(vec![*p, tip]);
-                out.push(vec![
-                    [back[0] - uy * head, back[1] + ux * head],
-                    tip,
-                    [back[0] + uy * head, back[1] - ux * head],
-                ]);
-            }
-        }
-    }
-    if style.curvature_comb {
-        const TEETH: usize = 24;
-        let mut teeth: Vec<([f64; 2], [f64; 2])> = Vec::new(); // (base, normal * curvature)
-        for i in 0..n {
-            let seg = s.segment(i);
-            let last = if i + 1 == n { TEETH } else { TEETH - 1 };
-            for j in 0..=last {
-                let u = seg.h() * j as f64 / TEETH as f64;
-                let (p, d, dd) = px_derivs(vp, &seg, u);
-                let speed = d[0].hypot(d[1]);
-                if speed == 0.0 {
-                    continue;
-                }
-                let k = (d[0] * dd[1] - d[1] * dd[0]) / speed.powi(3);
-                // The comb points away from the centre of curvature.
-                let normal = [d[1] / speed, -d[0] / speed];
-                teeth.push((p, [normal[0] * k, normal[1] * k]));
-            }
-        }
-        let biggest = teeth
-            .iter()
-            .map(|(_, v)| v[0].hypot(v[1]))
-            .fold(0.0, f64::max);
-        if biggest > 0.0 {
-            let scale = OVERLAY_SCALE * diag / biggest;
-            let tips: Vec<[f64; 2]> = teeth
-                .iter()
-                .map(|(p, v)| [p[0] + v[0] * scale, p[1] + v[1] * scale])
-                .collect();
-            for ((p, _), tip) in teeth.iter().zip(&tips) {
-                out.push(vec![*p, *tip]);
-            }
-            out.push(tips);
-        }
-    }
-    if style.knots {
-        let half = style.stroke_width + 0.4 * style.pt(style.font_size);
-        for (p, d) in &at_knots {
-            let speed = d[0].hypot(d[1]);
-            if speed > 0.0 {
-                let nrm = [-d[1] / speed * half, d[0] / speed * half];
-                out.push(vec![
-                    [p[0] - nrm[0], p[1] - nrm[1]],
-                    [p[0] + nrm[0], p[1] + nrm[1]],
-                ]);
-            }
-        }
-    }
-    out
-}
-
-/// Labels beside the control points, on the outer side of the curve's bend (away from
-/// the centre of curvature, where the curve is not) and clear of the marker.
-fn point_labels(
-    s: &crate::spline::CubicSpline,
-    column: Option<&[String]>,
-    vp: &Viewport,
-    style: &Style,
-    ts: &TextStyle,
-    clipped: bool,
-) -> Vec<([f64; 2], String)> {
-    let Some(mode) = &style.labels else {
-        return Vec::new();
-    };
-    let font = style.pt(style.font_size);
-    let line = text::ascent(font) + text::descent(font);
-    let n = s.segment_count();
-    let shown = if s.is_closed() { n } else { n + 1 };
-    let mut out = Vec::new();
-    for i in 0..shown {
-        let point = s.point(i);
-        let label = match mode {
-            crate::style::PointLabels::Index => format!("P{i}"),
-            crate::style::PointLabels::Coords => {
-                let c: Vec<String> = point[..s.dim()]
-                    .iter()
-                    .map(|&v| crate::report::fmt_sig6(v))
-                    .collect();
-                format!("({})", c.join(", "))
-            }
-            crate::style::PointLabels::Column(_) => column
-                .and_then(|c| c.get(i))
-                .map(|l| clip_text(l))
-                .unwrap_or_default(),
-        };
-        if label.is_empty() {
-            continue;
-        }
-        let (p, d, dd) = if n == 0 {
-            let q = vp.transform.apply(point);
-            ([q[0], q[1]], [1.0, 0.0], [0.0, 0.0])
-        } else if i < n {
-            px_derivs(vp, &s.segment(i), 0.0)
-        } else {
-            let g = s.segment(n - 1);
-            let h = g.h();
-            px_derivs(vp, &g, h)
-        };
-        if clipped && !inside(p, vp.plot) {
-            continue;
-        }
-        let speed = d[0].hypot(d[1]).max(1e-300);
-        let cross = d[0] * dd[1] - d[1] * dd[0];
-        // Normal pointing away from the centre of curvature (or "up" on the screen for a straight piece).
-        let mut nrm = [d[1] / speed, -d[0] / speed];
-        if cross < 0.0 || (cross == 0.0 && nrm[1] > 0.0) {
-            nrm = [-nrm[0], -nrm[1]];
-        }
-        let w = ts.width(&label, font);
-        // Distance from the point to the label box's edge along the normal, then to its centre.
-        let half_extent = (nrm[0].abs() * w + nrm[1].abs() * line) / 2.0;
-        let dist = style.marker_size / 2.0 + 0.4 * font + half_extent;
-        // Kept inside the image: nothing is clipped.
-        let (iw, ih) = (f64::from(style.width), f64::from(style.height));
-        let cx =
-            (p[0] + nrm[0] * dist).clamp(w / 2.0 + 1.0, (iw - w / 2.0 - 1.0).max(w / 2.0 + 1.0));
-        let cy = (p[1] + nrm[1] * dist).clamp(
-            line / 2.0 + 1.0,
-            (ih - line / 2.0 - 1.0).max(line / 2.0 + 1.0),
-        );
-        out.push(([cx, cy], label));
-    }
-    out
-}
-
-/// Gaps around text, in ems.
-const TEXT_GAP: f64 = 0.4;
-
-/// The viewport, and the axes when asked for: margins grow to fit the tick labels and
-/// titles, the ticks come from the window the plot area actually shows (two passes, since
-/// the labels' size moves the plot area and equal scales move the window).
-fn layout(
-    splines: &[&crate::spline::CubicSpline],
-    dim: usize,
-    style: &Style,
-    ts: &TextStyle,
-) -> Result<(Viewport, Option<FigureAxes>)> {
-    let wants_axes = style.axes || style.grid;
-    let has_text = wants_axes || style.title.is_some();
-    if !has_text {
-        return Ok((viewport(splines, dim, style)?, None));
-    }
-    let (view, _) = crate::view::projection(style, dim);
-    let plane = matches!(view, View::Xy | View::Xz | View::Yz);
-    let draw_axes = wants_axes && plane;
-    let font = style.pt(style.font_size);
-    let line = text::ascent(font) + text::descent(font);
-    let gap = TEXT_GAP * font;
-    let tick_len = 0.5 * font;
-    // Tick labels with the minus sign (U+2212), as they are drawn, unless ASCII is asked for.
-    let minus = |s: &str| {
-        if style.ascii_minus {
-            s.to_string()
-        } else {
-            s.replace('-', "\u{2212}")
-        }
-    };
-    let width = |s: &str| ts.width_plain(&minus(s), font);
-    let (w, h) = (f64::from(style.width), f64::from(style.height));
-    let m = style.margin;
-    // A title wider than the image is set on two lines, or smaller, never cut off.
-    let (title_lines, title_px) = style
-        .title
-        .as_deref()
-        .map_or((Vec::new(), 1.2 * font), |t| {
-            fit_title(ts, t, 1.2 * font, w - 2.0 * m)
-        });
-    let title_rows = title_lines.len().max(1) as f64;
-
-    // Inside a frame the curve keeps clear of it by half a marker.
-    let pad = if draw_axes {
-        0.5 * style.marker_size.max(style.stroke_width) + 2.0
-    } else {
-        0.0
-    };
-    let mut plot = [m, m, w - m, h - m];
-    let mut result = None;
-    for _ in 0..3 {
-        let inner = [plot[0] + pad, plot[1] + pad, plot[2] - pad, plot[3] - pad];
-        let vp = viewport_in(splines, dim, style, inner)?;
-        let (xw, yw) = vp.window_of(plot);
-        let (x_len, y_len) = (plot[2] - plot[0], plot[3] - plot[1]);
-        // About one tick per five ems across and three and a half down; the overlap check
-        // thins them where labels are wide.
-        let target = |len: f64, ems: f64| ((len / (ems * font)).round() as usize).clamp(3, 10);
-        let xt = draw_axes
-            .then(|| axes::ticks(xw[0], xw[1], target(x_len, 5.0), x_len, 2.0 * gap, &width));
-        // Vertical labels only need their height to fit.
-        let yt =
-            draw_axes.then(|| axes::ticks(yw[0], yw[1], target(y_len, 3.5), y_len, gap, &|_| line));
-        let label_w = yt.as_ref().map_or(0.0, |t| {
-            t.ticks.iter().map(|k| width(&k.label)).fold(0.0, f64::max)
-        });
-        let left =
-            m + if draw_axes {
-                tick_len + gap + label_w
-            } else {
-                0.0
-            } + if draw_axes && style.ylabel.is_some() {
-                line + gap
-            } else {
-                0.0
-            };
-        let bottom =
-            m + if draw_axes {
-                tick_len + gap + line
-            } else {
-                0.0
-            } + if draw_axes && style.xlabel.is_some() {
-                line + gap
-            } else {
-                0.0
-            };
-        let exp_line = yt.as_ref().is_some_and(|t| t.exponent != 0);
-        let top =
-            m + if style.title.is_some() {
-                title_rows * 1.2 * line + gap
-            } else {
-                0.0
-            } + if draw_axes { 0.5 * line } else { 0.0 }
-                + if exp_line { line } else { 0.0 };
-        let last_x = xt
-            .as_ref()
-            .and_then(|t| t.ticks.last())
-            .map_or(0.0, |k| width(&k.label) / 2.0);
-        let x_exp_w = xt
-            .as_ref()
-            .filter(|t| t.exponent != 0)
-            .map_or(0.0, |t| width(&exponent_text(t.exponent)) + gap);
-        let right = m + last_x.max(x_exp_w);
-        let next = [left, top, w - right, h - bottom];
-        let settled = next.iter().zip(&plot).all(|(a, b)| (a - b).abs() < 0.5);
-        let to_px = |t: &Option<axes::AxisTicks>, f: &dyn Fn(f64) -> f64| -> Vec<(f64, String)> {
-            t.as_ref().map_or_else(Vec::new, |t| {
-                t.ticks
-                    .iter()
-                    .map(|k| (f(k.value), minus(&k.label)))
-                    .collect()
-            })
-        };
-        let fig_axes = FigureAxes {
-            frame: draw_axes.then_some(plot),
-            x_ticks: to_px(&xt, &|v| vp.x_px(v)),
-            y_ticks: to_px(&yt, &|v| vp.y_px(v)),
-            x_exponent: xt
-                .as_ref()
-                .filter(|t| t.exponent != 0)
-                .map(|t| minus(&exponent_text(t.exponent))),
-            y_exponent: yt
-                .as_ref()
-                .filter(|t| t.exponent != 0)
-                .map(|t| minus(&exponent_text(t.exponent))),
-            grid: style.grid && draw_axes,
-            font_px: font,
-            tick_len,
-            line_width: style.pt(0.75).max(1.0),
-            title: style.title.clone(),
-            title_lines: title_lines.clone(),
-            title_px,
-            xlabel: style.xlabel.clone().filter(|_| draw_axes),
-            ylabel: style.ylabel.clone().filter(|_| draw_axes),
-        };
-        result = Some((vp, fig_axes));
-        if settled {
-            break;
-        }
-        plot = next;
-    }
-    let (vp, a) = result.expect("the layout loop runs at least once");
-    Ok((vp, Some(a)))
-}
-
 /// The lines of a title and their size: `title` at `size` when it fits `avail` pixels,
 /// else on two lines broken at the space nearest its middle (outside markup groups), else
 /// smaller until it fits.
-fn fit_title(ts: &TextStyle, title: &str, size: f64, avail: f64) -> (Vec<String>, f64) {
+pub(super) fn fit_title(ts: &TextStyle, title: &str, size: f64, avail: f64) -> (Vec<String>, f64) {
     let avail = avail.max(1.0);
     if ts.width(title, size) <= avail {
         return (vec![title.to_string()], size);
@@ -987,18 +1191,16 @@ fn fit_title(ts: &TextStyle, title: &str, size: f64, avail: f64) -> (Vec<String>
     (lines, size)
 }
 
-fn exponent_text(e: i32) -> String {
-    format!("\u{d7}1e{e}")
-}
-
-/// The viewport of a file's curves under a style (for tests and tools that map data to
-/// pixels the way the renderer does).
+/// The viewport of a file's curves under a style, as the renderer lays it out (for tests
+/// and tools that map data to pixels the way the renderer does).
 pub fn file_viewport(file: &FittedFile, style: &Style) -> Result<Viewport> {
     let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
-    viewport(&splines, splines.first().map_or(2, |s| s.dim()), style)
+    let ts = TextStyle::from_style(style)?;
+    let dim = splines.first().map_or(2, |s| s.dim());
+    Ok(layout(&splines, dim, style, &ts, Room::default())?.0)
 }
 
-fn to_px(m: &Affine, p: [f64; 3]) -> [f64; 2] {
+fn to_px(m: &crate::flatten::Affine, p: [f64; 3]) -> [f64; 2] {
     let q = m.apply(p);
     [q[0], q[1]]
 }
@@ -1066,7 +1268,7 @@ fn clip_polyline(pts: &[[f64; 2]], r: [f64; 4]) -> Vec<Vec<[f64; 2]>> {
 }
 
 /// Liang-Barsky: the part of the segment `a`-`b` inside the rectangle, if any.
-fn clip_segment(a: [f64; 2], b: [f64; 2], r: [f64; 4]) -> Option<([f64; 2], [f64; 2])> {
+pub(super) fn clip_segment(a: [f64; 2], b: [f64; 2], r: [f64; 4]) -> Option<([f64; 2], [f64; 2])> {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
     for (p, q) in [

@@ -26,7 +26,7 @@ pub(super) fn marker_path(shape: MarkerShape, x: f32, y: f32, size: f32) -> Opti
         pb.finish()
     };
     match shape {
-        MarkerShape::None => None,
+        MarkerShape::None | MarkerShape::Auto => None,
         MarkerShape::Circle => PathBuilder::from_circle(x, y, r).map(MarkerPaint::Fill),
         MarkerShape::Square => {
             let s = r * 0.886; // same area as the circle

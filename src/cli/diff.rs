@@ -1,0 +1,133 @@
+//! `diff` and `golden`.
+
+use std::path::PathBuf;
+
+use clap::{Args, Subcommand, ValueEnum};
+
+/// `splinefig diff`.
+#[derive(Debug, Args)]
+pub struct DiffArgs {
+    /// The approved image.
+    pub expected: PathBuf,
+
+    /// The image to check.
+    pub actual: PathBuf,
+
+    /// Write a diff image here when the images differ.
+    #[arg(short = 'o', long = "output", value_name = "DIFF.png")]
+    pub output: Option<PathBuf>,
+
+    /// YIQ colour-distance threshold, 0 (exact) to 1.
+    #[arg(long, default_value_t = 0.1)]
+    pub threshold: f64,
+
+    /// Count anti-aliased pixels as differences.
+    #[arg(long)]
+    pub include_aa: bool,
+
+    /// Pass with at most N differing pixels.
+    #[arg(long, value_name = "N")]
+    pub max_diff_pixels: Option<u64>,
+
+    /// Pass with at most this fraction (0-1) of differing pixels.
+    #[arg(long, value_name = "R")]
+    pub max_diff_ratio: Option<f64>,
+
+    /// Rectangles to ignore, x1:y1-x2:y2 (pixels, inclusive), comma-separated.
+    #[arg(long, value_name = "x1:y1-x2:y2,...", value_delimiter = ',', value_parser = splinefig::parse_rect)]
+    pub ignore: Vec<[u32; 4]>,
+
+    /// Ignore the pixels where this image is light and opaque (same size as the images).
+    #[arg(long, value_name = "MASK.png")]
+    pub ignore_mask: Option<PathBuf>,
+
+    /// Compare images of different sizes on their overlap; the rest counts as different.
+    #[arg(long)]
+    pub allow_size_mismatch: bool,
+
+    /// How the diff image shows the differences.
+    #[arg(long, value_enum, default_value_t = DiffStyleArg::Overlay)]
+    pub diff_style: DiffStyleArg,
+
+    /// Report format.
+    #[arg(long, value_enum, default_value_t = DiffFormatArg::Text)]
+    pub format: DiffFormatArg,
+
+    /// Print nothing; only the exit code tells.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// `diff --diff-style`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum DiffStyleArg {
+    /// Faded image with differences in red/green, anti-aliasing in yellow.
+    Overlay,
+    /// Differences only, transparent elsewhere.
+    Mask,
+    /// Expected | overlay | actual.
+    SideBySide,
+}
+
+/// `diff --format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum DiffFormatArg {
+    /// One line.
+    Text,
+    /// One JSON object with stable keys.
+    Json,
+}
+
+/// `splinefig golden`.
+#[derive(Debug, Args)]
+pub struct GoldenArgs {
+    /// What to do.
+    #[command(subcommand)]
+    pub action: GoldenAction,
+
+    /// The golden folder.
+    #[arg(long, global = true, default_value = "golden")]
+    pub dir: PathBuf,
+}
+
+/// `golden review|accept|reject`.
+#[derive(Debug, Subcommand)]
+pub enum GoldenAction {
+    /// List pending `.png.new` files with their differences from the current goldens.
+    Review,
+    /// Replace goldens by their pending `.png.new`.
+    Accept {
+        /// Golden names (paths under the folder, without `.png`).
+        names: Vec<String>,
+        /// Every pending golden.
+        #[arg(long)]
+        all: bool,
+    },
+    /// Delete pending `.png.new` files.
+    Reject {
+        /// Golden names (paths under the folder, without `.png`).
+        names: Vec<String>,
+        /// Every pending golden.
+        #[arg(long)]
+        all: bool,
+    },
+}
+
+impl DiffArgs {
+    /// The comparison options (the mask is read by the caller).
+    pub fn options(&self) -> splinefig::DiffOptions {
+        splinefig::DiffOptions {
+            threshold: self.threshold,
+            include_aa: self.include_aa,
+            ignore: self.ignore.clone(),
+            ignore_mask: None,
+            allow_size_mismatch: self.allow_size_mismatch,
+            style: match self.diff_style {
+                DiffStyleArg::Overlay => splinefig::DiffStyle::Overlay,
+                DiffStyleArg::Mask => splinefig::DiffStyle::Mask,
+                DiffStyleArg::SideBySide => splinefig::DiffStyle::SideBySide,
+            },
+            want_image: self.output.is_some(),
+        }
+    }
+}

@@ -1,0 +1,363 @@
+//! `fit`, `sample`, `explain`, and the input and fit options every fitting command shares.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use splinefig::{
+    ColumnRef, Delimiter, EndCondition, FitOptions, IndexSelection, Parameterization, ReadOptions,
+};
+
+/// `splinefig explain`.
+#[derive(Debug, Args)]
+pub struct ExplainArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+
+    /// Samples per segment in the last table (the article uses 4).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub per_segment: u32,
+
+    /// Which coordinate to explain.
+    #[arg(long, value_enum, default_value_t = CoordArg::All)]
+    pub coord: CoordArg,
+
+    /// Plain text, or Markdown with LaTeX formulas for reports.
+    #[arg(long, value_enum, default_value_t = ExplainFormatArg::Text)]
+    pub format: ExplainFormatArg,
+}
+
+/// `explain --coord`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum CoordArg {
+    /// x only.
+    X,
+    /// y only.
+    Y,
+    /// z only (3D files).
+    Z,
+    /// Every coordinate.
+    All,
+}
+
+/// `explain --format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ExplainFormatArg {
+    /// Aligned text tables.
+    Text,
+    /// Markdown tables with LaTeX formulas.
+    Markdown,
+}
+
+impl ExplainArgs {
+    /// The explain options.
+    pub fn options(&self) -> splinefig::ExplainOptions {
+        splinefig::ExplainOptions {
+            per_segment: self.per_segment as usize,
+            coord: match self.coord {
+                CoordArg::X => Some(0),
+                CoordArg::Y => Some(1),
+                CoordArg::Z => Some(2),
+                CoordArg::All => None,
+            },
+            format: match self.format {
+                ExplainFormatArg::Text => splinefig::ExplainFormat::Text,
+                ExplainFormatArg::Markdown => splinefig::ExplainFormat::Markdown,
+            },
+        }
+    }
+}
+
+/// Options shared by every command that fits one file: the input and the fit.
+#[derive(Debug, Args)]
+pub struct InputArgs {
+    /// Point file (CSV, TSV or whitespace columns; blank lines separate curves); `-` reads stdin.
+    pub file: PathBuf,
+
+    #[command(flatten)]
+    pub fit: FitOpts,
+}
+
+impl InputArgs {
+    /// How to read the file.
+    pub fn read_options(&self) -> ReadOptions {
+        self.fit.read_options()
+    }
+
+    /// The fit options, or a usage error naming the flags that do not fit together.
+    pub fn fit_options(&self) -> Result<FitOptions, String> {
+        self.fit.fit_options()
+    }
+}
+
+/// How to read columns and fit: shared by every command that fits.
+#[derive(Debug, Args)]
+pub struct FitOpts {
+    /// Columns for x,y[,z]: header names or 1-based numbers (default: the columns named x and
+    /// y, and z when the header names one; else the first two).
+    #[arg(long, value_delimiter = ',', num_args = 1, value_name = "A,B[,C]")]
+    pub columns: Option<Vec<ColumnRef>>,
+
+    /// 3D data: x, y, z from the columns named so, else the first three (a file is 2D
+    /// unless its header names z, --columns names three, or this is given).
+    #[arg(long = "3d")]
+    pub three_d: bool,
+
+    /// Which data sets to read (blocks after two blank lines start a new one), 0-based as
+    /// gnuplot's `index`: N, N:M, N:M:P, or the name of a series.
+    #[arg(long, value_name = "N[:M[:P]]|NAME")]
+    pub index: Option<IndexSelection>,
+
+    /// Another marker of a missing value, besides an empty field, `?` and NaN (repeatable).
+    /// A row with a missing coordinate breaks the curve there.
+    #[arg(long, value_name = "STR")]
+    pub missing: Vec<String>,
+
+    /// Numbers use a decimal comma (`1,5`), as European spreadsheets export them with `;`.
+    #[arg(long)]
+    pub decimal_comma: bool,
+
+    /// Field separator (default: detected from the data lines).
+    #[arg(long, value_enum, default_value_t = DelimiterArg::Auto)]
+    pub delimiter: DelimiterArg,
+
+    /// Parameterization: t_i = i (uniform), cumulative chord length, its square root
+    /// (centripetal), or the file's `t` column.
+    #[arg(long, value_enum, default_value_t = ParamArg::Uniform)]
+    pub param: ParamArg,
+
+    /// End condition ("boundary"): natural (S'' = 0), not-a-knot, clamped (needs
+    /// --start-tangent/--end-tangent) or periodic (a closed curve).
+    #[arg(long, value_enum)]
+    pub bc: Option<BcArg>,
+
+    /// Close the curve: the same as --bc periodic.
+    #[arg(long)]
+    pub closed: bool,
+
+    /// dP/dt at the first point, for --bc clamped.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 1,
+        value_name = "X,Y[,Z]",
+        allow_negative_numbers = true
+    )]
+    pub start_tangent: Option<Vec<f64>>,
+
+    /// dP/dt at the last point, for --bc clamped.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 1,
+        value_name = "X,Y[,Z]",
+        allow_negative_numbers = true
+    )]
+    pub end_tangent: Option<Vec<f64>>,
+}
+
+/// `--delimiter`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum DelimiterArg {
+    /// Detect it: `;` or `,` when most data lines have one, else whitespace.
+    Auto,
+    /// `,` (CSV, RFC 4180 quoting).
+    Comma,
+    /// `;`.
+    Semicolon,
+    /// Every tab separates (TSV: two tabs make an empty field).
+    Tab,
+    /// Any run of spaces and tabs (gnuplot).
+    Whitespace,
+}
+
+/// `--param`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ParamArg {
+    /// t_i = i (the article's choice).
+    Uniform,
+    /// t_i = t_{i-1} + |P_i - P_{i-1}|.
+    Chord,
+    /// t_i = t_{i-1} + |P_i - P_{i-1}|^0.5.
+    Centripetal,
+    /// t from the column named t.
+    Column,
+}
+
+/// `--bc`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum BcArg {
+    /// S'' = 0 at both ends.
+    Natural,
+    /// Third derivative continuous at the second and second-to-last knots.
+    NotAKnot,
+    /// End tangents given.
+    Clamped,
+    /// Closed curve, C2 across the seam.
+    Periodic,
+}
+
+/// `splinefig fit`.
+#[derive(Debug, Args)]
+pub struct FitArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = FitFormatArg::Table)]
+    pub format: FitFormatArg,
+}
+
+/// `fit --format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FitFormatArg {
+    /// Readable tables, one per curve and coordinate.
+    Table,
+    /// One JSON object with every curve's knots, S'' and segment coefficients.
+    Json,
+    /// One row per segment and coordinate.
+    Csv,
+}
+
+/// `splinefig sample`.
+#[derive(Debug, Args)]
+pub struct SampleArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+
+    /// Equal parameter steps per segment (the article uses 4; the default).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1_000_000),
+          conflicts_with_all = ["tolerance", "arc_step", "arc_count"])]
+    pub per_segment: Option<u32>,
+
+    /// Flatten instead: the fewest points (near enough) whose polyline stays within T data
+    /// units of the curve.
+    #[arg(long, value_name = "T", allow_negative_numbers = true, conflicts_with_all = ["arc_step", "arc_count"])]
+    pub tolerance: Option<f64>,
+
+    /// With --tolerance: print the vertex count, the optimal estimate and the largest
+    /// deviation to stderr.
+    #[arg(long, requires = "tolerance")]
+    pub stats: bool,
+
+    /// Points every S data units along the curve (by arc length), and the end point.
+    #[arg(
+        long,
+        value_name = "S",
+        allow_negative_numbers = true,
+        conflicts_with = "arc_count"
+    )]
+    pub arc_step: Option<f64>,
+
+    /// N points evenly spaced along the curve by arc length, ends included.
+    #[arg(long, value_name = "N")]
+    pub arc_count: Option<usize>,
+
+    /// Add dP/dt columns.
+    #[arg(long)]
+    pub derivatives: bool,
+
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = SampleFormatArg::Csv)]
+    pub format: SampleFormatArg,
+}
+
+impl SampleArgs {
+    /// The sampling mode from the (mutually exclusive) flags.
+    pub fn mode(&self) -> splinefig::SampleMode {
+        use splinefig::SampleMode;
+        if let Some(t) = self.tolerance {
+            SampleMode::Tolerance(t)
+        } else if let Some(s) = self.arc_step {
+            SampleMode::Arc(splinefig::ArcSpacing::Step(s))
+        } else if let Some(n) = self.arc_count {
+            SampleMode::Arc(splinefig::ArcSpacing::Count(n))
+        } else {
+            SampleMode::PerSegment(self.per_segment.unwrap_or(4) as usize)
+        }
+    }
+}
+
+/// `sample --format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SampleFormatArg {
+    /// curve,segment,t,x,y[,z][,dx,dy[,dz]]
+    Csv,
+    /// {"curves":[{"curve":0,"samples":[...]}]}
+    Json,
+}
+
+impl FitOpts {
+    /// How to read the files.
+    pub fn read_options(&self) -> ReadOptions {
+        ReadOptions {
+            columns: self.columns.clone(),
+            t_column: self.param == ParamArg::Column,
+            label_column: None,
+            three_d: self.three_d,
+            missing: self.missing.clone(),
+            decimal_comma: self.decimal_comma,
+            delimiter: match self.delimiter {
+                DelimiterArg::Auto => None,
+                DelimiterArg::Comma => Some(Delimiter::Comma),
+                DelimiterArg::Semicolon => Some(Delimiter::Semicolon),
+                DelimiterArg::Tab => Some(Delimiter::Tab),
+                DelimiterArg::Whitespace => Some(Delimiter::Whitespace),
+            },
+            index: self.index.clone(),
+        }
+    }
+
+    /// The fit options, or a usage error naming the flags that do not fit together.
+    pub fn fit_options(&self) -> Result<FitOptions, String> {
+        let parameterization = match self.param {
+            ParamArg::Uniform => Parameterization::Uniform,
+            ParamArg::Chord => Parameterization::ChordLength,
+            ParamArg::Centripetal => Parameterization::Centripetal,
+            ParamArg::Column => Parameterization::Column,
+        };
+        let bc = match (self.bc, self.closed) {
+            (None, true) | (Some(BcArg::Periodic), _) => BcArg::Periodic,
+            (Some(other), true) => {
+                return Err(format!(
+                    "--closed means --bc periodic; it cannot be combined with --bc {}",
+                    other
+                        .to_possible_value()
+                        .map(|v| v.get_name().to_string())
+                        .unwrap_or_default()
+                ));
+            }
+            (Some(b), false) => b,
+            (None, false) => BcArg::Natural,
+        };
+        let tangent = |flag: &str, v: &Option<Vec<f64>>| -> Result<[f64; 3], String> {
+            match v {
+                None => Err(format!("--bc clamped needs {flag} X,Y[,Z]")),
+                Some(v) if !(2..=3).contains(&v.len()) => Err(format!(
+                    "{flag} takes 2 or 3 numbers (X,Y[,Z]), got {}",
+                    v.len()
+                )),
+                Some(v) if v.iter().any(|x| !x.is_finite()) => {
+                    Err(format!("{flag} must be finite numbers"))
+                }
+                // A z not given is NaN: the fit refuses it for 3D data.
+                Some(v) => Ok([v[0], v[1], v.get(2).copied().unwrap_or(f64::NAN)]),
+            }
+        };
+        let end_condition = match bc {
+            BcArg::Natural => EndCondition::Natural,
+            BcArg::NotAKnot => EndCondition::NotAKnot,
+            BcArg::Periodic => EndCondition::Periodic,
+            BcArg::Clamped => EndCondition::Clamped {
+                start: tangent("--start-tangent", &self.start_tangent)?,
+                end: tangent("--end-tangent", &self.end_tangent)?,
+            },
+        };
+        if bc != BcArg::Clamped && (self.start_tangent.is_some() || self.end_tangent.is_some()) {
+            return Err("--start-tangent and --end-tangent need --bc clamped".into());
+        }
+        Ok(FitOptions {
+            parameterization,
+            end_condition,
+        })
+    }
+}

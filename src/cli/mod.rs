@@ -1,0 +1,44 @@
+//! Command-line definitions (clap) and their conversion into the library's typed options,
+//! one file per group of commands. No logic beyond checking that options fit together.
+
+mod diff;
+mod fit;
+mod render;
+mod style;
+
+use clap::{Parser, Subcommand};
+
+pub use diff::{DiffArgs, DiffFormatArg, GoldenAction, GoldenArgs};
+pub use fit::{ExplainArgs, FitArgs, FitFormatArg, InputArgs, SampleArgs, SampleFormatArg};
+pub use render::{BatchArgs, RenderArgs};
+pub use style::StyleCmdArgs;
+
+/// Smooth parametric cubic splines through points, as tables, samples and figures.
+#[derive(Debug, Parser)]
+#[command(name = "splinefig", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Fit splines and print their coefficients (t, value, S'', a, b, c, d per coordinate).
+    Fit(FitArgs),
+    /// Fit splines and print points sampled on them.
+    Sample(SampleArgs),
+    /// Fit splines and draw them, with markers at the points, into a PNG, SVG or PDF figure.
+    Render(RenderArgs),
+    /// Render many point files to PNGs in parallel (exit 1 if any failed).
+    Batch(BatchArgs),
+    /// Show the article's worked calculation for a point file, step by step.
+    Explain(ExplainArgs),
+    /// Compare two images perceptually (exit 0 same, 1 different, 2 error).
+    Diff(DiffArgs),
+    /// Review, accept or reject pending golden images (`*.png.new`).
+    Golden(GoldenArgs),
+    /// Print the default style as a TOML style file to start from.
+    Style(StyleCmdArgs),
+}

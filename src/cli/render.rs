@@ -1,0 +1,118 @@
+//! `render` and `batch`.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use splinefig::OutputFormat;
+
+use super::fit::{FitOpts, InputArgs};
+use super::style::StyleArgs;
+
+/// `splinefig render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+
+    /// Output file: .png, .svg or .pdf (any case) picks the format; `-` writes PNG to
+    /// standard output (or the --format given).
+    #[arg(short = 'o', long = "output", value_name = "OUT.png|svg|pdf")]
+    pub output: PathBuf,
+
+    /// Output format, over the output's extension.
+    #[arg(long, value_enum)]
+    pub format: Option<FormatArg>,
+
+    /// Print where the time went (parse, fit, view, flatten, canvas, stroke, markers, text,
+    /// encode, write) to stderr; the variable SPLINEFIG_TIMING=1 does the same.
+    #[arg(long)]
+    pub stats: bool,
+
+    #[command(flatten)]
+    pub style: StyleArgs,
+}
+
+/// `splinefig batch`.
+#[derive(Debug, Args)]
+pub struct BatchArgs {
+    /// Point files, folders (their .csv .tsv .txt .dat files) or glob patterns.
+    #[arg(required = true, value_name = "INPUT")]
+    pub inputs: Vec<PathBuf>,
+
+    /// Where the figures go, mirroring the inputs' paths below the folder given.
+    #[arg(long, value_name = "DIR")]
+    pub out_dir: PathBuf,
+
+    /// The figures' format: png (the default), svg or pdf; the outputs' extension follows.
+    #[arg(long, value_enum, default_value_t = FormatArg::Png)]
+    pub format: FormatArg,
+
+    /// Worker threads (default: all cores).
+    #[arg(short = 'j', long = "jobs", value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub jobs: Option<u32>,
+
+    /// Also take point files from subfolders of folder inputs.
+    #[arg(long)]
+    pub recursive: bool,
+
+    /// Skip inputs whose output is newer than the input (like make).
+    #[arg(long)]
+    pub skip_up_to_date: bool,
+
+    /// Render only shard K of N (a stable hash of each input's relative path).
+    #[arg(long, value_name = "K/N", value_parser = parse_shard)]
+    pub shard: Option<(u32, u32)>,
+
+    /// Write a JSON manifest: input, output, status, error, SHA-256 and time per file.
+    #[arg(long, value_name = "FILE.json")]
+    pub manifest: Option<PathBuf>,
+
+    /// One data window for every figure (computed from all inputs first).
+    #[arg(long)]
+    pub shared_axes: bool,
+
+    /// No progress and no summary; only errors and the exit code.
+    #[arg(short, long)]
+    pub quiet: bool,
+
+    #[command(flatten)]
+    pub fit: FitOpts,
+
+    #[command(flatten)]
+    pub style: StyleArgs,
+}
+
+fn parse_shard(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("\"{s}\" is not a shard: expected K/N with 1 <= K <= N");
+    let (k, n) = s.split_once('/').ok_or_else(bad)?;
+    let (k, n): (u32, u32) = (
+        k.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if k == 0 || n == 0 || k > n {
+        return Err(bad());
+    }
+    Ok((k, n))
+}
+
+/// `--format` of figures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    /// PNG image.
+    Png,
+    /// SVG 1.1 vector image.
+    Svg,
+    /// PDF document.
+    Pdf,
+}
+
+impl FormatArg {
+    /// The library's format.
+    pub fn format(self) -> OutputFormat {
+        match self {
+            FormatArg::Png => OutputFormat::Png,
+            FormatArg::Svg => OutputFormat::Svg,
+            FormatArg::Pdf => OutputFormat::Pdf,
+        }
+    }
+}

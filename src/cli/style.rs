@@ -1,0 +1,130 @@
+//! The figure options as flags, built from the library's one option table
+//! ([`splinefig::OPTIONS`]), and `splinefig style`.
+
+use std::path::PathBuf;
+
+use clap::builder::{PossibleValue, PossibleValuesParser};
+use clap::parser::ValueSource;
+use clap::{Arg, ArgAction, ArgMatches, Args, Command};
+use splinefig::{OPTIONS, OptionDef, Setting, Style, StyleFile};
+
+/// `splinefig style`.
+#[derive(Debug, Args)]
+pub struct StyleCmdArgs {
+    /// Print every key of a style file with its default and a comment line.
+    #[arg(long, required = true)]
+    pub default: bool,
+}
+
+/// Every visual option of a figure (shared by `render` and `batch`): a style file and the
+/// flags given, in the table's order.
+#[derive(Clone, Debug, Default)]
+pub struct StyleArgs {
+    /// `--style FILE.toml`.
+    pub style_file: Option<PathBuf>,
+    /// The flags given on the command line.
+    pub settings: Vec<Setting>,
+}
+
+impl StyleArgs {
+    /// The style: defaults, then the style file, then the flags, lengths at the final dpi;
+    /// an error names the flag or the file, line and key.
+    pub fn style(&self) -> Result<Style, String> {
+        let file = match &self.style_file {
+            Some(path) => StyleFile::read(path).map_err(|e| e.to_string())?,
+            None => StyleFile::default(),
+        };
+        splinefig::resolve(&file.settings, &self.settings).map_err(|e| e.to_string())
+    }
+}
+
+fn help_of(def: &OptionDef) -> String {
+    let mut help = def.help.to_string();
+    if let (Some(d), false) = (def.default, def.is_switch()) {
+        help.push_str(&format!(" [default: {d}]"));
+    }
+    help
+}
+
+fn arg_of(def: &'static OptionDef) -> Arg {
+    let arg = Arg::new(def.name).long(def.name).help(help_of(def));
+    let Some(value_name) = def.value_name else {
+        return arg
+            .action(ArgAction::SetTrue)
+            .conflicts_with_all(def.conflicts);
+    };
+    let arg = arg
+        .value_name(value_name)
+        .action(ArgAction::Set)
+        .conflicts_with_all(def.conflicts)
+        .hide_possible_values(false);
+    let arg = if def.hyphen_values {
+        arg.allow_hyphen_values(true)
+    } else {
+        arg
+    };
+    if def.choices.is_empty() {
+        arg.value_parser(move |s: &str| def.check(s).map(|()| s.to_string()))
+    } else {
+        arg.value_parser(PossibleValuesParser::new(
+            def.choices
+                .iter()
+                .map(|(name, help)| PossibleValue::new(*name).help(*help)),
+        ))
+    }
+}
+
+impl Args for StyleArgs {
+    fn augment_args(cmd: Command) -> Command {
+        let mut cmd = cmd.arg(
+            Arg::new("style")
+                .long("style")
+                .value_name("FILE.toml")
+                .value_parser(clap::value_parser!(PathBuf))
+                .help(
+                    "Take options from a TOML style file (keys named as these flags); flags \
+                     given here override it. `splinefig style --default` prints every key",
+                ),
+        );
+        for def in OPTIONS {
+            cmd = cmd.arg(arg_of(def));
+        }
+        cmd
+    }
+
+    fn augment_args_for_update(cmd: Command) -> Command {
+        Self::augment_args(cmd)
+    }
+}
+
+impl clap::FromArgMatches for StyleArgs {
+    fn from_arg_matches(matches: &ArgMatches) -> Result<Self, clap::Error> {
+        let mut args = StyleArgs::default();
+        args.update_from_arg_matches(matches)?;
+        Ok(args)
+    }
+
+    fn update_from_arg_matches(&mut self, matches: &ArgMatches) -> Result<(), clap::Error> {
+        self.style_file = matches.get_one::<PathBuf>("style").cloned();
+        self.settings.clear();
+        for def in OPTIONS {
+            if matches.value_source(def.name) != Some(ValueSource::CommandLine) {
+                continue;
+            }
+            let value = if def.is_switch() {
+                "true".to_string()
+            } else {
+                matches
+                    .get_one::<String>(def.name)
+                    .cloned()
+                    .unwrap_or_default()
+            };
+            self.settings.push(Setting {
+                name: def.name,
+                value,
+                origin: format!("--{}", def.name),
+            });
+        }
+        Ok(())
+    }
+}

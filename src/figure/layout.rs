@@ -1,0 +1,412 @@
+//! Layout: margins that fit what is drawn around the plot (tight layout), the viewport,
+//! and the axes: a frame with ticks for flat views, an axis box for 3D projections.
+
+use crate::axes;
+use crate::error::Result;
+use crate::spline::CubicSpline;
+use crate::style::{Style, View};
+use crate::text::{self, TextStyle};
+use crate::view::{ViewOptions, Viewport, viewport_in};
+
+use super::{Box3d, FigureAxes};
+
+/// Gaps around text, in ems.
+pub(super) const TEXT_GAP: f64 = 0.4;
+
+/// What a layout must leave room for besides the curves.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Room {
+    /// Pixels kept free inside the plot area on each side `[left, top, right, bottom]`
+    /// (for overlays that reach beyond the curve).
+    pub inset: [f64; 4],
+    /// Pixels right of the plot area (a legend outside it).
+    pub right: f64,
+}
+
+/// The viewport, the axes (when asked for) and the 3D axis box (when asked for on a
+/// projected view). Margins are the style's border plus exactly what the tick labels, axis
+/// labels and title need; the ticks come from the window the plot area actually shows
+/// (a few passes, since the labels' size moves the plot area and equal scales move the
+/// window).
+pub(super) fn layout(
+    splines: &[&CubicSpline],
+    dim: usize,
+    style: &Style,
+    ts: &TextStyle,
+    room: Room,
+) -> Result<(Viewport, Option<FigureAxes>, Option<Box3d>)> {
+    let opts = ViewOptions::from(style);
+    let (view, proj) = crate::view::projection(style.view, dim);
+    let plane = matches!(view, View::Xy | View::Xz | View::Yz);
+    let wants_axes = style.axes || style.grid;
+    let draw_axes = wants_axes && plane;
+    let draw_box = wants_axes && !plane;
+    let has_text = wants_axes || style.title.is_some();
+    let font = style.pt(style.font_size);
+    let line = text::ascent(font) + text::descent(font);
+    let gap = TEXT_GAP * font;
+    let tick_len = 0.5 * font;
+    let (w, h) = (f64::from(style.width), f64::from(style.height));
+    let m = style.margin;
+    // The curve keeps clear of the plot's edge by half a marker (not on an axis whose
+    // window is given: that window is shown exactly).
+    let base = 0.5 * style.marker_size.max(style.stroke_width) + 2.0;
+    let pad = [
+        if style.xlim.is_some() { 0.0 } else { base },
+        if style.ylim.is_some() { 0.0 } else { base },
+    ];
+    let inner_of = |plot: [f64; 4], extra: f64| {
+        [
+            plot[0] + pad[0] + room.inset[0] + extra,
+            plot[1] + pad[1] + room.inset[1] + extra,
+            plot[2] - pad[0] - room.inset[2] - extra,
+            plot[3] - pad[1] - room.inset[3] - extra,
+        ]
+    };
+    // The 3D axis box: the data's bounding box, its corners inside the window.
+    let corners = if draw_box {
+        box_corners(splines)
+    } else {
+        Vec::new()
+    };
+    let box_room = if draw_box {
+        tick_len + 2.0 * gap + 2.5 * font
+    } else {
+        0.0
+    };
+    if !has_text {
+        let plot = [m, m, w - m - room.right, h - m];
+        let mut vp = viewport_in(splines, dim, &opts, inner_of(plot, 0.0), &corners)?;
+        vp.plot = plot;
+        return Ok((vp, None, None));
+    }
+    // Tick labels with the minus sign (U+2212), as they are drawn, unless ASCII is asked for.
+    let minus = |s: &str| {
+        if style.ascii_minus {
+            s.to_string()
+        } else {
+            s.replace('-', "\u{2212}")
+        }
+    };
+    let width = |s: &str| ts.width_plain(&minus(s), font);
+    // A title wider than the image is set on two lines, or smaller, never cut off.
+    let (title_lines, title_px) = style
+        .title
+        .as_deref()
+        .map_or((Vec::new(), 1.2 * font), |t| {
+            super::fit_title(ts, t, 1.2 * font, w - 2.0 * m)
+        });
+    let title_rows = title_lines.len().max(1) as f64;
+    let title_line = text::ascent(title_px) + text::descent(title_px);
+    let mut plot = [m, m, w - m - room.right, h - m];
+    let mut result = None;
+    for _ in 0..4 {
+        let vp = viewport_in(splines, dim, &opts, inner_of(plot, box_room), &corners)?;
+        let (xw, yw) = vp.window_of(plot);
+        let (x_len, y_len) = (plot[2] - plot[0], plot[3] - plot[1]);
+        // About one tick per five ems across and three and a half down; the overlap check
+        // thins them where labels are wide.
+        let target = |len: f64, ems: f64| ((len / (ems * font)).round() as usize).clamp(3, 10);
+        let axis = |lo: f64,
+                    hi: f64,
+                    len: f64,
+                    ems: f64,
+                    log: bool,
+                    gap: f64,
+                    wf: &dyn Fn(&str) -> f64| {
+            if log {
+                let (major, minor) = axes::log_ticks(lo, hi, len, gap, wf);
+                (major, minor, 0)
+            } else {
+                let t = axes::ticks(lo, hi, target(len, ems), len, gap, wf);
+                let minor = if style.minor_ticks {
+                    axes::minor_ticks(lo, hi, t.step)
+                } else {
+                    Vec::new()
+                };
+                (t.ticks, minor, t.exponent)
+            }
+        };
+        let (xt, yt) = if draw_axes {
+            (
+                Some(axis(xw[0], xw[1], x_len, 5.0, vp.log[0], 2.0 * gap, &width)),
+                // Vertical labels only need their height to fit.
+                Some(axis(yw[0], yw[1], y_len, 3.5, vp.log[1], gap, &|_| line)),
+            )
+        } else {
+            (None, None)
+        };
+        let label_w = yt.as_ref().map_or(0.0, |t| {
+            t.0.iter().map(|k| width(&k.label)).fold(0.0, f64::max)
+        });
+        let left =
+            m + if draw_axes {
+                tick_len + gap + label_w
+            } else {
+                0.0
+            } + if draw_axes && style.ylabel.is_some() {
+                line + gap
+            } else {
+                0.0
+            };
+        let bottom =
+            m + if draw_axes {
+                tick_len + gap + line
+            } else {
+                0.0
+            } + if draw_axes && style.xlabel.is_some() {
+                line + gap
+            } else {
+                0.0
+            };
+        let y_exp = yt.as_ref().is_some_and(|t| t.2 != 0);
+        let top =
+            m + if style.title.is_some() {
+                title_rows * title_line + gap
+            } else {
+                0.0
+            } + if draw_axes { 0.5 * line } else { 0.0 }
+                + if y_exp { line } else { 0.0 };
+        // Right of the frame: half the last x label, and the axis factor after it, a gap
+        // apart.
+        let (mut right_need, mut x_exp_x) = (0.0f64, plot[2] + gap);
+        if let Some((ticks, _, exponent)) = &xt {
+            if let Some(k) = ticks.last() {
+                right_need = vp.x_px(k.value) + width(&k.label) / 2.0 - plot[2];
+            }
+            if *exponent != 0 {
+                let start = (right_need + gap).max(gap);
+                x_exp_x = plot[2] + start;
+                right_need = start + width(&exponent_text(*exponent));
+            }
+        }
+        let right = m + room.right + right_need.max(0.0);
+        let next = [left, top, w - right, h - bottom];
+        let settled = next.iter().zip(&plot).all(|(a, b)| (a - b).abs() < 0.5);
+        let to_px = |t: &Option<(Vec<axes::Tick>, Vec<f64>, i32)>,
+                     f: &dyn Fn(f64) -> f64|
+         -> (Vec<(f64, String)>, Vec<f64>) {
+            t.as_ref().map_or_else(Default::default, |t| {
+                (
+                    t.0.iter().map(|k| (f(k.value), minus(&k.label))).collect(),
+                    t.1.iter().map(|&v| f(v)).collect(),
+                )
+            })
+        };
+        let (x_ticks, x_minor) = to_px(&xt, &|v| vp.x_px(v));
+        let (y_ticks, y_minor) = to_px(&yt, &|v| vp.y_px(v));
+        let exp_of = |t: &Option<(Vec<axes::Tick>, Vec<f64>, i32)>| {
+            t.as_ref()
+                .filter(|t| t.2 != 0)
+                .map(|t| minus(&exponent_text(t.2)))
+        };
+        let fig_axes = FigureAxes {
+            frame: draw_axes.then_some(plot),
+            x_ticks,
+            y_ticks,
+            x_minor,
+            y_minor,
+            x_exponent: exp_of(&xt),
+            x_exponent_x: x_exp_x,
+            y_exponent: exp_of(&yt),
+            grid: style.grid && draw_axes,
+            font_px: font,
+            tick_len,
+            line_width: style.pt(0.75).max(1.0),
+            title: style.title.clone(),
+            title_lines: title_lines.clone(),
+            title_px,
+            xlabel: style.xlabel.clone().filter(|_| draw_axes),
+            ylabel: style.ylabel.clone().filter(|_| draw_axes),
+        };
+        let mut vp = vp;
+        vp.plot = plot;
+        result = Some((vp, fig_axes));
+        if settled {
+            break;
+        }
+        plot = next;
+        if !(plot[2] - plot[0] > 1.0 && plot[3] - plot[1] > 1.0) {
+            return Err(crate::error::Error::InvalidOption(format!(
+                "no room left for the plot in a {}x{} image (the labels and titles take it all; \
+                 try a smaller --font-size or --margin)",
+                style.width, style.height
+            )));
+        }
+    }
+    let (vp, a) = result.expect("the layout loop runs at least once");
+    let box3d = draw_box.then(|| axis_box(&vp, &corners, proj, style, ts, &minus));
+    Ok((vp, Some(a), box3d))
+}
+
+/// `×1e-6`: the common factor of an axis' labels.
+pub(super) fn exponent_text(e: i32) -> String {
+    format!("\u{d7}1e{e}")
+}
+
+/// The eight corners of the curves' bounding box (exact extents of the cubics), index
+/// bit 0 for x, 1 for y, 2 for z (0 low, 1 high).
+fn box_corners(splines: &[&CubicSpline]) -> Vec<[f64; 3]> {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for s in splines {
+        for k in 0..3 {
+            let mut dir = [0.0; 3];
+            dir[k] = 1.0;
+            let (a, b) = s.range_along(dir);
+            lo[k] = lo[k].min(a);
+            hi[k] = hi[k].max(b);
+        }
+    }
+    if !lo.iter().chain(&hi).all(|v| v.is_finite()) {
+        return Vec::new();
+    }
+    (0..8)
+        .map(|i| [0, 1, 2].map(|k| if i >> k & 1 == 1 { hi[k] } else { lo[k] }))
+        .collect()
+}
+
+/// The axis box of a 3D view: the bounding box's edges (the three meeting at the corner
+/// farthest from the viewer drawn as hidden), ticks and labels along one x edge and one y
+/// edge at the bottom, nearest the viewer, and along the leftmost vertical edge.
+fn axis_box(
+    vp: &Viewport,
+    corners: &[[f64; 3]],
+    proj: crate::view::Projection,
+    style: &Style,
+    ts: &TextStyle,
+    minus: &dyn Fn(&str) -> String,
+) -> Box3d {
+    let mut b = Box3d::default();
+    if corners.len() != 8 {
+        return b;
+    }
+    let font = style.pt(style.font_size);
+    let gap = TEXT_GAP * font;
+    let tick_len = 0.5 * font;
+    // Towards the viewer: right x up.
+    let (r, u) = (proj.right, proj.up);
+    let toward = [
+        r[1] * u[2] - r[2] * u[1],
+        r[2] * u[0] - r[0] * u[2],
+        r[0] * u[1] - r[1] * u[0],
+    ];
+    let depth = |p: [f64; 3]| p[0] * toward[0] + p[1] * toward[1] + p[2] * toward[2];
+    let px: Vec<[f64; 2]> = corners
+        .iter()
+        .map(|&c| vp.map(c).unwrap_or([0.0, 0.0]))
+        .collect();
+    let far = (0..8)
+        .min_by(|&a, &b| depth(corners[a]).total_cmp(&depth(corners[b])))
+        .unwrap_or(0);
+    for i in 0..8usize {
+        for k in 0..3 {
+            let j = i | (1 << k);
+            if j != i {
+                b.edges.push((px[i], px[j], i == far || j == far));
+            }
+        }
+    }
+    let centre = {
+        let s = px
+            .iter()
+            .fold([0.0, 0.0], |a, p| [a[0] + p[0], a[1] + p[1]]);
+        [s[0] / 8.0, s[1] / 8.0]
+    };
+    // The edge of axis k to label: among the visible edges at the bottom (z low) for x and
+    // y, the one nearest the viewer; for z, the visible vertical edge leftmost on the page.
+    let edge_of = |k: usize| -> Option<(usize, usize)> {
+        let mut best: Option<(usize, usize, f64)> = None;
+        for i in (0..8usize).filter(|i| i >> k & 1 == 0) {
+            let j = i | (1 << k);
+            if i == far || j == far {
+                continue;
+            }
+            if k < 2 && i & 4 != 0 {
+                continue;
+            }
+            let score = if k < 2 {
+                -(depth(corners[i]) + depth(corners[j]))
+            } else {
+                px[i][0] + px[j][0]
+            };
+            if best.is_none_or(|b| score < b.2) {
+                best = Some((i, j, score));
+            }
+        }
+        best.map(|(i, j, _)| (i, j))
+    };
+    let names = [
+        style.xlabel.clone().unwrap_or_else(|| "x".into()),
+        style.ylabel.clone().unwrap_or_else(|| "y".into()),
+        "z".to_string(),
+    ];
+    let line = text::ascent(font) + text::descent(font);
+    for k in 0..3 {
+        let Some((i, j)) = edge_of(k) else { continue };
+        let (a, c) = (px[i], px[j]);
+        let len = (c[0] - a[0]).hypot(c[1] - a[1]);
+        if len < 2.0 * font {
+            continue;
+        }
+        let (lo, hi) = (corners[i][k], corners[j][k]);
+        // Outwards: from the box's centre to the edge's middle, made perpendicular-ish.
+        let mid = [(a[0] + c[0]) / 2.0, (a[1] + c[1]) / 2.0];
+        let mut out = [mid[0] - centre[0], mid[1] - centre[1]];
+        let n = out[0].hypot(out[1]);
+        out = if n > 0.0 {
+            [out[0] / n, out[1] / n]
+        } else {
+            [0.0, 1.0]
+        };
+        let width = |s: &str| ts.width_plain(&minus(s), font);
+        let t = axes::ticks(
+            lo,
+            hi,
+            ((len / (5.0 * font)).round() as usize).clamp(2, 8),
+            len,
+            2.0 * gap,
+            &|s| {
+                // Along a slanted edge, labels need about their width projected on it.
+                width(s).max(line)
+            },
+        );
+        let extent = |label: &str| {
+            let w = width(label);
+            (out[0].abs() * w + out[1].abs() * line) / 2.0
+        };
+        let mut reach = 0.0f64;
+        for tick in &t.ticks {
+            let f = if hi > lo {
+                (tick.value - lo) / (hi - lo)
+            } else {
+                0.0
+            };
+            let p = [a[0] + f * (c[0] - a[0]), a[1] + f * (c[1] - a[1])];
+            let q = [p[0] + out[0] * tick_len, p[1] + out[1] * tick_len];
+            b.ticks.push((p, q));
+            let label = minus(&tick.label);
+            let e = extent(&label);
+            reach = reach.max(e * 2.0);
+            let d = tick_len + gap + e;
+            b.labels
+                .push(([p[0] + out[0] * d, p[1] + out[1] * d], label));
+        }
+        if t.exponent != 0 {
+            let label = minus(&exponent_text(t.exponent));
+            let d = tick_len + gap + extent(&label);
+            b.labels
+                .push(([c[0] + out[0] * d, c[1] + out[1] * d + line], label));
+        }
+        let name = &names[k];
+        let e = {
+            let w = ts.width(name, font);
+            (out[0].abs() * w + out[1].abs() * line) / 2.0
+        };
+        let d = tick_len + 2.0 * gap + reach + e;
+        b.names
+            .push(([mid[0] + out[0] * d, mid[1] + out[1] * d], name.clone()));
+    }
+    b.line_width = style.pt(0.75).max(1.0);
+    b
+}
