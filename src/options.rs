@@ -1264,7 +1264,8 @@ mod tests {
             })
             .collect::<Vec<_>>()
             .join("\n")
-            .replace("view = \"iso\"", "");
+            .replace("view = \"iso\"", "")
+            .replace("size = \"16cmx12cm\"", "");
         let with = StyleFile::parse(&examples, "examples.toml").unwrap();
         assert!(with.settings.len() > file.settings.len());
     }

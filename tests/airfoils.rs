@@ -199,7 +199,7 @@ fn the_name_line_titles_a_figure_with_axes_and_names_the_legend_entry() {
         fig.axes.as_ref().and_then(|a| a.title.as_deref()),
         Some("NACA 2412")
     );
-    assert_eq!(fig.legend_entries[0].0, "NACA 2412");
+    assert_eq!(fig.legend_entries[0].name, "NACA 2412");
 }
 
 /// The spline's own distance from the formula's contour (data units, chord 1), sampled

@@ -184,7 +184,7 @@ fn lengths_and_texts_are_bounded_by_the_image() {
     );
     assert_eq!(code(&o), 2, "{}", stderr(&o));
     assert!(
-        stderr(&o).contains("--title is 50000000 characters long, more than 1000"),
+        stderr(&o).contains("key title: is 50000000 characters long, more than 1000"),
         "{}",
         stderr(&o)
     );

@@ -65,7 +65,7 @@ fn bad_style_files_name_the_key_and_the_file() {
         assert!(o.stdout.is_empty());
         report.push_str(&format!("{name}: {}", stderr(&o)));
     }
-    assert!(report.contains("unknown field `colour`"));
+    assert!(report.contains("unknown key `colour`"));
     insta::assert_snapshot!("style_file_errors", report);
     let o = run(&[
         "render",

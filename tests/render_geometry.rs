@@ -52,7 +52,7 @@ fn check_file(input: &str) {
         width: 400,
         height: 300,
         margin: 25.0,
-        stroke_color: Some(STROKE),
+        stroke_colors: vec![STROKE],
         stroke_width: 3.0,
         marker_color: Some(MARKER),
         marker_size: 10.0,
@@ -158,16 +158,18 @@ fn the_whole_curve_is_inside_the_margins_even_where_it_overshoots() {
             hi[k] = hi[k].max(p[k]);
         }
     }
+    // The plot area is inside the margin by half the stroke and a pixel (no markers).
+    let e = 30.0 + 0.5 * style.stroke_width + 1.0;
     assert!(
-        lo[0] >= 30.0 - 1e-6 && hi[0] <= 370.0 + 1e-6,
+        lo[0] >= e - 1e-6 && hi[0] <= 400.0 - e + 1e-6,
         "{lo:?} {hi:?}"
     );
     assert!(
-        lo[1] >= 30.0 - 1e-6 && hi[1] <= 270.0 + 1e-6,
+        lo[1] >= e - 1e-6 && hi[1] <= 300.0 - e + 1e-6,
         "{lo:?} {hi:?}"
     );
-    // ...and touches the plot area on the constraining axis.
-    assert!((lo[0] - 30.0).abs() < 0.01 || (lo[1] - 30.0).abs() < 0.01);
+    // ...and touches it on the constraining axis.
+    assert!((lo[0] - e).abs() < 0.01 || (lo[1] - e).abs() < 0.01);
 }
 
 #[test]
@@ -194,7 +196,7 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
     )
     .unwrap();
     let fig = splinefig::build_figure(&file, &style).unwrap();
-    let names: Vec<&str> = fig.legend_entries.iter().map(|(n, _)| n.as_str()).collect();
+    let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
     assert_eq!(names, ["first", "second", "third"]);
     assert!(fig.curves[0].color != fig.curves[1].color);
 }
@@ -243,6 +245,7 @@ fn culling_under_opaque_markers_changes_no_pixel() {
         };
         let opaque = Style {
             marker_size: size,
+            marker: MarkerShape::Circle,
             marker_color: Some(Color::rgb(200, 30, 30)),
             ..Style::default()
         };

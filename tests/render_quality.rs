@@ -83,13 +83,13 @@ fn errors(file: &FittedFile, style: &Style) -> ((f64, f64), (f64, f64)) {
     let figure = build_figure(file, style).unwrap();
     let (w, h) = (style.width as usize, style.height as usize);
     let r = style.stroke_width / 2.0;
-    let alpha = f64::from(style.stroke_color.map_or(255, |c| c.a)) / 255.0;
+    let alpha = f64::from(style.stroke_colors.first().map_or(255, |c| c.a)) / 255.0;
     let ours = render(&figure, style).unwrap();
     // tiny-skia: the same polylines, round caps and joins, one path per curve.
     let mut pixmap = tiny_skia::Pixmap::new(w as u32, h as u32).unwrap();
     pixmap.fill(tiny_skia::Color::WHITE);
     let mut paint = tiny_skia::Paint::default();
-    paint.set_color_rgba8(0, 0, 0, style.stroke_color.map_or(255, |c| c.a));
+    paint.set_color_rgba8(0, 0, 0, style.stroke_colors.first().map_or(255, |c| c.a));
     paint.anti_alias = true;
     let stroke = tiny_skia::Stroke {
         width: style.stroke_width as f32,
@@ -162,7 +162,7 @@ fn style(w: u32, h: u32) -> Style {
         height: h,
         margin: 20.0,
         marker: MarkerShape::None,
-        stroke_color: Some(Color::BLACK),
+        stroke_colors: vec![Color::BLACK],
         ..Style::default()
     }
 }
@@ -227,7 +227,7 @@ fn coverage_is_within_its_bound_of_the_exact_union_and_beside_tiny_skias() {
         ..FitOptions::default()
     };
     let translucent = Style {
-        stroke_color: Some(Color::rgba(0, 0, 0, 128)),
+        stroke_colors: vec![Color::rgba(0, 0, 0, 128)],
         ..style(400, 300)
     };
     let cases: Vec<(&str, FittedFile, Style)> = vec![

@@ -226,7 +226,14 @@ fn svg_is_valid_compact_and_uses_one_symbol_per_marker_kind() {
     let out = dir.path().join("spiral.svg");
     ok(&run_in(
         dir.path(),
-        &["render", "spiral.csv", "-o", "spiral.svg"],
+        &[
+            "render",
+            "spiral.csv",
+            "-o",
+            "spiral.svg",
+            "--marker",
+            "circle",
+        ],
         None,
     ));
     let text = std::fs::read_to_string(&out).unwrap();

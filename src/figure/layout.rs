@@ -48,9 +48,14 @@ pub(super) fn layout(
     let tick_len = 0.5 * font;
     let (w, h) = (f64::from(style.width), f64::from(style.height));
     let m = style.margin;
-    // The curve keeps clear of the plot's edge by half a marker (not on an axis whose
-    // window is given: that window is shown exactly).
-    let base = 0.5 * style.marker_size.max(style.stroke_width) + 2.0;
+    // The curve keeps clear of the plot's edge by half a marker, or half the stroke
+    // without markers, and a pixel or two (not on an axis whose window is given: that
+    // window is shown exactly).
+    let base = if style.marker == crate::style::MarkerShape::None {
+        0.5 * style.stroke_width + 1.0
+    } else {
+        0.5 * style.marker_size.max(style.stroke_width) + 2.0
+    };
     let pad = [
         if style.xlim.is_some() { 0.0 } else { base },
         if style.ylim.is_some() { 0.0 } else { base },

@@ -97,7 +97,7 @@ pub(super) fn overlays(s: &CubicSpline, vp: &Viewport, style: &Style, lone: bool
                 let u = seg.h() * j as f64 / TEETH as f64;
                 let (p, d, dd) = px_derivs(vp, &seg, u);
                 let speed = d[0].hypot(d[1]);
-                if !(speed > 0.0) || !dd.iter().all(|v| v.is_finite()) {
+                if speed.is_nan() || speed <= 0.0 || !dd.iter().all(|v| v.is_finite()) {
                     continue;
                 }
                 let k = (d[0] * dd[1] - d[1] * dd[0]) / speed.powi(3);
@@ -240,7 +240,7 @@ pub(super) fn dash_paths(
         .flat_map(|p| p.windows(2))
         .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
         .sum();
-    if !(period > 0.0) || total / period * (pattern.len() as f64) > 4e6 {
+    if period.is_nan() || period <= 0.0 || total / period * (pattern.len() as f64) > 4e6 {
         return paths.to_vec();
     }
     let mut out = Vec::new();

@@ -375,7 +375,7 @@ pub fn build_figure_timed(
             box3d,
             halos,
             legend,
-            legend_entries: if style.legend { entries } else { Vec::new() },
+            legend_entries: entries,
             font_px: font,
             overlay_width: style.pt(0.75).max(1.0),
             warnings,

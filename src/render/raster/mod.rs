@@ -432,6 +432,7 @@ mod tests {
                 width: 300,
                 height: 240,
                 marker_color: fill,
+                marker: crate::style::MarkerShape::Circle,
                 ..Style::default()
             };
             let list = dense_list(&style);
