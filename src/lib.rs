@@ -57,11 +57,12 @@ pub use explain::{
     ExplainFormat, ExplainOptions, MAX_EXPLAIN_POINTS, MAX_EXPLAIN_SAMPLES, explain,
 };
 pub use figure::display::{
-    CurveItem, DisplayList, FillItem, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem,
-    TextItem, display_list,
+    COMB_COLOR, COMB_ENVELOPE_COLOR, CurveItem, DisplayList, FillItem, GRID, INK, Item, LineCap,
+    LineJoin, MarkerItem, PathOp, StrokeItem, TANGENT_COLOR, TextItem, display_list,
 };
 pub use figure::{
-    Figure, FigureAxes, FigureCurve, build_figure, build_figure_timed, file_viewport,
+    Box3d, Figure, FigureAxes, FigureCurve, Halo, LegendEntry, Overlay, OverlayKind, build_figure,
+    build_figure_timed, file_viewport,
 };
 pub use flatten::{
     ARC_LENGTH_TOLERANCE, Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES,
@@ -96,4 +97,4 @@ pub use style::{
 };
 pub use text::{DEFAULT_FONT, FontId, Glyph, ShapedText, Span, TextStyle};
 pub use timing::Timings;
-pub use view::{Projection, Viewport, viewport};
+pub use view::{Projection, ViewOptions, Viewport, viewport};

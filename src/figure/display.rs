@@ -263,6 +263,10 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
     if let Some(axes) = &figure.axes {
         grid(&mut items, axes);
     }
+    // A 3D axis box is behind the curves; its labels come with the other text.
+    if let Some(b) = &figure.box3d {
+        box_lines(&mut items, b);
+    }
     if style.polygon {
         for c in figure.curves.iter().filter(|c| c.points.len() > 1) {
             let mut path = vec![PathOp::Move(c.points[0])];
@@ -341,7 +345,7 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
         axes_items(&mut items, axes, figure, &text_style);
     }
     if let Some(b) = &figure.box3d {
-        box_items(&mut items, b, figure, &text_style);
+        box_labels(&mut items, b, figure, &text_style);
     }
     for c in &figure.curves {
         for (at, label) in &c.labels {
@@ -685,7 +689,7 @@ fn legend(items: &mut Vec<Item>, figure: &Figure, style: &Style, rect: [f64; 4],
 
 /// `text` cut with an ellipsis to at most `avail` pixels.
 fn fit_width(ts: &TextStyle, text: &str, size: f64, avail: f64) -> String {
-    if ts.width(text, size) <= avail {
+    if ts.width(text, size) <= avail + 1.0 {
         return text.to_string();
     }
     let chars: Vec<char> = text.chars().collect();
@@ -700,9 +704,8 @@ fn fit_width(ts: &TextStyle, text: &str, size: f64, avail: f64) -> String {
     "\u{2026}".into()
 }
 
-/// The axis box of a 3D view: hidden edges light, the rest in ink; ticks; labels.
-fn box_items(items: &mut Vec<Item>, b: &Box3d, figure: &Figure, ts: &TextStyle) {
-    let font = figure.font_px;
+/// The lines of a 3D axis box: hidden edges light, the rest in ink; ticks.
+fn box_lines(items: &mut Vec<Item>, b: &Box3d) {
     for (p, q, hidden) in &b.edges {
         items.push(line_item(
             *p,
@@ -714,6 +717,11 @@ fn box_items(items: &mut Vec<Item>, b: &Box3d, figure: &Figure, ts: &TextStyle) 
     for (p, q) in &b.ticks {
         items.push(line_item(*p, *q, b.line_width, INK));
     }
+}
+
+/// The tick labels and axis names of a 3D axis box.
+fn box_labels(items: &mut Vec<Item>, b: &Box3d, figure: &Figure, ts: &TextStyle) {
+    let font = figure.font_px;
     for (c, t) in &b.labels {
         items.push(text_at(ts.shape_plain(t, font), *c, Anchor::Centre, false));
     }

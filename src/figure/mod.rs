@@ -250,6 +250,13 @@ pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
 /// point, as an error.
 fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> {
     let (view, proj) = crate::view::projection(style.view, dim);
+    let log = style.xscale == Scale::Log || style.yscale == Scale::Log;
+    if log && !matches!(view, View::Xy | View::Xz | View::Yz) {
+        return Err(Error::InvalidOption(
+            "--xscale log and --yscale log need a flat view (xy, xz or yz), not a 3D projection"
+                .into(),
+        ));
+    }
     let names = match view {
         View::Xz => ["x", "z"],
         View::Yz => ["y", "z"],
@@ -399,7 +406,7 @@ fn layout_with_overlays(
     }
     // A fixed window is shown as given: the overlays are clipped there instead.
     let free = [style.xlim.is_none(), style.ylim.is_none()];
-    for _ in 0..4 {
+    for _ in 0..8 {
         let vp = &result.0;
         let mut ext = [
             f64::INFINITY,
@@ -423,10 +430,11 @@ fn layout_with_overlays(
             break;
         }
         let p = vp.plot;
-        let over = [p[0] - ext[0], p[1] - ext[1], ext[2] - p[2], ext[3] - p[3]];
+        // Each overlay keeps two pixels clear of the frame.
+        let over = [p[0] - ext[0], p[1] - ext[1], ext[2] - p[2], ext[3] - p[3]].map(|o| o + 2.0);
         let mut grew = false;
         for k in 0..4 {
-            if free[k % 2] && over[k] > 0.5 {
+            if free[k % 2] && over[k] > 0.25 {
                 room.inset[k] += over[k] + 1.0;
                 grew = true;
             }
@@ -760,6 +768,9 @@ fn place_point_labels(
         }
         for p in &c.paths {
             obstacles.add_polyline(p);
+        }
+        for o in &c.overlays {
+            obstacles.add_polyline(&o.points);
         }
     }
     if let Some(l) = legend {

@@ -1,0 +1,221 @@
+//! The layout and series options from the command line, as a new user types them.
+
+mod common;
+use common::*;
+
+fn png(o: &std::process::Output) -> image::RgbaImage {
+    assert!(o.status.success(), "{}", stderr(o));
+    image::load_from_memory(&o.stdout).unwrap().to_rgba8()
+}
+
+fn render(args: &[&str]) -> std::process::Output {
+    let mut all = vec!["render"];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["-o", "-"]);
+    run(&all)
+}
+
+#[test]
+fn negative_limits_need_no_equals_sign() {
+    let o = render(&[
+        "tests/data/negative.csv",
+        "--axes",
+        "--xlim",
+        "-200,-60",
+        "--ylim",
+        "-160,-40",
+    ]);
+    png(&o);
+    let o = render(&["examples/seed.csv", "--axes", "--xlim", "-0.02,0.1"]);
+    png(&o);
+    // Still a usage error when wrong.
+    let o = render(&["examples/seed.csv", "--xlim", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--xlim"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_six_by_one_inch_figure_with_axes_renders() {
+    let o = render(&[
+        "examples/seed.csv",
+        "--axes",
+        "--size",
+        "6inx1in",
+        "--dpi",
+        "150",
+    ]);
+    let img = png(&o);
+    assert_eq!((img.width(), img.height()), (900, 150));
+}
+
+#[test]
+fn style_default_gives_the_real_defaults_at_any_dpi() {
+    let text = ok(&run(&["style", "--default"]));
+    assert!(text.contains("stroke-width = \"2.25pt\""), "{text}");
+    assert!(text.contains("marker-size = \"9pt\""), "{text}");
+    assert!(text.contains("margin = \"8pt\""), "{text}");
+    // A comment line for every key.
+    let keys = text.lines().filter(|l| l.contains(" = ")).count();
+    let comments = text
+        .lines()
+        .filter(|l| l.starts_with("# ") && !l.contains(" = "))
+        .count();
+    assert!(comments >= keys / 2, "{keys} keys, {comments} comments");
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("default.toml");
+    std::fs::write(&file, &text).unwrap();
+    let f = file.to_str().unwrap();
+    let flags = png(&render(&["examples/seed.csv", "--dpi", "300", "--axes"]));
+    let styled = png(&render(&[
+        "examples/seed.csv",
+        "--style",
+        f,
+        "--dpi",
+        "300",
+        "--axes",
+    ]));
+    assert!(
+        flags == styled,
+        "the default style file at 300 dpi is the default at 300 dpi"
+    );
+    // dpi from the file converts the file's lengths as a flag would.
+    let with_dpi = text.replace("dpi = 96", "dpi = 300");
+    std::fs::write(&file, with_dpi).unwrap();
+    let styled = png(&render(&["examples/seed.csv", "--style", f, "--axes"]));
+    assert!(flags == styled);
+}
+
+#[test]
+fn style_files_take_lengths_with_units_as_the_flags_do() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("s.toml");
+    std::fs::write(
+        &file,
+        "stroke-width = \"1.5pt\"\nmarker-size = \"3mm\"\nmargin = \"0.2in\"\n",
+    )
+    .unwrap();
+    let a = png(&render(&[
+        "examples/seed.csv",
+        "--style",
+        file.to_str().unwrap(),
+        "--dpi",
+        "200",
+    ]));
+    let b = png(&render(&[
+        "examples/seed.csv",
+        "--stroke-width",
+        "1.5pt",
+        "--marker-size",
+        "3mm",
+        "--margin",
+        "0.2in",
+        "--dpi",
+        "200",
+    ]));
+    assert!(a == b);
+    // What the flag refuses, the file refuses, naming the key and line.
+    std::fs::write(&file, "width = 10\nstroke-width = \"-2pt\"\n").unwrap();
+    let o = render(&["examples/seed.csv", "--style", file.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("s.toml:2: style file: key stroke-width"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn log_scales_minor_ticks_and_their_errors() {
+    let lin = png(&render(&["tests/data/layout/decay.csv", "--axes"]));
+    let log = png(&render(&[
+        "tests/data/layout/decay.csv",
+        "--axes",
+        "--yscale",
+        "log",
+    ]));
+    assert!(lin != log);
+    let both = render(&[
+        "tests/data/layout/decay.csv",
+        "--axes",
+        "--xscale",
+        "log",
+        "--yscale",
+        "log",
+        "--minor-ticks",
+    ]);
+    png(&both);
+    let o = render(&["tests/data/negative.csv", "--yscale", "log"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--yscale log needs positive y values"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(o.stdout.is_empty());
+    let o = render(&["tests/data/helix.txt", "--3d", "--xscale", "log"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("flat view"), "{}", stderr(&o));
+    let o = render(&["examples/seed.csv", "--xscale", "ln"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn series_options_change_the_figure() {
+    let base = png(&render(&[
+        "tests/data/layout/five_runs.dat",
+        "--axes",
+        "--legend",
+    ]));
+    for extra in [
+        &["--series-style", "auto"][..],
+        &["--palette", "tableau10"],
+        &["--palette", "grey"],
+        &["--dash", "dotted"],
+        &["--dash", "dashdot"],
+        &["--stroke-color", "red,#0072b2,black"],
+        &["--marker", "none"],
+    ] {
+        let mut args = vec!["tests/data/layout/five_runs.dat", "--axes", "--legend"];
+        args.extend_from_slice(extra);
+        let img = png(&render(&args));
+        assert!(img != base, "{extra:?} changes nothing");
+    }
+    let o = render(&["tests/data/layout/five_runs.dat", "--dash", "wavy"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn three_d_axes_draw_a_box() {
+    let plain = png(&render(&["tests/data/helix.txt", "--3d"]));
+    let boxed = png(&render(&["tests/data/helix.txt", "--3d", "--axes"]));
+    assert!(plain != boxed, "--axes is not ignored on a 3D view");
+    // Dark box pixels far from the helix: the bottom-left corner region of the box.
+    let dark = boxed
+        .pixels()
+        .filter(|p| p[0] < 80 && p[1] < 80 && p[2] < 80)
+        .count();
+    let dark_plain = plain
+        .pixels()
+        .filter(|p| p[0] < 80 && p[1] < 80 && p[2] < 80)
+        .count();
+    assert!(dark > dark_plain + 500, "{dark} vs {dark_plain}");
+}
+
+#[test]
+fn dropped_labels_are_counted_in_a_warning() {
+    let o = render(&[
+        "tests/data/layout/lissajous_9612.csv",
+        "--labels",
+        "index",
+        "--width",
+        "300",
+        "--height",
+        "300",
+    ]);
+    png(&o);
+    assert!(
+        stderr(&o).contains("point labels left out"),
+        "{}",
+        stderr(&o)
+    );
+}
