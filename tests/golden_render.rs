@@ -373,10 +373,196 @@ mod axes {
     }
 }
 
+/// Figures whose layout needs no fixing by hand: labels, overlays, legends, log axes, 3D
+/// axes, dense data and series styles.
+mod layout {
+    use super::*;
+    use splinefig::{Dash, Palette, PointLabels, Scale, SeriesStyle};
+
+    fn case_with(name: &str, input: &str, read: ReadOptions, fit: FitOptions, style: Style) {
+        let file = fit_file(&root().join(input), &read, fit).unwrap();
+        let image = render_file(&file, &style).unwrap();
+        assert_matches(&format!("layout/{name}"), &image, GoldenTolerance::Exact);
+    }
+
+    fn case(name: &str, input: &str, style: Style) {
+        case_with(name, input, ReadOptions::default(), natural(), style);
+    }
+
+    fn sized(width: u32, height: u32) -> Style {
+        Style {
+            width,
+            height,
+            ..Style::default()
+        }
+    }
+
+    fn three_d() -> ReadOptions {
+        ReadOptions {
+            three_d: true,
+            ..ReadOptions::default()
+        }
+    }
+
+    /// The README's figure: coordinate labels, all three overlays and a legend.
+    #[test]
+    fn labels_overlays_legend() {
+        case(
+            "labels_overlays_legend",
+            "examples/seed.csv",
+            Style {
+                axes: true,
+                grid: true,
+                labels: Some(PointLabels::Coords),
+                tangents: true,
+                curvature_comb: true,
+                knots: true,
+                legend: true,
+                title: Some("The article's six points".into()),
+                ..sized(800, 560)
+            },
+        );
+    }
+
+    /// The README's 3D figure: an axis box with ticks and labels.
+    #[test]
+    fn helix_axes_box() {
+        case_with(
+            "helix_axes_box",
+            "tests/data/helix.txt",
+            three_d(),
+            natural(),
+            Style {
+                axes: true,
+                title: Some("Helix, isometric view".into()),
+                ..sized(600, 600)
+            },
+        );
+    }
+
+    #[test]
+    fn trefoil_halo() {
+        case_with(
+            "trefoil_halo",
+            "tests/data/layout/trefoil.txt",
+            three_d(),
+            FitOptions {
+                end_condition: EndCondition::Periodic,
+                ..natural()
+            },
+            Style {
+                view: Some(View::Angles {
+                    azimuth: 30.0,
+                    elevation: 70.0,
+                }),
+                marker: MarkerShape::None,
+                stroke_width: 4.0,
+                axes: true,
+                ..sized(500, 500)
+            },
+        );
+    }
+
+    #[test]
+    fn log_decay() {
+        case(
+            "log_decay",
+            "tests/data/layout/decay.csv",
+            Style {
+                axes: true,
+                grid: true,
+                yscale: Scale::Log,
+                xlabel: Some("time (s)".into()),
+                ylabel: Some("counts".into()),
+                ..sized(500, 360)
+            },
+        );
+    }
+
+    #[test]
+    fn series_auto_grey() {
+        case(
+            "series_auto_grey",
+            "tests/data/layout/five_runs.dat",
+            Style {
+                axes: true,
+                legend: true,
+                series_style: SeriesStyle::Auto,
+                palette: Palette::Grey,
+                ..sized(500, 360)
+            },
+        );
+    }
+
+    #[test]
+    fn dashed_minor_ticks_colours() {
+        case(
+            "dashed_minor_ticks_colours",
+            "tests/data/layout/five_runs.dat",
+            Style {
+                axes: true,
+                minor_ticks: true,
+                dash: Dash::DashDot,
+                stroke_colors: vec![Color::rgb(213, 94, 0), Color::rgb(0, 114, 178)],
+                ..sized(500, 360)
+            },
+        );
+    }
+
+    #[test]
+    fn dense_auto_markers() {
+        case(
+            "dense_auto_markers",
+            "tests/data/layout/lissajous_9612.csv",
+            sized(400, 400),
+        );
+    }
+
+    #[test]
+    fn wide_short() {
+        case(
+            "wide_short",
+            "tests/data/negative.csv",
+            Style {
+                axes: true,
+                aspect: splinefig::Aspect::Fill,
+                ..sized(576, 96)
+            },
+        );
+    }
+
+    #[test]
+    fn legend_many_series() {
+        case(
+            "legend_many_series",
+            "tests/data/layout/many_series.dat",
+            Style {
+                axes: true,
+                legend: true,
+                ..sized(500, 300)
+            },
+        );
+    }
+
+    #[test]
+    fn one_axis_window() {
+        case(
+            "one_axis_window",
+            "examples/seed.csv",
+            Style {
+                axes: true,
+                grid: true,
+                xlim: Some([2500.0, 4500.0]),
+                ..sized(500, 360)
+            },
+        );
+    }
+}
+
 #[test]
 fn every_golden_has_a_test() {
     let src = std::fs::read_to_string(root().join("tests/golden_render.rs")).unwrap();
-    let entries = ["golden/render", "golden/axes"].iter().flat_map(|d| {
+    let entries = ["golden/render", "golden/axes", "golden/layout"].iter().flat_map(|d| {
         std::fs::read_dir(root().join(d))
             .into_iter()
             .flatten()
