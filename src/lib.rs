@@ -80,15 +80,15 @@ pub use options::{
     Context, OPTIONS, OptionDef, Setting, StyleFile, default_style_toml, option, resolve,
 };
 pub use output::{check_stdout_open, refuse_overwriting_inputs, same_file, write_atomic};
-pub use pipeline::{FittedFile, fit_file, fit_point_file, render_file, render_file_timed};
+pub use pipeline::{fit_file, fit_point_file, render_file, render_file_timed};
 pub use png_out::Compression;
 pub use png_out::{encode_png, encode_png_with_text};
 pub use raster::{Image, Pixels};
 pub use render::{OutputFormat, encode, render, render_display};
 pub use report::{SampleFormat, TableFormat, write_fit, write_sampled_file, write_samples};
 pub use spline::{
-    CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, Parameterization,
-    Segment, SplineSystem, SystemShape, Thomas, fit_curve, refit_curve, rows_of,
+    CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, FittedFile,
+    Parameterization, Segment, SplineSystem, SystemShape, Thomas, fit_curve, refit_curve, rows_of,
 };
 pub use style::{
     AUTO_MARKER_SPACING, Aspect, Color, Dash, GREYS, Length, MAX_PIXELS, MAX_SIDE, MAX_TEXT,

@@ -3,27 +3,12 @@
 
 use crate::error::Result;
 use crate::figure;
-use crate::input::{PointFile, ReadOptions, Series, Warning, read_points};
+use crate::input::{PointFile, ReadOptions, read_points};
 use crate::raster::Image;
 use crate::render;
-use crate::spline::{FitOptions, FittedCurve, fit_curve};
+use crate::spline::{FitOptions, FittedFile, fit_curve};
 use crate::style::Style;
 use crate::timing::Timings;
-
-/// A point file with every curve fitted.
-#[derive(Clone, Debug)]
-pub struct FittedFile {
-    /// File name or `<stdin>`.
-    pub source_name: String,
-    /// The file's name line, if any (a default title).
-    pub title: Option<String>,
-    /// The series of the file (each curve names its own by index).
-    pub series: Vec<Series>,
-    /// One fitted spline per curve (piece of a series) of the file, lone points included.
-    pub curves: Vec<FittedCurve>,
-    /// Everything worth telling the user, in file order (reader and fit warnings).
-    pub warnings: Vec<Warning>,
-}
 
 /// Draws every curve of a fitted file into an image: [`build_figure`], then [`render`].
 pub fn render_file(file: &FittedFile, style: &Style) -> Result<Image> {

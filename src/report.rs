@@ -7,7 +7,7 @@ use std::io::{self, Write};
 
 use serde::Serialize;
 
-use crate::FittedFile;
+use crate::spline::FittedFile;
 use crate::error::{Error, Result};
 use crate::flatten::{
     Affine, FlattenStats, MAX_VERTICES, Sample, SampleMode, sample_curve, vertex_bound,

@@ -507,6 +507,21 @@ impl PointLabels {
 }
 
 impl Style {
+    /// The geometric part of the style: size, margin, view, aspect, window, scales.
+    pub fn view_options(&self) -> crate::view::ViewOptions {
+        crate::view::ViewOptions {
+            width: self.width,
+            height: self.height,
+            margin: self.margin,
+            view: self.view,
+            aspect: self.aspect,
+            xlim: self.xlim,
+            ylim: self.ylim,
+            xscale: self.xscale,
+            yscale: self.yscale,
+        }
+    }
+
     /// Points to pixels at this style's resolution.
     pub fn pt(&self, points: f64) -> f64 {
         points * self.dpi / 72.0

@@ -4,7 +4,7 @@
 use crate::error::{Error, Result};
 use crate::flatten::Affine;
 use crate::spline::CubicSpline;
-use crate::style::{Aspect, Scale, Style, View};
+use crate::style::{Aspect, Scale, View};
 
 /// An orthographic projection: the image's right and up directions in data space.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -100,7 +100,7 @@ pub struct Viewport {
 }
 
 /// What the geometry of a figure depends on: its size, margins, projection, aspect,
-/// window and scales (a part of the render [`Style`]).
+/// window and scales (the geometric part of a figure's style: `Style::view_options`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViewOptions {
     /// Image width, pixels.
@@ -121,22 +121,6 @@ pub struct ViewOptions {
     pub xscale: Scale,
     /// Scale of the vertical axis.
     pub yscale: Scale,
-}
-
-impl From<&Style> for ViewOptions {
-    fn from(s: &Style) -> ViewOptions {
-        ViewOptions {
-            width: s.width,
-            height: s.height,
-            margin: s.margin,
-            view: s.view,
-            aspect: s.aspect,
-            xlim: s.xlim,
-            ylim: s.ylim,
-            xscale: s.xscale,
-            yscale: s.yscale,
-        }
-    }
 }
 
 impl Viewport {
@@ -320,6 +304,7 @@ pub fn viewport_in(
 mod tests {
     use super::*;
     use crate::spline::FitOptions;
+    use crate::style::Style;
 
     #[test]
     fn iso_view_is_the_classic_isometric_projection() {
@@ -343,7 +328,7 @@ mod tests {
             margin: 20.0,
             ..Style::default()
         };
-        let v = viewport(&[&s], 2, &ViewOptions::from(&style)).unwrap();
+        let v = viewport(&[&s], 2, &style.view_options()).unwrap();
         let (lo, hi) = (
             v.transform.apply([0.0, 0.0, 0.0]),
             v.transform.apply([20.0, 0.0, 0.0]),

@@ -562,12 +562,14 @@ mod layout {
 #[test]
 fn every_golden_has_a_test() {
     let src = std::fs::read_to_string(root().join("tests/golden_render.rs")).unwrap();
-    let entries = ["golden/render", "golden/axes", "golden/layout"].iter().flat_map(|d| {
-        std::fs::read_dir(root().join(d))
-            .into_iter()
-            .flatten()
-            .flatten()
-    });
+    let entries = ["golden/render", "golden/axes", "golden/layout"]
+        .iter()
+        .flat_map(|d| {
+            std::fs::read_dir(root().join(d))
+                .into_iter()
+                .flatten()
+                .flatten()
+        });
     for entry in entries {
         let name = entry.file_name().to_string_lossy().into_owned();
         if let Some(case) = name.strip_suffix(".png") {

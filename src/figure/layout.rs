@@ -6,7 +6,7 @@ use crate::error::Result;
 use crate::spline::CubicSpline;
 use crate::style::{Style, View};
 use crate::text::{self, TextStyle};
-use crate::view::{ViewOptions, Viewport, viewport_in};
+use crate::view::{Viewport, viewport_in};
 
 use super::{Box3d, FigureAxes};
 
@@ -35,7 +35,7 @@ pub(super) fn layout(
     ts: &TextStyle,
     room: Room,
 ) -> Result<(Viewport, Option<FigureAxes>, Option<Box3d>)> {
-    let opts = ViewOptions::from(style);
+    let opts = style.view_options();
     let (view, proj) = crate::view::projection(style.view, dim);
     let plane = matches!(view, View::Xy | View::Xz | View::Yz);
     let wants_axes = style.axes || style.grid;

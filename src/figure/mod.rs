@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::flatten::{MAX_VERTICES, flatten_fast_points, flatten_per_segment_limited};
-use crate::pipeline::FittedFile;
+use crate::spline::FittedFile;
 use crate::style::{
     AUTO_MARKER_SPACING, Color, Dash, MarkerShape, SERIES_DASHES, SERIES_MARKERS, Scale,
     SeriesStyle, Style, View,

@@ -1128,3 +1128,18 @@ fn out_of_memory(source_name: &str, line: usize, points: usize) -> Error {
 
 #[cfg(test)]
 mod tests;
+
+/// A point file with every curve fitted.
+#[derive(Clone, Debug)]
+pub struct FittedFile {
+    /// File name or `<stdin>`.
+    pub source_name: String,
+    /// The file's name line, if any (a default title).
+    pub title: Option<String>,
+    /// The series of the file (each curve names its own by index).
+    pub series: Vec<crate::input::Series>,
+    /// One fitted spline per curve (piece of a series) of the file, lone points included.
+    pub curves: Vec<FittedCurve>,
+    /// Everything worth telling the user, in file order (reader and fit warnings).
+    pub warnings: Vec<crate::input::Warning>,
+}
