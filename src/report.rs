@@ -7,12 +7,12 @@ use std::io::{self, Write};
 
 use serde::Serialize;
 
-use crate::spline::FittedFile;
 use crate::error::{Error, Result};
 use crate::flatten::{
     Affine, FlattenStats, MAX_VERTICES, Sample, SampleMode, sample_curve, vertex_bound,
 };
 use crate::spline::FittedCurve;
+use crate::spline::FittedFile;
 
 /// Output format of `fit`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
