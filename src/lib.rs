@@ -40,6 +40,7 @@ mod render;
 mod report;
 mod spline;
 mod style;
+pub mod suite;
 #[cfg(test)]
 mod test_util;
 mod text;

@@ -68,10 +68,7 @@ fn escape_controls(s: &str) -> String {
         .collect()
 }
 
-/// A combination of options that does not fit together.
-#[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-struct UsageError(String);
+use cli::UsageError;
 
 fn is_broken_pipe(err: &anyhow::Error) -> bool {
     err.chain().any(|e| {
@@ -255,6 +252,37 @@ const EXIT_DIFFERENT: u8 = 1;
 
 /// `diff`: the exit code says the result; errors still map to 2.
 fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
+    let (e_dir, a_dir) = (args.expected.is_dir(), args.actual.is_dir());
+    if e_dir != a_dir {
+        let (dir, file) = if e_dir {
+            (&args.expected, &args.actual)
+        } else {
+            (&args.actual, &args.expected)
+        };
+        return Err(UsageError(format!(
+            "diff compares two images or two folders: {} is a folder but {} is not",
+            dir.display(),
+            file.display()
+        ))
+        .into());
+    }
+    if !e_dir {
+        let flags = cli::suite::folder_flags(args);
+        if !flags.is_empty() {
+            return Err(UsageError(format!(
+                "{} compare folders; {} and {} are files",
+                flags.join(", "),
+                args.expected.display(),
+                args.actual.display()
+            ))
+            .into());
+        }
+    } else if args.output.is_some() {
+        return Err(UsageError(
+            "-o writes the diff image of one pair; for folders use --diff-dir".into(),
+        )
+        .into());
+    }
     if !(0.0..=1.0).contains(&args.threshold) {
         return Err(UsageError(format!(
             "--threshold must be between 0 and 1, got {}",
@@ -280,6 +308,13 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
     let mut options = args.options();
     if let Some(mask) = &args.ignore_mask {
         options.ignore_mask = Some(splinefig::read_mask(mask)?);
+    }
+    if e_dir {
+        return if cli::suite::diff_dirs(args, options)? {
+            Err(ExitOne.into())
+        } else {
+            Ok(())
+        };
     }
     let budget = splinefig::DiffBudget {
         max_diff_pixels: args.max_diff_pixels,
@@ -336,7 +371,13 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
         Ok(names.to_vec())
     };
     match &args.action {
-        GoldenAction::Review => {
+        GoldenAction::Review {
+            report,
+            report_embed,
+        } => {
+            if let Some(page) = report {
+                cli::suite::golden_page(&args.dir, &pending, page, *report_embed)?;
+            }
             let mut lines = Vec::new();
             for name in &pending {
                 lines.push(splinefig::golden::review_line(&args.dir, name)?);

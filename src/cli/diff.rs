@@ -4,13 +4,13 @@ use std::path::PathBuf;
 
 use clap::{Args, Subcommand, ValueEnum};
 
-/// `splinefig diff`.
+/// `splinefig diff`: two images, or two folders of images.
 #[derive(Debug, Args)]
 pub struct DiffArgs {
-    /// The approved image.
+    /// The approved image, or a folder of approved images.
     pub expected: PathBuf,
 
-    /// The image to check.
+    /// The image to check, or a folder of new images (compared by relative path).
     pub actual: PathBuf,
 
     /// Write a diff image here when the images differ.
@@ -56,6 +56,43 @@ pub struct DiffArgs {
     /// Print nothing; only the exit code tells.
     #[arg(short, long)]
     pub quiet: bool,
+
+    /// Folders: worker threads (default: all cores).
+    #[arg(short = 'j', long = "jobs", value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub jobs: Option<u32>,
+
+    /// Folders: write the diff images of the changed images here, mirroring their paths.
+    #[arg(long, value_name = "DIR")]
+    pub diff_dir: Option<PathBuf>,
+
+    /// Folders: new and deleted images fail the run too (as reg-cli's -E).
+    #[arg(long)]
+    pub strict: bool,
+
+    /// Folders: write reg-cli's reg.json (with our per-image details under "splinefig").
+    #[arg(long, value_name = "FILE.json")]
+    pub json: Option<PathBuf>,
+
+    /// Folders: write JUnit XML, one test case per image.
+    #[arg(long, value_name = "FILE.xml")]
+    pub junit: Option<PathBuf>,
+
+    /// Folders: write one self-contained HTML page of the results (diff images next to it
+    /// in FILE-diffs/ unless --diff-dir).
+    #[arg(long, value_name = "FILE.html")]
+    pub report: Option<PathBuf>,
+
+    /// With --report: put the images into the page as data URIs (one file to mail or upload).
+    #[arg(long, requires = "report")]
+    pub report_embed: bool,
+
+    /// Folders: copy the changed and new images from ACTUAL over EXPECTED (printing each).
+    #[arg(long)]
+    pub update: bool,
+
+    /// With --update: also delete the images only in EXPECTED.
+    #[arg(long, requires = "update")]
+    pub prune: bool,
 }
 
 /// `diff --diff-style`.
@@ -94,7 +131,14 @@ pub struct GoldenArgs {
 #[derive(Debug, Subcommand)]
 pub enum GoldenAction {
     /// List pending `.png.new` files with their differences from the current goldens.
-    Review,
+    Review {
+        /// Also write the HTML page of `diff --report` for the pending goldens.
+        #[arg(long, value_name = "FILE.html")]
+        report: Option<PathBuf>,
+        /// With --report: put the images into the page as data URIs.
+        #[arg(long, requires = "report")]
+        report_embed: bool,
+    },
     /// Replace goldens by their pending `.png.new`.
     Accept {
         /// Golden names (paths under the folder, without `.png`).

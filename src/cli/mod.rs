@@ -5,6 +5,7 @@ mod diff;
 mod fit;
 mod render;
 mod style;
+pub mod suite;
 
 use clap::{Parser, Subcommand};
 
@@ -42,3 +43,8 @@ pub enum Command {
     /// Print the default style as a TOML style file to start from.
     Style(StyleCmdArgs),
 }
+
+/// A combination of options that does not fit together (exit 2, as clap's usage errors).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct UsageError(pub String);

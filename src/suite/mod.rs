@@ -1,0 +1,576 @@
+//! Visual regression for whole folders: approved images against new ones, in parallel.
+//!
+//! [`compare_dirs`] pairs the images of two folders by relative path (recursively; PNG,
+//! JPEG, WebP, BMP, GIF and TIFF as the `image` crate decodes them), compares each pair with
+//! [`crate::diff_files`] (byte-identical files answer without decoding) and sorts each image
+//! into one of five states: passed, changed, new (only in the actual folder), deleted (only in
+//! the expected folder) or failed (unreadable, with the reason). The report goes out as
+//! reg-cli's `reg.json` ([`reg_json`]), as JUnit XML ([`junit_xml`]) and as one
+//! self-contained HTML page ([`html::report_page`]).
+
+pub mod html;
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::diff::{DiffBudget, DiffOptions, METRIC, diff_files};
+use crate::error::{Error, Result};
+
+/// File extensions (lower case) taken from the folders.
+pub const IMAGE_EXTENSIONS: [&str; 8] = ["png", "jpg", "jpeg", "webp", "bmp", "gif", "tif", "tiff"];
+
+/// What became of one image.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ItemStatus {
+    /// Identical, or within the tolerance.
+    Passed,
+    /// Different beyond the tolerance (or of another size).
+    Changed,
+    /// Only in the actual folder.
+    New,
+    /// Only in the expected folder.
+    Deleted,
+    /// Unreadable: the reason says why.
+    Failed,
+}
+
+impl ItemStatus {
+    /// The word used in summaries, reports and filters.
+    pub fn name(self) -> &'static str {
+        match self {
+            ItemStatus::Passed => "passed",
+            ItemStatus::Changed => "changed",
+            ItemStatus::New => "new",
+            ItemStatus::Deleted => "deleted",
+            ItemStatus::Failed => "failed",
+        }
+    }
+
+    /// Every state, in the order of the summary line.
+    pub const ALL: [ItemStatus; 5] = [
+        ItemStatus::Passed,
+        ItemStatus::Changed,
+        ItemStatus::New,
+        ItemStatus::Deleted,
+        ItemStatus::Failed,
+    ];
+}
+
+/// One image of a suite.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SuiteItem {
+    /// The path relative to both folders, `/`-separated.
+    pub path: String,
+    /// What became of it.
+    pub status: ItemStatus,
+    /// Why: `identical-bytes`, `identical-pixels`, `within-tolerance`, `pixels-differ`,
+    /// `size-mismatch`, `only-in-actual`, `only-in-expected`, or the error of a failed one.
+    pub reason: String,
+    /// Differing pixels.
+    pub diff_pixels: u64,
+    /// Pixels compared (the union of both sizes).
+    pub total_pixels: u64,
+    /// `diff_pixels / total_pixels`.
+    pub diff_ratio: f64,
+    /// The box of the differing pixels `[x1, y1, x2, y2]`, inclusive.
+    pub bbox: Option<[u32; 4]>,
+    /// Width and height of the expected image, when read.
+    pub expected_size: Option<[u32; 2]>,
+    /// Width and height of the actual image, when read.
+    pub actual_size: Option<[u32; 2]>,
+    /// Where the diff image was written (changed images, with a diff folder).
+    pub diff_image: Option<PathBuf>,
+    /// The approved file, when there is one.
+    pub expected_file: Option<PathBuf>,
+    /// The new file, when there is one.
+    pub actual_file: Option<PathBuf>,
+    /// Time this pair took, milliseconds.
+    pub time_ms: f64,
+}
+
+/// How to compare a suite.
+#[derive(Clone, Debug, Default)]
+pub struct SuiteOptions {
+    /// The per-pair comparison (threshold, anti-aliasing, ignored regions, diff style...).
+    pub diff: DiffOptions,
+    /// When a pair passes.
+    pub budget: DiffBudget,
+    /// Worker threads (`None`: every core).
+    pub jobs: Option<usize>,
+    /// Where the diff images of changed pairs go, mirroring their paths.
+    pub diff_dir: Option<PathBuf>,
+}
+
+/// The outcome of a suite.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SuiteReport {
+    /// The approved images.
+    pub expected_dir: PathBuf,
+    /// The new images.
+    pub actual_dir: PathBuf,
+    /// Where diff images went.
+    pub diff_dir: Option<PathBuf>,
+    /// Every image, sorted by path.
+    pub items: Vec<SuiteItem>,
+    /// Wall time of the whole comparison, milliseconds.
+    pub time_ms: f64,
+}
+
+impl SuiteReport {
+    /// How many images are in `status`.
+    pub fn count(&self, status: ItemStatus) -> usize {
+        self.items.iter().filter(|i| i.status == status).count()
+    }
+
+    /// `N passed, M changed, K new, L deleted, F failed`.
+    pub fn summary(&self) -> String {
+        ItemStatus::ALL
+            .iter()
+            .map(|s| format!("{} {}", self.count(*s), s.name()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// True when the suite fails: a changed or failed image, or (with `strict`) a new or
+    /// deleted one.
+    pub fn fails(&self, strict: bool) -> bool {
+        self.items.iter().any(|i| match i.status {
+            ItemStatus::Changed | ItemStatus::Failed => true,
+            ItemStatus::New | ItemStatus::Deleted => strict,
+            ItemStatus::Passed => false,
+        })
+    }
+}
+
+/// True for a file name with one of [`IMAGE_EXTENSIONS`] (any case).
+pub fn is_image(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| IMAGE_EXTENSIONS.contains(&e.to_ascii_lowercase().as_str()))
+}
+
+/// The images under `dir`, as sorted `/`-separated paths relative to it.
+pub fn images_in(dir: &Path) -> Result<Vec<String>> {
+    if !dir.is_dir() {
+        return Err(Error::Io {
+            path: dir.to_path_buf(),
+            source: std::io::Error::new(std::io::ErrorKind::NotFound, "not a folder"),
+        });
+    }
+    let files = crate::walk::files(dir, true, &|p| is_image(p))?;
+    let mut out: Vec<String> = files
+        .iter()
+        .filter_map(|p| {
+            let rel = p.strip_prefix(dir).ok()?;
+            let parts: Vec<String> = rel
+                .components()
+                .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                .collect();
+            Some(parts.join("/"))
+        })
+        .collect();
+    out.sort();
+    out.dedup();
+    Ok(out)
+}
+
+/// The diff image's path for item `rel` below `dir`: the same path, with `.png` added
+/// when the image is not a PNG (`a/b.jpg` -> `a/b.jpg.png`).
+pub fn diff_path(dir: &Path, rel: &str) -> PathBuf {
+    let p = dir.join(rel);
+    let png = Path::new(rel)
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if png {
+        p
+    } else {
+        let mut s = p.into_os_string();
+        s.push(".png");
+        PathBuf::from(s)
+    }
+}
+
+/// One pair to compare: the relative path and the two files (either may be missing).
+#[derive(Clone, Debug)]
+pub struct Pair {
+    /// The item's name.
+    pub path: String,
+    /// The approved file, if any.
+    pub expected: Option<PathBuf>,
+    /// The new file, if any.
+    pub actual: Option<PathBuf>,
+}
+
+/// Compares the images of two folders (see the module docs).
+pub fn compare_dirs(expected: &Path, actual: &Path, opts: &SuiteOptions) -> Result<SuiteReport> {
+    let e = images_in(expected)?;
+    let a = images_in(actual)?;
+    let mut names: Vec<&String> = e.iter().chain(&a).collect();
+    names.sort();
+    names.dedup();
+    let pairs: Vec<Pair> = names
+        .into_iter()
+        .map(|n| Pair {
+            path: n.clone(),
+            expected: e.binary_search(n).is_ok().then(|| expected.join(n)),
+            actual: a.binary_search(n).is_ok().then(|| actual.join(n)),
+        })
+        .collect();
+    compare_pairs(&pairs, expected, actual, opts)
+}
+
+/// Compares given pairs in parallel (the folders are only recorded in the report).
+pub fn compare_pairs(
+    pairs: &[Pair],
+    expected_dir: &Path,
+    actual_dir: &Path,
+    opts: &SuiteOptions,
+) -> Result<SuiteReport> {
+    let start = Instant::now();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| Error::InvalidOption(format!("cannot start worker threads: {e}")))?;
+    let items: Vec<SuiteItem> =
+        pool.install(|| pairs.par_iter().map(|p| compare_one(p, opts)).collect());
+    Ok(SuiteReport {
+        expected_dir: expected_dir.to_path_buf(),
+        actual_dir: actual_dir.to_path_buf(),
+        diff_dir: opts.diff_dir.clone(),
+        items,
+        time_ms: start.elapsed().as_secs_f64() * 1e3,
+    })
+}
+
+fn size_of(path: &Path) -> Option<[u32; 2]> {
+    image::ImageReader::open(path)
+        .ok()?
+        .with_guessed_format()
+        .ok()?
+        .into_dimensions()
+        .ok()
+        .map(|(w, h)| [w, h])
+}
+
+fn compare_one(p: &Pair, opts: &SuiteOptions) -> SuiteItem {
+    let start = Instant::now();
+    let mut item = SuiteItem {
+        path: p.path.clone(),
+        status: ItemStatus::Passed,
+        reason: String::new(),
+        diff_pixels: 0,
+        total_pixels: 0,
+        diff_ratio: 0.0,
+        bbox: None,
+        expected_size: None,
+        actual_size: None,
+        diff_image: None,
+        expected_file: p.expected.clone(),
+        actual_file: p.actual.clone(),
+        time_ms: 0.0,
+    };
+    match (&p.expected, &p.actual) {
+        (Some(e), Some(a)) => {
+            let out = opts.diff_dir.as_ref().map(|d| diff_path(d, &p.path));
+            if let Some(o) = &out
+                && let Some(parent) = o.parent()
+                && let Err(e) = std::fs::create_dir_all(parent)
+            {
+                item.status = ItemStatus::Failed;
+                item.reason = format!("cannot create {}: {e}", parent.display());
+                return item;
+            }
+            match diff_files(e, a, &opts.diff, opts.budget, out.as_deref()) {
+                Ok(r) => {
+                    item.status = if r.result == "fail" {
+                        ItemStatus::Changed
+                    } else {
+                        ItemStatus::Passed
+                    };
+                    item.reason = r.reason.to_string();
+                    item.diff_pixels = r.diff_pixels;
+                    item.total_pixels = r.total_pixels;
+                    item.diff_ratio = r.diff_ratio;
+                    item.bbox = r.bbox;
+                    item.expected_size = Some([r.expected.width, r.expected.height]);
+                    item.actual_size = Some([r.actual.width, r.actual.height]);
+                    item.diff_image = r.diff_image.map(PathBuf::from);
+                }
+                Err(err) => {
+                    item.status = ItemStatus::Failed;
+                    item.reason = err.to_string();
+                }
+            }
+        }
+        (None, Some(a)) => {
+            item.status = ItemStatus::New;
+            item.reason = "only-in-actual".into();
+            item.actual_size = size_of(a);
+        }
+        (Some(e), None) => {
+            item.status = ItemStatus::Deleted;
+            item.reason = "only-in-expected".into();
+            item.expected_size = size_of(e);
+        }
+        (None, None) => {
+            item.status = ItemStatus::Failed;
+            item.reason = "in neither folder".into();
+        }
+    }
+    item.time_ms = start.elapsed().as_secs_f64() * 1e3;
+    item
+}
+
+/// reg-cli's `reg.json`: `failedItems` (changed and unreadable images), `newItems`,
+/// `deletedItems`, `passedItems`, `expectedItems`, `actualItems`, `diffItems` (the changed
+/// images that have a diff image), the three folders; our details under `splinefig`.
+pub fn reg_json(r: &SuiteReport) -> serde_json::Value {
+    let names = |f: &dyn Fn(&SuiteItem) -> bool| -> Vec<&str> {
+        r.items
+            .iter()
+            .filter(|i| f(i))
+            .map(|i| i.path.as_str())
+            .collect()
+    };
+    let details: Vec<serde_json::Value> = r
+        .items
+        .iter()
+        .map(|i| {
+            serde_json::json!({
+                "path": i.path,
+                "status": i.status.name(),
+                "reason": i.reason,
+                "diff_pixels": i.diff_pixels,
+                "total_pixels": i.total_pixels,
+                "diff_ratio": i.diff_ratio,
+                "bbox": i.bbox,
+                "expected_size": i.expected_size,
+                "actual_size": i.actual_size,
+                "diff_image": i.diff_image.as_ref().map(|p| p.display().to_string()),
+                "time_ms": (i.time_ms * 1000.0).round() / 1000.0,
+            })
+        })
+        .collect();
+    let counts: serde_json::Map<String, serde_json::Value> = ItemStatus::ALL
+        .iter()
+        .map(|s| (s.name().to_string(), serde_json::json!(r.count(*s))))
+        .collect();
+    serde_json::json!({
+        "failedItems": names(&|i| matches!(i.status, ItemStatus::Changed | ItemStatus::Failed)),
+        "newItems": names(&|i| i.status == ItemStatus::New),
+        "deletedItems": names(&|i| i.status == ItemStatus::Deleted),
+        "passedItems": names(&|i| i.status == ItemStatus::Passed),
+        "expectedItems": names(&|i| i.expected_file.is_some()),
+        "actualItems": names(&|i| i.actual_file.is_some()),
+        "diffItems": names(&|i| i.diff_image.is_some()),
+        "actualDir": r.actual_dir.display().to_string(),
+        "expectedDir": r.expected_dir.display().to_string(),
+        "diffDir": r.diff_dir.as_ref().map(|d| d.display().to_string()).unwrap_or_default(),
+        "splinefig": {
+            "schema": 1,
+            "metric": METRIC,
+            "summary": r.summary(),
+            "counts": counts,
+            "time_ms": (r.time_ms * 1000.0).round() / 1000.0,
+            "items": details,
+        },
+    })
+}
+
+/// `s` with `& < > " '` escaped for XML and HTML text and attributes; control characters
+/// other than tab and newline dropped (XML 1.0 cannot hold them).
+pub fn escape_xml(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            '\t' | '\n' => out.push(c),
+            c if c.is_control() => {}
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// The suite as JUnit XML: one `testsuite`, one `testcase` per image (classname the
+/// image's folder, name its path); a changed image is a `failure` with the count, ratio,
+/// box and diff image; an unreadable one an `error`; a new or deleted one a `failure` with
+/// `strict`, else `skipped`.
+pub fn junit_xml(r: &SuiteReport, strict: bool) -> String {
+    let failures = r
+        .items
+        .iter()
+        .filter(|i| match i.status {
+            ItemStatus::Changed => true,
+            ItemStatus::New | ItemStatus::Deleted => strict,
+            _ => false,
+        })
+        .count();
+    let errors = r.count(ItemStatus::Failed);
+    let skipped = if strict {
+        0
+    } else {
+        r.count(ItemStatus::New) + r.count(ItemStatus::Deleted)
+    };
+    let secs = |ms: f64| format!("{:.3}", ms / 1000.0);
+    let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    x.push_str(&format!(
+        "<testsuites name=\"splinefig diff\" tests=\"{}\" failures=\"{failures}\" errors=\"{errors}\" skipped=\"{skipped}\" time=\"{}\">\n",
+        r.items.len(),
+        secs(r.time_ms)
+    ));
+    x.push_str(&format!(
+        "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{failures}\" errors=\"{errors}\" skipped=\"{skipped}\" time=\"{}\">\n",
+        escape_xml(&format!(
+            "{} vs {}",
+            r.expected_dir.display(),
+            r.actual_dir.display()
+        )),
+        r.items.len(),
+        secs(r.time_ms)
+    ));
+    for i in &r.items {
+        let class = match i.path.rsplit_once('/') {
+            Some((dir, _)) => format!("splinefig.diff.{}", dir.replace('/', ".")),
+            None => "splinefig.diff".to_string(),
+        };
+        x.push_str(&format!(
+            "    <testcase classname=\"{}\" name=\"{}\" time=\"{}\"",
+            escape_xml(&class),
+            escape_xml(&i.path),
+            secs(i.time_ms)
+        ));
+        let body = match i.status {
+            ItemStatus::Passed => None,
+            ItemStatus::Changed => {
+                let msg = if i.reason == "size-mismatch" {
+                    format!(
+                        "size mismatch: expected {} actual {}",
+                        size_text(i.expected_size),
+                        size_text(i.actual_size)
+                    )
+                } else {
+                    format!(
+                        "{} pixels differ ({:.4} %)",
+                        i.diff_pixels,
+                        100.0 * i.diff_ratio
+                    )
+                };
+                let mut text = msg.clone();
+                if let Some(b) = i.bbox {
+                    text.push_str(&format!("\nbox: {},{} - {},{}", b[0], b[1], b[2], b[3]));
+                }
+                if let Some(d) = &i.diff_image {
+                    text.push_str(&format!("\ndiff image: {}", d.display()));
+                }
+                Some(format!(
+                    "<failure type=\"changed\" message=\"{}\">{}</failure>",
+                    escape_xml(&msg),
+                    escape_xml(&text)
+                ))
+            }
+            ItemStatus::New | ItemStatus::Deleted => {
+                let msg = if i.status == ItemStatus::New {
+                    "new: only in the actual folder"
+                } else {
+                    "deleted: only in the expected folder"
+                };
+                Some(if strict {
+                    format!("<failure type=\"{}\" message=\"{msg}\"/>", i.status.name())
+                } else {
+                    format!("<skipped message=\"{msg}\"/>")
+                })
+            }
+            ItemStatus::Failed => Some(format!(
+                "<error type=\"unreadable\" message=\"{}\"/>",
+                escape_xml(&i.reason)
+            )),
+        };
+        match body {
+            None => x.push_str("/>\n"),
+            Some(b) => x.push_str(&format!(">\n      {b}\n    </testcase>\n")),
+        }
+    }
+    x.push_str("  </testsuite>\n</testsuites>\n");
+    x
+}
+
+fn size_text(s: Option<[u32; 2]>) -> String {
+    s.map_or_else(|| "?".into(), |[w, h]| format!("{w}x{h}"))
+}
+
+/// `--update`: copies each changed and new image from ACTUAL over EXPECTED (atomically, one
+/// file at a time) and, with `prune`, deletes the deleted ones; returns the lines to print
+/// (`updated PATH`, `added PATH`, `removed PATH`).
+pub fn update(r: &SuiteReport, prune: bool) -> Result<Vec<String>> {
+    let mut lines = Vec::new();
+    for i in &r.items {
+        let e = i
+            .expected_file
+            .clone()
+            .unwrap_or_else(|| r.expected_dir.join(&i.path));
+        let a = i
+            .actual_file
+            .clone()
+            .unwrap_or_else(|| r.actual_dir.join(&i.path));
+        match i.status {
+            ItemStatus::Changed | ItemStatus::New => {
+                let bytes = std::fs::read(&a).map_err(|source| Error::Io {
+                    path: a.clone(),
+                    source,
+                })?;
+                if let Some(parent) = e.parent() {
+                    std::fs::create_dir_all(parent).map_err(|source| Error::Output {
+                        path: parent.to_path_buf(),
+                        source,
+                    })?;
+                }
+                crate::output::write_atomic(&e, &bytes)?;
+                lines.push(format!(
+                    "{} {}",
+                    if i.status == ItemStatus::New {
+                        "added"
+                    } else {
+                        "updated"
+                    },
+                    i.path
+                ));
+            }
+            ItemStatus::Deleted if prune => {
+                std::fs::remove_file(&e).map_err(|source| Error::Output {
+                    path: e.clone(),
+                    source,
+                })?;
+                lines.push(format!("removed {}", i.path));
+            }
+            _ => {}
+        }
+    }
+    Ok(lines)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn diff_images_mirror_the_path_and_stay_png() {
+        let d = Path::new("out");
+        assert_eq!(diff_path(d, "a/b.png"), Path::new("out/a/b.png"));
+        assert_eq!(diff_path(d, "a/b.JPG"), Path::new("out/a/b.JPG.png"));
+        assert!(is_image(Path::new("x.TIFF")) && !is_image(Path::new("x.svg")));
+    }
+
+    #[test]
+    fn xml_escapes_markup_and_drops_controls() {
+        assert_eq!(escape_xml("a<b>&\"'\u{1}c"), "a&lt;b&gt;&amp;&quot;&#39;c");
+    }
+}
