@@ -8,8 +8,11 @@
 //! most two pixels of equal brightness, both a darker and a brighter neighbour, and the
 //! darkest or brightest of those has three or more identical neighbours in both images;
 //! such pixels are counted apart unless `include_aa`. Two fully transparent pixels are
-//! equal; other pixels with alpha below 255 are blended over a fixed 8-pixel checkerboard
-//! (255 and 204 grey) first. Whole pixels are compared as `u32` before any colour maths.
+//! equal; other pixels with alpha below 255 are blended over white first, as pixelmatch
+//! does (`c' = 255 + (c - 255) a`), so the counts are pixelmatch's on translucent images too;
+//! [`AlphaBackground::Checkerboard`] blends over a fixed 8-pixel checkerboard (255 and 204
+//! grey) instead, which tells a transparent pixel from an opaque white one. Whole pixels are
+//! compared as `u32` before any colour maths.
 
 use std::path::Path;
 use std::time::Instant;
@@ -31,14 +34,24 @@ pub const MAX_YIQ_DELTA: f64 = 35215.0;
 /// How the diff image shows the differences.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum DiffStyle {
-    /// Unchanged pixels faded grey, differences red (green where ACTUAL is darker),
-    /// anti-aliasing yellow.
+    /// Unchanged pixels faded grey, differences red (or `diff_color_alt` where ACTUAL is
+    /// darker), anti-aliasing yellow: pixelmatch's picture.
     #[default]
     Overlay,
     /// Only the differences, transparent elsewhere.
     Mask,
     /// EXPECTED | overlay | ACTUAL.
     SideBySide,
+}
+
+/// What translucent pixels are blended over before they are compared.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum AlphaBackground {
+    /// White, as pixelmatch: a transparent pixel equals an opaque white one.
+    #[default]
+    White,
+    /// An 8-pixel checkerboard of 255 and 204 grey: transparency itself shows.
+    Checkerboard,
 }
 
 /// How to compare.
@@ -59,6 +72,18 @@ pub struct DiffOptions {
     pub style: DiffStyle,
     /// Make a diff image.
     pub want_image: bool,
+    /// What translucent pixels are blended over.
+    pub alpha_background: AlphaBackground,
+    /// How strongly unchanged pixels show in the diff image, 0 (white) to 1 (their grey
+    /// brightness); pixelmatch's `alpha`, 0.1 by default.
+    pub fade: f64,
+    /// Colour of anti-aliased pixels in the diff image (pixelmatch's `aaColor`).
+    pub aa_color: [u8; 3],
+    /// Colour of differing pixels (pixelmatch's `diffColor`).
+    pub diff_color: [u8; 3],
+    /// Colour of differing pixels that are darker in ACTUAL (pixelmatch's `diffColorAlt`);
+    /// `None` paints them `diff_color` too.
+    pub diff_color_alt: Option<[u8; 3]>,
 }
 
 impl Default for DiffOptions {
@@ -71,6 +96,11 @@ impl Default for DiffOptions {
             allow_size_mismatch: false,
             style: DiffStyle::Overlay,
             want_image: false,
+            alpha_background: AlphaBackground::White,
+            fade: 0.1,
+            aa_color: [255, 255, 0],
+            diff_color: [255, 0, 0],
+            diff_color_alt: None,
         }
     }
 }
@@ -130,13 +160,13 @@ fn px_u32(img: &Image, i: usize) -> u32 {
     u32::from_ne_bytes(px(img, i))
 }
 
-/// A pixel blended over the checkerboard at `(x, y)`, as f64 RGB.
+/// A pixel blended over the background at `(x, y)`, as f64 RGB.
 #[inline]
-fn blended(p: [u8; 4], x: u32, y: u32) -> [f64; 3] {
+fn blended(p: [u8; 4], x: u32, y: u32, on: AlphaBackground) -> [f64; 3] {
     if p[3] == 255 {
         return [f64::from(p[0]), f64::from(p[1]), f64::from(p[2])];
     }
-    let bg = if ((x / 8) + (y / 8)).is_multiple_of(2) {
+    let bg = if on == AlphaBackground::White || ((x / 8) + (y / 8)).is_multiple_of(2) {
         255.0
     } else {
         204.0
@@ -155,24 +185,30 @@ fn yiq(c: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-/// The signed YIQ distance between two pixels at `(x, y)`: negative when the first is
-/// brighter. 0 for equal pixels and for two fully transparent ones.
+/// The signed YIQ distance between two pixels at `(x, y)`, translucent ones blended over
+/// white: negative when the first is brighter. 0 for equal pixels and for two fully
+/// transparent ones.
 pub fn color_delta(p: [u8; 4], q: [u8; 4], x: u32, y: u32) -> f64 {
+    color_delta_on(p, q, x, y, AlphaBackground::White)
+}
+
+/// [`color_delta`] with translucent pixels blended over `on`.
+pub fn color_delta_on(p: [u8; 4], q: [u8; 4], x: u32, y: u32, on: AlphaBackground) -> f64 {
     if p == q || (p[3] == 0 && q[3] == 0) {
         return 0.0;
     }
-    let (a, b) = (yiq(blended(p, x, y)), yiq(blended(q, x, y)));
+    let (a, b) = (yiq(blended(p, x, y, on)), yiq(blended(q, x, y, on)));
     let (dy, di, dq) = (a[0] - b[0], a[1] - b[1], a[2] - b[2]);
     let delta = 0.5053 * dy * dy + 0.299 * di * di + 0.1957 * dq * dq;
     if a[0] > b[0] { -delta } else { delta }
 }
 
 /// Brightness difference (Y of YIQ) of two pixels at the same place.
-fn brightness_delta(p: [u8; 4], q: [u8; 4], x: u32, y: u32) -> f64 {
+fn brightness_delta(p: [u8; 4], q: [u8; 4], x: u32, y: u32, on: AlphaBackground) -> f64 {
     if p == q {
         return 0.0;
     }
-    yiq(blended(p, x, y))[0] - yiq(blended(q, x, y))[0]
+    yiq(blended(p, x, y, on))[0] - yiq(blended(q, x, y, on))[0]
 }
 
 /// True when pixel `(x, y)` of `img` has 3 or more identical neighbours (or sits on an
@@ -196,7 +232,7 @@ fn has_many_siblings(img: &Image, x: u32, y: u32) -> bool {
 }
 
 /// Vysniauskas' anti-aliasing test for pixel `(x, y)` of `img`, with `other` the other image.
-fn is_antialiased(img: &Image, x: u32, y: u32, other: &Image) -> bool {
+fn is_antialiased(img: &Image, x: u32, y: u32, other: &Image, on: AlphaBackground) -> bool {
     let (w, h) = (img.width, img.height);
     let centre = px(img, (y * w + x) as usize);
     let mut zeroes = u32::from(x == 0 || x == w - 1 || y == 0 || y == h - 1);
@@ -208,7 +244,7 @@ fn is_antialiased(img: &Image, x: u32, y: u32, other: &Image) -> bool {
             if (nx, ny) == (x, y) {
                 continue;
             }
-            let d = brightness_delta(centre, px(img, (ny * w + nx) as usize), x, y);
+            let d = brightness_delta(centre, px(img, (ny * w + nx) as usize), x, y, on);
             if d == 0.0 {
                 zeroes += 1;
                 if zeroes > 2 {
@@ -268,6 +304,17 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
         });
     };
     let any_ignore = !opts.ignore.is_empty() || opts.ignore_mask.is_some();
+    let on = opts.alpha_background;
+    let mask = opts.style == DiffStyle::Mask;
+    // An unchanged pixel in the diff image: pixelmatch's grey, or nothing in a mask.
+    let fade = |p: [u8; 4]| {
+        if mask {
+            [0, 0, 0, 0]
+        } else {
+            faded(p, opts.fade)
+        }
+    };
+    let opaque = |c: [u8; 3]| [c[0], c[1], c[2], 255];
     // Unchanged pixels are mostly one colour (the background): remember the last fade.
     let mut last_faded: Option<(u32, [u8; 4])> = None;
     for y in 0..h {
@@ -287,7 +334,7 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
                     let f = match last_faded {
                         Some((k, f)) if k == key && pe[3] == 255 => f,
                         _ => {
-                            let f = faded(pe, x, y);
+                            let f = fade(pe);
                             last_faded = Some((key, f));
                             f
                         }
@@ -313,29 +360,32 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
             if ignore_here {
                 ignored += 1;
                 if let Some(o) = out.as_mut() {
-                    o[oi..oi + 4].copy_from_slice(&faded(pe, x, y));
+                    o[oi..oi + 4].copy_from_slice(&fade(pe));
                 }
                 continue;
             }
-            let delta = color_delta(pe, pa, x, y);
+            let delta = color_delta_on(pe, pa, x, y, on);
             let colour = if delta.abs() > max_delta {
                 if !opts.include_aa
-                    && (is_antialiased(expected, x, y, actual)
-                        || is_antialiased(actual, x, y, expected))
+                    && (is_antialiased(expected, x, y, actual, on)
+                        || is_antialiased(actual, x, y, expected, on))
                 {
                     aa += 1;
-                    [255, 255, 0, 255]
+                    if mask {
+                        [0, 0, 0, 0]
+                    } else {
+                        opaque(opts.aa_color)
+                    }
                 } else {
                     diff += 1;
                     mark(&mut bbox, x, y);
-                    if delta < 0.0 {
-                        [0, 200, 0, 255]
-                    } else {
-                        [255, 0, 0, 255]
+                    match opts.diff_color_alt {
+                        Some(alt) if delta < 0.0 => opaque(alt),
+                        _ => opaque(opts.diff_color),
                     }
                 }
             } else {
-                faded(pe, x, y)
+                fade(pe)
             };
             if let Some(o) = out.as_mut() {
                 o[oi..oi + 4].copy_from_slice(&colour);
@@ -353,7 +403,7 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
                 mark(&mut bbox, x, y);
                 if let Some(o) = out.as_mut() {
                     let oi = 4 * (y as usize * uw as usize + x as usize);
-                    o[oi..oi + 4].copy_from_slice(&[255, 0, 0, 255]);
+                    o[oi..oi + 4].copy_from_slice(&opaque(opts.diff_color));
                 }
             }
         }
@@ -389,27 +439,20 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
     }
 }
 
-/// An unchanged pixel in the overlay: its brightness faded towards white.
-fn faded(p: [u8; 4], x: u32, y: u32) -> [u8; 4] {
-    let yv = yiq(blended(p, x, y))[0];
-    let v = (255.0 + (yv - 255.0) * 0.1).clamp(0.0, 255.0) as u8;
+/// An unchanged pixel in the overlay, as pixelmatch draws it: its brightness Y (of the
+/// unblended colour) faded towards white by `fade` times its opacity.
+fn faded(p: [u8; 4], fade: f64) -> [u8; 4] {
+    let yv = yiq([f64::from(p[0]), f64::from(p[1]), f64::from(p[2])])[0];
+    let a = fade * f64::from(p[3]) / 255.0;
+    let v = (255.0 + (yv - 255.0) * a).clamp(0.0, 255.0) as u8;
     [v, v, v, 255]
 }
 
 fn style_image(overlay: Image, expected: &Image, actual: &Image, style: DiffStyle) -> Image {
     match style {
         DiffStyle::Overlay => overlay,
-        DiffStyle::Mask => {
-            let mut m = overlay;
-            for p in m.data.chunks_exact_mut(4) {
-                let marked = (p[0] == 255 && p[1] == 0 && p[2] == 0)
-                    || (p[0] == 0 && p[1] == 200 && p[2] == 0);
-                if !marked {
-                    p.copy_from_slice(&[0, 0, 0, 0]);
-                }
-            }
-            m
-        }
+        // The mask is made transparent where nothing differs while comparing.
+        DiffStyle::Mask => overlay,
         DiffStyle::SideBySide => {
             let (w, h) = (overlay.width, overlay.height);
             let mut data = vec![0u8; 4 * 3 * w as usize * h as usize];
@@ -483,11 +526,12 @@ pub struct DiffReport {
     pub diff_ratio: f64,
     /// `[x1, y1, x2, y2]` of the differences, inclusive, or null.
     pub bbox: Option<[u32; 4]>,
-    /// Largest channel difference, 0-255.
-    pub max_channel_delta: u8,
-    /// RMS channel difference, 0-255.
-    pub rms: f64,
-    /// PSNR in dB, null for identical images.
+    /// Largest channel difference, 0-255; null when the pixels were not compared (images
+    /// of different sizes without `allow_size_mismatch`).
+    pub max_channel_delta: Option<u8>,
+    /// RMS channel difference, 0-255; null when the pixels were not compared.
+    pub rms: Option<f64>,
+    /// PSNR in dB, null for identical images and when the pixels were not compared.
     pub psnr_db: Option<f64>,
     /// Where the diff image was written, or null.
     pub diff_image: Option<String>,
@@ -632,8 +676,8 @@ pub fn diff_files(
         total_pixels: 0,
         diff_ratio: 0.0,
         bbox: None,
-        max_channel_delta: 0,
-        rms: 0.0,
+        max_channel_delta: Some(0),
+        rms: Some(0.0),
         psnr_db: None,
         diff_image: None,
         timing_ms: Timing::default(),
@@ -695,6 +739,8 @@ pub fn diff_files(
     if size_mismatch && !opts.allow_size_mismatch {
         r.result = "fail";
         r.reason = "size-mismatch";
+        r.max_channel_delta = None;
+        r.rms = None;
         r.total_pixels = u64::from(ei.width.max(ai.width)) * u64::from(ei.height.max(ai.height));
         r.diff_pixels = r.total_pixels;
         r.diff_ratio = 1.0;
@@ -712,8 +758,8 @@ pub fn diff_files(
     r.total_pixels = c.total_pixels;
     r.diff_ratio = c.diff_ratio();
     r.bbox = c.bbox;
-    r.max_channel_delta = c.max_channel_delta;
-    r.rms = c.rms;
+    r.max_channel_delta = Some(c.max_channel_delta);
+    r.rms = Some(c.rms);
     r.psnr_db = c.psnr_db();
     let pass = budget.allows(&c);
     (r.result, r.reason) = if c.rms == 0.0 && !c.size_mismatch {
@@ -743,6 +789,18 @@ fn ms(start: Instant) -> f64 {
 
 /// The one-paragraph text form of a report.
 pub fn report_text(r: &DiffReport) -> String {
+    if r.reason == "size-mismatch" && r.rms.is_none() {
+        return format!(
+            "fail: size-mismatch: {} is {}x{} but {} is {}x{}; the pixels were not compared \
+             (--allow-size-mismatch compares the overlap and counts the rest as different)",
+            r.expected.path,
+            r.expected.width,
+            r.expected.height,
+            r.actual.path,
+            r.actual.width,
+            r.actual.height
+        );
+    }
     let mut s = format!(
         "{}: {} ({}): {} of {} pixels differ ({:.4} %), {} anti-aliased, {} ignored",
         r.result,
@@ -759,8 +817,8 @@ pub fn report_text(r: &DiffReport) -> String {
     }
     s.push_str(&format!(
         "; max channel delta {}, rms {:.3}, psnr {}",
-        r.max_channel_delta,
-        r.rms,
+        r.max_channel_delta.unwrap_or(0),
+        r.rms.unwrap_or(0.0),
         r.psnr_db
             .map_or_else(|| "inf".to_string(), |p| format!("{p:.2} dB"))
     ));
@@ -831,8 +889,9 @@ mod tests {
     #[test]
     fn translucent_pixels_are_blended_over_the_checkerboard() {
         // 50 % black over the light square (255) and over the dark one (204) differ.
-        let a = color_delta([0, 0, 0, 128], [128, 128, 128, 255], 0, 0);
-        let b = color_delta([0, 0, 0, 128], [128, 128, 128, 255], 8, 0);
+        let on = AlphaBackground::Checkerboard;
+        let a = color_delta_on([0, 0, 0, 128], [128, 128, 128, 255], 0, 0, on);
+        let b = color_delta_on([0, 0, 0, 128], [128, 128, 128, 255], 8, 0, on);
         assert!(a.abs() < 1.0 && b.abs() > 100.0, "{a} {b}");
     }
 
@@ -868,7 +927,11 @@ mod tests {
         let rms = (6.0 * 3.0 * 255.0f64.powi(2) / 400.0).sqrt();
         assert!((c.rms - rms).abs() < 1e-9);
         let img = c.image.unwrap();
-        assert_eq!(img.pixel(5, 2), [0, 200, 0, 255], "actual darker: green");
+        assert_eq!(
+            img.pixel(5, 2),
+            [255, 0, 0, 255],
+            "red: pixelmatch paints darker pixels red too"
+        );
         let ignore = DiffOptions {
             ignore: vec![[5, 2, 6, 3]],
             ..DiffOptions::default()

@@ -50,8 +50,9 @@ pub mod walk;
 
 pub use axes::{AxisTicks, Tick, nice_number, ticks};
 pub use diff::{
-    Comparison, DiffBudget, DiffOptions, DiffReport, DiffStyle, METRIC, compare, decode_image,
-    diff_files, parse_rect, read_mask, report_text,
+    AlphaBackground, Comparison, DiffBudget, DiffOptions, DiffReport, DiffStyle, METRIC,
+    color_delta, color_delta_on, compare, decode_image, diff_files, parse_rect, read_mask,
+    report_text,
 };
 pub use error::{Error, Result};
 pub use explain::{

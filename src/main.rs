@@ -290,6 +290,13 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
         ))
         .into());
     }
+    if !(0.0..=1.0).contains(&args.alpha) {
+        return Err(UsageError(format!(
+            "--alpha must be between 0 and 1, got {}",
+            args.alpha
+        ))
+        .into());
+    }
     if let Some(r) = args.max_diff_ratio
         && !(0.0..=1.0).contains(&r)
     {

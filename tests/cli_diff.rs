@@ -129,7 +129,10 @@ fn sizes_must_match_unless_allowed() {
 
 #[test]
 fn a_transparent_background_differs_from_white_over_the_checkerboard() {
-    let (code, v) = json("transparent", &[]);
+    // pixelmatch's rule (the default): transparent is white.
+    let (code, _) = json("transparent", &[]);
+    assert_eq!(code, 0);
+    let (code, v) = json("transparent", &["--alpha-background", "checkerboard"]);
     assert_eq!(code, 1);
     // Transparent over the checkerboard equals white on the light squares only.
     let ratio = v["diff_ratio"].as_f64().unwrap();
@@ -228,4 +231,154 @@ fn counts_match_pixelmatch_measured_once() {
             "{other} {extra:?}: {ours} vs pixelmatch {pixelmatch}"
         );
     }
+}
+
+/// pixelmatch 5 (its Python port, `benches/peers/pixelmatch_fixtures.py`) on translucent
+/// images, which it blends over white: its counts exactly, and our checkerboard on request.
+#[test]
+fn translucent_counts_are_pixelmatchs() {
+    for (a, b, extra, pixelmatch) in [
+        ("alpha_a", "alpha_b", vec![], 65u64),
+        ("alpha_a", "alpha_b", vec!["--include-aa"], 65),
+        ("alpha_a", "alpha_b", vec!["--threshold", "0.05"], 621),
+        ("transparent_black", "opaque_white", vec![], 0),
+        ("half_red", "half_blue", vec![], 3072),
+        ("alpha_a", "opaque_white", vec![], 2522),
+        ("base", "transparent", vec![], 0),
+    ] {
+        let ea = format!("tests/data/diff/{a}.png");
+        let eb = format!("tests/data/diff/{b}.png");
+        let mut args = vec!["diff", ea.as_str(), eb.as_str(), "--format", "json"];
+        args.extend_from_slice(&extra);
+        let o = run(&args);
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(
+            v["diff_pixels"].as_u64(),
+            Some(pixelmatch),
+            "{a} {b} {extra:?}"
+        );
+    }
+    // The checkerboard tells transparent from white: half its squares are grey.
+    let o = run(&[
+        "diff",
+        "tests/data/diff/transparent_black.png",
+        "tests/data/diff/opaque_white.png",
+        "--alpha-background",
+        "checkerboard",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["diff_pixels"].as_u64(), Some(64 * 48 / 2));
+}
+
+/// The diff image pixelmatch draws, pixel for pixel: default colours, its alpha, aaColor
+/// and diffColor options, and diffMask.
+#[test]
+fn diff_images_are_pixelmatchs() {
+    let dir = tempfile::tempdir().unwrap();
+    for (a, b, extra, fixture) in [
+        (
+            "alpha_a",
+            "alpha_b",
+            vec!["--threshold", "0.05"],
+            "pixelmatch_alpha_t005",
+        ),
+        (
+            "base",
+            "moved_0.3px",
+            vec![
+                "--alpha",
+                "0.5",
+                "--aa-color",
+                "#00c000",
+                "--diff-color",
+                "#ff00ff",
+            ],
+            "pixelmatch_options",
+        ),
+        ("base", "moved_2px", vec!["--diff-mask"], "pixelmatch_mask"),
+    ] {
+        let out = dir.path().join(format!("{fixture}.png"));
+        let ea = format!("tests/data/diff/{a}.png");
+        let eb = format!("tests/data/diff/{b}.png");
+        let mut args = vec![
+            "diff",
+            ea.as_str(),
+            eb.as_str(),
+            "-o",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(&extra);
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        let ours = image::open(&out).unwrap().to_rgba8();
+        let theirs = image::open(format!("tests/data/diff/{fixture}.png"))
+            .unwrap()
+            .to_rgba8();
+        assert_eq!(ours.dimensions(), theirs.dimensions());
+        let differ = ours
+            .pixels()
+            .zip(theirs.pixels())
+            .filter(|(p, q)| p != q)
+            .count();
+        assert_eq!(differ, 0, "{fixture}: {differ} pixels unlike pixelmatch's");
+    }
+    // Darker pixels in their own colour only with --diff-color-alt (all red by default).
+    let out = dir.path().join("alt.png");
+    let o = run(&[
+        "diff",
+        "tests/data/diff/base.png",
+        "tests/data/diff/moved_2px.png",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let img = image::open(&out).unwrap().to_rgba8();
+    assert!(!img.pixels().any(|p| p.0 == [0, 200, 0, 255]));
+    run(&[
+        "diff",
+        "tests/data/diff/base.png",
+        "tests/data/diff/moved_2px.png",
+        "-o",
+        out.to_str().unwrap(),
+        "--diff-color-alt",
+        "#00ff00",
+    ]);
+    let img = image::open(&out).unwrap().to_rgba8();
+    let green = img.pixels().filter(|p| p.0 == [0, 255, 0, 255]).count();
+    let red = img.pixels().filter(|p| p.0 == [255, 0, 0, 255]).count();
+    assert!(
+        green > 0 && red > 0 && green + red == 1143,
+        "{green} + {red}"
+    );
+}
+
+#[test]
+fn a_size_mismatch_says_so_and_prints_no_uncomputed_numbers() {
+    let o = run(&[
+        "diff",
+        "tests/data/diff/base.png",
+        "tests/data/diff/other_size.png",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let text = stdout(&o);
+    assert!(
+        text.contains("size-mismatch") && text.contains("960x540") && text.contains("961x540"),
+        "{text}"
+    );
+    assert!(
+        !text.contains("rms") && !text.contains("psnr") && !text.contains("max channel"),
+        "{text}"
+    );
+    let o = run(&[
+        "diff",
+        "tests/data/diff/base.png",
+        "tests/data/diff/other_size.png",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["reason"], "size-mismatch");
+    assert!(v["rms"].is_null() && v["max_channel_delta"].is_null() && v["psnr_db"].is_null());
 }

@@ -49,6 +49,32 @@ pub struct DiffArgs {
     #[arg(long, value_enum, default_value_t = DiffStyleArg::Overlay)]
     pub diff_style: DiffStyleArg,
 
+    /// The diff image shows only the differences, transparent elsewhere (pixelmatch's
+    /// diffMask; the same as --diff-style mask).
+    #[arg(long, conflicts_with = "diff_style")]
+    pub diff_mask: bool,
+
+    /// What translucent pixels are blended over: white (pixelmatch's rule, the default) or a
+    /// grey checkerboard (a transparent pixel then differs from an opaque white one).
+    #[arg(long, value_enum, default_value_t = AlphaBackgroundArg::White)]
+    pub alpha_background: AlphaBackgroundArg,
+
+    /// How strongly unchanged pixels show in the diff image, 0 to 1 (pixelmatch's alpha).
+    #[arg(long, value_name = "A", default_value_t = 0.1)]
+    pub alpha: f64,
+
+    /// Colour of anti-aliased pixels in the diff image.
+    #[arg(long, value_name = "COLOR", value_parser = rgb, default_value = "#ffff00")]
+    pub aa_color: [u8; 3],
+
+    /// Colour of differing pixels in the diff image.
+    #[arg(long, value_name = "COLOR", value_parser = rgb, default_value = "#ff0000")]
+    pub diff_color: [u8; 3],
+
+    /// Colour of the differing pixels that are darker in ACTUAL (default: --diff-color).
+    #[arg(long, value_name = "COLOR", value_parser = rgb)]
+    pub diff_color_alt: Option<[u8; 3]>,
+
     /// Report format.
     #[arg(long, value_enum, default_value_t = DiffFormatArg::Text)]
     pub format: DiffFormatArg,
@@ -104,6 +130,23 @@ pub enum DiffStyleArg {
     Mask,
     /// Expected | overlay | actual.
     SideBySide,
+}
+
+/// `diff --alpha-background`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum AlphaBackgroundArg {
+    /// White, as pixelmatch.
+    White,
+    /// An 8-pixel grey checkerboard.
+    Checkerboard,
+}
+
+fn rgb(s: &str) -> Result<[u8; 3], String> {
+    let c = splinefig::Color::parse(s)?;
+    if c.a != 255 {
+        return Err(format!("\"{s}\" is translucent: give an opaque colour"));
+    }
+    Ok([c.r, c.g, c.b])
 }
 
 /// `diff --format`.
@@ -167,11 +210,20 @@ impl DiffArgs {
             ignore_mask: None,
             allow_size_mismatch: self.allow_size_mismatch,
             style: match self.diff_style {
+                _ if self.diff_mask => splinefig::DiffStyle::Mask,
                 DiffStyleArg::Overlay => splinefig::DiffStyle::Overlay,
                 DiffStyleArg::Mask => splinefig::DiffStyle::Mask,
                 DiffStyleArg::SideBySide => splinefig::DiffStyle::SideBySide,
             },
             want_image: self.output.is_some(),
+            alpha_background: match self.alpha_background {
+                AlphaBackgroundArg::White => splinefig::AlphaBackground::White,
+                AlphaBackgroundArg::Checkerboard => splinefig::AlphaBackground::Checkerboard,
+            },
+            fade: self.alpha,
+            aa_color: self.aa_color,
+            diff_color: self.diff_color,
+            diff_color_alt: self.diff_color_alt,
         }
     }
 }
