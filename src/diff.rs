@@ -320,8 +320,26 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
     for y in 0..h {
         let row_e = &expected.data[4 * (y * expected.width) as usize..][..4 * w as usize];
         let row_a = &actual.data[4 * (y * actual.width) as usize..][..4 * w as usize];
-        for x in 0..w {
+        // Without a diff image, equal pixels need nothing: equal rows and runs of 16 equal
+        // pixels are skipped with one memory comparison each.
+        let fast = out.is_none() && !any_ignore;
+        if fast && row_e == row_a {
+            compared += u64::from(w);
+            continue;
+        }
+        let mut x = 0u32;
+        while x < w {
+            if fast && x % 16 == 0 && x + 16 <= w {
+                let j = 4 * x as usize;
+                if row_e[j..j + 64] == row_a[j..j + 64] {
+                    compared += 16;
+                    x += 16;
+                    continue;
+                }
+            }
             let j = 4 * x as usize;
+            x += 1;
+            let x = x - 1;
             let pe: [u8; 4] = [row_e[j], row_e[j + 1], row_e[j + 2], row_e[j + 3]];
             let pa: [u8; 4] = [row_a[j], row_a[j + 1], row_a[j + 2], row_a[j + 3]];
             let oi = 4 * (y as usize * uw as usize + x as usize);
@@ -573,6 +591,9 @@ pub fn decode_image(bytes: &[u8], path: &Path) -> Result<Image> {
         message: format!("not an image this tool can read ({e})"),
     };
     header_dimensions(bytes, path)?;
+    if let Some(img) = decode_rgba_png(bytes) {
+        return Ok(img);
+    }
     let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| unreadable(e.into()))?;
@@ -582,11 +603,45 @@ pub fn decode_image(bytes: &[u8], path: &Path) -> Result<Image> {
     limits.max_alloc = Some(MAX_PIXELS * 4 + (1 << 20));
     reader.limits(limits);
     let img = reader.decode().map_err(unreadable)?;
-    let rgba = img.to_rgba8();
+    let rgba = img.into_rgba8();
     Ok(Image {
         width: rgba.width(),
         height: rgba.height(),
         data: rgba.into_raw().into(),
+    })
+}
+
+/// The fast path for the common case, an 8-bit RGBA PNG (as splinefig and most tools write
+/// them): decoded straight into the image's buffer (in huge pages when big, so a 1600x1200
+/// image is one page fault, not two thousand). `None` for anything else, or an error, which
+/// the general decoder then reports.
+fn decode_rgba_png(bytes: &[u8]) -> Option<Image> {
+    if !bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
+        return None;
+    }
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    decoder.set_limits(png::Limits {
+        bytes: (MAX_PIXELS * 4) as usize + (1 << 20),
+    });
+    let mut reader = decoder.read_info().ok()?;
+    let info = reader.info();
+    if info.color_type != png::ColorType::Rgba
+        || info.bit_depth != png::BitDepth::Eight
+        || info.is_animated()
+    {
+        return None;
+    }
+    let (width, height) = (info.width, info.height);
+    let len = reader.output_buffer_size()?;
+    if len != 4 * width as usize * height as usize {
+        return None;
+    }
+    let mut data = crate::raster::Pixels::zeroed(len)?;
+    reader.next_frame(&mut data).ok()?;
+    Some(Image {
+        width,
+        height,
+        data,
     })
 }
 

@@ -83,6 +83,19 @@ impl Pixels {
         Some(Pixels(Storage::Heap(buffer)))
     }
 
+    /// `len` zero bytes for a buffer written whole at once (a decoded image): from the
+    /// allocator's zeroed memory (no fill pass), or huge pages when big. `None` when the
+    /// memory cannot be had.
+    pub fn zeroed(len: usize) -> Option<Pixels> {
+        if len >= HUGE_ENOUGH {
+            return Pixels::mapped(len);
+        }
+        let mut v: Vec<u8> = Vec::new();
+        v.try_reserve_exact(len).ok()?;
+        v.resize(len, 0);
+        Some(Pixels(Storage::Heap(v)))
+    }
+
     /// `len` zero bytes in a map advised to use huge pages.
     fn mapped(len: usize) -> Option<Pixels> {
         let (map, start) = crate::memory::huge_map(len)?;
