@@ -329,7 +329,7 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
         }
         let mut x = 0u32;
         while x < w {
-            if fast && x % 16 == 0 && x + 16 <= w {
+            if fast && x.is_multiple_of(16) && x + 16 <= w {
                 let j = 4 * x as usize;
                 if row_e[j..j + 64] == row_a[j..j + 64] {
                     compared += 16;
