@@ -329,9 +329,35 @@ pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparis
         }
         let mut x = 0u32;
         while x < w {
-            if fast && x.is_multiple_of(16) && x + 16 <= w {
+            if !any_ignore && x.is_multiple_of(16) && x + 16 <= w {
                 let j = 4 * x as usize;
                 if row_e[j..j + 64] == row_a[j..j + 64] {
+                    // 16 equal pixels; with a diff image, the common case of one colour
+                    // (the background) is one faded value written 16 times.
+                    let run = &row_e[j..j + 64];
+                    if let Some(o) = out.as_mut() {
+                        let first = [run[0], run[1], run[2], run[3]];
+                        if first[3] == 255 && run.chunks_exact(4).all(|p| p == first) {
+                            let key = u32::from_ne_bytes(first);
+                            let f = match last_faded {
+                                Some((k, f)) if k == key => f,
+                                _ => {
+                                    let f = fade(first);
+                                    last_faded = Some((key, f));
+                                    f
+                                }
+                            };
+                            let oi = 4 * (y as usize * uw as usize + x as usize);
+                            for q in o[oi..oi + 64].chunks_exact_mut(4) {
+                                q.copy_from_slice(&f);
+                            }
+                        } else {
+                            for (k, p) in run.chunks_exact(4).enumerate() {
+                                let oi = 4 * (y as usize * uw as usize + x as usize + k);
+                                o[oi..oi + 4].copy_from_slice(&fade([p[0], p[1], p[2], p[3]]));
+                            }
+                        }
+                    }
                     compared += 16;
                     x += 16;
                     continue;
