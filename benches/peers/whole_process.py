@@ -67,7 +67,9 @@ def main():
         inputs.append(("1 000 000 points", os.path.join(tmp, "walk1m.csv")))
     exe = os.path.join(ROOT, "target", "release", "splinefig")
     out = os.path.join(tmp, "out.png")
-    tools = [("splinefig", lambda i: [exe, "render", i, "-o", out])]
+    # Circle markers as the peers draw them (splinefig's default, --marker auto, leaves
+    # dense walks without markers).
+    tools = [("splinefig", lambda i: [exe, "render", i, "-o", out, "--marker", "circle"])]
     try:
         import matplotlib  # noqa: F401
         import scipy  # noqa: F401
@@ -92,7 +94,7 @@ def main():
             base = base or t
             print(f"| {name} | {tool} | {t * 1000:.1f} ms | {t / base:.1f}x |", flush=True)
     for name, path, flags in extra:
-        t = timed(tools[0][1](path) + flags, args.runs)
+        t = timed([exe, "render", path, "-o", out] + flags, args.runs)
         print(f"| {name} | splinefig | {t * 1000:.1f} ms | 1.0x |", flush=True)
 
 
