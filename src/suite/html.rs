@@ -129,6 +129,7 @@ img { max-width: 100%; height: auto; display: block; border: 1px solid var(--lin
   background: repeating-conic-gradient(#eee 0% 25%, #fff 0% 50%) 0 0 / 16px 16px; }
 .compare { margin-top: 10px; }
 .compare label { margin-right: 12px; font-size: 13px; }
+.hint { color: var(--muted); font-size: 12px; margin-left: 10px; }
 .stage { position: relative; display: inline-block; max-width: 100%; margin-top: 6px; }
 .stage .top { position: absolute; left: 0; top: 0; }
 .stage img { max-width: min(100%, 900px); }
@@ -353,6 +354,7 @@ fn section(
                     "<div class=\"compare\"><label><input type=\"radio\" name=\"mode-{n}\" value=\"swipe\" checked> swipe</label>\
                      <label><input type=\"radio\" name=\"mode-{n}\" value=\"onion\"> onion skin</label>\
                      <input type=\"range\" min=\"0\" max=\"100\" value=\"50\" aria-label=\"expected against actual\">\
+                     <span class=\"hint\">swipe: expected left of the line, actual right; onion skin: actual over expected</span>\
                      <br><div class=\"stage\"><img src=\"{}\" alt=\"expected {p}\" loading=\"lazy\"><img class=\"top\" src=\"{}\" alt=\"actual {p}\" loading=\"lazy\"></div></div>",
                     esc(e),
                     esc(a),
