@@ -412,6 +412,29 @@ fn axis_box(
         b.names
             .push(([mid[0] + out[0] * d, mid[1] + out[1] * d], name.clone()));
     }
+    // Tick labels of two axes can meet at the corner they share: keep the first of any two
+    // that overlap (names are kept).
+    let boxes: Vec<[f64; 4]> = b
+        .labels
+        .iter()
+        .map(|(c, t)| {
+            let w = ts.width_plain(t, font) / 2.0 + 1.0;
+            let h = line / 2.0;
+            [c[0] - w, c[1] - h, c[0] + w, c[1] + h]
+        })
+        .collect();
+    let mut keep = vec![true; boxes.len()];
+    for i in 0..boxes.len() {
+        for j in 0..i {
+            let (a, o) = (boxes[i], boxes[j]);
+            if keep[j] && a[0] < o[2] && o[0] < a[2] && a[1] < o[3] && o[1] < a[3] {
+                keep[i] = false;
+                break;
+            }
+        }
+    }
+    let mut k = keep.iter();
+    b.labels.retain(|_| *k.next().unwrap_or(&true));
     b.line_width = style.pt(0.75).max(1.0);
     b
 }
