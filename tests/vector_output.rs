@@ -57,6 +57,44 @@ fn differing(expected: &Path, actual: &Path) -> f64 {
 /// The cases: figures with axes, labels, a legend, overlays, clipping and every marker.
 const CASES: &[(&str, &[&str])] = &[
     (
+        "series_styles",
+        &[
+            "tests/data/layout/five_runs.dat",
+            "--axes",
+            "--legend",
+            "--series-style",
+            "auto",
+            "--palette",
+            "tableau10",
+        ],
+    ),
+    (
+        "log_minor_ticks",
+        &[
+            "tests/data/layout/decay.csv",
+            "--axes",
+            "--grid",
+            "--yscale",
+            "log",
+            "--minor-ticks",
+        ],
+    ),
+    (
+        "box_and_halos",
+        &[
+            "tests/data/layout/trefoil.txt",
+            "--3d",
+            "--closed",
+            "--axes",
+            "--azimuth",
+            "30",
+            "--elevation",
+            "70",
+            "--marker",
+            "none",
+        ],
+    ),
+    (
         "axes_grid_labels",
         &[
             "examples/seed.csv",

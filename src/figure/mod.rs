@@ -346,6 +346,16 @@ pub fn build_figure_timed(
                     obstacles.add_polyline(&o.points);
                 }
             }
+            // The 3D axis box and its labels are data too.
+            if let Some(b) = &box3d {
+                for (p, q, _) in &b.edges {
+                    obstacles.add_polyline(&[*p, *q]);
+                }
+                for (c, t) in b.labels.iter().chain(&b.names) {
+                    let w = ts.width_plain(t, font) / 2.0;
+                    obstacles.add_box([c[0] - w, c[1] - font, c[0] + w, c[1] + font]);
+                }
+            }
             let pad = 0.5 * font;
             if !legend_outside && let Some(r) = place::free_spot(w, h, vp.plot, pad, &obstacles) {
                 legend = Some(r);
