@@ -306,7 +306,8 @@ fn pdf_text_is_selectable_and_searchable() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    let [_, _, pdf] = render_all(dir.path(), "t", CASES[0].1);
+    let axes = CASES.iter().find(|c| c.0 == "axes_grid_labels").unwrap().1;
+    let [_, _, pdf] = render_all(dir.path(), "t", axes);
     let o = Command::new("pdftotext")
         .arg(&pdf)
         .arg("-")
