@@ -124,7 +124,7 @@ pub struct DiffArgs {
 /// `diff --diff-style`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum DiffStyleArg {
-    /// Faded image with differences in red/green, anti-aliasing in yellow.
+    /// Faded image with differences in --diff-color, anti-aliasing in --aa-color (pixelmatch's picture).
     Overlay,
     /// Differences only, transparent elsewhere.
     Mask,

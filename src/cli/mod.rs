@@ -36,7 +36,7 @@ pub enum Command {
     Batch(BatchArgs),
     /// Show the article's worked calculation for a point file, step by step.
     Explain(ExplainArgs),
-    /// Compare two images perceptually (exit 0 same, 1 different, 2 error).
+    /// Compare two images, or two folders of images, perceptually (exit 0 same, 1 different, 2 error).
     Diff(DiffArgs),
     /// Review, accept or reject pending golden images (`*.png.new`).
     Golden(GoldenArgs),
