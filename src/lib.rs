@@ -47,6 +47,7 @@ mod text;
 mod timing;
 mod view;
 pub mod walk;
+mod xml;
 
 pub use axes::{AxisTicks, Tick, nice_number, ticks};
 pub use diff::{

@@ -6,6 +6,22 @@ use common::*;
 
 use std::path::{Path, PathBuf};
 
+/// The article's six points rendered to `out` at `width` x `height` with `extra` flags.
+fn seed_png(out: &Path, width: &str, height: &str, extra: &[&str]) {
+    let mut args = vec![
+        "render",
+        "examples/seed.csv",
+        "-o",
+        out.to_str().unwrap(),
+        "--width",
+        width,
+        "--height",
+        height,
+    ];
+    args.extend_from_slice(extra);
+    ok(&run(&args));
+}
+
 /// A suite: one identical pair, one changed (in a subfolder), one JPEG changed, one new,
 /// one deleted, one unreadable.
 fn suite() -> tempfile::TempDir {
@@ -14,20 +30,7 @@ fn suite() -> tempfile::TempDir {
     for d in [&e, &a] {
         std::fs::create_dir_all(d.join("sub")).unwrap();
     }
-    let render = |out: &Path, extra: &[&str]| {
-        let mut args = vec![
-            "render",
-            "examples/seed.csv",
-            "-o",
-            out.to_str().unwrap(),
-            "--width",
-            "320",
-            "--height",
-            "240",
-        ];
-        args.extend_from_slice(extra);
-        ok(&run(&args));
-    };
+    let render = |out: &Path, extra: &[&str]| seed_png(out, "320", "240", extra);
     render(&e.join("same.png"), &[]);
     std::fs::copy(e.join("same.png"), a.join("same.png")).unwrap();
     render(&e.join("sub/changed.png"), &["--axes"]);
@@ -445,20 +448,7 @@ fn golden_review_writes_the_same_page_for_pending_goldens() {
     let d = tempfile::tempdir().unwrap();
     let g = d.path().join("golden/render");
     std::fs::create_dir_all(&g).unwrap();
-    let png = |out: &Path, extra: &[&str]| {
-        let mut args = vec![
-            "render",
-            "examples/seed.csv",
-            "-o",
-            out.to_str().unwrap(),
-            "--width",
-            "200",
-            "--height",
-            "150",
-        ];
-        args.extend_from_slice(extra);
-        ok(&run(&args));
-    };
+    let png = |out: &Path, extra: &[&str]| seed_png(out, "200", "150", extra);
     png(&g.join("seed.png"), &[]);
     png(&d.path().join("new.png"), &["--stroke-color", "red"]);
     std::fs::rename(d.path().join("new.png"), g.join("seed.png.new")).unwrap();

@@ -424,61 +424,43 @@ fn intersect(a0: [f64; 3], a1: [f64; 3], b0: [f64; 3], b1: [f64; 3]) -> Option<(
 /// The piece of polyline `pts` within `reach` pixels (along it) of the point at fraction
 /// `f` of segment `i`.
 fn around(pts: &[[f64; 3]], i: usize, f: f64, reach: f64) -> Vec<[f64; 2]> {
-    let at = |i: usize, f: f64| {
-        [
-            pts[i][0] + f * (pts[i + 1][0] - pts[i][0]),
-            pts[i][1] + f * (pts[i + 1][1] - pts[i][1]),
-        ]
-    };
-    let d = |a: [f64; 2], b: [f64; 2]| (b[0] - a[0]).hypot(b[1] - a[1]);
-    let c = at(i, f);
-    // Backwards.
-    let mut back = vec![c];
-    let mut left = reach;
-    let mut j = i;
-    let mut from = c;
-    loop {
+    let c = [
+        pts[i][0] + f * (pts[i + 1][0] - pts[i][0]),
+        pts[i][1] + f * (pts[i + 1][1] - pts[i][1]),
+    ];
+    let mut piece = walk(pts, c, (0..=i).rev(), reach);
+    piece.reverse();
+    piece.extend(walk(pts, c, i + 1..pts.len(), reach).into_iter().skip(1));
+    piece.dedup();
+    piece
+}
+
+/// From `c` through the vertices `order` of `pts` until `reach` pixels are walked: `c`,
+/// the vertices passed, and the point where the walk ends.
+fn walk(
+    pts: &[[f64; 3]],
+    c: [f64; 2],
+    order: impl Iterator<Item = usize>,
+    reach: f64,
+) -> Vec<[f64; 2]> {
+    let mut out = vec![c];
+    let (mut left, mut from) = (reach, c);
+    for j in order {
         let p = [pts[j][0], pts[j][1]];
-        let l = d(from, p);
+        let l = (p[0] - from[0]).hypot(p[1] - from[1]);
         if l >= left {
             let t = left / l.max(1e-12);
-            back.push([
+            out.push([
                 from[0] + t * (p[0] - from[0]),
                 from[1] + t * (p[1] - from[1]),
             ]);
             break;
         }
         left -= l;
-        back.push(p);
+        out.push(p);
         from = p;
-        if j == 0 {
-            break;
-        }
-        j -= 1;
     }
-    back.reverse();
-    // Forwards.
-    let mut left = reach;
-    let mut from = c;
-    let mut j = i + 1;
-    while j < pts.len() {
-        let p = [pts[j][0], pts[j][1]];
-        let l = d(from, p);
-        if l >= left {
-            let t = left / l.max(1e-12);
-            back.push([
-                from[0] + t * (p[0] - from[0]),
-                from[1] + t * (p[1] - from[1]),
-            ]);
-            break;
-        }
-        left -= l;
-        back.push(p);
-        from = p;
-        j += 1;
-    }
-    back.dedup();
-    back
+    out
 }
 
 #[cfg(test)]
@@ -498,6 +480,15 @@ mod tests {
         let dots = dash_paths(&[vec![[0.0, 0.0], [64.0, 0.0]]], &[0.0, 2.2], 2.0);
         assert!(dots.iter().all(|d| d.len() == 1));
         assert!((dots[1][0][0] - 6.4).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_piece_around_a_crossing_reaches_both_ways() {
+        let pts: Vec<[f64; 3]> = (0..=10).map(|k| [f64::from(k) * 10.0, 0.0, 0.0]).collect();
+        let piece = around(&pts, 4, 0.5, 12.0);
+        assert_eq!(piece.first(), Some(&[33.0, 0.0]));
+        assert_eq!(piece.last(), Some(&[57.0, 0.0]));
+        assert!(piece.windows(2).all(|w| w[0][0] < w[1][0]));
     }
 
     #[test]

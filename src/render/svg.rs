@@ -16,6 +16,7 @@ use crate::figure::display::{
 };
 use crate::style::{Color, SvgText};
 use crate::text::{self, FontId};
+use crate::xml::escape;
 
 /// The SVG document of `list`, text written as `text_mode` says; `comment`, if any, goes
 /// into an XML comment at the top (batch records its source hash there).
@@ -442,25 +443,6 @@ fn text_element(out: &mut String, t: &TextItem) {
         );
     }
     out.push_str("</text>\n");
-}
-
-/// XML character data and attribute values: the five special characters escaped, and
-/// characters XML 1.0 does not allow dropped.
-fn escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\t' | '\n' | '\r' => out.push(c),
-            c if (c as u32) < 0x20 || c == '\u{fffe}' || c == '\u{ffff}' => {}
-            c => out.push(c),
-        }
-    }
-    out
 }
 
 #[cfg(test)]

@@ -381,24 +381,9 @@ pub fn reg_json(r: &SuiteReport) -> serde_json::Value {
     })
 }
 
-/// `s` with `& < > " '` escaped for XML and HTML text and attributes; control characters
-/// other than tab and newline dropped (XML 1.0 cannot hold them).
-pub fn escape_xml(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            '\t' | '\n' => out.push(c),
-            c if c.is_control() => {}
-            c => out.push(c),
-        }
-    }
-    out
-}
+/// `s` escaped for XML and HTML text and attribute values (the five special characters;
+/// characters XML 1.0 cannot hold dropped): the SVG writer's rule.
+pub use crate::xml::escape as escape_xml;
 
 /// The suite as JUnit XML: one `testsuite`, one `testcase` per image (classname the
 /// image's folder, name its path); a changed image is a `failure` with the count, ratio,
@@ -571,6 +556,6 @@ mod tests {
 
     #[test]
     fn xml_escapes_markup_and_drops_controls() {
-        assert_eq!(escape_xml("a<b>&\"'\u{1}c"), "a&lt;b&gt;&amp;&quot;&#39;c");
+        assert_eq!(escape_xml("a<b>&\"'\u{1}c"), "a&lt;b&gt;&amp;&quot;&apos;c");
     }
 }
