@@ -735,6 +735,27 @@ pub fn diff_files(
     budget: DiffBudget,
     diff_out: Option<&Path>,
 ) -> Result<DiffReport> {
+    let (report, write_error) =
+        diff_files_writing(expected, actual, opts, budget, diff_out, &|path, png| {
+            crate::output::write_atomic(path, png)
+        })?;
+    match write_error {
+        Some(e) => Err(e),
+        None => Ok(report),
+    }
+}
+
+/// [`diff_files`] with the diff image written by `write` (PNG bytes to the path), whose
+/// failure is returned beside the comparison's report instead of replacing it: a folder
+/// suite keeps a changed image "changed" when its diff image cannot be written.
+pub(crate) fn diff_files_writing(
+    expected: &Path,
+    actual: &Path,
+    opts: &DiffOptions,
+    budget: DiffBudget,
+    diff_out: Option<&Path>,
+    write: &(dyn Fn(&Path, &[u8]) -> Result<()> + Sync),
+) -> Result<(DiffReport, Option<Error>)> {
     let start = Instant::now();
     let (eb, ab) = (read(expected)?, read(actual)?);
     let info = |p: &Path, (width, height): (u32, u32)| ImageInfo {
@@ -768,7 +789,7 @@ pub fn diff_files(
         let mut r = base(info(expected, d), info(actual, d));
         r.total_pixels = u64::from(d.0) * u64::from(d.1);
         r.timing_ms.total = ms(start);
-        return Ok(r);
+        return Ok((r, None));
     }
     // Sizes from the headers first: nothing too big is decoded, or written.
     let (ed, ad) = (
@@ -826,13 +847,14 @@ pub fn diff_files(
         r.diff_pixels = r.total_pixels;
         r.diff_ratio = 1.0;
         r.timing_ms.total = ms(start);
-        return Ok(r);
+        return Ok((r, None));
     }
     let o = DiffOptions {
         want_image: diff_out.is_some(),
         ..opts.clone()
     };
     let c = compare(&ei, &ai, &o);
+    let mut write_error = None;
     r.diff_pixels = c.diff_pixels;
     r.aa_pixels = c.aa_pixels;
     r.ignored_pixels = c.ignored_pixels;
@@ -856,12 +878,14 @@ pub fn diff_files(
         && r.result == "fail"
     {
         let png = crate::png_out::encode_png(img, 96.0, crate::png_out::Compression::Fast)?;
-        crate::output::write_atomic(path, &png)?;
-        r.diff_image = Some(path.display().to_string());
+        match write(path, &png) {
+            Ok(()) => r.diff_image = Some(path.display().to_string()),
+            Err(e) => write_error = Some(e),
+        }
     }
     r.timing_ms.compare = decoded.elapsed().as_secs_f64() * 1e3;
     r.timing_ms.total = ms(start);
-    Ok(r)
+    Ok((r, write_error))
 }
 
 fn ms(start: Instant) -> f64 {

@@ -24,6 +24,7 @@ mod axes;
 pub mod batch;
 mod diff;
 mod error;
+pub mod escape;
 mod explain;
 mod figure;
 mod flatten;
@@ -82,7 +83,10 @@ pub use input::{
 pub use options::{
     Context, OPTIONS, OptionDef, Setting, StyleFile, default_style_toml, option, resolve,
 };
-pub use output::{check_stdout_open, refuse_overwriting_inputs, same_file, write_atomic};
+pub use output::{
+    Inputs, check_stdout_open, full_path, is_inside, refuse_overwriting_inputs, same_file,
+    write_atomic, write_within,
+};
 pub use pipeline::{fit_file, fit_point_file, render_file, render_file_timed};
 pub use png_out::Compression;
 pub use png_out::{encode_png, encode_png_with_text};

@@ -52,21 +52,7 @@ fn message(err: &anyhow::Error) -> String {
     escape_controls(&text)
 }
 
-/// Control characters as escapes (a raw CR from a file would overwrite the line).
-fn escape_controls(s: &str) -> String {
-    if !s.chars().any(char::is_control) {
-        return s.to_string();
-    }
-    s.chars()
-        .map(|c| {
-            if c.is_control() {
-                c.escape_default().to_string()
-            } else {
-                c.to_string()
-            }
-        })
-        .collect()
-}
+use splinefig::escape::escape_controls;
 
 use cli::UsageError;
 
@@ -163,6 +149,37 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
     )?;
     if let Some((k, n)) = args.shard {
         jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
+    }
+    // Every file the batch reads is an input that no output (a figure, the manifest) may
+    // replace.
+    let mut inputs = splinefig::Inputs::new();
+    for j in &jobs {
+        inputs.add(&j.input);
+    }
+    for f in [args.style.style_file.as_deref(), style.font.as_deref()]
+        .into_iter()
+        .flatten()
+    {
+        inputs.add(f);
+    }
+    for j in &jobs {
+        inputs.check(&j.output)?;
+    }
+    if let Some(manifest) = &args.manifest {
+        inputs.check(manifest)?;
+        let full = splinefig::full_path(manifest);
+        if let Ok(rel) = full.strip_prefix(splinefig::full_path(&args.out_dir))
+            && let Some(j) = jobs
+                .iter()
+                .find(|j| j.output.strip_prefix(&args.out_dir).is_ok_and(|r| r == rel))
+        {
+            return Err(UsageError(format!(
+                "--manifest {} is the figure of {}: give the manifest another name",
+                manifest.display(),
+                j.input.display()
+            ))
+            .into());
+        }
     }
     let options = batch::BatchOptions {
         jobs: args.jobs.map(|n| n as usize),
@@ -416,15 +433,23 @@ fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
     if args.output.as_os_str() == "-" {
         refuse_closed_stdout()?;
     }
-    let inputs = [
-        Some(args.input.file.as_path()),
-        args.style.style_file.as_deref(),
-    ];
-    splinefig::refuse_overwriting_inputs(&args.output, inputs.into_iter().flatten())?;
     let format = splinefig::OutputFormat::choose(args.format.map(|f| f.format()), &args.output)
         .map_err(|e| UsageError(e.to_string()))?;
     let style = args.style.style().map_err(UsageError)?;
     style.validate()?;
+    // Every file the run reads is an input the figure may not replace.
+    let mut inputs = splinefig::Inputs::new();
+    for f in [
+        Some(args.input.file.as_path()),
+        args.style.style_file.as_deref(),
+        style.font.as_deref(),
+    ]
+    .into_iter()
+    .flatten()
+    {
+        inputs.add(f);
+    }
+    inputs.check(&args.output)?;
     let mut read = args.input.read_options();
     read.label_column = style.labels.as_ref().and_then(|l| l.column());
     let mut timings = splinefig::Timings::default();

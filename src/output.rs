@@ -79,11 +79,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    let name = target
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let prefix = format!(".{name}.");
+    let prefix = temp_prefix(&target);
     let mut builder = tempfile::Builder::new();
     builder.prefix(&prefix).suffix(".tmp");
     #[cfg(unix)]
@@ -115,37 +111,49 @@ fn write_stdout(bytes: &[u8]) -> std::io::Result<()> {
     out.write_all(bytes).and_then(|()| out.flush())
 }
 
-/// An error when standard output was closed (`>&-`) when the process started.
+/// An error when standard output is closed: its descriptor is not open (`fcntl` fails
+/// with `EBADF`, tested here by duplicating it).
 ///
-/// Rust's runtime reopens a closed standard descriptor on `/dev/null` (read-write) before
-/// `main`, so output would be lost without a word. On Linux that placeholder is told apart
-/// from a shell's `> /dev/null` (write-only) by its access mode in `/proc/self/fdinfo/1`;
-/// elsewhere only a descriptor that is really closed is detected.
+/// Only a descriptor that is really closed counts. Standard output open on `/dev/null`, in
+/// any mode (a shell's `> /dev/null`, Python's `subprocess.DEVNULL`, which opens it
+/// read-write), is open: the caller asked for the output to be discarded. (On Linux, Rust's
+/// runtime puts `/dev/null` on a descriptor that was closed when the process started, so a
+/// shell's `>&-` reads as `> /dev/null` there.)
 pub fn check_stdout_open() -> std::io::Result<()> {
-    let closed =
-        || std::io::Error::new(std::io::ErrorKind::BrokenPipe, "standard output is closed");
     #[cfg(unix)]
     {
         use std::os::fd::AsFd;
         if std::io::stdout().as_fd().try_clone_to_owned().is_err() {
-            return Err(closed());
-        }
-    }
-    #[cfg(target_os = "linux")]
-    {
-        let is_null =
-            std::fs::read_link("/proc/self/fd/1").is_ok_and(|p| p == Path::new("/dev/null"));
-        let read_write = std::fs::read_to_string("/proc/self/fdinfo/1").is_ok_and(|info| {
-            info.lines()
-                .find_map(|l| l.strip_prefix("flags:"))
-                .and_then(|f| u32::from_str_radix(f.trim(), 8).ok())
-                .is_some_and(|flags| flags & 0o3 == 0o2)
-        });
-        if is_null && read_write {
-            return Err(closed());
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::BrokenPipe,
+                "standard output is closed",
+            ));
         }
     }
     Ok(())
+}
+
+/// The temporary file's name prefix for `target`: `.NAME.` with NAME cut to 64 bytes, so
+/// that a target of up to 255 bytes (the longest name file systems allow) still gets a
+/// temporary name of at most 255 bytes. The target's own name is never shortened.
+fn temp_prefix(target: &Path) -> std::ffi::OsString {
+    const KEEP: usize = 64;
+    let name = target.file_name().unwrap_or_default();
+    let mut prefix = std::ffi::OsString::from(".");
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStrExt;
+        let bytes = name.as_bytes();
+        let cut = &bytes[..bytes.len().min(KEEP)];
+        prefix.push(std::ffi::OsStr::from_bytes(cut));
+    }
+    #[cfg(not(unix))]
+    {
+        let lossy: String = name.to_string_lossy().chars().take(KEEP / 4).collect();
+        prefix.push(lossy);
+    }
+    prefix.push(".");
+    prefix
 }
 
 /// True when `a` and `b` are the same file (device and inode; through symlinks and hard
@@ -173,19 +181,180 @@ pub fn refuse_overwriting_inputs<'a>(
     output: &Path,
     inputs: impl IntoIterator<Item = &'a Path>,
 ) -> Result<()> {
-    if output.as_os_str() == "-" {
-        return Ok(());
-    }
+    let mut set = Inputs::new();
     for input in inputs {
-        if input.as_os_str() != "-" && same_file(output, input) {
-            return Err(Error::InvalidOption(format!(
+        set.add(input);
+    }
+    set.check(output)
+}
+
+/// Every file a run reads (points, style file, font, images, masks): no output may replace
+/// one of them. One check for every command: [`Inputs::check`] before each write.
+///
+/// Files are told apart by device and inode (so a hard link or a symlink to an input is the
+/// input), and by their full path (so an input named twice is one).
+#[derive(Clone, Debug, Default)]
+pub struct Inputs {
+    ids: std::collections::HashMap<(u64, u64), PathBuf>,
+    paths: Vec<(PathBuf, PathBuf)>,
+}
+
+impl Inputs {
+    /// No inputs yet.
+    pub fn new() -> Inputs {
+        Inputs::default()
+    }
+
+    /// Records `path` as read by this run (`-`, standard input, and missing files are
+    /// nothing to protect and are ignored).
+    pub fn add(&mut self, path: &Path) {
+        if path.as_os_str() == "-" {
+            return;
+        }
+        if let Some(id) = file_id(path) {
+            self.ids.entry(id).or_insert_with(|| path.to_path_buf());
+        } else if path.exists() {
+            self.paths.push((full_path(path), path.to_path_buf()));
+        }
+    }
+
+    /// An error when writing `output` would replace one of the inputs.
+    ///
+    /// # Errors
+    /// [`Error::InvalidOption`] naming both paths.
+    pub fn check(&self, output: &Path) -> Result<()> {
+        if output.as_os_str() == "-" {
+            return Ok(());
+        }
+        let hit = file_id(output)
+            .and_then(|id| self.ids.get(&id))
+            .or_else(|| {
+                if self.paths.is_empty() {
+                    return None;
+                }
+                let full = full_path(output);
+                self.paths.iter().find(|(p, _)| *p == full).map(|(_, n)| n)
+            });
+        match hit {
+            Some(input) => Err(Error::InvalidOption(format!(
                 "the output {} is the input {}: refusing to overwrite it",
                 output.display(),
                 input.display()
-            )));
+            ))),
+            None => Ok(()),
         }
     }
-    Ok(())
+}
+
+/// Device and inode of the file `path` names (through symlinks), if it exists.
+fn file_id(path: &Path) -> Option<(u64, u64)> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        std::fs::metadata(path).ok().map(|m| (m.dev(), m.ino()))
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = path;
+        None
+    }
+}
+
+/// The absolute path `path` names, with the symlinks of its existing part resolved: the
+/// nearest existing ancestor canonicalized, the rest appended (an output need not exist
+/// yet).
+pub fn full_path(path: &Path) -> PathBuf {
+    let abs = |p: &Path| {
+        std::fs::canonicalize(p)
+            .or_else(|_| std::path::absolute(p))
+            .unwrap_or_else(|_| p.to_path_buf())
+    };
+    let mut probe = path.to_path_buf();
+    let mut rest = Vec::new();
+    while std::fs::symlink_metadata(&probe).is_err() {
+        match (probe.parent(), probe.file_name()) {
+            (Some(p), Some(n)) => {
+                rest.push(n.to_os_string());
+                probe = p.to_path_buf();
+            }
+            _ => break,
+        }
+    }
+    let mut full = abs(if probe.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        &probe
+    });
+    for n in rest.into_iter().rev() {
+        full.push(n);
+    }
+    full
+}
+
+/// True when `inner` is `outer` or lies inside it, both taken as [`full_path`]s.
+pub fn is_inside(inner: &Path, outer: &Path) -> bool {
+    full_path(inner).starts_with(full_path(outer))
+}
+
+/// Writes `bytes` to `path`, a path inside the folder `root`, never outside it.
+///
+/// As [`write_atomic`], except for symlinks: a file link that leads outside `root` is
+/// replaced by the file itself (the link's own path is written; the file it pointed to is
+/// untouched), and a path that passes through a folder link leading outside `root` is
+/// refused. Returns true when a link was replaced, so that callers can say so.
+///
+/// # Errors
+/// [`Error::Output`]: the path leaves `root` through a folder link, or the write failed.
+pub fn write_within(root: &Path, path: &Path, bytes: &[u8]) -> Result<bool> {
+    let root_full = full_path(root);
+    let err = |why: String| Error::Output {
+        path: path.to_path_buf(),
+        source: std::io::Error::new(std::io::ErrorKind::PermissionDenied, why),
+    };
+    if let Some(parent) = path.parent()
+        && !full_path(parent).starts_with(&root_full)
+    {
+        return Err(err(format!(
+            "a folder link leads outside {}: refusing to write through it",
+            root.display()
+        )));
+    }
+    let is_link = std::fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+    if is_link {
+        let target = resolve_symlinks(path).map_err(|source| Error::Output {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        if !full_path(&target).starts_with(&root_full) {
+            // A temporary file renamed over the link replaces the link itself.
+            let io = |source: std::io::Error| Error::Output {
+                path: path.to_path_buf(),
+                source,
+            };
+            let dir = match path.parent() {
+                Some(d) if !d.as_os_str().is_empty() => d,
+                _ => Path::new("."),
+            };
+            let mut tmp = tempfile::Builder::new()
+                .prefix(&temp_prefix(path))
+                .suffix(".tmp")
+                .tempfile_in(dir)
+                .map_err(io)?;
+            #[cfg(unix)]
+            {
+                use std::os::unix::fs::PermissionsExt;
+                std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o644))
+                    .map_err(io)?;
+            }
+            tmp.write_all(bytes)
+                .and_then(|()| tmp.flush())
+                .map_err(io)?;
+            tmp.persist(path).map_err(|e| io(e.error))?;
+            return Ok(true);
+        }
+    }
+    write_atomic(path, bytes)?;
+    Ok(false)
 }
 
 #[cfg(test)]

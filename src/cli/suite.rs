@@ -28,63 +28,65 @@ pub fn folder_flags(args: &DiffArgs) -> Vec<&'static str> {
     v
 }
 
-/// True when `inner` is `outer` or inside it (both made absolute).
-fn inside(inner: &Path, outer: &Path) -> bool {
-    let abs = |p: &Path| {
-        std::fs::canonicalize(p)
-            .or_else(|_| std::path::absolute(p))
-            .unwrap_or_else(|_| p.to_path_buf())
-    };
-    // The output may not exist yet: its nearest existing ancestor decides.
-    let mut probe = inner.to_path_buf();
-    let mut rest = Vec::new();
-    while !probe.exists() {
-        match (probe.parent(), probe.file_name()) {
-            (Some(p), Some(n)) => {
-                rest.push(n.to_os_string());
-                probe = p.to_path_buf();
-            }
-            _ => break,
-        }
-    }
-    let mut full = abs(if probe.as_os_str().is_empty() {
-        Path::new(".")
-    } else {
-        &probe
-    });
-    for n in rest.into_iter().rev() {
-        full.push(n);
-    }
-    full.starts_with(abs(outer))
-}
-
 /// Runs a folder comparison; returns whether the run fails (exit 1).
 pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Result<bool> {
-    for (out, flag) in [
-        (args.diff_dir.as_deref(), "--diff-dir"),
+    let (expected, actual) = (&args.expected, &args.actual);
+    let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
+    // Nested folders: an update or prune of one would act on the other.
+    if splinefig::is_inside(actual, expected) || splinefig::is_inside(expected, actual) {
+        return Err(UsageError(format!(
+            "{} and {} are nested (one is inside the other): compare folders side by side",
+            shown(expected),
+            shown(actual)
+        ))
+        .into());
+    }
+    // One path for two outputs: one of them would be lost.
+    let files = [
         (args.json.as_deref(), "--json"),
         (args.junit.as_deref(), "--junit"),
         (args.report.as_deref(), "--report"),
-    ] {
+    ];
+    for (k, (a, fa)) in files.iter().enumerate() {
+        for (b, fb) in &files[k + 1..] {
+            if let (Some(a), Some(b)) = (a, b)
+                && (splinefig::full_path(a) == splinefig::full_path(b)
+                    || splinefig::same_file(a, b))
+            {
+                return Err(UsageError(format!(
+                    "{fa} and {fb} name the same file {}: give each its own",
+                    shown(a)
+                ))
+                .into());
+            }
+        }
+    }
+    for (out, flag) in files {
         if let Some(o) = out {
-            for dir in [&args.expected, &args.actual] {
-                if inside(o, dir) {
+            for dir in [expected, actual] {
+                if splinefig::is_inside(o, dir) {
                     return Err(UsageError(format!(
                         "{flag} {} is inside {}: outputs must not go into the folders compared",
-                        o.display(),
-                        dir.display()
+                        shown(o),
+                        shown(dir)
                     ))
                     .into());
                 }
             }
         }
     }
+    // A page written to a device or pipe gets no folder beside it: its images go inside.
+    let page_is_special = args
+        .report
+        .as_deref()
+        .is_some_and(|p| std::fs::metadata(p).is_ok_and(|m| !m.is_file() && !m.is_dir()));
+    let embed = args.report_embed || page_is_special;
     // Diff images for the page: next to it, unless a folder is given; in a temporary
     // folder when the page holds them.
     let mut _temp = None;
     let diff_dir: Option<PathBuf> = match (&args.diff_dir, &args.report) {
         (Some(d), _) => Some(d.clone()),
-        (None, Some(page)) if args.report_embed => {
+        (None, Some(_)) if embed => {
             let t = tempfile::tempdir().context("creating a temporary folder for diff images")?;
             let d = t.path().to_path_buf();
             _temp = Some(t);
@@ -99,6 +101,9 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
         }
         (None, None) => None,
     };
+    if let Some(d) = &diff_dir {
+        check_diff_dir(d, args.diff_dir.is_some(), expected, actual)?;
+    }
     let opts = SuiteOptions {
         diff: options,
         budget: splinefig::DiffBudget {
@@ -108,7 +113,7 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
         jobs: args.jobs.map(|j| j as usize),
         diff_dir,
     };
-    let report = suite::compare_dirs(&args.expected, &args.actual, &opts)?;
+    let report = suite::compare_dirs(expected, actual, &opts)?;
     write_outputs(
         &report,
         args.json.as_deref(),
@@ -116,7 +121,7 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
         args.strict,
     )?;
     if let Some(page) = &args.report {
-        write_page(&report, page, args.report_embed, "Visual regression")?;
+        write_page(&report, page, embed, "Visual regression")?;
     }
     let quiet = args.quiet;
     let stdout = std::io::stdout();
@@ -140,18 +145,81 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
         writeln!(out, "{}", report.summary())?;
     }
     let fails = report.fails(args.strict);
+    let mut lines = Vec::new();
     if args.update {
-        for line in suite::update(&report, args.prune)? {
-            if !quiet {
-                writeln!(out, "{line}")?;
-            }
+        lines = suite::update(&report, args.prune)?;
+    }
+    if !quiet {
+        for line in &lines {
+            writeln!(out, "{}", splinefig::escape::escape_controls(line))?;
         }
-        out.flush()?;
+    }
+    out.flush()?;
+    // Diff images that could not be written: a write error (exit 2), the reason once.
+    let mut reasons: Vec<&str> = report
+        .items
+        .iter()
+        .filter_map(|i| i.write_error.as_deref())
+        .collect();
+    let unwritten = reasons.len();
+    reasons.sort_unstable();
+    reasons.dedup();
+    if unwritten > 0 {
+        let dir = opts.diff_dir.as_deref().map(shown).unwrap_or_default();
+        anyhow::bail!(
+            "{unwritten} diff image{} could not be written in {dir}: {}",
+            if unwritten == 1 { "" } else { "s" },
+            reasons.join("; ")
+        );
+    }
+    if args.update {
         // Accepted changes pass; only unreadable images still fail.
         return Ok(report.count(ItemStatus::Failed) > 0);
     }
-    out.flush()?;
     Ok(fails)
+}
+
+/// The diff images' folder may not put an image into the folders compared: refused when a
+/// diff image's path lies inside EXPECTED or ACTUAL, unless the folder was named (`named`)
+/// inside one of them and holds none of the compared images.
+fn check_diff_dir(dir: &Path, named: bool, expected: &Path, actual: &Path) -> anyhow::Result<()> {
+    let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
+    let dir_full = splinefig::full_path(dir);
+    for root in [expected, actual] {
+        let root_full = splinefig::full_path(root);
+        if dir_full.starts_with(&root_full) {
+            let holds_images = suite::image_files(root)?
+                .iter()
+                .any(|rel| root_full.join(rel).starts_with(&dir_full));
+            if !named || holds_images || dir_full == root_full {
+                return Err(UsageError(format!(
+                    "--diff-dir {} is inside {} and holds images compared: outputs must not go into the folders compared",
+                    shown(dir),
+                    shown(root)
+                ))
+                .into());
+            }
+        } else if root_full.starts_with(&dir_full) {
+            // The folder holds EXPECTED or ACTUAL: no diff image may land on a compared image.
+            for other in [expected, actual] {
+                for rel in suite::image_files(other)? {
+                    let name = suite::display_name(&rel);
+                    let target = suite::diff_path(&dir_full, &name);
+                    if target.starts_with(&root_full) {
+                        return Err(UsageError(format!(
+                            "--diff-dir {}: the diff image of {} would be written at {} inside {}; choose a folder outside the folders compared",
+                            shown(dir),
+                            name,
+                            shown(&target),
+                            shown(root)
+                        ))
+                        .into());
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 fn item_line(i: &suite::SuiteItem) -> String {
@@ -176,7 +244,11 @@ fn item_line(i: &suite::SuiteItem) -> String {
                 .map(|d| format!("  diff: {}", d.display()))
                 .unwrap_or_default()
         ),
-        ItemStatus::Failed => format!("{status:<8} {}  {}", i.path, i.reason),
+        ItemStatus::Failed => format!(
+            "{status:<8} {}  {}",
+            i.path,
+            splinefig::escape::escape_controls(&i.reason)
+        ),
         _ => format!("{status:<8} {}", i.path),
     }
 }
@@ -226,6 +298,7 @@ pub fn golden_page(dir: &Path, pending: &[String], page: &Path, embed: bool) -> 
                 path: format!("{name}.png"),
                 expected: golden.exists().then_some(golden),
                 actual: Some(dir.join(format!("{name}.png.new"))),
+                refused: None,
             }
         })
         .collect();

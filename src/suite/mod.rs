@@ -16,7 +16,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::diff::{DiffBudget, DiffOptions, METRIC, diff_files};
+use crate::diff::{DiffBudget, DiffOptions, METRIC, diff_files_writing};
 use crate::error::{Error, Result};
 
 /// File extensions (lower case) taken from the folders.
@@ -90,6 +90,9 @@ pub struct SuiteItem {
     pub actual_file: Option<PathBuf>,
     /// Time this pair took, milliseconds.
     pub time_ms: f64,
+    /// Why the diff image could not be written (the comparison's result stands).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub write_error: Option<String>,
 }
 
 /// How to compare a suite.
@@ -153,8 +156,15 @@ pub fn is_image(path: &Path) -> bool {
         .is_some_and(|e| IMAGE_EXTENSIONS.contains(&e.to_ascii_lowercase().as_str()))
 }
 
-/// The images under `dir`, as sorted `/`-separated paths relative to it.
+/// The images under `dir`, as sorted `/`-separated paths relative to it (shown as
+/// [`display_name`] gives them).
 pub fn images_in(dir: &Path) -> Result<Vec<String>> {
+    Ok(image_files(dir)?.iter().map(|p| display_name(p)).collect())
+}
+
+/// The images under `dir` as relative paths, sorted by their bytes: the real names, so
+/// that two files whose names are not UTF-8 stay two files.
+pub fn image_files(dir: &Path) -> Result<Vec<PathBuf>> {
     if !dir.is_dir() {
         return Err(Error::Io {
             path: dir.to_path_buf(),
@@ -162,20 +172,24 @@ pub fn images_in(dir: &Path) -> Result<Vec<String>> {
         });
     }
     let files = crate::walk::files(dir, true, &|p| is_image(p))?;
-    let mut out: Vec<String> = files
+    let mut out: Vec<PathBuf> = files
         .iter()
-        .filter_map(|p| {
-            let rel = p.strip_prefix(dir).ok()?;
-            let parts: Vec<String> = rel
-                .components()
-                .map(|c| c.as_os_str().to_string_lossy().into_owned())
-                .collect();
-            Some(parts.join("/"))
-        })
+        .filter_map(|p| Some(p.strip_prefix(dir).ok()?.to_path_buf()))
         .collect();
     out.sort();
     out.dedup();
     Ok(out)
+}
+
+/// A relative path as shown in summaries, reports and JSON: `/`-separated, bytes that are
+/// not UTF-8 as `\xNN` and control characters as escapes (`\u{1b}`), so that no two
+/// files share a name and no name acts on a terminal.
+pub fn display_name(rel: &Path) -> String {
+    let parts: Vec<String> = rel
+        .components()
+        .map(|c| crate::escape::escape_os(c.as_os_str()))
+        .collect();
+    parts.join("/")
 }
 
 /// The diff image's path for item `rel` below `dir`: the same path, with `.png` added
@@ -203,21 +217,49 @@ pub struct Pair {
     pub expected: Option<PathBuf>,
     /// The new file, if any.
     pub actual: Option<PathBuf>,
+    /// Why neither file may be read (a link that leads outside its folder).
+    pub refused: Option<String>,
 }
 
-/// Compares the images of two folders (see the module docs).
+/// The reason a file found in `root` may not be read: it is a link leading outside the
+/// folder.
+fn leaves(root_full: &Path, file: &Path, which: &str) -> Option<String> {
+    let target = crate::output::full_path(file);
+    (!target.starts_with(root_full)).then(|| {
+        format!(
+            "a link leading outside the {which} folder (to {}): not read",
+            crate::escape::escape_os(target.as_os_str())
+        )
+    })
+}
+
+/// Compares the images of two folders (see the module docs). An image that is a link
+/// leading outside its folder is reported as failed, and nothing of it is read.
 pub fn compare_dirs(expected: &Path, actual: &Path, opts: &SuiteOptions) -> Result<SuiteReport> {
-    let e = images_in(expected)?;
-    let a = images_in(actual)?;
-    let mut names: Vec<&String> = e.iter().chain(&a).collect();
+    let e = image_files(expected)?;
+    let a = image_files(actual)?;
+    let (e_root, a_root) = (
+        crate::output::full_path(expected),
+        crate::output::full_path(actual),
+    );
+    let mut names: Vec<&PathBuf> = e.iter().chain(&a).collect();
     names.sort();
     names.dedup();
     let pairs: Vec<Pair> = names
         .into_iter()
-        .map(|n| Pair {
-            path: n.clone(),
-            expected: e.binary_search(n).is_ok().then(|| expected.join(n)),
-            actual: a.binary_search(n).is_ok().then(|| actual.join(n)),
+        .map(|n| {
+            let ef = e.binary_search(n).is_ok().then(|| expected.join(n));
+            let af = a.binary_search(n).is_ok().then(|| actual.join(n));
+            let refused = ef
+                .as_deref()
+                .and_then(|f| leaves(&e_root, f, "expected"))
+                .or_else(|| af.as_deref().and_then(|f| leaves(&a_root, f, "actual")));
+            Pair {
+                path: display_name(n),
+                expected: ef,
+                actual: af,
+                refused,
+            }
         })
         .collect();
     compare_pairs(&pairs, expected, actual, opts)
@@ -272,20 +314,31 @@ fn compare_one(p: &Pair, opts: &SuiteOptions) -> SuiteItem {
         expected_file: p.expected.clone(),
         actual_file: p.actual.clone(),
         time_ms: 0.0,
+        write_error: None,
     };
+    if let Some(why) = &p.refused {
+        item.status = ItemStatus::Failed;
+        item.reason = why.clone();
+        item.time_ms = start.elapsed().as_secs_f64() * 1e3;
+        return item;
+    }
     match (&p.expected, &p.actual) {
         (Some(e), Some(a)) => {
             let out = opts.diff_dir.as_ref().map(|d| diff_path(d, &p.path));
-            if let Some(o) = &out
-                && let Some(parent) = o.parent()
-                && let Err(e) = std::fs::create_dir_all(parent)
-            {
-                item.status = ItemStatus::Failed;
-                item.reason = format!("cannot create {}: {e}", parent.display());
-                return item;
-            }
-            match diff_files(e, a, &opts.diff, opts.budget, out.as_deref()) {
-                Ok(r) => {
+            let write = |path: &Path, png: &[u8]| -> Result<()> {
+                let Some(root) = &opts.diff_dir else {
+                    return crate::output::write_atomic(path, png);
+                };
+                if let Some(parent) = path.parent() {
+                    std::fs::create_dir_all(parent).map_err(|source| Error::Output {
+                        path: parent.to_path_buf(),
+                        source,
+                    })?;
+                }
+                crate::output::write_within(root, path, png).map(|_| ())
+            };
+            match diff_files_writing(e, a, &opts.diff, opts.budget, out.as_deref(), &write) {
+                Ok((r, write_error)) => {
                     item.status = if r.result == "fail" {
                         ItemStatus::Changed
                     } else {
@@ -299,6 +352,7 @@ fn compare_one(p: &Pair, opts: &SuiteOptions) -> SuiteItem {
                     item.expected_size = Some([r.expected.width, r.expected.height]);
                     item.actual_size = Some([r.actual.width, r.actual.height]);
                     item.diff_image = r.diff_image.map(PathBuf::from);
+                    item.write_error = write_error.map(|e| write_reason(&e));
                 }
                 Err(err) => {
                     item.status = ItemStatus::Failed;
@@ -323,6 +377,14 @@ fn compare_one(p: &Pair, opts: &SuiteOptions) -> SuiteItem {
     }
     item.time_ms = start.elapsed().as_secs_f64() * 1e3;
     item
+}
+
+/// The reason of a failed write without its path (one reason for many images).
+fn write_reason(e: &Error) -> String {
+    match e {
+        Error::Output { source, .. } | Error::Io { source, .. } => source.to_string(),
+        other => other.to_string(),
+    }
 }
 
 /// reg-cli's `reg.json`: `failedItems` (changed and unreadable images), `newItems`,
@@ -352,6 +414,7 @@ pub fn reg_json(r: &SuiteReport) -> serde_json::Value {
                 "actual_size": i.actual_size,
                 "diff_image": i.diff_image.as_ref().map(|p| p.display().to_string()),
                 "time_ms": (i.time_ms * 1000.0).round() / 1000.0,
+                "write_error": i.write_error,
             })
         })
         .collect();
@@ -430,7 +493,7 @@ pub fn junit_xml(r: &SuiteReport, strict: bool) -> String {
         x.push_str(&format!(
             "    <testcase classname=\"{}\" name=\"{}\" time=\"{}\"",
             escape_xml(&class),
-            escape_xml(&i.path),
+            escape_xml(&crate::escape::escape_controls(&i.path)),
             secs(i.time_ms)
         ));
         let body = match i.status {
@@ -498,48 +561,62 @@ fn size_text(s: Option<[u32; 2]>) -> String {
 pub fn update(r: &SuiteReport, prune: bool) -> Result<Vec<String>> {
     let mut lines = Vec::new();
     for i in &r.items {
-        let e = i
-            .expected_file
-            .clone()
-            .unwrap_or_else(|| r.expected_dir.join(&i.path));
-        let a = i
-            .actual_file
-            .clone()
-            .unwrap_or_else(|| r.actual_dir.join(&i.path));
-        match i.status {
-            ItemStatus::Changed | ItemStatus::New => {
-                let bytes = std::fs::read(&a).map_err(|source| Error::Io {
-                    path: a.clone(),
-                    source,
-                })?;
-                if let Some(parent) = e.parent() {
-                    std::fs::create_dir_all(parent).map_err(|source| Error::Output {
-                        path: parent.to_path_buf(),
-                        source,
-                    })?;
-                }
-                crate::output::write_atomic(&e, &bytes)?;
-                lines.push(format!(
-                    "{} {}",
-                    if i.status == ItemStatus::New {
-                        "added"
-                    } else {
-                        "updated"
-                    },
-                    i.path
-                ));
-            }
-            ItemStatus::Deleted if prune => {
-                std::fs::remove_file(&e).map_err(|source| Error::Output {
+        let (Some(e), Some(a)) = (
+            i.expected_file
+                .clone()
+                .or_else(|| i.actual_file.as_ref().and_then(|a| mirror(a, r))),
+            i.actual_file.clone(),
+        ) else {
+            if i.status == ItemStatus::Deleted
+                && prune
+                && let Some(e) = &i.expected_file
+            {
+                // Removing a link removes the link, never what it points to.
+                std::fs::remove_file(e).map_err(|source| Error::Output {
                     path: e.clone(),
                     source,
                 })?;
                 lines.push(format!("removed {}", i.path));
             }
-            _ => {}
+            continue;
+        };
+        if !matches!(i.status, ItemStatus::Changed | ItemStatus::New) {
+            continue;
         }
+        let bytes = std::fs::read(&a).map_err(|source| Error::Io {
+            path: a.clone(),
+            source,
+        })?;
+        if let Some(parent) = e.parent() {
+            std::fs::create_dir_all(parent).map_err(|source| Error::Output {
+                path: parent.to_path_buf(),
+                source,
+            })?;
+        }
+        let replaced = crate::output::write_within(&r.expected_dir, &e, &bytes)?;
+        lines.push(format!(
+            "{} {}{}",
+            if i.status == ItemStatus::New {
+                "added"
+            } else {
+                "updated"
+            },
+            i.path,
+            if replaced {
+                " (it was a link leading outside the expected folder: the link was replaced, its target left as it was)"
+            } else {
+                ""
+            }
+        ));
     }
     Ok(lines)
+}
+
+/// Where the actual file `a` goes below the expected folder: the same relative path.
+fn mirror(a: &Path, r: &SuiteReport) -> Option<PathBuf> {
+    a.strip_prefix(&r.actual_dir)
+        .ok()
+        .map(|rel| r.expected_dir.join(rel))
 }
 
 #[cfg(test)]

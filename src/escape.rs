@@ -1,0 +1,80 @@
+//! Text shown to people, made safe to show: one rule for every message, summary and report.
+//!
+//! - Control characters (a raw CR, ESC starting a terminal sequence, BEL) become Rust-style
+//!   escapes (`\r`, `\u{1b}`, `\u{7}`), visible and harmless.
+//! - Bytes of a file name that are not UTF-8 become `\xNN`, so two different names never
+//!   look alike (a lossy `U+FFFD` would merge `\xff.png` and `\xfe.png`).
+//! - [`shorten`] cuts a value echoed in a message to a given number of characters.
+
+use std::ffi::OsStr;
+
+/// `s` with every control character escaped (`\u{1b}`, `\r`, `\t`...).
+pub fn escape_controls(s: &str) -> String {
+    if !s.chars().any(char::is_control) {
+        return s.to_string();
+    }
+    let mut out = String::with_capacity(s.len() + 8);
+    for c in s.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// A file name (or path) as text: UTF-8 parts as [`escape_controls`] shows them, other bytes
+/// as `\xNN`.
+pub fn escape_os(name: &OsStr) -> String {
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStrExt;
+        let mut out = String::new();
+        for chunk in name.as_bytes().utf8_chunks() {
+            out.push_str(&escape_controls(chunk.valid()));
+            for b in chunk.invalid() {
+                out.push_str(&format!("\\x{b:02x}"));
+            }
+        }
+        out
+    }
+    #[cfg(not(unix))]
+    {
+        escape_controls(&name.to_string_lossy())
+    }
+}
+
+/// `s` cut to `max` characters, `...` marking the cut, then escaped: for values echoed in
+/// messages (a 100 KB argument is not repeated whole).
+pub fn shorten(s: &str, max: usize) -> String {
+    let cut = if s.chars().count() > max {
+        let mut t: String = s.chars().take(max).collect();
+        t.push_str("...");
+        t
+    } else {
+        s.to_string()
+    };
+    escape_controls(&cut)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn controls_and_bad_bytes_are_visible_and_distinct() {
+        assert_eq!(escape_controls("a\u{1b}]0;x\u{7}b"), "a\\u{1b}]0;x\\u{7}b");
+        assert_eq!(escape_controls("plain é"), "plain é");
+        #[cfg(unix)]
+        {
+            use std::os::unix::ffi::OsStrExt;
+            let a = escape_os(OsStr::from_bytes(b"\xff.png"));
+            let b = escape_os(OsStr::from_bytes(b"\xfe.png"));
+            assert_eq!(a, "\\xff.png");
+            assert_ne!(a, b);
+        }
+        assert_eq!(shorten("abcdef", 3), "abc...");
+        assert_eq!(shorten("a\nb", 10), "a\\nb");
+    }
+}
