@@ -987,10 +987,26 @@ impl StyleFile {
     /// Reads and checks a style file. A relative `font` is taken relative to the file's
     /// folder.
     pub fn read(path: &Path) -> Result<StyleFile> {
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+        let io = |source| Error::Io {
             path: path.to_path_buf(),
             source,
-        })?;
+        };
+        // Checked before reading: a device or pipe could be endless or block forever.
+        let meta = std::fs::metadata(path).map_err(io)?;
+        if !meta.is_file() {
+            return Err(io(std::io::Error::new(
+                std::io::ErrorKind::InvalidInput,
+                "a style file must be a regular file, not a device, pipe or folder",
+            )));
+        }
+        if meta.len() > MAX_STYLE_BYTES {
+            return Err(Error::LimitExceeded(format!(
+                "{}: {} bytes is more than the {MAX_STYLE_BYTES} a style file may have",
+                path.display(),
+                meta.len()
+            )));
+        }
+        let text = std::fs::read_to_string(path).map_err(io)?;
         let mut file = StyleFile::parse(&text, &path.display().to_string())?;
         if let Some(dir) = path.parent() {
             for s in file.settings.iter_mut().filter(|s| s.name == "font") {
@@ -998,6 +1014,11 @@ impl StyleFile {
                     s.value = dir.join(&s.value).to_string_lossy().into_owned();
                 }
             }
+        }
+        // The font is loaded and checked here, so that its refusal names this file's line.
+        for s in file.settings.iter().filter(|s| s.name == "font") {
+            crate::text::check_font(Path::new(&s.value))
+                .map_err(|e| Error::InvalidOption(format!("{}: {e}", s.origin)))?;
         }
         Ok(file)
     }
@@ -1019,23 +1040,26 @@ impl StyleFile {
                 .unwrap_or(1);
             err(line, e.message().trim().to_string())
         })?;
-        let line_of = |key: &str| {
-            text.lines()
-                .position(|l| {
-                    let l = l.trim_start();
-                    let l = l
-                        .strip_prefix(key)
-                        .or_else(|| l.strip_prefix(&format!("\"{key}\"")));
-                    l.is_some_and(|rest| rest.trim_start().starts_with('='))
-                })
-                .map_or(1, |i| i + 1)
-        };
+        // The line of each key, from one pass over the text (keys are bare or quoted,
+        // before the first `=`): linear however many keys the file has.
+        let mut lines: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+        for (i, l) in text.lines().enumerate() {
+            if let Some((k, _)) = l.split_once('=') {
+                let k = k.trim();
+                let k = k
+                    .strip_prefix('"')
+                    .and_then(|k| k.strip_suffix('"'))
+                    .unwrap_or(k);
+                lines.entry(k).or_insert(i + 1);
+            }
+        }
+        let line_of = |key: &str| lines.get(key).copied().unwrap_or(1);
         let mut settings = Vec::new();
-        // In file order: the keys sorted by their line.
-        let mut keys: Vec<(&String, &toml::Value)> = table.iter().collect();
-        keys.sort_by_key(|(k, _)| line_of(k));
-        for (key, value) in keys {
-            let line = line_of(key);
+        // In file order: the keys sorted by their line; the first error stops the reading.
+        let mut keys: Vec<(usize, &String, &toml::Value)> =
+            table.iter().map(|(k, v)| (line_of(k), k, v)).collect();
+        keys.sort_by_key(|(line, _, _)| *line);
+        for (line, key, value) in keys {
             let Some(def) = option(key) else {
                 return Err(err(
                     line,
@@ -1046,6 +1070,7 @@ impl StyleFile {
                 ));
             };
             let value = toml_value(value, def.is_switch())
+                .and_then(|v| check_kind(def, value).map(|()| v))
                 .map_err(|m| err(line, format!("key {key}: {m}")))?;
             def.check(&value)
                 .map_err(|m| err(line, format!("key {key}: {m}")))?;
@@ -1071,6 +1096,33 @@ impl StyleFile {
             .and_then(|s| s.value.trim().parse().ok())
             .unwrap_or(style.dpi);
         apply_all(style, &self.settings, Context { dpi })
+    }
+}
+
+/// Largest style file read, bytes.
+pub const MAX_STYLE_BYTES: u64 = 1 << 20;
+
+/// The TOML type a key's value must have: text options take strings only (`title = 5` and
+/// `title = ["a"]` are errors), list options (a default or example with a comma) also take
+/// arrays, the rest a string or a number.
+fn check_kind(def: &OptionDef, v: &toml::Value) -> std::result::Result<(), String> {
+    use toml::Value;
+    if def.is_switch() {
+        return Ok(());
+    }
+    let text = matches!(def.value_name, Some("TEXT" | "NAME" | "FILE.ttf|otf"));
+    let list = def.default.unwrap_or(def.example).contains(',');
+    match v {
+        Value::String(_) => Ok(()),
+        Value::Array(_) if list => Ok(()),
+        Value::Array(_) => Err(format!(
+            "expected {}, not an array",
+            if text { "a string" } else { "one value" }
+        )),
+        Value::Integer(_) | Value::Float(_) if text => {
+            Err("expected a string in quotes, not a number".into())
+        }
+        _ => Ok(()),
     }
 }
 
@@ -1151,6 +1203,23 @@ pub fn resolve(file: &[Setting], flags: &[Setting]) -> Result<Style> {
     style.dpi = dpi;
     apply_all(&mut style, file, cx)?;
     apply_all(&mut style, flags, cx)?;
+    if let Err(Error::InvalidOption(m)) = style.validate() {
+        // Name the style file's lines that set what the message is about.
+        let mentioned = |s: &&Setting| {
+            m.contains(&format!("--{}", s.name))
+                || (m.contains("image") && matches!(s.name, "size" | "width" | "height" | "dpi"))
+        };
+        let from_file: Vec<&str> = file
+            .iter()
+            .filter(mentioned)
+            .map(|s| s.origin.as_str())
+            .collect();
+        return Err(Error::InvalidOption(if from_file.is_empty() {
+            m
+        } else {
+            format!("{m} (set by {})", from_file.join(", "))
+        }));
+    }
     Ok(style)
 }
 

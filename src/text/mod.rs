@@ -372,6 +372,11 @@ pub fn text_width(text: &str, size: f64) -> f64 {
     TextStyle::dejavu().shape_plain(text, size).width
 }
 
+/// Loads and checks the font file at `path` (see [`validate_font`]); it is kept for the run.
+pub(crate) fn check_font(path: &std::path::Path) -> Result<()> {
+    load_font(path).map(|_| ())
+}
+
 /// Registers the font file at `path` (once per path and run) and returns its id.
 fn load_font(path: &std::path::Path) -> Result<FontId> {
     let key = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
@@ -383,6 +388,11 @@ fn load_font(path: &std::path::Path) -> Result<FontId> {
     }
     let bad = |why: String| Error::InvalidOption(format!("--font {}: {why}", path.display()));
     let meta = std::fs::metadata(path).map_err(|e| bad(format!("cannot read it: {e}")))?;
+    if !meta.is_file() {
+        return Err(bad(
+            "is not a regular file (a device, pipe or folder): give a .ttf or .otf file".into(),
+        ));
+    }
     if meta.len() > MAX_FONT_BYTES {
         return Err(bad(format!(
             "{} bytes is more than the {MAX_FONT_BYTES} a font file may have",
@@ -408,6 +418,7 @@ fn load_font(path: &std::path::Path) -> Result<FontId> {
             .collect();
         (family, postscript)
     };
+    validate_font(&data).map_err(bad)?;
     let postscript = if postscript.is_empty() {
         "Font".to_string()
     } else {
@@ -425,6 +436,82 @@ fn load_font(path: &std::path::Path) -> Result<FontId> {
     fonts.push(font);
     loaded.push((key, id));
     Ok(id)
+}
+
+/// Checks once, when a font is loaded, that every backend can use it: the tables text
+/// needs are present and parse (cmap, hhea/hmtx, glyph outlines), the digit `0` has a glyph
+/// with an outline, the shaper accepts the font, and a PDF subset of it can be made. A
+/// truncated or damaged file fails here with the reason, instead of a figure without text.
+fn validate_font(data: &[u8]) -> std::result::Result<(), String> {
+    let face = ttf_parser::Face::parse(data, 0)
+        .map_err(|e| format!("not a TrueType or OpenType font ({e})"))?;
+    // A table that runs past the end of the file: the file was cut short.
+    if let Some(t) = face
+        .raw_face()
+        .table_records
+        .into_iter()
+        .find(|t| u64::from(t.offset) + u64::from(t.length) > data.len() as u64)
+    {
+        return Err(format!(
+            "the font is truncated: its {} table ends at byte {} of a {}-byte file",
+            String::from_utf8_lossy(&t.tag.to_bytes()),
+            u64::from(t.offset) + u64::from(t.length),
+            data.len()
+        ));
+    }
+    let tables = face.tables();
+    let mut missing = Vec::new();
+    if tables.cmap.is_none() {
+        missing.push("cmap");
+    }
+    if tables.hmtx.is_none() {
+        missing.push("hmtx");
+    }
+    if tables.glyf.is_none() && tables.cff.is_none() && tables.cff2.is_none() {
+        missing.push("glyf or CFF");
+    }
+    if !missing.is_empty() {
+        return Err(format!(
+            "the font is damaged or truncated: its {} table{} cannot be read",
+            missing.join(", "),
+            if missing.len() == 1 { "" } else { "s" }
+        ));
+    }
+    let zero = face
+        .glyph_index('0')
+        .ok_or("the font has no glyph for the digit 0 (tick labels need digits)")?;
+    struct Count(usize);
+    impl ttf_parser::OutlineBuilder for Count {
+        fn move_to(&mut self, _: f32, _: f32) {
+            self.0 += 1;
+        }
+        fn line_to(&mut self, _: f32, _: f32) {
+            self.0 += 1;
+        }
+        fn quad_to(&mut self, _: f32, _: f32, _: f32, _: f32) {
+            self.0 += 1;
+        }
+        fn curve_to(&mut self, _: f32, _: f32, _: f32, _: f32, _: f32, _: f32) {
+            self.0 += 1;
+        }
+        fn close(&mut self) {}
+    }
+    let mut count = Count(0);
+    if face.outline_glyph(zero, &mut count).is_none() || count.0 == 0 {
+        return Err(
+            "the font is damaged or truncated: the outline of the digit 0 cannot be read".into(),
+        );
+    }
+    if rustybuzz::Face::from_slice(data, 0).is_none() {
+        return Err("the text shaper cannot read this font".into());
+    }
+    let mut remapper = subsetter::GlyphRemapper::new();
+    remapper.remap(0);
+    remapper.remap(zero.0);
+    subsetter::subset(data, 0, &remapper).map_err(|e| {
+        format!("the font is damaged or truncated: a PDF subset of it fails ({e:?})")
+    })?;
+    Ok(())
 }
 
 /// Largest font file read, bytes (the largest CJK fonts are about 20 MB).
