@@ -34,12 +34,26 @@ pub(super) fn px_derivs(vp: &Viewport, seg: &Segment, u: f64) -> ([f64; 2], [f64
     (p, d, dd)
 }
 
+/// Overlay vertices at most for one curve: with the knots thinned to one per pixel along
+/// the curve this is never reached by a figure within the size limits.
+const OVERLAY_MAX_VERTICES: usize = 2_000_000;
+
 /// Tangent arrows at the knots, a curvature comb and knot ticks, in pixels (not yet
-/// clipped).
-pub(super) fn overlays(s: &CubicSpline, vp: &Viewport, style: &Style, lone: bool) -> Vec<Overlay> {
+/// clipped), and the stride `k` of the knots they are drawn at.
+///
+/// Bounded work: when the curve has more knots than pixels along it, the overlays are
+/// drawn at every `k`-th knot only (`k` the knots per pixel, rounded up; the comb then has
+/// one tooth at each such knot instead of 24 per segment), so their vertices grow with the
+/// figure's size, not with the number of points.
+pub(super) fn overlays(
+    s: &CubicSpline,
+    vp: &Viewport,
+    style: &Style,
+    lone: bool,
+) -> (Vec<Overlay>, usize) {
     let mut out = Vec::new();
     if lone || !(style.tangents || style.curvature_comb || style.knots) {
-        return out;
+        return (out, 1);
     }
     let line = |kind: OverlayKind, points: Vec<[f64; 2]>| Overlay { kind, points };
     let diag = (vp.plot[2] - vp.plot[0]).hypot(vp.plot[3] - vp.plot[1]);
@@ -59,6 +73,24 @@ pub(super) fn overlays(s: &CubicSpline, vp: &Viewport, style: &Style, lone: bool
         })
         .filter(|(p, d)| p.iter().chain(d).all(|v| v.is_finite()))
         .collect();
+    // Pixels along the curve, through its knots; one knot per pixel at most.
+    let length: f64 = at_knots
+        .windows(2)
+        .map(|w| (w[1].0[0] - w[0].0[0]).hypot(w[1].0[1] - w[0].0[1]))
+        .sum();
+    let per_knot = 5 * usize::from(style.tangents)
+        + 2 * usize::from(style.knots)
+        + 3 * usize::from(style.curvature_comb);
+    let stride = (at_knots.len() as f64 / length.max(1.0))
+        .ceil()
+        .max((at_knots.len() * per_knot) as f64 / OVERLAY_MAX_VERTICES as f64)
+        .ceil()
+        .max(1.0) as usize;
+    let at_knots: Vec<([f64; 2], [f64; 2])> = if stride > 1 {
+        at_knots.into_iter().step_by(stride).collect()
+    } else {
+        at_knots
+    };
     if style.tangents {
         let longest = at_knots
             .iter()
@@ -90,11 +122,12 @@ pub(super) fn overlays(s: &CubicSpline, vp: &Viewport, style: &Style, lone: bool
     if style.curvature_comb {
         const TEETH: usize = 24;
         let mut teeth: Vec<([f64; 2], [f64; 2])> = Vec::new(); // (base, normal * curvature)
-        for i in 0..n {
+        let teeth_per = if stride > 1 { 1 } else { TEETH };
+        for i in (0..n).step_by(stride) {
             let seg = s.segment(i);
-            let last = if i + 1 == n { TEETH } else { TEETH - 1 };
+            let last = if i + 1 == n { teeth_per } else { teeth_per - 1 };
             for j in 0..=last {
-                let u = seg.h() * j as f64 / TEETH as f64;
+                let u = seg.h() * j as f64 / teeth_per as f64;
                 let (p, d, dd) = px_derivs(vp, &seg, u);
                 let speed = d[0].hypot(d[1]);
                 if speed.is_nan() || speed <= 0.0 || !dd.iter().all(|v| v.is_finite()) {
@@ -138,7 +171,7 @@ pub(super) fn overlays(s: &CubicSpline, vp: &Viewport, style: &Style, lone: bool
             }
         }
     }
-    out
+    (out, stride)
 }
 
 /// Flattens `s` through a viewport with a log axis: each segment split in parameter until

@@ -48,6 +48,8 @@ pub struct FigureCurve {
     pub first_marker: MarkerShape,
     /// The curve's line pattern (already applied to `paths`).
     pub dash: Dash,
+    /// The overlays are drawn at every this-many-th knot (1: at every knot).
+    pub overlay_stride: usize,
 }
 
 /// What an overlay line shows.
@@ -369,6 +371,15 @@ pub fn build_figure_timed(
             }
         }
         let mut warnings = Vec::new();
+        for (i, c) in curves.iter().enumerate() {
+            if c.overlay_stride > 1 {
+                warnings.push(format!(
+                    "curve {}: more knots than pixels along it: the overlays are drawn at every {}th knot",
+                    i + 1,
+                    c.overlay_stride
+                ));
+            }
+        }
         place_point_labels(
             file,
             style,
@@ -425,7 +436,7 @@ fn layout_with_overlays(
             f64::NEG_INFINITY,
         ];
         for c in &file.curves {
-            for o in marks::overlays(&c.spline, vp, style, c.spline.segment_count() == 0) {
+            for o in marks::overlays(&c.spline, vp, style, c.spline.segment_count() == 0).0 {
                 for p in &o.points {
                     ext = [
                         ext[0].min(p[0]),
@@ -625,7 +636,16 @@ fn build_curves(
             closed = false;
         }
         let mut overlays = Vec::new();
-        for o in marks::overlays(s, vp, style, lone) {
+        let (made, overlay_stride) = marks::overlays(s, vp, style, lone);
+        // The overlays share the figure's vertex budget.
+        let needed: usize = made.iter().map(|o| o.points.len()).sum();
+        if needed > budget {
+            return Err(Error::LimitExceeded(format!(
+                "the figure and its overlays need more than {MAX_VERTICES} vertices; raise --tolerance or drop an overlay"
+            )));
+        }
+        budget -= needed;
+        for o in made {
             for piece in clip_polyline(&o.points, vp.plot) {
                 overlays.push(Overlay {
                     kind: o.kind,
@@ -645,6 +665,7 @@ fn build_curves(
             marker: look.marker,
             first_marker: look.first_marker,
             dash: look.dash,
+            overlay_stride,
         });
     }
     Ok((curves, looks))
@@ -822,13 +843,21 @@ fn place_point_labels(
         }
     };
     let (mut total, mut dropped) = (0usize, 0usize);
+    // Bounded work: once the figure is full (labels cover the region, or this many in a
+    // row find no room), the rest are counted as left out without being placed.
+    const MISSES_WHEN_FULL: usize = 1000;
+    let region_area = (region[2] - region[0]).max(0.0) * (region[3] - region[1]).max(0.0);
+    let (mut misses, mut covered, mut full) = (0usize, 0.0f64, false);
     for (c, fc) in file.curves.iter().zip(curves.iter_mut()) {
         let s = &c.spline;
         let n = s.segment_count();
         let shown = if s.is_closed() { n } else { n + 1 };
-        let mut requests = Vec::new();
-        let mut texts = Vec::new();
         for i in 0..shown {
+            if full {
+                total += 1;
+                dropped += 1;
+                continue;
+            }
             let point = s.point(i);
             let label = match mode {
                 crate::style::PointLabels::Index => format!("P{i}"),
@@ -878,21 +907,25 @@ fn place_point_labels(
                 nrm = [-nrm[0], -nrm[1]];
             }
             total += 1;
-            requests.push(LabelRequest {
+            let request = LabelRequest {
                 point: p,
                 normal: nrm,
                 width: ts.width(&label, font),
                 height: line,
                 clearance: marker_reach(style, fc) + 0.3 * font,
-            });
-            texts.push(label);
-        }
-        let placed = place::place_labels(&requests, &mut obstacles, region);
-        for (at, text) in placed.into_iter().zip(texts) {
-            match at {
-                Some(c) => fc.labels.push((c, text)),
-                None => dropped += 1,
+            };
+            match place::place_one(&request, &mut obstacles, region) {
+                Some(c) => {
+                    fc.labels.push((c, label));
+                    misses = 0;
+                    covered += request.width * request.height;
+                }
+                None => {
+                    dropped += 1;
+                    misses += 1;
+                }
             }
+            full = misses >= MISSES_WHEN_FULL || covered >= region_area;
         }
     }
     if dropped > 0 {
@@ -1160,19 +1193,7 @@ fn series_name(file: &FittedFile, s: usize) -> String {
         .unwrap_or_else(|| format!("curve {}", s + 1))
 }
 
-/// Longest name or label drawn from a file, characters; longer ones end in an ellipsis.
-pub const MAX_LABEL: usize = 100;
-
-/// Text from a file cut to [`MAX_LABEL`] characters.
-fn clip_text(s: &str) -> String {
-    if s.chars().count() <= MAX_LABEL {
-        s.to_string()
-    } else {
-        let mut t: String = s.chars().take(MAX_LABEL - 1).collect();
-        t.push('\u{2026}');
-        t
-    }
-}
+use crate::input::clip_text;
 
 /// The lines of a title and their size: `title` at `size` when it fits `avail` pixels,
 /// else on two lines broken at the space nearest its middle (outside markup groups), else

@@ -139,11 +139,25 @@ pub(super) struct LabelRequest {
 /// direction, then the eight compass directions nearest it first) whose box stays inside
 /// `region` and overlaps no obstacle box and no label placed before; a position that also
 /// crosses no curve is preferred. Returns the box centres, `None` for a label dropped.
-pub(super) fn place_labels(
+#[cfg(test)]
+fn place_labels(
     requests: &[LabelRequest],
     obstacles: &mut Obstacles,
     region: Rect,
 ) -> Vec<Option<[f64; 2]>> {
+    requests
+        .iter()
+        .map(|q| place_one(q, obstacles, region))
+        .collect()
+}
+
+/// Places one label (see [`place_labels`]): its centre, or `None` when no candidate is
+/// free. The label's box is added to `obstacles`.
+pub(super) fn place_one(
+    q: &LabelRequest,
+    obstacles: &mut Obstacles,
+    region: Rect,
+) -> Option<[f64; 2]> {
     let s = std::f64::consts::FRAC_1_SQRT_2;
     let compass = [
         [1.0, 0.0],
@@ -155,8 +169,7 @@ pub(super) fn place_labels(
         [0.0, 1.0],
         [s, s],
     ];
-    let mut out = Vec::with_capacity(requests.len());
-    for q in requests {
+    {
         let mut dirs: Vec<[f64; 2]> = vec![q.normal];
         let mut rest = compass.to_vec();
         rest.sort_by(|a, b| {
@@ -188,12 +201,11 @@ pub(super) fn place_labels(
         match chosen {
             Some(r) => {
                 obstacles.add_box(r);
-                out.push(Some([(r[0] + r[2]) / 2.0, (r[1] + r[3]) / 2.0]));
+                Some([(r[0] + r[2]) / 2.0, (r[1] + r[3]) / 2.0])
             }
-            None => out.push(None),
+            None => None,
         }
     }
-    out
 }
 
 /// The first of the candidate positions for a `w` x `h` box inside `plot` (corners, then

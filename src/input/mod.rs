@@ -368,6 +368,21 @@ fn decode(b: &[u8]) -> (String, bool) {
     }
 }
 
+/// Longest name or label drawn from a file, characters; longer ones end in an ellipsis.
+pub const MAX_LABEL: usize = 100;
+
+/// Text from a file cut to [`MAX_LABEL`] characters, an ellipsis marking the cut: names,
+/// titles and labels are cut as they are read, before any layout or shaping.
+pub(crate) fn clip_text(s: &str) -> String {
+    if s.chars().nth(MAX_LABEL).is_none() {
+        s.to_string()
+    } else {
+        let mut t: String = s.chars().take(MAX_LABEL - 1).collect();
+        t.push('\u{2026}');
+        t
+    }
+}
+
 /// A field as shown in a message: at most 40 characters, control characters escaped.
 /// Bytes that are not UTF-8 show as `\xNN`.
 pub(crate) fn shown(b: &[u8]) -> String {
@@ -570,7 +585,7 @@ impl<'a> Reader<'a> {
                 Kind::Comment(c) => {
                     let c = number::trim(c);
                     if let Some(name) = c.strip_prefix(b"name:") {
-                        let name = self.text(number::trim(name), line);
+                        let name = clip_text(&self.text(number::trim(name), line));
                         if !name.is_empty() {
                             asm.pending_name = Some(name);
                         }
@@ -593,7 +608,7 @@ impl<'a> Reader<'a> {
                         let y = layout.coords.get(1).copied().unwrap_or(0);
                         let f = fields.get(y).or(fields.first());
                         let name = f.map(|f| f.text.to_vec()).unwrap_or_default();
-                        let name = self.text(number::trim(&name), line);
+                        let name = clip_text(&self.text(number::trim(&name), line));
                         asm.pending_name = Some(name).filter(|n| !n.is_empty());
                     }
                     continue;
@@ -685,7 +700,7 @@ impl<'a> Reader<'a> {
                     .get(col)
                     .map(|f| number::trim(&f.text).to_vec())
                     .unwrap_or_default();
-                self.text(&raw, line)
+                clip_text(&self.text(&raw, line))
             });
             asm.point(line, p, t, label, self.source_name)?;
         }
@@ -964,11 +979,23 @@ impl<'a> Reader<'a> {
             return Ok(out);
         }
         // The name line is the whole line's text (fields joined as written).
-        let title = first
-            .iter()
-            .map(|f| self.text(number::trim(f), *line0))
-            .collect::<Vec<_>>()
-            .join(" ");
+        // Cut to the drawn limit as it is read: a megabyte of name line costs no layout.
+        let mut title = String::new();
+        for f in first {
+            if title.chars().count() > MAX_LABEL {
+                break;
+            }
+            if !title.is_empty() {
+                title.push(' ');
+            }
+            let f = number::trim(f);
+            let mut cut = f.len().min(4 * (MAX_LABEL + 1));
+            while cut < f.len() && cut > 0 && f[cut] & 0xc0 == 0x80 {
+                cut -= 1; // not inside a UTF-8 character
+            }
+            title.push_str(&self.text(&f[..cut], *line0));
+        }
+        let title = clip_text(&title);
         out.title = Some(title).filter(|t| !t.is_empty());
         // Lednicer: a count line of two whole numbers, a blank line, then the surfaces.
         if let (Some((line1, counts)), true) = (rows.get(1), blank_after_second)

@@ -335,7 +335,7 @@ impl<'a> SplineSystem<'a> {
         // Filled in one pass by pushing (a zeroed allocation would be a fresh mapping whose
         // every page faults on first touch, and then be written twice).
         let first = self.unknown_knot(0);
-        let mut m = Vec::with_capacity((n + 1) * dim);
+        let mut m = try_vec((n + 1) * dim)?;
         m.resize(first * dim, 0.0);
         for j in 0..rows {
             for k in 0..dim {
@@ -345,13 +345,17 @@ impl<'a> SplineSystem<'a> {
         m.resize((n + 1) * dim, 0.0);
         let unknowns = &mut m[first * dim..(first + rows) * dim];
         let row = |j: usize| self.row(j);
+        let failure = |f| match f {
+            solve::SolveFailure::Singular => FitFailure::NonFinite,
+            solve::SolveFailure::OutOfMemory => FitFailure::OutOfMemory,
+        };
         if self.shape == SystemShape::Cyclic {
-            Cyclic::factor(rows, row)
-                .ok_or(FitFailure::NonFinite)?
+            Cyclic::try_factor(rows, row)
+                .map_err(failure)?
                 .solve(row, unknowns, dim);
         } else {
-            Thomas::eliminate(rows, row, unknowns, dim)
-                .ok_or(FitFailure::NonFinite)?
+            Thomas::try_eliminate(rows, row, unknowns, dim)
+                .map_err(failure)?
                 .back(row, unknowns, dim);
         }
         for k in 0..dim {
@@ -399,7 +403,7 @@ impl CubicSpline {
         );
         let system = SplineSystem::new(&knots, points, dim, options.end_condition)?;
         let second = system.solve()?;
-        let mut values = Vec::with_capacity(points.len() * dim);
+        let mut values = try_vec(points.len() * dim)?;
         for p in points {
             values.extend_from_slice(&p[..dim]);
         }
@@ -1004,15 +1008,23 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         }
     }
 
+    // Memory reserved fallibly, as the natural path does: a fit too big is exit 2, never
+    // an abort.
+    let oom = |_| out_of_memory(source_name, first_line, count);
     let mut points: Cow<'_, [[f64; 3]]> = match &kept {
         None => Cow::Borrowed(&curve.points[..count]),
-        Some(k) => Cow::Owned(k[..count].iter().map(|&i| curve.points[i]).collect()),
+        Some(k) => {
+            let mut v = try_vec(count + 1).map_err(oom)?;
+            v.extend(k[..count].iter().map(|&i| curve.points[i]));
+            Cow::Owned(v)
+        }
     };
-    let mut lines: Vec<usize> = match &kept {
-        None => curve.lines[..count].to_vec(),
-        Some(k) => k[..count].iter().map(|&i| curve.lines[i]).collect(),
-    };
-    let mut knots: Vec<f64> = Vec::with_capacity(count + 1);
+    let mut lines: Vec<usize> = try_vec(count + 1).map_err(oom)?;
+    match &kept {
+        None => lines.extend_from_slice(&curve.lines[..count]),
+        Some(k) => lines.extend(k[..count].iter().map(|&i| curve.lines[i])),
+    }
+    let mut knots: Vec<f64> = try_vec(count + 1).map_err(oom)?;
     match (column_t, &kept) {
         (Some(t), None) => knots.extend_from_slice(&t[..count]),
         (Some(t), Some(k)) => knots.extend(k[..count].iter().map(|&i| t[i])),
@@ -1032,6 +1044,11 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             None => knots[knots.len() - 1] + param.step(&points[points.len() - 1], &first),
         };
         knots.push(closing);
+        if let Cow::Borrowed(b) = points {
+            let mut v = try_vec(b.len() + 1).map_err(oom)?;
+            v.extend_from_slice(b);
+            points = Cow::Owned(v);
+        }
         points.to_mut().push(first);
         lines.push(lines[0]);
     }
@@ -1073,6 +1090,14 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             .collect()
     });
     Ok(done(spline, lines, labels, warnings))
+}
+
+/// An empty vector with room for `len` items, or [`FitFailure::OutOfMemory`].
+fn try_vec<T>(len: usize) -> Result<Vec<T>, FitFailure> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(len)
+        .map_err(|_| FitFailure::OutOfMemory)?;
+    Ok(v)
 }
 
 /// Fits `curve` again into `fitted`, reusing its memory (no page is touched for the first

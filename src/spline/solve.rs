@@ -5,6 +5,15 @@
 //! are O(n) in time and memory and solve in place; they do not pivot, which is safe for the
 //! strictly or weakly diagonally dominant systems every end condition here produces.
 
+/// Why a tridiagonal system was not solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolveFailure {
+    /// A pivot was zero or not finite.
+    Singular,
+    /// The factor's memory could not be reserved.
+    OutOfMemory,
+}
+
 /// A tridiagonal matrix factored by forward elimination (the Thomas algorithm).
 ///
 /// Row `i` of the matrix is `sub[i] x[i-1] + diag[i] x[i] + sup[i] x[i+1]`, given by a row
@@ -31,7 +40,20 @@ impl Thomas {
         r: &mut [f64],
         stride: usize,
     ) -> Option<Thomas> {
-        let mut d: Vec<f64> = Vec::with_capacity(n);
+        Thomas::try_eliminate(n, row, r, stride).ok()
+    }
+
+    /// [`Thomas::eliminate`], telling a singular matrix from memory that could not be had
+    /// (the factor's memory is reserved fallibly: a system too big aborts nothing).
+    pub fn try_eliminate(
+        n: usize,
+        row: impl Fn(usize) -> [f64; 3],
+        r: &mut [f64],
+        stride: usize,
+    ) -> Result<Thomas, SolveFailure> {
+        let mut d: Vec<f64> = Vec::new();
+        d.try_reserve_exact(n)
+            .map_err(|_| SolveFailure::OutOfMemory)?;
         let mut prev_sup = 0.0;
         for i in 0..n {
             let [sub, diag, sup] = row(i);
@@ -47,12 +69,12 @@ impl Thomas {
                 diag - u * prev_sup
             };
             if pivot == 0.0 || !pivot.is_finite() {
-                return None;
+                return Err(SolveFailure::Singular);
             }
             d.push(pivot);
             prev_sup = sup;
         }
-        Some(Thomas { d })
+        Ok(Thomas { d })
     }
 
     /// Factors the matrix only (see [`Thomas::eliminate`]).
@@ -167,23 +189,31 @@ impl Cyclic {
 
     /// Factors the cyclic matrix with rows `row(i)`; `None` if n < 3 or it is singular.
     pub fn factor(n: usize, row: impl Fn(usize) -> [f64; 3]) -> Option<Cyclic> {
+        Cyclic::try_factor(n, row).ok()
+    }
+
+    /// [`Cyclic::factor`], telling a singular matrix from memory that could not be had.
+    pub fn try_factor(n: usize, row: impl Fn(usize) -> [f64; 3]) -> Result<Cyclic, SolveFailure> {
         if n < 3 {
-            return None;
+            return Err(SolveFailure::Singular);
         }
         let beta = row(0)[0];
         let alpha = row(n - 1)[2];
         let gamma = -row(0)[1];
         let inner_row = |i: usize| modified_row(&row, n, i, alpha, beta, gamma);
-        let inner = Thomas::factor(n, inner_row)?;
-        let mut z = vec![0.0; n];
+        let inner = Thomas::try_eliminate(n, inner_row, &mut [], 0)?;
+        let mut z: Vec<f64> = Vec::new();
+        z.try_reserve_exact(n)
+            .map_err(|_| SolveFailure::OutOfMemory)?;
+        z.resize(n, 0.0);
         z[0] = gamma;
         z[n - 1] = alpha;
         inner.solve(inner_row, &mut z, 1);
         let denom = 1.0 + z[0] + beta * z[n - 1] / gamma;
         if denom == 0.0 || !denom.is_finite() {
-            return None;
+            return Err(SolveFailure::Singular);
         }
-        Some(Cyclic {
+        Ok(Cyclic {
             inner,
             z,
             alpha,

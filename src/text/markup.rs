@@ -24,16 +24,50 @@ pub enum Level {
     Sub,
 }
 
+/// Deepest nesting of `{...}` groups read as markup; a text nested deeper is drawn
+/// literally, as written.
+pub const MAX_NESTING: usize = 16;
+
 /// The spans of `text`: its characters (names replaced) and their level, neighbours of
-/// one level merged.
+/// one level merged. Linear in the length of `text`: the groups are matched in one pass.
 pub fn parse(text: &str) -> Vec<(String, Level)> {
+    let Some(closes) = match_braces(text) else {
+        return vec![(text.to_string(), Level::Base)];
+    };
     let mut out: Vec<(String, Level)> = Vec::new();
-    parse_into(text, Level::Base, &mut out);
+    parse_into(text, 0, Level::Base, &closes, &mut out);
     out.retain(|(s, _)| !s.is_empty());
     if out.is_empty() {
         out.push((String::new(), Level::Base));
     }
     out
+}
+
+/// For each `{` of `text` (byte offset) the offset of the `}` that closes it (escapes
+/// skipped), or `None` when groups nest deeper than [`MAX_NESTING`].
+fn match_braces(text: &str) -> Option<std::collections::HashMap<usize, usize>> {
+    let mut closes = std::collections::HashMap::new();
+    let mut open: Vec<usize> = Vec::new();
+    let mut escaped = false;
+    for (i, c) in text.char_indices() {
+        match c {
+            _ if escaped => escaped = false,
+            '\\' => escaped = true,
+            '{' => {
+                open.push(i);
+                if open.len() > MAX_NESTING {
+                    return None;
+                }
+            }
+            '}' => {
+                if let Some(o) = open.pop() {
+                    closes.insert(o, i);
+                }
+            }
+            _ => {}
+        }
+    }
+    Some(closes)
 }
 
 fn push(out: &mut Vec<(String, Level)>, s: &str, level: Level) {
@@ -43,7 +77,14 @@ fn push(out: &mut Vec<(String, Level)>, s: &str, level: Level) {
     }
 }
 
-fn parse_into(text: &str, level: Level, out: &mut Vec<(String, Level)>) {
+/// Parses `text`, which starts at byte `base` of the whole text that `closes` describes.
+fn parse_into(
+    text: &str,
+    base: usize,
+    level: Level,
+    closes: &std::collections::HashMap<usize, usize>,
+    out: &mut Vec<(String, Level)>,
+) {
     let mut rest = text;
     while let Some(c) = rest.chars().next() {
         let after = &rest[c.len_utf8()..];
@@ -78,9 +119,11 @@ fn parse_into(text: &str, level: Level, out: &mut Vec<(String, Level)>) {
             '^' | '_' if level == Level::Base => {
                 let to = if c == '^' { Level::Super } else { Level::Sub };
                 if let Some(inner) = after.strip_prefix('{') {
-                    match closing_brace(inner) {
-                        Some(end) => {
-                            parse_into(&inner[..end], to, out);
+                    let brace = base + text.len() - after.len();
+                    match closes.get(&brace) {
+                        Some(&close) => {
+                            let end = close - (brace + 1);
+                            parse_into(&inner[..end], brace + 1, to, closes, out);
                             rest = &inner[end + 1..];
                         }
                         None => {
@@ -114,23 +157,6 @@ fn parse_into(text: &str, level: Level, out: &mut Vec<(String, Level)>) {
             }
         }
     }
-}
-
-/// The byte offset of the `}` that closes a group (nested braces counted), if any.
-fn closing_brace(s: &str) -> Option<usize> {
-    let mut depth = 0usize;
-    let mut escaped = false;
-    for (i, c) in s.char_indices() {
-        match c {
-            _ if escaped => escaped = false,
-            '\\' => escaped = true,
-            '{' => depth += 1,
-            '}' if depth == 0 => return Some(i),
-            '}' => depth -= 1,
-            _ => {}
-        }
-    }
-    None
 }
 
 /// The character of `\name`.
@@ -213,6 +239,30 @@ mod tests {
         assert_eq!(spans("m s^{-2}"), v(&[("m s", Base), ("-2", Super)]));
         assert_eq!(spans("x^\\alpha"), v(&[("x", Base), ("α", Super)]));
         assert_eq!(spans("x^{\\alpha}"), v(&[("x", Base), ("α", Super)]));
+    }
+
+    #[test]
+    fn deep_nesting_is_literal_and_long_markup_is_linear() {
+        let deep = format!(
+            "x{}1{}",
+            "^{".repeat(MAX_NESTING + 1),
+            "}".repeat(MAX_NESTING + 1)
+        );
+        assert_eq!(spans(&deep), v(&[(deep.as_str(), Level::Base)]));
+        let ok = format!("x^{{{}1{}}}", "{".repeat(3), "}".repeat(3));
+        assert_eq!(
+            spans(&ok),
+            v(&[("x", Level::Base), ("{{{1}}}", Level::Super)])
+        );
+        // 100 000 unclosed groups: one pass, not one scan per group.
+        let start = std::time::Instant::now();
+        let many = "^{".repeat(100_000);
+        assert_eq!(spans(&many).len(), 1);
+        let groups = "^{a}b".repeat(100_000);
+        assert_eq!(spans(&groups).len(), 200_000);
+        assert!(start.elapsed().as_secs() < 5);
+        let unclosed = "a^{b^{c".to_string();
+        assert_eq!(spans(&unclosed), v(&[("a^{b^{c", Level::Base)]));
     }
 
     #[test]
