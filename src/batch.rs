@@ -90,6 +90,9 @@ pub struct BatchOptions {
     pub style_file: Option<PathBuf>,
     /// The figures' format (the outputs' extension follows it).
     pub format: OutputFormat,
+    /// Every file the batch reads (all inputs, the style file, the font): a job whose
+    /// output would replace one fails.
+    pub inputs: output::Inputs,
 }
 
 fn has_glob(s: &str) -> bool {
@@ -225,8 +228,12 @@ fn recorded_source(bytes: &[u8], format: OutputFormat) -> Option<String> {
                 .map(|(_, v)| v)
         }
         OutputFormat::Svg => {
+            // Complete: an XML declaration or `<svg` first, the closing tag last.
             let text = std::str::from_utf8(bytes).ok()?;
-            if !text.trim_end().ends_with("</svg>") {
+            let start = text.trim_start();
+            if !(start.starts_with("<?xml") || start.starts_with("<svg"))
+                || !text.trim_end().ends_with("</svg>")
+            {
                 return None;
             }
             let key = format!("<!-- {SOURCE_KEY}: ");
@@ -235,7 +242,7 @@ fn recorded_source(bytes: &[u8], format: OutputFormat) -> Option<String> {
             Some(hash[..hash.find(' ')?].to_string())
         }
         OutputFormat::Pdf => {
-            if !bytes.trim_ascii_end().ends_with(b"%%EOF") {
+            if !pdf_is_complete(bytes) {
                 return None;
             }
             let key = format!("/{SOURCE_KEY} (");
@@ -244,6 +251,26 @@ fn recorded_source(bytes: &[u8], format: OutputFormat) -> Option<String> {
             String::from_utf8(bytes[at..at + end].to_vec()).ok()
         }
     }
+}
+
+/// A PDF that was written to its end: `%PDF-` first, `%%EOF` last, and the `startxref`
+/// before it pointing at the cross-reference table (`xref`) inside the file.
+fn pdf_is_complete(bytes: &[u8]) -> bool {
+    let body = bytes.trim_ascii_end();
+    let Some(body) = body.strip_suffix(b"%%EOF") else {
+        return false;
+    };
+    if !bytes.starts_with(b"%PDF-") {
+        return false;
+    }
+    let key = b"startxref";
+    let Some(at) = body.windows(key.len()).rposition(|w| w == key) else {
+        return false;
+    };
+    let offset = std::str::from_utf8(&body[at + key.len()..])
+        .ok()
+        .and_then(|t| t.trim().parse::<usize>().ok());
+    offset.is_some_and(|o| o < at && bytes[o..].starts_with(b"xref"))
 }
 
 /// SHA-256 of this version, the effective options and the input's bytes: equal hashes make
@@ -287,6 +314,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
     let result = (|| -> Result<(String, String, bool)> {
         let inputs = [Some(job.input.as_path()), opts.style_file.as_deref()];
         output::refuse_overwriting_inputs(&job.output, inputs.into_iter().flatten())?;
+        opts.inputs.check(&job.output)?;
         let (bytes, name) = read_source(&job.input)?;
         let source = source_hash(&bytes, opts, style);
         if newer

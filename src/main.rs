@@ -22,7 +22,10 @@ static STDOUT_CLOSED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
 
 fn main() -> ExitCode {
     let _ = STDOUT_CLOSED.set(splinefig::check_stdout_open().is_err());
-    let cli = <Cli as clap::Parser>::parse();
+    let cli = match <Cli as clap::Parser>::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return usage_error(&e),
+    };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(err) => {
@@ -36,6 +39,42 @@ fn main() -> ExitCode {
             ExitCode::from(EXIT_ERROR)
         }
     }
+}
+
+/// clap's own errors, printed as ours are: values echoed at most 40 characters long and
+/// with control characters escaped (a 100 KB argument or an ESC sequence is not repeated
+/// raw). Help and version go out as clap prints them.
+fn usage_error(e: &clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    if matches!(
+        e.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        e.exit();
+    }
+    let mut text = e.to_string();
+    // The arguments as given, and the values of `--flag=value` ones, longest first.
+    let mut given: Vec<String> = Vec::new();
+    for a in std::env::args_os().skip(1) {
+        let a = a.to_string_lossy().into_owned();
+        if let Some((_, v)) = a.split_once('=') {
+            given.push(v.to_string());
+        }
+        given.push(a);
+    }
+    given.sort_by_key(|g| std::cmp::Reverse(g.len()));
+    for g in given {
+        let short = splinefig::escape::shorten(&g, 40);
+        if short != g && !g.is_empty() {
+            text = text.replace(&g, &short);
+        }
+    }
+    // Anything else clap echoed: controls escaped, its own line breaks kept.
+    let text: Vec<String> = text.split('\n').map(escape_controls).collect();
+    eprint!("{}", text.join("\n"));
+    ExitCode::from(EXIT_ERROR)
 }
 
 /// The error and its causes on one line, each reason once (an I/O error's text is often in
@@ -162,9 +201,6 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
     {
         inputs.add(f);
     }
-    for j in &jobs {
-        inputs.check(&j.output)?;
-    }
     if let Some(manifest) = &args.manifest {
         inputs.check(manifest)?;
         let full = splinefig::full_path(manifest);
@@ -193,6 +229,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         style,
         style_file: args.style.style_file.clone(),
         format: args.format.format(),
+        inputs,
     };
     let cancel = Arc::new(AtomicBool::new(false));
     {
@@ -433,16 +470,11 @@ fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
     if args.output.as_os_str() == "-" {
         refuse_closed_stdout()?;
     }
-    let format = splinefig::OutputFormat::choose(args.format.map(|f| f.format()), &args.output)
-        .map_err(|e| UsageError(e.to_string()))?;
-    let style = args.style.style().map_err(UsageError)?;
-    style.validate()?;
     // Every file the run reads is an input the figure may not replace.
     let mut inputs = splinefig::Inputs::new();
     for f in [
         Some(args.input.file.as_path()),
         args.style.style_file.as_deref(),
-        style.font.as_deref(),
     ]
     .into_iter()
     .flatten()
@@ -450,6 +482,14 @@ fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
         inputs.add(f);
     }
     inputs.check(&args.output)?;
+    let format = splinefig::OutputFormat::choose(args.format.map(|f| f.format()), &args.output)
+        .map_err(|e| UsageError(e.to_string()))?;
+    let style = args.style.style().map_err(UsageError)?;
+    style.validate()?;
+    if let Some(font) = &style.font {
+        inputs.add(font);
+        inputs.check(&args.output)?;
+    }
     let mut read = args.input.read_options();
     read.label_column = style.labels.as_ref().and_then(|l| l.column());
     let mut timings = splinefig::Timings::default();

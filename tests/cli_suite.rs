@@ -108,9 +108,25 @@ fn a_folder_suite_sorts_every_image_and_says_so() {
     let f = e.join("same.png");
     let o = run(&["diff", s(&f), s(&f), "--junit", "x.xml"]);
     assert_eq!(o.status.code(), Some(2));
-    // Outputs never go into the folders compared.
+    // Outputs never go into the folders compared: a diff folder inside ACTUAL is refused
+    // when it holds images that are not this suite's diff images...
+    std::fs::create_dir_all(a.join("d")).unwrap();
+    std::fs::copy(a.join("same.png"), a.join("d/kept.png")).unwrap();
     let o = run(&["diff", s(&e), s(&a), "--diff-dir", s(&a.join("d"))]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    // ...and, named and holding none, it is left out of the comparison, run after run.
+    std::fs::remove_file(a.join("d/kept.png")).unwrap();
+    for _ in 0..2 {
+        let o = run(&["diff", s(&e), s(&a), "--diff-dir", s(&a.join("d"))]);
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        let listed_diffs = stdout(&o).lines().any(|l| {
+            l.split_whitespace()
+                .nth(1)
+                .is_some_and(|p| p.starts_with("d/"))
+        });
+        assert!(!listed_diffs, "{}", stdout(&o));
+    }
+    std::fs::remove_dir_all(a.join("d")).unwrap();
 }
 
 #[test]

@@ -188,9 +188,21 @@ fn check_diff_dir(dir: &Path, named: bool, expected: &Path, actual: &Path) -> an
     for root in [expected, actual] {
         let root_full = splinefig::full_path(root);
         if dir_full.starts_with(&root_full) {
-            let holds_images = suite::image_files(root)?
-                .iter()
-                .any(|rel| root_full.join(rel).starts_with(&dir_full));
+            // The folder may hold only this suite's own diff images (from an earlier run):
+            // anything else in it could be an approved image.
+            let mut ours = std::collections::HashSet::new();
+            for other in [expected, actual] {
+                let other_full = splinefig::full_path(other);
+                for rel in suite::image_files(other)? {
+                    if !other_full.join(&rel).starts_with(&dir_full) {
+                        ours.insert(suite::diff_path(&dir_full, &suite::display_name(&rel)));
+                    }
+                }
+            }
+            let holds_images = suite::image_files(root)?.iter().any(|rel| {
+                let f = root_full.join(rel);
+                f.starts_with(&dir_full) && !ours.contains(&f)
+            });
             if !named || holds_images || dir_full == root_full {
                 return Err(UsageError(format!(
                     "--diff-dir {} is inside {} and holds images compared: outputs must not go into the folders compared",

@@ -78,14 +78,19 @@ pub(super) fn overlays(
         .windows(2)
         .map(|w| (w[1].0[0] - w[0].0[0]).hypot(w[1].0[1] - w[0].0[1]))
         .sum();
-    let per_knot = 5 * usize::from(style.tangents)
-        + 2 * usize::from(style.knots)
-        + 3 * usize::from(style.curvature_comb);
-    let stride = (at_knots.len() as f64 / length.max(1.0))
-        .ceil()
-        .max((at_knots.len() * per_knot) as f64 / OVERLAY_MAX_VERTICES as f64)
-        .ceil()
-        .max(1.0) as usize;
+    let per_knot = |teeth: usize| {
+        5 * usize::from(style.tangents)
+            + 2 * usize::from(style.knots)
+            + 3 * teeth * usize::from(style.curvature_comb)
+    };
+    let knots = at_knots.len();
+    let by_pixels = (knots as f64 / length.max(1.0)).ceil().max(1.0) as usize;
+    let stride = if by_pixels == 1 && knots * per_knot(24) <= OVERLAY_MAX_VERTICES {
+        1
+    } else {
+        let by_budget = (knots * per_knot(1)).div_ceil(OVERLAY_MAX_VERTICES);
+        by_pixels.max(by_budget).max(2)
+    };
     let at_knots: Vec<([f64; 2], [f64; 2])> = if stride > 1 {
         at_knots.into_iter().step_by(stride).collect()
     } else {

@@ -84,7 +84,9 @@ impl OutputFormat {
     }
 
     /// The format to write `path` in: `given` (a `--format`) wins over the extension; `-`
-    /// (standard output) and paths without an extension are PNG unless given.
+    /// (standard output) and devices or pipes (`/dev/stdout`) are PNG unless given. A file
+    /// name without a recognised extension (`out`, `.svg`) is an error with a hint: the
+    /// format is never guessed for a file.
     pub fn choose(given: Option<OutputFormat>, path: &Path) -> Result<OutputFormat> {
         if let Some(f) = given {
             return Ok(f);
@@ -92,7 +94,27 @@ impl OutputFormat {
         if path.as_os_str() == "-" {
             return Ok(OutputFormat::Png);
         }
-        Ok(OutputFormat::of_path(path)?.unwrap_or(OutputFormat::Png))
+        if let Some(f) = OutputFormat::of_path(path)? {
+            return Ok(f);
+        }
+        let special = std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir());
+        if special {
+            return Ok(OutputFormat::Png);
+        }
+        let name = path
+            .file_name()
+            .map(crate::escape::escape_os)
+            .unwrap_or_default();
+        let hint = match name.strip_prefix('.') {
+            Some(ext) if OutputFormat::from_name(ext).is_some() => format!(
+                "\"{name}\" is a hidden file's name, not an extension: name the file, as in figure.{ext}"
+            ),
+            _ => "add .png, .svg or .pdf to the name, or give --format png|svg|pdf".to_string(),
+        };
+        Err(Error::InvalidOption(format!(
+            "{}: no output format: the name has no .png, .svg or .pdf extension; {hint}",
+            crate::escape::escape_os(path.as_os_str())
+        )))
     }
 }
 

@@ -235,13 +235,26 @@ fn leaves(root_full: &Path, file: &Path, which: &str) -> Option<String> {
 
 /// Compares the images of two folders (see the module docs). An image that is a link
 /// leading outside its folder is reported as failed, and nothing of it is read.
+///
+/// A diff folder inside one of the folders is not part of the comparison: its images are
+/// left out of both walks.
 pub fn compare_dirs(expected: &Path, actual: &Path, opts: &SuiteOptions) -> Result<SuiteReport> {
-    let e = image_files(expected)?;
-    let a = image_files(actual)?;
     let (e_root, a_root) = (
         crate::output::full_path(expected),
         crate::output::full_path(actual),
     );
+    let diff_full = opts.diff_dir.as_deref().map(crate::output::full_path);
+    let outside_diffs = |root: &Path, files: Vec<PathBuf>| -> Vec<PathBuf> {
+        match &diff_full {
+            Some(d) if d.starts_with(root) => files
+                .into_iter()
+                .filter(|rel| !root.join(rel).starts_with(d))
+                .collect(),
+            _ => files,
+        }
+    };
+    let e = outside_diffs(&e_root, image_files(expected)?);
+    let a = outside_diffs(&a_root, image_files(actual)?);
     let mut names: Vec<&PathBuf> = e.iter().chain(&a).collect();
     names.sort();
     names.dedup();
