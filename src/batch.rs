@@ -68,6 +68,9 @@ pub struct Entry {
     pub source_sha256: Option<String>,
     /// Time spent on this file, milliseconds.
     pub ms: f64,
+    /// What the reader, the fit and the figure said of this file: warnings, and notes
+    /// (`note: ...`, what a line was taken for), as `render` prints them.
+    pub warnings: Vec<String>,
 }
 
 /// How to run a batch.
@@ -304,7 +307,9 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         sha256: None,
         source_sha256: None,
         ms: 0.0,
+        warnings: Vec::new(),
     };
+    let mut said: Vec<String> = Vec::new();
     // Make's rule first (an output older than its input or style file is out of date; file
     // times are coarse, so one written in the same tick counts as newer), then what the
     // output records: made from these bytes with these options, and intact.
@@ -325,8 +330,15 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         }
         let file = parse_points(&bytes, &name, &opts.read)?;
         let fitted = fit_point_file(&file, opts.fit)?;
+        said.extend(
+            fitted
+                .warnings
+                .iter()
+                .map(|w| format!("{}: {w}", if w.note { "note" } else { "warning" })),
+        );
         let figure = build_figure(&fitted, style)?;
         let list = display_list(&figure, style)?;
+        said.extend(list.warnings.iter().map(|w| format!("warning: {w}")));
         let png = encode(
             &list,
             style,
@@ -355,6 +367,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         }
         Err(e) => entry.error = Some(e.to_string()),
     }
+    entry.warnings = said;
     entry.ms = start.elapsed().as_secs_f64() * 1e3;
     entry
 }
@@ -432,6 +445,7 @@ pub fn run(
                         sha256: None,
                         source_sha256: None,
                         ms: 0.0,
+                        warnings: Vec::new(),
                     }
                 } else {
                     render_job(job, opts, &style)

@@ -77,8 +77,8 @@ pub use flatten::{
     segment_arc_length, vertex_bound,
 };
 pub use input::{
-    ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, PointFile,
-    ReadOptions, Series, Warning, parse_points, read_points, read_source,
+    ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, NameLine,
+    PointFile, ReadOptions, Series, Warning, parse_points, read_points, read_source,
 };
 pub use options::{
     Context, OPTIONS, OptionDef, Setting, StyleFile, default_style_toml, option, resolve,

@@ -279,7 +279,30 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
     });
     let failed = failed + usize::from(manifest_error.is_some());
     if !args.quiet {
-        eprintln!("{rendered} rendered, {up_to_date} up to date, {failed} failed");
+        // What the files' readers and figures said: counted here, listed in the manifest.
+        let said = |note: bool| -> usize {
+            entries
+                .iter()
+                .flat_map(|e| &e.warnings)
+                .filter(|w| w.starts_with("note:") == note)
+                .count()
+        };
+        let (warnings, notes) = (said(false), said(true));
+        let extra = if warnings + notes == 0 {
+            String::new()
+        } else {
+            format!(
+                ", {warnings} warning{}, {notes} note{}{}",
+                if warnings == 1 { "" } else { "s" },
+                if notes == 1 { "" } else { "s" },
+                if args.manifest.is_some() {
+                    " (listed in the manifest)"
+                } else {
+                    " (--manifest lists them)"
+                }
+            )
+        };
+        eprintln!("{rendered} rendered, {up_to_date} up to date, {failed} failed{extra}");
     }
     for e in entries.iter().filter(|e| e.status == Status::Failed) {
         let why = escape_controls(e.error.as_deref().unwrap_or("unknown error"));
@@ -501,7 +524,11 @@ fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
     drop(points);
     timings.fit = splinefig::Timings::lap(&mut clock);
     for w in &file.warnings {
-        eprintln!("warning: {}", escape_controls(&w.to_string()));
+        eprintln!(
+            "{}: {}",
+            if w.note { "note" } else { "warning" },
+            escape_controls(&w.to_string())
+        );
     }
     let bytes = (|| {
         let figure = splinefig::build_figure_timed(&file, &style, &mut timings)?;
@@ -548,7 +575,11 @@ fn fit_at_most(
     }
     let file = splinefig::fit_point_file(&points, options)?;
     for w in &file.warnings {
-        eprintln!("warning: {}", escape_controls(&w.to_string()));
+        eprintln!(
+            "{}: {}",
+            if w.note { "note" } else { "warning" },
+            escape_controls(&w.to_string())
+        );
     }
     Ok(file)
 }

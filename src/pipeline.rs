@@ -44,6 +44,7 @@ pub fn fit_point_file(file: &PointFile, options: FitOptions) -> Result<FittedFil
     Ok(FittedFile {
         source_name: file.source_name.clone(),
         title: file.title.clone(),
+        name_line: file.name_line.clone(),
         series: file.series.clone(),
         curves,
         warnings,

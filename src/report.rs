@@ -41,6 +41,16 @@ const AXES: [&str; 3] = ["x", "y", "z"];
 #[derive(Serialize)]
 struct FitJson<'a> {
     curves: Vec<CurveJson<'a>>,
+    /// The first line when it was not data: `{"line", "text", "kind": "name"|"header"}`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    name_line: Option<NameLineJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct NameLineJson<'a> {
+    line: usize,
+    text: &'a str,
+    kind: &'static str,
 }
 
 #[derive(Serialize)]
@@ -128,12 +138,19 @@ fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
 /// plus `"name"` when the file names the curve, `"series"`, `"dataset"` and `"block"` (where
 /// the curve came from: its series, gnuplot data set and block, 0-based) and `"line"` (its
 /// first source line), `"arc_length"` (data units) per curve and per segment, and the exact
-/// bounding box `"bbox"` per curve. CSV rows end with the curve's `dataset,block`.
+/// bounding box `"bbox"` per curve, and `"name_line"` (`{"line","text","kind"}`, kind
+/// `"name"` or `"header"`) when the file's first line was not data. CSV rows end with the
+/// curve's `dataset,block`.
 pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) -> io::Result<()> {
     match format {
         TableFormat::Json => {
             let json = FitJson {
                 curves: file.curves.iter().map(curve_json).collect(),
+                name_line: file.name_line.as_ref().map(|n| NameLineJson {
+                    line: n.line,
+                    text: &n.text,
+                    kind: n.kind,
+                }),
             };
             serde_json::to_writer(&mut *out, &json)?;
             writeln!(out)

@@ -136,7 +136,13 @@ fn both_formats_read_with_no_flags_as_one_closed_contour() {
                 c.points[30][1] > 0.0 && c.points[90][1] < 0.0,
                 "upper, then lower"
             );
-            assert_eq!(f.warnings, vec![], "{code} {format}");
+            let warnings: Vec<_> = f.warnings.iter().filter(|w| !w.note).collect();
+            assert!(warnings.is_empty(), "{code} {format}: {warnings:?}");
+            // The name line (and a Lednicer count line) are said in notes.
+            assert!(
+                f.warnings.iter().any(|w| w.note && w.line == 1),
+                "{code} {format}"
+            );
             let name = if format == "selig" {
                 format!("NACA {code}")
             } else {

@@ -681,7 +681,11 @@ fn stdout_on_dev_null_read_write_is_open_and_a_closed_pipe_is_quiet() {
     ] {
         let o = sh(dir.path(), "exec 1<>/dev/null;", &args);
         assert_eq!(code(&o), 0, "{args:?}: {}", stderr(&o));
-        assert!(stderr(&o).is_empty(), "{args:?}: {}", stderr(&o));
+        let err = stderr(&o);
+        assert!(
+            err.lines().all(|l| l.starts_with("note:")),
+            "{args:?}: {err}"
+        );
     }
     let png = root().join("tests/data/diff/base.png");
     let p = png.to_string_lossy();
@@ -703,11 +707,8 @@ fn stdout_on_dev_null_read_write_is_open_and_a_closed_pipe_is_quiet() {
         .output()
         .unwrap();
     assert!(o.status.success());
-    assert!(
-        o.stderr.is_empty(),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.lines().all(|l| l.starts_with("note:")), "{err}");
 }
 
 #[test]

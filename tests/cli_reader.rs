@@ -209,7 +209,7 @@ fn near_duplicate_points_are_merged_with_a_warning() {
     // Uniform knots keep both points (steps of 1 are fine).
     let (v, err) = fit_json("near_duplicate.csv", &[]);
     assert_eq!(v["curves"][0]["points"].as_array().unwrap().len(), 5);
-    assert!(err.is_empty());
+    assert!(err.lines().all(|l| l.starts_with("note:")), "{err}");
 }
 
 #[test]
@@ -312,4 +312,87 @@ fn two_d_by_default_and_3d_when_named_or_asked() {
     assert_eq!(v["curves"][0]["dimension"], 3);
     let (v, _) = fit_json("../helix.txt", &[]);
     assert_eq!(v["curves"][0]["dimension"], 3);
+}
+
+#[test]
+fn a_first_row_whose_read_columns_are_numbers_is_data() {
+    // gnuplot's rgb_variable.dat layout: x y z and a hex colour in the first row.
+    let (v, err) = fit_json("hex_colour_first_row.dat", &[]);
+    assert_eq!(points(&v)[0].len(), 4, "the first row is a point: {err}");
+    assert_eq!(points(&v)[0][0], vec![0.0, 0.0]);
+    assert!(v.get("name_line").is_none(), "{v}");
+    // A date in a column not read: --columns 2,5 reads open and close.
+    let (v, _) = fit_json("date_first_column.dat", &["--columns", "2,5"]);
+    assert_eq!(points(&v)[0].len(), 4);
+    assert_eq!(points(&v)[0][0], vec![10.5, 11.0]);
+    // A name line is still a name line, and said so, in JSON too.
+    let (v, err) = fit_json("../airfoils/naca0012_selig.dat", &[]);
+    assert_eq!(v["name_line"]["kind"], "name", "{err}");
+    assert!(err.contains("is the curve's name"), "{err}");
+}
+
+#[test]
+fn name_lines_and_headers_are_reported_in_a_note_and_in_json() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("naca.dat"),
+        b"NACA 0012\n1 0\n0.5 0.06\n0 0\n0.5 -0.06\n1 0\n",
+    )
+    .unwrap();
+    let o = run_in(dir.path(), &["fit", "naca.dat", "--format", "json"], None);
+    let v: serde_json::Value = serde_json::from_str(&ok(&o)).unwrap();
+    assert!(
+        stderr(&o).contains("note: naca.dat:1: line 1 \"NACA 0012\" is the curve's name"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(v["name_line"]["line"], 1);
+    assert_eq!(v["name_line"]["text"], "NACA 0012");
+    assert_eq!(v["name_line"]["kind"], "name");
+    let (v, err) = fit_json("hash_in_field.csv", &[]);
+    assert!(err.contains("line 1 is a header: incident, x, y"), "{err}");
+    assert_eq!(v["name_line"]["kind"], "header");
+}
+
+#[test]
+fn gnuplots_end_of_data_line_ends_the_data() {
+    let (v, err) = fit_json("end_marker.dat", &[]);
+    assert_eq!(points(&v)[0].len(), 4);
+    assert!(err.contains("\"e\" ends the data"), "{err}");
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("more.dat"), b"0 0\n1 1\n2 0\ne\n5 5\n6 6\n").unwrap();
+    let o = run_in(dir.path(), &["fit", "more.dat", "--format", "json"], None);
+    let v: serde_json::Value = serde_json::from_str(&ok(&o)).unwrap();
+    assert_eq!(points(&v)[0].len(), 3);
+    assert!(
+        stderr(&o).contains("the lines after it are not read"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn a_hash_inside_a_csv_field_is_data() {
+    // vega's la-riots.csv has names such as "Doe #80".
+    let (v, err) = fit_json("hash_in_field.csv", &[]);
+    assert_eq!(points(&v)[0].len(), 4, "{err}");
+    assert_eq!(points(&v)[0][3], vec![4.0, 2.5]);
+}
+
+#[test]
+fn a_short_last_row_is_skipped_with_a_note() {
+    let (v, err) = fit_json("short_last_row.csv", &[]);
+    assert_eq!(points(&v)[0].len(), 4);
+    assert!(
+        err.contains(
+            "short_last_row.csv:6: the last row has 1 field where 2 columns are read: it is skipped"
+        ),
+        "{err}"
+    );
+    // A short row that is not the last is still an error naming it.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("mid.csv"), b"x,y\n0,0\n1\n2,1\n").unwrap();
+    let o = run_in(dir.path(), &["fit", "mid.csv"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("mid.csv:3"), "{}", stderr(&o));
 }

@@ -239,6 +239,7 @@ fn culling_under_opaque_markers_changes_no_pixel() {
         let file = FittedFile {
             source_name: "walk".into(),
             title: None,
+            name_line: None,
             series: vec![],
             curves: vec![fitted],
             warnings: vec![],

@@ -192,6 +192,7 @@ fn single(curve: Curve, options: FitOptions) -> FittedFile {
     FittedFile {
         source_name: "case".into(),
         title: None,
+        name_line: None,
         series: vec![],
         curves: vec![fit_curve(&curve, "case", options).unwrap()],
         warnings: vec![],

@@ -39,6 +39,13 @@ impl Delimiter {
         }
     }
 
+    /// True when `#` starts a comment anywhere outside quotes (gnuplot's rule, for
+    /// whitespace and tab columns); in CSV (comma or semicolon) only a line that starts
+    /// with `#` is a comment and `#` inside a field is data (`Doe #80`).
+    pub fn comments_anywhere(self) -> bool {
+        matches!(self, Delimiter::Whitespace | Delimiter::Tab)
+    }
+
     fn byte(self) -> Option<u8> {
         match self {
             Delimiter::Comma => Some(b','),
@@ -170,7 +177,15 @@ impl<'a> Lexer<'a> {
             // Fast path: no quotes, one line.
             self.pos = end + 1;
             self.line += 1;
-            let (content_end, comment) = match memchr::memchr(b'#', text) {
+            let hash = if self.delimiter.comments_anywhere() {
+                memchr::memchr(b'#', text)
+            } else {
+                // CSV: a comment is a line that starts with `#`; elsewhere `#` is data.
+                text.iter()
+                    .position(|&c| !is_space(c))
+                    .filter(|&i| text[i] == b'#')
+            };
+            let (content_end, comment) = match hash {
                 Some(i) => (start + i, Some(&b[start + i + 1..end])),
                 None => (end, None),
             };
@@ -243,6 +258,9 @@ impl<'a> Lexer<'a> {
         let eol = self.eol;
         let delim = self.delimiter.byte();
         let at_end = |i: usize| i >= b.len() || b[i] == eol;
+        let anywhere = self.delimiter.comments_anywhere();
+        // `#` that starts a comment at `i` (in CSV only as the line's first character).
+        let hash_at = |i: usize, first: bool| b[i] == b'#' && (anywhere || first);
         let mut i = start;
         let mut comment: Option<&'a [u8]> = None;
         // After a delimiter a field always follows (possibly empty).
@@ -251,7 +269,7 @@ impl<'a> Lexer<'a> {
             while i < b.len() && b[i] != eol && is_space(b[i]) && Some(b[i]) != delim {
                 i += 1;
             }
-            if at_end(i) || b[i] == b'#' {
+            if at_end(i) || hash_at(i, fields.is_empty() && !need_field) {
                 if need_field {
                     fields.push(Field {
                         at: i,
@@ -295,7 +313,7 @@ impl<'a> Lexer<'a> {
                     i = k + 1;
                     // Anything after the closing quote up to the separator is kept (leniently).
                     let tail_start = i;
-                    while !at_end(i) && Some(b[i]) != delim && b[i] != b'#' {
+                    while !at_end(i) && Some(b[i]) != delim && !(anywhere && b[i] == b'#') {
                         if delim.is_none() && is_space(b[i]) {
                             break;
                         }
@@ -316,7 +334,7 @@ impl<'a> Lexer<'a> {
                     break;
                 }
             } else {
-                while !at_end(i) && Some(b[i]) != delim && b[i] != b'#' {
+                while !at_end(i) && Some(b[i]) != delim && !(anywhere && b[i] == b'#') {
                     if delim.is_none() && is_space(b[i]) {
                         break;
                     }
@@ -366,6 +384,20 @@ pub(crate) fn position(
 /// a title such as `HN-801 BASIC (c) 2004, Hanley`), else whitespace. With `decimal_comma`
 /// a comma is never a delimiter.
 pub(crate) fn detect(bytes: &[u8], eol: u8, decimal_comma: bool) -> Delimiter {
+    match detect_with(bytes, eol, decimal_comma, true) {
+        // CSV keeps `#` inside fields (`Doe #80,1,2`): when every line has a separator
+        // once only a line's leading `#` starts a comment, the file is CSV.
+        Delimiter::Whitespace => match detect_with(bytes, eol, decimal_comma, false) {
+            d @ (Delimiter::Comma | Delimiter::Semicolon) => d,
+            _ => Delimiter::Whitespace,
+        },
+        d => d,
+    }
+}
+
+/// [`detect`] with `#` starting a comment anywhere (`hash_anywhere`), or only as a line's
+/// first character, when then every line must agree.
+fn detect_with(bytes: &[u8], eol: u8, decimal_comma: bool, hash_anywhere: bool) -> Delimiter {
     let mut seen: Vec<(bool, bool)> = Vec::new();
     for line in bytes.split(|&c| c == eol) {
         if seen.len() >= 12 {
@@ -376,7 +408,7 @@ pub(crate) fn detect(bytes: &[u8], eol: u8, decimal_comma: bool) -> Delimiter {
         for &c in line {
             match c {
                 b'"' => in_quotes = !in_quotes,
-                b'#' if !in_quotes => break,
+                b'#' if !in_quotes && (hash_anywhere || !content) => break,
                 b',' if !in_quotes => comma = true,
                 b';' if !in_quotes => semi = true,
                 _ => {}
@@ -394,7 +426,7 @@ pub(crate) fn detect(bytes: &[u8], eol: u8, decimal_comma: bool) -> Delimiter {
     };
     let most = |f: &dyn Fn(&(bool, bool)) -> bool| {
         let n = considered.iter().filter(|s| f(s)).count();
-        n > 0 && 2 * n >= considered.len()
+        n > 0 && (if hash_anywhere { 2 * n } else { n }) >= considered.len()
     };
     if most(&|s| s.1) {
         Delimiter::Semicolon
@@ -440,6 +472,24 @@ mod tests {
     }
 
     #[test]
+    fn hash_is_data_inside_csv_fields_and_a_comment_in_whitespace_columns() {
+        let r = rows(
+            "# note\nDoe #80,1,2\n  # also a note\nRoe,2,3\n",
+            Delimiter::Comma,
+        );
+        assert_eq!(
+            r,
+            vec![(2, v(&["Doe #80", "1", "2"])), (4, v(&["Roe", "2", "3"]))]
+        );
+        let r = rows("1 2 # a, b\n", Delimiter::Whitespace);
+        assert_eq!(r[0].1, v(&["1", "2"]));
+        let csv = b"name,x,y\nDoe #80,1,2\nRoe,2,3\nPoe #1,3,1\n";
+        assert_eq!(detect(csv, b'\n', false), Delimiter::Comma);
+        let gnuplot = b"1 2\n3 4 # a, b\n5 6\n";
+        assert_eq!(detect(gnuplot, b'\n', false), Delimiter::Whitespace);
+    }
+
+    #[test]
     fn csv_keeps_empty_fields_and_trims() {
         let r = rows("1,,3\n 4 , 5 ,\n", Delimiter::Comma);
         assert_eq!(r[0].1, v(&["1", "", "3"]));
@@ -455,7 +505,8 @@ mod tests {
         let r = rows(text, Delimiter::Comma);
         assert_eq!(r[0], (1, v(&["Seattle, WA", "1", "2"])));
         assert_eq!(r[1], (2, v(&["say \"hi\"", "3", "4"])));
-        assert_eq!(r[2], (3, v(&["two\nlines", "5", "6"])));
+        // In CSV only a line's leading `#` starts a comment: inside a field it is data.
+        assert_eq!(r[2], (3, v(&["two\nlines", "5", "6 # c"])));
         assert_eq!(
             r[3],
             (5, v(&["#1", "7", "8"])),

@@ -242,6 +242,10 @@ pub struct Warning {
     pub line: usize,
     /// What happened.
     pub message: String,
+    /// A note rather than a warning: what the reader took a line for (a name line, a
+    /// header, a count line, the end of the data), said so that nothing disappears
+    /// without a word.
+    pub note: bool,
 }
 
 impl std::fmt::Display for Warning {
@@ -270,6 +274,8 @@ pub struct PointFile {
     pub header: Option<Vec<String>>,
     /// The file's name line, if it has one (a default title).
     pub title: Option<String>,
+    /// The first line when it was not data: its line, its text and what it was taken for.
+    pub name_line: Option<NameLine>,
     /// What kind of file it was.
     pub kind: FileKind,
     /// The delimiter used.
@@ -282,6 +288,17 @@ pub struct PointFile {
     pub datasets: usize,
     /// Things that did not stop reading (missing values, lone points...).
     pub warnings: Vec<Warning>,
+}
+
+/// A first line that was not read as data.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct NameLine {
+    /// Its 1-based line.
+    pub line: usize,
+    /// Its text (fields joined by one space, cut to [`MAX_LABEL`] characters).
+    pub text: String,
+    /// `"name"` (the curve's name, a default title) or `"header"` (column names).
+    pub kind: &'static str,
 }
 
 /// Reads a point file; `-` reads standard input.
@@ -366,6 +383,16 @@ fn decode(b: &[u8]) -> (String, bool) {
         Ok(s) => (s.to_string(), true),
         Err(_) => (b.iter().map(|&c| char::from(c)).collect(), false),
     }
+}
+
+/// A line holding only `e`: gnuplot's end of data.
+fn is_end_marker(fields: &[Field<'_>]) -> bool {
+    fields.len() == 1 && number::trim(&fields[0].text) == b"e"
+}
+
+/// Text for a note: control characters escaped, at most [`MAX_LABEL`] characters.
+fn shown_long(s: &str) -> String {
+    crate::escape::escape_controls(&clip_text(s))
 }
 
 /// Longest name or label drawn from a file, characters; longer ones end in an ellipsis.
@@ -500,6 +527,16 @@ impl<'a> Reader<'a> {
             source_name: self.source_name.to_string(),
             line,
             message,
+            note: false,
+        });
+    }
+
+    fn note(&mut self, line: usize, message: String) {
+        self.warnings.push(Warning {
+            source_name: self.source_name.to_string(),
+            line,
+            message,
+            note: true,
         });
     }
 
@@ -546,6 +583,46 @@ impl<'a> Reader<'a> {
         let mut lx = self.lexer();
         let mut fields: Vec<Field<'a>> = Vec::new();
         let mut asm = Assembly::new(opening.title.clone(), &layout);
+        let mut name_line = None;
+        if let Some(h) = &opening.header {
+            let text = clip_text(&h.join(", "));
+            self.note(
+                opening.first_line,
+                format!(
+                    "line {} is a header: {}",
+                    opening.first_line,
+                    shown_long(&text)
+                ),
+            );
+            name_line = Some(NameLine {
+                line: opening.first_line,
+                text,
+                kind: "header",
+            });
+        } else if let Some(t) = &opening.title {
+            self.note(
+                opening.first_line,
+                format!(
+                    "line {} \"{}\" is the curve's name",
+                    opening.first_line,
+                    shown_long(t)
+                ),
+            );
+            name_line = Some(NameLine {
+                line: opening.first_line,
+                text: t.clone(),
+                kind: "name",
+            });
+        }
+        if let Some((a, b)) = opening.lednicer {
+            self.note(
+                opening.count_line,
+                format!(
+                    "line {} is a Lednicer count line: {a} points on the upper surface, {b} on the lower",
+                    opening.count_line
+                ),
+            );
+        }
         // The opening rows that are not data: a header or name line, a Lednicer count line.
         let skip = usize::from(opening.header.is_some() || opening.title.is_some())
             + usize::from(opening.lednicer.is_some());
@@ -594,6 +671,23 @@ impl<'a> Reader<'a> {
                 }
                 Kind::Data => {}
             }
+            if is_end_marker(&fields) {
+                // gnuplot's end of data.
+                let rest = &self.bytes[lx.pos().min(self.bytes.len())..];
+                let more = rest.iter().any(|c| !c.is_ascii_whitespace());
+                self.note(
+                    line,
+                    format!(
+                        "line {line} \"e\" ends the data (gnuplot's end-of-data line){}",
+                        if more {
+                            "; the lines after it are not read"
+                        } else {
+                            ""
+                        }
+                    ),
+                );
+                break;
+            }
             content += 1;
             if content <= skip {
                 continue;
@@ -615,6 +709,20 @@ impl<'a> Reader<'a> {
                 }
             }
             asm.started = true;
+            if fields.len() < layout.needed && asm.total > 0 && self.is_last_row(&lx) {
+                // A short last row (a file cut off while written): skipped, as gnuplot
+                // does, and said.
+                self.note(
+                    line,
+                    format!(
+                        "the last row has {} field{} where {} columns are read: it is skipped",
+                        fields.len(),
+                        if fields.len() == 1 { "" } else { "s" },
+                        layout.needed
+                    ),
+                );
+                continue;
+            }
             if fields.len() < layout.needed {
                 let name = column_label(names, layout.needed - 1);
                 let (l, col) = lexer::position(
@@ -838,6 +946,7 @@ impl<'a> Reader<'a> {
                 source_name: self.source_name.to_string(),
                 line: curve.lines[0],
                 message: format!("{what} is kept as a lone point (marker only, no curve)"),
+                note: false,
             });
             curve.points.truncate(1);
             curve.lines.truncate(1);
@@ -853,6 +962,7 @@ impl<'a> Reader<'a> {
             source_name: self.source_name.to_string(),
             header: opening.header,
             title: opening.title,
+            name_line,
             kind,
             delimiter: self.delimiter,
             curves,
@@ -860,6 +970,19 @@ impl<'a> Reader<'a> {
             datasets,
             warnings: self.warnings,
         })
+    }
+
+    /// True when no data row follows the lexer's position.
+    fn is_last_row(&self, lx: &Lexer<'a>) -> bool {
+        let mut lx = lx.clone();
+        let mut fields = Vec::new();
+        loop {
+            match lx.next_record(&mut fields) {
+                Ok(Some(r)) if r.kind == Kind::Data => return is_end_marker(&fields),
+                Ok(Some(_)) => {}
+                Ok(None) | Err(_) => return true,
+            }
+        }
     }
 
     /// Byte offset just past the last field of a record (for "found N columns" positions).
@@ -943,6 +1066,7 @@ impl<'a> Reader<'a> {
             };
             match rec.kind {
                 Kind::Blank if rows.len() == 2 => blank_after_second = true,
+                Kind::Data if is_end_marker(&fields) => break,
                 Kind::Data => {
                     rows.push((rec.line, fields.iter().map(|f| f.text.to_vec()).collect()))
                 }
@@ -953,13 +1077,27 @@ impl<'a> Reader<'a> {
         let Some((line0, first)) = rows.first() else {
             return Ok(out);
         };
+        out.first_line = *line0;
         let values: Vec<Value> = first.iter().map(|f| classify(f, &self.format)).collect();
         if !values.contains(&Value::Text) {
             out.first_data = Some((*line0, first.len()));
             return Ok(out);
         }
-        out.first_data = rows.get(1).map(|(l, r)| (*l, r.len()));
         let data_count = rows.get(1).map(|r| r.1.len());
+        // A first line whose columns being read are numbers, with the data rows' field count,
+        // is data, whatever its other fields hold (a label, a hex colour, a date).
+        if let Some(selected) = self.selected_columns()
+            && data_count.is_none_or(|n| n == first.len())
+            && selected.iter().all(|&i| {
+                first
+                    .get(i)
+                    .is_some_and(|f| matches!(classify(f, &self.format), Value::Number(_)))
+            })
+        {
+            out.first_data = Some((*line0, first.len()));
+            return Ok(out);
+        }
+        out.first_data = rows.get(1).map(|(l, r)| (*l, r.len()));
         let number_like = |f: &[u8]| {
             let f = number::trim(f);
             let f = f.strip_prefix(b"-").or(f.strip_prefix(b"+")).unwrap_or(f);
@@ -1014,6 +1152,26 @@ impl<'a> Reader<'a> {
             }
         }
         Ok(out)
+    }
+
+    /// The columns that will be read when the file has no header (0-based): the ones
+    /// `--columns` numbers, else the first two (three with `--3d`). `None` when a header is
+    /// needed to know them (a column named in `--columns` or `--labels`, `--param column`).
+    fn selected_columns(&self) -> Option<Vec<usize>> {
+        let o = self.options;
+        if o.t_column || matches!(o.label_column, Some(ColumnRef::Name(_))) {
+            return None;
+        }
+        match &o.columns {
+            Some(cols) => cols
+                .iter()
+                .map(|c| match c {
+                    ColumnRef::Index(i) => Some(i - 1),
+                    ColumnRef::Name(_) => None,
+                })
+                .collect(),
+            None => Some((0..if o.three_d { 3 } else { 2 }).collect()),
+        }
     }
 
     fn layout(&self, opening: &Opening) -> Result<Layout> {
@@ -1406,6 +1564,8 @@ impl FastRow {
 /// What the first rows say about the file.
 #[derive(Debug, Default)]
 struct Opening {
+    /// The line of the first content row.
+    first_line: usize,
     header: Option<Vec<String>>,
     title: Option<String>,
     /// Point counts of the upper and lower surface of a Lednicer file.

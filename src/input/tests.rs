@@ -239,8 +239,9 @@ fn missing_values_break_the_curve_with_a_warning() {
         .map(|w| w.line)
         .collect();
     assert_eq!(lines, [3, 6, 9]);
+    let warnings: Vec<_> = f.warnings.iter().filter(|w| !w.note).collect();
     assert!(
-        f.warnings[1].message.contains("column 2 \"y\""),
+        warnings[1].message.contains("column 2 \"y\""),
         "{:?}",
         f.warnings
     );
@@ -274,7 +275,8 @@ fn extra_fields_on_some_rows_are_reported_and_used_columns_must_be_there() {
         three_d: true,
         ..ReadOptions::default()
     };
-    let e = parse_with("1 2 3\n4 5 6\n7 8\n", three)
+    // A short row that is not the last one is an error (a short last row is skipped).
+    let e = parse_with("1 2 3\n4 5 6\n7 8\n9 10 11\n", three)
         .unwrap_err()
         .to_string();
     assert_eq!(

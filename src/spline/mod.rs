@@ -861,6 +861,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             source_name: source_name.to_string(),
             line,
             message,
+            note: false,
         })
     };
     let param = options.parameterization;
@@ -1161,6 +1162,8 @@ pub struct FittedFile {
     pub source_name: String,
     /// The file's name line, if any (a default title).
     pub title: Option<String>,
+    /// The first line when it was not data (a name line or a header), and what it was.
+    pub name_line: Option<crate::input::NameLine>,
     /// The series of the file (each curve names its own by index).
     pub series: Vec<crate::input::Series>,
     /// One fitted spline per curve (piece of a series) of the file, lone points included.
