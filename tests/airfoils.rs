@@ -283,3 +283,48 @@ fn chord_and_centripetal_knots_follow_airfoils_however_their_points_are_spaced()
     }
     println!("{table}");
 }
+
+/// `fit --format json` of a file in tests/data/airfoils, and stderr.
+fn airfoil(file: &str) -> (serde_json::Value, String) {
+    let o = run(&[
+        "fit",
+        &format!("tests/data/airfoils/{file}"),
+        "--format",
+        "json",
+    ]);
+    let out = ok(&o);
+    (serde_json::from_str(&out).unwrap(), stderr(&o))
+}
+
+#[test]
+fn airfoil_files_as_contributors_write_them_read_as_one_contour() {
+    for (file, note) in [
+        (
+            "variant_plot_box.dat",
+            "(a plotting box): it is not a point",
+        ),
+        ("variant_two_titles.dat", "is another title line: skipped"),
+        ("variant_trailing_notes.dat", "(notes) are not read"),
+        ("variant_dots.dat", "is a placeholder row: skipped"),
+        (
+            "variant_parenthesised_name.dat",
+            "\"A18 (original)\" is the curve's name",
+        ),
+        ("variant_lednicer_two_words.dat", "is a Lednicer count line"),
+    ] {
+        let (v, err) = airfoil(file);
+        let curves = v["curves"].as_array().unwrap();
+        assert_eq!(curves.len(), 1, "{file}: one contour: {err}");
+        let pts = curves[0]["points"].as_array().unwrap();
+        assert_eq!(pts.len(), 61, "{file}: {err}");
+        // From the trailing edge over the upper surface and back.
+        let p = |i: usize| pts[i].as_array().unwrap()[0].as_f64().unwrap();
+        assert!(
+            (p(0) - 1.0).abs() < 1e-9 && (p(60) - 1.0).abs() < 1e-9,
+            "{file}"
+        );
+        assert!(p(30).abs() < 1e-9, "{file}: the leading edge in the middle");
+        assert!(err.contains(note), "{file}: {err}");
+        assert_eq!(v["name_line"]["kind"], "name", "{file}");
+    }
+}

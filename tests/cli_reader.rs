@@ -396,3 +396,25 @@ fn a_short_last_row_is_skipped_with_a_note() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("mid.csv:3"), "{}", stderr(&o));
 }
+
+#[test]
+fn index_columns_of_pandas_and_r_are_skipped_with_a_note() {
+    for file in ["pandas_index.csv", "r_rownames.csv"] {
+        let (v, err) = fit_json(file, &[]);
+        assert_eq!(points(&v)[0][0], vec![0.0, 1.0], "{file}");
+        assert_eq!(points(&v)[0][3], vec![3.0, 4.0], "{file}");
+        assert!(err.contains("is an index column"), "{file}: {err}");
+    }
+}
+
+#[test]
+fn numbers_as_header_names_and_t_as_data() {
+    // seaborn's seaice.csv names a column 1979: a name first, a column number otherwise.
+    let (v, _) = fit_json("numeric_header.csv", &["--columns", "Day,1979"]);
+    assert_eq!(points(&v)[0][0], vec![1.0, 5.0]);
+    let (v, _) = fit_json("numeric_header.csv", &["--columns", "1,3"]);
+    assert_eq!(points(&v)[0][0], vec![1.0, 6.0]);
+    // With two columns, one named t is data.
+    let (v, err) = fit_json("t_counts.csv", &[]);
+    assert_eq!(points(&v)[0][1], vec![1.0, 7.0], "{err}");
+}

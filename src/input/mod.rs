@@ -385,6 +385,16 @@ fn decode(b: &[u8]) -> (String, bool) {
     }
 }
 
+/// A whole number of 0 or more (an index column's value).
+fn whole_or_zero(f: &[u8], format: &NumberFormat) -> Option<usize> {
+    match classify(f, format) {
+        Value::Number(v) if (0.0..=MAX_POINTS as f64).contains(&v) && v.fract() == 0.0 => {
+            Some(v as usize)
+        }
+        _ => None,
+    }
+}
+
 /// A line holding only `e`: gnuplot's end of data.
 fn is_end_marker(fields: &[Field<'_>]) -> bool {
     fields.len() == 1 && number::trim(&fields[0].text) == b"e"
@@ -577,6 +587,22 @@ impl<'a> Reader<'a> {
     fn read(mut self) -> Result<PointFile> {
         let opening = self.opening()?;
         let layout = self.layout(&opening)?;
+        if opening.index_column && self.options.columns.is_none() && !layout.coords.contains(&0) {
+            let name = opening
+                .header
+                .as_ref()
+                .and_then(|h| h.first())
+                .filter(|n| !n.is_empty())
+                .map_or("an empty name".to_string(), |n| {
+                    format!("\"{}\"", shown(n.as_bytes()))
+                });
+            self.note(
+                opening.first_line,
+                format!(
+                    "column 1 ({name}, rows numbered 0, 1, 2...) is an index column (as pandas and R write it): it is skipped; --columns chooses others"
+                ),
+            );
+        }
         let names = opening.header.clone();
         let names = names.as_deref();
         let dim = layout.coords.len();
@@ -625,7 +651,16 @@ impl<'a> Reader<'a> {
         }
         // The opening rows that are not data: a header or name line, a Lednicer count line.
         let skip = usize::from(opening.header.is_some() || opening.title.is_some())
-            + usize::from(opening.lednicer.is_some());
+            + usize::from(opening.lednicer.is_some())
+            + usize::from(opening.box_line.is_some());
+        if let Some(l) = opening.box_line {
+            self.note(
+                l,
+                format!("line {l} has more numbers than the rows after it (a plotting box): it is not a point"),
+            );
+        }
+        let titled = opening.title.is_some() && opening.lednicer.is_none();
+        let mut text_after_data: Option<usize> = None;
         let mut content = 0usize;
         let mut first_data: Option<(usize, usize)> = None; // (line, field count)
         let mut wide_warned = false;
@@ -693,6 +728,43 @@ impl<'a> Reader<'a> {
                 continue;
             }
             asm.row();
+            // A titled file (an airfoil): text rows before the contour are more title
+            // lines, rows of dots are placeholders, and the first text row after it ends
+            // the contour (free-text notes follow).
+            if titled {
+                let numeric = layout.coords.iter().all(|&c| {
+                    fields
+                        .get(c)
+                        .is_some_and(|f| classify(&f.text, &self.format).is_numeric())
+                });
+                if !numeric {
+                    let dots = fields.iter().all(|f| {
+                        let t = number::trim(&f.text);
+                        !t.is_empty() && t.iter().all(|&c| c == b'.')
+                    });
+                    let text: Vec<String> = fields
+                        .iter()
+                        .map(|f| self.text(number::trim(&f.text), line))
+                        .collect();
+                    let text = shown_long(&text.join(" "));
+                    if dots {
+                        self.note(
+                            line,
+                            format!("line {line} \"{text}\" is a placeholder row: skipped"),
+                        );
+                        continue;
+                    }
+                    if !asm.started {
+                        self.note(
+                            line,
+                            format!("line {line} \"{text}\" is another title line: skipped"),
+                        );
+                        continue;
+                    }
+                    text_after_data = Some(line);
+                    break;
+                }
+            }
             // A block may open with its own header row (gnuplot's `columnheader`): no
             // number of any kind in any field.
             if asm.at_block_start && asm.started {
@@ -813,6 +885,17 @@ impl<'a> Reader<'a> {
             asm.point(line, p, t, label, self.source_name)?;
         }
         asm.end_piece();
+        if let Some(l) = text_after_data {
+            // Count what is left unread.
+            let rest = memchr::memchr_iter(self.eol, &self.bytes[lx.pos().min(self.bytes.len())..])
+                .count();
+            self.note(
+                l,
+                format!(
+                    "the contour ends at line {l}, the first text after it: line {l} and the {rest} lines after it (notes) are not read"
+                ),
+            );
+        }
         if let Some((n, last)) = missing_more {
             self.warn(
                 last,
@@ -1104,15 +1187,65 @@ impl<'a> Reader<'a> {
             let f = f.strip_prefix(b".").unwrap_or(f);
             f.first().is_some_and(u8::is_ascii_digit)
         };
-        let is_name_line = data_count.is_some_and(|n| n != first.len())
+        // Column names are distinct identifiers (a whitespace file's `A18 (original)` is a
+        // name, not two columns).
+        let identifiers = {
+            let ident = |f: &[u8]| {
+                let f = number::trim(f);
+                f.first()
+                    .is_some_and(|&c| c.is_ascii_alphanumeric() || c == b'_' || c >= 0x80)
+                    && !f.contains(&b'(')
+                    && !f.contains(&b')')
+            };
+            let mut seen: Vec<&[u8]> = first.iter().map(|f| number::trim(f)).collect();
+            seen.sort_unstable();
+            seen.dedup();
+            first.iter().all(|f| ident(f)) && seen.len() == first.len()
+        };
+        let whole = |f: &[u8]| match classify(f, &self.format) {
+            Value::Number(v) if v >= 2.0 && v <= MAX_POINTS as f64 && v.fract() == 0.0 => {
+                Some(v as usize)
+            }
+            _ => None,
+        };
+        // A Lednicer count line after the first line, the surfaces' point counts: the first
+        // line is the name, whatever words it has (`DAE-31 AIRFOIL`).
+        let counts = match rows.get(1) {
+            Some((_, c)) if blank_after_second && c.len() == 2 => {
+                match (whole(&c[0]), whole(&c[1])) {
+                    (Some(a), Some(b)) => Some((a, b)),
+                    _ => None,
+                }
+            }
+            _ => None,
+        };
+        let named = data_count.is_some_and(|n| n != first.len())
             || (self.delimiter == Delimiter::Whitespace
                 && data_count.is_some()
-                && first.iter().any(|f| number_like(f)));
+                && (first.iter().any(|f| number_like(f)) || !identifiers));
+        // After a line that is plainly a name, the count line is trusted (and checked
+        // against the surfaces later); after one that looks like column names, only when
+        // the surfaces that follow have those point counts.
+        let lednicer = counts.filter(|&c| named || self.block_sizes_after(2) == Some(c));
+        let is_name_line = named || lednicer.is_some();
         if !is_name_line {
-            let names = first
+            let names: Vec<String> = first
                 .iter()
                 .map(|f| self.text(number::trim(f), *line0))
                 .collect();
+            // An index column: an empty (or `rownames`, `Unnamed: 0`) first name over rows
+            // numbered from 0 or 1.
+            let index_name = names
+                .first()
+                .is_some_and(|n| n.is_empty() || n == "rownames" || n == "Unnamed: 0");
+            let numbered = rows[1..]
+                .iter()
+                .map(|(_, r)| r.first().and_then(|f| whole_or_zero(f, &self.format)))
+                .collect::<Option<Vec<usize>>>()
+                .is_some_and(|v| {
+                    !v.is_empty() && v[0] <= 1 && v.windows(2).all(|w| w[1] == w[0] + 1)
+                });
+            out.index_column = index_name && numbered && names.len() > 2;
             out.header = Some(names);
             return Ok(out);
         }
@@ -1135,23 +1268,72 @@ impl<'a> Reader<'a> {
         }
         let title = clip_text(&title);
         out.title = Some(title).filter(|t| !t.is_empty());
-        // Lednicer: a count line of two whole numbers, a blank line, then the surfaces.
-        if let (Some((line1, counts)), true) = (rows.get(1), blank_after_second)
-            && counts.len() == 2
+        // Lednicer: a count line of two whole numbers, a blank line, then the surfaces
+        // (with those point counts).
+        if let (Some((a, b)), Some((line1, _))) = (lednicer, rows.get(1)) {
+            out.lednicer = Some((a, b));
+            out.count_line = *line1;
+            out.first_data = rows.get(2).map(|(l, r)| (*l, r.len()));
+            return Ok(out);
+        }
+        // A plotting box (UIUC: `-2.0 3.0 -2.5 3.5`): numbers, more of them than the data
+        // rows after it have.
+        if let (Some((line1, r1)), Some((line2, r2))) = (rows.get(1), rows.get(2))
+            && r1.len() > r2.len()
+            && r2.len() >= 2
+            && r1
+                .iter()
+                .all(|f| matches!(classify(f, &self.format), Value::Number(_)))
         {
-            let whole = |f: &[u8]| match classify(f, &self.format) {
-                Value::Number(v) if v >= 2.0 && v <= MAX_POINTS as f64 && v.fract() == 0.0 => {
-                    Some(v as usize)
-                }
-                _ => None,
-            };
-            if let (Some(a), Some(b)) = (whole(&counts[0]), whole(&counts[1])) {
-                out.lednicer = Some((a, b));
-                out.count_line = *line1;
-                out.first_data = rows.get(2).map(|(l, r)| (*l, r.len()));
-            }
+            out.box_line = Some(*line1);
+            out.first_data = Some((*line2, r2.len()));
+            return Ok(out);
+        }
+        // More title lines: the first data row is the first whose read columns are numbers.
+        if let Some(selected) = self.selected_columns()
+            && let Some((l, r)) = rows[1..].iter().find(|(_, r)| {
+                selected.iter().all(|&i| {
+                    r.get(i)
+                        .is_some_and(|f| matches!(classify(f, &self.format), Value::Number(_)))
+                })
+            })
+        {
+            out.first_data = Some((*l, r.len()));
         }
         Ok(out)
+    }
+
+    /// The sizes of the first two blocks of data rows after the first `skip` content rows
+    /// (blocks end at blank lines), for telling a Lednicer count line from data.
+    fn block_sizes_after(&self, skip: usize) -> Option<(usize, usize)> {
+        let mut lx = self.lexer();
+        let mut fields = Vec::new();
+        let (mut content, mut sizes, mut run) = (0usize, Vec::new(), 0usize);
+        while let Ok(Some(rec)) = lx.next_record(&mut fields) {
+            match rec.kind {
+                Kind::Data => {
+                    content += 1;
+                    if content > skip {
+                        run += 1;
+                    }
+                }
+                Kind::Blank if run > 0 => {
+                    sizes.push(run);
+                    run = 0;
+                    if sizes.len() == 2 {
+                        break;
+                    }
+                }
+                _ => {}
+            }
+        }
+        if run > 0 && sizes.len() < 2 {
+            sizes.push(run);
+        }
+        match sizes[..] {
+            [a, b, ..] => Some((a, b)),
+            _ => None,
+        }
     }
 
     /// The columns that will be read when the file has no header (0-based): the ones
@@ -1212,6 +1394,11 @@ impl<'a> Reader<'a> {
         };
         let resolve = |c: &ColumnRef, what: &str| -> Result<usize> {
             match c {
+                // A header name that is a number (seaborn's seaice.csv has a column `1979`)
+                // is matched as a name first.
+                ColumnRef::Index(i) if find(&i.to_string()).is_some() => {
+                    Ok(find(&i.to_string()).unwrap_or(i - 1))
+                }
                 ColumnRef::Index(i) => Ok(i - 1),
                 ColumnRef::Name(n) => find(n).ok_or_else(|| {
                     column_err(format!(
@@ -1250,9 +1437,15 @@ impl<'a> Reader<'a> {
             c
         } else {
             let want = if options.three_d { 3 } else { 2 };
-            let candidates: Vec<usize> = (0..field_count.max(want))
-                .filter(|&i| Some(i) != t && (find("t") != Some(i) || options.t_column))
-                .filter(|&i| Some(i) != t)
+            // An index column (pandas, R) is skipped; a column named `t` is the parameter
+            // only when enough other columns are left (`t,counts` is two columns of data).
+            let first = usize::from(opening.index_column);
+            let others = (first..field_count)
+                .filter(|&i| find("t") != Some(i))
+                .count();
+            let skip_t = !options.t_column && others >= want;
+            let candidates: Vec<usize> = (first..field_count.max(want))
+                .filter(|&i| Some(i) != t && (find("t") != Some(i) || !skip_t))
                 .take(want)
                 .collect();
             let usable = (0..field_count).filter(|i| candidates.contains(i)).count();
@@ -1574,6 +1767,10 @@ struct Opening {
     count_line: usize,
     /// Line and field count of the first data row.
     first_data: Option<(usize, usize)>,
+    /// A plotting-box line after the name line (UIUC files: `-2.0 3.0 -2.5 3.5`).
+    box_line: Option<usize>,
+    /// The header's first column is an index (pandas' `to_csv`, R's `write.csv`).
+    index_column: bool,
 }
 
 /// Pushes with a fallible reservation: running out of memory is an error, not an abort.

@@ -62,6 +62,38 @@ def main():
             for p in lower:
                 f.write(row(p))
 
+    # The layouts contributors publish (the UIUC database, aircraft-design codes), each
+    # written from the NACA formulas above, never copied: the reader's airfoil rules.
+    upper, lower = naca4("2412", 31)
+    selig = [row(p) for p in reversed(upper)] + [row(p) for p in lower[1:]]
+    variants = {
+        # A plotting box after the name line (as tasopt-c090.dat has).
+        "variant_plot_box.dat": ["NACA 2412 with a plotting box\n", " -2.0 3.0 -2.5 3.5\n"]
+        + selig,
+        # Two title lines before the coordinates (as nasasc2-0714 and s1020 have).
+        "variant_two_titles.dat": ["NASA SC(2)-0714 style\n", "Supercritical section, generated\n"]
+        + selig,
+        # Free-text notes after the coordinates (as S5020-2087, be6568, mg06 have).
+        "variant_trailing_notes.dat": ["NACA 2412 with notes\n"]
+        + selig
+        + ["\n", "Coordinates generated from the NACA 4-digit formulas.\n", "Smoothed by hand.\n"],
+        # A placeholder row of dots in the coordinates (as naca23021.dat has).
+        "variant_dots.dat": ["NACA 2412 with a placeholder row\n"]
+        + selig[:20]
+        + ["  ......   ......\n"]
+        + selig[20:],
+        # A name of two words with parentheses (A18 (original)).
+        "variant_parenthesised_name.dat": ["A18 (original)\n"] + selig,
+        # A Lednicer file whose name is two plain words (DAE-31 AIRFOIL).
+        "variant_lednicer_two_words.dat": ["DAE-31 AIRFOIL\n", f"{len(upper)}. {len(lower)}.\n", "\n"]
+        + [row(p) for p in upper]
+        + ["\n"]
+        + [row(p) for p in lower],
+    }
+    for name, lines in variants.items():
+        with open(os.path.join(here, name), "w") as f:
+            f.writelines(lines)
+
 
 if __name__ == "__main__":
     main()
