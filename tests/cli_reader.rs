@@ -418,3 +418,71 @@ fn numbers_as_header_names_and_t_as_data() {
     let (v, err) = fit_json("t_counts.csv", &[]);
     assert_eq!(points(&v)[0][1], vec![1.0, 7.0], "{err}");
 }
+
+#[test]
+fn a_group_column_makes_one_named_series_per_value() {
+    // seaborn's anscombe.csv layout: dataset,x,y.
+    for group in ["dataset", "1"] {
+        let (v, _) = fit_json("anscombe_tidy.csv", &["--group", group]);
+        let curves = v["curves"].as_array().unwrap();
+        let names: Vec<&str> = curves.iter().map(|c| c["name"].as_str().unwrap()).collect();
+        assert_eq!(names, ["I", "II", "III", "IV"], "--group {group}");
+        let series: Vec<u64> = curves
+            .iter()
+            .map(|c| c["series"].as_u64().unwrap())
+            .collect();
+        assert_eq!(series, [0, 1, 2, 3]);
+        assert!(
+            curves
+                .iter()
+                .all(|c| c["points"].as_array().unwrap().len() == 11)
+        );
+        // The series' points in file order.
+        assert_eq!(points(&v)[3][7], vec![19.0, 12.5]);
+    }
+    let (code, err) = fit_err("anscombe_tidy.csv", &["--group", "species"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("--group: no column named \"species\""),
+        "{err}"
+    );
+    // Batch and render take it too.
+    let dir = tempfile::tempdir().unwrap();
+    let file = root().join("tests/data/reader/anscombe_tidy.csv");
+    let o = run_in(
+        dir.path(),
+        &[
+            "render",
+            &file.to_string_lossy(),
+            "-o",
+            "a.svg",
+            "--group",
+            "dataset",
+            "--legend",
+        ],
+        None,
+    );
+    ok(&o);
+    assert!(dir.path().join("a.svg").exists());
+    let o = run_in(
+        dir.path(),
+        &[
+            "batch",
+            &file.to_string_lossy(),
+            "--out-dir",
+            "o",
+            "--group",
+            "dataset",
+            "--manifest",
+            "m.json",
+        ],
+        None,
+    );
+    ok(&o);
+    let m = std::fs::read_to_string(dir.path().join("m.json")).unwrap();
+    assert!(
+        m.contains("line 1 is a header: dataset, x, y"),
+        "the notes are kept: {m}"
+    );
+    assert!(stderr(&o).contains("1 note"), "{}", stderr(&o));
+}

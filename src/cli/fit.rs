@@ -107,6 +107,12 @@ pub struct FitOpts {
     #[arg(long, value_name = "N[:M[:P]]|NAME")]
     pub index: Option<IndexSelection>,
 
+    /// One series per distinct value of this column (header name or 1-based number), in
+    /// order of first appearance, named by the value: tidy tables with a group column
+    /// (seaborn's anscombe.csv `dataset`, penguins.csv `species`).
+    #[arg(long, value_name = "COLUMN")]
+    pub group: Option<ColumnRef>,
+
     /// Another marker of a missing value, besides an empty field, `?` and NaN (repeatable).
     /// A row with a missing coordinate breaks the curve there.
     #[arg(long, value_name = "STR")]
@@ -304,6 +310,7 @@ impl FitOpts {
                 DelimiterArg::Whitespace => Some(Delimiter::Whitespace),
             },
             index: self.index.clone(),
+            group: self.group.clone(),
         }
     }
 

@@ -231,6 +231,10 @@ pub struct ReadOptions {
     pub delimiter: Option<Delimiter>,
     /// Read only these data sets (`--index`).
     pub index: Option<IndexSelection>,
+    /// One series per distinct value of this column (header name or 1-based number), in
+    /// order of first appearance, named by the value (`--group`): tidy tables that keep
+    /// several series in one file.
+    pub group: Option<ColumnRef>,
 }
 
 /// Something in the input worth telling the user that did not stop the work.
@@ -373,6 +377,7 @@ struct Layout {
     coords: Vec<usize>,
     t: Option<usize>,
     label: Option<usize>,
+    group: Option<usize>,
     /// Columns a row must have.
     needed: usize,
 }
@@ -383,6 +388,51 @@ fn decode(b: &[u8]) -> (String, bool) {
         Ok(s) => (s.to_string(), true),
         Err(_) => (b.iter().map(|&c| char::from(c)).collect(), false),
     }
+}
+
+/// `--group`: one piece and one series per distinct group value, in order of first
+/// appearance, each series named by its value and holding that value's points in file
+/// order.
+fn regroup(pieces: Vec<Piece>) -> (Vec<Piece>, Vec<Series>) {
+    let mut out: Vec<Piece> = Vec::new();
+    let mut by_value: HashMap<String, usize> = HashMap::new();
+    let mut names: Vec<String> = Vec::new();
+    for p in pieces {
+        let groups = p.groups.unwrap_or_default();
+        for (i, g) in groups.into_iter().enumerate() {
+            let k = *by_value.entry(g.clone()).or_insert_with(|| {
+                names.push(g.clone());
+                out.push(Piece {
+                    points: Vec::new(),
+                    lines: Vec::new(),
+                    t: p.t.as_ref().map(|_| Vec::new()),
+                    labels: p.labels.as_ref().map(|_| Vec::new()),
+                    groups: None,
+                    series: out.len(),
+                    dataset: 0,
+                    block: 0,
+                });
+                out.len() - 1
+            });
+            let q = &mut out[k];
+            q.points.push(p.points[i]);
+            q.lines.push(p.lines[i]);
+            if let (Some(t), Some(src)) = (q.t.as_mut(), p.t.as_ref()) {
+                t.push(src[i]);
+            }
+            if let (Some(l), Some(src)) = (q.labels.as_mut(), p.labels.as_ref()) {
+                l.push(src[i].clone());
+            }
+        }
+    }
+    let series = names
+        .into_iter()
+        .map(|n| Series {
+            name: Some(n),
+            dataset: 0,
+        })
+        .collect();
+    (out, series)
 }
 
 /// A whole number of 0 or more (an index column's value).
@@ -456,6 +506,8 @@ struct Piece {
     lines: Vec<usize>,
     t: Option<Vec<f64>>,
     labels: Option<Vec<String>>,
+    /// The `--group` value of each point.
+    groups: Option<Vec<String>>,
     series: usize,
     dataset: usize,
     block: usize,
@@ -682,7 +734,7 @@ impl<'a> Reader<'a> {
                 asm.row();
                 asm.started = true;
                 let p = [values[0], values[1], if dim == 3 { values[2] } else { 0.0 }];
-                asm.point(line, p, values[3], None, self.source_name)?;
+                asm.point(line, p, values[3], None, None, self.source_name)?;
                 continue;
             }
             let Some(rec) = self.next(&mut lx, &mut fields)? else {
@@ -882,7 +934,14 @@ impl<'a> Reader<'a> {
                     .unwrap_or_default();
                 clip_text(&self.text(&raw, line))
             });
-            asm.point(line, p, t, label, self.source_name)?;
+            let group = layout.group.map(|col| {
+                let raw = fields
+                    .get(col)
+                    .map(|f| number::trim(&f.text).to_vec())
+                    .unwrap_or_default();
+                clip_text(&self.text(&raw, line))
+            });
+            asm.point(line, p, t, label, group, self.source_name)?;
         }
         asm.end_piece();
         if let Some(l) = text_after_data {
@@ -928,6 +987,9 @@ impl<'a> Reader<'a> {
             });
         }
 
+        if layout.group.is_some() {
+            (pieces, series) = regroup(pieces);
+        }
         let mut kind = if opening.title.is_some() {
             FileKind::Titled
         } else {
@@ -1341,7 +1403,10 @@ impl<'a> Reader<'a> {
     /// needed to know them (a column named in `--columns` or `--labels`, `--param column`).
     fn selected_columns(&self) -> Option<Vec<usize>> {
         let o = self.options;
-        if o.t_column || matches!(o.label_column, Some(ColumnRef::Name(_))) {
+        if o.t_column
+            || matches!(o.label_column, Some(ColumnRef::Name(_)))
+            || matches!(o.group, Some(ColumnRef::Name(_)))
+        {
             return None;
         }
         match &o.columns {
@@ -1467,11 +1532,21 @@ impl<'a> Reader<'a> {
             None => None,
             Some(c) => Some(resolve(c, "--labels: ")?),
         };
-        let needed = coords.iter().chain(t.iter()).max().map_or(0, |m| m + 1);
+        let group = match &options.group {
+            None => None,
+            Some(c) => Some(resolve(c, "--group: ")?),
+        };
+        let needed = coords
+            .iter()
+            .chain(t.iter())
+            .chain(group.iter())
+            .max()
+            .map_or(0, |m| m + 1);
         Ok(Layout {
             coords,
             t,
             label,
+            group,
             needed,
         })
     }
@@ -1496,6 +1571,7 @@ struct Assembly {
     total: usize,
     has_t: bool,
     has_labels: bool,
+    has_groups: bool,
 }
 
 impl Assembly {
@@ -1515,6 +1591,7 @@ impl Assembly {
             total: 0,
             has_t: layout.t.is_some(),
             has_labels: layout.label.is_some(),
+            has_groups: layout.group.is_some(),
         }
     }
 
@@ -1554,6 +1631,7 @@ impl Assembly {
         p: [f64; 3],
         t: f64,
         label: Option<String>,
+        group: Option<String>,
         source_name: &str,
     ) -> Result<()> {
         self.total += 1;
@@ -1603,6 +1681,7 @@ impl Assembly {
                 lines: Vec::new(),
                 t: self.has_t.then(Vec::new),
                 labels: self.has_labels.then(Vec::new),
+                groups: self.has_groups.then(Vec::new),
                 series: s,
                 dataset: self.dataset,
                 block: self.block,
@@ -1619,6 +1698,9 @@ impl Assembly {
         }
         if let (Some(labels), Some(label)) = (piece.labels.as_mut(), label) {
             push(labels, label, source_name)?;
+        }
+        if let (Some(groups), Some(group)) = (piece.groups.as_mut(), group) {
+            push(groups, group, source_name)?;
         }
         Ok(())
     }
@@ -1640,7 +1722,7 @@ impl FastRow {
     const NONE: u8 = u8::MAX;
 
     fn new(layout: &Layout, delimiter: Delimiter, decimal_comma: bool) -> Option<FastRow> {
-        if layout.label.is_some() || layout.needed > 32 {
+        if layout.label.is_some() || layout.group.is_some() || layout.needed > 32 {
             return None;
         }
         let mut slot = [FastRow::NONE; 32];
