@@ -45,6 +45,8 @@ pub fn fit_point_file(file: &PointFile, options: FitOptions) -> Result<FittedFil
         source_name: file.source_name.clone(),
         title: file.title.clone(),
         name_line: file.name_line.clone(),
+        time_axes: file.time_axes,
+        x_text: file.x_text.clone(),
         series: file.series.clone(),
         curves,
         warnings,

@@ -44,6 +44,10 @@ struct FitJson<'a> {
     /// The first line when it was not data: `{"line", "text", "kind": "name"|"header"}`.
     #[serde(skip_serializing_if = "Option::is_none")]
     name_line: Option<NameLineJson<'a>>,
+    /// The coordinates read from dates or times (`["x"]`): their values are seconds since
+    /// 1970-01-01 UTC.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    time_axes: Vec<&'static str>,
 }
 
 #[derive(Serialize)]
@@ -76,6 +80,9 @@ struct CurveJson<'a> {
     points: Vec<Vec<f64>>,
     second_derivatives: Vec<Vec<f64>>,
     segments: Vec<SegmentJson>,
+    /// The original text of x at each knot, where x was read from a date or time.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    x_text: Option<Vec<&'a str>>,
 }
 
 #[derive(Serialize)]
@@ -90,7 +97,17 @@ struct SegmentJson {
     arc_length: f64,
 }
 
-fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
+fn curve_json<'a>(c: &'a FittedCurve, x_text: &'a [(usize, String)]) -> CurveJson<'a> {
+    let texts = (!x_text.is_empty()).then(|| {
+        c.lines
+            .iter()
+            .map(|l| {
+                x_text
+                    .binary_search_by_key(l, |(line, _)| *line)
+                    .map_or("", |i| x_text[i].1.as_str())
+            })
+            .collect()
+    });
     let s = &c.spline;
     let dim = s.dim();
     let cut = |v: [f64; 3]| v[..dim].to_vec();
@@ -126,6 +143,7 @@ fn curve_json(c: &FittedCurve) -> CurveJson<'_> {
                 arc_length,
             })
             .collect(),
+        x_text: texts,
     }
 }
 
@@ -145,7 +163,16 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
     match format {
         TableFormat::Json => {
             let json = FitJson {
-                curves: file.curves.iter().map(curve_json).collect(),
+                curves: file
+                    .curves
+                    .iter()
+                    .map(|c| curve_json(c, &file.x_text))
+                    .collect(),
+                time_axes: AXES
+                    .iter()
+                    .zip(file.time_axes)
+                    .filter_map(|(a, t)| t.then_some(*a))
+                    .collect(),
                 name_line: file.name_line.as_ref().map(|n| NameLineJson {
                     line: n.line,
                     text: &n.text,

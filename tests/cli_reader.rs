@@ -486,3 +486,29 @@ fn a_group_column_makes_one_named_series_per_value() {
     );
     assert!(stderr(&o).contains("1 note"), "{}", stderr(&o));
 }
+
+#[test]
+fn iso_dates_and_timefmt_layouts_read_as_seconds_since_1970() {
+    // vega's seattle-weather.csv layout: an ISO date column.
+    let (v, err) = fit_json("dates_iso.csv", &["--columns", "date,temp_max"]);
+    assert_eq!(v["time_axes"], serde_json::json!(["x"]), "{err}");
+    let c = &v["curves"][0];
+    assert_eq!(points(&v)[0][0][0], 1_325_376_000.0, "2012-01-01 UTC");
+    assert_eq!(points(&v)[0][1][0], 1_325_462_400.0, "one day later");
+    assert_eq!(c["x_text"][0], "2012-01-01");
+    assert_eq!(c["x_text"][13], "2012-01-14");
+    // Other layouts with --timefmt (strftime).
+    let (v, _) = fit_json("dates_timefmt.csv", &["--timefmt", "%d/%m/%Y %H:%M"]);
+    assert_eq!(points(&v)[0][0], vec![1_325_399_400.0, 2.0]);
+    assert_eq!(v["curves"][0]["x_text"][1], "02/01/2012 06:31");
+    // A value that does not match is an error naming file, line and column.
+    let (code, err) = fit_err("dates_timefmt.csv", &["--timefmt", "%Y-%m-%d"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("dates_timefmt.csv:2:1: column 1 \"time\": \"01/01/2012 06:30\" does not match --timefmt"),
+        "{err}"
+    );
+    // Numbers stay numbers: no time axis.
+    let (v, _) = fit_json("hash_in_field.csv", &[]);
+    assert!(v.get("time_axes").is_none());
+}

@@ -240,6 +240,8 @@ fn culling_under_opaque_markers_changes_no_pixel() {
             source_name: "walk".into(),
             title: None,
             name_line: None,
+            time_axes: [false; 3],
+            x_text: vec![],
             series: vec![],
             curves: vec![fitted],
             warnings: vec![],

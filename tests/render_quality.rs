@@ -193,6 +193,8 @@ fn single(curve: Curve, options: FitOptions) -> FittedFile {
         source_name: "case".into(),
         title: None,
         name_line: None,
+        time_axes: [false; 3],
+        x_text: vec![],
         series: vec![],
         curves: vec![fit_curve(&curve, "case", options).unwrap()],
         warnings: vec![],

@@ -113,6 +113,12 @@ pub struct FitOpts {
     #[arg(long, value_name = "COLUMN")]
     pub group: Option<ColumnRef>,
 
+    /// Read dates and times in this strftime layout (`'%d/%m/%Y %H:%M'`, as gnuplot's
+    /// `set timefmt`); without it ISO 8601 dates and times (`2012-01-01`,
+    /// `2012-01-01T06:30:00`) are recognised. Times are seconds since 1970-01-01 UTC.
+    #[arg(long, value_name = "FORMAT")]
+    pub timefmt: Option<String>,
+
     /// Another marker of a missing value, besides an empty field, `?` and NaN (repeatable).
     /// A row with a missing coordinate breaks the curve there.
     #[arg(long, value_name = "STR")]
@@ -311,6 +317,7 @@ impl FitOpts {
             },
             index: self.index.clone(),
             group: self.group.clone(),
+            timefmt: self.timefmt.clone(),
         }
     }
 

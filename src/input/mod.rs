@@ -41,6 +41,7 @@
 mod airfoil;
 mod lexer;
 mod number;
+mod time;
 
 use std::collections::HashMap;
 use std::io::Read;
@@ -235,6 +236,9 @@ pub struct ReadOptions {
     /// order of first appearance, named by the value (`--group`): tidy tables that keep
     /// several series in one file.
     pub group: Option<ColumnRef>,
+    /// Read time columns with this strftime format (`--timefmt '%d/%m/%Y %H:%M'`, as
+    /// gnuplot's `set timefmt`); without it ISO 8601 dates and times are recognised.
+    pub timefmt: Option<String>,
 }
 
 /// Something in the input worth telling the user that did not stop the work.
@@ -280,6 +284,11 @@ pub struct PointFile {
     pub title: Option<String>,
     /// The first line when it was not data: its line, its text and what it was taken for.
     pub name_line: Option<NameLine>,
+    /// Which coordinates (x, y, z) were read from dates or times (seconds since
+    /// 1970-01-01 UTC): the figure's time axes.
+    pub time_axes: [bool; 3],
+    /// The original text of each x value read from a date or time, by source line.
+    pub x_text: Vec<(usize, String)>,
     /// What kind of file it was.
     pub kind: FileKind,
     /// The delimiter used.
@@ -530,6 +539,10 @@ struct Reader<'a> {
     format: NumberFormat,
     warnings: Vec<Warning>,
     latin1_warned: bool,
+    /// The column of x, once known, and which columns held times.
+    x_col: Option<usize>,
+    time_cols: Vec<usize>,
+    x_text: Vec<(usize, String)>,
 }
 
 impl<'a> Reader<'a> {
@@ -572,6 +585,9 @@ impl<'a> Reader<'a> {
             },
             warnings: Vec::new(),
             latin1_warned: false,
+            x_col: None,
+            time_cols: Vec::new(),
+            x_text: Vec::new(),
         })
     }
 
@@ -639,6 +655,7 @@ impl<'a> Reader<'a> {
     fn read(mut self) -> Result<PointFile> {
         let opening = self.opening()?;
         let layout = self.layout(&opening)?;
+        self.x_col = layout.coords.first().copied();
         if opening.index_column && self.options.columns.is_none() && !layout.coords.contains(&0) {
             let name = opening
                 .header
@@ -1108,6 +1125,14 @@ impl<'a> Reader<'a> {
             header: opening.header,
             title: opening.title,
             name_line,
+            time_axes: {
+                let mut axes = [false; 3];
+                for (k, c) in layout.coords.iter().enumerate() {
+                    axes[k] = self.time_cols.contains(c);
+                }
+                axes
+            },
+            x_text: std::mem::take(&mut self.x_text),
             kind,
             delimiter: self.delimiter,
             curves,
@@ -1154,14 +1179,16 @@ impl<'a> Reader<'a> {
     /// The number in field `f` (column `col`), `None` for a missing value, or the error.
     #[inline]
     fn value(
-        &self,
+        &mut self,
         f: &Field<'_>,
         col: usize,
         names: Option<&[String]>,
         rec: &lexer::Record<'_>,
     ) -> Result<Option<f64>> {
         let v = classify(&f.text, &self.format);
-        if let Value::Number(x) = v {
+        if let Value::Number(x) = v
+            && (self.options.timefmt.is_none() || !self.time_cols.contains(&col))
+        {
             return Ok(Some(x));
         }
         if matches!(v, Value::Missing | Value::NaN) {
@@ -1170,6 +1197,35 @@ impl<'a> Reader<'a> {
         let (line, c) = lexer::position(self.bytes, self.eol, rec.start, rec.line, f.at);
         let name = column_label(names, col);
         let text = shown(number::trim(&f.text));
+        // A date or time: seconds since 1970 UTC.
+        if let Ok(raw) = std::str::from_utf8(number::trim(&f.text)) {
+            let secs = match &self.options.timefmt {
+                Some(fmt) => match time::parse_with(fmt, raw) {
+                    Ok(secs) => Some(secs),
+                    Err(why) if self.time_cols.contains(&col) || matches!(v, Value::Text) => {
+                        return Err(self.err(
+                            line,
+                            Some(c),
+                            format!(
+                                "{name}: \"{text}\" does not match --timefmt '{}': {why}",
+                                shown(fmt.as_bytes())
+                            ),
+                        ));
+                    }
+                    Err(_) => None,
+                },
+                None => time::parse_iso(raw),
+            };
+            if let Some(secs) = secs {
+                if !self.time_cols.contains(&col) {
+                    self.time_cols.push(col);
+                }
+                if Some(col) == self.x_col {
+                    self.x_text.push((rec.line, raw.to_string()));
+                }
+                return Ok(Some(secs));
+            }
+        }
         let message = match v {
             Value::Infinite => format!("{name}: expected a finite number, found \"{text}\""),
             Value::TooLarge => {
@@ -1233,11 +1289,9 @@ impl<'a> Reader<'a> {
         // is data, whatever its other fields hold (a label, a hex colour, a date).
         if let Some(selected) = self.selected_columns()
             && data_count.is_none_or(|n| n == first.len())
-            && selected.iter().all(|&i| {
-                first
-                    .get(i)
-                    .is_some_and(|f| matches!(classify(f, &self.format), Value::Number(_)))
-            })
+            && selected
+                .iter()
+                .all(|&i| first.get(i).is_some_and(|f| self.is_value(f)))
         {
             out.first_data = Some((*line0, first.len()));
             return Ok(out);
@@ -1363,6 +1417,20 @@ impl<'a> Reader<'a> {
             out.first_data = Some((*l, r.len()));
         }
         Ok(out)
+    }
+
+    /// True for a number, or a date or time (ISO 8601, or matching `--timefmt`).
+    fn is_value(&self, f: &[u8]) -> bool {
+        if matches!(classify(f, &self.format), Value::Number(_)) {
+            return true;
+        }
+        let Ok(text) = std::str::from_utf8(number::trim(f)) else {
+            return false;
+        };
+        match &self.options.timefmt {
+            Some(fmt) => time::parse_with(fmt, text).is_ok(),
+            None => time::parse_iso(text).is_some(),
+        }
     }
 
     /// The sizes of the first two blocks of data rows after the first `skip` content rows

@@ -1164,6 +1164,10 @@ pub struct FittedFile {
     pub title: Option<String>,
     /// The first line when it was not data (a name line or a header), and what it was.
     pub name_line: Option<crate::input::NameLine>,
+    /// Which coordinates were read from dates or times (seconds since 1970 UTC).
+    pub time_axes: [bool; 3],
+    /// The original text of each x value read from a date or time, by source line.
+    pub x_text: Vec<(usize, String)>,
     /// The series of the file (each curve names its own by index).
     pub series: Vec<crate::input::Series>,
     /// One fitted spline per curve (piece of a series) of the file, lone points included.
