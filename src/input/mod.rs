@@ -1245,6 +1245,8 @@ impl<'a> Reader<'a> {
                         Value::Number(_)
                     ) {
                     " (a decimal comma? use --decimal-comma)"
+                } else if !self.delimiter.comments_anywhere() && f.text.contains(&b'#') {
+                    " (in CSV only a line that starts with # is a comment)"
                 } else {
                     ""
                 };
