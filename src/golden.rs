@@ -98,19 +98,34 @@ pub fn check(
             std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
         }
         write_atomic(&target, &png).map_err(|e| e.to_string())?;
-        Err(format!(
-            "golden {name}: {why}; wrote {} (look at it, then rerun)",
-            target.display()
-        ))
+        Err(match mode {
+            Some(true) => format!(
+                "golden {name}: {why}; wrote {}: review it (splinefig golden review), then accept it (splinefig golden accept {name}) or reject it (splinefig golden reject {name})",
+                target.display()
+            ),
+            _ => format!(
+                "golden {name}: {why}; wrote {} in place: look at it before you commit it (git diff shows it changed)",
+                target.display()
+            ),
+        })
     };
     let expected = match std::fs::read(&path) {
         Ok(bytes) => decode_image(&bytes, &path).map_err(|e| e.to_string())?,
         Err(_) if mode.is_some() => return write_new("missing"),
         Err(e) => {
-            return Err(format!(
-                "golden {} is missing ({e}); run with UPDATE_GOLDEN=1 (or =new) to create it",
-                path.display()
-            ));
+            let pending = PathBuf::from(format!("{}.new", path.display()));
+            return Err(if pending.exists() {
+                format!(
+                    "golden {} is missing ({e}), and {} is waiting for review: splinefig golden review, then splinefig golden accept {name}",
+                    path.display(),
+                    pending.display()
+                )
+            } else {
+                format!(
+                    "golden {} is missing ({e}); run with UPDATE_GOLDEN=new to write it for review (then splinefig golden accept {name}), or UPDATE_GOLDEN=1 to write it in place",
+                    path.display()
+                )
+            });
         }
     };
     let (diff, aa) = if (expected.width, expected.height) != (image.width, image.height) {
@@ -148,7 +163,7 @@ pub fn check(
         format!("golden {name}: {diff} pixels differ; writing the report failed: {e}")
     })?;
     Err(format!(
-        "golden {name}: {diff} pixels differ from {} ({} x {} image, {aa} anti-aliased, {tolerance:?}); expected, actual, diff and {} are in {}",
+        "golden {name}: {diff} pixels differ from {} ({} x {} image, {aa} anti-aliased, {tolerance:?}); expected, actual, diff and {} are in {}; to accept the change: rerun with UPDATE_GOLDEN=new, then splinefig golden accept {name}",
         path.display(),
         image.width,
         image.height,

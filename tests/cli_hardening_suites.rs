@@ -215,7 +215,16 @@ fn an_unwritable_diff_folder_is_a_write_error_with_the_results_kept() {
     assert_eq!(code(&o), 2, "{}", stderr(&o));
     let err = stderr(&o);
     assert!(err.contains("3 diff images could not be written"), "{err}");
-    assert_eq!(err.lines().count(), 1, "the reason once: {err}");
+    assert_eq!(
+        err.matches("could not be written").count(),
+        1,
+        "the reason once: {err}"
+    );
+    assert_eq!(
+        err.matches("Not a directory").count(),
+        1,
+        "the reason once: {err}"
+    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(d.path().join("r.json")).unwrap()).unwrap();
     let counts = &json["splinefig"]["counts"];

@@ -83,7 +83,8 @@ fn a_folder_suite_sorts_every_image_and_says_so() {
     assert!(diffs.join("sub/changed.png").is_file());
     assert!(diffs.join("photo.jpg.png").is_file());
     assert!(!diffs.join("same.png").exists());
-    // Identical folders pass; new and deleted fail only with --strict.
+    // Identical folders pass; new and deleted images fail by default (a missing baseline is
+    // a failure), pass with --allow-new / --allow-deleted / --lenient; --strict is the default.
     let only_new = d.path().join("only_new");
     std::fs::create_dir_all(&only_new).unwrap();
     std::fs::copy(e.join("same.png"), only_new.join("same.png")).unwrap();
@@ -91,15 +92,44 @@ fn a_folder_suite_sorts_every_image_and_says_so() {
     let base = d.path().join("base");
     std::fs::create_dir_all(&base).unwrap();
     std::fs::copy(e.join("same.png"), base.join("same.png")).unwrap();
+    let code = |extra: &[&str], e: &Path, a: &Path| {
+        let mut args = vec!["diff", s(e), s(a)];
+        args.extend_from_slice(extra);
+        run(&args).status.code()
+    };
+    let copy = d.path().join("copy");
+    std::fs::create_dir_all(&copy).unwrap();
+    std::fs::copy(e.join("same.png"), copy.join("same.png")).unwrap();
+    assert_eq!(code(&[], &base, &copy), Some(0));
+    assert_eq!(code(&[], &base, &only_new), Some(1), "new fails by default");
+    assert_eq!(code(&["--strict"], &base, &only_new), Some(1));
+    assert_eq!(code(&["--allow-new"], &base, &only_new), Some(0));
+    assert_eq!(code(&["--allow-deleted"], &base, &only_new), Some(1));
+    assert_eq!(code(&["--lenient"], &base, &only_new), Some(0));
     assert_eq!(
-        run(&["diff", s(&base), s(&only_new)]).status.code(),
-        Some(0)
+        code(&[], &only_new, &base),
+        Some(1),
+        "deleted fails by default"
     );
-    assert_eq!(
-        run(&["diff", s(&base), s(&only_new), "--strict"])
-            .status
-            .code(),
-        Some(1)
+    assert_eq!(code(&["--allow-deleted"], &only_new, &base), Some(0));
+    assert_eq!(code(&["--allow-new"], &only_new, &base), Some(1));
+    assert_eq!(code(&["--strict", "--lenient"], &base, &only_new), Some(2));
+    // A failing run says why and how to accept it on stderr, for callers that capture only
+    // stderr.
+    let o = run(&["diff", s(&base), s(&only_new)]);
+    let err = stderr(&o);
+    assert!(
+        err.contains("diff: 1 passed, 0 changed, 1 new, 0 deleted, 0 failed"),
+        "{err}"
+    );
+    assert!(err.contains("1 new (--allow-new lets them pass)"), "{err}");
+    assert!(
+        err.contains(&format!(
+            "to accept these changes: splinefig diff {} {} --update",
+            s(&base),
+            s(&only_new)
+        )),
+        "{err}"
     );
     // A folder and a file is a usage error; so are folder flags on files.
     let o = run(&["diff", s(&e), s(&e.join("same.png"))]);
@@ -203,6 +233,7 @@ fn junit_reads_as_junit_one_case_per_image() {
         s(&xml),
         "--diff-dir",
         s(&d.path().join("diffs")),
+        "--lenient",
     ]);
     let text = std::fs::read_to_string(&xml).unwrap();
     let doc = roxmltree::Document::parse(&text).unwrap();
@@ -226,6 +257,13 @@ fn junit_reads_as_junit_one_case_per_image() {
             .contains("pixels differ")
     );
     assert!(failure.text().unwrap().contains("diff image:"));
+    assert!(
+        failure
+            .text()
+            .unwrap()
+            .contains("to accept: splinefig diff"),
+        "the failure says how to accept it"
+    );
     assert!(
         cases
             .iter()
@@ -489,4 +527,42 @@ fn golden_review_writes_the_same_page_for_pending_goldens() {
             "{link}"
         );
     }
+}
+
+#[test]
+fn new_and_deleted_images_fail_in_junit_and_the_page_says_how_to_accept() {
+    let d = suite();
+    let (e, a) = paths(&d);
+    let xml = d.path().join("junit.xml");
+    let page = d.path().join("r.html");
+    let o = run(&[
+        "diff",
+        s(&e),
+        s(&a),
+        "--junit",
+        s(&xml),
+        "--report",
+        s(&page),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let text = std::fs::read_to_string(&xml).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    for name in ["added.png", "gone.png"] {
+        let case = doc
+            .descendants()
+            .find(|n| n.has_tag_name("testcase") && n.attribute("name") == Some(name))
+            .unwrap();
+        let failure = case.children().find(|n| n.has_tag_name("failure"));
+        let failure = failure.unwrap_or_else(|| panic!("{name} is a failure: {text}"));
+        assert!(
+            failure.text().unwrap().contains("--update --prune"),
+            "{text}"
+        );
+    }
+    assert!(!text.contains("<skipped"), "{text}");
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(
+        html.contains("To accept these changes: <code>splinefig diff "),
+        "the page"
+    );
 }

@@ -91,9 +91,23 @@ pub struct DiffArgs {
     #[arg(long, value_name = "DIR")]
     pub diff_dir: Option<PathBuf>,
 
-    /// Folders: new and deleted images fail the run too (as reg-cli's -E).
-    #[arg(long)]
+    /// Folders: new and deleted images fail the run (exit 1), as pytest-mpl, insta and
+    /// Playwright fail on a missing baseline. This is the default; the flag is kept.
+    #[arg(long, conflicts_with = "lenient")]
     pub strict: bool,
+
+    /// Folders: images only in ACTUAL (new) pass.
+    #[arg(long)]
+    pub allow_new: bool,
+
+    /// Folders: images only in EXPECTED (deleted) pass.
+    #[arg(long)]
+    pub allow_deleted: bool,
+
+    /// Folders: new and deleted images pass (the behaviour before the safe default;
+    /// --allow-new and --allow-deleted together).
+    #[arg(long)]
+    pub lenient: bool,
 
     /// Folders: write reg-cli's reg.json (with our per-image details under "splinefig").
     #[arg(long, value_name = "FILE.json")]

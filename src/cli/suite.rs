@@ -9,6 +9,15 @@ use splinefig::suite::{self, ItemStatus, SuiteOptions, SuiteReport, html};
 
 use super::{DiffArgs, UsageError};
 
+/// Which one-sided images fail: both unless relaxed (`--allow-new`, `--allow-deleted`,
+/// `--lenient`); `--strict` is the default said outright.
+pub fn strictness(args: &DiffArgs) -> suite::Strictness {
+    suite::Strictness {
+        new_fails: !(args.allow_new || args.lenient),
+        deleted_fails: !(args.allow_deleted || args.lenient),
+    }
+}
+
 /// The flags that only mean something for folders, when given.
 pub fn folder_flags(args: &DiffArgs) -> Vec<&'static str> {
     let mut v = Vec::new();
@@ -16,6 +25,9 @@ pub fn folder_flags(args: &DiffArgs) -> Vec<&'static str> {
         (args.jobs.is_some(), "--jobs"),
         (args.diff_dir.is_some(), "--diff-dir"),
         (args.strict, "--strict"),
+        (args.allow_new, "--allow-new"),
+        (args.allow_deleted, "--allow-deleted"),
+        (args.lenient, "--lenient"),
         (args.json.is_some(), "--json"),
         (args.junit.is_some(), "--junit"),
         (args.report.is_some(), "--report"),
@@ -33,6 +45,14 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
     let (expected, actual) = (&args.expected, &args.actual);
     let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
     // Nested folders: an update or prune of one would act on the other.
+    if splinefig::full_path(actual) == splinefig::full_path(expected) {
+        return Err(UsageError(format!(
+            "{} and {} are the same folder: nothing to compare",
+            shown(expected),
+            shown(actual)
+        ))
+        .into());
+    }
     if splinefig::is_inside(actual, expected) || splinefig::is_inside(expected, actual) {
         return Err(UsageError(format!(
             "{} and {} are nested (one is inside the other): compare folders side by side",
@@ -114,12 +134,8 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
         diff_dir,
     };
     let report = suite::compare_dirs(expected, actual, &opts)?;
-    write_outputs(
-        &report,
-        args.json.as_deref(),
-        args.junit.as_deref(),
-        args.strict,
-    )?;
+    let rules = strictness(args);
+    write_outputs(&report, args.json.as_deref(), args.junit.as_deref(), rules)?;
     if let Some(page) = &args.report {
         write_page(&report, page, embed, "Visual regression")?;
     }
@@ -144,7 +160,24 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
         }
         writeln!(out, "{}", report.summary())?;
     }
-    let fails = report.fails(args.strict);
+    let fails = report.fails_under(rules);
+    if fails && !args.update {
+        // The verdict on stderr too (a caller that captures only stderr sees why), with
+        // the command that accepts the changes.
+        eprintln!("diff: {}", report.summary());
+        let hidden = [
+            (rules.new_fails, ItemStatus::New, "--allow-new"),
+            (rules.deleted_fails, ItemStatus::Deleted, "--allow-deleted"),
+        ]
+        .iter()
+        .filter(|(f, s, _)| *f && report.count(*s) > 0)
+        .map(|(_, s, flag)| format!("{} {} ({flag} lets them pass)", report.count(*s), s.name()))
+        .collect::<Vec<_>>();
+        if !hidden.is_empty() {
+            eprintln!("diff: fails on {}", hidden.join(" and "));
+        }
+        eprintln!("diff: to accept these changes: {}", report.accept_command());
+    }
     let mut lines = Vec::new();
     if args.update {
         lines = suite::update(&report, args.prune)?;
@@ -270,14 +303,14 @@ pub fn write_outputs(
     report: &SuiteReport,
     json: Option<&Path>,
     junit: Option<&Path>,
-    strict: bool,
+    rules: suite::Strictness,
 ) -> anyhow::Result<()> {
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&suite::reg_json(report))? + "\n";
         splinefig::write_atomic(path, text.as_bytes())?;
     }
     if let Some(path) = junit {
-        splinefig::write_atomic(path, suite::junit_xml(report, strict).as_bytes())?;
+        splinefig::write_atomic(path, suite::junit_xml_under(report, rules).as_bytes())?;
     }
     Ok(())
 }

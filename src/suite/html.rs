@@ -184,6 +184,26 @@ pub fn report_page(
         esc(&report.summary())
     );
     let _ = writeln!(h, "<h1>{}</h1>", esc(title));
+    if report
+        .items
+        .iter()
+        .any(|i| i.status != super::ItemStatus::Passed)
+    {
+        // The command that accepts what is shown (pending goldens sit beside their goldens).
+        let accept = if report.expected_dir == report.actual_dir {
+            format!(
+                "splinefig golden accept --all   (or name them: splinefig golden accept NAME; --dir {})",
+                super::shell_quote(&report.expected_dir.display().to_string())
+            )
+        } else {
+            report.accept_command()
+        };
+        let _ = writeln!(
+            h,
+            "<p class=\"dirs accept\">To accept these changes: <code>{}</code></p>",
+            esc(&accept)
+        );
+    }
     let _ = writeln!(
         h,
         "<p class=\"dirs\">expected: {} · actual: {}{}</p>",

@@ -141,11 +141,74 @@ impl SuiteReport {
     /// True when the suite fails: a changed or failed image, or (with `strict`) a new or
     /// deleted one.
     pub fn fails(&self, strict: bool) -> bool {
-        self.items.iter().any(|i| match i.status {
+        self.fails_under(Strictness::both(strict))
+    }
+
+    /// True when the suite fails under `rules`: a changed or failed image always, a new or
+    /// deleted one as `rules` say.
+    pub fn fails_under(&self, rules: Strictness) -> bool {
+        self.items.iter().any(|i| rules.fails(i.status))
+    }
+}
+
+/// Which images only on one side fail a suite. The CLI's default fails both (a missing
+/// baseline is a failure, as in pytest-mpl, insta and Playwright).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Strictness {
+    /// Images only in the actual folder fail.
+    pub new_fails: bool,
+    /// Images only in the expected folder fail.
+    pub deleted_fails: bool,
+}
+
+impl Strictness {
+    /// Both kinds fail (`true`) or pass (`false`).
+    pub fn both(fail: bool) -> Strictness {
+        Strictness {
+            new_fails: fail,
+            deleted_fails: fail,
+        }
+    }
+
+    /// True when an image of `status` fails the suite.
+    pub fn fails(self, status: ItemStatus) -> bool {
+        match status {
             ItemStatus::Changed | ItemStatus::Failed => true,
-            ItemStatus::New | ItemStatus::Deleted => strict,
+            ItemStatus::New => self.new_fails,
+            ItemStatus::Deleted => self.deleted_fails,
             ItemStatus::Passed => false,
-        })
+        }
+    }
+}
+
+impl SuiteReport {
+    /// The command that accepts this suite's changes (`splinefig diff E A --update`, with
+    /// `--prune` when images were deleted), quoted for a POSIX shell.
+    pub fn accept_command(&self) -> String {
+        let q = |p: &Path| shell_quote(&crate::escape::escape_os(p.as_os_str()));
+        let prune = if self.count(ItemStatus::Deleted) > 0 {
+            " --prune"
+        } else {
+            ""
+        };
+        format!(
+            "splinefig diff {} {} --update{prune}",
+            q(&self.expected_dir),
+            q(&self.actual_dir)
+        )
+    }
+}
+
+/// `s` as one word for a POSIX shell: as it is when it holds only safe characters, else in
+/// single quotes.
+pub fn shell_quote(s: &str) -> String {
+    if !s.is_empty()
+        && s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_./:@%+=,".contains(c))
+    {
+        s.to_string()
+    } else {
+        format!("'{}'", s.replace('\'', "'\\''"))
     }
 }
 
@@ -466,21 +529,26 @@ pub use crate::xml::escape as escape_xml;
 /// box and diff image; an unreadable one an `error`; a new or deleted one a `failure` with
 /// `strict`, else `skipped`.
 pub fn junit_xml(r: &SuiteReport, strict: bool) -> String {
+    junit_xml_under(r, Strictness::both(strict))
+}
+
+/// [`junit_xml`] under `rules`: a new or deleted image is a `failure` when it fails the
+/// suite, else `skipped`. Every failure's text ends with the command that accepts it.
+pub fn junit_xml_under(r: &SuiteReport, rules: Strictness) -> String {
     let failures = r
         .items
         .iter()
-        .filter(|i| match i.status {
-            ItemStatus::Changed => true,
-            ItemStatus::New | ItemStatus::Deleted => strict,
-            _ => false,
-        })
+        .filter(|i| i.status != ItemStatus::Failed && rules.fails(i.status))
         .count();
     let errors = r.count(ItemStatus::Failed);
-    let skipped = if strict {
-        0
-    } else {
-        r.count(ItemStatus::New) + r.count(ItemStatus::Deleted)
-    };
+    let skipped = r
+        .items
+        .iter()
+        .filter(|i| {
+            matches!(i.status, ItemStatus::New | ItemStatus::Deleted) && !rules.fails(i.status)
+        })
+        .count();
+    let accept = format!("\nto accept: {}", r.accept_command());
     let secs = |ms: f64| format!("{:.3}", ms / 1000.0);
     let mut x = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
@@ -532,6 +600,7 @@ pub fn junit_xml(r: &SuiteReport, strict: bool) -> String {
                 if let Some(d) = &i.diff_image {
                     text.push_str(&format!("\ndiff image: {}", d.display()));
                 }
+                text.push_str(&accept);
                 Some(format!(
                     "<failure type=\"changed\" message=\"{}\">{}</failure>",
                     escape_xml(&msg),
@@ -544,8 +613,12 @@ pub fn junit_xml(r: &SuiteReport, strict: bool) -> String {
                 } else {
                     "deleted: only in the expected folder"
                 };
-                Some(if strict {
-                    format!("<failure type=\"{}\" message=\"{msg}\"/>", i.status.name())
+                Some(if rules.fails(i.status) {
+                    format!(
+                        "<failure type=\"{}\" message=\"{msg}\">{}</failure>",
+                        i.status.name(),
+                        escape_xml(&format!("{msg}{accept}"))
+                    )
                 } else {
                     format!("<skipped message=\"{msg}\"/>")
                 })

@@ -439,8 +439,9 @@ fn load_font(path: &std::path::Path) -> Result<FontId> {
 }
 
 /// Checks once, when a font is loaded, that every backend can use it: the tables text
-/// needs are present and parse (cmap, hhea/hmtx, glyph outlines), the digit `0` has a glyph
-/// with an outline, the shaper accepts the font, and a PDF subset of it can be made. A
+/// needs are present and parse (cmap, hhea/hmtx, glyph outlines), the digit `0` (or, in a
+/// font without digits, its first mapped character) has a glyph with an outline, the shaper
+/// accepts the font, and a PDF subset of it can be made. A
 /// truncated or damaged file fails here with the reason, instead of a figure without text.
 fn validate_font(data: &[u8]) -> std::result::Result<(), String> {
     let face = ttf_parser::Face::parse(data, 0)
@@ -477,9 +478,29 @@ fn validate_font(data: &[u8]) -> std::result::Result<(), String> {
             if missing.len() == 1 { "" } else { "s" }
         ));
     }
+    // A glyph to try: the digit 0, else (a font for one script, the rest drawn by the
+    // DejaVu fallback) the first character the font maps.
+    let mut first_mapped = None;
+    if let Some(cmap) = face.tables().cmap {
+        for sub in cmap.subtables {
+            sub.codepoints(|c| {
+                if first_mapped.is_none()
+                    && let Some(ch) = char::from_u32(c)
+                    && !ch.is_whitespace()
+                    && !ch.is_control()
+                {
+                    first_mapped = face.glyph_index(ch);
+                }
+            });
+            if first_mapped.is_some() {
+                break;
+            }
+        }
+    }
     let zero = face
         .glyph_index('0')
-        .ok_or("the font has no glyph for the digit 0 (tick labels need digits)")?;
+        .or(first_mapped)
+        .ok_or("the font maps no character to a glyph")?;
     struct Count(usize);
     impl ttf_parser::OutlineBuilder for Count {
         fn move_to(&mut self, _: f32, _: f32) {
