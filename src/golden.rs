@@ -79,6 +79,7 @@ pub fn check(
     tolerance: GoldenTolerance,
 ) -> std::result::Result<(), String> {
     let path = golden_dir().join(format!("{name}.png"));
+    record_checked(name);
     let mode = if std::env::var_os("CI").is_some() {
         None
     } else {
@@ -153,6 +154,9 @@ pub fn check(
         } => max_diff_pixels,
     };
     if diff <= allowed {
+        // A pass clears the name's failure from an earlier run, so the failure folders
+        // hold only what fails now.
+        clear_failure(name);
         return Ok(());
     }
     if mode.is_some() {
@@ -203,6 +207,27 @@ fn write_failure(
     };
     save("expected.png", expected)?;
     save("actual.png", actual)?;
+    // The same pair as two mirrored folders, which `splinefig diff` reads as a suite:
+    // `splinefig diff target/golden-failures/expected target/golden-failures/actual
+    // --junit junit.xml --report report.html` makes a CI artifact of every failure.
+    if let Some(root) = folder
+        .ancestors()
+        .find(|a| a.file_name().is_some_and(|n| n == "golden-failures"))
+    {
+        let name = folder.strip_prefix(root).unwrap_or(folder);
+        for (side, img) in [("expected", expected), ("actual", actual)] {
+            let mut file = root.join(side).join(name).into_os_string();
+            file.push(".png");
+            let file = PathBuf::from(file);
+            if let Some(dir) = file.parent() {
+                std::fs::create_dir_all(dir).map_err(|source| Error::Output {
+                    path: dir.to_path_buf(),
+                    source,
+                })?;
+            }
+            write_atomic(&file, &encode_png(img, 96.0, Compression::Fast)?)?;
+        }
+    }
     let overlay = compare(
         expected,
         actual,
@@ -228,6 +253,69 @@ fn write_failure(
     let path = folder.join("report.json");
     write_atomic(&path, format!("{report:#}\n").as_bytes())?;
     Ok(path)
+}
+
+/// The file that lists the golden names checked by test runs, one per line (appended by
+/// every [`check`]; read by `splinefig golden prune --unused`).
+pub fn checked_list() -> PathBuf {
+    failure_dir().with_file_name("golden-checked.txt")
+}
+
+/// Appends `name` to [`checked_list`] (one short append: whole lines even when tests run
+/// in parallel). Best effort: a read-only target folder costs nothing but the record.
+fn record_checked(name: &str) {
+    use std::io::Write;
+    let path = checked_list();
+    if let Some(dir) = path.parent() {
+        let _ = std::fs::create_dir_all(dir);
+    }
+    if let Ok(mut f) = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&path)
+    {
+        let _ = f.write_all(format!("{name}\n").as_bytes());
+    }
+}
+
+/// Removes the failure files of `name` (its folder and its mirrored expected and actual
+/// images), if any.
+fn clear_failure(name: &str) {
+    let root = failure_dir();
+    let _ = std::fs::remove_dir_all(root.join(name));
+    for side in ["expected", "actual"] {
+        let _ = std::fs::remove_file(root.join(side).join(format!("{name}.png")));
+    }
+}
+
+/// The golden folder for the `splinefig golden` command run in `cwd`: `golden/` beside the
+/// nearest `Cargo.toml` above it (the package root, as the library's `CARGO_MANIFEST_DIR`),
+/// else `./golden`.
+pub fn find_golden_dir(cwd: &Path) -> PathBuf {
+    cwd.ancestors()
+        .find(|d| d.join("Cargo.toml").is_file())
+        .map_or_else(|| cwd.join("golden"), |d| d.join("golden"))
+}
+
+/// The goldens (names without `.png`) under `dir` that are not in the `checked` names.
+///
+/// # Errors
+/// When `dir` cannot be walked.
+pub fn unused(dir: &Path, checked: &std::collections::HashSet<String>) -> Result<Vec<String>> {
+    let files = crate::walk::files(dir, true, &|p| p.extension().is_some_and(|e| e == "png"))?;
+    let mut out: Vec<String> = files
+        .iter()
+        .filter_map(|p| {
+            p.strip_prefix(dir)
+                .ok()?
+                .to_str()?
+                .strip_suffix(".png")
+                .map(|n| n.replace('\\', "/"))
+        })
+        .filter(|n| !checked.contains(n))
+        .collect();
+    out.sort();
+    Ok(out)
 }
 
 /// Names (paths under `dir` without `.png`) of the pending `.png.new` goldens, sorted.

@@ -437,7 +437,11 @@ struct ExitOne;
 /// `golden review|accept|reject`.
 fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
     use cli::GoldenAction;
-    let pending = splinefig::golden::pending(&args.dir)?;
+    let dir = args.golden_dir();
+    if let GoldenAction::Prune { dry_run, .. } = &args.action {
+        return golden_prune(&dir, *dry_run);
+    }
+    let pending = splinefig::golden::pending(&dir)?;
     let select = |names: &[String], all: bool| -> anyhow::Result<Vec<String>> {
         if all {
             return Ok(pending.clone());
@@ -448,7 +452,7 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
         for n in names {
             if !pending.contains(n) {
                 return Err(
-                    UsageError(format!("no pending golden {n} in {}", args.dir.display())).into(),
+                    UsageError(format!("no pending golden {n} in {}", dir.display())).into(),
                 );
             }
         }
@@ -460,32 +464,74 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
             report_embed,
         } => {
             if let Some(page) = report {
-                cli::suite::golden_page(&args.dir, &pending, page, *report_embed)?;
+                cli::suite::golden_page(&dir, &pending, page, *report_embed)?;
             }
             let mut lines = Vec::new();
             for name in &pending {
-                lines.push(splinefig::golden::review_line(&args.dir, name)?);
+                lines.push(splinefig::golden::review_line(&dir, name)?);
             }
             if lines.is_empty() {
-                lines.push(format!("no pending goldens in {}", args.dir.display()));
+                lines.push(format!("no pending goldens in {}", dir.display()));
             }
             write_stdout(|out| lines.iter().try_for_each(|l| writeln!(out, "{l}")))
         }
         GoldenAction::Accept { names, all } => {
             for name in select(names, *all)? {
-                splinefig::golden::accept(&args.dir, &name)?;
+                splinefig::golden::accept(&dir, &name)?;
                 eprintln!("accepted {name}");
             }
             Ok(())
         }
         GoldenAction::Reject { names, all } => {
             for name in select(names, *all)? {
-                splinefig::golden::reject(&args.dir, &name)?;
+                splinefig::golden::reject(&dir, &name)?;
                 eprintln!("rejected {name}");
             }
             Ok(())
         }
+        GoldenAction::Prune { .. } => Ok(()),
     }
+}
+
+/// `golden prune --unused`: the goldens no recorded test run checked, listed and (unless
+/// `dry_run`) deleted.
+fn golden_prune(dir: &std::path::Path, dry_run: bool) -> anyhow::Result<()> {
+    // The record lives in the package's target folder, beside the failure folders.
+    let list = match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(t) => std::path::PathBuf::from(t).join("golden-checked.txt"),
+        None => dir
+            .parent()
+            .unwrap_or(std::path::Path::new("."))
+            .join("target/golden-checked.txt"),
+    };
+    let text = std::fs::read_to_string(&list).map_err(|e| {
+        UsageError(format!(
+            "{}: {e}: no record of the goldens tests checked; run the tests first (every golden check appends its name there)",
+            list.display()
+        ))
+    })?;
+    let checked: std::collections::HashSet<String> =
+        text.lines().map(|l| l.trim().to_string()).collect();
+    let unused = splinefig::golden::unused(dir, &checked)?;
+    let mut lines = Vec::new();
+    for name in &unused {
+        let path = dir.join(format!("{name}.png"));
+        if !dry_run {
+            std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
+        }
+        lines.push(format!(
+            "{} {}",
+            if dry_run { "unused" } else { "removed" },
+            escape_controls(name)
+        ));
+    }
+    if lines.is_empty() {
+        lines.push(format!(
+            "every golden in {} was checked by a recorded test run",
+            dir.display()
+        ));
+    }
+    write_stdout(|out| lines.iter().try_for_each(|l| writeln!(out, "{l}")))
 }
 
 /// `render`: fit, draw, encode, write atomically.

@@ -179,9 +179,20 @@ pub struct GoldenArgs {
     #[command(subcommand)]
     pub action: GoldenAction,
 
-    /// The golden folder.
-    #[arg(long, global = true, default_value = "golden")]
-    pub dir: PathBuf,
+    /// The golden folder (default: `golden/` beside the nearest Cargo.toml above the
+    /// current folder, as the library finds it; else ./golden).
+    #[arg(long, global = true)]
+    pub dir: Option<PathBuf>,
+}
+
+impl GoldenArgs {
+    /// The golden folder: `--dir`, else the package's (see the flag).
+    pub fn golden_dir(&self) -> PathBuf {
+        self.dir.clone().unwrap_or_else(|| {
+            let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
+            splinefig::golden::find_golden_dir(&cwd)
+        })
+    }
 }
 
 /// `golden review|accept|reject`.
@@ -203,6 +214,16 @@ pub enum GoldenAction {
         /// Every pending golden.
         #[arg(long)]
         all: bool,
+    },
+    /// With --unused: list and delete the goldens no test checked (as `cargo insta test
+    /// --unreferenced`), from the names test runs recorded in target/golden-checked.txt.
+    Prune {
+        /// Delete the goldens that no recorded test run checked.
+        #[arg(long, required = true)]
+        unused: bool,
+        /// Only list them.
+        #[arg(long)]
+        dry_run: bool,
     },
     /// Delete pending `.png.new` files.
     Reject {
