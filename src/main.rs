@@ -466,6 +466,9 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
             if let Some(page) = report {
                 cli::suite::golden_page(&dir, &pending, page, *report_embed)?;
             }
+            if report.is_none() && !pending.is_empty() && cli::review::interactive() {
+                return cli::review::run(&dir, &pending);
+            }
             let mut lines = Vec::new();
             for name in &pending {
                 lines.push(splinefig::golden::review_line(&dir, name)?);

@@ -57,3 +57,90 @@ fn golden_commands_find_the_package_and_prune_unused_goldens() {
     let o = golden_cmd(d.path(), &["review", "--dir", "golden"]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+/// Runs `splinefig golden review` in a terminal (`script` gives it a pseudo-terminal) with
+/// `keys` typed, and returns what the terminal showed.
+fn review_at_a_terminal(dir: &std::path::Path, keys: &str, term: &str) -> String {
+    let cmd = format!(
+        "{} golden review --dir golden",
+        env!("CARGO_BIN_EXE_splinefig")
+    );
+    let mut child = Command::new("script")
+        .args(["-qec", &cmd, "/dev/null"])
+        .current_dir(dir)
+        .env("TERM", term)
+        .env_remove("TERM_PROGRAM")
+        .env_remove("KITTY_WINDOW_ID")
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .expect("script (util-linux) runs");
+    {
+        use std::io::Write;
+        let mut stdin = child.stdin.take().unwrap();
+        stdin.write_all(keys.as_bytes()).unwrap();
+    }
+    let o = child.wait_with_output().unwrap();
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+#[test]
+fn review_at_a_terminal_takes_one_key_per_pending_golden() {
+    let d = tempfile::tempdir().unwrap();
+    let g = d.path().join("golden");
+    std::fs::create_dir_all(&g).unwrap();
+    let base = root().join("tests/data/diff/base.png");
+    let moved = root().join("tests/data/diff/moved_2px.png");
+    std::fs::copy(&base, g.join("a.png")).unwrap();
+    std::fs::copy(&moved, g.join("a.png.new")).unwrap();
+    std::fs::copy(&base, g.join("b.png.new")).unwrap();
+    std::fs::copy(&base, g.join("c.png")).unwrap();
+    std::fs::copy(&moved, g.join("c.png.new")).unwrap();
+    // Other keys are ignored; a accept, s skip, r reject.
+    let shown = review_at_a_terminal(d.path(), "xasr", "xterm");
+    assert!(
+        shown.contains("[1/3] a: 5552 pixels differ by more than 1"),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("a accept, r reject, s skip, q quit"),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("accepted a") && shown.contains("skipped b") && shown.contains("rejected c"),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("1 accepted, 1 rejected, 1 skipped, 1 still pending"),
+        "{shown}"
+    );
+    assert_eq!(
+        std::fs::read(g.join("a.png")).unwrap(),
+        std::fs::read(&moved).unwrap()
+    );
+    assert!(g.join("b.png.new").exists() && !g.join("b.png").exists());
+    assert_eq!(
+        std::fs::read(g.join("c.png")).unwrap(),
+        std::fs::read(&base).unwrap()
+    );
+    assert!(!g.join("c.png.new").exists());
+    assert!(
+        !shown.contains("\u{1b}_G"),
+        "no image protocol on a plain xterm"
+    );
+    // A kitty terminal is shown the images inline; q quits at once.
+    let shown = review_at_a_terminal(d.path(), "q", "xterm-kitty");
+    assert!(
+        shown.contains("\u{1b}_Ga=T,f=100,"),
+        "kitty's graphics protocol"
+    );
+    assert!(shown.contains("quit") && g.join("b.png.new").exists());
+    // Without a terminal, the listing as before.
+    let o = Command::new(env!("CARGO_BIN_EXE_splinefig"))
+        .args(["golden", "review", "--dir", "golden"])
+        .current_dir(d.path())
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    assert!(stdout(&o).starts_with("b: new golden"), "{}", stdout(&o));
+}

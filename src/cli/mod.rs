@@ -4,6 +4,7 @@
 mod diff;
 mod fit;
 mod render;
+pub mod review;
 mod style;
 pub mod suite;
 
