@@ -21,6 +21,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::raster::Image;
+use crate::render::vector_compare::{VectorKind, normalize_pdf, rasterize};
 use crate::style::{MAX_PIXELS, MAX_SIDE};
 
 /// Name and version of the metric, reported with every result so that it can evolve
@@ -784,6 +785,29 @@ pub(crate) fn diff_files_writing(
         diff_image: None,
         timing_ms: Timing::default(),
     };
+    // SVG and PDF: identical bytes (or, for PDF, identical once dates and IDs are
+    // normalised away) answer at once; else both are drawn and compared as pixels.
+    let kinds = (VectorKind::of(expected), VectorKind::of(actual));
+    let mut drawn: Option<(Image, Image)> = None;
+    if kinds.0.is_some() || kinds.1.is_some() {
+        let pdfs = kinds == (Some(VectorKind::Pdf), Some(VectorKind::Pdf));
+        let same_content = pdfs && eb != ab && normalize_pdf(&eb) == normalize_pdf(&ab);
+        if eb == ab || same_content {
+            let d = vector_size(kinds.0, &eb, expected)?;
+            let mut r = base(info(expected, d), info(actual, d));
+            if same_content {
+                r.reason = "identical-content";
+            }
+            r.total_pixels = u64::from(d.0) * u64::from(d.1);
+            r.timing_ms.total = ms(start);
+            return Ok((r, None));
+        }
+        let draw = |kind: Option<VectorKind>, bytes: &[u8], path: &Path| match kind {
+            Some(k) => rasterize(k, bytes, path),
+            None => decode_image(bytes, path),
+        };
+        drawn = Some((draw(kinds.0, &eb, expected)?, draw(kinds.1, &ab, actual)?));
+    }
     if eb == ab {
         let d = checked_dimensions(&eb, expected)?;
         let mut r = base(info(expected, d), info(actual, d));
@@ -792,10 +816,13 @@ pub(crate) fn diff_files_writing(
         return Ok((r, None));
     }
     // Sizes from the headers first: nothing too big is decoded, or written.
-    let (ed, ad) = (
-        header_dimensions(&eb, expected)?,
-        header_dimensions(&ab, actual)?,
-    );
+    let (ed, ad) = match &drawn {
+        Some((e, a)) => ((e.width, e.height), (a.width, a.height)),
+        None => (
+            header_dimensions(&eb, expected)?,
+            header_dimensions(&ab, actual)?,
+        ),
+    };
     if diff_out.is_some() {
         let (uw, uh) = (ed.0.max(ad.0), ed.1.max(ad.1));
         let panels = if opts.style == DiffStyle::SideBySide {
@@ -813,16 +840,22 @@ pub(crate) fn diff_files_writing(
                 ))
             })?;
     }
-    let (ei, ai) = std::thread::scope(|s| {
-        let e = s.spawn(|| decode_image(&eb, expected));
-        let a = decode_image(&ab, actual);
-        (
-            e.join()
-                .unwrap_or_else(|_| Err(Error::InvalidOption("decoder thread failed".into()))),
-            a,
-        )
-    });
-    let (ei, ai) = (ei?, ai?);
+    let (ei, ai) = match drawn {
+        Some(pair) => pair,
+        None => {
+            let (ei, ai) = std::thread::scope(|s| {
+                let e = s.spawn(|| decode_image(&eb, expected));
+                let a = decode_image(&ab, actual);
+                (
+                    e.join().unwrap_or_else(|_| {
+                        Err(Error::InvalidOption("decoder thread failed".into()))
+                    }),
+                    a,
+                )
+            });
+            (ei?, ai?)
+        }
+    };
     let decoded = Instant::now();
     let mut r = base(
         info(expected, (ei.width, ei.height)),
@@ -886,6 +919,45 @@ pub(crate) fn diff_files_writing(
     r.timing_ms.compare = decoded.elapsed().as_secs_f64() * 1e3;
     r.timing_ms.total = ms(start);
     Ok((r, write_error))
+}
+
+/// The size in pixels of a vector file (SVG: its own size; PDF: its first `/MediaBox` at
+/// 96 dpi), for reports on identical files.
+fn vector_size(kind: Option<VectorKind>, bytes: &[u8], path: &Path) -> Result<(u32, u32)> {
+    match kind {
+        Some(VectorKind::Svg) => {
+            let img = rasterize(VectorKind::Svg, bytes, path)?;
+            Ok((img.width, img.height))
+        }
+        Some(VectorKind::Pdf) => {
+            let key = b"/MediaBox";
+            let at = bytes
+                .windows(key.len())
+                .position(|w| w == key)
+                .map(|i| i + key.len());
+            let numbers: Vec<f64> = at
+                .and_then(|i| {
+                    let rest = &bytes[i..];
+                    let open = rest.iter().position(|&c| c == b'[')?;
+                    let close = rest.iter().position(|&c| c == b']')?;
+                    std::str::from_utf8(rest.get(open + 1..close)?).ok()
+                })
+                .map(|t| {
+                    t.split_whitespace()
+                        .filter_map(|n| n.parse().ok())
+                        .collect()
+                })
+                .unwrap_or_default();
+            match numbers[..] {
+                [x0, y0, x1, y1] => Ok((
+                    ((x1 - x0).abs() * 96.0 / 72.0).round() as u32,
+                    ((y1 - y0).abs() * 96.0 / 72.0).round() as u32,
+                )),
+                _ => Ok((0, 0)),
+            }
+        }
+        None => checked_dimensions(bytes, path),
+    }
 }
 
 fn ms(start: Instant) -> f64 {

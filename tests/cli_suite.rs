@@ -566,3 +566,62 @@ fn new_and_deleted_images_fail_in_junit_and_the_page_says_how_to_accept() {
         "the page"
     );
 }
+
+#[test]
+fn svg_and_pdf_files_are_compared_as_pixels_alone_and_in_suites() {
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path();
+    let render = |out: &str, extra: &[&str]| {
+        let mut args = vec!["render", "examples/seed.csv", "-o"];
+        let out = p.join(out);
+        args.push(out.to_str().unwrap());
+        args.extend_from_slice(&["--size", "320x240", "--axes"]);
+        args.extend_from_slice(extra);
+        ok(&run(&args));
+    };
+    std::fs::create_dir_all(p.join("e")).unwrap();
+    std::fs::create_dir_all(p.join("a")).unwrap();
+    render("e/same.svg", &[]);
+    render("a/same.svg", &[]);
+    render("e/moved.svg", &[]);
+    render("a/moved.svg", &["--stroke-color", "#d55e00"]);
+    render("e/doc.pdf", &[]);
+    render("a/doc.pdf", &["--stroke-color", "#d55e00"]);
+    // Text as text in one SVG and as paths in the other: the same picture, within tolerance.
+    render("e/text.svg", &[]);
+    render("a/text.svg", &["--svg-text", "text"]);
+    let code = |a: &str, b: &str| run(&["diff", s(&p.join(a)), s(&p.join(b))]).status.code();
+    assert_eq!(code("e/same.svg", "a/same.svg"), Some(0));
+    assert_eq!(code("e/moved.svg", "a/moved.svg"), Some(1));
+    assert_eq!(
+        code("e/doc.pdf", "a/doc.pdf"),
+        Some(1),
+        "pdftoppm draws the pages"
+    );
+    assert_eq!(code("e/doc.pdf", "e/doc.pdf"), Some(0));
+    // A diff image of two SVGs is a PNG of their pixels.
+    let out = p.join("d.png");
+    let o = run(&[
+        "diff",
+        s(&p.join("e/moved.svg")),
+        s(&p.join("a/moved.svg")),
+        "-o",
+        s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(image::open(&out).unwrap().width(), 320);
+    // In a folder suite.
+    let o = run(&[
+        "diff",
+        s(&p.join("e")),
+        s(&p.join("a")),
+        "--json",
+        s(&p.join("r.json")),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("changed  moved.svg"), "{out}");
+    assert!(out.contains("changed  doc.pdf"), "{out}");
+    assert!(!out.contains("same.svg"), "{out}");
+    assert!(out.contains("2 passed, 2 changed"), "{out}");
+}

@@ -9,6 +9,7 @@
 pub mod pdf;
 pub mod raster;
 pub mod svg;
+pub mod vector_compare;
 
 use std::path::Path;
 

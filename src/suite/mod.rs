@@ -20,7 +20,9 @@ use crate::diff::{DiffBudget, DiffOptions, METRIC, diff_files_writing};
 use crate::error::{Error, Result};
 
 /// File extensions (lower case) taken from the folders.
-pub const IMAGE_EXTENSIONS: [&str; 8] = ["png", "jpg", "jpeg", "webp", "bmp", "gif", "tif", "tiff"];
+pub const IMAGE_EXTENSIONS: [&str; 10] = [
+    "png", "jpg", "jpeg", "webp", "bmp", "gif", "tif", "tiff", "svg", "pdf",
+];
 
 /// What became of one image.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]

@@ -16,7 +16,7 @@ use crate::error::{Error, Result};
 use crate::figure::display::PathOp;
 use crate::style::Style;
 
-static DEJAVU: &[u8] = include_bytes!("../render/fonts/DejaVuSans.ttf");
+pub(crate) static DEJAVU: &[u8] = include_bytes!("../render/fonts/DejaVuSans.ttf");
 
 /// A font in the registry: its bytes (alive for the whole run) and its names.
 #[derive(Debug)]
