@@ -179,6 +179,138 @@ pub fn check(
     ))
 }
 
+/// The pixels of a golden file of format `format` (`png`, `svg` or `pdf`).
+fn as_image(format: &str, bytes: &[u8], path: &Path) -> Result<Image> {
+    use crate::render::vector_compare::{VectorKind, rasterize};
+    match format {
+        "svg" => rasterize(VectorKind::Svg, bytes, path),
+        "pdf" => rasterize(VectorKind::Pdf, bytes, path),
+        _ => decode_image(bytes, path),
+    }
+}
+
+/// Compares a rendered file (`bytes` of `format`: `png`, `svg` or `pdf`) with the golden
+/// `<name>.<format>`: vector goldens as [`check`] does images, on their pixels.
+///
+/// Identical bytes pass at once, and so does a PDF identical once its dates and IDs are
+/// normalised away; otherwise both files are drawn (SVG by resvg, PDF by `pdftoppm`) and
+/// compared under `tolerance`. Updates follow [`check`]: `UPDATE_GOLDEN=1` writes the file
+/// in place, `UPDATE_GOLDEN=new` writes `<name>.<format>.new` for `splinefig golden
+/// review|accept|reject`; a mismatch writes the pixels of both into the failure folders.
+pub fn check_file(
+    name: &str,
+    bytes: &[u8],
+    format: &str,
+    tolerance: GoldenTolerance,
+) -> std::result::Result<(), String> {
+    let format = format.to_ascii_lowercase();
+    if !FORMATS.contains(&format.as_str()) {
+        return Err(format!(
+            "golden {name}: unknown format {format}: png, svg or pdf"
+        ));
+    }
+    let path = golden_dir().join(format!("{name}.{format}"));
+    record_checked(name);
+    let mode = if std::env::var_os("CI").is_some() {
+        None
+    } else {
+        match std::env::var("UPDATE_GOLDEN").as_deref() {
+            Ok("1") => Some(false),
+            Ok("new") => Some(true),
+            _ => None,
+        }
+    };
+    let write_new = |why: &str| -> std::result::Result<(), String> {
+        let target = match mode {
+            Some(true) => PathBuf::from(format!("{}.new", path.display())),
+            _ => path.clone(),
+        };
+        if let Some(dir) = target.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+        }
+        write_atomic(&target, bytes).map_err(|e| e.to_string())?;
+        Err(match mode {
+            Some(true) => format!(
+                "golden {name}: {why}; wrote {}: review it (splinefig golden review), then accept it (splinefig golden accept {name}) or reject it",
+                target.display()
+            ),
+            _ => format!(
+                "golden {name}: {why}; wrote {} in place: look at it before you commit it",
+                target.display()
+            ),
+        })
+    };
+    let expected = match std::fs::read(&path) {
+        Ok(b) => b,
+        Err(_) if mode.is_some() => return write_new("missing"),
+        Err(e) => {
+            return Err(format!(
+                "golden {} is missing ({e}); run with UPDATE_GOLDEN=new to write it for review (then splinefig golden accept {name}), or UPDATE_GOLDEN=1 to write it in place",
+                path.display()
+            ));
+        }
+    };
+    let same = expected == bytes
+        || (format == "pdf"
+            && crate::render::vector_compare::normalize_pdf(&expected)
+                == crate::render::vector_compare::normalize_pdf(bytes));
+    if same {
+        clear_failure(name);
+        return Ok(());
+    }
+    let e_img = as_image(&format, &expected, &path).map_err(|e| e.to_string())?;
+    let a_img = as_image(&format, bytes, Path::new(&format!("{name}.{format}")))
+        .map_err(|e| e.to_string())?;
+    let (diff, aa) = if (e_img.width, e_img.height) != (a_img.width, a_img.height) {
+        (u64::from(a_img.width) * u64::from(a_img.height), 0)
+    } else {
+        match tolerance {
+            GoldenTolerance::Exact => (exact_differences(&e_img, &a_img), 0),
+            GoldenTolerance::Perceptual { threshold, .. } => {
+                let c = compare(
+                    &e_img,
+                    &a_img,
+                    &DiffOptions {
+                        threshold,
+                        ..DiffOptions::default()
+                    },
+                );
+                (c.diff_pixels, c.aa_pixels)
+            }
+        }
+    };
+    let allowed = match tolerance {
+        GoldenTolerance::Exact => 0,
+        GoldenTolerance::Perceptual {
+            max_diff_pixels, ..
+        } => max_diff_pixels,
+    };
+    if diff <= allowed {
+        clear_failure(name);
+        return Ok(());
+    }
+    if mode.is_some() {
+        return write_new(&format!("{diff} pixels changed"));
+    }
+    let folder = failure_dir().join(name);
+    write_failure(&folder, &e_img, &a_img, diff, aa, tolerance).map_err(|e| {
+        format!("golden {name}: {diff} pixels differ; writing the report failed: {e}")
+    })?;
+    Err(format!(
+        "golden {name}: {diff} pixels of the drawn {format} differ from {} ({tolerance:?}); expected, actual and diff are in {}; to accept the change: rerun with UPDATE_GOLDEN=new, then splinefig golden accept {name}",
+        path.display(),
+        folder.display()
+    ))
+}
+
+/// [`check_file`], panicking on a mismatch: for `#[test]`s of SVG and PDF figures.
+#[track_caller]
+pub fn assert_file_matches(name: &str, bytes: &[u8], format: &str, tolerance: GoldenTolerance) {
+    if let Err(message) = check_file(name, bytes, format, tolerance) {
+        panic!("{message}");
+    }
+}
+
 /// [`check`], panicking on a mismatch: for `#[test]`s.
 #[track_caller]
 pub fn assert_matches(name: &str, image: &Image, tolerance: GoldenTolerance) {
@@ -337,15 +469,16 @@ pub fn pending(dir: &Path) -> Result<Vec<String>> {
         });
     }
     let files = crate::walk::files(dir, true, &|p| {
-        p.to_str().is_some_and(|s| s.ends_with(".png.new"))
+        p.to_str()
+            .is_some_and(|s| FORMATS.iter().any(|f| s.ends_with(&format!(".{f}.new"))))
     })?;
     let mut out: Vec<String> = files
         .iter()
         .filter_map(|p| {
-            p.strip_prefix(dir)
-                .ok()?
-                .to_str()?
-                .strip_suffix(".png.new")
+            let rel = p.strip_prefix(dir).ok()?.to_str()?;
+            FORMATS
+                .iter()
+                .find_map(|f| rel.strip_suffix(&format!(".{f}.new")))
                 .map(|n| n.replace('\\', "/"))
         })
         .collect();
@@ -386,14 +519,15 @@ fn inside(dir: &Path, name: &str, suffix: &str) -> Result<PathBuf> {
 
 /// One line about a pending golden: new, or how many pixels changed.
 pub fn review_line(dir: &Path, name: &str) -> Result<String> {
-    let new_path = dir.join(format!("{name}.png.new"));
-    let old_path = dir.join(format!("{name}.png"));
+    let f = pending_format(dir, name);
+    let new_path = dir.join(format!("{name}.{f}.new"));
+    let old_path = dir.join(format!("{name}.{f}"));
     let read = |p: &Path| -> Result<Image> {
         let bytes = std::fs::read(p).map_err(|source| Error::Io {
             path: p.to_path_buf(),
             source,
         })?;
-        decode_image(&bytes, p)
+        as_image(f, &bytes, p)
     };
     let new = read(&new_path)?;
     if !old_path.exists() {
@@ -419,10 +553,24 @@ pub fn review_line(dir: &Path, name: &str) -> Result<String> {
     ))
 }
 
-/// Replaces the golden `name` by its pending `.png.new` (both must be inside `dir`).
+/// The formats a golden can have, by extension: PNG images, SVG and PDF figures.
+pub const FORMATS: [&str; 3] = ["png", "svg", "pdf"];
+
+/// The extension of the pending file of `name` (`png` when there is none).
+fn pending_format(dir: &Path, name: &str) -> &'static str {
+    FORMATS
+        .iter()
+        .find(|f| dir.join(format!("{name}.{f}.new")).exists())
+        .copied()
+        .unwrap_or("png")
+}
+
+/// Replaces the golden `name` by its pending `.png.new` (or `.svg.new`, `.pdf.new`; both
+/// must be inside `dir`).
 pub fn accept(dir: &Path, name: &str) -> Result<()> {
-    let new_path = inside(dir, name, ".png.new")?;
-    let old_path = inside(dir, name, ".png")?;
+    let f = pending_format(dir, name);
+    let new_path = inside(dir, name, &format!(".{f}.new"))?;
+    let old_path = inside(dir, name, &format!(".{f}"))?;
     std::fs::rename(&new_path, old_path).map_err(|source| Error::Output {
         path: new_path,
         source,
@@ -431,7 +579,8 @@ pub fn accept(dir: &Path, name: &str) -> Result<()> {
 
 /// Deletes the pending `.png.new` of `name` (which must be inside `dir`).
 pub fn reject(dir: &Path, name: &str) -> Result<()> {
-    let new_path = inside(dir, name, ".png.new")?;
+    let f = pending_format(dir, name);
+    let new_path = inside(dir, name, &format!(".{f}.new"))?;
     std::fs::remove_file(&new_path).map_err(|source| Error::Output {
         path: new_path,
         source,

@@ -581,3 +581,71 @@ fn every_golden_has_a_test() {
         }
     }
 }
+
+/// Vector goldens: `golden/vector/<case>.svg` and `.pdf`, compared by the library's
+/// `check_file` (identical bytes at once, else on their drawn pixels).
+mod vector {
+    use super::*;
+    use splinefig::golden::assert_file_matches;
+    use splinefig::{OutputFormat, Timings, build_figure, display_list, encode};
+
+    fn figure_bytes(format: OutputFormat) -> Vec<u8> {
+        let file = fit_file(
+            &root().join("examples/seed.csv"),
+            &ReadOptions::default(),
+            natural(),
+        )
+        .unwrap();
+        let style = Style {
+            axes: true,
+            ..small()
+        };
+        let figure = build_figure(&file, &style).unwrap();
+        let list = display_list(&figure, &style).unwrap();
+        encode(&list, &style, format, &[], &mut Timings::default()).unwrap()
+    }
+
+    #[test]
+    fn seed_axes_svg() {
+        let svg = figure_bytes(OutputFormat::Svg);
+        assert_file_matches("vector/seed_axes", &svg, "svg", GoldenTolerance::Exact);
+    }
+
+    #[test]
+    fn seed_axes_pdf() {
+        let pdf = figure_bytes(OutputFormat::Pdf);
+        assert_file_matches("vector/seed_axes", &pdf, "pdf", GoldenTolerance::Exact);
+    }
+}
+
+mod vector_mismatch {
+    use super::*;
+    use splinefig::golden::check_file;
+
+    /// A changed SVG fails on its pixels, and the message says how to accept it.
+    #[test]
+    fn a_changed_svg_fails_with_the_numbers_and_the_way_to_accept() {
+        if std::env::var_os("UPDATE_GOLDEN").is_some() {
+            return; // an update run would write the changed file as the golden
+        }
+        let golden = std::fs::read_to_string(root().join("golden/vector/seed_axes.svg")).unwrap();
+        let changed = golden.replace("#0072b2", "#d55e00");
+        assert_ne!(golden, changed, "the curve's colour is in the file");
+        let e = check_file(
+            "vector/seed_axes",
+            changed.as_bytes(),
+            "svg",
+            GoldenTolerance::Exact,
+        )
+        .unwrap_err();
+        assert!(e.contains("pixels of the drawn svg differ"), "{e}");
+        assert!(
+            e.contains("splinefig golden accept vector/seed_axes"),
+            "{e}"
+        );
+        // The unchanged PDF passes.
+        let pdf = std::fs::read(root().join("golden/vector/seed_axes.pdf")).unwrap();
+        assert!(check_file("vector/seed_axes", &pdf, "pdf", GoldenTolerance::Exact).is_ok());
+        let _ = std::fs::remove_dir_all(splinefig::golden::failure_dir().join("vector/seed_axes"));
+    }
+}

@@ -338,11 +338,16 @@ pub fn golden_page(dir: &Path, pending: &[String], page: &Path, embed: bool) -> 
     let pairs: Vec<suite::Pair> = pending
         .iter()
         .map(|name| {
-            let golden = dir.join(format!("{name}.png"));
+            let f = splinefig::golden::FORMATS
+                .iter()
+                .find(|f| dir.join(format!("{name}.{f}.new")).exists())
+                .copied()
+                .unwrap_or("png");
+            let golden = dir.join(format!("{name}.{f}"));
             suite::Pair {
-                path: format!("{name}.png"),
+                path: format!("{name}.{f}"),
                 expected: golden.exists().then_some(golden),
-                actual: Some(dir.join(format!("{name}.png.new"))),
+                actual: Some(dir.join(format!("{name}.{f}.new"))),
                 refused: None,
             }
         })
