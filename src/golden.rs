@@ -99,6 +99,9 @@ pub fn check(
             std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
         }
         write_atomic(&target, &png).map_err(|e| e.to_string())?;
+        if mode == Some(true) {
+            write_metric(&target, tolerance);
+        }
         Err(match mode {
             Some(true) => format!(
                 "golden {name}: {why}; wrote {}: review it (splinefig golden review), then accept it (splinefig golden accept {name}) or reject it (splinefig golden reject {name})",
@@ -229,6 +232,9 @@ pub fn check_file(
             std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
         }
         write_atomic(&target, bytes).map_err(|e| e.to_string())?;
+        if mode == Some(true) {
+            write_metric(&target, tolerance);
+        }
         Err(match mode {
             Some(true) => format!(
                 "golden {name}: {why}; wrote {}: review it (splinefig golden review), then accept it (splinefig golden accept {name}) or reject it",
@@ -541,16 +547,74 @@ pub fn review_line(dir: &Path, name: &str) -> Result<String> {
         ));
     }
     let c = compare(&old, &new, &DiffOptions::default());
-    Ok(format!(
-        "{name}: {} pixels differ by more than 1, {} perceptually ({} anti-aliased), bbox {}",
-        exact_differences(&old, &new),
-        c.diff_pixels,
-        c.aa_pixels,
-        c.bbox.map_or_else(
-            || "none".into(),
-            |b| format!("{}:{}-{}:{}", b[0], b[1], b[2], b[3])
-        )
-    ))
+    let exact = exact_differences(&old, &new);
+    let bbox = c.bbox.map_or_else(
+        || "none".into(),
+        |b| format!("{}:{}-{}:{}", b[0], b[1], b[2], b[3]),
+    );
+    // The metric the test checks with first, the other beside it, labelled.
+    Ok(match pending_metric(dir, name) {
+        GoldenTolerance::Exact => format!(
+            "{name}: {exact} pixels differ by more than 1, {} perceptually ({} anti-aliased), bbox {bbox}",
+            c.diff_pixels, c.aa_pixels
+        ),
+        GoldenTolerance::Perceptual { threshold, .. } => {
+            let t = compare(
+                &old,
+                &new,
+                &DiffOptions {
+                    threshold,
+                    ..DiffOptions::default()
+                },
+            );
+            format!(
+                "{name}: {} pixels differ perceptually (threshold {threshold}, as the test checks; {} anti-aliased), {exact} by more than 1, bbox {bbox}",
+                t.diff_pixels, t.aa_pixels
+            )
+        }
+    })
+}
+
+/// Beside a pending golden, the metric its test checks with (`<file>.json`:
+/// `{"metric": "exact"}` or `{"metric": "perceptual", "threshold": t, "max_diff_pixels": n}`),
+/// so that `golden review` counts the pixels as the test did.
+fn write_metric(pending: &Path, tolerance: GoldenTolerance) {
+    let json = match tolerance {
+        GoldenTolerance::Exact => serde_json::json!({"metric": "exact"}),
+        GoldenTolerance::Perceptual {
+            threshold,
+            max_diff_pixels,
+        } => serde_json::json!({
+            "metric": "perceptual",
+            "threshold": threshold,
+            "max_diff_pixels": max_diff_pixels,
+        }),
+    };
+    let _ = write_atomic(&metric_file(pending), format!("{json}\n").as_bytes());
+}
+
+fn metric_file(pending: &Path) -> PathBuf {
+    let mut s = pending.as_os_str().to_os_string();
+    s.push(".json");
+    PathBuf::from(s)
+}
+
+/// The metric a pending golden's test checks with (see [`write_metric`]); `Exact`, the
+/// default of splinefig's goldens, when none was recorded.
+pub fn pending_metric(dir: &Path, name: &str) -> GoldenTolerance {
+    let f = pending_format(dir, name);
+    let path = metric_file(&dir.join(format!("{name}.{f}.new")));
+    let Ok(text) = std::fs::read_to_string(path) else {
+        return GoldenTolerance::Exact;
+    };
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+    match v["metric"].as_str() {
+        Some("perceptual") => GoldenTolerance::Perceptual {
+            threshold: v["threshold"].as_f64().unwrap_or(0.1),
+            max_diff_pixels: v["max_diff_pixels"].as_u64().unwrap_or(0),
+        },
+        _ => GoldenTolerance::Exact,
+    }
 }
 
 /// The formats a golden can have, by extension: PNG images, SVG and PDF figures.
@@ -571,6 +635,7 @@ pub fn accept(dir: &Path, name: &str) -> Result<()> {
     let f = pending_format(dir, name);
     let new_path = inside(dir, name, &format!(".{f}.new"))?;
     let old_path = inside(dir, name, &format!(".{f}"))?;
+    let _ = std::fs::remove_file(metric_file(&new_path));
     std::fs::rename(&new_path, old_path).map_err(|source| Error::Output {
         path: new_path,
         source,
@@ -581,6 +646,7 @@ pub fn accept(dir: &Path, name: &str) -> Result<()> {
 pub fn reject(dir: &Path, name: &str) -> Result<()> {
     let f = pending_format(dir, name);
     let new_path = inside(dir, name, &format!(".{f}.new"))?;
+    let _ = std::fs::remove_file(metric_file(&new_path));
     std::fs::remove_file(&new_path).map_err(|source| Error::Output {
         path: new_path,
         source,

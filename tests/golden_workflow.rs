@@ -144,3 +144,51 @@ fn review_at_a_terminal_takes_one_key_per_pending_golden() {
         .unwrap();
     assert!(stdout(&o).starts_with("b: new golden"), "{}", stdout(&o));
 }
+
+#[test]
+fn review_counts_pixels_with_the_metric_the_test_checks() {
+    let d = tempfile::tempdir().unwrap();
+    let g = d.path().join("golden");
+    std::fs::create_dir_all(&g).unwrap();
+    let base = root().join("tests/data/diff/base.png");
+    let moved = root().join("tests/data/diff/moved_2px.png");
+    for n in ["exact", "loose"] {
+        std::fs::copy(&base, g.join(format!("{n}.png"))).unwrap();
+        std::fs::copy(&moved, g.join(format!("{n}.png.new"))).unwrap();
+    }
+    std::fs::write(g.join("exact.png.new.json"), b"{\"metric\": \"exact\"}\n").unwrap();
+    std::fs::write(
+        g.join("loose.png.new.json"),
+        b"{\"metric\": \"perceptual\", \"threshold\": 0.1, \"max_diff_pixels\": 0}\n",
+    )
+    .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_splinefig"))
+        .args(["golden", "review", "--dir", "golden", "--report", "p.html"])
+        .current_dir(d.path())
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    let out = stdout(&o);
+    assert!(
+        out.contains("exact: 5552 pixels differ by more than 1, 1143 perceptually"),
+        "{out}"
+    );
+    assert!(
+        out.contains("loose: 1143 pixels differ perceptually (threshold 0.1, as the test checks"),
+        "{out}"
+    );
+    let page = std::fs::read_to_string(d.path().join("p.html")).unwrap();
+    assert!(
+        page.contains("5552 of 518400 pixels differ"),
+        "the exact count on the page"
+    );
+    assert!(page.contains("(exact, as the test checks"), "labelled");
+    assert!(
+        page.contains("1143 of 518400 pixels differ"),
+        "the perceptual one for the other"
+    );
+    // Accepting removes the metric beside the pending file.
+    let o = golden_cmd(d.path(), &["accept", "exact", "--dir", "golden"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!g.join("exact.png.new.json").exists());
+}

@@ -370,6 +370,27 @@ pub fn golden_page(dir: &Path, pending: &[String], page: &Path, embed: bool) -> 
         diff_dir: Some(diff_dir),
         ..SuiteOptions::default()
     };
-    let report = suite::compare_pairs(&pairs, dir, dir, &opts)?;
+    let mut report = suite::compare_pairs(&pairs, dir, dir, &opts)?;
+    // The page counts as the tests check: the exact rule for an exact golden.
+    for (item, name) in report.items.iter_mut().zip(pending) {
+        if item.status == ItemStatus::Changed
+            && splinefig::golden::pending_metric(dir, name)
+                == splinefig::golden::GoldenTolerance::Exact
+            && let (Some(e), Some(a)) = (&item.expected_file, &item.actual_file)
+            && let (Ok(eb), Ok(ab)) = (std::fs::read(e), std::fs::read(a))
+            && let (Ok(ei), Ok(ai)) = (
+                splinefig::decode_image(&eb, e),
+                splinefig::decode_image(&ab, a),
+            )
+            && (ei.width, ei.height) == (ai.width, ai.height)
+        {
+            let perceptual = item.diff_pixels;
+            item.diff_pixels = splinefig::golden::exact_differences(&ei, &ai);
+            item.diff_ratio = item.diff_pixels as f64 / item.total_pixels.max(1) as f64;
+            item.reason = format!(
+                "pixels-differ (exact, as the test checks: more than 1 in a channel; {perceptual} perceptually)"
+            );
+        }
+    }
     write_page(&report, page, embed, "Pending goldens")
 }

@@ -321,6 +321,10 @@ fn section(
             if let Some(b) = item.bbox {
                 let _ = write!(s, "; box {},{} – {},{}", b[0], b[1], b[2], b[3]);
             }
+            // The metric, when it is not the suite's default (pending exact goldens).
+            if let Some(m) = item.reason.strip_prefix("pixels-differ (") {
+                let _ = write!(s, " ({}", m);
+            }
             s
         }
         ItemStatus::New => format!("only in the actual folder, {}", size_text(item.actual_size)),
