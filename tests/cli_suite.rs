@@ -624,4 +624,19 @@ fn svg_and_pdf_files_are_compared_as_pixels_alone_and_in_suites() {
     assert!(out.contains("changed  doc.pdf"), "{out}");
     assert!(!out.contains("same.svg"), "{out}");
     assert!(out.contains("2 passed, 2 changed"), "{out}");
+    // The page shows SVGs as they are and a PDF's first page as a PNG.
+    let page = p.join("r.html");
+    run(&[
+        "diff",
+        s(&p.join("e")),
+        s(&p.join("a")),
+        "--report",
+        s(&page),
+    ]);
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(html.contains("moved.svg\""), "SVGs linked as images");
+    assert!(
+        html.contains("data:image/png;base64,"),
+        "the PDF drawn into the page"
+    );
 }

@@ -646,6 +646,66 @@ mod vector_mismatch {
         // The unchanged PDF passes.
         let pdf = std::fs::read(root().join("golden/vector/seed_axes.pdf")).unwrap();
         assert!(check_file("vector/seed_axes", &pdf, "pdf", GoldenTolerance::Exact).is_ok());
-        let _ = std::fs::remove_dir_all(splinefig::golden::failure_dir().join("vector/seed_axes"));
+        let failures = splinefig::golden::failure_dir();
+        let _ = std::fs::remove_dir_all(failures.join("vector/seed_axes"));
+        for side in ["expected", "actual"] {
+            let _ = std::fs::remove_file(failures.join(side).join("vector/seed_axes.png"));
+        }
+    }
+}
+
+mod vector_failures {
+    use super::*;
+    use splinefig::golden::{check_file, checked_list, failure_dir};
+
+    /// A failure is written as mirrored expected/ and actual/ folders that a folder suite
+    /// reads, the name is recorded as checked, and a pass clears the failure again.
+    #[test]
+    fn failures_are_mirrored_for_a_suite_and_cleared_by_a_pass() {
+        if std::env::var_os("UPDATE_GOLDEN").is_some() {
+            return;
+        }
+        let golden = std::fs::read(root().join("golden/vector/probe.svg")).unwrap();
+        let changed = String::from_utf8(golden.clone())
+            .unwrap()
+            .replace("#0072b2", "#d55e00");
+        assert!(
+            check_file(
+                "vector/probe",
+                changed.as_bytes(),
+                "svg",
+                GoldenTolerance::Exact
+            )
+            .is_err()
+        );
+        let root_dir = failure_dir();
+        let (e, a) = (
+            root_dir.join("expected/vector/probe.png"),
+            root_dir.join("actual/vector/probe.png"),
+        );
+        assert!(
+            e.is_file() && a.is_file(),
+            "mirrored under {}",
+            root_dir.display()
+        );
+        assert!(root_dir.join("vector/probe/diff.png").is_file());
+        let checked = std::fs::read_to_string(checked_list()).unwrap();
+        assert!(checked.lines().any(|l| l == "vector/probe"), "recorded");
+        // The folders read as a suite: one changed image.
+        let o = common::run(&[
+            "diff",
+            &root_dir.join("expected").to_string_lossy(),
+            &root_dir.join("actual").to_string_lossy(),
+            "--lenient",
+        ]);
+        assert_eq!(o.status.code(), Some(1));
+        assert!(
+            common::stdout(&o).contains("changed  vector/probe.png"),
+            "{}",
+            common::stdout(&o)
+        );
+        // The unchanged file passes and clears the failure.
+        assert!(check_file("vector/probe", &golden, "svg", GoldenTolerance::Exact).is_ok());
+        assert!(!e.exists() && !a.exists() && !root_dir.join("vector/probe").exists());
     }
 }

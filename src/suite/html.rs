@@ -76,11 +76,26 @@ fn mime(path: &Path) -> &'static str {
         Some("bmp") => "image/bmp",
         Some("gif") => "image/gif",
         Some("tif" | "tiff") => "image/tiff",
+        Some("svg") => "image/svg+xml",
         _ => "image/png",
     }
 }
 
 fn src(path: &Path, page_dir: &Path, links: ImageLinks) -> Result<String> {
+    use crate::render::vector_compare::{VectorKind, rasterize};
+    // A browser shows no PDF in an <img>: its first page goes in as a PNG.
+    if VectorKind::of(path) == Some(VectorKind::Pdf) {
+        let bytes = std::fs::read(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let image = rasterize(VectorKind::Pdf, &bytes, path)?;
+        let png = crate::png_out::encode_png(&image, 96.0, crate::png_out::Compression::Fast)?;
+        return Ok(format!(
+            "data:image/png;base64,{}",
+            base64::engine::general_purpose::STANDARD.encode(png)
+        ));
+    }
     Ok(match links {
         ImageLinks::Relative => relative_url(path, page_dir),
         ImageLinks::Embedded => {
