@@ -424,6 +424,17 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
         }
     }
     if report.result == "fail" {
+        // The verdict on stderr too, for callers that capture only stderr.
+        if !args.quiet {
+            eprintln!(
+                "diff: {} and {} differ: {} of {} pixels ({})",
+                args.expected.display(),
+                args.actual.display(),
+                report.diff_pixels,
+                report.total_pixels,
+                report.reason
+            );
+        }
         return Err(ExitOne.into());
     }
     Ok(())

@@ -19,7 +19,9 @@ fn json(other: &str, extra: &[&str]) -> (i32, serde_json::Value) {
     let mut args = vec!["--format", "json"];
     args.extend_from_slice(extra);
     let (code, out, err) = pair(other, &args);
-    assert!(err.is_empty(), "{err}");
+    // Only a failing pair's verdict, repeated on stderr for callers that capture only it.
+    assert!(err.lines().all(|l| l.starts_with("diff: ")), "{err}");
+    assert_eq!(err.is_empty(), code == 0, "{err}");
     let mut v: serde_json::Value = serde_json::from_str(&out).unwrap();
     v["timing_ms"] = serde_json::Value::Null; // the only non-deterministic part
     (code, v)
@@ -381,4 +383,17 @@ fn a_size_mismatch_says_so_and_prints_no_uncomputed_numbers() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["reason"], "size-mismatch");
     assert!(v["rms"].is_null() && v["max_channel_delta"].is_null() && v["psnr_db"].is_null());
+}
+
+#[test]
+fn a_failing_pair_says_so_on_stderr_too() {
+    let (code, _, err) = pair("moved_2px", &[]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("diff: tests/data/diff/base.png and tests/data/diff/moved_2px.png differ:"),
+        "{err}"
+    );
+    let (code, _, err) = pair("moved_2px", &["--quiet"]);
+    assert_eq!(code, 1);
+    assert!(err.is_empty(), "--quiet prints nothing: {err}");
 }
