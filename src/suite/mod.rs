@@ -716,7 +716,8 @@ mod tests {
         let d = Path::new("out");
         assert_eq!(diff_path(d, "a/b.png"), Path::new("out/a/b.png"));
         assert_eq!(diff_path(d, "a/b.JPG"), Path::new("out/a/b.JPG.png"));
-        assert!(is_image(Path::new("x.TIFF")) && !is_image(Path::new("x.svg")));
+        assert!(is_image(Path::new("x.TIFF")) && is_image(Path::new("x.svg")));
+        assert!(!is_image(Path::new("notes.txt")));
     }
 
     #[test]
