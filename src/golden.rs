@@ -80,90 +80,27 @@ pub fn check(
 ) -> std::result::Result<(), String> {
     let path = golden_dir().join(format!("{name}.png"));
     record_checked(name);
-    let mode = if std::env::var_os("CI").is_some() {
-        None
-    } else {
-        match std::env::var("UPDATE_GOLDEN").as_deref() {
-            Ok("1") => Some(false),
-            Ok("new") => Some(true),
-            _ => None,
+    let mode = update_mode();
+    let write_new = |why: &str| -> String {
+        match encode_png(image, 96.0, Compression::Best) {
+            Ok(png) => write_update(name, &path, &png, mode, tolerance, why),
+            Err(e) => e.to_string(),
         }
-    };
-    let write_new = |why: &str| -> std::result::Result<(), String> {
-        let png = encode_png(image, 96.0, Compression::Best).map_err(|e| e.to_string())?;
-        let target = match mode {
-            Some(true) => PathBuf::from(format!("{}.new", path.display())),
-            _ => path.clone(),
-        };
-        if let Some(dir) = target.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
-        }
-        write_atomic(&target, &png).map_err(|e| e.to_string())?;
-        if mode == Some(true) {
-            write_metric(&target, tolerance);
-        }
-        Err(match mode {
-            Some(true) => format!(
-                "golden {name}: {why}; wrote {}: review it (splinefig golden review), then accept it (splinefig golden accept {name}) or reject it (splinefig golden reject {name})",
-                target.display()
-            ),
-            _ => format!(
-                "golden {name}: {why}; wrote {} in place: look at it before you commit it (git diff shows it changed)",
-                target.display()
-            ),
-        })
     };
     let expected = match std::fs::read(&path) {
         Ok(bytes) => decode_image(&bytes, &path).map_err(|e| e.to_string())?,
-        Err(_) if mode.is_some() => return write_new("missing"),
-        Err(e) => {
-            let pending = PathBuf::from(format!("{}.new", path.display()));
-            return Err(if pending.exists() {
-                format!(
-                    "golden {} is missing ({e}), and {} is waiting for review: splinefig golden review, then splinefig golden accept {name}",
-                    path.display(),
-                    pending.display()
-                )
-            } else {
-                format!(
-                    "golden {} is missing ({e}); run with UPDATE_GOLDEN=new to write it for review (then splinefig golden accept {name}), or UPDATE_GOLDEN=1 to write it in place",
-                    path.display()
-                )
-            });
-        }
+        Err(_) if mode.is_some() => return Err(write_new("missing")),
+        Err(e) => return Err(missing(name, &path, &e)),
     };
-    let (diff, aa) = if (expected.width, expected.height) != (image.width, image.height) {
-        (u64::from(image.width) * u64::from(image.height), 0)
-    } else {
-        match tolerance {
-            GoldenTolerance::Exact => (exact_differences(&expected, image), 0),
-            GoldenTolerance::Perceptual { threshold, .. } => {
-                let c = compare(
-                    &expected,
-                    image,
-                    &DiffOptions {
-                        threshold,
-                        ..DiffOptions::default()
-                    },
-                );
-                (c.diff_pixels, c.aa_pixels)
-            }
-        }
-    };
-    let allowed = match tolerance {
-        GoldenTolerance::Exact => 0,
-        GoldenTolerance::Perceptual {
-            max_diff_pixels, ..
-        } => max_diff_pixels,
-    };
-    if diff <= allowed {
+    let (diff, aa) = count_differences(&expected, image, tolerance);
+    if diff <= allowed(tolerance) {
         // A pass clears the name's failure from an earlier run, so the failure folders
         // hold only what fails now.
         clear_failure(name);
         return Ok(());
     }
     if mode.is_some() {
-        return write_new(&format!("{diff} pixels changed"));
+        return Err(write_new(&format!("{diff} pixels changed")));
     }
     let folder = failure_dir().join(name);
     let report = write_failure(&folder, &expected, image, diff, aa, tolerance).map_err(|e| {
@@ -180,6 +117,106 @@ pub fn check(
             .unwrap_or_default(),
         folder.display()
     ))
+}
+
+/// How goldens are updated in this run: `None` (compare only: always under `CI`),
+/// `Some(false)` in place (`UPDATE_GOLDEN=1`), `Some(true)` for review (`=new`).
+fn update_mode() -> Option<bool> {
+    if std::env::var_os("CI").is_some() {
+        return None;
+    }
+    match std::env::var("UPDATE_GOLDEN").as_deref() {
+        Ok("1") => Some(false),
+        Ok("new") => Some(true),
+        _ => None,
+    }
+}
+
+/// Writes `bytes` as the golden at `path` (in place) or beside it as `.new` with the
+/// test's metric (for review), as `mode` says; returns the message that fails the test.
+fn write_update(
+    name: &str,
+    path: &Path,
+    bytes: &[u8],
+    mode: Option<bool>,
+    tolerance: GoldenTolerance,
+    why: &str,
+) -> String {
+    let review = mode == Some(true);
+    let target = if review {
+        PathBuf::from(format!("{}.new", path.display()))
+    } else {
+        path.to_path_buf()
+    };
+    if let Some(dir) = target.parent()
+        && let Err(e) = std::fs::create_dir_all(dir)
+    {
+        return e.to_string();
+    }
+    if let Err(e) = write_atomic(&target, bytes) {
+        return e.to_string();
+    }
+    if review {
+        write_metric(&target, tolerance);
+        format!(
+            "golden {name}: {why}; wrote {}: review it (splinefig golden review), then accept it (splinefig golden accept {name}) or reject it (splinefig golden reject {name})",
+            target.display()
+        )
+    } else {
+        format!(
+            "golden {name}: {why}; wrote {} in place: look at it before you commit it (git diff shows it changed)",
+            target.display()
+        )
+    }
+}
+
+/// The message for a golden that does not exist (and whether a pending one waits).
+fn missing(name: &str, path: &Path, e: &std::io::Error) -> String {
+    let pending = PathBuf::from(format!("{}.new", path.display()));
+    if pending.exists() {
+        format!(
+            "golden {} is missing ({e}), and {} is waiting for review: splinefig golden review, then splinefig golden accept {name}",
+            path.display(),
+            pending.display()
+        )
+    } else {
+        format!(
+            "golden {} is missing ({e}); run with UPDATE_GOLDEN=new to write it for review (then splinefig golden accept {name}), or UPDATE_GOLDEN=1 to write it in place",
+            path.display()
+        )
+    }
+}
+
+/// Differing and anti-aliased pixels of `actual` against `expected` under `tolerance`
+/// (every pixel differs when the sizes do).
+fn count_differences(expected: &Image, actual: &Image, tolerance: GoldenTolerance) -> (u64, u64) {
+    if (expected.width, expected.height) != (actual.width, actual.height) {
+        return (u64::from(actual.width) * u64::from(actual.height), 0);
+    }
+    match tolerance {
+        GoldenTolerance::Exact => (exact_differences(expected, actual), 0),
+        GoldenTolerance::Perceptual { threshold, .. } => {
+            let c = compare(
+                expected,
+                actual,
+                &DiffOptions {
+                    threshold,
+                    ..DiffOptions::default()
+                },
+            );
+            (c.diff_pixels, c.aa_pixels)
+        }
+    }
+}
+
+/// Differing pixels `tolerance` allows.
+fn allowed(tolerance: GoldenTolerance) -> u64 {
+    match tolerance {
+        GoldenTolerance::Exact => 0,
+        GoldenTolerance::Perceptual {
+            max_diff_pixels, ..
+        } => max_diff_pixels,
+    }
 }
 
 /// The pixels of a golden file of format `format` (`png`, `svg` or `pdf`).
@@ -214,47 +251,13 @@ pub fn check_file(
     }
     let path = golden_dir().join(format!("{name}.{format}"));
     record_checked(name);
-    let mode = if std::env::var_os("CI").is_some() {
-        None
-    } else {
-        match std::env::var("UPDATE_GOLDEN").as_deref() {
-            Ok("1") => Some(false),
-            Ok("new") => Some(true),
-            _ => None,
-        }
-    };
-    let write_new = |why: &str| -> std::result::Result<(), String> {
-        let target = match mode {
-            Some(true) => PathBuf::from(format!("{}.new", path.display())),
-            _ => path.clone(),
-        };
-        if let Some(dir) = target.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
-        }
-        write_atomic(&target, bytes).map_err(|e| e.to_string())?;
-        if mode == Some(true) {
-            write_metric(&target, tolerance);
-        }
-        Err(match mode {
-            Some(true) => format!(
-                "golden {name}: {why}; wrote {}: review it (splinefig golden review), then accept it (splinefig golden accept {name}) or reject it",
-                target.display()
-            ),
-            _ => format!(
-                "golden {name}: {why}; wrote {} in place: look at it before you commit it",
-                target.display()
-            ),
-        })
-    };
+    let mode = update_mode();
     let expected = match std::fs::read(&path) {
         Ok(b) => b,
-        Err(_) if mode.is_some() => return write_new("missing"),
-        Err(e) => {
-            return Err(format!(
-                "golden {} is missing ({e}); run with UPDATE_GOLDEN=new to write it for review (then splinefig golden accept {name}), or UPDATE_GOLDEN=1 to write it in place",
-                path.display()
-            ));
+        Err(_) if mode.is_some() => {
+            return Err(write_update(name, &path, bytes, mode, tolerance, "missing"));
         }
+        Err(e) => return Err(missing(name, &path, &e)),
     };
     let same = expected == bytes
         || (format == "pdf"
@@ -267,36 +270,14 @@ pub fn check_file(
     let e_img = as_image(&format, &expected, &path).map_err(|e| e.to_string())?;
     let a_img = as_image(&format, bytes, Path::new(&format!("{name}.{format}")))
         .map_err(|e| e.to_string())?;
-    let (diff, aa) = if (e_img.width, e_img.height) != (a_img.width, a_img.height) {
-        (u64::from(a_img.width) * u64::from(a_img.height), 0)
-    } else {
-        match tolerance {
-            GoldenTolerance::Exact => (exact_differences(&e_img, &a_img), 0),
-            GoldenTolerance::Perceptual { threshold, .. } => {
-                let c = compare(
-                    &e_img,
-                    &a_img,
-                    &DiffOptions {
-                        threshold,
-                        ..DiffOptions::default()
-                    },
-                );
-                (c.diff_pixels, c.aa_pixels)
-            }
-        }
-    };
-    let allowed = match tolerance {
-        GoldenTolerance::Exact => 0,
-        GoldenTolerance::Perceptual {
-            max_diff_pixels, ..
-        } => max_diff_pixels,
-    };
-    if diff <= allowed {
+    let (diff, aa) = count_differences(&e_img, &a_img, tolerance);
+    if diff <= allowed(tolerance) {
         clear_failure(name);
         return Ok(());
     }
     if mode.is_some() {
-        return write_new(&format!("{diff} pixels changed"));
+        let why = format!("{diff} pixels changed");
+        return Err(write_update(name, &path, bytes, mode, tolerance, &why));
     }
     let folder = failure_dir().join(name);
     write_failure(&folder, &e_img, &a_img, diff, aa, tolerance).map_err(|e| {

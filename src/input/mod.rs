@@ -600,22 +600,21 @@ impl<'a> Reader<'a> {
         }
     }
 
-    fn warn(&mut self, line: usize, message: String) {
+    fn say(&mut self, line: usize, message: String, note: bool) {
         self.warnings.push(Warning {
             source_name: self.source_name.to_string(),
             line,
             message,
-            note: false,
+            note,
         });
     }
 
+    fn warn(&mut self, line: usize, message: String) {
+        self.say(line, message, false);
+    }
+
     fn note(&mut self, line: usize, message: String) {
-        self.warnings.push(Warning {
-            source_name: self.source_name.to_string(),
-            line,
-            message,
-            note: true,
-        });
+        self.say(line, message, true);
     }
 
     /// Text for names and labels, warning once when it is not UTF-8.
