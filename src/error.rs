@@ -105,6 +105,13 @@ pub enum Error {
     /// A computation would exceed a documented safety limit (e.g. vertices per curve).
     #[error("{0}")]
     LimitExceeded(String),
+
+    /// Manifests of a batch's shards that do not fit together, every reason listed.
+    #[error("the shards do not fit together: {}", problems.join("; "))]
+    ShardsDoNotFit {
+        /// One line per problem (a manifest, a shard or an input named in each).
+        problems: Vec<String>,
+    },
 }
 
 impl Error {

@@ -3,6 +3,7 @@
 mod cli;
 
 use std::io::{self, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Context;
@@ -34,6 +35,9 @@ fn main() -> ExitCode {
             }
             if err.downcast_ref::<ExitOne>().is_some() {
                 return ExitCode::from(EXIT_DIFFERENT);
+            }
+            if err.downcast_ref::<Quiet>().is_some() {
+                return ExitCode::from(EXIT_ERROR);
             }
             eprintln!("error: {}", message(&err));
             ExitCode::from(EXIT_ERROR)
@@ -115,6 +119,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Render(args) => render(&args),
         Command::Batch(args) => batch(&args),
+        Command::MergeManifests(args) => merge_manifests(&args),
         Command::Style(_) => {
             let text = splinefig::default_style_toml();
             write_stdout(|out| out.write_all(text.as_bytes()))
@@ -186,38 +191,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         &args.out_dir,
         args.format.format(),
     )?;
-    if let Some((k, n)) = args.shard {
-        jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
-    }
-    // Every file the batch reads is an input that no output (a figure, the manifest) may
-    // replace.
-    let mut inputs = splinefig::Inputs::new();
-    for j in &jobs {
-        inputs.add(&j.input);
-    }
-    for f in [args.style.style_file.as_deref(), style.font.as_deref()]
-        .into_iter()
-        .flatten()
-    {
-        inputs.add(f);
-    }
-    if let Some(manifest) = &args.manifest {
-        inputs.check(manifest)?;
-        let full = splinefig::full_path(manifest);
-        if let Ok(rel) = full.strip_prefix(splinefig::full_path(&args.out_dir))
-            && let Some(j) = jobs
-                .iter()
-                .find(|j| j.output.strip_prefix(&args.out_dir).is_ok_and(|r| r == rel))
-        {
-            return Err(UsageError(format!(
-                "--manifest {} is the figure of {}: give the manifest another name",
-                manifest.display(),
-                j.input.display()
-            ))
-            .into());
-        }
-    }
-    let options = batch::BatchOptions {
+    let mut options = batch::BatchOptions {
         jobs: args.jobs.map(|n| n as usize),
         skip_up_to_date: args.skip_up_to_date,
         shared_axes: args.shared_axes,
@@ -229,12 +203,61 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         style,
         style_file: args.style.style_file.clone(),
         format: args.format.format(),
-        inputs,
+        inputs: splinefig::Inputs::new(),
     };
+    if options.shared_axes {
+        // The window of the whole batch, before it is split: every shard draws the same
+        // axes as a batch run on one machine.
+        let mut style = options.style.clone();
+        batch::shared_limits(&jobs, &options, &mut style);
+        options.style = style;
+        options.shared_axes = false;
+    }
+    if let Some((k, n)) = args.shard {
+        jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
+    }
+    // Every file the batch reads is an input that no output (a figure, the manifest) may
+    // replace.
+    let mut inputs = splinefig::Inputs::new();
+    for j in &jobs {
+        inputs.add(&j.input);
+    }
+    for f in [
+        args.style.style_file.as_deref(),
+        options.style.font.as_deref(),
+    ]
+    .into_iter()
+    .flatten()
+    {
+        inputs.add(f);
+    }
+    if let Some(manifest) = &args.manifest {
+        let journal = batch::manifest::journal_path(manifest);
+        inputs.check(manifest)?;
+        inputs.check(&journal)?;
+        let out_dir = splinefig::full_path(&args.out_dir);
+        for path in [manifest, &journal] {
+            let full = splinefig::full_path(path);
+            if let Ok(rel) = full.strip_prefix(&out_dir)
+                && let Some(j) = jobs
+                    .iter()
+                    .find(|j| j.output.strip_prefix(&args.out_dir).is_ok_and(|r| r == rel))
+            {
+                return Err(UsageError(format!(
+                    "--manifest {} is the figure of {}: give the manifest another name",
+                    path.display(),
+                    j.input.display()
+                ))
+                .into());
+            }
+        }
+    }
+    options.inputs = inputs;
     let cancel = Arc::new(AtomicBool::new(false));
     {
         let cancel = Arc::clone(&cancel);
-        // Ctrl-C: finish the files being written (atomically), start no more.
+        // Ctrl-C, and the SIGTERM a scheduler sends (scancel, a time limit): finish the
+        // files being written (atomically), start no more, write the manifest.
         let _ = ctrlc::set_handler(move || cancel.store(true, Ordering::Relaxed));
     }
     let total = jobs.len();
@@ -250,7 +273,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         bar
     });
     let step = (total / 10).max(1);
-    let progress = |_: &batch::Entry| {
+    let progress = || {
         let n = done.fetch_add(1, Ordering::Relaxed) + 1;
         match &bar {
             Some(bar) => bar.inc(1),
@@ -261,33 +284,60 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
             None => {}
         }
     };
-    let entries = batch::run(&jobs, &options, &progress, &cancel)?;
+    // Nothing of a finished file is kept but its counts, its failure and its manifest line.
+    struct Tally {
+        summary: batch::manifest::Summary,
+        failures: Vec<(usize, String, String)>,
+        writer: Option<batch::manifest::ManifestWriter>,
+    }
+    let tally = std::sync::Mutex::new(Tally {
+        summary: batch::manifest::Summary::default(),
+        failures: Vec::new(),
+        writer: args.manifest.as_ref().map(|path| {
+            batch::manifest::ManifestWriter::create(
+                path,
+                batch::manifest::Header {
+                    splinefig: env!("CARGO_PKG_VERSION").into(),
+                    shard: args.shard.map(|(k, n)| [k, n]),
+                    shards: None,
+                    options_sha256: batch::options_hash(&options),
+                    format: options.format.extension().into(),
+                    files: total,
+                },
+            )
+        }),
+    });
+    let each = |index: usize, entry: batch::Entry| {
+        progress();
+        let mut t = tally.lock().unwrap_or_else(|e| e.into_inner());
+        t.summary.add(&entry);
+        if let Some(w) = t.writer.as_mut() {
+            w.record(index, &entry);
+        }
+        if entry.status == Status::Failed {
+            let why = entry.error.unwrap_or_else(|| "unknown error".into());
+            t.failures.push((index, entry.input, why));
+        }
+    };
+    batch::run_each(&jobs, &options, &each, &cancel)?;
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
-    let count = |s: Status| entries.iter().filter(|e| e.status == s).count();
-    let (rendered, up_to_date, failed) = (
-        count(Status::Rendered),
-        count(Status::UpToDate),
-        count(Status::Failed),
-    );
-    // The manifest is written last; its failure is one more failure, never a lost summary.
-    let manifest_error = args.manifest.as_ref().and_then(|path| {
-        splinefig::write_atomic(path, batch::manifest_json(&entries).as_bytes())
-            .err()
-            .map(|e| escape_controls(&e.to_string()))
-    });
-    let failed = failed + usize::from(manifest_error.is_some());
+    let Tally {
+        summary,
+        mut failures,
+        writer,
+    } = tally.into_inner().unwrap_or_else(|e| e.into_inner());
+    failures.sort_by_key(|f| f.0);
+    let (rendered, up_to_date) = (summary.rendered, summary.up_to_date);
+    // The manifest is finished last; its failure is one more failure, never a lost summary.
+    let manifest_error = writer
+        .and_then(|w| w.finish().err())
+        .map(|e| escape_controls(&e));
+    let failed = summary.failed + usize::from(manifest_error.is_some());
     if !args.quiet {
         // What the files' readers and figures said: counted here, listed in the manifest.
-        let said = |note: bool| -> usize {
-            entries
-                .iter()
-                .flat_map(|e| &e.warnings)
-                .filter(|w| w.starts_with("note:") == note)
-                .count()
-        };
-        let (warnings, notes) = (said(false), said(true));
+        let (warnings, notes) = (summary.warnings, summary.notes);
         let extra = if warnings + notes == 0 {
             String::new()
         } else {
@@ -304,12 +354,12 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         };
         eprintln!("{rendered} rendered, {up_to_date} up to date, {failed} failed{extra}");
     }
-    for e in entries.iter().filter(|e| e.status == Status::Failed) {
-        let why = escape_controls(e.error.as_deref().unwrap_or("unknown error"));
-        if why.starts_with(&e.input) {
+    for (_, input, why) in &failures {
+        let why = escape_controls(why);
+        if why.starts_with(input.as_str()) {
             eprintln!("failed: {why}");
         } else {
-            eprintln!("failed: {}: {why}", escape_controls(&e.input));
+            eprintln!("failed: {}: {why}", escape_controls(input));
         }
     }
     if let Some(e) = &manifest_error {
@@ -319,6 +369,54 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         eprintln!("interrupted: finished files were kept");
     }
     if failed > 0 {
+        return Err(ExitOne.into());
+    }
+    Ok(())
+}
+
+/// `merge-manifests`: check that the shards fit together, write one manifest, summarise.
+fn merge_manifests(args: &cli::MergeManifestsArgs) -> anyhow::Result<()> {
+    use splinefig::batch::{self, manifest};
+    let output = args.output.clone().unwrap_or_else(|| PathBuf::from("-"));
+    let mut inputs = splinefig::Inputs::new();
+    for m in &args.manifests {
+        inputs.add(m);
+    }
+    inputs.check(&output)?;
+    let tree = if args.inputs.is_empty() {
+        None
+    } else {
+        // The relative paths `batch` gave the same inputs (the folder does not matter).
+        let jobs = batch::plan(&args.inputs, args.recursive, Path::new("."))?;
+        Some(jobs.into_iter().map(|j| j.relative).collect::<Vec<_>>())
+    };
+    let merged = match manifest::merge(&args.manifests, tree.as_deref()) {
+        Err(splinefig::Error::ShardsDoNotFit { problems }) => {
+            // One problem per line, each escaped on its own.
+            eprintln!("error: the shards do not fit together:");
+            for p in &problems {
+                eprintln!("  {}", escape_controls(p));
+            }
+            return Err(Quiet.into());
+        }
+        other => other?,
+    };
+    manifest::write(&output, &merged.header, &merged.summary, &merged.entries)?;
+    let s = merged.summary;
+    if !args.quiet {
+        eprintln!(
+            "{} shards, {} files: {} rendered, {} up to date, {} failed",
+            merged.header.shards.unwrap_or(1),
+            merged.entries.len(),
+            s.rendered,
+            s.up_to_date,
+            s.failed
+        );
+        for shard in &merged.failed_shards {
+            eprintln!("shard {shard} had failures");
+        }
+    }
+    if s.failed > 0 {
         return Err(ExitOne.into());
     }
     Ok(())
@@ -444,6 +542,11 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
 #[derive(Debug, thiserror::Error)]
 #[error("exit 1")]
 struct ExitOne;
+
+/// Exit 2 without a further message: the error was printed already.
+#[derive(Debug, thiserror::Error)]
+#[error("exit 2")]
+struct Quiet;
 
 /// `golden review|accept|reject`.
 fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {

@@ -46,12 +46,26 @@ pub fn resolve_symlinks(path: &Path) -> std::io::Result<PathBuf> {
 /// [`Error::Output`] naming the path: a folder, a missing folder, no permission, a full
 /// disk... On any failure the temporary file is removed and an existing file is untouched.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    write_atomic_with(path, &mut |w| w.write_all(bytes))
+}
+
+/// [`write_atomic`] of what `write` produces, streamed into the temporary file (for outputs
+/// too large to hold in memory, such as a batch's manifest).
+///
+/// # Errors
+/// As [`write_atomic`]; an error from `write` also removes the temporary file.
+pub fn write_atomic_with(
+    path: &Path,
+    write: &mut dyn FnMut(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<()> {
     let err = |source: std::io::Error| Error::Output {
         path: path.to_path_buf(),
         source,
     };
     if path.as_os_str() == "-" {
-        return write_stdout(bytes).map_err(err);
+        check_stdout_open().map_err(err)?;
+        let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+        return write(&mut out).and_then(|()| out.flush()).map_err(err);
     }
     let target = resolve_symlinks(path).map_err(err)?;
     let existing = match std::fs::metadata(&target) {
@@ -72,7 +86,8 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
                 .write(true)
                 .open(&target)
                 .map_err(err)?;
-            return f.write_all(bytes).and_then(|()| f.flush()).map_err(err);
+            let mut out = std::io::BufWriter::new(&mut f);
+            return write(&mut out).and_then(|()| out.flush()).map_err(err);
         }
     }
     let dir = match target.parent() {
@@ -97,18 +112,12 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         // The umask applied at creation: give the exact mode back.
         std::fs::set_permissions(tmp.path(), m.permissions()).map_err(err)?;
     }
-    tmp.write_all(bytes)
-        .and_then(|()| tmp.flush())
-        .map_err(err)?;
+    {
+        let mut out = std::io::BufWriter::new(tmp.as_file_mut());
+        write(&mut out).and_then(|()| out.flush()).map_err(err)?;
+    }
     tmp.persist(&target).map_err(|e| err(e.error))?;
     Ok(())
-}
-
-/// Writes everything to standard output, which must be open.
-fn write_stdout(bytes: &[u8]) -> std::io::Result<()> {
-    check_stdout_open()?;
-    let mut out = std::io::stdout().lock();
-    out.write_all(bytes).and_then(|()| out.flush())
 }
 
 /// An error when standard output is closed: its descriptor is not open (`fcntl` fails

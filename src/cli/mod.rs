@@ -12,7 +12,7 @@ use clap::{Parser, Subcommand};
 
 pub use diff::{DiffArgs, DiffFormatArg, GoldenAction, GoldenArgs};
 pub use fit::{ExplainArgs, FitArgs, FitFormatArg, InputArgs, SampleArgs, SampleFormatArg};
-pub use render::{BatchArgs, RenderArgs};
+pub use render::{BatchArgs, MergeManifestsArgs, RenderArgs};
 pub use style::StyleCmdArgs;
 
 /// Smooth parametric cubic splines through points, as tables, samples and figures.
@@ -35,6 +35,9 @@ pub enum Command {
     Render(RenderArgs),
     /// Render many point files to PNGs in parallel (exit 1 if any failed).
     Batch(BatchArgs),
+    /// Join the manifests of a batch's shards into one (exit 1 if a shard had failures,
+    /// 2 if the shards do not fit together).
+    MergeManifests(MergeManifestsArgs),
     /// Show the article's worked calculation for a point file, step by step.
     Explain(ExplainArgs),
     /// Compare two images, or two folders of images, perceptually (exit 0 same, 1 different, 2 error).

@@ -63,7 +63,9 @@ pub struct BatchArgs {
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
     pub shard: Option<(u32, u32)>,
 
-    /// Write a JSON manifest: input, output, status, error, SHA-256 and time per file.
+    /// Write a manifest: input, output, status, error, SHA-256 and time per file. Written as
+    /// it goes as JSON Lines (FILE.jsonl beside FILE.json), then as one JSON file at the end
+    /// unless FILE ends in .jsonl.
     #[arg(long, value_name = "FILE.json")]
     pub manifest: Option<PathBuf>,
 
@@ -80,6 +82,31 @@ pub struct BatchArgs {
 
     #[command(flatten)]
     pub style: StyleArgs,
+}
+
+/// `merge-manifests`: the manifests of `batch --shard K/N` joined into one.
+#[derive(Debug, clap::Args)]
+pub struct MergeManifestsArgs {
+    /// The shards' manifests (their .json or .jsonl files), one per shard.
+    #[arg(required = true, value_name = "MANIFEST")]
+    pub manifests: Vec<PathBuf>,
+
+    /// Where to write the merged manifest (JSON; `-` or nothing for standard output).
+    #[arg(short, long, value_name = "FILE.json")]
+    pub output: Option<PathBuf>,
+
+    /// The batch's inputs (as given to `batch`): every point file they hold must be covered
+    /// by a shard; those that are not are listed.
+    #[arg(long, value_name = "INPUT", num_args = 1..)]
+    pub inputs: Vec<PathBuf>,
+
+    /// Take the inputs' subfolders too, as `batch --recursive` did.
+    #[arg(long)]
+    pub recursive: bool,
+
+    /// No summary line; only errors and the exit code.
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 fn parse_shard(s: &str) -> Result<(u32, u32), String> {

@@ -6,13 +6,15 @@
 //! job reads, fits, renders and writes its PNG atomically, and only its [`Entry`] (a few
 //! strings) is kept, so memory does not grow with the number of files.
 
+pub mod manifest;
+
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Instant, SystemTime};
 
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 use crate::error::{Error, Result};
@@ -39,7 +41,7 @@ pub struct Job {
 }
 
 /// What happened to a job.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Status {
     /// Rendered and written.
@@ -51,25 +53,34 @@ pub enum Status {
 }
 
 /// The record of one job (an entry of the manifest).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Entry {
     /// The point file.
     pub input: String,
+    /// Its path relative to the folder (or glob base) it was found under, `/`-separated:
+    /// what its shard is computed from ([`shard_of`]).
+    #[serde(default)]
+    pub relative: String,
     /// The PNG.
     pub output: String,
     /// What happened.
     pub status: Status,
     /// Why it failed.
+    #[serde(default)]
     pub error: Option<String>,
     /// SHA-256 of the PNG written (or found up to date), hex.
+    #[serde(default)]
     pub sha256: Option<String>,
     /// SHA-256 of what the PNG is made from (this version, the effective options and the
     /// input's bytes), hex; recorded in the PNG as the tEXt entry `splinefig-source`.
+    #[serde(default)]
     pub source_sha256: Option<String>,
     /// Time spent on this file, milliseconds.
+    #[serde(default)]
     pub ms: f64,
     /// What the reader, the fit and the figure said of this file: warnings, and notes
     /// (`note: ...`, what a line was taken for), as `render` prints them.
+    #[serde(default)]
     pub warnings: Vec<String>,
 }
 
@@ -290,6 +301,22 @@ fn source_hash(bytes: &[u8], opts: &BatchOptions, style: &Style) -> String {
     h.finalize().iter().map(|b| format!("{b:02x}")).collect()
 }
 
+/// SHA-256 of this version and every option that shapes a figure (style, fit, reading,
+/// format, shared axes), hex: shards of one batch record the same hash, which is how
+/// [`manifest::merge`] knows they belong together.
+pub fn options_hash(opts: &BatchOptions) -> String {
+    let text = format!(
+        "splinefig {}\n{:?}\n{:?}\n{:?}\n{:?}\nshared axes {}\n",
+        env!("CARGO_PKG_VERSION"),
+        opts.style,
+        opts.fit,
+        opts.read,
+        opts.format,
+        opts.shared_axes
+    );
+    sha256_hex(text.as_bytes())
+}
+
 fn sha256_hex(bytes: &[u8]) -> String {
     Sha256::digest(bytes)
         .iter()
@@ -301,6 +328,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
     let start = Instant::now();
     let mut entry = Entry {
         input: job.input.display().to_string(),
+        relative: job.relative.clone(),
         output: job.output.display().to_string(),
         status: Status::Failed,
         error: None,
@@ -413,6 +441,30 @@ pub fn run(
     progress: &(dyn Fn(&Entry) + Sync),
     cancel: &AtomicBool,
 ) -> Result<Vec<Entry>> {
+    let entries: Vec<std::sync::OnceLock<Entry>> = (0..jobs.len())
+        .map(|_| std::sync::OnceLock::new())
+        .collect();
+    run_each(
+        jobs,
+        opts,
+        &|index, entry| {
+            progress(&entry);
+            let _ = entries[index].set(entry);
+        },
+        cancel,
+    )?;
+    Ok(entries.into_iter().filter_map(|e| e.into_inner()).collect())
+}
+
+/// [`run`] that keeps nothing: `each` gets every job's index and entry as it finishes (from
+/// worker threads, in no fixed order), so a batch of any size holds only the jobs in
+/// memory. A [`manifest::ManifestWriter`] records them as they come.
+pub fn run_each(
+    jobs: &[Job],
+    opts: &BatchOptions,
+    each: &(dyn Fn(usize, Entry) + Sync),
+    cancel: &AtomicBool,
+) -> Result<()> {
     opts.style.validate()?;
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = opts.jobs {
@@ -423,41 +475,49 @@ pub fn run(
     })?;
     pool.install(|| {
         let mut style = opts.style.clone();
-        if opts.shared_axes
-            && style.xlim.is_none()
-            && style.ylim.is_none()
-            && let Some((x, y)) = shared_window(jobs, opts)
-            && x[0] < x[1]
-            && y[0] < y[1]
-        {
-            style.xlim = Some(x);
-            style.ylim = Some(y);
+        if opts.shared_axes {
+            shared_limits(jobs, opts, &mut style);
         }
-        Ok(jobs
-            .par_iter()
-            .map(|job| {
-                let entry = if cancel.load(Ordering::Relaxed) {
-                    Entry {
-                        input: job.input.display().to_string(),
-                        output: job.output.display().to_string(),
-                        status: Status::Failed,
-                        error: Some("interrupted before rendering".into()),
-                        sha256: None,
-                        source_sha256: None,
-                        ms: 0.0,
-                        warnings: Vec::new(),
-                    }
-                } else {
-                    render_job(job, opts, &style)
-                };
-                progress(&entry);
-                entry
-            })
-            .collect())
+        jobs.par_iter().enumerate().for_each(|(index, job)| {
+            let entry = if cancel.load(Ordering::Relaxed) {
+                Entry {
+                    input: job.input.display().to_string(),
+                    relative: job.relative.clone(),
+                    output: job.output.display().to_string(),
+                    status: Status::Failed,
+                    error: Some("interrupted before rendering".into()),
+                    sha256: None,
+                    source_sha256: None,
+                    ms: 0.0,
+                    warnings: Vec::new(),
+                }
+            } else {
+                render_job(job, opts, &style)
+            };
+            each(index, entry);
+        });
+        Ok(())
     })
 }
 
-/// The manifest: `{"entries":[{"input","output","status","error","sha256","source_sha256","ms"}, ...]}`.
+/// Sets `style`'s data window to the one shared by all `jobs` (unless the style fixes
+/// either limit): the union of every curve's exact extent. Called with every job of a
+/// batch before it is split into shards, it gives each shard the window of the whole batch.
+pub fn shared_limits(jobs: &[Job], opts: &BatchOptions, style: &mut Style) {
+    if style.xlim.is_none()
+        && style.ylim.is_none()
+        && let Some((x, y)) = shared_window(jobs, opts)
+        && x[0] < x[1]
+        && y[0] < y[1]
+    {
+        style.xlim = Some(x);
+        style.ylim = Some(y);
+    }
+}
+
+/// The manifest of entries held in memory: `{"entries":[{"input","relative","output","status",
+/// "error","sha256","source_sha256","ms","warnings"}, ...]}` (the CLI streams a fuller one
+/// with [`manifest::ManifestWriter`]).
 pub fn manifest_json(entries: &[Entry]) -> String {
     #[derive(Serialize)]
     struct Manifest<'a> {
