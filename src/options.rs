@@ -296,6 +296,8 @@ pub static OPTIONS: &[OptionDef] = &[
             let (w, h) = Length::parse_size(v)?;
             s.width = size_px(w, cx)?;
             s.height = size_px(h, cx)?;
+            s.page = (w.inches > 0.0 && h.inches > 0.0)
+                .then(|| [w.value * w.inches, h.value * h.inches]);
             Ok(())
         },
     },

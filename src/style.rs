@@ -408,6 +408,10 @@ pub struct Style {
     pub height: u32,
     /// Resolution written into the PNG (pHYs), dots per inch.
     pub dpi: f64,
+    /// The size asked in physical units (`--size 8cmx6cm`), inches, width and height: the
+    /// PDF page is exactly this size, where the pixels are whole (945x709 at 300 dpi).
+    /// `None` for sizes in pixels.
+    pub page: Option<[f64; 2]>,
     /// Space left empty around the plot area on every side, pixels.
     pub margin: f64,
     /// Background; [`Color::TRANSPARENT`] for none.
@@ -532,6 +536,7 @@ impl Default for Style {
     fn default() -> Style {
         Style {
             width: 1600,
+            page: None,
             height: 1200,
             dpi: 96.0,
             margin: 32.0 / 3.0,

@@ -219,3 +219,42 @@ fn dropped_labels_are_counted_in_a_warning() {
         stderr(&o)
     );
 }
+
+/// The PDF's MediaBox, points.
+fn media_box(pdf: &[u8]) -> [f64; 4] {
+    let text = String::from_utf8_lossy(pdf);
+    let at = text.find("/MediaBox [").expect("a MediaBox") + "/MediaBox [".len();
+    let end = text[at..].find(']').unwrap() + at;
+    let v: Vec<f64> = text[at..end]
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    [v[0], v[1], v[2], v[3]]
+}
+
+#[test]
+fn a_pdf_page_is_the_physical_size_asked_exactly() {
+    // 8 cm x 6 cm at 300 dpi is 945 x 709 whole pixels, but the page is 8 cm x 6 cm.
+    let o = render(&[
+        "examples/seed.csv",
+        "--axes",
+        "--size",
+        "8cmx6cm",
+        "--dpi",
+        "300",
+        "--format",
+        "pdf",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let [x0, y0, w, h] = media_box(&o.stdout);
+    assert_eq!((x0, y0), (0.0, 0.0));
+    assert!((w - 8.0 / 2.54 * 72.0).abs() < 1e-3, "{w}");
+    assert!((h - 6.0 / 2.54 * 72.0).abs() < 1e-3, "{h}");
+    // Inches too; sizes in pixels keep the page of their pixels at the dpi.
+    let o = render(&["examples/seed.csv", "--size", "6inx1in", "--format", "pdf"]);
+    let [_, _, w, h] = media_box(&o.stdout);
+    assert!((w - 432.0).abs() < 1e-3 && (h - 72.0).abs() < 1e-3, "{w} {h}");
+    let o = render(&["examples/seed.csv", "--size", "800x600", "--format", "pdf"]);
+    let [_, _, w, h] = media_box(&o.stdout);
+    assert_eq!((w, h), (600.0, 450.0));
+}

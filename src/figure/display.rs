@@ -224,6 +224,8 @@ pub struct DisplayList {
     pub height: u32,
     /// Resolution the pixels are meant at, dots per inch (for physical sizes).
     pub dpi: f64,
+    /// The physical size asked, inches (the PDF page), when it was given in units.
+    pub page: Option<[f64; 2]>,
     /// Background colour (may be transparent).
     pub background: Color,
     /// The clip rectangle `[left, top, right, bottom]` of the items marked clipped.
@@ -364,6 +366,7 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
         width: figure.width,
         height: figure.height,
         dpi: style.dpi,
+        page: style.page,
         background: style.background,
         clip: (figure.clipped || overlays).then_some(figure.plot),
         items,

@@ -1,8 +1,9 @@
 //! The PDF backend: a [`DisplayList`] as a one-page PDF (pdf-writer), fonts embedded.
 //!
-//! The page is the figure's size in points at the list's dpi; the content stream maps
-//! pixels (y down) to points once (`cm`), so every coordinate is written as the display
-//! list has it. Curves are one stroked path per run of one colour (a translucent series
+//! The page is the figure's size in points at the list's dpi, or exactly the physical size
+//! asked (`--size 8cmx6cm` is a 226.77 x 170.08 pt page, not the 945 x 709 whole pixels of it
+//! at 300 dpi); the content stream maps pixels (y down) to points once (`cm`), so every
+//! coordinate is written as the display list has it. Curves are one stroked path per run of one colour (a translucent series
 //! has no darker overlaps); markers are one form XObject per marker kind, placed by `cm`;
 //! translucent colours go through ExtGState alphas. Text is real text in a Type 0 font
 //! with an embedded TrueType subset (subsetter) and a ToUnicode map, so it is selectable
@@ -27,8 +28,14 @@ use crate::text::{self, FontId};
 /// The PDF of `list`; `info` entries go into the document information dictionary (batch
 /// records its source hash there).
 pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
+    // The page is the size asked when it was asked in units (8 cm, not the 945 whole pixels
+    // of 8 cm at 300 dpi); the pixels are scaled onto it, by less than half a pixel.
     let k = 72.0 / list.dpi;
-    let (w_pt, h_pt) = (f64::from(list.width) * k, f64::from(list.height) * k);
+    let (w_pt, h_pt) = match list.page {
+        Some([w, h]) => (w * 72.0, h * 72.0),
+        None => (f64::from(list.width) * k, f64::from(list.height) * k),
+    };
+    let (kx, ky) = (w_pt / f64::from(list.width), h_pt / f64::from(list.height));
     let mut next = Ref::new(1);
     let mut alloc = || next.bump();
     let catalog = alloc();
@@ -61,7 +68,7 @@ pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
 
     let mut c = Content::new();
     // Pixels, y down, to points, y up.
-    c.transform([k as f32, 0.0, 0.0, -k as f32, 0.0, h_pt as f32]);
+    c.transform([kx as f32, 0.0, 0.0, -ky as f32, 0.0, h_pt as f32]);
     if list.background.a > 0 {
         c.save_state();
         set_fill(&mut c, list.background, &mut alphas, &mut alpha);
