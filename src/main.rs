@@ -699,6 +699,9 @@ fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
         for w in &list.warnings {
             eprintln!("warning: {}", escape_controls(w));
         }
+        for n in &list.notes {
+            eprintln!("note: {}", escape_controls(n));
+        }
         splinefig::encode(&list, &style, format, &[], &mut timings)
     })()
     .with_context(|| format!("rendering {}", file.source_name))?;

@@ -926,6 +926,40 @@ pub static OPTIONS: &[OptionDef] = &[
         },
     },
     OptionDef {
+        name: "name",
+        value_name: Some("TEXT"),
+        default: None,
+        example: "Run A",
+        help: "The name of the (first) series, for the legend: replaces the file's",
+        choices: &[],
+        conflicts: &["names"],
+        hyphen_values: false,
+        apply: |s, v, _| {
+            s.names = vec![crate::input::clip_text(v)];
+            Ok(())
+        },
+    },
+    OptionDef {
+        name: "names",
+        value_name: Some("A,B,..."),
+        default: None,
+        example: "Run A,Run B",
+        help: "Names of the series in order, comma-separated, for the legend: replace the file's",
+        choices: &[],
+        conflicts: &["name"],
+        hyphen_values: false,
+        apply: |s, v, _| {
+            s.names = v
+                .split(',')
+                .map(|n| crate::input::clip_text(n.trim()))
+                .collect();
+            if s.names.iter().any(String::is_empty) {
+                return Err(format!("\"{v}\" has an empty name: expected A,B,... names"));
+            }
+            Ok(())
+        },
+    },
+    OptionDef {
         name: "svg-text",
         value_name: Some("MODE"),
         default: Some("paths"),

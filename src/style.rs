@@ -480,6 +480,9 @@ pub struct Style {
     pub labels: Option<PointLabels>,
     /// A legend of the curves (names from `# name:` lines, else "curve N").
     pub legend: bool,
+    /// Series names from the command line (`--name`, `--names`), in series order: they
+    /// replace the file's names for the first series; the rest keep theirs.
+    pub names: Vec<String>,
     /// How SVG output writes text.
     pub svg_text: SvgText,
     /// A font file (TrueType or OpenType) for all text, the embedded DejaVu Sans filling in
@@ -537,6 +540,7 @@ impl Default for Style {
         Style {
             width: 1600,
             page: None,
+            names: Vec::new(),
             height: 1200,
             dpi: 96.0,
             margin: 32.0 / 3.0,

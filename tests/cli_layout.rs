@@ -253,8 +253,106 @@ fn a_pdf_page_is_the_physical_size_asked_exactly() {
     // Inches too; sizes in pixels keep the page of their pixels at the dpi.
     let o = render(&["examples/seed.csv", "--size", "6inx1in", "--format", "pdf"]);
     let [_, _, w, h] = media_box(&o.stdout);
-    assert!((w - 432.0).abs() < 1e-3 && (h - 72.0).abs() < 1e-3, "{w} {h}");
+    assert!(
+        (w - 432.0).abs() < 1e-3 && (h - 72.0).abs() < 1e-3,
+        "{w} {h}"
+    );
     let o = render(&["examples/seed.csv", "--size", "800x600", "--format", "pdf"]);
     let [_, _, w, h] = media_box(&o.stdout);
     assert_eq!((w, h), (600.0, 450.0));
+}
+
+#[test]
+fn a_lone_unnamed_series_gets_no_legend_and_a_note() {
+    let plain = render(&["examples/seed.csv", "--width", "400", "--height", "300"]);
+    let legend = render(&[
+        "examples/seed.csv",
+        "--width",
+        "400",
+        "--height",
+        "300",
+        "--legend",
+    ]);
+    assert_eq!(png(&plain), png(&legend), "no \"curve 1\" box");
+    assert!(
+        stderr(&legend).contains("note: --legend: one series and no name for it"),
+        "{}",
+        stderr(&legend)
+    );
+    // Named on the command line, it gets its legend.
+    let named = render(&[
+        "examples/seed.csv",
+        "--width",
+        "400",
+        "--height",
+        "300",
+        "--legend",
+        "--name",
+        "Run A",
+    ]);
+    assert_ne!(png(&plain), png(&named));
+    assert!(!stderr(&named).contains("no legend"), "{}", stderr(&named));
+}
+
+#[test]
+fn names_from_the_command_line_replace_the_file_s_in_order() {
+    let args = |names: &str| {
+        render(&[
+            "tests/data/blocks.txt",
+            "--width",
+            "500",
+            "--height",
+            "300",
+            "--legend",
+            "--names",
+            names,
+        ])
+    };
+    // blocks.txt names its series first, second, third: renaming two changes the figure,
+    // naming them as the file does changes nothing.
+    let file = render(&[
+        "tests/data/blocks.txt",
+        "--width",
+        "500",
+        "--height",
+        "300",
+        "--legend",
+    ]);
+    assert_eq!(png(&args("first,second,third")), png(&file));
+    assert_ne!(png(&args("Left,Right")), png(&file));
+    let o = args("A,B,C,D");
+    png(&o);
+    assert!(
+        stderr(&o).contains("--names gives 4 names for 3 series: \"D\" not used"),
+        "{}",
+        stderr(&o)
+    );
+    let o = args("A,,B");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("has an empty name"), "{}", stderr(&o));
+    let o = render(&["examples/seed.csv", "--name", "a", "--names", "b"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn a_legend_name_cut_to_fit_is_named_in_a_warning() {
+    let o = render(&[
+        "examples/seed.csv",
+        "--width",
+        "400",
+        "--height",
+        "300",
+        "--legend",
+        "--name",
+        "A very long series name that goes on and on and on",
+    ]);
+    png(&o);
+    assert!(
+        stderr(&o).contains("warning: legend: the name of series 1 (\"A very long series name"),
+        "{}",
+        stderr(&o)
+    );
+    let o = render(&["examples/seed.csv", "--legend", "--name", "Short"]);
+    png(&o);
+    assert!(!stderr(&o).contains("is cut"), "{}", stderr(&o));
 }

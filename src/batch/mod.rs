@@ -367,6 +367,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         let figure = build_figure(&fitted, style)?;
         let list = display_list(&figure, style)?;
         said.extend(list.warnings.iter().map(|w| format!("warning: {w}")));
+        said.extend(list.notes.iter().map(|n| format!("note: {n}")));
         let png = encode(
             &list,
             style,

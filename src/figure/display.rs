@@ -234,6 +234,8 @@ pub struct DisplayList {
     pub items: Vec<Item>,
     /// What the user should hear about (glyphs no font has, ...), each once.
     pub warnings: Vec<String>,
+    /// What the figure chose that the user might not expect (see [`Figure::notes`]).
+    pub notes: Vec<String>,
 }
 
 /// Colour of frames, ticks and text.
@@ -371,6 +373,7 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
         clip: (figure.clipped || overlays).then_some(figure.plot),
         items,
         warnings,
+        notes: figure.notes.clone(),
     })
 }
 

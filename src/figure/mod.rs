@@ -182,6 +182,9 @@ pub struct Figure {
     pub overlay_width: f64,
     /// What the user should hear about (labels left out for lack of room, ...).
     pub warnings: Vec<String>,
+    /// What the figure chose where the user might expect otherwise (no legend for a lone
+    /// unnamed series, ...): printed as `note:` lines.
+    pub notes: Vec<String>,
 }
 
 /// How one curve is drawn: the look of its series.
@@ -332,7 +335,9 @@ pub fn build_figure_timed(
         let plot_h = vp.plot[3] - vp.plot[1];
         let entries = legend_entries(file, style, &looks, series_count, plot_h, font);
         let mut legend = None;
-        if style.legend && !entries.is_empty() {
+        // A lone series without a name has nothing to tell apart: no "curve 1" box.
+        let lone_unnamed = series_count == 1 && given_name(file, style, 0).is_none();
+        if style.legend && !entries.is_empty() && !lone_unnamed {
             let (w, h) = legend_size(&entries, style, &ts);
             let mut obstacles =
                 Obstacles::new(f64::from(style.width), f64::from(style.height), 32.0);
@@ -371,6 +376,36 @@ pub fn build_figure_timed(
             }
         }
         let mut warnings = Vec::new();
+        let mut notes = Vec::new();
+        if style.legend && lone_unnamed {
+            notes.push(
+                "--legend: one series and no name for it, so no legend is drawn (name it with --name or a `# name:` line)"
+                    .to_string(),
+            );
+        }
+        if style.names.len() > series_count {
+            warnings.push(format!(
+                "--names gives {} names for {series_count} series: {} not used",
+                style.names.len(),
+                style.names[series_count..]
+                    .iter()
+                    .map(|n| format!("\"{n}\""))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+        if legend.is_some() {
+            let cut = 0.4 * f64::from(style.width);
+            for (s, e) in entries.iter().enumerate().take(series_count) {
+                if ts.width(&e.name, font) > cut + 1.0 {
+                    warnings.push(format!(
+                        "legend: the name of series {} (\"{}\") is cut to fit 40 % of the figure's width",
+                        s + 1,
+                        e.name
+                    ));
+                }
+            }
+        }
         for (i, c) in curves.iter().enumerate() {
             if c.overlay_stride > 1 {
                 warnings.push(format!(
@@ -407,6 +442,7 @@ pub fn build_figure_timed(
             font_px: font,
             overlay_width: style.pt(0.75).max(1.0),
             warnings,
+            notes,
         });
     }
 }
@@ -661,7 +697,7 @@ fn build_curves(
             lone,
             overlays,
             labels: Vec::new(),
-            name: series_name(file, c.series),
+            name: series_name(file, style, c.series),
             marker: look.marker,
             first_marker: look.first_marker,
             dash: look.dash,
@@ -700,7 +736,7 @@ fn legend_entries(
         .map(|s| {
             let l = look_of(s);
             LegendEntry {
-                name: series_name(file, s),
+                name: series_name(file, style, s),
                 color: l.color,
                 dash: l.dash,
                 marker: l.marker,
@@ -1184,13 +1220,20 @@ fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     (p[0] - a[0] - s * dx).hypot(p[1] - a[1] - s * dy)
 }
 
-/// The legend name of series `s`: from the file, else "curve N".
-fn series_name(file: &FittedFile, s: usize) -> String {
-    file.series
-        .get(s)
-        .and_then(|x| x.name.as_deref())
-        .map(clip_text)
-        .unwrap_or_else(|| format!("curve {}", s + 1))
+/// The legend name of series `s`: from `--name`/`--names`, else from the file, else
+/// "curve N".
+fn series_name(file: &FittedFile, style: &Style, s: usize) -> String {
+    given_name(file, style, s).unwrap_or_else(|| format!("curve {}", s + 1))
+}
+
+/// The name series `s` was given, on the command line or in the file.
+fn given_name(file: &FittedFile, style: &Style, s: usize) -> Option<String> {
+    style.names.get(s).cloned().or_else(|| {
+        file.series
+            .get(s)
+            .and_then(|x| x.name.as_deref())
+            .map(clip_text)
+    })
 }
 
 use crate::input::clip_text;
