@@ -1002,7 +1002,7 @@ pub static OPTIONS: &[OptionDef] = &[
         value_name: None,
         default: Some("false"),
         example: "",
-        help: "Tick labels with the ASCII hyphen-minus instead of the minus sign",
+        help: "Tick labels and raised or lowered numbers (^{-2}) with the ASCII hyphen-minus instead of the minus sign",
         choices: &[],
         conflicts: &[],
         hyphen_values: false,

@@ -488,7 +488,8 @@ pub struct Style {
     /// A font file (TrueType or OpenType) for all text, the embedded DejaVu Sans filling in
     /// the glyphs it lacks; `None` for DejaVu Sans alone.
     pub font: Option<std::path::PathBuf>,
-    /// Tick labels with the ASCII hyphen-minus instead of the minus sign U+2212.
+    /// Tick labels and raised or lowered numbers (`^{-2}`) with the ASCII hyphen-minus
+    /// instead of the minus sign U+2212.
     pub ascii_minus: bool,
 }
 

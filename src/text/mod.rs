@@ -186,6 +186,8 @@ fn with_shaper<R>(font: FontId, f: impl FnOnce(Option<&rustybuzz::Face<'static>>
 pub struct TextStyle {
     fonts: Vec<FontId>,
     missing: std::cell::RefCell<std::collections::BTreeSet<char>>,
+    /// Keep the ASCII hyphen-minus before digits in scripts (`--ascii-minus`).
+    ascii_minus: bool,
 }
 
 impl TextStyle {
@@ -194,6 +196,7 @@ impl TextStyle {
         TextStyle {
             fonts: vec![DEFAULT_FONT],
             missing: Default::default(),
+            ascii_minus: false,
         }
     }
 
@@ -205,15 +208,26 @@ impl TextStyle {
     /// OpenType font.
     pub fn from_style(style: &Style) -> Result<TextStyle> {
         let mut ts = TextStyle::dejavu();
+        ts.ascii_minus = style.ascii_minus;
         if let Some(path) = &style.font {
             ts.fonts.insert(0, load_font(path)?);
         }
         Ok(ts)
     }
 
-    /// Lays out `text` with the label markup (see [`markup`]) at `size` pixels per em.
+    /// Lays out `text` with the label markup (see [`markup`]) at `size` pixels per em. A
+    /// hyphen before a digit in a raised or lowered group is the minus sign U+2212, as in
+    /// tick labels (`m s^{-2}`), unless the style keeps ASCII (`--ascii-minus`).
     pub fn shape(&self, text: &str, size: f64) -> ShapedText {
-        self.shape_spans(&markup::parse(text), size)
+        let mut spans = markup::parse(text);
+        if !self.ascii_minus {
+            for (t, level) in &mut spans {
+                if *level != markup::Level::Base && t.contains('-') {
+                    *t = script_minus(t);
+                }
+            }
+        }
+        self.shape_spans(&spans, size)
     }
 
     /// Lays out `text` as it is (no markup) at `size` pixels per em.
@@ -364,6 +378,23 @@ fn shape_run(run: &str, font: FontId, size: f64, rise: f64, pen: f64, out: &mut 
         }
         pen
     })
+}
+
+/// `text` with each hyphen that stands before a digit or a decimal point as U+2212.
+fn script_minus(text: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    chars
+        .iter()
+        .enumerate()
+        .map(|(i, &c)| {
+            let next = chars.get(i + 1).copied().unwrap_or(' ');
+            if c == '-' && (next.is_ascii_digit() || next == '.') {
+                '\u{2212}'
+            } else {
+                c
+            }
+        })
+        .collect()
 }
 
 /// Width of `text` at `size` pixels per em in the default font, plain (no markup).
@@ -603,6 +634,30 @@ pub fn glyph_outline_units(font_id: FontId, id: u16) -> (Vec<PathOp>, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_minus_before_a_digit_in_a_script_is_the_minus_sign() {
+        let ts = TextStyle::dejavu();
+        let spans = |t: &str| -> Vec<String> {
+            ts.shape(t, 10.0).spans.iter().map(|s| s.text.clone()).collect()
+        };
+        assert_eq!(spans("a (m s^{-2})"), ["a (m s", "\u{2212}2", ")"]);
+        assert_eq!(spans("10^{-.5}"), ["10", "\u{2212}.5"]);
+        // Not before a letter, not in the base text.
+        assert_eq!(spans("e^{-t}"), ["e", "-t"]);
+        assert_eq!(spans("x-1"), ["x-1"]);
+        let ascii = TextStyle {
+            ascii_minus: true,
+            ..TextStyle::dejavu()
+        };
+        let kept: Vec<String> = ascii
+            .shape("m s^{-2}", 10.0)
+            .spans
+            .iter()
+            .map(|s| s.text.clone())
+            .collect();
+        assert_eq!(kept, ["m s", "-2"]);
+    }
 
     #[test]
     fn the_embedded_font_loads_and_measures() {
