@@ -356,3 +356,42 @@ fn a_legend_name_cut_to_fit_is_named_in_a_warning() {
     png(&o);
     assert!(!stderr(&o).contains("is cut"), "{}", stderr(&o));
 }
+
+#[test]
+fn marker_auto_keeps_room_only_for_markers_it_draws() {
+    // 2 000 random-walk points at 400x300: too close for markers, so `auto` draws none and
+    // the figure is exactly the one `--marker none` gives (no half-marker border).
+    let dir = tempfile::tempdir().unwrap();
+    let mut csv = String::from("x,y\n");
+    let (mut x, mut y, mut seed) = (0.0f64, 0.0f64, 12345u64);
+    for _ in 0..2000 {
+        for v in [&mut x, &mut y] {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            *v += ((seed >> 33) as f64 / (1u64 << 31) as f64) * 2.0 - 1.0;
+        }
+        csv.push_str(&format!("{x:.4},{y:.4}\n"));
+    }
+    let walk = dir.path().join("walk.csv");
+    std::fs::write(&walk, csv).unwrap();
+    let walk = walk.to_str().unwrap();
+    let size = ["--width", "400", "--height", "300"];
+    let with = |m: &[&str]| {
+        let mut a = vec![walk];
+        a.extend_from_slice(&size);
+        a.extend_from_slice(m);
+        png(&render(&a))
+    };
+    assert_eq!(with(&[]), with(&["--marker", "none"]));
+    assert_eq!(with(&["--axes"]), with(&["--axes", "--marker", "none"]));
+    // Sparse points: `auto` draws circles, with their room.
+    let seed = |m: &[&str]| {
+        let mut a = vec!["examples/seed.csv"];
+        a.extend_from_slice(&size);
+        a.extend_from_slice(m);
+        png(&render(&a))
+    };
+    assert_eq!(seed(&[]), seed(&["--marker", "circle"]));
+    assert_ne!(seed(&[]), seed(&["--marker", "none"]));
+}

@@ -21,6 +21,9 @@ pub(super) struct Room {
     pub inset: [f64; 4],
     /// Pixels right of the plot area (a legend outside it).
     pub right: f64,
+    /// No markers are drawn (`--marker auto` on points too close for them): no room is
+    /// kept for them.
+    pub no_markers: bool,
 }
 
 /// The viewport, the axes (when asked for) and the 3D axis box (when asked for on a
@@ -49,9 +52,9 @@ pub(super) fn layout(
     let (w, h) = (f64::from(style.width), f64::from(style.height));
     let m = style.margin;
     // The curve keeps clear of the plot's edge by half a marker, or half the stroke
-    // without markers, and a pixel or two (not on an axis whose window is given: that
+    // without markers (none asked, or none drawn by `--marker auto`), and a pixel or two (not on an axis whose window is given: that
     // window is shown exactly).
-    let base = if style.marker == crate::style::MarkerShape::None {
+    let base = if style.marker == crate::style::MarkerShape::None || room.no_markers {
         0.5 * style.stroke_width + 1.0
     } else {
         0.5 * style.marker_size.max(style.stroke_width) + 2.0

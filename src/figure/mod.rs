@@ -330,7 +330,14 @@ pub fn build_figure_timed(
     loop {
         let (vp, axes, box3d) = layout_with_overlays(file, &splines, dim, style, &ts, &mut room)?;
         timings.view += Timings::lap(&mut clock);
-        let (mut curves, looks) = build_curves(file, style, &vp, timings, &mut clock)?;
+        // Room for markers only when they are drawn: `--marker auto` on close points draws
+        // none, and then the figure is the one `--marker none` gives. Decided once.
+        if !room.no_markers && auto_markers_off(file, style, &vp) {
+            room.no_markers = true;
+            continue;
+        }
+        let (mut curves, looks) =
+            build_curves(file, style, &vp, room.no_markers, timings, &mut clock)?;
         // The legend: inside the plot where it covers nothing, else outside on the right.
         let plot_h = vp.plot[3] - vp.plot[1];
         let entries = legend_entries(file, style, &looks, series_count, plot_h, font);
@@ -517,10 +524,37 @@ fn marker_reach(style: &Style, c: &FigureCurve) -> f64 {
 
 /// The curves in pixels: markers, flattened and clipped paths (dashed when asked), and
 /// overlays; with the looks of their series.
+/// Where each curve's markers go, pixels: its knots (a closed curve's last is its first)
+/// inside the figure.
+fn marker_points(file: &FittedFile, vp: &Viewport) -> Vec<Vec<[f64; 2]>> {
+    file.curves
+        .iter()
+        .map(|c| {
+            let s = &c.spline;
+            let knots = s.knots().len();
+            let shown = if s.is_closed() { knots - 1 } else { knots };
+            (0..shown)
+                .filter_map(|k| vp.map(s.point(k)))
+                .filter(|p| !vp.clipped || inside(*p, vp.plot))
+                .collect()
+        })
+        .collect()
+}
+
+/// `--marker auto` draws no markers in this viewport (the points are too close), and no
+/// first marker is asked for: the layout needs no room for markers.
+fn auto_markers_off(file: &FittedFile, style: &Style, vp: &Viewport) -> bool {
+    style.marker == MarkerShape::Auto
+        && style.mark_start.is_none()
+        && !sparse_enough(&marker_points(file, vp), style.marker_size)
+}
+
+/// `markers_off`: `--marker auto` was decided to draw none (see [`auto_markers_off`]).
 fn build_curves(
     file: &FittedFile,
     style: &Style,
     vp: &Viewport,
+    markers_off: bool,
     timings: &mut Timings,
     clock: &mut std::time::Instant,
 ) -> Result<(Vec<FigureCurve>, Vec<Look>)> {
@@ -546,20 +580,9 @@ fn build_curves(
     // Where the markers go (pass 1), and which segments they hide (pass 2): the segments
     // under one or two of their own markers' cores, then, when many are left, those under
     // the union of every marker's core.
-    let markers: Vec<Vec<[f64; 2]>> = file
-        .curves
-        .iter()
-        .map(|c| {
-            let s = &c.spline;
-            let knots = s.knots().len();
-            let shown = if s.is_closed() { knots - 1 } else { knots };
-            (0..shown)
-                .filter_map(|k| vp.map(s.point(k)))
-                .filter(|p| !vp.clipped || inside(*p, vp.plot))
-                .collect()
-        })
-        .collect();
-    let sparse = style.marker != MarkerShape::Auto || sparse_enough(&markers, style.marker_size);
+    let markers = marker_points(file, vp);
+    let sparse = !markers_off
+        && (style.marker != MarkerShape::Auto || sparse_enough(&markers, style.marker_size));
     let looks: Vec<Look> = file
         .curves
         .iter()

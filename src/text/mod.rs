@@ -639,7 +639,11 @@ mod tests {
     fn a_minus_before_a_digit_in_a_script_is_the_minus_sign() {
         let ts = TextStyle::dejavu();
         let spans = |t: &str| -> Vec<String> {
-            ts.shape(t, 10.0).spans.iter().map(|s| s.text.clone()).collect()
+            ts.shape(t, 10.0)
+                .spans
+                .iter()
+                .map(|s| s.text.clone())
+                .collect()
         };
         assert_eq!(spans("a (m s^{-2})"), ["a (m s", "\u{2212}2", ")"]);
         assert_eq!(spans("10^{-.5}"), ["10", "\u{2212}.5"]);
