@@ -916,7 +916,7 @@ pub static OPTIONS: &[OptionDef] = &[
         value_name: None,
         default: Some("false"),
         example: "",
-        help: "A legend of the curves (names from `# name:` lines, else \"curve N\")",
+        help: "A legend of the curves (names from --name/--names or `# name:` lines, else \"curve N\"; none for a lone unnamed series)",
         choices: &[],
         conflicts: &[],
         hyphen_values: false,
@@ -1382,7 +1382,8 @@ mod tests {
             .collect::<Vec<_>>()
             .join("\n")
             .replace("view = \"iso\"", "")
-            .replace("size = \"16cmx12cm\"", "");
+            .replace("size = \"16cmx12cm\"", "")
+            .replace("name = \"Run A\"", "");
         let with = StyleFile::parse(&examples, "examples.toml").unwrap();
         assert!(with.settings.len() > file.settings.len());
     }

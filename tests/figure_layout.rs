@@ -346,6 +346,12 @@ fn the_legend_covers_no_curve_or_marker_and_never_leaves_the_image() {
         let file = load(input);
         let style = Style {
             legend: true,
+            // world.dat is one series without a name: named, so that it has a legend.
+            names: if input.ends_with("world.dat") {
+                vec!["coastlines".into()]
+            } else {
+                Vec::new()
+            },
             ..axes(w, h)
         };
         let fig = build_figure(&file, &style).unwrap();

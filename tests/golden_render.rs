@@ -419,6 +419,8 @@ mod layout {
                 knots: true,
                 legend: true,
                 title: Some("The article's six points".into()),
+                // A lone series has a legend only when it has a name.
+                names: vec!["natural spline".into()],
                 ..sized(800, 560)
             },
         );
