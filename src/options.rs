@@ -297,7 +297,7 @@ pub static OPTIONS: &[OptionDef] = &[
             s.width = size_px(w, cx)?;
             s.height = size_px(h, cx)?;
             s.page = (w.inches > 0.0 && h.inches > 0.0)
-                .then(|| [w.value * w.inches, h.value * h.inches]);
+                .then_some([w.value * w.inches, h.value * h.inches]);
             Ok(())
         },
     },
