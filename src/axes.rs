@@ -171,8 +171,9 @@ pub fn minor_ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
 /// The ticks of a log axis. `lo` and `hi` are log10 of the window's ends; every tick value
 /// returned is log10 of its data value. With two or more decades inside the window the
 /// labelled ticks are decades (every one, or every 2nd, 3rd, ... when their labels would
-/// overlap), written `0.01` to `10000` and as `10⁻⁵`, `10⁶` beyond; the minor ticks are 2 to 9
-/// times each decade. With fewer, nice linear ticks of the data are labelled (and no minor
+/// overlap; the first and last always), in one notation per axis: `10⁻⁵`, `10⁶` when the
+/// window spans more than 3 decades or a label would need more than 4 digits, else `0.01` to
+/// `1000`; the minor ticks are 2 to 9 times each decade. With fewer, nice linear ticks of the data are labelled (and no minor
 /// ones).
 pub fn log_ticks(
     lo: f64,
@@ -188,12 +189,27 @@ pub fn log_ticks(
     let last = (hi + 1e-9).floor() as i64;
     let px_per_decade = length / (hi - lo);
     if last - first + 1 >= 2 {
-        let label = |k: i64| decade_label(k);
+        // One notation per axis: powers of ten when the window spans more than 3 decades
+        // or a decimal label would need more than 4 digits (10000, 0.0001), else decimals.
+        let powers = hi - lo > 3.0 + 1e-9 || first < -3 || last > 3;
+        let label = |k: i64| decade_label(k, powers);
         let mut every = 1i64;
         loop {
-            let ticks: Vec<i64> = (first..=last)
-                .filter(|k| k.rem_euclid(every) == 0)
+            // Every `every`th decade from the first, and the last one always: both end
+            // decades are labelled (the one before the last gives way when they crowd).
+            let mut ticks: Vec<i64> = (first..=last)
+                .filter(|k| (k - first).rem_euclid(every) == 0)
                 .collect();
+            if ticks.last() != Some(&last) {
+                let crowded = ticks.last().is_some_and(|&p| {
+                    (width(&label(p)) + width(&label(last))) / 2.0 + gap
+                        > px_per_decade * (last - p) as f64
+                });
+                if crowded && ticks.len() > 1 {
+                    ticks.pop();
+                }
+                ticks.push(last);
+            }
             let fits = ticks.windows(2).all(|w| {
                 (width(&label(w[0])) + width(&label(w[1]))) / 2.0 + gap
                     <= px_per_decade * (w[1] - w[0]) as f64
@@ -250,9 +266,10 @@ pub fn log_ticks(
     (kept, Vec::new())
 }
 
-/// The label of the decade 10^k: plain from 0.001 to 10000, else 10 with a superscript.
-pub fn decade_label(k: i64) -> String {
-    if (-3..=4).contains(&k) {
+/// The label of the decade 10^k: 10 with a raised exponent when `powers`, else plain
+/// (`0.001` to `1000`; the axis chooses one notation for all its labels).
+pub fn decade_label(k: i64, powers: bool) -> String {
+    if !powers {
         if k >= 0 {
             format!("1{}", "0".repeat(k as usize))
         } else {
@@ -344,13 +361,27 @@ mod tests {
 
     #[test]
     fn log_axes_have_decades_and_minor_ticks() {
+        // Five decades: powers of ten for every label, none in decimals.
         let (major, minor) = log_ticks(-2.0, 3.0, 500.0, 4.0, &|l| 8.0 * l.len() as f64);
         let labels: Vec<&str> = major.iter().map(|t| t.label.as_str()).collect();
-        assert_eq!(labels, ["0.01", "0.1", "1", "10", "100", "1000"]);
+        assert_eq!(labels, ["10⁻²", "10⁻¹", "10⁰", "10¹", "10²", "10³"]);
         assert_eq!(minor.len(), 5 * 8);
         assert!((minor[0] - 2f64.log10() + 2.0).abs() < 1e-12);
-        assert_eq!(decade_label(-7), "10⁻⁷");
-        assert_eq!(decade_label(12), "10¹²");
+        // Three decades within 4 digits: decimals for every label.
+        let (major, _) = log_ticks(-3.0, 0.0, 500.0, 4.0, &|l| 8.0 * l.len() as f64);
+        let labels: Vec<&str> = major.iter().map(|t| t.label.as_str()).collect();
+        assert_eq!(labels, ["0.001", "0.01", "0.1", "1"]);
+        // Two decades, but 10000 needs five digits: powers for all.
+        let (major, _) = log_ticks(2.0, 4.0, 500.0, 4.0, &|l| 8.0 * l.len() as f64);
+        let labels: Vec<&str> = major.iter().map(|t| t.label.as_str()).collect();
+        assert_eq!(labels, ["10²", "10³", "10⁴"]);
+        assert_eq!(decade_label(-7, true), "10⁻⁷");
+        assert_eq!(decade_label(12, true), "10¹²");
+        // Twelve decades in a short axis: thinned, but both end decades are labelled.
+        let (major, _) = log_ticks(-6.0, 6.0, 150.0, 4.0, &|l| 6.0 * l.chars().count() as f64);
+        assert_eq!(major.first().map(|t| t.value), Some(-6.0));
+        assert_eq!(major.last().map(|t| t.value), Some(6.0));
+        assert!(major.len() < 13, "{major:?}");
         // Forty decades in 200 px: every 5th or so is labelled, and none overlap.
         let (major, minor) =
             log_ticks(-20.0, 20.0, 200.0, 4.0, &|l| 6.0 * l.chars().count() as f64);

@@ -435,7 +435,8 @@ fn log_axes_space_decades_evenly_and_refuse_non_positive_data() {
     let fig = build_figure(&file, &style).unwrap();
     let a = fig.axes.as_ref().unwrap();
     let labels: Vec<&str> = a.y_ticks.iter().map(|(_, l)| l.as_str()).collect();
-    assert_eq!(labels, ["10", "100", "1000", "10000"], "{labels:?}");
+    // 10000 would need five digits: the whole axis is in powers of ten.
+    assert_eq!(labels, ["10¹", "10²", "10³", "10⁴"], "{labels:?}");
     let gaps: Vec<f64> = a.y_ticks.windows(2).map(|w| w[0].0 - w[1].0).collect();
     for g in &gaps {
         assert!((g - gaps[0]).abs() < 1e-6, "{gaps:?}");
