@@ -205,14 +205,9 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         format: args.format.format(),
         inputs: splinefig::Inputs::new(),
     };
-    if options.shared_axes {
-        // The window of the whole batch, before it is split: every shard draws the same
-        // axes as a batch run on one machine.
-        let mut style = options.style.clone();
-        batch::shared_limits(&jobs, &options, &mut style);
-        options.style = style;
-        options.shared_axes = false;
-    }
+    // The window of the whole batch, before it is split: every shard draws the same axes as
+    // a batch run on one machine.
+    batch::fix_shared_axes(&jobs, &mut options);
     if let Some((k, n)) = args.shard {
         jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
     }
@@ -332,7 +327,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
     let (rendered, up_to_date) = (summary.rendered, summary.up_to_date);
     // The manifest is finished last; its failure is one more failure, never a lost summary.
     let manifest_error = writer
-        .and_then(|w| w.finish().err())
+        .and_then(|w| w.finish(summary).err())
         .map(|e| escape_controls(&e));
     let failed = summary.failed + usize::from(manifest_error.is_some());
     if !args.quiet {

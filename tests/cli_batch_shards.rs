@@ -172,6 +172,18 @@ fn merged_shards_cover_the_tree_once_and_equal_one_batch() {
     );
 }
 
+fn merge_two(d: &Path) -> Output {
+    run_in(
+        d,
+        &[
+            "merge-manifests",
+            "out/manifest-1.json",
+            "out/manifest-2.json",
+        ],
+        None,
+    )
+}
+
 #[test]
 fn shards_made_with_other_options_or_n_do_not_fit_and_failures_exit_1() {
     let dir = tempfile::tempdir().unwrap();
@@ -179,28 +191,12 @@ fn shards_made_with_other_options_or_n_do_not_fit_and_failures_exit_1() {
     tree(d, 10);
     assert_eq!(code(&shard(d, 1, 2, &[])), 0);
     assert_eq!(code(&shard(d, 2, 2, &["--stroke-width", "5"])), 0);
-    let o = run_in(
-        d,
-        &[
-            "merge-manifests",
-            "out/manifest-1.json",
-            "out/manifest-2.json",
-        ],
-        None,
-    );
+    let o = merge_two(d);
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("different options"), "{}", stderr(&o));
     // Different N.
     assert_eq!(code(&shard(d, 2, 3, &[])), 0);
-    let o = run_in(
-        d,
-        &[
-            "merge-manifests",
-            "out/manifest-1.json",
-            "out/manifest-2.json",
-        ],
-        None,
-    );
+    let o = merge_two(d);
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("different N"), "{}", stderr(&o));
     // A failing file: the shards merge, the merged manifest is written, exit 1.

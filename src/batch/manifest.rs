@@ -114,7 +114,6 @@ pub struct ManifestWriter {
     offset: u64,
     /// Where each job's line lies in the journal (offset, length); length 0 until written.
     spans: Vec<(u64, u32)>,
-    summary: Summary,
     error: Option<String>,
 }
 
@@ -130,7 +129,6 @@ impl ManifestWriter {
             header,
             file: None,
             offset: 0,
-            summary: Summary::default(),
             error: None,
         };
         if let Some(dir) = journal.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -146,16 +144,6 @@ impl ManifestWriter {
             Err(e) => w.error = Some(format!("{}: {e}", journal.display())),
         }
         w
-    }
-
-    /// The journal being written.
-    pub fn journal(&self) -> &Path {
-        &self.journal
-    }
-
-    /// The counts so far.
-    pub fn summary(&self) -> Summary {
-        self.summary
     }
 
     fn write_line(&mut self, line: &[u8]) -> Option<u64> {
@@ -181,7 +169,6 @@ impl ManifestWriter {
 
     /// Records job `index`'s entry.
     pub fn record(&mut self, index: usize, entry: &Entry) {
-        self.summary.add(entry);
         let line = serde_json::to_vec(entry).unwrap_or_default();
         if let Some(at) = self.write_line(&line)
             && let Some(span) = self.spans.get_mut(index)
@@ -190,16 +177,16 @@ impl ManifestWriter {
         }
     }
 
-    /// Writes the summary line and, unless the manifest is the journal, the final JSON.
+    /// Writes the summary line (`summary`: the counts of the entries recorded, which the
+    /// caller keeps) and, unless the manifest is the journal, the final JSON.
     ///
     /// # Errors
     /// The first write error of the run, naming the file.
-    pub fn finish(mut self) -> std::result::Result<Summary, String> {
+    pub fn finish(mut self, summary: Summary) -> std::result::Result<(), String> {
         #[derive(Serialize)]
         struct Line {
             summary: Summary,
         }
-        let summary = self.summary;
         let line = serde_json::to_vec(&Line { summary }).unwrap_or_default();
         self.write_line(&line);
         if let Some(e) = self.error.take() {
@@ -207,7 +194,7 @@ impl ManifestWriter {
         }
         drop(self.file.take());
         if self.journal == self.path {
-            return Ok(summary);
+            return Ok(());
         }
         let mut journal =
             File::open(&self.journal).map_err(|e| format!("{}: {e}", self.journal.display()))?;
@@ -226,9 +213,7 @@ impl ManifestWriter {
             }
             w.write_all(if first { b"]\n}\n" } else { b"\n  ]\n}\n" })
         };
-        output::write_atomic_with(&self.path, &mut copy)
-            .map(|()| summary)
-            .map_err(|e| e.to_string())
+        output::write_atomic_with(&self.path, &mut copy).map_err(|e| e.to_string())
     }
 }
 
@@ -574,10 +559,12 @@ mod tests {
             .map(|r| entry(r, Status::Rendered))
             .collect();
         // Finished out of order, as worker threads finish them.
+        let mut s = Summary::default();
         for i in [2, 0, 1] {
             w.record(i, &e[i]);
+            s.add(&e[i]);
         }
-        let s = w.finish().unwrap();
+        w.finish(s).unwrap();
         assert_eq!((s.rendered, s.notes, s.warnings), (3, 3, 3));
         let json = read(&path).unwrap();
         assert_eq!(json.entries, e);
@@ -604,11 +591,14 @@ mod tests {
                 .filter(|r| shard_of(r, 2) == k)
                 .collect();
             let mut w = ManifestWriter::create(&path, header(Some([k, 2]), mine.len()));
+            let mut s = Summary::default();
             for (i, r) in mine.iter().enumerate() {
-                w.record(i, &entry(r, Status::Rendered));
+                let e = entry(r, Status::Rendered);
+                w.record(i, &e);
+                s.add(&e);
             }
             if k == 1 {
-                w.finish().unwrap();
+                w.finish(s).unwrap();
             } else {
                 drop(w); // killed: no summary line
             }

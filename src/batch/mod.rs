@@ -476,8 +476,11 @@ pub fn run_each(
     })?;
     pool.install(|| {
         let mut style = opts.style.clone();
-        if opts.shared_axes {
-            shared_limits(jobs, opts, &mut style);
+        if opts.shared_axes
+            && let Some((x, y)) = shared_limits(jobs, opts)
+        {
+            style.xlim = Some(x);
+            style.ylim = Some(y);
         }
         jobs.par_iter().enumerate().for_each(|(index, job)| {
             let entry = if cancel.load(Ordering::Relaxed) {
@@ -501,18 +504,25 @@ pub fn run_each(
     })
 }
 
-/// Sets `style`'s data window to the one shared by all `jobs` (unless the style fixes
-/// either limit): the union of every curve's exact extent. Called with every job of a
-/// batch before it is split into shards, it gives each shard the window of the whole batch.
-pub fn shared_limits(jobs: &[Job], opts: &BatchOptions, style: &mut Style) {
-    if style.xlim.is_none()
-        && style.ylim.is_none()
-        && let Some((x, y)) = shared_window(jobs, opts)
-        && x[0] < x[1]
-        && y[0] < y[1]
-    {
-        style.xlim = Some(x);
-        style.ylim = Some(y);
+/// The data window shared by all `jobs` (unless the style fixes either limit): the union of
+/// every curve's exact extent, x and y.
+fn shared_limits(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2])> {
+    if opts.style.xlim.is_some() || opts.style.ylim.is_some() {
+        return None;
+    }
+    shared_window(jobs, opts).filter(|(x, y)| x[0] < x[1] && y[0] < y[1])
+}
+
+/// Turns `--shared-axes` into the fixed window it stands for, computed from `jobs`: called
+/// with every job of a batch before it is split into shards, it gives each shard the window
+/// of the whole batch (and the same options hash).
+pub fn fix_shared_axes(jobs: &[Job], opts: &mut BatchOptions) {
+    if opts.shared_axes {
+        if let Some((x, y)) = shared_limits(jobs, opts) {
+            opts.style.xlim = Some(x);
+            opts.style.ylim = Some(y);
+        }
+        opts.shared_axes = false;
     }
 }
 

@@ -402,7 +402,7 @@ pub fn build_figure_timed(
             ));
         }
         if legend.is_some() {
-            let cut = 0.4 * f64::from(style.width);
+            let cut = LEGEND_NAME_SHARE * f64::from(style.width);
             for (s, e) in entries.iter().enumerate().take(series_count) {
                 if ts.width(&e.name, font) > cut + 1.0 {
                     warnings.push(format!(
@@ -787,11 +787,14 @@ fn legend_size(entries: &[LegendEntry], style: &Style, ts: &TextStyle) -> (f64, 
         .iter()
         .map(|e| ts.width(&e.name, font))
         .fold(0.0, f64::max)
-        .min(0.4 * f64::from(style.width));
+        .min(LEGEND_NAME_SHARE * f64::from(style.width));
     let w = 3.0 * pad + LEGEND_SAMPLE * font + widest;
     let h = 2.0 * pad + entries.len() as f64 * (line + 0.3 * font) - 0.3 * font;
     (w, h)
 }
+
+/// The widest legend name, as a share of the image's width: longer names are cut.
+const LEGEND_NAME_SHARE: f64 = 0.4;
 
 /// Length of a legend line sample, ems.
 pub(crate) const LEGEND_SAMPLE: f64 = 2.5;
