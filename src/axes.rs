@@ -144,6 +144,123 @@ pub fn ticks(
     }
 }
 
+/// How many labelled ticks an axis should carry: about `target`, never fewer than `min`
+/// nor more than `max` when labels that do not overlap allow it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TickCount {
+    /// The preferred count (from the axis' length in ems).
+    pub target: usize,
+    /// The fewest labelled ticks (3 on an axis of 2 cm or more, else 2).
+    pub min: usize,
+    /// The most (about one per centimetre).
+    pub max: usize,
+}
+
+impl TickCount {
+    /// The count for an axis `length` pixels long at `dpi`, preferring `target`: at least 3
+    /// labelled ticks from 2 cm on (2 below), at most about one per centimetre.
+    pub fn for_axis(length: f64, dpi: f64, target: usize) -> TickCount {
+        let cm = length / (dpi / 2.54);
+        let min = if cm >= 2.0 { 3 } else { 2 };
+        let max = ((cm.floor() as usize) + 1).max(min);
+        TickCount {
+            target: target.clamp(min, max),
+            min,
+            max,
+        }
+    }
+}
+
+/// The decimals that print every multiple of `step` exactly (0 to 12).
+fn step_decimals(step: f64) -> usize {
+    (0..12)
+        .find(|&d| {
+            let x = step * 10f64.powi(d as i32);
+            (x - x.round()).abs() < 1e-6 * x.abs().max(1.0)
+        })
+        .unwrap_or(12)
+}
+
+/// Ticks for the window `[lo, hi]` on an axis `length` pixels long, as many as `count`
+/// asks: the step is 1, 2, 2.5 or 5 times a power of ten, chosen among those whose labels
+/// do not overlap (`width(label)` pixels, `gap` between) so that the count is within
+/// `count.min ..= count.max` and nearest `count.target`; when no step allows `min` labels
+/// that fit, the most that fit. A common exponent as in [`ticks`].
+pub fn ticks_counted(
+    lo: f64,
+    hi: f64,
+    count: TickCount,
+    length: f64,
+    gap: f64,
+    width: &dyn Fn(&str) -> f64,
+) -> AxisTicks {
+    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
+        return AxisTicks {
+            ticks: Vec::new(),
+            step: 1.0,
+            exponent: 0,
+        };
+    }
+    let biggest = lo.abs().max(hi.abs());
+    let exponent = if !(1e-3..1e7).contains(&biggest) {
+        biggest.log10().floor() as i32
+    } else {
+        0
+    };
+    let scale = 10f64.powi(exponent);
+    let base = 10f64.powf((hi - lo).log10().floor());
+    // (step, ticks, labels fit), smallest step first.
+    let mut candidates: Vec<(f64, Vec<Tick>, bool)> = Vec::new();
+    for e in -3..=1 {
+        for m in [1.0, 2.0, 2.5, 5.0] {
+            let step = m * base * 10f64.powi(e);
+            let first = (lo / step - 1e-9).ceil() as i64;
+            let last = (hi / step + 1e-9).floor() as i64;
+            if last < first || last - first > 200 {
+                continue;
+            }
+            let decimals = step_decimals(step / scale);
+            let ticks: Vec<Tick> = (first..=last)
+                .map(|k| {
+                    let value = k as f64 * step;
+                    Tick {
+                        value,
+                        label: fixed(value / scale, decimals),
+                    }
+                })
+                .collect();
+            let px_per_step = length / (hi - lo) * step;
+            let fits = ticks
+                .windows(2)
+                .all(|w| (width(&w[0].label) + width(&w[1].label)) / 2.0 + gap <= px_per_step);
+            candidates.push((step, ticks, fits));
+        }
+    }
+    let n = |c: &(f64, Vec<Tick>, bool)| c.1.len();
+    let within = candidates
+        .iter()
+        .filter(|c| c.2 && (count.min..=count.max).contains(&n(c)))
+        // Nearest the target; on a tie the more labels; of equal counts the first step
+        // (1, 2 and 5 before 2.5 of the same decade).
+        .min_by_key(|c| (n(c).abs_diff(count.target), std::cmp::Reverse(n(c))))
+        .or_else(|| {
+            // Too short for `min` labels that fit: the most that fit, up to `max`.
+            candidates
+                .iter()
+                .filter(|c| c.2 && n(c) <= count.max)
+                .max_by_key(|c| n(c))
+        });
+    match within {
+        Some((step, ticks, _)) => AxisTicks {
+            ticks: ticks.clone(),
+            step: *step,
+            exponent,
+        },
+        // Nothing fits at all: the old rule's answer.
+        None => ticks(lo, hi, count.target, length, gap, width),
+    }
+}
+
 /// Minor tick values between the ticks of a linear axis with major `step`: fifths of a
 /// step of 1 or 5 (times a power of ten), quarters of a step of 2; the majors left out.
 pub fn minor_ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {

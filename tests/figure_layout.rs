@@ -608,3 +608,132 @@ fn series_styles_cycle_dashes_markers_and_colours() {
     assert_eq!(colors[0], colors[2]);
     assert_eq!(colors[1], Color::rgb(0, 0, 255));
 }
+
+/// The labels of an axis as numbers (the minus sign read as `-`).
+fn label_values(ticks: &[(f64, String)]) -> Vec<f64> {
+    ticks
+        .iter()
+        .map(|(_, l)| l.replace('\u{2212}', "-").parse::<f64>().unwrap())
+        .collect()
+}
+
+#[test]
+fn every_axis_of_two_centimetres_or_more_has_three_to_one_per_cm_labels_in_nice_steps() {
+    let dir = tempfile::tempdir().unwrap();
+    // A 6 in x 2 in signal: one period of a damped sine, 200 samples.
+    let signal = dir.path().join("signal.csv");
+    let text: String = (0..200)
+        .map(|i| {
+            let t = f64::from(i) / 20.0;
+            format!("{t},{}\n", (-0.2 * t).exp() * (2.0 * t).sin())
+        })
+        .collect();
+    std::fs::write(&signal, text).unwrap();
+    let cm = |px: f64, dpi: f64| px / (dpi / 2.54);
+    let at = |w: u32, h: u32, dpi: f64| Style {
+        dpi,
+        aspect: splinefig::Aspect::Fill,
+        ..axes(w, h)
+    };
+    let cases: Vec<(FittedFile, Style, &str)> = vec![
+        // 8 cm x 6 cm at 300 dpi: the y axis had the single label 0.0.
+        (
+            load("tests/data/airfoils/naca2412_selig.dat"),
+            Style {
+                aspect: splinefig::Aspect::Equal,
+                ..at(945, 709, 300.0)
+            },
+            "airfoil 8x6 cm",
+        ),
+        (
+            fit_file(&signal, &ReadOptions::default(), FitOptions::default()).unwrap(),
+            at(576, 192, 96.0),
+            "signal 6x2 in",
+        ),
+        (load("tests/data/survey.csv"), at(400, 300, 96.0), "survey"),
+        (
+            load("examples/seed.csv"),
+            at(300, 220, 100.0),
+            "seed 100 dpi",
+        ),
+    ];
+    let ts = TextStyle::dejavu();
+    for (file, style, name) in cases {
+        let fig = build_figure(&file, &style).unwrap();
+        let a = fig.axes.as_ref().unwrap();
+        let frame = a.frame.unwrap();
+        let font = style.pt(style.font_size);
+        for (ticks, len, across) in [
+            (&a.x_ticks, frame[2] - frame[0], true),
+            (&a.y_ticks, frame[3] - frame[1], false),
+        ] {
+            let len_cm = cm(len, style.dpi);
+            let n = ticks.len();
+            let min = if len_cm >= 2.0 { 3 } else { 2 };
+            assert!(
+                n >= min,
+                "{name}: {n} labels on a {len_cm:.1} cm axis: {ticks:?}"
+            );
+            assert!(
+                n <= len_cm.floor() as usize + 1,
+                "{name}: {n} labels on a {len_cm:.1} cm axis"
+            );
+            // One step, 1, 2, 2.5 or 5 times a power of ten.
+            let v = label_values(ticks);
+            let step = (v[1] - v[0]).abs();
+            assert!(
+                v.windows(2)
+                    .all(|w| ((w[1] - w[0]).abs() - step).abs() < 1e-9 * step.max(1.0))
+            );
+            let p = 10f64.powf(step.log10().floor());
+            let m = step / p;
+            assert!(
+                [1.0, 2.0, 2.5, 5.0].iter().any(|x| (m - x).abs() < 1e-6),
+                "{name}: step {step}"
+            );
+            // No two labels overlap (widths across, heights down).
+            for w in ticks.windows(2) {
+                let room = (w[1].0 - w[0].0).abs();
+                let need = if across {
+                    (ts.width_plain(&w[0].1, font) + ts.width_plain(&w[1].1, font)) / 2.0
+                } else {
+                    font
+                };
+                assert!(room >= need, "{name}: labels {w:?} overlap");
+            }
+        }
+    }
+}
+
+#[test]
+fn three_d_box_edges_get_three_labels_and_corner_labels_keep_apart() {
+    let file = load("tests/data/helix.txt");
+    let style = Style {
+        view: Some(View::Iso),
+        dpi: 300.0,
+        ..axes(1417, 1417)
+    };
+    let fig = build_figure(&file, &style).unwrap();
+    let b = fig.box3d.as_ref().unwrap();
+    // z runs 0 to 1.5: four labels where there were two.
+    let z: Vec<&str> = b
+        .labels
+        .iter()
+        .map(|(_, l)| l.as_str())
+        .filter(|l| l.contains('.'))
+        .collect();
+    assert!(z.len() >= 3, "{:?}", b.labels);
+    let ts = TextStyle::dejavu();
+    let font = style.pt(style.font_size);
+    for (i, (p, s)) in b.labels.iter().enumerate() {
+        for (q, t) in &b.labels[..i] {
+            let apart =
+                (p[0] - q[0]).abs() - (ts.width_plain(s, font) + ts.width_plain(t, font)) / 2.0;
+            let below = (p[1] - q[1]).abs() - font;
+            assert!(
+                apart > 0.0 || below > 0.0,
+                "labels {s} at {p:?} and {t} at {q:?} collide"
+            );
+        }
+    }
+}

@@ -112,8 +112,9 @@ pub(super) fn layout(
         let vp = viewport_in(splines, dim, &opts, inner_of(plot, box_room), &corners)?;
         let (xw, yw) = vp.window_of(plot);
         let (x_len, y_len) = (plot[2] - plot[0], plot[3] - plot[1]);
-        // About one tick per five ems across and three and a half down; the overlap check
-        // thins them where labels are wide.
+        // About one tick per five ems across and three and a half down, at least 3 on an
+        // axis of 2 cm or more and at most about one per centimetre; the overlap check thins
+        // them where labels are wide.
         let target = |len: f64, ems: f64| ((len / (ems * font)).round() as usize).clamp(3, 10);
         let axis = |lo: f64,
                     hi: f64,
@@ -126,7 +127,8 @@ pub(super) fn layout(
                 let (major, minor) = axes::log_ticks(lo, hi, len, gap, wf);
                 (major, minor, 0)
             } else {
-                let t = axes::ticks(lo, hi, target(len, ems), len, gap, wf);
+                let count = axes::TickCount::for_axis(len, style.dpi, target(len, ems));
+                let t = axes::ticks_counted(lo, hi, count, len, gap, wf);
                 let minor = if style.minor_ticks {
                     axes::minor_ticks(lo, hi, t.step)
                 } else {
@@ -368,10 +370,14 @@ fn axis_box(
             [0.0, 1.0]
         };
         let width = |s: &str| ts.width_plain(&minus(s), font);
-        let t = axes::ticks(
+        let t = axes::ticks_counted(
             lo,
             hi,
-            ((len / (5.0 * font)).round() as usize).clamp(2, 8),
+            axes::TickCount::for_axis(
+                len,
+                style.dpi,
+                ((len / (5.0 * font)).round() as usize).clamp(2, 8),
+            ),
             len,
             2.0 * gap,
             &|s| {
@@ -416,13 +422,13 @@ fn axis_box(
             .push(([mid[0] + out[0] * d, mid[1] + out[1] * d], name.clone()));
     }
     // Tick labels of two axes can meet at the corner they share: keep the first of any two
-    // that overlap (names are kept).
+    // that come closer than two label gaps (names are kept).
     let boxes: Vec<[f64; 4]> = b
         .labels
         .iter()
         .map(|(c, t)| {
-            let w = ts.width_plain(t, font) / 2.0 + 1.0;
-            let h = line / 2.0;
+            let w = ts.width_plain(t, font) / 2.0 + gap;
+            let h = line / 2.0 + gap / 4.0;
             [c[0] - w, c[1] - h, c[0] + w, c[1] + h]
         })
         .collect();
