@@ -639,10 +639,14 @@ pub static OPTIONS: &[OptionDef] = &[
     OptionDef {
         name: "aspect",
         value_name: Some("ASPECT"),
-        default: Some("equal"),
+        default: Some("auto"),
         example: "",
-        help: "Equal scales on both axes, or stretch to fill the plot area",
+        help: "Scales of the two axes: auto (equal unless that leaves most of the plot empty), equal, or fill",
         choices: &[
+            (
+                "auto",
+                "Equal scales when they fill at least half the plot's width and height, else fill (a note says so)",
+            ),
             (
                 "equal",
                 "One data unit is as long on both axes (a window given on one axis only fixes that axis; the other adapts)",
@@ -654,7 +658,11 @@ pub static OPTIONS: &[OptionDef] = &[
         apply: |s, v, _| {
             s.aspect = choice(
                 v,
-                &[("equal", Aspect::Equal), ("fill", Aspect::Fill)],
+                &[
+                    ("auto", Aspect::Auto),
+                    ("equal", Aspect::Equal),
+                    ("fill", Aspect::Fill),
+                ],
                 "an aspect",
             )?;
             Ok(())

@@ -264,7 +264,11 @@ pub enum View {
 /// How the data window maps to the plot area.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Aspect {
-    /// One data unit is as long on both axes (the default): circles stay round.
+    /// [`Aspect::Equal`] when the equal-scale plot fills at least half of the plot area's
+    /// width and height, else [`Aspect::Fill`] (the default; 3D projections are always
+    /// equal).
+    Auto,
+    /// One data unit is as long on both axes: circles stay round.
     Equal,
     /// Each axis stretched to fill the plot area.
     Fill,
@@ -560,7 +564,7 @@ impl Default for Style {
             mark_start: None,
             polygon: false,
             view: None,
-            aspect: Aspect::Equal,
+            aspect: Aspect::Auto,
             xlim: None,
             ylim: None,
             xscale: Scale::Linear,

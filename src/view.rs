@@ -97,6 +97,9 @@ pub struct Viewport {
     pub log: [bool; 2],
     /// The projection (the image's right and up directions in data space).
     pub projection: Projection,
+    /// One data unit is as long on both axes (`--aspect equal`, or `auto` where equal
+    /// scales fill the plot well enough).
+    pub equal_scales: bool,
 }
 
 /// What the geometry of a figure depends on: its size, margins, projection, aspect,
@@ -267,18 +270,21 @@ pub fn viewport_in(
     } else if h <= 0.0 {
         h = w;
     }
-    let equal = opts.aspect == Aspect::Equal && log == [false, false];
-    let (sx, sy) = if equal {
-        // A window given on one axis only is shown exactly; the other axis adapts.
-        let s = match (opts.xlim, opts.ylim) {
-            (Some(_), None) => pw / w,
-            (None, Some(_)) => ph / h,
-            _ => (pw / w).min(ph / h),
-        };
-        (s, s)
-    } else {
-        (pw / w, ph / h)
+    // A window given on one axis only is shown exactly; the other axis adapts.
+    let s = match (opts.xlim, opts.ylim) {
+        (Some(_), None) => pw / w,
+        (None, Some(_)) => ph / h,
+        _ => (pw / w).min(ph / h),
     };
+    let equal = log == [false, false]
+        && match opts.aspect {
+            Aspect::Equal => true,
+            Aspect::Fill => false,
+            // Equal unless that leaves more than half of the plot's width or height empty;
+            // a projected 3D view keeps its one scale.
+            Aspect::Auto => !plane || (w * s >= 0.5 * pw - 1e-9 && h * s >= 0.5 * ph - 1e-9),
+        };
+    let (sx, sy) = if equal { (s, s) } else { (pw / w, ph / h) };
     let (xc, yc) = (0.5 * (x.0 + x.1), 0.5 * (y.0 + y.1));
     let (cx, cy) = (plot[0] + 0.5 * pw, plot[1] + 0.5 * ph);
     let (right, up) = if log == [false, false] {
@@ -297,6 +303,7 @@ pub fn viewport_in(
         clipped: opts.xlim.is_some() || opts.ylim.is_some(),
         log,
         projection: proj,
+        equal_scales: equal,
     })
 }
 

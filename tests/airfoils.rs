@@ -81,8 +81,10 @@ fn rendered_deviation(file: &str, code: &str, param: Parameterization) -> f64 {
     .unwrap();
     // No markers: the figure leaves out segments wholly hidden under opaque markers,
     // and this measures the whole drawn curve.
+    // One scale on both axes: pixels map back to data units by one factor.
     let style = Style {
         marker: MarkerShape::None,
+        aspect: splinefig::Aspect::Equal,
         ..Style::default()
     };
     let figure = build_figure(&fitted, &style).unwrap();

@@ -395,3 +395,59 @@ fn marker_auto_keeps_room_only_for_markers_it_draws() {
     assert_eq!(seed(&[]), seed(&["--marker", "circle"]));
     assert_ne!(seed(&[]), seed(&["--marker", "none"]));
 }
+
+#[test]
+fn aspect_auto_fills_when_equal_scales_would_leave_most_of_the_plot_empty() {
+    let dir = tempfile::tempdir().unwrap();
+    // A damped oscillation over 30 units of x with y within +-1: equal scales at 6 in x 3 in
+    // would use about a sixth of the plot's height.
+    let series = dir.path().join("series.csv");
+    let text: String = std::iter::once("x,y\n".to_string())
+        .chain((0..300).map(|i| {
+            let t = f64::from(i) * 0.1;
+            format!("{t:.2},{:.5}\n", t.sin() * (-0.005 * f64::from(i)).exp())
+        }))
+        .collect();
+    std::fs::write(&series, text).unwrap();
+    let s = series.to_str().unwrap();
+    let auto = render(&[s, "--size", "6inx3in", "--axes"]);
+    let fill = render(&[s, "--size", "6inx3in", "--axes", "--aspect", "fill"]);
+    let equal = render(&[s, "--size", "6inx3in", "--axes", "--aspect", "equal"]);
+    assert!(png(&auto) == png(&fill), "auto chose fill");
+    assert!(png(&auto) != png(&equal), "fill differs from equal");
+    assert!(
+        stderr(&auto).contains("note: --aspect auto: equal scales would leave more than half"),
+        "{}",
+        stderr(&auto)
+    );
+    assert!(
+        !stderr(&fill).contains("--aspect auto"),
+        "{}",
+        stderr(&fill)
+    );
+    assert!(
+        !stderr(&equal).contains("--aspect auto"),
+        "{}",
+        stderr(&equal)
+    );
+    // A circle fills a 4:3 figure's height with one scale: auto keeps it, silently.
+    let circle = dir.path().join("circle.csv");
+    let text: String = (0..=24)
+        .map(|i| {
+            let a = f64::from(i) * std::f64::consts::PI / 12.0;
+            format!("{:.6},{:.6}\n", a.cos(), a.sin())
+        })
+        .collect();
+    std::fs::write(&circle, text).unwrap();
+    let c = circle.to_str().unwrap();
+    let auto = render(&[c, "--width", "400", "--height", "300", "--axes"]);
+    let forced = render(&[
+        c, "--width", "400", "--height", "300", "--axes", "--aspect", "equal",
+    ]);
+    assert!(png(&auto) == png(&forced), "auto kept equal scales");
+    assert!(
+        !stderr(&auto).contains("--aspect auto"),
+        "{}",
+        stderr(&auto)
+    );
+}

@@ -9,8 +9,8 @@ use std::path::Path;
 use common::root;
 use splinefig::golden::{GoldenTolerance, assert_matches};
 use splinefig::{
-    Color, EndCondition, FitOptions, MarkerShape, Parameterization, ReadOptions, Style, View,
-    fit_file, render_file,
+    Aspect, Color, EndCondition, FitOptions, MarkerShape, Parameterization, ReadOptions, Style,
+    View, fit_file, render_file,
 };
 
 fn small() -> Style {
@@ -125,6 +125,8 @@ mod render {
             "tests/data/uneven.csv",
             fit,
             Style {
+                // Shapes compared across parameterizations: one scale on both axes.
+                aspect: Aspect::Equal,
                 polygon: true,
                 ..small()
             },
@@ -196,7 +198,11 @@ mod render {
             "survey_coordinates",
             "tests/data/survey.csv",
             natural(),
-            small(),
+            // A map: one scale on both axes.
+            Style {
+                aspect: Aspect::Equal,
+                ..small()
+            },
         );
     }
 
@@ -253,6 +259,7 @@ mod axes {
             "tests/data/survey.csv",
             Style {
                 xlabel: Some("east (m)".into()),
+                aspect: Aspect::Equal,
                 ..with_axes()
             },
         );
@@ -310,6 +317,7 @@ mod axes {
                 tangents: true,
                 axes: false,
                 grid: false,
+                aspect: Aspect::Equal,
                 ..with_axes()
             },
         );
@@ -339,6 +347,7 @@ mod axes {
                 marker: MarkerShape::None,
                 axes: false,
                 grid: false,
+                aspect: Aspect::Equal,
                 ..with_axes()
             },
         );

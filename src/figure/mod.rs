@@ -384,6 +384,15 @@ pub fn build_figure_timed(
         }
         let mut warnings = Vec::new();
         let mut notes = Vec::new();
+        if style.aspect == crate::style::Aspect::Auto
+            && !vp.equal_scales
+            && vp.log == [false, false]
+        {
+            notes.push(
+                "--aspect auto: equal scales would leave more than half of the plot empty, so each axis fills it (--aspect equal keeps one scale)"
+                    .to_string(),
+            );
+        }
         if style.legend && lone_unnamed {
             notes.push(
                 "--legend: one series and no name for it, so no legend is drawn (name it with --name or a `# name:` line)"
