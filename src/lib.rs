@@ -87,7 +87,10 @@ pub use output::{
     Inputs, check_stdout_open, full_path, is_inside, refuse_overwriting_inputs, same_file,
     write_atomic, write_within,
 };
-pub use pipeline::{fit_file, fit_point_file, render_file, render_file_timed};
+pub use pipeline::{
+    fit_file, fit_point_file, fit_point_file_for, fit_point_file_in, log_fit_coords, render_file,
+    render_file_timed,
+};
 pub use png_out::Compression;
 pub use png_out::{encode_png, encode_png_with_text};
 pub use raster::{Image, Pixels};
@@ -98,9 +101,9 @@ pub use spline::{
     Parameterization, Segment, SplineSystem, SystemShape, Thomas, fit_curve, refit_curve, rows_of,
 };
 pub use style::{
-    AUTO_MARKER_SPACING, Aspect, Color, Dash, GREYS, Length, MAX_PIXELS, MAX_SIDE, MAX_TEXT,
-    MarkerShape, PALETTE, Palette, PointLabels, SERIES_DASHES, SERIES_MARKERS, Scale, SeriesStyle,
-    Style, SvgText, TABLEAU10, View,
+    AUTO_MARKER_SPACING, Aspect, Color, Dash, FitSpace, GREYS, Length, MAX_PIXELS, MAX_SIDE,
+    MAX_TEXT, MarkerShape, PALETTE, Palette, PointLabels, SERIES_DASHES, SERIES_MARKERS, Scale,
+    SeriesStyle, Style, SvgText, TABLEAU10, View,
 };
 pub use text::{DEFAULT_FONT, FontId, Glyph, ShapedText, Span, TextStyle};
 pub use timing::Timings;

@@ -109,7 +109,7 @@ fn is_broken_pipe(err: &anyhow::Error) -> bool {
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Fit(args) => {
-            let file = fit(&args.input)?;
+            let file = fit(&args.input, args.scales.log_coords())?;
             let format = match args.format {
                 FitFormatArg::Table => TableFormat::Table,
                 FitFormatArg::Json => TableFormat::Json,
@@ -131,6 +131,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 &args.input,
                 &args.input.read_options(),
                 splinefig::MAX_EXPLAIN_POINTS,
+                [false; 3],
             )?;
             let options = args.options();
             if options.coord == Some(2) && file.curves.iter().any(|c| c.spline.dim() < 3) {
@@ -142,7 +143,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             write_stdout(|out| out.write_all(text.as_bytes()))
         }
         Command::Sample(args) => {
-            let file = fit(&args.input)?;
+            let file = fit(&args.input, args.scales.log_coords())?;
             let format = match args.format {
                 SampleFormatArg::Csv => SampleFormat::Csv,
                 SampleFormatArg::Json => SampleFormat::Json,
@@ -678,7 +679,8 @@ fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
     let options = args.input.fit_options().map_err(UsageError)?;
     let points = splinefig::read_points(&args.input.file, &read)?;
     timings.parse = splinefig::Timings::lap(&mut clock);
-    let file = splinefig::fit_point_file(&points, options)?;
+    // On a log axis the splines go through log10 of the data (unless --fit-space data).
+    let file = splinefig::fit_point_file_for(&points, options, &style)?;
     drop(points);
     timings.fit = splinefig::Timings::lap(&mut clock);
     for w in &file.warnings {
@@ -709,21 +711,18 @@ fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Reads and fits the input, printing warnings to stderr.
-fn fit(input: &InputArgs) -> anyhow::Result<FittedFile> {
-    fit_with(input, &input.read_options())
+/// Reads and fits the input (through log10 of the data on `log_coords`), printing warnings
+/// to stderr.
+fn fit(input: &InputArgs, log_coords: [bool; 3]) -> anyhow::Result<FittedFile> {
+    fit_at_most(input, &input.read_options(), usize::MAX, log_coords)
 }
 
-/// [`fit`] with given read options.
-fn fit_with(input: &InputArgs, read: &splinefig::ReadOptions) -> anyhow::Result<FittedFile> {
-    fit_at_most(input, read, usize::MAX)
-}
-
-/// [`fit_with`], refusing a file of more than `max_points` points before fitting it.
+/// [`fit`], refusing a file of more than `max_points` points before fitting it.
 fn fit_at_most(
     input: &InputArgs,
     read: &splinefig::ReadOptions,
     max_points: usize,
+    log_coords: [bool; 3],
 ) -> anyhow::Result<FittedFile> {
     let options = input.fit_options().map_err(UsageError)?;
     let points = splinefig::read_points(&input.file, read)?;
@@ -734,7 +733,7 @@ fn fit_at_most(
             points.source_name
         );
     }
-    let file = splinefig::fit_point_file(&points, options)?;
+    let file = splinefig::fit_point_file_in(&points, options, log_coords)?;
     for w in &file.warnings {
         eprintln!(
             "{}: {}",

@@ -20,8 +20,8 @@ use crate::error::{Error, Result};
 use crate::input::{ColumnRef, shown};
 use crate::png_out::Compression;
 use crate::style::{
-    Aspect, Color, Dash, Length, MAX_SIDE, MAX_TEXT, MarkerShape, Palette, PointLabels, Scale,
-    SeriesStyle, Style, SvgText, View,
+    Aspect, Color, Dash, FitSpace, Length, MAX_SIDE, MAX_TEXT, MarkerShape, Palette, PointLabels,
+    Scale, SeriesStyle, Style, SvgText, View,
 };
 
 /// What an option's parser is given besides the value.
@@ -728,6 +728,30 @@ pub static OPTIONS: &[OptionDef] = &[
                 v,
                 &[("linear", Scale::Linear), ("log", Scale::Log)],
                 "a scale",
+            )?;
+            Ok(())
+        },
+    },
+    OptionDef {
+        name: "fit-space",
+        value_name: Some("SPACE"),
+        default: Some("axis"),
+        example: "",
+        help: "Where splines are fitted on a log axis: in the axis' space (through log10 of the data) or in data space",
+        choices: &[
+            (
+                "axis",
+                "Through log10 of the data on a log axis: no dips across decades, never below zero",
+            ),
+            ("data", "In data space, drawn through the log mapping"),
+        ],
+        conflicts: &[],
+        hyphen_values: false,
+        apply: |s, v, _| {
+            s.fit_space = choice(
+                v,
+                &[("axis", FitSpace::Axis), ("data", FitSpace::Data)],
+                "a fit space",
             )?;
             Ok(())
         },

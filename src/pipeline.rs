@@ -1,13 +1,13 @@
 //! The pipeline from a point file to a figure: read, fit every curve, build the figure,
 //! draw it. The glue the CLI and tools call; each step lives in its own module.
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::figure;
 use crate::input::{PointFile, ReadOptions, read_points};
 use crate::raster::Image;
 use crate::render;
 use crate::spline::{FitOptions, FittedFile, fit_curve};
-use crate::style::Style;
+use crate::style::{FitSpace, Scale, Style};
 use crate::timing::Timings;
 
 /// Draws every curve of a fitted file into an image: [`build_figure`], then [`render`].
@@ -50,5 +50,98 @@ pub fn fit_point_file(file: &PointFile, options: FitOptions) -> Result<FittedFil
         series: file.series.clone(),
         curves,
         warnings,
+        log_coords: [false; 3],
     })
+}
+
+/// The coordinates (x, y, z) that `style` fits in log space: those shown on a log axis of a
+/// flat view (`--xscale log` is the view's horizontal coordinate: x for xy and xz, y for
+/// yz), unless `--fit-space data`.
+pub fn log_fit_coords(style: &Style, dim: usize) -> [bool; 3] {
+    let mut coords = [false; 3];
+    if style.fit_space != FitSpace::Axis {
+        return coords;
+    }
+    let (view, _) = crate::view::projection(style.view, dim);
+    // Log axes need a flat view; the figure says so.
+    let Some((h, v)) = crate::view::flat_axes(view) else {
+        return coords;
+    };
+    coords[h] = style.xscale == Scale::Log;
+    coords[v] = style.yscale == Scale::Log;
+    coords
+}
+
+/// Fits every curve of `file` in the space of `style`'s axes: through log10 of the data on
+/// each log axis ([`log_fit_coords`]), so that the curve drawn on that axis never dips
+/// across decades between its points nor reaches zero; in data space otherwise.
+///
+/// # Errors
+/// As [`fit_point_file`]; and [`Error::Numeric`] for a point that is not positive on a
+/// coordinate fitted in log space (file, line, coordinate and value).
+pub fn fit_point_file_for(
+    file: &PointFile,
+    options: FitOptions,
+    style: &Style,
+) -> Result<FittedFile> {
+    let dim = file.curves.first().map_or(2, |c| c.dim);
+    let mut flags = ["a log axis"; 3];
+    if let Some((h, v)) = crate::view::flat_axes(crate::view::projection(style.view, dim).0) {
+        flags[h] = "--xscale log";
+        flags[v] = "--yscale log";
+    }
+    fit_logged(file, options, log_fit_coords(style, dim), flags)
+}
+
+/// [`fit_point_file`] with the coordinates `log_coords` fitted through log10 of the data.
+///
+/// # Errors
+/// As [`fit_point_file_for`].
+pub fn fit_point_file_in(
+    file: &PointFile,
+    options: FitOptions,
+    log_coords: [bool; 3],
+) -> Result<FittedFile> {
+    fit_logged(
+        file,
+        options,
+        log_coords,
+        ["--xscale log", "--yscale log", "a log axis"],
+    )
+}
+
+/// [`fit_point_file_in`], naming the flag that made each coordinate logarithmic.
+fn fit_logged(
+    file: &PointFile,
+    options: FitOptions,
+    log_coords: [bool; 3],
+    flags: [&str; 3],
+) -> Result<FittedFile> {
+    if log_coords == [false; 3] {
+        return fit_point_file(file, options);
+    }
+    const NAMES: [&str; 3] = ["x", "y", "z"];
+    let mut logged = file.clone();
+    for curve in &mut logged.curves {
+        for (p, &line) in curve.points.iter_mut().zip(&curve.lines) {
+            for k in (0..3).filter(|&k| log_coords[k]) {
+                if !(p[k] > 0.0 && p[k].is_finite()) {
+                    return Err(Error::Numeric {
+                        source_name: file.source_name.clone(),
+                        line,
+                        message: format!(
+                            "{} needs positive {n} values, but {n} = {}: the spline goes through log10 {n} (--fit-space data fits it in data space)",
+                            flags[k],
+                            crate::report::fmt_sig6(p[k]),
+                            n = NAMES[k],
+                        ),
+                    });
+                }
+                p[k] = p[k].log10();
+            }
+        }
+    }
+    let mut fitted = fit_point_file(&logged, options)?;
+    fitted.log_coords = log_coords;
+    Ok(fitted)
 }

@@ -48,6 +48,11 @@ struct FitJson<'a> {
     /// 1970-01-01 UTC.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     time_axes: Vec<&'static str>,
+    /// The coordinates fitted in a log axis' space (`["y"]`): on these, `points`, `bbox`,
+    /// `second_derivatives`, the segments' `a b c d` and `arc_length` are in log10 of data
+    /// units (the spline is y = 10^(a + b u + c u^2 + d u^3)).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    log10_axes: Vec<&'static str>,
 }
 
 #[derive(Serialize)]
@@ -173,6 +178,11 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
                     .zip(file.time_axes)
                     .filter_map(|(a, t)| t.then_some(*a))
                     .collect(),
+                log10_axes: AXES
+                    .iter()
+                    .zip(file.log_coords)
+                    .filter_map(|(a, t)| t.then_some(*a))
+                    .collect(),
                 name_line: file.name_line.as_ref().map(|n| NameLineJson {
                     line: n.line,
                     text: &n.text,
@@ -188,7 +198,9 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
             for (ci, c) in file.curves.iter().enumerate() {
                 for (si, g) in c.spline.segments().enumerate() {
                     for (k, axis) in AXES.iter().enumerate().take(c.spline.dim()) {
-                        write!(out, "{ci},{si},{axis}")?;
+                        // A coordinate fitted in log space is named as such: log10_y.
+                        let log = if file.log_coords[k] { "log10_" } else { "" };
+                        write!(out, "{ci},{si},{log}{axis}")?;
                         for v in [g.t0, g.t1, g.a[k], g.b[k], g.c[k], g.d[k]] {
                             write!(out, ",{}", buf.format(v))?;
                         }
@@ -199,6 +211,14 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
             Ok(())
         }
         TableFormat::Table => {
+            for (k, axis) in AXES.iter().enumerate() {
+                if file.log_coords[k] {
+                    writeln!(
+                        out,
+                        "{axis} is fitted on a log axis: its values and coefficients are log10 {axis}\n"
+                    )?;
+                }
+            }
             for (ci, c) in file.curves.iter().enumerate() {
                 if ci > 0 {
                     writeln!(out)?;
@@ -439,6 +459,25 @@ impl<'a> SampleWriter<'a> {
     fn curve(&mut self, ci: usize, samples: &[Sample]) -> io::Result<()> {
         let c = &self.file.curves[ci];
         let dim = self.dim;
+        // Splines fitted in log space are sampled there and written in data units:
+        // y = 10^u, dy/dt = ln 10 * y * du/dt.
+        let logged: Vec<Sample>;
+        let samples = if self.file.log_coords == [false; 3] {
+            samples
+        } else {
+            logged = samples
+                .iter()
+                .map(|s| {
+                    let point = self.file.to_data(s.point);
+                    let mut deriv = s.deriv;
+                    for k in (0..3).filter(|&k| self.file.log_coords[k]) {
+                        deriv[k] *= std::f64::consts::LN_10 * point[k];
+                    }
+                    Sample { point, deriv, ..*s }
+                })
+                .collect();
+            &logged
+        };
         match self.format {
             SampleFormat::Csv => {
                 for s in samples {

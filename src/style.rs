@@ -274,6 +274,17 @@ pub enum Aspect {
     Fill,
 }
 
+/// Where splines are fitted when an axis is logarithmic.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum FitSpace {
+    /// In the axis' own space: through log10 of the data on a log axis (the default), so
+    /// the curve never dips across decades between its points nor reaches zero.
+    #[default]
+    Axis,
+    /// In data space, drawn through the log mapping (what splinefig did before 0.2).
+    Data,
+}
+
 /// How SVG output writes text.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum SvgText {
@@ -487,6 +498,8 @@ pub struct Style {
     /// Series names from the command line (`--name`, `--names`), in series order: they
     /// replace the file's names for the first series; the rest keep theirs.
     pub names: Vec<String>,
+    /// Where splines are fitted when an axis is logarithmic (`--fit-space`).
+    pub fit_space: FitSpace,
     /// How SVG output writes text.
     pub svg_text: SvgText,
     /// A font file (TrueType or OpenType) for all text, the embedded DejaVu Sans filling in
@@ -531,6 +544,7 @@ impl Style {
             ylim: self.ylim,
             xscale: self.xscale,
             yscale: self.yscale,
+            fitted_log: [false, false],
         }
     }
 
@@ -546,6 +560,7 @@ impl Default for Style {
             width: 1600,
             page: None,
             names: Vec::new(),
+            fit_space: FitSpace::Axis,
             height: 1200,
             dpi: 96.0,
             margin: 32.0 / 3.0,

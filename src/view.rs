@@ -95,6 +95,9 @@ pub struct Viewport {
     pub clipped: bool,
     /// Log scale on the horizontal and the vertical axis.
     pub log: [bool; 2],
+    /// The splines' values on a log axis are log10 of the data already
+    /// ([`ViewOptions::fitted_log`]): nothing more is taken of them.
+    pub prelogged: [bool; 2],
     /// The projection (the image's right and up directions in data space).
     pub projection: Projection,
     /// One data unit is as long on both axes (`--aspect equal`, or `auto` where equal
@@ -124,13 +127,16 @@ pub struct ViewOptions {
     pub xscale: Scale,
     /// Scale of the vertical axis.
     pub yscale: Scale,
+    /// The splines' values along the horizontal and vertical axis are log10 of the data
+    /// already (fitted in a log axis' space): they are drawn linearly in axis coordinates.
+    pub fitted_log: [bool; 2],
 }
 
 impl Viewport {
     /// Pixels of data point `p`: the projection, the log of a log axis, the transform.
     /// `None` where a log axis meets a value that is not positive.
     pub fn map(&self, p: [f64; 3]) -> Option<[f64; 2]> {
-        if self.log == [false, false] {
+        if self.is_linear() {
             let q = self.transform.apply(p);
             return Some([q[0], q[1]]);
         }
@@ -152,14 +158,30 @@ impl Viewport {
             }
         };
         Some([
-            f(dot(self.projection.right), self.log[0])?,
-            f(dot(self.projection.up), self.log[1])?,
+            f(
+                dot(self.projection.right),
+                self.log[0] && !self.prelogged[0],
+            )?,
+            f(dot(self.projection.up), self.log[1] && !self.prelogged[1])?,
         ])
     }
 
-    /// True when both axes are linear: [`Viewport::transform`] maps data to pixels.
+    /// True when [`Viewport::transform`] maps the splines' values to pixels: both axes are
+    /// linear, or a log axis' splines were fitted in its space (their values are its
+    /// coordinates already).
     pub fn is_linear(&self) -> bool {
-        self.log == [false, false]
+        (0..2).all(|k| !self.log[k] || self.prelogged[k])
+    }
+}
+
+/// The coordinates (0 x, 1 y, 2 z) shown along the horizontal and vertical axis of a flat
+/// view; `None` for a projected 3D view.
+pub fn flat_axes(view: View) -> Option<(usize, usize)> {
+    match view {
+        View::Xy => Some((0, 1)),
+        View::Xz => Some((0, 2)),
+        View::Yz => Some((1, 2)),
+        _ => None,
     }
 }
 
@@ -222,10 +244,26 @@ pub fn viewport_in(
     let lims = [opts.xlim, opts.ylim];
     let flags = ["--xscale", "--yscale"];
     let mut window = [(0.0, 0.0); 2];
+    let pre = [log[0] && opts.fitted_log[0], log[1] && opts.fitted_log[1]];
     for k in 0..2 {
+        if pre[k] {
+            // The extent is in the axis' coordinates already; a window is in data units.
+            window[k] = match lims[k] {
+                Some([a, b]) if a > 0.0 => (a.log10(), b.log10()),
+                Some([a, _]) => {
+                    return Err(Error::InvalidOption(format!(
+                        "{} log needs a window of positive values, got {}",
+                        flags[k],
+                        crate::report::fmt_sig6(a)
+                    )));
+                }
+                None => e[k],
+            };
+            continue;
+        }
         if log[k] && lims[k].is_none() && e[k].0.is_finite() && e[k].0 <= 0.0 {
             return Err(Error::InvalidOption(format!(
-                "{} log needs positive {} values, but the curve reaches {} = {}",
+                "{} log needs positive {} values, but the curve fitted in data space reaches {} = {} between its points (--fit-space axis, the default, fits through log10 of the data; or give a window)",
                 flags[k],
                 axis_names[k],
                 axis_names[k],
@@ -287,7 +325,8 @@ pub fn viewport_in(
     let (sx, sy) = if equal { (s, s) } else { (pw / w, ph / h) };
     let (xc, yc) = (0.5 * (x.0 + x.1), 0.5 * (y.0 + y.1));
     let (cx, cy) = (plot[0] + 0.5 * pw, plot[1] + 0.5 * ph);
-    let (right, up) = if log == [false, false] {
+    let linear = (0..2).all(|k| !log[k] || pre[k]);
+    let (right, up) = if linear {
         (proj.right, proj.up)
     } else {
         ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
@@ -302,6 +341,7 @@ pub fn viewport_in(
         // A window on one axis with equal scales can leave data outside the other: clip.
         clipped: opts.xlim.is_some() || opts.ylim.is_some(),
         log,
+        prelogged: pre,
         projection: proj,
         equal_scales: equal,
     })

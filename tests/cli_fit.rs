@@ -423,3 +423,50 @@ fn sample_by_arc_length_spaces_points_evenly() {
         1 + (total / 500.0).floor() as usize + 2
     );
 }
+
+#[test]
+fn fit_and_sample_on_a_log_axis_go_through_log10_of_the_data() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("decades.csv");
+    let text: String = (0..=12)
+        .map(|t| format!("{t},{:e}\n", 10f64.powi(t - 6)))
+        .collect();
+    std::fs::write(&file, text).unwrap();
+    let f = file.to_str().unwrap();
+    let rows = |args: &[&str]| -> Vec<Vec<f64>> {
+        let mut all = vec!["sample", f, "--per-segment", "4"];
+        all.extend_from_slice(args);
+        let o = run(&all);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout)
+            .unwrap()
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect()
+    };
+    // log10 y is linear in t: every sample is 10^(t - 6), positive, in data units.
+    for r in rows(&["--yscale", "log"]) {
+        let (t, y) = (r[2], r[4]);
+        let exact = 10f64.powf(t - 6.0);
+        assert!((y - exact).abs() <= 1e-12 * exact, "t {t}: {y} vs {exact}");
+    }
+    // Fitted in data space (the default without a log axis, or --fit-space data) the same
+    // points dip below zero between knots.
+    assert!(rows(&[]).iter().any(|r| r[4] < 0.0));
+    assert!(
+        rows(&["--yscale", "log", "--fit-space", "data"])
+            .iter()
+            .any(|r| r[4] < 0.0)
+    );
+    // The coefficients' space is written down: log10_axes in JSON, log10_y in CSV.
+    let o = run(&["fit", f, "--yscale", "log", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["log10_axes"], serde_json::json!(["y"]));
+    assert_eq!(v["curves"][0]["points"][6], serde_json::json!([6.0, 0.0]));
+    let o = run(&["fit", f, "--yscale", "log", "--format", "csv"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains(",log10_y,"));
+    let o = run(&["fit", f, "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(v.get("log10_axes").is_none());
+}

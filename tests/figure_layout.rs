@@ -737,3 +737,96 @@ fn three_d_box_edges_get_three_labels_and_corner_labels_keep_apart() {
         }
     }
 }
+
+/// Twelve decades of y = 10^(t - 6), t = 0..12, as a point file.
+fn decades() -> splinefig::PointFile {
+    let text: String = (0..=12)
+        .map(|t| format!("{t},{:e}\n", 10f64.powi(t - 6)))
+        .collect();
+    splinefig::parse_points(text.as_bytes(), "decades.csv", &ReadOptions::default()).unwrap()
+}
+
+#[test]
+fn on_a_log_axis_the_spline_is_fitted_in_the_axis_space_and_never_dips_across_decades() {
+    let points = decades();
+    let style = Style {
+        yscale: Scale::Log,
+        ..axes(500, 400)
+    };
+    let file = splinefig::fit_point_file_for(&points, FitOptions::default(), &style).unwrap();
+    assert_eq!(file.log_coords, [false, true, false]);
+    let fig = build_figure(&file, &style).unwrap();
+    let c = &fig.curves[0];
+    // log10 y is linear in t: the drawn curve is the straight line through the markers.
+    let (a, b) = (c.points[0], c.points[c.points.len() - 1]);
+    for p in c.paths.iter().flatten() {
+        let f = (p[0] - a[0]) / (b[0] - a[0]);
+        let line_y = a[1] + f * (b[1] - a[1]);
+        assert!(
+            (p[1] - line_y).abs() < 0.5,
+            "{p:?} is off the line by {}",
+            p[1] - line_y
+        );
+    }
+    // In data space the same points dip between the knots far below their neighbours.
+    let data = Style {
+        fit_space: splinefig::FitSpace::Data,
+        ylim: Some([1e-9, 1e7]),
+        ..style.clone()
+    };
+    let file = splinefig::fit_point_file_for(&points, FitOptions::default(), &data).unwrap();
+    assert_eq!(file.log_coords, [false; 3]);
+    let fig = build_figure(&file, &data).unwrap();
+    let c = &fig.curves[0];
+    // Between t = 4 and t = 7 the curve goes well below the marker at t = 4 (y down).
+    let (m4, m7) = (c.points[4], c.points[7]);
+    let lowest = c
+        .paths
+        .iter()
+        .flatten()
+        .filter(|p| p[0] > m4[0] && p[0] < m7[0])
+        .map(|p| p[1])
+        .fold(f64::MIN, f64::max);
+    assert!(lowest > m4[1] + 20.0, "{lowest} vs the marker at {}", m4[1]);
+    // Labels and the window stay in data units.
+    let labelled = Style {
+        labels: Some(PointLabels::Coords),
+        ..style.clone()
+    };
+    let file = splinefig::fit_point_file_for(&points, FitOptions::default(), &labelled).unwrap();
+    let fig = build_figure(&file, &labelled).unwrap();
+    let texts: Vec<&str> = fig.curves[0]
+        .labels
+        .iter()
+        .map(|(_, t)| t.as_str())
+        .collect();
+    assert!(texts.contains(&"(6.000000, 1.000000)"), "{texts:?}");
+    let a = fig.axes.as_ref().unwrap();
+    let ys: Vec<&str> = a.y_ticks.iter().map(|(_, l)| l.as_str()).collect();
+    assert!(
+        ys.contains(&"10⁶") && ys.iter().any(|l| l.ends_with('⁶') && l.contains('⁻')),
+        "{ys:?}"
+    );
+}
+
+#[test]
+fn a_point_that_is_not_positive_on_a_log_axis_fitted_in_its_space_is_an_error_naming_it() {
+    let points = splinefig::parse_points(
+        b"0,1\n1,10\n2,-5\n3,100\n",
+        "neg.csv",
+        &ReadOptions::default(),
+    )
+    .unwrap();
+    let style = Style {
+        yscale: Scale::Log,
+        ..axes(400, 300)
+    };
+    let e = splinefig::fit_point_file_for(&points, FitOptions::default(), &style)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("neg.csv:3: --yscale log needs positive y values, but y = -5"),
+        "{e}"
+    );
+    assert!(e.contains("--fit-space data"), "{e}");
+}

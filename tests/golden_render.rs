@@ -9,8 +9,8 @@ use std::path::Path;
 use common::root;
 use splinefig::golden::{GoldenTolerance, assert_matches};
 use splinefig::{
-    Aspect, Color, EndCondition, FitOptions, MarkerShape, Parameterization, ReadOptions, Style,
-    View, fit_file, render_file,
+    Aspect, Color, EndCondition, FitOptions, FittedFile, MarkerShape, Parameterization,
+    ReadOptions, Style, View, fit_file, fit_point_file_for, read_points, render_file,
 };
 
 fn small() -> Style {
@@ -22,8 +22,14 @@ fn small() -> Style {
     }
 }
 
+/// Reads and fits `input` as the CLI does for `style` (in a log axis' space).
+fn fit_for(input: &str, read: &ReadOptions, fit: FitOptions, style: &Style) -> FittedFile {
+    let points = read_points(&root().join(input), read).unwrap();
+    fit_point_file_for(&points, fit, style).unwrap()
+}
+
 fn render_case(case: &str, input: &str, fit: FitOptions, style: Style) {
-    let file = fit_file(&root().join(input), &ReadOptions::default(), fit).unwrap();
+    let file = fit_for(input, &ReadOptions::default(), fit, &style);
     let image = render_file(&file, &style).unwrap();
     assert_matches(&format!("render/{case}"), &image, GoldenTolerance::Exact);
 }
@@ -231,12 +237,12 @@ mod axes {
     }
 
     fn case(name: &str, input: &str, style: Style) {
-        let file = fit_file(
-            &root().join(input),
+        let file = fit_for(
+            input,
             &ReadOptions::default(),
             FitOptions::default(),
-        )
-        .unwrap();
+            &style,
+        );
         let image = render_file(&file, &style).unwrap();
         assert_matches(&format!("axes/{name}"), &image, GoldenTolerance::Exact);
     }
@@ -389,7 +395,7 @@ mod layout {
     use splinefig::{Dash, Palette, PointLabels, Scale, SeriesStyle};
 
     fn case_with(name: &str, input: &str, read: ReadOptions, fit: FitOptions, style: Style) {
-        let file = fit_file(&root().join(input), &read, fit).unwrap();
+        let file = fit_for(input, &read, fit, &style);
         let image = render_file(&file, &style).unwrap();
         assert_matches(&format!("layout/{name}"), &image, GoldenTolerance::Exact);
     }

@@ -245,6 +245,7 @@ fn culling_under_opaque_markers_changes_no_pixel() {
             series: vec![],
             curves: vec![fitted],
             warnings: vec![],
+            log_coords: [false; 3],
         };
         let opaque = Style {
             marker_size: size,

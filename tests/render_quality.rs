@@ -198,6 +198,7 @@ fn single(curve: Curve, options: FitOptions) -> FittedFile {
         series: vec![],
         curves: vec![fit_curve(&curve, "case", options).unwrap()],
         warnings: vec![],
+        log_coords: [false; 3],
     }
 }
 

@@ -23,7 +23,7 @@ use crate::spline::FitOptions;
 use crate::style::{Style, View};
 use crate::view::Projection;
 use crate::{
-    OutputFormat, Timings, build_figure, display_list, encode, fit_point_file, output, png_out,
+    OutputFormat, Timings, build_figure, display_list, encode, fit_point_file_for, output, png_out,
 };
 
 /// Extensions of point files taken from folders.
@@ -357,7 +357,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
             return Ok((sha256_hex(&old), source, false));
         }
         let file = parse_points(&bytes, &name, &opts.read)?;
-        let fitted = fit_point_file(&file, opts.fit)?;
+        let fitted = fit_point_file_for(&file, opts.fit, style)?;
         said.extend(
             fitted
                 .warnings
@@ -406,7 +406,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
 fn shared_window(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2])> {
     let extent = |job: &Job| -> Option<([f64; 2], [f64; 2])> {
         let file = read_points(&job.input, &opts.read).ok()?;
-        let fitted = fit_point_file(&file, opts.fit).ok()?;
+        let fitted = fit_point_file_for(&file, opts.fit, &opts.style).ok()?;
         let dim = fitted.curves.first()?.spline.dim();
         let view = opts
             .style
@@ -415,9 +415,23 @@ fn shared_window(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2
         let proj = Projection::of(view);
         let mut x = [f64::INFINITY, f64::NEG_INFINITY];
         let mut y = x;
+        // In data units: a range fitted in log space is 10^ of the spline's.
+        let data = |dir: [f64; 3], (lo, hi): (f64, f64)| {
+            let k = dir.iter().position(|&d| d != 0.0);
+            match k {
+                Some(k) if fitted.log_coords[k] && dir[k] == 1.0 => {
+                    let mut a = [0.0; 3];
+                    let mut b = [0.0; 3];
+                    a[k] = lo;
+                    b[k] = hi;
+                    (fitted.to_data(a)[k], fitted.to_data(b)[k])
+                }
+                _ => (lo, hi),
+            }
+        };
         for c in &fitted.curves {
-            let (a, b) = c.spline.range_along(proj.right);
-            let (p, q) = c.spline.range_along(proj.up);
+            let (a, b) = data(proj.right, c.spline.range_along(proj.right));
+            let (p, q) = data(proj.up, c.spline.range_along(proj.up));
             x = [x[0].min(a), x[1].max(b)];
             y = [y[0].min(p), y[1].max(q)];
         }

@@ -214,9 +214,60 @@ pub struct FitArgs {
     #[command(flatten)]
     pub input: InputArgs,
 
+    #[command(flatten)]
+    pub scales: ScaleArgs,
+
     /// Output format.
     #[arg(long, value_enum, default_value_t = FitFormatArg::Table)]
     pub format: FitFormatArg,
+}
+
+/// The axis scales a fit is meant for: on a log axis the spline goes through log10 of the
+/// data, as `render` fits it.
+#[derive(Debug, Args)]
+pub struct ScaleArgs {
+    /// Fit x as a log axis shows it: through log10 x (fit and sample write it as log10_x /
+    /// `log10_axes`; sample writes data units).
+    #[arg(long, value_enum, default_value_t = ScaleArg::Linear)]
+    pub xscale: ScaleArg,
+
+    /// Fit y as a log axis shows it: through log10 y.
+    #[arg(long, value_enum, default_value_t = ScaleArg::Linear)]
+    pub yscale: ScaleArg,
+
+    /// Where splines are fitted on a log axis: axis (through log10 of the data) or data.
+    #[arg(long, value_enum, default_value_t = FitSpaceArg::Axis)]
+    pub fit_space: FitSpaceArg,
+}
+
+/// `--xscale`, `--yscale`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ScaleArg {
+    /// Linear.
+    Linear,
+    /// Base-10 logarithmic.
+    Log,
+}
+
+/// `--fit-space`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FitSpaceArg {
+    /// Through log10 of the data on a log axis.
+    Axis,
+    /// In data space.
+    Data,
+}
+
+impl ScaleArgs {
+    /// The coordinates fitted in log space.
+    pub fn log_coords(&self) -> [bool; 3] {
+        let axis = self.fit_space == FitSpaceArg::Axis;
+        [
+            axis && self.xscale == ScaleArg::Log,
+            axis && self.yscale == ScaleArg::Log,
+            false,
+        ]
+    }
 }
 
 /// `fit --format`.
@@ -235,6 +286,9 @@ pub enum FitFormatArg {
 pub struct SampleArgs {
     #[command(flatten)]
     pub input: InputArgs,
+
+    #[command(flatten)]
+    pub scales: ScaleArgs,
 
     /// Equal parameter steps per segment (the article uses 4; the default).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1_000_000),

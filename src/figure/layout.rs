@@ -24,6 +24,9 @@ pub(super) struct Room {
     /// No markers are drawn (`--marker auto` on points too close for them): no room is
     /// kept for them.
     pub no_markers: bool,
+    /// The splines along the horizontal and vertical axis were fitted in log space
+    /// ([`crate::view::ViewOptions::fitted_log`]).
+    pub fitted_log: [bool; 2],
 }
 
 /// The viewport, the axes (when asked for) and the 3D axis box (when asked for on a
@@ -38,7 +41,10 @@ pub(super) fn layout(
     ts: &TextStyle,
     room: Room,
 ) -> Result<(Viewport, Option<FigureAxes>, Option<Box3d>)> {
-    let opts = style.view_options();
+    let opts = crate::view::ViewOptions {
+        fitted_log: room.fitted_log,
+        ..style.view_options()
+    };
     let (view, proj) = crate::view::projection(style.view, dim);
     let plane = matches!(view, View::Xy | View::Xz | View::Yz);
     let wants_axes = style.axes || style.grid;

@@ -271,8 +271,8 @@ fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> 
         .into_iter()
         .enumerate()
     {
-        if scale != Scale::Log {
-            continue;
+        if scale != Scale::Log || fitted_axes(file, style, dim)[k] {
+            continue; // linear, or fitted through log10 of positive data
         }
         let dir = if k == 0 { proj.right } else { proj.up };
         let lim = if k == 0 { style.xlim } else { style.ylim };
@@ -325,7 +325,10 @@ pub fn build_figure_timed(
     check_log_points(file, style, dim)?;
     let font = style.pt(style.font_size);
     let series_count = file.curves.iter().map(|c| c.series + 1).max().unwrap_or(0);
-    let mut room = Room::default();
+    let mut room = Room {
+        fitted_log: fitted_axes(file, style, dim),
+        ..Room::default()
+    };
     let mut legend_outside = false;
     loop {
         let (vp, axes, box3d) = layout_with_overlays(file, &splines, dim, style, &ts, &mut room)?;
@@ -819,7 +822,7 @@ fn coordinate_decimals(file: &FittedFile) -> usize {
         for k in 0..s.dim() {
             let mut min_gap = f64::INFINITY;
             for i in 0..n {
-                let v = s.point(i)[k];
+                let v = file.to_data(s.point(i))[k];
                 while exact < 12 && {
                     let scale = 10f64.powi(exact as i32);
                     ((v * scale).round() / scale - v).abs() > 1e-9 * v.abs().max(1.0)
@@ -827,7 +830,7 @@ fn coordinate_decimals(file: &FittedFile) -> usize {
                     exact += 1;
                 }
                 if i > 0 {
-                    let d = (v - s.point(i - 1)[k]).abs();
+                    let d = (v - file.to_data(s.point(i - 1))[k]).abs();
                     if d > 0.0 {
                         min_gap = min_gap.min(d);
                     }
@@ -933,7 +936,7 @@ fn place_point_labels(
             let label = match mode {
                 crate::style::PointLabels::Index => format!("P{i}"),
                 crate::style::PointLabels::Coords => {
-                    let c: Vec<String> = point[..s.dim()]
+                    let c: Vec<String> = file.to_data(point)[..s.dim()]
                         .iter()
                         .map(|&v| {
                             let t = format!("{v:.decimals$}");
@@ -1317,7 +1320,19 @@ pub fn file_viewport(file: &FittedFile, style: &Style) -> Result<Viewport> {
     let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
     let ts = TextStyle::from_style(style)?;
     let dim = splines.first().map_or(2, |s| s.dim());
-    Ok(layout(&splines, dim, style, &ts, Room::default())?.0)
+    let room = Room {
+        fitted_log: fitted_axes(file, style, dim),
+        ..Room::default()
+    };
+    Ok(layout(&splines, dim, style, &ts, room)?.0)
+}
+
+/// Which of the view's axes (horizontal, vertical) show splines fitted in log space.
+fn fitted_axes(file: &FittedFile, style: &Style, dim: usize) -> [bool; 2] {
+    let (view, _) = crate::view::projection(style.view, dim);
+    crate::view::flat_axes(view).map_or([false, false], |(h, v)| {
+        [file.log_coords[h], file.log_coords[v]]
+    })
 }
 
 fn to_px(m: &crate::flatten::Affine, p: [f64; 3]) -> [f64; 2] {

@@ -1174,4 +1174,22 @@ pub struct FittedFile {
     pub curves: Vec<FittedCurve>,
     /// Everything worth telling the user, in file order (reader and fit warnings).
     pub warnings: Vec<crate::input::Warning>,
+    /// The coordinates (x, y, z) whose splines were fitted through log10 of the data (for a
+    /// log axis, `--fit-space axis`): on these the splines' values and coefficients are
+    /// log10 of data units. All `false` for a fit in data space.
+    pub log_coords: [bool; 3],
+}
+
+impl FittedFile {
+    /// Point `p` of a spline of this file in data units: 10^v on the coordinates fitted in
+    /// log space ([`FittedFile::log_coords`]), rounded to 15 significant digits so that a
+    /// data value comes back as it was read (100, not 99.99999999999997).
+    pub fn to_data(&self, p: [f64; 3]) -> [f64; 3] {
+        let mut q = p;
+        for k in (0..3).filter(|&k| self.log_coords[k]) {
+            let v = 10f64.powf(p[k]);
+            q[k] = format!("{v:.14e}").parse().unwrap_or(v);
+        }
+        q
+    }
 }
