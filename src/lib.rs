@@ -45,6 +45,7 @@ pub mod suite;
 #[cfg(test)]
 mod test_util;
 mod text;
+mod time_axis;
 mod timing;
 mod view;
 pub mod walk;
@@ -106,5 +107,6 @@ pub use style::{
     SeriesStyle, Style, SvgText, TABLEAU10, View,
 };
 pub use text::{DEFAULT_FONT, FontId, Glyph, ShapedText, Span, TextStyle};
+pub use time_axis::{time_ticks, time_zone};
 pub use timing::Timings;
 pub use view::{Projection, ViewOptions, Viewport, viewport};

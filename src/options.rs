@@ -757,6 +757,21 @@ pub static OPTIONS: &[OptionDef] = &[
         },
     },
     OptionDef {
+        name: "timezone",
+        value_name: Some("ZONE"),
+        default: None,
+        example: "Europe/Berlin",
+        help: "Time zone of date and time axes: an IANA name, UTC or an offset such as +02:00 (default UTC)",
+        choices: &[],
+        conflicts: &[],
+        hyphen_values: true,
+        apply: |s, v, _| {
+            crate::time_axis::time_zone(v).map_err(|e| e.to_string())?;
+            s.timezone = Some(v.trim().to_string());
+            Ok(())
+        },
+    },
+    OptionDef {
         name: "compression",
         value_name: Some("LEVEL"),
         default: Some("fast"),

@@ -500,6 +500,9 @@ pub struct Style {
     pub names: Vec<String>,
     /// Where splines are fitted when an axis is logarithmic (`--fit-space`).
     pub fit_space: FitSpace,
+    /// The time zone of date and time axes (`--timezone`: an IANA name or an offset);
+    /// `None` for UTC.
+    pub timezone: Option<String>,
     /// How SVG output writes text.
     pub svg_text: SvgText,
     /// A font file (TrueType or OpenType) for all text, the embedded DejaVu Sans filling in
@@ -561,6 +564,7 @@ impl Default for Style {
             page: None,
             names: Vec::new(),
             fit_space: FitSpace::Axis,
+            timezone: None,
             height: 1200,
             dpi: 96.0,
             margin: 32.0 / 3.0,

@@ -830,3 +830,67 @@ fn a_point_that_is_not_positive_on_a_log_axis_fitted_in_its_space_is_an_error_na
     );
     assert!(e.contains("--fit-space data"), "{e}");
 }
+
+#[test]
+fn a_date_column_gets_calendar_ticks_with_concise_labels() {
+    // Every 5 days through 2012 and into 2013.
+    let mut text = String::from("date,value\n");
+    for i in 0..80 {
+        let day = 1_325_376_000 + i * 5 * 86_400; // 2012-01-01 UTC
+        let d = jiff::Timestamp::from_second(day).unwrap();
+        text.push_str(&format!("{},{}\n", d.strftime("%Y-%m-%d"), (i % 7) as f64));
+    }
+    let points =
+        splinefig::parse_points(text.as_bytes(), "dates.csv", &ReadOptions::default()).unwrap();
+    let file = splinefig::fit_point_file(&points, FitOptions::default()).unwrap();
+    assert_eq!(file.time_axes, [true, false, false]);
+    let style = Style {
+        aspect: splinefig::Aspect::Fill,
+        ..axes(800, 400)
+    };
+    let fig = build_figure(&file, &style).unwrap();
+    let labels: Vec<&str> = fig
+        .axes
+        .as_ref()
+        .unwrap()
+        .x_ticks
+        .iter()
+        .map(|(_, l)| l.as_str())
+        .collect();
+    assert_eq!(labels.first(), Some(&"2012"), "{labels:?}");
+    assert!(
+        labels.contains(&"Mar") && labels.last() == Some(&"2013"),
+        "{labels:?}"
+    );
+    // Months are spaced as the calendar has them: January + February (60 days in 2012) are
+    // shorter than March + April (61).
+    let x: Vec<f64> = fig
+        .axes
+        .as_ref()
+        .unwrap()
+        .x_ticks
+        .iter()
+        .map(|(x, _)| *x)
+        .collect();
+    assert!((x[1] - x[0]) < (x[2] - x[1]), "{x:?}");
+    // In another zone the ticks move to its midnights; a zone the system lacks is refused.
+    let berlin = Style {
+        timezone: Some("+01:00".into()),
+        ..style.clone()
+    };
+    let fig2 = build_figure(&file, &berlin).unwrap();
+    let x2: Vec<f64> = fig2
+        .axes
+        .as_ref()
+        .unwrap()
+        .x_ticks
+        .iter()
+        .map(|(x, _)| *x)
+        .collect();
+    assert!(x2[1] < x[1], "{x2:?} vs {x:?}");
+    let bad = Style {
+        timezone: Some("Mars/Olympus".into()),
+        ..style
+    };
+    assert!(build_figure(&file, &bad).is_err());
+}

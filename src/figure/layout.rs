@@ -27,6 +27,9 @@ pub(super) struct Room {
     /// The splines along the horizontal and vertical axis were fitted in log space
     /// ([`crate::view::ViewOptions::fitted_log`]).
     pub fitted_log: [bool; 2],
+    /// The horizontal and vertical axis show dates or times (seconds since 1970 UTC):
+    /// calendar ticks.
+    pub time_axes: [bool; 2],
 }
 
 /// The viewport, the axes (when asked for) and the 3D axis box (when asked for on a
@@ -41,6 +44,10 @@ pub(super) fn layout(
     ts: &TextStyle,
     room: Room,
 ) -> Result<(Viewport, Option<FigureAxes>, Option<Box3d>)> {
+    let zone = match style.timezone.as_deref() {
+        Some(z) => crate::time_axis::time_zone(z)?,
+        None => jiff::tz::TimeZone::UTC,
+    };
     let opts = crate::view::ViewOptions {
         fitted_log: room.fitted_log,
         ..style.view_options()
@@ -127,9 +134,17 @@ pub(super) fn layout(
                     len: f64,
                     ems: f64,
                     log: bool,
+                    time: bool,
                     gap: f64,
                     wf: &dyn Fn(&str) -> f64| {
-            if log {
+            if time && !log {
+                let count = axes::TickCount::for_axis(len, style.dpi, target(len, ems));
+                (
+                    crate::time_axis::time_ticks(lo, hi, count, len, gap, wf, &zone),
+                    Vec::new(),
+                    0,
+                )
+            } else if log {
                 let (major, minor) = axes::log_ticks(lo, hi, len, gap, wf);
                 (major, minor, 0)
             } else {
@@ -145,9 +160,27 @@ pub(super) fn layout(
         };
         let (xt, yt) = if draw_axes {
             (
-                Some(axis(xw[0], xw[1], x_len, 5.0, vp.log[0], 2.0 * gap, &width)),
+                Some(axis(
+                    xw[0],
+                    xw[1],
+                    x_len,
+                    5.0,
+                    vp.log[0],
+                    room.time_axes[0],
+                    2.0 * gap,
+                    &width,
+                )),
                 // Vertical labels only need their height to fit.
-                Some(axis(yw[0], yw[1], y_len, 3.5, vp.log[1], gap, &|_| line)),
+                Some(axis(
+                    yw[0],
+                    yw[1],
+                    y_len,
+                    3.5,
+                    vp.log[1],
+                    room.time_axes[1],
+                    gap,
+                    &|_| line,
+                )),
             )
         } else {
             (None, None)

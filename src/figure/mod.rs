@@ -327,6 +327,7 @@ pub fn build_figure_timed(
     let series_count = file.curves.iter().map(|c| c.series + 1).max().unwrap_or(0);
     let mut room = Room {
         fitted_log: fitted_axes(file, style, dim),
+        time_axes: axes_of(file.time_axes, style, dim),
         ..Room::default()
     };
     let mut legend_outside = false;
@@ -1322,6 +1323,7 @@ pub fn file_viewport(file: &FittedFile, style: &Style) -> Result<Viewport> {
     let dim = splines.first().map_or(2, |s| s.dim());
     let room = Room {
         fitted_log: fitted_axes(file, style, dim),
+        time_axes: axes_of(file.time_axes, style, dim),
         ..Room::default()
     };
     Ok(layout(&splines, dim, style, &ts, room)?.0)
@@ -1329,10 +1331,13 @@ pub fn file_viewport(file: &FittedFile, style: &Style) -> Result<Viewport> {
 
 /// Which of the view's axes (horizontal, vertical) show splines fitted in log space.
 fn fitted_axes(file: &FittedFile, style: &Style, dim: usize) -> [bool; 2] {
+    axes_of(file.log_coords, style, dim)
+}
+
+/// Per-coordinate flags (x, y, z) as flags of the view's horizontal and vertical axis.
+fn axes_of(coords: [bool; 3], style: &Style, dim: usize) -> [bool; 2] {
     let (view, _) = crate::view::projection(style.view, dim);
-    crate::view::flat_axes(view).map_or([false, false], |(h, v)| {
-        [file.log_coords[h], file.log_coords[v]]
-    })
+    crate::view::flat_axes(view).map_or([false, false], |(h, v)| [coords[h], coords[v]])
 }
 
 fn to_px(m: &crate::flatten::Affine, p: [f64; 3]) -> [f64; 2] {

@@ -41,7 +41,7 @@
 mod airfoil;
 mod lexer;
 mod number;
-mod time;
+pub(crate) mod time;
 
 use std::collections::HashMap;
 use std::io::Read;
