@@ -894,3 +894,46 @@ fn a_date_column_gets_calendar_ticks_with_concise_labels() {
     };
     assert!(build_figure(&file, &bad).is_err());
 }
+
+#[test]
+fn axis_labels_longer_than_their_axis_shrink_then_wrap_then_warn() {
+    let file = load("examples/seed.csv");
+    let ts = TextStyle::dejavu();
+    let at = |xlabel: &str| {
+        let style = Style {
+            xlabel: Some(xlabel.into()),
+            dpi: 150.0,
+            ..axes(472, 354)
+        };
+        let fig = build_figure(&file, &style).unwrap();
+        let a = fig.axes.clone().unwrap();
+        let frame = a.frame.unwrap();
+        (
+            a,
+            frame[2] - frame[0],
+            style.pt(style.font_size),
+            fig.warnings,
+        )
+    };
+    // Short: one line at the font size.
+    let (a, _, font, w) = at("x (m)");
+    assert_eq!(a.label_lines[0], (vec!["x (m)".to_string()], font));
+    assert!(w.is_empty(), "{w:?}");
+    // Long: two lines at 80 %, each within the axis.
+    let (a, len, font, w) = at("Distance along the survey line from the first benchmark (m)");
+    let (lines, px) = &a.label_lines[0];
+    assert_eq!(lines.len(), 2);
+    assert!((px - 0.8 * font).abs() < 1e-9);
+    assert!(
+        lines.iter().all(|l| ts.width(l, *px) <= len),
+        "{lines:?} in {len}"
+    );
+    assert!(w.is_empty(), "{w:?}");
+    // One long word: nothing fits, and the figure says so.
+    let (_, _, _, w) = at("Distanceallalongthesurveylinefromthefirstbenchmarkandfurther");
+    assert!(
+        w.iter()
+            .any(|w| w.contains("x axis label") && w.contains("overflows")),
+        "{w:?}"
+    );
+}

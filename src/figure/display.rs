@@ -582,24 +582,34 @@ fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Figure, ts: &Te
                 false,
             ));
         }
-        if let Some(xl) = &axes.xlabel {
+        if axes.xlabel.is_some() {
+            let (lines, px) = &axes.label_lines[0];
+            let row = text::ascent(*px) + text::descent(*px);
             let y = cb + axes.tick_len + 2.0 * gap + line_h;
-            items.push(text_at(
-                ts.shape(xl, font),
-                [(l + r) / 2.0, y],
-                Anchor::TopCentre,
-                false,
-            ));
+            for (i, line) in lines.iter().enumerate() {
+                items.push(text_at(
+                    ts.shape(line, *px),
+                    [(l + r) / 2.0, y + i as f64 * row],
+                    Anchor::TopCentre,
+                    false,
+                ));
+            }
         }
-        if let Some(yl) = &axes.ylabel {
+        if axes.ylabel.is_some() {
+            let (lines, px) = &axes.label_lines[1];
+            let row = text::ascent(*px) + text::descent(*px);
             let x = cl - axes.tick_len - 2.0 * gap - widest;
-            // Vertical, reading upwards, centred on the frame; its bottom (right side) at x.
-            items.push(text_at(
-                ts.shape(yl, font),
-                [x, (t + b) / 2.0],
-                Anchor::BottomCentre,
-                true,
-            ));
+            // Vertical, reading upwards, centred on the frame; the last line's bottom (right
+            // side) at x, the first further out.
+            for (i, line) in lines.iter().enumerate() {
+                let out = (lines.len() - 1 - i) as f64 * row;
+                items.push(text_at(
+                    ts.shape(line, *px),
+                    [x - out, (t + b) / 2.0],
+                    Anchor::BottomCentre,
+                    true,
+                ));
+            }
         }
     }
     if axes.title.is_some() {

@@ -188,13 +188,27 @@ pub(super) fn layout(
         let label_w = yt.as_ref().map_or(0.0, |t| {
             t.0.iter().map(|k| width(&k.label)).fold(0.0, f64::max)
         });
+        // Axis labels fit their axis: smaller, then on two lines (see fit_axis_label).
+        let fit_label = |l: &Option<String>, avail: f64| {
+            l.as_deref()
+                .filter(|_| draw_axes)
+                .map_or(((Vec::new(), font), true), |l| {
+                    let (lines, px, fits) = super::fit_axis_label(ts, l, font, avail);
+                    ((lines, px), fits)
+                })
+        };
+        let (x_lab, x_fits) = fit_label(&style.xlabel, x_len);
+        let (y_lab, y_fits) = fit_label(&style.ylabel, y_len);
+        let lines_h = |(lines, px): &(Vec<String>, f64)| {
+            lines.len() as f64 * (text::ascent(*px) + text::descent(*px))
+        };
         let left =
             m + if draw_axes {
                 tick_len + gap + label_w
             } else {
                 0.0
             } + if draw_axes && style.ylabel.is_some() {
-                line + gap
+                lines_h(&y_lab) + gap
             } else {
                 0.0
             };
@@ -204,7 +218,7 @@ pub(super) fn layout(
             } else {
                 0.0
             } + if draw_axes && style.xlabel.is_some() {
-                line + gap
+                lines_h(&x_lab) + gap
             } else {
                 0.0
             };
@@ -267,6 +281,8 @@ pub(super) fn layout(
             title_px,
             xlabel: style.xlabel.clone().filter(|_| draw_axes),
             ylabel: style.ylabel.clone().filter(|_| draw_axes),
+            label_lines: [x_lab.clone(), y_lab.clone()],
+            label_too_long: [!x_fits, !y_fits],
         };
         let mut vp = vp;
         vp.plot = plot;

@@ -150,6 +150,13 @@ pub struct FigureAxes {
     pub xlabel: Option<String>,
     /// Label left of the y tick labels (rotated).
     pub ylabel: Option<String>,
+    /// The axis labels as set (x, y): their lines (one, or two broken at a space) and size,
+    /// pixels per em: the font size, else 80 % of it, else two lines at 80 %, so that each
+    /// fits the length of its axis.
+    pub label_lines: [(Vec<String>, f64); 2],
+    /// An axis label (x, y) that fits its axis in none of those ways (it is drawn on two
+    /// lines at 80 % anyway, and the figure warns).
+    pub label_too_long: [bool; 2],
 }
 
 /// Everything to draw, in device pixels.
@@ -388,6 +395,15 @@ pub fn build_figure_timed(
         }
         let mut warnings = Vec::new();
         let mut notes = Vec::new();
+        if let Some(a) = &axes {
+            for (k, (label, name)) in [(&a.xlabel, "x"), (&a.ylabel, "y")].into_iter().enumerate() {
+                if let (Some(l), true) = (label, a.label_too_long[k]) {
+                    warnings.push(format!(
+                        "the {name} axis label \"{l}\" is longer than its axis even at 80 % of the font size on two lines: it overflows"
+                    ));
+                }
+            }
+        }
         if style.aspect == crate::style::Aspect::Auto
             && !vp.equal_scales
             && vp.log == [false, false]
@@ -1285,6 +1301,38 @@ pub(super) fn fit_title(ts: &TextStyle, title: &str, size: f64, avail: f64) -> (
     if ts.width(title, size) <= avail {
         return (vec![title.to_string()], size);
     }
+    let lines = break_in_two(title);
+    let widest = lines.iter().map(|l| ts.width(l, size)).fold(0.0, f64::max);
+    let size = if widest > avail {
+        size * avail / widest
+    } else {
+        size
+    };
+    (lines, size)
+}
+
+/// An axis label set to fit `avail` pixels: at `size`, else at 80 % of it, else on two lines
+/// at 80 %; `false` when even that is too wide (then the two lines at 80 % are returned).
+pub(super) fn fit_axis_label(
+    ts: &TextStyle,
+    label: &str,
+    size: f64,
+    avail: f64,
+) -> (Vec<String>, f64, bool) {
+    let small = 0.8 * size;
+    for s in [size, small] {
+        if ts.width(label, s) <= avail {
+            return (vec![label.to_string()], s, true);
+        }
+    }
+    let lines = break_in_two(label);
+    let fits = lines.iter().all(|l| ts.width(l, small) <= avail);
+    (lines, small, fits)
+}
+
+/// `text` broken at the space nearest its middle outside markup groups (`{...}`), or as it
+/// is when it has none.
+fn break_in_two(title: &str) -> Vec<String> {
     // Spaces outside `{...}`, where a break cannot split a group of the markup.
     let mut depth = 0i32;
     let mut escaped = false;
@@ -1299,20 +1347,13 @@ pub(super) fn fit_title(ts: &TextStyle, title: &str, size: f64, avail: f64) -> (
             _ => {}
         }
     }
-    let lines: Vec<String> = match spaces
+    match spaces
         .iter()
         .min_by_key(|&&i| (2 * i).abs_diff(title.len()))
     {
         Some(&i) => vec![title[..i].trim().to_string(), title[i..].trim().to_string()],
         None => vec![title.to_string()],
-    };
-    let widest = lines.iter().map(|l| ts.width(l, size)).fold(0.0, f64::max);
-    let size = if widest > avail {
-        size * avail / widest
-    } else {
-        size
-    };
-    (lines, size)
+    }
 }
 
 /// The viewport of a file's curves under a style, as the renderer lays it out (for tests
