@@ -66,8 +66,8 @@ pub use figure::display::{
     LineJoin, MarkerItem, PathOp, StrokeItem, TANGENT_COLOR, TextItem, display_list,
 };
 pub use figure::{
-    Box3d, Figure, FigureAxes, FigureCurve, Halo, LegendEntry, Overlay, OverlayKind, build_figure,
-    build_figure_timed, file_viewport,
+    Box3d, Figure, FigureAxes, FigureCurve, Halo, LegendEntry, LegendOverlay, Overlay, OverlayKind,
+    build_figure, build_figure_timed, file_viewport,
 };
 pub use flatten::{
     ARC_LENGTH_TOLERANCE, Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES,

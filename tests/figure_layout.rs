@@ -937,3 +937,63 @@ fn axis_labels_longer_than_their_axis_shrink_then_wrap_then_warn() {
         "{w:?}"
     );
 }
+
+#[test]
+fn overlays_are_listed_in_the_legend_with_their_own_samples() {
+    let file = load("examples/seed.csv");
+    let style = Style {
+        legend: true,
+        tangents: true,
+        knots: true,
+        polygon: true,
+        curvature_comb: true,
+        names: vec!["natural spline".into()],
+        ..axes(800, 560)
+    };
+    let fig = build_figure(&file, &style).unwrap();
+    let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "natural spline",
+            "control polygon",
+            "tangents",
+            "curvature comb",
+            "knots"
+        ]
+    );
+    assert!(fig.legend_entries[1..].iter().all(|e| e.overlay.is_some()));
+    // The samples are drawn inside the legend box.
+    let list = display_list(&fig, &style).unwrap();
+    let r = fig.legend.unwrap();
+    let strokes_in_box = list
+        .items
+        .iter()
+        .filter(|i| match i {
+            Item::Stroke(s) => s.path.iter().all(|op| match op {
+                splinefig::PathOp::Move(p) | splinefig::PathOp::Line(p) => {
+                    contains(r, [p[0], p[1], p[0], p[1]])
+                }
+                _ => true,
+            }),
+            _ => false,
+        })
+        .count();
+    assert!(strokes_in_box > 4, "{strokes_in_box}");
+    // A lone unnamed series: no "curve 1" line, but the overlays are still listed.
+    let lone = Style {
+        names: Vec::new(),
+        polygon: false,
+        curvature_comb: false,
+        knots: false,
+        ..style
+    };
+    let fig = build_figure(&file, &lone).unwrap();
+    let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(names, ["tangents"]);
+    assert!(
+        fig.legend.is_some() && fig.notes.is_empty(),
+        "{:?}",
+        fig.notes
+    );
+}

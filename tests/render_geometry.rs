@@ -180,8 +180,10 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
         FitOptions::default(),
     )
     .unwrap();
+    // Named (a lone unnamed series gets no legend line at all).
     let style = Style {
         legend: true,
+        names: vec!["coastlines".into()],
         ..Style::default()
     };
     let fig = splinefig::build_figure(&file, &style).unwrap();
@@ -195,6 +197,10 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
         FitOptions::default(),
     )
     .unwrap();
+    let style = Style {
+        names: Vec::new(),
+        ..style
+    };
     let fig = splinefig::build_figure(&file, &style).unwrap();
     let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
     assert_eq!(names, ["first", "second", "third"]);

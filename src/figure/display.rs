@@ -669,7 +669,16 @@ fn legend(items: &mut Vec<Item>, figure: &Figure, style: &Style, rect: [f64; 4],
     }
     for (i, e) in figure.legend_entries.iter().enumerate() {
         let cy = y0 + pad + line_h / 2.0 + i as f64 * (line_h + 0.3 * font);
-        if e.color.a > 0 {
+        if let Some(kind) = e.overlay {
+            overlay_sample(
+                items,
+                kind,
+                [x0 + pad, cy],
+                sample,
+                line_h,
+                figure.overlay_width,
+            );
+        } else if e.color.a > 0 {
             let (a, b) = ([x0 + pad, cy], [x0 + pad + sample, cy]);
             let paths = match e.dash.pattern() {
                 Some(p) => super::marks::dash_paths(&[vec![a, b]], p, style.stroke_width),
@@ -700,6 +709,96 @@ fn legend(items: &mut Vec<Item>, figure: &Figure, style: &Style, rect: [f64; 4],
             Anchor::MiddleLeft,
             false,
         ));
+    }
+}
+
+/// The legend's sample of an overlay, `len` pixels long from `at` (its left end, on the
+/// line's middle), in the overlay's own colours.
+fn overlay_sample(
+    items: &mut Vec<Item>,
+    kind: super::LegendOverlay,
+    at: [f64; 2],
+    len: f64,
+    line_h: f64,
+    width: f64,
+) {
+    use super::LegendOverlay as O;
+    let [x, y] = at;
+    let stroke = |path: Vec<PathOp>, color: Color, width: f64, dash: Option<Vec<f64>>| {
+        Item::Stroke(StrokeItem {
+            path,
+            width,
+            color,
+            cap: LineCap::Butt,
+            join: LineJoin::Miter,
+            dash,
+            clipped: false,
+        })
+    };
+    let h = 0.35 * line_h;
+    match kind {
+        O::Polygon => items.push(stroke(
+            polyline_path(&[[x, y], [x + len, y]]),
+            POLYGON_COLOR,
+            1.0,
+            Some(vec![6.0, 4.0]),
+        )),
+        O::Tangents => {
+            let tip = [x + len, y];
+            items.push(stroke(
+                polyline_path(&[[x, y], tip]),
+                TANGENT_COLOR,
+                width,
+                None,
+            ));
+            items.push(stroke(
+                polyline_path(&[[tip[0] - h, y - 0.6 * h], tip, [tip[0] - h, y + 0.6 * h]]),
+                TANGENT_COLOR,
+                width,
+                None,
+            ));
+        }
+        O::CurvatureComb => {
+            // Teeth from a baseline, their tips joined by the envelope.
+            let base = y + h;
+            let tips: Vec<[f64; 2]> = (0..6)
+                .map(|k| {
+                    let f = f64::from(k) / 5.0;
+                    [x + f * len, base - h * (0.6 + 1.4 * f * (1.0 - f) * 2.0)]
+                })
+                .collect();
+            for t in &tips {
+                items.push(stroke(
+                    polyline_path(&[[t[0], base], *t]),
+                    COMB_COLOR,
+                    width,
+                    None,
+                ));
+            }
+            items.push(stroke(
+                polyline_path(&tips),
+                COMB_ENVELOPE_COLOR,
+                width,
+                None,
+            ));
+        }
+        O::Knots => {
+            items.push(stroke(
+                polyline_path(&[[x, y], [x + len, y]]),
+                GRID,
+                width,
+                None,
+            ));
+            for f in [0.25, 0.75] {
+                let cx = x + f * len;
+                items.push(stroke(
+                    polyline_path(&[[cx, y - h], [cx, y + h]]),
+                    TANGENT_COLOR,
+                    width,
+                    None,
+                ));
+            }
+        }
     }
 }
 

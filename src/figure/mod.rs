@@ -85,6 +85,22 @@ pub struct LegendEntry {
     pub dash: Dash,
     /// Its marker.
     pub marker: MarkerShape,
+    /// For an overlay's line (`--tangents`, `--curvature-comb`, `--knots`, `--polygon`):
+    /// which, drawn with its own sample glyph; `None` for a series.
+    pub overlay: Option<LegendOverlay>,
+}
+
+/// An overlay listed in the legend.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LegendOverlay {
+    /// The dashed control polygon.
+    Polygon,
+    /// Tangent arrows.
+    Tangents,
+    /// The curvature comb.
+    CurvatureComb,
+    /// Knot ticks.
+    Knots,
 }
 
 /// A piece of a curve drawn again over a strand that passes behind it in a 3D view,
@@ -351,11 +367,17 @@ pub fn build_figure_timed(
             build_curves(file, style, &vp, room.no_markers, timings, &mut clock)?;
         // The legend: inside the plot where it covers nothing, else outside on the right.
         let plot_h = vp.plot[3] - vp.plot[1];
-        let entries = legend_entries(file, style, &looks, series_count, plot_h, font);
-        let mut legend = None;
-        // A lone series without a name has nothing to tell apart: no "curve 1" box.
+        // A lone series without a name has nothing to tell apart: no "curve 1" line (the
+        // overlays drawn are still listed).
         let lone_unnamed = series_count == 1 && given_name(file, style, 0).is_none();
-        if style.legend && !entries.is_empty() && !lone_unnamed {
+        let mut entries = if lone_unnamed {
+            Vec::new()
+        } else {
+            legend_entries(file, style, &looks, series_count, plot_h, font)
+        };
+        entries.extend(overlay_entries(style));
+        let mut legend = None;
+        if style.legend && !entries.is_empty() {
             let (w, h) = legend_size(&entries, style, &ts);
             let mut obstacles =
                 Obstacles::new(f64::from(style.width), f64::from(style.height), 32.0);
@@ -413,7 +435,7 @@ pub fn build_figure_timed(
                     .to_string(),
             );
         }
-        if style.legend && lone_unnamed {
+        if style.legend && lone_unnamed && legend.is_none() {
             notes.push(
                 "--legend: one series and no name for it, so no legend is drawn (name it with --name or a `# name:` line)"
                     .to_string(),
@@ -432,7 +454,12 @@ pub fn build_figure_timed(
         }
         if legend.is_some() {
             let cut = LEGEND_NAME_SHARE * f64::from(style.width);
-            for (s, e) in entries.iter().enumerate().take(series_count) {
+            for (s, e) in entries
+                .iter()
+                .filter(|e| e.overlay.is_none())
+                .enumerate()
+                .take(series_count)
+            {
                 if ts.width(&e.name, font) > cut + 1.0 {
                     warnings.push(format!(
                         "legend: the name of series {} (\"{}\") is cut to fit 40 % of the figure's width",
@@ -792,6 +819,7 @@ fn legend_entries(
                 color: l.color,
                 dash: l.dash,
                 marker: l.marker,
+                overlay: None,
             }
         })
         .collect();
@@ -801,9 +829,34 @@ fn legend_entries(
             color: Color::TRANSPARENT,
             dash: Dash::Solid,
             marker: MarkerShape::None,
+            overlay: None,
         });
     }
     entries
+}
+
+/// The legend's lines for the overlays drawn, each with its own sample glyph.
+fn overlay_entries(style: &Style) -> Vec<LegendEntry> {
+    [
+        (style.polygon, "control polygon", LegendOverlay::Polygon),
+        (style.tangents, "tangents", LegendOverlay::Tangents),
+        (
+            style.curvature_comb,
+            "curvature comb",
+            LegendOverlay::CurvatureComb,
+        ),
+        (style.knots, "knots", LegendOverlay::Knots),
+    ]
+    .into_iter()
+    .filter(|(on, _, _)| *on)
+    .map(|(_, name, kind)| LegendEntry {
+        name: name.to_string(),
+        color: Color::TRANSPARENT,
+        dash: Dash::Solid,
+        marker: MarkerShape::None,
+        overlay: Some(kind),
+    })
+    .collect()
 }
 
 /// Width and height of the legend box, pixels: a sample, then the longest name (names cut
