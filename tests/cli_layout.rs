@@ -451,3 +451,79 @@ fn aspect_auto_fills_when_equal_scales_would_leave_most_of_the_plot_empty() {
         stderr(&auto)
     );
 }
+
+#[test]
+fn the_readme_figure_pictures_are_what_their_commands_make() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: [(&str, &[&str]); 4] = [
+        (
+            "examples/airfoil_8x6cm.png",
+            &[
+                "tests/data/airfoils/naca2412_selig.dat",
+                "--param",
+                "chord",
+                "--axes",
+                "--aspect",
+                "equal",
+                "--size",
+                "8cmx6cm",
+                "--dpi",
+                "300",
+            ],
+        ),
+        (
+            "examples/log_decay.png",
+            &[
+                "tests/data/layout/decay.csv",
+                "--axes",
+                "--grid",
+                "--yscale",
+                "log",
+                "--xlabel",
+                "time (s)",
+                "--ylabel",
+                "counts",
+                "--width",
+                "600",
+                "--height",
+                "400",
+            ],
+        ),
+        (
+            "examples/dates.png",
+            &[
+                "examples/seasonal.csv",
+                "--axes",
+                "--grid",
+                "--ylabel",
+                "level (ppm)",
+                "--width",
+                "800",
+                "--height",
+                "360",
+            ],
+        ),
+        (
+            "examples/strip.png",
+            &[
+                "examples/signal.csv",
+                "--axes",
+                "--size",
+                "6inx1in",
+                "--dpi",
+                "150",
+            ],
+        ),
+    ];
+    for (picture, args) in cases {
+        let out = dir.path().join("p.png");
+        let mut all = vec!["render"];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["-o", out.to_str().unwrap()]);
+        let o = run(&all);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let made = image::open(&out).unwrap().to_rgba8();
+        let shown = image::open(root().join(picture)).unwrap().to_rgba8();
+        assert!(made == shown, "{picture} is not what its command makes");
+    }
+}
