@@ -46,13 +46,17 @@ pub fn encode_png_with_text(
             png::ColorType::Rgba
         });
         enc.set_depth(png::BitDepth::Eight);
-        // Figures are mostly flat background: the Up filter turns it into runs of zeros, and
-        // one fixed filter saves trying five per row (measured in benches/peers/batch.py).
         enc.set_compression(match compression {
             Compression::Fast => png::Compression::Fastest,
             Compression::Default => png::Compression::Balanced,
             Compression::Best => png::Compression::High,
         });
+        if compression == Compression::Fast {
+            // Paeth predicts anti-aliased edges far better than Up: the article's figure with
+            // axes and grid at 1600x1200 is 2.5x smaller (123 KB against 302 KB) for about
+            // 1.2 ms more (benches/peers/png_size.py).
+            enc.set_filter(png::Filter::Paeth);
+        }
         let ppm = (dpi / 0.0254).round() as u32;
         enc.set_pixel_dims(Some(png::PixelDimensions {
             xppu: ppm,
