@@ -778,11 +778,15 @@ pub static OPTIONS: &[OptionDef] = &[
         example: "",
         help: "PNG compression",
         choices: &[
-            ("fast", "Fastest, larger files"),
-            ("default", "Balanced (about 5x the encode time of fast)"),
+            (
+                "fastest",
+                "Quickest on one core (fdeflate, RGBA): about 1.4x the figures/s of fast in batch, files about 1.5x fast's",
+            ),
+            ("fast", "Fast and small: deflate level 2 in bands on all cores"),
+            ("default", "Balanced (about 4x the encode time of fast)"),
             (
                 "best",
-                "Smallest, slowest: about 10x the encode time of fast (a 16384x16384 figure takes 5-20 s and needs 1-1.4 GB)",
+                "Smallest, slowest: about 35x the encode time of fast (a 16384x16384 figure takes 5-20 s and needs 1-1.4 GB)",
             ),
         ],
         conflicts: &[],
@@ -791,6 +795,7 @@ pub static OPTIONS: &[OptionDef] = &[
             s.compression = choice(
                 v,
                 &[
+                    ("fastest", Compression::Fastest),
                     ("fast", Compression::Fast),
                     ("default", Compression::Default),
                     ("best", Compression::Best),

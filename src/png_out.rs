@@ -9,7 +9,10 @@ use crate::raster::Image;
 /// PNG compression: speed against file size.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Compression {
-    /// Fastest encoding, larger files.
+    /// fdeflate with the Paeth filter, RGBA as rendered: the quickest on one core, files
+    /// about 1.7x [`Compression::Fast`]'s.
+    Fastest,
+    /// The Up filter and deflate level 2 in bands on all cores (see [`encode_png`]).
     #[default]
     Fast,
     /// Balanced.
@@ -18,11 +21,13 @@ pub enum Compression {
     Best,
 }
 
-/// Encodes `image` as PNG, 8 bits: RGBA with [`Compression::Fast`] (no conversion pass:
-/// 37 % faster per figure, files about 10 % larger, measured on 1600x1200 figures), and for
-/// the other levels RGB when every pixel is opaque, else RGBA; a pHYs
-/// chunk for `dpi` (pixels per metre = dpi / 0.0254); a tEXt `Software` entry naming this
-/// version; no timestamp, so the same image gives the same bytes on every run.
+/// Encodes `image` as PNG, 8 bits: RGB when every pixel is opaque, else RGBA; a pHYs chunk
+/// for `dpi` (pixels per metre = dpi / 0.0254); a tEXt `Software` entry naming this version;
+/// no timestamp, so the same image gives the same bytes on every run and every machine.
+///
+/// [`Compression::Fast`] is the Up filter with deflate level 2 (zlib-rs): the article's
+/// figure with axes and grid at 1600x1200 is 71 KB, 1.2x matplotlib's 60 KB for the same
+/// figure, in about 3.5 ms (benches/peers/png_size.py; the README has the table).
 pub fn encode_png(image: &Image, dpi: f64, compression: Compression) -> Result<Vec<u8>> {
     encode_png_with_text(image, dpi, compression, &[])
 }
@@ -36,7 +41,17 @@ pub fn encode_png_with_text(
     texts: &[(&str, &str)],
 ) -> Result<Vec<u8>> {
     let mut out = Vec::with_capacity(image.data.len() / 8 + 1024);
-    let opaque = compression != Compression::Fast && image.is_opaque();
+    // The fast level learns opacity while it filters (one pass over the image, not two: a
+    // pass costs about 1.2 ms at 1600x1200).
+    let (fast_idat, opaque) = if compression == Compression::Fast {
+        let (idat, opaque) = deflate_up_parallel(image)?;
+        (Some(idat), opaque)
+    } else {
+        (
+            None,
+            compression != Compression::Fastest && image.is_opaque(),
+        )
+    };
 
     {
         let mut enc = png::Encoder::new(&mut out, image.width, image.height);
@@ -46,16 +61,15 @@ pub fn encode_png_with_text(
             png::ColorType::Rgba
         });
         enc.set_depth(png::BitDepth::Eight);
-        enc.set_compression(match compression {
-            Compression::Fast => png::Compression::Fastest,
-            Compression::Default => png::Compression::Balanced,
-            Compression::Best => png::Compression::High,
-        });
-        if compression == Compression::Fast {
-            // Paeth predicts anti-aliased edges far better than Up: the article's figure with
-            // axes and grid at 1600x1200 is 2.5x smaller (123 KB against 302 KB) for about
-            // 1.2 ms more (benches/peers/png_size.py).
-            enc.set_filter(png::Filter::Paeth);
+        match compression {
+            // The image data is made by `deflate_up_parallel`; this only names it.
+            Compression::Fast => enc.set_deflate_compression(png::DeflateCompression::Level(2)),
+            Compression::Fastest => {
+                enc.set_compression(png::Compression::Fastest);
+                enc.set_filter(png::Filter::Paeth);
+            }
+            Compression::Default => enc.set_compression(png::Compression::Balanced),
+            Compression::Best => enc.set_compression(png::Compression::High),
         }
         let ppm = (dpi / 0.0254).round() as u32;
         enc.set_pixel_dims(Some(png::PixelDimensions {
@@ -73,7 +87,11 @@ pub fn encode_png_with_text(
                 .map_err(encode_error)?;
         }
         let mut writer = enc.write_header().map_err(encode_error)?;
-        if opaque {
+        if let Some(idat) = fast_idat {
+            writer
+                .write_chunk(png::chunk::IDAT, &idat)
+                .map_err(encode_error)?;
+        } else if opaque {
             // Rows streamed through one row buffer: no RGB copy of the whole image.
             let mut stream = writer.stream_writer().map_err(encode_error)?;
             let mut row = vec![0u8; 3 * image.width as usize];
@@ -84,10 +102,223 @@ pub fn encode_png_with_text(
             stream.finish().map_err(encode_error)?;
         } else {
             writer.write_image_data(&image.data).map_err(encode_error)?;
-            writer.finish().map_err(encode_error)?;
         }
+        writer.finish().map_err(encode_error)?;
     }
     Ok(out)
+}
+
+/// Rows per band of [`deflate_up_parallel`] are chosen so that a band holds about this many
+/// filtered bytes: fewer bands compress better (each starts with an empty window), more
+/// bands share out better. At 1600x1200 RGB: 4 bands, encoded in 3.4-3.8 ms on 2 cores
+/// (1 MiB: 6 bands, 4.0 ms; 2 MiB: 3 bands, 4.2 ms; the file within 0.6 %).
+const BAND_BYTES: usize = 3 << 19;
+
+/// Filtered rows are handed to the compressor this many bytes at a time, from one buffer
+/// that stays in cache (a whole band's buffer costs its page faults: 2 ms at 1600x1200).
+const PIECE_BYTES: usize = 64 << 10;
+
+/// Deflate level of [`Compression::Fast`]. Level 2 of zlib-rs against fdeflate with Paeth
+/// (the earlier default) on the article's figure with axes and grid at 1600x1200: 71 KB
+/// against 123 KB; level 1 is zlib-rs' static-Huffman "quick" strategy, 145 KB there.
+const FAST_LEVEL: u32 = 2;
+
+/// The zlib stream of the image's rows, each with the Up filter, and whether it is RGB (every
+/// pixel opaque: tried first, checked while filtering) rather than RGBA; made as pigz and mtpng make theirs: the rows are cut into bands of a size fixed
+/// by the image alone ([`BAND_BYTES`]), each band is deflated on its own (in parallel on
+/// rayon's global pool; one after the other on a thread of a pool, such as `batch -j N`'s
+/// workers, which keep every core busy with figures), every band but the last
+/// ending with a sync flush on a byte boundary, and the Adler-32 values are combined. The
+/// bytes are the same whatever the number of threads.
+fn deflate_up_parallel(image: &Image) -> Result<(Vec<u8>, bool)> {
+    match deflate_up_bands(image, 3)? {
+        Some(rgb) => Ok((rgb, true)),
+        None => deflate_up_bands(image, 4)?
+            .map(|rgba| (rgba, false))
+            .ok_or_else(unreachable_rgba),
+    }
+}
+
+/// The error for RGBA bands claiming a translucent pixel, which they never check for.
+fn unreachable_rgba() -> Error {
+    Error::Output {
+        path: PathBuf::from("<png encoder>"),
+        source: std::io::Error::other("RGBA bands refused"),
+    }
+}
+
+/// [`deflate_up_parallel`] with `channels` 3 (RGB; `None` when a pixel is not opaque) or
+/// 4 (RGBA).
+fn deflate_up_bands(image: &Image, channels: usize) -> Result<Option<Vec<u8>>> {
+    use rayon::prelude::*;
+    let line_bytes = 1 + channels * image.width as usize;
+    let height = image.height as usize;
+    let rows_per_band = (BAND_BYTES / line_bytes).max(1);
+    let bands: Vec<(usize, usize)> = (0..height)
+        .step_by(rows_per_band)
+        .map(|start| (start, (start + rows_per_band).min(height)))
+        .collect();
+    let last = bands.len().saturating_sub(1);
+    let band = |(index, &(start, end)): (usize, &(usize, usize))| {
+        deflate_band(image, channels, start..end, index == last)
+    };
+    // Inside a pool (a batch's workers) the figures already use every core; a worker that
+    // waited on its bands would steal a whole figure meanwhile, and the batch ran at the
+    // speed of one core (measured: 89 figures/s with -j 2 as with -j 1).
+    let pieces = if rayon::current_thread_index().is_some() {
+        bands
+            .iter()
+            .enumerate()
+            .map(band)
+            .collect::<Result<Vec<_>>>()?
+    } else {
+        bands
+            .par_iter()
+            .enumerate()
+            .map(band)
+            .collect::<Result<Vec<_>>>()?
+    };
+    let Some(pieces) = pieces.into_iter().collect::<Option<Vec<Band>>>() else {
+        return Ok(None);
+    };
+    let total: usize = pieces.iter().map(|p| p.bytes.len()).sum();
+    let mut out = Vec::with_capacity(total + 6);
+    // CMF: deflate, 32 KiB window; FLG: the "fast" level, check bits so that the pair is a
+    // multiple of 31.
+    out.extend_from_slice(&[0x78, 0x5e]);
+    let mut adler = 1u32;
+    for piece in &pieces {
+        out.extend_from_slice(&piece.bytes);
+        adler = zlib_rs::adler32::adler32_combine(adler, piece.adler, piece.len);
+    }
+    out.extend_from_slice(&adler.to_be_bytes());
+    Ok(Some(out))
+}
+
+/// One band of [`deflate_up_parallel`]: raw deflate, its input's Adler-32 and length.
+struct Band {
+    bytes: Vec<u8>,
+    adler: u32,
+    len: u64,
+}
+
+/// Rows `rows` of `image` as PNG scanlines with the Up filter (type 2: each byte minus the
+/// byte above it, the row above the image counting as zeros; `channels` 3 drops alpha),
+/// deflated raw at [`FAST_LEVEL`] and ended by a sync flush, or by the final block when
+/// `last`. `None` (at once) when `channels` is 3 and a pixel is not opaque.
+fn deflate_band(
+    image: &Image,
+    channels: usize,
+    rows: std::ops::Range<usize>,
+    last: bool,
+) -> Result<Option<Band>> {
+    let width = image.width as usize;
+    let row_bytes = channels * width;
+    let source_row = |y: usize| &image.data[y * 4 * width..(y + 1) * 4 * width];
+    let zeros = vec![0u8; 4 * width];
+    let mut scratch = vec![0u8; 4 * width];
+    let rows_per_piece = (PIECE_BYTES / (1 + row_bytes)).max(1);
+    let mut piece = Vec::with_capacity(rows_per_piece * (1 + row_bytes));
+    let mut compress = flate2::Compress::new(flate2::Compression::new(FAST_LEVEL), false);
+    let mut band = Band {
+        bytes: Vec::with_capacity(PIECE_BYTES),
+        adler: 1,
+        len: 0,
+    };
+    for y in rows.clone() {
+        let above = if y == 0 {
+            &zeros[..]
+        } else {
+            source_row(y - 1)
+        };
+        let at = piece.len();
+        piece.resize(at + 1 + row_bytes, 2);
+        let alpha = filter_up_row(
+            source_row(y),
+            above,
+            channels,
+            &mut scratch,
+            &mut piece[at + 1..],
+        );
+        if alpha != 255 {
+            return Ok(None);
+        }
+        let end = y + 1 == rows.end;
+        if end || piece.len() + 1 + row_bytes > piece.capacity() {
+            band.adler = zlib_rs::adler32::adler32(band.adler, &piece);
+            band.len += piece.len() as u64;
+            let flush = match (end, last) {
+                (false, _) => flate2::FlushCompress::None,
+                (true, false) => flate2::FlushCompress::Sync,
+                (true, true) => flate2::FlushCompress::Finish,
+            };
+            deflate_into(&mut compress, &piece, &mut band.bytes, flush)?;
+            piece.clear();
+        }
+    }
+    Ok(Some(band))
+}
+
+/// Feeds all of `data` to `compress`, growing `out` as needed, and carries out `flush`
+/// (`None`: input taken; `Sync`: output up to a byte boundary; `Finish`: the final block).
+fn deflate_into(
+    compress: &mut flate2::Compress,
+    data: &[u8],
+    out: &mut Vec<u8>,
+    flush: flate2::FlushCompress,
+) -> Result<()> {
+    let start = compress.total_in();
+    loop {
+        if out.capacity() - out.len() < 64 {
+            out.reserve(out.capacity().max(4096));
+        }
+        let taken = (compress.total_in() - start) as usize;
+        let status = compress
+            .compress_vec(&data[taken..], out, flush)
+            .map_err(|e| Error::Output {
+                path: PathBuf::from("<png encoder>"),
+                source: std::io::Error::other(e),
+            })?;
+        let all_in = (compress.total_in() - start) as usize == data.len();
+        let room_left = out.len() < out.capacity();
+        let done = match flush {
+            flate2::FlushCompress::Finish => status == flate2::Status::StreamEnd,
+            _ => all_in && room_left,
+        };
+        if done {
+            return Ok(());
+        }
+        if room_left {
+            // No progress with room to spare does not happen in zlib; grow rather than spin.
+            out.reserve(out.capacity().max(4096));
+        }
+    }
+}
+
+/// One row of the Up filter from RGBA rows `row` and `above`: each kept byte minus the one
+/// above it, into `out` (`channels` 3 drops alpha, through `scratch`, a row of RGBA: the
+/// subtraction over whole rows vectorises, a three-byte stride does not). Returns the AND
+/// of the row's alpha bytes when `channels` is 3 (255 when every pixel is opaque), else 255.
+fn filter_up_row(
+    row: &[u8],
+    above: &[u8],
+    channels: usize,
+    scratch: &mut [u8],
+    out: &mut [u8],
+) -> u8 {
+    let target = if channels == 4 {
+        &mut *out
+    } else {
+        &mut *scratch
+    };
+    for ((o, c), a) in target.iter_mut().zip(row).zip(above) {
+        *o = c.wrapping_sub(*a);
+    }
+    if channels == 4 {
+        return 255;
+    }
+    rgba_to_rgb(scratch, out);
+    row.chunks_exact(4).fold(255u8, |acc, p| acc & p[3])
 }
 
 /// Drops the alpha byte of every pixel of a row; four pixels at a time through `u32`s so
@@ -205,6 +436,88 @@ mod tests {
         }
     }
 
+    /// A tall image of noise and flat runs (so that bands compress differently), with every
+    /// pixel opaque or one translucent pixel at `(x, y)`.
+    fn noisy(width: u32, height: u32, translucent: Option<(u32, u32)>) -> Image {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut data = Vec::with_capacity(4 * (width * height) as usize);
+        for y in 0..height {
+            for x in 0..width {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                let v = if (x / 64 + y / 32) % 2 == 0 {
+                    255
+                } else {
+                    state as u8
+                };
+                let a = if translucent == Some((x, y)) { 17 } else { 255 };
+                data.extend_from_slice(&[v, v / 2, (state >> 8) as u8 & 0xf0, a]);
+            }
+        }
+        Image {
+            width,
+            height,
+            data: data.into(),
+        }
+    }
+
+    fn decode_rgba(bytes: &[u8]) -> (png::ColorType, Vec<u8>) {
+        let decoded = image::load_from_memory_with_format(bytes, image::ImageFormat::Png).unwrap();
+        let color = png::Decoder::new(std::io::Cursor::new(bytes))
+            .read_info()
+            .unwrap()
+            .info()
+            .color_type;
+        (color, decoded.to_rgba8().into_raw())
+    }
+
+    #[test]
+    fn fast_bands_decode_to_the_image_as_rgb_or_rgba() {
+        // 700 x 1100 RGB rows of 2101 bytes: 748 rows per band, so two bands.
+        for translucent in [None, Some((3, 1099)), Some((699, 0)), Some((0, 750))] {
+            let image = noisy(700, 1100, translucent);
+            let bytes = encode_png(&image, 96.0, Compression::Fast).unwrap();
+            let (color, pixels) = decode_rgba(&bytes);
+            let want = if translucent.is_some() {
+                png::ColorType::Rgba
+            } else {
+                png::ColorType::Rgb
+            };
+            assert_eq!(color, want, "{translucent:?}");
+            assert!(pixels == *image.data, "{translucent:?}: pixels differ");
+        }
+    }
+
+    #[test]
+    fn fast_bands_give_the_same_bytes_in_parallel_and_one_after_the_other() {
+        let image = noisy(900, 2000, None);
+        let on = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| encode_png(&image, 150.0, Compression::Fast).unwrap())
+        };
+        // Outside a pool the bands go to the global pool in parallel; on a pool's thread
+        // they are deflated one after the other.
+        let parallel = encode_png(&image, 150.0, Compression::Fast).unwrap();
+        let one = on(1);
+        assert!(one == parallel && one == on(2) && one == on(4));
+        // Several bands, each ended on a byte boundary, and a stream zlib accepts whole.
+        let (_, pixels) = decode_rgba(&one);
+        assert!(pixels == *image.data);
+    }
+
+    #[test]
+    fn one_row_and_one_pixel_images_encode() {
+        for (w, h) in [(1, 1), (5000, 1), (1, 5000)] {
+            let image = noisy(w, h, None);
+            let bytes = encode_png(&image, 96.0, Compression::Fast).unwrap();
+            assert!(decode_rgba(&bytes).1 == *image.data, "{w}x{h}");
+        }
+    }
+
     #[test]
     fn rgb_rows_keep_every_colour_byte() {
         let src: Vec<u8> = (0..4 * 7).map(|i| i as u8).collect();
@@ -256,7 +569,11 @@ mod tests {
         let reader = png::Decoder::new(std::io::Cursor::new(&fast))
             .read_info()
             .unwrap();
-        assert_eq!(reader.info().color_type, png::ColorType::Rgba);
+        assert_eq!(reader.info().color_type, png::ColorType::Rgb);
+        assert_eq!(
+            reader.info().pixel_dims.unwrap().xppu,
+            (96.0f64 / 0.0254).round() as u32
+        );
         let rgba = encode_png(&tiny(128), 96.0, Compression::Best).unwrap();
         let reader = png::Decoder::new(std::io::Cursor::new(&rgba))
             .read_info()

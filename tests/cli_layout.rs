@@ -527,3 +527,39 @@ fn the_readme_figure_pictures_are_what_their_commands_make() {
         assert!(made == shown, "{picture} is not what its command makes");
     }
 }
+
+/// The figure: the article's points with axes and grid at 1600x1200. matplotlib 3.11
+/// writes 59 964 bytes for the same figure (benches/peers/png_size.py); the default PNG may be
+/// at most 1.3x that.
+#[test]
+fn the_default_png_is_rgb_and_within_1_3x_matplotlib() {
+    let args = [
+        "examples/seed.csv",
+        "--axes",
+        "--grid",
+        "--width",
+        "1600",
+        "--height",
+        "1200",
+    ];
+    let fast = render(&args);
+    let bytes = &fast.stdout;
+    assert!(fast.status.success(), "{}", stderr(&fast));
+    assert!(bytes.len() <= 78_000, "{} bytes", bytes.len());
+    // Colour type (IHDR byte 25): 2 = RGB, 6 = RGBA.
+    assert_eq!(bytes[25], 2);
+    let mut fastest_args = args.to_vec();
+    fastest_args.extend_from_slice(&["--compression", "fastest"]);
+    let fastest = render(&fastest_args);
+    assert!(fastest.status.success(), "{}", stderr(&fastest));
+    assert_eq!(fastest.stdout[25], 6);
+    assert!(fastest.stdout.len() > bytes.len());
+    assert!(png(&fast) == png(&fastest), "the levels draw different pixels");
+    // A transparent background keeps its alpha at the default level.
+    let mut clear = args.to_vec();
+    clear.extend_from_slice(&["--background", "transparent"]);
+    let o = render(&clear);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(o.stdout[25], 6);
+    assert_eq!(png(&o).get_pixel(0, 0)[3], 0);
+}

@@ -1,5 +1,5 @@
 """Batch throughput: 1 000 files of 50 random-walk points each, rendered at 1600x1200 by
-`splinefig batch` with -j 1 and -j 2 (and each --compression), side by side with a
+`splinefig batch` with -j 1 and -j 2 (and each --compression: best of 3 runs, `best` once), side by side with a
 matplotlib + scipy script and gnuplot rendering the files in one process each (on the first
 200 files: they are slow). Prints Markdown tables.
 
@@ -73,9 +73,11 @@ def main():
     print(f"| tool | files | time | figures/s | output size |")
     print("|---|---|---|---|---|")
     for jobs in ("1", "2"):
-        for comp in ("fast", "default", "best"):
+        for comp in ("fastest", "fast", "default", "best"):
             out = os.path.join(tmp, f"out-{jobs}-{comp}")
-            best = min(wall([exe, "batch", data, "--out-dir", out, "-j", jobs, "-q", "--compression", comp]) for _ in range(3))
+            # Best of 3 runs; `best` (minutes for 1 000 files) runs once.
+            runs = 1 if comp == "best" else 3
+            best = min(wall([exe, "batch", data, "--out-dir", out, "-j", jobs, "-q", "--compression", comp]) for _ in range(runs))
             print(f"| splinefig batch -j {jobs} --compression {comp} | {args.files} | {best:.2f} s | {args.files / best:.0f} | {folder_bytes(out) / args.files / 1024:.1f} KiB/file |", flush=True)
     try:
         import matplotlib  # noqa: F401
