@@ -782,7 +782,10 @@ pub static OPTIONS: &[OptionDef] = &[
                 "fastest",
                 "Quickest on one core (fdeflate, RGBA): about 1.4x the figures/s of fast in batch, files about 1.5x fast's",
             ),
-            ("fast", "Fast and small: deflate level 2 in bands on all cores"),
+            (
+                "fast",
+                "Fast and small: deflate level 2 in bands on all cores",
+            ),
             ("default", "Balanced (about 4x the encode time of fast)"),
             (
                 "best",

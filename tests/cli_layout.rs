@@ -554,7 +554,10 @@ fn the_default_png_is_rgb_and_within_1_3x_matplotlib() {
     assert!(fastest.status.success(), "{}", stderr(&fastest));
     assert_eq!(fastest.stdout[25], 6);
     assert!(fastest.stdout.len() > bytes.len());
-    assert!(png(&fast) == png(&fastest), "the levels draw different pixels");
+    assert!(
+        png(&fast) == png(&fastest),
+        "the levels draw different pixels"
+    );
     // A transparent background keeps its alpha at the default level.
     let mut clear = args.to_vec();
     clear.extend_from_slice(&["--background", "transparent"]);
