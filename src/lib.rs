@@ -106,7 +106,7 @@ pub use style::{
     MAX_TEXT, MarkerShape, PALETTE, Palette, PointLabels, SERIES_DASHES, SERIES_MARKERS, Scale,
     SeriesStyle, Style, SvgText, TABLEAU10, View,
 };
-pub use text::{DEFAULT_FONT, FontId, Glyph, ShapedText, Span, TextStyle};
+pub use text::{DEFAULT_FONT, FontId, Glyph, MATH_ITALIC_FONT, ShapedText, Span, TextStyle};
 pub use time_axis::{time_ticks, time_zone};
 pub use timing::Timings;
 pub use view::{Projection, ViewOptions, Viewport, viewport};

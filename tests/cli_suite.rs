@@ -396,43 +396,6 @@ fn the_page_is_self_contained_and_every_image_link_resolves() {
     );
 }
 
-/// A headless browser: chromium (CI installs it), else skipped outside CI.
-fn chromium() -> Option<String> {
-    for name in ["chromium", "chromium-browser", "google-chrome"] {
-        if std::process::Command::new(name)
-            .arg("--version")
-            .output()
-            .is_ok_and(|o| o.status.success())
-        {
-            return Some(name.to_string());
-        }
-    }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "CI needs chromium for the report's browser test (apt-get install chromium)"
-    );
-    None
-}
-
-fn headless(browser: &str, extra: &[&str], page: &Path) -> std::process::Output {
-    let profile = tempfile::tempdir().unwrap();
-    let url = format!("file://{}", std::path::absolute(page).unwrap().display());
-    let mut args = vec![
-        "--headless".to_string(),
-        "--no-sandbox".to_string(),
-        "--disable-gpu".to_string(),
-        "--hide-scrollbars".to_string(),
-        "--allow-file-access-from-files".to_string(),
-        format!("--user-data-dir={}", profile.path().display()),
-    ];
-    args.extend(extra.iter().map(|s| s.to_string()));
-    args.push(url);
-    std::process::Command::new(browser)
-        .args(&args)
-        .output()
-        .unwrap()
-}
-
 #[test]
 fn the_page_works_in_a_real_browser() {
     let Some(browser) = chromium() else {

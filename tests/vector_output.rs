@@ -433,3 +433,73 @@ fn batch_writes_svg_and_pdf_and_skips_what_is_up_to_date() {
         );
     }
 }
+
+/// `--svg-text text` embeds the subset of the font it names (@font-face, a data URI with a
+/// cmap), so a browser draws the PNG's glyphs at the PNG's positions. The font in
+/// tests/data/fonts is installed nowhere: without the rule the browser falls back to
+/// another family, which the same comparison catches.
+#[test]
+fn svg_text_embeds_its_font_and_a_browser_draws_the_png() {
+    let Some(browser) = chromium() else {
+        return;
+    };
+    let d = tempfile::tempdir().unwrap();
+    let font = root().join("tests/data/fonts/SplinefigTestSerif.ttf");
+    let font = font.to_str().unwrap();
+    let args = [
+        "examples/seed.csv",
+        "--axes",
+        "--grid",
+        "--title",
+        "Seed curve (m s^{-2})",
+        "--legend",
+        "--name",
+        "Run A",
+        "--font",
+        font,
+        "--svg-text",
+        "text",
+    ];
+    let [png, svg, _] = render_all(d.path(), "font", &args);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains(r#"@font-face{font-family:"Splinefig Test Serif";"#),
+        "no @font-face for the font"
+    );
+    assert!(text.contains("src:url(data:font/ttf;base64,"));
+    // The same document without its @font-face rules.
+    let bare = d.path().join("bare.svg");
+    let mut stripped = String::new();
+    let mut rest = text.as_str();
+    while let Some(at) = rest.find("@font-face{") {
+        stripped.push_str(&rest[..at]);
+        let end = rest[at..].find('}').unwrap();
+        rest = &rest[at + end + 1..];
+    }
+    stripped.push_str(rest);
+    std::fs::write(&bare, stripped).unwrap();
+    let shot = |page: &Path, name: &str| {
+        let out = d.path().join(name);
+        let arg = format!("--screenshot={}", out.display());
+        headless(
+            &browser,
+            &[
+                &arg,
+                "--window-size=1600,1200",
+                "--force-device-scale-factor=1",
+            ],
+            page,
+        );
+        out
+    };
+    let with_font = differing(&png, &shot(&svg, "with.png"));
+    let without = differing(&png, &shot(&bare, "without.png"));
+    // Measured: 0.026 % with the font, 0.096 % falling back to DejaVu Sans.
+    assert!(with_font < 0.0006, "{:.4} % differ", 100.0 * with_font);
+    assert!(
+        without > 2.0 * with_font,
+        "the fallback looks the same: {:.4} % against {:.4} %",
+        100.0 * without,
+        100.0 * with_font
+    );
+}

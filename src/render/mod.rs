@@ -10,6 +10,7 @@ pub mod pdf;
 pub mod raster;
 pub mod svg;
 pub mod vector_compare;
+mod webfont;
 
 use std::path::Path;
 

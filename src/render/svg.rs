@@ -41,6 +41,8 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
     let mut symbols: Vec<(String, &MarkerItem)> = Vec::new();
     // Glyphs with an outline (a space has none, so it is neither defined nor placed).
     let mut glyphs: BTreeMap<(FontId, u16), String> = BTreeMap::new();
+    // For `<text>`: the characters set in each font, for its @font-face subset.
+    let mut chars: BTreeMap<FontId, std::collections::BTreeSet<char>> = BTreeMap::new();
     for item in &list.items {
         match item {
             Item::Markers(m) if !symbols.iter().any(|(_, s)| same_symbol(s, m)) => {
@@ -56,9 +58,15 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
                     }
                 }
             }
+            Item::Text(t) if text_mode == SvgText::Text => {
+                for g in &t.text.glyphs {
+                    chars.entry(g.font).or_default().extend(g.chars.chars());
+                }
+            }
             _ => {}
         }
     }
+    let font_faces = font_face_rules(&chars);
     let needs_clip = list.clip.is_some()
         && list.items.iter().any(|i| match i {
             Item::Stroke(s) => s.clipped,
@@ -67,8 +75,11 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
             Item::Markers(m) => m.clipped,
             Item::Text(_) => false,
         });
-    if needs_clip || !symbols.is_empty() || !glyphs.is_empty() {
+    if needs_clip || !symbols.is_empty() || !glyphs.is_empty() || !font_faces.is_empty() {
         w.out.push_str("<defs>\n");
+        if !font_faces.is_empty() {
+            let _ = writeln!(w.out, "<style>{font_faces}</style>");
+        }
         if let (true, Some([l, t, r, b])) = (needs_clip, list.clip) {
             let _ = writeln!(
                 w.out,
@@ -406,7 +417,61 @@ fn coef(v: f64) -> String {
     if s == "-0" { "0".into() } else { s }
 }
 
-/// Text as a `<text>` element with a `<tspan>` per span (size and rise of the markup).
+/// The CSS family of `font`, its style (`italic` for an italic or oblique face) and weight.
+fn face_css(font: FontId) -> (String, &'static str, u16) {
+    let data = text::font(font);
+    let face = data.face();
+    let italic = face
+        .as_ref()
+        .is_some_and(|f| f.is_italic() || f.is_oblique());
+    let weight = face.as_ref().map_or(400, |f| f.weight().to_number());
+    (
+        data.family.clone(),
+        if italic { "italic" } else { "normal" },
+        weight,
+    )
+}
+
+/// `@font-face` rules, one per font used by `<text>`: the font's own family, style and
+/// weight, and a subset of the characters set in it as a base64 `data:` URI (with a
+/// `cmap`, see [`super::webfont`]), so that a browser draws the figure's own glyphs
+/// whatever fonts it has. A font that does not subset gets no rule (its family still
+/// names it, then `sans-serif`).
+fn font_face_rules(chars: &BTreeMap<FontId, std::collections::BTreeSet<char>>) -> String {
+    use base64::Engine as _;
+    let mut css = String::new();
+    for (&font, set) in chars {
+        let printing = set.iter().copied().filter(|c| !c.is_control());
+        let Some(bytes) = super::webfont::subset_for_web(text::font(font), printing) else {
+            continue;
+        };
+        let (family, style, weight) = face_css(font);
+        let _ = write!(
+            css,
+            "@font-face{{font-family:\"{}\";font-style:{style};font-weight:{weight};src:url(data:font/ttf;base64,{}) format(\"truetype\");}}",
+            css_string(&family),
+            base64::engine::general_purpose::STANDARD.encode(bytes)
+        );
+    }
+    css
+}
+
+/// `s` for a double-quoted CSS string inside an XML element: quotes and backslashes
+/// escaped, markup characters kept out.
+fn css_string(s: &str) -> String {
+    s.chars()
+        .filter(|c| !c.is_control() && !matches!(c, '<' | '>' | '&'))
+        .flat_map(|c| match c {
+            '"' | '\\' => vec!['\\', c],
+            c => vec![c],
+        })
+        .collect()
+}
+
+/// Text as a `<text>` element: a `<tspan>` per run of glyphs of one font, size and rise,
+/// with an x position for every character (each glyph's pen position from the shaping; the
+/// characters of a multi-character glyph share out its advance), so that the text is as
+/// wide as in the PNG whatever the reader's shaping does.
 fn text_element(out: &mut String, t: &TextItem) {
     let family = t
         .text
@@ -432,15 +497,53 @@ fn text_element(out: &mut String, t: &TextItem) {
         num(t.text.size),
         paint_attrs("fill", t.color)
     );
-    for s in &t.text.spans {
-        let _ = write!(
-            out,
-            r#"<tspan x="{}" y="{}" font-size="{}">{}</tspan>"#,
-            num(t.origin[0] + s.x),
-            num(t.origin[1] - s.rise),
-            num(s.size),
-            escape(&s.text)
-        );
+    let glyphs = &t.text.glyphs;
+    let mut i = 0;
+    while i < glyphs.len() {
+        let first = &glyphs[i];
+        let same = |g: &text::Glyph| {
+            g.font == first.font
+                && g.size.to_bits() == first.size.to_bits()
+                && g.rise.to_bits() == first.rise.to_bits()
+        };
+        let mut j = i;
+        let mut xs: Vec<String> = Vec::new();
+        let mut run = String::new();
+        while j < glyphs.len() && same(&glyphs[j]) {
+            let g = &glyphs[j];
+            let n = g.chars.chars().count().max(1);
+            for (k, c) in g.chars.chars().enumerate() {
+                xs.push(num(t.origin[0] + g.x + g.advance * k as f64 / n as f64));
+                run.push(c);
+            }
+            j += 1;
+        }
+        if !run.is_empty() {
+            let (run_family, style, weight) = face_css(first.font);
+            let mut attrs = String::new();
+            if run_family != family {
+                let _ = write!(
+                    attrs,
+                    r#" font-family="{}, sans-serif""#,
+                    escape(&run_family)
+                );
+            }
+            if style != "normal" {
+                let _ = write!(attrs, r#" font-style="{style}""#);
+            }
+            if weight != 400 {
+                let _ = write!(attrs, r#" font-weight="{weight}""#);
+            }
+            let _ = write!(
+                out,
+                r#"<tspan x="{}" y="{}" font-size="{}"{attrs}>{}</tspan>"#,
+                xs.join(" "),
+                num(t.origin[1] - first.rise),
+                num(first.size),
+                escape(&run)
+            );
+        }
+        i = j;
     }
     out.push_str("</text>\n");
 }

@@ -5,6 +5,9 @@
 //!   for one character;
 //! - `\alpha` ... `\omega` and `\Gamma` ... `\Omega` for the Greek letters, `\mu \Delta \pm
 //!   \times \cdot \deg` and `\infty \approx \leq \geq \neq \sqrt \partial \nabla \circ`;
+//! - `$...$` for math: Latin letters in italic (DejaVu Sans Oblique), digits, operators,
+//!   spaces and `\alpha`-style names upright, scripts as outside; a `$` without a partner
+//!   is a dollar sign;
 //! - `\$ \^ \_ \\ \{ \}` for the characters themselves.
 //!
 //! A name ends at the first character that is not a letter, and spaces are kept: `5 \mu
@@ -28,19 +31,87 @@ pub enum Level {
 /// literally, as written.
 pub const MAX_NESTING: usize = 16;
 
+/// A span of the markup: characters set alike.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Piece {
+    /// The characters (names replaced).
+    pub text: String,
+    /// Where they sit.
+    pub level: Level,
+    /// Italic (the Latin letters of `$...$`).
+    pub italic: bool,
+}
+
 /// The spans of `text`: its characters (names replaced) and their level, neighbours of
-/// one level merged. Linear in the length of `text`: the groups are matched in one pass.
+/// one level merged, italic or not lost (see [`parse_pieces`]).
+#[cfg(test)]
 pub fn parse(text: &str) -> Vec<(String, Level)> {
-    let Some(closes) = match_braces(text) else {
-        return vec![(text.to_string(), Level::Base)];
-    };
     let mut out: Vec<(String, Level)> = Vec::new();
-    parse_into(text, 0, Level::Base, &closes, &mut out);
-    out.retain(|(s, _)| !s.is_empty());
-    if out.is_empty() {
-        out.push((String::new(), Level::Base));
+    for p in parse_pieces(text) {
+        match out.last_mut() {
+            Some((t, l)) if *l == p.level => t.push_str(&p.text),
+            _ => out.push((p.text, p.level)),
+        }
     }
     out
+}
+
+/// The pieces of `text`: its characters (names replaced), their level and whether they
+/// are italic, neighbours set alike merged. Linear in the length of `text`: the groups and
+/// the `$` pairs are matched in one pass each.
+pub fn parse_pieces(text: &str) -> Vec<Piece> {
+    let Some(closes) = match_braces(text) else {
+        return vec![Piece {
+            text: text.to_string(),
+            level: Level::Base,
+            italic: false,
+        }];
+    };
+    let mut state = State {
+        closes,
+        dollars: math_dollars(text),
+        math: false,
+        out: Vec::new(),
+    };
+    parse_into(text, 0, Level::Base, &mut state);
+    let mut out = state.out;
+    out.retain(|p| !p.text.is_empty());
+    if out.is_empty() {
+        out.push(Piece {
+            text: String::new(),
+            level: Level::Base,
+            italic: false,
+        });
+    }
+    out
+}
+
+/// What the parse carries along: the groups, the `$` that open or close math, whether it
+/// is in math now, and the pieces so far.
+struct State {
+    closes: std::collections::HashMap<usize, usize>,
+    dollars: std::collections::HashSet<usize>,
+    math: bool,
+    out: Vec<Piece>,
+}
+
+/// The byte offsets of the unescaped `$` that pair up (first with second, third with
+/// fourth...); a last one without a partner is left out, and stays a dollar sign.
+fn math_dollars(text: &str) -> std::collections::HashSet<usize> {
+    let mut all = Vec::new();
+    let mut escaped = false;
+    for (i, c) in text.char_indices() {
+        match c {
+            _ if escaped => escaped = false,
+            '\\' => escaped = true,
+            '$' => all.push(i),
+            _ => {}
+        }
+    }
+    if all.len() % 2 == 1 {
+        all.pop();
+    }
+    all.into_iter().collect()
 }
 
 /// For each `{` of `text` (byte offset) the offset of the `}` that closes it (escapes
@@ -70,25 +141,43 @@ fn match_braces(text: &str) -> Option<std::collections::HashMap<usize, usize>> {
     Some(closes)
 }
 
-fn push(out: &mut Vec<(String, Level)>, s: &str, level: Level) {
-    match out.last_mut() {
-        Some((t, l)) if *l == level => t.push_str(s),
-        _ => out.push((s.to_string(), level)),
+/// Adds `s` at `level`; in math, each Latin letter is italic.
+fn push(state: &mut State, s: &str, level: Level) {
+    let mut add = |text: &str, italic: bool| match state.out.last_mut() {
+        Some(p) if p.level == level && p.italic == italic => p.text.push_str(text),
+        _ => state.out.push(Piece {
+            text: text.to_string(),
+            level,
+            italic,
+        }),
+    };
+    if !state.math {
+        add(s, false);
+        return;
+    }
+    for (i, c) in s.char_indices() {
+        add(&s[i..i + c.len_utf8()], c.is_ascii_alphabetic());
     }
 }
 
-/// Parses `text`, which starts at byte `base` of the whole text that `closes` describes.
-fn parse_into(
-    text: &str,
-    base: usize,
-    level: Level,
-    closes: &std::collections::HashMap<usize, usize>,
-    out: &mut Vec<(String, Level)>,
-) {
+/// Adds a name's symbol: upright, in math too.
+fn push_symbol(state: &mut State, s: &str, level: Level) {
+    let math = std::mem::replace(&mut state.math, false);
+    push(state, s, level);
+    state.math = math;
+}
+
+/// Parses `text`, which starts at byte `base` of the whole text that `state` describes.
+fn parse_into(text: &str, base: usize, level: Level, state: &mut State) {
     let mut rest = text;
     while let Some(c) = rest.chars().next() {
         let after = &rest[c.len_utf8()..];
+        let at = base + text.len() - rest.len();
         match c {
+            '$' if state.dollars.contains(&at) => {
+                state.math = !state.math;
+                rest = after;
+            }
             '\\' => {
                 let name: String = after
                     .chars()
@@ -98,21 +187,21 @@ fn parse_into(
                     // An escaped character.
                     match after.chars().next() {
                         Some(e @ ('$' | '^' | '_' | '\\' | '{' | '}')) => {
-                            push(out, &e.to_string(), level);
+                            push_symbol(state, &e.to_string(), level);
                             rest = &after[e.len_utf8()..];
                         }
                         _ => {
-                            push(out, "\\", level);
+                            push(state, "\\", level);
                             rest = after;
                         }
                     }
                 } else if let Some(symbol) = symbol(&name) {
-                    push(out, symbol, level);
+                    push_symbol(state, symbol, level);
                     rest = &after[name.len()..];
                     // `{}` ends a name before letters: `\mu{}m`.
                     rest = rest.strip_prefix("{}").unwrap_or(rest);
                 } else {
-                    push(out, "\\", level);
+                    push(state, "\\", level);
                     rest = after;
                 }
             }
@@ -120,14 +209,14 @@ fn parse_into(
                 let to = if c == '^' { Level::Super } else { Level::Sub };
                 if let Some(inner) = after.strip_prefix('{') {
                     let brace = base + text.len() - after.len();
-                    match closes.get(&brace) {
-                        Some(&close) => {
+                    match state.closes.get(&brace).copied() {
+                        Some(close) => {
                             let end = close - (brace + 1);
-                            parse_into(&inner[..end], brace + 1, to, closes, out);
+                            parse_into(&inner[..end], brace + 1, to, state);
                             rest = &inner[end + 1..];
                         }
                         None => {
-                            push(out, &c.to_string(), level);
+                            push(state, &c.to_string(), level);
                             rest = after;
                         }
                     }
@@ -139,20 +228,26 @@ fn parse_into(
                             .take_while(char::is_ascii_alphabetic)
                             .collect();
                         if let Some(symbol) = symbol(&name) {
-                            push(out, symbol, to);
+                            push_symbol(state, symbol, to);
                             rest = &after[1 + name.len()..];
                             continue;
                         }
                     }
-                    push(out, &n.to_string(), to);
+                    if n == '$' && state.dollars.contains(&(at + 1)) {
+                        // `^$`: the `$` is math's, not a script.
+                        push(state, &c.to_string(), level);
+                        rest = after;
+                        continue;
+                    }
+                    push(state, &n.to_string(), to);
                     rest = &after[n.len_utf8()..];
                 } else {
-                    push(out, &c.to_string(), level);
+                    push(state, &c.to_string(), level);
                     rest = after;
                 }
             }
             c => {
-                push(out, &c.to_string(), level);
+                push(state, &c.to_string(), level);
                 rest = after;
             }
         }
@@ -263,6 +358,56 @@ mod tests {
         assert!(start.elapsed().as_secs() < 5);
         let unclosed = "a^{b^{c".to_string();
         assert_eq!(spans(&unclosed), v(&[("a^{b^{c", Level::Base)]));
+    }
+
+    fn math(s: &str) -> Vec<(String, Level, bool)> {
+        parse_pieces(s)
+            .into_iter()
+            .map(|p| (p.text, p.level, p.italic))
+            .collect()
+    }
+
+    #[test]
+    fn math_sets_latin_letters_italic_and_the_rest_upright() {
+        let m = |items: &[(&str, Level, bool)]| -> Vec<(String, Level, bool)> {
+            items
+                .iter()
+                .map(|(s, l, i)| (s.to_string(), *l, *i))
+                .collect()
+        };
+        assert_eq!(
+            math("$x$ (m)"),
+            m(&[("x", Base, true), (" (m)", Base, false)])
+        );
+        assert_eq!(
+            math("$2x + y_i^2$"),
+            m(&[
+                ("2", Base, false),
+                ("x", Base, true),
+                (" + ", Base, false),
+                ("y", Base, true),
+                ("i", Sub, true),
+                ("2", Super, false),
+            ])
+        );
+        assert_eq!(
+            math("$x_{max}$"),
+            m(&[("x", Base, true), ("max", Sub, true)])
+        );
+        // Names stay upright, in math too; outside math nothing is italic.
+        assert_eq!(
+            math("$\\alpha t$"),
+            m(&[("α ", Base, false), ("t", Base, true)])
+        );
+        assert_eq!(math("x y"), m(&[("x y", Base, false)]));
+        // `\$` is a dollar, and so is a `$` without a partner.
+        assert_eq!(math("\\$5"), m(&[("$5", Base, false)]));
+        assert_eq!(math("costs $5"), m(&[("costs $5", Base, false)]));
+        assert_eq!(
+            math("$a$ and $5"),
+            m(&[("a", Base, true), (" and $5", Base, false)])
+        );
+        assert_eq!(math("$$"), m(&[("", Base, false)]));
     }
 
     #[test]

@@ -17,6 +17,8 @@ use crate::figure::display::PathOp;
 use crate::style::Style;
 
 pub(crate) static DEJAVU: &[u8] = include_bytes!("../render/fonts/DejaVuSans.ttf");
+/// DejaVu Sans Oblique, the same version, for the Latin letters of `$...$`.
+pub(crate) static DEJAVU_OBLIQUE: &[u8] = include_bytes!("../render/fonts/DejaVuSans-Oblique.ttf");
 
 /// A font in the registry: its bytes (alive for the whole run) and its names.
 #[derive(Debug)]
@@ -39,12 +41,16 @@ impl FontData {
     }
 }
 
-/// A font of the registry, by index: 0 is the embedded DejaVu Sans.
+/// A font of the registry, by index: 0 is the embedded DejaVu Sans, 1 its oblique, then
+/// the fonts of `--font` in the order they were loaded.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FontId(pub u16);
 
 /// The embedded DejaVu Sans.
 pub const DEFAULT_FONT: FontId = FontId(0);
+
+/// The embedded DejaVu Sans Oblique: the italic letters of math (`$x$`).
+pub const MATH_ITALIC_FONT: FontId = FontId(1);
 
 fn registry() -> &'static Mutex<Vec<&'static FontData>> {
     static REGISTRY: OnceLock<Mutex<Vec<&'static FontData>>> = OnceLock::new();
@@ -55,7 +61,13 @@ fn registry() -> &'static Mutex<Vec<&'static FontData>> {
             postscript_name: "DejaVuSans".into(),
             family: "DejaVu Sans".into(),
         }));
-        Mutex::new(vec![dejavu])
+        let oblique: &'static FontData = Box::leak(Box::new(FontData {
+            data: DEJAVU_OBLIQUE,
+            index: 0,
+            postscript_name: "DejaVuSans-Oblique".into(),
+            family: "DejaVu Sans".into(),
+        }));
+        Mutex::new(vec![dejavu, oblique])
     })
 }
 
@@ -217,25 +229,33 @@ impl TextStyle {
 
     /// Lays out `text` with the label markup (see [`markup`]) at `size` pixels per em. A
     /// hyphen before a digit in a raised or lowered group is the minus sign U+2212, as in
-    /// tick labels (`m s^{-2}`), unless the style keeps ASCII (`--ascii-minus`).
+    /// tick labels (`m s^{-2}`), unless the style keeps ASCII (`--ascii-minus`). The Latin
+    /// letters of `$...$` are set in DejaVu Sans Oblique, whatever `--font` is.
     pub fn shape(&self, text: &str, size: f64) -> ShapedText {
-        let mut spans = markup::parse(text);
+        let mut pieces = markup::parse_pieces(text);
         if !self.ascii_minus {
-            for (t, level) in &mut spans {
-                if *level != markup::Level::Base && t.contains('-') {
-                    *t = script_minus(t);
+            for p in &mut pieces {
+                if p.level != markup::Level::Base && p.text.contains('-') {
+                    p.text = script_minus(&p.text);
                 }
             }
         }
-        self.shape_spans(&spans, size)
+        self.shape_pieces(&pieces, size)
     }
 
     /// Lays out `text` as it is (no markup) at `size` pixels per em.
     pub fn shape_plain(&self, text: &str, size: f64) -> ShapedText {
-        self.shape_spans(&[(text.to_string(), markup::Level::Base)], size)
+        self.shape_pieces(
+            &[markup::Piece {
+                text: text.to_string(),
+                level: markup::Level::Base,
+                italic: false,
+            }],
+            size,
+        )
     }
 
-    fn shape_spans(&self, spans: &[(String, markup::Level)], size: f64) -> ShapedText {
+    fn shape_pieces(&self, pieces: &[markup::Piece], size: f64) -> ShapedText {
         let mut out = ShapedText {
             glyphs: Vec::new(),
             spans: Vec::new(),
@@ -245,19 +265,25 @@ impl TextStyle {
             size,
         };
         let mut pen = 0.0f64;
-        for (text, level) in spans {
-            let (sz, rise) = match level {
+        for piece in pieces {
+            let (sz, rise) = match piece.level {
                 markup::Level::Base => (size, 0.0),
                 markup::Level::Super => (SCRIPT_SCALE * size, SUPER_RISE * size),
                 markup::Level::Sub => (SCRIPT_SCALE * size, -SUB_DROP * size),
             };
-            out.spans.push(Span {
-                text: text.clone(),
-                x: pen,
-                rise,
-                size: sz,
-            });
-            for (run, font) in self.font_runs(text) {
+            // One span per level: italic and upright neighbours of one level share it.
+            match out.spans.last_mut() {
+                Some(last) if last.rise.to_bits() == rise.to_bits() && last.size == sz => {
+                    last.text.push_str(&piece.text);
+                }
+                _ => out.spans.push(Span {
+                    text: piece.text.clone(),
+                    x: pen,
+                    rise,
+                    size: sz,
+                }),
+            }
+            for (run, font) in self.font_runs(&piece.text, piece.italic) {
                 pen = shape_run(run, font, sz, rise, pen, &mut out.glyphs);
             }
             out.ascent = out.ascent.max(rise + ascent(sz));
@@ -270,12 +296,16 @@ impl TextStyle {
     /// `text` cut into runs of one font: each character in the first font that has it (the
     /// one asked for, then DejaVu Sans); one that none has stays in the first font, which
     /// draws its .notdef box, and is remembered for a warning.
-    fn font_runs<'t>(&self, text: &'t str) -> Vec<(&'t str, FontId)> {
+    fn font_runs<'t>(&self, text: &'t str, italic: bool) -> Vec<(&'t str, FontId)> {
         let mut runs: Vec<(&'t str, FontId)> = Vec::new();
         let mut start = 0;
         let mut current: Option<FontId> = None;
         for (i, c) in text.char_indices() {
-            let font = self.font_for(c);
+            let font = if italic && has_glyph(MATH_ITALIC_FONT, c) {
+                MATH_ITALIC_FONT
+            } else {
+                self.font_for(c)
+            };
             if current.is_some_and(|f| f != font) {
                 runs.push((&text[start..i], current.unwrap_or(DEFAULT_FONT)));
                 start = i;
@@ -294,10 +324,7 @@ impl TextStyle {
             return self.fonts[0];
         }
         for &f in &self.fonts {
-            if font(f)
-                .face()
-                .is_some_and(|face| face.glyph_index(c).is_some())
-            {
+            if has_glyph(f, c) {
                 return f;
             }
         }
@@ -395,6 +422,13 @@ fn script_minus(text: &str) -> String {
             }
         })
         .collect()
+}
+
+/// True when `font` has a glyph for `c`.
+fn has_glyph(font_id: FontId, c: char) -> bool {
+    font(font_id)
+        .face()
+        .is_some_and(|face| face.glyph_index(c).is_some())
 }
 
 /// Width of `text` at `size` pixels per em in the default font, plain (no markup).
@@ -634,6 +668,35 @@ pub fn glyph_outline_units(font_id: FontId, id: u16) -> (Vec<PathOp>, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn math_letters_come_from_the_oblique_and_the_rest_stays_upright() {
+        let ts = TextStyle::dejavu();
+        let t = ts.shape("$v_{max} = 2x$ (m)", 20.0);
+        let fonts: Vec<(String, FontId)> =
+            t.glyphs.iter().map(|g| (g.chars.clone(), g.font)).collect();
+        let of = |c: &str| fonts.iter().find(|(s, _)| s == c).map(|f| f.1);
+        assert_eq!(of("v"), Some(MATH_ITALIC_FONT));
+        assert_eq!(of("x"), Some(MATH_ITALIC_FONT));
+        assert_eq!(of("a"), Some(MATH_ITALIC_FONT));
+        assert_eq!(of("2"), Some(DEFAULT_FONT));
+        assert_eq!(of("="), Some(DEFAULT_FONT));
+        let last_m = fonts.iter().rev().find(|(s, _)| s == "m").map(|f| f.1);
+        assert_eq!(last_m, Some(DEFAULT_FONT), "outside math: upright");
+        assert_eq!(t.plain(), "vmax = 2x (m)");
+        // The oblique's own shapes: its x is not the upright x.
+        let upright = ts.shape("x", 20.0);
+        let italic = ts.shape("$x$", 20.0);
+        assert_eq!(upright.glyphs[0].font, DEFAULT_FONT);
+        assert_ne!(
+            glyph_outline_units(upright.glyphs[0].font, upright.glyphs[0].id).0,
+            glyph_outline_units(italic.glyphs[0].font, italic.glyphs[0].id).0
+        );
+        // The scripts keep their minus sign and their size.
+        let s = ts.shape("$x^{-2}$", 20.0);
+        assert_eq!(s.glyphs[1].chars, "\u{2212}");
+        assert!((s.glyphs[1].size - 14.0).abs() < 1e-9);
+    }
 
     #[test]
     fn a_minus_before_a_digit_in_a_script_is_the_minus_sign() {

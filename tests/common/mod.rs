@@ -51,3 +51,41 @@ pub fn ok(o: &Output) -> String {
     assert!(o.status.success(), "command failed: {}", stderr(o));
     stdout(o)
 }
+
+/// A headless browser: chromium (CI installs it); `None` (the test skips) outside CI.
+pub fn chromium() -> Option<String> {
+    for name in ["chromium", "chromium-browser", "google-chrome"] {
+        if std::process::Command::new(name)
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success())
+        {
+            return Some(name.to_string());
+        }
+    }
+    assert!(
+        std::env::var_os("CI").is_none(),
+        "CI needs chromium for the browser tests (apt-get install chromium)"
+    );
+    None
+}
+
+/// Runs the headless browser on `page` with `extra` flags and a fresh profile.
+pub fn headless(browser: &str, extra: &[&str], page: &Path) -> std::process::Output {
+    let profile = tempfile::tempdir().unwrap();
+    let url = format!("file://{}", std::path::absolute(page).unwrap().display());
+    let mut args = vec![
+        "--headless".to_string(),
+        "--no-sandbox".to_string(),
+        "--disable-gpu".to_string(),
+        "--hide-scrollbars".to_string(),
+        "--allow-file-access-from-files".to_string(),
+        format!("--user-data-dir={}", profile.path().display()),
+    ];
+    args.extend(extra.iter().map(|s| s.to_string()));
+    args.push(url);
+    std::process::Command::new(browser)
+        .args(&args)
+        .output()
+        .unwrap()
+}
