@@ -436,7 +436,7 @@ fn log_axes_space_decades_evenly_and_refuse_non_positive_data() {
     let a = fig.axes.as_ref().unwrap();
     let labels: Vec<&str> = a.y_ticks.iter().map(|(_, l)| l.as_str()).collect();
     // 10000 would need five digits: the whole axis is in powers of ten.
-    assert_eq!(labels, ["10¹", "10²", "10³", "10⁴"], "{labels:?}");
+    assert_eq!(labels, ["10¹", "10²", "10³", "10⁴", "10⁵"], "{labels:?}");
     let gaps: Vec<f64> = a.y_ticks.windows(2).map(|w| w[0].0 - w[1].0).collect();
     for g in &gaps {
         assert!((g - gaps[0]).abs() < 1e-6, "{gaps:?}");
@@ -525,6 +525,27 @@ fn a_3d_view_with_axes_gets_a_box_and_crossings_get_halos() {
             c[0] > 0.0 && c[1] > 0.0 && c[0] < 600.0 && c[1] < 600.0,
             "{c:?}"
         );
+    }
+    // The box's ticks come after the markers: a point on a box edge has its marker there,
+    // and a tick at it stays visible on top.
+    let list = display_list(&fig, &style).unwrap();
+    let last_marker = list
+        .items
+        .iter()
+        .rposition(|i| matches!(i, Item::Markers(_)))
+        .expect("markers");
+    for (p, q) in &b.ticks {
+        let at = list
+            .items
+            .iter()
+            .position(|i| match i {
+                Item::Stroke(st) => {
+                    st.path == [splinefig::PathOp::Move(*p), splinefig::PathOp::Line(*q)]
+                }
+                _ => false,
+            })
+            .expect("a stroke for every box tick");
+        assert!(at > last_marker, "a box tick under the markers");
     }
     let knot = load_with(
         "tests/data/layout/trefoil.txt",
@@ -996,4 +1017,45 @@ fn overlays_are_listed_in_the_legend_with_their_own_samples() {
         "{:?}",
         fig.notes
     );
+}
+
+/// Markers keep at least their own radius of space from the frame: a marker's centre is a
+/// whole marker (twice the radius) inside the plot area, on every side, at any size.
+#[test]
+fn markers_keep_their_radius_clear_of_the_frame() {
+    for (input, w, h, size) in [
+        ("examples/seed.csv", 600, 400, 9.0),
+        ("tests/data/layout/decay.csv", 600, 400, 9.0),
+        ("examples/seed.csv", 300, 200, 24.0),
+        ("tests/data/negative.csv", 900, 120, 9.0),
+    ] {
+        let file = load(input);
+        let style = Style {
+            marker: MarkerShape::Circle,
+            marker_size: size * 96.0 / 72.0,
+            ..axes(w, h)
+        };
+        let fig = build_figure(&file, &style).unwrap();
+        let plot = fig.plot;
+        let list = display_list(&fig, &style).unwrap();
+        let mut seen = 0;
+        for item in &list.items {
+            if let Item::Markers(m) = item {
+                for c in &m.centres {
+                    seen += 1;
+                    let clear = (c[0] - plot[0])
+                        .min(plot[2] - c[0])
+                        .min(c[1] - plot[1])
+                        .min(plot[3] - c[1]);
+                    assert!(
+                        clear >= style.marker_size,
+                        "{input} at {size} pt: a marker centre {clear:.1} px from the frame, \
+                         under the {:.1} px of a whole marker",
+                        style.marker_size
+                    );
+                }
+            }
+        }
+        assert!(seen > 0, "{input}: no markers drawn");
+    }
 }

@@ -267,7 +267,7 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
     if let Some(axes) = &figure.axes {
         grid(&mut items, axes);
     }
-    // A 3D axis box is behind the curves; its labels come with the other text.
+    // A 3D axis box is behind the curves; its ticks and labels come with the other text.
     if let Some(b) = &figure.box3d {
         box_lines(&mut items, b);
     }
@@ -819,7 +819,7 @@ fn fit_width(ts: &TextStyle, text: &str, size: f64, avail: f64) -> String {
     "\u{2026}".into()
 }
 
-/// The lines of a 3D axis box: hidden edges light, the rest in ink; ticks.
+/// The lines of a 3D axis box: hidden edges light, the rest in ink.
 fn box_lines(items: &mut Vec<Item>, b: &Box3d) {
     for (p, q, hidden) in &b.edges {
         items.push(line_item(
@@ -829,13 +829,15 @@ fn box_lines(items: &mut Vec<Item>, b: &Box3d) {
             if *hidden { HIDDEN_EDGE } else { INK },
         ));
     }
+}
+
+/// The ticks, tick labels and axis names of a 3D axis box, above the curves and markers
+/// (as matplotlib draws its axes): a point on the box's edge has its marker there, and a
+/// tick at it would hide under the marker.
+fn box_labels(items: &mut Vec<Item>, b: &Box3d, figure: &Figure, ts: &TextStyle) {
     for (p, q) in &b.ticks {
         items.push(line_item(*p, *q, b.line_width, INK));
     }
-}
-
-/// The tick labels and axis names of a 3D axis box.
-fn box_labels(items: &mut Vec<Item>, b: &Box3d, figure: &Figure, ts: &TextStyle) {
     let font = figure.font_px;
     for (c, t) in &b.labels {
         items.push(text_at(ts.shape_plain(t, font), *c, Anchor::Centre, false));

@@ -64,11 +64,15 @@ pub(super) fn layout(
     let tick_len = 0.5 * font;
     let (w, h) = (f64::from(style.width), f64::from(style.height));
     let m = style.margin;
-    // The curve keeps clear of the plot's edge by half a marker, or half the stroke
-    // without markers (none asked, or none drawn by `--marker auto`), and a pixel or two (not on an axis whose window is given: that
-    // window is shown exactly).
+    // The curve keeps clear of the plot's edge by half the stroke and a pixel without
+    // markers (none asked, or none drawn by `--marker auto`); with markers, a marker's
+    // centre keeps a whole marker (twice its radius) from a frame, so that at least its
+    // radius of space is left between them, and half a marker and two pixels without a
+    // frame. Not on an axis whose window is given: that window is shown exactly.
     let base = if style.marker == crate::style::MarkerShape::None || room.no_markers {
         0.5 * style.stroke_width + 1.0
+    } else if style.axes || style.grid {
+        style.marker_size.max(0.5 * style.stroke_width) + 1.0
     } else {
         0.5 * style.marker_size.max(style.stroke_width) + 2.0
     };
