@@ -566,3 +566,36 @@ fn the_default_png_is_rgb_and_within_1_3x_matplotlib() {
     assert_eq!(o.stdout[25], 6);
     assert_eq!(png(&o).get_pixel(0, 0)[3], 0);
 }
+
+/// `$...$` in a label: its Latin letters italic (DejaVu Sans Oblique), the rest upright; `\$`
+/// a dollar sign.
+#[test]
+fn math_in_labels_sets_letters_in_italic() {
+    let d = tempfile::tempdir().unwrap();
+    let svg = d.path().join("m.svg");
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "--axes",
+        "--xlabel",
+        "$t$ (s)",
+        "--ylabel",
+        "cost (\\$)",
+        "--svg-text",
+        "text",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains(r#"font-style="italic">t</tspan>"#),
+        "no italic t"
+    );
+    assert!(text.contains(">cost ($)</tspan>"), "the dollar sign");
+    assert!(text.contains(">(s)</tspan>") || text.contains("> (s)</tspan>"));
+    // The PNG draws other pixels for $t$ than for a plain t.
+    let math = render(&["examples/seed.csv", "--axes", "--xlabel", "$t$ (s)"]);
+    let plain = render(&["examples/seed.csv", "--axes", "--xlabel", "t (s)"]);
+    assert!(png(&math) != png(&plain));
+}

@@ -503,3 +503,55 @@ fn svg_text_embeds_its_font_and_a_browser_draws_the_png() {
         100.0 * with_font
     );
 }
+
+/// Our own SVG comparison (resvg) reads the `@font-face` rules too: a `--svg-text text`
+/// figure in a font installed nowhere, with `$...$` italics, draws as its PNG does.
+#[test]
+fn svg_comparison_draws_text_in_the_fonts_the_svg_embeds() {
+    let d = tempfile::tempdir().unwrap();
+    let font = root().join("tests/data/fonts/SplinefigTestSerif.ttf");
+    let args = [
+        "examples/seed.csv",
+        "--axes",
+        "--title",
+        "Seed of $f(t)$",
+        "--font",
+        font.to_str().unwrap(),
+        "--svg-text",
+        "text",
+    ];
+    let [png, svg, _] = render_all(d.path(), "fonts", &args);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("font-style:italic"),
+        "no italic face for $f(t)$"
+    );
+    let bare = d.path().join("bare.svg");
+    let mut stripped = String::new();
+    let mut rest = text.as_str();
+    while let Some(at) = rest.find("@font-face{") {
+        stripped.push_str(&rest[..at]);
+        rest = &rest[at + rest[at..].find('}').unwrap() + 1..];
+    }
+    stripped.push_str(rest);
+    std::fs::write(&bare, stripped).unwrap();
+    let count = |other: &Path| -> u64 {
+        let o = run(&["diff", png.to_str().unwrap(), other.to_str().unwrap()]);
+        let err = stderr(&o);
+        if o.status.code() == Some(0) {
+            return 0;
+        }
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        let n = err.split(" differ: ").nth(1).unwrap();
+        n.split(' ').next().unwrap().parse().unwrap()
+    };
+    let with_faces = count(&svg);
+    let without = count(&bare);
+    // Measured: 6 pixels with the faces (the glyph-path SVG gives the same 6), 477 with
+    // DejaVu Sans in their place.
+    assert!(with_faces <= 60, "{with_faces} pixels differ");
+    assert!(
+        without > 4 * with_faces.max(10),
+        "{without} against {with_faces}"
+    );
+}

@@ -41,36 +41,121 @@ fn bad(path: &Path, why: String) -> Error {
     }
 }
 
-/// Every text in the figures' one font, the embedded DejaVu Sans (no system fonts: the
-/// same pixels on every machine).
-struct OneFont;
+/// The fonts an SVG's text is drawn with: the faces its own `@font-face` rules embed (as
+/// base64 `data:` URIs; splinefig's `--svg-text text` writes them), matched by family and
+/// italic or not, and the embedded DejaVu Sans and its oblique for everything else. No
+/// system fonts: the same pixels on every machine.
+struct SvgFonts {
+    /// `(family, italic, font file)` of each `@font-face` rule that parsed.
+    faces: Vec<(String, bool, std::sync::Arc<Vec<u8>>)>,
+}
 
-impl resvg::usvg::FontResolver for OneFont {
-    fn select_font(&self, _: &resvg::usvg::Font) -> Option<resvg::usvg::FontKey> {
-        Some(resvg::usvg::FontKey(0))
-    }
-    fn select_fallback(
-        &self,
-        _: char,
-        _: &resvg::usvg::Font,
-        _: &[resvg::usvg::FontKey],
-    ) -> Option<resvg::usvg::FontKey> {
-        None
-    }
-    fn load(&self, _: resvg::usvg::FontKey) -> Option<resvg::usvg::FontData> {
-        Some(resvg::usvg::FontData::new(crate::text::DEJAVU, 0))
+/// The key of DejaVu Sans; its oblique is 1, the SVG's own faces 2 and on.
+const DEJAVU_KEY: u64 = 0;
+
+impl SvgFonts {
+    /// The `@font-face` rules of `svg` with a base64 data URI source (others are skipped:
+    /// no file or network is read).
+    fn of(svg: &str) -> SvgFonts {
+        use base64::Engine as _;
+        let mut faces = Vec::new();
+        let mut rest = svg;
+        while let Some(at) = rest.find("@font-face") {
+            rest = &rest[at + "@font-face".len()..];
+            let Some(end) = rest.find('}') else { break };
+            let rule = &rest[..end];
+            rest = &rest[end..];
+            let value = |name: &str| -> Option<&str> {
+                let v = &rule[rule.find(name)? + name.len()..];
+                Some(v[..v.find(';').unwrap_or(v.len())].trim())
+            };
+            let Some(family) = value("font-family:") else {
+                continue;
+            };
+            let family = family.trim_matches(|c| c == '"' || c == '\'');
+            let italic = value("font-style:").is_some_and(|v| v != "normal");
+            let Some(data) = rule
+                .find("base64,")
+                .map(|i| &rule[i + "base64,".len()..])
+                .and_then(|d| d.split(')').next())
+            else {
+                continue;
+            };
+            let Ok(bytes) = base64::engine::general_purpose::STANDARD.decode(data.trim()) else {
+                continue;
+            };
+            if ttf_parser::Face::parse(&bytes, 0).is_ok() {
+                faces.push((family.to_string(), italic, std::sync::Arc::new(bytes)));
+            }
+        }
+        SvgFonts { faces }
     }
 }
 
-/// The SVG `bytes` drawn at their own size (text set in the embedded DejaVu Sans, the
-/// figures' font), within the image size limits.
+impl resvg::usvg::FontResolver for SvgFonts {
+    fn select_font(&self, font: &resvg::usvg::Font) -> Option<resvg::usvg::FontKey> {
+        let italic = font.style() != resvg::usvg::FontStyle::Normal;
+        for family in font.families() {
+            if let resvg::usvg::FontFamily::Named(name) = family
+                && let Some(i) = self
+                    .faces
+                    .iter()
+                    .position(|(f, it, _)| f == name && *it == italic)
+            {
+                return Some(resvg::usvg::FontKey(2 + i as u64));
+            }
+        }
+        Some(resvg::usvg::FontKey(DEJAVU_KEY + u64::from(italic)))
+    }
+    fn select_fallback(
+        &self,
+        c: char,
+        font: &resvg::usvg::Font,
+        used: &[resvg::usvg::FontKey],
+    ) -> Option<resvg::usvg::FontKey> {
+        // A character the SVG's own face lacks: DejaVu Sans (or its oblique), once.
+        let italic = font.style() != resvg::usvg::FontStyle::Normal;
+        let key = resvg::usvg::FontKey(DEJAVU_KEY + u64::from(italic));
+        let data = if italic {
+            crate::text::DEJAVU_OBLIQUE
+        } else {
+            crate::text::DEJAVU
+        };
+        let has = ttf_parser::Face::parse(data, 0).is_ok_and(|f| f.glyph_index(c).is_some());
+        (has && !used.contains(&key)).then_some(key)
+    }
+    fn load(&self, key: resvg::usvg::FontKey) -> Option<resvg::usvg::FontData> {
+        match key.0 {
+            0 => Some(resvg::usvg::FontData::new(crate::text::DEJAVU, 0)),
+            1 => Some(resvg::usvg::FontData::new(crate::text::DEJAVU_OBLIQUE, 0)),
+            i => {
+                let bytes = self.faces.get(usize::try_from(i - 2).ok()?)?.2.clone();
+                Some(resvg::usvg::FontData::new(ArcBytes(bytes), 0))
+            }
+        }
+    }
+}
+
+/// A shared font file as the `AsRef<[u8]>` that usvg keeps.
+struct ArcBytes(std::sync::Arc<Vec<u8>>);
+
+impl AsRef<[u8]> for ArcBytes {
+    fn as_ref(&self) -> &[u8] {
+        &self.0
+    }
+}
+
+/// The SVG `bytes` drawn at their own size (text set in the faces its `@font-face` rules
+/// embed, else in the embedded DejaVu Sans, the figures' font), within the image size
+/// limits.
 pub fn rasterize_svg(bytes: &[u8], path: &Path) -> Result<Image> {
     let options = resvg::usvg::Options {
         font_family: "DejaVu Sans".into(),
         ..resvg::usvg::Options::default()
     };
+    let fonts = SvgFonts::of(&String::from_utf8_lossy(bytes));
     let resolvers = resvg::usvg::Resolvers {
-        font: &OneFont,
+        font: &fonts,
         ..resvg::usvg::Resolvers::default()
     };
     let tree = resvg::usvg::Tree::from_data(bytes, &options, &resolvers)
