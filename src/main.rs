@@ -124,6 +124,17 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let text = splinefig::default_style_toml();
             write_stdout(|out| out.write_all(text.as_bytes()))
         }
+        Command::Completions(args) => {
+            let mut cmd = <Cli as clap::CommandFactory>::command();
+            write_stdout(|out| {
+                clap_complete::generate(args.shell, &mut cmd, "splinefig", out);
+                Ok(())
+            })
+        }
+        Command::Man => {
+            let cmd = <Cli as clap::CommandFactory>::command();
+            write_stdout(|out| clap_mangen::Man::new(cmd).render(out))
+        }
         Command::Diff(args) => diff(&args),
         Command::Golden(args) => golden(&args),
         Command::Explain(args) => {

@@ -282,3 +282,36 @@ fn labels_can_come_from_a_named_column() {
         stderr(&o)
     );
 }
+
+#[test]
+fn completions_and_the_man_page_come_from_the_cli_itself() {
+    for shell in ["bash", "zsh", "fish", "powershell", "elvish"] {
+        let text = ok(&run(&["completions", shell]));
+        for word in ["render", "merge-manifests", "output", "compression"] {
+            assert!(text.contains(word), "{shell}: no {word}");
+        }
+    }
+    // The bash script is valid bash.
+    let script = ok(&run(&["completions", "bash"]));
+    let check = std::process::Command::new("bash")
+        .args(["-n", "-c", &script])
+        .status()
+        .unwrap();
+    assert!(check.success(), "bash -n refuses the completion script");
+    let man = ok(&run(&["man"]));
+    assert!(
+        man.starts_with(".ie") || man.starts_with(".TH"),
+        "{}",
+        &man[..80]
+    );
+    assert!(man.contains(".TH splinefig 1"));
+    for sub in ["render", "batch", "diff", "completions"] {
+        assert!(man.contains(sub), "the man page lacks {sub}");
+    }
+    let o = run(&["completions", "tcsh"]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "an unknown shell is a usage error"
+    );
+}

@@ -95,6 +95,8 @@ fn every_command_of_the_readme_block_runs_as_written() {
         "figures/manifest.json",
         "figures/more/decay.png",
         "out/manifest.json",
+        "splinefig.bash",
+        "splinefig.1",
     ] {
         assert!(dir.path().join(made).is_file(), "{made} was not made");
     }

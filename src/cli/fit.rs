@@ -73,7 +73,7 @@ pub struct InputArgs {
     /// Point file (CSV, TSV or whitespace columns; blank lines separate curves); `-` reads stdin.
     pub file: PathBuf,
 
-    #[command(flatten)]
+    #[command(flatten, next_help_heading = "Reading and fitting")]
     pub fit: FitOpts,
 }
 
@@ -138,7 +138,8 @@ pub struct FitOpts {
     pub param: ParamArg,
 
     /// End condition ("boundary"): natural (S'' = 0), not-a-knot, clamped (needs
-    /// --start-tangent/--end-tangent) or periodic (a closed curve).
+    /// --start-tangent/--end-tangent) or periodic (a closed curve) [default: natural;
+    /// periodic with --closed]
     #[arg(long, value_enum)]
     pub bc: Option<BcArg>,
 
@@ -290,7 +291,8 @@ pub struct SampleArgs {
     #[command(flatten)]
     pub scales: ScaleArgs,
 
-    /// Equal parameter steps per segment (the article uses 4; the default).
+    /// Equal parameter steps per segment (the article uses 4) [default: 4, unless
+    /// --tolerance, --arc-step or --arc-count is given]
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1_000_000),
           conflicts_with_all = ["tolerance", "arc_step", "arc_count"])]
     pub per_segment: Option<u32>,

@@ -46,6 +46,18 @@ pub enum Command {
     Golden(GoldenArgs),
     /// Print the default style as a TOML style file to start from.
     Style(StyleCmdArgs),
+    /// Print a shell completion script: `splinefig completions bash > ~/.local/share/bash-completion/completions/splinefig`.
+    Completions(CompletionsArgs),
+    /// Print the man page (roff): `splinefig man > splinefig.1`, then `man ./splinefig.1`.
+    Man,
+}
+
+/// `splinefig completions`.
+#[derive(Debug, clap::Args)]
+pub struct CompletionsArgs {
+    /// The shell.
+    #[arg(value_enum)]
+    pub shell: clap_complete::Shell,
 }
 
 /// A combination of options that does not fit together (exit 2, as clap's usage errors).

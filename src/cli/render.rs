@@ -11,25 +11,31 @@ use super::style::StyleArgs;
 /// `splinefig render`.
 #[derive(Debug, Args)]
 pub struct RenderArgs {
-    #[command(flatten)]
-    pub input: InputArgs,
-
     /// Output file: .png, .svg or .pdf (any case) picks the format; `-` writes PNG to
     /// standard output (or the --format given).
-    #[arg(short = 'o', long = "output", value_name = "OUT.png|svg|pdf")]
+    #[arg(
+        short = 'o',
+        long = "output",
+        value_name = "OUT.png|svg|pdf",
+        help_heading = "Output",
+        display_order = 0
+    )]
     pub output: PathBuf,
 
     /// Output format, over the output's extension.
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, help_heading = "Output")]
     pub format: Option<FormatArg>,
 
     /// Print where the time went (parse, fit, view, flatten, canvas, stroke, markers, text,
     /// encode, write) to stderr; the variable SPLINEFIG_TIMING=1 does the same.
-    #[arg(long)]
+    #[arg(long, help_heading = "Output")]
     pub stats: bool,
 
     #[command(flatten)]
     pub style: StyleArgs,
+
+    #[command(flatten)]
+    pub input: InputArgs,
 }
 
 /// `splinefig batch`.

@@ -46,8 +46,40 @@ fn help_of(def: &OptionDef) -> String {
     help
 }
 
+/// The `--help` heading of a figure option: help groups them by what they set.
+fn heading_of(name: &str) -> &'static str {
+    match name {
+        "compression" | "svg-text" => "Output",
+        "width" | "height" | "size" | "dpi" | "margin" | "background" | "aspect" | "view"
+        | "azimuth" | "elevation" => "Size and layout",
+        "stroke-color" | "palette" | "stroke-width" | "dash" | "series-style" | "tolerance"
+        | "per-segment" => "Curves",
+        "marker" | "marker-size" | "marker-color" | "marker-outline" | "mark-start" => "Markers",
+        "tangents" | "curvature-comb" | "knots" | "polygon" | "labels" => "Overlays",
+        _ => "Axes and text",
+    }
+}
+
+/// The order of the headings in help: Output first, then Size and layout, Curves, Markers,
+/// Axes and text, Overlays (and the command's reading options after them).
+fn heading_rank(heading: &str) -> usize {
+    match heading {
+        "Output" => 1,
+        "Size and layout" => 2,
+        "Curves" => 3,
+        "Markers" => 4,
+        "Axes and text" => 5,
+        "Overlays" => 6,
+        _ => 7,
+    }
+}
+
 fn arg_of(def: &'static OptionDef) -> Arg {
-    let arg = Arg::new(def.name).long(def.name).help(help_of(def));
+    let heading = heading_of(def.name);
+    let arg = Arg::new(def.name)
+        .long(def.name)
+        .help(help_of(def))
+        .help_heading(heading);
     let Some(value_name) = def.value_name else {
         return arg
             .action(ArgAction::SetTrue)
@@ -79,6 +111,7 @@ impl Args for StyleArgs {
         let mut cmd = cmd.arg(
             Arg::new("style")
                 .long("style")
+                .help_heading("Size and layout")
                 .value_name("FILE.toml")
                 .value_parser(clap::value_parser!(PathBuf))
                 .help(
@@ -86,7 +119,11 @@ impl Args for StyleArgs {
                      given here override it. `splinefig style --default` prints every key",
                 ),
         );
-        for def in OPTIONS {
+        // Added heading by heading: help shows the headings in the order it first meets
+        // them.
+        let mut defs: Vec<&'static OptionDef> = OPTIONS.iter().collect();
+        defs.sort_by_key(|d| heading_rank(heading_of(d.name)));
+        for def in defs {
             cmd = cmd.arg(arg_of(def));
         }
         cmd
