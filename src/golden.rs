@@ -580,6 +580,19 @@ fn metric_file(pending: &Path) -> PathBuf {
     PathBuf::from(s)
 }
 
+/// Why `name` is not among `pending` (the names [`pending`] gives for `dir`), for a message:
+/// the closest pending name (" (did you mean `...`?)"), that nothing is pending, or that
+/// `name` is an approved golden with no pending image.
+pub fn not_pending_hint(dir: &Path, name: &str, pending: &[String]) -> String {
+    if dir.join(format!("{name}.png")).is_file() {
+        return format!(" ({name}.png is approved; it has no pending {name}.png.new)");
+    }
+    if pending.is_empty() {
+        return " (nothing is pending)".into();
+    }
+    crate::suggest::hint(name, pending.iter().map(String::as_str))
+}
+
 /// The metric a pending golden's test checks with (see [`write_metric`]); `Exact`, the
 /// default of splinefig's goldens, when none was recorded.
 pub fn pending_metric(dir: &Path, name: &str) -> GoldenTolerance {

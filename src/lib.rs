@@ -41,6 +41,7 @@ mod render;
 mod report;
 mod spline;
 mod style;
+mod suggest;
 pub mod suite;
 #[cfg(test)]
 mod test_util;

@@ -572,9 +572,12 @@ fn golden(args: &cli::GoldenArgs) -> anyhow::Result<()> {
         }
         for n in names {
             if !pending.contains(n) {
-                return Err(
-                    UsageError(format!("no pending golden {n} in {}", dir.display())).into(),
-                );
+                return Err(UsageError(format!(
+                    "no pending golden {n} in {}{}",
+                    dir.display(),
+                    splinefig::golden::not_pending_hint(&dir, n, &pending)
+                ))
+                .into());
             }
         }
         Ok(names.to_vec())

@@ -1167,8 +1167,9 @@ impl StyleFile {
                 return Err(err(
                     line,
                     format!(
-                        "unknown key `{}` (the keys are the flags' names; `splinefig style --default` lists them)",
-                        shown(key.as_bytes())
+                        "unknown key `{}`{} (the keys are the flags' names; `splinefig style --default` lists them)",
+                        shown(key.as_bytes()),
+                        crate::suggest::hint(key, OPTIONS.iter().map(|d| d.name))
                     ),
                 ));
             };

@@ -107,7 +107,21 @@ pub fn write_atomic_with(
             .map_or(0o666, |m| m.permissions().mode() & 0o7777);
         builder.permissions(std::fs::Permissions::from_mode(mode));
     }
-    let mut tmp = builder.tempfile_in(dir).map_err(err)?;
+    let mut tmp = builder.tempfile_in(dir).map_err(|e| {
+        // Name the folder, not the temporary file that could not be made in it.
+        let why = match std::fs::metadata(dir) {
+            Err(m) if m.kind() == std::io::ErrorKind::NotFound => {
+                format!("the folder {} does not exist: make it first", dir.display())
+            }
+            Ok(m) if !m.is_dir() => format!("{} is not a folder", dir.display()),
+            _ => format!(
+                "cannot create a file in {}: {}",
+                dir.display(),
+                kind_text(&e)
+            ),
+        };
+        err(std::io::Error::new(e.kind(), why))
+    })?;
     if let Some(m) = &existing {
         // The umask applied at creation: give the exact mode back.
         std::fs::set_permissions(tmp.path(), m.permissions()).map_err(err)?;
@@ -118,6 +132,12 @@ pub fn write_atomic_with(
     }
     tmp.persist(&target).map_err(|e| err(e.error))?;
     Ok(())
+}
+
+/// The error's description without the path tempfile adds to it.
+fn kind_text(e: &std::io::Error) -> String {
+    let text = e.to_string();
+    text.split(" at path ").next().unwrap_or(&text).to_string()
 }
 
 /// An error when standard output is closed: its descriptor is not open (`fcntl` fails

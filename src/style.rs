@@ -366,7 +366,23 @@ impl Length {
                     crate::input::shown(s.as_bytes())
                 )
             })?;
-        Ok((Length::parse(w)?, Length::parse(h)?))
+        let (lw, lh) = (Length::parse(w)?, Length::parse(h)?);
+        // `16x12cm` reads as 16 pixels by 12 cm: almost always a unit left off one side.
+        let bare = |side: &str| {
+            side.trim()
+                .ends_with(|c: char| c.is_ascii_digit() || c == '.')
+        };
+        if (bare(w) && lh.inches != 0.0) || (bare(h) && lw.inches != 0.0) {
+            let (with, without) = if lw.inches != 0.0 { (w, h) } else { (h, w) };
+            return Err(format!(
+                "\"{}\" gives a unit on one side only ({}; {} would be pixels): give it on both \
+                 sides, as in 16cmx12cm, or on neither for pixels",
+                crate::input::shown(s.as_bytes()),
+                with.trim(),
+                without.trim()
+            ));
+        }
+        Ok((lw, lh))
     }
 }
 

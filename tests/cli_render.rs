@@ -134,7 +134,7 @@ fn a_failed_render_leaves_no_file_and_keeps_an_existing_one() {
     );
     // The reason is printed once.
     let err = stderr(&o);
-    assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");
+    assert_eq!(err.matches("does not exist").count(), 1, "{err}");
 }
 
 #[test]
@@ -313,5 +313,71 @@ fn completions_and_the_man_page_come_from_the_cli_itself() {
         o.status.code(),
         Some(2),
         "an unknown shell is a usage error"
+    );
+}
+
+#[test]
+fn mistakes_get_messages_that_name_them() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("x.png");
+    let out_s = out.to_str().unwrap();
+    // A unit on one side only.
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "-o",
+        out_s,
+        "--size",
+        "16x12cm",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("gives a unit on one side only (12cm; 16 would be pixels)"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!out.exists());
+    // A missing folder is named, not the temporary file.
+    let missing = d.path().join("nodir/x.png");
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "-o",
+        missing.to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert!(err.contains("nodir does not exist"), "{err}");
+    assert!(!err.contains(".x.png."), "the temporary file is named: {err}");
+    // Style keys and golden names: the closest one.
+    let style = d.path().join("s.toml");
+    std::fs::write(&style, "widht = 800\n").unwrap();
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "-o",
+        out_s,
+        "--style",
+        style.to_str().unwrap(),
+    ]);
+    assert!(
+        stderr(&o).contains("(did you mean `width`?)"),
+        "{}",
+        stderr(&o)
+    );
+    let golden = d.path().join("golden/render");
+    std::fs::create_dir_all(&golden).unwrap();
+    std::fs::copy(
+        root().join("golden/render/seed_default.png"),
+        golden.join("seed_default.png.new"),
+    )
+    .unwrap();
+    let dir = d.path().join("golden");
+    let dir = dir.to_str().unwrap();
+    let o = run(&["golden", "accept", "render/seed_defalt", "--dir", dir]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("(did you mean `render/seed_default`?)"),
+        "{}",
+        stderr(&o)
     );
 }
