@@ -347,7 +347,10 @@ fn mistakes_get_messages_that_name_them() {
     ]);
     let err = stderr(&o);
     assert!(err.contains("nodir does not exist"), "{err}");
-    assert!(!err.contains(".x.png."), "the temporary file is named: {err}");
+    assert!(
+        !err.contains(".x.png."),
+        "the temporary file is named: {err}"
+    );
     // Style keys and golden names: the closest one.
     let style = d.path().join("s.toml");
     std::fs::write(&style, "widht = 800\n").unwrap();
