@@ -593,7 +593,7 @@ pub fn not_pending_hint(dir: &Path, name: &str, pending: &[String]) -> String {
     crate::suggest::hint(name, pending.iter().map(String::as_str))
 }
 
-/// The metric a pending golden's test checks with (see [`write_metric`]); `Exact`, the
+/// The metric a pending golden's test checks with (as `write_metric` records it); `Exact`, the
 /// default of splinefig's goldens, when none was recorded.
 pub fn pending_metric(dir: &Path, name: &str) -> GoldenTolerance {
     let f = pending_format(dir, name);

@@ -15,6 +15,85 @@ pub struct Image {
 }
 
 impl Image {
+    /// A `width` x `height` image of transparent black, or `None` when it would exceed
+    /// the image limits (`MAX_SIDE` a side, `MAX_PIXELS` in all) or the memory at hand.
+    ///
+    /// ```
+    /// let img = splinefig::Image::new(4, 3).unwrap();
+    /// assert_eq!((img.width, img.height, img.pixel(3, 2)), (4, 3, [0, 0, 0, 0]));
+    /// ```
+    pub fn new(width: u32, height: u32) -> Option<Image> {
+        let len = Self::len_of(width, height)?;
+        Some(Image {
+            width,
+            height,
+            data: Pixels::zeroed(len)?,
+        })
+    }
+
+    /// An image of the RGBA8 bytes `data` (straight alpha, rows top first), or `None`
+    /// when `data` is not `4 * width * height` bytes or the size exceeds the limits.
+    ///
+    /// ```
+    /// let img = splinefig::Image::from_rgba8(1, 1, vec![255, 0, 0, 255]).unwrap();
+    /// assert_eq!(img.pixel(0, 0), [255, 0, 0, 255]);
+    /// assert!(splinefig::Image::from_rgba8(2, 2, vec![0; 3]).is_none());
+    /// ```
+    pub fn from_rgba8(width: u32, height: u32, data: Vec<u8>) -> Option<Image> {
+        (Self::len_of(width, height)? == data.len()).then(|| Image {
+            width,
+            height,
+            data: data.into(),
+        })
+    }
+
+    fn len_of(width: u32, height: u32) -> Option<usize> {
+        let pixels = u64::from(width) * u64::from(height);
+        if width == 0
+            || height == 0
+            || width > crate::style::MAX_SIDE
+            || height > crate::style::MAX_SIDE
+            || pixels > crate::style::MAX_PIXELS
+        {
+            return None;
+        }
+        usize::try_from(4 * pixels).ok()
+    }
+
+    /// Reads an image file (PNG, JPEG, GIF, BMP, TIFF or WebP) as straight RGBA8.
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::Output`] when the file cannot be read, [`crate::Error::Parse`] when
+    /// it is not an image this tool decodes, [`crate::Error::LimitExceeded`] beyond the
+    /// image limits.
+    pub fn open(path: impl AsRef<std::path::Path>) -> crate::Result<Image> {
+        let path = path.as_ref();
+        let bytes = std::fs::read(path).map_err(|source| crate::Error::Output {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        crate::decode_image(&bytes, path)
+    }
+
+    /// Writes the image as a PNG at 96 dpi with the default compression, atomically (a
+    /// temporary file in the same folder, then rename), as `render` writes figures.
+    ///
+    /// ```
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let path = dir.path().join("red.png");
+    /// splinefig::Image::from_rgba8(1, 1, vec![255, 0, 0, 255]).unwrap().save(&path).unwrap();
+    /// assert_eq!(splinefig::Image::open(&path).unwrap().pixel(0, 0), [255, 0, 0, 255]);
+    /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::Output`] when the file cannot be written.
+    pub fn save(&self, path: impl AsRef<std::path::Path>) -> crate::Result<()> {
+        let png = crate::png_out::encode_png(self, 96.0, crate::png_out::Compression::Fast)?;
+        crate::output::write_atomic(path.as_ref(), &png)
+    }
+
     /// The pixel at `(x, y)` as `[r, g, b, a]`.
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
         let i = 4 * (y as usize * self.width as usize + x as usize);
@@ -207,5 +286,52 @@ mod tests {
         assert_eq!(p, v);
         assert_eq!(p.clone(), p);
         assert_eq!(p.into_vec(), v);
+    }
+}
+
+impl From<image::RgbaImage> for Image {
+    /// The `image` crate's buffer, without a copy.
+    fn from(img: image::RgbaImage) -> Image {
+        let (width, height) = img.dimensions();
+        Image {
+            width,
+            height,
+            data: img.into_raw().into(),
+        }
+    }
+}
+
+impl From<Image> for image::RgbaImage {
+    /// An `image` crate buffer of the same pixels (a copy only for big images kept in a
+    /// memory map). `data` of another length than `4 * width * height` (the fields are
+    /// public) is cut or padded with transparent black to fit, never a panic.
+    fn from(img: Image) -> image::RgbaImage {
+        let (w, h) = (img.width, img.height);
+        let mut bytes = img.data.into_vec();
+        bytes.resize(4 * w as usize * h as usize, 0);
+        image::RgbaImage::from_raw(w, h, bytes).unwrap_or_default()
+    }
+}
+
+#[cfg(test)]
+mod conversion_tests {
+    use super::*;
+
+    #[test]
+    fn images_go_to_and_from_the_image_crate_and_files() {
+        let img = Image::from_rgba8(2, 1, vec![1, 2, 3, 4, 5, 6, 7, 8]).unwrap();
+        let buf: image::RgbaImage = img.clone().into();
+        assert_eq!(buf.get_pixel(1, 0).0, [5, 6, 7, 8]);
+        assert_eq!(Image::from(buf), img);
+        assert!(Image::new(0, 5).is_none() && Image::new(40_000, 1).is_none());
+        let mut odd = img.clone();
+        odd.data = vec![9; 3].into();
+        let padded: image::RgbaImage = odd.into();
+        assert_eq!(padded.get_pixel(1, 0).0, [0, 0, 0, 0]);
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("i.png");
+        img.save(&path).unwrap();
+        assert_eq!(Image::open(&path).unwrap(), img);
+        assert!(Image::open(dir.path().join("none.png")).is_err());
     }
 }

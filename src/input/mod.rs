@@ -308,7 +308,7 @@ pub struct PointFile {
 pub struct NameLine {
     /// Its 1-based line.
     pub line: usize,
-    /// Its text (fields joined by one space, cut to [`MAX_LABEL`] characters).
+    /// Its text (fields joined by one space, cut to 100 characters, `MAX_LABEL`).
     pub text: String,
     /// `"name"` (the curve's name, a default title) or `"header"` (column names).
     pub kind: &'static str,

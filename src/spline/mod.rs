@@ -124,15 +124,28 @@ pub struct CubicSpline {
 }
 
 /// Why a low-level fit failed; [`fit_curve`] turns it into an [`Error`] with line numbers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// It is a [`std::error::Error`], so `?` takes it into `Box<dyn Error>` or `anyhow`.
+///
+/// ```
+/// use splinefig::{CubicSpline, FitFailure, FitOptions};
+/// let points = [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]];
+/// let err = CubicSpline::fit(&points, 2, vec![0.0, 0.0], FitOptions::default()).unwrap_err();
+/// assert_eq!(err, FitFailure::KnotsNotIncreasing(1));
+/// assert_eq!(err.to_string(), "knot 1 is not greater than knot 0");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum FitFailure {
     /// Fewer points than the end condition needs.
+    #[error("too few points for the end condition")]
     TooFewPoints,
     /// Knot `i` is not greater than knot `i - 1`.
+    #[error("knot {0} is not greater than knot {prev}", prev = .0.saturating_sub(1))]
     KnotsNotIncreasing(usize),
     /// The arithmetic left the range of f64.
+    #[error("the fit left the range of f64 (values too large)")]
     NonFinite,
     /// The memory for the fit could not be had.
+    #[error("no memory for the fit")]
     OutOfMemory,
 }
 
@@ -850,7 +863,7 @@ pub struct FittedCurve {
 pub const NEAR_DUPLICATE: f64 = 1e-9;
 
 /// Fits one curve of a point file: computes the knots for the parameterization, merges
-/// consecutive points that coincide or lie closer than [`NEAR_DUPLICATE`] of the curve's
+/// consecutive points that coincide or lie closer than 1e-9 (`NEAR_DUPLICATE`) of the curve's
 /// size where chord-length or centripetal knots need distinct points (with a warning naming
 /// the lines), closes periodic curves (not doubling a last point that repeats the first),
 /// and maps failures to errors that name the file and line.

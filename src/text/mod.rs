@@ -227,7 +227,8 @@ impl TextStyle {
         Ok(ts)
     }
 
-    /// Lays out `text` with the label markup (see [`markup`]) at `size` pixels per em. A
+    /// Lays out `text` with the label markup (`^{...}`, `_{...}`, `\alpha`, `$...$`: the
+    /// README lists it) at `size` pixels per em. A
     /// hyphen before a digit in a raised or lowered group is the minus sign U+2212, as in
     /// tick labels (`m s^{-2}`), unless the style keeps ASCII (`--ascii-minus`). The Latin
     /// letters of `$...$` are set in DejaVu Sans Oblique, whatever `--font` is.
