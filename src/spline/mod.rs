@@ -147,6 +147,9 @@ pub enum FitFailure {
     /// The memory for the fit could not be had.
     #[error("no memory for the fit")]
     OutOfMemory,
+    /// `dim` is not 2 or 3, or there is not one knot per point.
+    #[error("the fit needs dim 2 or 3 and one knot per point")]
+    BadShape,
 }
 
 /// The tridiagonal system of one fit: its rows (one matrix, shared by all coordinates) and
@@ -404,16 +407,29 @@ impl CubicSpline {
     ///
     /// Use [`fit_curve`] for curves from a point file: it computes the knots, merges
     /// duplicates and closes periodic curves.
+    ///
+    /// The spline records `options.parameterization` when `knots` are what that rule gives
+    /// for `points` (up to a shift and to 1e-9 of their span), else
+    /// [`Parameterization::Column`]: knots of the caller's own.
+    ///
+    /// # Errors
+    ///
+    /// [`FitFailure::BadShape`] unless `dim` is 2 or 3 with one knot per point; the others
+    /// as the variants say.
     pub fn fit(
         points: &[[f64; 3]],
         dim: usize,
         knots: Vec<f64>,
         options: FitOptions,
     ) -> Result<CubicSpline, FitFailure> {
-        assert!(
-            (2..=3).contains(&dim) && points.len() == knots.len(),
-            "CubicSpline::fit: dim must be 2 or 3 and there must be one knot per point"
-        );
+        if !(2..=3).contains(&dim) || points.len() != knots.len() {
+            return Err(FitFailure::BadShape);
+        }
+        let mut options = options;
+        if !params::knots_follow(options.parameterization, points, &knots) {
+            // Knots the named rule would not give are the caller's own: say so.
+            options.parameterization = Parameterization::Column;
+        }
         let system = SplineSystem::new(&knots, points, dim, options.end_condition)?;
         let second = system.solve()?;
         let mut values = try_vec(points.len() * dim)?;
@@ -1089,7 +1105,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             note: String::new(),
         },
         FitFailure::OutOfMemory => out_of_memory(source_name, first_line, points.len()),
-        FitFailure::KnotsNotIncreasing(_) | FitFailure::NonFinite => Error::Numeric {
+        FitFailure::KnotsNotIncreasing(_) | FitFailure::NonFinite | FitFailure::BadShape => Error::Numeric {
             source_name: source_name.to_string(),
             line: first_line,
             message:

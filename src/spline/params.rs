@@ -92,3 +92,29 @@ pub(crate) fn distance(p: &[f64; 3], q: &[f64; 3]) -> f64 {
     let dz = q[2] - p[2];
     (dx * dx + dy * dy + dz * dz).sqrt()
 }
+
+/// True when `knots` are what `param` gives for `points` (any first knot, steps within
+/// 1e-9 of the knots' span); `Column` accepts any knots.
+pub(crate) fn knots_follow(param: Parameterization, points: &[[f64; 3]], knots: &[f64]) -> bool {
+    let (Some(first), Some(last)) = (knots.first(), knots.last()) else {
+        return true;
+    };
+    let span = (last - first).abs().max(f64::MIN_POSITIVE);
+    let step = |i: usize| -> Option<f64> {
+        match param {
+            Parameterization::Uniform => Some(1.0),
+            Parameterization::ChordLength => Some(distance(&points[i], &points[i + 1])),
+            Parameterization::Centripetal => Some(distance(&points[i], &points[i + 1]).sqrt()),
+            Parameterization::Column => None,
+        }
+    };
+    let mut t = *first;
+    for i in 0..knots.len().saturating_sub(1) {
+        let Some(h) = step(i) else { return true };
+        t += h;
+        if ((t - knots[i + 1]) / span).abs() > 1e-9 {
+            return false;
+        }
+    }
+    true
+}

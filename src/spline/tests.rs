@@ -459,3 +459,34 @@ fn refitting_into_used_memory_gives_the_same_spline() {
         assert_eq!(fitted.spline, fit_curve(&a, "a", closed).unwrap().spline);
     }
 }
+
+#[test]
+fn explicit_knots_are_recorded_as_what_they_are_and_bad_shapes_are_errors() {
+    let points = [
+        [0.0, 0.0, 0.0],
+        [3.0, 4.0, 0.0],
+        [3.0, 5.0, 0.0],
+        [7.0, 8.0, 0.0],
+    ];
+    let chord = FitOptions {
+        parameterization: Parameterization::ChordLength,
+        ..FitOptions::default()
+    };
+    // Uniform knots under a chord-length label: the caller's own knots.
+    let s = CubicSpline::fit(&points, 2, vec![0.0, 1.0, 2.0, 3.0], chord).unwrap();
+    assert_eq!(s.options().parameterization, Parameterization::Column);
+    // The chord lengths themselves (5, 1, 5), from any start: chord length it is.
+    let s = CubicSpline::fit(&points, 2, vec![10.0, 15.0, 16.0, 21.0], chord).unwrap();
+    assert_eq!(s.options().parameterization, Parameterization::ChordLength);
+    let s = CubicSpline::fit(&points, 2, vec![0.0, 1.0, 2.0, 3.0], FitOptions::default()).unwrap();
+    assert_eq!(s.options().parameterization, Parameterization::Uniform);
+    // No panic on a bad shape.
+    assert_eq!(
+        CubicSpline::fit(&points, 4, vec![0.0, 1.0, 2.0, 3.0], FitOptions::default()).unwrap_err(),
+        FitFailure::BadShape
+    );
+    assert_eq!(
+        CubicSpline::fit(&points, 2, vec![0.0, 1.0], FitOptions::default()).unwrap_err(),
+        FitFailure::BadShape
+    );
+}
