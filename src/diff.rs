@@ -544,8 +544,8 @@ impl DiffBudget {
 pub struct DiffReport {
     /// Version of this report's shape.
     pub schema: u32,
-    /// `identical`, `pass` or `fail`.
-    pub result: &'static str,
+    /// `identical`, `pass` or `fail` (as JSON strings).
+    pub result: DiffResult,
     /// Why: `identical-bytes`, `identical-pixels`, `within-tolerance`, `pixels-differ`
     /// or `size-mismatch`.
     pub reason: &'static str,
@@ -581,7 +581,47 @@ pub struct DiffReport {
     /// Where the diff image was written, or null.
     pub diff_image: Option<String>,
     /// Milliseconds spent (the only non-deterministic part).
-    pub timing_ms: Timing,
+    pub timing_ms: DiffTiming,
+}
+
+/// The verdict of a diff: written `identical`, `pass` or `fail` in JSON and text.
+///
+/// ```
+/// use splinefig::{DiffOptions, DiffResult, Image, diff_files};
+/// let dir = tempfile::tempdir().unwrap();
+/// let (a, b) = (dir.path().join("a.png"), dir.path().join("b.png"));
+/// Image::from_rgba8(1, 1, vec![255, 0, 0, 255]).unwrap().save(&a).unwrap();
+/// Image::from_rgba8(1, 1, vec![0, 0, 255, 255]).unwrap().save(&b).unwrap();
+/// let report = diff_files(&a, &b, &DiffOptions::default(), Default::default(), None).unwrap();
+/// assert_eq!((report.result, report.diff_pixels), (DiffResult::Fail, 1));
+/// assert_eq!(report.result.to_string(), "fail");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DiffResult {
+    /// The same pixels (or bytes).
+    Identical,
+    /// Different, within the tolerance asked for.
+    Pass,
+    /// Different beyond it, or of another size.
+    Fail,
+}
+
+impl DiffResult {
+    /// The word the JSON and text reports use.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            DiffResult::Identical => "identical",
+            DiffResult::Pass => "pass",
+            DiffResult::Fail => "fail",
+        }
+    }
+}
+
+impl std::fmt::Display for DiffResult {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
 }
 
 /// One input of a diff.
@@ -595,9 +635,9 @@ pub struct ImageInfo {
     pub height: u32,
 }
 
-/// Where the time went.
+/// Where the time of a diff went, milliseconds.
 #[derive(Clone, Copy, Debug, Default, Serialize)]
-pub struct Timing {
+pub struct DiffTiming {
     /// Reading and decoding both files.
     pub decode: f64,
     /// Comparing pixels (and building the diff image).
@@ -766,7 +806,7 @@ pub(crate) fn diff_files_writing(
     };
     let base = |e: ImageInfo, a: ImageInfo| DiffReport {
         schema: 1,
-        result: "identical",
+        result: DiffResult::Identical,
         reason: "identical-bytes",
         metric: METRIC,
         threshold: opts.threshold,
@@ -783,7 +823,7 @@ pub(crate) fn diff_files_writing(
         rms: Some(0.0),
         psnr_db: None,
         diff_image: None,
-        timing_ms: Timing::default(),
+        timing_ms: DiffTiming::default(),
     };
     // SVG and PDF: identical bytes (or, for PDF, identical once dates and IDs are
     // normalised away) answer at once; else both are drawn and compared as pixels.
@@ -872,7 +912,7 @@ pub(crate) fn diff_files_writing(
     }
     let size_mismatch = (ei.width, ei.height) != (ai.width, ai.height);
     if size_mismatch && !opts.allow_size_mismatch {
-        r.result = "fail";
+        r.result = DiffResult::Fail;
         r.reason = "size-mismatch";
         r.max_channel_delta = None;
         r.rms = None;
@@ -899,16 +939,16 @@ pub(crate) fn diff_files_writing(
     r.psnr_db = c.psnr_db();
     let pass = budget.allows(&c);
     (r.result, r.reason) = if c.rms == 0.0 && !c.size_mismatch {
-        ("identical", "identical-pixels")
+        (DiffResult::Identical, "identical-pixels")
     } else if pass {
-        ("pass", "within-tolerance")
+        (DiffResult::Pass, "within-tolerance")
     } else if c.size_mismatch {
-        ("fail", "size-mismatch")
+        (DiffResult::Fail, "size-mismatch")
     } else {
-        ("fail", "pixels-differ")
+        (DiffResult::Fail, "pixels-differ")
     };
     if let (Some(img), Some(path)) = (&c.image, diff_out)
-        && r.result == "fail"
+        && r.result == DiffResult::Fail
     {
         let png = crate::png_out::encode_png(img, 96.0, crate::png_out::Compression::Fast)?;
         match write(path, &png) {

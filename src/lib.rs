@@ -54,9 +54,9 @@ mod xml;
 
 pub use axes::{AxisTicks, Tick, nice_number, ticks};
 pub use diff::{
-    AlphaBackground, Comparison, DiffBudget, DiffOptions, DiffReport, DiffStyle, METRIC,
-    color_delta, color_delta_on, compare, decode_image, diff_files, parse_rect, read_mask,
-    report_text,
+    AlphaBackground, Comparison, DiffBudget, DiffOptions, DiffReport, DiffResult, DiffStyle,
+    DiffTiming, ImageInfo, METRIC, color_delta, color_delta_on, compare, decode_image, diff_files,
+    parse_rect, read_mask, report_text,
 };
 pub use error::{Error, Result};
 pub use explain::{

@@ -528,7 +528,7 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
             }
         }
     }
-    if report.result == "fail" {
+    if report.result == splinefig::DiffResult::Fail {
         // The verdict on stderr too, for callers that capture only stderr.
         if !args.quiet {
             eprintln!(

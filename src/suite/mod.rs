@@ -417,7 +417,7 @@ fn compare_one(p: &Pair, opts: &SuiteOptions) -> SuiteItem {
             };
             match diff_files_writing(e, a, &opts.diff, opts.budget, out.as_deref(), &write) {
                 Ok((r, write_error)) => {
-                    item.status = if r.result == "fail" {
+                    item.status = if r.result == crate::diff::DiffResult::Fail {
                         ItemStatus::Changed
                     } else {
                         ItemStatus::Passed
