@@ -434,6 +434,18 @@ fn batch_writes_svg_and_pdf_and_skips_what_is_up_to_date() {
     }
 }
 
+/// `svg` with its `@font-face { ... }` rules taken out.
+fn without_font_faces(svg: &str) -> String {
+    let mut out = String::new();
+    let mut rest = svg;
+    while let Some(at) = rest.find("@font-face{") {
+        out.push_str(&rest[..at]);
+        rest = &rest[at + rest[at..].find('}').unwrap() + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
 /// `--svg-text text` embeds the subset of the font it names (@font-face, a data URI with a
 /// cmap), so a browser draws the PNG's glyphs at the PNG's positions. The font in
 /// tests/data/fonts is installed nowhere: without the rule the browser falls back to
@@ -469,15 +481,7 @@ fn svg_text_embeds_its_font_and_a_browser_draws_the_png() {
     assert!(text.contains("src:url(data:font/ttf;base64,"));
     // The same document without its @font-face rules.
     let bare = d.path().join("bare.svg");
-    let mut stripped = String::new();
-    let mut rest = text.as_str();
-    while let Some(at) = rest.find("@font-face{") {
-        stripped.push_str(&rest[..at]);
-        let end = rest[at..].find('}').unwrap();
-        rest = &rest[at + end + 1..];
-    }
-    stripped.push_str(rest);
-    std::fs::write(&bare, stripped).unwrap();
+    std::fs::write(&bare, without_font_faces(&text)).unwrap();
     let shot = |page: &Path, name: &str| {
         let out = d.path().join(name);
         let arg = format!("--screenshot={}", out.display());
@@ -527,14 +531,7 @@ fn svg_comparison_draws_text_in_the_fonts_the_svg_embeds() {
         "no italic face for $f(t)$"
     );
     let bare = d.path().join("bare.svg");
-    let mut stripped = String::new();
-    let mut rest = text.as_str();
-    while let Some(at) = rest.find("@font-face{") {
-        stripped.push_str(&rest[..at]);
-        rest = &rest[at + rest[at..].find('}').unwrap() + 1..];
-    }
-    stripped.push_str(rest);
-    std::fs::write(&bare, stripped).unwrap();
+    std::fs::write(&bare, without_font_faces(&text)).unwrap();
     let count = |other: &Path| -> u64 {
         let o = run(&["diff", png.to_str().unwrap(), other.to_str().unwrap()]);
         let err = stderr(&o);
