@@ -20,9 +20,9 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::error::{Error, Result};
+use crate::limits::{MAX_PIXELS, MAX_SIDE};
 use crate::raster::Image;
 use crate::render::vector_compare::{VectorKind, normalize_pdf, rasterize};
-use crate::style::{MAX_PIXELS, MAX_SIDE};
 
 /// Name and version of the metric, reported with every result so that it can evolve
 /// without silently changing what a number means.

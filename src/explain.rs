@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 use crate::error::{Error, Result};
 
 use crate::flatten::sample_per_segment;
-use crate::report::fmt_sig;
+use crate::numfmt::fmt_sig;
 use crate::spline::{
     CubicSpline, Cyclic, EndCondition, FittedCurve, Parameterization, SplineSystem, SystemShape,
     Thomas,

@@ -823,7 +823,7 @@ fn check_tolerance(tolerance: f64) -> Result<()> {
     } else {
         Err(Error::InvalidOption(format!(
             "tolerance must be a positive number, got {}",
-            crate::report::fmt_num(tolerance)
+            crate::numfmt::fmt_num(tolerance)
         )))
     }
 }
@@ -832,7 +832,7 @@ fn check_tolerance(tolerance: f64) -> Result<()> {
 fn too_many(tolerance: f64) -> Error {
     Error::LimitExceeded(format!(
         "tolerance {} would need more than {MAX_VERTICES} vertices (the limit of a run, all curves together); use a larger tolerance",
-        crate::report::fmt_num(tolerance),
+        crate::numfmt::fmt_num(tolerance),
     ))
 }
 
@@ -1157,15 +1157,15 @@ pub fn sample_by_arc_length_limited(
             if !(step.is_finite() && step > 0.0) {
                 return Err(Error::InvalidOption(format!(
                     "--arc-step must be a positive number, got {}",
-                    crate::report::fmt_num(step)
+                    crate::numfmt::fmt_num(step)
                 )));
             }
             let n = (total / step).floor();
             if n >= limit as f64 {
                 return Err(Error::LimitExceeded(format!(
                     "--arc-step {} would give more than {limit} samples for a curve of length {}",
-                    crate::report::fmt_num(step),
-                    crate::report::fmt_num(total)
+                    crate::numfmt::fmt_num(step),
+                    crate::numfmt::fmt_num(total)
                 )));
             }
             n as usize + 1

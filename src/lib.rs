@@ -23,6 +23,7 @@
 mod axes;
 pub mod batch;
 mod diff;
+mod encoding;
 mod error;
 pub mod escape;
 mod explain;
@@ -30,9 +31,12 @@ mod figure;
 mod flatten;
 pub mod golden;
 mod input;
+pub mod limits;
 mod memory;
+mod numfmt;
 mod options;
 mod output;
+mod path;
 mod pipeline;
 mod png_out;
 mod poly;
@@ -82,6 +86,7 @@ pub use input::{
     ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, NameLine,
     PointFile, ReadOptions, Series, Warning, parse_points, read_points, read_source,
 };
+pub use limits::{MAX_PIXELS, MAX_SIDE, MAX_TEXT};
 pub use options::{
     Context, OPTIONS, OptionDef, Setting, StyleFile, default_style_toml, option, resolve,
 };
@@ -103,9 +108,9 @@ pub use spline::{
     Parameterization, Segment, SplineSystem, SystemShape, Thomas, fit_curve, refit_curve, rows_of,
 };
 pub use style::{
-    AUTO_MARKER_SPACING, Aspect, Color, Dash, FitSpace, GREYS, Length, MAX_PIXELS, MAX_SIDE,
-    MAX_TEXT, MarkerShape, PALETTE, Palette, PointLabels, SERIES_DASHES, SERIES_MARKERS, Scale,
-    SeriesStyle, Style, SvgText, TABLEAU10, View,
+    AUTO_MARKER_SPACING, Aspect, Color, Dash, FitSpace, GREYS, Length, MarkerShape, PALETTE,
+    Palette, PointLabels, SERIES_DASHES, SERIES_MARKERS, Scale, SeriesStyle, Style, SvgText,
+    TABLEAU10, View,
 };
 pub use text::{DEFAULT_FONT, FontId, Glyph, MATH_ITALIC_FONT, ShapedText, Span, TextStyle};
 pub use time_axis::{time_ticks, time_zone};

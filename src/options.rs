@@ -16,12 +16,13 @@
 
 use std::path::Path;
 
+use crate::encoding::Compression;
 use crate::error::{Error, Result};
 use crate::input::{ColumnRef, shown};
-use crate::png_out::Compression;
+use crate::limits::{MAX_SIDE, MAX_TEXT};
 use crate::style::{
-    Aspect, Color, Dash, FitSpace, Length, MAX_SIDE, MAX_TEXT, MarkerShape, Palette, PointLabels,
-    Scale, SeriesStyle, Style, SvgText, View,
+    Aspect, Color, Dash, FitSpace, Length, MarkerShape, Palette, PointLabels, Scale, SeriesStyle,
+    Style, SvgText, View,
 };
 
 /// What an option's parser is given besides the value.

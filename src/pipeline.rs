@@ -132,7 +132,7 @@ fn fit_logged(
                         message: format!(
                             "{} needs positive {n} values, but {n} = {}: the spline goes through log10 {n} (--fit-space data fits it in data space)",
                             flags[k],
-                            crate::report::fmt_sig6(p[k]),
+                            crate::numfmt::fmt_sig6(p[k]),
                             n = NAMES[k],
                         ),
                     });

@@ -6,20 +6,7 @@ use std::path::PathBuf;
 use crate::error::{Error, Result};
 use crate::raster::Image;
 
-/// PNG compression: speed against file size.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Compression {
-    /// fdeflate with the Paeth filter, RGBA as rendered: the quickest on one core, files
-    /// about 1.7x [`Compression::Fast`]'s.
-    Fastest,
-    /// The Up filter and deflate level 2 in bands on all cores (see [`encode_png`]).
-    #[default]
-    Fast,
-    /// Balanced.
-    Default,
-    /// Smallest files, slowest.
-    Best,
-}
+pub use crate::encoding::Compression;
 
 /// Encodes `image` as PNG, 8 bits: RGB when every pixel is opaque, else RGBA; a pHYs chunk
 /// for `dpi` (pixels per metre = dpi / 0.0254); a tEXt `Software` entry naming this version;

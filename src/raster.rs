@@ -51,9 +51,9 @@ impl Image {
         let pixels = u64::from(width) * u64::from(height);
         if width == 0
             || height == 0
-            || width > crate::style::MAX_SIDE
-            || height > crate::style::MAX_SIDE
-            || pixels > crate::style::MAX_PIXELS
+            || width > crate::limits::MAX_SIDE
+            || height > crate::limits::MAX_SIDE
+            || pixels > crate::limits::MAX_PIXELS
         {
             return None;
         }

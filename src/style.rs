@@ -2,9 +2,11 @@
 //!
 //! Units: sizes are device pixels unless a field says otherwise.
 
+use crate::encoding::Compression;
 use crate::error::{Error, Result};
 use crate::flatten::DEFAULT_TOLERANCE;
-use crate::png_out::Compression;
+use crate::limits::{MAX_PIXELS, MAX_SIDE, MAX_TEXT};
+pub use crate::view::{Aspect, Scale, View};
 
 /// An sRGB colour with straight (not premultiplied) alpha.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -229,51 +231,6 @@ pub const GREYS: [Color; 5] = [
     Color::hex(0xaaaaaa),
 ];
 
-/// How an axis maps data to the page.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Scale {
-    /// Equal steps of data are equal steps on the page.
-    #[default]
-    Linear,
-    /// Base-10 logarithmic: equal ratios are equal steps; data must be positive.
-    Log,
-}
-
-/// How the data is projected onto the image plane.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum View {
-    /// x right, y up (the default for 2D data).
-    Xy,
-    /// x right, z up.
-    Xz,
-    /// y right, z up.
-    Yz,
-    /// Isometric: azimuth 45 degrees, elevation atan(1/sqrt 2) = 35.26 degrees (the
-    /// default for 3D data).
-    Iso,
-    /// Orthographic from azimuth and elevation in degrees (azimuth from +x towards +y,
-    /// elevation above the xy plane).
-    Angles {
-        /// Degrees.
-        azimuth: f64,
-        /// Degrees.
-        elevation: f64,
-    },
-}
-
-/// How the data window maps to the plot area.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Aspect {
-    /// [`Aspect::Equal`] when the equal-scale plot fills at least half of the plot area's
-    /// width and height, else [`Aspect::Fill`] (the default; 3D projections are always
-    /// equal).
-    Auto,
-    /// One data unit is as long on both axes: circles stay round.
-    Equal,
-    /// Each axis stretched to fill the plot area.
-    Fill,
-}
-
 /// Where splines are fitted when an axis is logarithmic.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum FitSpace {
@@ -421,14 +378,6 @@ impl<'de> serde::Deserialize<'de> for Length {
         }
     }
 }
-
-/// Longest title, axis label or other text option, characters.
-pub const MAX_TEXT: usize = 1000;
-
-/// Largest accepted image side, pixels.
-pub const MAX_SIDE: u32 = 32_768;
-/// Largest accepted image area, pixels (16384 x 16384).
-pub const MAX_PIXELS: u64 = 268_435_456;
 
 /// Every visual option of a figure.
 #[derive(Clone, Debug, PartialEq)]
@@ -648,7 +597,7 @@ impl Style {
             } else {
                 Err(Error::InvalidOption(format!(
                     "{flag} must be a positive number, got {}",
-                    crate::report::fmt_num(v)
+                    crate::numfmt::fmt_num(v)
                 )))
             }
         };
@@ -666,7 +615,7 @@ impl Style {
             if v > side {
                 return bad(format!(
                     "{flag} {} px is larger than the {}x{} image",
-                    crate::report::fmt_num(v),
+                    crate::numfmt::fmt_num(v),
                     self.width,
                     self.height
                 ));
@@ -675,9 +624,9 @@ impl Style {
         if self.pt(self.font_size) > side / 2.0 {
             return bad(format!(
                 "--font-size {}pt is {} px at {} dpi, too large for a {}x{} image (at most half its smaller side)",
-                crate::report::fmt_num(self.font_size),
-                crate::report::fmt_num(self.pt(self.font_size)),
-                crate::report::fmt_num(self.dpi),
+                crate::numfmt::fmt_num(self.font_size),
+                crate::numfmt::fmt_num(self.pt(self.font_size)),
+                crate::numfmt::fmt_num(self.dpi),
                 self.width,
                 self.height
             ));
@@ -706,13 +655,13 @@ impl Style {
         if !(self.margin.is_finite() && self.margin >= 0.0) {
             return bad(format!(
                 "--margin must be 0 or more, got {}",
-                crate::report::fmt_num(self.margin)
+                crate::numfmt::fmt_num(self.margin)
             ));
         }
         if 2.0 * self.margin >= f64::from(self.width.min(self.height)) {
             return bad(format!(
                 "--margin {} leaves no room for the plot in a {}x{} image",
-                crate::report::fmt_num(self.margin),
+                crate::numfmt::fmt_num(self.margin),
                 self.width,
                 self.height
             ));
@@ -723,8 +672,8 @@ impl Style {
             {
                 return bad(format!(
                     "{flag} needs two finite numbers A,B with A < B, got {},{}",
-                    crate::report::fmt_num(a),
-                    crate::report::fmt_num(b)
+                    crate::numfmt::fmt_num(a),
+                    crate::numfmt::fmt_num(b)
                 ));
             }
         }

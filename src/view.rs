@@ -4,7 +4,51 @@
 use crate::error::{Error, Result};
 use crate::flatten::Affine;
 use crate::spline::CubicSpline;
-use crate::style::{Aspect, Scale, View};
+
+/// How an axis maps data to the page.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Scale {
+    /// Equal steps of data are equal steps on the page.
+    #[default]
+    Linear,
+    /// Base-10 logarithmic: equal ratios are equal steps; data must be positive.
+    Log,
+}
+
+/// How the data is projected onto the image plane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum View {
+    /// x right, y up (the default for 2D data).
+    Xy,
+    /// x right, z up.
+    Xz,
+    /// y right, z up.
+    Yz,
+    /// Isometric: azimuth 45 degrees, elevation atan(1/sqrt 2) = 35.26 degrees (the
+    /// default for 3D data).
+    Iso,
+    /// Orthographic from azimuth and elevation in degrees (azimuth from +x towards +y,
+    /// elevation above the xy plane).
+    Angles {
+        /// Degrees.
+        azimuth: f64,
+        /// Degrees.
+        elevation: f64,
+    },
+}
+
+/// How the data window maps to the plot area.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Aspect {
+    /// [`Aspect::Equal`] when the equal-scale plot fills at least half of the plot area's
+    /// width and height, else [`Aspect::Fill`] (the default; 3D projections are always
+    /// equal).
+    Auto,
+    /// One data unit is as long on both axes: circles stay round.
+    Equal,
+    /// Each axis stretched to fill the plot area.
+    Fill,
+}
 
 /// An orthographic projection: the image's right and up directions in data space.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -254,7 +298,7 @@ pub fn viewport_in(
                     return Err(Error::InvalidOption(format!(
                         "{} log needs a window of positive values, got {}",
                         flags[k],
-                        crate::report::fmt_sig6(a)
+                        crate::numfmt::fmt_sig6(a)
                     )));
                 }
                 None => e[k],
@@ -267,7 +311,7 @@ pub fn viewport_in(
                 flags[k],
                 axis_names[k],
                 axis_names[k],
-                crate::report::fmt_sig6(e[k].0)
+                crate::numfmt::fmt_sig6(e[k].0)
             )));
         }
         let (lo, hi) = lims[k].map_or(e[k], |[a, b]| (a, b));
@@ -276,7 +320,7 @@ pub fn viewport_in(
                 return Err(Error::InvalidOption(format!(
                     "{} log needs a window of positive values, got {}",
                     flags[k],
-                    crate::report::fmt_sig6(lo)
+                    crate::numfmt::fmt_sig6(lo)
                 )));
             }
             (lo.log10(), hi.log10())

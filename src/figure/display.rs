@@ -15,20 +15,7 @@ use crate::text::{self, ShapedText, TextStyle};
 
 use super::{Box3d, Figure, FigureAxes, OverlayKind};
 
-/// One path operation in pixels (y down).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum PathOp {
-    /// Start a contour.
-    Move([f64; 2]),
-    /// Straight line.
-    Line([f64; 2]),
-    /// Quadratic Bezier (control, end).
-    Quad([f64; 2], [f64; 2]),
-    /// Cubic Bezier (control, control, end).
-    Cubic([f64; 2], [f64; 2], [f64; 2]),
-    /// Close the contour.
-    Close,
-}
+pub use crate::path::PathOp;
 
 /// How the ends of an open stroke look.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -314,7 +314,7 @@ fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> 
                         i + 1,
                         ci + 1,
                         names[k],
-                        crate::report::fmt_sig6(v)
+                        crate::numfmt::fmt_sig6(v)
                     )));
                 }
             }

@@ -8,8 +8,8 @@
 use std::path::Path;
 
 use crate::error::{Error, Result};
+use crate::limits::{MAX_PIXELS, MAX_SIDE};
 use crate::raster::Image;
-use crate::style::{MAX_PIXELS, MAX_SIDE};
 
 /// The kinds of vector file compared as pixels.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

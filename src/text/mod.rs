@@ -13,7 +13,7 @@ pub mod markup;
 use std::sync::{Mutex, OnceLock};
 
 use crate::error::{Error, Result};
-use crate::figure::display::PathOp;
+use crate::path::PathOp;
 use crate::style::Style;
 
 pub(crate) static DEJAVU: &[u8] = include_bytes!("../render/fonts/DejaVuSans.ttf");
