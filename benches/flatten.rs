@@ -7,7 +7,9 @@ use std::time::Instant;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use kurbo::{CubicBez, ParamCurveNearest, PathEl, Point};
-use splinefig::{Affine, CubicSpline, FitOptions, Parameterization, fit_curve, flatten};
+use splinefig::{
+    CubicSpline, FitOptions, Parameterization, flatten::Affine, flatten::flatten, spline::fit_curve,
+};
 
 #[path = "common/mod.rs"]
 mod common;

@@ -1,22 +1,19 @@
 //! Fit a natural cubic spline through five points (uniform t = 0..4) and evaluate it, its
 //! first and second derivatives at t = 1.5. `cargo run --example fit_and_eval`
-use splinefig::{CubicSpline, FitOptions};
+use splinefig::{FitOptions, Spline};
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let points = [
-        [0.0, 0.0, 0.0],
-        [1.0, 2.0, 0.0],
-        [2.0, 3.0, 0.0],
-        [4.0, 3.0, 0.0],
-        [5.0, 1.0, 0.0],
-    ];
-    let knots = (0..points.len()).map(|i| i as f64).collect();
-    let spline = CubicSpline::fit(&points, 2, knots, FitOptions::default())?;
-    let (p, d, dd) = (spline.eval(1.5), spline.deriv(1.5), spline.deriv2(1.5));
-    println!("P(1.5) = ({:.6}, {:.6})", p[0], p[1]);
+fn main() -> Result<(), splinefig::Error> {
+    let points = [[0.0, 0.0], [1.0, 2.0], [2.0, 3.0], [4.0, 3.0], [5.0, 1.0]];
+    let spline = Spline::fit(&points, FitOptions::default())?;
+    let (p, d, dd) = (
+        spline.eval(1.5),
+        spline.deriv(1.5),
+        spline.second_deriv(1.5),
+    );
+    println!("P(1.5) = ({:.6}, {:.6})", p.x, p.y);
     println!(
         "P'(1.5) = ({:.6}, {:.6}), P''(1.5) = ({:.6}, {:.6})",
-        d[0], d[1], dd[0], dd[1]
+        d.x, d.y, dd.x, dd.y
     );
     Ok(())
 }

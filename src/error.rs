@@ -10,6 +10,23 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
+    /// A golden image check failed: the image differs, the golden is missing, or an update
+    /// wrote it ([`crate::golden::check`]). The message names the files and the next step.
+    #[error("{message}")]
+    Golden {
+        /// The golden's name (its path under the golden folder, without extension).
+        name: String,
+        /// What happened.
+        failure: crate::golden::GoldenFailure,
+        /// The whole message.
+        message: String,
+    },
+
+    /// A low-level fit ([`crate::CubicSpline::fit`]) failed: points and knots given
+    /// directly, so there is no file or line to name.
+    #[error("{0}")]
+    Fit(#[from] crate::spline::FitFailure),
+
     /// An input file could not be read.
     #[error("{}: {source}", path.display())]
     Io {

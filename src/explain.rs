@@ -1,7 +1,7 @@
 //! The article's worked calculation, step by step, for any fitted curve.
 //!
 //! Every number printed comes from the fitting core's own pieces: the [`SplineSystem`]
-//! rows and right-hand sides, the [`Thomas`] / [`Cyclic`] elimination, and the fitted
+//! rows and right-hand sides, the Thomas / cyclic (Sherman-Morrison) elimination, and the fitted
 //! [`CubicSpline`]'s coefficients. Nothing is recomputed by a second implementation, and
 //! fitting pays nothing for it: the steps are only replayed when asked for.
 

@@ -38,7 +38,7 @@ pub fn sample_per_segment(spline: &CubicSpline, per_segment: usize) -> Result<Ve
 }
 
 /// [`sample_per_segment`] with at most `limit` samples (what is left of a run's budget).
-pub fn sample_per_segment_limited(
+pub(crate) fn sample_per_segment_limited(
     spline: &CubicSpline,
     per_segment: usize,
     limit: usize,
@@ -505,7 +505,7 @@ pub fn vertex_bound(spline: &CubicSpline, transform: &Affine, tolerance: f64) ->
 }
 
 /// [`flatten`] with at most `limit` vertices (what is left of a run's budget).
-pub fn flatten_limited(
+pub(crate) fn flatten_limited(
     spline: &CubicSpline,
     transform: &Affine,
     tolerance: f64,
@@ -525,39 +525,19 @@ pub fn flatten_limited(
 }
 
 /// Segments whose control polygon is shorter than this (output units) are cut by Wang's
-/// uniform subdivision in [`flatten_fast`].
-pub const SHORT_SEGMENT: f64 = 16.0;
+/// uniform subdivision in [`flatten_fast_points`].
+pub(crate) const SHORT_SEGMENT: f64 = 16.0;
 
 /// [`flatten_limited`] for drawing: the same guarantee (within `tolerance`), but a
 /// segment whose control polygon is shorter than [`SHORT_SEGMENT`] is cut uniformly by
 /// Wang's bound without placing vertices by the density integral: a few more vertices
 /// there (up to Wang's count), several times faster, which is what a rasteriser wants of
-/// the dense curves whose segments are a few pixels long.
-pub fn flatten_fast(
-    spline: &CubicSpline,
-    transform: &Affine,
-    tolerance: f64,
-    limit: usize,
-) -> Result<(Polyline, FlattenStats)> {
-    let mut out = Polyline::default();
-    let stats = flatten_with(
-        spline,
-        transform,
-        tolerance,
-        limit,
-        SHORT_SEGMENT,
-        0..usize::MAX,
-        &mut out,
-    )?;
-    Ok((out, stats))
-}
-
-/// [`flatten_fast`] of the segments `range` only (one polyline from the start of the first
+/// the dense curves whose segments are a few pixels long. Of the segments `range` only (one polyline from the start of the first
 /// to the end of the last: a visible run of a curve partly hidden under markers), keeping
 /// only the points' x and y, appended to `out`: what the renderer strokes (device
 /// pixels), without the parameters and segment numbers it would never read. Returns the
 /// number of vertices appended.
-pub fn flatten_fast_points(
+pub(crate) fn flatten_fast_points(
     spline: &CubicSpline,
     transform: &Affine,
     tolerance: f64,
@@ -846,7 +826,7 @@ pub fn sample_by_tolerance(
 }
 
 /// [`sample_by_tolerance`] with at most `limit` samples (what is left of a run's budget).
-pub fn sample_by_tolerance_limited(
+pub(crate) fn sample_by_tolerance_limited(
     spline: &CubicSpline,
     tolerance: f64,
     limit: usize,
@@ -883,7 +863,7 @@ pub fn flatten_per_segment(
 }
 
 /// [`flatten_per_segment`] with at most `limit` vertices.
-pub fn flatten_per_segment_limited(
+pub(crate) fn flatten_per_segment_limited(
     spline: &CubicSpline,
     transform: &Affine,
     per_segment: usize,
@@ -1145,7 +1125,7 @@ pub fn sample_by_arc_length(spline: &CubicSpline, spacing: ArcSpacing) -> Result
 }
 
 /// [`sample_by_arc_length`] with at most `limit` samples (what is left of a run's budget).
-pub fn sample_by_arc_length_limited(
+pub(crate) fn sample_by_arc_length_limited(
     spline: &CubicSpline,
     spacing: ArcSpacing,
     limit: usize,

@@ -23,6 +23,25 @@ use crate::png_out::Compression;
 use crate::png_out::encode_png;
 use crate::raster::Image;
 
+/// Why a golden check failed ([`crate::Error::Golden`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum GoldenFailure {
+    /// There is no golden of that name (and updates are off).
+    Missing,
+    /// The image differs from its golden in this many pixels, more than allowed.
+    Differs {
+        /// Pixels beyond the tolerance.
+        pixels: u64,
+    },
+    /// An update (`UPDATE_GOLDEN=1` or `=new`) wrote the golden, or the image pending review,
+    /// here; the check still fails, so that the run says so.
+    Written {
+        /// The file written.
+        path: PathBuf,
+    },
+}
+
 /// When an image matches its golden.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum GoldenTolerance {
@@ -73,22 +92,18 @@ pub fn exact_differences(a: &Image, b: &Image) -> u64 {
 
 /// Compares `image` with the golden `name`; `Err` with a message naming the numbers and
 /// the failure folder when it does not match (see the module docs for updates).
-pub fn check(
-    name: &str,
-    image: &Image,
-    tolerance: GoldenTolerance,
-) -> std::result::Result<(), String> {
+pub fn check(name: &str, image: &Image, tolerance: GoldenTolerance) -> Result<()> {
     let path = golden_dir().join(format!("{name}.png"));
     record_checked(name);
     let mode = update_mode();
-    let write_new = |why: &str| -> String {
+    let write_new = |why: &str| -> Error {
         match encode_png(image, 96.0, Compression::Best) {
             Ok(png) => write_update(name, &path, &png, mode, tolerance, why),
-            Err(e) => e.to_string(),
+            Err(e) => e,
         }
     };
     let expected = match std::fs::read(&path) {
-        Ok(bytes) => decode_image(&bytes, &path).map_err(|e| e.to_string())?,
+        Ok(bytes) => decode_image(&bytes, &path)?,
         Err(_) if mode.is_some() => return Err(write_new("missing")),
         Err(e) => return Err(missing(name, &path, &e)),
     };
@@ -104,19 +119,36 @@ pub fn check(
     }
     let folder = failure_dir().join(name);
     let report = write_failure(&folder, &expected, image, diff, aa, tolerance).map_err(|e| {
-        format!("golden {name}: {diff} pixels differ; writing the report failed: {e}")
+        differs(
+            name,
+            diff,
+            format!("golden {name}: {diff} pixels differ; writing the report failed: {e}"),
+        )
     })?;
-    Err(format!(
-        "golden {name}: {diff} pixels differ from {} ({} x {} image, {aa} anti-aliased, {tolerance:?}); expected, actual, diff and {} are in {}; to accept the change: rerun with UPDATE_GOLDEN=new, then splinefig golden accept {name}",
-        path.display(),
-        image.width,
-        image.height,
-        report
-            .file_name()
-            .map(|f| f.to_string_lossy().into_owned())
-            .unwrap_or_default(),
-        folder.display()
+    Err(differs(
+        name,
+        diff,
+        format!(
+            "golden {name}: {diff} pixels differ from {} ({} x {} image, {aa} anti-aliased, {tolerance:?}); expected, actual, diff and {} are in {}; to accept the change: rerun with UPDATE_GOLDEN=new, then splinefig golden accept {name}",
+            path.display(),
+            image.width,
+            image.height,
+            report
+                .file_name()
+                .map(|f| f.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            folder.display()
+        ),
     ))
+}
+
+/// The error of a golden `name` that `pixels` pixels differ from.
+fn differs(name: &str, pixels: u64, message: String) -> Error {
+    Error::Golden {
+        name: name.to_string(),
+        failure: GoldenFailure::Differs { pixels },
+        message,
+    }
 }
 
 /// How goldens are updated in this run: `None` (compare only: always under `CI`),
@@ -141,7 +173,7 @@ fn write_update(
     mode: Option<bool>,
     tolerance: GoldenTolerance,
     why: &str,
-) -> String {
+) -> Error {
     let review = mode == Some(true);
     let target = if review {
         PathBuf::from(format!("{}.new", path.display()))
@@ -149,14 +181,17 @@ fn write_update(
         path.to_path_buf()
     };
     if let Some(dir) = target.parent()
-        && let Err(e) = std::fs::create_dir_all(dir)
+        && let Err(source) = std::fs::create_dir_all(dir)
     {
-        return e.to_string();
+        return Error::Output {
+            path: dir.to_path_buf(),
+            source,
+        };
     }
     if let Err(e) = write_atomic(&target, bytes) {
-        return e.to_string();
+        return e;
     }
-    if review {
+    let message = if review {
         write_metric(&target, tolerance);
         format!(
             "golden {name}: {why}; wrote {}: review it (splinefig golden review), then accept it (splinefig golden accept {name}) or reject it (splinefig golden reject {name})",
@@ -167,13 +202,18 @@ fn write_update(
             "golden {name}: {why}; wrote {} in place: look at it before you commit it (git diff shows it changed)",
             target.display()
         )
+    };
+    Error::Golden {
+        name: name.to_string(),
+        failure: GoldenFailure::Written { path: target },
+        message,
     }
 }
 
 /// The message for a golden that does not exist (and whether a pending one waits).
-fn missing(name: &str, path: &Path, e: &std::io::Error) -> String {
+fn missing(name: &str, path: &Path, e: &std::io::Error) -> Error {
     let pending = PathBuf::from(format!("{}.new", path.display()));
-    if pending.exists() {
+    let message = if pending.exists() {
         format!(
             "golden {} is missing ({e}), and {} is waiting for review: splinefig golden review, then splinefig golden accept {name}",
             path.display(),
@@ -184,6 +224,11 @@ fn missing(name: &str, path: &Path, e: &std::io::Error) -> String {
             "golden {} is missing ({e}); run with UPDATE_GOLDEN=new to write it for review (then splinefig golden accept {name}), or UPDATE_GOLDEN=1 to write it in place",
             path.display()
         )
+    };
+    Error::Golden {
+        name: name.to_string(),
+        failure: GoldenFailure::Missing,
+        message,
     }
 }
 
@@ -242,12 +287,12 @@ pub fn check_file(
     bytes: &[u8],
     format: &str,
     tolerance: GoldenTolerance,
-) -> std::result::Result<(), String> {
+) -> Result<()> {
     let format = format.to_ascii_lowercase();
     if !FORMATS.contains(&format.as_str()) {
-        return Err(format!(
+        return Err(Error::InvalidOption(format!(
             "golden {name}: unknown format {format}: png, svg or pdf"
-        ));
+        )));
     }
     let path = golden_dir().join(format!("{name}.{format}"));
     record_checked(name);
@@ -267,9 +312,8 @@ pub fn check_file(
         clear_failure(name);
         return Ok(());
     }
-    let e_img = as_image(&format, &expected, &path).map_err(|e| e.to_string())?;
-    let a_img = as_image(&format, bytes, Path::new(&format!("{name}.{format}")))
-        .map_err(|e| e.to_string())?;
+    let e_img = as_image(&format, &expected, &path)?;
+    let a_img = as_image(&format, bytes, Path::new(&format!("{name}.{format}")))?;
     let (diff, aa) = count_differences(&e_img, &a_img, tolerance);
     if diff <= allowed(tolerance) {
         clear_failure(name);
@@ -281,12 +325,20 @@ pub fn check_file(
     }
     let folder = failure_dir().join(name);
     write_failure(&folder, &e_img, &a_img, diff, aa, tolerance).map_err(|e| {
-        format!("golden {name}: {diff} pixels differ; writing the report failed: {e}")
+        differs(
+            name,
+            diff,
+            format!("golden {name}: {diff} pixels differ; writing the report failed: {e}"),
+        )
     })?;
-    Err(format!(
-        "golden {name}: {diff} pixels of the drawn {format} differ from {} ({tolerance:?}); expected, actual and diff are in {}; to accept the change: rerun with UPDATE_GOLDEN=new, then splinefig golden accept {name}",
-        path.display(),
-        folder.display()
+    Err(differs(
+        name,
+        diff,
+        format!(
+            "golden {name}: {diff} pixels of the drawn {format} differ from {} ({tolerance:?}); expected, actual and diff are in {}; to accept the change: rerun with UPDATE_GOLDEN=new, then splinefig golden accept {name}",
+            path.display(),
+            folder.display()
+        ),
     ))
 }
 

@@ -10,109 +10,88 @@
 //! system (the article's worked example drops one equation) and extended with chord-length
 //! and centripetal parameters, clamped, not-a-knot and periodic ends, closed curves and 3D.
 //!
-//! ```
-//! use splinefig::{parse_points, fit_curve, FitOptions, ReadOptions};
+//! The crate root holds what most programs name: points ([`Point2`], [`Point3`], anything
+//! [`IntoPoint`]), [`Spline`] and its [`FitOptions`], the [`Figure`] builder, [`Image`],
+//! [`compare`] with [`DiffOptions`], and the one [`Error`]; `use splinefig::prelude::*`
+//! brings them in. The named modules go further: [`input`] (the point-file reader),
+//! [`flatten`] (tessellation with a guaranteed error), [`render`] (the backends),
+//! [`golden`] (image tests), [`suite`] (folder comparisons), [`options`] (the option table
+//! every front end shares).
 //!
-//! let file = parse_points(b"x,y\n0,0\n1,1\n2,0\n", "example.csv", &ReadOptions::default())?;
-//! let fitted = fit_curve(&file.curves[0], &file.source_name, FitOptions::default())?;
-//! let p = fitted.spline.eval(1.0); // the middle point: t = 0, 1, 2
-//! assert!((p[0] - 1.0).abs() < 1e-12 && (p[1] - 1.0).abs() < 1e-12);
+//! ```
+//! use splinefig::{CurveStyle, Figure, FitOptions, Point2, Spline};
+//!
+//! let points = [[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]];
+//! let spline = Spline::fit(&points, FitOptions::default())?;
+//! assert_eq!(spline.eval(1.0), Point2::new(1.0, 1.0)); // through the middle point: t = 0, 1, 2
+//! let svg = Figure::new().axes(true).curve(&spline, CurveStyle::named("arch")).render_svg()?;
+//! assert!(String::from_utf8_lossy(&svg).contains("<svg"));
 //! # Ok::<(), splinefig::Error>(())
 //! ```
 
-mod axes;
+pub mod axes;
 pub mod batch;
-mod diff;
+mod builder;
+pub mod diff;
 mod encoding;
 mod error;
 pub mod escape;
-mod explain;
-mod figure;
-mod flatten;
+pub mod explain;
+pub mod figure;
+pub mod flatten;
 pub mod golden;
-mod input;
+pub mod input;
 pub mod limits;
 mod memory;
 mod numfmt;
-mod options;
-mod output;
+pub mod options;
+pub mod output;
 mod path;
-mod pipeline;
-mod png_out;
+pub mod pipeline;
+pub mod png_out;
+mod point;
 mod poly;
-mod raster;
-mod render;
-mod report;
-mod spline;
-mod style;
+pub mod raster;
+pub mod render;
+pub mod report;
+pub mod spline;
+pub mod style;
 mod suggest;
 pub mod suite;
 #[cfg(test)]
 mod test_util;
-mod text;
-mod time_axis;
-mod timing;
-mod view;
+pub mod text;
+pub mod time_axis;
+pub mod timing;
+pub mod view;
 pub mod walk;
 mod xml;
 
-pub use axes::{AxisTicks, Tick, nice_number, ticks};
-pub use diff::{
-    AlphaBackground, Comparison, DiffBudget, DiffOptions, DiffReport, DiffResult, DiffStyle,
-    DiffTiming, ImageInfo, METRIC, color_delta, color_delta_on, compare, decode_image, diff_files,
-    parse_rect, read_mask, report_text,
-};
+pub use builder::{CurveData, CurveSource, CurveStyle, Figure, FittedFigure, Notice};
+pub use diff::{Comparison, DiffOptions, DiffReport, DiffResult, compare, diff_files};
 pub use error::{Error, Result};
-pub use explain::{
-    ExplainFormat, ExplainOptions, MAX_EXPLAIN_POINTS, MAX_EXPLAIN_SAMPLES, explain,
-};
-pub use figure::display::{
-    COMB_COLOR, COMB_ENVELOPE_COLOR, CurveItem, DisplayList, FillItem, GRID, INK, Item, LineCap,
-    LineJoin, MarkerItem, PathOp, StrokeItem, TANGENT_COLOR, TextItem, display_list,
-};
-pub use figure::{
-    Box3d, Figure, FigureAxes, FigureCurve, Halo, LegendEntry, LegendOverlay, Overlay, OverlayKind,
-    build_figure, build_figure_timed, file_viewport,
-};
-pub use flatten::{
-    ARC_LENGTH_TOLERANCE, Affine, ArcSpacing, DEFAULT_TOLERANCE, FlattenStats, MAX_VERTICES,
-    Polyline, SHORT_SEGMENT, Sample, SampleMode, arc_lengths, flatten, flatten_fast,
-    flatten_fast_points, flatten_limited, flatten_per_segment, flatten_per_segment_limited,
-    sample_by_arc_length, sample_by_arc_length_limited, sample_by_tolerance,
-    sample_by_tolerance_limited, sample_curve, sample_per_segment, sample_per_segment_limited,
-    segment_arc_length, vertex_bound,
-};
-pub use input::{
-    ColumnRef, Curve, Delimiter, FileKind, IndexSelection, MAX_ABS_VALUE, MAX_POINTS, NameLine,
-    PointFile, ReadOptions, Series, Warning, parse_points, read_points, read_source,
-};
-pub use limits::{MAX_PIXELS, MAX_SIDE, MAX_TEXT};
-pub use options::{
-    Context, OPTIONS, OptionDef, Setting, StyleFile, default_style_toml, option, resolve,
-};
-pub use output::{
-    Inputs, check_stdout_open, full_path, is_inside, refuse_overwriting_inputs, same_file,
-    write_atomic, write_within,
-};
-pub use pipeline::{
-    fit_file, fit_point_file, fit_point_file_for, fit_point_file_in, log_fit_coords, render_file,
-    render_file_timed,
-};
-pub use png_out::Compression;
-pub use png_out::{encode_png, encode_png_with_text};
-pub use raster::{Image, Pixels};
-pub use render::{OutputFormat, encode, render, render_display};
-pub use report::{SampleFormat, TableFormat, write_fit, write_sampled_file, write_samples};
+pub use input::{PointFile, ReadOptions, parse_points, read_points};
+pub use point::{Coords, IntoPoint, Point2, Point3};
+pub use raster::Image;
+pub use render::OutputFormat;
 pub use spline::{
-    CubicSpline, Cyclic, EndCondition, FitFailure, FitOptions, FittedCurve, FittedFile,
-    Parameterization, Segment, SplineSystem, SystemShape, Thomas, fit_curve, refit_curve, rows_of,
+    CubicSpline, EndCondition, FitOptions, POINTS_SOURCE, Parameterization, Segment, Spline,
 };
-pub use style::{
-    AUTO_MARKER_SPACING, Aspect, Color, Dash, FitSpace, GREYS, Length, MarkerShape, PALETTE,
-    Palette, PointLabels, SERIES_DASHES, SERIES_MARKERS, Scale, SeriesStyle, Style, SvgText,
-    TABLEAU10, View,
-};
-pub use text::{DEFAULT_FONT, FontId, Glyph, MATH_ITALIC_FONT, ShapedText, Span, TextStyle};
-pub use time_axis::{time_ticks, time_zone};
-pub use timing::Timings;
-pub use view::{Projection, ViewOptions, Viewport, viewport};
+pub use style::{Color, Style};
+
+/// The names most programs use, for `use splinefig::prelude::*`.
+///
+/// ```
+/// use splinefig::prelude::*;
+///
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let image = Figure::new().curve(&s, CurveStyle::named("arch")).render_image()?;
+/// assert_eq!(compare(&image, &image, &DiffOptions::default()).diff_pixels, 0);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
+pub mod prelude {
+    pub use crate::{
+        Color, CurveStyle, DiffOptions, EndCondition, Error, Figure, FitOptions, Image, IntoPoint,
+        OutputFormat, Parameterization, Point2, Point3, Spline, compare,
+    };
+}

@@ -9,7 +9,7 @@ use std::process::ExitCode;
 use anyhow::Context;
 
 use cli::{Cli, Command, FitFormatArg, InputArgs, SampleFormatArg};
-use splinefig::{FittedFile, SampleFormat, TableFormat};
+use splinefig::{report::SampleFormat, report::TableFormat, spline::FittedFile};
 
 /// Exit code of every error: bad input, a bad option, a refused limit, a failed write (as
 /// clap uses for usage errors). 1 means only "the images differ" (`diff`) or "some files
@@ -22,7 +22,7 @@ const EXIT_ERROR: u8 = 2;
 static STDOUT_CLOSED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
 
 fn main() -> ExitCode {
-    let _ = STDOUT_CLOSED.set(splinefig::check_stdout_open().is_err());
+    let _ = STDOUT_CLOSED.set(splinefig::output::check_stdout_open().is_err());
     let cli = match <Cli as clap::Parser>::try_parse() {
         Ok(cli) => cli,
         Err(e) => return usage_error(&e),
@@ -115,13 +115,13 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 FitFormatArg::Json => TableFormat::Json,
                 FitFormatArg::Csv => TableFormat::Csv,
             };
-            write_stdout(|out| splinefig::write_fit(out, &file, format))
+            write_stdout(|out| splinefig::report::write_fit(out, &file, format))
         }
         Command::Render(args) => render(&args),
         Command::Batch(args) => batch(&args),
         Command::MergeManifests(args) => merge_manifests(&args),
         Command::Style(_) => {
-            let text = splinefig::default_style_toml();
+            let text = splinefig::options::default_style_toml();
             write_stdout(|out| out.write_all(text.as_bytes()))
         }
         Command::Completions(args) => {
@@ -141,7 +141,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let file = fit_at_most(
                 &args.input,
                 &args.input.read_options(),
-                splinefig::MAX_EXPLAIN_POINTS,
+                splinefig::explain::MAX_EXPLAIN_POINTS,
                 [false; 3],
             )?;
             let options = args.options();
@@ -150,7 +150,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                     UsageError("--coord z needs a 3D point file (x y z columns)".into()).into(),
                 );
             }
-            let text = splinefig::explain(&file.curves, &file.source_name, &options)?;
+            let text = splinefig::explain::explain(&file.curves, &file.source_name, &options)?;
             write_stdout(|out| out.write_all(text.as_bytes()))
         }
         Command::Sample(args) => {
@@ -162,7 +162,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             refuse_closed_stdout()?;
             let stdout = io::stdout();
             let mut out = io::BufWriter::new(stdout.lock());
-            let stats = splinefig::write_sampled_file(
+            let stats = splinefig::report::write_sampled_file(
                 &mut out,
                 &file,
                 args.mode(),
@@ -215,7 +215,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         style,
         style_file: args.style.style_file.clone(),
         format: args.format.format(),
-        inputs: splinefig::Inputs::new(),
+        inputs: splinefig::output::Inputs::new(),
     };
     // The window of the whole batch, before it is split: every shard draws the same axes as
     // a batch run on one machine.
@@ -225,7 +225,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
     }
     // Every file the batch reads is an input that no output (a figure, the manifest) may
     // replace.
-    let mut inputs = splinefig::Inputs::new();
+    let mut inputs = splinefig::output::Inputs::new();
     for j in &jobs {
         inputs.add(&j.input);
     }
@@ -242,9 +242,9 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         let journal = batch::manifest::journal_path(manifest);
         inputs.check(manifest)?;
         inputs.check(&journal)?;
-        let out_dir = splinefig::full_path(&args.out_dir);
+        let out_dir = splinefig::output::full_path(&args.out_dir);
         for path in [manifest, &journal] {
-            let full = splinefig::full_path(path);
+            let full = splinefig::output::full_path(path);
             if let Ok(rel) = full.strip_prefix(&out_dir)
                 && let Some(j) = jobs
                     .iter()
@@ -385,7 +385,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
 fn merge_manifests(args: &cli::MergeManifestsArgs) -> anyhow::Result<()> {
     use splinefig::batch::{self, manifest};
     let output = args.output.clone().unwrap_or_else(|| PathBuf::from("-"));
-    let mut inputs = splinefig::Inputs::new();
+    let mut inputs = splinefig::output::Inputs::new();
     for m in &args.manifests {
         inputs.add(m);
     }
@@ -492,11 +492,11 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
             Some(args.actual.as_path()),
             args.ignore_mask.as_deref(),
         ];
-        splinefig::refuse_overwriting_inputs(out, inputs.into_iter().flatten())?;
+        splinefig::output::refuse_overwriting_inputs(out, inputs.into_iter().flatten())?;
     }
     let mut options = args.options();
     if let Some(mask) = &args.ignore_mask {
-        options.ignore_mask = Some(splinefig::read_mask(mask)?);
+        options.ignore_mask = Some(splinefig::diff::read_mask(mask)?);
     }
     if e_dir {
         return if cli::suite::diff_dirs(args, options)? {
@@ -505,7 +505,7 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
             Ok(())
         };
     }
-    let budget = splinefig::DiffBudget {
+    let budget = splinefig::diff::DiffBudget {
         max_diff_pixels: args.max_diff_pixels,
         max_diff_ratio: args.max_diff_ratio,
     };
@@ -523,7 +523,7 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
                 write_stdout(|out| writeln!(out, "{json}"))?;
             }
             cli::DiffFormatArg::Text => {
-                let text = splinefig::report_text(&report);
+                let text = splinefig::diff::report_text(&report);
                 write_stdout(|out| writeln!(out, "{text}"))?;
             }
         }
@@ -667,7 +667,7 @@ fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
         refuse_closed_stdout()?;
     }
     // Every file the run reads is an input the figure may not replace.
-    let mut inputs = splinefig::Inputs::new();
+    let mut inputs = splinefig::output::Inputs::new();
     for f in [
         Some(args.input.file.as_path()),
         args.style.style_file.as_deref(),
@@ -688,37 +688,28 @@ fn render(args: &cli::RenderArgs) -> anyhow::Result<()> {
     }
     let mut read = args.input.read_options();
     read.label_column = style.labels.as_ref().and_then(|l| l.column());
-    let mut timings = splinefig::Timings::default();
+    let mut timings = splinefig::timing::Timings::default();
     let mut clock = std::time::Instant::now();
     let options = args.input.fit_options().map_err(UsageError)?;
     let points = splinefig::read_points(&args.input.file, &read)?;
-    timings.parse = splinefig::Timings::lap(&mut clock);
-    // On a log axis the splines go through log10 of the data (unless --fit-space data).
-    let file = splinefig::fit_point_file_for(&points, options, &style)?;
-    drop(points);
-    timings.fit = splinefig::Timings::lap(&mut clock);
-    for w in &file.warnings {
-        eprintln!(
-            "{}: {}",
-            if w.note { "note" } else { "warning" },
-            escape_controls(&w.to_string())
-        );
-    }
-    let bytes = (|| {
-        let figure = splinefig::build_figure_timed(&file, &style, &mut timings)?;
-        let list = splinefig::display_list(&figure, &style)?;
-        for w in &list.warnings {
-            eprintln!("warning: {}", escape_controls(w));
-        }
-        for n in &list.notes {
-            eprintln!("note: {}", escape_controls(n));
-        }
-        splinefig::encode(&list, &style, format, &[], &mut timings)
-    })()
-    .with_context(|| format!("rendering {}", file.source_name))?;
+    timings.parse = splinefig::timing::Timings::lap(&mut clock);
+    // The library's own Figure: the CLI draws exactly what a program using it draws. On a
+    // log axis the splines go through log10 of the data (unless --fit-space data).
+    let fitted = splinefig::Figure::from_points_file(points)
+        .with_style(style)
+        .fit(options)
+        .into_fitted(&mut timings)?;
+    let print = |n: splinefig::Notice<'_>| match n {
+        splinefig::Notice::Warning(t) => eprintln!("warning: {}", escape_controls(t)),
+        splinefig::Notice::Note(t) => eprintln!("note: {}", escape_controls(t)),
+    };
+    fitted.fit_notices(print);
+    let bytes = fitted
+        .render_with(format, &mut timings, print)
+        .with_context(|| format!("rendering {}", fitted.file().source_name))?;
     clock = std::time::Instant::now();
-    splinefig::write_atomic(&args.output, &bytes)?;
-    timings.write = splinefig::Timings::lap(&mut clock);
+    splinefig::output::write_atomic(&args.output, &bytes)?;
+    timings.write = splinefig::timing::Timings::lap(&mut clock);
     if args.stats || std::env::var_os("SPLINEFIG_TIMING").is_some() {
         eprintln!("timing: {}", timings.report());
     }
@@ -747,7 +738,7 @@ fn fit_at_most(
             points.source_name
         );
     }
-    let file = splinefig::fit_point_file_in(&points, options, log_coords)?;
+    let file = splinefig::pipeline::fit_point_file_in(&points, options, log_coords)?;
     for w in &file.warnings {
         eprintln!(
             "{}: {}",

@@ -1264,7 +1264,7 @@ fn check_conflicts(settings: &[Setting]) -> Result<()> {
     Ok(())
 }
 
-fn apply_all(style: &mut Style, settings: &[Setting], cx: Context) -> Result<()> {
+pub(crate) fn apply_all(style: &mut Style, settings: &[Setting], cx: Context) -> Result<()> {
     for s in settings {
         let def = option(s.name)
             .ok_or_else(|| Error::InvalidOption(format!("{}: no such option", s.origin)))?;

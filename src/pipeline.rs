@@ -10,7 +10,7 @@ use crate::spline::{FitOptions, FittedFile, fit_curve};
 use crate::style::{FitSpace, Scale, Style};
 use crate::timing::Timings;
 
-/// Draws every curve of a fitted file into an image: [`crate::build_figure`], then [`render`].
+/// Draws every curve of a fitted file into an image: [`crate::figure::build_figure`], then [`render`].
 pub fn render_file(file: &FittedFile, style: &Style) -> Result<Image> {
     render_file_timed(file, style, &mut Timings::default())
 }

@@ -73,7 +73,7 @@ impl Image {
             path: path.to_path_buf(),
             source,
         })?;
-        crate::decode_image(&bytes, path)
+        crate::diff::decode_image(&bytes, path)
     }
 
     /// Writes the image as a PNG at 96 dpi with the default compression, atomically (a

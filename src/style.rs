@@ -39,7 +39,14 @@ impl Color {
         Color { r, g, b, a }
     }
 
-    const fn hex(v: u32) -> Color {
+    /// An opaque colour from `0xRRGGBB`.
+    ///
+    /// ```
+    /// use splinefig::Color;
+    /// assert_eq!(Color::hex(0x0072b2), Color::rgb(0x00, 0x72, 0xb2));
+    /// assert_eq!(Color::parse("#0072b2"), Ok(Color::hex(0x0072b2)));
+    /// ```
+    pub const fn hex(v: u32) -> Color {
         Color::rgb((v >> 16) as u8, (v >> 8) as u8, v as u8)
     }
 

@@ -6,8 +6,8 @@ mod common;
 use common::*;
 
 use splinefig::{
-    FileKind, FitOptions, MarkerShape, Parameterization, ReadOptions, Style, build_figure,
-    file_viewport, fit_point_file, read_points,
+    FitOptions, Parameterization, ReadOptions, Style, figure::build_figure, figure::file_viewport,
+    input::FileKind, pipeline::fit_point_file, read_points, style::MarkerShape,
 };
 
 /// The NACA 4-digit section `code` (closed trailing edge): upper and lower surface from
@@ -84,7 +84,7 @@ fn rendered_deviation(file: &str, code: &str, param: Parameterization) -> f64 {
     // One scale on both axes: pixels map back to data units by one factor.
     let style = Style {
         marker: MarkerShape::None,
-        aspect: splinefig::Aspect::Equal,
+        aspect: splinefig::style::Aspect::Equal,
         ..Style::default()
     };
     let figure = build_figure(&fitted, &style).unwrap();
@@ -248,7 +248,7 @@ fn fit_deviation(
     )
     .unwrap();
     let exact = exact_contour(code);
-    splinefig::sample_per_segment(&fitted.curves[0].spline, 40)
+    splinefig::flatten::sample_per_segment(&fitted.curves[0].spline, 40)
         .unwrap()
         .iter()
         .map(|s| distance_to_polyline([s.point[0], s.point[1]], &exact))

@@ -7,9 +7,10 @@ mod common;
 
 use common::root;
 use splinefig::{
-    Color, Dash, FitOptions, FittedFile, Item, MarkerShape, Palette, PointLabels, ReadOptions,
-    Scale, SeriesStyle, Style, TextStyle, View, build_figure, display_list, file_viewport,
-    fit_file,
+    Color, FitOptions, ReadOptions, Style, figure::build_figure, figure::display::Item,
+    figure::display::display_list, figure::file_viewport, pipeline::fit_file, spline::FittedFile,
+    style::Dash, style::MarkerShape, style::Palette, style::PointLabels, style::Scale,
+    style::SeriesStyle, style::View, text::TextStyle,
 };
 
 fn load(input: &str) -> FittedFile {
@@ -40,7 +41,7 @@ fn contains(outer: Rect, inner: Rect) -> bool {
 }
 
 /// The boxes of every text item of a display list.
-fn text_boxes(list: &splinefig::DisplayList) -> Vec<Rect> {
+fn text_boxes(list: &splinefig::figure::display::DisplayList) -> Vec<Rect> {
     list.items
         .iter()
         .filter_map(|i| match i {
@@ -233,7 +234,7 @@ fn overlays_fit_inside_the_plot_in_their_own_colours_above_the_markers() {
                 {
                     Some(k)
                 }
-                Item::Stroke(s) if s.color == splinefig::TANGENT_COLOR => Some(k),
+                Item::Stroke(s) if s.color == splinefig::figure::display::TANGENT_COLOR => Some(k),
                 _ => None,
             })
             .collect();
@@ -289,14 +290,15 @@ fn no_grid_line_lies_on_or_next_to_the_frame() {
         let mut grid = 0;
         for i in &list.items {
             if let Item::Stroke(s) = i
-                && s.color == splinefig::GRID
+                && s.color == splinefig::figure::display::GRID
             {
                 grid += 1;
                 let pts: Vec<[f64; 2]> = s
                     .path
                     .iter()
                     .filter_map(|op| match op {
-                        splinefig::PathOp::Move(p) | splinefig::PathOp::Line(p) => Some(*p),
+                        splinefig::figure::display::PathOp::Move(p)
+                        | splinefig::figure::display::PathOp::Line(p) => Some(*p),
                         _ => None,
                     })
                     .collect();
@@ -540,7 +542,11 @@ fn a_3d_view_with_axes_gets_a_box_and_crossings_get_halos() {
             .iter()
             .position(|i| match i {
                 Item::Stroke(st) => {
-                    st.path == [splinefig::PathOp::Move(*p), splinefig::PathOp::Line(*q)]
+                    st.path
+                        == [
+                            splinefig::figure::display::PathOp::Move(*p),
+                            splinefig::figure::display::PathOp::Line(*q),
+                        ]
                 }
                 _ => false,
             })
@@ -653,7 +659,7 @@ fn every_axis_of_two_centimetres_or_more_has_three_to_one_per_cm_labels_in_nice_
     let cm = |px: f64, dpi: f64| px / (dpi / 2.54);
     let at = |w: u32, h: u32, dpi: f64| Style {
         dpi,
-        aspect: splinefig::Aspect::Fill,
+        aspect: splinefig::style::Aspect::Fill,
         ..axes(w, h)
     };
     let cases: Vec<(FittedFile, Style, &str)> = vec![
@@ -661,7 +667,7 @@ fn every_axis_of_two_centimetres_or_more_has_three_to_one_per_cm_labels_in_nice_
         (
             load("tests/data/airfoils/naca2412_selig.dat"),
             Style {
-                aspect: splinefig::Aspect::Equal,
+                aspect: splinefig::style::Aspect::Equal,
                 ..at(945, 709, 300.0)
             },
             "airfoil 8x6 cm",
@@ -774,7 +780,8 @@ fn on_a_log_axis_the_spline_is_fitted_in_the_axis_space_and_never_dips_across_de
         yscale: Scale::Log,
         ..axes(500, 400)
     };
-    let file = splinefig::fit_point_file_for(&points, FitOptions::default(), &style).unwrap();
+    let file =
+        splinefig::pipeline::fit_point_file_for(&points, FitOptions::default(), &style).unwrap();
     assert_eq!(file.log_coords, [false, true, false]);
     let fig = build_figure(&file, &style).unwrap();
     let c = &fig.curves[0];
@@ -791,11 +798,12 @@ fn on_a_log_axis_the_spline_is_fitted_in_the_axis_space_and_never_dips_across_de
     }
     // In data space the same points dip between the knots far below their neighbours.
     let data = Style {
-        fit_space: splinefig::FitSpace::Data,
+        fit_space: splinefig::style::FitSpace::Data,
         ylim: Some([1e-9, 1e7]),
         ..style.clone()
     };
-    let file = splinefig::fit_point_file_for(&points, FitOptions::default(), &data).unwrap();
+    let file =
+        splinefig::pipeline::fit_point_file_for(&points, FitOptions::default(), &data).unwrap();
     assert_eq!(file.log_coords, [false; 3]);
     let fig = build_figure(&file, &data).unwrap();
     let c = &fig.curves[0];
@@ -814,7 +822,8 @@ fn on_a_log_axis_the_spline_is_fitted_in_the_axis_space_and_never_dips_across_de
         labels: Some(PointLabels::Coords),
         ..style.clone()
     };
-    let file = splinefig::fit_point_file_for(&points, FitOptions::default(), &labelled).unwrap();
+    let file =
+        splinefig::pipeline::fit_point_file_for(&points, FitOptions::default(), &labelled).unwrap();
     let fig = build_figure(&file, &labelled).unwrap();
     let texts: Vec<&str> = fig.curves[0]
         .labels
@@ -842,7 +851,7 @@ fn a_point_that_is_not_positive_on_a_log_axis_fitted_in_its_space_is_an_error_na
         yscale: Scale::Log,
         ..axes(400, 300)
     };
-    let e = splinefig::fit_point_file_for(&points, FitOptions::default(), &style)
+    let e = splinefig::pipeline::fit_point_file_for(&points, FitOptions::default(), &style)
         .unwrap_err()
         .to_string();
     assert!(
@@ -863,10 +872,10 @@ fn a_date_column_gets_calendar_ticks_with_concise_labels() {
     }
     let points =
         splinefig::parse_points(text.as_bytes(), "dates.csv", &ReadOptions::default()).unwrap();
-    let file = splinefig::fit_point_file(&points, FitOptions::default()).unwrap();
+    let file = splinefig::pipeline::fit_point_file(&points, FitOptions::default()).unwrap();
     assert_eq!(file.time_axes, [true, false, false]);
     let style = Style {
-        aspect: splinefig::Aspect::Fill,
+        aspect: splinefig::style::Aspect::Fill,
         ..axes(800, 400)
     };
     let fig = build_figure(&file, &style).unwrap();
@@ -992,7 +1001,8 @@ fn overlays_are_listed_in_the_legend_with_their_own_samples() {
         .iter()
         .filter(|i| match i {
             Item::Stroke(s) => s.path.iter().all(|op| match op {
-                splinefig::PathOp::Move(p) | splinefig::PathOp::Line(p) => {
+                splinefig::figure::display::PathOp::Move(p)
+                | splinefig::figure::display::PathOp::Line(p) => {
                     contains(r, [p[0], p[1], p[0], p[1]])
                 }
                 _ => true,

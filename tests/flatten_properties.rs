@@ -5,7 +5,8 @@
 
 use proptest::prelude::*;
 use splinefig::{
-    Affine, CubicSpline, Curve, EndCondition, FitOptions, Parameterization, fit_curve, flatten,
+    CubicSpline, EndCondition, FitOptions, Parameterization, flatten::Affine, flatten::flatten,
+    input::Curve, spline::fit_curve,
 };
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {

@@ -9,8 +9,9 @@ use std::path::Path;
 use common::root;
 use splinefig::golden::{GoldenTolerance, assert_matches};
 use splinefig::{
-    Aspect, Color, EndCondition, FitOptions, FittedFile, MarkerShape, Parameterization,
-    ReadOptions, Style, View, fit_file, fit_point_file_for, read_points, render_file,
+    Color, EndCondition, FitOptions, Parameterization, ReadOptions, Style, pipeline::fit_file,
+    pipeline::fit_point_file_for, pipeline::render_file, read_points, spline::FittedFile,
+    style::Aspect, style::MarkerShape, style::View,
 };
 
 fn small() -> Style {
@@ -284,7 +285,7 @@ mod axes {
     #[test]
     fn style_file() {
         let mut style = Style::default();
-        splinefig::StyleFile::read(&root().join("tests/data/styles/report.toml"))
+        splinefig::options::StyleFile::read(&root().join("tests/data/styles/report.toml"))
             .unwrap()
             .apply(&mut style, "report.toml")
             .unwrap();
@@ -306,7 +307,7 @@ mod axes {
     #[test]
     fn point_labels() {
         let style = Style {
-            labels: Some(splinefig::PointLabels::Index),
+            labels: Some(splinefig::style::PointLabels::Index),
             axes: false,
             grid: false,
             ..with_axes()
@@ -392,7 +393,9 @@ mod axes {
 /// axes, dense data and series styles.
 mod layout {
     use super::*;
-    use splinefig::{Dash, Palette, PointLabels, Scale, SeriesStyle};
+    use splinefig::{
+        style::Dash, style::Palette, style::PointLabels, style::Scale, style::SeriesStyle,
+    };
 
     fn case_with(name: &str, input: &str, read: ReadOptions, fit: FitOptions, style: Style) {
         let file = fit_for(input, &read, fit, &style);
@@ -542,7 +545,7 @@ mod layout {
             "tests/data/negative.csv",
             Style {
                 axes: true,
-                aspect: splinefig::Aspect::Fill,
+                aspect: splinefig::style::Aspect::Fill,
                 ..sized(576, 96)
             },
         );
@@ -604,7 +607,10 @@ fn every_golden_has_a_test() {
 mod vector {
     use super::*;
     use splinefig::golden::assert_file_matches;
-    use splinefig::{OutputFormat, Timings, build_figure, display_list, encode};
+    use splinefig::{
+        OutputFormat, figure::build_figure, figure::display::display_list, render::encode,
+        timing::Timings,
+    };
 
     fn figure_bytes(format: OutputFormat) -> Vec<u8> {
         let file = fit_file(
@@ -655,6 +661,17 @@ mod vector_mismatch {
             GoldenTolerance::Exact,
         )
         .unwrap_err();
+        let splinefig::Error::Golden {
+            name,
+            failure: splinefig::golden::GoldenFailure::Differs { pixels },
+            ..
+        } = &e
+        else {
+            panic!("not a golden difference: {e:?}");
+        };
+        assert_eq!(name, "vector/seed_axes");
+        assert!(*pixels > 0);
+        let e = e.to_string();
         assert!(e.contains("pixels of the drawn svg differ"), "{e}");
         assert!(
             e.contains("splinefig golden accept vector/seed_axes"),

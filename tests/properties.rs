@@ -3,7 +3,7 @@
 //! end condition.
 
 use proptest::prelude::*;
-use splinefig::{Curve, EndCondition, FitOptions, Parameterization, fit_curve};
+use splinefig::{EndCondition, FitOptions, Parameterization, input::Curve, spline::fit_curve};
 
 #[derive(Clone, Debug)]
 struct Case {

@@ -2,7 +2,9 @@
 //! Longer runs: the cargo-fuzz target in tests/fuzz (see README).
 
 use proptest::prelude::*;
-use splinefig::{Delimiter, FitOptions, ReadOptions, fit_point_file, parse_points};
+use splinefig::{
+    FitOptions, ReadOptions, input::Delimiter, parse_points, pipeline::fit_point_file,
+};
 
 const VALID: &str =
     "x,y\n2041.68,1575.59\n2830.84,2298.99 # c\n\n3685.07,1900.71\n4191.15,1353.67\n";
@@ -18,7 +20,7 @@ fn exercise(bytes: &[u8]) {
             t_column,
             three_d,
             delimiter,
-            label_column: Some(splinefig::ColumnRef::Index(1)),
+            label_column: Some(splinefig::input::ColumnRef::Index(1)),
             missing: vec!["NA".into()],
             ..ReadOptions::default()
         };

@@ -6,8 +6,8 @@ mod common;
 
 use common::root;
 use splinefig::{
-    Color, FitOptions, FittedFile, MarkerShape, ReadOptions, Style, file_viewport, fit_file,
-    render_file,
+    Color, FitOptions, ReadOptions, Style, figure::file_viewport, pipeline::fit_file,
+    pipeline::render_file, spline::FittedFile, style::MarkerShape,
 };
 
 const STROKE: Color = Color::rgb(10, 20, 200);
@@ -186,7 +186,7 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
         names: vec!["coastlines".into()],
         ..Style::default()
     };
-    let fig = splinefig::build_figure(&file, &style).unwrap();
+    let fig = splinefig::figure::build_figure(&file, &style).unwrap();
     assert!(fig.curves.len() > 100);
     assert!(fig.curves.iter().all(|c| c.color == fig.curves[0].color));
     assert_eq!(fig.legend_entries.len(), 1);
@@ -201,7 +201,7 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
         names: Vec::new(),
         ..style
     };
-    let fig = splinefig::build_figure(&file, &style).unwrap();
+    let fig = splinefig::figure::build_figure(&file, &style).unwrap();
     let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
     assert_eq!(names, ["first", "second", "third"]);
     assert!(fig.curves[0].color != fig.curves[1].color);
@@ -232,7 +232,7 @@ fn culling_under_opaque_markers_changes_no_pixel() {
                 p
             })
             .collect();
-        let curve = splinefig::Curve::new(points, 2);
+        let curve = splinefig::input::Curve::new(points, 2);
         let options = FitOptions {
             end_condition: if closed {
                 splinefig::EndCondition::Periodic
@@ -241,7 +241,7 @@ fn culling_under_opaque_markers_changes_no_pixel() {
             },
             ..FitOptions::default()
         };
-        let fitted = splinefig::fit_curve(&curve, "walk", options).unwrap();
+        let fitted = splinefig::spline::fit_curve(&curve, "walk", options).unwrap();
         let file = FittedFile {
             source_name: "walk".into(),
             title: None,
@@ -263,18 +263,18 @@ fn culling_under_opaque_markers_changes_no_pixel() {
             marker_color: Some(Color::rgba(200, 30, 30, 254)),
             ..opaque.clone()
         };
-        let culled = splinefig::build_figure(&file, &opaque).unwrap();
-        let whole = splinefig::build_figure(&file, &translucent).unwrap();
+        let culled = splinefig::figure::build_figure(&file, &opaque).unwrap();
+        let whole = splinefig::figure::build_figure(&file, &translucent).unwrap();
         let vertices =
-            |f: &splinefig::Figure| f.curves[0].paths.iter().map(Vec::len).sum::<usize>();
+            |f: &splinefig::figure::Scene| f.curves[0].paths.iter().map(Vec::len).sum::<usize>();
         if n >= 2000 {
             assert!(
                 vertices(&culled) < vertices(&whole),
                 "{n}: something is culled"
             );
         }
-        let a = splinefig::render(&culled, &opaque).unwrap();
-        let b = splinefig::render(&whole, &opaque).unwrap();
+        let a = splinefig::render::render(&culled, &opaque).unwrap();
+        let b = splinefig::render::render(&whole, &opaque).unwrap();
         assert!(a == b, "{n} points: the culled figure differs");
     }
 }

@@ -9,7 +9,10 @@ use common::*;
 
 use std::path::{Path, PathBuf};
 
-use splinefig::{DEFAULT_FONT, FitOptions, ReadOptions, Style, TextStyle, build_figure, fit_file};
+use splinefig::{
+    FitOptions, ReadOptions, Style, figure::build_figure, pipeline::fit_file, text::DEFAULT_FONT,
+    text::TextStyle,
+};
 
 const DROID: &str = "/usr/share/fonts/truetype/droid/DroidSansFallbackFull.ttf";
 const LIBERATION: &str = "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf";

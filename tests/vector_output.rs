@@ -11,7 +11,7 @@ use common::*;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use splinefig::{DiffOptions, compare, decode_image};
+use splinefig::{DiffOptions, compare, diff::decode_image};
 
 /// True when `tool` runs; under CI a missing tool is a failure.
 fn have(tool: &str) -> bool {

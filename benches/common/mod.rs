@@ -1,6 +1,6 @@
 //! Data shared by the benches.
 
-use splinefig::Curve;
+use splinefig::input::Curve;
 
 /// A deterministic 2D random walk of `n` points (steps uniform in [-0.5, 0.5] per axis).
 pub fn random_walk(n: usize) -> Curve {

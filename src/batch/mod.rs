@@ -18,13 +18,16 @@ use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
 use crate::error::{Error, Result};
+use crate::figure::build_figure;
+use crate::figure::display::display_list;
 use crate::input::{ReadOptions, parse_points, read_points, read_source};
+use crate::pipeline::fit_point_file_for;
+use crate::render::{OutputFormat, encode};
 use crate::spline::FitOptions;
 use crate::style::{Style, View};
+use crate::timing::Timings;
 use crate::view::Projection;
-use crate::{
-    OutputFormat, Timings, build_figure, display_list, encode, fit_point_file_for, output, png_out,
-};
+use crate::{output, png_out};
 
 /// Extensions of point files taken from folders.
 pub const POINT_EXTENSIONS: [&str; 4] = ["csv", "tsv", "txt", "dat"];

@@ -34,7 +34,7 @@ pub struct DiffArgs {
     pub max_diff_ratio: Option<f64>,
 
     /// Rectangles to ignore, x1:y1-x2:y2 (pixels, inclusive), comma-separated.
-    #[arg(long, value_name = "x1:y1-x2:y2,...", value_delimiter = ',', value_parser = splinefig::parse_rect)]
+    #[arg(long, value_name = "x1:y1-x2:y2,...", value_delimiter = ',', value_parser = splinefig::diff::parse_rect)]
     pub ignore: Vec<[u32; 4]>,
 
     /// Ignore the pixels where this image is light and opaque (same size as the images).
@@ -245,15 +245,15 @@ impl DiffArgs {
             ignore_mask: None,
             allow_size_mismatch: self.allow_size_mismatch,
             style: match self.diff_style {
-                _ if self.diff_mask => splinefig::DiffStyle::Mask,
-                DiffStyleArg::Overlay => splinefig::DiffStyle::Overlay,
-                DiffStyleArg::Mask => splinefig::DiffStyle::Mask,
-                DiffStyleArg::SideBySide => splinefig::DiffStyle::SideBySide,
+                _ if self.diff_mask => splinefig::diff::DiffStyle::Mask,
+                DiffStyleArg::Overlay => splinefig::diff::DiffStyle::Overlay,
+                DiffStyleArg::Mask => splinefig::diff::DiffStyle::Mask,
+                DiffStyleArg::SideBySide => splinefig::diff::DiffStyle::SideBySide,
             },
             want_image: self.output.is_some(),
             alpha_background: match self.alpha_background {
-                AlphaBackgroundArg::White => splinefig::AlphaBackground::White,
-                AlphaBackgroundArg::Checkerboard => splinefig::AlphaBackground::Checkerboard,
+                AlphaBackgroundArg::White => splinefig::diff::AlphaBackground::White,
+                AlphaBackgroundArg::Checkerboard => splinefig::diff::AlphaBackground::Checkerboard,
             },
             fade: self.alpha,
             aa_color: self.aa_color,

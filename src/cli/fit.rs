@@ -4,7 +4,8 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use splinefig::{
-    ColumnRef, Delimiter, EndCondition, FitOptions, IndexSelection, Parameterization, ReadOptions,
+    EndCondition, FitOptions, Parameterization, ReadOptions, input::ColumnRef, input::Delimiter,
+    input::IndexSelection,
 };
 
 /// `splinefig explain`.
@@ -50,8 +51,8 @@ pub enum ExplainFormatArg {
 
 impl ExplainArgs {
     /// The explain options.
-    pub fn options(&self) -> splinefig::ExplainOptions {
-        splinefig::ExplainOptions {
+    pub fn options(&self) -> splinefig::explain::ExplainOptions {
+        splinefig::explain::ExplainOptions {
             per_segment: self.per_segment as usize,
             coord: match self.coord {
                 CoordArg::X => Some(0),
@@ -60,8 +61,8 @@ impl ExplainArgs {
                 CoordArg::All => None,
             },
             format: match self.format {
-                ExplainFormatArg::Text => splinefig::ExplainFormat::Text,
-                ExplainFormatArg::Markdown => splinefig::ExplainFormat::Markdown,
+                ExplainFormatArg::Text => splinefig::explain::ExplainFormat::Text,
+                ExplainFormatArg::Markdown => splinefig::explain::ExplainFormat::Markdown,
             },
         }
     }
@@ -331,14 +332,14 @@ pub struct SampleArgs {
 
 impl SampleArgs {
     /// The sampling mode from the (mutually exclusive) flags.
-    pub fn mode(&self) -> splinefig::SampleMode {
-        use splinefig::SampleMode;
+    pub fn mode(&self) -> splinefig::flatten::SampleMode {
+        use splinefig::flatten::SampleMode;
         if let Some(t) = self.tolerance {
             SampleMode::Tolerance(t)
         } else if let Some(s) = self.arc_step {
-            SampleMode::Arc(splinefig::ArcSpacing::Step(s))
+            SampleMode::Arc(splinefig::flatten::ArcSpacing::Step(s))
         } else if let Some(n) = self.arc_count {
-            SampleMode::Arc(splinefig::ArcSpacing::Count(n))
+            SampleMode::Arc(splinefig::flatten::ArcSpacing::Count(n))
         } else {
             SampleMode::PerSegment(self.per_segment.unwrap_or(4) as usize)
         }

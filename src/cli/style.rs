@@ -1,12 +1,14 @@
 //! The figure options as flags, built from the library's one option table
-//! ([`splinefig::OPTIONS`]), and `splinefig style`.
+//! ([`splinefig::options::OPTIONS`]), and `splinefig style`.
 
 use std::path::PathBuf;
 
 use clap::builder::{PossibleValue, PossibleValuesParser};
 use clap::parser::ValueSource;
 use clap::{Arg, ArgAction, ArgMatches, Args, Command};
-use splinefig::{OPTIONS, OptionDef, Setting, Style, StyleFile};
+use splinefig::{
+    Style, options::OPTIONS, options::OptionDef, options::Setting, options::StyleFile,
+};
 
 /// `splinefig style`.
 #[derive(Debug, Args)]
@@ -34,7 +36,7 @@ impl StyleArgs {
             Some(path) => StyleFile::read(path).map_err(|e| e.to_string())?,
             None => StyleFile::default(),
         };
-        splinefig::resolve(&file.settings, &self.settings).map_err(|e| e.to_string())
+        splinefig::options::resolve(&file.settings, &self.settings).map_err(|e| e.to_string())
     }
 }
 

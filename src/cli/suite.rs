@@ -45,7 +45,7 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
     let (expected, actual) = (&args.expected, &args.actual);
     let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
     // Nested folders: an update or prune of one would act on the other.
-    if splinefig::full_path(actual) == splinefig::full_path(expected) {
+    if splinefig::output::full_path(actual) == splinefig::output::full_path(expected) {
         return Err(UsageError(format!(
             "{} and {} are the same folder: nothing to compare",
             shown(expected),
@@ -53,7 +53,9 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
         ))
         .into());
     }
-    if splinefig::is_inside(actual, expected) || splinefig::is_inside(expected, actual) {
+    if splinefig::output::is_inside(actual, expected)
+        || splinefig::output::is_inside(expected, actual)
+    {
         return Err(UsageError(format!(
             "{} and {} are nested (one is inside the other): compare folders side by side",
             shown(expected),
@@ -70,8 +72,8 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
     for (k, (a, fa)) in files.iter().enumerate() {
         for (b, fb) in &files[k + 1..] {
             if let (Some(a), Some(b)) = (a, b)
-                && (splinefig::full_path(a) == splinefig::full_path(b)
-                    || splinefig::same_file(a, b))
+                && (splinefig::output::full_path(a) == splinefig::output::full_path(b)
+                    || splinefig::output::same_file(a, b))
             {
                 return Err(UsageError(format!(
                     "{fa} and {fb} name the same file {}: give each its own",
@@ -84,7 +86,7 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
     for (out, flag) in files {
         if let Some(o) = out {
             for dir in [expected, actual] {
-                if splinefig::is_inside(o, dir) {
+                if splinefig::output::is_inside(o, dir) {
                     return Err(UsageError(format!(
                         "{flag} {} is inside {}: outputs must not go into the folders compared",
                         shown(o),
@@ -126,7 +128,7 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
     }
     let opts = SuiteOptions {
         diff: options,
-        budget: splinefig::DiffBudget {
+        budget: splinefig::diff::DiffBudget {
             max_diff_pixels: args.max_diff_pixels,
             max_diff_ratio: args.max_diff_ratio,
         },
@@ -217,15 +219,15 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
 /// inside one of them and holds none of the compared images.
 fn check_diff_dir(dir: &Path, named: bool, expected: &Path, actual: &Path) -> anyhow::Result<()> {
     let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
-    let dir_full = splinefig::full_path(dir);
+    let dir_full = splinefig::output::full_path(dir);
     for root in [expected, actual] {
-        let root_full = splinefig::full_path(root);
+        let root_full = splinefig::output::full_path(root);
         if dir_full.starts_with(&root_full) {
             // The folder may hold only this suite's own diff images (from an earlier run):
             // anything else in it could be an approved image.
             let mut ours = std::collections::HashSet::new();
             for other in [expected, actual] {
-                let other_full = splinefig::full_path(other);
+                let other_full = splinefig::output::full_path(other);
                 for rel in suite::image_files(other)? {
                     if !other_full.join(&rel).starts_with(&dir_full) {
                         ours.insert(suite::diff_path(&dir_full, &suite::display_name(&rel)));
@@ -307,10 +309,10 @@ pub fn write_outputs(
 ) -> anyhow::Result<()> {
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&suite::reg_json(report))? + "\n";
-        splinefig::write_atomic(path, text.as_bytes())?;
+        splinefig::output::write_atomic(path, text.as_bytes())?;
     }
     if let Some(path) = junit {
-        splinefig::write_atomic(path, suite::junit_xml_under(report, rules).as_bytes())?;
+        splinefig::output::write_atomic(path, suite::junit_xml_under(report, rules).as_bytes())?;
     }
     Ok(())
 }
@@ -328,7 +330,7 @@ pub fn write_page(
         html::ImageLinks::Relative
     };
     let text = html::report_page(report, page, links, title)?;
-    splinefig::write_atomic(page, text.as_bytes())?;
+    splinefig::output::write_atomic(page, text.as_bytes())?;
     Ok(())
 }
 
@@ -379,8 +381,8 @@ pub fn golden_page(dir: &Path, pending: &[String], page: &Path, embed: bool) -> 
             && let (Some(e), Some(a)) = (&item.expected_file, &item.actual_file)
             && let (Ok(eb), Ok(ab)) = (std::fs::read(e), std::fs::read(a))
             && let (Ok(ei), Ok(ai)) = (
-                splinefig::decode_image(&eb, e),
-                splinefig::decode_image(&ab, a),
+                splinefig::diff::decode_image(&eb, e),
+                splinefig::diff::decode_image(&ab, a),
             )
             && (ei.width, ei.height) == (ai.width, ai.height)
         {

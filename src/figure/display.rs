@@ -1,4 +1,4 @@
-//! The display list: a [`Figure`] as drawing primitives in device pixels, in paint order.
+//! The display list: a [`Scene`] as drawing primitives in device pixels, in paint order.
 //!
 //! This is the one description every backend draws (the raster one in `render/raster`,
 //! SVG in `render/svg.rs`, PDF in `render/pdf.rs`). It holds paths with their stroke or
@@ -13,7 +13,7 @@ use crate::error::Result;
 use crate::style::{Color, MarkerShape, Style};
 use crate::text::{self, ShapedText, TextStyle};
 
-use super::{Box3d, Figure, FigureAxes, OverlayKind};
+use super::{Box3d, FigureAxes, OverlayKind, Scene};
 
 pub use crate::path::PathOp;
 
@@ -221,7 +221,7 @@ pub struct DisplayList {
     pub items: Vec<Item>,
     /// What the user should hear about (glyphs no font has, ...), each once.
     pub warnings: Vec<String>,
-    /// What the figure chose that the user might not expect (see [`Figure::notes`]).
+    /// What the figure chose that the user might not expect (see [`Scene::notes`]).
     pub notes: Vec<String>,
 }
 
@@ -248,7 +248,7 @@ fn polyline_path(pts: &[[f64; 2]]) -> Vec<PathOp> {
 
 /// The display list of `figure` drawn with `style`: grid, control polygons (dashed), curves
 /// (round caps and joins), overlays, markers, then axes, point labels and the legend.
-pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
+pub fn display_list(figure: &Scene, style: &Style) -> Result<DisplayList> {
     let text_style = TextStyle::from_style(style)?;
     let mut items = Vec::new();
     if let Some(axes) = &figure.axes {
@@ -366,7 +366,7 @@ pub fn display_list(figure: &Figure, style: &Style) -> Result<DisplayList> {
 
 /// The markers of every curve in file order: one item per run of points with the same
 /// symbol (the first point may have its own with `--mark-start`).
-fn markers(items: &mut Vec<Item>, figure: &Figure, style: &Style) {
+fn markers(items: &mut Vec<Item>, figure: &Scene, style: &Style) {
     for c in &figure.curves {
         for (i, p) in c.points.iter().enumerate() {
             let mut shape = if i == 0 { c.first_marker } else { c.marker };
@@ -489,7 +489,7 @@ fn text_at(text: ShapedText, at: [f64; 2], anchor: Anchor, vertical: bool) -> It
     })
 }
 
-fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Figure, ts: &TextStyle) {
+fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Scene, ts: &TextStyle) {
     let font = axes.font_px;
     let gap = 0.4 * font;
     let line_h = text::ascent(font) + text::descent(font);
@@ -625,7 +625,7 @@ fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Figure, ts: &Te
 }
 
 /// The legend box: a line sample and the name per series.
-fn legend(items: &mut Vec<Item>, figure: &Figure, style: &Style, rect: [f64; 4], ts: &TextStyle) {
+fn legend(items: &mut Vec<Item>, figure: &Scene, style: &Style, rect: [f64; 4], ts: &TextStyle) {
     let font = figure.font_px;
     let line_h = text::ascent(font) + text::descent(font);
     let pad = 0.5 * font;
@@ -821,7 +821,7 @@ fn box_lines(items: &mut Vec<Item>, b: &Box3d) {
 /// The ticks, tick labels and axis names of a 3D axis box, above the curves and markers
 /// (as matplotlib draws its axes): a point on the box's edge has its marker there, and a
 /// tick at it would hide under the marker.
-fn box_labels(items: &mut Vec<Item>, b: &Box3d, figure: &Figure, ts: &TextStyle) {
+fn box_labels(items: &mut Vec<Item>, b: &Box3d, figure: &Scene, ts: &TextStyle) {
     for (p, q) in &b.ticks {
         items.push(line_item(*p, *q, b.line_width, INK));
     }

@@ -177,7 +177,7 @@ pub struct FigureAxes {
 
 /// Everything to draw, in device pixels.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Figure {
+pub struct Scene {
     /// Image width, pixels.
     pub width: u32,
     /// Image height, pixels.
@@ -270,7 +270,7 @@ fn sparse_enough(markers: &[Vec<[f64; 2]>], marker_size: f64) -> bool {
 /// Builds the figure of every curve of `file`: the viewport from their exact extent (or
 /// the style's window), each curve flattened within `style.tolerance` pixels (or at
 /// `style.per_segment` steps), clipped, with palette colours unless one is given.
-pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Figure> {
+pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Scene> {
     build_figure_timed(file, style, &mut Timings::default())
 }
 
@@ -328,7 +328,7 @@ pub fn build_figure_timed(
     file: &FittedFile,
     style: &Style,
     timings: &mut Timings,
-) -> Result<Figure> {
+) -> Result<Scene> {
     let mut clock = std::time::Instant::now();
     style.validate()?;
     let ts = TextStyle::from_style(style)?;
@@ -491,7 +491,7 @@ pub fn build_figure_timed(
         );
         let halos = marks::halos(file, &vp, style, dim, &curves)?;
         timings.flatten += Timings::lap(&mut clock);
-        return Ok(Figure {
+        return Ok(Scene {
             width: style.width,
             height: style.height,
             plot: vp.plot,

@@ -15,7 +15,7 @@ mod webfont;
 use std::path::Path;
 
 use crate::error::{Error, Result};
-use crate::figure::Figure;
+use crate::figure::Scene;
 use crate::figure::display::{DisplayList, display_list};
 use crate::raster::Image;
 use crate::style::Style;
@@ -23,12 +23,12 @@ use crate::timing::Timings;
 
 /// Draws the figure into an image: background, control polygons (dashed), curves (round
 /// caps and joins), overlays, markers, then axes, labels and the legend.
-pub fn render(figure: &Figure, style: &Style) -> Result<Image> {
+pub fn render(figure: &Scene, style: &Style) -> Result<Image> {
     render_timed(figure, style, &mut Timings::default())
 }
 
 /// [`render`], adding the time of strokes, markers and text to `timings`.
-pub fn render_timed(figure: &Figure, style: &Style, timings: &mut Timings) -> Result<Image> {
+pub fn render_timed(figure: &Scene, style: &Style, timings: &mut Timings) -> Result<Image> {
     let list = display_list(figure, style)?;
     raster::draw(&list, timings)
 }

@@ -22,9 +22,11 @@
 
 mod params;
 pub(crate) mod solve;
+pub(crate) mod typed;
 
 pub use params::{EndCondition, Parameterization};
-pub use solve::{Cyclic, Thomas, rows_of};
+pub(crate) use solve::{Cyclic, Thomas};
+pub use typed::{POINTS_SOURCE, Spline};
 
 use std::borrow::Cow;
 
@@ -127,7 +129,8 @@ pub struct CubicSpline {
 /// It is a [`std::error::Error`], so `?` takes it into `Box<dyn Error>` or `anyhow`.
 ///
 /// ```
-/// use splinefig::{CubicSpline, FitFailure, FitOptions};
+/// use splinefig::spline::FitFailure;
+/// use splinefig::{CubicSpline, FitOptions};
 /// let points = [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]];
 /// let err = CubicSpline::fit(&points, 2, vec![0.0, 0.0], FitOptions::default()).unwrap_err();
 /// assert_eq!(err, FitFailure::KnotsNotIncreasing(1));

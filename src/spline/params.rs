@@ -59,7 +59,7 @@ pub enum EndCondition {
     NotAKnot,
     /// Given end tangents `dP/dt` at `t_0` and `t_N` (in data units per unit of t).
     ///
-    /// A z component of NaN means "not given": [`crate::fit_curve`] refuses it for a 3D
+    /// A z component of NaN means "not given": [`crate::spline::fit_curve`] refuses it for a 3D
     /// curve, and refuses a non-zero z for a 2D one, so that no component is silently ignored.
     Clamped {
         /// `dP/dt` at the first point.
@@ -85,7 +85,7 @@ impl EndCondition {
 }
 
 /// Euclidean distance, computed on differences (no loss for survey-scale coordinates).
-/// Inputs are bounded by [`crate::MAX_ABS_VALUE`], so the squares cannot overflow.
+/// Inputs are bounded by [`crate::input::MAX_ABS_VALUE`], so the squares cannot overflow.
 pub(crate) fn distance(p: &[f64; 3], q: &[f64; 3]) -> f64 {
     let dx = q[0] - p[0];
     let dy = q[1] - p[1];

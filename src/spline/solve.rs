@@ -78,6 +78,7 @@ impl Thomas {
     }
 
     /// Factors the matrix only (see [`Thomas::eliminate`]).
+    #[cfg(test)]
     pub fn factor(n: usize, row: impl Fn(usize) -> [f64; 3]) -> Option<Thomas> {
         Thomas::eliminate(n, row, &mut [], 0)
     }
@@ -85,11 +86,6 @@ impl Thomas {
     /// The size of the system.
     pub fn len(&self) -> usize {
         self.d.len()
-    }
-
-    /// True for an empty system.
-    pub fn is_empty(&self) -> bool {
-        self.d.is_empty()
     }
 
     /// The elimination factor `u[i] = sub[i] / d[i-1]` (0 for row 0).
@@ -258,6 +254,7 @@ fn modified_row(
 }
 
 /// Rows from explicit diagonals (tests and small systems).
+#[cfg(test)]
 pub fn rows_of<'a>(
     sub: &'a [f64],
     diag: &'a [f64],

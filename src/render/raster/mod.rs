@@ -1,9 +1,9 @@
 //! The raster backend: a [`DisplayList`] drawn into an RGBA image. The only module that
 //! imports tiny-skia.
 //!
-//! Curves go through our own coverage rasteriser ([`coverage`]; tiny-skia's stroker only
+//! Curves go through our own coverage rasteriser (`coverage`; tiny-skia's stroker only
 //! for strokes wider than its limit), markers are stamped from sub-pixel sprites
-//! ([`sprite`]), and every other path (axes, grid, overlays, text outlines, the legend) is
+//! (`sprite`), and every other path (axes, grid, overlays, text outlines, the legend) is
 //! tiny-skia's. Everything arrives in device pixels (f64) and is converted to f32 only
 //! here, with an identity transform; drawing never panics (paths tiny-skia refuses are
 //! skipped).
@@ -381,10 +381,10 @@ fn paint(c: Color) -> Paint<'static> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::figure::{build_figure, display::display_list};
+    use crate::pipeline::fit_point_file;
     use crate::style::{Color, Style};
-    use crate::{
-        FitOptions, ReadOptions, build_figure, display_list, fit_point_file, parse_points,
-    };
+    use crate::{FitOptions, ReadOptions, parse_points};
 
     /// A dense cloud: 3 000 points on a small spiral, so that markers land on one another.
     fn dense_list(style: &Style) -> DisplayList {
