@@ -1,0 +1,718 @@
+//! The reader's pass over the rows: records, values, notes and warnings.
+
+use super::*;
+
+impl<'a> Reader<'a> {
+    pub(super) fn new(
+        bytes: &'a [u8],
+        source_name: &'a str,
+        options: &'a ReadOptions,
+    ) -> Result<Reader<'a>> {
+        if let Some(pos) = memchr::memchr(0, bytes) {
+            let line = 1 + memchr::memchr_iter(b'\n', &bytes[..pos]).count();
+            return Err(Error::Parse {
+                source_name: source_name.to_string(),
+                line,
+                column: None,
+                message: "binary data (a NUL byte): expected a text file of numbers in columns"
+                    .into(),
+            });
+        }
+        let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
+        let eol = lexer::line_end(bytes);
+        let delimiter = match options.delimiter {
+            Some(Delimiter::Comma) if options.decimal_comma => {
+                return Err(Error::InvalidOption(
+                    "--decimal-comma cannot be used with --delimiter comma".into(),
+                ));
+            }
+            Some(d) => d,
+            None => lexer::detect(bytes, eol, options.decimal_comma),
+        };
+        Ok(Reader {
+            bytes,
+            source_name,
+            options,
+            eol,
+            delimiter,
+            format: NumberFormat {
+                decimal_comma: options.decimal_comma,
+                missing: options
+                    .missing
+                    .iter()
+                    .map(|m| number::trim(m.as_bytes()).to_vec())
+                    .filter(|m| !m.is_empty())
+                    .collect(),
+            },
+            warnings: Vec::new(),
+            latin1_warned: false,
+            x_col: None,
+            time_cols: Vec::new(),
+            x_text: Vec::new(),
+        })
+    }
+
+    pub(super) fn err(&self, line: usize, column: Option<usize>, message: String) -> Error {
+        Error::Parse {
+            source_name: self.source_name.to_string(),
+            line,
+            column,
+            message,
+        }
+    }
+
+    pub(super) fn say(&mut self, line: usize, message: String, note: bool) {
+        self.warnings.push(Warning {
+            source_name: self.source_name.to_string(),
+            line,
+            message,
+            note,
+        });
+    }
+
+    pub(super) fn warn(&mut self, line: usize, message: String) {
+        self.say(line, message, false);
+    }
+
+    pub(super) fn note(&mut self, line: usize, message: String) {
+        self.say(line, message, true);
+    }
+
+    /// Text for names and labels, warning once when it is not UTF-8.
+    pub(super) fn text(&mut self, b: &[u8], line: usize) -> String {
+        let (s, utf8) = decode(b);
+        if !utf8 && !self.latin1_warned {
+            self.latin1_warned = true;
+            self.warn(
+                line,
+                "text that is not UTF-8 was read as Latin-1 (save the file as UTF-8 to avoid this)"
+                    .into(),
+            );
+        }
+        s
+    }
+
+    pub(super) fn lexer(&self) -> Lexer<'a> {
+        Lexer::new(self.bytes, self.delimiter, self.eol, 1)
+    }
+
+    /// The next record, with lexing errors turned into messages.
+    pub(super) fn next(
+        &self,
+        lx: &mut Lexer<'a>,
+        fields: &mut Vec<Field<'a>>,
+    ) -> Result<Option<lexer::Record<'a>>> {
+        lx.next_record(fields).map_err(|q| {
+            let (line, col) = lexer::position(self.bytes, self.eol, 0, 1, q.at);
+            self.err(
+                line,
+                Some(col),
+                "a quoted field opens here and never closes: expected a closing \"".into(),
+            )
+        })
+    }
+
+    pub(super) fn read(mut self) -> Result<PointFile> {
+        let opening = self.opening()?;
+        let layout = self.layout(&opening)?;
+        self.x_col = layout.coords.first().copied();
+        if opening.index_column && self.options.columns.is_none() && !layout.coords.contains(&0) {
+            let name = opening
+                .header
+                .as_ref()
+                .and_then(|h| h.first())
+                .filter(|n| !n.is_empty())
+                .map_or("an empty name".to_string(), |n| {
+                    format!("\"{}\"", shown(n.as_bytes()))
+                });
+            self.note(
+                opening.first_line,
+                format!(
+                    "column 1 ({name}, rows numbered 0, 1, 2...) is an index column (as pandas and R write it): it is skipped; --columns chooses others"
+                ),
+            );
+        }
+        let names = opening.header.clone();
+        let names = names.as_deref();
+        let dim = layout.coords.len();
+        let mut lx = self.lexer();
+        let mut fields: Vec<Field<'a>> = Vec::new();
+        let mut asm = Assembly::new(opening.title.clone(), &layout);
+        let mut name_line = None;
+        if let Some(h) = &opening.header {
+            let text = clip_text(&h.join(", "));
+            self.note(
+                opening.first_line,
+                format!(
+                    "line {} is a header: {}",
+                    opening.first_line,
+                    shown_long(&text)
+                ),
+            );
+            name_line = Some(NameLine {
+                line: opening.first_line,
+                text,
+                kind: "header",
+            });
+        } else if let Some(t) = &opening.title {
+            self.note(
+                opening.first_line,
+                format!(
+                    "line {} \"{}\" is the curve's name",
+                    opening.first_line,
+                    shown_long(t)
+                ),
+            );
+            name_line = Some(NameLine {
+                line: opening.first_line,
+                text: t.clone(),
+                kind: "name",
+            });
+        }
+        if let Some((a, b)) = opening.lednicer {
+            self.note(
+                opening.count_line,
+                format!(
+                    "line {} is a Lednicer count line: {a} points on the upper surface, {b} on the lower",
+                    opening.count_line
+                ),
+            );
+        }
+        // The opening rows that are not data: a header or name line, a Lednicer count line.
+        let skip = usize::from(opening.header.is_some() || opening.title.is_some())
+            + usize::from(opening.lednicer.is_some())
+            + usize::from(opening.box_line.is_some());
+        if let Some(l) = opening.box_line {
+            self.note(
+                l,
+                format!("line {l} has more numbers than the rows after it (a plotting box): it is not a point"),
+            );
+        }
+        let titled = opening.title.is_some() && opening.lednicer.is_none();
+        let mut text_after_data: Option<usize> = None;
+        let mut content = 0usize;
+        let mut first_data: Option<(usize, usize)> = None; // (line, field count)
+        let mut wide_warned = false;
+        let mut missing_warned = 0usize;
+        let mut missing_more: Option<(usize, usize)> = None; // (count, last line)
+        let fast = FastRow::new(&layout, self.delimiter, self.options.decimal_comma);
+        let mut values = [0.0f64; 4];
+
+        loop {
+            // Plain rows in one pass; anything else takes the general path below.
+            if let (Some(f), Some((_, width))) = (&fast, first_data)
+                && content >= skip
+                && let Some((n, next)) = f.read(self.bytes, lx.pos(), self.eol, &mut values)
+                && n <= width
+            {
+                let line = lx.line();
+                lx.skip_line(next);
+                content += 1;
+                asm.row();
+                asm.started = true;
+                let p = [values[0], values[1], if dim == 3 { values[2] } else { 0.0 }];
+                asm.point(line, p, values[3], None, None, self.source_name)?;
+                continue;
+            }
+            let Some(rec) = self.next(&mut lx, &mut fields)? else {
+                break;
+            };
+            let line = rec.line;
+            match rec.kind {
+                Kind::Blank => {
+                    asm.blank();
+                    continue;
+                }
+                Kind::Comment(c) => {
+                    let c = number::trim(c);
+                    if let Some(name) = c.strip_prefix(b"name:") {
+                        let name = clip_text(&self.text(number::trim(name), line));
+                        if !name.is_empty() {
+                            asm.pending_name = Some(name);
+                        }
+                    }
+                    continue;
+                }
+                Kind::Data => {}
+            }
+            if is_end_marker(&fields) {
+                // gnuplot's end of data.
+                let rest = &self.bytes[lx.pos().min(self.bytes.len())..];
+                let more = rest.iter().any(|c| !c.is_ascii_whitespace());
+                self.note(
+                    line,
+                    format!(
+                        "line {line} \"e\" ends the data (gnuplot's end-of-data line){}",
+                        if more {
+                            "; the lines after it are not read"
+                        } else {
+                            ""
+                        }
+                    ),
+                );
+                break;
+            }
+            content += 1;
+            if content <= skip {
+                continue;
+            }
+            asm.row();
+            // A titled file (an airfoil): text rows before the contour are more title
+            // lines, rows of dots are placeholders, and the first text row after it ends
+            // the contour (free-text notes follow).
+            if titled {
+                let numeric = layout.coords.iter().all(|&c| {
+                    fields
+                        .get(c)
+                        .is_some_and(|f| classify(&f.text, &self.format).is_numeric())
+                });
+                if !numeric {
+                    let dots = fields.iter().all(|f| {
+                        let t = number::trim(&f.text);
+                        !t.is_empty() && t.iter().all(|&c| c == b'.')
+                    });
+                    let text: Vec<String> = fields
+                        .iter()
+                        .map(|f| self.text(number::trim(&f.text), line))
+                        .collect();
+                    let text = shown_long(&text.join(" "));
+                    if dots {
+                        self.note(
+                            line,
+                            format!("line {line} \"{text}\" is a placeholder row: skipped"),
+                        );
+                        continue;
+                    }
+                    if !asm.started {
+                        self.note(
+                            line,
+                            format!("line {line} \"{text}\" is another title line: skipped"),
+                        );
+                        continue;
+                    }
+                    text_after_data = Some(line);
+                    break;
+                }
+            }
+            // A block may open with its own header row (gnuplot's `columnheader`): no
+            // number of any kind in any field.
+            if asm.at_block_start && asm.started {
+                let kinds = || fields.iter().map(|f| classify(&f.text, &self.format));
+                if kinds().all(|v| !v.is_numeric()) && kinds().any(|v| v == Value::Text) {
+                    if asm.pending_name.is_none() {
+                        let y = layout.coords.get(1).copied().unwrap_or(0);
+                        let f = fields.get(y).or(fields.first());
+                        let name = f.map(|f| f.text.to_vec()).unwrap_or_default();
+                        let name = clip_text(&self.text(number::trim(&name), line));
+                        asm.pending_name = Some(name).filter(|n| !n.is_empty());
+                    }
+                    continue;
+                }
+            }
+            asm.started = true;
+            if fields.len() < layout.needed && asm.total > 0 && self.is_last_row(&lx) {
+                // A short last row (a file cut off while written): skipped, as gnuplot
+                // does, and said.
+                self.note(
+                    line,
+                    format!(
+                        "the last row has {} field{} where {} columns are read: it is skipped",
+                        fields.len(),
+                        if fields.len() == 1 { "" } else { "s" },
+                        layout.needed
+                    ),
+                );
+                continue;
+            }
+            if fields.len() < layout.needed {
+                let name = column_label(names, layout.needed - 1);
+                let (l, col) = lexer::position(
+                    self.bytes,
+                    self.eol,
+                    rec.start,
+                    line,
+                    self.record_end(&fields, rec.start),
+                );
+                return Err(self.err(
+                    l,
+                    Some(col),
+                    format!(
+                        "expected {} columns (up to {name}), found {}",
+                        layout.needed,
+                        fields.len()
+                    ),
+                ));
+            }
+            match first_data {
+                None => first_data = Some((line, fields.len())),
+                Some((first_line, n))
+                    if !wide_warned
+                        && fields.len() > n
+                        && fields[n..]
+                            .iter()
+                            .any(|f| !number::trim(&f.text).is_empty()) =>
+                {
+                    wide_warned = true;
+                    self.warn(
+                        line,
+                        format!(
+                            "{} fields where the first data row (line {first_line}) has {n}; the extra fields are not used{}",
+                            fields.len(),
+                            if dim == 2 && n == 2 {
+                                " (--3d or --columns x,y,z reads a third column)"
+                            } else {
+                                ""
+                            }
+                        ),
+                    );
+                }
+                _ => {}
+            }
+            // The values this row gives.
+            let mut p = [0.0f64; 3];
+            let mut gap: Option<(usize, &'static str)> = None;
+            for (k, &col) in layout.coords.iter().enumerate() {
+                match self.value(&fields[col], col, names, &rec)? {
+                    Some(v) => p[k] = v,
+                    None => {
+                        gap.get_or_insert((col, self.missing_kind(&fields[col])));
+                    }
+                }
+            }
+            let mut t = 0.0;
+            if let Some(col) = layout.t {
+                match self.value(&fields[col], col, names, &rec)? {
+                    Some(v) => t = v,
+                    None => {
+                        gap.get_or_insert((col, self.missing_kind(&fields[col])));
+                    }
+                }
+            }
+            if let Some((col, what)) = gap {
+                // A missing value breaks the curve here.
+                asm.end_piece();
+                if missing_warned < MISSING_WARNINGS {
+                    missing_warned += 1;
+                    let name = column_label(names, col);
+                    self.warn(
+                        line,
+                        format!("{name} is missing ({what}): the curve is broken here"),
+                    );
+                } else {
+                    let (n, _) = missing_more.unwrap_or((0, line));
+                    missing_more = Some((n + 1, line));
+                }
+                continue;
+            }
+            let label = layout.label.map(|col| {
+                let raw = fields
+                    .get(col)
+                    .map(|f| number::trim(&f.text).to_vec())
+                    .unwrap_or_default();
+                clip_text(&self.text(&raw, line))
+            });
+            let group = layout.group.map(|col| {
+                let raw = fields
+                    .get(col)
+                    .map(|f| number::trim(&f.text).to_vec())
+                    .unwrap_or_default();
+                clip_text(&self.text(&raw, line))
+            });
+            asm.point(line, p, t, label, group, self.source_name)?;
+        }
+        asm.end_piece();
+        if let Some(l) = text_after_data {
+            // Count what is left unread.
+            let rest = memchr::memchr_iter(self.eol, &self.bytes[lx.pos().min(self.bytes.len())..])
+                .count();
+            self.note(
+                l,
+                format!(
+                    "the contour ends at line {l}, the first text after it: line {l} and the {rest} lines after it (notes) are not read"
+                ),
+            );
+        }
+        if let Some((n, last)) = missing_more {
+            self.warn(
+                last,
+                format!("and {n} more rows with missing values (the last on this line)"),
+            );
+        }
+        let started = asm.started;
+        let datasets = if started { asm.dataset + 1 } else { 0 };
+        let Assembly {
+            mut pieces,
+            mut series,
+            ..
+        } = asm;
+
+        if pieces.is_empty() {
+            let message = if content > 0 && !started && opening.header.is_some() {
+                "a header row but no data rows: expected rows of numbers".to_string()
+            } else if content > 0 && !started && opening.title.is_some() {
+                "a name line but no data rows: expected rows of numbers".to_string()
+            } else if started {
+                "every row has a missing value: nothing to draw".to_string()
+            } else if memchr::memchr(b'#', self.bytes).is_some() {
+                "only comments, no data rows: expected rows of numbers".to_string()
+            } else {
+                "the file is empty: expected rows of numbers (x y, or x y z)".to_string()
+            };
+            return Err(Error::NoData {
+                source_name: self.source_name.to_string(),
+                message,
+            });
+        }
+
+        if layout.group.is_some() {
+            (pieces, series) = regroup(pieces);
+        }
+        let mut kind = if opening.title.is_some() {
+            FileKind::Titled
+        } else {
+            FileKind::Plain
+        };
+        if let Some(counts) = opening.lednicer {
+            pieces = airfoil::join_lednicer(pieces, counts, opening.count_line, self.source_name)?;
+            kind = FileKind::Lednicer;
+        }
+
+        let mut curves: Vec<Curve> = pieces
+            .into_iter()
+            .map(|p| Curve {
+                name: series[p.series].name.clone(),
+                points: p.points,
+                dim,
+                t: p.t,
+                labels: p.labels,
+                lines: p.lines,
+                series: p.series,
+                dataset: p.dataset,
+                block: p.block,
+            })
+            .collect();
+
+        if let Some(sel) = &self.options.index {
+            let keep = |c: &Curve| match sel {
+                IndexSelection::Name(n) => c.name.as_deref() == Some(n.as_str()),
+                _ => sel.selects(c.dataset),
+            };
+            curves.retain(keep);
+            if curves.is_empty() {
+                let names: Vec<String> = series
+                    .iter()
+                    .filter_map(|s| s.name.as_deref())
+                    .take(20)
+                    .map(|n| format!("\"{}\"", shown(n.as_bytes())))
+                    .collect();
+                return Err(Error::InvalidOption(match sel {
+                    IndexSelection::Name(n) => format!(
+                        "--index: {} has no series named \"{}\"{}",
+                        self.source_name,
+                        shown(n.as_bytes()),
+                        if names.is_empty() {
+                            String::new()
+                        } else {
+                            format!("; it has {}", names.join(", "))
+                        }
+                    ),
+                    _ => format!(
+                        "--index selects no data set: {} has {datasets} (0 to {})",
+                        self.source_name,
+                        datasets.saturating_sub(1)
+                    ),
+                }));
+            }
+            // Renumber the series that are left.
+            let mut renumber: HashMap<usize, usize> = HashMap::new();
+            let mut kept = Vec::new();
+            for c in &mut curves {
+                let n = *renumber.entry(c.series).or_insert_with(|| {
+                    kept.push(series[c.series].clone());
+                    kept.len() - 1
+                });
+                c.series = n;
+            }
+            series = kept;
+        }
+
+        if curves.iter().all(Curve::is_lone_point) {
+            let first = &curves[0];
+            let broken: Vec<String> = self
+                .warnings
+                .iter()
+                .filter(|w| w.message.contains("is missing"))
+                .map(|w| w.line.to_string())
+                .collect();
+            return Err(Error::TooFewPoints {
+                source_name: self.source_name.to_string(),
+                line: first.lines[0],
+                found: 1,
+                note: if broken.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        " (missing values broke the curve on line {})",
+                        broken.join(", ")
+                    )
+                },
+            });
+        }
+        for curve in curves.iter_mut().filter(|b| b.is_lone_point()) {
+            let what = if curve.points.len() == 1 {
+                "a block of 1 point".to_string()
+            } else {
+                format!("a block of {} coincident points", curve.points.len())
+            };
+            self.warnings.push(Warning {
+                source_name: self.source_name.to_string(),
+                line: curve.lines[0],
+                message: format!("{what} is kept as a lone point (marker only, no curve)"),
+                note: false,
+            });
+            curve.points.truncate(1);
+            curve.lines.truncate(1);
+            if let Some(t) = curve.t.as_mut() {
+                t.truncate(1);
+            }
+            if let Some(l) = curve.labels.as_mut() {
+                l.truncate(1);
+            }
+        }
+        self.warnings.sort_by_key(|w| w.line);
+        Ok(PointFile {
+            source_name: self.source_name.to_string(),
+            header: opening.header,
+            title: opening.title,
+            name_line,
+            time_axes: {
+                let mut axes = [false; 3];
+                for (k, c) in layout.coords.iter().enumerate() {
+                    axes[k] = self.time_cols.contains(c);
+                }
+                axes
+            },
+            x_text: std::mem::take(&mut self.x_text),
+            kind,
+            delimiter: self.delimiter,
+            curves,
+            series,
+            datasets,
+            warnings: self.warnings,
+        })
+    }
+
+    /// True when no data row follows the lexer's position.
+    pub(super) fn is_last_row(&self, lx: &Lexer<'a>) -> bool {
+        let mut lx = lx.clone();
+        let mut fields = Vec::new();
+        loop {
+            match lx.next_record(&mut fields) {
+                Ok(Some(r)) if r.kind == Kind::Data => return is_end_marker(&fields),
+                Ok(Some(_)) => {}
+                Ok(None) | Err(_) => return true,
+            }
+        }
+    }
+
+    /// Byte offset just past the last field of a record (for "found N columns" positions).
+    pub(super) fn record_end(&self, fields: &[Field<'_>], start: usize) -> usize {
+        fields.last().map_or(start, |f| {
+            let mut end = f.at + f.text.len();
+            // A quoted field's closing quote.
+            if self.bytes.get(f.at) == Some(&b'"') {
+                end += 2;
+            }
+            end
+        })
+    }
+
+    pub(super) fn missing_kind(&self, f: &Field<'_>) -> &'static str {
+        match classify(&f.text, &self.format) {
+            Value::NaN => "NaN",
+            _ if number::trim(&f.text).is_empty() => "an empty field",
+            _ if number::trim(&f.text) == b"?" => "?",
+            _ => "a missing-value marker",
+        }
+    }
+
+    /// The number in field `f` (column `col`), `None` for a missing value, or the error.
+    #[inline]
+    pub(super) fn value(
+        &mut self,
+        f: &Field<'_>,
+        col: usize,
+        names: Option<&[String]>,
+        rec: &lexer::Record<'_>,
+    ) -> Result<Option<f64>> {
+        let v = classify(&f.text, &self.format);
+        if let Value::Number(x) = v
+            && (self.options.timefmt.is_none() || !self.time_cols.contains(&col))
+        {
+            return Ok(Some(x));
+        }
+        if matches!(v, Value::Missing | Value::NaN) {
+            return Ok(None);
+        }
+        let (line, c) = lexer::position(self.bytes, self.eol, rec.start, rec.line, f.at);
+        let name = column_label(names, col);
+        let text = shown(number::trim(&f.text));
+        // A date or time: seconds since 1970 UTC.
+        if let Ok(raw) = std::str::from_utf8(number::trim(&f.text)) {
+            let secs = match &self.options.timefmt {
+                Some(fmt) => match time::parse_with(fmt, raw) {
+                    Ok(secs) => Some(secs),
+                    Err(why) if self.time_cols.contains(&col) || matches!(v, Value::Text) => {
+                        return Err(self.err(
+                            line,
+                            Some(c),
+                            format!(
+                                "{name}: \"{text}\" does not match --timefmt '{}': {why}",
+                                shown(fmt.as_bytes())
+                            ),
+                        ));
+                    }
+                    Err(_) => None,
+                },
+                None => time::parse_iso(raw),
+            };
+            if let Some(secs) = secs {
+                if !self.time_cols.contains(&col) {
+                    self.time_cols.push(col);
+                }
+                if Some(col) == self.x_col {
+                    self.x_text.push((rec.line, raw.to_string()));
+                }
+                return Ok(Some(secs));
+            }
+        }
+        let message = match v {
+            Value::Infinite => format!("{name}: expected a finite number, found \"{text}\""),
+            Value::TooLarge => {
+                format!("{name}: value {text} is too large: expected a magnitude of at most 1e150")
+            }
+            _ => {
+                let hint = if !self.format.decimal_comma
+                    && f.text.contains(&b',')
+                    && matches!(
+                        classify(
+                            &f.text,
+                            &NumberFormat {
+                                decimal_comma: true,
+                                missing: Vec::new()
+                            }
+                        ),
+                        Value::Number(_)
+                    ) {
+                    " (a decimal comma? use --decimal-comma)"
+                } else if !self.delimiter.comments_anywhere() && f.text.contains(&b'#') {
+                    " (in CSV only a line that starts with # is a comment)"
+                } else {
+                    ""
+                };
+                format!("{name}: expected a number, found \"{text}\"{hint}")
+            }
+        };
+        Err(self.err(line, Some(c), message))
+    }
+}
