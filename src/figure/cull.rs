@@ -1,0 +1,252 @@
+//! Marker culling: the curve segments that markers hide entirely are not drawn.
+
+use super::*;
+
+/// The radius around a marker's centre within which every pixel is painted by the marker
+/// alone (fully covered by its opaque fill), or `None` when the marker hides nothing (no
+/// fill, a translucent fill, strokes only). The fill's inscribed circle, less half a pixel
+/// diagonal and the sprites' 1/8-pixel placement.
+pub(super) fn marker_core(shape: MarkerShape, size: f64, fill: Color) -> Option<f64> {
+    if fill.a != 255 {
+        return None;
+    }
+    let r = size / 2.0;
+    let inscribed = match shape {
+        MarkerShape::Circle => r,
+        MarkerShape::Square => 0.886 * r,
+        MarkerShape::Diamond => r * std::f64::consts::FRAC_1_SQRT_2,
+        MarkerShape::Triangle => 0.5 * r,
+        MarkerShape::Cross | MarkerShape::Plus | MarkerShape::None | MarkerShape::Auto => {
+            return None;
+        }
+    };
+    let core = inscribed - std::f64::consts::FRAC_1_SQRT_2 - 0.125 - 0.05;
+    (core > 0.0).then_some(core)
+}
+
+/// Which segments of `s` lie wholly under the opaque core of the marker at one of their
+/// ends, so that not one of their stroke's pixels would show: all four Bezier control
+/// points (the cubic lies in their hull) within the core less the stroke's half-width
+/// and half a pixel diagonal. `None` when no marker hides anything.
+pub(super) fn hidden_segments(
+    s: &crate::spline::CubicSpline,
+    vp: &Viewport,
+    style: &Style,
+    look: &Look,
+) -> Option<Vec<bool>> {
+    let fill = style.marker_color.unwrap_or(look.color);
+    let reach = style.stroke_width / 2.0 + std::f64::consts::FRAC_1_SQRT_2;
+    let limit = |shape: MarkerShape| {
+        marker_core(shape, style.marker_size, fill)
+            .map(|c| c - reach)
+            .filter(|&l| l > 0.0)
+    };
+    let usual = limit(look.marker);
+    let first = limit(look.first_marker);
+    if usual.is_none() && first.is_none() {
+        return None;
+    }
+    let n = s.segment_count();
+    let knots = n + 1;
+    let closed = s.is_closed();
+    let px: Vec<[f64; 2]> = (0..knots)
+        .map(|k| to_px(&vp.transform, s.point(k)))
+        .collect();
+    // The limit at knot k, when its marker is drawn.
+    let at = |k: usize| -> Option<f64> {
+        let k = if closed && k == n { 0 } else { k };
+        if vp.clipped && !inside(px[k], vp.plot) {
+            return None;
+        }
+        if k == 0 { first } else { usual }
+    };
+    let mut hidden = vec![false; n];
+    let mut any = false;
+    let d2 = |p: [f64; 2], c: [f64; 2]| (p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2);
+    for (i, h) in hidden.iter_mut().enumerate() {
+        let b = s.bezier(i).map(|p| to_px(&vp.transform, p));
+        let (la, lb) = (at(i), at(i + 1));
+        // Inside one marker's core.
+        let one = [(i, la), (i + 1, lb)]
+            .iter()
+            .any(|&(k, l)| l.is_some_and(|l| b.iter().all(|&p| d2(p, px[k]) <= l * l)));
+        // Inside the union of the two: it holds the capsule of half-width
+        // w = sqrt(core^2 - (D/2)^2) around the segment between the knots.
+        let both = || {
+            let (Some(la), Some(lb)) = (la, lb) else {
+                return false;
+            };
+            let core = la.min(lb) + reach;
+            let (c1, c2) = (px[i], px[i + 1]);
+            let half = d2(c1, c2).sqrt() / 2.0;
+            let w = (core * core - half * half).max(0.0).sqrt() - reach;
+            w > 0.0 && b.iter().all(|&p| segment_distance(p, c1, c2) <= w)
+        };
+        if one || both() {
+            *h = true;
+            any = true;
+        }
+    }
+    any.then_some(hidden)
+}
+
+/// Segments left visible by their own markers beyond which the union of every marker's
+/// core is worth building (a bit per pixel, a few rows per marker).
+pub(super) const COVER_WORTH_IT: usize = 1000;
+
+/// The pixels that markers paint alone (their centres within some drawn marker's opaque
+/// core), a bit per pixel.
+pub(super) struct MarkerCover {
+    words: usize,
+    width: usize,
+    height: usize,
+    bits: Vec<u64>,
+}
+
+impl MarkerCover {
+    /// The cover of every marker the figure draws, or `None` when no marker hides anything.
+    pub(super) fn build(
+        file: &FittedFile,
+        style: &Style,
+        markers: &[Vec<[f64; 2]>],
+        looks: &[Look],
+    ) -> Option<MarkerCover> {
+        let (width, height) = (style.width as usize, style.height as usize);
+        let words = width.div_ceil(64);
+        let mut cover = MarkerCover {
+            words,
+            width,
+            height,
+            bits: vec![0; words * height],
+        };
+        let mut any = false;
+        for ((c, points), look) in file.curves.iter().zip(markers).zip(looks) {
+            if c.spline.segment_count() == 0 {
+                continue; // lone points are drawn as dots of their own size
+            }
+            let fill = style.marker_color.unwrap_or(look.color);
+            for (i, p) in points.iter().enumerate() {
+                let shape = if i == 0 {
+                    look.first_marker
+                } else {
+                    look.marker
+                };
+                if let Some(core) = marker_core(shape, style.marker_size, fill) {
+                    cover.disc(*p, core);
+                    any = true;
+                }
+            }
+        }
+        any.then_some(cover)
+    }
+
+    /// Marks the pixels whose centres are within `r` of `c`.
+    fn disc(&mut self, c: [f64; 2], r: f64) {
+        // Pixel y's centre is y + 0.5: rows from ceil(cy - r - 0.5) to floor(cy + r - 0.5).
+        // Values are shifted to be positive before truncating (no libm rounding calls).
+        const SHIFT: f64 = 1_000_000.0;
+        let ceil = |v: f64| -> i64 {
+            let t = (v + SHIFT) as i64;
+            t - SHIFT as i64 + i64::from((t as f64) < v + SHIFT)
+        };
+        let floor = |v: f64| -> i64 { (v + SHIFT) as i64 - SHIFT as i64 };
+        if !(c[0].abs() < SHIFT / 2.0 && c[1].abs() < SHIFT / 2.0) {
+            return;
+        }
+        let y0 = ceil(c[1] - r - 0.5).max(0);
+        let y1 = (floor(c[1] + r - 0.5) + 1).min(self.height as i64);
+        for y in y0..y1 {
+            let dy = y as f64 + 0.5 - c[1];
+            let half = (r * r - dy * dy).max(0.0).sqrt();
+            let x0 = ceil(c[0] - half - 0.5).max(0);
+            let x1 = (floor(c[0] + half - 0.5) + 1).min(self.width as i64);
+            if x0 < x1 {
+                self.set(y as usize, x0 as usize, x1 as usize);
+            }
+        }
+    }
+
+    fn set(&mut self, y: usize, x0: usize, x1: usize) {
+        let row = &mut self.bits[y * self.words..(y + 1) * self.words];
+        for (w, word) in row
+            .iter_mut()
+            .enumerate()
+            .take((x1 - 1) / 64 + 1)
+            .skip(x0 / 64)
+        {
+            let lo = x0.saturating_sub(w * 64).min(64);
+            let hi = (x1 - w * 64).min(64);
+            let mask = if hi - lo == 64 {
+                u64::MAX
+            } else {
+                ((1u64 << (hi - lo)) - 1) << lo
+            };
+            *word |= mask;
+        }
+    }
+
+    /// True when every pixel of the box `[x0, x1) x [y0, y1)` inside the image is covered.
+    fn covers(&self, x0: f64, y0: f64, x1: f64, y1: f64) -> bool {
+        // Truncation of the non-negative values is the floor; +1 is at least the ceiling.
+        let xa = x0.max(0.0) as usize;
+        let ya = y0.max(0.0) as usize;
+        let xb = ((x1.max(0.0) as usize) + 1).min(self.width);
+        let yb = ((y1.max(0.0) as usize) + 1).min(self.height);
+        if xa >= xb || ya >= yb {
+            return true; // nothing of it is in the image
+        }
+        (ya..yb).all(|y| {
+            let row = &self.bits[y * self.words..(y + 1) * self.words];
+            (xa / 64..=(xb - 1) / 64).all(|w| {
+                let lo = xa.saturating_sub(w * 64).min(64);
+                let hi = (xb - w * 64).min(64);
+                let mask = if hi - lo == 64 {
+                    u64::MAX
+                } else {
+                    ((1u64 << (hi - lo)) - 1) << lo
+                };
+                row[w] & mask == mask
+            })
+        })
+    }
+
+    /// Hides the segments of `s` every pixel of whose stroke (its control points' box,
+    /// widened by the half-width and half a pixel diagonal) the cover paints.
+    pub(super) fn hide(
+        &self,
+        s: &crate::spline::CubicSpline,
+        vp: &Viewport,
+        style: &Style,
+        hidden: &mut Option<Vec<bool>>,
+    ) {
+        let n = s.segment_count();
+        let flags = hidden.get_or_insert_with(|| vec![false; n]);
+        let reach = style.stroke_width / 2.0 + std::f64::consts::FRAC_1_SQRT_2;
+        for (i, h) in flags.iter_mut().enumerate() {
+            if *h {
+                continue;
+            }
+            let b = s.bezier(i).map(|p| to_px(&vp.transform, p));
+            let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+            for p in b {
+                x0 = x0.min(p[0]);
+                y0 = y0.min(p[1]);
+                x1 = x1.max(p[0]);
+                y1 = y1.max(p[1]);
+            }
+            *h = self.covers(x0 - reach, y0 - reach, x1 + reach, y1 + reach);
+        }
+    }
+}
+
+/// Distance from `p` to the segment `a`-`b`.
+pub(super) fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let l2 = dx * dx + dy * dy;
+    let s = if l2 == 0.0 {
+        0.0
+    } else {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
+    };
+    (p[0] - a[0] - s * dx).hypot(p[1] - a[1] - s * dy)
+}

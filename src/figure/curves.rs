@@ -1,0 +1,222 @@
+//! The curves in pixels: flattened, clipped to the plot, cut where markers hide them.
+
+use super::*;
+
+/// Half the size of what is drawn at a curve's points (for keeping text off them).
+pub(super) fn marker_reach(style: &Style, c: &FigureCurve) -> f64 {
+    if c.lone {
+        (style.marker_size / 2.0).max(style.stroke_width)
+    } else if c.marker == MarkerShape::None && c.first_marker == MarkerShape::None {
+        style.stroke_width / 2.0
+    } else {
+        style.marker_size / 2.0 + 1.0
+    }
+}
+
+/// The curves in pixels: markers, flattened and clipped paths (dashed when asked), and
+/// overlays; with the looks of their series.
+/// Where each curve's markers go, pixels: its knots (a closed curve's last is its first)
+/// inside the figure.
+pub(super) fn marker_points(file: &FittedFile, vp: &Viewport) -> Vec<Vec<[f64; 2]>> {
+    file.curves
+        .iter()
+        .map(|c| {
+            let s = &c.spline;
+            let knots = s.knots().len();
+            let shown = if s.is_closed() { knots - 1 } else { knots };
+            (0..shown)
+                .filter_map(|k| vp.map(s.point(k)))
+                .filter(|p| !vp.clipped || inside(*p, vp.plot))
+                .collect()
+        })
+        .collect()
+}
+
+/// `--marker auto` draws no markers in this viewport (the points are too close), and no
+/// first marker is asked for: the layout needs no room for markers.
+pub(super) fn auto_markers_off(file: &FittedFile, style: &Style, vp: &Viewport) -> bool {
+    style.marker == MarkerShape::Auto
+        && style.mark_start.is_none()
+        && !sparse_enough(&marker_points(file, vp), style.marker_size)
+}
+
+/// `markers_off`: `--marker auto` was decided to draw none (see [`auto_markers_off`]).
+pub(super) fn build_curves(
+    file: &FittedFile,
+    style: &Style,
+    vp: &Viewport,
+    markers_off: bool,
+    timings: &mut Timings,
+    clock: &mut std::time::Instant,
+) -> Result<(Vec<FigureCurve>, Vec<Look>)> {
+    let pad = style.stroke_width + style.marker_size + 2.0;
+    let bounds = if vp.clipped {
+        [
+            vp.plot[0] - pad,
+            vp.plot[1] - pad,
+            vp.plot[2] + pad,
+            vp.plot[3] + pad,
+        ]
+    } else {
+        [
+            -pad,
+            -pad,
+            f64::from(style.width) + pad,
+            f64::from(style.height) + pad,
+        ]
+    };
+    let mut curves = Vec::with_capacity(file.curves.len());
+    // Every curve of the figure shares one budget of vertices.
+    let mut budget = MAX_VERTICES;
+    // Where the markers go (pass 1), and which segments they hide (pass 2): the segments
+    // under one or two of their own markers' cores, then, when many are left, those under
+    // the union of every marker's core.
+    let markers = marker_points(file, vp);
+    let sparse = !markers_off
+        && (style.marker != MarkerShape::Auto || sparse_enough(&markers, style.marker_size));
+    let looks: Vec<Look> = file
+        .curves
+        .iter()
+        .map(|c| look(style, c.series, sparse))
+        .collect();
+    // Culling works on the linear map of solid curves only (a dash pattern's phase runs
+    // along the whole curve).
+    let cull = |c: &crate::spline::FittedCurve, l: &Look| {
+        vp.is_linear()
+            && style.per_segment.is_none()
+            && l.dash == Dash::Solid
+            && c.spline.segment_count() > 0
+    };
+    let mut hidden: Vec<Option<Vec<bool>>> = file
+        .curves
+        .iter()
+        .zip(&looks)
+        .map(|(c, l)| {
+            cull(c, l)
+                .then(|| hidden_segments(&c.spline, vp, style, l))
+                .flatten()
+        })
+        .collect();
+    let visible: usize = file
+        .curves
+        .iter()
+        .zip(&hidden)
+        .map(|(c, h)| match h {
+            Some(h) => h.iter().filter(|&&x| !x).count(),
+            None => c.spline.segment_count(),
+        })
+        .sum();
+    if visible > COVER_WORTH_IT
+        && vp.is_linear()
+        && style.per_segment.is_none()
+        && let Some(cover) = MarkerCover::build(file, style, &markers, &looks)
+    {
+        for ((c, h), l) in file.curves.iter().zip(hidden.iter_mut()).zip(&looks) {
+            if cull(c, l) {
+                cover.hide(&c.spline, vp, style, h);
+            }
+        }
+    }
+    timings.view += Timings::lap(clock);
+    for (((c, points), hidden), look) in file.curves.iter().zip(markers).zip(hidden).zip(&looks) {
+        let s = &c.spline;
+        let lone = s.segment_count() == 0;
+        let mut paths = Vec::new();
+        if lone {
+        } else if !vp.is_linear() {
+            let made = marks::flatten_mapped(s, vp, style.tolerance, budget, &mut paths)?;
+            budget = budget.saturating_sub(made);
+            let pieces = std::mem::take(&mut paths);
+            for p in pieces {
+                clip_into(p, bounds, &mut paths);
+            }
+        } else if let Some(hidden) = hidden {
+            // Only the runs of segments that markers do not hide are flattened and stroked.
+            let n = s.segment_count();
+            let mut i = 0;
+            while i < n {
+                if hidden[i] {
+                    i += 1;
+                    continue;
+                }
+                let start = i;
+                while i < n && !hidden[i] {
+                    i += 1;
+                }
+                let mut pts = Vec::new();
+                let made = flatten_fast_points(
+                    s,
+                    &vp.transform,
+                    style.tolerance,
+                    budget,
+                    start..i,
+                    &mut pts,
+                )?;
+                budget = budget.saturating_sub(made);
+                clip_into(pts, bounds, &mut paths);
+            }
+        } else {
+            let pts = match style.per_segment {
+                Some(n) => {
+                    let line = flatten_per_segment_limited(s, &vp.transform, n, budget)?;
+                    line.points.iter().map(|p| [p[0], p[1]]).collect()
+                }
+                None => {
+                    let mut pts = Vec::new();
+                    flatten_fast_points(
+                        s,
+                        &vp.transform,
+                        style.tolerance,
+                        budget,
+                        0..usize::MAX,
+                        &mut pts,
+                    )?;
+                    pts
+                }
+            };
+            budget = budget.saturating_sub(pts.len());
+            clip_into(pts, bounds, &mut paths);
+        }
+        let mut closed = s.is_closed() && paths.len() == 1 && paths[0].len() > 2 && {
+            let p = &paths[0];
+            p[0] == p[p.len() - 1]
+        };
+        if let Some(pattern) = look.dash.pattern() {
+            paths = marks::dash_paths(&paths, pattern, style.stroke_width);
+            closed = false;
+        }
+        let mut overlays = Vec::new();
+        let (made, overlay_stride) = marks::overlays(s, vp, style, lone);
+        // The overlays share the figure's vertex budget.
+        let needed: usize = made.iter().map(|o| o.points.len()).sum();
+        if needed > budget {
+            return Err(Error::LimitExceeded(format!(
+                "the figure and its overlays need more than {MAX_VERTICES} vertices; raise --tolerance or drop an overlay"
+            )));
+        }
+        budget -= needed;
+        for o in made {
+            for piece in clip_polyline(&o.points, vp.plot) {
+                overlays.push(Overlay {
+                    kind: o.kind,
+                    points: piece,
+                });
+            }
+        }
+        curves.push(FigureCurve {
+            paths,
+            closed,
+            points,
+            color: look.color,
+            lone,
+            overlays,
+            labels: Vec::new(),
+            name: series_name(file, style, c.series),
+            marker: look.marker,
+            first_marker: look.first_marker,
+            dash: look.dash,
+            overlay_stride,
+        });
+    }
+    Ok((curves, looks))
+}
