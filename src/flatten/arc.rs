@@ -1,0 +1,335 @@
+//! Arc length: Gauss-Legendre between the speed's extrema, to 1e-11, and samples evenly spaced along the curve.
+
+use super::*;
+
+/// Relative accuracy of arc lengths: each segment's length (and every point placed by
+/// arc length) is within this fraction of the segment's length.
+pub const ARC_LENGTH_TOLERANCE: f64 = 1e-11;
+
+/// Sub-intervals of one segment's arc-length table, at most: the work budget that keeps
+/// any request bounded (a segment of a curve with absurd end tangents included).
+pub(super) const ARC_MAX_PIECES: usize = 256;
+
+/// One segment's arc length tabulated over its local parameter `u` in `[0, h]`: breakpoints
+/// `u` and the length `s` from the segment's start to each.
+#[derive(Debug, Default)]
+pub(super) struct ArcTable {
+    u: Vec<f64>,
+    s: Vec<f64>,
+}
+
+/// 5-point Gauss-Legendre estimate of the length of `seg` between local parameters `a`, `b`.
+#[inline]
+pub(super) fn gl5(seg: &Segment, a: f64, b: f64) -> f64 {
+    let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+    GL5.iter()
+        .map(|&(x, w)| w * norm(seg.deriv_local(mid + half * x)))
+        .sum::<f64>()
+        * half
+}
+
+/// The roots in `(0, h)` of `c[3] u^3 + c[2] u^2 + c[1] u + c[0]`: the cubic's monotone
+/// pieces (split at the roots of its derivative) are bisected where their ends differ in
+/// sign. Scale-free and never fails; roots are found to the last bit.
+pub(super) fn cubic_roots_in(c: [f64; 4], h: f64, out: &mut Vec<f64>) {
+    let f = |u: f64| ((c[3] * u + c[2]) * u + c[1]) * u + c[0];
+    let mut cuts = [0.0, h, h, h];
+    let (qa, qb, qc) = (3.0 * c[3], 2.0 * c[2], c[1]);
+    let mut n = 1;
+    let mut add = |u: f64| {
+        if u > 0.0 && u < h && n < 3 {
+            cuts[n] = u;
+            n += 1;
+        }
+    };
+    if qa == 0.0 {
+        if qb != 0.0 {
+            add(-qc / qb);
+        }
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc >= 0.0 {
+            let q = -0.5 * (qb + qb.signum() * disc.sqrt());
+            if q != 0.0 {
+                add(q / qa);
+                add(qc / q);
+            }
+        }
+    }
+    cuts[n] = h;
+    cuts[..=n].sort_by(f64::total_cmp);
+    for w in cuts[..=n].windows(2) {
+        let (mut a, mut b) = (w[0], w[1]);
+        let (fa, fb) = (f(a), f(b));
+        if fa == 0.0 && a > 0.0 {
+            out.push(a);
+            continue;
+        }
+        if !(fa.is_finite() && fb.is_finite()) || fa.signum() == fb.signum() || fb == 0.0 {
+            continue;
+        }
+        for _ in 0..200 {
+            let m = 0.5 * (a + b);
+            if m <= a || m >= b {
+                break;
+            }
+            if f(m).signum() == fa.signum() {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        out.push(0.5 * (a + b));
+    }
+}
+
+impl ArcTable {
+    /// Tabulates `seg`: breakpoints where the speed `|P'|` has its extrema (the roots of
+    /// `P' . P''`, so a near-cusp sits at an interval's end, where quadrature converges
+    /// fast), then each interval halved until two 5-point Gauss-Legendre estimates of its
+    /// halves agree with the whole to [`ARC_LENGTH_TOLERANCE`] of the segment's length
+    /// (shared out by parameter width), or [`ARC_MAX_PIECES`] is reached.
+    fn build(&mut self, seg: &Segment) {
+        let h = seg.h();
+        self.u.clear();
+        self.s.clear();
+        self.u.push(0.0);
+        self.s.push(0.0);
+        // P' . P'' as a cubic in u.
+        let mut c = [0.0f64; 4];
+        for k in 0..3 {
+            let (d2, d1, d0) = (3.0 * seg.a[k], 2.0 * seg.b[k], seg.c[k]);
+            let (e1, e0) = (6.0 * seg.a[k], 2.0 * seg.b[k]);
+            c[3] += d2 * e1;
+            c[2] += d2 * e0 + d1 * e1;
+            c[1] += d1 * e0 + d0 * e1;
+            c[0] += d0 * e0;
+        }
+        let mut cuts = Vec::with_capacity(5);
+        cuts.push(0.0);
+        cubic_roots_in(c, h, &mut cuts);
+        cuts.push(h);
+        let estimate: f64 = cuts.windows(2).map(|w| gl5(seg, w[0], w[1])).sum();
+        if !(estimate > 0.0 && estimate.is_finite()) {
+            self.u.push(h);
+            self.s.push(if estimate.is_finite() {
+                estimate.max(0.0)
+            } else {
+                f64::MAX
+            });
+            return;
+        }
+        let tol = ARC_LENGTH_TOLERANCE * estimate / h;
+        let mut pieces = cuts.len() - 1;
+        let mut total = 0.0;
+        let mut stack: Vec<(f64, f64, f64)> = Vec::new();
+        for w in cuts.windows(2).rev() {
+            stack.push((w[0], w[1], gl5(seg, w[0], w[1])));
+        }
+        while let Some((a, b, whole)) = stack.pop() {
+            let m = 0.5 * (a + b);
+            let (l, r) = (gl5(seg, a, m), gl5(seg, m, b));
+            if (l + r - whole).abs() <= tol * (b - a)
+                || pieces >= ARC_MAX_PIECES
+                || m <= a
+                || m >= b
+            {
+                total += l + r;
+                self.u.push(b);
+                self.s.push(total);
+            } else {
+                pieces += 1;
+                stack.push((m, b, r));
+                stack.push((a, m, l));
+            }
+        }
+    }
+
+    fn length(&self) -> f64 {
+        self.s.last().copied().unwrap_or(0.0)
+    }
+
+    /// The length from the segment's start to local parameter `u`.
+    #[cfg(test)]
+    fn length_to(&self, seg: &Segment, u: f64) -> f64 {
+        let i = self.u.partition_point(|&x| x <= u).clamp(1, self.u.len()) - 1;
+        if i + 1 >= self.u.len() {
+            return self.length();
+        }
+        self.s[i] + gl5(seg, self.u[i], u)
+    }
+
+    /// The local parameter where the length from the start is `want` (clamped to the
+    /// segment): Newton's method inside the table's interval, safeguarded by bisection.
+    fn invert(&self, seg: &Segment, want: f64) -> f64 {
+        let length = self.length();
+        if length == 0.0 || want <= 0.0 {
+            return 0.0;
+        }
+        if want >= length {
+            return seg.h();
+        }
+        let i = self
+            .s
+            .partition_point(|&x| x <= want)
+            .clamp(1, self.s.len() - 1)
+            - 1;
+        let (mut lo, mut hi) = (self.u[i], self.u[i + 1]);
+        let (s0, s1) = (self.s[i], self.s[i + 1]);
+        let mut u = if s1 > s0 {
+            lo + (hi - lo) * (want - s0) / (s1 - s0)
+        } else {
+            lo
+        };
+        for _ in 0..60 {
+            let f = s0 + gl5(seg, self.u[i], u) - want;
+            if f.abs() <= 1e-12 * length {
+                break;
+            }
+            if f > 0.0 {
+                hi = u;
+            } else {
+                lo = u;
+            }
+            let speed = norm(seg.deriv_local(u));
+            let newton = u - f / speed;
+            u = if speed > 0.0 && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo <= 1e-15 * seg.h() {
+                break;
+            }
+        }
+        u
+    }
+}
+
+/// The arc length of a segment, `integral over [t0, t1] of |P'(t)| dt`, in data units,
+/// within [`ARC_LENGTH_TOLERANCE`] of it (relative): Gauss-Legendre quadrature between the
+/// speed's extrema, adaptive, with a bounded amount of work per segment.
+pub fn segment_arc_length(seg: &Segment) -> f64 {
+    let mut t = ArcTable::default();
+    t.build(seg);
+    t.length()
+}
+
+/// Arc length of a segment between local parameters `u0 <= u1`.
+#[cfg(test)]
+pub(super) fn arc_length_between(seg: &Segment, u0: f64, u1: f64) -> f64 {
+    let mut t = ArcTable::default();
+    t.build(seg);
+    t.length_to(seg, u1) - t.length_to(seg, u0)
+}
+
+/// Arc length of every segment of a spline, data units.
+pub fn arc_lengths(spline: &CubicSpline) -> Vec<f64> {
+    let mut t = ArcTable::default();
+    spline
+        .segments()
+        .map(|s| {
+            t.build(&s);
+            t.length()
+        })
+        .collect()
+}
+
+/// How to space samples along the curve by arc length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ArcSpacing {
+    /// A sample every `step` data units from the start, and the end point.
+    Step(f64),
+    /// `count` samples (at least 2) evenly spaced from start to end.
+    Count(usize),
+}
+
+/// Samples the curve at points evenly spaced by arc length (data units), each placed
+/// within [`ARC_LENGTH_TOLERANCE`] of the segment's length, at most [`MAX_VERTICES`] samples.
+pub fn sample_by_arc_length(spline: &CubicSpline, spacing: ArcSpacing) -> Result<Vec<Sample>> {
+    sample_by_arc_length_limited(spline, spacing, MAX_VERTICES)
+}
+
+/// [`sample_by_arc_length`] with at most `limit` samples (what is left of a run's budget).
+pub(crate) fn sample_by_arc_length_limited(
+    spline: &CubicSpline,
+    spacing: ArcSpacing,
+    limit: usize,
+) -> Result<Vec<Sample>> {
+    let lengths = arc_lengths(spline);
+    let total: f64 = lengths.iter().sum();
+    let count = match spacing {
+        ArcSpacing::Step(step) => {
+            if !(step.is_finite() && step > 0.0) {
+                return Err(Error::InvalidOption(format!(
+                    "--arc-step must be a positive number, got {}",
+                    crate::numfmt::fmt_num(step)
+                )));
+            }
+            let n = (total / step).floor();
+            if n >= limit as f64 {
+                return Err(Error::LimitExceeded(format!(
+                    "--arc-step {} would give more than {limit} samples for a curve of length {}",
+                    crate::numfmt::fmt_num(step),
+                    crate::numfmt::fmt_num(total)
+                )));
+            }
+            n as usize + 1
+        }
+        ArcSpacing::Count(n) => {
+            if !(2..=MAX_VERTICES).contains(&n) {
+                return Err(Error::InvalidOption(format!(
+                    "--arc-count must be between 2 and {MAX_VERTICES}, got {n}"
+                )));
+            }
+            if n > limit {
+                return Err(Error::LimitExceeded(format!(
+                    "--arc-count {n} would take the run past its limit of {MAX_VERTICES} samples"
+                )));
+            }
+            n
+        }
+    };
+    if spline.segment_count() == 0 || total == 0.0 {
+        return Ok(vec![last_sample(spline)]);
+    }
+    let at = |j: usize| match spacing {
+        ArcSpacing::Step(step) => j as f64 * step,
+        ArcSpacing::Count(n) => total * j as f64 / (n - 1) as f64,
+    };
+    let mut out = Vec::new();
+    out.try_reserve(count + 1)
+        .map_err(|_| out_of_memory(count))?;
+    let mut seg_index = 0;
+    let mut before = 0.0; // arc length before segment `seg_index`
+    let mut table = ArcTable::default();
+    let mut table_of = usize::MAX;
+    for j in 0..count {
+        let target = at(j);
+        while seg_index + 1 < lengths.len() && before + lengths[seg_index] < target {
+            before += lengths[seg_index];
+            seg_index += 1;
+        }
+        let seg = spline.segment(seg_index);
+        if table_of != seg_index {
+            table.build(&seg);
+            table_of = seg_index;
+        }
+        let want = (target - before).clamp(0.0, lengths[seg_index]);
+        let u = table.invert(&seg, want);
+        out.push(Sample {
+            segment: seg_index,
+            t: seg.t0 + u,
+            point: seg.eval_local(u),
+            deriv: seg.deriv_local(u),
+        });
+    }
+    // The end point closes a --arc-step sampling unless the last step landed on it.
+    let end = last_sample(spline);
+    if matches!(spacing, ArcSpacing::Step(_)) && total - at(count - 1) > 1e-12 * total {
+        out.push(end);
+    } else if let Some(last) = out.last_mut() {
+        *last = end;
+    }
+    Ok(out)
+}
