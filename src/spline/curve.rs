@@ -1,0 +1,362 @@
+//! Fitting the curves of a point file: knots, merged duplicates, closed curves, errors with file and line.
+
+use super::*;
+
+/// A spline fitted to one [`Curve`] of a point file, with the source line of every knot.
+#[derive(Clone, Debug)]
+pub struct FittedCurve {
+    /// The spline.
+    pub spline: CubicSpline,
+    /// The 1-based source line of the point at each knot (a closed curve's last knot
+    /// names the first point's line).
+    pub lines: Vec<usize>,
+    /// The curve's (series') name from the file, if any.
+    pub name: Option<String>,
+    /// The label-column text of the point at each knot, when the file was read with one.
+    pub labels: Option<Vec<String>>,
+    /// What was adjusted (merged duplicates...).
+    pub warnings: Vec<Warning>,
+    /// Index of its series in the file ([`crate::PointFile::series`]).
+    pub series: usize,
+    /// The data set it came from (0-based, gnuplot's `index`).
+    pub dataset: usize,
+    /// The block of the data set it came from (0-based).
+    pub block: usize,
+}
+
+/// Consecutive points closer than this fraction of the curve's size (the largest side of
+/// its bounding box) are merged for chord-length and centripetal knots: a step that short
+/// is rounding noise, and its direction would bend the curve into a hook.
+pub const NEAR_DUPLICATE: f64 = 1e-9;
+
+/// Fits one curve of a point file: computes the knots for the parameterization, merges
+/// consecutive points that coincide or lie closer than 1e-9 (`NEAR_DUPLICATE`) of the curve's
+/// size where chord-length or centripetal knots need distinct points (with a warning naming
+/// the lines), closes periodic curves (not doubling a last point that repeats the first),
+/// and maps failures to errors that name the file and line.
+pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Result<FittedCurve> {
+    let mut warnings = Vec::new();
+    let warn = |warnings: &mut Vec<Warning>, line: usize, message: String| {
+        warnings.push(Warning {
+            source_name: source_name.to_string(),
+            line,
+            message,
+            note: false,
+        })
+    };
+    let param = options.parameterization;
+    let closed = options.end_condition == EndCondition::Periodic;
+    let first_line = curve.lines.first().copied().unwrap_or(0);
+    let column_t = match (param, &curve.t) {
+        (Parameterization::Column, Some(t)) => Some(t.as_slice()),
+        (Parameterization::Column, None) => {
+            return Err(Error::InvalidOption(
+                "--param column needs parameter values from a column named t".into(),
+            ));
+        }
+        _ => None,
+    };
+    let t_at = |i: usize| column_t.map_or(0.0, |t| t[i]);
+    if let EndCondition::Clamped { start, end } = options.end_condition {
+        for (flag, v) in [("--start-tangent", start), ("--end-tangent", end)] {
+            if curve.dim == 3 && v[2].is_nan() {
+                return Err(Error::InvalidOption(format!(
+                    "{source_name}:{first_line}: the data is 3D (x y z): {flag} needs three components X,Y,Z"
+                )));
+            }
+            if curve.dim == 2 && !v[2].is_nan() && v[2] != 0.0 {
+                return Err(Error::InvalidOption(format!(
+                    "{source_name}:{first_line}: {flag} has a z component but the data is 2D (x y); give X,Y, or read three columns with --3d"
+                )));
+            }
+        }
+    }
+    let done = |spline: CubicSpline, lines: Vec<usize>, labels, warnings| FittedCurve {
+        spline,
+        lines,
+        name: curve.name.clone(),
+        labels,
+        warnings,
+        series: curve.series,
+        dataset: curve.dataset,
+        block: curve.block,
+    };
+
+    if curve.is_lone_point() {
+        return Ok(done(
+            CubicSpline::lone_point(curve.points[0], curve.dim, t_at(0), options),
+            vec![first_line],
+            curve.labels.as_ref().map(|l| l[..1].to_vec()),
+            warnings,
+        ));
+    }
+
+    // Natural ends, the common case: two passes over the points, no merging needed.
+    if options.end_condition == EndCondition::Natural {
+        let mut spline = CubicSpline::lone_point([0.0; 3], curve.dim, 0.0, options);
+        match spline.fit_natural_fused(&curve.points, curve.dim, param, column_t) {
+            Ok(true) => {
+                let mut lines = Vec::new();
+                lines
+                    .try_reserve_exact(curve.lines.len())
+                    .map_err(|_| out_of_memory(source_name, first_line, curve.points.len()))?;
+                lines.extend_from_slice(&curve.lines);
+                return Ok(done(spline, lines, curve.labels.clone(), warnings));
+            }
+            Ok(false) => {} // close points, or knots to check: the general path says which
+            Err(FitFailure::OutOfMemory) => {
+                return Err(out_of_memory(source_name, first_line, curve.points.len()));
+            }
+            Err(_) => {} // the general path names the failure
+        }
+    }
+
+    // Points closer than this are one point.
+    let size = {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in &curve.points {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
+    };
+    let eps = NEAR_DUPLICATE * size;
+    let close = |p: &[f64; 3], q: &[f64; 3]| p == q || params::distance(p, q) <= eps;
+
+    // The points that make knots: all of them unless close neighbours must merge.
+    let merge =
+        param.needs_distinct_points() && curve.points.windows(2).any(|w| close(&w[0], &w[1]));
+    // The indices of the kept points, when some are merged away.
+    let kept: Option<Vec<usize>> = merge.then(|| {
+        let mut kept: Vec<usize> = Vec::with_capacity(curve.points.len());
+        for (i, p) in curve.points.iter().enumerate() {
+            if let Some(&last) = kept.last() {
+                let q = &curve.points[last];
+                if close(q, p) {
+                    let what = if q == p {
+                        "repeats the point".to_string()
+                    } else {
+                        format!(
+                            "is {:.1e} from the point (closer than {NEAR_DUPLICATE:e} of the curve's size)",
+                            params::distance(q, p)
+                        )
+                    };
+                    warn(
+                        &mut warnings,
+                        curve.lines[i],
+                        format!(
+                            "{what} of line {}: coincident points merged ({} parameter steps must be positive)",
+                            curve.lines[last],
+                            param.name()
+                        ),
+                    );
+                    continue;
+                }
+            }
+            kept.push(i);
+        }
+        kept
+    });
+    let idx = |j: usize| kept.as_ref().map_or(j, |k| k[j]);
+    let point = |j: usize| &curve.points[idx(j)];
+    let mut count = kept.as_ref().map_or(curve.points.len(), Vec::len);
+    let mut period_t = None;
+    if closed {
+        if count > 1 && close(point(0), point(count - 1)) {
+            period_t = column_t.map(|t| t[idx(count - 1)]);
+            count -= 1;
+        } else if column_t.is_some() {
+            return Err(Error::InvalidOption(format!(
+                "{source_name}:{first_line}: a closed curve with --param column needs its last row to repeat the first point (its t closes the period)"
+            )));
+        }
+        // At least 3 distinct points: p0, a point q != p0, and a third point off both.
+        let p0 = *point(0);
+        let distinct = match (0..count).map(point).find(|&&q| q != p0) {
+            None => 1,
+            Some(&q) if (0..count).map(point).any(|&r| r != p0 && r != q) => 3,
+            Some(_) => 2,
+        };
+        if distinct < 3 {
+            return Err(Error::TooFewPointsForClosed {
+                source_name: source_name.to_string(),
+                line: first_line,
+                found: distinct,
+            });
+        }
+    }
+
+    // Memory reserved fallibly, as the natural path does: a fit too big is exit 2, never
+    // an abort.
+    let oom = |_| out_of_memory(source_name, first_line, count);
+    let mut points: Cow<'_, [[f64; 3]]> = match &kept {
+        None => Cow::Borrowed(&curve.points[..count]),
+        Some(k) => {
+            let mut v = try_vec(count + 1).map_err(oom)?;
+            v.extend(k[..count].iter().map(|&i| curve.points[i]));
+            Cow::Owned(v)
+        }
+    };
+    let mut lines: Vec<usize> = try_vec(count + 1).map_err(oom)?;
+    match &kept {
+        None => lines.extend_from_slice(&curve.lines[..count]),
+        Some(k) => lines.extend(k[..count].iter().map(|&i| curve.lines[i])),
+    }
+    let mut knots: Vec<f64> = try_vec(count + 1).map_err(oom)?;
+    match (column_t, &kept) {
+        (Some(t), None) => knots.extend_from_slice(&t[..count]),
+        (Some(t), Some(k)) => knots.extend(k[..count].iter().map(|&i| t[i])),
+        (None, _) => {
+            let mut acc = 0.0;
+            knots.push(0.0);
+            for w in points.windows(2) {
+                acc += param.step(&w[0], &w[1]);
+                knots.push(acc);
+            }
+        }
+    }
+    if closed {
+        let first = points[0];
+        let closing = match period_t {
+            Some(t) => t,
+            None => knots[knots.len() - 1] + param.step(&points[points.len() - 1], &first),
+        };
+        knots.push(closing);
+        if let Cow::Borrowed(b) = points {
+            let mut v = try_vec(b.len() + 1).map_err(oom)?;
+            v.extend_from_slice(b);
+            points = Cow::Owned(v);
+        }
+        points.to_mut().push(first);
+        lines.push(lines[0]);
+    }
+
+    if let Some(i) = (1..knots.len())
+        .find(|&i| knots[i].partial_cmp(&knots[i - 1]) != Some(std::cmp::Ordering::Greater))
+    {
+        return Err(Error::Parse {
+            source_name: source_name.to_string(),
+            line: lines[i],
+            column: None,
+            message: format!(
+                "parameter t must increase strictly: {} follows {}",
+                knots[i],
+                knots[i - 1]
+            ),
+        });
+    }
+    let spline = CubicSpline::fit(&points, curve.dim, knots, options).map_err(|f| match f {
+        FitFailure::TooFewPoints => Error::TooFewPoints {
+            source_name: source_name.to_string(),
+            line: first_line,
+            found: points.len(),
+            note: String::new(),
+        },
+        FitFailure::OutOfMemory => out_of_memory(source_name, first_line, points.len()),
+        FitFailure::KnotsNotIncreasing(_) | FitFailure::NonFinite | FitFailure::BadShape => Error::Numeric {
+            source_name: source_name.to_string(),
+            line: first_line,
+            message:
+                "the fit overflowed the range of f64 (parameter steps too small for these values?)"
+                    .into(),
+        },
+    })?;
+    // Labels follow the knots (a closed curve's last knot is its first point).
+    let labels = curve.labels.as_ref().map(|all| {
+        (0..lines.len())
+            .map(|j| all[idx(if j < count { j } else { 0 })].clone())
+            .collect()
+    });
+    Ok(done(spline, lines, labels, warnings))
+}
+/// Fits `curve` again into `fitted`, reusing its memory (no page is touched for the first
+/// time when the curve is no bigger than the last one): for callers that fit many curves.
+/// The result is the one [`fit_curve`] gives.
+pub fn refit_curve(
+    fitted: &mut FittedCurve,
+    curve: &Curve,
+    source_name: &str,
+    options: FitOptions,
+) -> Result<()> {
+    let column_t = match (options.parameterization, &curve.t) {
+        (Parameterization::Column, Some(t)) => Some(t.as_slice()),
+        _ => None,
+    };
+    let column_ok = options.parameterization != Parameterization::Column || column_t.is_some();
+    if options.end_condition == EndCondition::Natural
+        && column_ok
+        && !curve.is_lone_point()
+        && fitted.spline.dim == curve.dim
+    {
+        fitted.spline.options = options;
+        if let Ok(true) = fitted.spline.fit_natural_fused(
+            &curve.points,
+            curve.dim,
+            options.parameterization,
+            column_t,
+        ) {
+            fitted.lines.clear();
+            fitted
+                .lines
+                .try_reserve(curve.lines.len())
+                .map_err(|_| out_of_memory(source_name, curve.lines[0], curve.points.len()))?;
+            fitted.lines.extend_from_slice(&curve.lines);
+            fitted.labels.clone_from(&curve.labels);
+            fitted.name.clone_from(&curve.name);
+            fitted.warnings.clear();
+            fitted.series = curve.series;
+            fitted.dataset = curve.dataset;
+            fitted.block = curve.block;
+            return Ok(());
+        }
+    }
+    *fitted = fit_curve(curve, source_name, options)?;
+    Ok(())
+}
+
+pub(super) fn out_of_memory(source_name: &str, line: usize, points: usize) -> Error {
+    Error::LimitExceeded(format!(
+        "{source_name}:{line}: not enough memory to fit {points} points"
+    ))
+}
+/// A point file with every curve fitted.
+#[derive(Clone, Debug)]
+pub struct FittedFile {
+    /// File name or `<stdin>`.
+    pub source_name: String,
+    /// The file's name line, if any (a default title).
+    pub title: Option<String>,
+    /// The first line when it was not data (a name line or a header), and what it was.
+    pub name_line: Option<crate::input::NameLine>,
+    /// Which coordinates were read from dates or times (seconds since 1970 UTC).
+    pub time_axes: [bool; 3],
+    /// The original text of each x value read from a date or time, by source line.
+    pub x_text: Vec<(usize, String)>,
+    /// The series of the file (each curve names its own by index).
+    pub series: Vec<crate::input::Series>,
+    /// One fitted spline per curve (piece of a series) of the file, lone points included.
+    pub curves: Vec<FittedCurve>,
+    /// Everything worth telling the user, in file order (reader and fit warnings).
+    pub warnings: Vec<crate::input::Warning>,
+    /// The coordinates (x, y, z) whose splines were fitted through log10 of the data (for a
+    /// log axis, `--fit-space axis`): on these the splines' values and coefficients are
+    /// log10 of data units. All `false` for a fit in data space.
+    pub log_coords: [bool; 3],
+}
+
+impl FittedFile {
+    /// Point `p` of a spline of this file in data units: 10^v on the coordinates fitted in
+    /// log space ([`FittedFile::log_coords`]), rounded to 15 significant digits so that a
+    /// data value comes back as it was read (100, not 99.99999999999997).
+    pub fn to_data(&self, p: [f64; 3]) -> [f64; 3] {
+        let mut q = p;
+        for k in (0..3).filter(|&k| self.log_coords[k]) {
+            let v = 10f64.powf(p[k]);
+            q[k] = format!("{v:.14e}").parse().unwrap_or(v);
+        }
+        q
+    }
+}
