@@ -44,10 +44,6 @@ pub(super) fn layout(
     ts: &TextStyle,
     room: Room,
 ) -> Result<(Viewport, Option<FigureAxes>, Option<Box3d>)> {
-    let zone = match style.timezone.as_deref() {
-        Some(z) => crate::time_axis::time_zone(z)?,
-        None => jiff::tz::TimeZone::UTC,
-    };
     let opts = crate::view::ViewOptions {
         fitted_log: room.fitted_log,
         ..style.view_options()
@@ -55,31 +51,12 @@ pub(super) fn layout(
     let (view, proj) = crate::view::projection(style.view, dim);
     let plane = matches!(view, View::Xy | View::Xz | View::Yz);
     let wants_axes = style.axes || style.grid;
-    let draw_axes = wants_axes && plane;
     let draw_box = wants_axes && !plane;
     let has_text = wants_axes || style.title.is_some();
-    let font = style.pt(style.font_size);
-    let line = text::ascent(font) + text::descent(font);
-    let gap = TEXT_GAP * font;
-    let tick_len = 0.5 * font;
+    let mx = Measure::new(style, ts, wants_axes && plane)?;
     let (w, h) = (f64::from(style.width), f64::from(style.height));
     let m = style.margin;
-    // The curve keeps clear of the plot's edge by half the stroke and a pixel without
-    // markers (none asked, or none drawn by `--marker auto`); with markers, a marker's
-    // centre keeps a whole marker (twice its radius) from a frame, so that at least its
-    // radius of space is left between them, and half a marker and two pixels without a
-    // frame. Not on an axis whose window is given: that window is shown exactly.
-    let base = if style.marker == crate::style::MarkerShape::None || room.no_markers {
-        0.5 * style.stroke_width + 1.0
-    } else if style.axes || style.grid {
-        style.marker_size.max(0.5 * style.stroke_width) + 1.0
-    } else {
-        0.5 * style.marker_size.max(style.stroke_width) + 2.0
-    };
-    let pad = [
-        if style.xlim.is_some() { 0.0 } else { base },
-        if style.ylim.is_some() { 0.0 } else { base },
-    ];
+    let pad = marker_pad(style, &room);
     let inner_of = |plot: [f64; 4], extra: f64| {
         [
             plot[0] + pad[0] + room.inset[0] + extra,
@@ -95,201 +72,28 @@ pub(super) fn layout(
         Vec::new()
     };
     let box_room = if draw_box {
-        tick_len + 2.0 * gap + 2.5 * font
+        mx.tick_len + 2.0 * mx.gap + 2.5 * mx.font
     } else {
         0.0
     };
+    let mut plot = [m, m, w - m - room.right, h - m];
     if !has_text {
-        let plot = [m, m, w - m - room.right, h - m];
         let mut vp = viewport_in(splines, dim, &opts, inner_of(plot, 0.0), &corners)?;
         vp.plot = plot;
         return Ok((vp, None, None));
     }
-    // Tick labels with the minus sign (U+2212), as they are drawn, unless ASCII is asked for.
-    let minus = |s: &str| {
-        if style.ascii_minus {
-            s.to_string()
-        } else {
-            s.replace('-', "\u{2212}")
-        }
-    };
-    let width = |s: &str| ts.width_plain(&minus(s), font);
     // A title wider than the image is set on two lines, or smaller, never cut off.
-    let (title_lines, title_px) = style
+    let title = style
         .title
         .as_deref()
-        .map_or((Vec::new(), 1.2 * font), |t| {
-            super::fit_title(ts, t, 1.2 * font, w - 2.0 * m)
+        .map_or((Vec::new(), 1.2 * mx.font), |t| {
+            super::fit_title(ts, t, 1.2 * mx.font, w - 2.0 * m)
         });
-    let title_rows = title_lines.len().max(1) as f64;
-    let title_line = text::ascent(title_px) + text::descent(title_px);
-    let mut plot = [m, m, w - m - room.right, h - m];
     let mut result = None;
     for _ in 0..4 {
         let vp = viewport_in(splines, dim, &opts, inner_of(plot, box_room), &corners)?;
-        let (xw, yw) = vp.window_of(plot);
-        let (x_len, y_len) = (plot[2] - plot[0], plot[3] - plot[1]);
-        // About one tick per five ems across and three and a half down, at least 3 on an
-        // axis of 2 cm or more and at most about one per centimetre; the overlap check thins
-        // them where labels are wide.
-        let target = |len: f64, ems: f64| ((len / (ems * font)).round() as usize).clamp(3, 10);
-        let axis = |lo: f64,
-                    hi: f64,
-                    len: f64,
-                    ems: f64,
-                    log: bool,
-                    time: bool,
-                    gap: f64,
-                    wf: &dyn Fn(&str) -> f64| {
-            if time && !log {
-                let count = axes::TickCount::for_axis(len, style.dpi, target(len, ems));
-                (
-                    crate::time_axis::time_ticks(lo, hi, count, len, gap, wf, &zone),
-                    Vec::new(),
-                    0,
-                )
-            } else if log {
-                let (major, minor) = axes::log_ticks(lo, hi, len, gap, wf);
-                (major, minor, 0)
-            } else {
-                let count = axes::TickCount::for_axis(len, style.dpi, target(len, ems));
-                let t = axes::ticks_counted(lo, hi, count, len, gap, wf);
-                let minor = if style.minor_ticks {
-                    axes::minor_ticks(lo, hi, t.step)
-                } else {
-                    Vec::new()
-                };
-                (t.ticks, minor, t.exponent)
-            }
-        };
-        let (xt, yt) = if draw_axes {
-            (
-                Some(axis(
-                    xw[0],
-                    xw[1],
-                    x_len,
-                    5.0,
-                    vp.log[0],
-                    room.time_axes[0],
-                    2.0 * gap,
-                    &width,
-                )),
-                // Vertical labels only need their height to fit.
-                Some(axis(
-                    yw[0],
-                    yw[1],
-                    y_len,
-                    3.5,
-                    vp.log[1],
-                    room.time_axes[1],
-                    gap,
-                    &|_| line,
-                )),
-            )
-        } else {
-            (None, None)
-        };
-        let label_w = yt.as_ref().map_or(0.0, |t| {
-            t.0.iter().map(|k| width(&k.label)).fold(0.0, f64::max)
-        });
-        // Axis labels fit their axis: smaller, then on two lines (see fit_axis_label).
-        let fit_label = |l: &Option<String>, avail: f64| {
-            l.as_deref()
-                .filter(|_| draw_axes)
-                .map_or(((Vec::new(), font), true), |l| {
-                    let (lines, px, fits) = super::fit_axis_label(ts, l, font, avail);
-                    ((lines, px), fits)
-                })
-        };
-        let (x_lab, x_fits) = fit_label(&style.xlabel, x_len);
-        let (y_lab, y_fits) = fit_label(&style.ylabel, y_len);
-        let lines_h = |(lines, px): &(Vec<String>, f64)| {
-            lines.len() as f64 * (text::ascent(*px) + text::descent(*px))
-        };
-        let left =
-            m + if draw_axes {
-                tick_len + gap + label_w
-            } else {
-                0.0
-            } + if draw_axes && style.ylabel.is_some() {
-                lines_h(&y_lab) + gap
-            } else {
-                0.0
-            };
-        let bottom =
-            m + if draw_axes {
-                tick_len + gap + line
-            } else {
-                0.0
-            } + if draw_axes && style.xlabel.is_some() {
-                lines_h(&x_lab) + gap
-            } else {
-                0.0
-            };
-        let y_exp = yt.as_ref().is_some_and(|t| t.2 != 0);
-        let top =
-            m + if style.title.is_some() {
-                title_rows * title_line + gap
-            } else {
-                0.0
-            } + if draw_axes { 0.5 * line } else { 0.0 }
-                + if y_exp { line } else { 0.0 };
-        // Right of the frame: half the last x label, and the axis factor after it, a gap
-        // apart.
-        let (mut right_need, mut x_exp_x) = (0.0f64, plot[2] + gap);
-        if let Some((ticks, _, exponent)) = &xt {
-            if let Some(k) = ticks.last() {
-                right_need = vp.x_px(k.value) + width(&k.label) / 2.0 - plot[2];
-            }
-            if *exponent != 0 {
-                let start = (right_need + gap).max(gap);
-                x_exp_x = plot[2] + start;
-                right_need = start + width(&exponent_text(*exponent));
-            }
-        }
-        let right = m + room.right + right_need.max(0.0);
-        let next = [left, top, w - right, h - bottom];
+        let (vp, fig_axes, next) = mx.pass(vp, plot, &title, &room);
         let settled = next.iter().zip(&plot).all(|(a, b)| (a - b).abs() < 0.5);
-        let to_px = |t: &Option<(Vec<axes::Tick>, Vec<f64>, i32)>,
-                     f: &dyn Fn(f64) -> f64|
-         -> (Vec<(f64, String)>, Vec<f64>) {
-            t.as_ref().map_or_else(Default::default, |t| {
-                (
-                    t.0.iter().map(|k| (f(k.value), minus(&k.label))).collect(),
-                    t.1.iter().map(|&v| f(v)).collect(),
-                )
-            })
-        };
-        let (x_ticks, x_minor) = to_px(&xt, &|v| vp.x_px(v));
-        let (y_ticks, y_minor) = to_px(&yt, &|v| vp.y_px(v));
-        let exp_of = |t: &Option<(Vec<axes::Tick>, Vec<f64>, i32)>| {
-            t.as_ref()
-                .filter(|t| t.2 != 0)
-                .map(|t| minus(&exponent_text(t.2)))
-        };
-        let fig_axes = FigureAxes {
-            frame: draw_axes.then_some(plot),
-            x_ticks,
-            y_ticks,
-            x_minor,
-            y_minor,
-            x_exponent: exp_of(&xt),
-            x_exponent_x: x_exp_x,
-            y_exponent: exp_of(&yt),
-            grid: style.grid && draw_axes,
-            font_px: font,
-            tick_len,
-            line_width: style.pt(0.75).max(1.0),
-            title: style.title.clone(),
-            title_lines: title_lines.clone(),
-            title_px,
-            xlabel: style.xlabel.clone().filter(|_| draw_axes),
-            ylabel: style.ylabel.clone().filter(|_| draw_axes),
-            label_lines: [x_lab.clone(), y_lab.clone()],
-            label_too_long: [!x_fits, !y_fits],
-        };
-        let mut vp = vp;
-        vp.plot = plot;
         result = Some((vp, fig_axes));
         if settled {
             break;
@@ -304,8 +108,268 @@ pub(super) fn layout(
         }
     }
     let (vp, a) = result.expect("the layout loop runs at least once");
+    let minus = |s: &str| mx.minus(s);
     let box3d = draw_box.then(|| axis_box(&vp, &corners, proj, style, ts, &minus));
     Ok((vp, Some(a), box3d))
+}
+
+/// How far a curve's points keep from the plot's edge, pixels (x, y). The curve keeps
+/// clear of the plot's edge by half the stroke and a pixel without markers (none asked, or
+/// none drawn by `--marker auto`); with markers, a marker's centre keeps a whole marker
+/// (twice its radius) from a frame, so that at least its radius of space is left between
+/// them, and half a marker and two pixels without a frame. Not on an axis whose window is
+/// given: that window is shown exactly.
+fn marker_pad(style: &Style, room: &Room) -> [f64; 2] {
+    let base = if style.marker == crate::style::MarkerShape::None || room.no_markers {
+        0.5 * style.stroke_width + 1.0
+    } else if style.axes || style.grid {
+        style.marker_size.max(0.5 * style.stroke_width) + 1.0
+    } else {
+        0.5 * style.marker_size.max(style.stroke_width) + 2.0
+    };
+    [
+        if style.xlim.is_some() { 0.0 } else { base },
+        if style.ylim.is_some() { 0.0 } else { base },
+    ]
+}
+
+/// An axis' ticks: major (value and label), minor values, and the factor's exponent.
+type AxisTicks = (Vec<axes::Tick>, Vec<f64>, i32);
+
+/// The text measures of one layout: font sizes in pixels and the gaps between things.
+struct Measure<'a> {
+    style: &'a Style,
+    ts: &'a TextStyle,
+    zone: jiff::tz::TimeZone,
+    draw_axes: bool,
+    /// The font size, pixels.
+    font: f64,
+    /// One line of text, pixels.
+    line: f64,
+    /// The gap between text and what it labels.
+    gap: f64,
+    tick_len: f64,
+}
+
+impl<'a> Measure<'a> {
+    fn new(style: &'a Style, ts: &'a TextStyle, draw_axes: bool) -> Result<Measure<'a>> {
+        let zone = match style.timezone.as_deref() {
+            Some(z) => crate::time_axis::time_zone(z)?,
+            None => jiff::tz::TimeZone::UTC,
+        };
+        let font = style.pt(style.font_size);
+        Ok(Measure {
+            style,
+            ts,
+            zone,
+            draw_axes,
+            font,
+            line: text::ascent(font) + text::descent(font),
+            gap: TEXT_GAP * font,
+            tick_len: 0.5 * font,
+        })
+    }
+
+    /// A tick label with the minus sign (U+2212), as it is drawn, unless ASCII is asked for.
+    fn minus(&self, s: &str) -> String {
+        if self.style.ascii_minus {
+            s.to_string()
+        } else {
+            s.replace('-', "\u{2212}")
+        }
+    }
+
+    /// The width of a tick label, pixels.
+    fn width(&self, s: &str) -> f64 {
+        self.ts.width_plain(&self.minus(s), self.font)
+    }
+
+    /// The ticks of an axis over `lo..hi` drawn `len` pixels long: about one tick per
+    /// `ems` ems, at least 3 on an axis of 2 cm or more and at most about one per
+    /// centimetre (the overlap check thins them where labels are wide); calendar ticks on a
+    /// time axis, decades on a log one.
+    #[allow(clippy::too_many_arguments)]
+    fn axis(
+        &self,
+        (lo, hi): (f64, f64),
+        len: f64,
+        ems: f64,
+        log: bool,
+        time: bool,
+        gap: f64,
+        wf: &dyn Fn(&str) -> f64,
+    ) -> AxisTicks {
+        let target = ((len / (ems * self.font)).round() as usize).clamp(3, 10);
+        let count = || axes::TickCount::for_axis(len, self.style.dpi, target);
+        if time && !log {
+            let ticks = crate::time_axis::time_ticks(lo, hi, count(), len, gap, wf, &self.zone);
+            (ticks, Vec::new(), 0)
+        } else if log {
+            let (major, minor) = axes::log_ticks(lo, hi, len, gap, wf);
+            (major, minor, 0)
+        } else {
+            let t = axes::ticks_counted(lo, hi, count(), len, gap, wf);
+            let minor = if self.style.minor_ticks {
+                axes::minor_ticks(lo, hi, t.step)
+            } else {
+                Vec::new()
+            };
+            (t.ticks, minor, t.exponent)
+        }
+    }
+
+    /// An axis label fitted to its axis (smaller, then on two lines: see fit_axis_label),
+    /// and whether it fits.
+    fn fit_label(&self, l: &Option<String>, avail: f64) -> ((Vec<String>, f64), bool) {
+        l.as_deref()
+            .filter(|_| self.draw_axes)
+            .map_or(((Vec::new(), self.font), true), |l| {
+                let (lines, px, fits) = super::fit_axis_label(self.ts, l, self.font, avail);
+                ((lines, px), fits)
+            })
+    }
+
+    /// One pass of the layout: the ticks of the window `vp` shows in `plot`, the axes they
+    /// make, and the plot rectangle their labels leave room for.
+    fn pass(
+        &self,
+        vp: Viewport,
+        plot: [f64; 4],
+        title: &(Vec<String>, f64),
+        room: &Room,
+    ) -> (Viewport, FigureAxes, [f64; 4]) {
+        let (style, font, gap, line) = (self.style, self.font, self.gap, self.line);
+        let (xw, yw) = vp.window_of(plot);
+        let (x_len, y_len) = (plot[2] - plot[0], plot[3] - plot[1]);
+        let width = |s: &str| self.width(s);
+        let (xt, yt) = if self.draw_axes {
+            let x = self.axis(
+                (xw[0], xw[1]),
+                x_len,
+                5.0,
+                vp.log[0],
+                room.time_axes[0],
+                2.0 * gap,
+                &width,
+            );
+            // Vertical labels only need their height to fit.
+            let y = self.axis(
+                (yw[0], yw[1]),
+                y_len,
+                3.5,
+                vp.log[1],
+                room.time_axes[1],
+                gap,
+                &|_| line,
+            );
+            (Some(x), Some(y))
+        } else {
+            (None, None)
+        };
+        let (x_lab, x_fits) = self.fit_label(&style.xlabel, x_len);
+        let (y_lab, y_fits) = self.fit_label(&style.ylabel, y_len);
+        let (right_need, x_exp_x) = self.right_need(&vp, plot, &xt);
+        let next = self.plot_rect(&yt, [&x_lab, &y_lab], title, right_need, room);
+        let to_px =
+            |t: &Option<AxisTicks>, f: &dyn Fn(f64) -> f64| -> (Vec<(f64, String)>, Vec<f64>) {
+                t.as_ref().map_or_else(Default::default, |t| {
+                    (
+                        t.0.iter()
+                            .map(|k| (f(k.value), self.minus(&k.label)))
+                            .collect(),
+                        t.1.iter().map(|&v| f(v)).collect(),
+                    )
+                })
+            };
+        let (x_ticks, x_minor) = to_px(&xt, &|v| vp.x_px(v));
+        let (y_ticks, y_minor) = to_px(&yt, &|v| vp.y_px(v));
+        let exp_of = |t: &Option<AxisTicks>| {
+            t.as_ref()
+                .filter(|t| t.2 != 0)
+                .map(|t| self.minus(&exponent_text(t.2)))
+        };
+        let draw_axes = self.draw_axes;
+        let fig_axes = FigureAxes {
+            frame: draw_axes.then_some(plot),
+            x_ticks,
+            y_ticks,
+            x_minor,
+            y_minor,
+            x_exponent: exp_of(&xt),
+            x_exponent_x: x_exp_x,
+            y_exponent: exp_of(&yt),
+            grid: style.grid && draw_axes,
+            font_px: font,
+            tick_len: self.tick_len,
+            line_width: style.pt(0.75).max(1.0),
+            title: style.title.clone(),
+            title_lines: title.0.clone(),
+            title_px: title.1,
+            xlabel: style.xlabel.clone().filter(|_| draw_axes),
+            ylabel: style.ylabel.clone().filter(|_| draw_axes),
+            label_lines: [x_lab, y_lab],
+            label_too_long: [!x_fits, !y_fits],
+        };
+        let mut vp = vp;
+        vp.plot = plot;
+        (vp, fig_axes, next)
+    }
+
+    /// Right of the frame: half the last x label, and the axis factor after it, a gap
+    /// apart; and where the factor starts.
+    fn right_need(&self, vp: &Viewport, plot: [f64; 4], xt: &Option<AxisTicks>) -> (f64, f64) {
+        let gap = self.gap;
+        let (mut right_need, mut x_exp_x) = (0.0f64, plot[2] + gap);
+        if let Some((ticks, _, exponent)) = xt {
+            if let Some(k) = ticks.last() {
+                right_need = vp.x_px(k.value) + self.width(&k.label) / 2.0 - plot[2];
+            }
+            if *exponent != 0 {
+                let start = (right_need + gap).max(gap);
+                x_exp_x = plot[2] + start;
+                right_need = start + self.width(&exponent_text(*exponent));
+            }
+        }
+        (right_need, x_exp_x)
+    }
+
+    /// The plot rectangle that the tick labels (`yt` for the widest y label), the axis
+    /// labels and the title leave in the image.
+    fn plot_rect(
+        &self,
+        yt: &Option<AxisTicks>,
+        [x_lab, y_lab]: [&(Vec<String>, f64); 2],
+        title: &(Vec<String>, f64),
+        right_need: f64,
+        room: &Room,
+    ) -> [f64; 4] {
+        let (style, gap, line) = (self.style, self.gap, self.line);
+        let m = style.margin;
+        let (w, h) = (f64::from(style.width), f64::from(style.height));
+        let axes = self.draw_axes;
+        let label_w = yt.as_ref().map_or(0.0, |t| {
+            t.0.iter().map(|k| self.width(&k.label)).fold(0.0, f64::max)
+        });
+        let lines_h = |(lines, px): &(Vec<String>, f64)| {
+            lines.len() as f64 * (text::ascent(*px) + text::descent(*px))
+        };
+        let when = |on: bool, v: f64| if on { v } else { 0.0 };
+        let left = m
+            + when(axes, self.tick_len + gap + label_w)
+            + when(axes && style.ylabel.is_some(), lines_h(y_lab) + gap);
+        let bottom = m
+            + when(axes, self.tick_len + gap + line)
+            + when(axes && style.xlabel.is_some(), lines_h(x_lab) + gap);
+        let title_rows = title.0.len().max(1) as f64;
+        let title_line = text::ascent(title.1) + text::descent(title.1);
+        let y_exp = yt.as_ref().is_some_and(|t| t.2 != 0);
+        let top = m
+            + when(style.title.is_some(), title_rows * title_line + gap)
+            + when(axes, 0.5 * line)
+            + when(y_exp, line);
+        let right = m + room.right + right_need.max(0.0);
+        [left, top, w - right, h - bottom]
+    }
 }
 
 /// `×1e-6`: the common factor of an axis' labels.
