@@ -414,138 +414,171 @@ fn axis_box(
     if corners.len() != 8 {
         return b;
     }
-    let font = style.pt(style.font_size);
-    let gap = TEXT_GAP * font;
-    let tick_len = 0.5 * font;
-    // Towards the viewer: right x up.
-    let (r, u) = (proj.right, proj.up);
-    let toward = [
-        r[1] * u[2] - r[2] * u[1],
-        r[2] * u[0] - r[0] * u[2],
-        r[0] * u[1] - r[1] * u[0],
-    ];
-    let depth = |p: [f64; 3]| p[0] * toward[0] + p[1] * toward[1] + p[2] * toward[2];
-    let px: Vec<[f64; 2]> = corners
-        .iter()
-        .map(|&c| vp.map(c).unwrap_or([0.0, 0.0]))
-        .collect();
-    let far = (0..8)
-        .min_by(|&a, &b| depth(corners[a]).total_cmp(&depth(corners[b])))
-        .unwrap_or(0);
+    let view = BoxView::new(vp, corners, proj);
     for i in 0..8usize {
         for k in 0..3 {
             let j = i | (1 << k);
             if j != i {
-                b.edges.push((px[i], px[j], i == far || j == far));
+                b.edges
+                    .push((view.px[i], view.px[j], i == view.far || j == view.far));
             }
         }
     }
-    let centre = {
+    let names = [
+        style.xlabel.clone().unwrap_or_else(|| "x".into()),
+        style.ylabel.clone().unwrap_or_else(|| "y".into()),
+        "z".to_string(),
+    ];
+    let font = style.pt(style.font_size);
+    for (k, name) in names.iter().enumerate() {
+        if let Some((i, j)) = view.edge_of(k) {
+            label_box_axis(&mut b, &view, (i, j, k), name, style, ts, minus);
+        }
+    }
+    drop_colliding_labels(&mut b, ts, font);
+    b.line_width = style.pt(0.75).max(1.0);
+    b
+}
+
+/// The 3D box as the page shows it: its corners in pixels, their depth towards the
+/// viewer, the farthest corner (its three edges are hidden) and the centre.
+struct BoxView<'a> {
+    corners: &'a [[f64; 3]],
+    px: Vec<[f64; 2]>,
+    depth: Vec<f64>,
+    far: usize,
+    centre: [f64; 2],
+}
+
+impl<'a> BoxView<'a> {
+    fn new(vp: &Viewport, corners: &'a [[f64; 3]], proj: crate::view::Projection) -> BoxView<'a> {
+        // Towards the viewer: right x up.
+        let (r, u) = (proj.right, proj.up);
+        let toward = [
+            r[1] * u[2] - r[2] * u[1],
+            r[2] * u[0] - r[0] * u[2],
+            r[0] * u[1] - r[1] * u[0],
+        ];
+        let depth: Vec<f64> = corners
+            .iter()
+            .map(|p| p[0] * toward[0] + p[1] * toward[1] + p[2] * toward[2])
+            .collect();
+        let px: Vec<[f64; 2]> = corners
+            .iter()
+            .map(|&c| vp.map(c).unwrap_or([0.0, 0.0]))
+            .collect();
+        let far = (0..8)
+            .min_by(|&a, &b| depth[a].total_cmp(&depth[b]))
+            .unwrap_or(0);
         let s = px
             .iter()
             .fold([0.0, 0.0], |a, p| [a[0] + p[0], a[1] + p[1]]);
-        [s[0] / 8.0, s[1] / 8.0]
-    };
-    // The edge of axis k to label: among the visible edges at the bottom (z low) for x and
-    // y, the one nearest the viewer; for z, the visible vertical edge leftmost on the page.
-    let edge_of = |k: usize| -> Option<(usize, usize)> {
+        BoxView {
+            corners,
+            px,
+            depth,
+            far,
+            centre: [s[0] / 8.0, s[1] / 8.0],
+        }
+    }
+
+    /// The edge of axis k to label: among the visible edges at the bottom (z low) for x and
+    /// y, the one nearest the viewer; for z, the visible vertical edge leftmost on the page.
+    fn edge_of(&self, k: usize) -> Option<(usize, usize)> {
         let mut best: Option<(usize, usize, f64)> = None;
         for i in (0..8usize).filter(|i| i >> k & 1 == 0) {
             let j = i | (1 << k);
-            if i == far || j == far {
-                continue;
-            }
-            if k < 2 && i & 4 != 0 {
+            if i == self.far || j == self.far || (k < 2 && i & 4 != 0) {
                 continue;
             }
             let score = if k < 2 {
-                -(depth(corners[i]) + depth(corners[j]))
+                -(self.depth[i] + self.depth[j])
             } else {
-                px[i][0] + px[j][0]
+                self.px[i][0] + self.px[j][0]
             };
             if best.is_none_or(|b| score < b.2) {
                 best = Some((i, j, score));
             }
         }
         best.map(|(i, j, _)| (i, j))
-    };
-    let names = [
-        style.xlabel.clone().unwrap_or_else(|| "x".into()),
-        style.ylabel.clone().unwrap_or_else(|| "y".into()),
-        "z".to_string(),
-    ];
-    let line = text::ascent(font) + text::descent(font);
-    for k in 0..3 {
-        let Some((i, j)) = edge_of(k) else { continue };
-        let (a, c) = (px[i], px[j]);
-        let len = (c[0] - a[0]).hypot(c[1] - a[1]);
-        if len < 2.0 * font {
-            continue;
-        }
-        let (lo, hi) = (corners[i][k], corners[j][k]);
-        // Outwards: from the box's centre to the edge's middle, made perpendicular-ish.
-        let mid = [(a[0] + c[0]) / 2.0, (a[1] + c[1]) / 2.0];
-        let mut out = [mid[0] - centre[0], mid[1] - centre[1]];
-        let n = out[0].hypot(out[1]);
-        out = if n > 0.0 {
-            [out[0] / n, out[1] / n]
-        } else {
-            [0.0, 1.0]
-        };
-        let width = |s: &str| ts.width_plain(&minus(s), font);
-        let t = axes::ticks_counted(
-            lo,
-            hi,
-            axes::TickCount::for_axis(
-                len,
-                style.dpi,
-                ((len / (5.0 * font)).round() as usize).clamp(2, 8),
-            ),
-            len,
-            2.0 * gap,
-            &|s| {
-                // Along a slanted edge, labels need about their width projected on it.
-                width(s).max(line)
-            },
-        );
-        let extent = |label: &str| {
-            let w = width(label);
-            (out[0].abs() * w + out[1].abs() * line) / 2.0
-        };
-        let mut reach = 0.0f64;
-        for tick in &t.ticks {
-            let f = if hi > lo {
-                (tick.value - lo) / (hi - lo)
-            } else {
-                0.0
-            };
-            let p = [a[0] + f * (c[0] - a[0]), a[1] + f * (c[1] - a[1])];
-            let q = [p[0] + out[0] * tick_len, p[1] + out[1] * tick_len];
-            b.ticks.push((p, q));
-            let label = minus(&tick.label);
-            let e = extent(&label);
-            reach = reach.max(e * 2.0);
-            let d = tick_len + gap + e;
-            b.labels
-                .push(([p[0] + out[0] * d, p[1] + out[1] * d], label));
-        }
-        if t.exponent != 0 {
-            let label = minus(&exponent_text(t.exponent));
-            let d = tick_len + gap + extent(&label);
-            b.labels
-                .push(([c[0] + out[0] * d, c[1] + out[1] * d + line], label));
-        }
-        let name = &names[k];
-        let e = {
-            let w = ts.width(name, font);
-            (out[0].abs() * w + out[1].abs() * line) / 2.0
-        };
-        let d = tick_len + 2.0 * gap + reach + e;
-        b.names
-            .push(([mid[0] + out[0] * d, mid[1] + out[1] * d], name.clone()));
     }
-    // Tick labels of two axes can meet at the corner they share: keep the first of any two
-    // that come closer than two label gaps (names are kept).
+}
+
+/// Ticks, tick labels, the factor and the name of axis `k` along the box edge from corner
+/// `i` to corner `j`, outwards from the box's centre.
+fn label_box_axis(
+    b: &mut Box3d,
+    view: &BoxView<'_>,
+    (i, j, k): (usize, usize, usize),
+    name: &str,
+    style: &Style,
+    ts: &TextStyle,
+    minus: &dyn Fn(&str) -> String,
+) {
+    let font = style.pt(style.font_size);
+    let gap = TEXT_GAP * font;
+    let tick_len = 0.5 * font;
+    let line = text::ascent(font) + text::descent(font);
+    let (a, c) = (view.px[i], view.px[j]);
+    let len = (c[0] - a[0]).hypot(c[1] - a[1]);
+    if len < 2.0 * font {
+        return;
+    }
+    let (lo, hi) = (view.corners[i][k], view.corners[j][k]);
+    // Outwards: from the box's centre to the edge's middle, made perpendicular-ish.
+    let mid = [(a[0] + c[0]) / 2.0, (a[1] + c[1]) / 2.0];
+    let out = [mid[0] - view.centre[0], mid[1] - view.centre[1]];
+    let n = out[0].hypot(out[1]);
+    let out = if n > 0.0 {
+        [out[0] / n, out[1] / n]
+    } else {
+        [0.0, 1.0]
+    };
+    let width = |s: &str| ts.width_plain(&minus(s), font);
+    let count = ((len / (5.0 * font)).round() as usize).clamp(2, 8);
+    // Along a slanted edge, labels need about their width projected on it.
+    let t = axes::ticks_counted(
+        lo,
+        hi,
+        axes::TickCount::for_axis(len, style.dpi, count),
+        len,
+        2.0 * gap,
+        &|s| width(s).max(line),
+    );
+    let extent = |w: f64| (out[0].abs() * w + out[1].abs() * line) / 2.0;
+    let mut reach = 0.0f64;
+    for tick in &t.ticks {
+        let f = if hi > lo {
+            (tick.value - lo) / (hi - lo)
+        } else {
+            0.0
+        };
+        let p = [a[0] + f * (c[0] - a[0]), a[1] + f * (c[1] - a[1])];
+        let q = [p[0] + out[0] * tick_len, p[1] + out[1] * tick_len];
+        b.ticks.push((p, q));
+        let label = minus(&tick.label);
+        let e = extent(width(&label));
+        reach = reach.max(e * 2.0);
+        let d = tick_len + gap + e;
+        b.labels
+            .push(([p[0] + out[0] * d, p[1] + out[1] * d], label));
+    }
+    if t.exponent != 0 {
+        let label = minus(&exponent_text(t.exponent));
+        let d = tick_len + gap + extent(width(&label));
+        b.labels
+            .push(([c[0] + out[0] * d, c[1] + out[1] * d + line], label));
+    }
+    let d = tick_len + 2.0 * gap + reach + extent(ts.width(name, font));
+    b.names
+        .push(([mid[0] + out[0] * d, mid[1] + out[1] * d], name.to_string()));
+}
+
+/// Tick labels of two axes can meet at the corner they share: keeps the first of any two
+/// that come closer than two label gaps (names are kept).
+fn drop_colliding_labels(b: &mut Box3d, ts: &TextStyle, font: f64) {
+    let gap = TEXT_GAP * font;
+    let line = text::ascent(font) + text::descent(font);
     let boxes: Vec<[f64; 4]> = b
         .labels
         .iter()
@@ -567,6 +600,4 @@ fn axis_box(
     }
     let mut k = keep.iter();
     b.labels.retain(|_| *k.next().unwrap_or(&true));
-    b.line_width = style.pt(0.75).max(1.0);
-    b
 }
