@@ -49,28 +49,11 @@ pub(super) fn build_curves(
     timings: &mut Timings,
     clock: &mut std::time::Instant,
 ) -> Result<(Vec<FigureCurve>, Vec<Look>)> {
-    let pad = style.stroke_width + style.marker_size + 2.0;
-    let bounds = if vp.clipped {
-        [
-            vp.plot[0] - pad,
-            vp.plot[1] - pad,
-            vp.plot[2] + pad,
-            vp.plot[3] + pad,
-        ]
-    } else {
-        [
-            -pad,
-            -pad,
-            f64::from(style.width) + pad,
-            f64::from(style.height) + pad,
-        ]
-    };
+    let bounds = clip_bounds(style, vp);
     let mut curves = Vec::with_capacity(file.curves.len());
     // Every curve of the figure shares one budget of vertices.
     let mut budget = MAX_VERTICES;
-    // Where the markers go (pass 1), and which segments they hide (pass 2): the segments
-    // under one or two of their own markers' cores, then, when many are left, those under
-    // the union of every marker's core.
+    // Where the markers go (pass 1), and which segments they hide (pass 2).
     let markers = marker_points(file, vp);
     let sparse = !markers_off
         && (style.marker != MarkerShape::Auto || sparse_enough(&markers, style.marker_size));
@@ -79,103 +62,14 @@ pub(super) fn build_curves(
         .iter()
         .map(|c| look(style, c.series, sparse))
         .collect();
-    // Culling works on the linear map of solid curves only (a dash pattern's phase runs
-    // along the whole curve).
-    let cull = |c: &crate::spline::FittedCurve, l: &Look| {
-        vp.is_linear()
-            && style.per_segment.is_none()
-            && l.dash == Dash::Solid
-            && c.spline.segment_count() > 0
-    };
-    let mut hidden: Vec<Option<Vec<bool>>> = file
-        .curves
-        .iter()
-        .zip(&looks)
-        .map(|(c, l)| {
-            cull(c, l)
-                .then(|| hidden_segments(&c.spline, vp, style, l))
-                .flatten()
-        })
-        .collect();
-    let visible: usize = file
-        .curves
-        .iter()
-        .zip(&hidden)
-        .map(|(c, h)| match h {
-            Some(h) => h.iter().filter(|&&x| !x).count(),
-            None => c.spline.segment_count(),
-        })
-        .sum();
-    if visible > COVER_WORTH_IT
-        && vp.is_linear()
-        && style.per_segment.is_none()
-        && let Some(cover) = MarkerCover::build(file, style, &markers, &looks)
-    {
-        for ((c, h), l) in file.curves.iter().zip(hidden.iter_mut()).zip(&looks) {
-            if cull(c, l) {
-                cover.hide(&c.spline, vp, style, h);
-            }
-        }
-    }
+    let hidden = hidden_under_markers(file, style, vp, &markers, &looks);
     timings.view += Timings::lap(clock);
     for (((c, points), hidden), look) in file.curves.iter().zip(markers).zip(hidden).zip(&looks) {
         let s = &c.spline;
         let lone = s.segment_count() == 0;
         let mut paths = Vec::new();
-        if lone {
-        } else if !vp.is_linear() {
-            let made = marks::flatten_mapped(s, vp, style.tolerance, budget, &mut paths)?;
-            budget = budget.saturating_sub(made);
-            let pieces = std::mem::take(&mut paths);
-            for p in pieces {
-                clip_into(p, bounds, &mut paths);
-            }
-        } else if let Some(hidden) = hidden {
-            // Only the runs of segments that markers do not hide are flattened and stroked.
-            let n = s.segment_count();
-            let mut i = 0;
-            while i < n {
-                if hidden[i] {
-                    i += 1;
-                    continue;
-                }
-                let start = i;
-                while i < n && !hidden[i] {
-                    i += 1;
-                }
-                let mut pts = Vec::new();
-                let made = flatten_fast_points(
-                    s,
-                    &vp.transform,
-                    style.tolerance,
-                    budget,
-                    start..i,
-                    &mut pts,
-                )?;
-                budget = budget.saturating_sub(made);
-                clip_into(pts, bounds, &mut paths);
-            }
-        } else {
-            let pts = match style.per_segment {
-                Some(n) => {
-                    let line = flatten_per_segment_limited(s, &vp.transform, n, budget)?;
-                    line.points.iter().map(|p| [p[0], p[1]]).collect()
-                }
-                None => {
-                    let mut pts = Vec::new();
-                    flatten_fast_points(
-                        s,
-                        &vp.transform,
-                        style.tolerance,
-                        budget,
-                        0..usize::MAX,
-                        &mut pts,
-                    )?;
-                    pts
-                }
-            };
-            budget = budget.saturating_sub(pts.len());
-            clip_into(pts, bounds, &mut paths);
+        if !lone {
+            budget -= curve_paths(s, style, vp, hidden.as_deref(), bounds, budget, &mut paths)?;
         }
         let mut closed = s.is_closed() && paths.len() == 1 && paths[0].len() > 2 && {
             let p = &paths[0];
@@ -185,7 +79,6 @@ pub(super) fn build_curves(
             paths = marks::dash_paths(&paths, pattern, style.stroke_width);
             closed = false;
         }
-        let mut overlays = Vec::new();
         let (made, overlay_stride) = marks::overlays(s, vp, style, lone);
         // The overlays share the figure's vertex budget.
         let needed: usize = made.iter().map(|o| o.points.len()).sum();
@@ -195,6 +88,7 @@ pub(super) fn build_curves(
             )));
         }
         budget -= needed;
+        let mut overlays = Vec::new();
         for o in made {
             for piece in clip_polyline(&o.points, vp.plot) {
                 overlays.push(Overlay {
@@ -219,4 +113,141 @@ pub(super) fn build_curves(
         });
     }
     Ok((curves, looks))
+}
+
+/// The rectangle curves are clipped to, pixels: the plot (or the image) with room for a
+/// stroke and a marker around it.
+fn clip_bounds(style: &Style, vp: &Viewport) -> [f64; 4] {
+    let pad = style.stroke_width + style.marker_size + 2.0;
+    if vp.clipped {
+        [
+            vp.plot[0] - pad,
+            vp.plot[1] - pad,
+            vp.plot[2] + pad,
+            vp.plot[3] + pad,
+        ]
+    } else {
+        [
+            -pad,
+            -pad,
+            f64::from(style.width) + pad,
+            f64::from(style.height) + pad,
+        ]
+    }
+}
+
+/// For each curve that can be culled, which segments its markers hide: those under one or
+/// two of their own markers' cores, then, when many are left, those under the union of
+/// every marker's core. Culling works on the linear map of solid curves only (a dash
+/// pattern's phase runs along the whole curve).
+fn hidden_under_markers(
+    file: &FittedFile,
+    style: &Style,
+    vp: &Viewport,
+    markers: &[Vec<[f64; 2]>],
+    looks: &[Look],
+) -> Vec<Option<Vec<bool>>> {
+    let cull = |c: &crate::spline::FittedCurve, l: &Look| {
+        vp.is_linear()
+            && style.per_segment.is_none()
+            && l.dash == Dash::Solid
+            && c.spline.segment_count() > 0
+    };
+    let mut hidden: Vec<Option<Vec<bool>>> = file
+        .curves
+        .iter()
+        .zip(looks)
+        .map(|(c, l)| {
+            cull(c, l)
+                .then(|| hidden_segments(&c.spline, vp, style, l))
+                .flatten()
+        })
+        .collect();
+    let visible: usize = file
+        .curves
+        .iter()
+        .zip(&hidden)
+        .map(|(c, h)| match h {
+            Some(h) => h.iter().filter(|&&x| !x).count(),
+            None => c.spline.segment_count(),
+        })
+        .sum();
+    if visible > COVER_WORTH_IT
+        && vp.is_linear()
+        && style.per_segment.is_none()
+        && let Some(cover) = MarkerCover::build(file, style, markers, looks)
+    {
+        for ((c, h), l) in file.curves.iter().zip(hidden.iter_mut()).zip(looks) {
+            if cull(c, l) {
+                cover.hide(&c.spline, vp, style, h);
+            }
+        }
+    }
+    hidden
+}
+
+/// Flattens spline `s` into pixel polylines clipped to `bounds`, appended to `paths`:
+/// through the log mapping, only the runs of segments that markers do not `hidden`, per
+/// segment, or whole. Returns the vertices it used of `budget`.
+fn curve_paths(
+    s: &crate::spline::CubicSpline,
+    style: &Style,
+    vp: &Viewport,
+    hidden: Option<&[bool]>,
+    bounds: [f64; 4],
+    budget: usize,
+    paths: &mut Vec<Vec<[f64; 2]>>,
+) -> Result<usize> {
+    if !vp.is_linear() {
+        let mut pieces = Vec::new();
+        let made = marks::flatten_mapped(s, vp, style.tolerance, budget, &mut pieces)?;
+        for p in pieces {
+            clip_into(p, bounds, paths);
+        }
+        return Ok(made.min(budget));
+    }
+    let mut used = 0usize;
+    if let Some(hidden) = hidden {
+        // Only the runs of segments that markers do not hide are flattened and stroked.
+        let n = s.segment_count();
+        let mut i = 0;
+        while i < n {
+            if hidden[i] {
+                i += 1;
+                continue;
+            }
+            let start = i;
+            while i < n && !hidden[i] {
+                i += 1;
+            }
+            let mut pts = Vec::new();
+            let left = budget.saturating_sub(used);
+            let made =
+                flatten_fast_points(s, &vp.transform, style.tolerance, left, start..i, &mut pts)?;
+            used += made.min(left);
+            clip_into(pts, bounds, paths);
+        }
+        return Ok(used);
+    }
+    let pts = match style.per_segment {
+        Some(n) => {
+            let line = flatten_per_segment_limited(s, &vp.transform, n, budget)?;
+            line.points.iter().map(|p| [p[0], p[1]]).collect()
+        }
+        None => {
+            let mut pts = Vec::new();
+            flatten_fast_points(
+                s,
+                &vp.transform,
+                style.tolerance,
+                budget,
+                0..usize::MAX,
+                &mut pts,
+            )?;
+            pts
+        }
+    };
+    let made = pts.len().min(budget);
+    clip_into(pts, bounds, paths);
+    Ok(made)
 }
