@@ -499,15 +499,10 @@ fn flatten_with<S: VertexSink>(
     if range.start == 0 && range.end == n {
         refuse_absurd_counts(spline, transform, tolerance, limit)?;
     }
-    let mut cumulative = [0.0f64; MAX_DENSITY_STEPS + 1];
-    let mut params: Vec<f64> = Vec::new();
-    let mut devs: Vec<f64> = Vec::new();
-    let mut trial: Vec<(f64, f64)> = Vec::new();
-    let mut best: Option<Vec<(f64, f64)>> = None;
+    let mut scratch = Scratch::new();
     for i in range.clone() {
         let seg = spline.segment(i);
         let cubic = Cubic::from_segment(&seg, transform);
-        let h = seg.h();
         if i == range.start {
             out.push_vertex(cubic.eval(0.0), seg.t0, i);
         }
@@ -517,121 +512,22 @@ fn flatten_with<S: VertexSink>(
         }
         let wang = wang as usize;
         stats.wang_count += wang;
-
-        // Short, gently curved segments (the many of a dense figure): one chord when it is
-        // within the tolerance, else Wang's uniform two, both exact; no placement needed.
-        if wang > SHORT_WANG && short > 0.0 && cubic.hull_length() < short {
-            if out.vertex_count() + wang > limit {
-                return Err(refuse());
-            }
-            stats.optimal_estimate += wang;
-            let mut max_dev = 0.0f64;
-            for j in 1..=wang {
-                let s1 = j as f64 / wang as f64;
-                // Wang's bound guarantees each chord.
-                max_dev = max_dev.max(tolerance);
-                out.push_vertex(cubic.eval(s1), seg.t0 + s1 * h, i);
-            }
-            out.set_last(transform.apply(spline.point(i + 1)), seg.t1);
-            stats.max_deviation = stats.max_deviation.max(max_dev);
-            continue;
-        }
-        if wang <= SHORT_WANG {
-            if out.vertex_count() + wang > limit {
-                return Err(refuse());
-            }
-            let one = cubic.chord_deviation(0.0, 1.0);
-            let pieces = if one <= tolerance { 1 } else { wang };
-            stats.optimal_estimate += 1;
-            let mut max_dev = 0.0f64;
-            for j in 1..=pieces {
-                let (s0, s1) = ((j - 1) as f64 / pieces as f64, j as f64 / pieces as f64);
-                let dev = if pieces == 1 {
-                    one
-                } else {
-                    cubic.chord_deviation(s0, s1).min(tolerance)
-                };
-                max_dev = max_dev.max(dev);
-                out.push_vertex(cubic.eval(s1), seg.t0 + s1 * h, i);
-            }
-            out.set_last(transform.apply(spline.point(i + 1)), seg.t1);
-            stats.max_deviation = stats.max_deviation.max(max_dev);
-            continue;
-        }
-
-        // Density integral and the optimal estimate.
-        let steps = wang.clamp(DENSITY_STEPS_MIN, MAX_DENSITY_STEPS);
-        cumulative[0] = 0.0;
-        for j in 0..steps {
-            let (s0, w) = (j as f64 / steps as f64, 1.0 / steps as f64);
-            let part: f64 = GL3
-                .iter()
-                .map(|&(x, wt)| wt * cubic.density(s0 + 0.5 * w * (x + 1.0)))
-                .sum::<f64>()
-                * 0.5
-                * w;
-            cumulative[j + 1] = cumulative[j] + part;
-        }
-        let integral = cumulative[steps];
-        let optimal = (integral / sqrt8tol).ceil().max(1.0);
-        stats.optimal_estimate += optimal as usize;
-
-        let mut max_dev = 0.0f64;
-        let mut ok = false;
-        let estimate = ((integral / sqrt8tol) * PLACEMENT_MARGIN).ceil().max(1.0);
-        // Refuse before generating what the cap would reject anyway.
-        if out.vertex_count() as f64 + estimate.min(wang as f64) > limit as f64 {
-            return Err(refuse());
-        }
-        if wang > 1 {
-            let mut target = estimate as usize;
-            // Place evenly in the density integral; if chords fail the exact check, place
-            // again with that many more (spreading them beats splitting locally), and
-            // after a few tries split what still fails.
-            // Place evenly in the density integral. If chords fail the exact check, the
-            // failures are split in half until they pass, and the placement is also tried
-            // again with that many more vertices (spreading them often beats splitting);
-            // the attempt with the fewest chords wins.
-            for _ in 0..=PLACEMENT_RETRIES {
-                if target >= wang {
-                    break;
-                }
-                place(&cumulative[..=steps], target, &mut params);
-                devs.clear();
-                devs.extend(params.windows(2).map(|w| cubic.chord_deviation(w[0], w[1])));
-                let failures = devs.iter().filter(|&&d| d > tolerance).count();
-                let limit = best
-                    .as_ref()
-                    .map_or(wang, |b: &Vec<(f64, f64)>| b.len() - 1);
-                trial.clear();
-                if refine(&cubic, &params, &devs, tolerance, limit, &mut trial) {
-                    best = Some(std::mem::take(&mut trial));
-                }
-                if failures == 0 {
-                    break;
-                }
-                target += failures;
-            }
-            if let Some(chords) = best.take() {
-                for &(s, dev) in &chords {
-                    max_dev = max_dev.max(dev);
-                    out.push_vertex(cubic.eval(s), seg.t0 + s * h, i);
-                }
-                ok = true;
-            }
-        }
-        if !ok && out.vertex_count() + wang > limit {
-            return Err(refuse());
-        }
-        if !ok {
-            // Uniform subdivision by Wang's bound (guaranteed).
-            for j in 1..=wang {
-                let (s0, s1) = ((j - 1) as f64 / wang as f64, j as f64 / wang as f64);
-                // Wang's bound guarantees the chord; the frame bound may be looser.
-                max_dev = max_dev.max(cubic.chord_deviation(s0, s1).min(tolerance));
-                out.push_vertex(cubic.eval(s1), seg.t0 + s1 * h, i);
-            }
-        }
+        let piece = Piece {
+            cubic: &cubic,
+            t0: seg.t0,
+            h: seg.h(),
+            segment: i,
+            wang,
+            tolerance,
+            limit,
+        };
+        let max_dev = if wang > SHORT_WANG && short > 0.0 && cubic.hull_length() < short {
+            piece.uniform(out, &mut stats)?
+        } else if wang <= SHORT_WANG {
+            piece.few(out, &mut stats)?
+        } else {
+            piece.placed(out, &mut stats, &mut scratch, sqrt8tol)?
+        };
         // The segment ends exactly at the knot (closed curves end where they start).
         out.set_last(transform.apply(spline.point(i + 1)), seg.t1);
         stats.max_deviation = stats.max_deviation.max(max_dev);
@@ -642,6 +538,172 @@ fn flatten_with<S: VertexSink>(
     stats.vertices = out.vertex_count() - first;
     stats.segments = stats.vertices.saturating_sub(1);
     Ok(stats)
+}
+
+/// The buffers the placement reuses from segment to segment.
+struct Scratch {
+    cumulative: [f64; MAX_DENSITY_STEPS + 1],
+    params: Vec<f64>,
+    devs: Vec<f64>,
+    trial: Vec<(f64, f64)>,
+    best: Option<Vec<(f64, f64)>>,
+}
+
+impl Scratch {
+    fn new() -> Scratch {
+        Scratch {
+            cumulative: [0.0; MAX_DENSITY_STEPS + 1],
+            params: Vec::new(),
+            devs: Vec::new(),
+            trial: Vec::new(),
+            best: None,
+        }
+    }
+}
+
+/// One segment being flattened: its cubic in output units, its parameter span, Wang's
+/// count for it, and the run's tolerance and vertex cap. Each way of cutting it pushes the
+/// vertices after its start and returns the largest chord deviation.
+struct Piece<'a> {
+    cubic: &'a Cubic,
+    t0: f64,
+    h: f64,
+    segment: usize,
+    wang: usize,
+    tolerance: f64,
+    limit: usize,
+}
+
+impl Piece<'_> {
+    /// Pushes the point at local parameter `s` (0..1).
+    #[inline(always)]
+    fn push<S: VertexSink>(&self, out: &mut S, s: f64) {
+        out.push_vertex(self.cubic.eval(s), self.t0 + s * self.h, self.segment);
+    }
+
+    /// Refuses when `more` vertices would pass the cap.
+    #[inline(always)]
+    fn room<S: VertexSink>(&self, out: &S, more: usize) -> Result<()> {
+        if out.vertex_count() + more > self.limit {
+            return Err(too_many(self.tolerance));
+        }
+        Ok(())
+    }
+
+    /// A short, gently curved segment (the many of a dense figure): Wang's uniform cut,
+    /// exact by his bound; no placement needed.
+    #[inline(always)]
+    fn uniform<S: VertexSink>(&self, out: &mut S, stats: &mut FlattenStats) -> Result<f64> {
+        self.room(out, self.wang)?;
+        stats.optimal_estimate += self.wang;
+        for j in 1..=self.wang {
+            self.push(out, j as f64 / self.wang as f64);
+        }
+        // Wang's bound guarantees each chord.
+        Ok(self.tolerance)
+    }
+
+    /// A segment Wang cuts in at most [`SHORT_WANG`] chords: one chord when it is within
+    /// the tolerance, else Wang's uniform few.
+    #[inline(always)]
+    fn few<S: VertexSink>(&self, out: &mut S, stats: &mut FlattenStats) -> Result<f64> {
+        self.room(out, self.wang)?;
+        let one = self.cubic.chord_deviation(0.0, 1.0);
+        let pieces = if one <= self.tolerance { 1 } else { self.wang };
+        stats.optimal_estimate += 1;
+        let mut max_dev = 0.0f64;
+        for j in 1..=pieces {
+            let (s0, s1) = ((j - 1) as f64 / pieces as f64, j as f64 / pieces as f64);
+            let dev = if pieces == 1 {
+                one
+            } else {
+                self.cubic.chord_deviation(s0, s1).min(self.tolerance)
+            };
+            max_dev = max_dev.max(dev);
+            self.push(out, s1);
+        }
+        Ok(max_dev)
+    }
+
+    /// Vertices placed evenly in the density integral. If chords fail the exact check,
+    /// the failures are split in half until they pass, and the placement is also tried
+    /// again with that many more vertices (spreading them often beats splitting); the
+    /// attempt with the fewest chords wins. Wang's uniform cut when none does better.
+    fn placed<S: VertexSink>(
+        &self,
+        out: &mut S,
+        stats: &mut FlattenStats,
+        sc: &mut Scratch,
+        sqrt8tol: f64,
+    ) -> Result<f64> {
+        let (cubic, wang, tolerance) = (self.cubic, self.wang, self.tolerance);
+        // Density integral and the optimal estimate.
+        let steps = wang.clamp(DENSITY_STEPS_MIN, MAX_DENSITY_STEPS);
+        sc.cumulative[0] = 0.0;
+        for j in 0..steps {
+            let (s0, w) = (j as f64 / steps as f64, 1.0 / steps as f64);
+            let part: f64 = GL3
+                .iter()
+                .map(|&(x, wt)| wt * cubic.density(s0 + 0.5 * w * (x + 1.0)))
+                .sum::<f64>()
+                * 0.5
+                * w;
+            sc.cumulative[j + 1] = sc.cumulative[j] + part;
+        }
+        let integral = sc.cumulative[steps];
+        let optimal = (integral / sqrt8tol).ceil().max(1.0);
+        stats.optimal_estimate += optimal as usize;
+        let estimate = ((integral / sqrt8tol) * PLACEMENT_MARGIN).ceil().max(1.0);
+        // Refuse before generating what the cap would reject anyway.
+        if out.vertex_count() as f64 + estimate.min(wang as f64) > self.limit as f64 {
+            return Err(too_many(tolerance));
+        }
+        let mut max_dev = 0.0f64;
+        if wang > 1 {
+            let mut target = estimate as usize;
+            for _ in 0..=PLACEMENT_RETRIES {
+                if target >= wang {
+                    break;
+                }
+                place(&sc.cumulative[..=steps], target, &mut sc.params);
+                sc.devs.clear();
+                sc.devs.extend(
+                    sc.params
+                        .windows(2)
+                        .map(|w| cubic.chord_deviation(w[0], w[1])),
+                );
+                let failures = sc.devs.iter().filter(|&&d| d > tolerance).count();
+                let limit = sc
+                    .best
+                    .as_ref()
+                    .map_or(wang, |b: &Vec<(f64, f64)>| b.len() - 1);
+                sc.trial.clear();
+                if refine(cubic, &sc.params, &sc.devs, tolerance, limit, &mut sc.trial) {
+                    sc.best = Some(std::mem::take(&mut sc.trial));
+                }
+                if failures == 0 {
+                    break;
+                }
+                target += failures;
+            }
+            if let Some(chords) = sc.best.take() {
+                for &(s, dev) in &chords {
+                    max_dev = max_dev.max(dev);
+                    self.push(out, s);
+                }
+                return Ok(max_dev);
+            }
+        }
+        self.room(out, wang)?;
+        // Uniform subdivision by Wang's bound (guaranteed).
+        for j in 1..=wang {
+            let (s0, s1) = ((j - 1) as f64 / wang as f64, j as f64 / wang as f64);
+            // Wang's bound guarantees the chord; the frame bound may be looser.
+            max_dev = max_dev.max(cubic.chord_deviation(s0, s1).min(tolerance));
+            self.push(out, s1);
+        }
+        Ok(max_dev)
+    }
 }
 
 /// Refuses, before any vertex is made, a tolerance whose vertex count would exceed
