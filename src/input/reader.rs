@@ -2,6 +2,21 @@
 
 use super::*;
 
+/// What the pass over the rows found, beyond the points.
+#[derive(Default)]
+pub(super) struct Rows {
+    /// Content rows seen (data and text, not blank or comment).
+    content: usize,
+    /// The first text row after the contour of a titled file.
+    text_after_data: Option<usize>,
+    /// Line and field count of the first data row.
+    first_data: Option<(usize, usize)>,
+    wide_warned: bool,
+    missing_warned: usize,
+    /// Rows with missing values past the warned ones: count, last line.
+    missing_more: Option<(usize, usize)>,
+}
+
 impl<'a> Reader<'a> {
     pub(super) fn new(
         bytes: &'a [u8],
@@ -116,6 +131,75 @@ impl<'a> Reader<'a> {
         let opening = self.opening()?;
         let layout = self.layout(&opening)?;
         self.x_col = layout.coords.first().copied();
+        let name_line = self.announce_opening(&opening, &layout);
+        let dim = layout.coords.len();
+        let mut asm = Assembly::new(opening.title.clone(), &layout);
+        let rows = self.rows(&opening, &layout, &mut asm)?;
+        let started = asm.started;
+        let datasets = if started { asm.dataset + 1 } else { 0 };
+        let Assembly {
+            mut pieces,
+            mut series,
+            ..
+        } = asm;
+        if pieces.is_empty() {
+            return Err(self.no_data(&opening, rows.content, started));
+        }
+        if layout.group.is_some() {
+            (pieces, series) = regroup(pieces);
+        }
+        let mut kind = if opening.title.is_some() {
+            FileKind::Titled
+        } else {
+            FileKind::Plain
+        };
+        if let Some(counts) = opening.lednicer {
+            pieces = airfoil::join_lednicer(pieces, counts, opening.count_line, self.source_name)?;
+            kind = FileKind::Lednicer;
+        }
+        let mut curves: Vec<Curve> = pieces
+            .into_iter()
+            .map(|p| Curve {
+                name: series[p.series].name.clone(),
+                points: p.points,
+                dim,
+                t: p.t,
+                labels: p.labels,
+                lines: p.lines,
+                series: p.series,
+                dataset: p.dataset,
+                block: p.block,
+            })
+            .collect();
+        if let Some(sel) = &self.options.index {
+            series = self.select_index(sel, &mut curves, series, datasets)?;
+        }
+        self.keep_lone_points(&mut curves)?;
+        self.warnings.sort_by_key(|w| w.line);
+        let mut time_axes = [false; 3];
+        for (k, c) in layout.coords.iter().enumerate() {
+            time_axes[k] = self.time_cols.contains(c);
+        }
+        Ok(PointFile {
+            source_name: self.source_name.to_string(),
+            header: opening.header,
+            title: opening.title,
+            name_line,
+            time_axes,
+            x_text: std::mem::take(&mut self.x_text),
+            kind,
+            delimiter: self.delimiter,
+            curves,
+            series,
+            datasets,
+            warnings: self.warnings,
+        })
+    }
+
+    /// Says what the opening rows were taken for (an index column, a header, a name line,
+    /// a Lednicer count line, a plotting box), and returns the name line.
+    fn announce_opening(&mut self, opening: &Opening, layout: &Layout) -> Option<NameLine> {
+        let first = opening.first_line;
         if opening.index_column && self.options.columns.is_none() && !layout.coords.contains(&0) {
             let name = opening
                 .header
@@ -126,45 +210,31 @@ impl<'a> Reader<'a> {
                     format!("\"{}\"", shown(n.as_bytes()))
                 });
             self.note(
-                opening.first_line,
+                first,
                 format!(
                     "column 1 ({name}, rows numbered 0, 1, 2...) is an index column (as pandas and R write it): it is skipped; --columns chooses others"
                 ),
             );
         }
-        let names = opening.header.clone();
-        let names = names.as_deref();
-        let dim = layout.coords.len();
-        let mut lx = self.lexer();
-        let mut fields: Vec<Field<'a>> = Vec::new();
-        let mut asm = Assembly::new(opening.title.clone(), &layout);
         let mut name_line = None;
         if let Some(h) = &opening.header {
             let text = clip_text(&h.join(", "));
             self.note(
-                opening.first_line,
-                format!(
-                    "line {} is a header: {}",
-                    opening.first_line,
-                    shown_long(&text)
-                ),
+                first,
+                format!("line {first} is a header: {}", shown_long(&text)),
             );
             name_line = Some(NameLine {
-                line: opening.first_line,
+                line: first,
                 text,
                 kind: "header",
             });
         } else if let Some(t) = &opening.title {
             self.note(
-                opening.first_line,
-                format!(
-                    "line {} \"{}\" is the curve's name",
-                    opening.first_line,
-                    shown_long(t)
-                ),
+                first,
+                format!("line {first} \"{}\" is the curve's name", shown_long(t)),
             );
             name_line = Some(NameLine {
-                line: opening.first_line,
+                line: first,
                 text: t.clone(),
                 kind: "name",
             });
@@ -178,36 +248,41 @@ impl<'a> Reader<'a> {
                 ),
             );
         }
-        // The opening rows that are not data: a header or name line, a Lednicer count line.
-        let skip = usize::from(opening.header.is_some() || opening.title.is_some())
-            + usize::from(opening.lednicer.is_some())
-            + usize::from(opening.box_line.is_some());
         if let Some(l) = opening.box_line {
             self.note(
                 l,
                 format!("line {l} has more numbers than the rows after it (a plotting box): it is not a point"),
             );
         }
-        let titled = opening.title.is_some() && opening.lednicer.is_none();
-        let mut text_after_data: Option<usize> = None;
-        let mut content = 0usize;
-        let mut first_data: Option<(usize, usize)> = None; // (line, field count)
-        let mut wide_warned = false;
-        let mut missing_warned = 0usize;
-        let mut missing_more: Option<(usize, usize)> = None; // (count, last line)
-        let fast = FastRow::new(&layout, self.delimiter, self.options.decimal_comma);
-        let mut values = [0.0f64; 4];
+        name_line
+    }
 
+    /// Reads every row after the opening into `asm`, with the notes and warnings they call
+    /// for.
+    fn rows(&mut self, opening: &Opening, layout: &Layout, asm: &mut Assembly) -> Result<Rows> {
+        let names = opening.header.clone();
+        let names = names.as_deref();
+        let dim = layout.coords.len();
+        let mut lx = self.lexer();
+        let mut fields: Vec<Field<'a>> = Vec::new();
+        // The opening rows that are not data: a header or name line, a Lednicer count line.
+        let skip = usize::from(opening.header.is_some() || opening.title.is_some())
+            + usize::from(opening.lednicer.is_some())
+            + usize::from(opening.box_line.is_some());
+        let titled = opening.title.is_some() && opening.lednicer.is_none();
+        let mut st = Rows::default();
+        let fast = FastRow::new(layout, self.delimiter, self.options.decimal_comma);
+        let mut values = [0.0f64; 4];
         loop {
             // Plain rows in one pass; anything else takes the general path below.
-            if let (Some(f), Some((_, width))) = (&fast, first_data)
-                && content >= skip
+            if let (Some(f), Some((_, width))) = (&fast, st.first_data)
+                && st.content >= skip
                 && let Some((n, next)) = f.read(self.bytes, lx.pos(), self.eol, &mut values)
                 && n <= width
             {
                 let line = lx.line();
                 lx.skip_line(next);
-                content += 1;
+                st.content += 1;
                 asm.row();
                 asm.started = true;
                 let p = [values[0], values[1], if dim == 3 { values[2] } else { 0.0 }];
@@ -236,192 +311,50 @@ impl<'a> Reader<'a> {
                 Kind::Data => {}
             }
             if is_end_marker(&fields) {
-                // gnuplot's end of data.
-                let rest = &self.bytes[lx.pos().min(self.bytes.len())..];
-                let more = rest.iter().any(|c| !c.is_ascii_whitespace());
-                self.note(
-                    line,
-                    format!(
-                        "line {line} \"e\" ends the data (gnuplot's end-of-data line){}",
-                        if more {
-                            "; the lines after it are not read"
-                        } else {
-                            ""
-                        }
-                    ),
-                );
+                self.end_marker(line, &lx);
                 break;
             }
-            content += 1;
-            if content <= skip {
+            st.content += 1;
+            if st.content <= skip {
                 continue;
             }
             asm.row();
             // A titled file (an airfoil): text rows before the contour are more title
             // lines, rows of dots are placeholders, and the first text row after it ends
             // the contour (free-text notes follow).
-            if titled {
-                let numeric = layout.coords.iter().all(|&c| {
-                    fields
-                        .get(c)
-                        .is_some_and(|f| classify(&f.text, &self.format).is_numeric())
-                });
-                if !numeric {
-                    let dots = fields.iter().all(|f| {
-                        let t = number::trim(&f.text);
-                        !t.is_empty() && t.iter().all(|&c| c == b'.')
-                    });
-                    let text: Vec<String> = fields
-                        .iter()
-                        .map(|f| self.text(number::trim(&f.text), line))
-                        .collect();
-                    let text = shown_long(&text.join(" "));
-                    if dots {
-                        self.note(
-                            line,
-                            format!("line {line} \"{text}\" is a placeholder row: skipped"),
-                        );
-                        continue;
-                    }
-                    if !asm.started {
-                        self.note(
-                            line,
-                            format!("line {line} \"{text}\" is another title line: skipped"),
-                        );
-                        continue;
-                    }
-                    text_after_data = Some(line);
-                    break;
-                }
-            }
-            // A block may open with its own header row (gnuplot's `columnheader`): no
-            // number of any kind in any field.
-            if asm.at_block_start && asm.started {
-                let kinds = || fields.iter().map(|f| classify(&f.text, &self.format));
-                if kinds().all(|v| !v.is_numeric()) && kinds().any(|v| v == Value::Text) {
-                    if asm.pending_name.is_none() {
-                        let y = layout.coords.get(1).copied().unwrap_or(0);
-                        let f = fields.get(y).or(fields.first());
-                        let name = f.map(|f| f.text.to_vec()).unwrap_or_default();
-                        let name = clip_text(&self.text(number::trim(&name), line));
-                        asm.pending_name = Some(name).filter(|n| !n.is_empty());
-                    }
+            if titled && !self.coords_numeric(&fields, layout) {
+                if self.title_row_skipped(&fields, line, asm) {
                     continue;
                 }
+                st.text_after_data = Some(line);
+                break;
+            }
+            if self.block_header(&fields, line, layout, asm) {
+                continue;
             }
             asm.started = true;
-            if fields.len() < layout.needed && asm.total > 0 && self.is_last_row(&lx) {
-                // A short last row (a file cut off while written): skipped, as gnuplot
-                // does, and said.
-                self.note(
-                    line,
-                    format!(
-                        "the last row has {} field{} where {} columns are read: it is skipped",
-                        fields.len(),
-                        if fields.len() == 1 { "" } else { "s" },
-                        layout.needed
-                    ),
-                );
+            if !self.row_width_ok(&fields, &rec, &lx, layout, names, asm)? {
                 continue;
             }
-            if fields.len() < layout.needed {
-                let name = column_label(names, layout.needed - 1);
-                let (l, col) = lexer::position(
-                    self.bytes,
-                    self.eol,
-                    rec.start,
-                    line,
-                    self.record_end(&fields, rec.start),
-                );
-                return Err(self.err(
-                    l,
-                    Some(col),
-                    format!(
-                        "expected {} columns (up to {name}), found {}",
-                        layout.needed,
-                        fields.len()
-                    ),
-                ));
-            }
-            match first_data {
-                None => first_data = Some((line, fields.len())),
-                Some((first_line, n))
-                    if !wide_warned
-                        && fields.len() > n
-                        && fields[n..]
-                            .iter()
-                            .any(|f| !number::trim(&f.text).is_empty()) =>
-                {
-                    wide_warned = true;
-                    self.warn(
-                        line,
-                        format!(
-                            "{} fields where the first data row (line {first_line}) has {n}; the extra fields are not used{}",
-                            fields.len(),
-                            if dim == 2 && n == 2 {
-                                " (--3d or --columns x,y,z reads a third column)"
-                            } else {
-                                ""
-                            }
-                        ),
-                    );
-                }
-                _ => {}
-            }
-            // The values this row gives.
-            let mut p = [0.0f64; 3];
-            let mut gap: Option<(usize, &'static str)> = None;
-            for (k, &col) in layout.coords.iter().enumerate() {
-                match self.value(&fields[col], col, names, &rec)? {
-                    Some(v) => p[k] = v,
-                    None => {
-                        gap.get_or_insert((col, self.missing_kind(&fields[col])));
-                    }
-                }
-            }
-            let mut t = 0.0;
-            if let Some(col) = layout.t {
-                match self.value(&fields[col], col, names, &rec)? {
-                    Some(v) => t = v,
-                    None => {
-                        gap.get_or_insert((col, self.missing_kind(&fields[col])));
-                    }
-                }
-            }
-            if let Some((col, what)) = gap {
-                // A missing value breaks the curve here.
-                asm.end_piece();
-                if missing_warned < MISSING_WARNINGS {
-                    missing_warned += 1;
-                    let name = column_label(names, col);
-                    self.warn(
-                        line,
-                        format!("{name} is missing ({what}): the curve is broken here"),
-                    );
-                } else {
-                    let (n, _) = missing_more.unwrap_or((0, line));
-                    missing_more = Some((n + 1, line));
-                }
+            self.warn_wide(&fields, line, dim, &mut st);
+            let Some((p, t)) = self.row_values(&fields, &rec, layout, names, asm, &mut st)? else {
                 continue;
-            }
-            let label = layout.label.map(|col| {
-                let raw = fields
-                    .get(col)
-                    .map(|f| number::trim(&f.text).to_vec())
-                    .unwrap_or_default();
-                clip_text(&self.text(&raw, line))
-            });
-            let group = layout.group.map(|col| {
-                let raw = fields
-                    .get(col)
-                    .map(|f| number::trim(&f.text).to_vec())
-                    .unwrap_or_default();
-                clip_text(&self.text(&raw, line))
-            });
+            };
+            let text_of = |me: &mut Self, col: Option<usize>| {
+                col.map(|col| {
+                    let raw = fields
+                        .get(col)
+                        .map(|f| number::trim(&f.text).to_vec())
+                        .unwrap_or_default();
+                    clip_text(&me.text(&raw, line))
+                })
+            };
+            let label = text_of(self, layout.label);
+            let group = text_of(self, layout.group);
             asm.point(line, p, t, label, group, self.source_name)?;
         }
         asm.end_piece();
-        if let Some(l) = text_after_data {
+        if let Some(l) = st.text_after_data {
             // Count what is left unread.
             let rest = memchr::memchr_iter(self.eol, &self.bytes[lx.pos().min(self.bytes.len())..])
                 .count();
@@ -432,110 +365,294 @@ impl<'a> Reader<'a> {
                 ),
             );
         }
-        if let Some((n, last)) = missing_more {
+        if let Some((n, last)) = st.missing_more {
             self.warn(
                 last,
                 format!("and {n} more rows with missing values (the last on this line)"),
             );
         }
-        let started = asm.started;
-        let datasets = if started { asm.dataset + 1 } else { 0 };
-        let Assembly {
-            mut pieces,
-            mut series,
-            ..
-        } = asm;
+        Ok(st)
+    }
 
-        if pieces.is_empty() {
-            let message = if content > 0 && !started && opening.header.is_some() {
-                "a header row but no data rows: expected rows of numbers".to_string()
-            } else if content > 0 && !started && opening.title.is_some() {
-                "a name line but no data rows: expected rows of numbers".to_string()
-            } else if started {
-                "every row has a missing value: nothing to draw".to_string()
-            } else if memchr::memchr(b'#', self.bytes).is_some() {
-                "only comments, no data rows: expected rows of numbers".to_string()
-            } else {
-                "the file is empty: expected rows of numbers (x y, or x y z)".to_string()
-            };
-            return Err(Error::NoData {
-                source_name: self.source_name.to_string(),
-                message,
-            });
-        }
+    /// gnuplot's end of data on `line`: said, with whether lines after it are left unread.
+    fn end_marker(&mut self, line: usize, lx: &Lexer<'a>) {
+        let rest = &self.bytes[lx.pos().min(self.bytes.len())..];
+        let more = rest.iter().any(|c| !c.is_ascii_whitespace());
+        self.note(
+            line,
+            format!(
+                "line {line} \"e\" ends the data (gnuplot's end-of-data line){}",
+                if more {
+                    "; the lines after it are not read"
+                } else {
+                    ""
+                }
+            ),
+        );
+    }
 
-        if layout.group.is_some() {
-            (pieces, series) = regroup(pieces);
-        }
-        let mut kind = if opening.title.is_some() {
-            FileKind::Titled
-        } else {
-            FileKind::Plain
-        };
-        if let Some(counts) = opening.lednicer {
-            pieces = airfoil::join_lednicer(pieces, counts, opening.count_line, self.source_name)?;
-            kind = FileKind::Lednicer;
-        }
+    /// True when every coordinate column of the row holds a number.
+    fn coords_numeric(&self, fields: &[Field<'_>], layout: &Layout) -> bool {
+        layout.coords.iter().all(|&c| {
+            fields
+                .get(c)
+                .is_some_and(|f| classify(&f.text, &self.format).is_numeric())
+        })
+    }
 
-        let mut curves: Vec<Curve> = pieces
-            .into_iter()
-            .map(|p| Curve {
-                name: series[p.series].name.clone(),
-                points: p.points,
-                dim,
-                t: p.t,
-                labels: p.labels,
-                lines: p.lines,
-                series: p.series,
-                dataset: p.dataset,
-                block: p.block,
-            })
+    /// A text row of a titled file: true (and said) when it is skipped, a placeholder of
+    /// dots or another title line before the contour; false when it ends the contour.
+    fn title_row_skipped(&mut self, fields: &[Field<'_>], line: usize, asm: &Assembly) -> bool {
+        let dots = fields.iter().all(|f| {
+            let t = number::trim(&f.text);
+            !t.is_empty() && t.iter().all(|&c| c == b'.')
+        });
+        let text: Vec<String> = fields
+            .iter()
+            .map(|f| self.text(number::trim(&f.text), line))
             .collect();
+        let text = shown_long(&text.join(" "));
+        if dots {
+            self.note(
+                line,
+                format!("line {line} \"{text}\" is a placeholder row: skipped"),
+            );
+            return true;
+        }
+        if !asm.started {
+            self.note(
+                line,
+                format!("line {line} \"{text}\" is another title line: skipped"),
+            );
+            return true;
+        }
+        false
+    }
 
-        if let Some(sel) = &self.options.index {
-            let keep = |c: &Curve| match sel {
-                IndexSelection::Name(n) => c.name.as_deref() == Some(n.as_str()),
-                _ => sel.selects(c.dataset),
-            };
-            curves.retain(keep);
-            if curves.is_empty() {
-                let names: Vec<String> = series
-                    .iter()
-                    .filter_map(|s| s.name.as_deref())
-                    .take(20)
-                    .map(|n| format!("\"{}\"", shown(n.as_bytes())))
-                    .collect();
-                return Err(Error::InvalidOption(match sel {
-                    IndexSelection::Name(n) => format!(
-                        "--index: {} has no series named \"{}\"{}",
-                        self.source_name,
-                        shown(n.as_bytes()),
-                        if names.is_empty() {
-                            String::new()
+    /// A block may open with its own header row (gnuplot's `columnheader`): no number of
+    /// any kind in any field. True when this row is one (its name is the block's).
+    fn block_header(
+        &mut self,
+        fields: &[Field<'_>],
+        line: usize,
+        layout: &Layout,
+        asm: &mut Assembly,
+    ) -> bool {
+        if !(asm.at_block_start && asm.started) {
+            return false;
+        }
+        let kinds = || fields.iter().map(|f| classify(&f.text, &self.format));
+        if !(kinds().all(|v| !v.is_numeric()) && kinds().any(|v| v == Value::Text)) {
+            return false;
+        }
+        if asm.pending_name.is_none() {
+            let y = layout.coords.get(1).copied().unwrap_or(0);
+            let f = fields.get(y).or(fields.first());
+            let name = f.map(|f| f.text.to_vec()).unwrap_or_default();
+            let name = clip_text(&self.text(number::trim(&name), line));
+            asm.pending_name = Some(name).filter(|n| !n.is_empty());
+        }
+        true
+    }
+
+    /// Checks the row has the columns read: a short last row (a file cut off while
+    /// written) is skipped, as gnuplot does, and said (false); any other is an error.
+    fn row_width_ok(
+        &mut self,
+        fields: &[Field<'_>],
+        rec: &lexer::Record<'_>,
+        lx: &Lexer<'a>,
+        layout: &Layout,
+        names: Option<&[String]>,
+        asm: &Assembly,
+    ) -> Result<bool> {
+        if fields.len() >= layout.needed {
+            return Ok(true);
+        }
+        if asm.total > 0 && self.is_last_row(lx) {
+            self.note(
+                rec.line,
+                format!(
+                    "the last row has {} field{} where {} columns are read: it is skipped",
+                    fields.len(),
+                    if fields.len() == 1 { "" } else { "s" },
+                    layout.needed
+                ),
+            );
+            return Ok(false);
+        }
+        let name = column_label(names, layout.needed - 1);
+        let (l, col) = lexer::position(
+            self.bytes,
+            self.eol,
+            rec.start,
+            rec.line,
+            self.record_end(fields, rec.start),
+        );
+        Err(self.err(
+            l,
+            Some(col),
+            format!(
+                "expected {} columns (up to {name}), found {}",
+                layout.needed,
+                fields.len()
+            ),
+        ))
+    }
+
+    /// Warns once about a row wider than the first data row (the extra fields are unused).
+    fn warn_wide(&mut self, fields: &[Field<'_>], line: usize, dim: usize, st: &mut Rows) {
+        match st.first_data {
+            None => st.first_data = Some((line, fields.len())),
+            Some((first_line, n))
+                if !st.wide_warned
+                    && fields.len() > n
+                    && fields[n..]
+                        .iter()
+                        .any(|f| !number::trim(&f.text).is_empty()) =>
+            {
+                st.wide_warned = true;
+                self.warn(
+                    line,
+                    format!(
+                        "{} fields where the first data row (line {first_line}) has {n}; the extra fields are not used{}",
+                        fields.len(),
+                        if dim == 2 && n == 2 {
+                            " (--3d or --columns x,y,z reads a third column)"
                         } else {
-                            format!("; it has {}", names.join(", "))
+                            ""
                         }
                     ),
-                    _ => format!(
-                        "--index selects no data set: {} has {datasets} (0 to {})",
-                        self.source_name,
-                        datasets.saturating_sub(1)
-                    ),
-                }));
+                );
             }
-            // Renumber the series that are left.
-            let mut renumber: HashMap<usize, usize> = HashMap::new();
-            let mut kept = Vec::new();
-            for c in &mut curves {
-                let n = *renumber.entry(c.series).or_insert_with(|| {
-                    kept.push(series[c.series].clone());
-                    kept.len() - 1
-                });
-                c.series = n;
-            }
-            series = kept;
+            _ => {}
         }
+    }
 
+    /// The point and t value the row gives; `None` when a value is missing, which breaks
+    /// the curve there (warned for the first [`MISSING_WARNINGS`], counted after).
+    fn row_values(
+        &mut self,
+        fields: &[Field<'_>],
+        rec: &lexer::Record<'_>,
+        layout: &Layout,
+        names: Option<&[String]>,
+        asm: &mut Assembly,
+        st: &mut Rows,
+    ) -> Result<Option<([f64; 3], f64)>> {
+        let mut p = [0.0f64; 3];
+        let mut gap: Option<(usize, &'static str)> = None;
+        let cols = layout
+            .coords
+            .iter()
+            .copied()
+            .enumerate()
+            .chain(layout.t.map(|c| (3, c)));
+        let mut t = 0.0;
+        for (k, col) in cols {
+            match self.value(&fields[col], col, names, rec)? {
+                Some(v) if k == 3 => t = v,
+                Some(v) => p[k] = v,
+                None => {
+                    gap.get_or_insert((col, self.missing_kind(&fields[col])));
+                }
+            }
+        }
+        let Some((col, what)) = gap else {
+            return Ok(Some((p, t)));
+        };
+        // A missing value breaks the curve here.
+        asm.end_piece();
+        let line = rec.line;
+        if st.missing_warned < MISSING_WARNINGS {
+            st.missing_warned += 1;
+            let name = column_label(names, col);
+            self.warn(
+                line,
+                format!("{name} is missing ({what}): the curve is broken here"),
+            );
+        } else {
+            let (n, _) = st.missing_more.unwrap_or((0, line));
+            st.missing_more = Some((n + 1, line));
+        }
+        Ok(None)
+    }
+
+    /// The error of a file without a point: what it held instead.
+    fn no_data(&self, opening: &Opening, content: usize, started: bool) -> Error {
+        let message = if content > 0 && !started && opening.header.is_some() {
+            "a header row but no data rows: expected rows of numbers".to_string()
+        } else if content > 0 && !started && opening.title.is_some() {
+            "a name line but no data rows: expected rows of numbers".to_string()
+        } else if started {
+            "every row has a missing value: nothing to draw".to_string()
+        } else if memchr::memchr(b'#', self.bytes).is_some() {
+            "only comments, no data rows: expected rows of numbers".to_string()
+        } else {
+            "the file is empty: expected rows of numbers (x y, or x y z)".to_string()
+        };
+        Error::NoData {
+            source_name: self.source_name.to_string(),
+            message,
+        }
+    }
+
+    /// `--index`: keeps the curves of the data sets (or the series) selected, renumbering
+    /// the series left; an error naming what there is when nothing is selected.
+    fn select_index(
+        &self,
+        sel: &IndexSelection,
+        curves: &mut Vec<Curve>,
+        series: Vec<Series>,
+        datasets: usize,
+    ) -> Result<Vec<Series>> {
+        let keep = |c: &Curve| match sel {
+            IndexSelection::Name(n) => c.name.as_deref() == Some(n.as_str()),
+            _ => sel.selects(c.dataset),
+        };
+        curves.retain(keep);
+        if curves.is_empty() {
+            let names: Vec<String> = series
+                .iter()
+                .filter_map(|s| s.name.as_deref())
+                .take(20)
+                .map(|n| format!("\"{}\"", shown(n.as_bytes())))
+                .collect();
+            return Err(Error::InvalidOption(match sel {
+                IndexSelection::Name(n) => format!(
+                    "--index: {} has no series named \"{}\"{}",
+                    self.source_name,
+                    shown(n.as_bytes()),
+                    if names.is_empty() {
+                        String::new()
+                    } else {
+                        format!("; it has {}", names.join(", "))
+                    }
+                ),
+                _ => format!(
+                    "--index selects no data set: {} has {datasets} (0 to {})",
+                    self.source_name,
+                    datasets.saturating_sub(1)
+                ),
+            }));
+        }
+        // Renumber the series that are left.
+        let mut renumber: HashMap<usize, usize> = HashMap::new();
+        let mut kept = Vec::new();
+        for c in curves.iter_mut() {
+            let n = *renumber.entry(c.series).or_insert_with(|| {
+                kept.push(series[c.series].clone());
+                kept.len() - 1
+            });
+            c.series = n;
+        }
+        Ok(kept)
+    }
+
+    /// Blocks of one point (or of coincident points) are kept as lone points, with a
+    /// warning; an error when every curve is one (naming the lines where missing values
+    /// broke the curve).
+    fn keep_lone_points(&mut self, curves: &mut [Curve]) -> Result<()> {
         if curves.iter().all(Curve::is_lone_point) {
             let first = &curves[0];
             let broken: Vec<String> = self
@@ -579,27 +696,7 @@ impl<'a> Reader<'a> {
                 l.truncate(1);
             }
         }
-        self.warnings.sort_by_key(|w| w.line);
-        Ok(PointFile {
-            source_name: self.source_name.to_string(),
-            header: opening.header,
-            title: opening.title,
-            name_line,
-            time_axes: {
-                let mut axes = [false; 3];
-                for (k, c) in layout.coords.iter().enumerate() {
-                    axes[k] = self.time_cols.contains(c);
-                }
-                axes
-            },
-            x_text: std::mem::take(&mut self.x_text),
-            kind,
-            delimiter: self.delimiter,
-            curves,
-            series,
-            datasets,
-            warnings: self.warnings,
-        })
+        Ok(())
     }
 
     /// True when no data row follows the lexer's position.
