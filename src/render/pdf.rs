@@ -58,13 +58,7 @@ pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
             _ => {}
         }
     }
-    let mut alpha = |fill: u8, stroke: u8, alphas: &mut BTreeMap<(u8, u8), String>| {
-        let n = alphas.len();
-        alphas
-            .entry((fill, stroke))
-            .or_insert_with(|| format!("A{n}"))
-            .clone()
-    };
+    let mut alpha = alpha_name;
 
     let mut c = Content::new();
     // Pixels, y down, to points, y up.
@@ -100,52 +94,8 @@ pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
             in_clip = clipped;
         }
         match &items[i] {
-            Item::Curve(first) => {
-                let mut j = i;
-                let mut run: Vec<&CurveItem> = Vec::new();
-                while let Some(Item::Curve(cv)) = items.get(j) {
-                    if cv.color != first.color
-                        || cv.width.to_bits() != first.width.to_bits()
-                        || cv.clipped != first.clipped
-                    {
-                        break;
-                    }
-                    run.push(cv);
-                    j += 1;
-                }
-                c.save_state();
-                set_stroke(&mut c, first.color, &mut alphas, &mut alpha);
-                c.set_line_width(first.width as f32);
-                c.set_line_cap(LineCapStyle::RoundCap);
-                c.set_line_join(LineJoinStyle::RoundJoin);
-                let mut any = false;
-                for cv in run {
-                    for (k, path) in cv.paths.iter().enumerate() {
-                        let Some(p0) = path.first() else { continue };
-                        c.move_to(r(p0[0]), r(p0[1]));
-                        if path.len() == 1 {
-                            c.line_to(r(p0[0]), r(p0[1]));
-                        }
-                        let mut last = (r(p0[0]), r(p0[1]));
-                        for q in &path[1..] {
-                            // Vertices that round to the same 0.01 px add nothing.
-                            let next = (r(q[0]), r(q[1]));
-                            if next != last {
-                                c.line_to(next.0, next.1);
-                                last = next;
-                            }
-                        }
-                        if cv.closed && k == 0 {
-                            c.close_path();
-                        }
-                        any = true;
-                    }
-                }
-                if any {
-                    c.stroke();
-                }
-                c.restore_state();
-                i = j;
+            Item::Curve(_) => {
+                i = curve_run(&mut c, items, i, &mut alphas);
                 continue;
             }
             Item::Stroke(s) => stroke(&mut c, s, &mut alphas, &mut alpha),
@@ -186,37 +136,13 @@ pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
     pdf.catalog(catalog).pages(pages);
     pdf.pages(pages).kids([page]).count(1);
     // Marker symbols: their own small content streams, drawn around the origin.
-    let mut symbol_streams = Vec::new();
-    for (m, _, id) in &symbols {
-        let mut s = Content::new();
-        let mut local = BTreeMap::new();
-        let mut a = |fill: u8, stroke: u8, map: &mut BTreeMap<(u8, u8), String>| {
-            let n = map.len();
-            map.entry((fill, stroke))
-                .or_insert_with(|| format!("A{n}"))
-                .clone()
-        };
-        let d = m.symbol_path();
-        if m.is_stroked() {
-            set_stroke(&mut s, m.fill, &mut local, &mut a);
-            s.set_line_width(m.line_width() as f32);
-            s.set_line_cap(LineCapStyle::RoundCap);
-            path(&mut s, &d);
-            s.stroke();
-        } else {
-            set_fill(&mut s, m.fill, &mut local, &mut a);
-            if let Some(o) = m.outline {
-                set_stroke(&mut s, o, &mut local, &mut a);
-                s.set_line_width(m.outline_width() as f32);
-                path(&mut s, &d);
-                s.fill_nonzero_and_stroke();
-            } else {
-                path(&mut s, &d);
-                s.fill_nonzero();
-            }
-        }
-        symbol_streams.push((*id, m.size, deflate(&s.finish()), local));
-    }
+    let symbol_streams: Vec<_> = symbols
+        .iter()
+        .map(|(m, _, id)| {
+            let (data, local) = symbol_content(m);
+            (*id, m.size, data, local)
+        })
+        .collect();
     let alpha_ids: Vec<(String, (u8, u8), Ref)> = {
         let mut all: BTreeMap<(u8, u8), String> = alphas.clone();
         for (_, _, _, local) in &symbol_streams {
@@ -260,7 +186,123 @@ pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
     }
     pdf.stream(content_id, &deflate(&content))
         .filter(Filter::FlateDecode);
-    for (id, size, data, local) in &symbol_streams {
+    write_symbols(&mut pdf, &symbol_streams, &alpha_ids);
+    for (_, (fill, stroke), id) in &alpha_ids {
+        pdf.ext_graphics(*id)
+            .non_stroking_alpha(f32::from(*fill) / 255.0)
+            .stroking_alpha(f32::from(*stroke) / 255.0);
+    }
+    let mut d = pdf.document_info(info_id);
+    let producer = format!("splinefig {}", env!("CARGO_PKG_VERSION"));
+    d.producer(TextStr(&producer));
+    for (key, value) in info {
+        d.pair(Name(key.as_bytes()), TextStr(value));
+    }
+    drop(d);
+    Ok(pdf.finish())
+}
+
+/// The resource name of the graphics state with `fill` and `stroke` alpha in `map`,
+/// added when new.
+fn alpha_name(fill: u8, stroke: u8, map: &mut BTreeMap<(u8, u8), String>) -> String {
+    let n = map.len();
+    map.entry((fill, stroke))
+        .or_insert_with(|| format!("A{n}"))
+        .clone()
+}
+
+/// Strokes the run of curve items from `items[i]` that share its colour, width and clip
+/// as one path (round caps and joins); returns the index after the run.
+fn curve_run(
+    c: &mut Content,
+    items: &[Item],
+    i: usize,
+    alphas: &mut BTreeMap<(u8, u8), String>,
+) -> usize {
+    let Some(Item::Curve(first)) = items.get(i) else {
+        return i + 1;
+    };
+    let mut j = i;
+    let mut run: Vec<&CurveItem> = Vec::new();
+    while let Some(Item::Curve(cv)) = items.get(j) {
+        if cv.color != first.color
+            || cv.width.to_bits() != first.width.to_bits()
+            || cv.clipped != first.clipped
+        {
+            break;
+        }
+        run.push(cv);
+        j += 1;
+    }
+    c.save_state();
+    set_stroke(c, first.color, alphas, &mut alpha_name);
+    c.set_line_width(first.width as f32);
+    c.set_line_cap(LineCapStyle::RoundCap);
+    c.set_line_join(LineJoinStyle::RoundJoin);
+    let mut any = false;
+    for cv in run {
+        for (k, path) in cv.paths.iter().enumerate() {
+            let Some(p0) = path.first() else { continue };
+            c.move_to(r(p0[0]), r(p0[1]));
+            if path.len() == 1 {
+                c.line_to(r(p0[0]), r(p0[1]));
+            }
+            let mut last = (r(p0[0]), r(p0[1]));
+            for q in &path[1..] {
+                // Vertices that round to the same 0.01 px add nothing.
+                let next = (r(q[0]), r(q[1]));
+                if next != last {
+                    c.line_to(next.0, next.1);
+                    last = next;
+                }
+            }
+            if cv.closed && k == 0 {
+                c.close_path();
+            }
+            any = true;
+        }
+    }
+    if any {
+        c.stroke();
+    }
+    c.restore_state();
+    j
+}
+
+/// A marker symbol's content stream (deflated), drawn around the origin, and the alpha
+/// states it names.
+fn symbol_content(m: &MarkerItem) -> (Vec<u8>, BTreeMap<(u8, u8), String>) {
+    let mut s = Content::new();
+    let mut local = BTreeMap::new();
+    let a = &mut alpha_name;
+    let d = m.symbol_path();
+    if m.is_stroked() {
+        set_stroke(&mut s, m.fill, &mut local, a);
+        s.set_line_width(m.line_width() as f32);
+        s.set_line_cap(LineCapStyle::RoundCap);
+        path(&mut s, &d);
+        s.stroke();
+    } else {
+        set_fill(&mut s, m.fill, &mut local, a);
+        if let Some(o) = m.outline {
+            set_stroke(&mut s, o, &mut local, a);
+            s.set_line_width(m.outline_width() as f32);
+            path(&mut s, &d);
+            s.fill_nonzero_and_stroke();
+        } else {
+            path(&mut s, &d);
+            s.fill_nonzero();
+        }
+    }
+    (deflate(&s.finish()), local)
+}
+
+/// One marker symbol's data with its id, size and local alpha names.
+type SymbolStream = (Ref, f64, Vec<u8>, BTreeMap<(u8, u8), String>);
+
+/// Writes the marker symbols as form XObjects with their alpha states.
+fn write_symbols(pdf: &mut Pdf, streams: &[SymbolStream], alpha_ids: &[(String, (u8, u8), Ref)]) {
+    for (id, size, data, local) in streams {
         let r = (size / 2.0 + 2.0) as f32;
         let mut x = pdf.form_xobject(*id, data);
         x.filter(Filter::FlateDecode);
@@ -268,28 +310,13 @@ pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
         if !local.is_empty() {
             let mut res = x.resources();
             let mut g = res.ext_g_states();
-            for (name, key, id) in &alpha_ids {
+            for (_, key, id) in alpha_ids {
                 if let Some(local_name) = local.get(key) {
-                    let _ = name;
                     g.pair(Name(local_name.as_bytes()), *id);
                 }
             }
         }
     }
-    for (_, (fill, stroke), id) in &alpha_ids {
-        pdf.ext_graphics(*id)
-            .non_stroking_alpha(f32::from(*fill) / 255.0)
-            .stroking_alpha(f32::from(*stroke) / 255.0);
-    }
-    {
-        let mut d = pdf.document_info(info_id);
-        let producer = format!("splinefig {}", env!("CARGO_PKG_VERSION"));
-        d.producer(TextStr(&producer));
-        for (key, value) in info {
-            d.pair(Name(key.as_bytes()), TextStr(value));
-        }
-    }
-    Ok(pdf.finish())
 }
 
 type AlphaFn<'a> = dyn FnMut(u8, u8, &mut BTreeMap<(u8, u8), String>) -> String + 'a;
