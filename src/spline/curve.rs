@@ -57,20 +57,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         _ => None,
     };
     let t_at = |i: usize| column_t.map_or(0.0, |t| t[i]);
-    if let EndCondition::Clamped { start, end } = options.end_condition {
-        for (flag, v) in [("--start-tangent", start), ("--end-tangent", end)] {
-            if curve.dim == 3 && v[2].is_nan() {
-                return Err(Error::InvalidOption(format!(
-                    "{source_name}:{first_line}: the data is 3D (x y z): {flag} needs three components X,Y,Z"
-                )));
-            }
-            if curve.dim == 2 && !v[2].is_nan() && v[2] != 0.0 {
-                return Err(Error::InvalidOption(format!(
-                    "{source_name}:{first_line}: {flag} has a z component but the data is 2D (x y); give X,Y, or read three columns with --3d"
-                )));
-            }
-        }
-    }
+    check_tangents(curve, options, source_name, first_line)?;
     let done = |spline: CubicSpline, lines: Vec<usize>, labels, warnings| FittedCurve {
         spline,
         lines,
@@ -112,53 +99,10 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
     }
 
     // Points closer than this are one point.
-    let size = {
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
-        for p in &curve.points {
-            for k in 0..3 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
-        }
-        (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
-    };
-    let eps = NEAR_DUPLICATE * size;
+    let eps = NEAR_DUPLICATE * curve_size(&curve.points);
     let close = |p: &[f64; 3], q: &[f64; 3]| p == q || params::distance(p, q) <= eps;
-
-    // The points that make knots: all of them unless close neighbours must merge.
-    let merge =
-        param.needs_distinct_points() && curve.points.windows(2).any(|w| close(&w[0], &w[1]));
-    // The indices of the kept points, when some are merged away.
-    let kept: Option<Vec<usize>> = merge.then(|| {
-        let mut kept: Vec<usize> = Vec::with_capacity(curve.points.len());
-        for (i, p) in curve.points.iter().enumerate() {
-            if let Some(&last) = kept.last() {
-                let q = &curve.points[last];
-                if close(q, p) {
-                    let what = if q == p {
-                        "repeats the point".to_string()
-                    } else {
-                        format!(
-                            "is {:.1e} from the point (closer than {NEAR_DUPLICATE:e} of the curve's size)",
-                            params::distance(q, p)
-                        )
-                    };
-                    warn(
-                        &mut warnings,
-                        curve.lines[i],
-                        format!(
-                            "{what} of line {}: coincident points merged ({} parameter steps must be positive)",
-                            curve.lines[last],
-                            param.name()
-                        ),
-                    );
-                    continue;
-                }
-            }
-            kept.push(i);
-        }
-        kept
+    let kept = kept_points(curve, param, eps, &mut |line, message| {
+        warn(&mut warnings, line, message)
     });
     let idx = |j: usize| kept.as_ref().map_or(j, |k| k[j]);
     let point = |j: usize| &curve.points[idx(j)];
@@ -174,12 +118,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             )));
         }
         // At least 3 distinct points: p0, a point q != p0, and a third point off both.
-        let p0 = *point(0);
-        let distinct = match (0..count).map(point).find(|&&q| q != p0) {
-            None => 1,
-            Some(&q) if (0..count).map(point).any(|&r| r != p0 && r != q) => 3,
-            Some(_) => 2,
-        };
+        let distinct = distinct_up_to_3((0..count).map(point));
         if distinct < 3 {
             return Err(Error::TooFewPointsForClosed {
                 source_name: source_name.to_string(),
@@ -248,22 +187,8 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             ),
         });
     }
-    let spline = CubicSpline::fit(&points, curve.dim, knots, options).map_err(|f| match f {
-        FitFailure::TooFewPoints => Error::TooFewPoints {
-            source_name: source_name.to_string(),
-            line: first_line,
-            found: points.len(),
-            note: String::new(),
-        },
-        FitFailure::OutOfMemory => out_of_memory(source_name, first_line, points.len()),
-        FitFailure::KnotsNotIncreasing(_) | FitFailure::NonFinite | FitFailure::BadShape => Error::Numeric {
-            source_name: source_name.to_string(),
-            line: first_line,
-            message:
-                "the fit overflowed the range of f64 (parameter steps too small for these values?)"
-                    .into(),
-        },
-    })?;
+    let spline = CubicSpline::fit(&points, curve.dim, knots, options)
+        .map_err(|f| fit_error(f, source_name, first_line, points.len()))?;
     // Labels follow the knots (a closed curve's last knot is its first point).
     let labels = curve.labels.as_ref().map(|all| {
         (0..lines.len())
@@ -272,6 +197,123 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
     });
     Ok(done(spline, lines, labels, warnings))
 }
+/// Refuses end tangents that do not match the data's dimension: a 3D curve needs three
+/// components, a 2D one no z.
+fn check_tangents(
+    curve: &Curve,
+    options: FitOptions,
+    source_name: &str,
+    first_line: usize,
+) -> Result<()> {
+    if let EndCondition::Clamped { start, end } = options.end_condition {
+        for (flag, v) in [("--start-tangent", start), ("--end-tangent", end)] {
+            if curve.dim == 3 && v[2].is_nan() {
+                return Err(Error::InvalidOption(format!(
+                    "{source_name}:{first_line}: the data is 3D (x y z): {flag} needs three components X,Y,Z"
+                )));
+            }
+            if curve.dim == 2 && !v[2].is_nan() && v[2] != 0.0 {
+                return Err(Error::InvalidOption(format!(
+                    "{source_name}:{first_line}: {flag} has a z component but the data is 2D (x y); give X,Y, or read three columns with --3d"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The largest side of the points' bounding box.
+fn curve_size(points: &[[f64; 3]]) -> f64 {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in points {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
+}
+
+/// The indices of the points kept when `param` needs distinct points and some neighbours
+/// lie within `eps` of each other (each merge is given to `warn` with its line); `None`
+/// when every point is kept.
+fn kept_points(
+    curve: &Curve,
+    param: Parameterization,
+    eps: f64,
+    warn: &mut dyn FnMut(usize, String),
+) -> Option<Vec<usize>> {
+    let close = |p: &[f64; 3], q: &[f64; 3]| p == q || params::distance(p, q) <= eps;
+    let merge =
+        param.needs_distinct_points() && curve.points.windows(2).any(|w| close(&w[0], &w[1]));
+    if !merge {
+        return None;
+    }
+    let mut kept: Vec<usize> = Vec::with_capacity(curve.points.len());
+    for (i, p) in curve.points.iter().enumerate() {
+        if let Some(&last) = kept.last() {
+            let q = &curve.points[last];
+            if close(q, p) {
+                let what = if q == p {
+                    "repeats the point".to_string()
+                } else {
+                    format!(
+                        "is {:.1e} from the point (closer than {NEAR_DUPLICATE:e} of the curve's size)",
+                        params::distance(q, p)
+                    )
+                };
+                warn(
+                    curve.lines[i],
+                    format!(
+                        "{what} of line {}: coincident points merged ({} parameter steps must be positive)",
+                        curve.lines[last],
+                        param.name()
+                    ),
+                );
+                continue;
+            }
+        }
+        kept.push(i);
+    }
+    Some(kept)
+}
+
+/// How many distinct points there are among `points`, counting to 3 at most.
+fn distinct_up_to_3<'p>(points: impl Iterator<Item = &'p [f64; 3]> + Clone) -> usize {
+    let mut all = points;
+    let Some(p0) = all.clone().next().copied() else {
+        return 0;
+    };
+    match all.clone().find(|&&q| q != p0) {
+        None => 1,
+        Some(&q) if all.any(|&r| r != p0 && r != q) => 3,
+        Some(_) => 2,
+    }
+}
+
+/// The error of a low-level fit failure, for the curve's file and first line.
+fn fit_error(f: FitFailure, source_name: &str, first_line: usize, points: usize) -> Error {
+    match f {
+        FitFailure::TooFewPoints => Error::TooFewPoints {
+            source_name: source_name.to_string(),
+            line: first_line,
+            found: points,
+            note: String::new(),
+        },
+        FitFailure::OutOfMemory => out_of_memory(source_name, first_line, points),
+        FitFailure::KnotsNotIncreasing(_) | FitFailure::NonFinite | FitFailure::BadShape => {
+            Error::Numeric {
+                source_name: source_name.to_string(),
+                line: first_line,
+                message:
+                    "the fit overflowed the range of f64 (parameter steps too small for these values?)"
+                        .into(),
+            }
+        }
+    }
+}
+
 /// Fits `curve` again into `fitted`, reusing its memory (no page is touched for the first
 /// time when the curve is no bigger than the last one): for callers that fit many curves.
 /// The result is the one [`fit_curve`] gives.
