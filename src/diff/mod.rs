@@ -276,217 +276,277 @@ fn is_antialiased(img: &Image, x: u32, y: u32, other: &Image, on: AlphaBackgroun
 
 /// Compares two images; see the module documentation for the metric.
 pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparison {
-    let size_mismatch = (expected.width, expected.height) != (actual.width, actual.height);
-    let (w, h) = (
-        expected.width.min(actual.width),
-        expected.height.min(actual.height),
-    );
-    let (uw, uh) = (
-        expected.width.max(actual.width),
-        expected.height.max(actual.height),
-    );
-    let total = u64::from(uw) * u64::from(uh);
-    let max_delta = MAX_YIQ_DELTA * opts.threshold * opts.threshold;
-    let want_image = opts.want_image;
-    // The overlay covers the union of both areas.
-    let mut out = want_image.then(|| vec![0u8; 4 * (uw as usize) * (uh as usize)]);
-    let (mut diff, mut aa, mut ignored) = (0u64, 0u64, 0u64);
-    let mut bbox: Option<[u32; 4]> = None;
-    let (mut max_channel, mut sq_sum, mut compared) = (0u8, 0f64, 0u64);
-    let ignored_at = |x: u32, y: u32| {
-        opts.ignore
-            .iter()
-            .any(|r| x >= r[0] && x <= r[2] && y >= r[1] && y <= r[3])
-            || opts.ignore_mask.as_ref().is_some_and(|m| {
-                x < m.width && y < m.height && {
-                    let p = m.pixel(x, y);
-                    p[3] >= 128 && p[..3].iter().any(|&c| c >= 128)
-                }
-            })
-    };
-    let mark = |bbox: &mut Option<[u32; 4]>, x: u32, y: u32| {
-        *bbox = Some(match *bbox {
-            None => [x, y, x, y],
-            Some([x1, y1, x2, y2]) => [x1.min(x), y1.min(y), x2.max(x), y2.max(y)],
-        });
-    };
-    let any_ignore = !opts.ignore.is_empty() || opts.ignore_mask.is_some();
-    let on = opts.alpha_background;
-    let mask = opts.style == DiffStyle::Mask;
-    // An unchanged pixel in the diff image: pixelmatch's grey, or nothing in a mask.
-    let fade = |p: [u8; 4]| {
-        if mask {
-            [0, 0, 0, 0]
-        } else {
-            faded(p, opts.fade)
-        }
-    };
-    let opaque = |c: [u8; 3]| [c[0], c[1], c[2], 255];
-    // Unchanged pixels are mostly one colour (the background): remember the last fade.
-    let mut last_faded: Option<(u32, [u8; 4])> = None;
+    let mut c = Comparer::new(expected, actual, opts);
+    let (w, h) = (c.w, c.h);
     for y in 0..h {
         let row_e = &expected.data[4 * (y * expected.width) as usize..][..4 * w as usize];
         let row_a = &actual.data[4 * (y * actual.width) as usize..][..4 * w as usize];
         // Without a diff image, equal pixels need nothing: equal rows and runs of 16 equal
         // pixels are skipped with one memory comparison each.
-        let fast = out.is_none() && !any_ignore;
-        if fast && row_e == row_a {
-            compared += u64::from(w);
+        if c.out.is_none() && !c.any_ignore && row_e == row_a {
+            c.compared += u64::from(w);
             continue;
         }
         let mut x = 0u32;
         while x < w {
-            if !any_ignore && x.is_multiple_of(16) && x + 16 <= w {
+            if !c.any_ignore && x.is_multiple_of(16) && x + 16 <= w {
                 let j = 4 * x as usize;
                 if row_e[j..j + 64] == row_a[j..j + 64] {
-                    // 16 equal pixels; with a diff image, the common case of one colour
-                    // (the background) is one faded value written 16 times.
-                    let run = &row_e[j..j + 64];
-                    if let Some(o) = out.as_mut() {
-                        let first = [run[0], run[1], run[2], run[3]];
-                        if first[3] == 255 && run.chunks_exact(4).all(|p| p == first) {
-                            let key = u32::from_ne_bytes(first);
-                            let f = match last_faded {
-                                Some((k, f)) if k == key => f,
-                                _ => {
-                                    let f = fade(first);
-                                    last_faded = Some((key, f));
-                                    f
-                                }
-                            };
-                            let oi = 4 * (y as usize * uw as usize + x as usize);
-                            for q in o[oi..oi + 64].chunks_exact_mut(4) {
-                                q.copy_from_slice(&f);
-                            }
-                        } else {
-                            for (k, p) in run.chunks_exact(4).enumerate() {
-                                let oi = 4 * (y as usize * uw as usize + x as usize + k);
-                                o[oi..oi + 4].copy_from_slice(&fade([p[0], p[1], p[2], p[3]]));
-                            }
-                        }
-                    }
-                    compared += 16;
+                    c.equal_run(&row_e[j..j + 64], x, y);
                     x += 16;
                     continue;
                 }
             }
             let j = 4 * x as usize;
-            x += 1;
-            let x = x - 1;
             let pe: [u8; 4] = [row_e[j], row_e[j + 1], row_e[j + 2], row_e[j + 3]];
             let pa: [u8; 4] = [row_a[j], row_a[j + 1], row_a[j + 2], row_a[j + 3]];
-            let oi = 4 * (y as usize * uw as usize + x as usize);
-            let same = pe == pa;
-            compared += 1;
-            let ignore_here = any_ignore && ignored_at(x, y);
-            if same && !ignore_here {
-                if let Some(o) = out.as_mut() {
-                    let key = u32::from_ne_bytes(pe);
-                    let f = match last_faded {
-                        Some((k, f)) if k == key && pe[3] == 255 => f,
-                        _ => {
-                            let f = fade(pe);
-                            last_faded = Some((key, f));
-                            f
-                        }
-                    };
-                    o[oi..oi + 4].copy_from_slice(&f);
-                }
-                continue;
-            }
-            if !same {
-                let m = pe
-                    .iter()
-                    .zip(&pa)
-                    .map(|(a, b)| a.abs_diff(*b))
-                    .max()
-                    .unwrap_or(0);
-                max_channel = max_channel.max(m);
-                sq_sum += pe
-                    .iter()
-                    .zip(&pa)
-                    .map(|(a, b)| (f64::from(*a) - f64::from(*b)).powi(2))
-                    .sum::<f64>();
-            }
-            if ignore_here {
-                ignored += 1;
-                if let Some(o) = out.as_mut() {
-                    o[oi..oi + 4].copy_from_slice(&fade(pe));
-                }
-                continue;
-            }
-            let delta = color_delta_on(pe, pa, x, y, on);
-            let colour = if delta.abs() > max_delta {
-                if !opts.include_aa
-                    && (is_antialiased(expected, x, y, actual, on)
-                        || is_antialiased(actual, x, y, expected, on))
-                {
-                    aa += 1;
-                    if mask {
-                        [0, 0, 0, 0]
-                    } else {
-                        opaque(opts.aa_color)
-                    }
-                } else {
-                    diff += 1;
-                    mark(&mut bbox, x, y);
-                    match opts.diff_color_alt {
-                        Some(alt) if delta < 0.0 => opaque(alt),
-                        _ => opaque(opts.diff_color),
-                    }
-                }
-            } else {
-                fade(pe)
-            };
-            if let Some(o) = out.as_mut() {
-                o[oi..oi + 4].copy_from_slice(&colour);
-            }
+            c.pixel(pe, pa, x, y);
+            x += 1;
         }
     }
-    // Outside the overlap every pixel differs.
-    if size_mismatch {
-        for y in 0..uh {
-            for x in 0..uw {
-                if x < w && y < h {
-                    continue;
-                }
-                diff += 1;
-                mark(&mut bbox, x, y);
-                if let Some(o) = out.as_mut() {
-                    let oi = 4 * (y as usize * uw as usize + x as usize);
-                    o[oi..oi + 4].copy_from_slice(&opaque(opts.diff_color));
-                }
-            }
-        }
-    }
-    let rms = if compared == 0 {
-        0.0
-    } else {
-        (sq_sum / (4.0 * compared as f64)).sqrt()
-    };
-    let image = match out {
-        Some(data) if diff > 0 || size_mismatch => Some(style_image(
-            Image {
-                width: uw,
-                height: uh,
-                data: data.into(),
-            },
+    c.finish()
+}
+
+/// One comparison under way: the images, the options, the diff image being drawn and the
+/// counts so far.
+struct Comparer<'a> {
+    expected: &'a Image,
+    actual: &'a Image,
+    opts: &'a DiffOptions,
+    /// The overlap's size.
+    w: u32,
+    h: u32,
+    /// The union's size (the diff image's).
+    uw: u32,
+    uh: u32,
+    max_delta: f64,
+    any_ignore: bool,
+    mask: bool,
+    out: Option<Vec<u8>>,
+    /// Unchanged pixels are mostly one colour (the background): the last fade.
+    last_faded: Option<(u32, [u8; 4])>,
+    diff: u64,
+    aa: u64,
+    ignored: u64,
+    bbox: Option<[u32; 4]>,
+    max_channel: u8,
+    sq_sum: f64,
+    compared: u64,
+}
+
+impl<'a> Comparer<'a> {
+    fn new(expected: &'a Image, actual: &'a Image, opts: &'a DiffOptions) -> Comparer<'a> {
+        let (uw, uh) = (
+            expected.width.max(actual.width),
+            expected.height.max(actual.height),
+        );
+        Comparer {
             expected,
             actual,
-            opts.style,
-        )),
-        _ => None,
-    };
-    Comparison {
-        diff_pixels: diff,
-        aa_pixels: aa,
-        ignored_pixels: ignored,
-        total_pixels: total,
-        bbox,
-        max_channel_delta: max_channel,
-        rms,
-        size_mismatch,
-        image,
+            opts,
+            w: expected.width.min(actual.width),
+            h: expected.height.min(actual.height),
+            uw,
+            uh,
+            max_delta: MAX_YIQ_DELTA * opts.threshold * opts.threshold,
+            any_ignore: !opts.ignore.is_empty() || opts.ignore_mask.is_some(),
+            mask: opts.style == DiffStyle::Mask,
+            // The overlay covers the union of both areas.
+            out: opts
+                .want_image
+                .then(|| vec![0u8; 4 * (uw as usize) * (uh as usize)]),
+            last_faded: None,
+            diff: 0,
+            aa: 0,
+            ignored: 0,
+            bbox: None,
+            max_channel: 0,
+            sq_sum: 0.0,
+            compared: 0,
+        }
+    }
+
+    fn ignored_at(&self, x: u32, y: u32) -> bool {
+        self.opts
+            .ignore
+            .iter()
+            .any(|r| x >= r[0] && x <= r[2] && y >= r[1] && y <= r[3])
+            || self.opts.ignore_mask.as_ref().is_some_and(|m| {
+                x < m.width && y < m.height && {
+                    let p = m.pixel(x, y);
+                    p[3] >= 128 && p[..3].iter().any(|&c| c >= 128)
+                }
+            })
+    }
+
+    fn mark(&mut self, x: u32, y: u32) {
+        self.bbox = Some(match self.bbox {
+            None => [x, y, x, y],
+            Some([x1, y1, x2, y2]) => [x1.min(x), y1.min(y), x2.max(x), y2.max(y)],
+        });
+    }
+
+    /// An unchanged pixel in the diff image: pixelmatch's grey, or nothing in a mask.
+    #[inline]
+    fn fade(&self, p: [u8; 4]) -> [u8; 4] {
+        if self.mask {
+            [0, 0, 0, 0]
+        } else {
+            faded(p, self.opts.fade)
+        }
+    }
+
+    /// [`Self::fade`] of an opaque pixel, remembered for the next one of its colour.
+    #[inline]
+    fn fade_cached(&mut self, p: [u8; 4]) -> [u8; 4] {
+        let key = u32::from_ne_bytes(p);
+        match self.last_faded {
+            Some((k, f)) if k == key && p[3] == 255 => f,
+            _ => {
+                let f = self.fade(p);
+                self.last_faded = Some((key, f));
+                f
+            }
+        }
+    }
+
+    #[inline]
+    fn put(&mut self, x: u32, y: u32, colour: [u8; 4]) {
+        let uw = self.uw as usize;
+        if let Some(o) = self.out.as_mut() {
+            let oi = 4 * (y as usize * uw + x as usize);
+            o[oi..oi + 4].copy_from_slice(&colour);
+        }
+    }
+
+    /// 16 equal pixels from `(x, y)`; with a diff image, the common case of one colour (the
+    /// background) is one faded value written 16 times.
+    fn equal_run(&mut self, run: &[u8], x: u32, y: u32) {
+        self.compared += 16;
+        if self.out.is_none() {
+            return;
+        }
+        let first = [run[0], run[1], run[2], run[3]];
+        if first[3] == 255 && run.chunks_exact(4).all(|p| p == first) {
+            let f = self.fade_cached(first);
+            for k in 0..16 {
+                self.put(x + k, y, f);
+            }
+        } else {
+            for (k, p) in run.chunks_exact(4).enumerate() {
+                let f = self.fade([p[0], p[1], p[2], p[3]]);
+                self.put(x + k as u32, y, f);
+            }
+        }
+    }
+
+    /// One pixel of the overlap: `pe` expected, `pa` actual.
+    fn pixel(&mut self, pe: [u8; 4], pa: [u8; 4], x: u32, y: u32) {
+        let same = pe == pa;
+        self.compared += 1;
+        let ignore_here = self.any_ignore && self.ignored_at(x, y);
+        if same && !ignore_here {
+            if self.out.is_some() {
+                let f = self.fade_cached(pe);
+                self.put(x, y, f);
+            }
+            return;
+        }
+        if !same {
+            let m = pe
+                .iter()
+                .zip(&pa)
+                .map(|(a, b)| a.abs_diff(*b))
+                .max()
+                .unwrap_or(0);
+            self.max_channel = self.max_channel.max(m);
+            self.sq_sum += pe
+                .iter()
+                .zip(&pa)
+                .map(|(a, b)| (f64::from(*a) - f64::from(*b)).powi(2))
+                .sum::<f64>();
+        }
+        if ignore_here {
+            self.ignored += 1;
+            let f = self.fade(pe);
+            self.put(x, y, f);
+            return;
+        }
+        let opts = self.opts;
+        let on = opts.alpha_background;
+        let opaque = |c: [u8; 3]| [c[0], c[1], c[2], 255];
+        let delta = color_delta_on(pe, pa, x, y, on);
+        let colour = if delta.abs() > self.max_delta {
+            if !opts.include_aa
+                && (is_antialiased(self.expected, x, y, self.actual, on)
+                    || is_antialiased(self.actual, x, y, self.expected, on))
+            {
+                self.aa += 1;
+                if self.mask {
+                    [0, 0, 0, 0]
+                } else {
+                    opaque(opts.aa_color)
+                }
+            } else {
+                self.diff += 1;
+                self.mark(x, y);
+                match opts.diff_color_alt {
+                    Some(alt) if delta < 0.0 => opaque(alt),
+                    _ => opaque(opts.diff_color),
+                }
+            }
+        } else {
+            self.fade(pe)
+        };
+        self.put(x, y, colour);
+    }
+
+    /// The counts and the diff image; outside the overlap every pixel differs.
+    fn finish(mut self) -> Comparison {
+        let (expected, actual) = (self.expected, self.actual);
+        let size_mismatch = (expected.width, expected.height) != (actual.width, actual.height);
+        if size_mismatch {
+            let c = self.opts.diff_color;
+            for y in 0..self.uh {
+                for x in 0..self.uw {
+                    if x < self.w && y < self.h {
+                        continue;
+                    }
+                    self.diff += 1;
+                    self.mark(x, y);
+                    self.put(x, y, [c[0], c[1], c[2], 255]);
+                }
+            }
+        }
+        let rms = if self.compared == 0 {
+            0.0
+        } else {
+            (self.sq_sum / (4.0 * self.compared as f64)).sqrt()
+        };
+        let image = match self.out {
+            Some(data) if self.diff > 0 || size_mismatch => Some(style_image(
+                Image {
+                    width: self.uw,
+                    height: self.uh,
+                    data: data.into(),
+                },
+                expected,
+                actual,
+                self.opts.style,
+            )),
+            _ => None,
+        };
+        Comparison {
+            diff_pixels: self.diff,
+            aa_pixels: self.aa,
+            ignored_pixels: self.ignored,
+            total_pixels: u64::from(self.uw) * u64::from(self.uh),
+            bbox: self.bbox,
+            max_channel_delta: self.max_channel,
+            rms,
+            size_mismatch,
+            image,
+        }
     }
 }
 
