@@ -91,29 +91,7 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
             );
         }
         for (id, m) in &symbols {
-            let d = path_data(&m.symbol_path());
-            let paint = if m.is_stroked() {
-                format!(
-                    r#"fill="none" {} stroke-width="{}" stroke-linecap="round""#,
-                    paint_attrs("stroke", m.fill),
-                    num(m.line_width())
-                )
-            } else {
-                let mut p = paint_attrs("fill", m.fill);
-                if let Some(o) = m.outline {
-                    let _ = write!(
-                        p,
-                        r#" {} stroke-width="{}""#,
-                        paint_attrs("stroke", o),
-                        num(m.outline_width())
-                    );
-                }
-                p
-            };
-            let _ = writeln!(
-                w.out,
-                r#"<symbol id="{id}" overflow="visible"><path d="{d}" {paint}/></symbol>"#
-            );
+            symbol_def(&mut w.out, id, m);
         }
         for ((font, gid), id) in &glyphs {
             let (ops, _) = text::glyph_outline_units(*font, *gid);
@@ -139,49 +117,11 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
     while i < items.len() {
         w.clip(clipped(&items[i]));
         match &items[i] {
-            Item::Curve(first) => {
-                // A run of one colour is one path: one shape, as in the raster output.
-                let mut d = String::new();
-                let mut j = i;
-                while let Some(Item::Curve(c)) = items.get(j) {
-                    if c.color != first.color
-                        || c.width.to_bits() != first.width.to_bits()
-                        || c.clipped != first.clipped
-                    {
-                        break;
-                    }
-                    curve_data(c, &mut d);
-                    j += 1;
-                }
-                if !d.is_empty() {
-                    let _ = writeln!(
-                        w.out,
-                        r#"<path d="{d}" fill="none" {} stroke-width="{}" stroke-linecap="round" stroke-linejoin="round"/>"#,
-                        paint_attrs("stroke", first.color),
-                        num(first.width)
-                    );
-                }
-                i = j;
+            Item::Curve(_) => {
+                i = curve_run(&mut w.out, items, i);
                 continue;
             }
-            Item::Stroke(s) => {
-                let mut attrs = format!(
-                    r#"fill="none" {} stroke-width="{}""#,
-                    paint_attrs("stroke", s.color),
-                    num(s.width)
-                );
-                if s.cap == LineCap::Round {
-                    attrs.push_str(r#" stroke-linecap="round""#);
-                }
-                if s.join == LineJoin::Round {
-                    attrs.push_str(r#" stroke-linejoin="round""#);
-                }
-                if let Some(dash) = &s.dash {
-                    let list: Vec<String> = dash.iter().map(|&v| num(v)).collect();
-                    let _ = write!(attrs, r#" stroke-dasharray="{}""#, list.join(" "));
-                }
-                let _ = writeln!(w.out, r#"<path d="{}" {attrs}/>"#, path_data(&s.path));
-            }
+            Item::Stroke(s) => stroke_element(&mut w.out, s),
             Item::Fill(f) => {
                 let _ = writeln!(
                     w.out,
@@ -214,6 +154,82 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
     w.clip(false);
     w.out.push_str("</svg>\n");
     w.out
+}
+
+/// A marker symbol's `<symbol>` definition, drawn around the origin.
+fn symbol_def(out: &mut String, id: &str, m: &MarkerItem) {
+    let d = path_data(&m.symbol_path());
+    let paint = if m.is_stroked() {
+        format!(
+            r#"fill="none" {} stroke-width="{}" stroke-linecap="round""#,
+            paint_attrs("stroke", m.fill),
+            num(m.line_width())
+        )
+    } else {
+        let mut p = paint_attrs("fill", m.fill);
+        if let Some(o) = m.outline {
+            let _ = write!(
+                p,
+                r#" {} stroke-width="{}""#,
+                paint_attrs("stroke", o),
+                num(m.outline_width())
+            );
+        }
+        p
+    };
+    let _ = writeln!(
+        out,
+        r#"<symbol id="{id}" overflow="visible"><path d="{d}" {paint}/></symbol>"#
+    );
+}
+
+/// The run of curve items from `items[i]` of one colour, width and clip as one path (one
+/// shape, as in the raster output); returns the index after the run.
+fn curve_run(out: &mut String, items: &[Item], i: usize) -> usize {
+    let Some(Item::Curve(first)) = items.get(i) else {
+        return i + 1;
+    };
+    let mut d = String::new();
+    let mut j = i;
+    while let Some(Item::Curve(c)) = items.get(j) {
+        if c.color != first.color
+            || c.width.to_bits() != first.width.to_bits()
+            || c.clipped != first.clipped
+        {
+            break;
+        }
+        curve_data(c, &mut d);
+        j += 1;
+    }
+    if !d.is_empty() {
+        let _ = writeln!(
+            out,
+            r#"<path d="{d}" fill="none" {} stroke-width="{}" stroke-linecap="round" stroke-linejoin="round"/>"#,
+            paint_attrs("stroke", first.color),
+            num(first.width)
+        );
+    }
+    j
+}
+
+/// A stroked path with its caps, joins and dashes.
+fn stroke_element(out: &mut String, s: &crate::figure::display::StrokeItem) {
+    let mut attrs = format!(
+        r#"fill="none" {} stroke-width="{}""#,
+        paint_attrs("stroke", s.color),
+        num(s.width)
+    );
+    if s.cap == LineCap::Round {
+        attrs.push_str(r#" stroke-linecap="round""#);
+    }
+    if s.join == LineJoin::Round {
+        attrs.push_str(r#" stroke-linejoin="round""#);
+    }
+    if let Some(dash) = &s.dash {
+        let list: Vec<String> = dash.iter().map(|&v| num(v)).collect();
+        let _ = write!(attrs, r#" stroke-dasharray="{}""#, list.join(" "));
+    }
+    let _ = writeln!(out, r#"<path d="{}" {attrs}/>"#, path_data(&s.path));
 }
 
 /// The output so far, and whether a clip group is open.
