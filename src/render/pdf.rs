@@ -58,79 +58,7 @@ pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
             _ => {}
         }
     }
-    let mut alpha = alpha_name;
-
-    let mut c = Content::new();
-    // Pixels, y down, to points, y up.
-    c.transform([kx as f32, 0.0, 0.0, -ky as f32, 0.0, h_pt as f32]);
-    if list.background.a > 0 {
-        c.save_state();
-        set_fill(&mut c, list.background, &mut alphas, &mut alpha);
-        c.rect(0.0, 0.0, list.width as f32, list.height as f32);
-        c.fill_nonzero();
-        c.restore_state();
-    }
-    let mut in_clip = false;
-    let items = &list.items;
-    let mut i = 0;
-    while i < items.len() {
-        let clipped = match &items[i] {
-            Item::Stroke(s) => s.clipped,
-            Item::Fill(f) => f.clipped,
-            Item::Curve(c) => c.clipped,
-            Item::Markers(m) => m.clipped,
-            Item::Text(_) => false,
-        } && list.clip.is_some();
-        if clipped != in_clip {
-            if clipped {
-                let [l, t, r, b] = list.clip.unwrap_or([0.0; 4]);
-                c.save_state();
-                c.rect(l as f32, t as f32, (r - l) as f32, (b - t) as f32);
-                c.clip_nonzero();
-                c.end_path();
-            } else {
-                c.restore_state();
-            }
-            in_clip = clipped;
-        }
-        match &items[i] {
-            Item::Curve(_) => {
-                i = curve_run(&mut c, items, i, &mut alphas);
-                continue;
-            }
-            Item::Stroke(s) => stroke(&mut c, s, &mut alphas, &mut alpha),
-            Item::Fill(f) => {
-                c.save_state();
-                set_fill(&mut c, f.color, &mut alphas, &mut alpha);
-                path(&mut c, &f.path);
-                c.fill_nonzero();
-                c.restore_state();
-            }
-            Item::Markers(m) => {
-                let name = symbols
-                    .iter()
-                    .find(|(s, _, _)| same_symbol(s, m))
-                    .map_or("M0", |(_, n, _)| n.as_str());
-                for p in &m.centres {
-                    c.save_state();
-                    c.transform([1.0, 0.0, 0.0, 1.0, p[0] as f32, p[1] as f32]);
-                    c.x_object(Name(name.as_bytes()));
-                    c.restore_state();
-                }
-            }
-            Item::Text(t) => {
-                c.save_state();
-                set_fill(&mut c, t.color, &mut alphas, &mut alpha);
-                fonts.show(&mut c, t);
-                c.restore_state();
-            }
-        }
-        i += 1;
-    }
-    if in_clip {
-        c.restore_state();
-    }
-    let content = c.finish();
+    let content = page_content(list, &symbols, &mut fonts, &mut alphas, (kx, ky, h_pt));
 
     let mut pdf = Pdf::new();
     pdf.catalog(catalog).pages(pages);
@@ -200,6 +128,90 @@ pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
     }
     drop(d);
     Ok(pdf.finish())
+}
+
+/// The page's content stream: the display list in paint order, scaled by `kx`, `ky` onto a
+/// page `h_pt` points high; the alpha states it uses are added to `alphas`.
+fn page_content(
+    list: &DisplayList,
+    symbols: &[(&MarkerItem, String, Ref)],
+    fonts: &mut Fonts,
+    alphas: &mut BTreeMap<(u8, u8), String>,
+    (kx, ky, h_pt): (f64, f64, f64),
+) -> Vec<u8> {
+    let mut alpha = alpha_name;
+
+    let mut c = Content::new();
+    // Pixels, y down, to points, y up.
+    c.transform([kx as f32, 0.0, 0.0, -ky as f32, 0.0, h_pt as f32]);
+    if list.background.a > 0 {
+        c.save_state();
+        set_fill(&mut c, list.background, alphas, &mut alpha);
+        c.rect(0.0, 0.0, list.width as f32, list.height as f32);
+        c.fill_nonzero();
+        c.restore_state();
+    }
+    let mut in_clip = false;
+    let items = &list.items;
+    let mut i = 0;
+    while i < items.len() {
+        let clipped = match &items[i] {
+            Item::Stroke(s) => s.clipped,
+            Item::Fill(f) => f.clipped,
+            Item::Curve(c) => c.clipped,
+            Item::Markers(m) => m.clipped,
+            Item::Text(_) => false,
+        } && list.clip.is_some();
+        if clipped != in_clip {
+            if clipped {
+                let [l, t, r, b] = list.clip.unwrap_or([0.0; 4]);
+                c.save_state();
+                c.rect(l as f32, t as f32, (r - l) as f32, (b - t) as f32);
+                c.clip_nonzero();
+                c.end_path();
+            } else {
+                c.restore_state();
+            }
+            in_clip = clipped;
+        }
+        match &items[i] {
+            Item::Curve(_) => {
+                i = curve_run(&mut c, items, i, alphas);
+                continue;
+            }
+            Item::Stroke(s) => stroke(&mut c, s, alphas, &mut alpha),
+            Item::Fill(f) => {
+                c.save_state();
+                set_fill(&mut c, f.color, alphas, &mut alpha);
+                path(&mut c, &f.path);
+                c.fill_nonzero();
+                c.restore_state();
+            }
+            Item::Markers(m) => {
+                let name = symbols
+                    .iter()
+                    .find(|(s, _, _)| same_symbol(s, m))
+                    .map_or("M0", |(_, n, _)| n.as_str());
+                for p in &m.centres {
+                    c.save_state();
+                    c.transform([1.0, 0.0, 0.0, 1.0, p[0] as f32, p[1] as f32]);
+                    c.x_object(Name(name.as_bytes()));
+                    c.restore_state();
+                }
+            }
+            Item::Text(t) => {
+                c.save_state();
+                set_fill(&mut c, t.color, alphas, &mut alpha);
+                fonts.show(&mut c, t);
+                c.restore_state();
+            }
+        }
+        i += 1;
+    }
+    if in_clip {
+        c.restore_state();
+    }
+    c.finish().to_vec()
 }
 
 /// The resource name of the graphics state with `fill` and `stroke` alpha in `map`,

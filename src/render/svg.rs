@@ -75,32 +75,7 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
             Item::Markers(m) => m.clipped,
             Item::Text(_) => false,
         });
-    if needs_clip || !symbols.is_empty() || !glyphs.is_empty() || !font_faces.is_empty() {
-        w.out.push_str("<defs>\n");
-        if !font_faces.is_empty() {
-            let _ = writeln!(w.out, "<style>{font_faces}</style>");
-        }
-        if let (true, Some([l, t, r, b])) = (needs_clip, list.clip) {
-            let _ = writeln!(
-                w.out,
-                r#"<clipPath id="clip"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
-                num(l),
-                num(t),
-                num(r - l),
-                num(b - t)
-            );
-        }
-        for (id, m) in &symbols {
-            symbol_def(&mut w.out, id, m);
-        }
-        for ((font, gid), id) in &glyphs {
-            let (ops, _) = text::glyph_outline_units(*font, *gid);
-            if !ops.is_empty() {
-                let _ = writeln!(w.out, r#"<path id="{id}" d="{}"/>"#, path_data(&ops));
-            }
-        }
-        w.out.push_str("</defs>\n");
-    }
+    defs(&mut w.out, list, needs_clip, &symbols, &glyphs, &font_faces);
 
     if list.background.a > 0 {
         let _ = writeln!(
@@ -154,6 +129,44 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
     w.clip(false);
     w.out.push_str("</svg>\n");
     w.out
+}
+
+/// The `<defs>`: the @font-face rules, the clip, the marker symbols and the glyphs.
+fn defs(
+    out: &mut String,
+    list: &DisplayList,
+    needs_clip: bool,
+    symbols: &[(String, &MarkerItem)],
+    glyphs: &BTreeMap<(FontId, u16), String>,
+    font_faces: &str,
+) {
+    if !(needs_clip || !symbols.is_empty() || !glyphs.is_empty() || !font_faces.is_empty()) {
+        return;
+    }
+    out.push_str("<defs>\n");
+    if !font_faces.is_empty() {
+        let _ = writeln!(out, "<style>{font_faces}</style>");
+    }
+    if let (true, Some([l, t, r, b])) = (needs_clip, list.clip) {
+        let _ = writeln!(
+            out,
+            r#"<clipPath id="clip"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
+            num(l),
+            num(t),
+            num(r - l),
+            num(b - t)
+        );
+    }
+    for (id, m) in symbols {
+        symbol_def(out, id, m);
+    }
+    for ((font, gid), id) in glyphs {
+        let (ops, _) = text::glyph_outline_units(*font, *gid);
+        if !ops.is_empty() {
+            let _ = writeln!(out, r#"<path id="{id}" d="{}"/>"#, path_data(&ops));
+        }
+    }
+    out.push_str("</defs>\n");
 }
 
 /// A marker symbol's `<symbol>` definition, drawn around the origin.

@@ -47,15 +47,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
     let param = options.parameterization;
     let closed = options.end_condition == EndCondition::Periodic;
     let first_line = curve.lines.first().copied().unwrap_or(0);
-    let column_t = match (param, &curve.t) {
-        (Parameterization::Column, Some(t)) => Some(t.as_slice()),
-        (Parameterization::Column, None) => {
-            return Err(Error::InvalidOption(
-                "--param column needs parameter values from a column named t".into(),
-            ));
-        }
-        _ => None,
-    };
+    let column_t = column_knots(curve, param)?;
     let t_at = |i: usize| column_t.map_or(0.0, |t| t[i]);
     check_tangents(curve, options, source_name, first_line)?;
     let done = |spline: CubicSpline, lines: Vec<usize>, labels, warnings| FittedCurve {
@@ -79,23 +71,15 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
     }
 
     // Natural ends, the common case: two passes over the points, no merging needed.
-    if options.end_condition == EndCondition::Natural {
-        let mut spline = CubicSpline::lone_point([0.0; 3], curve.dim, 0.0, options);
-        match spline.fit_natural_fused(&curve.points, curve.dim, param, column_t) {
-            Ok(true) => {
-                let mut lines = Vec::new();
-                lines
-                    .try_reserve_exact(curve.lines.len())
-                    .map_err(|_| out_of_memory(source_name, first_line, curve.points.len()))?;
-                lines.extend_from_slice(&curve.lines);
-                return Ok(done(spline, lines, curve.labels.clone(), warnings));
-            }
-            Ok(false) => {} // close points, or knots to check: the general path says which
-            Err(FitFailure::OutOfMemory) => {
-                return Err(out_of_memory(source_name, first_line, curve.points.len()));
-            }
-            Err(_) => {} // the general path names the failure
-        }
+    if options.end_condition == EndCondition::Natural
+        && let Some(spline) = natural_fast(curve, param, column_t, options, source_name)?
+    {
+        let mut lines = Vec::new();
+        lines
+            .try_reserve_exact(curve.lines.len())
+            .map_err(|_| out_of_memory(source_name, first_line, curve.points.len()))?;
+        lines.extend_from_slice(&curve.lines);
+        return Ok(done(spline, lines, curve.labels.clone(), warnings));
     }
 
     // Points closer than this are one point.
@@ -144,19 +128,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         None => lines.extend_from_slice(&curve.lines[..count]),
         Some(k) => lines.extend(k[..count].iter().map(|&i| curve.lines[i])),
     }
-    let mut knots: Vec<f64> = try_vec(count + 1).map_err(oom)?;
-    match (column_t, &kept) {
-        (Some(t), None) => knots.extend_from_slice(&t[..count]),
-        (Some(t), Some(k)) => knots.extend(k[..count].iter().map(|&i| t[i])),
-        (None, _) => {
-            let mut acc = 0.0;
-            knots.push(0.0);
-            for w in points.windows(2) {
-                acc += param.step(&w[0], &w[1]);
-                knots.push(acc);
-            }
-        }
-    }
+    let mut knots = knots_of(&points, param, column_t, kept.as_deref(), count).map_err(oom)?;
     if closed {
         let first = points[0];
         let closing = match period_t {
@@ -173,6 +145,76 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         lines.push(lines[0]);
     }
 
+    check_increasing(&knots, &lines, source_name)?;
+    let spline = CubicSpline::fit(&points, curve.dim, knots, options)
+        .map_err(|f| fit_error(f, source_name, first_line, points.len()))?;
+    // Labels follow the knots (a closed curve's last knot is its first point).
+    let labels = curve.labels.as_ref().map(|all| {
+        (0..lines.len())
+            .map(|j| all[idx(if j < count { j } else { 0 })].clone())
+            .collect()
+    });
+    Ok(done(spline, lines, labels, warnings))
+}
+/// The file's t values when the knots come from them (`--param column`), which needs them.
+fn column_knots(curve: &Curve, param: Parameterization) -> Result<Option<&[f64]>> {
+    match (param, &curve.t) {
+        (Parameterization::Column, Some(t)) => Ok(Some(t.as_slice())),
+        (Parameterization::Column, None) => Err(Error::InvalidOption(
+            "--param column needs parameter values from a column named t".into(),
+        )),
+        _ => Ok(None),
+    }
+}
+
+/// The natural fit in two passes over the points, when no point needs merging and the
+/// knots need no check; `None` sends the curve down the general path (which names any
+/// failure).
+fn natural_fast(
+    curve: &Curve,
+    param: Parameterization,
+    column_t: Option<&[f64]>,
+    options: FitOptions,
+    source_name: &str,
+) -> Result<Option<CubicSpline>> {
+    let mut spline = CubicSpline::lone_point([0.0; 3], curve.dim, 0.0, options);
+    match spline.fit_natural_fused(&curve.points, curve.dim, param, column_t) {
+        Ok(true) => Ok(Some(spline)),
+        Err(FitFailure::OutOfMemory) => {
+            let first_line = curve.lines.first().copied().unwrap_or(0);
+            Err(out_of_memory(source_name, first_line, curve.points.len()))
+        }
+        Ok(false) | Err(_) => Ok(None),
+    }
+}
+
+/// The knots of the first `count` kept points: the file's t values, or the
+/// parameterization's steps from 0.
+fn knots_of(
+    points: &[[f64; 3]],
+    param: Parameterization,
+    column_t: Option<&[f64]>,
+    kept: Option<&[usize]>,
+    count: usize,
+) -> std::result::Result<Vec<f64>, FitFailure> {
+    let mut knots: Vec<f64> = try_vec(count + 1)?;
+    match (column_t, kept) {
+        (Some(t), None) => knots.extend_from_slice(&t[..count]),
+        (Some(t), Some(k)) => knots.extend(k[..count].iter().map(|&i| t[i])),
+        (None, _) => {
+            let mut acc = 0.0;
+            knots.push(0.0);
+            for w in points.windows(2) {
+                acc += param.step(&w[0], &w[1]);
+                knots.push(acc);
+            }
+        }
+    }
+    Ok(knots)
+}
+
+/// Refuses knots that do not increase strictly, naming the line.
+fn check_increasing(knots: &[f64], lines: &[usize], source_name: &str) -> Result<()> {
     if let Some(i) = (1..knots.len())
         .find(|&i| knots[i].partial_cmp(&knots[i - 1]) != Some(std::cmp::Ordering::Greater))
     {
@@ -187,16 +229,9 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
             ),
         });
     }
-    let spline = CubicSpline::fit(&points, curve.dim, knots, options)
-        .map_err(|f| fit_error(f, source_name, first_line, points.len()))?;
-    // Labels follow the knots (a closed curve's last knot is its first point).
-    let labels = curve.labels.as_ref().map(|all| {
-        (0..lines.len())
-            .map(|j| all[idx(if j < count { j } else { 0 })].clone())
-            .collect()
-    });
-    Ok(done(spline, lines, labels, warnings))
+    Ok(())
 }
+
 /// Refuses end tangents that do not match the data's dimension: a 3D curve needs three
 /// components, a 2D one no z.
 fn check_tangents(
