@@ -35,15 +35,7 @@ pub const NEAR_DUPLICATE: f64 = 1e-9;
 /// the lines), closes periodic curves (not doubling a last point that repeats the first),
 /// and maps failures to errors that name the file and line.
 pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Result<FittedCurve> {
-    let mut warnings = Vec::new();
-    let warn = |warnings: &mut Vec<Warning>, line: usize, message: String| {
-        warnings.push(Warning {
-            source_name: source_name.to_string(),
-            line,
-            message,
-            note: false,
-        })
-    };
+    let mut warnings: Vec<Warning> = Vec::new();
     let param = options.parameterization;
     let closed = options.end_condition == EndCondition::Periodic;
     let first_line = curve.lines.first().copied().unwrap_or(0);
@@ -86,7 +78,12 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
     let eps = NEAR_DUPLICATE * curve_size(&curve.points);
     let close = |p: &[f64; 3], q: &[f64; 3]| p == q || params::distance(p, q) <= eps;
     let kept = kept_points(curve, param, eps, &mut |line, message| {
-        warn(&mut warnings, line, message)
+        warnings.push(Warning {
+            source_name: source_name.to_string(),
+            line,
+            message,
+            note: false,
+        })
     });
     let idx = |j: usize| kept.as_ref().map_or(j, |k| k[j]);
     let point = |j: usize| &curve.points[idx(j)];
