@@ -335,30 +335,7 @@ pub fn build_figure_timed(
         let mut legend = None;
         if style.legend && !entries.is_empty() {
             let (w, h) = legend_size(&entries, style, &ts);
-            let mut obstacles =
-                Obstacles::new(f64::from(style.width), f64::from(style.height), 32.0);
-            for c in &curves {
-                for p in &c.paths {
-                    obstacles.add_polyline(p);
-                }
-                let r = marker_reach(style, c);
-                for p in &c.points {
-                    obstacles.add_box([p[0] - r, p[1] - r, p[0] + r, p[1] + r]);
-                }
-                for o in &c.overlays {
-                    obstacles.add_polyline(&o.points);
-                }
-            }
-            // The 3D axis box and its labels are data too.
-            if let Some(b) = &box3d {
-                for (p, q, _) in &b.edges {
-                    obstacles.add_polyline(&[*p, *q]);
-                }
-                for (c, t) in b.labels.iter().chain(&b.names) {
-                    let w = ts.width_plain(t, font) / 2.0;
-                    obstacles.add_box([c[0] - w, c[1] - font, c[0] + w, c[1] + font]);
-                }
-            }
+            let obstacles = legend_obstacles(style, &ts, &curves, box3d.as_ref());
             let pad = 0.5 * font;
             if !legend_outside && let Some(r) = place::free_spot(w, h, vp.plot, pad, &obstacles) {
                 legend = Some(r);
@@ -371,69 +348,17 @@ pub fn build_figure_timed(
                 legend = Some([x, vp.plot[1], x + w, vp.plot[1] + h]);
             }
         }
-        let mut warnings = Vec::new();
-        let mut notes = Vec::new();
-        if let Some(a) = &axes {
-            for (k, (label, name)) in [(&a.xlabel, "x"), (&a.ylabel, "y")].into_iter().enumerate() {
-                if let (Some(l), true) = (label, a.label_too_long[k]) {
-                    warnings.push(format!(
-                        "the {name} axis label \"{l}\" is longer than its axis even at 80 % of the font size on two lines: it overflows"
-                    ));
-                }
-            }
-        }
-        if style.aspect == crate::style::Aspect::Auto
-            && !vp.equal_scales
-            && vp.log == [false, false]
-        {
-            notes.push(
-                "--aspect auto: equal scales would leave more than half of the plot empty, so each axis fills it (--aspect equal keeps one scale)"
-                    .to_string(),
-            );
-        }
-        if style.legend && lone_unnamed && legend.is_none() {
-            notes.push(
-                "--legend: one series and no name for it, so no legend is drawn (name it with --name or a `# name:` line)"
-                    .to_string(),
-            );
-        }
-        if style.names.len() > series_count {
-            warnings.push(format!(
-                "--names gives {} names for {series_count} series: {} not used",
-                style.names.len(),
-                style.names[series_count..]
-                    .iter()
-                    .map(|n| format!("\"{n}\""))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ));
-        }
-        if legend.is_some() {
-            let cut = LEGEND_NAME_SHARE * f64::from(style.width);
-            for (s, e) in entries
-                .iter()
-                .filter(|e| e.overlay.is_none())
-                .enumerate()
-                .take(series_count)
-            {
-                if ts.width(&e.name, font) > cut + 1.0 {
-                    warnings.push(format!(
-                        "legend: the name of series {} (\"{}\") is cut to fit 40 % of the figure's width",
-                        s + 1,
-                        e.name
-                    ));
-                }
-            }
-        }
-        for (i, c) in curves.iter().enumerate() {
-            if c.overlay_stride > 1 {
-                warnings.push(format!(
-                    "curve {}: more knots than pixels along it: the overlays are drawn at every {}th knot",
-                    i + 1,
-                    c.overlay_stride
-                ));
-            }
-        }
+        let (mut warnings, notes) = messages(&Told {
+            style,
+            ts: &ts,
+            vp: &vp,
+            axes: axes.as_ref(),
+            lone_unnamed,
+            legend_drawn: legend.is_some(),
+            series_count,
+            entries: &entries,
+            curves: &curves,
+        });
         place_point_labels(
             file,
             style,
@@ -464,6 +389,126 @@ pub fn build_figure_timed(
             notes,
         });
     }
+}
+
+/// What a figure tells about itself: the parts `messages` reads.
+struct Told<'a> {
+    style: &'a Style,
+    ts: &'a TextStyle,
+    vp: &'a Viewport,
+    axes: Option<&'a FigureAxes>,
+    lone_unnamed: bool,
+    legend_drawn: bool,
+    series_count: usize,
+    entries: &'a [LegendEntry],
+    curves: &'a [FigureCurve],
+}
+
+/// The figure's warnings (something cannot be shown as asked) and notes (a choice made).
+fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
+    let style = t.style;
+    let font = style.pt(style.font_size);
+    let mut warnings = Vec::new();
+    let mut notes = Vec::new();
+    if let Some(a) = t.axes {
+        for (k, (label, name)) in [(&a.xlabel, "x"), (&a.ylabel, "y")].into_iter().enumerate() {
+            if let (Some(l), true) = (label, a.label_too_long[k]) {
+                warnings.push(format!(
+                    "the {name} axis label \"{l}\" is longer than its axis even at 80 % of the font size on two lines: it overflows"
+                ));
+            }
+        }
+    }
+    if style.aspect == crate::style::Aspect::Auto
+        && !t.vp.equal_scales
+        && t.vp.log == [false, false]
+    {
+        notes.push(
+            "--aspect auto: equal scales would leave more than half of the plot empty, so each axis fills it (--aspect equal keeps one scale)"
+                .to_string(),
+        );
+    }
+    if style.legend && t.lone_unnamed && !t.legend_drawn {
+        notes.push(
+            "--legend: one series and no name for it, so no legend is drawn (name it with --name or a `# name:` line)"
+                .to_string(),
+        );
+    }
+    if style.names.len() > t.series_count {
+        warnings.push(format!(
+            "--names gives {} names for {} series: {} not used",
+            style.names.len(),
+            t.series_count,
+            style.names[t.series_count..]
+                .iter()
+                .map(|n| format!("\"{n}\""))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    if t.legend_drawn {
+        let cut = LEGEND_NAME_SHARE * f64::from(style.width);
+        for (s, e) in t
+            .entries
+            .iter()
+            .filter(|e| e.overlay.is_none())
+            .enumerate()
+            .take(t.series_count)
+        {
+            if t.ts.width(&e.name, font) > cut + 1.0 {
+                warnings.push(format!(
+                    "legend: the name of series {} (\"{}\") is cut to fit 40 % of the figure's width",
+                    s + 1,
+                    e.name
+                ));
+            }
+        }
+    }
+    for (i, c) in t.curves.iter().enumerate() {
+        if c.overlay_stride > 1 {
+            warnings.push(format!(
+                "curve {}: more knots than pixels along it: the overlays are drawn at every {}th knot",
+                i + 1,
+                c.overlay_stride
+            ));
+        }
+    }
+    (warnings, notes)
+}
+
+/// What the legend may not cover: the curves, markers and overlays, the 3D box and its
+/// labels.
+fn legend_obstacles(
+    style: &Style,
+    ts: &TextStyle,
+    curves: &[FigureCurve],
+    box3d: Option<&Box3d>,
+) -> Obstacles {
+    let font = style.pt(style.font_size);
+    let mut obstacles = Obstacles::new(f64::from(style.width), f64::from(style.height), 32.0);
+    for c in curves {
+        for p in &c.paths {
+            obstacles.add_polyline(p);
+        }
+        let r = marker_reach(style, c);
+        for p in &c.points {
+            obstacles.add_box([p[0] - r, p[1] - r, p[0] + r, p[1] + r]);
+        }
+        for o in &c.overlays {
+            obstacles.add_polyline(&o.points);
+        }
+    }
+    // The 3D axis box and its labels are data too.
+    if let Some(b) = box3d {
+        for (p, q, _) in &b.edges {
+            obstacles.add_polyline(&[*p, *q]);
+        }
+        for (c, t) in b.labels.iter().chain(&b.names) {
+            let w = ts.width_plain(t, font) / 2.0;
+            obstacles.add_box([c[0] - w, c[1] - font, c[0] + w, c[1] + font]);
+        }
+    }
+    obstacles
 }
 
 /// The layout, grown inside the plot until the overlays (tangent arrows, the comb) fit in
