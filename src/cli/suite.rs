@@ -43,60 +43,7 @@ pub fn folder_flags(args: &DiffArgs) -> Vec<&'static str> {
 /// Runs a folder comparison; returns whether the run fails (exit 1).
 pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Result<bool> {
     let (expected, actual) = (&args.expected, &args.actual);
-    let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
-    // Nested folders: an update or prune of one would act on the other.
-    if splinefig::output::full_path(actual) == splinefig::output::full_path(expected) {
-        return Err(UsageError(format!(
-            "{} and {} are the same folder: nothing to compare",
-            shown(expected),
-            shown(actual)
-        ))
-        .into());
-    }
-    if splinefig::output::is_inside(actual, expected)
-        || splinefig::output::is_inside(expected, actual)
-    {
-        return Err(UsageError(format!(
-            "{} and {} are nested (one is inside the other): compare folders side by side",
-            shown(expected),
-            shown(actual)
-        ))
-        .into());
-    }
-    // One path for two outputs: one of them would be lost.
-    let files = [
-        (args.json.as_deref(), "--json"),
-        (args.junit.as_deref(), "--junit"),
-        (args.report.as_deref(), "--report"),
-    ];
-    for (k, (a, fa)) in files.iter().enumerate() {
-        for (b, fb) in &files[k + 1..] {
-            if let (Some(a), Some(b)) = (a, b)
-                && (splinefig::output::full_path(a) == splinefig::output::full_path(b)
-                    || splinefig::output::same_file(a, b))
-            {
-                return Err(UsageError(format!(
-                    "{fa} and {fb} name the same file {}: give each its own",
-                    shown(a)
-                ))
-                .into());
-            }
-        }
-    }
-    for (out, flag) in files {
-        if let Some(o) = out {
-            for dir in [expected, actual] {
-                if splinefig::output::is_inside(o, dir) {
-                    return Err(UsageError(format!(
-                        "{flag} {} is inside {}: outputs must not go into the folders compared",
-                        shown(o),
-                        shown(dir)
-                    ))
-                    .into());
-                }
-            }
-        }
-    }
+    check_paths(args)?;
     // A page written to a device or pipe gets no folder beside it: its images go inside.
     let page_is_special = args
         .report
@@ -164,21 +111,7 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
     }
     let fails = report.fails_under(rules);
     if fails && !args.update {
-        // The verdict on stderr too (a caller that captures only stderr sees why), with
-        // the command that accepts the changes.
-        eprintln!("diff: {}", report.summary());
-        let hidden = [
-            (rules.new_fails, ItemStatus::New, "--allow-new"),
-            (rules.deleted_fails, ItemStatus::Deleted, "--allow-deleted"),
-        ]
-        .iter()
-        .filter(|(f, s, _)| *f && report.count(*s) > 0)
-        .map(|(_, s, flag)| format!("{} {} ({flag} lets them pass)", report.count(*s), s.name()))
-        .collect::<Vec<_>>();
-        if !hidden.is_empty() {
-            eprintln!("diff: fails on {}", hidden.join(" and "));
-        }
-        eprintln!("diff: to accept these changes: {}", report.accept_command());
+        explain_failure(&report, rules);
     }
     let mut lines = Vec::new();
     if args.update {
@@ -190,7 +123,98 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
         }
     }
     out.flush()?;
-    // Diff images that could not be written: a write error (exit 2), the reason once.
+    unwritten_images(&report, opts.diff_dir.as_deref())?;
+    if args.update {
+        // Accepted changes pass; only unreadable images still fail.
+        return Ok(report.count(ItemStatus::Failed) > 0);
+    }
+    Ok(fails)
+}
+
+/// Refuses folders and outputs that would act on one another: the same or nested folders,
+/// one path for two outputs, an output inside a folder compared.
+fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
+    let (expected, actual) = (&args.expected, &args.actual);
+    let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
+    // Nested folders: an update or prune of one would act on the other.
+    if splinefig::output::full_path(actual) == splinefig::output::full_path(expected) {
+        return Err(UsageError(format!(
+            "{} and {} are the same folder: nothing to compare",
+            shown(expected),
+            shown(actual)
+        ))
+        .into());
+    }
+    if splinefig::output::is_inside(actual, expected)
+        || splinefig::output::is_inside(expected, actual)
+    {
+        return Err(UsageError(format!(
+            "{} and {} are nested (one is inside the other): compare folders side by side",
+            shown(expected),
+            shown(actual)
+        ))
+        .into());
+    }
+    // One path for two outputs: one of them would be lost.
+    let files = [
+        (args.json.as_deref(), "--json"),
+        (args.junit.as_deref(), "--junit"),
+        (args.report.as_deref(), "--report"),
+    ];
+    for (k, (a, fa)) in files.iter().enumerate() {
+        for (b, fb) in &files[k + 1..] {
+            if let (Some(a), Some(b)) = (a, b)
+                && (splinefig::output::full_path(a) == splinefig::output::full_path(b)
+                    || splinefig::output::same_file(a, b))
+            {
+                return Err(UsageError(format!(
+                    "{fa} and {fb} name the same file {}: give each its own",
+                    shown(a)
+                ))
+                .into());
+            }
+        }
+    }
+    for (out, flag) in files {
+        if let Some(o) = out {
+            for dir in [expected, actual] {
+                if splinefig::output::is_inside(o, dir) {
+                    return Err(UsageError(format!(
+                        "{flag} {} is inside {}: outputs must not go into the folders compared",
+                        shown(o),
+                        shown(dir)
+                    ))
+                    .into());
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The verdict on stderr too (a caller that captures only stderr sees why), with the
+/// command that accepts the changes.
+fn explain_failure(report: &suite::SuiteReport, rules: suite::Strictness) {
+    // The verdict on stderr too (a caller that captures only stderr sees why), with
+    // the command that accepts the changes.
+    eprintln!("diff: {}", report.summary());
+    let hidden = [
+        (rules.new_fails, ItemStatus::New, "--allow-new"),
+        (rules.deleted_fails, ItemStatus::Deleted, "--allow-deleted"),
+    ]
+    .iter()
+    .filter(|(f, s, _)| *f && report.count(*s) > 0)
+    .map(|(_, s, flag)| format!("{} {} ({flag} lets them pass)", report.count(*s), s.name()))
+    .collect::<Vec<_>>();
+    if !hidden.is_empty() {
+        eprintln!("diff: fails on {}", hidden.join(" and "));
+    }
+    eprintln!("diff: to accept these changes: {}", report.accept_command());
+}
+
+/// Diff images that could not be written: a write error (exit 2), the reason once.
+fn unwritten_images(report: &suite::SuiteReport, diff_dir: Option<&Path>) -> anyhow::Result<()> {
+    let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
     let mut reasons: Vec<&str> = report
         .items
         .iter()
@@ -200,18 +224,14 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
     reasons.sort_unstable();
     reasons.dedup();
     if unwritten > 0 {
-        let dir = opts.diff_dir.as_deref().map(shown).unwrap_or_default();
+        let dir = diff_dir.map(shown).unwrap_or_default();
         anyhow::bail!(
             "{unwritten} diff image{} could not be written in {dir}: {}",
             if unwritten == 1 { "" } else { "s" },
             reasons.join("; ")
         );
     }
-    if args.update {
-        // Accepted changes pass; only unreadable images still fail.
-        return Ok(report.count(ItemStatus::Failed) > 0);
-    }
-    Ok(fails)
+    Ok(())
 }
 
 /// The diff images' folder may not put an image into the folders compared: refused when a
