@@ -166,27 +166,7 @@ pub(crate) fn diff_files_writing(
         width,
         height,
     };
-    let base = |e: ImageInfo, a: ImageInfo| DiffReport {
-        schema: 1,
-        result: DiffResult::Identical,
-        reason: "identical-bytes",
-        metric: METRIC,
-        threshold: opts.threshold,
-        include_aa: opts.include_aa,
-        expected: e,
-        actual: a,
-        diff_pixels: 0,
-        aa_pixels: 0,
-        ignored_pixels: 0,
-        total_pixels: 0,
-        diff_ratio: 0.0,
-        bbox: None,
-        max_channel_delta: Some(0),
-        rms: Some(0.0),
-        psnr_db: None,
-        diff_image: None,
-        timing_ms: DiffTiming::default(),
-    };
+    let base = |e: ImageInfo, a: ImageInfo| identical_report(opts, e, a);
     // SVG and PDF: identical bytes (or, for PDF, identical once dates and IDs are
     // normalised away) answer at once; else both are drawn and compared as pixels.
     let kinds = (VectorKind::of(expected), VectorKind::of(actual));
@@ -225,38 +205,12 @@ pub(crate) fn diff_files_writing(
             header_dimensions(&ab, actual)?,
         ),
     };
-    if diff_out.is_some() {
-        let (uw, uh) = (ed.0.max(ad.0), ed.1.max(ad.1));
-        let panels = if opts.style == DiffStyle::SideBySide {
-            3
-        } else {
-            1
-        };
-        check_size(uw.saturating_mul(panels), uh, diff_out.unwrap_or(Path::new("diff image")))
-            .map_err(|_| {
-                Error::LimitExceeded(format!(
-                    "the {}diff image would be {}x{uh} pixels, beyond the limits ({MAX_SIDE} a side, {MAX_PIXELS} in all){}",
-                    if panels == 3 { "side-by-side " } else { "" },
-                    u64::from(uw) * u64::from(panels),
-                    if panels == 3 { "; use --diff-style overlay or mask" } else { "" }
-                ))
-            })?;
+    if let Some(out) = diff_out {
+        check_diff_image_size(ed, ad, opts.style, out)?;
     }
     let (ei, ai) = match drawn {
         Some(pair) => pair,
-        None => {
-            let (ei, ai) = std::thread::scope(|s| {
-                let e = s.spawn(|| decode_image(&eb, expected));
-                let a = decode_image(&ab, actual);
-                (
-                    e.join().unwrap_or_else(|_| {
-                        Err(Error::InvalidOption("decoder thread failed".into()))
-                    }),
-                    a,
-                )
-            });
-            (ei?, ai?)
-        }
+        None => decode_both(&eb, expected, &ab, actual)?,
     };
     let decoded = Instant::now();
     let mut r = base(
@@ -290,25 +244,7 @@ pub(crate) fn diff_files_writing(
     };
     let c = compare(&ei, &ai, &o);
     let mut write_error = None;
-    r.diff_pixels = c.diff_pixels;
-    r.aa_pixels = c.aa_pixels;
-    r.ignored_pixels = c.ignored_pixels;
-    r.total_pixels = c.total_pixels;
-    r.diff_ratio = c.diff_ratio();
-    r.bbox = c.bbox;
-    r.max_channel_delta = Some(c.max_channel_delta);
-    r.rms = Some(c.rms);
-    r.psnr_db = c.psnr_db();
-    let pass = budget.allows(&c);
-    (r.result, r.reason) = if c.rms == 0.0 && !c.size_mismatch {
-        (DiffResult::Identical, "identical-pixels")
-    } else if pass {
-        (DiffResult::Pass, "within-tolerance")
-    } else if c.size_mismatch {
-        (DiffResult::Fail, "size-mismatch")
-    } else {
-        (DiffResult::Fail, "pixels-differ")
-    };
+    fill_counts(&mut r, &c, budget);
     if let (Some(img), Some(path)) = (&c.image, diff_out)
         && r.result == DiffResult::Fail
     {
@@ -322,6 +258,83 @@ pub(crate) fn diff_files_writing(
     r.timing_ms.total = ms(start);
     Ok((r, write_error))
 }
+/// The report of two identical files, to be adjusted by the caller.
+fn identical_report(opts: &DiffOptions, expected: ImageInfo, actual: ImageInfo) -> DiffReport {
+    DiffReport {
+        schema: 1,
+        result: DiffResult::Identical,
+        reason: "identical-bytes",
+        metric: METRIC,
+        threshold: opts.threshold,
+        include_aa: opts.include_aa,
+        expected,
+        actual,
+        diff_pixels: 0,
+        aa_pixels: 0,
+        ignored_pixels: 0,
+        total_pixels: 0,
+        diff_ratio: 0.0,
+        bbox: None,
+        max_channel_delta: Some(0),
+        rms: Some(0.0),
+        psnr_db: None,
+        diff_image: None,
+        timing_ms: DiffTiming::default(),
+    }
+}
+
+/// Refuses, before anything is decoded, a diff image of images `e` and `a` (sizes)
+/// beyond the limits.
+fn check_diff_image_size(e: (u32, u32), a: (u32, u32), style: DiffStyle, out: &Path) -> Result<()> {
+    let (uw, uh) = (e.0.max(a.0), e.1.max(a.1));
+    let panels = if style == DiffStyle::SideBySide { 3 } else { 1 };
+    check_size(uw.saturating_mul(panels), uh, out).map_err(|_| {
+        Error::LimitExceeded(format!(
+            "the {}diff image would be {}x{uh} pixels, beyond the limits ({MAX_SIDE} a side, {MAX_PIXELS} in all){}",
+            if panels == 3 { "side-by-side " } else { "" },
+            u64::from(uw) * u64::from(panels),
+            if panels == 3 { "; use --diff-style overlay or mask" } else { "" }
+        ))
+    })
+}
+
+/// Both images decoded, the expected one on a second thread.
+fn decode_both(eb: &[u8], expected: &Path, ab: &[u8], actual: &Path) -> Result<(Image, Image)> {
+    let (ei, ai) = std::thread::scope(|s| {
+        let e = s.spawn(|| decode_image(eb, expected));
+        let a = decode_image(ab, actual);
+        (
+            e.join()
+                .unwrap_or_else(|_| Err(Error::InvalidOption("decoder thread failed".into()))),
+            a,
+        )
+    });
+    Ok((ei?, ai?))
+}
+
+/// The comparison's counts and verdict in the report.
+fn fill_counts(r: &mut DiffReport, c: &Comparison, budget: DiffBudget) {
+    r.diff_pixels = c.diff_pixels;
+    r.aa_pixels = c.aa_pixels;
+    r.ignored_pixels = c.ignored_pixels;
+    r.total_pixels = c.total_pixels;
+    r.diff_ratio = c.diff_ratio();
+    r.bbox = c.bbox;
+    r.max_channel_delta = Some(c.max_channel_delta);
+    r.rms = Some(c.rms);
+    r.psnr_db = c.psnr_db();
+    let pass = budget.allows(c);
+    (r.result, r.reason) = if c.rms == 0.0 && !c.size_mismatch {
+        (DiffResult::Identical, "identical-pixels")
+    } else if pass {
+        (DiffResult::Pass, "within-tolerance")
+    } else if c.size_mismatch {
+        (DiffResult::Fail, "size-mismatch")
+    } else {
+        (DiffResult::Fail, "pixels-differ")
+    };
+}
+
 pub(super) fn ms(start: Instant) -> f64 {
     start.elapsed().as_secs_f64() * 1e3
 }
