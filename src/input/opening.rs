@@ -5,24 +5,7 @@ use super::*;
 impl<'a> Reader<'a> {
     /// Looks at the first content rows: header, name line, Lednicer count line.
     pub(super) fn opening(&mut self) -> Result<Opening> {
-        let mut lx = self.lexer();
-        let mut fields = Vec::new();
-        // Up to three content records, and whether a blank line followed the second.
-        let mut rows: Vec<(usize, Vec<Vec<u8>>)> = Vec::new();
-        let mut blank_after_second = false;
-        while rows.len() < 3 {
-            let Some(rec) = self.next(&mut lx, &mut fields)? else {
-                break;
-            };
-            match rec.kind {
-                Kind::Blank if rows.len() == 2 => blank_after_second = true,
-                Kind::Data if is_end_marker(&fields) => break,
-                Kind::Data => {
-                    rows.push((rec.line, fields.iter().map(|f| f.text.to_vec()).collect()))
-                }
-                _ => {}
-            }
-        }
+        let (rows, blank_after_second) = self.first_rows()?;
         let mut out = Opening::default();
         let Some((line0, first)) = rows.first() else {
             return Ok(out);
@@ -54,19 +37,7 @@ impl<'a> Reader<'a> {
         };
         // Column names are distinct identifiers (a whitespace file's `A18 (original)` is a
         // name, not two columns).
-        let identifiers = {
-            let ident = |f: &[u8]| {
-                let f = number::trim(f);
-                f.first()
-                    .is_some_and(|&c| c.is_ascii_alphanumeric() || c == b'_' || c >= 0x80)
-                    && !f.contains(&b'(')
-                    && !f.contains(&b')')
-            };
-            let mut seen: Vec<&[u8]> = first.iter().map(|f| number::trim(f)).collect();
-            seen.sort_unstable();
-            seen.dedup();
-            first.iter().all(|f| ident(f)) && seen.len() == first.len()
-        };
+        let identifiers = distinct_identifiers(first);
         let whole = |f: &[u8]| match classify(f, &self.format) {
             Value::Number(v) if v >= 2.0 && v <= MAX_POINTS as f64 && v.fract() == 0.0 => {
                 Some(v as usize)
@@ -98,39 +69,11 @@ impl<'a> Reader<'a> {
                 .iter()
                 .map(|f| self.text(number::trim(f), *line0))
                 .collect();
-            // An index column: an empty (or `rownames`, `Unnamed: 0`) first name over rows
-            // numbered from 0 or 1.
-            let index_name = names
-                .first()
-                .is_some_and(|n| n.is_empty() || n == "rownames" || n == "Unnamed: 0");
-            let numbered = rows[1..]
-                .iter()
-                .map(|(_, r)| r.first().and_then(|f| whole_or_zero(f, &self.format)))
-                .collect::<Option<Vec<usize>>>()
-                .is_some_and(|v| {
-                    !v.is_empty() && v[0] <= 1 && v.windows(2).all(|w| w[1] == w[0] + 1)
-                });
-            out.index_column = index_name && numbered && names.len() > 2;
+            out.index_column = self.is_index_column(&names, &rows);
             out.header = Some(names);
             return Ok(out);
         }
-        // The name line is the whole line's text (fields joined as written).
-        // Cut to the drawn limit as it is read: a megabyte of name line costs no layout.
-        let mut title = String::new();
-        for f in first {
-            if title.chars().count() > MAX_LABEL {
-                break;
-            }
-            if !title.is_empty() {
-                title.push(' ');
-            }
-            let f = number::trim(f);
-            let mut cut = f.len().min(4 * (MAX_LABEL + 1));
-            while cut < f.len() && cut > 0 && f[cut] & 0xc0 == 0x80 {
-                cut -= 1; // not inside a UTF-8 character
-            }
-            title.push_str(&self.text(&f[..cut], *line0));
-        }
+        let title = self.name_line_text(first, *line0);
         let title = clip_text(&title);
         out.title = Some(title).filter(|t| !t.is_empty());
         // Lednicer: a count line of two whole numbers, a blank line, then the surfaces
@@ -166,6 +109,65 @@ impl<'a> Reader<'a> {
             out.first_data = Some((*l, r.len()));
         }
         Ok(out)
+    }
+
+    /// Up to three content records of the file, and whether a blank line followed the
+    /// second.
+    #[allow(clippy::type_complexity)]
+    fn first_rows(&mut self) -> Result<(Vec<(usize, Vec<Vec<u8>>)>, bool)> {
+        let mut lx = self.lexer();
+        let mut fields = Vec::new();
+        let mut rows: Vec<(usize, Vec<Vec<u8>>)> = Vec::new();
+        let mut blank_after_second = false;
+        while rows.len() < 3 {
+            let Some(rec) = self.next(&mut lx, &mut fields)? else {
+                break;
+            };
+            match rec.kind {
+                Kind::Blank if rows.len() == 2 => blank_after_second = true,
+                Kind::Data if is_end_marker(&fields) => break,
+                Kind::Data => {
+                    rows.push((rec.line, fields.iter().map(|f| f.text.to_vec()).collect()))
+                }
+                _ => {}
+            }
+        }
+        Ok((rows, blank_after_second))
+    }
+
+    /// An index column: an empty (or `rownames`, `Unnamed: 0`) first name over rows
+    /// numbered from 0 or 1.
+    fn is_index_column(&self, names: &[String], rows: &[(usize, Vec<Vec<u8>>)]) -> bool {
+        let index_name = names
+            .first()
+            .is_some_and(|n| n.is_empty() || n == "rownames" || n == "Unnamed: 0");
+        let numbered = rows[1..]
+            .iter()
+            .map(|(_, r)| r.first().and_then(|f| whole_or_zero(f, &self.format)))
+            .collect::<Option<Vec<usize>>>()
+            .is_some_and(|v| !v.is_empty() && v[0] <= 1 && v.windows(2).all(|w| w[1] == w[0] + 1));
+        index_name && numbered && names.len() > 2
+    }
+
+    /// The name line's text: the fields joined as written, cut to the drawn limit as it is
+    /// read (a megabyte of name line costs no layout).
+    fn name_line_text(&mut self, first: &[Vec<u8>], line: usize) -> String {
+        let mut title = String::new();
+        for f in first {
+            if title.chars().count() > MAX_LABEL {
+                break;
+            }
+            if !title.is_empty() {
+                title.push(' ');
+            }
+            let f = number::trim(f);
+            let mut cut = f.len().min(4 * (MAX_LABEL + 1));
+            while cut < f.len() && cut > 0 && f[cut] & 0xc0 == 0x80 {
+                cut -= 1; // not inside a UTF-8 character
+            }
+            title.push_str(&self.text(&f[..cut], line));
+        }
+        title
     }
 
     /// True for a number, or a date or time (ISO 8601, or matching `--timefmt`).
@@ -214,4 +216,19 @@ impl<'a> Reader<'a> {
             _ => None,
         }
     }
+}
+
+/// True when the fields are distinct identifiers (column names), none with parentheses.
+fn distinct_identifiers(first: &[Vec<u8>]) -> bool {
+    let ident = |f: &[u8]| {
+        let f = number::trim(f);
+        f.first()
+            .is_some_and(|&c| c.is_ascii_alphanumeric() || c == b'_' || c >= 0x80)
+            && !f.contains(&b'(')
+            && !f.contains(&b')')
+    };
+    let mut seen: Vec<&[u8]> = first.iter().map(|f| number::trim(f)).collect();
+    seen.sort_unstable();
+    seen.dedup();
+    first.iter().all(|f| ident(f)) && seen.len() == first.len()
 }
