@@ -56,22 +56,7 @@ pub(super) fn place_point_labels(
     let font = style.pt(style.font_size);
     let line = text::ascent(font) + text::descent(font);
     let (iw, ih) = (f64::from(style.width), f64::from(style.height));
-    let mut obstacles = Obstacles::new(iw, ih, 32.0);
-    for c in curves.iter() {
-        let r = marker_reach(style, c);
-        for p in &c.points {
-            obstacles.add_box([p[0] - r, p[1] - r, p[0] + r, p[1] + r]);
-        }
-        for p in &c.paths {
-            obstacles.add_polyline(p);
-        }
-        for o in &c.overlays {
-            obstacles.add_polyline(&o.points);
-        }
-    }
-    if let Some(l) = legend {
-        obstacles.add_box(l);
-    }
+    let mut obstacles = label_obstacles(style, curves, legend);
     let frame = axes.and_then(|a| a.frame);
     // Inside the frame (so clear of ticks, tick labels, axis labels and title), else inside
     // the image and below the title.
@@ -124,29 +109,7 @@ pub(super) fn place_point_labels(
                 continue;
             }
             let point = s.point(i);
-            let label = match mode {
-                crate::style::PointLabels::Index => format!("P{i}"),
-                crate::style::PointLabels::Coords => {
-                    let c: Vec<String> = file.to_data(point)[..s.dim()]
-                        .iter()
-                        .map(|&v| {
-                            let t = format!("{v:.decimals$}");
-                            minus(if t.trim_start_matches(['-', '0', '.']).is_empty() {
-                                t.trim_start_matches('-').to_string()
-                            } else {
-                                t
-                            })
-                        })
-                        .collect();
-                    format!("({})", c.join(", "))
-                }
-                crate::style::PointLabels::Column(_) => c
-                    .labels
-                    .as_deref()
-                    .and_then(|c| c.get(i))
-                    .map(|l| clip_text(l))
-                    .unwrap_or_default(),
-            };
+            let label = label_text(mode, file, c, i, decimals, &minus);
             if label.is_empty() {
                 continue;
             }
@@ -154,23 +117,7 @@ pub(super) fn place_point_labels(
             if vp.clipped && !inside(p, vp.plot) {
                 continue;
             }
-            let (d, dd) = if n == 0 {
-                ([1.0, 0.0], [0.0, 0.0])
-            } else if i < n {
-                let (_, d, dd) = marks::px_derivs(vp, &s.segment(i), 0.0);
-                (d, dd)
-            } else {
-                let g = s.segment(n - 1);
-                let (_, d, dd) = marks::px_derivs(vp, &g, g.h());
-                (d, dd)
-            };
-            let speed = d[0].hypot(d[1]).max(1e-300);
-            let cross = d[0] * dd[1] - d[1] * dd[0];
-            // Away from the centre of curvature (or up on the page for a straight piece).
-            let mut nrm = [d[1] / speed, -d[0] / speed];
-            if cross < 0.0 || (cross == 0.0 && nrm[1] > 0.0) {
-                nrm = [-nrm[0], -nrm[1]];
-            }
+            let nrm = outward(vp, s, i);
             total += 1;
             let request = LabelRequest {
                 point: p,
@@ -197,5 +144,86 @@ pub(super) fn place_point_labels(
         warnings.push(format!(
             "{dropped} of {total} point labels left out: no room for them without overlapping other text, markers or the plot's edge"
         ));
+    }
+}
+
+/// What a point label may not cover: markers, curves, overlays, the legend.
+fn label_obstacles(style: &Style, curves: &[FigureCurve], legend: Option<Rect>) -> Obstacles {
+    let mut obstacles = Obstacles::new(f64::from(style.width), f64::from(style.height), 32.0);
+    for c in curves {
+        let r = marker_reach(style, c);
+        for p in &c.points {
+            obstacles.add_box([p[0] - r, p[1] - r, p[0] + r, p[1] + r]);
+        }
+        for p in &c.paths {
+            obstacles.add_polyline(p);
+        }
+        for o in &c.overlays {
+            obstacles.add_polyline(&o.points);
+        }
+    }
+    if let Some(l) = legend {
+        obstacles.add_box(l);
+    }
+    obstacles
+}
+
+/// The label of knot `i` of curve `c`: its index, its coordinates in data units (to
+/// `decimals` places, no "-0"), or its label-column text.
+fn label_text(
+    mode: &crate::style::PointLabels,
+    file: &FittedFile,
+    c: &crate::spline::FittedCurve,
+    i: usize,
+    decimals: usize,
+    minus: &dyn Fn(String) -> String,
+) -> String {
+    let s = &c.spline;
+    match mode {
+        crate::style::PointLabels::Index => format!("P{i}"),
+        crate::style::PointLabels::Coords => {
+            let c: Vec<String> = file.to_data(s.point(i))[..s.dim()]
+                .iter()
+                .map(|&v| {
+                    let t = format!("{v:.decimals$}");
+                    minus(if t.trim_start_matches(['-', '0', '.']).is_empty() {
+                        t.trim_start_matches('-').to_string()
+                    } else {
+                        t
+                    })
+                })
+                .collect();
+            format!("({})", c.join(", "))
+        }
+        crate::style::PointLabels::Column(_) => c
+            .labels
+            .as_deref()
+            .and_then(|c| c.get(i))
+            .map(|l| clip_text(l))
+            .unwrap_or_default(),
+    }
+}
+
+/// The unit normal at knot `i` pointing away from the centre of curvature (or up on the
+/// page for a straight piece), in pixels.
+fn outward(vp: &Viewport, s: &crate::spline::CubicSpline, i: usize) -> [f64; 2] {
+    let n = s.segment_count();
+    let (d, dd) = if n == 0 {
+        ([1.0, 0.0], [0.0, 0.0])
+    } else if i < n {
+        let (_, d, dd) = marks::px_derivs(vp, &s.segment(i), 0.0);
+        (d, dd)
+    } else {
+        let g = s.segment(n - 1);
+        let (_, d, dd) = marks::px_derivs(vp, &g, g.h());
+        (d, dd)
+    };
+    let speed = d[0].hypot(d[1]).max(1e-300);
+    let cross = d[0] * dd[1] - d[1] * dd[0];
+    let nrm = [d[1] / speed, -d[0] / speed];
+    if cross < 0.0 || (cross == 0.0 && nrm[1] > 0.0) {
+        [-nrm[0], -nrm[1]]
+    } else {
+        nrm
     }
 }
