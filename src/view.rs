@@ -269,65 +269,14 @@ pub fn viewport_in(
         _ => ["x", "y"],
     };
     // Both axes' exact extents in one pass over each spline's segments.
-    let mut e = [(f64::INFINITY, f64::NEG_INFINITY); 2];
     let need_extent = opts.xlim.is_none() || opts.ylim.is_none() || log != [false, false];
-    if need_extent {
-        for s in splines {
-            let r = s.ranges_along([proj.right, proj.up]);
-            for k in 0..2 {
-                e[k] = (e[k].0.min(r[k].0), e[k].1.max(r[k].1));
-            }
-        }
-        for p in extra {
-            for (k, dir) in [proj.right, proj.up].iter().enumerate() {
-                let v = dir[0] * p[0] + dir[1] * p[1] + dir[2] * p[2];
-                e[k] = (e[k].0.min(v), e[k].1.max(v));
-            }
-        }
-    }
-    let lims = [opts.xlim, opts.ylim];
-    let flags = ["--xscale", "--yscale"];
-    let mut window = [(0.0, 0.0); 2];
+    let e = if need_extent {
+        extents(splines, extra, proj)
+    } else {
+        [(f64::INFINITY, f64::NEG_INFINITY); 2]
+    };
     let pre = [log[0] && opts.fitted_log[0], log[1] && opts.fitted_log[1]];
-    for k in 0..2 {
-        if pre[k] {
-            // The extent is in the axis' coordinates already; a window is in data units.
-            window[k] = match lims[k] {
-                Some([a, b]) if a > 0.0 => (a.log10(), b.log10()),
-                Some([a, _]) => {
-                    return Err(Error::InvalidOption(format!(
-                        "{} log needs a window of positive values, got {}",
-                        flags[k],
-                        crate::numfmt::fmt_sig6(a)
-                    )));
-                }
-                None => e[k],
-            };
-            continue;
-        }
-        if log[k] && lims[k].is_none() && e[k].0.is_finite() && e[k].0 <= 0.0 {
-            return Err(Error::InvalidOption(format!(
-                "{} log needs positive {} values, but the curve fitted in data space reaches {} = {} between its points (--fit-space axis, the default, fits through log10 of the data; or give a window)",
-                flags[k],
-                axis_names[k],
-                axis_names[k],
-                crate::numfmt::fmt_sig6(e[k].0)
-            )));
-        }
-        let (lo, hi) = lims[k].map_or(e[k], |[a, b]| (a, b));
-        window[k] = if log[k] {
-            if lo <= 0.0 {
-                return Err(Error::InvalidOption(format!(
-                    "{} log needs a window of positive values, got {}",
-                    flags[k],
-                    crate::numfmt::fmt_sig6(lo)
-                )));
-            }
-            (lo.log10(), hi.log10())
-        } else {
-            (lo, hi)
-        };
-    }
+    let window = windows(opts, log, pre, e, axis_names)?;
     let [x, y] = window;
     if !(x.0.is_finite() && x.1.is_finite() && y.0.is_finite() && y.1.is_finite()) {
         return Err(Error::InvalidOption(
@@ -389,6 +338,79 @@ pub fn viewport_in(
         projection: proj,
         equal_scales: equal,
     })
+}
+
+/// The extents of the splines (and the `extra` points) along the projection's right and
+/// up directions, data units.
+fn extents(splines: &[&CubicSpline], extra: &[[f64; 3]], proj: Projection) -> [(f64, f64); 2] {
+    let mut e = [(f64::INFINITY, f64::NEG_INFINITY); 2];
+    for s in splines {
+        let r = s.ranges_along([proj.right, proj.up]);
+        for k in 0..2 {
+            e[k] = (e[k].0.min(r[k].0), e[k].1.max(r[k].1));
+        }
+    }
+    for p in extra {
+        for (k, dir) in [proj.right, proj.up].iter().enumerate() {
+            let v = dir[0] * p[0] + dir[1] * p[1] + dir[2] * p[2];
+            e[k] = (e[k].0.min(v), e[k].1.max(v));
+        }
+    }
+    e
+}
+
+/// The data window of each axis in the axis' own coordinates (log10 on a log axis): the
+/// given window, else the extent `e`; `pre` marks axes whose extent is in log10 already.
+fn windows(
+    opts: &ViewOptions,
+    log: [bool; 2],
+    pre: [bool; 2],
+    e: [(f64, f64); 2],
+    axis_names: [&str; 2],
+) -> Result<[(f64, f64); 2]> {
+    let lims = [opts.xlim, opts.ylim];
+    let flags = ["--xscale", "--yscale"];
+    let mut window = [(0.0, 0.0); 2];
+    for k in 0..2 {
+        if pre[k] {
+            // The extent is in the axis' coordinates already; a window is in data units.
+            window[k] = match lims[k] {
+                Some([a, b]) if a > 0.0 => (a.log10(), b.log10()),
+                Some([a, _]) => {
+                    return Err(Error::InvalidOption(format!(
+                        "{} log needs a window of positive values, got {}",
+                        flags[k],
+                        crate::numfmt::fmt_sig6(a)
+                    )));
+                }
+                None => e[k],
+            };
+            continue;
+        }
+        if log[k] && lims[k].is_none() && e[k].0.is_finite() && e[k].0 <= 0.0 {
+            return Err(Error::InvalidOption(format!(
+                "{} log needs positive {} values, but the curve fitted in data space reaches {} = {} between its points (--fit-space axis, the default, fits through log10 of the data; or give a window)",
+                flags[k],
+                axis_names[k],
+                axis_names[k],
+                crate::numfmt::fmt_sig6(e[k].0)
+            )));
+        }
+        let (lo, hi) = lims[k].map_or(e[k], |[a, b]| (a, b));
+        window[k] = if log[k] {
+            if lo <= 0.0 {
+                return Err(Error::InvalidOption(format!(
+                    "{} log needs a window of positive values, got {}",
+                    flags[k],
+                    crate::numfmt::fmt_sig6(lo)
+                )));
+            }
+            (lo.log10(), hi.log10())
+        } else {
+            (lo, hi)
+        };
+    }
+    Ok(window)
 }
 
 #[cfg(test)]
