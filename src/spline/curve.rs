@@ -255,7 +255,7 @@ fn check_tangents(
 }
 
 /// The largest side of the points' bounding box.
-fn curve_size(points: &[[f64; 3]]) -> f64 {
+pub(super) fn curve_size(points: &[[f64; 3]]) -> f64 {
     let mut lo = [f64::INFINITY; 3];
     let mut hi = [f64::NEG_INFINITY; 3];
     for p in points {

@@ -349,44 +349,14 @@ impl CubicSpline {
             // Close points make hooks with chord-length and centripetal knots: the general
             // path merges them, with warnings. The curve's size is at most the total of its
             // steps, so only a step that small calls for the exact size.
-            if distance.is_some() && shortest <= NEAR_DUPLICATE * total {
-                let mut lo = [f64::INFINITY; 3];
-                let mut hi = [f64::NEG_INFINITY; 3];
-                for p in points {
-                    for k in 0..3 {
-                        lo[k] = lo[k].min(p[k]);
-                        hi[k] = hi[k].max(p[k]);
-                    }
-                }
-                let size = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
-                let tiny = NEAR_DUPLICATE * size;
-                if (0..n).any(|i| params::distance(&points[i], &points[i + 1]) <= tiny) {
-                    return Ok(false);
-                }
+            if distance.is_some()
+                && shortest <= NEAR_DUPLICATE * total
+                && has_near_duplicates(points)
+            {
+                return Ok(false);
             }
             second.extend_from_slice(&[0.0; D]);
-            // Pass 2: back substitution (S''_N = 0 already), checking that every coefficient
-            // stays finite: with S'' finite, a_n and c_n overflow only when a difference is
-            // beyond h_n f64::MAX (checked without dividing, as `coefficients_are_finite`).
-            let mut finite = true;
-            let mut next = [0.0f64; D];
-            for i in (0..n).rev() {
-                let h = knots[i + 1] - knots[i];
-                let inv = inv_pivots[i];
-                let v = &values[i * D..(i + 2) * D];
-                let m = &mut second[i * D..(i + 1) * D];
-                for k in 0..D {
-                    if i > 0 {
-                        m[k] = (m[k] - h * next[k]) * inv;
-                    }
-                    let (m0, m1) = (m[k], next[k]);
-                    finite &= m0.is_finite()
-                        && (m1 - m0).abs() <= 6.0 * h * f64::MAX
-                        && (v[D + k] - v[k]).abs() <= h * f64::MAX
-                        && (h * (2.0 * m0 + m1)).is_finite();
-                    next[k] = m0;
-                }
-            }
+            let finite = back_substitute::<D>(&knots, &values, &mut second, &inv_pivots);
             if !finite {
                 return Err(FitFailure::NonFinite);
             }
@@ -608,6 +578,48 @@ impl CubicSpline {
             None => [0.0; 3],
         }
     }
+}
+
+/// True when two consecutive points lie within [`NEAR_DUPLICATE`] of the curve's size.
+fn has_near_duplicates(points: &[[f64; 3]]) -> bool {
+    let tiny = NEAR_DUPLICATE * curve::curve_size(points);
+    points
+        .windows(2)
+        .any(|w| params::distance(&w[0], &w[1]) <= tiny)
+}
+
+/// Pass 2 of the fused natural fit: back substitution (`S''_N = 0` already), checking
+/// that every coefficient stays finite: with S'' finite, a_n and c_n overflow only when a
+/// difference is beyond h_n f64::MAX (checked without dividing, as
+/// `coefficients_are_finite`). False when one does not.
+#[inline]
+fn back_substitute<const D: usize>(
+    knots: &[f64],
+    values: &[f64],
+    second: &mut [f64],
+    inv_pivots: &[f64],
+) -> bool {
+    let n = knots.len() - 1;
+    let mut finite = true;
+    let mut next = [0.0f64; D];
+    for i in (0..n).rev() {
+        let h = knots[i + 1] - knots[i];
+        let inv = inv_pivots[i];
+        let v = &values[i * D..(i + 2) * D];
+        let m = &mut second[i * D..(i + 1) * D];
+        for k in 0..D {
+            if i > 0 {
+                m[k] = (m[k] - h * next[k]) * inv;
+            }
+            let (m0, m1) = (m[k], next[k]);
+            finite &= m0.is_finite()
+                && (m1 - m0).abs() <= 6.0 * h * f64::MAX
+                && (v[D + k] - v[k]).abs() <= h * f64::MAX
+                && (h * (2.0 * m0 + m1)).is_finite();
+            next[k] = m0;
+        }
+    }
+    finite
 }
 
 /// An empty vector with room for `len` items, or [`FitFailure::OutOfMemory`].
