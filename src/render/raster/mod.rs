@@ -54,23 +54,7 @@ pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
         PixmapMut::from_bytes(&mut pixels, list.width, list.height).ok_or_else(no_memory)?;
     timings.canvas += Timings::lap(&mut clock);
 
-    let mask = match list.clip {
-        Some(clip) => {
-            let [l, t, r, b] = clip.map(|v| v as f32);
-            let mut mask = Mask::new(list.width, list.height)
-                .ok_or_else(|| Error::InvalidOption("cannot allocate the clip mask".into()))?;
-            if let Some(rect) = Rect::from_ltrb(l, t, r, b) {
-                mask.fill_path(
-                    &PathBuilder::from_rect(rect),
-                    FillRule::Winding,
-                    false,
-                    Transform::identity(),
-                );
-            }
-            Some(mask)
-        }
-        None => None,
-    };
+    let mask = clip_mask(list)?;
     let mask_for = |clipped: bool| if clipped { mask.as_ref() } else { None };
 
     let mut canvas: Option<coverage::MaskCanvas> = None;
@@ -78,39 +62,9 @@ pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
     let mut i = 0;
     while i < items.len() {
         match &items[i] {
-            Item::Curve(first) => {
-                // A run of curves of one colour and width (the pieces of a series) is one
-                // union, composited once.
-                let mut j = i;
-                let mut run: Vec<&CurveItem> = Vec::new();
-                while let Some(Item::Curve(c)) = items.get(j) {
-                    if c.color != first.color
-                        || c.width.to_bits() != first.width.to_bits()
-                        || c.clipped != first.clipped
-                    {
-                        break;
-                    }
-                    run.push(c);
-                    j += 1;
-                }
-                let radius = first.width / 2.0;
-                if radius <= coverage::MAX_RADIUS {
-                    let canvas = canvas
-                        .get_or_insert_with(|| coverage::MaskCanvas::new(list.width, list.height));
-                    for c in &run {
-                        for (k, path) in c.paths.iter().enumerate() {
-                            canvas.stroke(path, radius, c.closed && k == 0);
-                        }
-                    }
-                    let clip = if first.clipped { list.clip } else { None };
-                    canvas.composite(pixmap.data_mut(), first.color, clip);
-                } else {
-                    for c in &run {
-                        stroke_with_tiny_skia(&mut pixmap, c, mask_for(c.clipped));
-                    }
-                }
+            Item::Curve(_) => {
+                i = draw_curve_run(&mut pixmap, list, i, &mut canvas, mask.as_ref());
                 timings.stroke += Timings::lap(&mut clock);
-                i = j;
             }
             Item::Markers(_) => {
                 let mut j = i;
@@ -165,6 +119,70 @@ pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
         height: list.height,
         data: pixels,
     })
+}
+
+/// The clip mask of the plot rectangle, when the list has one.
+fn clip_mask(list: &DisplayList) -> Result<Option<Mask>> {
+    let Some(clip) = list.clip else {
+        return Ok(None);
+    };
+    let [l, t, r, b] = clip.map(|v| v as f32);
+    let mut mask = Mask::new(list.width, list.height)
+        .ok_or_else(|| Error::InvalidOption("cannot allocate the clip mask".into()))?;
+    if let Some(rect) = Rect::from_ltrb(l, t, r, b) {
+        mask.fill_path(
+            &PathBuilder::from_rect(rect),
+            FillRule::Winding,
+            false,
+            Transform::identity(),
+        );
+    }
+    Ok(Some(mask))
+}
+
+/// Draws the run of curve items from `list.items[i]` of one colour, width and clip (the
+/// pieces of a series) as one union, composited once: by our coverage rasteriser up to
+/// its largest radius, else by tiny-skia. Returns the index after the run.
+fn draw_curve_run(
+    pixmap: &mut PixmapMut<'_>,
+    list: &DisplayList,
+    i: usize,
+    canvas: &mut Option<coverage::MaskCanvas>,
+    mask: Option<&Mask>,
+) -> usize {
+    let items = &list.items;
+    let Some(Item::Curve(first)) = items.get(i) else {
+        return i + 1;
+    };
+    let mut j = i;
+    let mut run: Vec<&CurveItem> = Vec::new();
+    while let Some(Item::Curve(c)) = items.get(j) {
+        if c.color != first.color
+            || c.width.to_bits() != first.width.to_bits()
+            || c.clipped != first.clipped
+        {
+            break;
+        }
+        run.push(c);
+        j += 1;
+    }
+    let radius = first.width / 2.0;
+    if radius <= coverage::MAX_RADIUS {
+        let canvas =
+            canvas.get_or_insert_with(|| coverage::MaskCanvas::new(list.width, list.height));
+        for c in &run {
+            for (k, path) in c.paths.iter().enumerate() {
+                canvas.stroke(path, radius, c.closed && k == 0);
+            }
+        }
+        let clip = if first.clipped { list.clip } else { None };
+        canvas.composite(pixmap.data_mut(), first.color, clip);
+    } else {
+        for c in &run {
+            stroke_with_tiny_skia(pixmap, c, if c.clipped { mask } else { None });
+        }
+    }
+    j
 }
 
 /// A display-list path as a tiny-skia path (`None` when tiny-skia refuses it: empty or
