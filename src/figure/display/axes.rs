@@ -146,36 +146,61 @@ pub(super) fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Scen
                 false,
             ));
         }
-        if axes.xlabel.is_some() {
-            let (lines, px) = &axes.label_lines[0];
-            let row = text::ascent(*px) + text::descent(*px);
-            let y = cb + axes.tick_len + 2.0 * gap + line_h;
-            for (i, line) in lines.iter().enumerate() {
-                items.push(text_at(
-                    ts.shape(line, *px),
-                    [(l + r) / 2.0, y + i as f64 * row],
-                    Anchor::TopCentre,
-                    false,
-                ));
-            }
-        }
-        if axes.ylabel.is_some() {
-            let (lines, px) = &axes.label_lines[1];
-            let row = text::ascent(*px) + text::descent(*px);
-            let x = cl - axes.tick_len - 2.0 * gap - widest;
-            // Vertical, reading upwards, centred on the frame; the last line's bottom (right
-            // side) at x, the first further out.
-            for (i, line) in lines.iter().enumerate() {
-                let out = (lines.len() - 1 - i) as f64 * row;
-                items.push(text_at(
-                    ts.shape(line, *px),
-                    [x - out, (t + b) / 2.0],
-                    Anchor::BottomCentre,
-                    true,
-                ));
-            }
+        axis_labels(items, axes, [l, t, r, b], cl, cb, widest, ts);
+    }
+    title_items(items, axes, figure, ts);
+}
+/// The x and y axis labels of the frame `[l, t, r, b]` (crisp left `cl` and bottom `cb`),
+/// the y label clear of the `widest` tick label.
+#[allow(clippy::too_many_arguments)]
+fn axis_labels(
+    items: &mut Vec<Item>,
+    axes: &FigureAxes,
+    [l, t, r, b]: [f64; 4],
+    cl: f64,
+    cb: f64,
+    widest: f64,
+    ts: &TextStyle,
+) {
+    let font = axes.font_px;
+    let gap = 0.4 * font;
+    let line_h = text::ascent(font) + text::descent(font);
+    if axes.xlabel.is_some() {
+        let (lines, px) = &axes.label_lines[0];
+        let row = text::ascent(*px) + text::descent(*px);
+        let y = cb + axes.tick_len + 2.0 * gap + line_h;
+        for (i, line) in lines.iter().enumerate() {
+            items.push(text_at(
+                ts.shape(line, *px),
+                [(l + r) / 2.0, y + i as f64 * row],
+                Anchor::TopCentre,
+                false,
+            ));
         }
     }
+    if axes.ylabel.is_some() {
+        let (lines, px) = &axes.label_lines[1];
+        let row = text::ascent(*px) + text::descent(*px);
+        let x = cl - axes.tick_len - 2.0 * gap - widest;
+        // Vertical, reading upwards, centred on the frame; the last line's bottom (right
+        // side) at x, the first further out.
+        for (i, line) in lines.iter().enumerate() {
+            let out = (lines.len() - 1 - i) as f64 * row;
+            items.push(text_at(
+                ts.shape(line, *px),
+                [x - out, (t + b) / 2.0],
+                Anchor::BottomCentre,
+                true,
+            ));
+        }
+    }
+}
+
+/// The title above the plot, its lines set from the bottom up.
+fn title_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Scene, ts: &TextStyle) {
+    let font = axes.font_px;
+    let gap = 0.4 * font;
+    let line_h = text::ascent(font) + text::descent(font);
     if axes.title.is_some() {
         let top = axes.frame.map_or(figure.plot[1], |f| f[1]);
         let exp_line = if axes.y_exponent.is_some() {
@@ -200,6 +225,7 @@ pub(super) fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Scen
         }
     }
 }
+
 /// The lines of a 3D axis box: hidden edges light, the rest in ink.
 pub(super) fn box_lines(items: &mut Vec<Item>, b: &Box3d) {
     for (p, q, hidden) in &b.edges {
