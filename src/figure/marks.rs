@@ -97,68 +97,10 @@ pub(super) fn overlays(
         at_knots
     };
     if style.tangents {
-        let longest = at_knots
-            .iter()
-            .map(|(_, d)| d[0].hypot(d[1]))
-            .fold(0.0, f64::max);
-        if longest > 0.0 {
-            let scale = OVERLAY_SCALE * diag / longest;
-            let head = 0.25 * style.pt(style.font_size);
-            for (p, d) in &at_knots {
-                let tip = [p[0] + d[0] * scale, p[1] + d[1] * scale];
-                let len = d[0].hypot(d[1]) * scale;
-                if len < 1.0 {
-                    continue;
-                }
-                let (ux, uy) = (d[0] / d[0].hypot(d[1]), d[1] / d[0].hypot(d[1]));
-                let back = [tip[0] - ux * head * 1.6, tip[1] - uy * head * 1.6];
-                out.push(line(OverlayKind::Tangent, vec![*p, tip]));
-                out.push(line(
-                    OverlayKind::Tangent,
-                    vec![
-                        [back[0] - uy * head, back[1] + ux * head],
-                        tip,
-                        [back[0] + uy * head, back[1] - ux * head],
-                    ],
-                ));
-            }
-        }
+        tangent_arrows(&at_knots, style, diag, &mut out);
     }
     if style.curvature_comb {
-        const TEETH: usize = 24;
-        let mut teeth: Vec<([f64; 2], [f64; 2])> = Vec::new(); // (base, normal * curvature)
-        let teeth_per = if stride > 1 { 1 } else { TEETH };
-        for i in (0..n).step_by(stride) {
-            let seg = s.segment(i);
-            let last = if i + 1 == n { teeth_per } else { teeth_per - 1 };
-            for j in 0..=last {
-                let u = seg.h() * j as f64 / teeth_per as f64;
-                let (p, d, dd) = px_derivs(vp, &seg, u);
-                let speed = d[0].hypot(d[1]);
-                if speed.is_nan() || speed <= 0.0 || !dd.iter().all(|v| v.is_finite()) {
-                    continue;
-                }
-                let k = (d[0] * dd[1] - d[1] * dd[0]) / speed.powi(3);
-                // The comb points away from the centre of curvature.
-                let normal = [d[1] / speed, -d[0] / speed];
-                teeth.push((p, [normal[0] * k, normal[1] * k]));
-            }
-        }
-        let biggest = teeth
-            .iter()
-            .map(|(_, v)| v[0].hypot(v[1]))
-            .fold(0.0, f64::max);
-        if biggest > 0.0 {
-            let scale = OVERLAY_SCALE * diag / biggest;
-            let tips: Vec<[f64; 2]> = teeth
-                .iter()
-                .map(|(p, v)| [p[0] + v[0] * scale, p[1] + v[1] * scale])
-                .collect();
-            for ((p, _), tip) in teeth.iter().zip(&tips) {
-                out.push(line(OverlayKind::CombTooth, vec![*p, *tip]));
-            }
-            out.push(line(OverlayKind::CombEnvelope, tips));
-        }
+        curvature_comb(s, vp, stride, diag, &mut out);
     }
     if style.knots {
         let half = style.stroke_width + 0.4 * style.pt(style.font_size);
@@ -177,6 +119,93 @@ pub(super) fn overlays(
         }
     }
     (out, stride)
+}
+
+/// Tangent arrows `dP/dt` at the knots (`at_knots`: point and derivative, pixels), the
+/// longest [`OVERLAY_SCALE`] of the plot's diagonal `diag`.
+fn tangent_arrows(
+    at_knots: &[([f64; 2], [f64; 2])],
+    style: &Style,
+    diag: f64,
+    out: &mut Vec<Overlay>,
+) {
+    let line = |kind: OverlayKind, points: Vec<[f64; 2]>| Overlay { kind, points };
+    let longest = at_knots
+        .iter()
+        .map(|(_, d)| d[0].hypot(d[1]))
+        .fold(0.0, f64::max);
+    if longest <= 0.0 {
+        return;
+    }
+    let scale = OVERLAY_SCALE * diag / longest;
+    let head = 0.25 * style.pt(style.font_size);
+    for (p, d) in at_knots {
+        let tip = [p[0] + d[0] * scale, p[1] + d[1] * scale];
+        let len = d[0].hypot(d[1]) * scale;
+        if len < 1.0 {
+            continue;
+        }
+        let (ux, uy) = (d[0] / d[0].hypot(d[1]), d[1] / d[0].hypot(d[1]));
+        let back = [tip[0] - ux * head * 1.6, tip[1] - uy * head * 1.6];
+        out.push(line(OverlayKind::Tangent, vec![*p, tip]));
+        out.push(line(
+            OverlayKind::Tangent,
+            vec![
+                [back[0] - uy * head, back[1] + ux * head],
+                tip,
+                [back[0] + uy * head, back[1] - ux * head],
+            ],
+        ));
+    }
+}
+
+/// The curvature comb: teeth along the normal, away from the centre of curvature, 24 per
+/// segment (one per `stride`-th segment when the knots are denser than the pixels), the
+/// longest [`OVERLAY_SCALE`] of `diag`, and their envelope.
+fn curvature_comb(
+    s: &CubicSpline,
+    vp: &Viewport,
+    stride: usize,
+    diag: f64,
+    out: &mut Vec<Overlay>,
+) {
+    const TEETH: usize = 24;
+    let line = |kind: OverlayKind, points: Vec<[f64; 2]>| Overlay { kind, points };
+    let n = s.segment_count();
+    let mut teeth: Vec<([f64; 2], [f64; 2])> = Vec::new(); // (base, normal * curvature)
+    let teeth_per = if stride > 1 { 1 } else { TEETH };
+    for i in (0..n).step_by(stride) {
+        let seg = s.segment(i);
+        let last = if i + 1 == n { teeth_per } else { teeth_per - 1 };
+        for j in 0..=last {
+            let u = seg.h() * j as f64 / teeth_per as f64;
+            let (p, d, dd) = px_derivs(vp, &seg, u);
+            let speed = d[0].hypot(d[1]);
+            if speed.is_nan() || speed <= 0.0 || !dd.iter().all(|v| v.is_finite()) {
+                continue;
+            }
+            let k = (d[0] * dd[1] - d[1] * dd[0]) / speed.powi(3);
+            // The comb points away from the centre of curvature.
+            let normal = [d[1] / speed, -d[0] / speed];
+            teeth.push((p, [normal[0] * k, normal[1] * k]));
+        }
+    }
+    let biggest = teeth
+        .iter()
+        .map(|(_, v)| v[0].hypot(v[1]))
+        .fold(0.0, f64::max);
+    if biggest <= 0.0 {
+        return;
+    }
+    let scale = OVERLAY_SCALE * diag / biggest;
+    let tips: Vec<[f64; 2]> = teeth
+        .iter()
+        .map(|(p, v)| [p[0] + v[0] * scale, p[1] + v[1] * scale])
+        .collect();
+    for ((p, _), tip) in teeth.iter().zip(&tips) {
+        out.push(line(OverlayKind::CombTooth, vec![*p, *tip]));
+    }
+    out.push(line(OverlayKind::CombEnvelope, tips));
 }
 
 /// Flattens `s` through a viewport with a log axis: each segment split in parameter until
