@@ -382,31 +382,12 @@ pub fn merge(paths: &[PathBuf], tree: Option<&[String]>) -> Result<Merged> {
             continue;
         };
         if let Some((fname, f)) = &first {
-            let f_shard = f.shard.unwrap_or_default();
-            let fname = fname.display();
-            if f_shard[1] != n {
-                problems.push(format!(
-                    "{name} is shard {k}/{n} but {fname} is shard {}/{}: the shards were made with different N",
-                    f_shard[0], f_shard[1]
-                ));
-                continue;
-            }
-            if f.splinefig != header.splinefig {
-                problems.push(format!(
-                    "{name} was made by splinefig {} but {fname} by {}",
-                    header.splinefig, f.splinefig
-                ));
-            } else if f.format != header.format {
-                problems.push(format!(
-                    "{name} holds {} figures but {fname} {} figures",
-                    header.format, f.format
-                ));
-            } else if f.options_sha256 != header.options_sha256 {
-                problems.push(format!(
-                    "{name} and {fname} were made with different options (options_sha256 {} and {})",
-                    short(&header.options_sha256),
-                    short(&f.options_sha256)
-                ));
+            if let Some(p) = mismatch(&name, &header, fname, f) {
+                let fatal = f.shard.unwrap_or_default()[1] != n;
+                problems.push(p);
+                if fatal {
+                    continue;
+                }
             }
         } else {
             first = Some((path.clone(), header.clone()));
@@ -452,6 +433,67 @@ pub fn merge(paths: &[PathBuf], tree: Option<&[String]>) -> Result<Merged> {
             .unwrap_or_else(|| Error::InvalidOption("no manifests given".into())));
     };
     let n = header.shard.map_or(1, |s| s[1]);
+    coverage_problems(n, &shards, &seen, tree, &mut problems);
+    if let Some(e) = fit_error(&problems) {
+        return Err(e);
+    }
+    entries.sort_by(|a, b| (&a.relative, &a.input).cmp(&(&b.relative, &b.input)));
+    let mut summary = Summary::default();
+    for e in &entries {
+        summary.add(e);
+    }
+    header.shard = None;
+    header.shards = Some(n);
+    header.files = entries.len();
+    Ok(Merged {
+        header,
+        summary,
+        entries,
+        failed_shards,
+    })
+}
+
+/// Why shard manifest `name` (its `header`) cannot join the first one, `fname` (its `f`):
+/// another N (then it is left out), version, format or options.
+fn mismatch(name: &str, header: &Header, fname: &Path, f: &Header) -> Option<String> {
+    let f_shard = f.shard.unwrap_or_default();
+    let [k, n] = header.shard.unwrap_or_default();
+    let fname = fname.display();
+    if f_shard[1] != n {
+        return Some(format!(
+            "{name} is shard {k}/{n} but {fname} is shard {}/{}: the shards were made with different N",
+            f_shard[0], f_shard[1]
+        ));
+    }
+    if f.splinefig != header.splinefig {
+        Some(format!(
+            "{name} was made by splinefig {} but {fname} by {}",
+            header.splinefig, f.splinefig
+        ))
+    } else if f.format != header.format {
+        Some(format!(
+            "{name} holds {} figures but {fname} {} figures",
+            header.format, f.format
+        ))
+    } else if f.options_sha256 != header.options_sha256 {
+        Some(format!(
+            "{name} and {fname} were made with different options (options_sha256 {} and {})",
+            short(&header.options_sha256),
+            short(&f.options_sha256)
+        ))
+    } else {
+        None
+    }
+}
+
+/// The shards of `n` that are missing, and the inputs of the `tree` no shard covers.
+fn coverage_problems(
+    n: u32,
+    shards: &BTreeMap<u32, PathBuf>,
+    seen: &HashMap<String, (PathBuf, u32)>,
+    tree: Option<&[String]>,
+    problems: &mut Vec<String>,
+) {
     let missing: Vec<String> = (1..=n)
         .filter(|k| !shards.contains_key(k))
         .map(|k| format!("{k}/{n}"))
@@ -474,23 +516,6 @@ pub fn merge(paths: &[PathBuf], tree: Option<&[String]>) -> Result<Merged> {
             problems.extend(uncovered.into_iter().map(|r| format!("not covered: {r}")));
         }
     }
-    if let Some(e) = fit_error(&problems) {
-        return Err(e);
-    }
-    entries.sort_by(|a, b| (&a.relative, &a.input).cmp(&(&b.relative, &b.input)));
-    let mut summary = Summary::default();
-    for e in &entries {
-        summary.add(e);
-    }
-    header.shard = None;
-    header.shards = Some(n);
-    header.files = entries.len();
-    Ok(Merged {
-        header,
-        summary,
-        entries,
-        failed_shards,
-    })
 }
 
 fn plural(n: usize) -> &'static str {
