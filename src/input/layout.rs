@@ -106,32 +106,7 @@ impl<'a> Reader<'a> {
             }
             c
         } else {
-            let want = if options.three_d { 3 } else { 2 };
-            // An index column (pandas, R) is skipped; a column named `t` is the parameter
-            // only when enough other columns are left (`t,counts` is two columns of data).
-            let first = usize::from(opening.index_column);
-            let others = (first..field_count)
-                .filter(|&i| find("t") != Some(i))
-                .count();
-            let skip_t = !options.t_column && others >= want;
-            let candidates: Vec<usize> = (first..field_count.max(want))
-                .filter(|&i| Some(i) != t && (find("t") != Some(i) || !skip_t))
-                .take(want)
-                .collect();
-            let usable = (0..field_count).filter(|i| candidates.contains(i)).count();
-            if usable < want && field_count > 0 {
-                return Err(Error::Parse {
-                    source_name: source_name.to_string(),
-                    line: opening.first_data.map_or(1, |(l, _)| l),
-                    column: None,
-                    message: if want == 3 {
-                        format!("--3d expects at least 3 columns (x y z), found {usable}")
-                    } else {
-                        format!("expected at least 2 columns (x y), found {usable}")
-                    },
-                });
-            }
-            candidates
+            self.default_coords(opening, t, &find)?
         };
         let label = match &options.label_column {
             None => None,
@@ -154,5 +129,42 @@ impl<'a> Reader<'a> {
             group,
             needed,
         })
+    }
+
+    /// The coordinate columns of a file whose header names no x and y: the first two
+    /// (three with `--3d`) after an index column, a column named `t` skipped when enough
+    /// others are left (`t,counts` is two columns of data).
+    fn default_coords(
+        &self,
+        opening: &Opening,
+        t: Option<usize>,
+        find: &dyn Fn(&str) -> Option<usize>,
+    ) -> Result<Vec<usize>> {
+        let options = self.options;
+        let field_count = opening.first_data.map_or(0, |(_, n)| n);
+        let want = if options.three_d { 3 } else { 2 };
+        let first = usize::from(opening.index_column);
+        let others = (first..field_count)
+            .filter(|&i| find("t") != Some(i))
+            .count();
+        let skip_t = !options.t_column && others >= want;
+        let candidates: Vec<usize> = (first..field_count.max(want))
+            .filter(|&i| Some(i) != t && (find("t") != Some(i) || !skip_t))
+            .take(want)
+            .collect();
+        let usable = (0..field_count).filter(|i| candidates.contains(i)).count();
+        if usable < want && field_count > 0 {
+            return Err(Error::Parse {
+                source_name: self.source_name.to_string(),
+                line: opening.first_data.map_or(1, |(l, _)| l),
+                column: None,
+                message: if want == 3 {
+                    format!("--3d expects at least 3 columns (x y z), found {usable}")
+                } else {
+                    format!("expected at least 2 columns (x y), found {usable}")
+                },
+            });
+        }
+        Ok(candidates)
     }
 }

@@ -45,6 +45,7 @@ mod lexer;
 mod number;
 mod opening;
 mod reader;
+mod select;
 pub(crate) mod time;
 
 use std::collections::HashMap;
