@@ -17,7 +17,7 @@ pub enum Error {
         /// The golden's name (its path under the golden folder, without extension).
         name: String,
         /// What happened.
-        failure: crate::golden::GoldenFailure,
+        failure: GoldenFailure,
         /// The whole message.
         message: String,
     },
@@ -25,7 +25,7 @@ pub enum Error {
     /// A low-level fit ([`crate::CubicSpline::fit`]) failed: points and knots given
     /// directly, so there is no file or line to name.
     #[error("{0}")]
-    Fit(#[from] crate::spline::FitFailure),
+    Fit(#[from] FitFailure),
 
     /// An input file could not be read.
     #[error("{}: {source}", path.display())]
@@ -141,3 +141,52 @@ impl Error {
 
 /// The library's result type.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// Why a low-level fit failed; [`crate::spline::fit_curve`] turns it into an [`Error`] with line numbers.
+/// It is a [`std::error::Error`], so `?` takes it into `Box<dyn Error>` or `anyhow`.
+///
+/// ```
+/// use splinefig::spline::FitFailure;
+/// use splinefig::{CubicSpline, FitOptions};
+/// let points = [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]];
+/// let err = CubicSpline::fit(&points, 2, vec![0.0, 0.0], FitOptions::default()).unwrap_err();
+/// assert_eq!(err, FitFailure::KnotsNotIncreasing(1));
+/// assert_eq!(err.to_string(), "knot 1 is not greater than knot 0");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum FitFailure {
+    /// Fewer points than the end condition needs.
+    #[error("too few points for the end condition")]
+    TooFewPoints,
+    /// Knot `i` is not greater than knot `i - 1`.
+    #[error("knot {0} is not greater than knot {prev}", prev = .0.saturating_sub(1))]
+    KnotsNotIncreasing(usize),
+    /// The arithmetic left the range of f64.
+    #[error("the fit left the range of f64 (values too large)")]
+    NonFinite,
+    /// The memory for the fit could not be had.
+    #[error("no memory for the fit")]
+    OutOfMemory,
+    /// `dim` is not 2 or 3, or there is not one knot per point.
+    #[error("the fit needs dim 2 or 3 and one knot per point")]
+    BadShape,
+}
+
+/// Why a golden check failed ([`Error::Golden`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum GoldenFailure {
+    /// There is no golden of that name (and updates are off).
+    Missing,
+    /// The image differs from its golden in this many pixels, more than allowed.
+    Differs {
+        /// Pixels beyond the tolerance.
+        pixels: u64,
+    },
+    /// An update (`UPDATE_GOLDEN=1` or `=new`) wrote the golden, or the image pending review,
+    /// here; the check still fails, so that the run says so.
+    Written {
+        /// The file written.
+        path: PathBuf,
+    },
+}

@@ -23,24 +23,7 @@ use crate::png_out::Compression;
 use crate::png_out::encode_png;
 use crate::raster::Image;
 
-/// Why a golden check failed ([`crate::Error::Golden`]).
-#[derive(Clone, Debug, PartialEq, Eq)]
-#[non_exhaustive]
-pub enum GoldenFailure {
-    /// There is no golden of that name (and updates are off).
-    Missing,
-    /// The image differs from its golden in this many pixels, more than allowed.
-    Differs {
-        /// Pixels beyond the tolerance.
-        pixels: u64,
-    },
-    /// An update (`UPDATE_GOLDEN=1` or `=new`) wrote the golden, or the image pending review,
-    /// here; the check still fails, so that the run says so.
-    Written {
-        /// The file written.
-        path: PathBuf,
-    },
-}
+pub use crate::error::GoldenFailure;
 
 /// When an image matches its golden.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -266,7 +249,7 @@ fn allowed(tolerance: GoldenTolerance) -> u64 {
 
 /// The pixels of a golden file of format `format` (`png`, `svg` or `pdf`).
 fn as_image(format: &str, bytes: &[u8], path: &Path) -> Result<Image> {
-    use crate::render::vector_compare::{VectorKind, rasterize};
+    use crate::diff::vector::{VectorKind, rasterize};
     match format {
         "svg" => rasterize(VectorKind::Svg, bytes, path),
         "pdf" => rasterize(VectorKind::Pdf, bytes, path),
@@ -306,8 +289,8 @@ pub fn check_file(
     };
     let same = expected == bytes
         || (format == "pdf"
-            && crate::render::vector_compare::normalize_pdf(&expected)
-                == crate::render::vector_compare::normalize_pdf(bytes));
+            && crate::diff::vector::normalize_pdf(&expected)
+                == crate::diff::vector::normalize_pdf(bytes));
     if same {
         clear_failure(name);
         return Ok(());

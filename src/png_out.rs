@@ -411,6 +411,26 @@ fn encode_error(e: png::EncodingError) -> Error {
     }
 }
 
+impl Image {
+    /// Writes the image as a PNG at 96 dpi with the default compression, atomically (a
+    /// temporary file in the same folder, then rename), as `render` writes figures.
+    ///
+    /// ```
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let path = dir.path().join("red.png");
+    /// splinefig::Image::from_rgba8(1, 1, vec![255, 0, 0, 255]).unwrap().save(&path).unwrap();
+    /// assert_eq!(splinefig::Image::open(&path).unwrap().pixel(0, 0), [255, 0, 0, 255]);
+    /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::Output`] when the file cannot be written.
+    pub fn save(&self, path: impl AsRef<std::path::Path>) -> crate::Result<()> {
+        let png = encode_png(self, 96.0, Compression::Fast)?;
+        crate::output::write_atomic(path.as_ref(), &png)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

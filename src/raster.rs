@@ -60,40 +60,6 @@ impl Image {
         usize::try_from(4 * pixels).ok()
     }
 
-    /// Reads an image file (PNG, JPEG, GIF, BMP, TIFF or WebP) as straight RGBA8.
-    ///
-    /// # Errors
-    ///
-    /// [`crate::Error::Output`] when the file cannot be read, [`crate::Error::Parse`] when
-    /// it is not an image this tool decodes, [`crate::Error::LimitExceeded`] beyond the
-    /// image limits.
-    pub fn open(path: impl AsRef<std::path::Path>) -> crate::Result<Image> {
-        let path = path.as_ref();
-        let bytes = std::fs::read(path).map_err(|source| crate::Error::Output {
-            path: path.to_path_buf(),
-            source,
-        })?;
-        crate::diff::decode_image(&bytes, path)
-    }
-
-    /// Writes the image as a PNG at 96 dpi with the default compression, atomically (a
-    /// temporary file in the same folder, then rename), as `render` writes figures.
-    ///
-    /// ```
-    /// let dir = tempfile::tempdir().unwrap();
-    /// let path = dir.path().join("red.png");
-    /// splinefig::Image::from_rgba8(1, 1, vec![255, 0, 0, 255]).unwrap().save(&path).unwrap();
-    /// assert_eq!(splinefig::Image::open(&path).unwrap().pixel(0, 0), [255, 0, 0, 255]);
-    /// ```
-    ///
-    /// # Errors
-    ///
-    /// [`crate::Error::Output`] when the file cannot be written.
-    pub fn save(&self, path: impl AsRef<std::path::Path>) -> crate::Result<()> {
-        let png = crate::png_out::encode_png(self, 96.0, crate::png_out::Compression::Fast)?;
-        crate::output::write_atomic(path.as_ref(), &png)
-    }
-
     /// The pixel at `(x, y)` as `[r, g, b, a]`.
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
         let i = 4 * (y as usize * self.width as usize + x as usize);

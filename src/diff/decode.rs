@@ -163,3 +163,21 @@ pub(super) fn vector_size(
         None => checked_dimensions(bytes, path),
     }
 }
+
+impl Image {
+    /// Reads an image file (PNG, JPEG, GIF, BMP, TIFF or WebP) as straight RGBA8.
+    ///
+    /// # Errors
+    ///
+    /// [`crate::Error::Output`] when the file cannot be read, [`crate::Error::Parse`] when
+    /// it is not an image this tool decodes, [`crate::Error::LimitExceeded`] beyond the
+    /// image limits.
+    pub fn open(path: impl AsRef<std::path::Path>) -> crate::Result<Image> {
+        let path = path.as_ref();
+        let bytes = std::fs::read(path).map_err(|source| crate::Error::Output {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        decode_image(&bytes, path)
+    }
+}

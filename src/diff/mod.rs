@@ -22,7 +22,9 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::limits::{MAX_PIXELS, MAX_SIDE};
 use crate::raster::Image;
-use crate::render::vector_compare::{VectorKind, normalize_pdf, rasterize};
+pub mod vector;
+
+use vector::{VectorKind, normalize_pdf, rasterize};
 
 mod decode;
 mod files;

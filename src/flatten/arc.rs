@@ -333,3 +333,34 @@ pub(crate) fn sample_by_arc_length_limited(
     }
     Ok(out)
 }
+
+/// Measuring and flattening a typed [`crate::Spline`] (here, beside the code that does it for
+/// every spline).
+impl<P: crate::point::Coords> crate::spline::Spline<P> {
+    /// The arc length of the whole curve, data units, within 1e-11 of it (relative):
+    /// [`crate::flatten::arc_lengths`] summed.
+    pub fn arc_length(&self) -> f64 {
+        arc_lengths(self.as_inner()).iter().sum()
+    }
+
+    /// Vertices of a polyline that stays within `tolerance` (data units) of the curve, with
+    /// the knots among them: [`crate::flatten::flatten`] in data space.
+    ///
+    /// # Errors
+    /// [`crate::Error::LimitExceeded`] when that would be more than
+    /// [`crate::flatten::MAX_VERTICES`] vertices; [`crate::Error::Numeric`] for a tolerance that is
+    /// not positive.
+    ///
+    /// ```
+    /// use splinefig::{FitOptions, Spline};
+    ///
+    /// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+    /// let line = s.flatten(1e-3)?;
+    /// assert!(line.len() > 3 && line[0] == s.point(0) && line[line.len() - 1] == s.point(2));
+    /// # Ok::<(), splinefig::Error>(())
+    /// ```
+    pub fn flatten(&self, tolerance: f64) -> Result<Vec<P>> {
+        let (samples, _) = super::sample_by_tolerance(self.as_inner(), tolerance)?;
+        Ok(samples.iter().map(|s| P::from_xyz(s.point)).collect())
+    }
+}

@@ -9,7 +9,6 @@
 pub mod pdf;
 pub mod raster;
 pub mod svg;
-pub mod vector_compare;
 mod webfont;
 
 use std::path::Path;

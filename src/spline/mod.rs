@@ -129,35 +129,7 @@ pub struct CubicSpline {
     second: Vec<f64>,
 }
 
-/// Why a low-level fit failed; [`fit_curve`] turns it into an [`Error`] with line numbers.
-/// It is a [`std::error::Error`], so `?` takes it into `Box<dyn Error>` or `anyhow`.
-///
-/// ```
-/// use splinefig::spline::FitFailure;
-/// use splinefig::{CubicSpline, FitOptions};
-/// let points = [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]];
-/// let err = CubicSpline::fit(&points, 2, vec![0.0, 0.0], FitOptions::default()).unwrap_err();
-/// assert_eq!(err, FitFailure::KnotsNotIncreasing(1));
-/// assert_eq!(err.to_string(), "knot 1 is not greater than knot 0");
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
-pub enum FitFailure {
-    /// Fewer points than the end condition needs.
-    #[error("too few points for the end condition")]
-    TooFewPoints,
-    /// Knot `i` is not greater than knot `i - 1`.
-    #[error("knot {0} is not greater than knot {prev}", prev = .0.saturating_sub(1))]
-    KnotsNotIncreasing(usize),
-    /// The arithmetic left the range of f64.
-    #[error("the fit left the range of f64 (values too large)")]
-    NonFinite,
-    /// The memory for the fit could not be had.
-    #[error("no memory for the fit")]
-    OutOfMemory,
-    /// `dim` is not 2 or 3, or there is not one knot per point.
-    #[error("the fit needs dim 2 or 3 and one knot per point")]
-    BadShape,
-}
+pub use crate::error::FitFailure;
 
 impl CubicSpline {
     /// Fits a spline through `points` (first `dim` coordinates used) at parameter values

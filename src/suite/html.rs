@@ -82,7 +82,7 @@ fn mime(path: &Path) -> &'static str {
 }
 
 fn src(path: &Path, page_dir: &Path, links: ImageLinks) -> Result<String> {
-    use crate::render::vector_compare::{VectorKind, rasterize};
+    use crate::diff::vector::{VectorKind, rasterize};
     // A browser shows no PDF in an <img>: its first page goes in as a PNG.
     if VectorKind::of(path) == Some(VectorKind::Pdf) {
         let bytes = std::fs::read(path).map_err(|source| Error::Io {

@@ -255,7 +255,7 @@ pub fn rasterize_pdf(bytes: &[u8], path: &Path) -> Result<Image> {
         path: png.clone(),
         source,
     })?;
-    crate::diff::decode_image(&data, &png)
+    super::decode_image(&data, &png)
 }
 
 /// The file `bytes` of `kind` as pixels (see the module docs).
