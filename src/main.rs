@@ -465,8 +465,13 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
         } else {
             (&args.actual, &args.expected)
         };
+        let what = if file.exists() {
+            "is not"
+        } else {
+            "does not exist"
+        };
         return Err(UsageError(format!(
-            "diff compares two images or two folders: {} is a folder but {} is not",
+            "diff compares two images or two folders: {} is a folder but {} {what}",
             dir.display(),
             file.display()
         ))
@@ -474,6 +479,24 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
     }
     if !e_dir {
         let flags = cli::suite::folder_flags(args);
+        let missing: Vec<String> = [&args.expected, &args.actual]
+            .into_iter()
+            .filter(|p| !p.exists() && p.as_os_str() != "-")
+            .map(|p| p.display().to_string())
+            .collect();
+        if !flags.is_empty() && !missing.is_empty() {
+            return Err(UsageError(format!(
+                "{} compare folders, but {} {}",
+                flags.join(", "),
+                missing.join(" and "),
+                if missing.len() == 1 {
+                    "does not exist"
+                } else {
+                    "do not exist"
+                }
+            ))
+            .into());
+        }
         if !flags.is_empty() {
             return Err(UsageError(format!(
                 "{} compare folders; {} and {} are files",
