@@ -7,6 +7,19 @@ use std::path::PathBuf;
 /// Input errors carry the source (file name, or `<stdin>`), the 1-based line and,
 /// where one field is at fault, the 1-based column, so a message can point at the
 /// exact place. The CLI reports every error with exit code 2.
+///
+/// ```
+/// use splinefig::{Error, ReadOptions, parse_points};
+///
+/// let e = parse_points(b"x,y\n0,0\n1,oops\n", "data.csv", &ReadOptions::default()).unwrap_err();
+/// match &e {
+///     Error::Parse { source_name, line, column, .. } => {
+///         assert_eq!((source_name.as_str(), *line, *column), ("data.csv", 3, Some(3)));
+///     }
+///     other => panic!("{other}"),
+/// }
+/// assert!(e.to_string().starts_with("data.csv:3:3:"));
+/// ```
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
@@ -54,7 +67,7 @@ pub enum Error {
         source_name: String,
         /// 1-based line.
         line: usize,
-        /// 1-based column (field) number, when one field is at fault.
+        /// 1-based column (character) where the field at fault starts, when one is.
         column: Option<usize>,
         /// What was expected and what was found.
         message: String,

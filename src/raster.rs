@@ -4,6 +4,13 @@ use std::fmt;
 use std::ops::{Deref, DerefMut};
 
 /// An image of straight (not premultiplied) RGBA8 pixels, row-major, top row first.
+///
+/// ```
+/// let mut img = splinefig::Image::new(4, 3).unwrap(); // transparent
+/// assert_eq!((img.width, img.height, img.data.len()), (4, 3, 48));
+/// img.data[..4].copy_from_slice(&[10, 20, 30, 255]);
+/// assert_eq!(img.pixel(0, 0), [10, 20, 30, 255]);
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Image {
     /// Width, pixels.

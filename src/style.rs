@@ -239,6 +239,12 @@ impl<'de> serde::Deserialize<'de> for Length {
 }
 
 /// Every visual option of a figure.
+///
+/// ```
+/// let style = splinefig::Style { axes: true, width: 800, height: 600, ..Default::default() };
+/// assert!(style.validate().is_ok());
+/// assert!(splinefig::Style { width: 0, ..Default::default() }.validate().is_err());
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Style {
     /// Image width, pixels.

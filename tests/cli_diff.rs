@@ -404,7 +404,11 @@ fn missing_folders_are_said_to_be_missing() {
     let dir = root().join("target/cli_diff_missing");
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("approved")).unwrap();
-    let o = run_in(&dir, &["diff", "nothere/", "new/", "--report", "r.html"], None);
+    let o = run_in(
+        &dir,
+        &["diff", "nothere/", "new/", "--report", "r.html"],
+        None,
+    );
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
     assert!(e.contains("nothere/ and new/ do not exist"), "{e}");
@@ -412,5 +416,8 @@ fn missing_folders_are_said_to_be_missing() {
     let o = run_in(&dir, &["diff", "approved", "new"], None);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("approved is a folder but new does not exist"), "{e}");
+    assert!(
+        e.contains("approved is a folder but new does not exist"),
+        "{e}"
+    );
 }

@@ -131,6 +131,19 @@ pub struct DiffTiming {
 /// Compares two image files: byte-identical files answer at once (only their headers are
 /// read); otherwise both are decoded in parallel and compared. The diff image, if any, is
 /// written atomically to `diff_out` when the images differ.
+///
+/// ```
+/// use splinefig::{DiffOptions, DiffResult, Image, diff::DiffBudget, diff_files};
+///
+/// let dir = tempfile::tempdir()?;
+/// let (a, b) = (dir.path().join("a.png"), dir.path().join("b.png"));
+/// Image::from_rgba8(1, 1, vec![0, 0, 0, 255]).unwrap().save(&a)?;
+/// Image::from_rgba8(1, 1, vec![255, 255, 255, 255]).unwrap().save(&b)?;
+/// let report = diff_files(&a, &b, &DiffOptions::default(), DiffBudget::default(), None)?;
+/// assert_eq!(report.result, DiffResult::Fail);
+/// assert_eq!(report.diff_pixels, 1);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn diff_files(
     expected: &Path,
     actual: &Path,

@@ -64,6 +64,12 @@ pub enum AlphaBackground {
 }
 
 /// How to compare.
+///
+/// ```
+/// let strict = splinefig::DiffOptions { threshold: 0.0, include_aa: true, ..Default::default() };
+/// assert_eq!(splinefig::DiffOptions::default().threshold, 0.1);
+/// assert!(strict.include_aa);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct DiffOptions {
     /// YIQ threshold in [0, 1]; 0.1 by default.
@@ -277,6 +283,16 @@ fn is_antialiased(img: &Image, x: u32, y: u32, other: &Image, on: AlphaBackgroun
 }
 
 /// Compares two images; see the module documentation for the metric.
+///
+/// ```
+/// use splinefig::{DiffOptions, Image, compare};
+///
+/// let white = Image::from_rgba8(2, 1, vec![255; 8]).unwrap();
+/// let mut one_red = white.clone();
+/// one_red.data[4..8].copy_from_slice(&[255, 0, 0, 255]);
+/// let c = compare(&white, &one_red, &DiffOptions::default());
+/// assert_eq!((c.diff_pixels, c.total_pixels), (1, 2));
+/// ```
 pub fn compare(expected: &Image, actual: &Image, opts: &DiffOptions) -> Comparison {
     let mut c = Comparer::new(expected, actual, opts);
     let (w, h) = (c.w, c.h);

@@ -220,6 +220,15 @@ impl std::str::FromStr for IndexSelection {
 }
 
 /// How to read a point file.
+///
+/// ```
+/// use splinefig::{ReadOptions, input::ColumnRef, parse_points};
+///
+/// let read = ReadOptions { columns: Some(vec![ColumnRef::Name("east".into()), ColumnRef::Index(3)]), ..Default::default() };
+/// let file = parse_points(b"id,east,north\n1,10,20\n2,11,22\n", "s.csv", &read)?;
+/// assert_eq!(file.curves[0].points[1][..2], [11.0, 22.0]);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, Default)]
 pub struct ReadOptions {
     /// Columns to use for x, y and optionally z; `None` picks them as the module docs say.
@@ -321,6 +330,16 @@ pub struct NameLine {
 }
 
 /// Reads a point file; `-` reads standard input.
+///
+/// ```
+/// let dir = tempfile::tempdir()?;
+/// let path = dir.path().join("p.csv");
+/// std::fs::write(&path, "x,y\n0,0\n1,1\n")?;
+/// let file = splinefig::read_points(&path, &Default::default())?;
+/// assert_eq!(file.curves[0].points.len(), 2);
+/// assert!(splinefig::read_points(&dir.path().join("none.csv"), &Default::default()).is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn read_points(path: &Path, options: &ReadOptions) -> Result<PointFile> {
     let (bytes, name) = read_source(path)?;
     parse_points(&bytes, &name, options)
@@ -532,6 +551,15 @@ struct Piece {
 const MISSING_WARNINGS: usize = 10;
 
 /// Parses the bytes of a point file. `source_name` is used in messages.
+///
+/// ```
+/// use splinefig::{ReadOptions, parse_points};
+///
+/// let file = parse_points(b"# name: run 7\nx y\n0 0\n1 2\n\n5 5\n6 4\n", "runs.dat", &ReadOptions::default())?;
+/// assert_eq!(file.curves.len(), 2); // a blank line starts a new block
+/// assert_eq!(file.curves[0].lines, [3, 4]); // every point knows its line
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> Result<PointFile> {
     Reader::new(bytes, source_name, options)?.read()
 }

@@ -38,6 +38,15 @@ pub fn render_display(list: &DisplayList) -> Result<Image> {
 }
 
 /// A figure file's format.
+///
+/// ```
+/// use splinefig::OutputFormat;
+/// use std::path::Path;
+/// assert_eq!(OutputFormat::choose(None, Path::new("fig.svg"))?, OutputFormat::Svg);
+/// assert_eq!(OutputFormat::choose(Some(OutputFormat::Pdf), Path::new("fig.png"))?, OutputFormat::Pdf);
+/// assert!(OutputFormat::choose(None, Path::new("figure")).is_err()); // never guessed
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum OutputFormat {
     /// PNG (the raster backend).

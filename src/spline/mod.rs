@@ -38,6 +38,17 @@ use crate::error::{Error, Result};
 use crate::input::{Curve, Warning};
 
 /// How to fit a spline.
+///
+/// ```
+/// use splinefig::{EndCondition, FitOptions, Parameterization};
+///
+/// let closed = FitOptions {
+///     parameterization: Parameterization::Centripetal,
+///     end_condition: EndCondition::Periodic, // a closed curve
+/// };
+/// assert_eq!(FitOptions::default().parameterization, Parameterization::Uniform);
+/// assert_eq!(closed.end_condition.name(), "periodic");
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FitOptions {
     /// How the knots are chosen.
@@ -49,6 +60,16 @@ pub struct FitOptions {
 /// One segment of a spline in power basis: `v(t) = a u^3 + b u^2 + c u + d`, `u = t - t0`.
 ///
 /// Arrays hold x, y, z; for 2D splines z is 0.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline};
+///
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let g = s.segments().next().unwrap();
+/// assert_eq!(g.eval_local(0.0), [0.0, 0.0, 0.0]); // d is the first point
+/// assert_eq!(g.h(), 1.0);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
     /// Parameter at the start.
@@ -116,6 +137,18 @@ impl Segment {
 
 /// A fitted parametric cubic spline through N+1 points (N segments), or a lone point
 /// (one knot, no segments).
+///
+/// ```
+/// use splinefig::{CubicSpline, FitOptions};
+///
+/// // Points and knots given directly (z ignored for dim 2).
+/// let points = [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [3.0, 0.0, 0.0]];
+/// let s = CubicSpline::fit(&points, 2, vec![0.0, 1.0, 2.0], FitOptions::default())?;
+/// assert_eq!((s.dim(), s.segment_count()), (2, 2));
+/// assert_eq!(s.eval(2.0), [3.0, 0.0, 0.0]);
+/// assert_eq!(s.deriv2(0.0)[0], 0.0); // natural end
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct CubicSpline {
     dim: usize,

@@ -4,6 +4,17 @@
 ///
 /// None is normalised to [0, 1]: `t_0 = 0` and the knots keep their natural scale
 /// (point index, data units of length, or the file's own values).
+///
+/// ```
+/// use splinefig::{FitOptions, Parameterization, Spline};
+///
+/// let pts = [[0.0, 0.0], [3.0, 4.0], [3.0, 5.0]];
+/// let chord = FitOptions { parameterization: Parameterization::ChordLength, ..Default::default() };
+/// assert_eq!(Spline::fit(&pts, chord)?.knots(), &[0.0, 5.0, 6.0]);
+/// let centripetal = FitOptions { parameterization: Parameterization::Centripetal, ..Default::default() };
+/// assert_eq!(Spline::fit(&pts, centripetal)?.knots()[2], 5f64.sqrt() + 1.0);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Parameterization {
     /// `t_i = i`, the reference article's choice. Every `h_i = 1`.
@@ -49,6 +60,18 @@ impl Parameterization {
 }
 
 /// What the spline does at its two ends.
+///
+/// ```
+/// use splinefig::{EndCondition, FitOptions, Spline};
+///
+/// let clamped = FitOptions {
+///     end_condition: EndCondition::Clamped { start: [1.0, 0.0, f64::NAN], end: [1.0, 0.0, f64::NAN] },
+///     ..Default::default()
+/// };
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], clamped)?;
+/// assert!((s.deriv(0.0).x - 1.0).abs() < 1e-12 && s.deriv(0.0).y.abs() < 1e-12);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum EndCondition {
     /// `S''(t_0) = S''(t_N) = 0` (the article's choice): the curve leaves its ends straight.

@@ -1,6 +1,13 @@
 //! Colours: RGBA values, their parser (hex and the CSS names), the palettes.
 
 /// An sRGB colour with straight (not premultiplied) alpha.
+///
+/// ```
+/// use splinefig::Color;
+/// assert_eq!(Color::parse("steelblue"), Ok(Color::rgb(70, 130, 180)));
+/// assert_eq!("#ff000080".parse::<Color>().map(|c| c.a), Ok(128));
+/// assert!(Color::parse("#12").is_err());
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Color {
     /// Red, 0-255.
