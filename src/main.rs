@@ -223,7 +223,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
     if let Some((k, n)) = args.shard {
         jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
     }
-    options.inputs = batch_inputs(args, &jobs, &options)?;
+    options.inputs = cli::batch::batch_inputs(args, &jobs, &options)?;
     let cancel = Arc::new(AtomicBool::new(false));
     {
         let cancel = Arc::clone(&cancel);
@@ -233,7 +233,8 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
     }
     let total = jobs.len();
     let done = AtomicUsize::new(0);
-    let bar = (!args.quiet && std::io::stderr().is_terminal()).then(|| progress_bar(total));
+    let bar =
+        (!args.quiet && std::io::stderr().is_terminal()).then(|| cli::batch::progress_bar(total));
     let step = (total / 10).max(1);
     let progress = || {
         let n = done.fetch_add(1, Ordering::Relaxed) + 1;
@@ -296,7 +297,7 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         .and_then(|w| w.finish(summary).err())
         .map(|e| escape_controls(&e));
     let failed = summary.failed + usize::from(manifest_error.is_some());
-    print_batch_summary(args, &summary, failed, &failures, manifest_error.as_deref());
+    cli::batch::print_batch_summary(args, &summary, failed, &failures, manifest_error.as_deref());
     if cancel.load(Ordering::Relaxed) {
         eprintln!("interrupted: finished files were kept");
     }
@@ -304,105 +305,6 @@ fn batch(args: &cli::BatchArgs) -> anyhow::Result<()> {
         return Err(ExitOne.into());
     }
     Ok(())
-}
-
-/// Every file the batch reads, as an input that no output (a figure, the manifest) may
-/// replace; a manifest named like one of the batch's figures is refused.
-fn batch_inputs(
-    args: &cli::BatchArgs,
-    jobs: &[splinefig::batch::Job],
-    options: &splinefig::batch::BatchOptions,
-) -> anyhow::Result<splinefig::output::Inputs> {
-    // Every file the batch reads is an input that no output (a figure, the manifest) may
-    // replace.
-    let mut inputs = splinefig::output::Inputs::new();
-    for j in jobs {
-        inputs.add(&j.input);
-    }
-    for f in [
-        args.style.style_file.as_deref(),
-        options.style.font.as_deref(),
-    ]
-    .into_iter()
-    .flatten()
-    {
-        inputs.add(f);
-    }
-    if let Some(manifest) = &args.manifest {
-        let journal = splinefig::batch::manifest::journal_path(manifest);
-        inputs.check(manifest)?;
-        inputs.check(&journal)?;
-        let out_dir = splinefig::output::full_path(&args.out_dir);
-        for path in [manifest, &journal] {
-            let full = splinefig::output::full_path(path);
-            if let Ok(rel) = full.strip_prefix(&out_dir)
-                && let Some(j) = jobs
-                    .iter()
-                    .find(|j| j.output.strip_prefix(&args.out_dir).is_ok_and(|r| r == rel))
-            {
-                return Err(UsageError(format!(
-                    "--manifest {} is the figure of {}: give the manifest another name",
-                    path.display(),
-                    j.input.display()
-                ))
-                .into());
-            }
-        }
-    }
-    Ok(inputs)
-}
-
-/// The batch's progress bar at a terminal.
-fn progress_bar(total: usize) -> indicatif::ProgressBar {
-    let bar = indicatif::ProgressBar::new(total as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos}/{len} files, {per_sec}, ETA {eta} {msg}",
-        )
-        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
-    bar
-}
-
-/// The batch's summary line and its failures, to standard error.
-fn print_batch_summary(
-    args: &cli::BatchArgs,
-    summary: &splinefig::batch::manifest::Summary,
-    failed: usize,
-    failures: &[(usize, String, String)],
-    manifest_error: Option<&str>,
-) {
-    let (rendered, up_to_date) = (summary.rendered, summary.up_to_date);
-    if !args.quiet {
-        // What the files' readers and figures said: counted here, listed in the manifest.
-        let (warnings, notes) = (summary.warnings, summary.notes);
-        let extra = if warnings + notes == 0 {
-            String::new()
-        } else {
-            format!(
-                ", {warnings} warning{}, {notes} note{}{}",
-                if warnings == 1 { "" } else { "s" },
-                if notes == 1 { "" } else { "s" },
-                if args.manifest.is_some() {
-                    " (listed in the manifest)"
-                } else {
-                    " (--manifest lists them)"
-                }
-            )
-        };
-        eprintln!("{rendered} rendered, {up_to_date} up to date, {failed} failed{extra}");
-    }
-    for (_, input, why) in failures {
-        let why = escape_controls(why);
-        if why.starts_with(input.as_str()) {
-            eprintln!("failed: {why}");
-        } else {
-            eprintln!("failed: {}: {why}", escape_controls(input));
-        }
-    }
-    if let Some(e) = manifest_error {
-        eprintln!("failed: manifest: {e}");
-    }
 }
 
 /// `merge-manifests`: check that the shards fit together, write one manifest, summarise.
@@ -456,8 +358,9 @@ fn merge_manifests(args: &cli::MergeManifestsArgs) -> anyhow::Result<()> {
 /// Exit code of `diff` when the images differ.
 const EXIT_DIFFERENT: u8 = 1;
 
-/// `diff`: the exit code says the result; errors still map to 2.
-fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
+/// Refuses `diff` arguments that do not fit together (a folder and a file, folder flags for
+/// two files, values out of range); returns whether folders are compared.
+fn check_diff_args(args: &cli::DiffArgs) -> anyhow::Result<bool> {
     let (e_dir, a_dir) = (args.expected.is_dir(), args.actual.is_dir());
     if e_dir != a_dir {
         let (dir, file) = if e_dir {
@@ -533,6 +436,12 @@ fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
             UsageError(format!("--max-diff-ratio must be between 0 and 1, got {r}")).into(),
         );
     }
+    Ok(e_dir)
+}
+
+/// `diff`: the exit code says the result; errors still map to 2.
+fn diff(args: &cli::DiffArgs) -> anyhow::Result<()> {
+    let e_dir = check_diff_args(args)?;
     if let Some(out) = &args.output {
         let inputs = [
             Some(args.expected.as_path()),

@@ -1,6 +1,7 @@
 //! Command-line definitions (clap) and their conversion into the library's typed options,
 //! one file per group of commands. No logic beyond checking that options fit together.
 
+pub mod batch;
 mod diff;
 mod fit;
 mod render;
