@@ -27,6 +27,12 @@ pub struct AxisTicks {
 
 /// Heckbert's nice number near `x`: 1, 2, 5 or 10 times a power of ten; rounded to the
 /// nearest when `round`, else the smallest not below `x`.
+///
+/// ```
+/// use splinefig::axes::nice_number;
+/// assert_eq!(nice_number(0.37, true), 0.5);
+/// assert_eq!(nice_number(7.0, false), 10.0);
+/// ```
 pub fn nice_number(x: f64, round: bool) -> f64 {
     if !(x.is_finite() && x > 0.0) {
         return 1.0;

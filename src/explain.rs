@@ -198,6 +198,17 @@ fn h(s: &str) -> String {
 /// # Errors
 /// [`Error::LimitExceeded`] for more than [`MAX_EXPLAIN_POINTS`] points in all, or more than
 /// [`MAX_EXPLAIN_SAMPLES`] rows in the sample tables: explain is for reading.
+///
+/// ```
+/// use splinefig::explain::{ExplainFormat, ExplainOptions, explain};
+/// use splinefig::{parse_points, pipeline::fit_point_file};
+///
+/// let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n4 1\n", "p", &Default::default())?, Default::default())?;
+/// let options = ExplainOptions { per_segment: 4, coord: Some(0), format: ExplainFormat::Markdown };
+/// let text = explain(&file.curves, &file.source_name, &options)?;
+/// assert!(text.contains("|")); // Markdown tables of the system and the coefficients
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn explain(
     curves: &[FittedCurve],
     source_name: &str,

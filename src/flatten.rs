@@ -399,6 +399,17 @@ fn place(cumulative: &[f64], target: usize, params: &mut Vec<f64>) {
 ///
 /// [`Error::InvalidOption`] for a tolerance that is not a positive finite number;
 /// [`Error::LimitExceeded`] when the curve would need more than [`MAX_VERTICES`].
+///
+/// ```
+/// use splinefig::flatten::{Affine, flatten};
+/// use splinefig::{FitOptions, Spline};
+///
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let (line, stats) = flatten(s.as_inner(), &Affine::IDENTITY, 1e-4)?;
+/// assert!(stats.max_deviation <= 1e-4); // the guarantee, checked exactly
+/// assert_eq!(line.points.len(), stats.vertices);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn flatten(
     spline: &CubicSpline,
     transform: &Affine,

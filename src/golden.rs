@@ -75,6 +75,23 @@ pub fn exact_differences(a: &Image, b: &Image) -> u64 {
 
 /// Compares `image` with the golden `name`; `Err` with a message naming the numbers and
 /// the failure folder when it does not match (see the module docs for updates).
+///
+/// ```
+/// use splinefig::golden::{GoldenTolerance, check};
+/// use splinefig::{Error, Figure, golden::GoldenFailure};
+///
+/// let image = Figure::new().size("64x48").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_image()?;
+/// // `golden/<name>.png` beside Cargo.toml (SPLINEFIG_GOLDEN_DIR moves it).
+/// match check("docs/no_such_golden", &image, GoldenTolerance::Exact) {
+///     Ok(()) => {}
+///     Err(Error::Golden { failure: GoldenFailure::Missing, .. }) => {} // UPDATE_GOLDEN=new writes it
+///     Err(Error::Golden { failure: GoldenFailure::Written { path }, .. }) => {
+///         let _ = std::fs::remove_file(path); // an update run wrote it: not wanted here
+///     }
+///     Err(e) => return Err(e),
+/// }
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn check(name: &str, image: &Image, tolerance: GoldenTolerance) -> Result<()> {
     let path = golden_dir().join(format!("{name}.png"));
     record_checked(name);

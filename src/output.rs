@@ -45,6 +45,16 @@ pub fn resolve_symlinks(path: &Path) -> std::io::Result<PathBuf> {
 /// # Errors
 /// [`Error::Output`] naming the path: a folder, a missing folder, no permission, a full
 /// disk... On any failure the temporary file is removed and an existing file is untouched.
+///
+/// ```
+/// let dir = tempfile::tempdir()?;
+/// let path = dir.path().join("out.txt");
+/// splinefig::output::write_atomic(&path, b"all or nothing")?;
+/// assert_eq!(std::fs::read(&path)?, b"all or nothing");
+/// // A folder that does not exist is an error naming it; nothing is left behind.
+/// assert!(splinefig::output::write_atomic(&dir.path().join("no/such.txt"), b"x").is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     write_atomic_with(path, &mut |w| w.write_all(bytes))
 }

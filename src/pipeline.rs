@@ -22,6 +22,15 @@ pub fn render_file_timed(file: &FittedFile, style: &Style, timings: &mut Timings
 }
 
 /// Reads a point file (`-` for standard input) and fits every curve in it.
+///
+/// ```
+/// let dir = tempfile::tempdir()?;
+/// let path = dir.path().join("p.csv");
+/// std::fs::write(&path, "x,y\n0,0\n1,1\n2,0\n")?;
+/// let file = splinefig::pipeline::fit_file(&path, &Default::default(), Default::default())?;
+/// assert_eq!(file.curves[0].spline.segment_count(), 2);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn fit_file(
     path: &std::path::Path,
     read: &ReadOptions,

@@ -15,6 +15,15 @@ pub use crate::encoding::Compression;
 /// [`Compression::Fast`] is the Up filter with deflate level 2 (zlib-rs): the article's
 /// figure with axes and grid at 1600x1200 is 71 KB, 1.2x matplotlib's 60 KB for the same
 /// figure, in about 3.5 ms (benches/peers/png_size.py; the README has the table).
+///
+/// ```
+/// use splinefig::png_out::{Compression, encode_png};
+/// let img = splinefig::Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// let a = encode_png(&img, 300.0, Compression::Fast)?;
+/// assert_eq!(a, encode_png(&img, 300.0, Compression::Fast)?); // the same bytes every run
+/// assert_eq!(&a[1..4], b"PNG");
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn encode_png(image: &Image, dpi: f64, compression: Compression) -> Result<Vec<u8>> {
     encode_png_with_text(image, dpi, compression, &[])
 }

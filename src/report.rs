@@ -165,6 +165,18 @@ fn curve_json<'a>(c: &'a FittedCurve, x_text: &'a [(usize, String)]) -> CurveJso
 /// bounding box `"bbox"` per curve, and `"name_line"` (`{"line","text","kind"}`, kind
 /// `"name"` or `"header"`) when the file's first line was not data. CSV rows end with the
 /// curve's `dataset,block`.
+///
+/// ```
+/// use splinefig::report::{TableFormat, write_fit};
+/// use splinefig::{parse_points, pipeline::fit_point_file};
+///
+/// let file = fit_point_file(&parse_points(b"0 0\n1 1\n2 0\n", "p", &Default::default())?, Default::default())?;
+/// let mut csv = Vec::new();
+/// write_fit(&mut csv, &file, TableFormat::Csv)?;
+/// let text = String::from_utf8(csv).unwrap();
+/// assert!(text.starts_with("curve,segment,coordinate,t0,t1,a,b,c,d"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) -> io::Result<()> {
     match format {
         TableFormat::Json => {

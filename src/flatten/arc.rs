@@ -246,6 +246,18 @@ pub enum ArcSpacing {
 
 /// Samples the curve at points evenly spaced by arc length (data units), each placed
 /// within [`ARC_LENGTH_TOLERANCE`] of the segment's length, at most [`MAX_VERTICES`] samples.
+///
+/// ```
+/// use splinefig::flatten::{ArcSpacing, arc_lengths, sample_by_arc_length};
+/// use splinefig::{FitOptions, Spline};
+///
+/// // A straight line: arc length is chord length.
+/// let s = Spline::fit(&[[0.0, 0.0], [3.0, 4.0], [6.0, 8.0]], FitOptions::default())?;
+/// assert!((arc_lengths(s.as_inner()).iter().sum::<f64>() - 10.0).abs() < 1e-9);
+/// let even = sample_by_arc_length(s.as_inner(), ArcSpacing::Count(5))?;
+/// assert!((even[1].point[0] - 1.5).abs() < 1e-9); // 2.5 units along
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn sample_by_arc_length(spline: &CubicSpline, spacing: ArcSpacing) -> Result<Vec<Sample>> {
     sample_by_arc_length_limited(spline, spacing, MAX_VERTICES)
 }

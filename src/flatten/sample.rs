@@ -8,6 +8,16 @@ use super::*;
 ///
 /// # Errors
 /// [`Error::LimitExceeded`] when that would be more than [`MAX_VERTICES`] samples.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::sample_per_segment};
+///
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let samples = sample_per_segment(s.as_inner(), 4)?; // the article's table: 4 per segment
+/// assert_eq!(samples.len(), 2 * 4 + 1);
+/// assert_eq!(samples[4].t, 1.0);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn sample_per_segment(spline: &CubicSpline, per_segment: usize) -> Result<Vec<Sample>> {
     sample_per_segment_limited(spline, per_segment, MAX_VERTICES)
 }

@@ -131,6 +131,22 @@ impl OutputFormat {
 /// The bytes of `list` as a file of `format`, with `style`'s PNG compression and SVG text
 /// mode; `texts` are recorded in the file (PNG tEXt chunks, an SVG comment, PDF document
 /// information).
+///
+/// ```
+/// use splinefig::figure::{build_figure, display::display_list};
+/// use splinefig::render::{OutputFormat, encode};
+/// use splinefig::timing::Timings;
+/// use splinefig::{Style, pipeline::fit_point_file, parse_points};
+///
+/// // The steps the Figure builder takes, for tools that want the display list itself.
+/// let file = parse_points(b"0 0\n1 1\n2 0\n", "p.txt", &Default::default())?;
+/// let fitted = fit_point_file(&file, Default::default())?;
+/// let style = Style::default();
+/// let list = display_list(&build_figure(&fitted, &style)?, &style)?;
+/// let pdf = encode(&list, &style, OutputFormat::Pdf, &[], &mut Timings::default())?;
+/// assert!(pdf.starts_with(b"%PDF"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn encode(
     list: &DisplayList,
     style: &Style,

@@ -303,6 +303,21 @@ fn leaves(root_full: &Path, file: &Path, which: &str) -> Option<String> {
 ///
 /// A diff folder inside one of the folders is not part of the comparison: its images are
 /// left out of both walks.
+///
+/// ```
+/// use splinefig::Image;
+/// use splinefig::suite::{SuiteOptions, compare_dirs};
+///
+/// let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// let img = Image::from_rgba8(1, 1, vec![0, 0, 0, 255]).unwrap();
+/// img.save(e.path().join("fig.png"))?;
+/// img.save(a.path().join("fig.png"))?;
+/// img.save(a.path().join("extra.png"))?; // new in actual
+/// let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// assert_eq!(report.items.len(), 2);
+/// println!("{}", report.summary());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn compare_dirs(expected: &Path, actual: &Path, opts: &SuiteOptions) -> Result<SuiteReport> {
     let (e_root, a_root) = (
         crate::output::full_path(expected),
