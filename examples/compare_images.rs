@@ -9,9 +9,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         return Err("usage: compare_images EXPECTED.png ACTUAL.png".into());
     };
     let c = compare(&Image::open(a)?, &Image::open(b)?, &DiffOptions::default());
-    println!(
-        "{} of {} pixels differ ({} anti-aliased)",
-        c.diff_pixels, c.total_pixels, c.aa_pixels
-    );
+    println!("{} of {} pixels differ", c.diff_pixels, c.total_pixels);
     Ok(())
 }

@@ -5,15 +5,8 @@ use splinefig::{FitOptions, Spline};
 fn main() -> Result<(), splinefig::Error> {
     let points = [[0.0, 0.0], [1.0, 2.0], [2.0, 3.0], [4.0, 3.0], [5.0, 1.0]];
     let spline = Spline::fit(&points, FitOptions::default())?;
-    let (p, d, dd) = (
-        spline.eval(1.5),
-        spline.deriv(1.5),
-        spline.second_deriv(1.5),
-    );
-    println!("P(1.5) = ({:.6}, {:.6})", p.x, p.y);
-    println!(
-        "P'(1.5) = ({:.6}, {:.6}), P''(1.5) = ({:.6}, {:.6})",
-        d.x, d.y, dd.x, dd.y
-    );
+    println!("P(1.5) = {:?}", spline.eval(1.5));
+    println!("P'(1.5) = {:?}", spline.deriv(1.5));
+    println!("P''(1.5) = {:?}", spline.second_deriv(1.5));
     Ok(())
 }

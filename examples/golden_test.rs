@@ -7,15 +7,7 @@ use splinefig::{Figure, Spline};
 fn main() -> Result<(), splinefig::Error> {
     let points = [[0.0, 0.0], [1.0, 2.0], [2.0, 3.0], [4.0, 3.0], [5.0, 1.0]];
     let spline = Spline::fit(&points, Default::default())?;
-    let image = Figure::new()
-        .size("400x300")
-        .axes(true)
-        .curve(&spline, Default::default());
-    check(
-        "examples/golden_test",
-        &image.render_image()?,
-        GoldenTolerance::Exact,
-    )?;
-    println!("examples/golden_test matches its golden");
-    Ok(())
+    let figure = Figure::new().size("400x300").axes(true);
+    let image = figure.curve(&spline, Default::default()).render_image()?;
+    check("examples/golden_test", &image, GoldenTolerance::Exact)
 }
