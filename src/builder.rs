@@ -18,6 +18,12 @@ use crate::timing::Timings;
 
 /// How one curve added with [`Figure::curve`] looks, where it differs from the figure's
 /// style: its legend name and its colour (else the palette's colour for its place).
+///
+/// ```
+/// use splinefig::{Color, CurveStyle};
+/// let look = CurveStyle { name: Some("measured".into()), color: Some(Color::hex(0x0072b2)) };
+/// assert_eq!(look, CurveStyle::named("measured").color(Color::hex(0x0072b2)));
+/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct CurveStyle {
     /// The legend name (else "curve N").
@@ -50,6 +56,18 @@ impl CurveStyle {
 /// What [`Figure::curve`] takes: points (any iterable of [`IntoPoint`]s: `&[[f64; 2]]`,
 /// `Vec<(f64, f64)>`, `&[Point3]`...), fitted when the figure is drawn with its fit
 /// options and in its axes' space; or a [`Spline`] already fitted, drawn as it is.
+///
+/// ```
+/// use splinefig::{CurveStyle, Figure, FitOptions, Point3, Spline};
+///
+/// let spline = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let f = Figure::new()
+///     .curve(&spline, CurveStyle::default()) // a fitted spline, drawn as it is
+///     .curve(vec![(0.0, 1.0), (2.0, 1.0)], CurveStyle::default()); // points, fitted when drawn
+/// let helix = Figure::new().curve(&[Point3::new(0.0, 0.0, 0.0), Point3::new(1.0, 1.0, 1.0)], CurveStyle::default());
+/// assert!(f.render_png().is_ok() && helix.render_png().is_ok());
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub trait CurveData {
     /// The curve as the figure keeps it.
     fn into_source(self) -> CurveSource;
@@ -78,6 +96,12 @@ impl<P: crate::point::Coords> CurveData for &Spline<P> {
 }
 
 /// A curve of a [`Figure`]: points to fit or a fitted spline (see [`CurveData`]).
+///
+/// ```
+/// use splinefig::CurveData;
+/// let source = [[0.0, 0.0], [1.0, 1.0]].into_source(); // what Figure::curve keeps
+/// let _ = format!("{source:?}");
+/// ```
 #[derive(Clone, Debug)]
 pub struct CurveSource(Source);
 
@@ -88,6 +112,11 @@ enum Source {
 }
 
 /// A message about the figure: something adjusted or chosen that the user should know.
+///
+/// ```
+/// let n = splinefig::Notice::Warning("the x axis label overflows");
+/// assert!(matches!(n, splinefig::Notice::Warning(t) if t.contains("overflows")));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Notice<'a> {
     /// Something was dropped, cut or cannot be shown as asked.
@@ -467,6 +496,21 @@ impl Figure {
 }
 
 /// A [`Figure`] whose curves are fitted: render it once or in several formats.
+///
+/// ```
+/// use splinefig::{Figure, Notice, OutputFormat, timing::Timings};
+///
+/// // Fit once, draw in two formats, and hear what the figure chose.
+/// let fitted = Figure::new().legend(true).curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).fitted()?;
+/// let mut notes = Vec::new();
+/// let png = fitted.render_with(OutputFormat::Png, &mut Timings::default(), |n| {
+///     if let Notice::Note(t) = n { notes.push(t.to_string()) }
+/// })?;
+/// let svg = fitted.render(OutputFormat::Svg)?;
+/// assert!(!png.is_empty() && !svg.is_empty());
+/// assert!(notes.iter().any(|n| n.contains("no legend is drawn"))); // one unnamed series
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct FittedFigure {
     style: Style,

@@ -186,6 +186,12 @@ pub enum FitFailure {
 }
 
 /// Why a golden check failed ([`Error::Golden`]).
+///
+/// ```
+/// use splinefig::golden::GoldenFailure;
+/// let f = GoldenFailure::Differs { pixels: 12 };
+/// assert!(matches!(f, GoldenFailure::Differs { pixels } if pixels == 12));
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum GoldenFailure {

@@ -26,6 +26,13 @@ use crate::raster::Image;
 pub use crate::error::GoldenFailure;
 
 /// When an image matches its golden.
+///
+/// ```
+/// use splinefig::golden::GoldenTolerance;
+/// // Exact for our own renders; perceptual where a font or an antialiasing rule may move.
+/// let loose = GoldenTolerance::Perceptual { threshold: 0.1, max_diff_pixels: 20 };
+/// assert_ne!(loose, GoldenTolerance::Exact);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum GoldenTolerance {
     /// Every pixel equal to within 1 in every channel (two fully transparent pixels are
@@ -282,6 +289,18 @@ fn as_image(format: &str, bytes: &[u8], path: &Path) -> Result<Image> {
 /// compared under `tolerance`. Updates follow [`check`]: `UPDATE_GOLDEN=1` writes the file
 /// in place, `UPDATE_GOLDEN=new` writes `<name>.<format>.new` for `splinefig golden
 /// review|accept|reject`; a mismatch writes the pixels of both into the failure folders.
+///
+/// ```
+/// use splinefig::golden::{GoldenTolerance, check_file};
+/// // An SVG or PDF golden is compared on its pixels when the bytes differ.
+/// let svg = splinefig::Figure::new().size("64x48").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_svg()?;
+/// let r = check_file("docs/no_such_vector_golden", &svg, "svg", GoldenTolerance::Exact);
+/// if let Err(splinefig::Error::Golden { failure: splinefig::golden::GoldenFailure::Written { path }, .. }) = &r {
+///     let _ = std::fs::remove_file(path); // an update run wrote it
+/// }
+/// assert!(check_file("x", &svg, "gif", GoldenTolerance::Exact).is_err()); // png, svg or pdf
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn check_file(
     name: &str,
     bytes: &[u8],

@@ -11,6 +11,11 @@
 //! ```
 
 /// A point (or a vector: a derivative) in the plane, in data units.
+///
+/// ```
+/// let p = splinefig::Point2 { x: 1.0, y: 2.0 };
+/// assert_eq!(p, splinefig::Point2::new(1.0, 2.0));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Point2 {
     /// The horizontal coordinate.
@@ -20,6 +25,11 @@ pub struct Point2 {
 }
 
 /// A point (or a vector) in space, in data units.
+///
+/// ```
+/// let p = splinefig::Point3::new(1.0, 2.0, 3.0);
+/// assert_eq!((p.x, p.y, p.z), (1.0, 2.0, 3.0));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Point3 {
     /// x.
@@ -74,6 +84,12 @@ impl From<Point2> for Point3 {
 /// The point types a spline is made of: [`Point2`] and [`Point3`]. Sealed: the library
 /// stores every point as `[x, y, z]` with a dimension of 2 or 3, and these two are the
 /// typed views of that.
+///
+/// ```
+/// use splinefig::{Coords, Point2, Point3};
+/// assert_eq!(Point2::DIM + Point3::DIM, 5);
+/// assert_eq!(Point2::from_xyz([1.0, 2.0, 9.0]).to_xyz(), [1.0, 2.0, 0.0]);
+/// ```
 pub trait Coords: Copy + std::fmt::Debug + PartialEq + sealed::Sealed {
     /// 2 or 3.
     const DIM: usize;
@@ -112,6 +128,18 @@ mod sealed {
 /// Anything that names a point: the point types themselves, `[f64; 2]`, `(f64, f64)`,
 /// `[f64; 3]`, `(f64, f64, f64)`, `kurbo::Point` (feature `kurbo`), and a reference to any
 /// of them, so that slices, vectors and iterators of points all go where points go.
+///
+/// ```
+/// use splinefig::{IntoPoint, Point2};
+/// fn first<I: IntoIterator>(points: I) -> Option<Point2>
+/// where
+///     I::Item: IntoPoint<Point = Point2>,
+/// {
+///     points.into_iter().next().map(IntoPoint::into_point)
+/// }
+/// assert_eq!(first(&[[1.0, 2.0]]), Some(Point2::new(1.0, 2.0)));
+/// assert_eq!(first(vec![(3.0, 4.0)]), Some(Point2::new(3.0, 4.0)));
+/// ```
 pub trait IntoPoint {
     /// [`Point2`] or [`Point3`].
     type Point: Coords;

@@ -113,6 +113,12 @@ pub enum SvgText {
 }
 
 /// A length: pixels, or points, millimetres, centimetres or inches (converted at the dpi).
+///
+/// ```
+/// use splinefig::style::Length;
+/// assert_eq!(Length::pt(72.0).to_px(300.0), 300.0);
+/// assert_eq!(Length::px(5.0).to_px(300.0), 5.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Length {
     /// The number given.

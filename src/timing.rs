@@ -4,6 +4,15 @@
 use std::time::Instant;
 
 /// Milliseconds spent in each phase of one render.
+///
+/// ```
+/// use splinefig::{Figure, OutputFormat, timing::Timings};
+/// let mut t = Timings::default();
+/// let fitted = Figure::new().curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).fitted_timed(&mut t)?;
+/// fitted.render_with(OutputFormat::Png, &mut t, |_| {})?;
+/// assert!(t.report().contains("encode"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Timings {
     /// Reading and parsing the point file.

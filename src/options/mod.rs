@@ -71,6 +71,13 @@ impl OptionDef {
 }
 
 /// The option named `name`.
+///
+/// ```
+/// let size = splinefig::options::option("size").unwrap();
+/// assert_eq!(size.example, "16cmx12cm");
+/// assert!(size.check("16cmx12cm").is_ok() && size.check("16x12cm").is_err());
+/// assert!(splinefig::options::option("colour").is_none());
+/// ```
 pub fn option(name: &str) -> Option<&'static OptionDef> {
     OPTIONS.iter().find(|o| o.name == name)
 }
@@ -295,6 +302,14 @@ pub struct Setting {
 }
 
 /// A style file read through the option table.
+///
+/// ```
+/// use splinefig::options::StyleFile;
+/// let file = StyleFile::parse("grid = true\nmarker = \"square\"\n", "report.toml")?;
+/// assert_eq!(file.settings.len(), 2);
+/// assert!(StyleFile::parse("colour = \"red\"\n", "bad.toml").is_err()); // not an option
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct StyleFile {
     /// The keys in file order.
@@ -491,6 +506,15 @@ pub(crate) fn apply_all(style: &mut Style, settings: &[Setting], cx: Context) ->
 /// The style of a figure: every option's default, then the style file's keys, then the
 /// flags, each length converted at the resolution that results (so a 300 dpi figure looks
 /// like the 96 dpi one, only sharper).
+///
+/// ```
+/// use splinefig::options::{Setting, resolve};
+/// let flag = |name, value: &str| Setting { name, value: value.into(), origin: format!("--{name}") };
+/// let style = resolve(&[flag("margin", "1cm")], &[flag("dpi", "300")])?;
+/// assert_eq!(style.dpi, 300.0);
+/// assert!((style.margin - 300.0 / 2.54).abs() < 1e-9); // the file's 1 cm at the flags' dpi
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn resolve(file: &[Setting], flags: &[Setting]) -> Result<Style> {
     check_conflicts(flags)?;
     let dpi_of = |s: &[Setting]| {
