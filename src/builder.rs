@@ -392,19 +392,11 @@ impl Figure {
             return;
         }
         let first_added = series - self.curves.len();
-        let base = |s: usize| {
-            if style.stroke_colors.is_empty() {
-                let p = style.palette.colors();
-                p[s % p.len()]
-            } else {
-                style.stroke_colors[s % style.stroke_colors.len()]
-            }
-        };
         let colors: Vec<Color> = (0..series)
             .map(|s| {
                 s.checked_sub(first_added)
                     .and_then(|k| self.curves[k].1.color)
-                    .unwrap_or_else(|| base(s))
+                    .unwrap_or_else(|| crate::figure::series_color(style, s))
             })
             .collect();
         style.stroke_colors = colors;

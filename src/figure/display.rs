@@ -252,6 +252,32 @@ fn polyline_path(pts: &[[f64; 2]]) -> Vec<PathOp> {
     path
 }
 
+/// The run of curve items from `items[i]` that share its colour, width and clip (the
+/// pieces of one series), which every backend draws as one shape; and the index after
+/// it. Empty when `items[i]` is not a curve.
+///
+/// ```
+/// use splinefig::figure::display::curve_run;
+/// let (run, next) = curve_run(&[], 0);
+/// assert!(run.is_empty() && next == 0);
+/// ```
+pub fn curve_run(items: &[Item], i: usize) -> (Vec<&CurveItem>, usize) {
+    let mut run: Vec<&CurveItem> = Vec::new();
+    let mut j = i;
+    while let Some(Item::Curve(c)) = items.get(j) {
+        if let Some(first) = run.first()
+            && (c.color != first.color
+                || c.width.to_bits() != first.width.to_bits()
+                || c.clipped != first.clipped)
+        {
+            break;
+        }
+        run.push(c);
+        j += 1;
+    }
+    (run, j)
+}
+
 /// The display list of `figure` drawn with `style`: grid, control polygons (dashed), curves
 /// (round caps and joins), overlays, markers, then axes, point labels and the legend.
 pub fn display_list(figure: &Scene, style: &Style) -> Result<DisplayList> {

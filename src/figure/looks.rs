@@ -37,7 +37,7 @@ pub(super) fn look(style: &Style, s: usize, sparse: bool) -> Look {
 }
 
 /// The colour of series `s`: the style's (cycling), or the palette's.
-pub(super) fn series_color(style: &Style, s: usize) -> Color {
+pub(crate) fn series_color(style: &Style, s: usize) -> Color {
     if style.stroke_colors.is_empty() {
         let p = style.palette.colors();
         p[s % p.len()]

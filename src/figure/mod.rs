@@ -27,6 +27,7 @@ use clip::*;
 use cull::*;
 use curves::*;
 use legend::*;
+pub(crate) use looks::series_color;
 use looks::*;
 use point_labels::*;
 

@@ -20,7 +20,7 @@ use pdf_writer::{Content, Filter, Name, Pdf, Rect, Ref, Str, TextStr};
 
 use crate::error::{Error, Result};
 use crate::figure::display::{
-    CurveItem, DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem, TextItem,
+    DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem, TextItem,
 };
 use crate::style::Color;
 use crate::text::{self, FontId};
@@ -231,21 +231,10 @@ fn curve_run(
     i: usize,
     alphas: &mut BTreeMap<(u8, u8), String>,
 ) -> usize {
-    let Some(Item::Curve(first)) = items.get(i) else {
+    let (run, j) = crate::figure::display::curve_run(items, i);
+    let Some(&first) = run.first() else {
         return i + 1;
     };
-    let mut j = i;
-    let mut run: Vec<&CurveItem> = Vec::new();
-    while let Some(Item::Curve(cv)) = items.get(j) {
-        if cv.color != first.color
-            || cv.width.to_bits() != first.width.to_bits()
-            || cv.clipped != first.clipped
-        {
-            break;
-        }
-        run.push(cv);
-        j += 1;
-    }
     c.save_state();
     set_stroke(c, first.color, alphas, &mut alpha_name);
     c.set_line_width(first.width as f32);

@@ -199,20 +199,13 @@ fn symbol_def(out: &mut String, id: &str, m: &MarkerItem) {
 /// The run of curve items from `items[i]` of one colour, width and clip as one path (one
 /// shape, as in the raster output); returns the index after the run.
 fn curve_run(out: &mut String, items: &[Item], i: usize) -> usize {
-    let Some(Item::Curve(first)) = items.get(i) else {
+    let (run, j) = crate::figure::display::curve_run(items, i);
+    let Some(&first) = run.first() else {
         return i + 1;
     };
     let mut d = String::new();
-    let mut j = i;
-    while let Some(Item::Curve(c)) = items.get(j) {
-        if c.color != first.color
-            || c.width.to_bits() != first.width.to_bits()
-            || c.clipped != first.clipped
-        {
-            break;
-        }
+    for c in &run {
         curve_data(c, &mut d);
-        j += 1;
     }
     if !d.is_empty() {
         let _ = writeln!(

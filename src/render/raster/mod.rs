@@ -151,21 +151,10 @@ fn draw_curve_run(
     mask: Option<&Mask>,
 ) -> usize {
     let items = &list.items;
-    let Some(Item::Curve(first)) = items.get(i) else {
+    let (run, j) = crate::figure::display::curve_run(items, i);
+    let Some(&first) = run.first() else {
         return i + 1;
     };
-    let mut j = i;
-    let mut run: Vec<&CurveItem> = Vec::new();
-    while let Some(Item::Curve(c)) = items.get(j) {
-        if c.color != first.color
-            || c.width.to_bits() != first.width.to_bits()
-            || c.clipped != first.clipped
-        {
-            break;
-        }
-        run.push(c);
-        j += 1;
-    }
     let radius = first.width / 2.0;
     if radius <= coverage::MAX_RADIUS {
         let canvas =
