@@ -6,6 +6,13 @@
 //! printed with exactly the decimals the step needs, so 0.1 + 0.2 prints as 0.3.
 
 /// A tick: its value in data units and its label.
+///
+/// ```
+/// use splinefig::axes::ticks;
+/// let t = ticks(0.0, 1.0, 5, 400.0, 4.0, &|s: &str| 7.0 * s.len() as f64);
+/// let first = &t.ticks[0];
+/// assert_eq!((first.value, first.label.as_str()), (0.0, "0.0"));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Tick {
     /// Data value.
@@ -15,6 +22,13 @@ pub struct Tick {
 }
 
 /// The ticks of one axis.
+///
+/// ```
+/// use splinefig::axes::ticks;
+/// let t = ticks(0.0, 1e8, 5, 400.0, 4.0, &|s: &str| 7.0 * s.len() as f64);
+/// assert_eq!(t.exponent, 8); // labels in units of 10^8: 0.0, 0.2, ... 1.0
+/// assert!(t.ticks.windows(2).all(|w| w[0].value < w[1].value));
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct AxisTicks {
     /// Ticks inside the window, increasing.
@@ -92,6 +106,14 @@ fn fixed(v: f64, decimals: usize) -> String {
 /// the values are 1e7 or more, or all below 1e-3 in magnitude. The label width function
 /// `width(label)` (pixels) and `length` (pixels of the axis) keep labels from overlapping:
 /// the step grows until every label fits with `gap` pixels between.
+///
+/// ```
+/// use splinefig::axes::ticks;
+/// let t = ticks(0.0, 1.0, 5, 400.0, 4.0, &|s: &str| 7.0 * s.len() as f64);
+/// assert_eq!(t.step, 0.2);
+/// let labels: Vec<&str> = t.ticks.iter().map(|k| k.label.as_str()).collect();
+/// assert_eq!(labels, ["0.0", "0.2", "0.4", "0.6", "0.8", "1.0"]);
+/// ```
 pub fn ticks(
     lo: f64,
     hi: f64,
@@ -152,6 +174,13 @@ pub fn ticks(
 
 /// How many labelled ticks an axis should carry: about `target`, never fewer than `min`
 /// nor more than `max` when labels that do not overlap allow it.
+///
+/// ```
+/// use splinefig::axes::TickCount;
+/// // An 8 cm axis at 300 dpi: at least 3 labelled ticks, at most 9.
+/// let c = TickCount::for_axis(8.0 * 300.0 / 2.54, 300.0, 6);
+/// assert_eq!((c.min, c.target, c.max), (3, 6, 9));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TickCount {
     /// The preferred count (from the axis' length in ems).
@@ -192,6 +221,14 @@ fn step_decimals(step: f64) -> usize {
 /// do not overlap (`width(label)` pixels, `gap` between) so that the count is within
 /// `count.min ..= count.max` and nearest `count.target`; when no step allows `min` labels
 /// that fit, the most that fit. A common exponent as in [`ticks`].
+///
+/// ```
+/// use splinefig::axes::{TickCount, ticks_counted};
+/// let count = TickCount { target: 5, min: 3, max: 9 };
+/// let t = ticks_counted(0.0, 10.0, count, 800.0, 4.0, &|s: &str| 7.0 * s.len() as f64);
+/// assert!((3..=9).contains(&t.ticks.len()));
+/// assert_eq!(t.ticks[0].value, 0.0);
+/// ```
 pub fn ticks_counted(
     lo: f64,
     hi: f64,
@@ -269,6 +306,11 @@ pub fn ticks_counted(
 
 /// Minor tick values between the ticks of a linear axis with major `step`: fifths of a
 /// step of 1 or 5 (times a power of ten), quarters of a step of 2; the majors left out.
+///
+/// ```
+/// use splinefig::axes::minor_ticks;
+/// assert_eq!(minor_ticks(0.0, 2.0, 2.0), [0.5, 1.0, 1.5]);
+/// ```
 pub fn minor_ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
     if !(lo.is_finite() && hi.is_finite() && hi > lo && step > 0.0) {
         return Vec::new();
@@ -298,6 +340,15 @@ pub fn minor_ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
 /// window spans more than 3 decades or a label would need more than 4 digits, else `0.01` to
 /// `1000`; the minor ticks are 2 to 9 times each decade. With fewer, nice linear ticks of the data are labelled (and no minor
 /// ones).
+///
+/// ```
+/// use splinefig::axes::log_ticks;
+/// // log10 of the window 1 .. 1000: decades labelled, 2..9 times each decade as minors.
+/// let (major, minor) = log_ticks(0.0, 3.0, 600.0, 4.0, &|s: &str| 7.0 * s.len() as f64);
+/// let labels: Vec<&str> = major.iter().map(|t| t.label.as_str()).collect();
+/// assert_eq!(labels, ["1", "10", "100", "1000"]);
+/// assert_eq!(minor.len(), 3 * 8);
+/// ```
 pub fn log_ticks(
     lo: f64,
     hi: f64,
@@ -391,6 +442,13 @@ pub fn log_ticks(
 
 /// The label of the decade 10^k: 10 with a raised exponent when `powers`, else plain
 /// (`0.001` to `1000`; the axis chooses one notation for all its labels).
+///
+/// ```
+/// use splinefig::axes::decade_label;
+/// assert_eq!(decade_label(-2, false), "0.01");
+/// assert_eq!(decade_label(3, false), "1000");
+/// assert_eq!(decade_label(6, true), "10⁶");
+/// ```
 pub fn decade_label(k: i64, powers: bool) -> String {
     if !powers {
         if k >= 0 {

@@ -9,6 +9,11 @@
 use std::ffi::OsStr;
 
 /// `s` with every control character escaped (`\u{1b}`, `\r`, `\t`...).
+///
+/// ```
+/// use splinefig::escape::escape_controls;
+/// assert_eq!(escape_controls("a\rb\u{1b}[31m"), "a\\rb\\u{1b}[31m");
+/// ```
 pub fn escape_controls(s: &str) -> String {
     if !s.chars().any(char::is_control) {
         return s.to_string();
@@ -26,6 +31,11 @@ pub fn escape_controls(s: &str) -> String {
 
 /// A file name (or path) as text: UTF-8 parts as [`escape_controls`] shows them, other bytes
 /// as `\xNN`.
+///
+/// ```
+/// use splinefig::escape::escape_os;
+/// assert_eq!(escape_os(std::ffi::OsStr::new("plot.png")), "plot.png");
+/// ```
 pub fn escape_os(name: &OsStr) -> String {
     #[cfg(unix)]
     {
@@ -47,6 +57,11 @@ pub fn escape_os(name: &OsStr) -> String {
 
 /// `s` cut to `max` characters, `...` marking the cut, then escaped: for values echoed in
 /// messages (a 100 KB argument is not repeated whole).
+///
+/// ```
+/// use splinefig::escape::shorten;
+/// assert_eq!(shorten("abcdef", 3), "abc...");
+/// ```
 pub fn shorten(s: &str, max: usize) -> String {
     let cut = if s.chars().count() > max {
         let mut t: String = s.chars().take(max).collect();

@@ -25,6 +25,13 @@ use crate::error::{Error, Result};
 ///
 /// # Errors
 /// [`Error::InvalidOption`] for a name the system does not know or a malformed offset.
+///
+/// ```
+/// use splinefig::time_axis::time_zone;
+/// assert!(time_zone("UTC").is_ok());
+/// assert!(time_zone("+02:00").is_ok());
+/// assert!(time_zone("Nowhere/Atlantis").is_err());
+/// ```
 pub fn time_zone(name: &str) -> Result<TimeZone> {
     let n = name.trim();
     if n.eq_ignore_ascii_case("utc") || n == "Z" {
@@ -260,6 +267,19 @@ fn labels(ticks: &[(f64, DateTime)], unit: Unit) -> Vec<String> {
 /// pixels long: the step whose labels (`width(label)` pixels, `gap` between) do not overlap,
 /// with a count within `count.min ..= count.max` nearest `count.target`; when none has
 /// `min` that fit, the most that fit. Empty for a window of less than a second.
+///
+/// ```
+/// use splinefig::axes::TickCount;
+/// use splinefig::time_axis::{time_ticks, time_zone};
+/// // One day from 2026-01-01T00:00Z, an 800 px axis: whole hours.
+/// let day = 1_767_225_600.0;
+/// let count = TickCount { target: 6, min: 3, max: 12 };
+/// let t = time_ticks(day, day + 86_400.0, count, 800.0, 4.0, &|s: &str| 7.0 * s.len() as f64,
+///     &time_zone("UTC")?);
+/// assert!(t.len() >= 3);
+/// assert!(t.iter().all(|k| (k.value - day) % 3600.0 == 0.0));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn time_ticks(
     lo: f64,
     hi: f64,

@@ -6,6 +6,11 @@ use crate::flatten::Affine;
 use crate::spline::CubicSpline;
 
 /// How an axis maps data to the page.
+///
+/// ```
+/// use splinefig::view::Scale;
+/// assert_eq!(Scale::default(), Scale::Linear);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Scale {
     /// Equal steps of data are equal steps on the page.
@@ -16,6 +21,12 @@ pub enum Scale {
 }
 
 /// How the data is projected onto the image plane.
+///
+/// ```
+/// use splinefig::view::{View, flat_axes};
+/// assert_eq!(flat_axes(View::Xz), Some((0, 2)));
+/// assert_eq!(flat_axes(View::Iso), None);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum View {
     /// x right, y up (the default for 2D data).
@@ -38,6 +49,12 @@ pub enum View {
 }
 
 /// How the data window maps to the plot area.
+///
+/// ```
+/// use splinefig::Style;
+/// use splinefig::view::Aspect;
+/// assert_eq!(Style::default().view_options().aspect, Aspect::Auto);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Aspect {
     /// [`Aspect::Equal`] when the equal-scale plot fills at least half of the plot area's
@@ -51,6 +68,12 @@ pub enum Aspect {
 }
 
 /// An orthographic projection: the image's right and up directions in data space.
+///
+/// ```
+/// use splinefig::view::{Projection, View};
+/// let p = Projection::of(View::Xy);
+/// assert_eq!((p.right, p.up), ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Projection {
     /// Unit vector that points right on the image.
@@ -127,6 +150,16 @@ impl Projection {
 }
 
 /// Where the data goes in the image.
+///
+/// ```
+/// use splinefig::{Style, prelude::*};
+/// use splinefig::view::viewport;
+/// let s = Spline::fit([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let v = viewport(&[s.as_inner()], 2, &Style::default().view_options())?;
+/// let [left, top, right, bottom] = v.plot;
+/// assert!(left < right && top < bottom);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Viewport {
     /// Axis coordinates -> device pixels (x right, y down; the third row is zero). On
@@ -151,6 +184,12 @@ pub struct Viewport {
 
 /// What the geometry of a figure depends on: its size, margins, projection, aspect,
 /// window and scales (the geometric part of a figure's style: `Style::view_options`).
+///
+/// ```
+/// use splinefig::Style;
+/// let opts = Style::default().view_options();
+/// assert_eq!((opts.width, opts.height), (Style::default().width, Style::default().height));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViewOptions {
     /// Image width, pixels.
@@ -220,6 +259,11 @@ impl Viewport {
 
 /// The coordinates (0 x, 1 y, 2 z) shown along the horizontal and vertical axis of a flat
 /// view; `None` for a projected 3D view.
+///
+/// ```
+/// use splinefig::view::{View, flat_axes};
+/// assert_eq!(flat_axes(View::Yz), Some((1, 2)));
+/// ```
 pub fn flat_axes(view: View) -> Option<(usize, usize)> {
     match view {
         View::Xy => Some((0, 1)),
@@ -233,6 +277,17 @@ pub fn flat_axes(view: View) -> Option<(usize, usize)> {
 /// of every cubic, so overshoot between control points is inside), or the fixed window
 /// of the options, mapped into the plot area, centred, with equal scales unless
 /// [`Aspect::Fill`] or a log axis, and y up.
+///
+/// ```
+/// use splinefig::{Style, prelude::*};
+/// use splinefig::view::viewport;
+/// let s = Spline::fit([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let v = viewport(&[s.as_inner()], 2, &Style::default().view_options())?;
+/// // The data's left end maps to the plot area's left edge or inside it.
+/// let p = v.map([0.0, 0.0, 0.0]).expect("a linear view maps every point");
+/// assert!(p[0] >= v.plot[0] - 1e-9);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn viewport(splines: &[&CubicSpline], dim: usize, opts: &ViewOptions) -> Result<Viewport> {
     let m = opts.margin;
     let plot = [m, m, f64::from(opts.width) - m, f64::from(opts.height) - m];
@@ -240,6 +295,12 @@ pub fn viewport(splines: &[&CubicSpline], dim: usize, opts: &ViewOptions) -> Res
 }
 
 /// The view and projection selected for data of dimension `dim`.
+///
+/// ```
+/// use splinefig::view::{View, projection};
+/// assert_eq!(projection(None, 3).0, View::Iso);
+/// assert_eq!(projection(None, 2).0, View::Xy);
+/// ```
 pub fn projection(view: Option<View>, dim: usize) -> (View, Projection) {
     let view = view.unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
     (view, Projection::of(view))
@@ -247,6 +308,16 @@ pub fn projection(view: Option<View>, dim: usize) -> (View, Projection) {
 
 /// [`viewport`] into a given plot area `[left, top, right, bottom]` (pixels), the extent
 /// also holding the data points `extra` (a 3D axis box, say).
+///
+/// ```
+/// use splinefig::{Style, prelude::*};
+/// use splinefig::view::viewport_in;
+/// let s = Spline::fit([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let plot = [10.0, 10.0, 210.0, 110.0];
+/// let v = viewport_in(&[s.as_inner()], 2, &Style::default().view_options(), plot, &[])?;
+/// assert_eq!(v.plot, plot);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn viewport_in(
     splines: &[&CubicSpline],
     dim: usize,

@@ -40,6 +40,19 @@ fn dir_id(path: &Path) -> std::io::Result<DirId> {
 /// # Errors
 /// [`Error::Io`] for a folder that cannot be read, [`Error::LimitExceeded`] past
 /// [`MAX_ENTRIES`] entries.
+///
+/// ```
+/// use splinefig::walk::files;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::create_dir(dir.path().join("sub"))?;
+/// std::fs::write(dir.path().join("a.csv"), "0 0\n")?;
+/// std::fs::write(dir.path().join("sub/b.csv"), "0 0\n")?;
+/// std::fs::write(dir.path().join("notes.txt"), "")?;
+/// let csv = |p: &std::path::Path| p.extension().is_some_and(|e| e == "csv");
+/// assert_eq!(files(dir.path(), false, &csv)?.len(), 1);
+/// assert_eq!(files(dir.path(), true, &csv)?.len(), 2);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn files(dir: &Path, recursive: bool, keep: &dyn Fn(&Path) -> bool) -> Result<Vec<PathBuf>> {
     let mut seen: HashSet<DirId> = HashSet::new();
     let mut out = Vec::new();
