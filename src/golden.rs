@@ -52,6 +52,11 @@ fn manifest_dir() -> Option<PathBuf> {
 }
 
 /// The golden folder (see the module docs).
+///
+/// ```
+/// // `golden/` beside the Cargo.toml of the crate under test, or SPLINEFIG_GOLDEN_DIR.
+/// assert!(splinefig::golden::golden_dir().ends_with("golden") || std::env::var_os("SPLINEFIG_GOLDEN_DIR").is_some());
+/// ```
 pub fn golden_dir() -> PathBuf {
     std::env::var_os("SPLINEFIG_GOLDEN_DIR")
         .map(PathBuf::from)
@@ -60,6 +65,10 @@ pub fn golden_dir() -> PathBuf {
 }
 
 /// Where failure reports go (see the module docs).
+///
+/// ```
+/// assert!(splinefig::golden::failure_dir().ends_with("golden-failures"));
+/// ```
 pub fn failure_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
@@ -70,6 +79,13 @@ pub fn failure_dir() -> PathBuf {
 
 /// Number of pixels that differ by more than 1 in some channel (both fully transparent
 /// counts as equal). Images must have the same size.
+///
+/// ```
+/// use splinefig::{Image, golden::exact_differences};
+/// let a = Image::from_rgba8(2, 1, vec![0, 0, 0, 255, 10, 0, 0, 255]).unwrap();
+/// let b = Image::from_rgba8(2, 1, vec![1, 0, 0, 255, 0, 0, 0, 255]).unwrap();
+/// assert_eq!(exact_differences(&a, &b), 1); // a delta of 1 is not counted
+/// ```
 pub fn exact_differences(a: &Image, b: &Image) -> u64 {
     a.data
         .chunks_exact(4)
@@ -362,6 +378,17 @@ pub fn check_file(
 }
 
 /// [`check_file`], panicking on a mismatch: for `#[test]`s of SVG and PDF figures.
+///
+/// ```
+/// use splinefig::golden::{GoldenTolerance, assert_file_matches};
+/// let svg = splinefig::Figure::new().size("64x48").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_svg()?;
+/// // Panics with the report's message unless golden/docs/x.svg matches (or UPDATE_GOLDEN writes it).
+/// let r = std::panic::catch_unwind(|| assert_file_matches("docs/no_such_svg", &svg, "svg", GoldenTolerance::Exact));
+/// let _ = std::fs::remove_file(splinefig::golden::golden_dir().join("docs/no_such_svg.svg.new"));
+/// let _ = std::fs::remove_file(splinefig::golden::golden_dir().join("docs/no_such_svg.svg"));
+/// assert!(r.is_err() || std::env::var_os("UPDATE_GOLDEN").is_some());
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[track_caller]
 pub fn assert_file_matches(name: &str, bytes: &[u8], format: &str, tolerance: GoldenTolerance) {
     if let Err(message) = check_file(name, bytes, format, tolerance) {
@@ -370,6 +397,16 @@ pub fn assert_file_matches(name: &str, bytes: &[u8], format: &str, tolerance: Go
 }
 
 /// [`check`], panicking on a mismatch: for `#[test]`s.
+///
+/// ```
+/// use splinefig::golden::{GoldenTolerance, assert_matches};
+/// let image = splinefig::Figure::new().size("64x48").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_image()?;
+/// let r = std::panic::catch_unwind(|| assert_matches("docs/no_such_png", &image, GoldenTolerance::Exact));
+/// let _ = std::fs::remove_file(splinefig::golden::golden_dir().join("docs/no_such_png.png.new"));
+/// let _ = std::fs::remove_file(splinefig::golden::golden_dir().join("docs/no_such_png.png"));
+/// assert!(r.is_err() || std::env::var_os("UPDATE_GOLDEN").is_some());
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[track_caller]
 pub fn assert_matches(name: &str, image: &Image, tolerance: GoldenTolerance) {
     if let Err(message) = check(name, image, tolerance) {
@@ -447,6 +484,10 @@ fn write_failure(
 
 /// The file that lists the golden names checked by test runs, one per line (appended by
 /// every [`check`]; read by `splinefig golden prune --unused`).
+///
+/// ```
+/// assert!(splinefig::golden::checked_list().starts_with(splinefig::golden::failure_dir().parent().unwrap()));
+/// ```
 pub fn checked_list() -> PathBuf {
     failure_dir().with_file_name("golden-checked.txt")
 }
@@ -481,6 +522,15 @@ fn clear_failure(name: &str) {
 /// The golden folder for the `splinefig golden` command run in `cwd`: `golden/` beside the
 /// nearest `Cargo.toml` above it (the package root, as the library's `CARGO_MANIFEST_DIR`),
 /// else `./golden`.
+///
+/// ```
+/// use splinefig::golden::find_golden_dir;
+/// let root = tempfile::tempdir()?;
+/// std::fs::write(root.path().join("Cargo.toml"), "")?;
+/// std::fs::create_dir_all(root.path().join("src/deep"))?;
+/// assert_eq!(find_golden_dir(&root.path().join("src/deep")), root.path().join("golden"));
+/// # Ok::<(), std::io::Error>(())
+/// ```
 pub fn find_golden_dir(cwd: &Path) -> PathBuf {
     cwd.ancestors()
         .find(|d| d.join("Cargo.toml").is_file())
@@ -491,6 +541,16 @@ pub fn find_golden_dir(cwd: &Path) -> PathBuf {
 ///
 /// # Errors
 /// When `dir` cannot be walked.
+///
+/// ```
+/// use splinefig::{Image, golden::unused};
+/// let dir = tempfile::tempdir()?;
+/// Image::new(1, 1).unwrap().save(dir.path().join("a.png"))?;
+/// Image::new(1, 1).unwrap().save(dir.path().join("b.png"))?;
+/// let checked = ["a".to_string()].into_iter().collect();
+/// assert_eq!(unused(dir.path(), &checked)?, ["b"]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn unused(dir: &Path, checked: &std::collections::HashSet<String>) -> Result<Vec<String>> {
     let files = crate::walk::files(dir, true, &|p| p.extension().is_some_and(|e| e == "png"))?;
     let mut out: Vec<String> = files
@@ -512,6 +572,16 @@ pub fn unused(dir: &Path, checked: &std::collections::HashSet<String>) -> Result
 ///
 /// # Errors
 /// When `dir` is not a folder (missing, or a file).
+///
+/// ```
+/// use splinefig::{Image, golden::pending};
+/// let dir = tempfile::tempdir()?;
+/// Image::new(1, 1).unwrap().save(dir.path().join("new_case.png"))?;
+/// std::fs::rename(dir.path().join("new_case.png"), dir.path().join("new_case.png.new"))?;
+/// assert_eq!(pending(dir.path())?, ["new_case"]);
+/// assert!(pending(&dir.path().join("missing")).is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn pending(dir: &Path) -> Result<Vec<String>> {
     if !dir.is_dir() {
         return Err(Error::Io {
@@ -576,6 +646,15 @@ fn inside(dir: &Path, name: &str, suffix: &str) -> Result<PathBuf> {
 }
 
 /// One line about a pending golden: new, or how many pixels changed.
+///
+/// ```
+/// use splinefig::{Image, golden::review_line};
+/// let dir = tempfile::tempdir()?;
+/// Image::new(4, 3).unwrap().save(dir.path().join("c.png"))?;
+/// std::fs::rename(dir.path().join("c.png"), dir.path().join("c.png.new"))?;
+/// assert_eq!(review_line(dir.path(), "c")?, "c: new golden, 4x3");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn review_line(dir: &Path, name: &str) -> Result<String> {
     let f = pending_format(dir, name);
     let new_path = dir.join(format!("{name}.{f}.new"));
@@ -654,6 +733,15 @@ fn metric_file(pending: &Path) -> PathBuf {
 /// Why `name` is not among `pending` (the names [`pending`] gives for `dir`), for a message:
 /// the closest pending name (" (did you mean `...`?)"), that nothing is pending, or that
 /// `name` is an approved golden with no pending image.
+///
+/// ```
+/// use splinefig::golden::not_pending_hint;
+/// let dir = tempfile::tempdir()?;
+/// let pending = ["axes_log".to_string()];
+/// assert!(not_pending_hint(dir.path(), "axes_lgo", &pending).contains("axes_log"));
+/// assert_eq!(not_pending_hint(dir.path(), "x", &[]), " (nothing is pending)");
+/// # Ok::<(), std::io::Error>(())
+/// ```
 pub fn not_pending_hint(dir: &Path, name: &str, pending: &[String]) -> String {
     if dir.join(format!("{name}.png")).is_file() {
         return format!(" ({name}.png is approved; it has no pending {name}.png.new)");
@@ -666,6 +754,13 @@ pub fn not_pending_hint(dir: &Path, name: &str, pending: &[String]) -> String {
 
 /// The metric a pending golden's test checks with (as `write_metric` records it); `Exact`, the
 /// default of splinefig's goldens, when none was recorded.
+///
+/// ```
+/// use splinefig::golden::{GoldenTolerance, pending_metric};
+/// let dir = tempfile::tempdir()?;
+/// assert_eq!(pending_metric(dir.path(), "none_recorded"), GoldenTolerance::Exact);
+/// # Ok::<(), std::io::Error>(())
+/// ```
 pub fn pending_metric(dir: &Path, name: &str) -> GoldenTolerance {
     let f = pending_format(dir, name);
     let path = metric_file(&dir.join(format!("{name}.{f}.new")));
@@ -696,6 +791,17 @@ fn pending_format(dir: &Path, name: &str) -> &'static str {
 
 /// Replaces the golden `name` by its pending `.png.new` (or `.svg.new`, `.pdf.new`; both
 /// must be inside `dir`).
+///
+/// ```
+/// use splinefig::{Image, golden::{accept, pending}};
+/// let dir = tempfile::tempdir()?;
+/// Image::new(1, 1).unwrap().save(dir.path().join("c.png.new.png"))?;
+/// std::fs::rename(dir.path().join("c.png.new.png"), dir.path().join("c.png.new"))?;
+/// accept(dir.path(), "c")?;
+/// assert!(dir.path().join("c.png").is_file() && pending(dir.path())?.is_empty());
+/// assert!(accept(dir.path(), "../outside").is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn accept(dir: &Path, name: &str) -> Result<()> {
     let f = pending_format(dir, name);
     let new_path = inside(dir, name, &format!(".{f}.new"))?;
@@ -708,6 +814,16 @@ pub fn accept(dir: &Path, name: &str) -> Result<()> {
 }
 
 /// Deletes the pending `.png.new` of `name` (which must be inside `dir`).
+///
+/// ```
+/// use splinefig::{Image, golden::{pending, reject}};
+/// let dir = tempfile::tempdir()?;
+/// Image::new(1, 1).unwrap().save(dir.path().join("c.png.new.png"))?;
+/// std::fs::rename(dir.path().join("c.png.new.png"), dir.path().join("c.png.new"))?;
+/// reject(dir.path(), "c")?;
+/// assert!(pending(dir.path())?.is_empty() && !dir.path().join("c.png").exists());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn reject(dir: &Path, name: &str) -> Result<()> {
     let f = pending_format(dir, name);
     let new_path = inside(dir, name, &format!(".{f}.new"))?;

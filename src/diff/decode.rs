@@ -6,6 +6,15 @@ use super::*;
 ///
 /// The header is read first: an image beyond the size limits ([`MAX_SIDE`], [`MAX_PIXELS`])
 /// is refused before any pixel memory is taken.
+///
+/// ```
+/// use splinefig::{Image, diff::decode_image};
+/// let png = splinefig::png_out::encode_png(&Image::new(2, 3).unwrap(), 96.0, Default::default())?;
+/// let back = decode_image(&png, std::path::Path::new("memory.png"))?;
+/// assert_eq!((back.width, back.height), (2, 3));
+/// assert!(decode_image(b"not an image", std::path::Path::new("x.png")).is_err());
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn decode_image(bytes: &[u8], path: &Path) -> Result<Image> {
     let unreadable = |e: image::ImageError| Error::Parse {
         source_name: path.display().to_string(),

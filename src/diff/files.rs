@@ -4,6 +4,15 @@ use super::*;
 
 /// Pass/fail budget: the images are "within tolerance" when every given limit holds;
 /// with none given, when no pixel differs.
+///
+/// ```
+/// use splinefig::{DiffOptions, Image, compare, diff::DiffBudget};
+/// let a = Image::from_rgba8(2, 1, vec![0, 0, 0, 255, 0, 0, 0, 255]).unwrap();
+/// let b = Image::from_rgba8(2, 1, vec![0, 0, 0, 255, 255, 0, 0, 255]).unwrap();
+/// let c = compare(&a, &b, &DiffOptions::default());
+/// assert!(DiffBudget { max_diff_pixels: Some(1), max_diff_ratio: None }.allows(&c));
+/// assert!(!DiffBudget::default().allows(&c));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct DiffBudget {
     /// At most this many differing pixels.
@@ -23,6 +32,19 @@ impl DiffBudget {
 }
 
 /// The JSON report of `splinefig diff --format json` (keys are a contract).
+///
+/// ```
+/// use splinefig::{DiffOptions, DiffResult, Image, diff::DiffBudget, diff_files};
+/// let dir = tempfile::tempdir()?;
+/// let (a, b) = (dir.path().join("a.png"), dir.path().join("b.png"));
+/// Image::new(3, 2).unwrap().save(&a)?;
+/// Image::new(3, 2).unwrap().save(&b)?;
+/// let r = diff_files(&a, &b, &DiffOptions::default(), DiffBudget::default(), None)?;
+/// // Same bytes: not even decoded for a pixel comparison.
+/// assert_eq!((r.result, r.diff_pixels, r.total_pixels), (DiffResult::Identical, 0, 6));
+/// assert_eq!((r.expected.width, r.expected.height), (3, 2));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, Serialize)]
 pub struct DiffReport {
     /// Version of this report's shape.
@@ -108,6 +130,18 @@ impl std::fmt::Display for DiffResult {
 }
 
 /// One input of a diff.
+///
+/// ```
+/// use splinefig::{DiffOptions, Image, diff::DiffBudget, diff_files};
+/// let dir = tempfile::tempdir()?;
+/// let (a, b) = (dir.path().join("a.png"), dir.path().join("b.png"));
+/// Image::new(3, 2).unwrap().save(&a)?;
+/// Image::new(5, 2).unwrap().save(&b)?;
+/// let r = diff_files(&a, &b, &DiffOptions::default(), DiffBudget::default(), None)?;
+/// assert_eq!((r.actual.width, r.reason), (5, "size-mismatch"));
+/// assert!(r.actual.path.ends_with("b.png"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, Serialize)]
 pub struct ImageInfo {
     /// As given.
@@ -119,6 +153,16 @@ pub struct ImageInfo {
 }
 
 /// Where the time of a diff went, milliseconds.
+///
+/// ```
+/// use splinefig::{DiffOptions, Image, diff::DiffBudget, diff_files};
+/// let dir = tempfile::tempdir()?;
+/// let a = dir.path().join("a.png");
+/// Image::new(3, 2).unwrap().save(&a)?;
+/// let t = diff_files(&a, &a, &DiffOptions::default(), DiffBudget::default(), None)?.timing_ms;
+/// assert!(t.total >= t.decode && t.decode >= 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, Default, Serialize)]
 pub struct DiffTiming {
     /// Reading and decoding both files.
@@ -353,6 +397,17 @@ pub(super) fn ms(start: Instant) -> f64 {
 }
 
 /// The one-paragraph text form of a report.
+///
+/// ```
+/// use splinefig::{DiffOptions, Image, diff::{DiffBudget, report_text}, diff_files};
+/// let dir = tempfile::tempdir()?;
+/// let a = dir.path().join("a.png");
+/// Image::new(3, 2).unwrap().save(&a)?;
+/// let r = diff_files(&a, &a, &DiffOptions::default(), DiffBudget::default(), None)?;
+/// assert!(report_text(&r).starts_with("identical: identical-bytes"));
+/// assert!(report_text(&r).contains("0 of 6 pixels differ"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn report_text(r: &DiffReport) -> String {
     if r.reason == "size-mismatch" && r.rms.is_none() {
         return format!(
@@ -394,6 +449,12 @@ pub fn report_text(r: &DiffReport) -> String {
 }
 
 /// Parses `x1:y1-x2:y2` (inclusive pixel coordinates).
+///
+/// ```
+/// use splinefig::diff::parse_rect;
+/// assert_eq!(parse_rect("10:20-4:8"), Ok([4, 8, 10, 20]));
+/// assert!(parse_rect("10,20").is_err());
+/// ```
 pub fn parse_rect(s: &str) -> std::result::Result<[u32; 4], String> {
     let bad = || format!("\"{s}\" is not a rectangle: expected x1:y1-x2:y2 (pixels, inclusive)");
     let (a, b) = s.trim().split_once('-').ok_or_else(bad)?;
@@ -406,6 +467,15 @@ pub fn parse_rect(s: &str) -> std::result::Result<[u32; 4], String> {
 }
 
 /// Reads an ignore mask image.
+///
+/// ```
+/// use splinefig::{Image, diff::read_mask};
+/// let dir = tempfile::tempdir()?;
+/// let path = dir.path().join("mask.png");
+/// Image::from_rgba8(1, 1, vec![255, 255, 255, 255]).unwrap().save(&path)?;
+/// assert_eq!(read_mask(&path)?.pixel(0, 0), [255, 255, 255, 255]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn read_mask(path: &Path) -> Result<Image> {
     decode_image(&read(path)?, path)
 }

@@ -41,6 +41,18 @@ pub const METRIC: &str = "yiq-aa-v1";
 pub const MAX_YIQ_DELTA: f64 = 35215.0;
 
 /// How the diff image shows the differences.
+///
+/// ```
+/// use splinefig::{DiffOptions, Image, diff::{DiffBudget, DiffStyle}, diff_files};
+/// let dir = tempfile::tempdir()?;
+/// let (a, b, d) = (dir.path().join("a.png"), dir.path().join("b.png"), dir.path().join("d.png"));
+/// Image::from_rgba8(4, 4, [0, 0, 0, 255].repeat(16)).unwrap().save(&a)?;
+/// Image::from_rgba8(4, 4, vec![255; 64]).unwrap().save(&b)?;
+/// let opts = DiffOptions { style: DiffStyle::SideBySide, ..Default::default() };
+/// diff_files(&a, &b, &opts, DiffBudget::default(), Some(&d))?;
+/// assert_eq!(Image::open(&d)?.width, 12); // expected | overlay | actual
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum DiffStyle {
     /// Unchanged pixels faded grey, differences red (or `diff_color_alt` where ACTUAL is
@@ -54,6 +66,15 @@ pub enum DiffStyle {
 }
 
 /// What translucent pixels are blended over before they are compared.
+///
+/// ```
+/// use splinefig::diff::{AlphaBackground, color_delta_on};
+/// let clear = [0, 0, 0, 0];
+/// let white = [255, 255, 255, 255];
+/// // Over white a transparent pixel is white; over the checkerboard it is grey here.
+/// assert_eq!(color_delta_on(clear, white, 0, 0, AlphaBackground::White), 0.0);
+/// assert_ne!(color_delta_on(clear, white, 8, 0, AlphaBackground::Checkerboard), 0.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum AlphaBackground {
     /// White, as pixelmatch: a transparent pixel equals an opaque white one.
@@ -121,6 +142,16 @@ impl Default for DiffOptions {
 }
 
 /// What a comparison found.
+///
+/// ```
+/// use splinefig::{DiffOptions, Image, compare};
+/// let a = Image::from_rgba8(2, 1, vec![0, 0, 0, 255, 0, 0, 0, 255]).unwrap();
+/// let b = Image::from_rgba8(2, 1, vec![0, 0, 0, 255, 255, 0, 0, 255]).unwrap();
+/// let c = compare(&a, &b, &DiffOptions::default());
+/// assert_eq!((c.diff_pixels, c.total_pixels), (1, 2));
+/// assert_eq!(c.bbox, Some([1, 0, 1, 0]));
+/// assert_eq!(c.max_channel_delta, 255);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Comparison {
     /// Pixels that differ (anti-aliasing excluded unless asked for; outside the overlap of
@@ -203,11 +234,24 @@ fn yiq(c: [f64; 3]) -> [f64; 3] {
 /// The signed YIQ distance between two pixels at `(x, y)`, translucent ones blended over
 /// white: negative when the first is brighter. 0 for equal pixels and for two fully
 /// transparent ones.
+///
+/// ```
+/// use splinefig::diff::{MAX_YIQ_DELTA, color_delta};
+/// let d = color_delta([0, 0, 0, 255], [255, 255, 255, 255], 0, 0);
+/// assert!(d > 0.0 && d <= MAX_YIQ_DELTA); // black against white, the first darker
+/// assert_eq!(color_delta([9, 9, 9, 255], [9, 9, 9, 255], 0, 0), 0.0);
+/// ```
 pub fn color_delta(p: [u8; 4], q: [u8; 4], x: u32, y: u32) -> f64 {
     color_delta_on(p, q, x, y, AlphaBackground::White)
 }
 
 /// [`color_delta`] with translucent pixels blended over `on`.
+///
+/// ```
+/// use splinefig::diff::{AlphaBackground, color_delta_on};
+/// let half_black = [0, 0, 0, 128];
+/// assert!(color_delta_on(half_black, [255; 4], 0, 0, AlphaBackground::White).abs() > 0.0);
+/// ```
 pub fn color_delta_on(p: [u8; 4], q: [u8; 4], x: u32, y: u32, on: AlphaBackground) -> f64 {
     if p == q || (p[3] == 0 && q[3] == 0) {
         return 0.0;

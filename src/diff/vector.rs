@@ -12,6 +12,13 @@ use crate::limits::{MAX_PIXELS, MAX_SIDE};
 use crate::raster::Image;
 
 /// The kinds of vector file compared as pixels.
+///
+/// ```
+/// use splinefig::diff::vector::VectorKind;
+/// use std::path::Path;
+/// assert_eq!(VectorKind::of(Path::new("fig.SVG")), Some(VectorKind::Svg));
+/// assert_eq!(VectorKind::of(Path::new("fig.png")), None);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum VectorKind {
     /// An SVG document.
@@ -148,6 +155,14 @@ impl AsRef<[u8]> for ArcBytes {
 /// The SVG `bytes` drawn at their own size (text set in the faces its `@font-face` rules
 /// embed, else in the embedded DejaVu Sans, the figures' font), within the image size
 /// limits.
+///
+/// ```
+/// use splinefig::diff::vector::rasterize_svg;
+/// let svg = splinefig::Figure::new().size("64x48").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_svg()?;
+/// let image = rasterize_svg(&svg, std::path::Path::new("fig.svg"))?;
+/// assert_eq!((image.width, image.height), (64, 48));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn rasterize_svg(bytes: &[u8], path: &Path) -> Result<Image> {
     let options = resvg::usvg::Options {
         font_family: "DejaVu Sans".into(),
@@ -187,6 +202,13 @@ pub fn rasterize_svg(bytes: &[u8], path: &Path) -> Result<Image> {
 
 /// `bytes` of a PDF without what changes from run to run in other writers: the values of
 /// `/CreationDate`, `/ModDate` and `/ID`.
+///
+/// ```
+/// use splinefig::diff::vector::normalize_pdf;
+/// let a = normalize_pdf(b"%PDF-1.7 /CreationDate (D:20260101) /ID [<01><02>]");
+/// let b = normalize_pdf(b"%PDF-1.7 /CreationDate (D:20261218) /ID [<03><04>]");
+/// assert_eq!(a, b);
+/// ```
 pub fn normalize_pdf(bytes: &[u8]) -> Vec<u8> {
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
@@ -223,6 +245,17 @@ pub fn normalize_pdf(bytes: &[u8]) -> Vec<u8> {
 ///
 /// # Errors
 /// When `pdftoppm` is not installed (the message says so) or cannot read the file.
+///
+/// ```
+/// use splinefig::diff::vector::rasterize_pdf;
+/// let pdf = splinefig::Figure::new().size("96x48").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_pdf()?;
+/// // Needs pdftoppm (poppler-utils); without it the error says so.
+/// match rasterize_pdf(&pdf, std::path::Path::new("fig.pdf")) {
+///     Ok(image) => assert_eq!((image.width, image.height), (96, 48)),
+///     Err(e) => assert!(e.to_string().contains("pdftoppm")),
+/// }
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn rasterize_pdf(bytes: &[u8], path: &Path) -> Result<Image> {
     let dir = tempfile::tempdir().map_err(|source| Error::Io {
         path: std::env::temp_dir(),
@@ -259,6 +292,13 @@ pub fn rasterize_pdf(bytes: &[u8], path: &Path) -> Result<Image> {
 }
 
 /// The file `bytes` of `kind` as pixels (see the module docs).
+///
+/// ```
+/// use splinefig::diff::vector::{VectorKind, rasterize};
+/// let svg = splinefig::Figure::new().size("64x48").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_svg()?;
+/// assert_eq!(rasterize(VectorKind::Svg, &svg, std::path::Path::new("f.svg"))?.width, 64);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn rasterize(kind: VectorKind, bytes: &[u8], path: &Path) -> Result<Image> {
     match kind {
         VectorKind::Svg => rasterize_svg(bytes, path),
