@@ -21,6 +21,15 @@ use crate::error::{Error, Result};
 const MAX_LINKS: usize = 40;
 
 /// The file a path finally names: symlinks followed (a dangling link names its target).
+///
+/// ```
+/// use splinefig::output::resolve_symlinks;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("real.png"), b"")?;
+/// std::os::unix::fs::symlink(dir.path().join("real.png"), dir.path().join("link.png"))?;
+/// assert_eq!(resolve_symlinks(&dir.path().join("link.png"))?, dir.path().join("real.png"));
+/// # Ok::<(), std::io::Error>(())
+/// ```
 pub fn resolve_symlinks(path: &Path) -> std::io::Result<PathBuf> {
     let mut p = path.to_path_buf();
     for _ in 0..MAX_LINKS {
@@ -64,6 +73,18 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 ///
 /// # Errors
 /// As [`write_atomic`]; an error from `write` also removes the temporary file.
+///
+/// ```
+/// use std::io::Write;
+/// let dir = tempfile::tempdir()?;
+/// let path = dir.path().join("big.csv");
+/// splinefig::output::write_atomic_with(&path, &mut |w| {
+///     for i in 0..3 { writeln!(w, "{i},{}", i * i)?; }
+///     Ok(())
+/// })?;
+/// assert_eq!(std::fs::read_to_string(&path)?, "0,0\n1,1\n2,4\n");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn write_atomic_with(
     path: &Path,
     write: &mut dyn FnMut(&mut dyn Write) -> std::io::Result<()>,
@@ -158,6 +179,11 @@ fn kind_text(e: &std::io::Error) -> String {
 /// read-write), is open: the caller asked for the output to be discarded. (On Linux, Rust's
 /// runtime puts `/dev/null` on a descriptor that was closed when the process started, so a
 /// shell's `>&-` reads as `> /dev/null` there.)
+///
+/// ```
+/// // Before a command that prints: refuse to run with standard output closed.
+/// splinefig::output::check_stdout_open().expect("the test harness has a standard output");
+/// ```
 pub fn check_stdout_open() -> std::io::Result<()> {
     #[cfg(unix)]
     {
@@ -197,6 +223,16 @@ fn temp_prefix(target: &Path) -> std::ffi::OsString {
 
 /// True when `a` and `b` are the same file (device and inode; through symlinks and hard
 /// links). False when either does not exist.
+///
+/// ```
+/// use splinefig::output::same_file;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("a.csv"), "0 0\n")?;
+/// std::fs::hard_link(dir.path().join("a.csv"), dir.path().join("b.csv"))?;
+/// assert!(same_file(&dir.path().join("a.csv"), &dir.path().join("b.csv")));
+/// assert!(!same_file(&dir.path().join("a.csv"), &dir.path().join("missing.csv")));
+/// # Ok::<(), std::io::Error>(())
+/// ```
 pub fn same_file(a: &Path, b: &Path) -> bool {
     #[cfg(unix)]
     {
@@ -216,6 +252,16 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
 }
 
 /// Refuses an output that is one of the inputs (a PNG written over the point file).
+///
+/// ```
+/// use splinefig::output::refuse_overwriting_inputs;
+/// let dir = tempfile::tempdir()?;
+/// let points = dir.path().join("points.csv");
+/// std::fs::write(&points, "0 0\n1 1\n")?;
+/// assert!(refuse_overwriting_inputs(&points, [points.as_path()]).is_err());
+/// assert!(refuse_overwriting_inputs(&dir.path().join("fig.png"), [points.as_path()]).is_ok());
+/// # Ok::<(), std::io::Error>(())
+/// ```
 pub fn refuse_overwriting_inputs<'a>(
     output: &Path,
     inputs: impl IntoIterator<Item = &'a Path>,
@@ -232,6 +278,18 @@ pub fn refuse_overwriting_inputs<'a>(
 ///
 /// Files are told apart by device and inode (so a hard link or a symlink to an input is the
 /// input), and by their full path (so an input named twice is one).
+///
+/// ```
+/// use splinefig::output::Inputs;
+/// let dir = tempfile::tempdir()?;
+/// let style = dir.path().join("style.toml");
+/// std::fs::write(&style, "")?;
+/// let mut inputs = Inputs::new();
+/// inputs.add(&style);
+/// assert!(inputs.check(&style).is_err());
+/// assert!(inputs.check(&dir.path().join("out.png")).is_ok());
+/// # Ok::<(), std::io::Error>(())
+/// ```
 #[derive(Clone, Debug, Default)]
 pub struct Inputs {
     ids: std::collections::HashMap<(u64, u64), PathBuf>,
@@ -302,6 +360,12 @@ fn file_id(path: &Path) -> Option<(u64, u64)> {
 /// The absolute path `path` names, with the symlinks of its existing part resolved: the
 /// nearest existing ancestor canonicalized, the rest appended (an output need not exist
 /// yet).
+///
+/// ```
+/// use splinefig::output::full_path;
+/// let p = full_path(std::path::Path::new("not/yet/made.png"));
+/// assert!(p.is_absolute() && p.ends_with("not/yet/made.png"));
+/// ```
 pub fn full_path(path: &Path) -> PathBuf {
     let abs = |p: &Path| {
         std::fs::canonicalize(p)
@@ -331,6 +395,13 @@ pub fn full_path(path: &Path) -> PathBuf {
 }
 
 /// True when `inner` is `outer` or lies inside it, both taken as [`full_path`]s.
+///
+/// ```
+/// use splinefig::output::is_inside;
+/// use std::path::Path;
+/// assert!(is_inside(Path::new("/tmp/a/b.png"), Path::new("/tmp/a")));
+/// assert!(!is_inside(Path::new("/tmp/ab"), Path::new("/tmp/a")));
+/// ```
 pub fn is_inside(inner: &Path, outer: &Path) -> bool {
     full_path(inner).starts_with(full_path(outer))
 }
@@ -344,6 +415,14 @@ pub fn is_inside(inner: &Path, outer: &Path) -> bool {
 ///
 /// # Errors
 /// [`Error::Output`]: the path leaves `root` through a folder link, or the write failed.
+///
+/// ```
+/// use splinefig::output::write_within;
+/// let dir = tempfile::tempdir()?;
+/// assert!(!write_within(dir.path(), &dir.path().join("a.png"), b"png")?); // no link replaced
+/// assert_eq!(std::fs::read(dir.path().join("a.png"))?, b"png");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn write_within(root: &Path, path: &Path, bytes: &[u8]) -> Result<bool> {
     let root_full = full_path(root);
     let err = |why: String| Error::Output {

@@ -16,6 +16,21 @@ use super::{ItemStatus, SuiteItem, SuiteReport, escape_xml as esc};
 use crate::error::{Error, Result};
 
 /// How the page refers to images.
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::html::{ImageLinks, report_page};
+/// let page = report_page(&report, &e.path().join("report.html"), ImageLinks::Embedded, "suite")?;
+/// assert!(page.contains("data:image/png;base64,"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ImageLinks {
     /// Paths relative to the page.
@@ -30,6 +45,12 @@ fn absolute(p: &Path) -> PathBuf {
 
 /// The URL of `target` relative to the folder `from`: `../` for each folder up, each
 /// component percent-encoded (all but letters, digits and `-._~`).
+///
+/// ```
+/// use splinefig::suite::html::relative_url;
+/// use std::path::Path;
+/// assert_eq!(relative_url(Path::new("/r/a/b c.png"), Path::new("/r/report")), "../a/b%20c.png");
+/// ```
 pub fn relative_url(target: &Path, from: &Path) -> String {
     let normal = |p: &Path| -> Vec<String> {
         let mut out: Vec<String> = Vec::new();
@@ -179,6 +200,21 @@ const SCRIPT: &str = r#"
 
 /// The page for `report`, to be written at `page` (relative links are made from its
 /// folder).
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::html::{ImageLinks, report_page};
+/// let page = report_page(&report, &e.path().join("report.html"), ImageLinks::Relative, "nightly")?;
+/// assert!(page.starts_with("<!DOCTYPE html>") && page.contains("nightly") && page.contains("moved.png"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn report_page(
     report: &SuiteReport,
     page: &Path,

@@ -25,6 +25,23 @@ pub const IMAGE_EXTENSIONS: [&str; 10] = [
 ];
 
 /// What became of one image.
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::ItemStatus;
+/// // Folders: same.png equal on both sides, moved.png changed, added.png only in actual.
+/// let status: Vec<ItemStatus> = report.items.iter().map(|i| i.status).collect();
+/// assert_eq!(status, [ItemStatus::New, ItemStatus::Changed, ItemStatus::Passed]);
+/// assert_eq!(ItemStatus::Changed.name(), "changed");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ItemStatus {
@@ -63,6 +80,22 @@ impl ItemStatus {
 }
 
 /// One image of a suite.
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// // Folders: same.png equal on both sides, moved.png changed, added.png only in actual.
+/// let moved = report.items.iter().find(|i| i.path == "moved.png").unwrap();
+/// assert_eq!((moved.diff_pixels, moved.total_pixels, moved.reason.as_str()), (4, 4, "pixels-differ"));
+/// assert_eq!(moved.bbox, Some([0, 0, 1, 1]));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SuiteItem {
     /// The path relative to both folders, `/`-separated.
@@ -98,6 +131,18 @@ pub struct SuiteItem {
 }
 
 /// How to compare a suite.
+///
+/// ```
+/// use splinefig::suite::SuiteOptions;
+/// use splinefig::{DiffOptions, diff::DiffBudget};
+/// let lenient = SuiteOptions {
+///     diff: DiffOptions { threshold: 0.2, ..Default::default() },
+///     budget: DiffBudget { max_diff_pixels: Some(10), max_diff_ratio: None },
+///     jobs: Some(1),
+///     diff_dir: None,
+/// };
+/// assert_eq!(lenient.jobs, Some(1));
+/// ```
 #[derive(Clone, Debug, Default)]
 pub struct SuiteOptions {
     /// The per-pair comparison (threshold, anti-aliasing, ignored regions, diff style...).
@@ -111,6 +156,21 @@ pub struct SuiteOptions {
 }
 
 /// The outcome of a suite.
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// // Folders: same.png equal on both sides, moved.png changed, added.png only in actual.
+/// assert_eq!(report.summary(), "1 passed, 1 changed, 1 new, 0 deleted, 0 failed");
+/// assert!(report.fails(false)); // a changed image always fails
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SuiteReport {
     /// The approved images.
@@ -155,6 +215,23 @@ impl SuiteReport {
 
 /// Which images only on one side fail a suite. The CLI's default fails both (a missing
 /// baseline is a failure, as in pytest-mpl, insta and Playwright).
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::{ItemStatus, Strictness};
+/// let only_deleted = Strictness { new_fails: false, deleted_fails: true };
+/// assert!(!only_deleted.fails(ItemStatus::New));
+/// assert!(Strictness::both(true).fails(ItemStatus::Deleted));
+/// assert!(report.fails_under(only_deleted)); // moved.png changed
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Strictness {
     /// Images only in the actual folder fail.
@@ -203,6 +280,12 @@ impl SuiteReport {
 
 /// `s` as one word for a POSIX shell: as it is when it holds only safe characters, else in
 /// single quotes.
+///
+/// ```
+/// use splinefig::suite::shell_quote;
+/// assert_eq!(shell_quote("golden/a.png"), "golden/a.png");
+/// assert_eq!(shell_quote("it's here"), "'it'\\''s here'");
+/// ```
 pub fn shell_quote(s: &str) -> String {
     if !s.is_empty()
         && s.chars()
@@ -215,6 +298,12 @@ pub fn shell_quote(s: &str) -> String {
 }
 
 /// True for a file name with one of [`IMAGE_EXTENSIONS`] (any case).
+///
+/// ```
+/// use splinefig::suite::is_image;
+/// use std::path::Path;
+/// assert!(is_image(Path::new("a/b.PNG")) && !is_image(Path::new("notes.txt")));
+/// ```
 pub fn is_image(path: &Path) -> bool {
     path.extension()
         .and_then(|e| e.to_str())
@@ -223,12 +312,40 @@ pub fn is_image(path: &Path) -> bool {
 
 /// The images under `dir`, as sorted `/`-separated paths relative to it (shown as
 /// [`display_name`] gives them).
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::images_in;
+/// assert_eq!(images_in(a.path())?, ["added.png", "moved.png", "same.png"]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn images_in(dir: &Path) -> Result<Vec<String>> {
     Ok(image_files(dir)?.iter().map(|p| display_name(p)).collect())
 }
 
 /// The images under `dir` as relative paths, sorted by their bytes: the real names, so
 /// that two files whose names are not UTF-8 stay two files.
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::image_files;
+/// assert_eq!(image_files(e.path())?, [std::path::Path::new("moved.png"), std::path::Path::new("same.png")]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn image_files(dir: &Path) -> Result<Vec<PathBuf>> {
     if !dir.is_dir() {
         return Err(Error::Io {
@@ -249,6 +366,11 @@ pub fn image_files(dir: &Path) -> Result<Vec<PathBuf>> {
 /// A relative path as shown in summaries, reports and JSON: `/`-separated, bytes that are
 /// not UTF-8 as `\xNN` and control characters as escapes (`\u{1b}`), so that no two
 /// files share a name and no name acts on a terminal.
+///
+/// ```
+/// use splinefig::suite::display_name;
+/// assert_eq!(display_name(std::path::Path::new("plots/a\u{1b}.png")), "plots/a\\u{1b}.png");
+/// ```
 pub fn display_name(rel: &Path) -> String {
     let parts: Vec<String> = rel
         .components()
@@ -259,6 +381,13 @@ pub fn display_name(rel: &Path) -> String {
 
 /// The diff image's path for item `rel` below `dir`: the same path, with `.png` added
 /// when the image is not a PNG (`a/b.jpg` -> `a/b.jpg.png`).
+///
+/// ```
+/// use splinefig::suite::diff_path;
+/// use std::path::Path;
+/// assert_eq!(diff_path(Path::new("diffs"), "a/b.jpg"), Path::new("diffs/a/b.jpg.png"));
+/// assert_eq!(diff_path(Path::new("diffs"), "a/b.png"), Path::new("diffs/a/b.png"));
+/// ```
 pub fn diff_path(dir: &Path, rel: &str) -> PathBuf {
     let p = dir.join(rel);
     let png = Path::new(rel)
@@ -274,6 +403,16 @@ pub fn diff_path(dir: &Path, rel: &str) -> PathBuf {
 }
 
 /// One pair to compare: the relative path and the two files (either may be missing).
+///
+/// ```
+/// use splinefig::suite::{ItemStatus, Pair, SuiteOptions, compare_pairs};
+/// let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// splinefig::Image::new(2, 2).unwrap().save(e.path().join("old.png"))?;
+/// let pair = Pair { path: "old.png".into(), expected: Some(e.path().join("old.png")), actual: None, refused: None };
+/// let report = compare_pairs(&[pair], e.path(), a.path(), &SuiteOptions::default())?;
+/// assert_eq!(report.items[0].status, ItemStatus::Deleted);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct Pair {
     /// The item's name.
@@ -359,6 +498,18 @@ pub fn compare_dirs(expected: &Path, actual: &Path, opts: &SuiteOptions) -> Resu
 }
 
 /// Compares given pairs in parallel (the folders are only recorded in the report).
+///
+/// ```
+/// use splinefig::suite::{ItemStatus, Pair, SuiteOptions, compare_pairs};
+/// let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// splinefig::Image::new(2, 2).unwrap().save(e.path().join("x.png"))?;
+/// splinefig::Image::new(2, 2).unwrap().save(a.path().join("y.png"))?;
+/// // Any two files, named as one item: here x.png approved, y.png drawn.
+/// let pair = Pair { path: "x.png".into(), expected: Some(e.path().join("x.png")), actual: Some(a.path().join("y.png")), refused: None };
+/// let report = compare_pairs(&[pair], e.path(), a.path(), &SuiteOptions::default())?;
+/// assert_eq!(report.items[0].status, ItemStatus::Passed);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn compare_pairs(
     pairs: &[Pair],
     expected_dir: &Path,
@@ -483,6 +634,22 @@ fn write_reason(e: &Error) -> String {
 /// reg-cli's `reg.json`: `failedItems` (changed and unreadable images), `newItems`,
 /// `deletedItems`, `passedItems`, `expectedItems`, `actualItems`, `diffItems` (the changed
 /// images that have a diff image), the three folders; our details under `splinefig`.
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::reg_json;
+/// let v = reg_json(&report);
+/// assert_eq!(v["failedItems"], serde_json::json!(["moved.png"]));
+/// assert_eq!(v["newItems"], serde_json::json!(["added.png"]));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn reg_json(r: &SuiteReport) -> serde_json::Value {
     let names = |f: &dyn Fn(&SuiteItem) -> bool| -> Vec<&str> {
         r.items
@@ -545,12 +712,42 @@ pub use crate::xml::escape as escape_xml;
 /// image's folder, name its path); a changed image is a `failure` with the count, ratio,
 /// box and diff image; an unreadable one an `error`; a new or deleted one a `failure` with
 /// `strict`, else `skipped`.
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::junit_xml;
+/// let xml = junit_xml(&report, false);
+/// assert!(xml.contains("<testsuite") && xml.contains("<failure") && xml.contains("<skipped"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn junit_xml(r: &SuiteReport, strict: bool) -> String {
     junit_xml_under(r, Strictness::both(strict))
 }
 
 /// [`junit_xml`] under `rules`: a new or deleted image is a `failure` when it fails the
 /// suite, else `skipped`. Every failure's text ends with the command that accepts it.
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::{Strictness, junit_xml_under};
+/// let xml = junit_xml_under(&report, Strictness::both(true));
+/// assert_eq!(xml.matches("<failure").count(), 2); // moved.png, and added.png as new
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn junit_xml_under(r: &SuiteReport, rules: Strictness) -> String {
     let failures = r
         .items
@@ -661,6 +858,22 @@ fn size_text(s: Option<[u32; 2]>) -> String {
 /// `--update`: copies each changed and new image from ACTUAL over EXPECTED (atomically, one
 /// file at a time) and, with `prune`, deletes the deleted ones; returns the lines to print
 /// (`updated PATH`, `added PATH`, `removed PATH`).
+///
+/// ```
+/// # use splinefig::{Image, suite::{SuiteOptions, compare_dirs}};
+/// # let (e, a) = (tempfile::tempdir()?, tempfile::tempdir()?);
+/// # let black = Image::from_rgba8(2, 2, [0, 0, 0, 255].repeat(4)).unwrap();
+/// # let white = Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
+/// # black.save(e.path().join("same.png"))?; black.save(a.path().join("same.png"))?;
+/// # black.save(e.path().join("moved.png"))?; white.save(a.path().join("moved.png"))?;
+/// # black.save(a.path().join("added.png"))?;
+/// # let report = compare_dirs(e.path(), a.path(), &SuiteOptions::default())?;
+/// use splinefig::suite::update;
+/// let lines = update(&report, false)?;
+/// assert_eq!(lines.len(), 2); // moved.png updated, added.png added
+/// assert!(e.path().join("added.png").is_file());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn update(r: &SuiteReport, prune: bool) -> Result<Vec<String>> {
     let mut lines = Vec::new();
     for i in &r.items {
