@@ -25,6 +25,16 @@ use crate::error::{Error, Result};
 use crate::output;
 
 /// What a manifest says of the run that made it.
+///
+/// ```
+/// use splinefig::batch::manifest::{Header, Summary, read, write};
+/// let dir = tempfile::tempdir()?;
+/// let header = Header { splinefig: "0.1.0".into(), shard: Some([1, 2]), shards: None,
+///     options_sha256: "ab".repeat(32), format: "png".into(), files: 0 };
+/// write(&dir.path().join("m.json"), &header, &Summary::default(), &[])?;
+/// assert_eq!(read(&dir.path().join("m.json"))?.header, Some(header));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Header {
     /// The splinefig version.
@@ -43,6 +53,22 @@ pub struct Header {
 }
 
 /// The counts of the summary line.
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// use splinefig::batch::manifest::Summary;
+/// let mut s = Summary::default();
+/// entries.iter().for_each(|e| s.add(e));
+/// assert_eq!((s.rendered, s.failed), (2, 0));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Summary {
     /// Files rendered and written.
@@ -77,6 +103,26 @@ impl Summary {
 
 /// A manifest read back: its header, its summary (absent when the run did not finish) and
 /// its entries.
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// use splinefig::batch::manifest::{Header, Summary, read, write};
+/// let header = Header { splinefig: "0.1.0".into(), shard: None, shards: None,
+///     options_sha256: "ab".repeat(32), format: "png".into(), files: 2 };
+/// let mut summary = Summary::default();
+/// entries.iter().for_each(|e| summary.add(e));
+/// write(&dir.path().join("m.json"), &header, &summary, &entries)?;
+/// let m = read(&dir.path().join("m.json"))?;
+/// assert_eq!((m.entries, m.summary), (entries, Some(summary)));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Manifest {
     /// What made it; absent in manifests of splinefig before 0.2.
@@ -89,6 +135,13 @@ pub struct Manifest {
 
 /// The journal written beside a manifest: `NAME.jsonl` for `NAME.json` (or `NAME.X.jsonl`
 /// for another extension); a `.jsonl` manifest is its own journal.
+///
+/// ```
+/// use splinefig::batch::manifest::journal_path;
+/// use std::path::Path;
+/// assert_eq!(journal_path(Path::new("out/manifest.json")), Path::new("out/manifest.jsonl"));
+/// assert_eq!(journal_path(Path::new("m.jsonl")), Path::new("m.jsonl"));
+/// ```
 pub fn journal_path(manifest: &Path) -> PathBuf {
     match manifest.extension().and_then(|e| e.to_str()) {
         Some(e) if e.eq_ignore_ascii_case("jsonl") => manifest.to_path_buf(),
@@ -105,6 +158,28 @@ pub fn journal_path(manifest: &Path) -> PathBuf {
 ///
 /// Writing never stops the batch: the first error is kept and returned by
 /// [`ManifestWriter::finish`], and nothing more is written after it.
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// use splinefig::batch::manifest::{Header, ManifestWriter, Summary, journal_path, read};
+/// let path = dir.path().join("m.json");
+/// let header = Header { splinefig: "0.1.0".into(), shard: None, shards: None,
+///     options_sha256: "ab".repeat(32), format: "png".into(), files: 2 };
+/// let mut w = ManifestWriter::create(&path, header);
+/// let mut summary = Summary::default();
+/// for (i, e) in entries.iter().enumerate() { w.record(i, e); summary.add(e); }
+/// w.finish(summary)?;
+/// assert_eq!(read(&path)?.entries.len(), 2);
+/// assert_eq!(read(&journal_path(&path))?.entries.len(), 2); // the journal, line by line, as well
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Debug)]
 pub struct ManifestWriter {
     path: PathBuf,
@@ -241,6 +316,16 @@ fn json<T: Serialize + ?Sized>(value: &T) -> String {
 ///
 /// # Errors
 /// [`Error::Output`] naming the file.
+///
+/// ```
+/// use splinefig::batch::manifest::{Header, Summary, write};
+/// let dir = tempfile::tempdir()?;
+/// let header = Header { splinefig: "0.1.0".into(), shard: None, shards: None,
+///     options_sha256: "ab".repeat(32), format: "svg".into(), files: 0 };
+/// write(&dir.path().join("m.json"), &header, &Summary::default(), &[])?;
+/// assert!(std::fs::read_to_string(dir.path().join("m.json"))?.contains("\"svg\""));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn write(path: &Path, header: &Header, summary: &Summary, entries: &[Entry]) -> Result<()> {
     output::write_atomic_with(path, &mut |w| {
         write_head(w, header, summary)?;
@@ -276,6 +361,15 @@ struct JsonForm {
 /// # Errors
 /// [`Error::Io`] when it cannot be read, [`Error::InvalidOption`] naming the file (and the
 /// line of a journal) when it is not a manifest.
+///
+/// ```
+/// use splinefig::batch::manifest::read;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("m.json"), "not json")?;
+/// let e = read(&dir.path().join("m.json")).unwrap_err();
+/// assert!(e.to_string().contains("m.json"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn read(path: &Path) -> Result<Manifest> {
     let bytes = std::fs::read(path).map_err(|source| Error::Io {
         path: path.to_path_buf(),
@@ -336,6 +430,33 @@ pub fn read(path: &Path) -> Result<Manifest> {
 
 /// The shards of one batch joined: the header and summary of the whole, entries sorted by
 /// relative path, and what the input tree holds that no shard covered.
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// use splinefig::batch::manifest::{Header, Summary, merge, write};
+/// let mut paths = Vec::new();
+/// for k in 1..=2 {
+///     let mine: Vec<_> = entries.iter().filter(|e| splinefig::batch::shard_of(&e.relative, 2) == k).cloned().collect();
+///     let mut summary = Summary::default();
+///     mine.iter().for_each(|e| summary.add(e));
+///     let header = Header { splinefig: env!("CARGO_PKG_VERSION").into(), shard: Some([k, 2]), shards: None,
+///         options_sha256: "ab".repeat(32), format: "png".into(), files: mine.len() };
+///     let path = dir.path().join(format!("m{k}.json"));
+///     write(&path, &header, &summary, &mine)?;
+///     paths.push(path);
+/// }
+/// let merged = merge(&paths, None)?;
+/// assert_eq!((merged.header.shards, merged.summary.rendered), (Some(2), 2));
+/// assert!(merged.failed_shards.is_empty());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Merged {
     /// `shard: null`, `shards: N`, the common options hash, every file.
@@ -361,6 +482,15 @@ const MAX_LISTED: usize = 20;
 /// given twice or missing, an input twice or in the wrong shard, a run that did not finish
 /// (no summary), inputs of the tree that no shard covered. [`Error::Io`] for a manifest
 /// that cannot be read.
+///
+/// ```
+/// use splinefig::batch::manifest::merge;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("m1.json"), r#"{"entries": []}"#)?;
+/// // A manifest without a header (no shard, no options hash) cannot be merged; the error says why.
+/// assert!(merge(&[dir.path().join("m1.json")], None).is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn merge(paths: &[PathBuf], tree: Option<&[String]>) -> Result<Merged> {
     let mut problems: Vec<String> = Vec::new();
     let mut shards: BTreeMap<u32, PathBuf> = BTreeMap::new();

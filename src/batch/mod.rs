@@ -33,6 +33,17 @@ use crate::{output, png_out};
 pub const POINT_EXTENSIONS: [&str; 4] = ["csv", "tsv", "txt", "dat"];
 
 /// One file to render.
+///
+/// ```
+/// use splinefig::batch::plan;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::create_dir(dir.path().join("runs"))?;
+/// std::fs::write(dir.path().join("runs/a.csv"), "0 0\n1 1\n2 0\n")?;
+/// let jobs = plan(&[dir.path().to_path_buf()], true, std::path::Path::new("figs"))?;
+/// assert_eq!(jobs[0].relative, "runs/a.csv");
+/// assert_eq!(jobs[0].output, std::path::Path::new("figs/runs/a.png"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Job {
     /// The point file.
@@ -44,6 +55,21 @@ pub struct Job {
 }
 
 /// What happened to a job.
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// use splinefig::batch::Status;
+/// // a.csv and b.csv in one folder, rendered into out/.
+/// assert!(entries.iter().all(|e| e.status == Status::Rendered));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Status {
@@ -56,6 +82,23 @@ pub enum Status {
 }
 
 /// The record of one job (an entry of the manifest).
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// // a.csv and b.csv in one folder, rendered into out/.
+/// let e = &entries[0];
+/// assert_eq!((e.relative.as_str(), e.error.as_deref()), ("a.csv", None));
+/// assert_eq!(e.sha256.as_ref().map(String::len), Some(64));
+/// assert!(out.join("a.png").is_file());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Entry {
     /// The point file.
@@ -88,6 +131,12 @@ pub struct Entry {
 }
 
 /// How to run a batch.
+///
+/// ```
+/// use splinefig::batch::BatchOptions;
+/// let opts = BatchOptions { jobs: Some(2), skip_up_to_date: true, ..Default::default() };
+/// assert_eq!(opts.format, splinefig::OutputFormat::Png);
+/// ```
 #[derive(Clone, Debug)]
 pub struct BatchOptions {
     /// Worker threads; `None` for all cores.
@@ -110,6 +159,24 @@ pub struct BatchOptions {
     /// Every file the batch reads (all inputs, the style file, the font): a job whose
     /// output would replace one fails.
     pub inputs: output::Inputs,
+}
+
+impl Default for BatchOptions {
+    /// Every core, every file rendered, each figure its own window, the default reader, fit
+    /// and style, PNG.
+    fn default() -> BatchOptions {
+        BatchOptions {
+            jobs: None,
+            skip_up_to_date: false,
+            shared_axes: false,
+            read: ReadOptions::default(),
+            fit: FitOptions::default(),
+            style: Style::default(),
+            style_file: None,
+            format: OutputFormat::Png,
+            inputs: output::Inputs::new(),
+        }
+    }
 }
 
 fn has_glob(s: &str) -> bool {
@@ -135,11 +202,30 @@ fn relative(path: &Path, base: &Path) -> String {
 /// # Errors
 /// An input that names nothing, a glob that matches nothing, no point files at all, or two
 /// inputs with the same output ([`Error::InvalidOption`], a usage error).
+///
+/// ```
+/// use splinefig::batch::plan;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n")?;
+/// std::fs::write(dir.path().join("notes.md"), "not points")?;
+/// let jobs = plan(&[dir.path().to_path_buf()], false, &dir.path().join("out"))?;
+/// assert_eq!(jobs.len(), 1); // .csv .tsv .txt .dat are point files
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn plan(inputs: &[PathBuf], recursive: bool, out_dir: &Path) -> Result<Vec<Job>> {
     plan_as(inputs, recursive, out_dir, OutputFormat::Png)
 }
 
 /// [`plan`] for figures of `format`: `data/a/x.csv` -> `OUT/a/x.svg` for SVG.
+///
+/// ```
+/// use splinefig::{OutputFormat, batch::plan_as};
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n")?;
+/// let jobs = plan_as(&[dir.path().join("a.csv")], false, std::path::Path::new("out"), OutputFormat::Svg)?;
+/// assert_eq!(jobs[0].output, std::path::Path::new("out/a.svg"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn plan_as(
     inputs: &[PathBuf],
     recursive: bool,
@@ -217,6 +303,13 @@ pub fn plan_as(
 
 /// The 1-based shard of `relative` among `n`: a stable FNV-1a hash of the relative path,
 /// the same on every machine and run, so shards need no coordination.
+///
+/// ```
+/// use splinefig::batch::shard_of;
+/// let k = shard_of("runs/a.csv", 4);
+/// assert!((1..=4).contains(&k));
+/// assert_eq!(k, shard_of("runs/a.csv", 4)); // the same on every machine
+/// ```
 pub fn shard_of(relative: &str, n: u32) -> u32 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for b in relative.bytes() {
@@ -307,6 +400,15 @@ fn source_hash(bytes: &[u8], opts: &BatchOptions, style: &Style) -> String {
 /// SHA-256 of this version and every option that shapes a figure (style, fit, reading,
 /// format, shared axes), hex: shards of one batch record the same hash, which is how
 /// [`manifest::merge`] knows they belong together.
+///
+/// ```
+/// use splinefig::batch::{BatchOptions, options_hash};
+/// let a = BatchOptions::default();
+/// let b = BatchOptions { jobs: Some(1), ..Default::default() }; // threads do not shape figures
+/// let c = BatchOptions { shared_axes: true, ..Default::default() };
+/// assert_eq!(options_hash(&a), options_hash(&b));
+/// assert_ne!(options_hash(&a), options_hash(&c));
+/// ```
 pub fn options_hash(opts: &BatchOptions) -> String {
     let text = format!(
         "splinefig {}\n{:?}\n{:?}\n{:?}\n{:?}\nshared axes {}\n",
@@ -453,6 +555,21 @@ fn shared_window(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2
 /// Renders `jobs` in parallel. `progress` is called once per finished job (from worker
 /// threads); a set `cancel` stops starting new jobs (they are reported as failed,
 /// "interrupted"), while finished outputs stay. Entries come back in job order.
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// // a.csv and b.csv in one folder, rendered into out/ in parallel, entries in job order.
+/// assert_eq!(entries.len(), 2);
+/// assert_eq!(entries[1].relative, "b.csv");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn run(
     jobs: &[Job],
     opts: &BatchOptions,
@@ -477,6 +594,24 @@ pub fn run(
 /// [`run`] that keeps nothing: `each` gets every job's index and entry as it finishes (from
 /// worker threads, in no fixed order), so a batch of any size holds only the jobs in
 /// memory. A [`manifest::ManifestWriter`] records them as they come.
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// use splinefig::batch::run_each;
+/// let done = std::sync::Mutex::new(Vec::new());
+/// run_each(&jobs, &opts, &|i, e| done.lock().unwrap().push((i, e.relative)), &Default::default())?;
+/// let mut done = done.into_inner().unwrap();
+/// done.sort();
+/// assert_eq!(done, [(0, "a.csv".to_string()), (1, "b.csv".to_string())]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn run_each(
     jobs: &[Job],
     opts: &BatchOptions,
@@ -533,6 +668,24 @@ fn shared_limits(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2
 /// Turns `--shared-axes` into the fixed window it stands for, computed from `jobs`: called
 /// with every job of a batch before it is split into shards, it gives each shard the window
 /// of the whole batch (and the same options hash).
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// use splinefig::batch::fix_shared_axes;
+/// let mut shared = BatchOptions { shared_axes: true, ..Default::default() };
+/// fix_shared_axes(&jobs, &mut shared);
+/// // a.csv spans x 0..2, b.csv 0..3: both figures get the window of the whole batch.
+/// assert_eq!(shared.style.xlim.map(|x| x[1] >= 3.0), Some(true));
+/// assert!(!shared.shared_axes);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn fix_shared_axes(jobs: &[Job], opts: &mut BatchOptions) {
     if opts.shared_axes {
         if let Some((x, y)) = shared_limits(jobs, opts) {
@@ -546,6 +699,21 @@ pub fn fix_shared_axes(jobs: &[Job], opts: &mut BatchOptions) {
 /// The manifest of entries held in memory: `{"entries":[{"input","relative","output","status",
 /// "error","sha256","source_sha256","ms","warnings"}, ...]}` (the CLI streams a fuller one
 /// with [`manifest::ManifestWriter`]).
+///
+/// ```
+/// # use splinefig::batch::{BatchOptions, plan, run};
+/// # let dir = tempfile::tempdir()?;
+/// # std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n2 0\n")?;
+/// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
+/// # let out = dir.path().join("out");
+/// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
+/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
+/// use splinefig::batch::manifest_json;
+/// let v: serde_json::Value = serde_json::from_str(&manifest_json(&entries))?;
+/// assert_eq!(v["entries"][0]["status"], "rendered");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn manifest_json(entries: &[Entry]) -> String {
     #[derive(Serialize)]
     struct Manifest<'a> {
