@@ -16,6 +16,15 @@
 use std::borrow::Cow;
 
 /// How the fields of a row are separated.
+///
+/// ```
+/// use splinefig::{input::Delimiter, parse_points};
+/// let tabs = parse_points(b"x\ty\n0\t0\n1\t1\n", "a.tsv", &Default::default())?;
+/// assert_eq!(tabs.delimiter, Delimiter::Whitespace); // single tabs: gnuplot's rule serves
+/// let csv = parse_points(b"x;y\n0;0\n1;1\n", "a.csv", &Default::default())?;
+/// assert_eq!((csv.delimiter, csv.delimiter.name()), (Delimiter::Semicolon, "semicolon"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Delimiter {
     /// `,`: CSV (RFC 4180).

@@ -66,6 +66,13 @@ pub const MAX_POINTS: usize = 50_000_000;
 
 /// One curve read from a point file: a piece of a series (a block, or the part of a block
 /// between missing values).
+///
+/// ```
+/// use splinefig::input::Curve;
+/// let c = Curve::new(vec![[0.0, 0.0, 0.0], [1.0, 2.0, 0.0]], 2);
+/// assert_eq!((c.lines.clone(), c.series), (vec![1, 2], 0));
+/// assert!(!c.is_lone_point());
+/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Curve {
     /// The name of its series, if the file names it.
@@ -107,6 +114,14 @@ impl Curve {
 }
 
 /// A series: what gets one colour and one legend entry.
+///
+/// ```
+/// use splinefig::parse_points;
+/// let file = parse_points(b"# name: left\n0 0\n1 1\n\n\n# name: right\n0 1\n1 0\n", "two.dat", &Default::default())?;
+/// let names: Vec<_> = file.series.iter().map(|s| s.name.as_deref()).collect();
+/// assert_eq!(names, [Some("left"), Some("right")]);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Series {
     /// From a `# name:` line, a header row opening a block, or the file's name line.
@@ -116,6 +131,13 @@ pub struct Series {
 }
 
 /// A column of the point file, as given to `--columns`.
+///
+/// ```
+/// use splinefig::input::ColumnRef;
+/// assert_eq!("3".parse(), Ok(ColumnRef::Index(3)));
+/// assert_eq!("north".parse(), Ok(ColumnRef::Name("north".into())));
+/// assert!("0".parse::<ColumnRef>().is_err()); // columns count from 1
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ColumnRef {
     /// 1-based column number.
@@ -140,6 +162,13 @@ impl std::str::FromStr for ColumnRef {
 }
 
 /// Which data sets to read (`--index`), as gnuplot's `index m:n:p` (0-based, inclusive).
+///
+/// ```
+/// use splinefig::input::IndexSelection;
+/// assert_eq!("1:5:2".parse(), Ok(IndexSelection::Range { first: 1, last: Some(5), step: 2 }));
+/// assert_eq!("2:".parse(), Ok(IndexSelection::Range { first: 2, last: None, step: 1 }));
+/// assert!("5:1".parse::<IndexSelection>().is_err());
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum IndexSelection {
     /// Data sets `first`, `first + step`, ... up to `last` (to the end when `None`).
@@ -257,6 +286,15 @@ pub struct ReadOptions {
 }
 
 /// Something in the input worth telling the user that did not stop the work.
+///
+/// ```
+/// use splinefig::parse_points;
+/// let file = parse_points(b"0 0\n1 1\n2 NaN\n3 3\n4 4\n", "gaps.dat", &Default::default())?;
+/// let w = &file.warnings[0]; // column 2 is missing (NaN): the curve is broken here
+/// assert_eq!((w.source_name.as_str(), w.line, w.note), ("gaps.dat", 3, false));
+/// assert!(w.to_string().starts_with("gaps.dat:3: "));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Warning {
     /// File name or `<stdin>`.
@@ -278,6 +316,14 @@ impl std::fmt::Display for Warning {
 }
 
 /// What kind of file it was.
+///
+/// ```
+/// use splinefig::{input::FileKind, parse_points};
+/// let selig = parse_points(b"NACA 0012\n1.0 0.0\n0.5 0.06\n0.0 0.0\n0.5 -0.06\n1.0 0.0\n", "n0012.dat", &Default::default())?;
+/// assert_eq!(selig.kind, FileKind::Titled);
+/// assert_eq!(selig.title.as_deref(), Some("NACA 0012"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FileKind {
     /// Rows of numbers, with or without a header.
@@ -289,6 +335,16 @@ pub enum FileKind {
 }
 
 /// The contents of a point file.
+///
+/// ```
+/// use splinefig::{input::Delimiter, parse_points};
+/// let file = parse_points(b"t;x;y\n0;1,5;2\n1;2,5;3\n", "export.csv",
+///     &splinefig::ReadOptions { decimal_comma: true, ..Default::default() })?;
+/// assert_eq!(file.delimiter, Delimiter::Semicolon);
+/// assert_eq!(file.header.as_deref(), Some(&["t".to_string(), "x".into(), "y".into()][..]));
+/// assert_eq!(file.curves[0].points[0][..2], [1.5, 2.0]); // x and y by name; t not plotted
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct PointFile {
     /// File name, or `<stdin>` for standard input.
@@ -319,6 +375,14 @@ pub struct PointFile {
 }
 
 /// A first line that was not read as data.
+///
+/// ```
+/// use splinefig::parse_points;
+/// let file = parse_points(b"x,y\n0,0\n1,1\n", "a.csv", &Default::default())?;
+/// let first = file.name_line.expect("the header is not data");
+/// assert_eq!((first.line, first.kind), (1, "header"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct NameLine {
     /// Its 1-based line.
@@ -347,6 +411,16 @@ pub fn read_points(path: &Path, options: &ReadOptions) -> Result<PointFile> {
 
 /// The bytes of a point file (`-`: standard input) and its name for messages, read with
 /// fallible allocation (a file too big for memory is an error, not an abort).
+///
+/// ```
+/// use splinefig::input::read_source;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("a.csv"), "0 0\n")?;
+/// let (bytes, name) = read_source(&dir.path().join("a.csv"))?;
+/// assert_eq!(bytes, b"0 0\n");
+/// assert!(name.ends_with("a.csv"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn read_source(path: &Path) -> Result<(Vec<u8>, String)> {
     let io = |source| Error::Io {
         path: path.to_path_buf(),
