@@ -23,6 +23,16 @@ pub const DEFAULT_TOLERANCE: f64 = 0.1;
 pub const MAX_VERTICES: usize = 10_000_000;
 
 /// One point sampled on a spline.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::sample_per_segment};
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let mid = sample_per_segment(s.as_inner(), 2)?[1]; // t = 0.5 in segment 0
+/// assert_eq!((mid.segment, mid.t), (0, 0.5));
+/// let (p, d) = (s.eval(0.5), s.deriv(0.5));
+/// assert_eq!((mid.point, mid.deriv), ([p.x, p.y, 0.0], [d.x, d.y, 0.0]));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sample {
     /// 0-based segment index (the last knot belongs to the last segment).
@@ -38,6 +48,14 @@ pub struct Sample {
 /// An affine map from data coordinates to output coordinates: `p' = L p + T` with a 3x3
 /// linear part (row-major) and a translation. For rendering, the output is device pixels
 /// and the third row is zero (a projection onto the image plane).
+///
+/// ```
+/// use splinefig::flatten::Affine;
+/// // Data to pixels: 100 px per unit, y down, origin at (10, 210).
+/// let to_px = Affine { linear: [[100.0, 0.0, 0.0], [0.0, -100.0, 0.0], [0.0, 0.0, 0.0]], translation: [10.0, 210.0, 0.0] };
+/// assert_eq!(to_px.apply([1.0, 1.0, 0.0]), [110.0, 110.0, 0.0]);
+/// assert_eq!(Affine::IDENTITY.apply([1.0, 2.0, 3.0]), [1.0, 2.0, 3.0]);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Affine {
     /// Linear part, `linear[row][column]`.
@@ -70,6 +88,15 @@ impl Affine {
 }
 
 /// A flattened curve: vertices in output units with the spline parameter of each.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::{Affine, flatten}};
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let (line, _) = flatten(s.as_inner(), &Affine::IDENTITY, 1e-3)?;
+/// assert_eq!((line.points.len(), line.t.len(), line.segment.len()), (line.len(), line.len(), line.len()));
+/// assert_eq!((line.t[0], *line.t.last().unwrap()), (0.0, 2.0));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Polyline {
     /// Vertices in output units (for rendering: device pixels; z is 0 after projection).
@@ -139,6 +166,15 @@ impl VertexSink for Vec<[f64; 2]> {
 }
 
 /// What [`flatten`] achieved, for `sample --stats`.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::{Affine, flatten}};
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let (_, stats) = flatten(s.as_inner(), &Affine::IDENTITY, 1e-3)?;
+/// assert_eq!(stats.segments, stats.vertices - 1);
+/// assert!(stats.vertices <= stats.wang_count + 1); // never more than Wang's uniform bound
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FlattenStats {
     /// Vertices produced.
@@ -422,6 +458,14 @@ pub fn flatten(
 
 /// An upper bound on the vertices [`flatten`] makes: one plus Wang's count of every
 /// segment (flattening never exceeds it). Cheap: a few operations per segment.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::{Affine, flatten, vertex_bound}};
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let (line, _) = flatten(s.as_inner(), &Affine::IDENTITY, 1e-3)?;
+/// assert!(line.len() as f64 <= vertex_bound(s.as_inner(), &Affine::IDENTITY, 1e-3));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn vertex_bound(spline: &CubicSpline, transform: &Affine, tolerance: f64) -> f64 {
     1.0 + spline
         .segments()

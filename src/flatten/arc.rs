@@ -209,6 +209,14 @@ impl ArcTable {
 /// The arc length of a segment, `integral over [t0, t1] of |P'(t)| dt`, in data units,
 /// within [`ARC_LENGTH_TOLERANCE`] of it (relative): Gauss-Legendre quadrature between the
 /// speed's extrema, adaptive, with a bounded amount of work per segment.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::segment_arc_length};
+/// let s = Spline::fit(&[[0.0, 0.0], [3.0, 4.0]], FitOptions::default())?;
+/// let seg = s.segments().next().unwrap();
+/// assert!((segment_arc_length(&seg) - 5.0).abs() < 1e-12);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn segment_arc_length(seg: &Segment) -> f64 {
     let mut t = ArcTable::default();
     t.build(seg);
@@ -224,6 +232,19 @@ pub(super) fn arc_length_between(seg: &Segment, u0: f64, u1: f64) -> f64 {
 }
 
 /// Arc length of every segment of a spline, data units.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::arc_lengths};
+/// // A quarter of the unit circle by 5 points: each of 4 pieces about pi/8 (natural ends
+/// // flatten the ends a little: 0.14 % short in all).
+/// let q: Vec<[f64; 2]> = (0..5).map(|i| { let a = i as f64 * std::f64::consts::FRAC_PI_8; [a.cos(), a.sin()] }).collect();
+/// let s = Spline::fit(&q, FitOptions::default())?;
+/// let l = arc_lengths(s.as_inner());
+/// assert_eq!(l.len(), 4);
+/// assert!((l.iter().sum::<f64>() - std::f64::consts::FRAC_PI_2).abs() < 3e-3);
+/// assert!((l[1] - l[2]).abs() < 1e-15 && l[0] < l[1]); // symmetric
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn arc_lengths(spline: &CubicSpline) -> Vec<f64> {
     let mut t = ArcTable::default();
     spline
@@ -236,6 +257,15 @@ pub fn arc_lengths(spline: &CubicSpline) -> Vec<f64> {
 }
 
 /// How to space samples along the curve by arc length.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::{ArcSpacing, sample_by_arc_length}};
+/// let s = Spline::fit(&[[0.0, 0.0], [5.0, 0.0], [10.0, 0.0]], FitOptions::default())?;
+/// let every_3 = sample_by_arc_length(s.as_inner(), ArcSpacing::Step(3.0))?;
+/// let xs: Vec<f64> = every_3.iter().map(|p| (p.point[0] * 1e9).round() / 1e9).collect();
+/// assert_eq!(xs, [0.0, 3.0, 6.0, 9.0, 10.0]); // and the end point
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ArcSpacing {
     /// A sample every `step` data units from the start, and the end point.

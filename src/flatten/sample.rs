@@ -75,6 +75,16 @@ pub(super) fn last_sample(spline: &CubicSpline) -> Sample {
     }
 }
 /// How `sample` places its points on a curve.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::{ArcSpacing, SampleMode, sample_curve}};
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// for mode in [SampleMode::PerSegment(4), SampleMode::Tolerance(1e-3), SampleMode::Arc(ArcSpacing::Count(7))] {
+///     let (samples, _) = sample_curve(s.as_inner(), mode, 1000)?;
+///     assert_eq!(samples.last().unwrap().point, [2.0, 0.0, 0.0]); // every mode ends at the end
+/// }
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SampleMode {
     /// Equal parameter steps per segment (the article's table).
@@ -87,6 +97,14 @@ pub enum SampleMode {
 
 /// Samples one curve in `mode`, at most `limit` samples (what is left of a run's budget);
 /// the flattening statistics for [`SampleMode::Tolerance`].
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::{SampleMode, sample_curve}};
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// assert_eq!(sample_curve(s.as_inner(), SampleMode::PerSegment(4), 100)?.0.len(), 9);
+/// assert!(sample_curve(s.as_inner(), SampleMode::PerSegment(4), 5).is_err()); // over the budget
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn sample_curve(
     spline: &CubicSpline,
     mode: SampleMode,
@@ -106,6 +124,15 @@ pub fn sample_curve(
 }
 /// Flattens in data units (the identity map) and returns the vertices as samples, with
 /// `dP/dt` at each: what `sample --tolerance` prints.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::sample_by_tolerance};
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let (coarse, _) = sample_by_tolerance(s.as_inner(), 1e-2)?;
+/// let (fine, stats) = sample_by_tolerance(s.as_inner(), 1e-5)?;
+/// assert!(fine.len() > coarse.len() && stats.max_deviation <= 1e-5);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn sample_by_tolerance(
     spline: &CubicSpline,
     tolerance: f64,
@@ -142,6 +169,15 @@ pub(crate) fn sample_by_tolerance_limited(
 
 /// The fixed mode as a polyline: `per_segment` equal parameter steps per segment (exactly
 /// the points of [`sample_per_segment`]), mapped by `transform`.
+///
+/// ```
+/// use splinefig::{FitOptions, Spline, flatten::{Affine, flatten_per_segment}};
+/// let s = Spline::fit(&[[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
+/// let line = flatten_per_segment(s.as_inner(), &Affine::IDENTITY, 4)?;
+/// assert_eq!(line.len(), 9);
+/// assert_eq!(line.points[4], [1.0, 1.0, 0.0]); // the knots are vertices
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn flatten_per_segment(
     spline: &CubicSpline,
     transform: &Affine,

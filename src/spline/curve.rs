@@ -3,6 +3,17 @@
 use super::*;
 
 /// A spline fitted to one [`Curve`] of a point file, with the source line of every knot.
+///
+/// ```
+/// use splinefig::{FitOptions, Parameterization, input::Curve, spline::fit_curve};
+/// // Two equal points in a row are merged (chord-length knots need distinct points), said in a warning.
+/// let curve = Curve::new(vec![[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0]], 2);
+/// let chord = FitOptions { parameterization: Parameterization::ChordLength, ..Default::default() };
+/// let fitted = fit_curve(&curve, "dup.csv", chord)?;
+/// assert_eq!(fitted.lines, [1, 2, 4]); // the source line of every knot
+/// assert_eq!(fitted.warnings.len(), 1);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct FittedCurve {
     /// The spline.
@@ -34,6 +45,19 @@ pub const NEAR_DUPLICATE: f64 = 1e-9;
 /// size where chord-length or centripetal knots need distinct points (with a warning naming
 /// the lines), closes periodic curves (not doubling a last point that repeats the first),
 /// and maps failures to errors that name the file and line.
+///
+/// ```
+/// use splinefig::{EndCondition, FitOptions, input::Curve, spline::fit_curve};
+/// let square = Curve::new(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]], 2);
+/// let closed = FitOptions { end_condition: EndCondition::Periodic, ..Default::default() };
+/// let fitted = fit_curve(&square, "square.csv", closed)?;
+/// assert_eq!(fitted.spline.segments().count(), 4); // the closing segment is added
+/// assert_eq!(fitted.spline.point(4), fitted.spline.point(0));
+/// // Failures name the file and line.
+/// let two = Curve::new(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], 2);
+/// assert!(fit_curve(&two, "two.csv", closed).unwrap_err().to_string().starts_with("two.csv:1: "));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Result<FittedCurve> {
     let mut warnings: Vec<Warning> = Vec::new();
     let param = options.parameterization;
@@ -349,6 +373,16 @@ fn fit_error(f: FitFailure, source_name: &str, first_line: usize, points: usize)
 /// Fits `curve` again into `fitted`, reusing its memory (no page is touched for the first
 /// time when the curve is no bigger than the last one): for callers that fit many curves.
 /// The result is the one [`fit_curve`] gives.
+///
+/// ```
+/// use splinefig::{FitOptions, input::Curve, spline::{fit_curve, refit_curve}};
+/// let a = Curve::new(vec![[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0]], 2);
+/// let b = Curve::new(vec![[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [2.0, 1.0, 0.0]], 2);
+/// let mut fitted = fit_curve(&a, "a.csv", FitOptions::default())?;
+/// refit_curve(&mut fitted, &b, "b.csv", FitOptions::default())?;
+/// assert_eq!(fitted.spline.point(0), [0.0, 1.0, 0.0]);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn refit_curve(
     fitted: &mut FittedCurve,
     curve: &Curve,
@@ -397,6 +431,15 @@ pub(super) fn out_of_memory(source_name: &str, line: usize, points: usize) -> Er
     ))
 }
 /// A point file with every curve fitted.
+///
+/// ```
+/// use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// let file = parse_points(b"x y\n0 0\n1 1\n2 0\n", "a.dat", &Default::default())?;
+/// let fitted = fit_point_file(&file, FitOptions::default())?;
+/// assert_eq!((fitted.source_name.as_str(), fitted.curves.len()), ("a.dat", 1));
+/// assert_eq!(fitted.to_data([1.0, 2.0, 0.0]), [1.0, 2.0, 0.0]); // fitted in data space
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct FittedFile {
     /// File name or `<stdin>`.

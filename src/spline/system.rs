@@ -5,6 +5,20 @@ use super::*;
 /// The tridiagonal system of one fit: its rows (one matrix, shared by all coordinates) and
 /// one right-hand side per coordinate, computed from the knots and points on demand so
 /// that fitting never stores the matrix. `explain` prints exactly these rows.
+///
+/// ```
+/// use splinefig::{EndCondition, spline::{SplineSystem, SystemShape}};
+/// // The article's example, natural ends: the unknowns are S'' at the interior knots.
+/// let t = [0.0, 1.0, 2.0, 3.0];
+/// let v = [[0.0, 0.0, 0.0], [1.0, 2.0, 0.0], [2.0, 0.0, 0.0], [3.0, 2.0, 0.0]];
+/// let system = SplineSystem::new(&t, &v, 2, EndCondition::Natural)?;
+/// assert_eq!(system.shape(), SystemShape::Interior);
+/// assert_eq!(system.row(0), [0.0, 4.0, 1.0]); // 4 S''_1 + S''_2 = k_1 (uniform steps)
+/// assert_eq!(system.rhs(0, 1), 6.0 * ((0.0 - 2.0) - (2.0 - 0.0)));
+/// let m = system.solve()?; // S'' at every knot, x and y interleaved
+/// assert_eq!((m[0], m[6]), (0.0, 0.0));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct SplineSystem<'a> {
     shape: SystemShape,
@@ -15,6 +29,16 @@ pub struct SplineSystem<'a> {
 }
 
 /// The unknowns of a [`SplineSystem`] and how `S''` at all knots follows from them.
+///
+/// ```
+/// use splinefig::{EndCondition, spline::{SplineSystem, SystemShape}};
+/// let t = [0.0, 1.0, 2.0];
+/// let v = [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0]];
+/// let shape = |end| SplineSystem::new(&t, &v, 2, end).map(|s| s.shape());
+/// assert_eq!(shape(EndCondition::NotAKnot), Ok(SystemShape::Parabola));
+/// assert_eq!(shape(EndCondition::Clamped { start: [1.0, 0.0, 0.0], end: [1.0, 0.0, 0.0] }), Ok(SystemShape::Full));
+/// assert!(shape(EndCondition::Periodic).is_err()); // a closed curve needs 3 segments
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SystemShape {
     /// No system: a straight segment (`S'' = 0`).
