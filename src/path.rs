@@ -2,6 +2,12 @@
 //! (y down). Geometry only: the display list, the text shaper and every backend use them.
 
 /// One path operation in pixels (y down).
+///
+/// ```
+/// use splinefig::figure::display::PathOp;
+/// let triangle = [PathOp::Move([0.0, 0.0]), PathOp::Line([4.0, 0.0]), PathOp::Line([0.0, 3.0]), PathOp::Close];
+/// assert!(matches!(triangle[3], PathOp::Close));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PathOp {
     /// Start a contour.

@@ -11,11 +11,29 @@ use crate::style::{FitSpace, Scale, Style};
 use crate::timing::Timings;
 
 /// Draws every curve of a fitted file into an image: [`crate::figure::build_figure`], then [`render`].
+///
+/// ```
+/// use splinefig::{FitOptions, Style, parse_points, pipeline::{fit_point_file, render_file}};
+/// let file = parse_points(b"0 0\n1 1\n2 0\n", "a.dat", &Default::default())?;
+/// let image = render_file(&fit_point_file(&file, FitOptions::default())?, &Style::default())?;
+/// assert_eq!(image.width, Style::default().width);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn render_file(file: &FittedFile, style: &Style) -> Result<Image> {
     render_file_timed(file, style, &mut Timings::default())
 }
 
 /// [`render_file`], adding the time of each phase to `timings`.
+///
+/// ```
+/// use splinefig::{FitOptions, Style, parse_points, timing::Timings};
+/// use splinefig::pipeline::{fit_point_file, render_file, render_file_timed};
+/// let file = parse_points(b"0 0\n1 1\n2 0\n", "a.dat", &Default::default())?;
+/// let fitted = fit_point_file(&file, FitOptions::default())?;
+/// let mut timings = Timings::default();
+/// assert_eq!(render_file_timed(&fitted, &Style::default(), &mut timings)?, render_file(&fitted, &Style::default())?);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn render_file_timed(file: &FittedFile, style: &Style, timings: &mut Timings) -> Result<Image> {
     let figure = figure::build_figure_timed(file, style, timings)?;
     render::render_timed(&figure, style, timings)
@@ -41,6 +59,14 @@ pub fn fit_file(
 }
 
 /// Fits every curve of an already read point file.
+///
+/// ```
+/// use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// let file = parse_points(b"0 0\n1 1\n2 0\n\n5 5\n6 6\n", "two.dat", &Default::default())?;
+/// let fitted = fit_point_file(&file, FitOptions::default())?;
+/// assert_eq!(fitted.curves.len(), 2); // one spline per block
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn fit_point_file(file: &PointFile, options: FitOptions) -> Result<FittedFile> {
     let mut warnings = file.warnings.clone();
     let mut curves = Vec::with_capacity(file.curves.len());
@@ -66,6 +92,14 @@ pub fn fit_point_file(file: &PointFile, options: FitOptions) -> Result<FittedFil
 /// The coordinates (x, y, z) that `style` fits in log space: those shown on a log axis of a
 /// flat view (`--xscale log` is the view's horizontal coordinate: x for xy and xz, y for
 /// yz), unless `--fit-space data`.
+///
+/// ```
+/// use splinefig::{Style, pipeline::log_fit_coords, style::FitSpace, view::Scale};
+/// let log_y = Style { yscale: Scale::Log, ..Default::default() };
+/// assert_eq!(log_fit_coords(&log_y, 2), [false, true, false]); // fitted through log10 y
+/// let linear_fit = Style { fit_space: FitSpace::Data, ..log_y };
+/// assert_eq!(log_fit_coords(&linear_fit, 2), [false; 3]);
+/// ```
 pub fn log_fit_coords(style: &Style, dim: usize) -> [bool; 3] {
     let mut coords = [false; 3];
     if style.fit_space != FitSpace::Axis {
@@ -88,6 +122,17 @@ pub fn log_fit_coords(style: &Style, dim: usize) -> [bool; 3] {
 /// # Errors
 /// As [`fit_point_file`]; and [`Error::Numeric`] for a point that is not positive on a
 /// coordinate fitted in log space (file, line, coordinate and value).
+///
+/// ```
+/// use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file_for, view::Scale};
+/// let file = parse_points(b"1 1\n2 100\n3 10000\n", "decades.dat", &Default::default())?;
+/// let style = Style { yscale: Scale::Log, ..Default::default() };
+/// let fitted = fit_point_file_for(&file, FitOptions::default(), &style)?;
+/// assert_eq!(fitted.log_coords, [false, true, false]);
+/// assert_eq!(fitted.curves[0].spline.point(1)[1], 2.0); // log10 of 100
+/// assert_eq!(fitted.to_data(fitted.curves[0].spline.point(1))[1], 100.0);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn fit_point_file_for(
     file: &PointFile,
     options: FitOptions,
@@ -106,6 +151,17 @@ pub fn fit_point_file_for(
 ///
 /// # Errors
 /// As [`fit_point_file_for`].
+///
+/// ```
+/// use splinefig::{FitOptions, parse_points, pipeline::fit_point_file_in};
+/// let file = parse_points(b"1 10\n2 1000\n3 10\n", "a.dat", &Default::default())?;
+/// let fitted = fit_point_file_in(&file, FitOptions::default(), [true, true, false])?;
+/// assert_eq!(fitted.curves[0].spline.point(1)[..2], [2f64.log10(), 3.0]);
+/// // Data that a log axis cannot show is refused, with its line.
+/// let bad = parse_points(b"1 1\n2 -1\n3 1\n", "b.dat", &Default::default())?;
+/// assert!(fit_point_file_in(&bad, FitOptions::default(), [false, true, false]).unwrap_err().to_string().contains("b.dat:2"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn fit_point_file_in(
     file: &PointFile,
     options: FitOptions,

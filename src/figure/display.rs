@@ -24,6 +24,19 @@ use axes::*;
 use legend::*;
 
 /// How the ends of an open stroke look.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// use splinefig::figure::display::{Item, LineCap};
+/// // The control polygon and axes are strokes; their caps are one of two kinds.
+/// assert!(list.items.iter().any(|i| matches!(i, Item::Stroke(s) if s.cap == LineCap::Butt || s.cap == LineCap::Round)));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LineCap {
     /// Cut square at the end point.
@@ -33,6 +46,13 @@ pub enum LineCap {
 }
 
 /// How a stroke turns a corner.
+///
+/// ```
+/// use splinefig::figure::display::{LineCap, LineJoin, StrokeItem};
+/// let frame = StrokeItem { path: vec![], width: 1.0, color: splinefig::Color::BLACK, cap: LineCap::Butt,
+///     join: LineJoin::Miter, dash: None, clipped: false };
+/// assert_eq!(frame.join, LineJoin::Miter);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LineJoin {
     /// A sharp corner (limited to 4 times the width, as SVG and PDF default to).
@@ -42,6 +62,19 @@ pub enum LineJoin {
 }
 
 /// A stroked path.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// use splinefig::figure::display::Item;
+/// let strokes = list.items.iter().filter(|i| matches!(i, Item::Stroke(_))).count();
+/// assert!(strokes > 0); // the axes' frame and ticks
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct StrokeItem {
     /// The path, pixels.
@@ -61,6 +94,12 @@ pub struct StrokeItem {
 }
 
 /// A filled path (non-zero winding).
+///
+/// ```
+/// use splinefig::figure::display::{FillItem, circle};
+/// let dot = FillItem { path: circle([5.0, 5.0], 2.0), color: splinefig::Color::BLACK, clipped: false };
+/// assert_eq!(dot.path.len(), 6);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct FillItem {
     /// The path, pixels.
@@ -74,6 +113,19 @@ pub struct FillItem {
 /// A curve: long polylines stroked with round caps and joins. The pieces of consecutive
 /// curve items of one colour are one shape (their union), so a translucent series has no
 /// darker overlaps where its pieces or passes cross.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// use splinefig::figure::display::Item;
+/// let Some(Item::Curve(c)) = list.items.iter().find(|i| matches!(i, Item::Curve(_))) else { panic!("a curve") };
+/// assert_eq!(c.width, style.stroke_width);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct CurveItem {
     /// Polylines, pixels.
@@ -89,6 +141,19 @@ pub struct CurveItem {
 }
 
 /// One marker symbol drawn at many positions, in order.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// use splinefig::figure::display::Item;
+/// let Some(Item::Markers(m)) = list.items.iter().find(|i| matches!(i, Item::Markers(_))) else { panic!("markers") };
+/// assert_eq!(m.centres.len(), 4); // run.dat's 4 points
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct MarkerItem {
     /// The shape.
@@ -166,6 +231,13 @@ impl MarkerItem {
 }
 
 /// A circle of radius `r` around `c` as four cubic arcs (within 0.03 % of the radius).
+///
+/// ```
+/// use splinefig::figure::display::{PathOp, circle};
+/// let c = circle([10.0, 10.0], 4.0);
+/// assert_eq!(c[0], PathOp::Move([14.0, 10.0]));
+/// assert_eq!(c.last(), Some(&PathOp::Close));
+/// ```
 pub fn circle(c: [f64; 2], r: f64) -> Vec<PathOp> {
     // The control distance that makes a quarter arc.
     let k = 0.552_284_749_830_793_4 * r;
@@ -181,6 +253,19 @@ pub fn circle(c: [f64; 2], r: f64) -> Vec<PathOp> {
 }
 
 /// A run of shaped text.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// use splinefig::figure::display::Item;
+/// let texts = list.items.iter().filter(|i| matches!(i, Item::Text(_))).count();
+/// assert!(texts >= 2); // tick labels and the legend's name
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct TextItem {
     /// The glyphs and their positions relative to `origin` along the baseline.
@@ -194,6 +279,21 @@ pub struct TextItem {
 }
 
 /// One drawing primitive.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// use splinefig::figure::display::Item;
+/// // Drawn in order: curves before markers, text last.
+/// let first_curve = list.items.iter().position(|i| matches!(i, Item::Curve(_))).unwrap();
+/// let first_marker = list.items.iter().position(|i| matches!(i, Item::Markers(_))).unwrap();
+/// assert!(first_curve < first_marker);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub enum Item {
     /// A stroked path.
@@ -209,6 +309,18 @@ pub enum Item {
 }
 
 /// A figure as primitives in paint order (see the module docs).
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// assert_eq!((list.width, list.height, list.dpi), (style.width, style.height, style.dpi));
+/// assert_eq!(list.background, style.background);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct DisplayList {
     /// Width, pixels.
@@ -280,6 +392,19 @@ pub fn curve_run(items: &[Item], i: usize) -> (Vec<&CurveItem>, usize) {
 
 /// The display list of `figure` drawn with `style`: grid, control polygons (dashed), curves
 /// (round caps and joins), overlays, markers, then axes, point labels and the legend.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// // One list, three backends: PNG, SVG and PDF draw the same items.
+/// let png = splinefig::render::render_display(&list)?;
+/// assert_eq!((png.width, png.height), (list.width, list.height));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn display_list(figure: &Scene, style: &Style) -> Result<DisplayList> {
     let text_style = TextStyle::from_style(style)?;
     let mut items = Vec::new();

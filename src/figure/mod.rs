@@ -35,6 +35,19 @@ use layout::{Room, TEXT_GAP, layout};
 use place::{LabelRequest, Obstacles, Rect};
 
 /// One curve of a figure, in device pixels.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// // run.dat: one curve of 4 points, drawn with axes and a legend.
+/// let curve = &scene.curves[0];
+/// assert_eq!((curve.points.len(), curve.closed, curve.lone), (4, false, false));
+/// assert!(curve.paths[0].len() > 4); // flattened within the style's tolerance
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct FigureCurve {
     /// Polylines to stroke (one, or several where clipping cut the curve, where a dash
@@ -67,6 +80,17 @@ pub struct FigureCurve {
 }
 
 /// What an overlay line shows.
+///
+/// ```
+/// use splinefig::figure::{OverlayKind, build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file};
+/// # let file = parse_points(b"0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// let style = Style { tangents: true, ..Default::default() };
+/// let scene = build_figure(&fitted, &style)?;
+/// assert!(scene.curves[0].overlays.iter().any(|o| o.kind == OverlayKind::Tangent));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum OverlayKind {
     /// A tangent arrow (shaft or head) at a knot.
@@ -80,6 +104,18 @@ pub enum OverlayKind {
 }
 
 /// A thin overlay polyline, pixels.
+///
+/// ```
+/// use splinefig::figure::{OverlayKind, build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file};
+/// # let file = parse_points(b"0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// let scene = build_figure(&fitted, &Style { knots: true, ..Default::default() })?;
+/// let ticks: Vec<_> = scene.curves[0].overlays.iter().filter(|o| o.kind == OverlayKind::KnotTick).collect();
+/// assert_eq!(ticks.len(), 4); // one across the curve at every knot
+/// assert_eq!(ticks[0].points.len(), 2);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Overlay {
     /// What it shows (it sets the colour).
@@ -89,6 +125,18 @@ pub struct Overlay {
 }
 
 /// One line of the legend.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// // run.dat: one series named "run 7".
+/// assert_eq!(scene.legend_entries[0].name, "run 7");
+/// assert!(scene.legend_entries[0].overlay.is_none());
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct LegendEntry {
     /// The series' name (or "and N more").
@@ -105,6 +153,17 @@ pub struct LegendEntry {
 }
 
 /// An overlay listed in the legend.
+///
+/// ```
+/// use splinefig::figure::{LegendOverlay, build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// let style = Style { legend: true, polygon: true, ..Default::default() };
+/// let scene = build_figure(&fitted, &style)?;
+/// assert!(scene.legend_entries.iter().any(|e| e.overlay == Some(LegendOverlay::Polygon)));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LegendOverlay {
     /// The dashed control polygon.
@@ -119,6 +178,17 @@ pub enum LegendOverlay {
 
 /// A piece of a curve drawn again over a strand that passes behind it in a 3D view,
 /// with a background-coloured border that opens a small gap in the farther strand.
+///
+/// ```
+/// use splinefig::figure::build_figure;
+/// # use splinefig::{FitOptions, Style, ReadOptions, parse_points, pipeline::fit_point_file};
+/// // A 3D curve that crosses itself on the page: the nearer strand gets a halo.
+/// let helix: String = (0..=16).map(|i| { let a = i as f64 * 0.8; format!("{} {} {}\n", a.cos(), a.sin(), 0.1 * a) }).collect();
+/// let file = parse_points(helix.as_bytes(), "helix.dat", &ReadOptions { three_d: true, ..Default::default() })?;
+/// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &Style::default())?;
+/// assert!(scene.halos.iter().all(|h| h.points.len() >= 2));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Halo {
     /// The nearer strand's piece at the crossing, pixels.
@@ -128,6 +198,18 @@ pub struct Halo {
 }
 
 /// The axis box of a 3D view, pixels.
+///
+/// ```
+/// use splinefig::figure::build_figure;
+/// # use splinefig::{FitOptions, Style, ReadOptions, parse_points, pipeline::fit_point_file};
+/// let file = parse_points(b"0 0 0\n1 1 1\n2 0 2\n", "xyz.dat", &ReadOptions { three_d: true, ..Default::default() })?;
+/// let style = Style { axes: true, ..Default::default() };
+/// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &style)?;
+/// let b = scene.box3d.expect("3D axes are a box");
+/// assert_eq!(b.edges.len(), 12);
+/// assert_eq!(b.edges.iter().filter(|e| e.2).count(), 3); // hidden edges drawn light
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Box3d {
     /// The twelve edges; `true` for the three hidden behind the box (drawn light).
@@ -143,6 +225,19 @@ pub struct Box3d {
 }
 
 /// Axes, grid and titles in device pixels: what the renderer draws around the plot.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// let axes = scene.axes.as_ref().expect("asked for axes");
+/// let [left, top, right, bottom] = axes.frame.expect("a 2D frame");
+/// assert!(left < right && top < bottom);
+/// assert!(axes.x_ticks.iter().all(|(px, _)| (left - 0.5..=right + 0.5).contains(px)));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct FigureAxes {
     /// The frame `[left, top, right, bottom]` (the plot area), or `None` without axes.
@@ -190,6 +285,18 @@ pub struct FigureAxes {
 }
 
 /// Everything to draw, in device pixels.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// assert_eq!((scene.width, scene.height), (style.width, style.height));
+/// assert_eq!(scene.curves.len(), 1);
+/// assert!(scene.warnings.is_empty());
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     /// Image width, pixels.
@@ -227,6 +334,16 @@ pub struct Scene {
 /// Builds the figure of every curve of `file`: the viewport from their exact extent (or
 /// the style's window), each curve flattened within `style.tolerance` pixels (or at
 /// `style.per_segment` steps), clipped, with palette colours unless one is given.
+///
+/// ```
+/// use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// let file = parse_points(b"0 0\n1 1\n2 0\n", "a.dat", &Default::default())?;
+/// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &Style::default())?;
+/// let [l, t, r, b] = scene.plot;
+/// // Every vertex of the curve lies in the plot area.
+/// assert!(scene.curves[0].paths[0].iter().all(|p| p[0] >= l - 1.0 && p[0] <= r + 1.0 && p[1] >= t - 1.0 && p[1] <= b + 1.0));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Scene> {
     build_figure_timed(file, style, &mut Timings::default())
 }
@@ -281,6 +398,18 @@ fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> 
 }
 
 /// [`build_figure`], adding the time of the view and of flattening to `timings`.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// use splinefig::{figure::build_figure_timed, timing::Timings};
+/// let mut timings = Timings::default();
+/// assert_eq!(build_figure_timed(&fitted, &style, &mut timings)?, scene);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn build_figure_timed(
     file: &FittedFile,
     style: &Style,
@@ -571,6 +700,18 @@ fn layout_with_overlays(
 
 /// The viewport of a file's curves under a style, as the renderer lays it out (for tests
 /// and tools that map data to pixels the way the renderer does).
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// use splinefig::figure::file_viewport;
+/// let v = file_viewport(&fitted, &style)?;
+/// assert_eq!(v.plot, scene.plot); // the renderer's own layout
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn file_viewport(file: &FittedFile, style: &Style) -> Result<Viewport> {
     let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
     let ts = TextStyle::from_style(style)?;

@@ -22,17 +22,53 @@ use crate::timing::Timings;
 
 /// Draws the figure into an image: background, control polygons (dashed), curves (round
 /// caps and joins), overlays, markers, then axes, labels and the legend.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// let image = splinefig::render::render(&scene, &style)?;
+/// assert_eq!((image.width, image.height), (style.width, style.height));
+/// assert_eq!(image.pixel(0, 0), [255, 255, 255, 255]); // the white background
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn render(figure: &Scene, style: &Style) -> Result<Image> {
     render_timed(figure, style, &mut Timings::default())
 }
 
 /// [`render`], adding the time of strokes, markers and text to `timings`.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// use splinefig::{render::{render, render_timed}, timing::Timings};
+/// let mut timings = Timings::default();
+/// assert_eq!(render_timed(&scene, &style, &mut timings)?, render(&scene, &style)?);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn render_timed(figure: &Scene, style: &Style, timings: &mut Timings) -> Result<Image> {
     let list = display_list(figure, style)?;
     raster::draw(&list, timings)
 }
 
 /// Draws a display list into an image.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// let image = splinefig::render::render_display(&list)?;
+/// assert_eq!(image, splinefig::render::render(&scene, &style)?);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn render_display(list: &DisplayList) -> Result<Image> {
     raster::draw(list, &mut Timings::default())
 }

@@ -27,6 +27,19 @@ use crate::text::{self, FontId};
 
 /// The PDF of `list`; `info` entries go into the document information dictionary (batch
 /// records its source hash there).
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// let doc = splinefig::render::pdf::pdf(&list, &[("Title", "run 7")])?;
+/// assert!(doc.starts_with(b"%PDF-"));
+/// assert!(doc.windows(5).any(|w| w == b"run 7"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn pdf(list: &DisplayList, info: &[(&str, &str)]) -> Result<Vec<u8>> {
     // The page is the size asked when it was asked in units (8 cm, not the 945 whole pixels
     // of 8 cm at 300 dpi); the pixels are scaled onto it, by less than half a pixel.

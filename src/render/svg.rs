@@ -20,6 +20,19 @@ use crate::xml::escape;
 
 /// The SVG document of `list`, text written as `text_mode` says; `comment`, if any, goes
 /// into an XML comment at the top (batch records its source hash there).
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// use splinefig::style::SvgText;
+/// let doc = splinefig::render::svg::svg(&list, SvgText::Paths, Some("made by a test"));
+/// assert!(doc.contains("<svg") && doc.contains("<!-- made by a test -->"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> String {
     let mut w = Writer::default();
     let pt = |px: u32| num(f64::from(px) * 72.0 / list.dpi);

@@ -30,6 +30,19 @@ use crate::timing::Timings;
 const STROKE_CHUNK: usize = 512;
 
 /// Draws `list` into an image, adding the time of strokes, markers and text to `timings`.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { axes: true, legend: true, ..Default::default() };
+/// # let scene = build_figure(&fitted, &style)?;
+/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// use splinefig::timing::Timings;
+/// let image = splinefig::render::raster::draw(&list, &mut Timings::default())?;
+/// assert_eq!(image, splinefig::render::render_display(&list)?);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
     let mut clock = std::time::Instant::now();
     // The background, premultiplied, written once while allocating (no clear-then-fill).
