@@ -17,6 +17,15 @@ use crate::spline::{
 };
 
 /// Output format of `explain`.
+///
+/// ```
+/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
+/// use splinefig::explain::{ExplainFormat, ExplainOptions, explain};
+/// let text = explain(&file.curves, &file.source_name, &ExplainOptions { per_segment: 2, coord: None, format: ExplainFormat::Text })?;
+/// assert!(text.contains("p.dat") && !text.contains("| "));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ExplainFormat {
     /// Aligned plain-text tables.
@@ -27,6 +36,16 @@ pub enum ExplainFormat {
 }
 
 /// What to explain.
+///
+/// ```
+/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
+/// use splinefig::explain::{ExplainFormat, ExplainOptions, explain};
+/// let only_y = ExplainOptions { per_segment: 4, coord: Some(1), format: ExplainFormat::Markdown };
+/// let text = explain(&file.curves, &file.source_name, &only_y)?;
+/// assert!(text.contains('y'));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ExplainOptions {
     /// Samples per segment in the last table (the article uses 4).

@@ -30,6 +30,13 @@ pub fn encode_png(image: &Image, dpi: f64, compression: Compression) -> Result<V
 
 /// [`encode_png`] with more tEXt entries `(keyword, text)` (Latin-1, keywords of 1 to 79
 /// characters), after `Software`.
+///
+/// ```
+/// use splinefig::{Image, png_out::{Compression, encode_png_with_text}};
+/// let png = encode_png_with_text(&Image::new(1, 1).unwrap(), 300.0, Compression::Fast, &[("Source", "run.csv")])?;
+/// assert!(png.windows(14).any(|w| w == b"Source\0run.csv"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn encode_png_with_text(
     image: &Image,
     dpi: f64,

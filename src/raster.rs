@@ -98,6 +98,13 @@ const HUGE_ENOUGH: usize = 4 << 20;
 /// handful. The map is only a hint to the kernel: where huge pages are not offered (or
 /// not on Linux) the bytes are the same, only slower to touch. Equality, hashing of the
 /// contents and [`Clone`] look at the bytes only.
+///
+/// ```
+/// use splinefig::raster::Pixels;
+/// let px = Pixels::filled(8, [1, 2, 3, 4]).expect("memory for 2 pixels (8 bytes)");
+/// assert_eq!(px.into_vec(), [1, 2, 3, 4, 1, 2, 3, 4]);
+/// assert_eq!(Pixels::zeroed(4).map(Pixels::into_vec), Some(vec![0; 4]));
+/// ```
 pub struct Pixels(Storage);
 
 enum Storage {

@@ -16,6 +16,17 @@ use crate::spline::FittedCurve;
 use crate::spline::FittedFile;
 
 /// Output format of `fit`.
+///
+/// ```
+/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
+/// use splinefig::report::{TableFormat, write_fit};
+/// let mut json = Vec::new();
+/// write_fit(&mut json, &file, TableFormat::Json)?;
+/// let v: serde_json::Value = serde_json::from_slice(&json)?;
+/// assert_eq!(v["curves"][0]["segments"].as_array().map(Vec::len), Some(2));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum TableFormat {
     /// One readable table per curve and coordinate, like the article's.
@@ -28,6 +39,19 @@ pub enum TableFormat {
 }
 
 /// Output format of `sample`.
+///
+/// ```
+/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
+/// use splinefig::{flatten::sample_per_segment, report::{SampleFormat, write_samples}};
+/// let samples = vec![sample_per_segment(&file.curves[0].spline, 2)?];
+/// let mut csv = Vec::new();
+/// write_samples(&mut csv, &file, &samples, false, SampleFormat::Csv)?;
+/// let text = String::from_utf8(csv)?;
+/// assert_eq!(text.lines().next(), Some("curve,segment,t,x,y,dataset,block"));
+/// assert_eq!(text.lines().count(), 1 + 5);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum SampleFormat {
     /// `curve,segment,t,x,y[,z][,dx,dy[,dz]],dataset,block`.
@@ -321,6 +345,19 @@ struct SampleJson {
 }
 
 /// Writes sampled points of every curve: `samples[i]` belongs to curve `i` of `file`.
+///
+/// ```
+/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
+/// use splinefig::{flatten::sample_per_segment, report::{SampleFormat, write_samples}};
+/// let samples = vec![sample_per_segment(&file.curves[0].spline, 1)?];
+/// let mut json = Vec::new();
+/// write_samples(&mut json, &file, &samples, true, SampleFormat::Json)?;
+/// let v: serde_json::Value = serde_json::from_slice(&json)?;
+/// assert_eq!(v["curves"][0]["samples"][2]["point"], serde_json::json!([3.0, 3.0]));
+/// assert!(v["curves"][0]["samples"][0]["derivative"].is_array());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn write_samples(
     out: &mut dyn Write,
     file: &FittedFile,
@@ -339,6 +376,17 @@ pub fn write_samples(
 /// memory at a time), with one budget of [`MAX_VERTICES`] samples for the whole run,
 /// checked before anything is written: an error leaves no partial output. Returns the
 /// flattening statistics (for `--stats`).
+///
+/// ```
+/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
+/// use splinefig::{flatten::SampleMode, report::{SampleFormat, write_sampled_file}};
+/// let mut csv = Vec::new();
+/// let stats = write_sampled_file(&mut csv, &file, SampleMode::Tolerance(1e-3), false, SampleFormat::Csv)?;
+/// assert_eq!(String::from_utf8(csv)?.lines().count(), 1 + stats.vertices);
+/// assert!(stats.max_deviation <= 1e-3);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn write_sampled_file(
     out: &mut dyn Write,
     file: &FittedFile,

@@ -13,6 +13,13 @@ mod color;
 pub use color::*;
 
 /// The shape drawn at each control point.
+///
+/// ```
+/// use splinefig::{Figure, style::MarkerShape};
+/// let f = Figure::new().set("marker", "diamond")?;
+/// assert_eq!(f.resolved_style()?.marker, MarkerShape::Diamond);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum MarkerShape {
     /// A filled disc.
@@ -50,6 +57,12 @@ pub const SERIES_MARKERS: [MarkerShape; 6] = [
 ];
 
 /// The line pattern of a curve.
+///
+/// ```
+/// use splinefig::style::Dash;
+/// assert_eq!(Dash::Solid.pattern(), None);
+/// assert_eq!(Dash::Dashed.pattern(), Some(&[3.0, 2.6][..])); // multiples of the line width
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Dash {
     /// A continuous line.
@@ -80,6 +93,13 @@ impl Dash {
 pub const SERIES_DASHES: [Dash; 4] = [Dash::Solid, Dash::Dashed, Dash::Dotted, Dash::DashDot];
 
 /// How series differ from each other.
+///
+/// ```
+/// use splinefig::{Figure, style::SeriesStyle};
+/// let f = Figure::new().set("series-style", "auto")?;
+/// assert_eq!(f.resolved_style()?.series_style, SeriesStyle::Auto);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum SeriesStyle {
     /// By colour only: every series has the style's dash and marker.
@@ -91,6 +111,13 @@ pub enum SeriesStyle {
 }
 
 /// Where splines are fitted when an axis is logarithmic.
+///
+/// ```
+/// use splinefig::{Figure, style::FitSpace};
+/// assert_eq!(Figure::new().resolved_style()?.fit_space, FitSpace::Axis);
+/// assert_eq!(Figure::new().set("fit-space", "data")?.resolved_style()?.fit_space, FitSpace::Data);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum FitSpace {
     /// In the axis' own space: through log10 of the data on a log axis (the default), so
@@ -102,6 +129,15 @@ pub enum FitSpace {
 }
 
 /// How SVG output writes text.
+///
+/// ```
+/// use splinefig::{Figure, style::SvgText};
+/// let text = Figure::new().set("svg-text", "text")?;
+/// assert_eq!(text.resolved_style()?.svg_text, SvgText::Text);
+/// let svg = String::from_utf8(text.title("Run 7").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_svg()?).unwrap();
+/// assert!(svg.contains("Run 7")); // selectable text, not glyph outlines
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum SvgText {
     /// Glyph outlines: the figure looks the same everywhere, with or without the font.
@@ -350,6 +386,12 @@ pub struct Style {
 }
 
 /// What `--labels` writes next to each control point.
+///
+/// ```
+/// use splinefig::{input::ColumnRef, style::PointLabels};
+/// assert_eq!(PointLabels::Column(ColumnRef::Name("site".into())).column(), Some(ColumnRef::Name("site".into())));
+/// assert_eq!(PointLabels::Index.column(), None);
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PointLabels {
     /// P0, P1, ... in file order.

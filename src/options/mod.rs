@@ -26,6 +26,12 @@ use crate::style::{
 };
 
 /// What an option's parser is given besides the value.
+///
+/// ```
+/// use splinefig::options::Context;
+/// let at_300 = Context { dpi: 300.0 };
+/// assert_eq!(at_300.dpi, 300.0);
+/// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Context {
     /// The figure's resolution, dots per inch: lengths with units are converted at it.
@@ -33,6 +39,13 @@ pub struct Context {
 }
 
 /// One option: flag, style-file key, default, help and parser.
+///
+/// ```
+/// use splinefig::options::OPTIONS;
+/// let names: Vec<&str> = OPTIONS.iter().map(|o| o.name).collect();
+/// assert!(names.contains(&"size") && names.contains(&"marker"));
+/// assert!(OPTIONS.iter().all(|o| !o.help.is_empty()));
+/// ```
 #[derive(Clone, Copy)]
 pub struct OptionDef {
     /// The flag without `--`, and the style-file key.
@@ -291,6 +304,13 @@ const fn concat<const A: usize, const B: usize, const N: usize>(
 }
 
 /// One option given a value: by a flag or a style-file key.
+///
+/// ```
+/// use splinefig::options::{Setting, resolve};
+/// let flag = Setting { name: "dpi", value: "150".into(), origin: "--dpi".into() };
+/// assert_eq!(resolve(&[], &[flag])?.dpi, 150.0);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Setting {
     /// The option's name.
@@ -583,6 +603,15 @@ fn toml_literal(def: &OptionDef, v: &str) -> String {
 
 /// `splinefig style --default`: every key with a comment line, set to its default (keys
 /// unset by default are commented out, with an example value).
+///
+/// ```
+/// use splinefig::options::{StyleFile, default_style_toml};
+/// let text = default_style_toml();
+/// // Every key at its default: reading it back changes nothing.
+/// let file = StyleFile::parse(&text, "default.toml")?;
+/// assert_eq!(splinefig::options::resolve(&file.settings, &[])?, splinefig::options::resolve(&[], &[])?);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub fn default_style_toml() -> String {
     let mut out = String::from(
         "# splinefig style file: every key is optional; flags given on the command line override it.\n\

@@ -113,6 +113,12 @@ pub const PALETTE: [Color; 8] = [
     Color::hex(0x000000),
 ];
 /// The colours series take in turn (unless `--stroke-color` names them).
+///
+/// ```
+/// use splinefig::style::Palette;
+/// assert_eq!(Palette::OkabeIto.colors().len(), 8);
+/// assert_eq!(Palette::Tableau10.colors()[0].to_hex(), "#1f77b4");
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Palette {
     /// Okabe and Ito's eight colour-blind-safe colours.

@@ -17,6 +17,12 @@
 //! unclosed `{`.
 
 /// Where a span sits.
+///
+/// ```
+/// use splinefig::text::markup::{Level, parse_pieces};
+/// let levels: Vec<Level> = parse_pieces("m^{2}_{0}").iter().map(|p| p.level).collect();
+/// assert_eq!(levels, [Level::Base, Level::Super, Level::Sub]);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Level {
     /// On the baseline.
@@ -32,6 +38,13 @@ pub enum Level {
 pub const MAX_NESTING: usize = 16;
 
 /// A span of the markup: characters set alike.
+///
+/// ```
+/// use splinefig::text::markup::parse_pieces;
+/// let p = parse_pieces("$x$ in \\mu m");
+/// assert!(p[0].italic && p[0].text == "x");
+/// assert!(p.iter().any(|q| q.text.contains('μ')));
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Piece {
     /// The characters (names replaced).
@@ -59,6 +72,12 @@ pub fn parse(text: &str) -> Vec<(String, Level)> {
 /// The pieces of `text`: its characters (names replaced), their level and whether they
 /// are italic, neighbours set alike merged. Linear in the length of `text`: the groups and
 /// the `$` pairs are matched in one pass each.
+///
+/// ```
+/// use splinefig::text::markup::{Level, parse_pieces};
+/// let p = parse_pieces("E = mc^{2}");
+/// assert_eq!((p[0].text.as_str(), p[1].text.as_str(), p[1].level), ("E = mc", "2", Level::Super));
+/// ```
 pub fn parse_pieces(text: &str) -> Vec<Piece> {
     let Some(closes) = match_braces(text) else {
         return vec![Piece {

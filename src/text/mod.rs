@@ -21,6 +21,13 @@ pub(crate) static DEJAVU: &[u8] = include_bytes!("../render/fonts/DejaVuSans.ttf
 pub(crate) static DEJAVU_OBLIQUE: &[u8] = include_bytes!("../render/fonts/DejaVuSans-Oblique.ttf");
 
 /// A font in the registry: its bytes (alive for the whole run) and its names.
+///
+/// ```
+/// use splinefig::text::{DEFAULT_FONT, font};
+/// let f = font(DEFAULT_FONT);
+/// assert_eq!(f.family, "DejaVu Sans");
+/// assert!(f.face().is_some());
+/// ```
 #[derive(Debug)]
 pub struct FontData {
     /// The font file's bytes.
@@ -43,6 +50,12 @@ impl FontData {
 
 /// A font of the registry, by index: 0 is the embedded DejaVu Sans, 1 its oblique, then
 /// the fonts of `--font` in the order they were loaded.
+///
+/// ```
+/// use splinefig::text::{FontId, MATH_ITALIC_FONT, font};
+/// assert_eq!(MATH_ITALIC_FONT, FontId(1));
+/// assert_eq!(font(MATH_ITALIC_FONT).postscript_name, "DejaVuSans-Oblique");
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FontId(pub u16);
 
@@ -72,6 +85,12 @@ fn registry() -> &'static Mutex<Vec<&'static FontData>> {
 }
 
 /// The font `id` of the registry (the default font for an unknown id).
+///
+/// ```
+/// use splinefig::text::{FontId, font};
+/// // An id no font was loaded for falls back to the default font.
+/// assert_eq!(font(FontId(999)).postscript_name, "DejaVuSans");
+/// ```
 pub fn font(id: FontId) -> &'static FontData {
     let fonts = registry().lock().unwrap_or_else(|e| e.into_inner());
     fonts
@@ -93,6 +112,12 @@ fn scale_of(face: &ttf_parser::Face<'_>, size: f64) -> f64 {
 }
 
 /// Height above the baseline of the default font's tallest glyphs, pixels.
+///
+/// ```
+/// use splinefig::text::{ascent, descent};
+/// let (a, d) = (ascent(100.0), descent(100.0));
+/// assert!(a > 70.0 && a < 100.0 && d > 20.0 && d < 30.0);
+/// ```
 pub fn ascent(size: f64) -> f64 {
     default_face().map_or(size * 0.76, |f| {
         f64::from(f.ascender()) * scale_of(&f, size)
@@ -100,6 +125,11 @@ pub fn ascent(size: f64) -> f64 {
 }
 
 /// Depth below the baseline of the default font, pixels (positive).
+///
+/// ```
+/// use splinefig::text::descent;
+/// assert!((descent(20.0) - 2.0 * descent(10.0)).abs() < 1e-12); // proportional to the size
+/// ```
 pub fn descent(size: f64) -> f64 {
     default_face().map_or(size * 0.24, |f| {
         -f64::from(f.descender()) * scale_of(&f, size)
@@ -107,6 +137,14 @@ pub fn descent(size: f64) -> f64 {
 }
 
 /// One glyph of a shaped run.
+///
+/// ```
+/// use splinefig::text::TextStyle;
+/// let run = TextStyle::dejavu().shape("AV", 20.0);
+/// assert_eq!(run.glyphs.len(), 2);
+/// assert_eq!(run.glyphs[1].chars, "V");
+/// assert!(run.glyphs[1].x > 0.0 && run.glyphs[1].advance > 0.0);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Glyph {
     /// Its font.
@@ -127,6 +165,14 @@ pub struct Glyph {
 
 /// A piece of a run set in one size and rise (the markup's spans), for backends that
 /// write text as text.
+///
+/// ```
+/// use splinefig::text::TextStyle;
+/// let run = TextStyle::dejavu().shape("x^{2}", 20.0);
+/// let raised: Vec<_> = run.spans.iter().filter(|s| s.rise > 0.0).collect();
+/// assert_eq!(raised.len(), 1);
+/// assert!(raised[0].size < 20.0);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Span {
     /// The characters.
@@ -140,6 +186,13 @@ pub struct Span {
 }
 
 /// A laid-out run of text: glyphs along a baseline starting at 0.
+///
+/// ```
+/// use splinefig::text::TextStyle;
+/// let run = TextStyle::dejavu().shape("\\alpha_{1}", 20.0);
+/// assert_eq!(run.plain(), "α1");
+/// assert!(run.width > 0.0 && run.ascent > 0.0);
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct ShapedText {
     /// The glyphs, in visual order.
@@ -194,6 +247,13 @@ fn with_shaper<R>(font: FontId, f: impl FnOnce(Option<&rustybuzz::Face<'static>>
 
 /// How text is set for one figure: its fonts (the one asked for, then the embedded
 /// default for what it lacks), and the characters no font had (each warned about once).
+///
+/// ```
+/// use splinefig::{Style, text::TextStyle};
+/// let ts = TextStyle::from_style(&Style::default())?;
+/// assert_eq!(ts.width("10", 12.0), 2.0 * ts.width("1", 12.0)); // tabular digits
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct TextStyle {
     fonts: Vec<FontId>,
@@ -634,6 +694,14 @@ impl ttf_parser::OutlineBuilder for Builder<'_> {
 
 /// Appends to `ops` the outline of `glyph` of a run whose baseline starts at `origin`
 /// (pixels) and reads along `angle_degrees` (0: left to right; -90: bottom to top).
+///
+/// ```
+/// use splinefig::text::{TextStyle, glyph_outline};
+/// let run = TextStyle::dejavu().shape("O", 20.0);
+/// let mut ops = Vec::new();
+/// glyph_outline(&run.glyphs[0], [10.0, 30.0], 0.0, &mut ops);
+/// assert!(ops.len() > 4); // two closed contours of curves
+/// ```
 pub fn glyph_outline(glyph: &Glyph, origin: [f64; 2], angle_degrees: f64, ops: &mut Vec<PathOp>) {
     let Some(f) = font(glyph.font).face() else {
         return;
@@ -652,6 +720,14 @@ pub fn glyph_outline(glyph: &Glyph, origin: [f64; 2], angle_degrees: f64, ops: &
 
 /// The outline of glyph `id` of `font` in font units (y up), for backends that define
 /// each glyph once and place it many times.
+///
+/// ```
+/// use splinefig::text::{DEFAULT_FONT, TextStyle, glyph_outline_units};
+/// let g = TextStyle::dejavu().shape("O", 20.0).glyphs[0].id;
+/// let (ops, units_per_em) = glyph_outline_units(DEFAULT_FONT, g);
+/// assert_eq!(units_per_em, 2048.0);
+/// assert!(!ops.is_empty());
+/// ```
 pub fn glyph_outline_units(font_id: FontId, id: u16) -> (Vec<PathOp>, f64) {
     let mut ops = Vec::new();
     let Some(f) = font(font_id).face() else {
