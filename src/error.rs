@@ -153,6 +153,16 @@ impl Error {
 }
 
 /// The library's result type.
+///
+/// ```
+/// fn first_point(text: &[u8]) -> splinefig::Result<[f64; 3]> {
+///     let file = splinefig::parse_points(text, "memory", &Default::default())?;
+///     Ok(file.curves[0].points[0])
+/// }
+/// assert_eq!(first_point(b"1 2\n3 4\n")?, [1.0, 2.0, 0.0]);
+/// assert!(first_point(b"1 x\n").is_err());
+/// # Ok::<(), splinefig::Error>(())
+/// ```
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 /// Why a low-level fit failed; [`crate::spline::fit_curve`] turns it into an [`Error`] with line numbers.

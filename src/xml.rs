@@ -2,6 +2,11 @@
 
 /// XML character data and attribute values: the five special characters escaped, and
 /// characters XML 1.0 does not allow dropped.
+///
+/// ```
+/// use splinefig::suite::escape_xml;
+/// assert_eq!(escape_xml(r#"<a href="x">&'"#), "&lt;a href=&quot;x&quot;&gt;&amp;&apos;");
+/// ```
 pub fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {

@@ -101,3 +101,26 @@ fn every_command_of_the_readme_block_runs_as_written() {
         assert!(dir.path().join(made).is_file(), "{made} was not made");
     }
 }
+
+/// The README's Rust block, as `examples/readme.rs` holds it between its markers (CI runs
+/// that program): the README cannot show code that does not compile or run.
+#[test]
+fn the_readme_rust_block_is_the_readme_example_program() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let start = readme
+        .find("```rust\n")
+        .expect("the README has a Rust block")
+        + 8;
+    let block = &readme[start..start + readme[start..].find("```\n").unwrap()];
+    let program = std::fs::read_to_string(root().join("examples/readme.rs")).unwrap();
+    let begin = program.find("// README begin\n").unwrap() + "// README begin\n".len();
+    let end = program.find("    // README end").unwrap();
+    let unindented: String = program[begin..end]
+        .lines()
+        .map(|l| format!("{}\n", l.strip_prefix("    ").unwrap_or(l)))
+        .collect();
+    assert_eq!(
+        unindented, block,
+        "README.md's Rust block and examples/readme.rs differ"
+    );
+}
