@@ -32,6 +32,10 @@
 pub mod axes;
 pub mod batch;
 mod builder;
+// The doc comments of the CLI are clap's help text (`x,y[,z]` is not a link).
+#[doc(hidden)]
+#[allow(rustdoc::broken_intra_doc_links)]
+pub mod cli;
 pub mod diff;
 mod encoding;
 mod error;

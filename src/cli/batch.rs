@@ -1,6 +1,6 @@
 //! `batch`'s helpers at the command line: the input check, the progress bar, the summary.
 
-use splinefig::escape::escape_controls;
+use crate::escape::escape_controls;
 
 use super::UsageError;
 
@@ -8,12 +8,12 @@ use super::UsageError;
 /// replace; a manifest named like one of the batch's figures is refused.
 pub fn batch_inputs(
     args: &super::BatchArgs,
-    jobs: &[splinefig::batch::Job],
-    options: &splinefig::batch::BatchOptions,
-) -> anyhow::Result<splinefig::output::Inputs> {
+    jobs: &[crate::batch::Job],
+    options: &crate::batch::BatchOptions,
+) -> anyhow::Result<crate::output::Inputs> {
     // Every file the batch reads is an input that no output (a figure, the manifest) may
     // replace.
-    let mut inputs = splinefig::output::Inputs::new();
+    let mut inputs = crate::output::Inputs::new();
     for j in jobs {
         inputs.add(&j.input);
     }
@@ -27,12 +27,12 @@ pub fn batch_inputs(
         inputs.add(f);
     }
     if let Some(manifest) = &args.manifest {
-        let journal = splinefig::batch::manifest::journal_path(manifest);
+        let journal = crate::batch::manifest::journal_path(manifest);
         inputs.check(manifest)?;
         inputs.check(&journal)?;
-        let out_dir = splinefig::output::full_path(&args.out_dir);
+        let out_dir = crate::output::full_path(&args.out_dir);
         for path in [manifest, &journal] {
-            let full = splinefig::output::full_path(path);
+            let full = crate::output::full_path(path);
             if let Ok(rel) = full.strip_prefix(&out_dir)
                 && let Some(j) = jobs
                     .iter()
@@ -65,7 +65,7 @@ pub fn progress_bar(total: usize) -> indicatif::ProgressBar {
 /// The batch's summary line and its failures, to standard error.
 pub fn print_batch_summary(
     args: &super::BatchArgs,
-    summary: &splinefig::batch::manifest::Summary,
+    summary: &crate::batch::manifest::Summary,
     failed: usize,
     failures: &[(usize, String, String)],
     manifest_error: Option<&str>,

@@ -34,7 +34,7 @@ pub struct DiffArgs {
     pub max_diff_ratio: Option<f64>,
 
     /// Rectangles to ignore, x1:y1-x2:y2 (pixels, inclusive), comma-separated.
-    #[arg(long, value_name = "x1:y1-x2:y2,...", value_delimiter = ',', value_parser = splinefig::diff::parse_rect)]
+    #[arg(long, value_name = "x1:y1-x2:y2,...", value_delimiter = ',', value_parser = crate::diff::parse_rect)]
     pub ignore: Vec<[u32; 4]>,
 
     /// Ignore the pixels where this image is light and opaque (same size as the images).
@@ -156,7 +156,7 @@ pub enum AlphaBackgroundArg {
 }
 
 fn rgb(s: &str) -> Result<[u8; 3], String> {
-    let c = splinefig::Color::parse(s)?;
+    let c = crate::Color::parse(s)?;
     if c.a != 255 {
         return Err(format!("\"{s}\" is translucent: give an opaque colour"));
     }
@@ -190,7 +190,7 @@ impl GoldenArgs {
     pub fn golden_dir(&self) -> PathBuf {
         self.dir.clone().unwrap_or_else(|| {
             let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
-            splinefig::golden::find_golden_dir(&cwd)
+            crate::golden::find_golden_dir(&cwd)
         })
     }
 }
@@ -237,23 +237,23 @@ pub enum GoldenAction {
 
 impl DiffArgs {
     /// The comparison options (the mask is read by the caller).
-    pub fn options(&self) -> splinefig::DiffOptions {
-        splinefig::DiffOptions {
+    pub fn options(&self) -> crate::DiffOptions {
+        crate::DiffOptions {
             threshold: self.threshold,
             include_aa: self.include_aa,
             ignore: self.ignore.clone(),
             ignore_mask: None,
             allow_size_mismatch: self.allow_size_mismatch,
             style: match self.diff_style {
-                _ if self.diff_mask => splinefig::diff::DiffStyle::Mask,
-                DiffStyleArg::Overlay => splinefig::diff::DiffStyle::Overlay,
-                DiffStyleArg::Mask => splinefig::diff::DiffStyle::Mask,
-                DiffStyleArg::SideBySide => splinefig::diff::DiffStyle::SideBySide,
+                _ if self.diff_mask => crate::diff::DiffStyle::Mask,
+                DiffStyleArg::Overlay => crate::diff::DiffStyle::Overlay,
+                DiffStyleArg::Mask => crate::diff::DiffStyle::Mask,
+                DiffStyleArg::SideBySide => crate::diff::DiffStyle::SideBySide,
             },
             want_image: self.output.is_some(),
             alpha_background: match self.alpha_background {
-                AlphaBackgroundArg::White => splinefig::diff::AlphaBackground::White,
-                AlphaBackgroundArg::Checkerboard => splinefig::diff::AlphaBackground::Checkerboard,
+                AlphaBackgroundArg::White => crate::diff::AlphaBackground::White,
+                AlphaBackgroundArg::Checkerboard => crate::diff::AlphaBackground::Checkerboard,
             },
             fade: self.alpha,
             aa_color: self.aa_color,

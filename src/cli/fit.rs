@@ -2,11 +2,11 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
-use splinefig::{
+use crate::{
     EndCondition, FitOptions, Parameterization, ReadOptions, input::ColumnRef, input::Delimiter,
     input::IndexSelection,
 };
+use clap::{Args, ValueEnum};
 
 /// `splinefig explain`.
 #[derive(Debug, Args)]
@@ -51,8 +51,8 @@ pub enum ExplainFormatArg {
 
 impl ExplainArgs {
     /// The explain options.
-    pub fn options(&self) -> splinefig::explain::ExplainOptions {
-        splinefig::explain::ExplainOptions {
+    pub fn options(&self) -> crate::explain::ExplainOptions {
+        crate::explain::ExplainOptions {
             per_segment: self.per_segment as usize,
             coord: match self.coord {
                 CoordArg::X => Some(0),
@@ -61,8 +61,8 @@ impl ExplainArgs {
                 CoordArg::All => None,
             },
             format: match self.format {
-                ExplainFormatArg::Text => splinefig::explain::ExplainFormat::Text,
-                ExplainFormatArg::Markdown => splinefig::explain::ExplainFormat::Markdown,
+                ExplainFormatArg::Text => crate::explain::ExplainFormat::Text,
+                ExplainFormatArg::Markdown => crate::explain::ExplainFormat::Markdown,
             },
         }
     }
@@ -332,14 +332,14 @@ pub struct SampleArgs {
 
 impl SampleArgs {
     /// The sampling mode from the (mutually exclusive) flags.
-    pub fn mode(&self) -> splinefig::flatten::SampleMode {
-        use splinefig::flatten::SampleMode;
+    pub fn mode(&self) -> crate::flatten::SampleMode {
+        use crate::flatten::SampleMode;
         if let Some(t) = self.tolerance {
             SampleMode::Tolerance(t)
         } else if let Some(s) = self.arc_step {
-            SampleMode::Arc(splinefig::flatten::ArcSpacing::Step(s))
+            SampleMode::Arc(crate::flatten::ArcSpacing::Step(s))
         } else if let Some(n) = self.arc_count {
-            SampleMode::Arc(splinefig::flatten::ArcSpacing::Count(n))
+            SampleMode::Arc(crate::flatten::ArcSpacing::Count(n))
         } else {
             SampleMode::PerSegment(self.per_segment.unwrap_or(4) as usize)
         }

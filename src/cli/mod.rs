@@ -1,13 +1,18 @@
-//! Command-line definitions (clap) and their conversion into the library's typed options,
-//! one file per group of commands. No logic beyond checking that options fit together.
+//! The `splinefig` command: its definitions (clap) and their conversion into the library's
+//! typed options, one file per group of commands, and [`run_args`], which runs a command
+//! line. It lives in the library so that the binary and the Python wheel's `splinefig`
+//! command are one program; it is not a library API (hidden from the docs, free to change).
 
 pub mod batch;
 mod diff;
 mod fit;
 mod render;
 pub mod review;
+mod run;
 mod style;
 pub mod suite;
+
+pub use run::run_args;
 
 use clap::{Parser, Subcommand};
 

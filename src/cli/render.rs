@@ -2,8 +2,8 @@
 
 use std::path::PathBuf;
 
+use crate::OutputFormat;
 use clap::{Args, ValueEnum};
-use splinefig::OutputFormat;
 
 use super::fit::{FitOpts, InputArgs};
 use super::style::StyleArgs;

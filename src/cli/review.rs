@@ -70,7 +70,7 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
     let (mut accepted, mut rejected, mut skipped) = (0usize, 0usize, 0usize);
     let total = pending.len();
     for (k, name) in pending.iter().enumerate() {
-        let line = splinefig::golden::review_line(dir, name)?;
+        let line = crate::golden::review_line(dir, name)?;
         let golden = dir.join(format!("{name}.png"));
         let new = dir.join(format!("{name}.png.new"));
         let mut out = std::io::stdout().lock();
@@ -78,7 +78,7 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
             out,
             "\n[{}/{total}] {}",
             k + 1,
-            splinefig::escape::escape_controls(&line)
+            crate::escape::escape_controls(&line)
         )?;
         for (label, path) in [("golden", &golden), ("new", &new)] {
             if !path.exists() {
@@ -105,12 +105,12 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
         let mut out = std::io::stdout().lock();
         match key {
             Some('a') => {
-                splinefig::golden::accept(dir, name)?;
+                crate::golden::accept(dir, name)?;
                 writeln!(out, "accepted {name}")?;
                 accepted += 1;
             }
             Some('r') => {
-                splinefig::golden::reject(dir, name)?;
+                crate::golden::reject(dir, name)?;
                 writeln!(out, "rejected {name}")?;
                 rejected += 1;
             }

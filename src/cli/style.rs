@@ -1,14 +1,12 @@
 //! The figure options as flags, built from the library's one option table
-//! ([`splinefig::options::OPTIONS`]), and `splinefig style`.
+//! ([`crate::options::OPTIONS`]), and `splinefig style`.
 
 use std::path::PathBuf;
 
+use crate::{Style, options::OPTIONS, options::OptionDef, options::Setting, options::StyleFile};
 use clap::builder::{PossibleValue, PossibleValuesParser};
 use clap::parser::ValueSource;
 use clap::{Arg, ArgAction, ArgMatches, Args, Command};
-use splinefig::{
-    Style, options::OPTIONS, options::OptionDef, options::Setting, options::StyleFile,
-};
 
 /// `splinefig style`.
 #[derive(Debug, Args)]
@@ -36,7 +34,7 @@ impl StyleArgs {
             Some(path) => StyleFile::read(path).map_err(|e| e.to_string())?,
             None => StyleFile::default(),
         };
-        splinefig::options::resolve(&file.settings, &self.settings).map_err(|e| e.to_string())
+        crate::options::resolve(&file.settings, &self.settings).map_err(|e| e.to_string())
     }
 }
 

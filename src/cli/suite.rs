@@ -4,8 +4,8 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use crate::suite::{self, ItemStatus, SuiteOptions, SuiteReport, html};
 use anyhow::Context;
-use splinefig::suite::{self, ItemStatus, SuiteOptions, SuiteReport, html};
 
 use super::{DiffArgs, UsageError};
 
@@ -41,7 +41,7 @@ pub fn folder_flags(args: &DiffArgs) -> Vec<&'static str> {
 }
 
 /// Runs a folder comparison; returns whether the run fails (exit 1).
-pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Result<bool> {
+pub fn diff_dirs(args: &DiffArgs, options: crate::DiffOptions) -> anyhow::Result<bool> {
     let (expected, actual) = (&args.expected, &args.actual);
     check_paths(args)?;
     // A page written to a device or pipe gets no folder beside it: its images go inside.
@@ -75,7 +75,7 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
     }
     let opts = SuiteOptions {
         diff: options,
-        budget: splinefig::diff::DiffBudget {
+        budget: crate::diff::DiffBudget {
             max_diff_pixels: args.max_diff_pixels,
             max_diff_ratio: args.max_diff_ratio,
         },
@@ -119,7 +119,7 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
     }
     if !quiet {
         for line in &lines {
-            writeln!(out, "{}", splinefig::escape::escape_controls(line))?;
+            writeln!(out, "{}", crate::escape::escape_controls(line))?;
         }
     }
     out.flush()?;
@@ -135,9 +135,9 @@ pub fn diff_dirs(args: &DiffArgs, options: splinefig::DiffOptions) -> anyhow::Re
 /// one path for two outputs, an output inside a folder compared.
 fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
     let (expected, actual) = (&args.expected, &args.actual);
-    let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
+    let shown = |p: &Path| crate::escape::escape_os(p.as_os_str());
     // Nested folders: an update or prune of one would act on the other.
-    if splinefig::output::full_path(actual) == splinefig::output::full_path(expected) {
+    if crate::output::full_path(actual) == crate::output::full_path(expected) {
         return Err(UsageError(format!(
             "{} and {} are the same folder: nothing to compare",
             shown(expected),
@@ -145,9 +145,7 @@ fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
         ))
         .into());
     }
-    if splinefig::output::is_inside(actual, expected)
-        || splinefig::output::is_inside(expected, actual)
-    {
+    if crate::output::is_inside(actual, expected) || crate::output::is_inside(expected, actual) {
         return Err(UsageError(format!(
             "{} and {} are nested (one is inside the other): compare folders side by side",
             shown(expected),
@@ -164,8 +162,8 @@ fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
     for (k, (a, fa)) in files.iter().enumerate() {
         for (b, fb) in &files[k + 1..] {
             if let (Some(a), Some(b)) = (a, b)
-                && (splinefig::output::full_path(a) == splinefig::output::full_path(b)
-                    || splinefig::output::same_file(a, b))
+                && (crate::output::full_path(a) == crate::output::full_path(b)
+                    || crate::output::same_file(a, b))
             {
                 return Err(UsageError(format!(
                     "{fa} and {fb} name the same file {}: give each its own",
@@ -178,7 +176,7 @@ fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
     for (out, flag) in files {
         if let Some(o) = out {
             for dir in [expected, actual] {
-                if splinefig::output::is_inside(o, dir) {
+                if crate::output::is_inside(o, dir) {
                     return Err(UsageError(format!(
                         "{flag} {} is inside {}: outputs must not go into the folders compared",
                         shown(o),
@@ -214,7 +212,7 @@ fn explain_failure(report: &suite::SuiteReport, rules: suite::Strictness) {
 
 /// Diff images that could not be written: a write error (exit 2), the reason once.
 fn unwritten_images(report: &suite::SuiteReport, diff_dir: Option<&Path>) -> anyhow::Result<()> {
-    let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
+    let shown = |p: &Path| crate::escape::escape_os(p.as_os_str());
     let mut reasons: Vec<&str> = report
         .items
         .iter()
@@ -238,16 +236,16 @@ fn unwritten_images(report: &suite::SuiteReport, diff_dir: Option<&Path>) -> any
 /// diff image's path lies inside EXPECTED or ACTUAL, unless the folder was named (`named`)
 /// inside one of them and holds none of the compared images.
 fn check_diff_dir(dir: &Path, named: bool, expected: &Path, actual: &Path) -> anyhow::Result<()> {
-    let shown = |p: &Path| splinefig::escape::escape_os(p.as_os_str());
-    let dir_full = splinefig::output::full_path(dir);
+    let shown = |p: &Path| crate::escape::escape_os(p.as_os_str());
+    let dir_full = crate::output::full_path(dir);
     for root in [expected, actual] {
-        let root_full = splinefig::output::full_path(root);
+        let root_full = crate::output::full_path(root);
         if dir_full.starts_with(&root_full) {
             // The folder may hold only this suite's own diff images (from an earlier run):
             // anything else in it could be an approved image.
             let mut ours = std::collections::HashSet::new();
             for other in [expected, actual] {
-                let other_full = splinefig::output::full_path(other);
+                let other_full = crate::output::full_path(other);
                 for rel in suite::image_files(other)? {
                     if !other_full.join(&rel).starts_with(&dir_full) {
                         ours.insert(suite::diff_path(&dir_full, &suite::display_name(&rel)));
@@ -314,7 +312,7 @@ fn item_line(i: &suite::SuiteItem) -> String {
         ItemStatus::Failed => format!(
             "{status:<8} {}  {}",
             i.path,
-            splinefig::escape::escape_controls(&i.reason)
+            crate::escape::escape_controls(&i.reason)
         ),
         _ => format!("{status:<8} {}", i.path),
     }
@@ -329,10 +327,10 @@ pub fn write_outputs(
 ) -> anyhow::Result<()> {
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&suite::reg_json(report))? + "\n";
-        splinefig::output::write_atomic(path, text.as_bytes())?;
+        crate::output::write_atomic(path, text.as_bytes())?;
     }
     if let Some(path) = junit {
-        splinefig::output::write_atomic(path, suite::junit_xml_under(report, rules).as_bytes())?;
+        crate::output::write_atomic(path, suite::junit_xml_under(report, rules).as_bytes())?;
     }
     Ok(())
 }
@@ -350,7 +348,7 @@ pub fn write_page(
         html::ImageLinks::Relative
     };
     let text = html::report_page(report, page, links, title)?;
-    splinefig::output::write_atomic(page, text.as_bytes())?;
+    crate::output::write_atomic(page, text.as_bytes())?;
     Ok(())
 }
 
@@ -360,7 +358,7 @@ pub fn golden_page(dir: &Path, pending: &[String], page: &Path, embed: bool) -> 
     let pairs: Vec<suite::Pair> = pending
         .iter()
         .map(|name| {
-            let f = splinefig::golden::FORMATS
+            let f = crate::golden::FORMATS
                 .iter()
                 .find(|f| dir.join(format!("{name}.{f}.new")).exists())
                 .copied()
@@ -388,7 +386,7 @@ pub fn golden_page(dir: &Path, pending: &[String], page: &Path, embed: bool) -> 
         page.with_file_name(format!("{stem}-diffs"))
     };
     let opts = SuiteOptions {
-        diff: splinefig::DiffOptions::default(),
+        diff: crate::DiffOptions::default(),
         diff_dir: Some(diff_dir),
         ..SuiteOptions::default()
     };
@@ -396,18 +394,17 @@ pub fn golden_page(dir: &Path, pending: &[String], page: &Path, embed: bool) -> 
     // The page counts as the tests check: the exact rule for an exact golden.
     for (item, name) in report.items.iter_mut().zip(pending) {
         if item.status == ItemStatus::Changed
-            && splinefig::golden::pending_metric(dir, name)
-                == splinefig::golden::GoldenTolerance::Exact
+            && crate::golden::pending_metric(dir, name) == crate::golden::GoldenTolerance::Exact
             && let (Some(e), Some(a)) = (&item.expected_file, &item.actual_file)
             && let (Ok(eb), Ok(ab)) = (std::fs::read(e), std::fs::read(a))
             && let (Ok(ei), Ok(ai)) = (
-                splinefig::diff::decode_image(&eb, e),
-                splinefig::diff::decode_image(&ab, a),
+                crate::diff::decode_image(&eb, e),
+                crate::diff::decode_image(&ab, a),
             )
             && (ei.width, ei.height) == (ai.width, ai.height)
         {
             let perceptual = item.diff_pixels;
-            item.diff_pixels = splinefig::golden::exact_differences(&ei, &ai);
+            item.diff_pixels = crate::golden::exact_differences(&ei, &ai);
             item.diff_ratio = item.diff_pixels as f64 / item.total_pixels.max(1) as f64;
             item.reason = format!(
                 "pixels-differ (exact, as the test checks: more than 1 in a channel; {perceptual} perceptually)"
