@@ -178,12 +178,12 @@ impl Image {
     ///
     /// # Errors
     ///
-    /// [`crate::Error::Output`] when the file cannot be read, [`crate::Error::Parse`] when
+    /// [`crate::Error::Io`] when the file cannot be read, [`crate::Error::Parse`] when
     /// it is not an image this tool decodes, [`crate::Error::LimitExceeded`] beyond the
     /// image limits.
     pub fn open(path: impl AsRef<std::path::Path>) -> crate::Result<Image> {
         let path = path.as_ref();
-        let bytes = std::fs::read(path).map_err(|source| crate::Error::Output {
+        let bytes = std::fs::read(path).map_err(|source| crate::Error::Io {
             path: path.to_path_buf(),
             source,
         })?;

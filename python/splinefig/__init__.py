@@ -1,0 +1,478 @@
+"""Smooth parametric cubic splines through points, and figures of them.
+
+splinefig fits a parametric cubic spline x(t), y(t) (and z(t)) through points: one
+tridiagonal solve, O(N); flattens it within a tolerance; and draws figures as PNG, SVG or
+PDF. This package is the Rust library itself (built with PyO3): numpy arrays in and out,
+the GIL released while it works, the same options and the same bytes as the
+``splinefig`` command, which the wheel also installs.
+
+>>> import numpy as np, splinefig
+>>> s = splinefig.fit(np.array([[0, 0], [1, 2], [3, 3], [4, 1]]), param="uniform")
+>>> s(1.0)
+array([1., 2.])
+>>> png = splinefig.Figure(size="8cmx6cm", dpi=150, axes=True).curve(s, name="fit").to_png()
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import os
+import warnings
+from typing import Any, Iterable, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _splinefig as _native
+from ._splinefig import (
+    Error,
+    FitError,
+    LimitError,
+    OptionError,
+    OutputError,
+    ReadError,
+    __version__,
+)
+
+__all__ = [
+    "Curve",
+    "DiffReport",
+    "Error",
+    "Figure",
+    "FitError",
+    "LimitError",
+    "OptionError",
+    "OutputError",
+    "ReadError",
+    "Spline",
+    "SplinefigNote",
+    "SplinefigWarning",
+    "SuiteResult",
+    "diff",
+    "diff_dirs",
+    "fit",
+    "option_names",
+    "read",
+]
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+class SplinefigWarning(UserWarning):
+    """Something was dropped, cut, merged or cannot be shown as asked (file, line, what)."""
+
+
+class SplinefigNote(SplinefigWarning):
+    """A choice splinefig made and says so: a first line taken as a header, a scale chosen."""
+
+
+def _say(said: Iterable[tuple], stacklevel: int = 3) -> None:
+    for text, is_note in said:
+        warnings.warn(text, SplinefigNote if is_note else SplinefigWarning, stacklevel=stacklevel)
+
+
+def _points(points: Any) -> np.ndarray:
+    a = np.ascontiguousarray(np.asarray(points, dtype=np.float64))
+    if a.ndim != 2 or a.shape[1] not in (2, 3):
+        raise OptionError(
+            f"points must be an (N, 2) or (N, 3) array or a sequence of pairs or triples, "
+            f"got shape {a.shape}"
+        )
+    return a
+
+
+class Spline:
+    """A fitted parametric cubic spline: x(t), y(t) (and z(t)) in data units.
+
+    Segment ``i`` is ``v(t) = a u^3 + b u^2 + c u + d`` with ``u = t - knots[i]`` for every
+    coordinate (:attr:`coefficients`). Evaluation outside the knots extends the end
+    segments (a closed curve wraps ``t`` by its period).
+    """
+
+    __slots__ = ("_s",)
+
+    def __init__(self, native: Any) -> None:
+        self._s = native
+
+    @property
+    def dim(self) -> int:
+        """2 or 3."""
+        return self._s.dim
+
+    @property
+    def knots(self) -> np.ndarray:
+        """The parameter values t_0 < ... < t_N of the points."""
+        return self._s.knots
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        """Shape (segments, dim, 4): a, b, c, d of each segment and coordinate."""
+        return self._s.coefficients
+
+    @property
+    def segments(self) -> int:
+        """The number of segments N."""
+        return len(self._s.knots) - 1
+
+    @property
+    def param(self) -> str:
+        """``uniform``, ``chord``, ``centripetal`` or ``column`` (knots of your own)."""
+        return self._s.param
+
+    @property
+    def bc(self) -> str:
+        """``natural``, ``not-a-knot``, ``clamped`` or ``periodic``."""
+        return self._s.bc
+
+    @property
+    def closed(self) -> bool:
+        """True for a closed (periodic) curve."""
+        return self._s.closed
+
+    def derivative(self, t: Any, order: int = 1) -> np.ndarray:
+        """The ``order``-th derivative (0 to 3) at ``t``: shape ``t.shape + (dim,)``."""
+        arr = np.asarray(t, dtype=np.float64)
+        out = self._s.evaluate(np.ascontiguousarray(arr.reshape(-1)), int(order))
+        return out[0] if arr.ndim == 0 else out.reshape(arr.shape + (self.dim,))
+
+    def __call__(self, t: Any) -> np.ndarray:
+        """The position at ``t`` (a number or an array of them)."""
+        return self.derivative(t, order=0)
+
+    def sample(self, per_segment: int = 4, with_t: bool = False) -> Any:
+        """``per_segment`` equal parameter steps per segment (the article's table): the
+        points (M, dim), or ``(t, points)`` with ``with_t``."""
+        t, p = self._s.sample(int(per_segment))
+        return (t, p) if with_t else p
+
+    def flatten(self, tolerance: float, with_t: bool = False) -> Any:
+        """A polyline within ``tolerance`` (data units) of the curve, guaranteed."""
+        t, p = self._s.flatten(float(tolerance))
+        return (t, p) if with_t else p
+
+    def arc_lengths(self) -> np.ndarray:
+        """The arc length of each segment, data units (relative error below 1e-11)."""
+        return self._s.arc_lengths()
+
+    def arc_length(self) -> float:
+        """The length of the whole curve, data units."""
+        return float(self._s.arc_lengths().sum())
+
+    def sample_by_arc_length(self, n: int, with_t: bool = False) -> Any:
+        """``n`` points evenly spaced along the curve (arc length), ends included."""
+        t, p = self._s.sample_by_arc_length(int(n))
+        return (t, p) if with_t else p
+
+    def __repr__(self) -> str:
+        return (
+            f"Spline(dim={self.dim}, segments={self.segments}, param={self.param!r}, "
+            f"bc={self.bc!r})"
+        )
+
+
+def fit(
+    points: Any,
+    param: str = "centripetal",
+    bc: str = "natural",
+    closed: bool = False,
+    start_tangent: Optional[Sequence[float]] = None,
+    end_tangent: Optional[Sequence[float]] = None,
+    t: Optional[Sequence[float]] = None,
+) -> Spline:
+    """Fits a parametric cubic spline through ``points`` ((N, 2) or (N, 3)).
+
+    ``param``: ``uniform`` (t = 0..N-1), ``chord``, ``centripetal``; or give the knots as
+    ``t``. ``bc``: ``natural``, ``not-a-knot``, ``clamped`` (with ``start_tangent`` and
+    ``end_tangent``, dP/dt at the ends) or ``periodic`` (the same as ``closed=True``: a
+    closed curve, the last point joined to the first). Consecutive duplicate points are
+    merged where chord or centripetal knots need distinct points, with a warning.
+    """
+    a = _points(points)
+    native, said = _native.fit(
+        a,
+        param,
+        bc,
+        bool(closed),
+        None if start_tangent is None else [float(x) for x in start_tangent],
+        None if end_tangent is None else [float(x) for x in end_tangent],
+        None if t is None else [float(x) for x in t],
+    )
+    _say(((w, False) for w in said))
+    return Spline(native)
+
+
+class Curve:
+    """One curve of a point file: a block, or the part of one between missing values."""
+
+    __slots__ = ("name", "points", "lines", "series", "dataset", "block", "t", "labels")
+
+    def __init__(self, d: dict) -> None:
+        for k in self.__slots__:
+            setattr(self, k, d[k])
+
+    def __repr__(self) -> str:
+        return (
+            f"Curve(name={self.name!r}, points=<{self.points.shape[0]}x{self.points.shape[1]}>, "
+            f"lines={self.lines[0] if self.lines else None}..{self.lines[-1] if self.lines else None})"
+        )
+
+
+def read(path: PathLike, **reader_options: Any) -> list:
+    """The curves of a point file (CSV, TSV, whitespace columns, airfoil files...), each
+    with its series name, points (N, 2|3) and source lines. Options are the CLI's reading
+    flags with ``_`` for ``-``: ``columns``, ``t_column``, ``labels``, ``three_d``,
+    ``missing``, ``decimal_comma``, ``delimiter``, ``index``, ``group``, ``timefmt``.
+    What the reader guessed or dropped is said as a :class:`SplinefigWarning` (or
+    :class:`SplinefigNote`)."""
+    curves, said, _title = _native.read(os.fspath(path), **reader_options)
+    _say(said)
+    return [Curve(c) for c in curves]
+
+
+def option_names() -> list:
+    """Every figure option (the flags of ``splinefig render``, ``_`` for ``-`` as keywords)."""
+    return [n.replace("-", "_") for n in _native.option_names()]
+
+
+_OPTIONS = set(_native.option_names())
+_SWITCHES = set(_native.switch_names())
+
+
+def _flag_value(name: str, value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (list, tuple)):
+        return ",".join(str(v) for v in value)
+    if isinstance(value, os.PathLike):
+        return os.fspath(value)
+    return str(value)
+
+
+class Figure:
+    """A figure of curves, drawn as ``splinefig render`` draws it.
+
+    Every figure option of the CLI is a keyword (``size="16cmx12cm"``, ``dpi=300``,
+    ``axes=True``, ``marker="none"``, ``xlim=(0, 10)``, ``stroke_width="1pt"``...: the same
+    table, defaults and checks; ``splinefig style --default`` lists them). ``style`` is a
+    style file; ``param``, ``bc`` and ``closed`` say how points are fitted, with the CLI's
+    defaults (``uniform``, ``natural``: the same options give the same bytes as
+    ``splinefig render``; :func:`fit` defaults to ``centripetal``). In Jupyter a figure
+    shows itself.
+    """
+
+    def __init__(
+        self,
+        *,
+        style: Optional[PathLike] = None,
+        param: str = "uniform",
+        bc: str = "natural",
+        closed: bool = False,
+        **options: Any,
+    ) -> None:
+        self._curves: list = []
+        self._settings: list = []
+        self._style = None if style is None else os.fspath(style)
+        self._fit = (param, bc, bool(closed))
+        self._file: Optional[str] = None
+        self._read: dict = {}
+        self.set(**options)
+
+    @classmethod
+    def from_file(
+        cls, path: PathLike, *, read: Optional[dict] = None, **options: Any
+    ) -> "Figure":
+        """The figure of a point file, as ``splinefig render FILE`` draws it; ``read`` holds
+        :func:`read`'s options."""
+        f = cls(**options)
+        f._file = os.fspath(path)
+        f._read = dict(read or {})
+        return f
+
+    def set(self, **options: Any) -> "Figure":
+        """Sets figure options (see the class); returns the figure."""
+        for key, value in options.items():
+            name = key.replace("_", "-")
+            if name not in _OPTIONS:
+                near = difflib.get_close_matches(name, sorted(_OPTIONS), n=1)
+                hint = f" (did you mean {near[0].replace('-', '_')}?)" if near else ""
+                raise OptionError(f"no figure option {key!r}{hint}")
+            if value is None:
+                continue
+            self._settings.append((name, _flag_value(name, value)))
+        return self
+
+    def curve(
+        self, data: Any, name: Optional[str] = None, color: Optional[str] = None
+    ) -> "Figure":
+        """Adds a curve: points ((N, 2|3) array or sequence), fitted when drawn with the
+        figure's fit options and in its axes' space, or a :class:`Spline` drawn as it is.
+        ``name`` is its legend entry, ``color`` any CSS colour (else the palette's)."""
+        native = data._s if isinstance(data, Spline) else _points(data)
+        self._curves.append((native, name, color))
+        return self
+
+    def render(self, format: str = "png") -> bytes:
+        """The figure's bytes: ``png``, ``svg`` or ``pdf``."""
+        param, bc, closed = self._fit
+        data, said = _native.render(
+            self._curves,
+            self._settings,
+            format,
+            style_file=self._style,
+            points_file=self._file,
+            read=self._read,
+            param=param,
+            bc=bc,
+            closed=closed,
+        )
+        _say(said)
+        return data
+
+    def to_png(self) -> bytes:
+        """PNG bytes (with the figure's dpi recorded)."""
+        return self.render("png")
+
+    def to_svg(self) -> bytes:
+        """SVG bytes."""
+        return self.render("svg")
+
+    def to_pdf(self) -> bytes:
+        """PDF bytes."""
+        return self.render("pdf")
+
+    def save(self, path: PathLike) -> None:
+        """Writes the figure to ``path`` in the format of its extension (.png, .svg, .pdf),
+        atomically: a failed write leaves no partial file."""
+        p = os.fspath(path)
+        ext = os.path.splitext(p)[1].lower().lstrip(".")
+        if ext not in ("png", "svg", "pdf"):
+            raise OptionError(f"{p}: the extension must be .png, .svg or .pdf")
+        _native.write_atomic(p, self.render(ext))
+
+    def _repr_png_(self) -> bytes:
+        return self.to_png()
+
+    def _repr_svg_(self) -> str:
+        return self.to_svg().decode("utf-8")
+
+    def __repr__(self) -> str:
+        return f"Figure(curves={len(self._curves)}, options={dict(self._settings)!r})"
+
+
+def _image(v: Any) -> Any:
+    if isinstance(v, (str, os.PathLike)):
+        return os.fspath(v)
+    a = np.asarray(v)
+    if a.dtype != np.uint8:
+        raise OptionError(f"an image array must be uint8, got {a.dtype}")
+    if a.ndim == 3 and a.shape[2] == 3:
+        a = np.concatenate([a, np.full(a.shape[:2] + (1,), 255, np.uint8)], axis=2)
+    return np.ascontiguousarray(a)
+
+
+class DiffReport:
+    """What :func:`diff` found: the counts of ``splinefig diff`` and the diff image."""
+
+    __slots__ = (
+        "diff_pixels",
+        "aa_pixels",
+        "ignored_pixels",
+        "total_pixels",
+        "diff_ratio",
+        "bbox",
+        "max_channel_delta",
+        "rms",
+        "psnr_db",
+        "size_mismatch",
+        "expected_size",
+        "actual_size",
+        "diff_image",
+    )
+
+    def __init__(self, d: dict) -> None:
+        for k in self.__slots__:
+            setattr(self, k, d[k])
+
+    @property
+    def identical(self) -> bool:
+        """No pixel differs and the sizes match."""
+        return self.diff_pixels == 0 and not self.size_mismatch
+
+    def __repr__(self) -> str:
+        return (
+            f"DiffReport(diff_pixels={self.diff_pixels}, total_pixels={self.total_pixels}, "
+            f"aa_pixels={self.aa_pixels}, bbox={self.bbox})"
+        )
+
+
+def diff(
+    expected: Any,
+    actual: Any,
+    threshold: float = 0.1,
+    include_aa: bool = False,
+    alpha_background: str = "white",
+    style: str = "overlay",
+    ignore: Sequence[Sequence[int]] = (),
+) -> DiffReport:
+    """Compares two images, paths or (H, W, 4) uint8 arrays, with pixelmatch's metric
+    (YIQ distance above ``threshold``, anti-aliased pixels told apart unless
+    ``include_aa``): the counts ``splinefig diff`` reports and the diff image."""
+    return DiffReport(
+        _native.diff(
+            _image(expected),
+            _image(actual),
+            threshold=float(threshold),
+            include_aa=bool(include_aa),
+            alpha_background=alpha_background,
+            style=style,
+            ignore=[list(map(int, r)) for r in ignore],
+        )
+    )
+
+
+class SuiteResult:
+    """The outcome of :func:`diff_dirs`: every image's status and the summary."""
+
+    def __init__(self, report: dict) -> None:
+        self.report = report
+        self.items: list = report["items"]
+
+    def count(self, status: str) -> int:
+        """How many images are ``passed``, ``changed``, ``new``, ``deleted`` or ``failed``."""
+        return sum(1 for i in self.items if i["status"] == status)
+
+    @property
+    def failed(self) -> bool:
+        """True when an image changed, could not be read, or is only on one side."""
+        return any(i["status"] != "passed" for i in self.items)
+
+    def summary(self) -> str:
+        """``N passed, M changed, K new, L deleted, F failed``, as ``splinefig diff``."""
+        return ", ".join(
+            f"{self.count(s)} {s}" for s in ("passed", "changed", "new", "deleted", "failed")
+        )
+
+    def __repr__(self) -> str:
+        return f"SuiteResult({self.summary()})"
+
+
+def diff_dirs(
+    expected: PathLike,
+    actual: PathLike,
+    threshold: float = 0.1,
+    include_aa: bool = False,
+    max_diff_pixels: Optional[int] = None,
+    jobs: Optional[int] = None,
+    diff_dir: Optional[PathLike] = None,
+) -> SuiteResult:
+    """Compares two folders of images as ``splinefig diff EXPECTED ACTUAL`` does."""
+    text = _native.diff_dirs(
+        os.fspath(expected),
+        os.fspath(actual),
+        threshold=float(threshold),
+        include_aa=bool(include_aa),
+        max_diff_pixels=max_diff_pixels,
+        jobs=jobs,
+        diff_dir=None if diff_dir is None else os.fspath(diff_dir),
+    )
+    return SuiteResult(json.loads(text))
