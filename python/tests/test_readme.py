@@ -1,0 +1,47 @@
+"""The README's Python section runs as written: each ```python block in a scratch folder
+(the pytest plugin's block as a test file, with pytester)."""
+
+import re
+import runpy
+from pathlib import Path
+
+import pytest
+
+README = Path(__file__).resolve().parents[2] / "README.md"
+
+
+def blocks():
+    text = README.read_text()
+    section = text[text.index("## Python\n") : text.index("## Performance\n")]
+    return re.findall(r"```python\n(.*?)```\n", section, re.S)
+
+
+def test_the_section_has_its_three_blocks():
+    assert len(blocks()) == 3
+
+
+def test_the_matplotlib_block_runs(tmp_path, monkeypatch):
+    script = tmp_path / "example.py"
+    script.write_text(blocks()[1])
+    monkeypatch.chdir(tmp_path)
+    runpy.run_path(str(script), run_name="__main__")
+    assert (tmp_path / "damped_mpl.png").is_file()
+
+
+def test_the_example_draws_the_readme_picture(tmp_path, monkeypatch):
+    script = tmp_path / "example.py"
+    script.write_text(blocks()[0])
+    monkeypatch.chdir(tmp_path)
+    with pytest.warns(Warning):
+        runpy.run_path(str(script), run_name="__main__")
+    picture = README.parent / "examples" / "python_damped.png"
+    assert (tmp_path / "damped.png").read_bytes() == picture.read_bytes()
+
+
+def test_the_plugin_block(pytester):
+    pytester.makepyfile(test_readme_plugin=blocks()[2])
+    pytester.runpytest().assert_outcomes(failed=1)  # no golden yet
+    pytester.runpytest("--splinefig-update").assert_outcomes(passed=1)
+    assert (pytester.path / "tests" / "golden" / "damped.png").is_file()
+    pytester.runpytest().assert_outcomes(passed=1)
+
