@@ -121,3 +121,62 @@ fn the_counter_sees_a_long_function() {
     let found = long_functions(&text, MAX_FN_LINES);
     assert_eq!(found, vec![("big".to_string(), 1, 132)]);
 }
+
+/// The packages `name` depends on in Cargo.lock, transitively.
+fn locked_dependencies(lock: &str, name: &str) -> std::collections::BTreeSet<String> {
+    let mut deps: std::collections::HashMap<String, Vec<String>> = Default::default();
+    for package in lock.split("[[package]]").skip(1) {
+        let field = |key: &str| {
+            package
+                .lines()
+                .find_map(|l| l.strip_prefix(&format!("{key} = \"")))
+                .map(|v| v.trim_end_matches('"').to_string())
+        };
+        let Some(n) = field("name") else { continue };
+        let list = package
+            .split("dependencies = [")
+            .nth(1)
+            .map_or(Vec::new(), |d| {
+                d.split(']')
+                    .next()
+                    .unwrap_or("")
+                    .lines()
+                    .filter_map(|l| {
+                        l.trim()
+                            .trim_end_matches(',')
+                            .trim_matches('"')
+                            .split(' ')
+                            .next()
+                            .map(str::to_string)
+                    })
+                    .filter(|s| !s.is_empty())
+                    .collect()
+            });
+        deps.entry(n).or_default().extend(list);
+    }
+    let mut seen = std::collections::BTreeSet::new();
+    let mut todo = vec![name.to_string()];
+    while let Some(n) = todo.pop() {
+        for d in deps.get(&n).into_iter().flatten() {
+            if seen.insert(d.clone()) {
+                todo.push(d.clone());
+            }
+        }
+    }
+    seen
+}
+
+/// The library does not depend on PyO3: only the binding crate (python/) does.
+#[test]
+fn the_library_is_free_of_pyo3() {
+    let lock = std::fs::read_to_string(common::root().join("Cargo.lock")).unwrap();
+    let library = locked_dependencies(&lock, "splinefig");
+    assert!(
+        library.contains("tiny-skia") && library.contains("png"),
+        "the walk finds the library's dependencies"
+    );
+    for binding in ["pyo3", "numpy", "pyo3-ffi"] {
+        assert!(!library.contains(binding), "splinefig depends on {binding}");
+    }
+    assert!(locked_dependencies(&lock, "splinefig-python").contains("pyo3"));
+}

@@ -302,11 +302,22 @@ class Figure:
         return self
 
     def curve(
-        self, data: Any, name: Optional[str] = None, color: Optional[str] = None
+        self, data: Any, name: Optional[str] = None, color: Optional[str] = None, **other: Any
     ) -> "Figure":
         """Adds a curve: points ((N, 2|3) array or sequence), fitted when drawn with the
         figure's fit options and in its axes' space, or a :class:`Spline` drawn as it is.
-        ``name`` is its legend entry, ``color`` any CSS colour (else the palette's)."""
+        ``name`` is its legend entry, ``color`` any CSS colour (else the palette's).
+
+        Markers, dashes and widths are the figure's options, for every curve
+        (``marker=``, ``dash=``, ``stroke_width=``; ``series_style="auto"`` cycles dashes
+        and markers per curve); a curve of its own takes only a name and a colour."""
+        if other:
+            key = sorted(other)[0]
+            where = "a figure option (for every curve)" if key.replace("_", "-") in _OPTIONS else "no option"
+            raise OptionError(
+                f"curve() takes name= and color=; {key!r} is {where}: "
+                f"Figure({key}=...) or series_style=\"auto\""
+            )
         native = data._s if isinstance(data, Spline) else _points(data)
         self._curves.append((native, name, color))
         return self

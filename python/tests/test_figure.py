@@ -76,6 +76,8 @@ def test_options_are_checked():
         splinefig.Figure().curve([[0, 0], [1, 1]], color="not-a-colour")
         splinefig.Figure().curve([[0, 0], [1, 1]], color="not-a-colour").to_png()
     assert "stroke_width" in splinefig.option_names()
+    with pytest.raises(splinefig.OptionError, match="figure option"):
+        splinefig.Figure().curve([[0, 0], [1, 1]], marker="square")
 
 
 def test_log_axes_and_limits_as_python_values():
