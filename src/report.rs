@@ -15,6 +15,8 @@ use crate::numfmt::fmt_sig;
 use crate::spline::FittedCurve;
 use crate::spline::FittedFile;
 
+mod fitout;
+
 /// Output format of `fit`.
 ///
 /// ```
@@ -63,6 +65,7 @@ pub enum SampleFormat {
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 
+#[cfg(test)]
 #[derive(Serialize)]
 struct FitJson<'a> {
     curves: Vec<CurveJson<'a>>,
@@ -80,6 +83,7 @@ struct FitJson<'a> {
     log10_axes: Vec<&'static str>,
 }
 
+#[cfg(test)]
 #[derive(Serialize)]
 struct NameLineJson<'a> {
     line: usize,
@@ -87,6 +91,7 @@ struct NameLineJson<'a> {
     kind: &'static str,
 }
 
+#[cfg(test)]
 #[derive(Serialize)]
 struct CurveJson<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -115,6 +120,7 @@ struct CurveJson<'a> {
     x_text: Option<Vec<&'a str>>,
 }
 
+#[cfg(test)]
 #[derive(Serialize)]
 struct SegmentJson {
     t0: f64,
@@ -127,6 +133,7 @@ struct SegmentJson {
     arc_length: f64,
 }
 
+#[cfg(test)]
 fn curve_json<'a>(c: &'a FittedCurve, x_text: &'a [(usize, String)]) -> CurveJson<'a> {
     let texts = (!x_text.is_empty()).then(|| {
         c.lines
@@ -203,50 +210,8 @@ fn curve_json<'a>(c: &'a FittedCurve, x_text: &'a [(usize, String)]) -> CurveJso
 /// ```
 pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) -> io::Result<()> {
     match format {
-        TableFormat::Json => {
-            let json = FitJson {
-                curves: file
-                    .curves
-                    .iter()
-                    .map(|c| curve_json(c, &file.x_text))
-                    .collect(),
-                time_axes: AXES
-                    .iter()
-                    .zip(file.time_axes)
-                    .filter_map(|(a, t)| t.then_some(*a))
-                    .collect(),
-                log10_axes: AXES
-                    .iter()
-                    .zip(file.log_coords)
-                    .filter_map(|(a, t)| t.then_some(*a))
-                    .collect(),
-                name_line: file.name_line.as_ref().map(|n| NameLineJson {
-                    line: n.line,
-                    text: &n.text,
-                    kind: n.kind,
-                }),
-            };
-            serde_json::to_writer(&mut *out, &json)?;
-            writeln!(out)
-        }
-        TableFormat::Csv => {
-            writeln!(out, "curve,segment,coordinate,t0,t1,a,b,c,d,dataset,block")?;
-            let mut buf = ryu::Buffer::new();
-            for (ci, c) in file.curves.iter().enumerate() {
-                for (si, g) in c.spline.segments().enumerate() {
-                    for (k, axis) in AXES.iter().enumerate().take(c.spline.dim()) {
-                        // A coordinate fitted in log space is named as such: log10_y.
-                        let log = if file.log_coords[k] { "log10_" } else { "" };
-                        write!(out, "{ci},{si},{log}{axis}")?;
-                        for v in [g.t0, g.t1, g.a[k], g.b[k], g.c[k], g.d[k]] {
-                            write!(out, ",{}", buf.format(v))?;
-                        }
-                        writeln!(out, ",{},{}", c.dataset, c.block)?;
-                    }
-                }
-            }
-            Ok(())
-        }
+        TableFormat::Json => fitout::write_json(out, file),
+        TableFormat::Csv => fitout::write_csv(out, file),
         TableFormat::Table => {
             for (k, axis) in AXES.iter().enumerate() {
                 if file.log_coords[k] {
@@ -265,6 +230,37 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
             Ok(())
         }
     }
+}
+
+/// The JSON of [`write_fit`] as serde_json makes it from the documented shape: the oracle the
+/// byte writer of `fitout` is checked against.
+#[cfg(test)]
+pub(crate) fn fit_json_by_serde(file: &FittedFile) -> Vec<u8> {
+    let json = FitJson {
+        curves: file
+            .curves
+            .iter()
+            .map(|c| curve_json(c, &file.x_text))
+            .collect(),
+        time_axes: AXES
+            .iter()
+            .zip(file.time_axes)
+            .filter_map(|(a, t)| t.then_some(*a))
+            .collect(),
+        log10_axes: AXES
+            .iter()
+            .zip(file.log_coords)
+            .filter_map(|(a, t)| t.then_some(*a))
+            .collect(),
+        name_line: file.name_line.as_ref().map(|n| NameLineJson {
+            line: n.line,
+            text: &n.text,
+            kind: n.kind,
+        }),
+    };
+    let mut out = serde_json::to_vec(&json).unwrap();
+    out.push(b'\n');
+    out
 }
 
 fn write_table(out: &mut dyn Write, index: usize, c: &FittedCurve) -> io::Result<()> {

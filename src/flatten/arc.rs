@@ -1,4 +1,6 @@
-//! Arc length: Gauss-Legendre between the speed's extrema, to 1e-11, and samples evenly spaced along the curve.
+//! Arc length: Gauss-Legendre between the speed's extrema, to 1e-11 (fixed 16- or 32-point
+//! rules where they agree with the next coarser, else adaptive), and samples evenly spaced
+//! along the curve.
 
 use super::*;
 
@@ -28,9 +30,10 @@ pub(super) fn gl5(seg: &Segment, a: f64, b: f64) -> f64 {
         * half
 }
 
-/// The roots in `(0, h)` of `c[3] u^3 + c[2] u^2 + c[1] u + c[0]`: the cubic's monotone
-/// pieces (split at the roots of its derivative) are bisected where their ends differ in
-/// sign. Scale-free and never fails; roots are found to the last bit.
+/// The roots in `(0, h)` of `c[3] u^3 + c[2] u^2 + c[1] u + c[0]`: on each of the cubic's
+/// monotone pieces (split at the roots of its derivative) whose ends differ in sign,
+/// Newton's method kept inside the shrinking bracket. Scale-free and never fails; roots are
+/// found to a few units in the last place.
 pub(super) fn cubic_roots_in(c: [f64; 4], h: f64, out: &mut Vec<f64>) {
     let f = |u: f64| ((c[3] * u + c[2]) * u + c[1]) * u + c[0];
     let mut cuts = [0.0, h, h, h];
@@ -68,19 +71,170 @@ pub(super) fn cubic_roots_in(c: [f64; 4], h: f64, out: &mut Vec<f64>) {
         if !(fa.is_finite() && fb.is_finite()) || fa.signum() == fb.signum() || fb == 0.0 {
             continue;
         }
-        for _ in 0..200 {
-            let m = 0.5 * (a + b);
-            if m <= a || m >= b {
+        // Newton's method from the secant point, kept inside the bracket (a bisection
+        // where a step would leave it): a handful of steps where bisection took 50.
+        let df = |u: f64| (qa * u + qb) * u + qc;
+        let mut u = a - fa * (b - a) / (fb - fa);
+        if !(u > a && u < b) {
+            u = 0.5 * (a + b);
+        }
+        for _ in 0..100 {
+            let fu = f(u);
+            if fu == 0.0 {
                 break;
             }
-            if f(m).signum() == fa.signum() {
-                a = m;
+            if fu.signum() == fa.signum() {
+                a = u;
             } else {
-                b = m;
+                b = u;
+            }
+            let mut next = u - fu / df(u);
+            if !(next > a && next < b) {
+                next = 0.5 * (a + b);
+            }
+            // Newton converges quadratically: a step this small leaves the next far smaller.
+            let done = (next - u).abs() <= 1e-9 * h || next <= a || next >= b;
+            u = next;
+            if done {
+                break;
             }
         }
-        out.push(0.5 * (a + b));
+        out.push(u);
     }
+}
+
+/// `0`, the local parameters in `(0, h)` where the speed `|P'|` has an extremum (the roots
+/// of `P' . P''`, a cubic in `u`), and `h`, into `cuts` (cleared first).
+fn speed_cuts(seg: &Segment, cuts: &mut Vec<f64>) {
+    let mut c = [0.0f64; 4];
+    for k in 0..3 {
+        let (d2, d1, d0) = (3.0 * seg.a[k], 2.0 * seg.b[k], seg.c[k]);
+        let (e1, e0) = (6.0 * seg.a[k], 2.0 * seg.b[k]);
+        c[3] += d2 * e1;
+        c[2] += d2 * e0 + d1 * e1;
+        c[1] += d1 * e0 + d0 * e1;
+        c[0] += d0 * e0;
+    }
+    cuts.clear();
+    cuts.push(0.0);
+    cubic_roots_in(c, seg.h(), cuts);
+    cuts.push(seg.h());
+}
+
+/// The nodes and weights of the `n`-point Gauss-Legendre rule on `[-1, 1]`: Newton's method
+/// on the Legendre polynomial from the usual Chebyshev-like guesses, to the last bit.
+fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    let mut rule = vec![(0.0, 0.0); n];
+    for i in 0..n.div_ceil(2) {
+        let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0, x);
+            for j in 2..=n {
+                let j = j as f64;
+                (p0, p1) = (p1, ((2.0 * j - 1.0) * x * p1 - (j - 1.0) * p0) / j);
+            }
+            dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+            let step = p1 / dp;
+            x -= step;
+            if step.abs() <= 1e-16 {
+                break;
+            }
+        }
+        let w = 2.0 / ((1.0 - x * x) * dp * dp);
+        rule[i] = (x, w);
+        rule[n - 1 - i] = (-x, w);
+    }
+    rule
+}
+
+/// The 8-, 16- and 32-point Gauss-Legendre rules.
+fn gauss_rules() -> &'static [Vec<(f64, f64)>; 3] {
+    static RULES: std::sync::OnceLock<[Vec<(f64, f64)>; 3]> = std::sync::OnceLock::new();
+    RULES.get_or_init(|| [gauss_legendre(8), gauss_legendre(16), gauss_legendre(32)])
+}
+
+/// The squared speed `|P'(u)|^2` of `seg` as a quartic in `u`, lowest power first:
+/// `P'_k = A_k u^2 + B_k u + C_k` squared and summed. Expanding costs a little accuracy where
+/// the speed nearly vanishes (an absolute error of about `eps |P'|max^2` in the square), which
+/// moves a length by far less than the tolerance: the region is that small.
+fn speed_squared(seg: &Segment) -> [f64; 5] {
+    let mut q = [0.0; 5];
+    for k in 0..3 {
+        let (a, b, c) = (3.0 * seg.a[k], 2.0 * seg.b[k], seg.c[k]);
+        q[4] += a * a;
+        q[3] += 2.0 * a * b;
+        q[2] += b * b + 2.0 * a * c;
+        q[1] += 2.0 * b * c;
+        q[0] += c * c;
+    }
+    q
+}
+
+/// The estimate of `rule` for the length between local parameters `a`, `b` of the segment
+/// whose squared speed is `q` ([`speed_squared`]).
+#[inline]
+fn gauss(q: &[f64; 5], rule: &[(f64, f64)], a: f64, b: f64) -> f64 {
+    let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+    rule.iter()
+        .map(|&(x, w)| {
+            let u = mid + half * x;
+            w * ((((q[4] * u + q[3]) * u + q[2]) * u + q[1]) * u + q[0])
+                .max(0.0)
+                .sqrt()
+        })
+        .sum::<f64>()
+        * half
+}
+
+/// A segment's length by the quick rule: between the speed's extrema the speed is smooth
+/// (the square root of a positive quartic) and Gauss-Legendre rules converge
+/// geometrically, so where the 8- and 16-point estimates of a piece agree to its share of
+/// [`ARC_LENGTH_TOLERANCE`] the 16-point one, far closer than their difference, is taken;
+/// else the 16- and 32-point ones are compared; else the piece is halved (a near-cusp,
+/// where the speed almost vanishes, needs pieces that shrink towards it). `None` past
+/// [`ARC_MAX_PIECES`] pieces: then the adaptive table decides.
+fn quick_length(
+    seg: &Segment,
+    cuts: &mut Vec<f64>,
+    stack: &mut Vec<(f64, f64, f64)>,
+) -> Option<f64> {
+    let [g8, g16, g32] = gauss_rules();
+    let h = seg.h();
+    let q = speed_squared(seg);
+    speed_cuts(seg, cuts);
+    stack.clear();
+    let mut total = 0.0;
+    for w in cuts.windows(2).rev() {
+        let fine = gauss(&q, g16, w[0], w[1]);
+        total += fine;
+        stack.push((w[0], w[1], fine));
+    }
+    if !(total > 0.0 && total.is_finite()) {
+        return None;
+    }
+    let tol = ARC_LENGTH_TOLERANCE * total / h;
+    let (mut sum, mut pieces) = (0.0, stack.len());
+    while let Some((a, b, fine)) = stack.pop() {
+        let allowed = tol * (b - a);
+        if (fine - gauss(&q, g8, a, b)).abs() <= allowed {
+            sum += fine;
+            continue;
+        }
+        let finer = gauss(&q, g32, a, b);
+        if (finer - fine).abs() <= allowed {
+            sum += finer;
+            continue;
+        }
+        let m = 0.5 * (a + b);
+        pieces += 1;
+        if pieces > ARC_MAX_PIECES || m <= a || m >= b {
+            return None;
+        }
+        stack.push((m, b, gauss(&q, g16, m, b)));
+        stack.push((a, m, gauss(&q, g16, a, m)));
+    }
+    Some(sum)
 }
 
 impl ArcTable {
@@ -89,26 +243,14 @@ impl ArcTable {
     /// fast), then each interval halved until two 5-point Gauss-Legendre estimates of its
     /// halves agree with the whole to [`ARC_LENGTH_TOLERANCE`] of the segment's length
     /// (shared out by parameter width), or [`ARC_MAX_PIECES`] is reached.
-    fn build(&mut self, seg: &Segment) {
+    pub(super) fn build(&mut self, seg: &Segment) {
         let h = seg.h();
         self.u.clear();
         self.s.clear();
         self.u.push(0.0);
         self.s.push(0.0);
-        // P' . P'' as a cubic in u.
-        let mut c = [0.0f64; 4];
-        for k in 0..3 {
-            let (d2, d1, d0) = (3.0 * seg.a[k], 2.0 * seg.b[k], seg.c[k]);
-            let (e1, e0) = (6.0 * seg.a[k], 2.0 * seg.b[k]);
-            c[3] += d2 * e1;
-            c[2] += d2 * e0 + d1 * e1;
-            c[1] += d1 * e0 + d0 * e1;
-            c[0] += d0 * e0;
-        }
         let mut cuts = Vec::with_capacity(5);
-        cuts.push(0.0);
-        cubic_roots_in(c, h, &mut cuts);
-        cuts.push(h);
+        speed_cuts(seg, &mut cuts);
         let estimate: f64 = cuts.windows(2).map(|w| gl5(seg, w[0], w[1])).sum();
         if !(estimate > 0.0 && estimate.is_finite()) {
             self.u.push(h);
@@ -145,7 +287,7 @@ impl ArcTable {
         }
     }
 
-    fn length(&self) -> f64 {
+    pub(super) fn length(&self) -> f64 {
         self.s.last().copied().unwrap_or(0.0)
     }
 
@@ -208,7 +350,8 @@ impl ArcTable {
 
 /// The arc length of a segment, `integral over [t0, t1] of |P'(t)| dt`, in data units,
 /// within [`ARC_LENGTH_TOLERANCE`] of it (relative): Gauss-Legendre quadrature between the
-/// speed's extrema, adaptive, with a bounded amount of work per segment.
+/// speed's extrema, 8, 16 and 32 points compared on pieces halved until two agree (the quick
+/// rule), else adaptive 5-point pieces, with a bounded amount of work per segment.
 ///
 /// ```
 /// use splinefig::{FitOptions, Spline, flatten::segment_arc_length};
@@ -218,9 +361,11 @@ impl ArcTable {
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn segment_arc_length(seg: &Segment) -> f64 {
-    let mut t = ArcTable::default();
-    t.build(seg);
-    t.length()
+    quick_length(seg, &mut Vec::with_capacity(5), &mut Vec::new()).unwrap_or_else(|| {
+        let mut t = ArcTable::default();
+        t.build(seg);
+        t.length()
+    })
 }
 
 /// Arc length of a segment between local parameters `u0 <= u1`.
@@ -247,11 +392,14 @@ pub(super) fn arc_length_between(seg: &Segment, u0: f64, u1: f64) -> f64 {
 /// ```
 pub fn arc_lengths(spline: &CubicSpline) -> Vec<f64> {
     let mut t = ArcTable::default();
+    let (mut cuts, mut stack) = (Vec::with_capacity(5), Vec::new());
     spline
         .segments()
         .map(|s| {
-            t.build(&s);
-            t.length()
+            quick_length(&s, &mut cuts, &mut stack).unwrap_or_else(|| {
+                t.build(&s);
+                t.length()
+            })
         })
         .collect()
 }

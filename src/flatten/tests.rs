@@ -1,7 +1,7 @@
 //! Flattening against the true curve: named hard cases, the fixed mode, arc length.
 
 use super::*;
-use crate::spline::{EndCondition, FitOptions};
+use crate::spline::{EndCondition, FitOptions, Parameterization};
 use crate::test_util::assert_close;
 
 /// The single cubic Bezier `p` as a spline (a 2-point clamped spline is the Hermite cubic).
@@ -341,4 +341,52 @@ fn roots_of_cubics_are_found_in_the_open_interval() {
     super::cubic_roots_in([-1.0, 2.0, 0.0, 0.0], 1.0, &mut r);
     assert_eq!(r.len(), 1);
     assert_close(r[0], 0.5, 1e-15);
+}
+
+/// The quick rule against brute force on the segments of random walks (where near-cusps
+/// are common), for every parameterization: within the 1e-11 contract, and the same as the
+/// adaptive table to it.
+#[test]
+fn quick_arc_lengths_of_random_walks_meet_the_tolerance() {
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut rnd = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let (mut x, mut y) = (0.0, 0.0);
+    let points: Vec<[f64; 3]> = (0..400)
+        .map(|_| {
+            x += rnd();
+            y += rnd();
+            [x, y, 0.0]
+        })
+        .collect();
+    for param in [
+        Parameterization::Uniform,
+        Parameterization::ChordLength,
+        Parameterization::Centripetal,
+    ] {
+        let mut knots = vec![0.0];
+        for w in points.windows(2) {
+            let step = param.step(&w[0], &w[1]);
+            knots.push(knots.last().unwrap() + step);
+        }
+        let opts = FitOptions {
+            parameterization: param,
+            ..Default::default()
+        };
+        let s = CubicSpline::fit(&points, 2, knots, opts).unwrap();
+        for (seg, quick) in s.segments().zip(arc_lengths(&s)) {
+            let want = brute_length(&seg, 0.0, seg.h(), 4_000);
+            assert!(
+                (quick - want).abs() <= 1e-11 * want,
+                "{param:?}: {quick} vs {want}"
+            );
+            let mut table = super::ArcTable::default();
+            table.build(&seg);
+            assert!((quick - table.length()).abs() <= 2e-11 * want);
+        }
+    }
 }

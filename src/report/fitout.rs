@@ -1,0 +1,448 @@
+//! `fit --format csv` and `--format json` written straight into byte buffers: ryu and itoa
+//! digits appended to a `Vec<u8>` (no `write!` machinery per field), the segments of a big
+//! curve formatted in chunks on all cores and written in order, so the bytes are the same
+//! whatever the thread count. The JSON is byte for byte what `serde_json` makes of the
+//! shape documented at [`super::write_fit`] (a test compares them).
+
+use std::io::{self, Write};
+
+use rayon::prelude::*;
+
+use super::AXES;
+use crate::spline::{CubicSpline, FittedCurve, FittedFile};
+
+/// Segments per chunk formatted by one task.
+const CHUNK: usize = 16_384;
+
+/// A byte buffer with the number formats of the fit's CSV and JSON.
+struct Out {
+    buf: Vec<u8>,
+    ryu: ryu::Buffer,
+    itoa: itoa::Buffer,
+}
+
+impl Out {
+    fn with_capacity(n: usize) -> Out {
+        Out {
+            buf: Vec::with_capacity(n),
+            ryu: ryu::Buffer::new(),
+            itoa: itoa::Buffer::new(),
+        }
+    }
+
+    #[inline]
+    fn raw(&mut self, s: &[u8]) {
+        self.buf.extend_from_slice(s);
+    }
+
+    #[inline]
+    fn int(&mut self, v: usize) {
+        self.buf.extend_from_slice(self.itoa.format(v).as_bytes());
+    }
+
+    /// As the CSV writes floats: ryu's shortest round-trip form (`NaN`, `inf` as ryu
+    /// prints them).
+    #[inline]
+    fn csv_f64(&mut self, v: f64) {
+        self.buf.extend_from_slice(self.ryu.format(v).as_bytes());
+    }
+
+    /// As serde_json writes floats: ryu's form for finite values, `null` otherwise.
+    #[inline]
+    fn json_f64(&mut self, v: f64) {
+        if v.is_finite() {
+            self.buf
+                .extend_from_slice(self.ryu.format_finite(v).as_bytes());
+        } else {
+            self.buf.extend_from_slice(b"null");
+        }
+    }
+
+    /// `[v0,v1,...]` of the first `dim` values.
+    #[inline]
+    fn json_coords(&mut self, v: &[f64; 3], dim: usize) {
+        self.buf.push(b'[');
+        for (k, x) in v[..dim].iter().enumerate() {
+            if k > 0 {
+                self.buf.push(b',');
+            }
+            self.json_f64(*x);
+        }
+        self.buf.push(b']');
+    }
+
+    /// A JSON string, escaped exactly as serde_json escapes it.
+    fn json_str(&mut self, s: &str) {
+        // Writing into a Vec cannot fail.
+        let _ = serde_json::to_writer(&mut self.buf, s);
+    }
+}
+
+/// Formats `n` items in chunks of [`CHUNK`] on all cores with `each(range, out)` (about
+/// `bytes_per_item` each) and writes the chunks to `w` in order, a few at a time (memory
+/// stays bounded), the next few formatted while the last are written.
+fn par_write(
+    w: &mut dyn Write,
+    n: usize,
+    bytes_per_item: usize,
+    each: &(dyn Fn(std::ops::Range<usize>, &mut Out) + Sync),
+) -> io::Result<()> {
+    let chunks: Vec<std::ops::Range<usize>> = (0..n)
+        .step_by(CHUNK)
+        .map(|s| s..(s + CHUNK).min(n))
+        .collect();
+    let format = |group: &[std::ops::Range<usize>]| -> Vec<Vec<u8>> {
+        group
+            .par_iter()
+            .map(|r| {
+                let mut out = Out::with_capacity(r.len() * bytes_per_item + 64);
+                each(r.clone(), &mut out);
+                out.buf
+            })
+            .collect()
+    };
+    let write = |w: &mut dyn Write, parts: Vec<Vec<u8>>| -> io::Result<()> {
+        parts.iter().try_for_each(|p| w.write_all(p))
+    };
+    let window = 4 * rayon::current_num_threads().max(1);
+    let mut pending: Vec<Vec<u8>> = Vec::new();
+    for group in chunks.chunks(window) {
+        let last = std::mem::take(&mut pending);
+        // The writer stays on this thread (it need not be Send); the formatting runs beside.
+        let (parts, written) = std::thread::scope(|scope| {
+            let next = scope.spawn(|| format(group));
+            let written = write(&mut *w, last);
+            (next.join(), written)
+        });
+        written?;
+        pending = parts.map_err(|_| io::Error::other("formatting the output failed"))?;
+    }
+    write(w, pending)
+}
+
+/// `curve,segment,coordinate,t0,t1,a,b,c,d,dataset,block` rows.
+pub(super) fn write_csv(w: &mut dyn Write, file: &FittedFile) -> io::Result<()> {
+    w.write_all(b"curve,segment,coordinate,t0,t1,a,b,c,d,dataset,block\n")?;
+    for (ci, c) in file.curves.iter().enumerate() {
+        let s = &c.spline;
+        // A coordinate fitted in log space is named as such: log10_y.
+        let names: Vec<String> = (0..s.dim())
+            .map(|k| {
+                let log = if file.log_coords[k] { "log10_" } else { "" };
+                format!("{log}{}", AXES[k])
+            })
+            .collect();
+        par_write(w, s.segment_count(), 120 * names.len(), &|range, out| {
+            for si in range {
+                let g = s.segment(si);
+                for (k, name) in names.iter().enumerate() {
+                    out.int(ci);
+                    out.raw(b",");
+                    out.int(si);
+                    out.raw(b",");
+                    out.raw(name.as_bytes());
+                    for v in [g.t0, g.t1, g.a[k], g.b[k], g.c[k], g.d[k]] {
+                        out.raw(b",");
+                        out.csv_f64(v);
+                    }
+                    out.raw(b",");
+                    out.int(c.dataset);
+                    out.raw(b",");
+                    out.int(c.block);
+                    out.raw(b"\n");
+                }
+            }
+        })?;
+    }
+    Ok(())
+}
+
+/// The arc length of every segment, on all cores for a long curve (each segment's own
+/// quadrature: the same values whatever the thread count).
+fn arc_lengths(s: &CubicSpline) -> Vec<f64> {
+    let n = s.segment_count();
+    if n < 2 * CHUNK {
+        return crate::flatten::arc_lengths(s);
+    }
+    (0..n)
+        .into_par_iter()
+        .with_min_len(CHUNK / 4)
+        .map(|i| crate::flatten::segment_arc_length(&s.segment(i)))
+        .collect()
+}
+
+/// `[v,...]` of `n` coordinate triples given by `at(i)`.
+fn json_rows(
+    w: &mut dyn Write,
+    n: usize,
+    dim: usize,
+    at: &(dyn Fn(usize) -> [f64; 3] + Sync),
+) -> io::Result<()> {
+    w.write_all(b"[")?;
+    par_write(w, n, 24 * dim + 4, &|range, out| {
+        for i in range {
+            if i > 0 {
+                out.raw(b",");
+            }
+            out.json_coords(&at(i), dim);
+        }
+    })?;
+    w.write_all(b"]")
+}
+
+fn write_curve(w: &mut dyn Write, c: &FittedCurve, x_text: &[(usize, String)]) -> io::Result<()> {
+    let s = &c.spline;
+    let dim = s.dim();
+    let knots = s.knots();
+    let lengths = arc_lengths(s);
+    let mut head = Out::with_capacity(256);
+    head.raw(b"{");
+    if let Some(name) = c.name.as_deref() {
+        head.raw(b"\"name\":");
+        head.json_str(name);
+        head.raw(b",");
+    }
+    for (key, v) in [
+        ("series", c.series),
+        ("dataset", c.dataset),
+        ("block", c.block),
+        ("line", c.lines.first().copied().unwrap_or(0)),
+        ("dimension", dim),
+    ] {
+        head.raw(b"\"");
+        head.raw(key.as_bytes());
+        head.raw(b"\":");
+        head.int(v);
+        head.raw(b",");
+    }
+    head.raw(b"\"parameterization\":");
+    head.json_str(s.options().parameterization.name());
+    head.raw(b",\"boundary\":");
+    head.json_str(s.options().end_condition.name());
+    head.raw(if s.is_closed() {
+        b",\"closed\":true,\"knots\":"
+    } else {
+        b",\"closed\":false,\"knots\":"
+    });
+    w.write_all(&head.buf)?;
+    w.write_all(b"[")?;
+    par_write(w, knots.len(), 24, &|range, out| {
+        for i in range {
+            if i > 0 {
+                out.raw(b",");
+            }
+            out.json_f64(knots[i]);
+        }
+    })?;
+    let mut mid = Out::with_capacity(256);
+    mid.raw(b"],\"arc_length\":");
+    mid.json_f64(lengths.iter().sum());
+    mid.raw(b",\"bbox\":[");
+    for (k, r) in s.bbox()[..dim].iter().enumerate() {
+        if k > 0 {
+            mid.raw(b",");
+        }
+        mid.json_coords(&[r[0], r[1], 0.0], 2);
+    }
+    mid.raw(b"],\"points\":");
+    w.write_all(&mid.buf)?;
+    json_rows(w, knots.len(), dim, &|i| s.point(i))?;
+    w.write_all(b",\"second_derivatives\":")?;
+    json_rows(w, knots.len(), dim, &|i| s.second_derivative(i))?;
+    w.write_all(b",\"segments\":[")?;
+    par_write(w, s.segment_count(), 100 + 96 * dim, &|range, out| {
+        for i in range {
+            let g = s.segment(i);
+            out.raw(if i > 0 { b",{\"t0\":" } else { b"{\"t0\":" });
+            out.json_f64(g.t0);
+            out.raw(b",\"t1\":");
+            out.json_f64(g.t1);
+            for (key, v) in [
+                (&b",\"a\":"[..], g.a),
+                (b",\"b\":", g.b),
+                (b",\"c\":", g.c),
+                (b",\"d\":", g.d),
+            ] {
+                out.raw(key);
+                out.json_coords(&v, dim);
+            }
+            out.raw(b",\"arc_length\":");
+            out.json_f64(lengths[i]);
+            out.raw(b"}");
+        }
+    })?;
+    w.write_all(b"]")?;
+    if !x_text.is_empty() {
+        let mut t = Out::with_capacity(64 * c.lines.len());
+        t.raw(b",\"x_text\":[");
+        for (j, l) in c.lines.iter().enumerate() {
+            if j > 0 {
+                t.raw(b",");
+            }
+            let text = x_text
+                .binary_search_by_key(l, |(line, _)| *line)
+                .map_or("", |i| x_text[i].1.as_str());
+            t.json_str(text);
+        }
+        t.raw(b"]");
+        w.write_all(&t.buf)?;
+    }
+    w.write_all(b"}")
+}
+
+/// The fit as one line of JSON (see [`super::write_fit`]).
+pub(super) fn write_json(w: &mut dyn Write, file: &FittedFile) -> io::Result<()> {
+    w.write_all(b"{\"curves\":[")?;
+    for (i, c) in file.curves.iter().enumerate() {
+        if i > 0 {
+            w.write_all(b",")?;
+        }
+        write_curve(w, c, &file.x_text)?;
+    }
+    w.write_all(b"]")?;
+    let mut tail = Out::with_capacity(256);
+    if let Some(n) = &file.name_line {
+        tail.raw(b",\"name_line\":{\"line\":");
+        tail.int(n.line);
+        tail.raw(b",\"text\":");
+        tail.json_str(&n.text);
+        tail.raw(b",\"kind\":");
+        tail.json_str(n.kind);
+        tail.raw(b"}");
+    }
+    for (key, flags) in [
+        ("time_axes", file.time_axes),
+        ("log10_axes", file.log_coords),
+    ] {
+        let names: Vec<&str> = AXES
+            .iter()
+            .zip(flags)
+            .filter_map(|(a, t)| t.then_some(*a))
+            .collect();
+        if !names.is_empty() {
+            tail.raw(b",\"");
+            tail.raw(key.as_bytes());
+            tail.raw(b"\":[");
+            for (j, a) in names.iter().enumerate() {
+                if j > 0 {
+                    tail.raw(b",");
+                }
+                tail.json_str(a);
+            }
+            tail.raw(b"]");
+        }
+    }
+    tail.raw(b"}\n");
+    w.write_all(&tail.buf)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::{ReadOptions, parse_points};
+    use crate::pipeline::{fit_point_file, fit_point_file_in};
+    use crate::spline::{EndCondition, FitOptions, Parameterization};
+
+    fn walk(n: usize) -> String {
+        let mut state: u64 = 7;
+        let mut rnd = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let (mut x, mut y) = (0.0, 0.0);
+        (0..n)
+            .map(|_| {
+                x += rnd();
+                y += rnd();
+                format!("{x:.6},{y:.6}\n")
+            })
+            .collect()
+    }
+
+    /// The CSV as the `write!` loop it replaces printed it.
+    fn csv_by_write(file: &FittedFile) -> Vec<u8> {
+        let mut out = Vec::new();
+        writeln!(out, "curve,segment,coordinate,t0,t1,a,b,c,d,dataset,block").unwrap();
+        let mut buf = ryu::Buffer::new();
+        for (ci, c) in file.curves.iter().enumerate() {
+            for (si, g) in c.spline.segments().enumerate() {
+                for (k, axis) in AXES.iter().enumerate().take(c.spline.dim()) {
+                    let log = if file.log_coords[k] { "log10_" } else { "" };
+                    write!(out, "{ci},{si},{log}{axis}").unwrap();
+                    for v in [g.t0, g.t1, g.a[k], g.b[k], g.c[k], g.d[k]] {
+                        write!(out, ",{}", buf.format(v)).unwrap();
+                    }
+                    writeln!(out, ",{},{}", c.dataset, c.block).unwrap();
+                }
+            }
+        }
+        out
+    }
+
+    fn check(file: &FittedFile) {
+        let mut json = Vec::new();
+        write_json(&mut json, file).unwrap();
+        let want = super::super::fit_json_by_serde(file);
+        assert!(
+            json == want,
+            "JSON differs:\n{}\n{}",
+            String::from_utf8_lossy(&json[..json.len().min(400)]),
+            String::from_utf8_lossy(&want[..want.len().min(400)])
+        );
+        let mut csv = Vec::new();
+        write_csv(&mut csv, file).unwrap();
+        assert!(csv == csv_by_write(file), "CSV differs");
+    }
+
+    #[test]
+    fn the_byte_writers_match_serde_and_the_write_loop() {
+        let read =
+            |text: &str, opts: &ReadOptions| parse_points(text.as_bytes(), "t.csv", opts).unwrap();
+        let plain = ReadOptions::default();
+        let cases = [
+            // Named series (a name that needs escapes), a lone point, a header line.
+            read(
+                "x y\n# name: a \"quoted\"\\ name\t!\n0 0\n1 2\n3 3\n\n\n# name: b\n5 5\n\n\n7 7\n8 9\n",
+                &plain,
+            ),
+            read(
+                "0 0 0\n1 1 2\n2 0 1\n3 1 0\n",
+                &ReadOptions {
+                    three_d: true,
+                    ..Default::default()
+                },
+            ),
+            read(
+                "2026-01-01T00:00:00Z,1\n2026-01-02T00:00:00Z,3\n2026-01-04T12:00:00Z,2\n",
+                &plain,
+            ),
+            read("NACA 0012\n1 0\n0.5 0.06\n0 0\n0.5 -0.06\n1 0\n", &plain),
+            read(&walk(3 * CHUNK + 77), &plain),
+        ];
+        let mut checked = 0;
+        for file in &cases {
+            for fit in [
+                FitOptions::default(),
+                FitOptions {
+                    parameterization: Parameterization::Centripetal,
+                    end_condition: EndCondition::NotAKnot,
+                },
+                FitOptions {
+                    parameterization: Parameterization::ChordLength,
+                    end_condition: EndCondition::Periodic,
+                },
+            ] {
+                // The 3-point-per-block first file cannot close its lone point: skipped.
+                if let Ok(fitted) = fit_point_file(file, fit) {
+                    check(&fitted);
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked >= 13, "only {checked} of 15 cases fitted");
+        let decades = read("1 1\n2 100\n3 10000\n4 10\n", &plain);
+        check(&fit_point_file_in(&decades, FitOptions::default(), [false, true, false]).unwrap());
+    }
+}
