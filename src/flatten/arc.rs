@@ -251,6 +251,7 @@ impl ArcTable {
         self.s.push(0.0);
         let mut cuts = Vec::with_capacity(5);
         speed_cuts(seg, &mut cuts);
+        let (q, g16) = (speed_squared(seg), &gauss_rules()[1]);
         let estimate: f64 = cuts.windows(2).map(|w| gl5(seg, w[0], w[1])).sum();
         if !(estimate > 0.0 && estimate.is_finite()) {
             self.u.push(h);
@@ -271,7 +272,10 @@ impl ArcTable {
         while let Some((a, b, whole)) = stack.pop() {
             let m = 0.5 * (a + b);
             let (l, r) = (gl5(seg, a, m), gl5(seg, m, b));
-            if (l + r - whole).abs() <= tol * (b - a)
+            // Two 5-point estimates can agree while both are off (by 3e-9 on some
+            // segments of a random walk): the 16-point rule must agree as well.
+            if ((l + r - whole).abs() <= tol * (b - a)
+                && (gauss(&q, g16, a, b) - (l + r)).abs() <= tol * (b - a))
                 || pieces >= ARC_MAX_PIECES
                 || m <= a
                 || m >= b

@@ -390,3 +390,27 @@ fn quick_arc_lengths_of_random_walks_meet_the_tolerance() {
         }
     }
 }
+
+/// The adaptive table (arc-length sampling) meets the tolerance on the walk segment where
+/// its 5-point rule alone accepted a length 3.2e-9 short (a 40-digit quadrature gives
+/// 0.18250825659272983).
+#[test]
+fn the_arc_table_meets_the_tolerance_where_five_points_agreed_wrongly() {
+    let seg = Segment {
+        t0: 0.0,
+        t1: 1.0,
+        a: [0.28188060093478434, 0.10974000534311107, 0.0],
+        b: [-0.4512645487632623, 0.10524662440354088, 0.0],
+        c: [0.25998694782847853, -0.11984062974665222, 0.0],
+        d: [-6.055666, 64.342509, 0.0],
+    };
+    let exact = 0.182_508_256_592_729_83;
+    let mut table = super::ArcTable::default();
+    table.build(&seg);
+    assert!(
+        (table.length() - exact).abs() <= 1e-11 * exact,
+        "{}",
+        table.length()
+    );
+    assert!((segment_arc_length(&seg) - exact).abs() <= 1e-11 * exact);
+}
