@@ -350,11 +350,17 @@ impl MaskCanvas {
         let idx = |room: i64| ((room >> 9) + 1).clamp(0, ROW as i64 - 1) as usize;
         for y in y0..y1 {
             let tile_row = (y % TILE) * TILE;
+            // Only the row's span inside every edge (room >= 0, where the mask can be other
+            // than the empty one) is walked: the pixels left out would OR in nothing.
+            let (lo, hi) = super::span::span(&start, &dx, x0, x1);
             let mut room = start;
-            let mut x = x0;
-            while x < x1 {
+            for k in 0..4 {
+                room[k] -= dx[k] * (lo - x0) as i64;
+            }
+            let mut x = lo;
+            while x < hi {
                 // One tile at a time: its memory is found once.
-                let tile_end = ((x / TILE + 1) * TILE).min(x1);
+                let tile_end = ((x / TILE + 1) * TILE).min(hi);
                 let tile = self.tile_mut(x, y);
                 for xi in x..tile_end {
                     let mask = rows[0][idx(room[0])]

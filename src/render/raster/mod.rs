@@ -10,6 +10,7 @@
 
 mod coverage;
 mod marker;
+mod span;
 mod sprite;
 
 use tiny_skia::{
