@@ -133,15 +133,30 @@ pub(super) fn write_csv(w: &mut dyn Write, file: &FittedFile) -> io::Result<()> 
             })
             .collect();
         par_write(w, s.segment_count(), 120 * names.len(), &|range, out| {
-            for si in range {
+            // Each knot's digits once: t1 of a segment is t0 of the next, and both are on
+            // every coordinate's row.
+            let (mut t0, mut t1) = (Vec::with_capacity(32), Vec::with_capacity(32));
+            let mut ryu = ryu::Buffer::new();
+            for si in range.clone() {
                 let g = s.segment(si);
+                if si == range.start {
+                    t1.clear();
+                    t1.extend_from_slice(ryu.format(g.t0).as_bytes());
+                }
+                std::mem::swap(&mut t0, &mut t1);
+                t1.clear();
+                t1.extend_from_slice(ryu.format(g.t1).as_bytes());
                 for (k, name) in names.iter().enumerate() {
                     out.int(ci);
                     out.raw(b",");
                     out.int(si);
                     out.raw(b",");
                     out.raw(name.as_bytes());
-                    for v in [g.t0, g.t1, g.a[k], g.b[k], g.c[k], g.d[k]] {
+                    out.raw(b",");
+                    out.raw(&t0);
+                    out.raw(b",");
+                    out.raw(&t1);
+                    for v in [g.a[k], g.b[k], g.c[k], g.d[k]] {
                         out.raw(b",");
                         out.csv_f64(v);
                     }
