@@ -348,21 +348,7 @@ fn roots_of_cubics_are_found_in_the_open_interval() {
 /// adaptive table to it.
 #[test]
 fn quick_arc_lengths_of_random_walks_meet_the_tolerance() {
-    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut rnd = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
-    let (mut x, mut y) = (0.0, 0.0);
-    let points: Vec<[f64; 3]> = (0..400)
-        .map(|_| {
-            x += rnd();
-            y += rnd();
-            [x, y, 0.0]
-        })
-        .collect();
+    let points = crate::test_util::random_walk(400, 0x9e37_79b9_7f4a_7c15);
     for param in [
         Parameterization::Uniform,
         Parameterization::ChordLength,

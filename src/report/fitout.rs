@@ -359,20 +359,9 @@ mod tests {
     use crate::spline::{EndCondition, FitOptions, Parameterization};
 
     fn walk(n: usize) -> String {
-        let mut state: u64 = 7;
-        let mut rnd = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
-        let (mut x, mut y) = (0.0, 0.0);
-        (0..n)
-            .map(|_| {
-                x += rnd();
-                y += rnd();
-                format!("{x:.6},{y:.6}\n")
-            })
+        crate::test_util::random_walk(n, 7)
+            .iter()
+            .map(|p| format!("{:.6},{:.6}\n", p[0], p[1]))
             .collect()
     }
 
