@@ -148,10 +148,23 @@ fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     rule
 }
 
+/// A Gauss-Legendre rule as separate node and weight arrays (the sums vectorize).
+struct Rule {
+    x: Vec<f64>,
+    w: Vec<f64>,
+}
+
+impl Rule {
+    fn new(n: usize) -> Rule {
+        let (x, w) = gauss_legendre(n).into_iter().unzip();
+        Rule { x, w }
+    }
+}
+
 /// The 8-, 16- and 32-point Gauss-Legendre rules.
-fn gauss_rules() -> &'static [Vec<(f64, f64)>; 3] {
-    static RULES: std::sync::OnceLock<[Vec<(f64, f64)>; 3]> = std::sync::OnceLock::new();
-    RULES.get_or_init(|| [gauss_legendre(8), gauss_legendre(16), gauss_legendre(32)])
+fn gauss_rules() -> &'static [Rule; 3] {
+    static RULES: std::sync::OnceLock<[Rule; 3]> = std::sync::OnceLock::new();
+    RULES.get_or_init(|| [Rule::new(8), Rule::new(16), Rule::new(32)])
 }
 
 /// The squared speed `|P'(u)|^2` of `seg` as a quartic in `u`, lowest power first:
@@ -174,17 +187,19 @@ fn speed_squared(seg: &Segment) -> [f64; 5] {
 /// The estimate of `rule` for the length between local parameters `a`, `b` of the segment
 /// whose squared speed is `q` ([`speed_squared`]).
 #[inline]
-fn gauss(q: &[f64; 5], rule: &[(f64, f64)], a: f64, b: f64) -> f64 {
+fn gauss(q: &[f64; 5], rule: &Rule, a: f64, b: f64) -> f64 {
     let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-    rule.iter()
-        .map(|&(x, w)| {
-            let u = mid + half * x;
-            w * ((((q[4] * u + q[3]) * u + q[2]) * u + q[1]) * u + q[0])
-                .max(0.0)
-                .sqrt()
-        })
-        .sum::<f64>()
-        * half
+    // Two partial sums, so that the additions of neighbouring nodes do not wait on each
+    // other and pairs of square roots can share an instruction.
+    let mut acc = [0.0f64; 2];
+    for (xs, ws) in rule.x.chunks_exact(2).zip(rule.w.chunks_exact(2)) {
+        for k in 0..2 {
+            let u = mid + half * xs[k];
+            let v = (((q[4] * u + q[3]) * u + q[2]) * u + q[1]) * u + q[0];
+            acc[k] += ws[k] * v.max(0.0).sqrt();
+        }
+    }
+    (acc[0] + acc[1]) * half
 }
 
 /// A segment's length by the quick rule: between the speed's extrema the speed is smooth
