@@ -210,7 +210,7 @@ fn curve_json<'a>(c: &'a FittedCurve, x_text: &'a [(usize, String)]) -> CurveJso
 /// ```
 pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) -> io::Result<()> {
     match format {
-        TableFormat::Json => fitout::write_json(out, file),
+        TableFormat::Json => fitout::write_json(out, file, true),
         TableFormat::Csv => fitout::write_csv(out, file),
         TableFormat::Table => {
             for (k, axis) in AXES.iter().enumerate() {
@@ -230,6 +230,28 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
             Ok(())
         }
     }
+}
+
+/// The JSON of [`write_fit`] without its `arc_length` fields (per curve and per segment):
+/// what `fit --format json --no-arc-length` writes, for big fits where the lengths'
+/// quadrature would be a third of the time.
+///
+/// ```
+/// use splinefig::report::write_fit_json_without_arc_lengths;
+/// use splinefig::{parse_points, pipeline::fit_point_file};
+///
+/// let file = fit_point_file(&parse_points(b"0 0\n1 1\n2 0\n", "p", &Default::default())?, Default::default())?;
+/// let mut json = Vec::new();
+/// write_fit_json_without_arc_lengths(&mut json, &file)?;
+/// let v: serde_json::Value = serde_json::from_slice(&json)?;
+/// assert!(v["curves"][0].get("arc_length").is_none() && v["curves"][0]["segments"][0].get("t0").is_some());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn write_fit_json_without_arc_lengths(
+    out: &mut dyn Write,
+    file: &FittedFile,
+) -> io::Result<()> {
+    fitout::write_json(out, file, false)
 }
 
 /// The JSON of [`write_fit`] as serde_json makes it from the documented shape: the oracle the

@@ -470,3 +470,45 @@ fn fit_and_sample_on_a_log_axis_go_through_log10_of_the_data() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert!(v.get("log10_axes").is_none());
 }
+
+/// `--no-arc-length` writes the same JSON less its `arc_length` fields; with another format
+/// it is a usage error, said before anything is read.
+#[test]
+fn fit_json_without_arc_lengths_is_the_json_less_those_fields() {
+    fn strip(v: &mut serde_json::Value) -> usize {
+        match v {
+            serde_json::Value::Object(m) => {
+                let here = usize::from(m.remove("arc_length").is_some());
+                here + m.values_mut().map(strip).sum::<usize>()
+            }
+            serde_json::Value::Array(a) => a.iter_mut().map(strip).sum(),
+            _ => 0,
+        }
+    }
+    for file in [
+        "examples/seed.csv",
+        "examples/helix.txt",
+        "examples/loop.csv",
+    ] {
+        let full = ok(&run(&["fit", file, "--format", "json"]));
+        let lean = ok(&run(&["fit", file, "--format", "json", "--no-arc-length"]));
+        let mut want: serde_json::Value = serde_json::from_str(&full).unwrap();
+        assert!(
+            strip(&mut want) > 1,
+            "{file}: the full JSON has arc lengths"
+        );
+        let mut got: serde_json::Value = serde_json::from_str(&lean).unwrap();
+        assert_eq!(strip(&mut got), 0, "{file}");
+        assert_eq!(got, want, "{file}");
+    }
+    let bad = run(&[
+        "fit",
+        "examples/seed.csv",
+        "--format",
+        "csv",
+        "--no-arc-length",
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(stderr(&bad).contains("--no-arc-length goes with --format json"));
+    assert!(stdout(&bad).is_empty());
+}

@@ -29,16 +29,16 @@ def main():
         walk(data, args.points)
         print("| output | median | min-max | size |")
         print("|---|---|---|---|")
-        for fmt in ("csv", "json"):
-            out = os.path.join(tmp, f"out.{fmt}")
+        for flags in (["--format", "csv"], ["--format", "json"], ["--format", "json", "--no-arc-length"]):
+            out = os.path.join(tmp, "out")
             times = []
             for _ in range(args.runs):
                 with open(out, "wb") as f:
                     t = time.perf_counter()
-                    subprocess.run([exe, "fit", data, "--format", fmt], stdout=f, stderr=subprocess.DEVNULL, check=True)
+                    subprocess.run([exe, "fit", data, *flags], stdout=f, stderr=subprocess.DEVNULL, check=True)
                     times.append(time.perf_counter() - t)
             size = os.path.getsize(out) / 1e6
-            print(f"| `fit --format {fmt}` | {statistics.median(times):.2f} s | {min(times):.2f}-{max(times):.2f} s | {size:.0f} MB |")
+            print(f"| `fit {' '.join(flags)}` | {statistics.median(times):.2f} s | {min(times):.2f}-{max(times):.2f} s | {size:.0f} MB |")
 
 
 if __name__ == "__main__":

@@ -222,6 +222,11 @@ pub struct FitArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = FitFormatArg::Table)]
     pub format: FitFormatArg,
+
+    /// With --format json: leave out the arc_length fields (per curve and segment), a third
+    /// of the time of a big fit.
+    #[arg(long)]
+    pub no_arc_length: bool,
 }
 
 /// The axis scales a fit is meant for: on a log axis the spline goes through log10 of the

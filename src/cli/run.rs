@@ -118,12 +118,23 @@ fn is_broken_pipe(err: &anyhow::Error) -> bool {
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Fit(args) => {
-            let file = fit(&args.input, args.scales.log_coords())?;
             let format = match args.format {
                 FitFormatArg::Table => TableFormat::Table,
                 FitFormatArg::Json => TableFormat::Json,
                 FitFormatArg::Csv => TableFormat::Csv,
             };
+            if args.no_arc_length && format != TableFormat::Json {
+                return Err(UsageError(
+                    "--no-arc-length goes with --format json (the table and the CSV have no arc lengths)".into(),
+                )
+                .into());
+            }
+            let file = fit(&args.input, args.scales.log_coords())?;
+            if args.no_arc_length {
+                return write_stdout(|out| {
+                    crate::report::write_fit_json_without_arc_lengths(out, &file)
+                });
+            }
             write_stdout(|out| crate::report::write_fit(out, &file, format))
         }
         Command::Render(args) => render(&args),

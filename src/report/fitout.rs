@@ -205,11 +205,20 @@ fn json_rows(
     w.write_all(b"]")
 }
 
-fn write_curve(w: &mut dyn Write, c: &FittedCurve, x_text: &[(usize, String)]) -> io::Result<()> {
+fn write_curve(
+    w: &mut dyn Write,
+    c: &FittedCurve,
+    x_text: &[(usize, String)],
+    with_lengths: bool,
+) -> io::Result<()> {
     let s = &c.spline;
     let dim = s.dim();
     let knots = s.knots();
-    let lengths = arc_lengths(s);
+    let lengths = if with_lengths {
+        arc_lengths(s)
+    } else {
+        Vec::new()
+    };
     let mut head = Out::with_capacity(256);
     head.raw(b"{");
     if let Some(name) = c.name.as_deref() {
@@ -250,8 +259,11 @@ fn write_curve(w: &mut dyn Write, c: &FittedCurve, x_text: &[(usize, String)]) -
         }
     })?;
     let mut mid = Out::with_capacity(256);
-    mid.raw(b"],\"arc_length\":");
-    mid.json_f64(lengths.iter().sum());
+    mid.raw(b"]");
+    if with_lengths {
+        mid.raw(b",\"arc_length\":");
+        mid.json_f64(lengths.iter().sum());
+    }
     mid.raw(b",\"bbox\":[");
     for (k, r) in s.bbox()[..dim].iter().enumerate() {
         if k > 0 {
@@ -281,8 +293,10 @@ fn write_curve(w: &mut dyn Write, c: &FittedCurve, x_text: &[(usize, String)]) -
                 out.raw(key);
                 out.json_coords(&v, dim);
             }
-            out.raw(b",\"arc_length\":");
-            out.json_f64(lengths[i]);
+            if with_lengths {
+                out.raw(b",\"arc_length\":");
+                out.json_f64(lengths[i]);
+            }
             out.raw(b"}");
         }
     })?;
@@ -305,14 +319,19 @@ fn write_curve(w: &mut dyn Write, c: &FittedCurve, x_text: &[(usize, String)]) -
     w.write_all(b"}")
 }
 
-/// The fit as one line of JSON (see [`super::write_fit`]).
-pub(super) fn write_json(w: &mut dyn Write, file: &FittedFile) -> io::Result<()> {
+/// The fit as one line of JSON (see [`super::write_fit`]); without the `arc_length` fields
+/// unless `with_lengths`.
+pub(super) fn write_json(
+    w: &mut dyn Write,
+    file: &FittedFile,
+    with_lengths: bool,
+) -> io::Result<()> {
     w.write_all(b"{\"curves\":[")?;
     for (i, c) in file.curves.iter().enumerate() {
         if i > 0 {
             w.write_all(b",")?;
         }
-        write_curve(w, c, &file.x_text)?;
+        write_curve(w, c, &file.x_text, with_lengths)?;
     }
     w.write_all(b"]")?;
     let mut tail = Out::with_capacity(256);
@@ -387,7 +406,7 @@ mod tests {
 
     fn check(file: &FittedFile) {
         let mut json = Vec::new();
-        write_json(&mut json, file).unwrap();
+        write_json(&mut json, file, true).unwrap();
         let want = super::super::fit_json_by_serde(file);
         assert!(
             json == want,
