@@ -118,10 +118,16 @@ fn fit(
     t: Option<Vec<f64>>,
 ) -> PyResult<(PySpline, Vec<String>)> {
     let mut curve = curve_of(&points)?;
-    let param = if t.is_some() && param == "centripetal" {
-        "column"
-    } else {
-        param
+    // Knots given as t= are the parameterization: with the default param they replace it,
+    // with another one named the two would disagree.
+    let param = match (&t, param) {
+        (Some(_), "centripetal" | "column") => "column",
+        (Some(_), other) => {
+            return Err(OptionError::new_err(format!(
+                "t= gives the knots; param=\"{other}\" would give others (leave param out)"
+            )));
+        }
+        (None, p) => p,
     };
     let options = fit_options(param, bc, closed, start_tangent, end_tangent, curve.dim)?;
     if let Some(t) = t {

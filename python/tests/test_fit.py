@@ -116,6 +116,8 @@ def test_closed_3d_and_own_knots():
     close(s(s.knots[-1]), s(s.knots[0]), 1.0)
     own = splinefig.fit([[0, 0], [1, 1], [2, 0]], t=[0.0, 0.3, 1.0])
     assert own.param == "column" and list(own.knots) == [0.0, 0.3, 1.0]
+    with pytest.raises(splinefig.OptionError, match="t= gives the knots"):
+        splinefig.fit([[0, 0], [1, 1], [2, 0]], t=[0.0, 0.3, 1.0], param="chord")
 
 
 def test_duplicates_are_merged_with_a_warning():

@@ -256,8 +256,9 @@ impl ArcTable {
     /// Tabulates `seg`: breakpoints where the speed `|P'|` has its extrema (the roots of
     /// `P' . P''`, so a near-cusp sits at an interval's end, where quadrature converges
     /// fast), then each interval halved until two 5-point Gauss-Legendre estimates of its
-    /// halves agree with the whole to [`ARC_LENGTH_TOLERANCE`] of the segment's length
-    /// (shared out by parameter width), or [`ARC_MAX_PIECES`] is reached.
+    /// halves agree with the whole, and with its 16-point estimate, to
+    /// [`ARC_LENGTH_TOLERANCE`] of the segment's length (shared out by parameter width), or
+    /// [`ARC_MAX_PIECES`] is reached.
     pub(super) fn build(&mut self, seg: &Segment) {
         let h = seg.h();
         self.u.clear();
@@ -380,12 +381,31 @@ impl ArcTable {
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn segment_arc_length(seg: &Segment) -> f64 {
-    quick_length(seg, &mut Vec::with_capacity(5), &mut Vec::new()).unwrap_or_else(|| {
-        let mut t = ArcTable::default();
-        t.build(seg);
-        t.length()
-    })
+    LengthScratch::default().length(seg)
 }
+
+/// The memory one thread's arc lengths reuse from segment to segment: the quick rule's
+/// cuts and pieces, and the adaptive table it falls back to.
+#[derive(Default)]
+struct LengthScratch {
+    cuts: Vec<f64>,
+    stack: Vec<(f64, f64, f64)>,
+    table: ArcTable,
+}
+
+impl LengthScratch {
+    /// The length of `seg`: the quick rule, else the adaptive table.
+    fn length(&mut self, seg: &Segment) -> f64 {
+        quick_length(seg, &mut self.cuts, &mut self.stack).unwrap_or_else(|| {
+            self.table.build(seg);
+            self.table.length()
+        })
+    }
+}
+
+/// Segments from which [`arc_lengths`] works on all cores (each segment's own quadrature:
+/// the same values whatever the thread count).
+const PARALLEL_SEGMENTS: usize = 32_768;
 
 /// Arc length of a segment between local parameters `u0 <= u1`.
 #[cfg(test)]
@@ -395,7 +415,8 @@ pub(super) fn arc_length_between(seg: &Segment, u0: f64, u1: f64) -> f64 {
     t.length_to(seg, u1) - t.length_to(seg, u0)
 }
 
-/// Arc length of every segment of a spline, data units.
+/// Arc length of every segment of a spline, data units (on all cores from
+/// 32 768 segments on, with the same values).
 ///
 /// ```
 /// use splinefig::{FitOptions, Spline, flatten::arc_lengths};
@@ -410,15 +431,17 @@ pub(super) fn arc_length_between(seg: &Segment, u0: f64, u1: f64) -> f64 {
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn arc_lengths(spline: &CubicSpline) -> Vec<f64> {
-    let mut t = ArcTable::default();
-    let (mut cuts, mut stack) = (Vec::with_capacity(5), Vec::new());
-    spline
-        .segments()
-        .map(|s| {
-            quick_length(&s, &mut cuts, &mut stack).unwrap_or_else(|| {
-                t.build(&s);
-                t.length()
-            })
+    let n = spline.segment_count();
+    if n < PARALLEL_SEGMENTS {
+        let mut scratch = LengthScratch::default();
+        return spline.segments().map(|s| scratch.length(&s)).collect();
+    }
+    use rayon::prelude::*;
+    (0..n)
+        .into_par_iter()
+        .with_min_len(4096)
+        .map_init(LengthScratch::default, |scratch, i| {
+            scratch.length(&spline.segment(i))
         })
         .collect()
 }

@@ -9,7 +9,7 @@ use std::io::{self, Write};
 use rayon::prelude::*;
 
 use super::AXES;
-use crate::spline::{CubicSpline, FittedCurve, FittedFile};
+use crate::spline::{FittedCurve, FittedFile};
 
 /// Segments per chunk formatted by one task.
 const CHUNK: usize = 16_384;
@@ -172,20 +172,6 @@ pub(super) fn write_csv(w: &mut dyn Write, file: &FittedFile) -> io::Result<()> 
     Ok(())
 }
 
-/// The arc length of every segment, on all cores for a long curve (each segment's own
-/// quadrature: the same values whatever the thread count).
-fn arc_lengths(s: &CubicSpline) -> Vec<f64> {
-    let n = s.segment_count();
-    if n < 2 * CHUNK {
-        return crate::flatten::arc_lengths(s);
-    }
-    (0..n)
-        .into_par_iter()
-        .with_min_len(CHUNK / 4)
-        .map(|i| crate::flatten::segment_arc_length(&s.segment(i)))
-        .collect()
-}
-
 /// `[v,...]` of `n` coordinate triples given by `at(i)`.
 fn json_rows(
     w: &mut dyn Write,
@@ -215,7 +201,7 @@ fn write_curve(
     let dim = s.dim();
     let knots = s.knots();
     let lengths = if with_lengths {
-        arc_lengths(s)
+        crate::flatten::arc_lengths(s)
     } else {
         Vec::new()
     };
