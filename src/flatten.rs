@@ -7,10 +7,12 @@ use crate::spline::{CubicSpline, Segment};
 
 mod arc;
 mod piece;
+mod runs;
 mod sample;
 
 pub use arc::*;
 use piece::{Piece, Scratch};
+pub(crate) use runs::flatten_fast_runs;
 pub use sample::*;
 
 /// Default flattening tolerance for rendering: 0.1 device pixel.

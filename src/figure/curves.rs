@@ -206,48 +206,41 @@ fn curve_paths(
         }
         return Ok(made.min(budget));
     }
-    let mut used = 0usize;
-    if let Some(hidden) = hidden {
-        // Only the runs of segments that markers do not hide are flattened and stroked.
-        let n = s.segment_count();
-        let mut i = 0;
-        while i < n {
-            if hidden[i] {
-                i += 1;
-                continue;
-            }
-            let start = i;
-            while i < n && !hidden[i] {
-                i += 1;
-            }
-            let mut pts = Vec::new();
-            let left = budget.saturating_sub(used);
-            let made =
-                flatten_fast_points(s, &vp.transform, style.tolerance, left, start..i, &mut pts)?;
-            used += made.min(left);
-            clip_into(pts, bounds, paths);
-        }
-        return Ok(used);
+    if let Some(n) = style.per_segment {
+        let line = flatten_per_segment_limited(s, &vp.transform, n, budget)?;
+        let pts: Vec<[f64; 2]> = line.points.iter().map(|p| [p[0], p[1]]).collect();
+        let made = pts.len().min(budget);
+        clip_into(pts, bounds, paths);
+        return Ok(made);
     }
-    let pts = match style.per_segment {
-        Some(n) => {
-            let line = flatten_per_segment_limited(s, &vp.transform, n, budget)?;
-            line.points.iter().map(|p| [p[0], p[1]]).collect()
-        }
-        None => {
-            let mut pts = Vec::new();
-            flatten_fast_points(
-                s,
-                &vp.transform,
-                style.tolerance,
-                budget,
-                0..usize::MAX,
-                &mut pts,
-            )?;
-            pts
-        }
+    // Only the runs of segments that markers do not hide are flattened and stroked.
+    let runs = match hidden {
+        Some(hidden) => visible_runs(&hidden[..s.segment_count().min(hidden.len())]),
+        None => std::iter::once(0..usize::MAX).collect(),
     };
-    let made = pts.len().min(budget);
-    clip_into(pts, bounds, paths);
-    Ok(made)
+    let mut used = 0usize;
+    for pts in flatten_fast_runs(s, &vp.transform, style.tolerance, budget, &runs)? {
+        used += pts.len();
+        clip_into(pts, bounds, paths);
+    }
+    Ok(used.min(budget))
+}
+
+/// The runs of segments that are not `hidden`.
+fn visible_runs(hidden: &[bool]) -> Vec<std::ops::Range<usize>> {
+    let n = hidden.len();
+    let mut runs = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if hidden[i] {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < n && !hidden[i] {
+            i += 1;
+        }
+        runs.push(start..i);
+    }
+    runs
 }

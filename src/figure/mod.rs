@@ -2,7 +2,7 @@
 //! ready to be drawn. All numerics happen here, none in the renderer.
 
 use crate::error::{Error, Result};
-use crate::flatten::{MAX_VERTICES, flatten_fast_points, flatten_per_segment_limited};
+use crate::flatten::{MAX_VERTICES, flatten_fast_runs, flatten_per_segment_limited};
 use crate::spline::FittedFile;
 use crate::style::{
     AUTO_MARKER_SPACING, Color, Dash, MarkerShape, SERIES_DASHES, SERIES_MARKERS, Scale,

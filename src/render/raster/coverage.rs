@@ -40,6 +40,7 @@
 //!
 //! Half-widths up to [`MAX_RADIUS`] pixels; thicker strokes are left to tiny-skia. No dashes.
 
+use super::bands::{BAND_ROWS, Bands, Share};
 use crate::style::Color;
 
 /// Directions in the half-plane table, over the full turn.
@@ -50,12 +51,17 @@ const OFFSETS: usize = 184;
 const DMAX: f64 = 92.0 / 128.0;
 /// Every sample.
 const FULL: u64 = u64::MAX;
-/// Tiles of the mask buffer are `TILE x TILE` pixels.
-const TILE: usize = 32;
+/// Tiles of the mask buffer are `TILE x TILE` pixels: a band of rows of the image is a row
+/// of tiles.
+const TILE: usize = BAND_ROWS;
 /// Largest half-width drawn here, pixels.
 pub(super) const MAX_RADIUS: f64 = 16.0;
 /// Largest area lost between an arc and its chord in a join or cap, pixels².
 const ARC_LENS: f64 = 1.0 / 512.0;
+
+mod discs;
+
+use discs::Discs;
 
 include!(concat!(env!("OUT_DIR"), "/coverage_lut.rs"));
 
@@ -159,112 +165,8 @@ impl Edge {
     }
 }
 
-/// Thin-stroke chords longer than this (pixels) are filled as rectangles, not stamped.
-const LONG_CHORD: f64 = 2.0;
-/// Longest rectangle piece of a thin-stroke chord, pixels: its pixel box, walked whole,
-/// stays small even for a diagonal chord.
-const PIECE: f64 = 8.0;
-/// How far each rectangle piece reaches into the next, pixels (more than the table's offset
-/// step, so that no sample falls in a crack between them).
-const OVERLAP: f64 = 1.0 / 64.0;
-
-/// Sub-pixel positions of a disc stamp per axis (1/16 pixel).
-const PHASES: usize = 16;
-
 /// Largest half-width stroked with disc stamps; thicker strokes are chords and wedges.
 const STAMP_RADIUS: f64 = 3.0;
-
-/// The sample masks of a disc of radius `r` at each of `PHASES x PHASES` sub-pixel
-/// positions of its centre, made when first needed: a thin stroke is the union of such
-/// discs along the curve.
-struct Discs {
-    r: f64,
-    /// The disc's pixels start `reach` pixels left of (above) its centre's pixel.
-    reach: usize,
-    side: usize,
-    /// Per phase `py * PHASES + px`: the masks (`side x side`) and their non-empty box.
-    phases: Vec<Option<DiscPhase>>,
-}
-
-/// One phase of a disc: its sample masks (`side x side`) and the box
-/// `[x0, y0, x1, y1]` of its non-empty pixels.
-type DiscPhase = (Box<[u64]>, [usize; 4]);
-
-impl Discs {
-    fn new(r: f64) -> Discs {
-        let reach = r.ceil() as usize + 1;
-        Discs {
-            r,
-            reach,
-            side: 2 * reach + 1,
-            phases: vec![None; PHASES * PHASES],
-        }
-    }
-
-    /// The masks of phase `(px, py)`: sample `k` of sprite pixel `(i, j)` is inside when
-    /// it is within `r` of the centre `(reach + px / 16, reach + py / 16)` (pixel units from
-    /// the sprite's corner).
-    fn phase(&mut self, px: usize, py: usize) -> &(Box<[u64]>, [usize; 4]) {
-        let i = py * PHASES + px;
-        if self.phases[i].is_none() {
-            let (side, r) = (self.side, self.r);
-            let c = [
-                self.reach as f64 + px as f64 / PHASES as f64,
-                self.reach as f64 + py as f64 / PHASES as f64,
-            ];
-            let mut masks = vec![0u64; side * side].into_boxed_slice();
-            let mut bx = [side, side, 0, 0];
-            for j in 0..side {
-                for i in 0..side {
-                    // The pixel square's nearest and farthest distances from the centre.
-                    let (x0, y0) = (i as f64, j as f64);
-                    let nx = c[0].clamp(x0, x0 + 1.0) - c[0];
-                    let ny = c[1].clamp(y0, y0 + 1.0) - c[1];
-                    if nx * nx + ny * ny > r * r {
-                        continue;
-                    }
-                    let fx = (c[0] - x0).abs().max((c[0] - x0 - 1.0).abs());
-                    let fy = (c[1] - y0).abs().max((c[1] - y0 - 1.0).abs());
-                    let mask = if fx * fx + fy * fy <= r * r {
-                        FULL
-                    } else {
-                        (0..64).fold(0u64, |m, k| {
-                            let (sx, sy) = sample(k);
-                            let (dx, dy) = (x0 + 0.5 + sx - c[0], y0 + 0.5 + sy - c[1]);
-                            if dx * dx + dy * dy <= r * r {
-                                m | (1 << k)
-                            } else {
-                                m
-                            }
-                        })
-                    };
-                    if mask != 0 {
-                        masks[j * side + i] = mask;
-                        bx = [
-                            bx[0].min(i),
-                            bx[1].min(j),
-                            bx[2].max(i + 1),
-                            bx[3].max(j + 1),
-                        ];
-                    }
-                }
-            }
-            self.phases[i] = Some((masks, bx));
-        }
-        self.phases[i]
-            .as_ref()
-            .unwrap_or_else(|| unreachable!("made above"))
-    }
-}
-
-/// Sample `k` of 64 relative to the pixel centre: the Hammersley points (as build.rs).
-fn sample(k: usize) -> (f64, f64) {
-    let rev = (k as u32).reverse_bits() >> 26;
-    (
-        (k as f64 + 0.5) / 64.0 - 0.5,
-        (f64::from(rev) + 0.5) / 64.0 - 0.5,
-    )
-}
 
 /// Per-pixel sample masks of one curve, in tiles allocated where the curve goes.
 pub(super) struct MaskCanvas {
@@ -283,10 +185,19 @@ pub(super) struct MaskCanvas {
     touched: Vec<u32>,
     /// Disc stamps of the last thin radius used.
     discs: Option<Discs>,
+    /// The rows drawn: the others are another worker's.
+    share: Share,
 }
 
 impl MaskCanvas {
+    /// A canvas of the whole image.
+    #[cfg(test)]
     pub(super) fn new(width: u32, height: u32) -> MaskCanvas {
+        MaskCanvas::with_share(width, height, Share::ALL)
+    }
+
+    /// A canvas that draws only the rows of `share`.
+    pub(super) fn with_share(width: u32, height: u32, share: Share) -> MaskCanvas {
         let (width, height) = (width as usize, height as usize);
         let tiles_x = width.div_ceil(TILE);
         let tiles_y = height.div_ceil(TILE);
@@ -299,6 +210,7 @@ impl MaskCanvas {
             used: 0,
             touched: Vec::new(),
             discs: None,
+            share,
         }
     }
 
@@ -333,7 +245,7 @@ impl MaskCanvas {
         let y0 = floor(bx[1] - DMAX);
         let x1 = (floor(bx[2] + DMAX) + 1).min(self.width);
         let y1 = (floor(bx[3] + DMAX) + 1).min(self.height);
-        if x0 >= x1 || y0 >= y1 {
+        if x0 >= x1 || y0 >= y1 || !self.share.owns_any(y0 as f64, (y1 - 1) as f64) {
             return;
         }
         let (cx0, cy0) = (x0 as f64 + 0.5, y0 as f64 + 0.5);
@@ -349,6 +261,12 @@ impl MaskCanvas {
         }
         let idx = |room: i64| ((room >> 9) + 1).clamp(0, ROW as i64 - 1) as usize;
         for y in y0..y1 {
+            if !self.share.owns(y) {
+                for k in 0..4 {
+                    start[k] -= dy[k];
+                }
+                continue;
+            }
             let tile_row = (y % TILE) * TILE;
             // Only the row's span inside every edge (room >= 0, where the mask can be other
             // than the empty one) is walked: the pixels left out would OR in nothing.
@@ -460,105 +378,6 @@ impl MaskCanvas {
         self.fill_convex(table, &edges, bx);
     }
 
-    /// ORs the disc of `discs` centred on `(cx, cy)` (pixels), its centre kept to 1/16 pixel.
-    #[inline]
-    fn stamp(&mut self, discs: &mut Discs, cx: f64, cy: f64) {
-        let (qx, qy) = (cx * PHASES as f64 + 0.5, cy * PHASES as f64 + 0.5);
-        if !(qx >= 0.0 && qy >= 0.0 && qx < 1e15 && qy < 1e15) {
-            return;
-        }
-        let (qx, qy) = (qx as usize, qy as usize);
-        let (ix, iy) = (qx / PHASES, qy / PHASES);
-        let reach = discs.reach;
-        let side = discs.side;
-        let (masks, bx) = discs.phase(qx % PHASES, qy % PHASES);
-        let bx = *bx;
-        // Image pixels of the disc's box (wrapping below 0 makes them huge, hence out).
-        let (x0, y0) = (
-            (ix + bx[0]).wrapping_sub(reach),
-            (iy + bx[1]).wrapping_sub(reach),
-        );
-        let (x1, y1) = (
-            (ix + bx[2]).wrapping_sub(reach),
-            (iy + bx[3]).wrapping_sub(reach),
-        );
-        if x1 <= self.width
-            && y1 <= self.height
-            && x0 < x1
-            && y0 < y1
-            && x0 / TILE == (x1 - 1) / TILE
-            && y0 / TILE == (y1 - 1) / TILE
-        {
-            // The common case: the whole disc in one tile.
-            let tile = self.tile_mut(x0, y0);
-            for (j, y) in (bx[1]..bx[3]).zip(y0..y1) {
-                let src = &masks[j * side + bx[0]..j * side + bx[2]];
-                let at = (y % TILE) * TILE + x0 % TILE;
-                for (d, m) in tile[at..at + src.len()].iter_mut().zip(src) {
-                    *d |= *m;
-                }
-            }
-            return;
-        }
-        let (w, h) = (self.width, self.height);
-        for j in bx[1]..bx[3] {
-            let y = (iy + j).wrapping_sub(reach);
-            if y >= h {
-                continue;
-            }
-            for i in bx[0]..bx[2] {
-                let x = (ix + i).wrapping_sub(reach);
-                if x < w {
-                    let m = masks[j * side + i];
-                    self.tile_mut(x, y)[(y % TILE) * TILE + x % TILE] |= m;
-                }
-            }
-        }
-    }
-
-    /// A thin stroke as disc stamps: at every vertex and along each chord every `spacing`
-    /// pixels, where the scallops between neighbouring discs, `spacing^2 / (8 r)` deep, stay
-    /// within 1/32 pixel (half a sample's share of a pixel's width).
-    fn stamp_polyline(&mut self, pts: &[[f64; 2]], r: f64, closed: bool) {
-        let mut discs = match self.discs.take() {
-            Some(d) if d.r == r => d,
-            _ => Discs::new(r),
-        };
-        let spacing = (8.0 * r / 32.0).sqrt();
-        let table = table();
-        self.stamp(&mut discs, pts[0][0], pts[0][1]);
-        let n = pts.len();
-        let chords = if closed && n > 2 { n } else { n - 1 };
-        for i in 0..chords {
-            let (a, b) = (pts[i], pts[(i + 1) % n]);
-            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-            let len = (dx * dx + dy * dy).sqrt();
-            if len > LONG_CHORD {
-                // A long chord: its rectangle, in pieces whose pixel boxes stay small, each
-                // reaching `OVERLAP` into the next so no sample falls between them; the
-                // disc at its end makes the join or the cap.
-                let pieces = ((len / PIECE).ceil() as usize).min(1 << 20);
-                let (ux, uy) = (dx / len, dy / len);
-                let step = 1.0 / pieces as f64;
-                for k in 0..pieces {
-                    let (f0, f1) = (k as f64 * step, (k + 1) as f64 * step);
-                    let p = [a[0] + f0 * dx, a[1] + f0 * dy];
-                    let q = [a[0] + f1 * dx + OVERLAP * ux, a[1] + f1 * dy + OVERLAP * uy];
-                    self.chord(table, p, q, r);
-                }
-                self.stamp(&mut discs, b[0], b[1]);
-                continue;
-            }
-            let steps = ((len / spacing) as usize + 1).min(1 << 20);
-            let inv = 1.0 / steps as f64;
-            for k in 1..=steps {
-                let f = k as f64 * inv;
-                self.stamp(&mut discs, a[0] + f * dx, a[1] + f * dy);
-            }
-        }
-        self.discs = Some(discs);
-    }
-
     /// Strokes a polyline (pixels) at half-width `r`: chords, round joins and round caps
     /// (a closed loop joins its ends). A single point is a dot.
     pub(super) fn stroke(&mut self, path: &[[f64; 2]], r: f64, closed: bool) {
@@ -651,9 +470,15 @@ impl MaskCanvas {
     }
 
     /// Composites the strokes so far with `color` onto premultiplied RGBA `pixels` (source
-    /// over), clipped to the rectangle `clip` `[left, top, right, bottom]` when given (its
-    /// coverage of each pixel multiplies the stroke's), then forgets them.
-    pub(super) fn composite(&mut self, pixels: &mut [u8], color: Color, clip: Option<[f64; 4]>) {
+    /// over; the rows of this canvas's share), clipped to the rectangle `clip`
+    /// `[left, top, right, bottom]` when given (its coverage of each pixel multiplies the
+    /// stroke's), then forgets them.
+    pub(super) fn composite(
+        &mut self,
+        pixels: &mut Bands<'_>,
+        color: Color,
+        clip: Option<[f64; 4]>,
+    ) {
         let (r, g, b, a) = (
             u32::from(color.r),
             u32::from(color.g),
@@ -674,10 +499,15 @@ impl MaskCanvas {
             for dy in 0..TILE.min(self.height - ty) {
                 let y = ty + dy;
                 let fy = clip.map_or(1.0, |c| cover_1d(c[1], c[3], y));
-                if fy == 0.0 {
-                    tile[dy * TILE..(dy + 1) * TILE].fill(0);
-                    continue;
-                }
+                let row = match pixels.row_mut(y) {
+                    Some(row) if fy != 0.0 => row,
+                    // Not drawn (clipped, or another worker's row, which this canvas never
+                    // marks): the tile row is left clear for the next curve.
+                    _ => {
+                        tile[dy * TILE..(dy + 1) * TILE].fill(0);
+                        continue;
+                    }
+                };
                 for dx in 0..TILE.min(self.width - tx) {
                     let m = std::mem::take(&mut tile[dy * TILE + dx]);
                     if m == 0 {
@@ -694,8 +524,7 @@ impl MaskCanvas {
                     }
                     // alpha = a * cov / 64, straight colour premultiplied by it.
                     let alpha = (a * cov + 32) >> 6;
-                    let o = 4 * (y * self.width + x);
-                    let px = &mut pixels[o..o + 4];
+                    let px = &mut row[4 * x..4 * x + 4];
                     if alpha == 255 {
                         px.copy_from_slice(&[r as u8, g as u8, b as u8, 255]);
                         continue;

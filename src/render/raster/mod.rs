@@ -8,6 +8,7 @@
 //! here, with an identity transform; drawing never panics (paths tiny-skia refuses are
 //! skipped).
 
+mod bands;
 mod coverage;
 mod marker;
 mod span;
@@ -45,6 +46,38 @@ const STROKE_CHUNK: usize = 512;
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
+    draw_with_threads(list, None, timings)
+}
+
+/// [`draw`] on `threads` threads: `None` for every thread of rayon's global pool (one
+/// inside a pool's worker, such as a batch's, whose figures already keep every core busy).
+///
+/// Curves and markers are drawn in bands of rows dealt out to the threads, each drawing
+/// every item into its own rows, so the image is the same, byte for byte, whatever the
+/// number of threads. Curves of fewer than [`PARALLEL_VERTICES`] vertices and runs of fewer
+/// than [`PARALLEL_MARKERS`] markers are drawn on one thread (the hand-over costs more than
+/// it saves). Everything else (axes, text, legend) is drawn on the calling thread.
+///
+/// ```
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # let mut csv = String::from("x,y\n");
+/// # for i in 0..3000 { let t = i as f64 * 0.01; csv.push_str(&format!("{},{}\n", t.cos() * t, t.sin() * t)); }
+/// # let file = parse_points(csv.as_bytes(), "spiral.csv", &Default::default())?;
+/// # let fitted = fit_point_file(&file, FitOptions::default())?;
+/// # let style = Style { marker: splinefig::style::MarkerShape::Circle, ..Default::default() };
+/// # let list = splinefig::figure::display::display_list(&build_figure(&fitted, &style)?, &style)?;
+/// use splinefig::{render::raster::draw_with_threads, timing::Timings};
+/// let one = draw_with_threads(&list, Some(1), &mut Timings::default())?;
+/// let three = draw_with_threads(&list, Some(3), &mut Timings::default())?;
+/// assert_eq!(one, three);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
+pub fn draw_with_threads(
+    list: &DisplayList,
+    threads: Option<usize>,
+    timings: &mut Timings,
+) -> Result<Image> {
+    let workers = bands::workers(threads);
     let mut clock = std::time::Instant::now();
     // The background, premultiplied, written once while allocating (no clear-then-fill).
     let bg = list.background;
@@ -71,13 +104,13 @@ pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
     let mask = clip_mask(list)?;
     let mask_for = |clipped: bool| if clipped { mask.as_ref() } else { None };
 
-    let mut canvas: Option<coverage::MaskCanvas> = None;
+    let mut canvases = Canvases::default();
     let items = &list.items;
     let mut i = 0;
     while i < items.len() {
         match &items[i] {
             Item::Curve(_) => {
-                i = draw_curve_run(&mut pixmap, list, i, &mut canvas, mask.as_ref());
+                i = draw_curve_run(&mut pixmap, list, i, &mut canvases, workers, mask.as_ref());
                 timings.stroke += Timings::lap(&mut clock);
             }
             Item::Markers(_) => {
@@ -92,7 +125,12 @@ pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
                 let front_to_back = count >= 256
                     && size <= 56.0
                     && marker_overdraw(&run, list.width, list.height, size) >= HEAVY_OVERDRAW;
-                draw_markers(&mut pixmap, &run, mask.as_ref(), front_to_back);
+                let workers = if count >= PARALLEL_MARKERS {
+                    workers
+                } else {
+                    1
+                };
+                draw_markers(&mut pixmap, &run, mask.as_ref(), front_to_back, workers);
                 timings.markers += Timings::lap(&mut clock);
                 i = j;
             }
@@ -154,16 +192,52 @@ fn clip_mask(list: &DisplayList) -> Result<Option<Mask>> {
     Ok(Some(mask))
 }
 
+/// Curves of fewer vertices than this are drawn on one thread.
+pub const PARALLEL_VERTICES: usize = 2048;
+/// Runs of fewer markers than this are drawn on one thread.
+pub const PARALLEL_MARKERS: usize = 512;
+
+/// The coverage canvases of a figure, kept from curve to curve (their tiles are reused):
+/// one of the whole image, and one per worker for curves drawn in bands.
+#[derive(Default)]
+struct Canvases {
+    whole: Option<coverage::MaskCanvas>,
+    banded: Vec<coverage::MaskCanvas>,
+}
+
+impl Canvases {
+    /// The canvases for `workers` workers (one of the whole image for one).
+    fn get(&mut self, workers: usize, width: u32, height: u32) -> &mut [coverage::MaskCanvas] {
+        if workers == 1 {
+            let whole = self.whole.get_or_insert_with(|| {
+                coverage::MaskCanvas::with_share(width, height, bands::Share::ALL)
+            });
+            return std::slice::from_mut(whole);
+        }
+        if self.banded.len() != workers {
+            self.banded = (0..workers)
+                .map(|index| {
+                    coverage::MaskCanvas::with_share(width, height, bands::Share { workers, index })
+                })
+                .collect();
+        }
+        &mut self.banded
+    }
+}
+
 /// Draws the run of curve items from `list.items[i]` of one colour, width and clip (the
 /// pieces of a series) as one union, composited once: by our coverage rasteriser up to
-/// its largest radius, else by tiny-skia. Returns the index after the run.
+/// its largest radius (in bands on `workers` threads when the run is long enough), else
+/// by tiny-skia. Returns the index after the run.
 fn draw_curve_run(
     pixmap: &mut PixmapMut<'_>,
     list: &DisplayList,
     i: usize,
-    canvas: &mut Option<coverage::MaskCanvas>,
+    canvases: &mut Canvases,
+    workers: usize,
     mask: Option<&Mask>,
 ) -> usize {
+    use rayon::prelude::*;
     let items = &list.items;
     let (run, j) = crate::figure::display::curve_run(items, i);
     let Some(&first) = run.first() else {
@@ -171,15 +245,31 @@ fn draw_curve_run(
     };
     let radius = first.width / 2.0;
     if radius <= coverage::MAX_RADIUS {
-        let canvas =
-            canvas.get_or_insert_with(|| coverage::MaskCanvas::new(list.width, list.height));
-        for c in &run {
-            for (k, path) in c.paths.iter().enumerate() {
-                canvas.stroke(path, radius, c.closed && k == 0);
-            }
-        }
+        let vertices: usize = run.iter().flat_map(|c| &c.paths).map(Vec::len).sum();
+        let workers = if vertices >= PARALLEL_VERTICES {
+            workers
+        } else {
+            1
+        };
         let clip = if first.clipped { list.clip } else { None };
-        canvas.composite(pixmap.data_mut(), first.color, clip);
+        let canvases = canvases.get(workers, list.width, list.height);
+        let mut bands = bands::Bands::split(pixmap.data_mut(), list.width as usize, workers);
+        let work = |(canvas, band): (&mut coverage::MaskCanvas, &mut bands::Bands<'_>)| {
+            for c in &run {
+                for (k, path) in c.paths.iter().enumerate() {
+                    canvas.stroke(path, radius, c.closed && k == 0);
+                }
+            }
+            canvas.composite(band, first.color, clip);
+        };
+        if workers == 1 {
+            canvases.iter_mut().zip(bands.iter_mut()).for_each(work);
+        } else {
+            canvases
+                .par_iter_mut()
+                .zip(bands.par_iter_mut())
+                .for_each(work);
+        }
     } else {
         for c in &run {
             stroke_with_tiny_skia(pixmap, c, if c.clipped { mask } else { None });
@@ -268,13 +358,17 @@ fn draw_text(pixmap: &mut PixmapMut<'_>, t: &TextItem) {
 /// layer over the image. The two give the same picture (source-over is associative) up to
 /// 8-bit rounding: a level or two for opaque markers, a few where many translucent ones
 /// stack (each blend rounds once).
+///
+/// In bands on `workers` threads, unless a marker is too big for a sprite (then on this
+/// one, in order).
 fn draw_markers(
     pixmap: &mut PixmapMut<'_>,
     run: &[&MarkerItem],
     mask: Option<&Mask>,
     front_to_back: bool,
+    workers: usize,
 ) {
-    let mut sprites = sprite::SpriteCache::default();
+    use rayon::prelude::*;
     let key_of = |m: &MarkerItem| sprite::MarkerKey {
         shape: m.shape,
         size: m.size.to_bits(),
@@ -282,25 +376,53 @@ fn draw_markers(
         outline: m.outline,
     };
     let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
-    if front_to_back {
-        let mut cells = sprite::Cells::new(w, h);
-        let mut layer = sprite::TileLayer::new(w, h);
-        for m in run.iter().rev() {
-            let key = key_of(m);
-            let mask_data = mask.filter(|_| m.clipped).map(|m| m.data());
-            for p in m.centres.iter().rev() {
-                sprites.draw_under(&mut layer, &mut cells, key, p[0], p[1], mask_data);
-            }
-        }
-        layer.composite_over(pixmap.data_mut());
-    } else {
+    if !run.iter().all(|m| sprite::has_sprite(key_of(m))) {
+        // Big markers (rare: they must fit the image) are paths, drawn in order with the
+        // others, all on this thread.
+        let mut sprites = sprite::SpriteCache::default();
         for m in run {
             let key = key_of(m);
             let mask = mask.filter(|_| m.clipped);
             for p in &m.centres {
-                sprites.draw(pixmap, key, p[0], p[1], mask);
+                if sprite::has_sprite(key) {
+                    let mut whole = bands::Bands::split(pixmap.data_mut(), w, 1);
+                    let mask = mask.map(|m| m.data());
+                    sprites.draw(&mut whole[0], (w, h), key, p[0], p[1], mask);
+                } else {
+                    sprite::draw_big(pixmap, key, p[0], p[1], mask);
+                }
             }
         }
+        return;
+    }
+    let mut bands = bands::Bands::split(pixmap.data_mut(), w, workers);
+    let work = |band: &mut bands::Bands<'_>| {
+        let mut sprites = sprite::SpriteCache::default();
+        if front_to_back {
+            let mut cells = sprite::Cells::new(w, h);
+            let mut layer = sprite::TileLayer::new(w, h, band.share());
+            for m in run.iter().rev() {
+                let key = key_of(m);
+                let mask_data = mask.filter(|_| m.clipped).map(|m| m.data());
+                for p in m.centres.iter().rev() {
+                    sprites.draw_under(&mut layer, &mut cells, key, p[0], p[1], mask_data);
+                }
+            }
+            layer.composite_over(band);
+        } else {
+            for m in run {
+                let key = key_of(m);
+                let mask = mask.filter(|_| m.clipped).map(|m| m.data());
+                for p in &m.centres {
+                    sprites.draw(band, (w, h), key, p[0], p[1], mask);
+                }
+            }
+        }
+    };
+    if workers == 1 {
+        bands.iter_mut().for_each(work);
+    } else {
+        bands.par_iter_mut().for_each(work);
     }
 }
 
@@ -434,7 +556,7 @@ mod tests {
             .collect();
         let mut bytes = vec![255u8; 4 * list.width as usize * list.height as usize];
         let mut pixmap = PixmapMut::from_bytes(&mut bytes, list.width, list.height).unwrap();
-        draw_markers(&mut pixmap, &run, None, front_to_back);
+        draw_markers(&mut pixmap, &run, None, front_to_back, 1);
         bytes
     }
 

@@ -7,6 +7,7 @@
 
 use tiny_skia::{FillRule, Mask, Paint, Pixmap, PixmapMut, Stroke, Transform};
 
+use super::bands::{BAND_ROWS, Bands, Share};
 use super::marker::{MarkerPaint, marker_path};
 use crate::style::{Color, MarkerShape};
 
@@ -49,45 +50,65 @@ pub(super) struct SpriteCache {
     last: usize,
 }
 
+/// Whether marker `key` is drawn from sprites (else as a path, by [`draw_big`]).
+pub(super) fn has_sprite(key: MarkerKey) -> bool {
+    f64::from_bits(key.size) <= SPRITE_MAX
+}
+
+/// A marker too big for a sprite ([`has_sprite`] false), filled as a path into `pixmap`.
+pub(super) fn draw_big(
+    pixmap: &mut PixmapMut<'_>,
+    key: MarkerKey,
+    x: f64,
+    y: f64,
+    mask: Option<&Mask>,
+) {
+    let size = f64::from_bits(key.size);
+    draw_marker(pixmap, key, x as f32, y as f32, size as f32, mask);
+}
+
 impl SpriteCache {
-    /// Stamps the marker `key` centred on `(x, y)` (pixels) into `pixmap`, through `mask`.
+    /// Stamps the marker `key` ([`has_sprite`]) centred on `(x, y)` (pixels) into the rows
+    /// of `bands` (an image `w x h`), through `mask` (the clip's coverage, a byte per pixel
+    /// of the image).
+    #[allow(clippy::too_many_arguments)]
     pub fn draw(
         &mut self,
-        pixmap: &mut PixmapMut<'_>,
+        bands: &mut Bands<'_>,
+        (w, h): (usize, usize),
         key: MarkerKey,
         x: f64,
         y: f64,
-        mask: Option<&Mask>,
+        mask: Option<&[u8]>,
     ) {
-        let size = f64::from_bits(key.size);
-        if size > SPRITE_MAX {
-            draw_marker(pixmap, key, x as f32, y as f32, size as f32, mask);
-            return;
-        }
-        let (w, h) = (pixmap.width() as usize, pixmap.height() as usize);
-        let mask = mask.map(|m| m.data());
         let Some((si, phase, ix, iy)) = self.place(key, x, y) else {
             return;
         };
         let s = &self.sprites[si].1;
         let sprite = &s.phases[phase];
         let side = s.side as i64;
-        let data = pixmap.data_mut();
+        if !bands.share().owns_any(iy as f64, (iy + side - 1) as f64) {
+            return;
+        }
         for sy in 0..side {
             let dy = iy + sy;
             if dy < 0 || dy >= h as i64 {
                 continue;
             }
+            let Some(data) = bands.row_mut(dy as usize) else {
+                continue;
+            };
             let (a, b) = s.spans[phase][sy as usize];
             let x0 = (-ix).max(i64::from(a));
             let x1 = (w as i64 - ix).min(i64::from(b));
             for sx in x0..x1 {
-                let at = dy as usize * w + (ix + sx) as usize;
+                let xi = (ix + sx) as usize;
+                let at = dy as usize * w + xi;
                 let Some(src) = masked(sprite[(sy * side + sx) as usize], mask, at) else {
                     continue;
                 };
                 // src + dst (1 - src.a): an opaque pixel is copied.
-                let dst = &mut data[4 * at..4 * at + 4];
+                let dst = &mut data[4 * xi..4 * xi + 4];
                 let inv = 255 - u32::from(src[3]);
                 if inv == 0 {
                     dst.copy_from_slice(&src);
@@ -106,6 +127,7 @@ impl SpriteCache {
     /// and so is every marker whose pixels all lie under opaque ones already (`cells`, a
     /// bit per pixel). Composited over the image at the end, the layer gives what drawing
     /// the markers back to front gives (source-over is associative), less the overdraw.
+    /// Only the rows of the layer's share are drawn.
     #[allow(clippy::too_many_arguments)]
     pub fn draw_under(
         &mut self,
@@ -123,6 +145,10 @@ impl SpriteCache {
         let s = &self.sprites[si].1;
         let sprite = &s.phases[phase];
         let side = s.side as i64;
+        let share = layer.share;
+        if !share.owns_any(iy as f64, (iy + side - 1) as f64) {
+            return;
+        }
         if side <= 64
             && ix >= 0
             && iy >= 0
@@ -135,7 +161,7 @@ impl SpriteCache {
         let inside = side <= 64 && ix >= 0 && ix + side <= w;
         for sy in 0..side {
             let dy = iy + sy;
-            if dy < 0 || dy >= h {
+            if dy < 0 || dy >= h || !share.owns(dy as usize) {
                 continue;
             }
             let dyu = dy as usize;
@@ -243,8 +269,8 @@ fn masked(src: [u8; 4], mask: Option<&[u8]>, at: usize) -> Option<[u8; 4]> {
     }
 }
 
-/// Side of a tile of a [`TileLayer`], pixels.
-const LAYER_TILE: usize = 32;
+/// Side of a tile of a [`TileLayer`], pixels: a band of rows of the image is a row of tiles.
+const LAYER_TILE: usize = BAND_ROWS;
 
 /// A premultiplied RGBA layer in tiles made where something is drawn: markers drawn front
 /// to back touch a small part of a large figure.
@@ -255,10 +281,13 @@ pub(super) struct TileLayer {
     index: Vec<u32>,
     pool: Vec<Box<[[u8; 4]; LAYER_TILE * LAYER_TILE]>>,
     touched: Vec<u32>,
+    /// The rows drawn: the others are another worker's.
+    share: Share,
 }
 
 impl TileLayer {
-    pub(super) fn new(width: usize, height: usize) -> TileLayer {
+    /// A layer that draws the rows of `share`.
+    pub(super) fn new(width: usize, height: usize, share: Share) -> TileLayer {
         let tiles_x = width.div_ceil(LAYER_TILE);
         TileLayer {
             width,
@@ -267,6 +296,7 @@ impl TileLayer {
             index: vec![u32::MAX; tiles_x * height.div_ceil(LAYER_TILE)],
             pool: Vec::new(),
             touched: Vec::new(),
+            share,
         }
     }
 
@@ -281,8 +311,8 @@ impl TileLayer {
         &mut self.pool[self.index[t] as usize]
     }
 
-    /// The layer over premultiplied RGBA `image` (the layer's size), in place.
-    pub(super) fn composite_over(&self, image: &mut [u8]) {
+    /// The layer over the rows of premultiplied RGBA `image` (the layer's size), in place.
+    pub(super) fn composite_over(&self, image: &mut Bands<'_>) {
         for &t in &self.touched {
             let t = t as usize;
             let tile = &self.pool[self.index[t] as usize];
@@ -291,10 +321,13 @@ impl TileLayer {
                 (t / self.tiles_x) * LAYER_TILE,
             );
             for dy in 0..LAYER_TILE.min(self.height - ty) {
+                let Some(row) = image.row_mut(ty + dy) else {
+                    continue;
+                };
                 for dx in 0..LAYER_TILE.min(self.width - tx) {
                     let s = tile[dy * LAYER_TILE + dx];
-                    let at = 4 * ((ty + dy) * self.width + tx + dx);
-                    let d = &mut image[at..at + 4];
+                    let at = 4 * (tx + dx);
+                    let d = &mut row[at..at + 4];
                     match s[3] {
                         0 => {}
                         255 => d.copy_from_slice(&s),

@@ -1,0 +1,222 @@
+//! Thin strokes as the union of disc stamps along the curve.
+
+use super::*;
+
+/// Thin-stroke chords longer than this (pixels) are filled as rectangles, not stamped.
+const LONG_CHORD: f64 = 2.0;
+/// Longest rectangle piece of a thin-stroke chord, pixels: its pixel box, walked whole,
+/// stays small even for a diagonal chord.
+const PIECE: f64 = 8.0;
+/// How far each rectangle piece reaches into the next, pixels (more than the table's offset
+/// step, so that no sample falls in a crack between them).
+const OVERLAP: f64 = 1.0 / 64.0;
+
+/// Sub-pixel positions of a disc stamp per axis (1/16 pixel).
+const PHASES: usize = 16;
+
+/// The sample masks of a disc of radius `r` at each of `PHASES x PHASES` sub-pixel
+/// positions of its centre, made when first needed: a thin stroke is the union of such
+/// discs along the curve.
+pub(super) struct Discs {
+    r: f64,
+    /// The disc's pixels start `reach` pixels left of (above) its centre's pixel.
+    reach: usize,
+    side: usize,
+    /// Per phase `py * PHASES + px`: the masks (`side x side`) and their non-empty box.
+    phases: Vec<Option<DiscPhase>>,
+}
+
+/// One phase of a disc: its sample masks (`side x side`) and the box
+/// `[x0, y0, x1, y1]` of its non-empty pixels.
+type DiscPhase = (Box<[u64]>, [usize; 4]);
+
+impl Discs {
+    fn new(r: f64) -> Discs {
+        let reach = r.ceil() as usize + 1;
+        Discs {
+            r,
+            reach,
+            side: 2 * reach + 1,
+            phases: vec![None; PHASES * PHASES],
+        }
+    }
+
+    /// The masks of phase `(px, py)`: sample `k` of sprite pixel `(i, j)` is inside when
+    /// it is within `r` of the centre `(reach + px / 16, reach + py / 16)` (pixel units from
+    /// the sprite's corner).
+    fn phase(&mut self, px: usize, py: usize) -> &(Box<[u64]>, [usize; 4]) {
+        let i = py * PHASES + px;
+        if self.phases[i].is_none() {
+            let (side, r) = (self.side, self.r);
+            let c = [
+                self.reach as f64 + px as f64 / PHASES as f64,
+                self.reach as f64 + py as f64 / PHASES as f64,
+            ];
+            let mut masks = vec![0u64; side * side].into_boxed_slice();
+            let mut bx = [side, side, 0, 0];
+            for j in 0..side {
+                for i in 0..side {
+                    // The pixel square's nearest and farthest distances from the centre.
+                    let (x0, y0) = (i as f64, j as f64);
+                    let nx = c[0].clamp(x0, x0 + 1.0) - c[0];
+                    let ny = c[1].clamp(y0, y0 + 1.0) - c[1];
+                    if nx * nx + ny * ny > r * r {
+                        continue;
+                    }
+                    let fx = (c[0] - x0).abs().max((c[0] - x0 - 1.0).abs());
+                    let fy = (c[1] - y0).abs().max((c[1] - y0 - 1.0).abs());
+                    let mask = if fx * fx + fy * fy <= r * r {
+                        FULL
+                    } else {
+                        (0..64).fold(0u64, |m, k| {
+                            let (sx, sy) = sample(k);
+                            let (dx, dy) = (x0 + 0.5 + sx - c[0], y0 + 0.5 + sy - c[1]);
+                            if dx * dx + dy * dy <= r * r {
+                                m | (1 << k)
+                            } else {
+                                m
+                            }
+                        })
+                    };
+                    if mask != 0 {
+                        masks[j * side + i] = mask;
+                        bx = [
+                            bx[0].min(i),
+                            bx[1].min(j),
+                            bx[2].max(i + 1),
+                            bx[3].max(j + 1),
+                        ];
+                    }
+                }
+            }
+            self.phases[i] = Some((masks, bx));
+        }
+        self.phases[i]
+            .as_ref()
+            .unwrap_or_else(|| unreachable!("made above"))
+    }
+}
+
+/// Sample `k` of 64 relative to the pixel centre: the Hammersley points (as build.rs).
+fn sample(k: usize) -> (f64, f64) {
+    let rev = (k as u32).reverse_bits() >> 26;
+    (
+        (k as f64 + 0.5) / 64.0 - 0.5,
+        (f64::from(rev) + 0.5) / 64.0 - 0.5,
+    )
+}
+
+impl MaskCanvas {
+    /// ORs the disc of `discs` centred on `(cx, cy)` (pixels), its centre kept to 1/16 pixel.
+    #[inline]
+    fn stamp(&mut self, discs: &mut Discs, cx: f64, cy: f64) {
+        let (qx, qy) = (cx * PHASES as f64 + 0.5, cy * PHASES as f64 + 0.5);
+        if !(qx >= 0.0 && qy >= 0.0 && qx < 1e15 && qy < 1e15) {
+            return;
+        }
+        let (qx, qy) = (qx as usize, qy as usize);
+        let (ix, iy) = (qx / PHASES, qy / PHASES);
+        let reach = discs.reach;
+        let side = discs.side;
+        if !self
+            .share
+            .owns_any(iy as f64 - reach as f64, (iy + reach) as f64)
+        {
+            return;
+        }
+        let (masks, bx) = discs.phase(qx % PHASES, qy % PHASES);
+        let bx = *bx;
+        // Image pixels of the disc's box (wrapping below 0 makes them huge, hence out).
+        let (x0, y0) = (
+            (ix + bx[0]).wrapping_sub(reach),
+            (iy + bx[1]).wrapping_sub(reach),
+        );
+        let (x1, y1) = (
+            (ix + bx[2]).wrapping_sub(reach),
+            (iy + bx[3]).wrapping_sub(reach),
+        );
+        if x1 <= self.width
+            && y1 <= self.height
+            && x0 < x1
+            && y0 < y1
+            && x0 / TILE == (x1 - 1) / TILE
+            && y0 / TILE == (y1 - 1) / TILE
+            && self.share.owns(y0)
+        {
+            // The common case: the whole disc in one tile.
+            let tile = self.tile_mut(x0, y0);
+            for (j, y) in (bx[1]..bx[3]).zip(y0..y1) {
+                let src = &masks[j * side + bx[0]..j * side + bx[2]];
+                let at = (y % TILE) * TILE + x0 % TILE;
+                for (d, m) in tile[at..at + src.len()].iter_mut().zip(src) {
+                    *d |= *m;
+                }
+            }
+            return;
+        }
+        let (w, h) = (self.width, self.height);
+        for j in bx[1]..bx[3] {
+            let y = (iy + j).wrapping_sub(reach);
+            if y >= h || !self.share.owns(y) {
+                continue;
+            }
+            for i in bx[0]..bx[2] {
+                let x = (ix + i).wrapping_sub(reach);
+                if x < w {
+                    let m = masks[j * side + i];
+                    self.tile_mut(x, y)[(y % TILE) * TILE + x % TILE] |= m;
+                }
+            }
+        }
+    }
+
+    /// A thin stroke as disc stamps: at every vertex and along each chord every `spacing`
+    /// pixels, where the scallops between neighbouring discs, `spacing^2 / (8 r)` deep, stay
+    /// within 1/32 pixel (half a sample's share of a pixel's width).
+    pub(super) fn stamp_polyline(&mut self, pts: &[[f64; 2]], r: f64, closed: bool) {
+        let mut discs = match self.discs.take() {
+            Some(d) if d.r == r => d,
+            _ => Discs::new(r),
+        };
+        let spacing = (8.0 * r / 32.0).sqrt();
+        let table = table();
+        self.stamp(&mut discs, pts[0][0], pts[0][1]);
+        let n = pts.len();
+        let chords = if closed && n > 2 { n } else { n - 1 };
+        for i in 0..chords {
+            let (a, b) = (pts[i], pts[(i + 1) % n]);
+            // Another worker's rows only: nothing to draw here.
+            if !self
+                .share
+                .owns_any(a[1].min(b[1]) - r - 1.0, a[1].max(b[1]) + r + 1.0)
+            {
+                continue;
+            }
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len = (dx * dx + dy * dy).sqrt();
+            if len > LONG_CHORD {
+                // A long chord: its rectangle, in pieces whose pixel boxes stay small, each
+                // reaching `OVERLAP` into the next so no sample falls between them; the
+                // disc at its end makes the join or the cap.
+                let pieces = ((len / PIECE).ceil() as usize).min(1 << 20);
+                let (ux, uy) = (dx / len, dy / len);
+                let step = 1.0 / pieces as f64;
+                for k in 0..pieces {
+                    let (f0, f1) = (k as f64 * step, (k + 1) as f64 * step);
+                    let p = [a[0] + f0 * dx, a[1] + f0 * dy];
+                    let q = [a[0] + f1 * dx + OVERLAP * ux, a[1] + f1 * dy + OVERLAP * uy];
+                    self.chord(table, p, q, r);
+                }
+                self.stamp(&mut discs, b[0], b[1]);
+                continue;
+            }
+            let steps = ((len / spacing) as usize + 1).min(1 << 20);
+            let inv = 1.0 / steps as f64;
+            for k in 1..=steps {
+                let f = k as f64 * inv;
+                self.stamp(&mut discs, a[0] + f * dx, a[1] + f * dy);
+            }
+        }
+        self.discs = Some(discs);
+    }
+}
