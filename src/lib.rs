@@ -50,6 +50,7 @@ mod memory;
 mod numfmt;
 pub mod options;
 pub mod output;
+mod parallel;
 mod path;
 pub mod pipeline;
 pub mod png_out;

@@ -192,7 +192,12 @@ fn render_gives_the_same_file_on_one_thread_and_on_two() {
     let input = dir.path().join("walk.csv");
     std::fs::write(&input, walk_csv(5000, 99)).unwrap();
     let mut files = Vec::new();
-    for (threads, marker) in [("1", "none"), ("2", "none"), ("1", "circle"), ("2", "circle")] {
+    for (threads, marker) in [
+        ("1", "none"),
+        ("2", "none"),
+        ("1", "circle"),
+        ("2", "circle"),
+    ] {
         let out = dir.path().join(format!("walk-{threads}-{marker}.png"));
         let status = std::process::Command::new(env!("CARGO_BIN_EXE_splinefig"))
             .args(["render", "--marker", marker, "-o"])
@@ -205,7 +210,13 @@ fn render_gives_the_same_file_on_one_thread_and_on_two() {
         assert!(status.success());
         files.push(std::fs::read(&out).unwrap());
     }
-    assert!(files[0] == files[1], "--marker none: 1 and 2 threads differ");
-    assert!(files[2] == files[3], "--marker circle: 1 and 2 threads differ");
+    assert!(
+        files[0] == files[1],
+        "--marker none: 1 and 2 threads differ"
+    );
+    assert!(
+        files[2] == files[3],
+        "--marker circle: 1 and 2 threads differ"
+    );
     assert!(files[0] != files[2]);
 }

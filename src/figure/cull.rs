@@ -49,9 +49,11 @@ pub(super) fn hidden_segments(
     let n = s.segment_count();
     let knots = n + 1;
     let closed = s.is_closed();
-    let px: Vec<[f64; 2]> = (0..knots)
-        .map(|k| to_px(&vp.transform, s.point(k)))
-        .collect();
+    let px: Vec<[f64; 2]> = crate::parallel::pieces(knots, PIECE, |r| {
+        r.map(|k| to_px(&vp.transform, s.point(k)))
+            .collect::<Vec<_>>()
+    })
+    .concat();
     // The limit at knot k, when its marker is drawn.
     let at = |k: usize| -> Option<f64> {
         let k = if closed && k == n { 0 } else { k };
@@ -60,10 +62,8 @@ pub(super) fn hidden_segments(
         }
         if k == 0 { first } else { usual }
     };
-    let mut hidden = vec![false; n];
-    let mut any = false;
     let d2 = |p: [f64; 2], c: [f64; 2]| (p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2);
-    for (i, h) in hidden.iter_mut().enumerate() {
+    let hides = |i: usize| {
         let b = s.bezier(i).map(|p| to_px(&vp.transform, p));
         let (la, lb) = (at(i), at(i + 1));
         // Inside one marker's core.
@@ -82,13 +82,15 @@ pub(super) fn hidden_segments(
             let w = (core * core - half * half).max(0.0).sqrt() - reach;
             w > 0.0 && b.iter().all(|&p| segment_distance(p, c1, c2) <= w)
         };
-        if one || both() {
-            *h = true;
-            any = true;
-        }
-    }
-    any.then_some(hidden)
+        one || both()
+    };
+    let hidden =
+        crate::parallel::pieces(n, PIECE, |r| r.map(hides).collect::<Vec<bool>>()).concat();
+    hidden.contains(&true).then_some(hidden)
 }
+
+/// Segments (or knots) per piece of the culling handed to a thread.
+const PIECE: usize = 8192;
 
 /// Segments left visible by their own markers beyond which the union of every marker's
 /// core is worth building (a bit per pixel, a few rows per marker).
@@ -222,9 +224,10 @@ impl MarkerCover {
         let n = s.segment_count();
         let flags = hidden.get_or_insert_with(|| vec![false; n]);
         let reach = style.stroke_width / 2.0 + std::f64::consts::FRAC_1_SQRT_2;
-        for (i, h) in flags.iter_mut().enumerate() {
-            if *h {
-                continue;
+        let before: &[bool] = flags;
+        let hides = |i: usize| {
+            if before[i] {
+                return true;
             }
             let b = s.bezier(i).map(|p| to_px(&vp.transform, p));
             let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
@@ -234,8 +237,12 @@ impl MarkerCover {
                 x1 = x1.max(p[0]);
                 y1 = y1.max(p[1]);
             }
-            *h = self.covers(x0 - reach, y0 - reach, x1 + reach, y1 + reach);
-        }
+            self.covers(x0 - reach, y0 - reach, x1 + reach, y1 + reach)
+        };
+        let after =
+            crate::parallel::pieces(flags.len(), PIECE, |r| r.map(hides).collect::<Vec<bool>>())
+                .concat();
+        *flags = after;
     }
 }
 

@@ -503,32 +503,48 @@ impl CubicSpline {
         self.ranges_along([dir, dir])[0]
     }
 
-    /// [`CubicSpline::range_along`] for two directions in one pass over the segments.
+    /// [`CubicSpline::range_along`] for two directions in one pass over the segments (in
+    /// pieces of 8 192 knots and segments, on several threads for a long curve, folded in
+    /// order: the same values on any number of threads).
     pub fn ranges_along(&self, dirs: [[f64; 3]; 2]) -> [(f64, f64); 2] {
+        const PIECE: usize = 8192;
         let dot = |v: [f64; 3], d: [f64; 3]| v[0] * d[0] + v[1] * d[1] + v[2] * d[2];
-        let knots = self.knots.len();
-        let mut out = [(f64::INFINITY, f64::NEG_INFINITY); 2];
-        for i in 0..knots {
-            let p = self.point(i);
-            for (o, d) in out.iter_mut().zip(dirs) {
-                let v = dot(p, d);
-                *o = (o.0.min(v), o.1.max(v));
-            }
-        }
-        let knot_ranges = out;
-        for i in 0..self.segment_count() {
-            let b = self.bezier(i);
-            for (j, d) in dirs.iter().enumerate() {
-                let (lo, hi) = knot_ranges[j];
-                let (p1, p2) = (dot(b[1], *d), dot(b[2], *d));
-                if p1 >= lo && p1 <= hi && p2 >= lo && p2 <= hi {
-                    continue;
+        let empty = [(f64::INFINITY, f64::NEG_INFINITY); 2];
+        let fold = |parts: Vec<[(f64, f64); 2]>| {
+            parts.into_iter().fold(empty, |acc, p| {
+                std::array::from_fn(|j| (acc[j].0.min(p[j].0), acc[j].1.max(p[j].1)))
+            })
+        };
+        let knot_ranges = fold(crate::parallel::pieces(self.knots.len(), PIECE, |r| {
+            let mut out = empty;
+            for i in r {
+                let p = self.point(i);
+                for (o, d) in out.iter_mut().zip(dirs) {
+                    let v = dot(p, d);
+                    *o = (o.0.min(v), o.1.max(v));
                 }
-                let (a, z) = self.segment(i).range_along(*d);
-                out[j] = (out[j].0.min(a), out[j].1.max(z));
             }
-        }
-        out
+            out
+        }));
+        let segments = crate::parallel::pieces(self.segment_count(), PIECE, |r| {
+            let mut out = empty;
+            for i in r {
+                let b = self.bezier(i);
+                for (j, d) in dirs.iter().enumerate() {
+                    let (lo, hi) = knot_ranges[j];
+                    let (p1, p2) = (dot(b[1], *d), dot(b[2], *d));
+                    if p1 >= lo && p1 <= hi && p2 >= lo && p2 <= hi {
+                        continue;
+                    }
+                    let (a, z) = self.segment(i).range_along(*d);
+                    out[j] = (out[j].0.min(a), out[j].1.max(z));
+                }
+            }
+            out
+        });
+        let mut parts = vec![knot_ranges];
+        parts.extend(segments);
+        fold(parts)
     }
 
     /// The exact bounding box, `[[xmin, xmax], [ymin, ymax], [zmin, zmax]]` (z only

@@ -1,14 +1,17 @@
 //! One figure on several threads: the image's rows dealt out in bands.
 //!
-//! Rows are grouped in bands of [`BAND_ROWS`] (the tile height of the coverage canvas and
-//! of the marker layer), and with `n` workers, worker `k` owns bands `k, k + n, k + 2n, ...`
+//! Rows are grouped in bands of [`BAND_ROWS`] (two rows of the tiles of the coverage canvas
+//! and of the marker layer), and with `n` workers, worker `k` owns bands `k, k + n, k + 2n, ...`
 //! (interleaved, so that a curve wandering over part of the figure still gives every
 //! worker a share). Each worker draws everything, but only into the rows it owns; every
 //! pixel is made by one worker from the same items in the same order as a single thread
 //! makes it, so the image is byte-identical whatever the number of workers.
 
-/// Rows per band.
-pub(super) const BAND_ROWS: usize = 32;
+/// Rows per band. Taller bands leave fewer markers and stamps across two bands (drawn by
+/// both workers, each into its own rows); shorter ones share out a curve that stays in a
+/// few rows better. 64 rows: a 17-pixel marker sprite crosses a band's edge a quarter of
+/// the time; a 1600x1200 figure has 19 bands.
+pub(super) const BAND_ROWS: usize = 64;
 
 /// Most workers for one figure: each walks the whole display list, so more only add that
 /// walk where there is little left to share.
@@ -17,8 +20,12 @@ const MAX_WORKERS: usize = 8;
 /// Which rows a worker owns: bands `index, index + workers, ...`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) struct Share {
-    pub workers: usize,
-    pub index: usize,
+    workers: usize,
+    index: usize,
+    /// `floor(2^64 / workers) + 1`: the band's worker by two multiplications instead of a
+    /// division (Lemire, Kaser and Kurz 2019, "Faster remainder by direct computation"),
+    /// which is asked for every row a sprite or a piece touches.
+    magic: u64,
 }
 
 impl Share {
@@ -26,12 +33,32 @@ impl Share {
     pub const ALL: Share = Share {
         workers: 1,
         index: 0,
+        magic: 0,
     };
+
+    /// Worker `index` of `workers` (at least 1).
+    pub fn new(workers: usize, index: usize) -> Share {
+        let workers = workers.max(1);
+        Share {
+            workers,
+            index: index % workers,
+            magic: (u64::MAX / workers as u64).wrapping_add(1),
+        }
+    }
 
     /// Whether row `y` is this worker's.
     #[inline(always)]
     pub fn owns(self, y: usize) -> bool {
-        self.workers == 1 || (y / BAND_ROWS) % self.workers == self.index
+        if self.workers == 1 {
+            return true;
+        }
+        let band = (y / BAND_ROWS) as u64;
+        let owner = if band < 1 << 32 {
+            ((u128::from(self.magic.wrapping_mul(band)) * self.workers as u128) >> 64) as usize
+        } else {
+            (band % self.workers as u64) as usize
+        };
+        owner == self.index
     }
 
     /// Whether any row of `lo..=hi` (pixels, any values; `hi < lo` is none) is this
@@ -82,7 +109,7 @@ impl<'a> Bands<'a> {
         let mut out: Vec<Bands<'a>> = (0..workers)
             .map(|index| Bands {
                 width,
-                share: Share { workers, index },
+                share: Share::new(workers, index),
                 slots: (0..count).map(|_| None).collect(),
             })
             .collect();
@@ -138,13 +165,30 @@ mod tests {
     }
 
     #[test]
+    fn the_quick_remainder_is_the_remainder() {
+        for workers in 1..=8 {
+            for index in 0..workers {
+                let s = Share::new(workers, index);
+                for y in (0..200_000).chain([
+                    u32::MAX as usize * BAND_ROWS,
+                    (u32::MAX as usize + 1) * BAND_ROWS,
+                    1 << 40,
+                ]) {
+                    assert_eq!(
+                        s.owns(y),
+                        (y / BAND_ROWS) % workers == index,
+                        "{workers} {y}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
     fn owns_any_sees_a_range_that_spans_bands() {
-        let s = Share {
-            workers: 2,
-            index: 1,
-        };
-        assert!(!s.owns_any(0.0, 31.9));
-        assert!(s.owns_any(31.0, 32.0));
+        let s = Share::new(2, 1);
+        assert!(!s.owns_any(0.0, 63.9));
+        assert!(s.owns_any(63.0, 64.0));
         assert!(s.owns_any(0.0, 1000.0));
         assert!(!s.owns_any(-10.0, -1.0));
         assert!(!s.owns_any(f64::NAN, 3.0));

@@ -51,9 +51,10 @@ const OFFSETS: usize = 184;
 const DMAX: f64 = 92.0 / 128.0;
 /// Every sample.
 const FULL: u64 = u64::MAX;
-/// Tiles of the mask buffer are `TILE x TILE` pixels: a band of rows of the image is a row
-/// of tiles.
-const TILE: usize = BAND_ROWS;
+/// Tiles of the mask buffer are `TILE x TILE` pixels (a band of rows of the image is a
+/// whole number of rows of tiles).
+const TILE: usize = 32;
+const _: () = assert!(BAND_ROWS.is_multiple_of(TILE));
 /// Largest half-width drawn here, pixels.
 pub(super) const MAX_RADIUS: f64 = 16.0;
 /// Largest area lost between an arc and its chord in a join or cap, pixels².

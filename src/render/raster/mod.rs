@@ -217,7 +217,11 @@ impl Canvases {
         if self.banded.len() != workers {
             self.banded = (0..workers)
                 .map(|index| {
-                    coverage::MaskCanvas::with_share(width, height, bands::Share { workers, index })
+                    coverage::MaskCanvas::with_share(
+                        width,
+                        height,
+                        bands::Share::new(workers, index),
+                    )
                 })
                 .collect();
         }

@@ -154,7 +154,7 @@ impl SpriteCache {
             && iy >= 0
             && ix + side <= w
             && iy + side <= h
-            && cells.covered(&s.rows[phase], ix as usize, iy as usize)
+            && cells.covered(&s.rows[phase], ix as usize, iy as usize, share)
         {
             return;
         }
@@ -269,8 +269,10 @@ fn masked(src: [u8; 4], mask: Option<&[u8]>, at: usize) -> Option<[u8; 4]> {
     }
 }
 
-/// Side of a tile of a [`TileLayer`], pixels: a band of rows of the image is a row of tiles.
-const LAYER_TILE: usize = BAND_ROWS;
+/// Side of a tile of a [`TileLayer`], pixels (a band of rows of the image is a whole
+/// number of rows of tiles).
+const LAYER_TILE: usize = 32;
+const _: () = assert!(BAND_ROWS.is_multiple_of(LAYER_TILE));
 
 /// A premultiplied RGBA layer in tiles made where something is drawn: markers drawn front
 /// to back touch a small part of a large figure.
@@ -380,10 +382,11 @@ impl Cells {
     /// True when every pixel a sprite paints is opaque already: `rows[j]` has bit `i` for
     /// sprite pixel `(i, j)`, placed at `(x0, y0)` (a sprite at most 64 pixels wide, wholly
     /// inside the image).
-    fn covered(&self, rows: &[u64], x0: usize, y0: usize) -> bool {
+    /// Rows that are not `share`'s are not drawn by this worker, so count as covered.
+    fn covered(&self, rows: &[u64], x0: usize, y0: usize, share: Share) -> bool {
         rows.iter()
             .enumerate()
-            .all(|(j, &m)| self.row(x0, y0 + j) & m == m)
+            .all(|(j, &m)| !share.owns(y0 + j) || self.row(x0, y0 + j) & m == m)
     }
 }
 

@@ -1,0 +1,46 @@
+//! Work of one figure on several threads: when it may, and in pieces whose results do not
+//! depend on the number of threads.
+
+use std::ops::Range;
+
+/// Whether work of one figure may go to rayon's global pool: more than one thread, and not
+/// from a pool's worker (a batch's `-j N` already keeps every core busy with figures, and
+/// a worker waiting on its own pieces would steal other figures meanwhile).
+pub(crate) fn may_share() -> bool {
+    rayon::current_thread_index().is_none() && rayon::current_num_threads() > 1
+}
+
+/// `f` of each piece of `0..n` cut every `piece` (at least 1), in order: on rayon's threads
+/// when [`may_share`] and there are several pieces, else on this one. The pieces are the
+/// same either way, so a result folded from them in order is the same on any number of
+/// threads.
+pub(crate) fn pieces<T: Send>(
+    n: usize,
+    piece: usize,
+    f: impl Fn(Range<usize>) -> T + Sync + Send,
+) -> Vec<T> {
+    use rayon::prelude::*;
+    let piece = piece.max(1);
+    let count = n.div_ceil(piece);
+    let range = |k: usize| k * piece..((k + 1) * piece).min(n);
+    if count > 1 && may_share() {
+        (0..count).into_par_iter().map(|k| f(range(k))).collect()
+    } else {
+        (0..count).map(|k| f(range(k))).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_pieces_cover_the_range_in_order() {
+        for (n, piece) in [(0, 4), (1, 4), (10, 4), (12, 4), (5, 0)] {
+            let got = pieces(n, piece, |r| r);
+            let flat: Vec<usize> = got.iter().flat_map(|r| r.clone()).collect();
+            assert_eq!(flat, (0..n).collect::<Vec<_>>(), "{n} {piece}");
+            assert!(got.iter().all(|r| !r.is_empty() && r.len() <= piece.max(1)));
+        }
+    }
+}
