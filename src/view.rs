@@ -325,6 +325,20 @@ pub fn viewport_in(
     plot: [f64; 4],
     extra: &[[f64; 3]],
 ) -> Result<Viewport> {
+    viewport_in_cached(splines, dim, opts, plot, extra, &mut None)
+}
+
+/// [`viewport_in`] keeping the data's extents in `cache` for the next call with the same
+/// splines, options and `extra` (a layout tries several plot areas; the extents of a long
+/// curve are a pass over all its segments).
+pub(crate) fn viewport_in_cached(
+    splines: &[&CubicSpline],
+    dim: usize,
+    opts: &ViewOptions,
+    plot: [f64; 4],
+    extra: &[[f64; 3]],
+    cache: &mut Option<[(f64, f64); 2]>,
+) -> Result<Viewport> {
     let (view, proj) = projection(opts.view, dim);
     let plane = matches!(view, View::Xy | View::Xz | View::Yz);
     let log = [opts.xscale == Scale::Log, opts.yscale == Scale::Log];
@@ -342,7 +356,7 @@ pub fn viewport_in(
     // Both axes' exact extents in one pass over each spline's segments.
     let need_extent = opts.xlim.is_none() || opts.ylim.is_none() || log != [false, false];
     let e = if need_extent {
-        extents(splines, extra, proj)
+        *cache.get_or_insert_with(|| extents(splines, extra, proj))
     } else {
         [(f64::INFINITY, f64::NEG_INFINITY); 2]
     };

@@ -24,10 +24,12 @@ pub(super) fn marker_points(file: &FittedFile, vp: &Viewport) -> Vec<Vec<[f64; 2
             let s = &c.spline;
             let knots = s.knots().len();
             let shown = if s.is_closed() { knots - 1 } else { knots };
-            (0..shown)
-                .filter_map(|k| vp.map(s.point(k)))
-                .filter(|p| !vp.clipped || inside(*p, vp.plot))
-                .collect()
+            crate::parallel::pieces(shown, 8192, |r| {
+                r.filter_map(|k| vp.map(s.point(k)))
+                    .filter(|p| !vp.clipped || inside(*p, vp.plot))
+                    .collect::<Vec<_>>()
+            })
+            .concat()
         })
         .collect()
 }

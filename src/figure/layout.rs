@@ -6,7 +6,7 @@ use crate::error::Result;
 use crate::spline::CubicSpline;
 use crate::style::{Style, View};
 use crate::text::{self, TextStyle};
-use crate::view::{Viewport, viewport_in};
+use crate::view::{Viewport, viewport_in_cached};
 
 use super::{Box3d, FigureAxes};
 
@@ -78,7 +78,14 @@ pub(super) fn layout(
     };
     let mut plot = [m, m, w - m - room.right, h - m];
     if !has_text {
-        let mut vp = viewport_in(splines, dim, &opts, inner_of(plot, 0.0), &corners)?;
+        let mut vp = viewport_in_cached(
+            splines,
+            dim,
+            &opts,
+            inner_of(plot, 0.0),
+            &corners,
+            &mut None,
+        )?;
         vp.plot = plot;
         return Ok((vp, None, None));
     }
@@ -90,8 +97,10 @@ pub(super) fn layout(
             super::fit_title(ts, t, 1.2 * mx.font, w - 2.0 * m)
         });
     let mut result = None;
+    let mut extents = None;
     for _ in 0..4 {
-        let vp = viewport_in(splines, dim, &opts, inner_of(plot, box_room), &corners)?;
+        let inner = inner_of(plot, box_room);
+        let vp = viewport_in_cached(splines, dim, &opts, inner, &corners, &mut extents)?;
         let (vp, fig_axes, next) = mx.pass(vp, plot, &title, &room);
         let settled = next.iter().zip(&plot).all(|(a, b)| (a - b).abs() < 0.5);
         result = Some((vp, fig_axes));
