@@ -61,6 +61,39 @@ impl Share {
         owner == self.index
     }
 
+    /// The rows of `y0..y0 + n` that are this worker's, as one range (rows above 0 left
+    /// out), when they make one: always for `n` up to [`BAND_ROWS`] (at most two bands,
+    /// and neighbouring bands have different owners), else `None` (ask row by row).
+    #[inline(always)]
+    pub fn owned_rows(self, y0: i64, n: i64) -> Option<std::ops::Range<i64>> {
+        let (lo, hi) = (y0.max(0), y0.saturating_add(n.max(0)));
+        if lo >= hi {
+            return Some(lo..lo);
+        }
+        if self.workers == 1 {
+            return Some(lo..hi);
+        }
+        if n > BAND_ROWS as i64 {
+            return None;
+        }
+        let band = BAND_ROWS as i64;
+        let split = (lo / band + 1) * band;
+        if split >= hi {
+            return Some(if self.owns(lo as usize) {
+                lo..hi
+            } else {
+                lo..lo
+            });
+        }
+        Some(if self.owns(lo as usize) {
+            lo..split
+        } else if self.owns(split as usize) {
+            split..hi
+        } else {
+            lo..lo
+        })
+    }
+
     /// Whether any row of `lo..=hi` (pixels, any values; `hi < lo` is none) is this
     /// worker's.
     #[inline(always)]
@@ -179,6 +212,26 @@ mod tests {
                         (y / BAND_ROWS) % workers == index,
                         "{workers} {y}"
                     );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn owned_rows_are_the_rows_owned() {
+        for workers in 1..=4 {
+            for index in 0..workers {
+                let s = Share::new(workers, index);
+                for y0 in -70..300i64 {
+                    for n in [0, 1, 17, 63, 64, 65, 130] {
+                        let want: Vec<i64> = (y0.max(0)..y0 + n)
+                            .filter(|&y| s.owns(y as usize))
+                            .collect();
+                        match s.owned_rows(y0, n) {
+                            Some(r) => assert_eq!(r.collect::<Vec<_>>(), want, "{y0} {n}"),
+                            None => assert!(n > BAND_ROWS as i64 && workers > 1),
+                        }
+                    }
                 }
             }
         }

@@ -146,22 +146,31 @@ impl SpriteCache {
         let sprite = &s.phases[phase];
         let side = s.side as i64;
         let share = layer.share;
-        if !share.owns_any(iy as f64, (iy + side - 1) as f64) {
-            return;
-        }
+        // The sprite's rows this worker draws (one stretch, or row by row when the sprite
+        // is taller than a band).
+        let (rows, by_row) = match share.owned_rows(iy, side) {
+            Some(r) if r.is_empty() => return,
+            Some(r) => (r.start - iy..r.end - iy, false),
+            None => (0..side, true),
+        };
         if side <= 64
             && ix >= 0
             && iy >= 0
             && ix + side <= w
             && iy + side <= h
-            && cells.covered(&s.rows[phase], ix as usize, iy as usize, share)
+            && cells.covered(
+                &s.rows[phase][rows.start as usize..rows.end as usize],
+                ix as usize,
+                (iy + rows.start) as usize,
+                share,
+            )
         {
             return;
         }
         let inside = side <= 64 && ix >= 0 && ix + side <= w;
-        for sy in 0..side {
+        for sy in rows {
             let dy = iy + sy;
-            if dy < 0 || dy >= h || !share.owns(dy as usize) {
+            if dy < 0 || dy >= h || (by_row && !share.owns(dy as usize)) {
                 continue;
             }
             let dyu = dy as usize;
@@ -384,9 +393,10 @@ impl Cells {
     /// inside the image).
     /// Rows that are not `share`'s are not drawn by this worker, so count as covered.
     fn covered(&self, rows: &[u64], x0: usize, y0: usize, share: Share) -> bool {
+        let mine = |y: usize| rows.len() <= BAND_ROWS || share.owns(y);
         rows.iter()
             .enumerate()
-            .all(|(j, &m)| !share.owns(y0 + j) || self.row(x0, y0 + j) & m == m)
+            .all(|(j, &m)| !mine(y0 + j) || self.row(x0, y0 + j) & m == m)
     }
 }
 
