@@ -109,7 +109,8 @@ impl Share {
         if last - first + 1 >= self.workers {
             return true;
         }
-        (first..=last).any(|b| b % self.workers == self.index)
+        // Fewer bands than workers (at most workers - 1 of them): each by the quick remainder.
+        (first..=last).any(|b| self.owns(b * BAND_ROWS))
     }
 }
 
