@@ -220,3 +220,29 @@ fn render_gives_the_same_file_on_one_thread_and_on_two() {
     );
     assert!(files[0] != files[2]);
 }
+
+#[test]
+fn a_figure_made_inside_a_pool_worker_is_the_figure_made_on_every_thread() {
+    // Inside a pool's worker (as in `batch -j N`) the figure is built and drawn on that one
+    // thread: the data window, the culling under markers, the flattening and the bands all
+    // take their serial paths. Outside, they share out. The bytes must not tell.
+    let walk = walk_csv(20_000, 0x9e37_79b9_7f4a_7c15);
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    for marker in [MarkerShape::Circle, MarkerShape::None, MarkerShape::Square] {
+        let style = Style {
+            marker,
+            width: 900,
+            height: 700,
+            ..base()
+        };
+        let render = |csv: &str| {
+            let points = parse_points(csv.as_bytes(), "walk.csv", &Default::default()).unwrap();
+            let fitted = fit_point_file(&points, FitOptions::default()).unwrap();
+            let list = display_list(&build_figure(&fitted, &style).unwrap(), &style).unwrap();
+            splinefig::render::raster::draw(&list, &mut Timings::default()).unwrap()
+        };
+        let shared = render(&walk);
+        let alone = pool.install(|| render(&walk));
+        assert!(shared == alone, "{marker:?}: the figures differ");
+    }
+}

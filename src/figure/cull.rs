@@ -90,7 +90,7 @@ pub(super) fn hidden_segments(
 }
 
 /// Segments (or knots) per piece of the culling handed to a thread.
-const PIECE: usize = 8192;
+const PIECE: usize = 2048;
 
 /// Segments left visible by their own markers beyond which the union of every marker's
 /// core is worth building (a bit per pixel, a few rows per marker).
@@ -107,6 +107,9 @@ pub(super) struct MarkerCover {
 
 impl MarkerCover {
     /// The cover of every marker the figure draws, or `None` when no marker hides anything.
+    ///
+    /// Many markers are drawn on rayon's threads, each thread setting the bits of its own
+    /// bands of [`COVER_BAND`] rows (an OR of the same discs, so the same bits).
     pub(super) fn build(
         file: &FittedFile,
         style: &Style,
@@ -115,76 +118,64 @@ impl MarkerCover {
     ) -> Option<MarkerCover> {
         let (width, height) = (style.width as usize, style.height as usize);
         let words = width.div_ceil(64);
-        let mut cover = MarkerCover {
+        // Each curve's markers with the radius of their cores (the first marker's own).
+        let curves: Vec<(&[[f64; 2]], Option<f64>, Option<f64>)> = file
+            .curves
+            .iter()
+            .zip(markers)
+            .zip(looks)
+            // Lone points are drawn as dots of their own size.
+            .filter(|((c, _), _)| c.spline.segment_count() > 0)
+            .map(|((_, points), look)| {
+                let fill = style.marker_color.unwrap_or(look.color);
+                let core = |shape| marker_core(shape, style.marker_size, fill);
+                (&points[..], core(look.first_marker), core(look.marker))
+            })
+            .collect();
+        let any = curves.iter().any(|&(points, first, usual)| {
+            (!points.is_empty() && first.is_some()) || (points.len() > 1 && usual.is_some())
+        });
+        if !any {
+            return None;
+        }
+        let mut bits = vec![0u64; words * height];
+        let count: usize = curves.iter().map(|c| c.0.len()).sum();
+        let workers = if count >= 2048 && crate::parallel::may_share() {
+            rayon::current_num_threads().clamp(1, 8)
+        } else {
+            1
+        };
+        // Band b of the rows to worker b % workers.
+        let mut shares: Vec<Vec<&mut [u64]>> = (0..workers).map(|_| Vec::new()).collect();
+        for (b, chunk) in bits.chunks_mut((COVER_BAND * words).max(1)).enumerate() {
+            shares[b % workers].push(chunk);
+        }
+        let draw = |k: usize, bands: &mut Vec<&mut [u64]>| {
+            for &(points, first, usual) in &curves {
+                for (i, p) in points.iter().enumerate() {
+                    let Some(core) = (if i == 0 { first } else { usual }) else {
+                        continue;
+                    };
+                    disc_rows(*p, core, width, height, workers, k, |y, x0, x1| {
+                        let band = &mut bands[y / COVER_BAND / workers];
+                        let at = (y % COVER_BAND) * words;
+                        set_bits(&mut band[at..at + words], x0, x1);
+                    });
+                }
+            }
+        };
+        if workers == 1 {
+            shares.iter_mut().enumerate().for_each(|(k, b)| draw(k, b));
+        } else {
+            use rayon::prelude::*;
+            shares.par_iter_mut().enumerate().for_each(|(k, b)| draw(k, b));
+        }
+        Some(MarkerCover {
             words,
             width,
             height,
-            bits: vec![0; words * height],
-        };
-        let mut any = false;
-        for ((c, points), look) in file.curves.iter().zip(markers).zip(looks) {
-            if c.spline.segment_count() == 0 {
-                continue; // lone points are drawn as dots of their own size
-            }
-            let fill = style.marker_color.unwrap_or(look.color);
-            for (i, p) in points.iter().enumerate() {
-                let shape = if i == 0 {
-                    look.first_marker
-                } else {
-                    look.marker
-                };
-                if let Some(core) = marker_core(shape, style.marker_size, fill) {
-                    cover.disc(*p, core);
-                    any = true;
-                }
-            }
-        }
-        any.then_some(cover)
-    }
-
-    /// Marks the pixels whose centres are within `r` of `c`.
-    fn disc(&mut self, c: [f64; 2], r: f64) {
-        // Pixel y's centre is y + 0.5: rows from ceil(cy - r - 0.5) to floor(cy + r - 0.5).
-        // Values are shifted to be positive before truncating (no libm rounding calls).
-        const SHIFT: f64 = 1_000_000.0;
-        let ceil = |v: f64| -> i64 {
-            let t = (v + SHIFT) as i64;
-            t - SHIFT as i64 + i64::from((t as f64) < v + SHIFT)
-        };
-        let floor = |v: f64| -> i64 { (v + SHIFT) as i64 - SHIFT as i64 };
-        if !(c[0].abs() < SHIFT / 2.0 && c[1].abs() < SHIFT / 2.0) {
-            return;
-        }
-        let y0 = ceil(c[1] - r - 0.5).max(0);
-        let y1 = (floor(c[1] + r - 0.5) + 1).min(self.height as i64);
-        for y in y0..y1 {
-            let dy = y as f64 + 0.5 - c[1];
-            let half = (r * r - dy * dy).max(0.0).sqrt();
-            let x0 = ceil(c[0] - half - 0.5).max(0);
-            let x1 = (floor(c[0] + half - 0.5) + 1).min(self.width as i64);
-            if x0 < x1 {
-                self.set(y as usize, x0 as usize, x1 as usize);
-            }
-        }
-    }
-
-    fn set(&mut self, y: usize, x0: usize, x1: usize) {
-        let row = &mut self.bits[y * self.words..(y + 1) * self.words];
-        for (w, word) in row
-            .iter_mut()
-            .enumerate()
-            .take((x1 - 1) / 64 + 1)
-            .skip(x0 / 64)
-        {
-            let lo = x0.saturating_sub(w * 64).min(64);
-            let hi = (x1 - w * 64).min(64);
-            let mask = if hi - lo == 64 {
-                u64::MAX
-            } else {
-                ((1u64 << (hi - lo)) - 1) << lo
-            };
-            *word |= mask;
-        }
+            bits,
+        })
     }
 
     /// True when every pixel of the box `[x0, x1) x [y0, y1)` inside the image is covered.
@@ -243,6 +234,74 @@ impl MarkerCover {
             crate::parallel::pieces(flags.len(), PIECE, |r| r.map(hides).collect::<Vec<bool>>())
                 .concat();
         *flags = after;
+    }
+}
+
+/// Rows per band of a [`MarkerCover`] drawn on several threads.
+const COVER_BAND: usize = 64;
+
+/// The pixels whose centres are within `r` of `c`, in an image `width x height`, as spans
+/// `f(y, x0, x1)` of each row `y` of worker `k` of `workers` (rows in bands of
+/// [`COVER_BAND`], band b being worker `b % workers`'s).
+fn disc_rows(
+    c: [f64; 2],
+    r: f64,
+    width: usize,
+    height: usize,
+    workers: usize,
+    k: usize,
+    mut f: impl FnMut(usize, usize, usize),
+) {
+    // Pixel y's centre is y + 0.5: rows from ceil(cy - r - 0.5) to floor(cy + r - 0.5).
+    // Values are shifted to be positive before truncating (no libm rounding calls).
+    const SHIFT: f64 = 1_000_000.0;
+    let ceil = |v: f64| -> i64 {
+        let t = (v + SHIFT) as i64;
+        t - SHIFT as i64 + i64::from((t as f64) < v + SHIFT)
+    };
+    let floor = |v: f64| -> i64 { (v + SHIFT) as i64 - SHIFT as i64 };
+    if !(c[0].abs() < SHIFT / 2.0 && c[1].abs() < SHIFT / 2.0) {
+        return;
+    }
+    let y0 = ceil(c[1] - r - 0.5).max(0);
+    let y1 = (floor(c[1] + r - 0.5) + 1).min(height as i64);
+    if y0 >= y1 {
+        return;
+    }
+    let mine = |y: i64| workers == 1 || (y as usize / COVER_BAND) % workers == k;
+    if workers > 1 && !mine(y0) && !mine(y1 - 1) && (y1 - y0) as usize <= COVER_BAND {
+        return; // another worker's rows only
+    }
+    for y in y0..y1 {
+        if !mine(y) {
+            continue;
+        }
+        let dy = y as f64 + 0.5 - c[1];
+        let half = (r * r - dy * dy).max(0.0).sqrt();
+        let x0 = ceil(c[0] - half - 0.5).max(0);
+        let x1 = (floor(c[0] + half - 0.5) + 1).min(width as i64);
+        if x0 < x1 {
+            f(y as usize, x0 as usize, x1 as usize);
+        }
+    }
+}
+
+/// Sets bits `x0..x1` (`x0 < x1`) of a row of words.
+fn set_bits(row: &mut [u64], x0: usize, x1: usize) {
+    for (w, word) in row
+        .iter_mut()
+        .enumerate()
+        .take((x1 - 1) / 64 + 1)
+        .skip(x0 / 64)
+    {
+        let lo = x0.saturating_sub(w * 64).min(64);
+        let hi = (x1 - w * 64).min(64);
+        let mask = if hi - lo == 64 {
+            u64::MAX
+        } else {
+            ((1u64 << (hi - lo)) - 1) << lo
+        };
+        *word |= mask;
     }
 }
 

@@ -504,10 +504,10 @@ impl CubicSpline {
     }
 
     /// [`CubicSpline::range_along`] for two directions in one pass over the segments (in
-    /// pieces of 8 192 knots and segments, on several threads for a long curve, folded in
+    /// pieces of 2 048 knots and segments, on several threads for a long curve, folded in
     /// order: the same values on any number of threads).
     pub fn ranges_along(&self, dirs: [[f64; 3]; 2]) -> [(f64, f64); 2] {
-        const PIECE: usize = 8192;
+        const PIECE: usize = 2048;
         let dot = |v: [f64; 3], d: [f64; 3]| v[0] * d[0] + v[1] * d[1] + v[2] * d[2];
         let empty = [(f64::INFINITY, f64::NEG_INFINITY); 2];
         let fold = |parts: Vec<[(f64, f64); 2]>| {
