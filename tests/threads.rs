@@ -227,7 +227,10 @@ fn a_figure_made_inside_a_pool_worker_is_the_figure_made_on_every_thread() {
     // thread: the data window, the culling under markers, the flattening and the bands all
     // take their serial paths. Outside, they share out. The bytes must not tell.
     let walk = walk_csv(20_000, 0x9e37_79b9_7f4a_7c15);
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     for marker in [MarkerShape::Circle, MarkerShape::None, MarkerShape::Square] {
         let style = Style {
             marker,

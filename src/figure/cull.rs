@@ -168,7 +168,10 @@ impl MarkerCover {
             shares.iter_mut().enumerate().for_each(|(k, b)| draw(k, b));
         } else {
             use rayon::prelude::*;
-            shares.par_iter_mut().enumerate().for_each(|(k, b)| draw(k, b));
+            shares
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(k, b)| draw(k, b));
         }
         Some(MarkerCover {
             words,
