@@ -119,7 +119,7 @@ impl MarkerCover {
         let (width, height) = (style.width as usize, style.height as usize);
         let words = width.div_ceil(64);
         // Each curve's markers with the radius of their cores (the first marker's own).
-        let curves: Vec<(&[[f64; 2]], Option<f64>, Option<f64>)> = file
+        let curves: Vec<CoverCurve<'_>> = file
             .curves
             .iter()
             .zip(markers)
@@ -239,6 +239,9 @@ impl MarkerCover {
         *flags = after;
     }
 }
+
+/// A curve's marker centres with the radius of the first marker's core and of the others'.
+type CoverCurve<'a> = (&'a [[f64; 2]], Option<f64>, Option<f64>);
 
 /// Rows per band of a [`MarkerCover`] drawn on several threads.
 const COVER_BAND: usize = 64;
