@@ -30,6 +30,28 @@ pub(crate) fn pieces<T: Send>(
     }
 }
 
+/// Each piece of `out` (cut every `piece` elements, at least 1) written by `f(start, piece)`,
+/// `start` being the piece's first index: on rayon's threads when [`may_share`] and there
+/// are several pieces, else in turn. The pieces are written in place (no piece buffers to
+/// join), and a fresh buffer's pages are first touched by the threads that fill them.
+pub(crate) fn fill<T: Send>(
+    out: &mut [T],
+    piece: usize,
+    f: impl Fn(usize, &mut [T]) + Sync + Send,
+) {
+    use rayon::prelude::*;
+    let piece = piece.max(1);
+    if out.len() > piece && may_share() {
+        out.par_chunks_mut(piece)
+            .enumerate()
+            .for_each(|(k, chunk)| f(k * piece, chunk));
+    } else {
+        out.chunks_mut(piece)
+            .enumerate()
+            .for_each(|(k, chunk)| f(k * piece, chunk));
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -41,6 +63,19 @@ mod tests {
             let flat: Vec<usize> = got.iter().flat_map(|r| r.clone()).collect();
             assert_eq!(flat, (0..n).collect::<Vec<_>>(), "{n} {piece}");
             assert!(got.iter().all(|r| !r.is_empty() && r.len() <= piece.max(1)));
+        }
+    }
+
+    #[test]
+    fn fill_writes_every_element_from_its_index() {
+        for (n, piece) in [(0, 4), (1, 4), (10, 4), (12, 4), (5, 0), (10_000, 333)] {
+            let mut out = vec![usize::MAX; n];
+            fill(&mut out, piece, |start, chunk| {
+                for (i, v) in chunk.iter_mut().enumerate() {
+                    *v = start + i;
+                }
+            });
+            assert_eq!(out, (0..n).collect::<Vec<_>>(), "{n} {piece}");
         }
     }
 }

@@ -49,11 +49,12 @@ pub(super) fn hidden_segments(
     let n = s.segment_count();
     let knots = n + 1;
     let closed = s.is_closed();
-    let px: Vec<[f64; 2]> = crate::parallel::pieces(knots, PIECE, |r| {
-        r.map(|k| to_px(&vp.transform, s.point(k)))
-            .collect::<Vec<_>>()
-    })
-    .concat();
+    let mut px = vec![[0.0f64; 2]; knots];
+    crate::parallel::fill(&mut px, PIECE, |start, chunk| {
+        for (k, p) in (start..).zip(chunk.iter_mut()) {
+            *p = to_px(&vp.transform, s.point(k));
+        }
+    });
     // The limit at knot k, when its marker is drawn.
     let at = |k: usize| -> Option<f64> {
         let k = if closed && k == n { 0 } else { k };
@@ -84,8 +85,12 @@ pub(super) fn hidden_segments(
         };
         one || both()
     };
-    let hidden =
-        crate::parallel::pieces(n, PIECE, |r| r.map(hides).collect::<Vec<bool>>()).concat();
+    let mut hidden = vec![false; n];
+    crate::parallel::fill(&mut hidden, PIECE, |start, chunk| {
+        for (i, h) in (start..).zip(chunk.iter_mut()) {
+            *h = hides(i);
+        }
+    });
     hidden.contains(&true).then_some(hidden)
 }
 
@@ -218,11 +223,7 @@ impl MarkerCover {
         let n = s.segment_count();
         let flags = hidden.get_or_insert_with(|| vec![false; n]);
         let reach = style.stroke_width / 2.0 + std::f64::consts::FRAC_1_SQRT_2;
-        let before: &[bool] = flags;
         let hides = |i: usize| {
-            if before[i] {
-                return true;
-            }
             let b = s.bezier(i).map(|p| to_px(&vp.transform, p));
             let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
             for p in b {
@@ -233,10 +234,13 @@ impl MarkerCover {
             }
             self.covers(x0 - reach, y0 - reach, x1 + reach, y1 + reach)
         };
-        let after =
-            crate::parallel::pieces(flags.len(), PIECE, |r| r.map(hides).collect::<Vec<bool>>())
-                .concat();
-        *flags = after;
+        crate::parallel::fill(flags, PIECE, |start, chunk| {
+            for (i, h) in (start..).zip(chunk.iter_mut()) {
+                if !*h {
+                    *h = hides(i);
+                }
+            }
+        });
     }
 }
 
