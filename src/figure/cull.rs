@@ -199,13 +199,7 @@ impl MarkerCover {
         (ya..yb).all(|y| {
             let row = &self.bits[y * self.words..(y + 1) * self.words];
             (xa / 64..=(xb - 1) / 64).all(|w| {
-                let lo = xa.saturating_sub(w * 64).min(64);
-                let hi = (xb - w * 64).min(64);
-                let mask = if hi - lo == 64 {
-                    u64::MAX
-                } else {
-                    ((1u64 << (hi - lo)) - 1) << lo
-                };
+                let mask = word_mask(w, xa, xb);
                 row[w] & mask == mask
             })
         })
@@ -304,14 +298,19 @@ fn set_bits(row: &mut [u64], x0: usize, x1: usize) {
         .take((x1 - 1) / 64 + 1)
         .skip(x0 / 64)
     {
-        let lo = x0.saturating_sub(w * 64).min(64);
-        let hi = (x1 - w * 64).min(64);
-        let mask = if hi - lo == 64 {
-            u64::MAX
-        } else {
-            ((1u64 << (hi - lo)) - 1) << lo
-        };
-        *word |= mask;
+        *word |= word_mask(w, x0, x1);
+    }
+}
+
+/// The bits of word `w` (columns `64 w .. 64 w + 64`) that fall in columns `x0..x1`, for a
+/// word those columns touch.
+fn word_mask(w: usize, x0: usize, x1: usize) -> u64 {
+    let lo = x0.saturating_sub(w * 64).min(64);
+    let hi = (x1 - w * 64).min(64);
+    if hi - lo == 64 {
+        u64::MAX
+    } else {
+        ((1u64 << (hi - lo)) - 1) << lo
     }
 }
 
