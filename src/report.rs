@@ -16,6 +16,7 @@ use crate::spline::FittedCurve;
 use crate::spline::FittedFile;
 
 mod fitout;
+mod floats;
 
 /// Output format of `fit`.
 ///
@@ -453,7 +454,7 @@ struct SampleWriter<'a> {
     dim: usize,
     derivatives: bool,
     format: SampleFormat,
-    buf: ryu::Buffer,
+    floats: floats::Floats,
 }
 
 impl<'a> SampleWriter<'a> {
@@ -482,7 +483,7 @@ impl<'a> SampleWriter<'a> {
             dim,
             derivatives,
             format,
-            buf: ryu::Buffer::new(),
+            floats: floats::Floats::new(),
         })
     }
 
@@ -511,13 +512,16 @@ impl<'a> SampleWriter<'a> {
         match self.format {
             SampleFormat::Csv => {
                 for s in samples {
-                    write!(self.out, "{ci},{},{}", s.segment, self.buf.format(s.t))?;
+                    write!(self.out, "{ci},{},", s.segment)?;
+                    self.out.write_all(self.floats.csv(s.t))?;
                     for v in &s.point[..dim] {
-                        write!(self.out, ",{}", self.buf.format(*v))?;
+                        self.out.write_all(b",")?;
+                        self.out.write_all(self.floats.csv(*v))?;
                     }
                     if self.derivatives {
                         for v in &s.deriv[..dim] {
-                            write!(self.out, ",{}", self.buf.format(*v))?;
+                            self.out.write_all(b",")?;
+                            self.out.write_all(self.floats.csv(*v))?;
                         }
                     }
                     writeln!(self.out, ",{},{}", c.dataset, c.block)?;

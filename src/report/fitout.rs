@@ -1,5 +1,5 @@
-//! `fit --format csv` and `--format json` written straight into byte buffers: ryu and itoa
-//! digits appended to a `Vec<u8>` (no `write!` machinery per field), the segments of a big
+//! `fit --format csv` and `--format json` written straight into byte buffers: Żmij's and
+//! itoa's digits appended to a `Vec<u8>` (no `write!` machinery per field), the segments of a big
 //! curve formatted in chunks on all cores and written in order, so the bytes are the same
 //! whatever the thread count. The JSON is byte for byte what `serde_json` makes of the
 //! shape documented at [`super::write_fit`] (a test compares them).
@@ -9,6 +9,7 @@ use std::io::{self, Write};
 use rayon::prelude::*;
 
 use super::AXES;
+use super::floats::Floats;
 use crate::spline::{FittedCurve, FittedFile};
 
 /// Segments per chunk formatted by one task.
@@ -17,7 +18,7 @@ const CHUNK: usize = 16_384;
 /// A byte buffer with the number formats of the fit's CSV and JSON.
 struct Out {
     buf: Vec<u8>,
-    ryu: ryu::Buffer,
+    floats: Floats,
     itoa: itoa::Buffer,
 }
 
@@ -25,34 +26,33 @@ impl Out {
     fn with_capacity(n: usize) -> Out {
         Out {
             buf: Vec::with_capacity(n),
-            ryu: ryu::Buffer::new(),
+            floats: Floats::new(),
             itoa: itoa::Buffer::new(),
         }
     }
 
     #[inline]
     fn raw(&mut self, s: &[u8]) {
-        self.buf.extend_from_slice(s);
+        put(&mut self.buf, s);
     }
 
     #[inline]
     fn int(&mut self, v: usize) {
-        self.buf.extend_from_slice(self.itoa.format(v).as_bytes());
+        put(&mut self.buf, self.itoa.format(v).as_bytes());
     }
 
     /// As the CSV writes floats: ryu's shortest round-trip form (`NaN`, `inf` as ryu
     /// prints them).
     #[inline]
     fn csv_f64(&mut self, v: f64) {
-        self.buf.extend_from_slice(self.ryu.format(v).as_bytes());
+        put(&mut self.buf, self.floats.csv(v));
     }
 
-    /// As serde_json writes floats: ryu's form for finite values, `null` otherwise.
+    /// As serde_json writes floats: its form for finite values, `null` otherwise.
     #[inline]
     fn json_f64(&mut self, v: f64) {
         if v.is_finite() {
-            self.buf
-                .extend_from_slice(self.ryu.format_finite(v).as_bytes());
+            put(&mut self.buf, self.floats.json_finite(v));
         } else {
             self.buf.extend_from_slice(b"null");
         }
@@ -76,6 +76,37 @@ impl Out {
         // Writing into a Vec cannot fail.
         let _ = serde_json::to_writer(&mut self.buf, s);
     }
+}
+
+/// Appends `s` to `buf`. A field's digits are a few to 24 bytes, too short for a `memcpy`
+/// call to pay (it was a sixth of the JSON's time): up to 32 bytes go as two overlapping
+/// copies of a fixed size (16, 8 or 4 bytes, moved in registers) into 32 bytes reserved
+/// beyond the end, then the length is cut back.
+#[inline(always)]
+fn put(buf: &mut Vec<u8>, s: &[u8]) {
+    let n = s.len();
+    if n > 32 {
+        buf.extend_from_slice(s);
+        return;
+    }
+    let at = buf.len();
+    buf.extend_from_slice(&[0u8; 32]);
+    let d = &mut buf[at..at + 32];
+    if n >= 16 {
+        d[..16].copy_from_slice(&s[..16]);
+        d[n - 16..n].copy_from_slice(&s[n - 16..n]);
+    } else if n >= 8 {
+        d[..8].copy_from_slice(&s[..8]);
+        d[n - 8..n].copy_from_slice(&s[n - 8..n]);
+    } else if n >= 4 {
+        d[..4].copy_from_slice(&s[..4]);
+        d[n - 4..n].copy_from_slice(&s[n - 4..n]);
+    } else {
+        for (d, s) in d.iter_mut().zip(s) {
+            *d = *s;
+        }
+    }
+    buf.truncate(at + n);
 }
 
 /// Formats `n` items in chunks of [`CHUNK`] on all cores with `each(range, out)` (about
@@ -136,16 +167,16 @@ pub(super) fn write_csv(w: &mut dyn Write, file: &FittedFile) -> io::Result<()> 
             // Each knot's digits once: t1 of a segment is t0 of the next, and both are on
             // every coordinate's row.
             let (mut t0, mut t1) = (Vec::with_capacity(32), Vec::with_capacity(32));
-            let mut ryu = ryu::Buffer::new();
+            let mut floats = Floats::new();
             for si in range.clone() {
                 let g = s.segment(si);
                 if si == range.start {
                     t1.clear();
-                    t1.extend_from_slice(ryu.format(g.t0).as_bytes());
+                    t1.extend_from_slice(floats.csv(g.t0));
                 }
                 std::mem::swap(&mut t0, &mut t1);
                 t1.clear();
-                t1.extend_from_slice(ryu.format(g.t1).as_bytes());
+                t1.extend_from_slice(floats.csv(g.t1));
                 for (k, name) in names.iter().enumerate() {
                     out.int(ci);
                     out.raw(b",");
