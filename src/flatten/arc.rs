@@ -1,8 +1,11 @@
-//! Arc length: Gauss-Legendre between the speed's extrema, to 1e-11 (fixed 16- or 32-point
-//! rules where they agree with the next coarser, else adaptive), and samples evenly spaced
-//! along the curve.
+//! Arc length: in the plane, Gauss-Legendre of an order chosen from a proven error bound
+//! (where the speed's square root is analytic: `arc/bounded.rs`); in 3D, Gauss-Legendre between
+//! the speed's extrema to 1e-11 (fixed 16- or 32-point rules where they agree with the next
+//! coarser, else adaptive); and samples evenly spaced along the curve.
 
 use super::*;
+
+mod bounded;
 
 /// Relative accuracy of arc lengths: each segment's length (and every point placed by
 /// arc length) is within this fraction of the segment's length.
@@ -369,9 +372,11 @@ impl ArcTable {
 }
 
 /// The arc length of a segment, `integral over [t0, t1] of |P'(t)| dt`, in data units,
-/// within [`ARC_LENGTH_TOLERANCE`] of it (relative): Gauss-Legendre quadrature between the
-/// speed's extrema, 8, 16 and 32 points compared on pieces halved until two agree (the quick
-/// rule), else adaptive 5-point pieces, with a bounded amount of work per segment.
+/// within [`ARC_LENGTH_TOLERANCE`] of it (relative), with a bounded amount of work per
+/// segment. In the plane: one Gauss-Legendre rule per piece, its order chosen from the
+/// distance of the speed's complex zeros to the piece, where the error is proven below the
+/// tolerance. In 3D (or on an exact cusp): Gauss-Legendre between the speed's extrema, 8, 16
+/// and 32 points compared on pieces halved until two agree, else adaptive 5-point pieces.
 ///
 /// ```
 /// use splinefig::{FitOptions, Spline, flatten::segment_arc_length};
@@ -388,14 +393,20 @@ pub fn segment_arc_length(seg: &Segment) -> f64 {
 /// cuts and pieces, and the adaptive table it falls back to.
 #[derive(Default)]
 struct LengthScratch {
+    /// The bounded rule's pieces.
+    pieces: Vec<(f64, f64)>,
     cuts: Vec<f64>,
     stack: Vec<(f64, f64, f64)>,
     table: ArcTable,
 }
 
 impl LengthScratch {
-    /// The length of `seg`: the quick rule, else the adaptive table.
+    /// The length of `seg`: the bounded rule in the plane, else the quick rule, else the
+    /// adaptive table.
     fn length(&mut self, seg: &Segment) -> f64 {
+        if let Some(length) = bounded::bounded_length(seg, &mut self.pieces) {
+            return length;
+        }
         quick_length(seg, &mut self.cuts, &mut self.stack).unwrap_or_else(|| {
             self.table.build(seg);
             self.table.length()
