@@ -15,83 +15,140 @@ use crate::spline::{FittedCurve, FittedFile};
 /// Segments per chunk formatted by one task.
 const CHUNK: usize = 16_384;
 
-/// A byte buffer with the number formats of the fit's CSV and JSON.
+/// A byte buffer with the number formats of the fit's CSV and JSON: bytes `..pos` written,
+/// the rest zeroed room. A field's digits are a few to 24 bytes, too short for a `memcpy`
+/// call to pay (those calls were a sixth of the JSON's time, growing the length field by
+/// field another tenth): up to 32 bytes go as two overlapping copies of a fixed size (16, 8
+/// or 4 bytes, moved in registers) into room kept ahead of `pos`.
 struct Out {
     buf: Vec<u8>,
+    pos: usize,
     floats: Floats,
     itoa: itoa::Buffer,
 }
 
+/// Room kept ahead of the written bytes for one short field.
+const SHORT: usize = 32;
+
 impl Out {
     fn with_capacity(n: usize) -> Out {
         Out {
-            buf: Vec::with_capacity(n),
+            // Zeroed by the allocator (fresh pages are zero already).
+            buf: vec![0; n + SHORT],
+            pos: 0,
             floats: Floats::new(),
             itoa: itoa::Buffer::new(),
         }
     }
 
-    #[inline]
+    /// The bytes written.
+    fn bytes(&self) -> &[u8] {
+        &self.buf[..self.pos]
+    }
+
+    /// The bytes written, as a vector.
+    fn into_bytes(mut self) -> Vec<u8> {
+        self.buf.truncate(self.pos);
+        self.buf
+    }
+
+    /// Room for `n` more bytes past `pos`.
+    #[inline(always)]
+    fn room(&mut self, n: usize) {
+        if self.pos + n > self.buf.len() {
+            self.grow(n);
+        }
+    }
+
+    #[cold]
+    fn grow(&mut self, n: usize) {
+        let len = (2 * self.buf.len()).max(self.pos + n + SHORT);
+        self.buf.resize(len, 0);
+    }
+
+    #[inline(always)]
     fn raw(&mut self, s: &[u8]) {
-        put(&mut self.buf, s);
+        let n = s.len();
+        if n > SHORT {
+            self.room(n);
+            self.buf[self.pos..self.pos + n].copy_from_slice(s);
+            self.pos += n;
+            return;
+        }
+        self.room(SHORT);
+        put_short(&mut self.buf[self.pos..self.pos + SHORT], s);
+        self.pos += n;
     }
 
     #[inline]
     fn int(&mut self, v: usize) {
-        put(&mut self.buf, self.itoa.format(v).as_bytes());
+        self.room(SHORT);
+        // At most 20 digits.
+        let s = self.itoa.format(v).as_bytes();
+        put_short(&mut self.buf[self.pos..self.pos + SHORT], s);
+        self.pos += s.len();
     }
 
     /// As the CSV writes floats: ryu's shortest round-trip form (`NaN`, `inf` as ryu
     /// prints them).
     #[inline]
     fn csv_f64(&mut self, v: f64) {
-        put(&mut self.buf, self.floats.csv(v));
+        self.room(SHORT);
+        let s = self.floats.csv(v);
+        put_short(&mut self.buf[self.pos..self.pos + SHORT], s);
+        self.pos += s.len();
     }
 
     /// As serde_json writes floats: its form for finite values, `null` otherwise.
     #[inline]
     fn json_f64(&mut self, v: f64) {
         if v.is_finite() {
-            put(&mut self.buf, self.floats.json_finite(v));
+            self.room(SHORT);
+            let s = self.floats.json_finite(v);
+            put_short(&mut self.buf[self.pos..self.pos + SHORT], s);
+            self.pos += s.len();
         } else {
-            self.buf.extend_from_slice(b"null");
+            self.raw(b"null");
         }
+    }
+
+    /// Writes again the `len` (at most [`SHORT`]) bytes written at `at`.
+    #[inline]
+    fn repeat(&mut self, at: usize, len: usize) {
+        self.room(SHORT);
+        // The fixed-size copy may carry bytes past the field; they lie past `pos` and are
+        // overwritten by what follows.
+        self.buf.copy_within(at..at + SHORT, self.pos);
+        self.pos += len.min(SHORT);
     }
 
     /// `[v0,v1,...]` of the first `dim` values.
     #[inline]
     fn json_coords(&mut self, v: &[f64; 3], dim: usize) {
-        self.buf.push(b'[');
+        self.raw(b"[");
         for (k, x) in v[..dim].iter().enumerate() {
             if k > 0 {
-                self.buf.push(b',');
+                self.raw(b",");
             }
             self.json_f64(*x);
         }
-        self.buf.push(b']');
+        self.raw(b"]");
     }
 
     /// A JSON string, escaped exactly as serde_json escapes it.
     fn json_str(&mut self, s: &str) {
+        let mut text = Vec::new();
         // Writing into a Vec cannot fail.
-        let _ = serde_json::to_writer(&mut self.buf, s);
+        let _ = serde_json::to_writer(&mut text, s);
+        self.raw(&text);
     }
 }
 
-/// Appends `s` to `buf`. A field's digits are a few to 24 bytes, too short for a `memcpy`
-/// call to pay (it was a sixth of the JSON's time): up to 32 bytes go as two overlapping
-/// copies of a fixed size (16, 8 or 4 bytes, moved in registers) into 32 bytes reserved
-/// beyond the end, then the length is cut back.
+/// Copies `s` (at most [`SHORT`] bytes) to the start of `d` ([`SHORT`] bytes) by two
+/// overlapping fixed-size copies.
 #[inline(always)]
-fn put(buf: &mut Vec<u8>, s: &[u8]) {
+fn put_short(d: &mut [u8], s: &[u8]) {
     let n = s.len();
-    if n > 32 {
-        buf.extend_from_slice(s);
-        return;
-    }
-    let at = buf.len();
-    buf.extend_from_slice(&[0u8; 32]);
-    let d = &mut buf[at..at + 32];
     if n >= 16 {
         d[..16].copy_from_slice(&s[..16]);
         d[n - 16..n].copy_from_slice(&s[n - 16..n]);
@@ -106,7 +163,6 @@ fn put(buf: &mut Vec<u8>, s: &[u8]) {
             *d = *s;
         }
     }
-    buf.truncate(at + n);
 }
 
 /// Formats `n` items in chunks of [`CHUNK`] on all cores with `each(range, out)` (about
@@ -128,7 +184,7 @@ fn par_write(
             .map(|r| {
                 let mut out = Out::with_capacity(r.len() * bytes_per_item + 64);
                 each(r.clone(), &mut out);
-                out.buf
+                out.into_bytes()
             })
             .collect()
     };
@@ -265,7 +321,7 @@ fn write_curve(
     } else {
         b",\"closed\":false,\"knots\":"
     });
-    w.write_all(&head.buf)?;
+    w.write_all(head.bytes())?;
     w.write_all(b"[")?;
     par_write(w, knots.len(), 24, &|range, out| {
         for i in range {
@@ -289,18 +345,25 @@ fn write_curve(
         mid.json_coords(&[r[0], r[1], 0.0], 2);
     }
     mid.raw(b"],\"points\":");
-    w.write_all(&mid.buf)?;
+    w.write_all(mid.bytes())?;
     json_rows(w, knots.len(), dim, &|i| s.point(i))?;
     w.write_all(b",\"second_derivatives\":")?;
     json_rows(w, knots.len(), dim, &|i| s.second_derivative(i))?;
     w.write_all(b",\"segments\":[")?;
     par_write(w, s.segment_count(), 100 + 96 * dim, &|range, out| {
+        let mut last_t1: Option<(u64, usize, usize)> = None;
         for i in range {
             let g = s.segment(i);
             out.raw(if i > 0 { b",{\"t0\":" } else { b"{\"t0\":" });
-            out.json_f64(g.t0);
+            // A segment's t0 is the last one's t1: its digits are copied, not made again.
+            match last_t1 {
+                Some((v, at, len)) if v == g.t0.to_bits() => out.repeat(at, len),
+                _ => out.json_f64(g.t0),
+            }
             out.raw(b",\"t1\":");
+            let at = out.pos;
             out.json_f64(g.t1);
+            last_t1 = Some((g.t1.to_bits(), at, out.pos - at));
             for (key, v) in [
                 (&b",\"a\":"[..], g.a),
                 (b",\"b\":", g.b),
@@ -331,7 +394,7 @@ fn write_curve(
             t.json_str(text);
         }
         t.raw(b"]");
-        w.write_all(&t.buf)?;
+        w.write_all(t.bytes())?;
     }
     w.write_all(b"}")
 }
@@ -384,7 +447,7 @@ pub(super) fn write_json(
         }
     }
     tail.raw(b"}\n");
-    w.write_all(&tail.buf)
+    w.write_all(tail.bytes())
 }
 
 #[cfg(test)]
@@ -460,6 +523,8 @@ mod tests {
             ),
             read("NACA 0012\n1 0\n0.5 0.06\n0 0\n0.5 -0.06\n1 0\n", &plain),
             read(&walk(3 * CHUNK + 77), &plain),
+            // Exponents both ways: serde_json's JSON writes 1e+20, the CSV (ryu's form) 1e20.
+            read("1e20 1e-7\n2.5e20 -3e-7\n4e20 2e-7\n7e20 0\n", &plain),
         ];
         let mut checked = 0;
         for file in &cases {

@@ -41,6 +41,17 @@ use super::{ARC_LENGTH_TOLERANCE, ARC_MAX_PIECES, Rule, Segment};
 /// The Gauss-Legendre orders to choose from, smallest first (all even: the sums take nodes
 /// two at a time).
 const ORDERS: [usize; 13] = [2, 4, 6, 8, 10, 12, 16, 20, 24, 32, 40, 48, 64];
+/// The exponents of `rho` that take the bound's `rho^(2n - 2)` from one order to the next
+/// (`rho^2` for the first): 2, 4, 8, 16, 32, each power the square of the one before.
+const STEP_POWERS: [u32; 13] = [2, 4, 4, 4, 4, 4, 8, 8, 8, 16, 16, 16, 32];
+const _: () = {
+    let (mut i, mut e) = (0, 0);
+    while i < ORDERS.len() {
+        e += STEP_POWERS[i];
+        assert!(e as usize == 2 * ORDERS[i] - 2);
+        i += 1;
+    }
+};
 
 /// The rules of [`ORDERS`].
 fn rules() -> &'static [Rule; 13] {
@@ -154,8 +165,9 @@ impl SpeedRoots {
         }
         let mut w = [(0.0, 0.0); 2];
         let (mut rho, mut nearest) = (f64::INFINITY, m);
+        let inv = 1.0 / half;
         for (k, r) in self.roots[..self.count].iter().enumerate() {
-            w[k] = ((r.0 - m) / half, r.1 / half);
+            w[k] = ((r.0 - m) * inv, r.1 * inv);
             let alpha = 0.5 * (abs((w[k].0 - 1.0, w[k].1)) + abs((w[k].0 + 1.0, w[k].1))).max(2.0);
             let rho_k = alpha + (alpha * alpha - 1.0).sqrt();
             if rho_k < rho {
@@ -251,17 +263,23 @@ fn pieces(
         let allowed = per_unit * (b - a);
         let (k, rho, nearest) = roots.bound(m, half);
         // The smallest order whose bound k / rho^(2n - 2) is within the share: the powers
-        // of rho by products, order by order.
-        let r2 = rho * rho;
-        let mut power = r2;
+        // of rho by products of its squarings, order by order.
         let mut order = None;
         if k.is_finite() && rho > 1.0 {
-            for (i, n) in ORDERS.iter().enumerate() {
-                if i > 0 {
-                    for _ in ORDERS[i - 1]..*n {
-                        power *= r2;
-                    }
-                }
+            let r2 = rho * rho;
+            let r4 = r2 * r2;
+            let r8 = r4 * r4;
+            let r16 = r8 * r8;
+            let r32 = r16 * r16;
+            let mut power = 1.0;
+            for (i, p) in STEP_POWERS.iter().enumerate() {
+                power *= match p {
+                    2 => r2,
+                    4 => r4,
+                    8 => r8,
+                    16 => r16,
+                    _ => r32,
+                };
                 if k <= allowed * power {
                     order = Some((i, k / power));
                     break;
