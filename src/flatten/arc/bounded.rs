@@ -19,7 +19,8 @@
 //! tenth of `rho - 1` against rounding in the roots) the integrand is analytic and, since
 //! `|z| <= alpha` there,
 //!
-//! `|sqrt(X^2 + Y^2)| <= M = |A| h^2 (alpha + |w1|) (alpha + |w2|)`.
+//! `|sqrt(X^2 + Y^2)| <= M = |A| h^2 (alpha + |w1|) (alpha + |w2|)`, where each `|w_k|` is
+//! replaced by the semi-major axis of its own ellipse, no smaller.
 //!
 //! The `n`-point Gauss-Legendre rule on `[-1, 1]` then errs by at most
 //! `64 M / (15 (rho^2 - 1) rho^(2n - 2))` (Trefethen, *Approximation Theory and
@@ -140,7 +141,10 @@ impl SpeedRoots {
                 // B = 0 and C = 0: a double root at 0.
                 [zero; 2]
             } else {
-                [div(q, a), div(c, q)]
+                // q / A and C / q as products with the conjugates over the squared moduli.
+                let (ia, iq) = (1.0 / (a.0 * a.0 + a.1 * a.1), 1.0 / (q.0 * q.0 + q.1 * q.1));
+                let (r1, r2) = (mul(q, (a.0, -a.1)), mul(c, (q.0, -q.1)));
+                [(r1.0 * ia, r1.1 * ia), (r2.0 * iq, r2.1 * iq)]
             };
             SpeedRoots {
                 lead: abs(a),
@@ -163,26 +167,27 @@ impl SpeedRoots {
             // A constant speed: every rule is exact.
             return (0.0, f64::INFINITY, m);
         }
-        let mut w = [(0.0, 0.0); 2];
-        let (mut rho, mut nearest) = (f64::INFINITY, m);
+        // Each root's ellipse by its semi-major axis (the smallest is the nearest root's);
+        // a root's |w| is at most its axis.
         let inv = 1.0 / half;
+        let mut axes = [0.0; 2];
+        let (mut alpha, mut nearest) = (f64::INFINITY, m);
         for (k, r) in self.roots[..self.count].iter().enumerate() {
-            w[k] = ((r.0 - m) * inv, r.1 * inv);
-            let alpha = 0.5 * (abs((w[k].0 - 1.0, w[k].1)) + abs((w[k].0 + 1.0, w[k].1))).max(2.0);
-            let rho_k = alpha + (alpha * alpha - 1.0).sqrt();
-            if rho_k < rho {
-                (rho, nearest) = (rho_k, r.0);
+            let w = ((r.0 - m) * inv, r.1 * inv);
+            axes[k] = 0.5 * (abs((w.0 - 1.0, w.1)) + abs((w.0 + 1.0, w.1))).max(2.0);
+            if axes[k] < alpha {
+                (alpha, nearest) = (axes[k], r.0);
             }
         }
         // A margin against rounding in the roots and the ellipse.
-        let rho = 1.0 + 0.9 * (rho - 1.0);
+        let rho = 1.0 + 0.9 * (alpha + (alpha * alpha - 1.0).sqrt() - 1.0);
         if !(rho > 1.0 && rho.is_finite()) {
             return (f64::INFINITY, 1.0, nearest);
         }
         let alpha = 0.5 * (rho + 1.0 / rho);
         let mut m_bound = self.lead * half.powi(self.count as i32);
-        for wk in &w[..self.count] {
-            m_bound *= alpha + abs(*wk);
+        for axis in &axes[..self.count] {
+            m_bound *= alpha + axis;
         }
         let k = 64.0 * m_bound * half / (15.0 * (rho * rho - 1.0));
         (k, rho, nearest)
