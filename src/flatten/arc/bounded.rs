@@ -194,6 +194,19 @@ impl SpeedRoots {
     }
 }
 
+/// The planar derivative's coefficients `[A_x, B_x, C_x, A_y, B_y, C_y]`:
+/// `P'(u) = (A_x u^2 + B_x u + C_x, A_y u^2 + B_y u + C_y)`.
+fn derivative(seg: &Segment) -> [f64; 6] {
+    [
+        3.0 * seg.a[0],
+        2.0 * seg.b[0],
+        seg.c[0],
+        3.0 * seg.a[1],
+        2.0 * seg.b[1],
+        seg.c[1],
+    ]
+}
+
 /// The `rule`'s estimate of the length between local parameters `a`, `b`, the speed
 /// evaluated as `sqrt(X^2 + Y^2)` from the derivative's coefficients `d`
 /// (`[A_x, B_x, C_x, A_y, B_y, C_y]`), which keeps its accuracy where the speed nearly
@@ -222,14 +235,7 @@ pub(super) fn bounded_length(seg: &Segment, stack: &mut Vec<(f64, f64)>) -> Opti
     }
     let roots = SpeedRoots::of(seg)?;
     let h = seg.h();
-    let d = [
-        3.0 * seg.a[0],
-        2.0 * seg.b[0],
-        seg.c[0],
-        3.0 * seg.a[1],
-        2.0 * seg.b[1],
-        seg.c[1],
-    ];
+    let d = derivative(seg);
     // The chord, a lower bound of the length, sets the error allowed: if the length comes
     // out so much longer that a smaller share would have done, the sum of the bounds is
     // still checked against the length found.
@@ -332,7 +338,7 @@ mod tests {
     /// with the whole to 1e-16 of the segment's scale (far more work than the rule; the
     /// near-cusps get pieces that shrink towards them).
     fn brute(seg: &Segment) -> f64 {
-        let d = seg_d(seg);
+        let d = derivative(seg);
         let g = Rule::new(32);
         let h = seg.h();
         let whole = gauss(&d, &g, 0.0, h);
@@ -432,7 +438,7 @@ mod tests {
             let roots = SpeedRoots::of(&seg).unwrap();
             let h = seg.h();
             let (length, spent) =
-                pieces(&roots, &seg_d(&seg), h, 1e-6 * want / h, &mut stack).unwrap();
+                pieces(&roots, &derivative(&seg), h, 1e-6 * want / h, &mut stack).unwrap();
             // A looser budget: the bound still holds where the error is measurable.
             assert!(
                 (length - want).abs() <= spent + 1e-14 * want,
@@ -442,17 +448,6 @@ mod tests {
         }
         // Near-cusps at 1e-8 of the scale take more than the piece budget; the rest do not.
         assert!(bounded >= 2900, "{bounded} of 3000 bounded");
-    }
-
-    fn seg_d(seg: &Segment) -> [f64; 6] {
-        [
-            3.0 * seg.a[0],
-            2.0 * seg.b[0],
-            seg.c[0],
-            3.0 * seg.a[1],
-            2.0 * seg.b[1],
-            seg.c[1],
-        ]
     }
 
     /// The segment of a million-point random walk (centripetal) on which the rule this one
