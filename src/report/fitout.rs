@@ -1,5 +1,5 @@
 //! `fit --format csv` and `--format json` written straight into byte buffers: Żmij's and
-//! itoa's digits appended to a `Vec<u8>` (no `write!` machinery per field), the segments of a big
+//! itoa's digits copied in at a cursor (no `write!` machinery per field), the segments of a big
 //! curve formatted in chunks on all cores and written in order, so the bytes are the same
 //! whatever the thread count. The JSON is byte for byte what `serde_json` makes of the
 //! shape documented at [`super::write_fit`] (a test compares them).
@@ -76,17 +76,14 @@ impl Out {
             return;
         }
         self.room(SHORT);
-        put_short(&mut self.buf[self.pos..self.pos + SHORT], s);
-        self.pos += n;
+        put_short(&mut self.buf, &mut self.pos, s);
     }
 
     #[inline]
     fn int(&mut self, v: usize) {
         self.room(SHORT);
         // At most 20 digits.
-        let s = self.itoa.format(v).as_bytes();
-        put_short(&mut self.buf[self.pos..self.pos + SHORT], s);
-        self.pos += s.len();
+        put_short(&mut self.buf, &mut self.pos, self.itoa.format(v).as_bytes());
     }
 
     /// As the CSV writes floats: ryu's shortest round-trip form (`NaN`, `inf` as ryu
@@ -94,9 +91,7 @@ impl Out {
     #[inline]
     fn csv_f64(&mut self, v: f64) {
         self.room(SHORT);
-        let s = self.floats.csv(v);
-        put_short(&mut self.buf[self.pos..self.pos + SHORT], s);
-        self.pos += s.len();
+        put_short(&mut self.buf, &mut self.pos, self.floats.csv(v));
     }
 
     /// As serde_json writes floats: its form for finite values, `null` otherwise.
@@ -104,9 +99,7 @@ impl Out {
     fn json_f64(&mut self, v: f64) {
         if v.is_finite() {
             self.room(SHORT);
-            let s = self.floats.json_finite(v);
-            put_short(&mut self.buf[self.pos..self.pos + SHORT], s);
-            self.pos += s.len();
+            put_short(&mut self.buf, &mut self.pos, self.floats.json_finite(v));
         } else {
             self.raw(b"null");
         }
@@ -144,11 +137,12 @@ impl Out {
     }
 }
 
-/// Copies `s` (at most [`SHORT`] bytes) to the start of `d` ([`SHORT`] bytes) by two
-/// overlapping fixed-size copies.
+/// Writes `s` (at most [`SHORT`] bytes) at `*pos` of `buf` (which has [`SHORT`] bytes of
+/// room there) by two overlapping fixed-size copies, and moves `*pos` past it.
 #[inline(always)]
-fn put_short(d: &mut [u8], s: &[u8]) {
+fn put_short(buf: &mut [u8], pos: &mut usize, s: &[u8]) {
     let n = s.len();
+    let d = &mut buf[*pos..*pos + SHORT];
     if n >= 16 {
         d[..16].copy_from_slice(&s[..16]);
         d[n - 16..n].copy_from_slice(&s[n - 16..n]);
@@ -163,6 +157,7 @@ fn put_short(d: &mut [u8], s: &[u8]) {
             *d = *s;
         }
     }
+    *pos += n;
 }
 
 /// Formats `n` items in chunks of [`CHUNK`] on all cores with `each(range, out)` (about

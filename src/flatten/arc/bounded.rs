@@ -105,11 +105,10 @@ struct SpeedRoots {
 }
 
 impl SpeedRoots {
-    /// `None` for non-finite coefficients.
-    fn of(seg: &Segment) -> Option<SpeedRoots> {
-        let a = (3.0 * seg.a[0], 3.0 * seg.a[1]);
-        let b = (2.0 * seg.b[0], 2.0 * seg.b[1]);
-        let c = (seg.c[0], seg.c[1]);
+    /// The roots for the derivative's coefficients `d` ([`derivative`]); `None` for
+    /// non-finite coefficients.
+    fn of(d: &[f64; 6]) -> Option<SpeedRoots> {
+        let (a, b, c) = ((d[0], d[3]), (d[1], d[4]), (d[2], d[5]));
         let zero = (0.0, 0.0);
         let found = if a == zero {
             if b == zero {
@@ -233,9 +232,9 @@ pub(super) fn bounded_length(seg: &Segment, stack: &mut Vec<(f64, f64)>) -> Opti
     if seg.a[2] != 0.0 || seg.b[2] != 0.0 || seg.c[2] != 0.0 {
         return None;
     }
-    let roots = SpeedRoots::of(seg)?;
-    let h = seg.h();
     let d = derivative(seg);
+    let roots = SpeedRoots::of(&d)?;
+    let h = seg.h();
     // The chord, a lower bound of the length, sets the error allowed: if the length comes
     // out so much longer that a smaller share would have done, the sum of the bounds is
     // still checked against the length found.
@@ -392,7 +391,7 @@ mod tests {
     #[test]
     fn the_squared_speed_vanishes_at_the_roots_and_their_conjugates() {
         for seg in segments() {
-            let r = SpeedRoots::of(&seg).unwrap();
+            let r = SpeedRoots::of(&derivative(&seg)).unwrap();
             let (a, b, c) = (
                 (3.0 * seg.a[0], 3.0 * seg.a[1]),
                 (2.0 * seg.b[0], 2.0 * seg.b[1]),
@@ -435,10 +434,10 @@ mod tests {
                 (got - want).abs() <= ARC_LENGTH_TOLERANCE * want,
                 "{seg:?}: {got} vs {want}"
             );
-            let roots = SpeedRoots::of(&seg).unwrap();
+            let d = derivative(&seg);
+            let roots = SpeedRoots::of(&d).unwrap();
             let h = seg.h();
-            let (length, spent) =
-                pieces(&roots, &derivative(&seg), h, 1e-6 * want / h, &mut stack).unwrap();
+            let (length, spent) = pieces(&roots, &d, h, 1e-6 * want / h, &mut stack).unwrap();
             // A looser budget: the bound still holds where the error is measurable.
             assert!(
                 (length - want).abs() <= spent + 1e-14 * want,
