@@ -167,6 +167,12 @@ impl<'a> Lexer<'a> {
         self.line += 1;
     }
 
+    /// Skips `lines` lines that the caller read itself, the last ending before byte `next`.
+    pub fn skip_lines(&mut self, lines: usize, next: usize) {
+        self.pos = next;
+        self.line += lines;
+    }
+
     /// The next record, its fields in `fields` (cleared first) when it is data.
     pub fn next_record(
         &mut self,

@@ -40,20 +40,22 @@
 
 mod airfoil;
 mod assembly;
+mod bulk;
 mod layout;
 mod lexer;
 mod number;
 mod opening;
 mod reader;
 mod select;
+mod source;
 pub(crate) mod time;
 
 use std::collections::HashMap;
-use std::io::Read;
 use std::path::Path;
 
 pub use lexer::Delimiter;
 pub use number::MAX_ABS_VALUE;
+pub use source::read_source;
 
 use crate::error::{Error, Result};
 use assembly::{Assembly, FastRow};
@@ -409,76 +411,6 @@ pub fn read_points(path: &Path, options: &ReadOptions) -> Result<PointFile> {
     parse_points(&bytes, &name, options)
 }
 
-/// The bytes of a point file (`-`: standard input) and its name for messages, read with
-/// fallible allocation (a file too big for memory is an error, not an abort).
-///
-/// ```
-/// use splinefig::input::read_source;
-/// let dir = tempfile::tempdir()?;
-/// std::fs::write(dir.path().join("a.csv"), "0 0\n")?;
-/// let (bytes, name) = read_source(&dir.path().join("a.csv"))?;
-/// assert_eq!(bytes, b"0 0\n");
-/// assert!(name.ends_with("a.csv"));
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-pub fn read_source(path: &Path) -> Result<(Vec<u8>, String)> {
-    let io = |source| Error::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let (bytes, name) = if path.as_os_str() == "-" {
-        (
-            read_bounded(std::io::stdin().lock(), 0).map_err(io)?,
-            "<stdin>".to_string(),
-        )
-    } else {
-        let file = std::fs::File::open(path).map_err(io)?;
-        let len = file.metadata().map(|m| m.len()).unwrap_or(0);
-        (
-            read_bounded(file, len).map_err(io)?,
-            path.display().to_string(),
-        )
-    };
-    Ok((bytes, name))
-}
-
-/// Reads everything, taking memory with `try_reserve` so that a file too big for memory is
-/// an error, not an abort.
-fn read_bounded(mut r: impl Read, hint: u64) -> std::io::Result<Vec<u8>> {
-    let too_big = || {
-        std::io::Error::new(
-            std::io::ErrorKind::OutOfMemory,
-            "the file is too large to read into memory",
-        )
-    };
-    let mut buf: Vec<u8> = Vec::new();
-    buf.try_reserve_exact(
-        usize::try_from(hint)
-            .map_err(|_| too_big())?
-            .saturating_add(1),
-    )
-    .map_err(|_| too_big())?;
-    // Into memory already reserved: for a file of known size one `read_to_end` fills it
-    // (never growing the buffer, which would abort when memory runs out); otherwise a chunk
-    // at a time into capacity reserved fallibly.
-    if hint > 0 {
-        r.read_to_end(&mut buf)?;
-        if buf.len() < buf.capacity() {
-            return Ok(buf);
-        }
-    }
-    loop {
-        if buf.len() == buf.capacity() {
-            buf.try_reserve(buf.len().max(64 * 1024))
-                .map_err(|_| too_big())?;
-        }
-        let room = (buf.capacity() - buf.len()) as u64;
-        if (&mut r).take(room).read_to_end(&mut buf)? == 0 {
-            return Ok(buf);
-        }
-    }
-}
-
 /// Which fields of a row hold x, y, (z), t and the label.
 #[derive(Debug)]
 struct Layout {
@@ -651,6 +583,8 @@ struct Reader<'a> {
     x_col: Option<usize>,
     time_cols: Vec<usize>,
     x_text: Vec<(usize, String)>,
+    /// Plain rows in bulk, when they may be read on several threads.
+    bulk: Option<bulk::Bulk>,
 }
 
 /// What the first rows say about the file.

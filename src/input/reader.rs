@@ -64,6 +64,7 @@ impl<'a> Reader<'a> {
             x_col: None,
             time_cols: Vec::new(),
             x_text: Vec::new(),
+            bulk: bulk::Bulk::for_file(bytes.len()),
         })
     }
 
@@ -273,6 +274,8 @@ impl<'a> Reader<'a> {
         let mut st = Rows::default();
         let fast = FastRow::new(layout, self.delimiter, self.options.decimal_comma);
         let mut values = [0.0f64; 4];
+        // Where the run of plain rows up to here began.
+        let mut run: Option<usize> = None;
         loop {
             // Plain rows in one pass; anything else takes the general path below.
             if let (Some(f), Some((_, width))) = (&fast, st.first_data)
@@ -280,6 +283,7 @@ impl<'a> Reader<'a> {
                 && let Some((n, next)) = f.read(self.bytes, lx.pos(), self.eol, &mut values)
                 && n <= width
             {
+                let run_start = *run.get_or_insert(lx.pos());
                 let line = lx.line();
                 lx.skip_line(next);
                 st.content += 1;
@@ -287,8 +291,10 @@ impl<'a> Reader<'a> {
                 asm.started = true;
                 let p = [values[0], values[1], if dim == 3 { values[2] } else { 0.0 }];
                 asm.point(line, p, values[3], None, None, self.source_name)?;
+                self.read_bulk(f, &mut lx, (run_start, width, dim), asm, &mut st)?;
                 continue;
             }
+            run = None;
             let Some(rec) = self.next(&mut lx, &mut fields)? else {
                 break;
             };
@@ -372,6 +378,55 @@ impl<'a> Reader<'a> {
             );
         }
         Ok(st)
+    }
+
+    /// After a plain row, in a run of them from byte `run_start`: the plain rows ahead in
+    /// bulk when the run is long and the file has enough left (`width` fields at most, `dim`
+    /// coordinates), added to the current curve as the row-by-row path adds them.
+    fn read_bulk(
+        &mut self,
+        fast: &FastRow,
+        lx: &mut Lexer<'a>,
+        (run_start, width, dim): (usize, usize, usize),
+        asm: &mut Assembly,
+        st: &mut Rows,
+    ) -> Result<()> {
+        let (start, first_line) = (lx.pos(), lx.line());
+        let run = start - run_start;
+        let Some(bulk) = self.bulk.filter(|b| b.wants(run, self.bytes.len() - start)) else {
+            return Ok(());
+        };
+        let Some(piece) = asm.current.as_mut() else {
+            return Ok(());
+        };
+        let limit = MAX_POINTS.saturating_sub(asm.total);
+        let shape = (width, dim, limit);
+        let got = bulk
+            .read(
+                fast,
+                self.bytes,
+                (start, run),
+                self.eol,
+                shape,
+                &mut piece.points,
+                piece.t.as_mut(),
+            )
+            .and_then(|got| {
+                piece.lines.try_reserve(got.rows)?;
+                piece.lines.extend(first_line..first_line + got.rows);
+                Ok(got)
+            })
+            .map_err(|_| {
+                Error::LimitExceeded(format!(
+                    "{}: out of memory after {} points",
+                    self.source_name,
+                    piece.points.len()
+                ))
+            })?;
+        lx.skip_lines(got.rows, got.end);
+        st.content += got.rows;
+        asm.total += got.rows;
+        Ok(())
     }
 
     /// gnuplot's end of data on `line`: said, with whether lines after it are left unread.
