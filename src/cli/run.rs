@@ -725,10 +725,26 @@ fn fit_at_most(
     Ok(file)
 }
 
+/// Everything `f` writes, to standard output in 64 KiB writes. On unix it goes through a
+/// duplicate of the descriptor: the standard library's stdout is line-buffered, and looks
+/// for the last newline in every write (all of a one-line JSON document of 300 MB, every
+/// time).
 fn write_stdout(f: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> anyhow::Result<()> {
     refuse_closed_stdout()?;
     let stdout = io::stdout();
-    let mut out = io::BufWriter::new(stdout.lock());
+    let mut lock = stdout.lock();
+    lock.flush().context("writing to standard output")?;
+    #[cfg(unix)]
+    {
+        use std::os::fd::AsFd;
+        if let Ok(fd) = lock.as_fd().try_clone_to_owned() {
+            let mut out = io::BufWriter::with_capacity(64 << 10, std::fs::File::from(fd));
+            return f(&mut out)
+                .and_then(|()| out.flush())
+                .context("writing to standard output");
+        }
+    }
+    let mut out = io::BufWriter::new(lock);
     f(&mut out)
         .and_then(|()| out.flush())
         .context("writing to standard output")
