@@ -52,6 +52,23 @@ pub(crate) fn fill<T: Send>(
     }
 }
 
+/// Buffers at least this big (bytes) are first touched on every thread by [`prefault`].
+const PREFAULT_BYTES: usize = 4 << 20;
+
+/// The pages of `v`'s reserved room (its capacity) touched on rayon's threads when
+/// [`may_share`] and the room is big, leaving `v` empty: a fresh buffer's page faults
+/// (one per 4 KiB, several microseconds each on some machines) are then taken by every
+/// thread, not by the one that fills it in turn.
+pub(crate) fn prefault<T: Copy + Default + Send + Sync>(v: &mut Vec<T>) {
+    use rayon::prelude::*;
+    let room = v.capacity();
+    if room * std::mem::size_of::<T>() >= PREFAULT_BYTES && may_share() {
+        v.clear();
+        v.par_extend(rayon::iter::repeat_n(T::default(), room));
+        v.clear();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -63,6 +80,19 @@ mod tests {
             let flat: Vec<usize> = got.iter().flat_map(|r| r.clone()).collect();
             assert_eq!(flat, (0..n).collect::<Vec<_>>(), "{n} {piece}");
             assert!(got.iter().all(|r| !r.is_empty() && r.len() <= piece.max(1)));
+        }
+    }
+
+    #[test]
+    fn prefault_leaves_the_buffer_empty_with_its_room() {
+        for room in [0, 10, PREFAULT_BYTES / 8 + 1] {
+            let mut v: Vec<f64> = Vec::with_capacity(room);
+            let at = v.as_ptr();
+            prefault(&mut v);
+            assert!(
+                v.is_empty() && v.capacity() >= room && v.as_ptr() == at,
+                "{room}"
+            );
         }
     }
 

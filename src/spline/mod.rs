@@ -293,6 +293,9 @@ impl CubicSpline {
             reserve(&mut values, (n + 1) * D)?;
             reserve(&mut second, (n + 1) * D)?;
             reserve(&mut inv_pivots, n + 1)?;
+            for v in [&mut knots, &mut values, &mut second, &mut *inv_pivots] {
+                crate::parallel::prefault(v);
+            }
             // Pass 1: knots, values, rows, forward elimination. Row i (interior knot i) is
             // `h_{i-1} S''_{i-1} + 2 (h_{i-1} + h_i) S''_i + h_i S''_{i+1} = k_i`.
             let mut t = column.map_or(0.0, |c| c[0]);
