@@ -405,11 +405,17 @@ fn draw_markers(
         if front_to_back {
             let mut cells = sprite::Cells::new(w, h);
             let mut layer = sprite::TileLayer::new(w, h, band.share());
+            let share = band.share();
             for m in run.iter().rev() {
                 let key = key_of(m);
                 let mask_data = mask.filter(|_| m.clipped).map(|m| m.data());
+                // A sprite's rows lie within its side of the centre: markers wholly in
+                // other workers' rows are passed over before they are placed.
+                let reach = sprite::side_of(m.size) as f64;
                 for p in m.centres.iter().rev() {
-                    sprites.draw_under(&mut layer, &mut cells, key, p[0], p[1], mask_data);
+                    if share.owns_any(p[1] - reach, p[1] + reach) {
+                        sprites.draw_under(&mut layer, &mut cells, key, p[0], p[1], mask_data);
+                    }
                 }
             }
             layer.composite_over(band);

@@ -400,6 +400,12 @@ impl Cells {
     }
 }
 
+/// The side (pixels) of the sprite of a marker `size` pixels wide: room for the outline and
+/// the anti-aliasing around it.
+pub(super) fn side_of(size: f64) -> usize {
+    (size + 4.0).ceil() as usize + 1
+}
+
 /// `v / 255` rounded, for `v <= 255 * 255`.
 fn div255(v: u32) -> u8 {
     ((v + 128 + ((v + 128) >> 8)) >> 8) as u8
@@ -408,7 +414,7 @@ fn div255(v: u32) -> u8 {
 impl Sprites {
     fn render(key: MarkerKey) -> Sprites {
         let size = f64::from_bits(key.size);
-        let side = (size + 4.0).ceil() as usize + 1;
+        let side = side_of(size);
         let centre = (side as f64 - 1.0) / 2.0;
         let mut phases: Vec<Vec<[u8; 4]>> = Vec::with_capacity(PHASES * PHASES);
         for py in 0..PHASES {
