@@ -2,8 +2,10 @@
 what a user would otherwise run: a matplotlib + scipy script and gnuplot 5.4 (pngcairo).
 Peers that are not installed are skipped. Prints a Markdown table.
 
-Usage: python3 benches/peers/whole_process.py [--runs N] [--big]   (from the repository root,
-after `cargo build --release`; --big adds the 1 000 000-point case)"""
+Usage: python3 benches/peers/whole_process.py [--runs N] [--big] [--interleaved] [--exe BINARY]
+(from the repository root, after `cargo build --release`; --big adds the 1 000 000-point case;
+--interleaved runs every tool once per round, N rounds (3 at 1 000 000 points), so that a
+noisy machine's drift falls on all tools alike, and gives each tool's median)"""
 import argparse
 import os
 import random
@@ -57,6 +59,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--big", action="store_true")
+    ap.add_argument("--interleaved", action="store_true")
+    ap.add_argument("--exe", default=os.path.join(ROOT, "target", "release", "splinefig"))
     args = ap.parse_args()
     tmp = tempfile.mkdtemp()
     inputs = [("article example (6 points)", os.path.join(ROOT, "examples", "seed.csv"))]
@@ -65,7 +69,7 @@ def main():
     if args.big:
         walk(os.path.join(tmp, "walk1m.csv"), 1_000_000)
         inputs.append(("1 000 000 points", os.path.join(tmp, "walk1m.csv")))
-    exe = os.path.join(ROOT, "target", "release", "splinefig")
+    exe = args.exe
     out = os.path.join(tmp, "out.png")
     # Circle markers as the peers draw them (splinefig's default, --marker auto, leaves
     # dense walks without markers).
@@ -87,6 +91,17 @@ def main():
     print("| input | tool | median time | vs splinefig |")
     print("|---|---|---|---|")
     for name, path in inputs:
+        if args.interleaved:
+            rounds = 3 if "1 000 000" in name else args.runs
+            times = {tool: [] for tool, _ in tools}
+            for _ in range(rounds):
+                for tool, cmd in tools:
+                    times[tool].append(timed(cmd(path), 1))
+            base = statistics.median(times["splinefig"])
+            for tool, _ in tools:
+                t = statistics.median(times[tool])
+                print(f"| {name} | {tool} | {t * 1000:.1f} ms | {t / base:.1f}x |", flush=True)
+            continue
         base = None
         for tool, cmd in tools:
             runs = 1 if ("1 000 000" in name and tool != "splinefig") else args.runs
