@@ -68,14 +68,11 @@ impl Discs {
                     let mask = if fx * fx + fy * fy <= r * r {
                         FULL
                     } else {
-                        (0..64).fold(0u64, |m, k| {
-                            let (sx, sy) = sample(k);
-                            let (dx, dy) = (x0 + 0.5 + sx - c[0], y0 + 0.5 + sy - c[1]);
-                            if dx * dx + dy * dy <= r * r {
-                                m | (1 << k)
-                            } else {
-                                m
-                            }
+                        // The samples from a table, the bits without branches.
+                        let (ox, oy) = (x0 + 0.5 - c[0], y0 + 0.5 - c[1]);
+                        SAMPLES.iter().enumerate().fold(0u64, |m, (k, &(sx, sy))| {
+                            let (dx, dy) = (ox + sx, oy + sy);
+                            m | (u64::from(dx * dx + dy * dy <= r * r) << k)
                         })
                     };
                     if mask != 0 {
@@ -97,14 +94,21 @@ impl Discs {
     }
 }
 
-/// Sample `k` of 64 relative to the pixel centre: the Hammersley points (as build.rs).
-fn sample(k: usize) -> (f64, f64) {
-    let rev = (k as u32).reverse_bits() >> 26;
-    (
-        (k as f64 + 0.5) / 64.0 - 0.5,
-        (f64::from(rev) + 0.5) / 64.0 - 0.5,
-    )
-}
+/// The 64 samples relative to the pixel centre: the Hammersley points (as build.rs), sample
+/// `k` at `((k + 1/2) / 64 - 1/2, (rev(k) + 1/2) / 64 - 1/2)`.
+const SAMPLES: [(f64, f64); 64] = {
+    let mut s = [(0.0, 0.0); 64];
+    let mut k = 0;
+    while k < 64 {
+        let rev = (k as u32).reverse_bits() >> 26;
+        s[k] = (
+            (k as f64 + 0.5) / 64.0 - 0.5,
+            (rev as f64 + 0.5) / 64.0 - 0.5,
+        );
+        k += 1;
+    }
+    s
+};
 
 impl MaskCanvas {
     /// ORs the disc of `discs` centred on `(cx, cy)` (pixels), its centre kept to 1/16 pixel.
