@@ -80,8 +80,9 @@ impl Bulk {
     /// Reads rows in bulk from `bytes[start..]` (`start` at a line's start, after a run of
     /// `run` bytes of plain rows) into `points` (and `ts`, the `t` column's values, when
     /// given): at most `limit` rows, each of at most `width` fields, 3D when `dim` is 3.
-    /// Nothing is added when the window holds more lines than `limit` (the row-by-row
-    /// reader then says where the limit is reached).
+    /// `None`, with nothing added, when the window holds more lines than `limit`: the
+    /// row-by-row reader then says where the limit is reached (and reads no more in bulk,
+    /// which would count a growing window's lines again at every row).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn read(
         &self,
@@ -92,14 +93,14 @@ impl Bulk {
         (width, dim, limit): (usize, usize, usize),
         points: &mut Vec<[f64; 3]>,
         mut ts: Option<&mut Vec<f64>>,
-    ) -> std::result::Result<Stretch, std::collections::TryReserveError> {
+    ) -> std::result::Result<Option<Stretch>, std::collections::TryReserveError> {
         let none = Stretch {
             rows: 0,
             end: start,
         };
         let pieces = self.pieces(bytes, start, run.max(self.min), eol);
         if pieces.is_empty() {
-            return Ok(none);
+            return Ok(Some(none));
         }
         let counts = self.map(&pieces, |&(p, q)| {
             let slice = &bytes[p..q];
@@ -107,7 +108,7 @@ impl Bulk {
         });
         let lines: usize = counts.iter().sum();
         if lines > limit {
-            return Ok(none);
+            return Ok(None);
         }
         let base = points.len();
         points.try_reserve(lines)?;
@@ -181,7 +182,7 @@ impl Bulk {
         if let Some(ts) = ts {
             ts.truncate(base + kept.rows);
         }
-        Ok(kept)
+        Ok(Some(kept))
     }
 
     /// The window of `window` bytes from `start`, cut at line ends into pieces: `(from, to)`
@@ -277,28 +278,26 @@ mod tests {
             let mut points = vec![[9.0; 3]];
             let whole = (0, 1 << 20);
             let got = bulk.read(&fast, bytes, whole, b'\n', all, &mut points, None);
-            assert_eq!(
-                got.ok(),
-                Some(Stretch {
-                    rows: 1000,
-                    end: blank_at
-                })
-            );
+            let kept = Stretch {
+                rows: 1000,
+                end: blank_at,
+            };
+            assert_eq!(got.ok().flatten(), Some(kept));
             assert_eq!(points.len(), 1001);
             assert_eq!(points[0], [9.0; 3], "what was there stays");
             assert_eq!(points[1000], [999.0, 1998.5, 0.0]);
             // The limit: nothing when the window has more lines than it.
             let got = bulk.read(&fast, bytes, whole, b'\n', (2, 2, 10), &mut points, None);
-            assert_eq!(got.map(|g| g.rows).ok(), Some(0));
+            assert_eq!(got.ok(), Some(None));
             assert_eq!(points.len(), 1001);
             // The window is as long as the run before it, cut back to a line's end.
             let got = bulk.read(&fast, bytes, (0, 64), b'\n', all, &mut points, None);
-            let got = got.expect("memory");
+            let got = got.ok().flatten().expect("a stretch");
             assert!(got.rows > 0 && got.end <= 64 && bytes[got.end - 1] == b'\n');
             // Wider rows than the first data row's width go to the reader.
             let wide = b"1,2,3\n4,5\n";
             let got = bulk.read(&fast, wide, whole, b'\n', all, &mut points, None);
-            assert_eq!(got.map(|g| g.rows).ok(), Some(0));
+            assert_eq!(got.ok().flatten().map(|g| g.rows), Some(0));
         }
     }
 

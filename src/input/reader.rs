@@ -412,8 +412,10 @@ impl<'a> Reader<'a> {
                 piece.t.as_mut(),
             )
             .and_then(|got| {
-                piece.lines.try_reserve(got.rows)?;
-                piece.lines.extend(first_line..first_line + got.rows);
+                if let Some(got) = got {
+                    piece.lines.try_reserve(got.rows)?;
+                    piece.lines.extend(first_line..first_line + got.rows);
+                }
                 Ok(got)
             })
             .map_err(|_| {
@@ -423,6 +425,11 @@ impl<'a> Reader<'a> {
                     piece.points.len()
                 ))
             })?;
+        let Some(got) = got else {
+            // The window goes past the file's limit of points: row by row from here.
+            self.bulk = None;
+            return Ok(());
+        };
         lx.skip_lines(got.rows, got.end);
         st.content += got.rows;
         asm.total += got.rows;
