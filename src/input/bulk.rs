@@ -46,9 +46,10 @@ pub(super) struct Stretch {
 }
 
 impl Bulk {
-    /// Windows are cut into pieces of about this many bytes, and at least
-    /// [`Bulk::MIN_PIECE`].
+    /// Windows are cut into about this many pieces, each of at least [`Bulk::MIN_PIECE`]
+    /// bytes (or the run's minimum, when smaller: tests).
     const PIECES: usize = 16;
+    /// The smallest piece, bytes.
     const MIN_PIECE: usize = 32 << 10;
 
     /// The shortest run before a bulk read, bytes.
