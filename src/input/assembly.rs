@@ -200,6 +200,12 @@ impl FastRow {
         })
     }
 
+    /// The point of values read by [`FastRow::read`] (`z` is 0 unless `dim` is 3).
+    #[inline]
+    pub(super) fn point(values: &[f64; 4], dim: usize) -> [f64; 3] {
+        [values[0], values[1], if dim == 3 { values[2] } else { 0.0 }]
+    }
+
     /// The row starting at `b[i]`: its values into `out` by slot, and `(fields, next line)`;
     /// `None` for anything but a plain row (nothing is changed then).
     #[inline]

@@ -148,8 +148,7 @@ impl Bulk {
             while at < q && rows < slots.len() {
                 match fast.read(bytes, at, eol, &mut values) {
                     Some((n, next)) if n <= width => {
-                        slots[rows] =
-                            [values[0], values[1], if dim == 3 { values[2] } else { 0.0 }];
+                        slots[rows] = FastRow::point(&values, dim);
                         if let Some(t) = t_slots.as_deref_mut() {
                             t[rows] = values[3];
                         }

@@ -289,7 +289,7 @@ impl<'a> Reader<'a> {
                 st.content += 1;
                 asm.row();
                 asm.started = true;
-                let p = [values[0], values[1], if dim == 3 { values[2] } else { 0.0 }];
+                let p = FastRow::point(&values, dim);
                 asm.point(line, p, values[3], None, None, self.source_name)?;
                 self.read_bulk(f, &mut lx, (run_start, width, dim), asm, &mut st)?;
                 continue;

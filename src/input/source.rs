@@ -30,8 +30,10 @@ pub fn read_source(path: &Path) -> Result<(Vec<u8>, String)> {
         )
     } else {
         let file = std::fs::File::open(path).map_err(io)?;
-        let len = file.metadata().map(|m| m.len()).unwrap_or(0);
-        let shared = match read_shared(&file, len) {
+        let (len, regular) = file
+            .metadata()
+            .map_or((0, false), |m| (m.len(), m.is_file()));
+        let shared = match read_shared(&file, len, regular) {
             Some(Ok(bytes)) => Some(bytes),
             Some(Err(e)) if e.kind() == std::io::ErrorKind::OutOfMemory => return Err(io(e)),
             // Anything else (a file that changed size meanwhile): read it in turn.
@@ -89,42 +91,40 @@ const SHARED_READ: u64 = 4 << 20;
 /// Pieces of a shared read.
 const READ_PIECES: usize = 8;
 
+/// The file `file` of `len` bytes (`regular`: a regular file) read in pieces on rayon's
+/// threads ([`read_in_pieces`]) when it is big and one figure may use the pool; `None`
+/// otherwise.
+fn read_shared(file: &std::fs::File, len: u64, regular: bool) -> Option<std::io::Result<Vec<u8>>> {
+    (cfg!(unix) && regular && len >= SHARED_READ && crate::parallel::may_share())
+        .then(|| read_in_pieces(file, len))
+}
+
 /// The whole regular file `file` of `len` bytes read in [`READ_PIECES`] pieces on rayon's
 /// threads, into zeroed memory that the system maps lazily (so the pages are first touched
-/// by the reading threads): `None` when not worth it (a small file, or one figure may not
-/// use the pool), an error when a piece cannot be read whole or memory runs out. A file
-/// that grew meanwhile is read on to its end.
+/// by the reading threads): an error when a piece cannot be read whole or memory runs out.
+/// A file that grew meanwhile is read on to its end.
 #[cfg(unix)]
-fn read_shared(file: &std::fs::File, len: u64) -> Option<std::io::Result<Vec<u8>>> {
+fn read_in_pieces(file: &std::fs::File, len: u64) -> std::io::Result<Vec<u8>> {
     use rayon::prelude::*;
     use std::os::unix::fs::FileExt;
-    if len < SHARED_READ
-        || !crate::parallel::may_share()
-        || !file.metadata().is_ok_and(|m| m.is_file())
-    {
-        return None;
-    }
-    let n = usize::try_from(len).ok()?;
-    let read = || -> std::io::Result<Vec<u8>> {
-        let mut buf = bytemuck::allocation::try_zeroed_vec::<u8>(n).map_err(|()| too_big())?;
-        let piece = n.div_ceil(READ_PIECES);
-        buf.par_chunks_mut(piece)
-            .enumerate()
-            .try_for_each(|(k, chunk)| file.read_exact_at(chunk, (k * piece) as u64))?;
-        // More than the size said (a file still being written): the rest in turn.
-        let mut more = file;
-        more.seek(std::io::SeekFrom::Start(len))?;
-        let rest = read_bounded(more, 0)?;
-        buf.try_reserve_exact(rest.len()).map_err(|_| too_big())?;
-        buf.extend_from_slice(&rest);
-        Ok(buf)
-    };
-    Some(read())
+    let n = usize::try_from(len).map_err(|_| too_big())?;
+    let mut buf = bytemuck::allocation::try_zeroed_vec::<u8>(n).map_err(|()| too_big())?;
+    let piece = n.div_ceil(READ_PIECES).max(1);
+    buf.par_chunks_mut(piece)
+        .enumerate()
+        .try_for_each(|(k, chunk)| file.read_exact_at(chunk, (k * piece) as u64))?;
+    // More than the size said (a file still being written): the rest in turn.
+    let mut more = file;
+    more.seek(std::io::SeekFrom::Start(len))?;
+    let rest = read_bounded(more, 0)?;
+    buf.try_reserve_exact(rest.len()).map_err(|_| too_big())?;
+    buf.extend_from_slice(&rest);
+    Ok(buf)
 }
 
 #[cfg(not(unix))]
-fn read_shared(_file: &std::fs::File, _len: u64) -> Option<std::io::Result<Vec<u8>>> {
-    None
+fn read_in_pieces(_file: &std::fs::File, _len: u64) -> std::io::Result<Vec<u8>> {
+    Err(std::io::Error::other("reads in pieces are for unix"))
 }
 
 fn too_big() -> std::io::Error {
@@ -138,7 +138,8 @@ fn too_big() -> std::io::Error {
 mod tests {
     use super::*;
 
-    /// A big file read in pieces is the file, and so is one that grows past its size.
+    /// A big file read in pieces is the file, and so is one that grows past its size; a
+    /// file that shrank is an error.
     #[test]
     fn shared_reads_give_the_whole_file() {
         let dir = tempfile::tempdir().expect("a temporary directory");
@@ -149,14 +150,15 @@ mod tests {
         std::fs::write(&path, &bytes).expect("written");
         let (got, _) = read_source(&path).expect("read");
         assert!(got == bytes);
-        // A size smaller than the file: the rest is read on.
         let file = std::fs::File::open(&path).expect("opened");
-        if let Some(got) = read_shared(&file, SHARED_READ) {
-            assert!(got.expect("read") == bytes);
-        }
+        let len = bytes.len() as u64;
+        assert!(read_in_pieces(&file, len).expect("read") == bytes);
+        // A size smaller than the file: the rest is read on.
+        assert!(read_in_pieces(&file, SHARED_READ).expect("read") == bytes);
         // A size bigger than the file: an error (the caller reads it again in turn).
-        if let Some(got) = read_shared(&file, bytes.len() as u64 + 10) {
-            assert!(got.is_err());
-        }
+        assert!(read_in_pieces(&file, len + 10).is_err());
+        // Small files and other kinds of file are read in turn.
+        assert!(read_shared(&file, 100, true).is_none());
+        assert!(read_shared(&file, len, false).is_none());
     }
 }
