@@ -219,7 +219,6 @@ fn deflate_band(
     let row_bytes = channels * width;
     let source_row = |y: usize| &image.data[y * 4 * width..(y + 1) * 4 * width];
     let zeros = vec![0u8; 4 * width];
-    let mut scratch = vec![0u8; 4 * width];
     let rows_per_piece = (PIECE_BYTES / (1 + row_bytes)).max(1);
     let mut piece = Vec::with_capacity(rows_per_piece * (1 + row_bytes));
     let mut compress = flate2::Compress::new(flate2::Compression::new(FAST_LEVEL), false);
@@ -235,12 +234,15 @@ fn deflate_band(
             source_row(y - 1)
         };
         let at = piece.len();
-        piece.resize(at + 1 + row_bytes, 2);
+        piece.push(2);
+        piece.resize(at + 1 + row_bytes, 0);
+        // The row above the image counts as zeros, so the first row is filtered whole:
+        // a transparent black pixel there is equal to the zeros and must still be seen.
         let alpha = filter_up_row(
             source_row(y),
             above,
             channels,
-            &mut scratch,
+            y > 0,
             &mut piece[at + 1..],
         );
         if alpha != 255 {
@@ -298,30 +300,55 @@ fn deflate_into(
     }
 }
 
+/// Pixels per block of [`filter_up_row`].
+const FILTER_BLOCK: usize = 16;
+
 /// One row of the Up filter from RGBA rows `row` and `above`: each kept byte minus the one
-/// above it, into `out` (`channels` 3 drops alpha, through `scratch`, a row of RGBA: the
-/// subtraction over whole rows vectorises, a three-byte stride does not). Returns the AND
-/// of the row's alpha bytes when `channels` is 3 (255 when every pixel is opaque), else 255.
+/// above it, into `out` (`channels` 3 drops alpha), which holds zeros. With `skip_equal`,
+/// blocks of [`FILTER_BLOCK`] pixels equal to the ones above are left as they are: they
+/// filter to zeros (the background of most figures), and their alpha is that of the pixels
+/// above, which the caller checks with that row. Returns the AND of the alpha bytes of the
+/// pixels filtered when `channels` is 3 (255 when they are all opaque), else 255.
 fn filter_up_row(
     row: &[u8],
     above: &[u8],
     channels: usize,
-    scratch: &mut [u8],
+    skip_equal: bool,
     out: &mut [u8],
 ) -> u8 {
-    let target = if channels == 4 {
-        &mut *out
-    } else {
-        &mut *scratch
-    };
-    for ((o, c), a) in target.iter_mut().zip(row).zip(above) {
-        *o = c.wrapping_sub(*a);
+    const BYTES: usize = 4 * FILTER_BLOCK;
+    let mut alpha = 255u8;
+    let mut diff = [0u8; BYTES];
+    let blocks = row.chunks(BYTES).zip(above.chunks(BYTES));
+    for ((r, a), o) in blocks.zip(out.chunks_mut(channels * FILTER_BLOCK)) {
+        if skip_equal && same_bytes(r, a) {
+            continue;
+        }
+        let target = if channels == 4 {
+            &mut *o
+        } else {
+            &mut diff[..r.len()]
+        };
+        for ((t, c), b) in target.iter_mut().zip(r).zip(a) {
+            *t = c.wrapping_sub(*b);
+        }
+        if channels == 3 {
+            rgba_to_rgb(&diff[..r.len()], o);
+            alpha &= r.chunks_exact(4).fold(255u8, |acc, p| acc & p[3]);
+        }
     }
-    if channels == 4 {
-        return 255;
-    }
-    rgba_to_rgb(scratch, out);
-    row.chunks_exact(4).fold(255u8, |acc, p| acc & p[3])
+    alpha
+}
+
+/// Whether `a` and `b` (of one length) are equal, eight bytes at a time with no early exit
+/// inside a block (the loop vectorises).
+#[inline]
+fn same_bytes(a: &[u8], b: &[u8]) -> bool {
+    let word = |s: &[u8]| u64::from_le_bytes(s.try_into().unwrap_or([0; 8]));
+    let (wa, wb) = (a.chunks_exact(8), b.chunks_exact(8));
+    // Rows are whole pixels: a tail is one pixel or none.
+    let tail = wa.remainder().iter().zip(wb.remainder()).all(|(x, y)| x == y);
+    tail && wa.zip(wb).fold(0u64, |acc, (x, y)| acc | (word(x) ^ word(y))) == 0
 }
 
 /// Drops the alpha byte of every pixel of a row; four pixels at a time through `u32`s so
@@ -500,6 +527,61 @@ mod tests {
         // 700 x 1100 RGB rows of 2101 bytes: 748 rows per band, so two bands.
         for translucent in [None, Some((3, 1099)), Some((699, 0)), Some((0, 750))] {
             let image = noisy(700, 1100, translucent);
+            let bytes = encode_png(&image, 96.0, Compression::Fast).unwrap();
+            let (color, pixels) = decode_rgba(&bytes);
+            let want = if translucent.is_some() {
+                png::ColorType::Rgba
+            } else {
+                png::ColorType::Rgb
+            };
+            assert_eq!(color, want, "{translucent:?}");
+            assert!(pixels == *image.data, "{translucent:?}: pixels differ");
+        }
+    }
+
+    /// A white image of odd width with one dark pixel per row, every third row a copy of
+    /// the one above (the background rows of a figure), translucent at `translucent` and,
+    /// when the row below is a copy, below it too.
+    fn sparse(width: u32, height: u32, translucent: Option<(u32, u32)>) -> Image {
+        let (w, h) = (width as usize, height as usize);
+        let mut data = vec![255u8; 4 * w * h];
+        for y in 0..h {
+            if y % 3 == 0 && y > 0 {
+                data.copy_within(4 * w * (y - 1)..4 * w * y, 4 * w * y);
+                continue;
+            }
+            let x = (y * 37) % w;
+            data[4 * (y * w + x)..4 * (y * w + x) + 3].copy_from_slice(&[0, 114, y as u8]);
+        }
+        if let Some((x, y)) = translucent {
+            let (x, y) = (x as usize, y as usize);
+            data[4 * (y * w + x) + 3] = 17;
+            if (y + 1) % 3 == 0 && y + 1 < h {
+                data[4 * ((y + 1) * w + x) + 3] = 17;
+            }
+        }
+        Image {
+            width,
+            height,
+            data: data.into(),
+        }
+    }
+
+    #[test]
+    fn rows_like_the_one_above_decode_to_the_image_and_keep_translucency() {
+        // 701 x 1100 RGB rows of 2104 bytes: 747 rows per band. A translucent pixel in a
+        // band's last row whose copy starts the next band, in the first rows, at either end
+        // of a row, and in rows whose copy follows.
+        let cases = [
+            None,
+            Some((5, 746)),
+            Some((0, 1)),
+            Some((700, 2)),
+            Some((350, 0)),
+            Some((699, 1099)),
+        ];
+        for translucent in cases {
+            let image = sparse(701, 1100, translucent);
             let bytes = encode_png(&image, 96.0, Compression::Fast).unwrap();
             let (color, pixels) = decode_rgba(&bytes);
             let want = if translucent.is_some() {

@@ -1,0 +1,53 @@
+//! PNG encoding speed (`png_out::encode_png`, `Compression::Fast`: the Up filter, deflate
+//! level 2 in bands) of two 1600x1200 figures drawn by `Figure`: the article's six points
+//! (a mostly blank image) and 10 000 random-walk points with circle markers (a dense one).
+//! `cargo bench --bench encode`.
+
+use std::hint::black_box;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use splinefig::Figure;
+use splinefig::png_out::{Compression, encode_png};
+
+#[path = "common/mod.rs"]
+mod common;
+use common::random_walk;
+
+const ARTICLE: [[f64; 2]; 6] = [
+    [2041.68, 1575.59],
+    [2830.84, 2298.99],
+    [3685.07, 1900.71],
+    [4191.15, 1353.67],
+    [4889.14, 1648.74],
+    [5403.39, 2536.84],
+];
+
+fn bench_encode(c: &mut Criterion) {
+    let walk: Vec<[f64; 2]> = random_walk(10_000)
+        .points
+        .iter()
+        .map(|p| [p[0], p[1]])
+        .collect();
+    let figures = [
+        ("article", Figure::new().curve(&ARTICLE[..], Default::default())),
+        (
+            "walk_10k_circles",
+            Figure::new()
+                .curve(&walk[..], Default::default())
+                .set("marker", "circle")
+                .unwrap(),
+        ),
+    ];
+    let mut group = c.benchmark_group("encode_png");
+    group.sample_size(30);
+    for (name, figure) in figures {
+        let image = figure.size("1600x1200").render_image().unwrap();
+        group.bench_with_input(BenchmarkId::new("fast", name), &image, |b, image| {
+            b.iter(|| encode_png(black_box(image), 96.0, Compression::Fast).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_encode);
+criterion_main!(benches);
