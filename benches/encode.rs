@@ -29,7 +29,10 @@ fn bench_encode(c: &mut Criterion) {
         .map(|p| [p[0], p[1]])
         .collect();
     let figures = [
-        ("article", Figure::new().curve(&ARTICLE[..], Default::default())),
+        (
+            "article",
+            Figure::new().curve(&ARTICLE[..], Default::default()),
+        ),
         (
             "walk_10k_circles",
             Figure::new()

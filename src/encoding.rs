@@ -18,7 +18,8 @@ pub enum Compression {
     /// fdeflate with the Paeth filter, RGBA as rendered: the quickest on one core, files
     /// about 1.7x [`Compression::Fast`]'s.
     Fastest,
-    /// The Up filter and deflate level 2 in bands on all cores (see [`crate::png_out::encode_png`]).
+    /// Rows unfiltered or with the Up filter, and deflate level 2, in bands on all cores
+    /// (see [`crate::png_out::encode_png`]).
     #[default]
     Fast,
     /// Balanced.

@@ -6,15 +6,17 @@ use std::path::PathBuf;
 use crate::error::{Error, Result};
 use crate::raster::Image;
 
+mod filter;
+
 pub use crate::encoding::Compression;
 
 /// Encodes `image` as PNG, 8 bits: RGB when every pixel is opaque, else RGBA; a pHYs chunk
 /// for `dpi` (pixels per metre = dpi / 0.0254); a tEXt `Software` entry naming this version;
 /// no timestamp, so the same image gives the same bytes on every run and every machine.
 ///
-/// [`Compression::Fast`] is the Up filter with deflate level 2 (zlib-rs): the article's
-/// figure with axes and grid at 1600x1200 is 71 KB, 1.2x matplotlib's 60 KB for the same
-/// figure, in about 3.5 ms (benches/peers/png_size.py; the README has the table).
+/// [`Compression::Fast`] is rows unfiltered or with the Up filter, whichever suits each row,
+/// with deflate level 2 (zlib-rs), in bands on every core (benches/peers/png_size.py and `cargo bench --bench encode` measure it; the
+/// README has the tables).
 ///
 /// ```
 /// use splinefig::png_out::{Compression, encode_png};
@@ -44,10 +46,10 @@ pub fn encode_png_with_text(
     texts: &[(&str, &str)],
 ) -> Result<Vec<u8>> {
     let mut out = Vec::with_capacity(image.data.len() / 8 + 1024);
-    // The fast level learns opacity while it filters (one pass over the image, not two: a
-    // pass costs about 1.2 ms at 1600x1200).
+    // The fast level learns opacity while it drops the alpha bytes (one pass over the
+    // image, not two: a pass costs about 1.2 ms at 1600x1200).
     let (fast_idat, opaque) = if compression == Compression::Fast {
-        let (idat, opaque) = deflate_up_parallel(image)?;
+        let (idat, opaque) = deflate_rows_parallel(image)?;
         (Some(idat), opaque)
     } else {
         (
@@ -65,7 +67,7 @@ pub fn encode_png_with_text(
         });
         enc.set_depth(png::BitDepth::Eight);
         match compression {
-            // The image data is made by `deflate_up_parallel`; this only names it.
+            // The image data is made by `deflate_rows_parallel`; this only names it.
             Compression::Fast => enc.set_deflate_compression(png::DeflateCompression::Level(2)),
             Compression::Fastest => {
                 enc.set_compression(png::Compression::Fastest);
@@ -111,13 +113,13 @@ pub fn encode_png_with_text(
     Ok(out)
 }
 
-/// Rows per band of [`deflate_up_parallel`] are chosen so that a band holds about this many
-/// filtered bytes: fewer bands compress better (each starts with an empty window), more
+/// Rows per band of [`deflate_rows_parallel`] are chosen so that a band holds about this many
+/// scanline bytes: fewer bands compress better (each starts with an empty window), more
 /// bands share out better. At 1600x1200 RGB: 4 bands, encoded in 3.4-3.8 ms on 2 cores
 /// (1 MiB: 6 bands, 4.0 ms; 2 MiB: 3 bands, 4.2 ms; the file within 0.6 %).
 const BAND_BYTES: usize = 3 << 19;
 
-/// Filtered rows are handed to the compressor this many bytes at a time, from one buffer
+/// Scanlines are handed to the compressor this many bytes at a time, from one buffer
 /// that stays in cache (a whole band's buffer costs its page faults: 2 ms at 1600x1200).
 const PIECE_BYTES: usize = 64 << 10;
 
@@ -126,17 +128,18 @@ const PIECE_BYTES: usize = 64 << 10;
 /// against 123 KB; level 1 is zlib-rs' static-Huffman "quick" strategy, 145 KB there.
 const FAST_LEVEL: u32 = 2;
 
-/// The zlib stream of the image's rows, each with the Up filter, and whether it is RGB (every
-/// pixel opaque: tried first, checked while filtering) rather than RGBA; made as pigz and mtpng make theirs: the rows are cut into bands of a size fixed
+/// The zlib stream of the image's rows, each unfiltered or with the Up filter
+/// ([`filter`]), and whether it is RGB (every pixel opaque: tried first, checked while
+/// the alpha bytes are dropped) rather than RGBA; made as pigz and mtpng make theirs: the rows are cut into bands of a size fixed
 /// by the image alone ([`BAND_BYTES`]), each band is deflated on its own (in parallel on
 /// rayon's global pool; one after the other on a thread of a pool, such as `batch -j N`'s
 /// workers, which keep every core busy with figures), every band but the last
 /// ending with a sync flush on a byte boundary, and the Adler-32 values are combined. The
 /// bytes are the same whatever the number of threads.
-fn deflate_up_parallel(image: &Image) -> Result<(Vec<u8>, bool)> {
-    match deflate_up_bands(image, 3)? {
+fn deflate_rows_parallel(image: &Image) -> Result<(Vec<u8>, bool)> {
+    match deflate_row_bands(image, 3)? {
         Some(rgb) => Ok((rgb, true)),
-        None => deflate_up_bands(image, 4)?
+        None => deflate_row_bands(image, 4)?
             .map(|rgba| (rgba, false))
             .ok_or_else(unreachable_rgba),
     }
@@ -150,9 +153,9 @@ fn unreachable_rgba() -> Error {
     }
 }
 
-/// [`deflate_up_parallel`] with `channels` 3 (RGB; `None` when a pixel is not opaque) or
+/// [`deflate_rows_parallel`] with `channels` 3 (RGB; `None` when a pixel is not opaque) or
 /// 4 (RGBA).
-fn deflate_up_bands(image: &Image, channels: usize) -> Result<Option<Vec<u8>>> {
+fn deflate_row_bands(image: &Image, channels: usize) -> Result<Option<Vec<u8>>> {
     use rayon::prelude::*;
     let line_bytes = 1 + channels * image.width as usize;
     let height = image.height as usize;
@@ -198,17 +201,17 @@ fn deflate_up_bands(image: &Image, channels: usize) -> Result<Option<Vec<u8>>> {
     Ok(Some(out))
 }
 
-/// One band of [`deflate_up_parallel`]: raw deflate, its input's Adler-32 and length.
+/// One band of [`deflate_rows_parallel`]: raw deflate, its input's Adler-32 and length.
 struct Band {
     bytes: Vec<u8>,
     adler: u32,
     len: u64,
 }
 
-/// Rows `rows` of `image` as PNG scanlines with the Up filter (type 2: each byte minus the
-/// byte above it, the row above the image counting as zeros; `channels` 3 drops alpha),
-/// deflated raw at [`FAST_LEVEL`] and ended by a sync flush, or by the final block when
-/// `last`. `None` (at once) when `channels` is 3 and a pixel is not opaque.
+/// Rows `rows` of `image` as PNG scanlines, each with the filter [`filter`] picks
+/// (`channels` 3 drops alpha), deflated raw at [`FAST_LEVEL`] and ended by a sync flush, or
+/// by the final block when `last`. `None` (at once) when `channels` is 3 and a pixel is not
+/// opaque.
 fn deflate_band(
     image: &Image,
     channels: usize,
@@ -218,7 +221,6 @@ fn deflate_band(
     let width = image.width as usize;
     let row_bytes = channels * width;
     let source_row = |y: usize| &image.data[y * 4 * width..(y + 1) * 4 * width];
-    let zeros = vec![0u8; 4 * width];
     let rows_per_piece = (PIECE_BYTES / (1 + row_bytes)).max(1);
     let mut piece = Vec::with_capacity(rows_per_piece * (1 + row_bytes));
     let mut compress = flate2::Compress::new(flate2::Compression::new(FAST_LEVEL), false);
@@ -227,25 +229,10 @@ fn deflate_band(
         adler: 1,
         len: 0,
     };
+    let mut lines = filter::Scanlines::new(width, channels);
     for y in rows.clone() {
-        let above = if y == 0 {
-            &zeros[..]
-        } else {
-            source_row(y - 1)
-        };
-        let at = piece.len();
-        piece.push(2);
-        piece.resize(at + 1 + row_bytes, 0);
-        // The row above the image counts as zeros, so the first row is filtered whole:
-        // a transparent black pixel there is equal to the zeros and must still be seen.
-        let alpha = filter_up_row(
-            source_row(y),
-            above,
-            channels,
-            y > 0,
-            &mut piece[at + 1..],
-        );
-        if alpha != 255 {
+        let above = (y > 0).then(|| source_row(y - 1));
+        if lines.push(source_row(y), above, &mut piece) != 255 {
             return Ok(None);
         }
         let end = y + 1 == rows.end;
@@ -298,57 +285,6 @@ fn deflate_into(
             out.reserve(out.capacity().max(4096));
         }
     }
-}
-
-/// Pixels per block of [`filter_up_row`].
-const FILTER_BLOCK: usize = 16;
-
-/// One row of the Up filter from RGBA rows `row` and `above`: each kept byte minus the one
-/// above it, into `out` (`channels` 3 drops alpha), which holds zeros. With `skip_equal`,
-/// blocks of [`FILTER_BLOCK`] pixels equal to the ones above are left as they are: they
-/// filter to zeros (the background of most figures), and their alpha is that of the pixels
-/// above, which the caller checks with that row. Returns the AND of the alpha bytes of the
-/// pixels filtered when `channels` is 3 (255 when they are all opaque), else 255.
-fn filter_up_row(
-    row: &[u8],
-    above: &[u8],
-    channels: usize,
-    skip_equal: bool,
-    out: &mut [u8],
-) -> u8 {
-    const BYTES: usize = 4 * FILTER_BLOCK;
-    let mut alpha = 255u8;
-    let mut diff = [0u8; BYTES];
-    let blocks = row.chunks(BYTES).zip(above.chunks(BYTES));
-    for ((r, a), o) in blocks.zip(out.chunks_mut(channels * FILTER_BLOCK)) {
-        if skip_equal && same_bytes(r, a) {
-            continue;
-        }
-        let target = if channels == 4 {
-            &mut *o
-        } else {
-            &mut diff[..r.len()]
-        };
-        for ((t, c), b) in target.iter_mut().zip(r).zip(a) {
-            *t = c.wrapping_sub(*b);
-        }
-        if channels == 3 {
-            rgba_to_rgb(&diff[..r.len()], o);
-            alpha &= r.chunks_exact(4).fold(255u8, |acc, p| acc & p[3]);
-        }
-    }
-    alpha
-}
-
-/// Whether `a` and `b` (of one length) are equal, eight bytes at a time with no early exit
-/// inside a block (the loop vectorises).
-#[inline]
-fn same_bytes(a: &[u8], b: &[u8]) -> bool {
-    let word = |s: &[u8]| u64::from_le_bytes(s.try_into().unwrap_or([0; 8]));
-    let (wa, wb) = (a.chunks_exact(8), b.chunks_exact(8));
-    // Rows are whole pixels: a tail is one pixel or none.
-    let tail = wa.remainder().iter().zip(wb.remainder()).all(|(x, y)| x == y);
-    tail && wa.zip(wb).fold(0u64, |acc, (x, y)| acc | (word(x) ^ word(y))) == 0
 }
 
 /// Drops the alpha byte of every pixel of a row; four pixels at a time through `u32`s so
@@ -522,11 +458,12 @@ mod tests {
         (color, decoded.to_rgba8().into_raw())
     }
 
-    #[test]
-    fn fast_bands_decode_to_the_image_as_rgb_or_rgba() {
-        // 700 x 1100 RGB rows of 2101 bytes: 748 rows per band, so two bands.
-        for translucent in [None, Some((3, 1099)), Some((699, 0)), Some((0, 750))] {
-            let image = noisy(700, 1100, translucent);
+    /// Encodes the image `make` draws with each translucent pixel of `cases` (or none) at
+    /// the fast level and checks that it decodes to the image, as RGBA exactly when a
+    /// pixel is translucent.
+    fn decodes_to_the_image(make: fn(Option<(u32, u32)>) -> Image, cases: &[Option<(u32, u32)>]) {
+        for &translucent in cases {
+            let image = make(translucent);
             let bytes = encode_png(&image, 96.0, Compression::Fast).unwrap();
             let (color, pixels) = decode_rgba(&bytes);
             let want = if translucent.is_some() {
@@ -539,13 +476,26 @@ mod tests {
         }
     }
 
-    /// A white image of odd width with one dark pixel per row, every third row a copy of
-    /// the one above (the background rows of a figure), translucent at `translucent` and,
-    /// when the row below is a copy, below it too.
+    #[test]
+    fn fast_bands_decode_to_the_image_as_rgb_or_rgba() {
+        // 700 x 1100 RGB rows of 2101 bytes: 748 rows per band, so two bands.
+        decodes_to_the_image(
+            |t| noisy(700, 1100, t),
+            &[None, Some((3, 1099)), Some((699, 0)), Some((0, 750))],
+        );
+    }
+
+    /// A white image of odd width with grey grid columns every 10 pixels and one dark pixel
+    /// per row, every third row a copy of the one above (as in a figure's background),
+    /// translucent at `translucent` and, when the row below is a copy, below it too: rows
+    /// of all three kinds (unfiltered, Up, and Up of a row equal to the one above).
     fn sparse(width: u32, height: u32, translucent: Option<(u32, u32)>) -> Image {
         let (w, h) = (width as usize, height as usize);
         let mut data = vec![255u8; 4 * w * h];
         for y in 0..h {
+            for x in (0..w).step_by(10) {
+                data[4 * (y * w + x)..4 * (y * w + x) + 3].copy_from_slice(&[200, 200, 200]);
+            }
             if y % 3 == 0 && y > 0 {
                 data.copy_within(4 * w * (y - 1)..4 * w * y, 4 * w * y);
                 continue;
@@ -568,30 +518,22 @@ mod tests {
     }
 
     #[test]
-    fn rows_like_the_one_above_decode_to_the_image_and_keep_translucency() {
+    fn sparse_rows_decode_to_the_image_and_keep_translucency() {
         // 701 x 1100 RGB rows of 2104 bytes: 747 rows per band. A translucent pixel in a
         // band's last row whose copy starts the next band, in the first rows, at either end
-        // of a row, and in rows whose copy follows.
-        let cases = [
-            None,
-            Some((5, 746)),
-            Some((0, 1)),
-            Some((700, 2)),
-            Some((350, 0)),
-            Some((699, 1099)),
-        ];
-        for translucent in cases {
-            let image = sparse(701, 1100, translucent);
-            let bytes = encode_png(&image, 96.0, Compression::Fast).unwrap();
-            let (color, pixels) = decode_rgba(&bytes);
-            let want = if translucent.is_some() {
-                png::ColorType::Rgba
-            } else {
-                png::ColorType::Rgb
-            };
-            assert_eq!(color, want, "{translucent:?}");
-            assert!(pixels == *image.data, "{translucent:?}: pixels differ");
-        }
+        // of a row (the last one past the four-pixel steps of the alpha check), and in rows
+        // whose copy follows.
+        decodes_to_the_image(
+            |t| sparse(701, 1100, t),
+            &[
+                None,
+                Some((5, 746)),
+                Some((0, 1)),
+                Some((700, 2)),
+                Some((350, 0)),
+                Some((699, 1099)),
+            ],
+        );
     }
 
     #[test]
