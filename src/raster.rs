@@ -124,9 +124,12 @@ impl Pixels {
             && let Some(mut p) = Pixels::mapped(len)
         {
             // A fresh map is zero: a transparent background needs no pass (and no page
-            // is touched until something is drawn there).
+            // is touched until something is drawn there). Else each huge page is faulted
+            // in and filled on one of rayon's threads, when the figure may use them.
             if pixel != [0; 4] {
-                fill(&mut p, pixel);
+                crate::parallel::fill(&mut p, crate::memory::HUGE_PAGE, |_, chunk| {
+                    fill(chunk, pixel)
+                });
             }
             return Some(p);
         }
