@@ -1,26 +1,18 @@
-//! PNG encoding speed (`png_out::encode_png`, `Compression::Fast`: the Up filter, deflate
-//! level 2 in bands) of two 1600x1200 figures drawn by `Figure`: the article's six points
-//! (a mostly blank image) and 10 000 random-walk points with circle markers (a dense one).
-//! `cargo bench --bench encode`.
+//! PNG encoding speed (`png_out::encode_png`, `Compression::Fast`: each row unfiltered or
+//! Up, deflate level 2 in bands) of two 1600x1200 figures drawn by `Figure`: the article's
+//! six points of examples/seed.csv (a mostly blank image) and 10 000 random-walk points with
+//! circle markers (a dense one). `cargo bench --bench encode`.
 
 use std::hint::black_box;
+use std::path::Path;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use splinefig::Figure;
 use splinefig::png_out::{Compression, encode_png};
+use splinefig::{Figure, ReadOptions, read_points};
 
 #[path = "common/mod.rs"]
 mod common;
 use common::random_walk;
-
-const ARTICLE: [[f64; 2]; 6] = [
-    [2041.68, 1575.59],
-    [2830.84, 2298.99],
-    [3685.07, 1900.71],
-    [4191.15, 1353.67],
-    [4889.14, 1648.74],
-    [5403.39, 2536.84],
-];
 
 fn bench_encode(c: &mut Criterion) {
     let walk: Vec<[f64; 2]> = random_walk(10_000)
@@ -31,7 +23,9 @@ fn bench_encode(c: &mut Criterion) {
     let figures = [
         (
             "article",
-            Figure::new().curve(&ARTICLE[..], Default::default()),
+            Figure::from_points_file(
+                read_points(Path::new("examples/seed.csv"), &ReadOptions::default()).unwrap(),
+            ),
         ),
         (
             "walk_10k_circles",

@@ -15,8 +15,8 @@ pub use crate::encoding::Compression;
 /// no timestamp, so the same image gives the same bytes on every run and every machine.
 ///
 /// [`Compression::Fast`] is rows unfiltered or with the Up filter, whichever suits each row,
-/// with deflate level 2 (zlib-rs), in bands on every core (benches/peers/png_size.py and `cargo bench --bench encode` measure it; the
-/// README has the tables).
+/// with deflate level 2 (zlib-rs), in bands on every core (benches/peers/png_size.py and
+/// `cargo bench --bench encode` measure it; the README has the tables).
 ///
 /// ```
 /// use splinefig::png_out::{Compression, encode_png};
@@ -130,8 +130,8 @@ const FAST_LEVEL: u32 = 2;
 
 /// The zlib stream of the image's rows, each unfiltered or with the Up filter
 /// ([`filter`]), and whether it is RGB (every pixel opaque: tried first, checked while
-/// the alpha bytes are dropped) rather than RGBA; made as pigz and mtpng make theirs: the rows are cut into bands of a size fixed
-/// by the image alone ([`BAND_BYTES`]), each band is deflated on its own (in parallel on
+/// the alpha bytes are dropped) rather than RGBA; made as pigz and mtpng make theirs: the
+/// rows are cut into bands of a size fixed by the image alone ([`BAND_BYTES`]), each band is deflated on its own (in parallel on
 /// rayon's global pool; one after the other on a thread of a pool, such as `batch -j N`'s
 /// workers, which keep every core busy with figures), every band but the last
 /// ending with a sync flush on a byte boundary, and the Adler-32 values are combined. The
