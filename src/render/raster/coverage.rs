@@ -41,6 +41,7 @@
 //! Half-widths up to [`MAX_RADIUS`] pixels; thicker strokes are left to tiny-skia. No dashes.
 
 use super::bands::{BAND_ROWS, Bands, Share};
+use super::blend;
 use crate::style::Color;
 
 /// Directions in the half-plane table, over the full turn.
@@ -480,12 +481,9 @@ impl MaskCanvas {
         color: Color,
         clip: Option<[f64; 4]>,
     ) {
-        let (r, g, b, a) = (
-            u32::from(color.r),
-            u32::from(color.g),
-            u32::from(color.b),
-            u32::from(color.a),
-        );
+        let a = u32::from(color.a);
+        // The colour at full alpha; `scale` premultiplies it by a pixel's alpha.
+        let opaque = u32::from_le_bytes([color.r, color.g, color.b, 255]);
         let cover_1d = |lo: f64, hi: f64, p: usize| -> f64 {
             let (p0, p1) = (p as f64, p as f64 + 1.0);
             (p1.min(hi) - p0.max(lo)).clamp(0.0, 1.0)
@@ -525,16 +523,12 @@ impl MaskCanvas {
                     }
                     // alpha = a * cov / 64, straight colour premultiplied by it.
                     let alpha = (a * cov + 32) >> 6;
-                    let px = &mut row[4 * x..4 * x + 4];
                     if alpha == 255 {
-                        px.copy_from_slice(&[r as u8, g as u8, b as u8, 255]);
+                        blend::store(row, x, opaque);
                         continue;
                     }
-                    let inv = 255 - alpha;
-                    for (k, c) in [r, g, b, 255].into_iter().enumerate() {
-                        let src = div255(c * alpha);
-                        px[k] = (src + div255(u32::from(px[k]) * inv)).min(255) as u8;
-                    }
+                    let src = blend::scale(opaque, alpha);
+                    blend::store(row, x, blend::over(src, blend::load(row, x)));
                 }
             }
             // Any rows past the image (the last tiles) are zero already.
@@ -605,12 +599,6 @@ fn wrap(a: f64) -> f64 {
     } else {
         t
     }
-}
-
-/// `v / 255` rounded, for `v <= 255 * 255`.
-#[inline]
-fn div255(v: u32) -> u32 {
-    (v + 128 + ((v + 128) >> 8)) >> 8
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@
 //! skipped).
 
 mod bands;
+mod blend;
 mod coverage;
 mod marker;
 mod span;

@@ -8,6 +8,7 @@
 use tiny_skia::{FillRule, Mask, Paint, Pixmap, PixmapMut, Stroke, Transform};
 
 use super::bands::{BAND_ROWS, Bands, Share};
+use super::blend;
 use super::marker::{MarkerPaint, marker_path};
 use crate::style::{Color, MarkerShape};
 
@@ -39,6 +40,9 @@ struct Sprites {
     rows: Vec<Vec<u64>>,
     /// Per phase and row, the stretch `[start, end)` of pixels that are not transparent.
     spans: Vec<Vec<(u16, u16)>>,
+    /// Per phase and row, the longest stretch `[start, end)` of opaque pixels (copied
+    /// whole, where nothing clips them).
+    opaque: Vec<Vec<(u16, u16)>>,
 }
 
 /// Sprites rendered so far in a figure.
@@ -90,6 +94,17 @@ impl SpriteCache {
         if !bands.share().owns_any(iy as f64, (iy + side - 1) as f64) {
             return;
         }
+        // One load from each row first: the image is larger than the caches, and the
+        // sprite's rows are far apart in it, so their cache lines are fetched together
+        // rather than one row's blending after another's.
+        let xi = (ix + side / 2).clamp(0, w as i64 - 1) as usize;
+        let mut touch = 0u8;
+        for dy in iy.max(0)..(iy + side).min(h as i64) {
+            if let Some(data) = bands.row_mut(dy as usize) {
+                touch ^= data[4 * xi];
+            }
+        }
+        std::hint::black_box(touch);
         for sy in 0..side {
             let dy = iy + sy;
             if dy < 0 || dy >= h as i64 {
@@ -101,23 +116,34 @@ impl SpriteCache {
             let (a, b) = s.spans[phase][sy as usize];
             let x0 = (-ix).max(i64::from(a));
             let x1 = (w as i64 - ix).min(i64::from(b));
-            for sx in x0..x1 {
+            // The opaque stretch is copied whole where no clip mask applies; the pixels
+            // either side of it are blended one by one.
+            let (oa, ob) = match mask {
+                None => {
+                    let (oa, ob) = s.opaque[phase][sy as usize];
+                    (i64::from(oa).clamp(x0, x1), i64::from(ob).clamp(x0, x1))
+                }
+                Some(_) => (x1, x1),
+            };
+            if oa < ob {
+                let src = &sprite[(sy * side + oa) as usize..(sy * side + ob) as usize];
+                let at = 4 * (ix + oa) as usize;
+                data[at..at + 4 * src.len()].copy_from_slice(bytemuck::cast_slice(src));
+            }
+            for sx in (x0..oa).chain(ob..x1) {
                 let xi = (ix + sx) as usize;
                 let at = dy as usize * w + xi;
                 let Some(src) = masked(sprite[(sy * side + sx) as usize], mask, at) else {
                     continue;
                 };
                 // src + dst (1 - src.a): an opaque pixel is copied.
-                let dst = &mut data[4 * xi..4 * xi + 4];
-                let inv = 255 - u32::from(src[3]);
-                if inv == 0 {
-                    dst.copy_from_slice(&src);
-                    continue;
-                }
-                for k in 0..4 {
-                    dst[k] = (u32::from(src[k]) + u32::from(div255(u32::from(dst[k]) * inv)))
-                        .min(255) as u8;
-                }
+                let src = u32::from_le_bytes(src);
+                let px = if src >> 24 == 255 {
+                    src
+                } else {
+                    blend::over(src, blend::load(data, xi))
+                };
+                blend::store(data, xi, px);
             }
         }
     }
@@ -248,19 +274,14 @@ fn under_pixel(
     };
     let dst = &mut layer.tile_mut(x, y)[(y % LAYER_TILE) * LAYER_TILE + x % LAYER_TILE];
     // dst + src (1 - dst.a): nothing to add under an opaque pixel.
-    let inv = 255 - u32::from(dst[3]);
-    if inv == 0 {
-        return;
-    }
-    if inv == 255 {
-        *dst = src;
-    } else {
-        for c in 0..4 {
-            dst[c] =
-                (u32::from(dst[c]) + u32::from(div255(u32::from(src[c]) * inv))).min(255) as u8;
-        }
-    }
-    if dst[3] == 255 {
+    let d = u32::from_le_bytes(*dst);
+    let under = match d >> 24 {
+        255 => return,
+        0 => u32::from_le_bytes(src),
+        _ => blend::over(d, u32::from_le_bytes(src)),
+    };
+    *dst = under.to_le_bytes();
+    if under >> 24 == 255 {
         cells.opaque(x, y);
     }
 }
@@ -274,7 +295,7 @@ fn masked(src: [u8; 4], mask: Option<&[u8]>, at: usize) -> Option<[u8; 4]> {
     match mask.map(|m| u32::from(m[at])) {
         None | Some(255) => Some(src),
         Some(0) => None,
-        Some(cov) => Some(src.map(|v| div255(v as u32 * cov))),
+        Some(cov) => Some(blend::scale(u32::from_le_bytes(src), cov).to_le_bytes()),
     }
 }
 
@@ -336,19 +357,11 @@ impl TileLayer {
                     continue;
                 };
                 for dx in 0..LAYER_TILE.min(self.width - tx) {
-                    let s = tile[dy * LAYER_TILE + dx];
-                    let at = 4 * (tx + dx);
-                    let d = &mut row[at..at + 4];
-                    match s[3] {
+                    let s = u32::from_le_bytes(tile[dy * LAYER_TILE + dx]);
+                    match s >> 24 {
                         0 => {}
-                        255 => d.copy_from_slice(&s),
-                        a => {
-                            let inv = 255 - u32::from(a);
-                            for k in 0..4 {
-                                d[k] = (u32::from(s[k]) + u32::from(div255(u32::from(d[k]) * inv)))
-                                    .min(255) as u8;
-                            }
-                        }
+                        255 => blend::store(row, tx + dx, s),
+                        _ => blend::store(row, tx + dx, blend::over(s, blend::load(row, tx + dx))),
                     }
                 }
             }
@@ -406,11 +419,6 @@ pub(super) fn side_of(size: f64) -> usize {
     (size + 4.0).ceil() as usize + 1
 }
 
-/// `v / 255` rounded, for `v <= 255 * 255`.
-fn div255(v: u32) -> u8 {
-    ((v + 128 + ((v + 128) >> 8)) >> 8) as u8
-}
-
 impl Sprites {
     fn render(key: MarkerKey) -> Sprites {
         let size = f64::from_bits(key.size);
@@ -426,6 +434,7 @@ impl Sprites {
                         phases: Vec::new(),
                         rows: Vec::new(),
                         spans: Vec::new(),
+                        opaque: Vec::new(),
                     };
                 };
                 let cx = (centre + px as f64 / PHASES as f64) as f32;
@@ -468,14 +477,42 @@ impl Sprites {
                     .collect()
             })
             .collect();
+        let opaque = phases
+            .iter()
+            .map(|ph| {
+                (0..side)
+                    .map(|j| opaque_stretch(&ph[j * side..(j + 1) * side]))
+                    .collect()
+            })
+            .collect();
         Sprites {
             side,
             centre,
             phases,
             rows,
             spans,
+            opaque,
         }
     }
+}
+
+/// The longest stretch `[start, end)` of opaque pixels of a sprite row (`(0, 0)` when it
+/// has none).
+fn opaque_stretch(row: &[[u8; 4]]) -> (u16, u16) {
+    let (mut best, mut start) = ((0, 0), None);
+    for (i, p) in row.iter().chain(std::iter::once(&[0; 4])).enumerate() {
+        match (p[3] == 255, start) {
+            (true, None) => start = Some(i),
+            (false, Some(a)) => {
+                if i - a > best.1 - best.0 {
+                    best = (a, i);
+                }
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    (best.0 as u16, best.1 as u16)
 }
 
 fn draw_marker(
@@ -513,5 +550,42 @@ fn draw_marker(
             pm.stroke_path(&path, &fill, &stroke, Transform::identity(), mask);
         }
         None => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_opaque_stretch_is_the_longest_run_of_alpha_255() {
+        let px = |a: u8| [0, 0, 0, a];
+        assert_eq!(opaque_stretch(&[]), (0, 0));
+        assert_eq!(opaque_stretch(&[px(0), px(254), px(1)]), (0, 0));
+        assert_eq!(opaque_stretch(&[px(255)]), (0, 1));
+        assert_eq!(
+            opaque_stretch(&[px(9), px(255), px(255), px(40), px(255), px(255), px(255)]),
+            (4, 7)
+        );
+    }
+
+    #[test]
+    fn a_circle_sprite_copies_its_middle_and_blends_its_rim() {
+        let key = MarkerKey {
+            shape: MarkerShape::Circle,
+            size: 12.0f64.to_bits(),
+            fill: Color::rgba(200, 30, 30, 255),
+            outline: None,
+        };
+        let s = Sprites::render(key);
+        let mid = s.side / 2;
+        for (phase, rows) in s.opaque.iter().enumerate() {
+            let (a, b) = rows[mid];
+            assert!(b - a >= 8, "phase {phase}: {a}..{b}");
+            let row = &s.phases[phase][mid * s.side..(mid + 1) * s.side];
+            assert!(row[a as usize..b as usize].iter().all(|p| p[3] == 255));
+            assert!(a == 0 || row[a as usize - 1][3] < 255);
+            assert!(b as usize == s.side || row[b as usize][3] < 255);
+        }
     }
 }
