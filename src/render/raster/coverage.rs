@@ -507,8 +507,14 @@ impl MaskCanvas {
                         continue;
                     }
                 };
-                for dx in 0..TILE.min(self.width - tx) {
-                    let m = std::mem::take(&mut tile[dy * TILE + dx]);
+                let masks = &mut tile[dy * TILE..dy * TILE + TILE.min(self.width - tx)];
+                // A row the strokes missed (most of a tile's, along a thin curve) is passed
+                // over in one test of its words.
+                if masks.iter().fold(0, |a, &m| a | m) == 0 {
+                    continue;
+                }
+                for (dx, m) in masks.iter_mut().enumerate() {
+                    let m = std::mem::take(m);
                     if m == 0 {
                         continue;
                     }
