@@ -261,6 +261,8 @@ impl MaskCanvas {
             dy[k] = (e.uy * ONE) as i64;
             rows[k] = row_slice(table, e.row);
         }
+        // The slopes' reciprocals once a piece: the spans then need no integer division.
+        let inv = dx.map(|d| if d == 0 { 0.0 } else { 1.0 / d as f64 });
         let idx = |room: i64| ((room >> 9) + 1).clamp(0, ROW as i64 - 1) as usize;
         for y in y0..y1 {
             if !self.share.owns(y) {
@@ -272,7 +274,7 @@ impl MaskCanvas {
             let tile_row = (y % TILE) * TILE;
             // Only the row's span inside every edge (room >= 0, where the mask can be other
             // than the empty one) is walked: the pixels left out would OR in nothing.
-            let (lo, hi) = super::span::span(&start, &dx, x0, x1);
+            let (lo, hi) = super::span::span(&start, &dx, &inv, x0, x1);
             let mut room = start;
             for k in 0..4 {
                 room[k] -= dx[k] * (lo - x0) as i64;
