@@ -515,13 +515,19 @@ impl MaskCanvas {
                 if masks.iter().fold(0, |a, &m| a | m) == 0 {
                     continue;
                 }
-                for (dx, m) in masks.iter_mut().enumerate() {
-                    let m = std::mem::take(m);
-                    if m == 0 {
+                // The row's sample counts in a loop of their own, which the compiler turns
+                // into two-lane bit counts (the baseline x86-64 has no popcnt instruction).
+                let mut counts = [0u32; TILE];
+                for (c, m) in counts.iter_mut().zip(masks.iter()) {
+                    *c = m.count_ones();
+                }
+                masks.fill(0);
+                for (dx, &cov) in counts[..masks.len()].iter().enumerate() {
+                    if cov == 0 {
                         continue;
                     }
                     let x = tx + dx;
-                    let mut cov = m.count_ones();
+                    let mut cov = cov;
                     if let Some(c) = clip {
                         let f = fy * cover_1d(c[0], c[2], x);
                         cov = (f64::from(cov) * f).round() as u32;

@@ -158,19 +158,38 @@ impl MaskCanvas {
             }
             return;
         }
-        let (w, h) = (self.width, self.height);
-        for j in bx[1]..bx[3] {
-            let y = (iy + j).wrapping_sub(reach);
-            if y >= h || !self.share.owns(y) {
-                continue;
-            }
-            for i in bx[0]..bx[2] {
-                let x = (ix + i).wrapping_sub(reach);
-                if x < w {
-                    let m = masks[j * side + i];
-                    self.tile_mut(x, y)[(y % TILE) * TILE + x % TILE] |= m;
+        // Across tiles (or the image's edge): the box clipped to the image, in pieces of
+        // one tile each, every piece's rows ORed whole.
+        let (ox, oy) = (ix as i64 - reach as i64, iy as i64 - reach as i64);
+        let clip = |lo: usize, hi: usize, o: i64, n: usize| {
+            let lo = (o + lo as i64).clamp(0, n as i64) as usize;
+            let hi = (o + hi as i64).clamp(0, n as i64) as usize;
+            (lo, hi)
+        };
+        let (xa, xb) = clip(bx[0], bx[2], ox, self.width);
+        let (ya, yb) = clip(bx[1], bx[3], oy, self.height);
+        let mut y = ya;
+        while y < yb {
+            let y_end = ((y / TILE + 1) * TILE).min(yb);
+            // A band is a whole number of tile rows: one owner for all of these rows.
+            if self.share.owns(y) {
+                let mut x = xa;
+                while x < xb {
+                    let x_end = ((x / TILE + 1) * TILE).min(xb);
+                    let tile = self.tile_mut(x, y);
+                    let i0 = (x as i64 - ox) as usize;
+                    for row in y..y_end {
+                        let j = (row as i64 - oy) as usize;
+                        let src = &masks[j * side + i0..j * side + i0 + (x_end - x)];
+                        let at = (row % TILE) * TILE + x % TILE;
+                        for (d, m) in tile[at..at + src.len()].iter_mut().zip(src) {
+                            *d |= *m;
+                        }
+                    }
+                    x = x_end;
                 }
             }
+            y = y_end;
         }
     }
 
@@ -222,5 +241,69 @@ impl MaskCanvas {
             }
         }
         self.discs = Some(discs);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Stamps across tiles' edges and off every side of the image OR the same masks as
+    /// stamping each pixel on its own.
+    #[test]
+    fn stamps_across_tiles_and_edges_match_pixel_by_pixel() {
+        let (w, h) = (70usize, 45usize);
+        let mut canvas = MaskCanvas::new(w as u32, h as u32);
+        let mut discs = Discs::new(2.5);
+        let mut want = vec![0u64; w * h];
+        let mut state: u64 = 3;
+        let mut next = move |m: f64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * m
+        };
+        for k in 0..400 {
+            // Near the tiles' edges (x 32 and 64, y 32) and the image's, half of them.
+            let (cx, cy) = if k % 2 == 0 {
+                (
+                    [-2.0, 32.0, 64.0, 71.0][k / 2 % 4] + next(4.0) - 2.0,
+                    next(50.0) - 2.5,
+                )
+            } else {
+                (
+                    next(76.0) - 3.0,
+                    [-2.0, 32.0, 46.0][k / 2 % 3] + next(4.0) - 2.0,
+                )
+            };
+            canvas.stamp(&mut discs, cx, cy);
+            // Centres more than 1/32 px above the top or left of the left edge are not
+            // drawn, though their discs reach into the image (as `stamp` does).
+            let (fx, fy) = (cx * 16.0 + 0.5, cy * 16.0 + 0.5);
+            if fx < 0.0 || fy < 0.0 {
+                continue;
+            }
+            let (qx, qy) = (fx as i64, fy as i64);
+            let reach = discs.reach as i64;
+            let side = discs.side;
+            let (masks, _) = discs.phase((qx % 16) as usize, (qy % 16) as usize);
+            for j in 0..side {
+                for i in 0..side {
+                    let (x, y) = (qx / 16 + i as i64 - reach, qy / 16 + j as i64 - reach);
+                    if (0..w as i64).contains(&x) && (0..h as i64).contains(&y) {
+                        want[y as usize * w + x as usize] |= masks[j * side + i];
+                    }
+                }
+            }
+        }
+        for y in 0..h {
+            for x in 0..w {
+                assert_eq!(
+                    canvas.samples(x, y),
+                    want[y * w + x].count_ones(),
+                    "pixel ({x}, {y})"
+                );
+            }
+        }
     }
 }

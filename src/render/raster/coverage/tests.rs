@@ -97,6 +97,12 @@ fn coverage_is_near_the_exact_union_on_hard_cases() {
             1.0,
         ),
         ("dot", vec![[20.3, 20.6]], 2.0),
+        // Discs across the tiles' edges (32 px) and off the image's four sides.
+        (
+            "off the edges",
+            vec![[-1.2, 10.3], [31.6, -0.8], [32.4, 33.1], [50.6, 47.4]],
+            1.5,
+        ),
         ("thick", vec![[8.0, 8.0], [40.0, 30.0], [12.0, 40.0]], 5.0),
     ];
     for (name, path, r) in cases {
