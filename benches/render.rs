@@ -14,14 +14,10 @@ use splinefig::{Figure, ReadOptions, read_points};
 
 #[path = "common/mod.rs"]
 mod common;
-use common::random_walk;
+use common::random_walk_points;
 
 fn bench_render(c: &mut Criterion) {
-    let walk: Vec<[f64; 2]> = random_walk(10_000)
-        .points
-        .iter()
-        .map(|p| [p[0], p[1]])
-        .collect();
+    let walk = random_walk_points(10_000);
     let walk_figure = |marker: &str| {
         Figure::new()
             .curve(&walk[..], Default::default())

@@ -30,6 +30,12 @@ pub fn random_walk(n: usize) -> Curve {
     }
 }
 
+/// The points of [`random_walk`]'s `n`-point walk, as `[x, y]`.
+#[allow(dead_code)]
+pub fn random_walk_points(n: usize) -> Vec<[f64; 2]> {
+    random_walk(n).points.iter().map(|p| [p[0], p[1]]).collect()
+}
+
 /// The random walk of [`random_walk`] as CSV text (`x,y` header, six decimals, as
 /// instruments and spreadsheets write them).
 /// With `full`, every number in its shortest round-trip form (up to 17 digits).

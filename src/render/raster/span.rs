@@ -96,16 +96,19 @@ mod tests {
         );
     }
 
+    /// The next of Marsaglia's xorshift64 numbers.
+    fn xorshift(state: &mut u64) -> u64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        *state
+    }
+
     /// Brute force: the span is exactly the pixels where every room is not negative.
     #[test]
     fn spans_match_brute_force() {
         let mut state: u64 = 99;
-        let mut next = move |m: i64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state % (2 * m as u64 + 1)) as i64 - m
-        };
+        let mut next = move |m: i64| (xorshift(&mut state) % (2 * m as u64 + 1)) as i64 - m;
         for _ in 0..20_000 {
             let start = [next(300), next(300), next(300), next(300)];
             let dx = [next(40), next(40), next(40), next(40)];
@@ -145,12 +148,7 @@ mod tests {
     #[test]
     fn spans_match_division_at_full_scale() {
         let mut state: u64 = 7;
-        let mut next = move |m: u64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state % m
-        };
+        let mut next = move |m: u64| xorshift(&mut state) % m;
         for i in 0..200_000 {
             let mut start = [i64::MAX / 4; 4];
             let mut dx = [0i64; 4];
