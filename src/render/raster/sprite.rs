@@ -116,6 +116,10 @@ impl SpriteCache {
             let (a, b) = s.spans[phase][sy as usize];
             let x0 = (-ix).max(i64::from(a));
             let x1 = (w as i64 - ix).min(i64::from(b));
+            if x0 >= x1 {
+                // The row's pixels are all off the image's side (or none are painted).
+                continue;
+            }
             // The opaque stretch is copied whole where no clip mask applies; the pixels
             // either side of it are blended one by one.
             let (oa, ob) = match mask {
@@ -567,6 +571,42 @@ mod tests {
             opaque_stretch(&[px(9), px(255), px(255), px(40), px(255), px(255), px(255)]),
             (4, 7)
         );
+    }
+
+    /// Markers partly or wholly off every side of the image draw what is inside and
+    /// nothing else, with no clip mask and with one.
+    #[test]
+    fn markers_off_the_image_draw_only_inside_it() {
+        let key = MarkerKey {
+            shape: MarkerShape::Circle,
+            size: 12.0f64.to_bits(),
+            fill: Color::rgba(200, 30, 30, 255),
+            outline: None,
+        };
+        let (w, h) = (40usize, 30usize);
+        let full = vec![255u8; w * h];
+        for mask in [None, Some(&full[..])] {
+            for (x, y) in [
+                (-9.3, 15.0),
+                (-3.2, 4.4),
+                (44.7, 12.0),
+                (38.1, -2.6),
+                (20.5, 34.9),
+            ] {
+                let mut data = vec![0u8; 4 * w * h];
+                let mut cache = SpriteCache::default();
+                let mut bands = Bands::split(&mut data, w, 1);
+                cache.draw(&mut bands[0], (w, h), key, x, y, mask);
+                drop(bands);
+                // Every painted pixel is within the marker's reach of its centre.
+                for (i, px) in data.chunks(4).enumerate() {
+                    if px[3] != 0 {
+                        let (px_x, px_y) = ((i % w) as f64 + 0.5, (i / w) as f64 + 0.5);
+                        assert!((px_x - x).hypot(px_y - y) < 8.0, "({x}, {y}): pixel {i}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]
