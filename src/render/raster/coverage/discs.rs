@@ -13,22 +13,33 @@ const OVERLAP: f64 = 1.0 / 64.0;
 
 /// Sub-pixel positions of a disc stamp per axis (1/16 pixel).
 const PHASES: usize = 16;
+/// A phase of [`Discs`] not made yet.
+const UNMADE: u64 = u64::MAX;
 
 /// The sample masks of a disc of radius `r` at each of `PHASES x PHASES` sub-pixel
 /// positions of its centre, made when first needed: a thin stroke is the union of such
 /// discs along the curve.
+///
+/// Each phase keeps only the box of its non-empty pixels (15.5 of the 7 x 7 sprite's 49
+/// pixels on average, for a 3 px stroke), row after row in one pool: a stamp reads two or
+/// three cache lines, not a line for each of its rows, and the 256 phases take 31 KB,
+/// not 100.
 pub(super) struct Discs {
     r: f64,
     /// The disc's pixels start `reach` pixels left of (above) its centre's pixel.
     reach: usize,
     side: usize,
-    /// Per phase `py * PHASES + px`: the masks (`side x side`) and their non-empty box.
-    phases: Vec<Option<DiscPhase>>,
+    /// Per phase `py * PHASES + px`, once made ([`UNMADE`] before): where its masks start
+    /// in `pool` (the high 32 bits), and the box `[x0, y0, x1, y1]` of its non-empty
+    /// pixels (sprite pixels, a byte each): 8 bytes, so the 256 phases share 32 cache lines.
+    phases: Vec<u64>,
+    /// The masks of every phase made: its box's rows, `x1 - x0` masks each.
+    pool: Vec<u64>,
 }
 
-/// One phase of a disc: its sample masks (`side x side`) and the box
-/// `[x0, y0, x1, y1]` of its non-empty pixels.
-type DiscPhase = (Box<[u64]>, [usize; 4]);
+/// One phase of a disc: the masks of its box, row after row (`bx[2] - bx[0]` a row), and
+/// the box `[x0, y0, x1, y1]` of its non-empty sprite pixels.
+type DiscPhase<'a> = (&'a [u64], [usize; 4]);
 
 impl Discs {
     fn new(r: f64) -> Discs {
@@ -37,60 +48,82 @@ impl Discs {
             r,
             reach,
             side: 2 * reach + 1,
-            phases: vec![None; PHASES * PHASES],
+            phases: vec![UNMADE; PHASES * PHASES],
+            pool: Vec::new(),
         }
     }
 
     /// The masks of phase `(px, py)`: sample `k` of sprite pixel `(i, j)` is inside when
     /// it is within `r` of the centre `(reach + px / 16, reach + py / 16)` (pixel units from
     /// the sprite's corner).
-    fn phase(&mut self, px: usize, py: usize) -> &(Box<[u64]>, [usize; 4]) {
+    fn phase(&mut self, px: usize, py: usize) -> DiscPhase<'_> {
         let i = py * PHASES + px;
-        if self.phases[i].is_none() {
-            let (side, r) = (self.side, self.r);
-            let c = [
-                self.reach as f64 + px as f64 / PHASES as f64,
-                self.reach as f64 + py as f64 / PHASES as f64,
-            ];
-            let mut masks = vec![0u64; side * side].into_boxed_slice();
-            let mut bx = [side, side, 0, 0];
-            for j in 0..side {
-                for i in 0..side {
-                    // The pixel square's nearest and farthest distances from the centre.
-                    let (x0, y0) = (i as f64, j as f64);
-                    let nx = c[0].clamp(x0, x0 + 1.0) - c[0];
-                    let ny = c[1].clamp(y0, y0 + 1.0) - c[1];
-                    if nx * nx + ny * ny > r * r {
-                        continue;
-                    }
-                    let fx = (c[0] - x0).abs().max((c[0] - x0 - 1.0).abs());
-                    let fy = (c[1] - y0).abs().max((c[1] - y0 - 1.0).abs());
-                    let mask = if fx * fx + fy * fy <= r * r {
-                        FULL
-                    } else {
-                        // The samples from a table, the bits without branches.
-                        let (ox, oy) = (x0 + 0.5 - c[0], y0 + 0.5 - c[1]);
-                        SAMPLES.iter().enumerate().fold(0u64, |m, (k, &(sx, sy))| {
-                            let (dx, dy) = (ox + sx, oy + sy);
-                            m | (u64::from(dx * dx + dy * dy <= r * r) << k)
-                        })
-                    };
-                    if mask != 0 {
-                        masks[j * side + i] = mask;
-                        bx = [
-                            bx[0].min(i),
-                            bx[1].min(j),
-                            bx[2].max(i + 1),
-                            bx[3].max(j + 1),
-                        ];
-                    }
+        if self.phases[i] == UNMADE {
+            let (masks, bx) = self.sprite(px, py);
+            let at = self.pool.len() as u64;
+            for j in bx[1]..bx[3] {
+                let row = j * self.side;
+                self.pool
+                    .extend_from_slice(&masks[row + bx[0]..row + bx[2]]);
+            }
+            // A sprite is at most 2 * 4 + 1 = 9 pixels a side (radius 3) and the pool a
+            // few thousand masks: both fit their fields.
+            let b = bx.map(|v| v as u8);
+            self.phases[i] = at << 32 | u64::from(u32::from_le_bytes(b));
+        }
+        let packed = self.phases[i];
+        let at = (packed >> 32) as usize;
+        let bx = (packed as u32).to_le_bytes().map(usize::from);
+        let len = (bx[2] - bx[0]) * (bx[3] - bx[1]);
+        (&self.pool[at..at + len], bx)
+    }
+
+    /// The whole `side x side` sprite of phase `(px, py)` and its non-empty box.
+    fn sprite(&self, px: usize, py: usize) -> (Vec<u64>, [usize; 4]) {
+        let (side, r) = (self.side, self.r);
+        let c = [
+            self.reach as f64 + px as f64 / PHASES as f64,
+            self.reach as f64 + py as f64 / PHASES as f64,
+        ];
+        let mut masks = vec![0u64; side * side];
+        let mut bx = [side, side, 0, 0];
+        for j in 0..side {
+            for i in 0..side {
+                // The pixel square's nearest and farthest distances from the centre.
+                let (x0, y0) = (i as f64, j as f64);
+                let nx = c[0].clamp(x0, x0 + 1.0) - c[0];
+                let ny = c[1].clamp(y0, y0 + 1.0) - c[1];
+                if nx * nx + ny * ny > r * r {
+                    continue;
+                }
+                let fx = (c[0] - x0).abs().max((c[0] - x0 - 1.0).abs());
+                let fy = (c[1] - y0).abs().max((c[1] - y0 - 1.0).abs());
+                let mask = if fx * fx + fy * fy <= r * r {
+                    FULL
+                } else {
+                    // The samples from a table, the bits without branches.
+                    let (ox, oy) = (x0 + 0.5 - c[0], y0 + 0.5 - c[1]);
+                    SAMPLES.iter().enumerate().fold(0u64, |m, (k, &(sx, sy))| {
+                        let (dx, dy) = (ox + sx, oy + sy);
+                        m | (u64::from(dx * dx + dy * dy <= r * r) << k)
+                    })
+                };
+                if mask != 0 {
+                    masks[j * side + i] = mask;
+                    bx = [
+                        bx[0].min(i),
+                        bx[1].min(j),
+                        bx[2].max(i + 1),
+                        bx[3].max(j + 1),
+                    ];
                 }
             }
-            self.phases[i] = Some((masks, bx));
         }
-        self.phases[i]
-            .as_ref()
-            .unwrap_or_else(|| unreachable!("made above"))
+        if bx[0] >= bx[2] {
+            // No pixel at all (a disc too small to hold a sample): an empty box.
+            bx = [0, 0, 0, 0];
+        }
+        (masks, bx)
     }
 }
 
@@ -121,7 +154,6 @@ impl MaskCanvas {
         let (qx, qy) = (qx as usize, qy as usize);
         let (ix, iy) = (qx / PHASES, qy / PHASES);
         let reach = discs.reach;
-        let side = discs.side;
         if !self
             .share
             .owns_any(iy as f64 - reach as f64, (iy + reach) as f64)
@@ -129,7 +161,8 @@ impl MaskCanvas {
             return;
         }
         let (masks, bx) = discs.phase(qx % PHASES, qy % PHASES);
-        let bx = *bx;
+        // Masks of the box, a row of `bw` for each sprite row from `bx[1]`.
+        let bw = bx[2] - bx[0];
         // Image pixels of the disc's box (wrapping below 0 makes them huge, hence out).
         let (x0, y0) = (
             (ix + bx[0]).wrapping_sub(reach),
@@ -149,8 +182,7 @@ impl MaskCanvas {
         {
             // The common case: the whole disc in one tile.
             let tile = self.tile_mut(x0, y0);
-            for (j, y) in (bx[1]..bx[3]).zip(y0..y1) {
-                let src = &masks[j * side + bx[0]..j * side + bx[2]];
+            for (src, y) in masks.chunks_exact(bw).zip(y0..y1) {
                 let at = (y % TILE) * TILE + x0 % TILE;
                 for (d, m) in tile[at..at + src.len()].iter_mut().zip(src) {
                     *d |= *m;
@@ -177,10 +209,11 @@ impl MaskCanvas {
                 while x < xb {
                     let x_end = ((x / TILE + 1) * TILE).min(xb);
                     let tile = self.tile_mut(x, y);
-                    let i0 = (x as i64 - ox) as usize;
+                    // Box column and row of the piece's first pixel.
+                    let i0 = (x as i64 - ox) as usize - bx[0];
                     for row in y..y_end {
-                        let j = (row as i64 - oy) as usize;
-                        let src = &masks[j * side + i0..j * side + i0 + (x_end - x)];
+                        let j = (row as i64 - oy) as usize - bx[1];
+                        let src = &masks[j * bw + i0..j * bw + i0 + (x_end - x)];
                         let at = (row % TILE) * TILE + x % TILE;
                         for (d, m) in tile[at..at + src.len()].iter_mut().zip(src) {
                             *d |= *m;
@@ -286,7 +319,8 @@ mod tests {
             let (qx, qy) = (fx as i64, fy as i64);
             let reach = discs.reach as i64;
             let side = discs.side;
-            let (masks, _) = discs.phase((qx % 16) as usize, (qy % 16) as usize);
+            // The whole sprite, made afresh: the pool's boxes are what is checked.
+            let (masks, _) = discs.sprite((qx % 16) as usize, (qy % 16) as usize);
             for j in 0..side {
                 for i in 0..side {
                     let (x, y) = (qx / 16 + i as i64 - reach, qy / 16 + j as i64 - reach);
