@@ -20,34 +20,40 @@ const UNMADE: u64 = u64::MAX;
 /// positions of its centre, made when first needed: a thin stroke is the union of such
 /// discs along the curve.
 ///
-/// Each phase keeps only the box of its non-empty pixels (15.5 of the 7 x 7 sprite's 49
-/// pixels on average, for a 3 px stroke), row after row in one pool: a stamp reads two or
-/// three cache lines, not a line for each of its rows, and the 256 phases take 31 KB,
-/// not 100.
+/// Each phase keeps only a square of `pad` pixels a side from the corner of its non-empty
+/// box (5 x 5 of the 7 x 7 sprite for a 3 px stroke; the box itself is 15.5 pixels on
+/// average), row after row in one pool: a stamp reads a few cache lines, not a line for
+/// each of its rows, and ORs the same number of masks every time, so its loops are the
+/// same length from stamp to stamp (the padding ORs zeros).
 pub(super) struct Discs {
     r: f64,
     /// The disc's pixels start `reach` pixels left of (above) its centre's pixel.
     reach: usize,
     side: usize,
+    /// The side of every phase's square of masks: the most pixels a disc of radius `r` can
+    /// touch along an axis, `ceil(2 r) + 1`.
+    pad: usize,
     /// Per phase `py * PHASES + px`, once made ([`UNMADE`] before): where its masks start
     /// in `pool` (the high 32 bits), and the box `[x0, y0, x1, y1]` of its non-empty
     /// pixels (sprite pixels, a byte each): 8 bytes, so the 256 phases share 32 cache lines.
     phases: Vec<u64>,
-    /// The masks of every phase made: its box's rows, `x1 - x0` masks each.
+    /// The masks of every phase made: `pad` rows of `pad` masks from its box's corner.
     pool: Vec<u64>,
 }
 
-/// One phase of a disc: the masks of its box, row after row (`bx[2] - bx[0]` a row), and
-/// the box `[x0, y0, x1, y1]` of its non-empty sprite pixels.
+/// One phase of a disc: the masks of the `pad x pad` square from its box's corner, row
+/// after row, and the box `[x0, y0, x1, y1]` of its non-empty sprite pixels.
 type DiscPhase<'a> = (&'a [u64], [usize; 4]);
 
 impl Discs {
     fn new(r: f64) -> Discs {
         let reach = r.ceil() as usize + 1;
+        let side = 2 * reach + 1;
         Discs {
             r,
             reach,
-            side: 2 * reach + 1,
+            side,
+            pad: ((2.0 * r).ceil() as usize + 1).min(side),
             phases: vec![UNMADE; PHASES * PHASES],
             pool: Vec::new(),
         }
@@ -60,11 +66,13 @@ impl Discs {
         let i = py * PHASES + px;
         if self.phases[i] == UNMADE {
             let (masks, bx) = self.sprite(px, py);
+            let (side, pad) = (self.side, self.pad);
             let at = self.pool.len() as u64;
-            for j in bx[1]..bx[3] {
-                let row = j * self.side;
-                self.pool
-                    .extend_from_slice(&masks[row + bx[0]..row + bx[2]]);
+            for j in bx[1]..bx[1] + pad {
+                for i in bx[0]..bx[0] + pad {
+                    let inside = i < side && j < side;
+                    self.pool.push(if inside { masks[j * side + i] } else { 0 });
+                }
             }
             // A sprite is at most 2 * 4 + 1 = 9 pixels a side (radius 3) and the pool a
             // few thousand masks: both fit their fields.
@@ -74,8 +82,7 @@ impl Discs {
         let packed = self.phases[i];
         let at = (packed >> 32) as usize;
         let bx = (packed as u32).to_le_bytes().map(usize::from);
-        let len = (bx[2] - bx[0]) * (bx[3] - bx[1]);
-        (&self.pool[at..at + len], bx)
+        (&self.pool[at..at + self.pad * self.pad], bx)
     }
 
     /// The whole `side x side` sprite of phase `(px, py)` and its non-empty box.
@@ -160,9 +167,8 @@ impl MaskCanvas {
         {
             return;
         }
+        let pad = discs.pad;
         let (masks, bx) = discs.phase(qx % PHASES, qy % PHASES);
-        // Masks of the box, a row of `bw` for each sprite row from `bx[1]`.
-        let bw = bx[2] - bx[0];
         // Image pixels of the disc's box (wrapping below 0 makes them huge, hence out).
         let (x0, y0) = (
             (ix + bx[0]).wrapping_sub(reach),
@@ -176,15 +182,17 @@ impl MaskCanvas {
             && y1 <= self.height
             && x0 < x1
             && y0 < y1
-            && x0 / TILE == (x1 - 1) / TILE
-            && y0 / TILE == (y1 - 1) / TILE
+            && x0 % TILE + pad <= TILE
+            && y0 % TILE + pad <= TILE
             && self.share.owns(y0)
         {
-            // The common case: the whole disc in one tile.
+            // The common case: the phase's whole square in one tile (its padding, past the
+            // box, ORs zeros, which changes nothing whatever pixel it falls on).
             let tile = self.tile_mut(x0, y0);
-            for (src, y) in masks.chunks_exact(bw).zip(y0..y1) {
-                let at = (y % TILE) * TILE + x0 % TILE;
-                for (d, m) in tile[at..at + src.len()].iter_mut().zip(src) {
+            let corner = (y0 % TILE) * TILE + x0 % TILE;
+            for (j, src) in masks.chunks_exact(pad).enumerate() {
+                let at = corner + j * TILE;
+                for (d, m) in tile[at..at + pad].iter_mut().zip(src) {
                     *d |= *m;
                 }
             }
@@ -213,7 +221,7 @@ impl MaskCanvas {
                     let i0 = (x as i64 - ox) as usize - bx[0];
                     for row in y..y_end {
                         let j = (row as i64 - oy) as usize - bx[1];
-                        let src = &masks[j * bw + i0..j * bw + i0 + (x_end - x)];
+                        let src = &masks[j * pad + i0..j * pad + i0 + (x_end - x)];
                         let at = (row % TILE) * TILE + x % TILE;
                         for (d, m) in tile[at..at + src.len()].iter_mut().zip(src) {
                             *d |= *m;
@@ -280,6 +288,36 @@ impl MaskCanvas {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every phase's box fits the square kept for it, at every thin radius, and the square
+    /// holds the box's masks where the sprite has them.
+    #[test]
+    fn every_phase_fits_its_square() {
+        for k in 1..=60 {
+            let mut discs = Discs::new(f64::from(k) * 0.05);
+            let pad = discs.pad;
+            for (px, py) in (0..PHASES).flat_map(|y| (0..PHASES).map(move |x| (x, y))) {
+                let (whole, _) = discs.sprite(px, py);
+                let side = discs.side;
+                let (square, bx) = discs.phase(px, py);
+                assert!(
+                    bx[2] - bx[0] <= pad && bx[3] - bx[1] <= pad,
+                    "r {k}/20 {bx:?}"
+                );
+                for j in 0..side {
+                    for i in 0..side {
+                        let kept = (i >= bx[0] && i < bx[0] + pad && j >= bx[1] && j < bx[1] + pad)
+                            .then(|| square[(j - bx[1]) * pad + i - bx[0]]);
+                        assert_eq!(
+                            kept.unwrap_or(0),
+                            whole[j * side + i],
+                            "r {k}/20 ({i}, {j})"
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     /// Stamps across tiles' edges and off every side of the image OR the same masks as
     /// stamping each pixel on its own.
