@@ -7,6 +7,9 @@ use crate::spline::CubicSpline;
 /// Curves with fewer segments to flatten than this are flattened on one thread.
 pub(crate) const PARALLEL_SEGMENTS: usize = 2048;
 
+/// A vertex of a flattened curve, device pixels.
+type Vertex = [f64; 2];
+
 /// Segments per piece handed to a thread.
 const PIECE_SEGMENTS: usize = 512;
 
@@ -76,21 +79,35 @@ fn in_parallel(
                 .map(|_| pts)
         })
         .collect();
-    let mut out: Vec<Vec<[f64; 2]>> = runs.iter().map(|_| Vec::new()).collect();
-    let mut used = 0usize;
-    for ((k, r), pts) in pieces.iter().zip(made) {
-        let pts = pts.ok()?;
+    // Each piece's share of its run's polyline: all of the first piece of a run, the rest
+    // without their first vertex.
+    let made: Vec<Vec<[f64; 2]>> = made.into_iter().collect::<Result<_>>().ok()?;
+    let mut lengths = vec![0usize; runs.len()];
+    for ((k, r), pts) in pieces.iter().zip(&made) {
+        let skip = usize::from(r.start != runs[*k].start);
+        lengths[*k] += pts.len().checked_sub(skip)?;
+    }
+    if lengths.iter().sum::<usize>() > limit / 2 {
+        return None;
+    }
+    // The runs' polylines, zeroed by the system (no pass over them here), filled on rayon's
+    // threads a piece each: the page faults of first touching them are shared out too.
+    let mut out: Vec<Vec<[f64; 2]>> = lengths.iter().map(|&n| vec![[0.0; 2]; n]).collect();
+    let mut slots: Vec<(&mut [Vertex], &[Vertex])> = Vec::with_capacity(pieces.len());
+    let mut rest: Vec<&mut [Vertex]> = out.iter_mut().map(|v| &mut v[..]).collect();
+    for ((k, r), pts) in pieces.iter().zip(&made) {
         let add = if r.start == runs[*k].start {
             &pts[..]
         } else {
-            pts.get(1..)?
+            &pts[1..]
         };
-        used += add.len();
-        if used > limit / 2 {
-            return None;
-        }
-        out[*k].extend_from_slice(add);
+        let (slot, after) = std::mem::take(&mut rest[*k]).split_at_mut(add.len());
+        rest[*k] = after;
+        slots.push((slot, add));
     }
+    slots
+        .into_par_iter()
+        .for_each(|(slot, add)| slot.copy_from_slice(add));
     Some(out)
 }
 
