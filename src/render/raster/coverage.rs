@@ -167,6 +167,16 @@ impl Edge {
     }
 }
 
+/// How far past a chord rectangle's box (pixels) a row or column of pixels can hold a
+/// sample of its masks: a pixel's samples lie 1/128 to 127/128 pixel from its sides, and
+/// the tables move each edge by at most 1/256 pixel (offset bins) plus 0.009 pixel
+/// (directions), so the masks stay within 0.018 pixel of the box at its right-angled
+/// corners. Rows and columns whose samples all lie more than 1/16 pixel past the box are
+/// not walked: `floor(b - CHORD_REACH)` is the first pixel with a sample above
+/// `b - 1/16`. (A sector's thin triangles have sharp corners, which the tables can move
+/// much further; they keep [`DMAX`].)
+const CHORD_REACH: f64 = 1.0 / 16.0 - 1.0 / 128.0;
+
 /// Largest half-width stroked with disc stamps; thicker strokes are chords and wedges.
 const STAMP_RADIUS: f64 = 3.0;
 
@@ -233,21 +243,29 @@ impl MaskCanvas {
         pool_tile(&mut self.slabs, i as usize)
     }
 
-    /// Adds a convex piece (the intersection of `edges`, at most four) within the pixel
-    /// box `[x0, x1) x [y0, y1)` widened by the samples' reach. Pieces are small (a chord of
-    /// a flattened curve is a pixel or two), so the box is walked whole, each edge's room
-    /// stepped in fixed point (1/65536 pixel) with integer adds only; the table index is
-    /// `room * 128 + DMAX * 128 + 1`, clamped to the row.
-    fn fill_convex(&mut self, table: &'static [u64], edges: &[Edge], bx: [f64; 4]) {
+    /// Adds a convex piece (the intersection of `edges`, at most four) within its box
+    /// `bx` (`[left, top, right, bottom]`, pixels) widened by `reach`: [`DMAX`], every
+    /// sample's distance from its pixel's centre, or [`CHORD_REACH`] for a chord's
+    /// rectangle, whose masks do not stray past its box. Each row's span inside the edges
+    /// is walked, each edge's room stepped in fixed point (1/65536 pixel) with integer adds
+    /// only, from the corner of the box widened by [`DMAX`] whatever `reach` is (so the
+    /// rooms round the same); the table index is `room * 128 + DMAX * 128 + 1`, clamped to
+    /// the row.
+    fn fill_convex(&mut self, table: &'static [u64], edges: &[Edge], bx: [f64; 4], reach: f64) {
         const ONE: f64 = 65536.0;
         const BIAS: i64 = (DMAX * ONE) as i64;
         // Truncation of non-negative values is the floor (no libm call).
         let floor = |v: f64| v.max(0.0) as usize;
+        // The rooms are stepped from the corner of the box widened by DMAX, whatever the
+        // reach: where they start sets how they round.
         let x0 = floor(bx[0] - DMAX);
         let y0 = floor(bx[1] - DMAX);
         let x1 = (floor(bx[2] + DMAX) + 1).min(self.width);
-        let y1 = (floor(bx[3] + DMAX) + 1).min(self.height);
-        if x0 >= x1 || y0 >= y1 || !self.share.owns_any(y0 as f64, (y1 - 1) as f64) {
+        // The pixels walked: the box widened by `reach`.
+        let (wx0, wx1) = (floor(bx[0] - reach).max(x0), floor(bx[2] + reach) + 1);
+        let wy0 = floor(bx[1] - reach).max(y0);
+        let y1 = (floor(bx[3] + reach) + 1).min(self.height);
+        if x0 >= x1 || wy0 >= y1 || !self.share.owns_any(wy0 as f64, (y1 - 1) as f64) {
             return;
         }
         let (cx0, cy0) = (x0 as f64 + 0.5, y0 as f64 + 0.5);
@@ -264,7 +282,10 @@ impl MaskCanvas {
         // The slopes' reciprocals once a piece: the spans then need no integer division.
         let inv = dx.map(|d| if d == 0 { 0.0 } else { 1.0 / d as f64 });
         let idx = |room: i64| ((room >> 9) + 1).clamp(0, ROW as i64 - 1) as usize;
-        for y in y0..y1 {
+        for k in 0..4 {
+            start[k] -= dy[k] * (wy0 - y0) as i64;
+        }
+        for y in wy0..y1 {
             if !self.share.owns(y) {
                 for k in 0..4 {
                     start[k] -= dy[k];
@@ -275,6 +296,7 @@ impl MaskCanvas {
             // Only the row's span inside every edge (room >= 0, where the mask can be other
             // than the empty one) is walked: the pixels left out would OR in nothing.
             let (lo, hi) = super::span::span(&start, &dx, &inv, x0, x1);
+            let (lo, hi) = (lo.max(wx0), hi.min(wx1));
             let mut room = start;
             for k in 0..4 {
                 room[k] -= dx[k] * (lo - x0) as i64;
@@ -304,6 +326,20 @@ impl MaskCanvas {
 
     /// The rectangle of chord `a`-`b` (length > 0) at half-width `r`.
     fn chord(&mut self, table: &'static [u64], a: [f64; 2], b: [f64; 2], r: f64) {
+        self.chord_reaching(table, a, b, r, CHORD_REACH);
+    }
+
+    /// [`MaskCanvas::chord`], walking its box widened by `reach` (tests compare
+    /// [`CHORD_REACH`] with [`DMAX`]).
+    #[inline(always)]
+    fn chord_reaching(
+        &mut self,
+        table: &'static [u64],
+        a: [f64; 2],
+        b: [f64; 2],
+        r: f64,
+        reach: f64,
+    ) {
         let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
         let len = (dx * dx + dy * dy).sqrt();
         let (tx, ty) = (dx / len, dy / len);
@@ -327,7 +363,7 @@ impl MaskCanvas {
             a[0].max(b[0]) + ex,
             a[1].max(b[1]) + ey,
         ];
-        self.fill_convex(table, &edges, bx);
+        self.fill_convex(table, &edges, bx, reach);
     }
 
     /// The sector of radius `r` around `v` from direction angle `from` turning by `sweep`
@@ -379,7 +415,7 @@ impl MaskCanvas {
             a[0].max(b[0]).max(c[0]),
             a[1].max(b[1]).max(c[1]),
         ];
-        self.fill_convex(table, &edges, bx);
+        self.fill_convex(table, &edges, bx, DMAX);
     }
 
     /// Strokes a polyline (pixels) at half-width `r`: chords, round joins and round caps

@@ -114,3 +114,41 @@ fn coverage_is_near_the_exact_union_on_hard_cases() {
         );
     }
 }
+
+/// A chord's rectangle walked within its box widened by [`CHORD_REACH`] sets the same
+/// samples as walked within the box widened by [`DMAX`]: the rows and columns left out
+/// held none. Random chords of every direction, 0.05 to 12 px long, half-widths 0.3 to 16
+/// px, at every sub-pixel position, some of them off the image's edges. (The narrower walk
+/// visits some of the wider one's pixels with the same rooms, so its masks are subsets of
+/// the wider one's: equal counts are equal masks. A reach of -0.02 px fails.)
+#[test]
+fn chords_walked_within_their_reach_set_every_sample() {
+    let (w, h) = (48usize, 40usize);
+    let table = table();
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..3000 {
+        let a = [next() * 56.0 - 4.0, next() * 48.0 - 4.0];
+        let (angle, len) = (next() * std::f64::consts::TAU, 0.05 + next() * 12.0);
+        let b = [a[0] + len * angle.cos(), a[1] + len * angle.sin()];
+        let r = 0.3 + next() * next() * 15.7;
+        let mut near = MaskCanvas::new(w as u32, h as u32);
+        let mut wide = MaskCanvas::new(w as u32, h as u32);
+        near.chord_reaching(table, a, b, r, CHORD_REACH);
+        wide.chord_reaching(table, a, b, r, DMAX);
+        for y in 0..h {
+            for x in 0..w {
+                assert_eq!(
+                    near.samples(x, y),
+                    wide.samples(x, y),
+                    "chord {a:?} {b:?} r {r} at ({x}, {y})"
+                );
+            }
+        }
+    }
+}
