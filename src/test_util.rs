@@ -10,16 +10,27 @@ pub(crate) fn assert_close(actual: f64, expected: f64, tol: f64) {
     );
 }
 
-/// `n` points of a random walk in the plane (z = 0): steps uniform in [-0.5, 0.5) on each
-/// axis from an xorshift generator seeded with `seed`, the same on every machine.
-pub(crate) fn random_walk(n: usize, seed: u64) -> Vec<[f64; 3]> {
+/// One step of the xorshift64 generator (Marsaglia's 13, 7, 17): the same sequence on
+/// every machine. `state` must not be 0.
+pub(crate) fn xorshift(state: &mut u64) -> u64 {
+    *state ^= *state << 13;
+    *state ^= *state >> 7;
+    *state ^= *state << 17;
+    *state
+}
+
+/// Numbers uniform in [0, 1) from [`xorshift`] seeded with `seed` (0 is taken as 1): the
+/// top 53 bits of each step.
+pub(crate) fn uniform(seed: u64) -> impl FnMut() -> f64 {
     let mut state = seed.max(1);
-    let mut rnd = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
+    move || (xorshift(&mut state) >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// `n` points of a random walk in the plane (z = 0): steps uniform in [-0.5, 0.5) on each
+/// axis from [`uniform`] seeded with `seed`, the same on every machine.
+pub(crate) fn random_walk(n: usize, seed: u64) -> Vec<[f64; 3]> {
+    let mut unit = uniform(seed);
+    let mut rnd = move || unit() - 0.5;
     let (mut x, mut y) = (0.0, 0.0);
     (0..n)
         .map(|_| {

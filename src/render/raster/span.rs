@@ -66,6 +66,7 @@ fn ceil_div(a: i64, b: i64, inv: f64) -> i64 {
 #[cfg(test)]
 mod tests {
     use super::span as span_with;
+    use crate::test_util::xorshift;
 
     /// The span with the reciprocals made here.
     fn span(start: &[i64; 4], dx: &[i64; 4], x0: usize, x1: usize) -> (usize, usize) {
@@ -94,14 +95,6 @@ mod tests {
             span(&[400, free, free, free], &[2, 0, 0, 0], 0, 10),
             (0, 10)
         );
-    }
-
-    /// The next of Marsaglia's xorshift64 numbers.
-    fn xorshift(state: &mut u64) -> u64 {
-        *state ^= *state << 13;
-        *state ^= *state >> 7;
-        *state ^= *state << 17;
-        *state
     }
 
     /// Brute force: the span is exactly the pixels where every room is not negative.

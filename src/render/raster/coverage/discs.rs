@@ -327,13 +327,8 @@ mod tests {
         let mut canvas = MaskCanvas::new(w as u32, h as u32);
         let mut discs = Discs::new(2.5);
         let mut want = vec![0u64; w * h];
-        let mut state: u64 = 3;
-        let mut next = move |m: f64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64 * m
-        };
+        let mut unit = crate::test_util::uniform(3);
+        let mut next = move |m: f64| unit() * m;
         for k in 0..400 {
             // Near the tiles' edges (x 32 and 64, y 32) and the image's, half of them.
             let (cx, cy) = if k % 2 == 0 {

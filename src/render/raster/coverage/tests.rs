@@ -125,13 +125,7 @@ fn coverage_is_near_the_exact_union_on_hard_cases() {
 fn chords_walked_within_their_reach_set_every_sample() {
     let (w, h) = (48usize, 40usize);
     let table = table();
-    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = crate::test_util::uniform(0x9e37_79b9_7f4a_7c15);
     for _ in 0..3000 {
         let a = [next() * 56.0 - 4.0, next() * 48.0 - 4.0];
         let (angle, len) = (next() * std::f64::consts::TAU, 0.05 + next() * 12.0);
