@@ -410,9 +410,9 @@ fn draw_markers(
             for m in run.iter().rev() {
                 let key = key_of(m);
                 let mask_data = mask.filter(|_| m.clipped).map(|m| m.data());
-                // A sprite's rows lie within its side of the centre: markers wholly in
-                // other workers' rows are passed over before they are placed.
-                let reach = sprite::side_of(m.size) as f64;
+                // Markers wholly in other workers' rows are passed over before they
+                // are placed.
+                let reach = sprite::row_reach(m.size);
                 for p in m.centres.iter().rev() {
                     if share.owns_any(p[1] - reach, p[1] + reach) {
                         sprites.draw_under(&mut layer, &mut cells, key, p[0], p[1], mask_data);

@@ -417,6 +417,15 @@ impl Cells {
     }
 }
 
+/// How far (pixels) from a marker's centre `y` its sprite's rows reach: they lie in
+/// `y - reach ..= y + reach`. [`SpriteCache::place`] puts the sprite's top row at
+/// `iy = floor(y - c + 1 / (2 PHASES))` (to within rounding), `c = (side - 1) / 2`, so
+/// the rows `iy ..= iy + side - 1` lie within `y - side / 2 - 1/2 + 1 / (2 PHASES)` and
+/// `y + side / 2 - 1/2 + 1 / (2 PHASES)`: half the side and half a pixel.
+pub(super) fn row_reach(size: f64) -> f64 {
+    side_of(size) as f64 / 2.0 + 0.5
+}
+
 /// The side (pixels) of the sprite of a marker `size` pixels wide: room for the outline and
 /// the anti-aliasing around it.
 pub(super) fn side_of(size: f64) -> usize {
@@ -607,6 +616,37 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Every row of a placed sprite lies within `row_reach` of its centre, whatever the
+    /// size and position, and comes within 1 / (2 PHASES) px of it.
+    #[test]
+    fn placed_sprites_rows_lie_within_their_reach() {
+        let mut next = crate::test_util::uniform(7);
+        let mut cache = SpriteCache::default();
+        let mut tightest = f64::INFINITY;
+        for size in [1.0, 4.5, 7.0, 12.0, 13.3, 30.0] {
+            let key = MarkerKey {
+                shape: MarkerShape::Circle,
+                size: f64::to_bits(size),
+                fill: Color::rgba(200, 30, 30, 255),
+                outline: None,
+            };
+            let reach = row_reach(size);
+            for _ in 0..4000 {
+                let y = next() * 600.0 - 200.0;
+                let (si, _, _, iy) = cache.place(key, 10.0, y).unwrap();
+                let side = cache.sprites[si].1.side as f64;
+                let (top, bottom) = (iy as f64, iy as f64 + side - 1.0);
+                assert!(
+                    top >= y - reach && bottom <= y + reach,
+                    "size {size}, y {y}"
+                );
+                tightest = tightest.min((top - (y - reach)).min(y + reach - bottom));
+            }
+        }
+        // The nearest a row comes to the reach is 1 / (2 PHASES) px.
+        assert!(tightest < 0.5 / PHASES as f64 + 0.01, "{tightest}");
     }
 
     #[test]
