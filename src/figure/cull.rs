@@ -27,12 +27,15 @@ pub(super) fn marker_core(shape: MarkerShape, size: f64, fill: Color) -> Option<
 /// Which segments of `s` lie wholly under the opaque core of the marker at one of their
 /// ends, so that not one of their stroke's pixels would show: all four Bezier control
 /// points (the cubic lies in their hull) within the core less the stroke's half-width
-/// and half a pixel diagonal. `None` when no marker hides anything.
+/// and half a pixel diagonal. `None` when no marker hides anything. `markers` are the
+/// curve's marker positions ([`super::curves::marker_points`]): when there is one per
+/// knot, they are the knots' pixels, and are not computed again.
 pub(super) fn hidden_segments(
     s: &crate::spline::CubicSpline,
     vp: &Viewport,
     style: &Style,
     look: &Look,
+    markers: &[[f64; 2]],
 ) -> Option<Vec<bool>> {
     let fill = style.marker_color.unwrap_or(look.color);
     let reach = style.stroke_width / 2.0 + std::f64::consts::FRAC_1_SQRT_2;
@@ -49,12 +52,21 @@ pub(super) fn hidden_segments(
     let n = s.segment_count();
     let knots = n + 1;
     let closed = s.is_closed();
-    let mut px = vec![[0.0f64; 2]; knots];
-    crate::parallel::fill(&mut px, PIECE, |start, chunk| {
-        for (k, p) in (start..).zip(chunk.iter_mut()) {
-            *p = to_px(&vp.transform, s.point(k));
-        }
-    });
+    // Every knot's marker is drawn only on a linear map without clipping, where
+    // `marker_points` gives each knot's pixel in order: the same values.
+    let computed;
+    let px: &[[f64; 2]] = if markers.len() == knots && vp.is_linear() && !vp.clipped {
+        markers
+    } else {
+        let mut px = vec![[0.0f64; 2]; knots];
+        crate::parallel::fill(&mut px, PIECE, |start, chunk| {
+            for (k, p) in (start..).zip(chunk.iter_mut()) {
+                *p = to_px(&vp.transform, s.point(k));
+            }
+        });
+        computed = px;
+        &computed
+    };
     // The limit at knot k, when its marker is drawn.
     let at = |k: usize| -> Option<f64> {
         let k = if closed && k == n { 0 } else { k };

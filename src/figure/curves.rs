@@ -170,9 +170,10 @@ fn hidden_under_markers(
         .curves
         .iter()
         .zip(looks)
-        .map(|(c, l)| {
+        .zip(markers)
+        .map(|((c, l), m)| {
             cull(c, l)
-                .then(|| hidden_segments(&c.spline, vp, style, l))
+                .then(|| hidden_segments(&c.spline, vp, style, l, m))
                 .flatten()
         })
         .collect();
