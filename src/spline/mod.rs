@@ -496,6 +496,26 @@ impl CubicSpline {
         [p0, p1, p2, p3]
     }
 
+    /// The inner control points `[P1, P2]` of a planar spline's segment `i`, as
+    /// [`CubicSpline::bezier`] gives them (the same operations, so the same values).
+    #[inline(always)]
+    fn inner_controls_2d(&self, i: usize) -> [[f64; 2]; 2] {
+        let h = self.knots[i + 1] - self.knots[i];
+        let h2 = h * h / 18.0;
+        let (v, m) = (
+            &self.values[2 * i..2 * i + 4],
+            &self.second[2 * i..2 * i + 4],
+        );
+        let (mut p1, mut p2) = ([0.0; 2], [0.0; 2]);
+        for k in 0..2 {
+            let (v0, v1, m0, m1) = (v[k], v[2 + k], m[k], m[2 + k]);
+            let third = (v1 - v0) / 3.0;
+            p1[k] = v0 + third - h2 * (2.0 * m0 + m1);
+            p2[k] = v1 - third - h2 * (m0 + 2.0 * m1);
+        }
+        [p1, p2]
+    }
+
     /// The smallest and largest value of `dir . P(t)` over the whole curve (the points
     /// for a lone point), exact: the curve's extent in any direction, including its
     /// overshoot beyond the control points.
@@ -532,6 +552,19 @@ impl CubicSpline {
         let segments = crate::parallel::pieces(self.segment_count(), PIECE, |r| {
             let mut out = empty;
             for i in r {
+                if self.dim == 2 {
+                    // The test below without z (0 in every point, so its terms add only
+                    // a signed zero, which compares equal).
+                    let [p1, p2] = self.inner_controls_2d(i);
+                    let dot2 = |v: [f64; 2], d: [f64; 3]| v[0] * d[0] + v[1] * d[1];
+                    let inside = |v: f64, (lo, hi): (f64, f64)| v >= lo && v <= hi;
+                    if (0..2).all(|j| {
+                        inside(dot2(p1, dirs[j]), knot_ranges[j])
+                            && inside(dot2(p2, dirs[j]), knot_ranges[j])
+                    }) {
+                        continue;
+                    }
+                }
                 let b = self.bezier(i);
                 for (j, d) in dirs.iter().enumerate() {
                     let (lo, hi) = knot_ranges[j];

@@ -490,3 +490,44 @@ fn explicit_knots_are_recorded_as_what_they_are_and_bad_shapes_are_errors() {
         FitFailure::BadShape
     );
 }
+
+/// A planar spline's extents take a shortcut for the segments inside the knots' range
+/// (their inner control points made without z): the same extents as the general path
+/// gives the same curve fitted in 3D with z = 0, in any direction, and the shortcut's
+/// control points are `bezier`'s exactly.
+#[test]
+fn planar_extents_equal_the_general_path() {
+    let mut next = crate::test_util::uniform(11);
+    for (n, parameterization) in [
+        (2, Parameterization::Uniform),
+        (40, Parameterization::Centripetal),
+        (5000, Parameterization::ChordLength),
+        (9000, Parameterization::Uniform),
+    ] {
+        let walk = crate::test_util::random_walk(n, 5 + n as u64);
+        let opts = FitOptions {
+            parameterization,
+            ..FitOptions::default()
+        };
+        let curve = |dim| Curve {
+            points: walk.clone(),
+            lines: (1..=n).collect(),
+            dim,
+            ..Curve::default()
+        };
+        let flat = fit_curve(&curve(2), "flat", opts).unwrap().spline;
+        let solid = fit_curve(&curve(3), "solid", opts).unwrap().spline;
+        for i in 0..flat.segment_count() {
+            let b = flat.bezier(i);
+            let [p1, p2] = flat.inner_controls_2d(i);
+            assert_eq!([p1, p2], [[b[1][0], b[1][1]], [b[2][0], b[2][1]]], "{i}");
+        }
+        for _ in 0..20 {
+            let dir = |next: &mut dyn FnMut() -> f64| [next() - 0.5, next() - 0.5, next() - 0.5];
+            let dirs = [dir(&mut next), dir(&mut next)];
+            assert_eq!(flat.ranges_along(dirs), solid.ranges_along(dirs), "{n}");
+        }
+        let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        assert_eq!(flat.ranges_along(axes), solid.ranges_along(axes), "{n}");
+    }
+}
