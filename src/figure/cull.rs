@@ -76,8 +76,17 @@ pub(super) fn hidden_segments(
         if k == 0 { first } else { usual }
     };
     let d2 = |p: [f64; 2], c: [f64; 2]| (p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2);
+    let planar = s.dim() == 2;
     let hides = |i: usize| {
-        let b = s.bezier(i).map(|p| to_px(&vp.transform, p));
+        // The control points in pixels. The ends are the knots, whose pixels `px` holds;
+        // a planar segment's inner points come without z (bezier's values, z = 0).
+        let b = if planar {
+            let [p1, p2] = s.inner_controls_2d(i);
+            let map = |p: [f64; 2]| to_px(&vp.transform, [p[0], p[1], 0.0]);
+            [px[i], map(p1), map(p2), px[i + 1]]
+        } else {
+            s.bezier(i).map(|p| to_px(&vp.transform, p))
+        };
         let (la, lb) = (at(i), at(i + 1));
         // Inside one marker's core.
         let one = [(i, la), (i + 1, lb)]
@@ -336,4 +345,59 @@ pub(super) fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
         (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
     };
     (p[0] - a[0] - s * dx).hypot(p[1] - a[1] - s * dy)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::Curve;
+    use crate::spline::{FitOptions, fit_curve};
+
+    /// A planar curve's segments are judged with their inner control points made without
+    /// z and their ends from the knots' pixels: the same flags as the same walk fitted in
+    /// 3D at z = 0, whose control points all go through `bezier` and the 3D map, with the
+    /// knots' pixels computed afresh.
+    #[test]
+    fn planar_culling_equals_the_general_path() {
+        for (n, size) in [(3000, 12.0), (20_000, 9.0)] {
+            let walk = crate::test_util::random_walk(n, 3 + n as u64);
+            let fit = |dim| {
+                let c = Curve {
+                    points: walk.clone(),
+                    dim,
+                    lines: (1..=n).collect(),
+                    ..Curve::default()
+                };
+                fit_curve(&c, "walk", FitOptions::default()).unwrap()
+            };
+            let file = FittedFile {
+                source_name: "walk".into(),
+                title: None,
+                name_line: None,
+                time_axes: [false; 3],
+                x_text: vec![],
+                series: vec![],
+                curves: vec![fit(2)],
+                warnings: vec![],
+                log_coords: [false; 3],
+            };
+            let style = Style {
+                marker: MarkerShape::Circle,
+                marker_size: size,
+                marker_color: Some(Color::rgb(200, 30, 30)),
+                ..Style::default()
+            };
+            let vp = super::super::file_viewport(&file, &style).unwrap();
+            let look = look(&style, 0, true);
+            let markers = super::super::curves::marker_points(&file, &vp);
+            assert_eq!(markers[0].len(), n);
+            let planar = hidden_segments(&file.curves[0].spline, &vp, &style, &look, &markers[0]);
+            let general = hidden_segments(&fit(3).spline, &vp, &style, &look, &[]);
+            let hidden = planar
+                .as_ref()
+                .map_or(0, |h| h.iter().filter(|&&x| x).count());
+            assert!(hidden > n / 100 && hidden < n, "{n}: {hidden} hidden");
+            assert_eq!(planar, general, "{n}");
+        }
+    }
 }

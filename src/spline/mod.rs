@@ -499,7 +499,7 @@ impl CubicSpline {
     /// The inner control points `[P1, P2]` of a planar spline's segment `i`, as
     /// [`CubicSpline::bezier`] gives them (the same operations, so the same values).
     #[inline(always)]
-    fn inner_controls_2d(&self, i: usize) -> [[f64; 2]; 2] {
+    pub(crate) fn inner_controls_2d(&self, i: usize) -> [[f64; 2]; 2] {
         let h = self.knots[i + 1] - self.knots[i];
         let h2 = h * h / 18.0;
         let (v, m) = (
