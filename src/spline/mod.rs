@@ -310,6 +310,8 @@ impl CubicSpline {
             // `u_next = h_{i-1} / pivot_{i-1}`: one division on the recurrence's chain; the
             // reciprocals for pass 2 are off it.
             let (mut u_next, mut r_prev) = (0.0f64, [0.0f64; D]);
+            // The last row's (h_{i-1}, h_i, u), with its 1 / pivot and u_next.
+            let mut settled = ((f64::NAN, f64::NAN, f64::NAN), 0.0, 0.0);
             for i in 0..n {
                 let step = step(i);
                 if let Some(d) = &distance {
@@ -338,9 +340,16 @@ impl CubicSpline {
                 if i >= 1 {
                     // Row i, now that h_i is known: eliminate it with row i - 1.
                     let u = u_next;
-                    let pivot = 2.0 * (h_prev + h) - u * h_prev;
-                    if pivot == 0.0 || !pivot.is_finite() {
-                        return Err(FitFailure::NonFinite);
+                    // The pivot, u_next and 1 / pivot are a function of (h_{i-1}, h_i, u)
+                    // alone: when those repeat (even steps, once the recurrence has
+                    // settled, as uniform knots do within a few dozen rows), so do they,
+                    // and the two divisions are not made again.
+                    if (h_prev, h, u) != settled.0 {
+                        let pivot = 2.0 * (h_prev + h) - u * h_prev;
+                        if pivot == 0.0 || !pivot.is_finite() {
+                            return Err(FitFailure::NonFinite);
+                        }
+                        settled = ((h_prev, h, u), 1.0 / pivot, h / pivot);
                     }
                     let mut r = [0.0f64; D];
                     for k in 0..D {
@@ -348,8 +357,8 @@ impl CubicSpline {
                     }
                     second.extend_from_slice(&r);
                     r_prev = r;
-                    u_next = h / pivot;
-                    inv_pivots.push(1.0 / pivot);
+                    u_next = settled.2;
+                    inv_pivots.push(settled.1);
                 }
                 h_prev = h;
                 slope_prev = slope;
