@@ -351,6 +351,7 @@ pub(super) fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 mod tests {
     use super::*;
     use crate::input::Curve;
+    use crate::pipeline::fit_point_file;
     use crate::spline::{FitOptions, fit_curve};
 
     /// A planar curve's segments are judged with their inner control points made without
@@ -361,26 +362,21 @@ mod tests {
     fn planar_culling_equals_the_general_path() {
         for (n, size) in [(3000, 12.0), (20_000, 9.0)] {
             let walk = crate::test_util::random_walk(n, 3 + n as u64);
-            let fit = |dim| {
-                let c = Curve {
-                    points: walk.clone(),
-                    dim,
-                    lines: (1..=n).collect(),
-                    ..Curve::default()
-                };
-                fit_curve(&c, "walk", FitOptions::default()).unwrap()
+            // Shortest round-trip digits: the file holds the walk's values exactly.
+            let rows: String = walk
+                .iter()
+                .map(|p| format!("{},{}\n", p[0], p[1]))
+                .collect();
+            let points = crate::parse_points(rows.as_bytes(), "walk.csv", &Default::default());
+            let file = fit_point_file(&points.unwrap(), FitOptions::default()).unwrap();
+            let solid = Curve {
+                points: walk,
+                dim: 3,
+                lines: (1..=n).collect(),
+                ..Curve::default()
             };
-            let file = FittedFile {
-                source_name: "walk".into(),
-                title: None,
-                name_line: None,
-                time_axes: [false; 3],
-                x_text: vec![],
-                series: vec![],
-                curves: vec![fit(2)],
-                warnings: vec![],
-                log_coords: [false; 3],
-            };
+            let solid = fit_curve(&solid, "walk", FitOptions::default()).unwrap();
+            assert_eq!((file.curves[0].spline.dim(), solid.spline.dim()), (2, 3));
             let style = Style {
                 marker: MarkerShape::Circle,
                 marker_size: size,
@@ -392,7 +388,7 @@ mod tests {
             let markers = super::super::curves::marker_points(&file, &vp);
             assert_eq!(markers[0].len(), n);
             let planar = hidden_segments(&file.curves[0].spline, &vp, &style, &look, &markers[0]);
-            let general = hidden_segments(&fit(3).spline, &vp, &style, &look, &[]);
+            let general = hidden_segments(&solid.spline, &vp, &style, &look, &[]);
             let hidden = planar
                 .as_ref()
                 .map_or(0, |h| h.iter().filter(|&&x| x).count());
