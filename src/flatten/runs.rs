@@ -58,7 +58,7 @@ fn in_parallel(
     tolerance: f64,
     limit: usize,
     runs: &[std::ops::Range<usize>],
-) -> Option<Vec<Vec<[f64; 2]>>> {
+) -> Option<Vec<Vec<Vertex>>> {
     use rayon::prelude::*;
     // A tolerance that would make absurd counts is refused before any piece is flattened.
     refuse_absurd_counts(spline, transform, tolerance, limit).ok()?;
@@ -71,7 +71,7 @@ fn in_parallel(
                 .map(move |s| (k, s..(s + PIECE_SEGMENTS).min(r.end)))
         })
         .collect();
-    let made: Vec<Result<Vec<[f64; 2]>>> = pieces
+    let made: Vec<Result<Vec<Vertex>>> = pieces
         .par_iter()
         .map(|(_, r)| {
             let mut pts = Vec::new();
@@ -81,28 +81,27 @@ fn in_parallel(
         .collect();
     // Each piece's share of its run's polyline: all of the first piece of a run, the rest
     // without their first vertex.
-    let made: Vec<Vec<[f64; 2]>> = made.into_iter().collect::<Result<_>>().ok()?;
+    let made: Vec<Vec<Vertex>> = made.into_iter().collect::<Result<_>>().ok()?;
+    let shares: Vec<(usize, &[Vertex])> = pieces
+        .iter()
+        .zip(&made)
+        .map(|((k, r), pts)| Some((*k, pts.get(usize::from(r.start != runs[*k].start)..)?)))
+        .collect::<Option<_>>()?;
     let mut lengths = vec![0usize; runs.len()];
-    for ((k, r), pts) in pieces.iter().zip(&made) {
-        let skip = usize::from(r.start != runs[*k].start);
-        lengths[*k] += pts.len().checked_sub(skip)?;
+    for &(k, add) in &shares {
+        lengths[k] += add.len();
     }
     if lengths.iter().sum::<usize>() > limit / 2 {
         return None;
     }
     // The runs' polylines, zeroed by the system (no pass over them here), filled on rayon's
     // threads a piece each: the page faults of first touching them are shared out too.
-    let mut out: Vec<Vec<[f64; 2]>> = lengths.iter().map(|&n| vec![[0.0; 2]; n]).collect();
-    let mut slots: Vec<(&mut [Vertex], &[Vertex])> = Vec::with_capacity(pieces.len());
+    let mut out: Vec<Vec<Vertex>> = lengths.iter().map(|&n| vec![[0.0; 2]; n]).collect();
     let mut rest: Vec<&mut [Vertex]> = out.iter_mut().map(|v| &mut v[..]).collect();
-    for ((k, r), pts) in pieces.iter().zip(&made) {
-        let add = if r.start == runs[*k].start {
-            &pts[..]
-        } else {
-            &pts[1..]
-        };
-        let (slot, after) = std::mem::take(&mut rest[*k]).split_at_mut(add.len());
-        rest[*k] = after;
+    let mut slots: Vec<(&mut [Vertex], &[Vertex])> = Vec::with_capacity(shares.len());
+    for (k, add) in shares {
+        let (slot, after) = std::mem::take(&mut rest[k]).split_at_mut(add.len());
+        rest[k] = after;
         slots.push((slot, add));
     }
     slots
