@@ -88,17 +88,17 @@ pub fn print_batch_summary(
                 }
             )
         };
-        eprintln!("{rendered} rendered, {up_to_date} up to date, {failed} failed{extra}");
+        say!("{rendered} rendered, {up_to_date} up to date, {failed} failed{extra}");
     }
     for (_, input, why) in failures {
         let why = escape_controls(why);
         if why.starts_with(input.as_str()) {
-            eprintln!("failed: {why}");
+            say!("failed: {why}");
         } else {
-            eprintln!("failed: {}: {why}", escape_controls(input));
+            say!("failed: {}: {why}", escape_controls(input));
         }
     }
     if let Some(e) = manifest_error {
-        eprintln!("failed: manifest: {e}");
+        say!("failed: manifest: {e}");
     }
 }

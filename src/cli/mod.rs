@@ -3,6 +3,24 @@
 //! line. It lives in the library so that the binary and the Python wheel's `splinefig`
 //! command are one program; it is not a library API (hidden from the docs, free to change).
 
+/// `eprintln!` that never panics: a message that cannot be written (standard error closed,
+/// or a pipe whose reader left, `2>&1 | head -1`) is dropped, and the command's exit status
+/// still says how it went.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($t)*);
+    }};
+}
+
+/// `eprint!` that never panics (see `say!`).
+macro_rules! say_raw {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stderr(), $($t)*);
+    }};
+}
+
 pub mod batch;
 mod diff;
 mod fit;

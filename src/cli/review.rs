@@ -125,6 +125,9 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
         }
     }
     let left = total - accepted - rejected;
-    println!("\n{accepted} accepted, {rejected} rejected, {skipped} skipped, {left} still pending");
+    let _ = writeln!(
+        std::io::stdout(),
+        "\n{accepted} accepted, {rejected} rejected, {skipped} skipped, {left} still pending"
+    );
     Ok(())
 }

@@ -19,6 +19,15 @@ const EXIT_ERROR: u8 = 2;
 /// so no file opened later takes it.)
 static STDOUT_CLOSED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
 
+/// Set once a comparison (`diff` of two files or two folders) has found differences, before
+/// anything is printed: the exit status is 1 then, even when printing fails on a closed pipe.
+static FOUND_DIFFERENCES: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Records that the comparison found differences (see [`FOUND_DIFFERENCES`]).
+pub(super) fn found_differences() {
+    FOUND_DIFFERENCES.store(true, std::sync::atomic::Ordering::Relaxed);
+}
+
 /// Runs the `splinefig` command on `args` (the program name first, as `std::env::args_os`
 /// gives them) and returns its exit status: 0, 1 (`diff`: the images differ; `batch`: some
 /// files failed) or 2 (an error, said on standard error). The binary and the Python wheel's
@@ -38,7 +47,13 @@ where
         Ok(()) => 0,
         Err(err) => {
             if is_broken_pipe(&err) {
-                return 0;
+                // A reader that left early changes nothing of the verdict: a comparison
+                // that found differences still exits 1.
+                return if FOUND_DIFFERENCES.load(std::sync::atomic::Ordering::Relaxed) {
+                    EXIT_DIFFERENT
+                } else {
+                    0
+                };
             }
             if err.downcast_ref::<ExitOne>().is_some() {
                 return EXIT_DIFFERENT;
@@ -46,7 +61,7 @@ where
             if err.downcast_ref::<Quiet>().is_some() {
                 return EXIT_ERROR;
             }
-            eprintln!("error: {}", message(&err));
+            say!("error: {}", message(&err));
             EXIT_ERROR
         }
     }
@@ -86,7 +101,7 @@ fn usage_error(e: &clap::Error, args: &[std::ffi::OsString]) -> u8 {
     }
     // Anything else clap echoed: controls escaped, its own line breaks kept.
     let text: Vec<String> = text.split('\n').map(escape_controls).collect();
-    eprint!("{}", text.join("\n"));
+    say_raw!("{}", text.join("\n"));
     EXIT_ERROR
 }
 
@@ -192,7 +207,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             out.flush().context("writing to standard output")?;
             if args.stats {
                 let tol = args.tolerance.unwrap_or_default();
-                eprintln!(
+                say!(
                     "vertices: {}, segments: {}, optimal estimate: {} ({:.3}x), Wang uniform: {}, largest deviation: {:.6e} (tolerance {tol})",
                     stats.vertices,
                     stats.segments,
@@ -245,12 +260,9 @@ fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
     }
     options.inputs = super::batch::batch_inputs(args, &jobs, &options)?;
     let cancel = Arc::new(AtomicBool::new(false));
-    {
-        let cancel = Arc::clone(&cancel);
-        // Ctrl-C, and the SIGTERM a scheduler sends (scancel, a time limit): finish the
-        // files being written (atomically), start no more, write the manifest.
-        let _ = ctrlc::set_handler(move || cancel.store(true, Ordering::Relaxed));
-    }
+    // Ctrl-C, and the SIGTERM a scheduler sends (scancel, a time limit): finish the files
+    // being written (atomically), start no more, write the manifest.
+    install_signal_handler(Some(Arc::clone(&cancel)));
     let total = jobs.len();
     let done = AtomicUsize::new(0);
     let bar =
@@ -262,7 +274,7 @@ fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
             Some(bar) => bar.inc(1),
             // Plain lines for logs: every tenth of the batch.
             None if !args.quiet && (n.is_multiple_of(step) || n == total) => {
-                eprintln!("batch: {n}/{total} files");
+                say!("batch: {n}/{total} files");
             }
             None => {}
         }
@@ -319,7 +331,7 @@ fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
     let failed = summary.failed + usize::from(manifest_error.is_some());
     super::batch::print_batch_summary(args, &summary, failed, &failures, manifest_error.as_deref());
     if cancel.load(Ordering::Relaxed) {
-        eprintln!("interrupted: finished files were kept");
+        say!("interrupted: finished files were kept");
     }
     if failed > 0 {
         return Err(ExitOne.into());
@@ -346,9 +358,9 @@ fn merge_manifests(args: &super::MergeManifestsArgs) -> anyhow::Result<()> {
     let merged = match manifest::merge(&args.manifests, tree.as_deref()) {
         Err(crate::Error::ShardsDoNotFit { problems }) => {
             // One problem per line, each escaped on its own.
-            eprintln!("error: the shards do not fit together:");
+            say!("error: the shards do not fit together:");
             for p in &problems {
-                eprintln!("  {}", escape_controls(p));
+                say!("  {}", escape_controls(p));
             }
             return Err(Quiet.into());
         }
@@ -357,7 +369,7 @@ fn merge_manifests(args: &super::MergeManifestsArgs) -> anyhow::Result<()> {
     manifest::write(&output, &merged.header, &merged.summary, &merged.entries)?;
     let s = merged.summary;
     if !args.quiet {
-        eprintln!(
+        say!(
             "{} shards, {} files: {} rendered, {} up to date, {} failed",
             merged.header.shards.unwrap_or(1),
             merged.entries.len(),
@@ -366,7 +378,7 @@ fn merge_manifests(args: &super::MergeManifestsArgs) -> anyhow::Result<()> {
             s.failed
         );
         for shard in &merged.failed_shards {
-            eprintln!("shard {shard} had failures");
+            say!("shard {shard} had failures");
         }
     }
     if s.failed > 0 {
@@ -459,8 +471,43 @@ fn check_diff_args(args: &super::DiffArgs) -> anyhow::Result<bool> {
     Ok(e_dir)
 }
 
+/// Seconds a batch has, after SIGINT or SIGTERM, to finish the files it is writing and its
+/// manifest; then it exits whatever it is doing (a file read that blocks, a huge figure).
+const GRACE_SECONDS: u64 = 10;
+
+/// Exit status after SIGINT or SIGTERM.
+const EXIT_INTERRUPTED: i32 = 130;
+
+/// SIGINT and SIGTERM (Ctrl-C, `scancel`, a time limit): helpers this run started
+/// (`pdftoppm`) are killed and their temporary folders removed. With `cancel` (a batch),
+/// the flag is set so that no more work starts, and the process exits anyway after
+/// [`GRACE_SECONDS`] or at a second signal; without it the process exits at once.
+fn install_signal_handler(cancel: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>) {
+    use std::sync::atomic::Ordering;
+    let _ = ctrlc::set_handler(move || {
+        crate::diff::vector::stop_helpers();
+        let Some(cancel) = &cancel else {
+            say!("interrupted");
+            std::process::exit(EXIT_INTERRUPTED);
+        };
+        if cancel.swap(true, Ordering::Relaxed) {
+            say!("interrupted again: stopping now");
+            std::process::exit(EXIT_INTERRUPTED);
+        }
+        std::thread::spawn(|| {
+            std::thread::sleep(std::time::Duration::from_secs(GRACE_SECONDS));
+            crate::diff::vector::stop_helpers();
+            say!(
+                "interrupted: not finished after {GRACE_SECONDS} s, stopping now (rerun with --skip-up-to-date)"
+            );
+            std::process::exit(EXIT_INTERRUPTED);
+        });
+    });
+}
+
 /// `diff`: the exit code says the result; errors still map to 2.
 fn diff(args: &super::DiffArgs) -> anyhow::Result<()> {
+    install_signal_handler(None);
     let e_dir = check_diff_args(args)?;
     if let Some(out) = &args.output {
         let inputs = [
@@ -492,6 +539,12 @@ fn diff(args: &super::DiffArgs) -> anyhow::Result<()> {
         budget,
         args.output.as_deref(),
     )?;
+    if report.result == crate::DiffResult::Fail {
+        found_differences();
+    }
+    for n in &report.notes {
+        say!("note: {}", escape_controls(n));
+    }
     if !args.quiet {
         match args.format {
             super::DiffFormatArg::Json => {
@@ -507,7 +560,7 @@ fn diff(args: &super::DiffArgs) -> anyhow::Result<()> {
     if report.result == crate::DiffResult::Fail {
         // The verdict on stderr too, for callers that capture only stderr.
         if !args.quiet {
-            eprintln!(
+            say!(
                 "diff: {} and {} differ: {} of {} pixels ({})",
                 args.expected.display(),
                 args.actual.display(),
@@ -533,6 +586,7 @@ struct Quiet;
 
 /// `golden review|accept|reject`.
 fn golden(args: &super::GoldenArgs) -> anyhow::Result<()> {
+    install_signal_handler(None);
     use super::GoldenAction;
     let dir = args.golden_dir();
     if let GoldenAction::Prune { dry_run, .. } = &args.action {
@@ -581,14 +635,14 @@ fn golden(args: &super::GoldenArgs) -> anyhow::Result<()> {
         GoldenAction::Accept { names, all } => {
             for name in select(names, *all)? {
                 crate::golden::accept(&dir, &name)?;
-                eprintln!("accepted {name}");
+                say!("accepted {name}");
             }
             Ok(())
         }
         GoldenAction::Reject { names, all } => {
             for name in select(names, *all)? {
                 crate::golden::reject(&dir, &name)?;
-                eprintln!("rejected {name}");
+                say!("rejected {name}");
             }
             Ok(())
         }
@@ -676,8 +730,8 @@ fn render(args: &super::RenderArgs) -> anyhow::Result<()> {
         .fit(options)
         .into_fitted(&mut timings)?;
     let print = |n: crate::Notice<'_>| match n {
-        crate::Notice::Warning(t) => eprintln!("warning: {}", escape_controls(t)),
-        crate::Notice::Note(t) => eprintln!("note: {}", escape_controls(t)),
+        crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
+        crate::Notice::Note(t) => say!("note: {}", escape_controls(t)),
     };
     fitted.fit_notices(print);
     let bytes = fitted
@@ -687,7 +741,7 @@ fn render(args: &super::RenderArgs) -> anyhow::Result<()> {
     crate::output::write_atomic(&args.output, &bytes)?;
     timings.write = crate::timing::Timings::lap(&mut clock);
     if args.stats || std::env::var_os("SPLINEFIG_TIMING").is_some() {
-        eprintln!("timing: {}", timings.report());
+        say!("timing: {}", timings.report());
     }
     Ok(())
 }
@@ -716,7 +770,7 @@ fn fit_at_most(
     }
     let file = crate::pipeline::fit_point_file_in(&points, options, log_coords)?;
     for w in &file.warnings {
-        eprintln!(
+        say!(
             "{}: {}",
             if w.note { "note" } else { "warning" },
             escape_controls(&w.to_string())

@@ -84,6 +84,11 @@ pub fn diff_dirs(args: &DiffArgs, options: crate::DiffOptions) -> anyhow::Result
     };
     let report = suite::compare_dirs(expected, actual, &opts)?;
     let rules = strictness(args);
+    let fails = report.fails_under(rules);
+    if fails && !args.update {
+        // The verdict stands whatever happens to the output below (a closed pipe).
+        super::run::found_differences();
+    }
     write_outputs(&report, args.json.as_deref(), args.junit.as_deref(), rules)?;
     if let Some(page) = &args.report {
         write_page(&report, page, embed, "Visual regression")?;
@@ -109,7 +114,6 @@ pub fn diff_dirs(args: &DiffArgs, options: crate::DiffOptions) -> anyhow::Result
         }
         writeln!(out, "{}", report.summary())?;
     }
-    let fails = report.fails_under(rules);
     if fails && !args.update {
         explain_failure(&report, rules);
     }
@@ -195,7 +199,7 @@ fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
 fn explain_failure(report: &suite::SuiteReport, rules: suite::Strictness) {
     // The verdict on stderr too (a caller that captures only stderr sees why), with
     // the command that accepts the changes.
-    eprintln!("diff: {}", report.summary());
+    say!("diff: {}", report.summary());
     let hidden = [
         (rules.new_fails, ItemStatus::New, "--allow-new"),
         (rules.deleted_fails, ItemStatus::Deleted, "--allow-deleted"),
@@ -205,9 +209,9 @@ fn explain_failure(report: &suite::SuiteReport, rules: suite::Strictness) {
     .map(|(_, s, flag)| format!("{} {} ({flag} lets them pass)", report.count(*s), s.name()))
     .collect::<Vec<_>>();
     if !hidden.is_empty() {
-        eprintln!("diff: fails on {}", hidden.join(" and "));
+        say!("diff: fails on {}", hidden.join(" and "));
     }
-    eprintln!("diff: to accept these changes: {}", report.accept_command());
+    say!("diff: to accept these changes: {}", report.accept_command());
 }
 
 /// Diff images that could not be written: a write error (exit 2), the reason once.

@@ -142,33 +142,12 @@ pub(super) fn vector_size(
             let img = rasterize(VectorKind::Svg, bytes, path)?;
             Ok((img.width, img.height))
         }
-        Some(VectorKind::Pdf) => {
-            let key = b"/MediaBox";
-            let at = bytes
-                .windows(key.len())
-                .position(|w| w == key)
-                .map(|i| i + key.len());
-            let numbers: Vec<f64> = at
-                .and_then(|i| {
-                    let rest = &bytes[i..];
-                    let open = rest.iter().position(|&c| c == b'[')?;
-                    let close = rest.iter().position(|&c| c == b']')?;
-                    std::str::from_utf8(rest.get(open + 1..close)?).ok()
-                })
-                .map(|t| {
-                    t.split_whitespace()
-                        .filter_map(|n| n.parse().ok())
-                        .collect()
-                })
-                .unwrap_or_default();
-            match numbers[..] {
-                [x0, y0, x1, y1] => Ok((
-                    ((x1 - x0).abs() * 96.0 / 72.0).round() as u32,
-                    ((y1 - y0).abs() * 96.0 / 72.0).round() as u32,
-                )),
-                _ => Ok((0, 0)),
-            }
-        }
+        Some(VectorKind::Pdf) => Ok(super::pdf::page_size(bytes).map_or((0, 0), |(w, h)| {
+            (
+                (w * 96.0 / 72.0).round() as u32,
+                (h * 96.0 / 72.0).round() as u32,
+            )
+        })),
         None => checked_dimensions(bytes, path),
     }
 }

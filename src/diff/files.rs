@@ -87,6 +87,10 @@ pub struct DiffReport {
     pub diff_image: Option<String>,
     /// Milliseconds spent (the only non-deterministic part).
     pub timing_ms: DiffTiming,
+    /// What the comparison left out and why: the external references of a vector file
+    /// (never read). Absent from the JSON when there is none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
 }
 
 /// The verdict of a diff: written `identical`, `pass` or `fail` in JSON and text.
@@ -228,6 +232,7 @@ pub(crate) fn diff_files_writing(
     // normalised away) answer at once; else both are drawn and compared as pixels.
     let kinds = (VectorKind::of(expected), VectorKind::of(actual));
     let mut drawn: Option<(Image, Image)> = None;
+    let mut notes: Vec<String> = Vec::new();
     if kinds.0.is_some() || kinds.1.is_some() {
         let pdfs = kinds == (Some(VectorKind::Pdf), Some(VectorKind::Pdf));
         let same_content = pdfs && eb != ab && normalize_pdf(&eb) == normalize_pdf(&ab);
@@ -242,10 +247,13 @@ pub(crate) fn diff_files_writing(
             return Ok((r, None));
         }
         let draw = |kind: Option<VectorKind>, bytes: &[u8], path: &Path| match kind {
-            Some(k) => rasterize(k, bytes, path),
-            None => decode_image(bytes, path),
+            Some(k) => rasterize_noted(k, bytes, path),
+            None => decode_image(bytes, path).map(|i| (i, Vec::new())),
         };
-        drawn = Some((draw(kinds.0, &eb, expected)?, draw(kinds.1, &ab, actual)?));
+        let ((ei, mut en), (ai, an)) = (draw(kinds.0, &eb, expected)?, draw(kinds.1, &ab, actual)?);
+        en.extend(an);
+        notes = en;
+        drawn = Some((ei, ai));
     }
     if eb == ab {
         let d = checked_dimensions(&eb, expected)?;
@@ -274,6 +282,7 @@ pub(crate) fn diff_files_writing(
         info(expected, (ei.width, ei.height)),
         info(actual, (ai.width, ai.height)),
     );
+    r.notes = notes;
     r.timing_ms.decode = ms(start);
     if let Some(m) = &opts.ignore_mask
         && (m.width, m.height) != (ei.width, ei.height)
@@ -337,6 +346,7 @@ fn identical_report(opts: &DiffOptions, expected: ImageInfo, actual: ImageInfo) 
         psnr_db: None,
         diff_image: None,
         timing_ms: DiffTiming::default(),
+        notes: Vec::new(),
     }
 }
 

@@ -24,10 +24,11 @@ use crate::limits::{MAX_PIXELS, MAX_SIDE};
 use crate::raster::Image;
 pub mod vector;
 
-use vector::{VectorKind, normalize_pdf, rasterize};
+use vector::{VectorKind, normalize_pdf, rasterize, rasterize_noted};
 
 mod decode;
 mod files;
+mod pdf;
 
 pub use decode::*;
 pub use files::*;

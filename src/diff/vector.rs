@@ -61,9 +61,26 @@ struct SvgFonts {
 const DEJAVU_KEY: u64 = 0;
 
 impl SvgFonts {
-    /// The `@font-face` rules of `svg` with a base64 data URI source (others are skipped:
-    /// no file or network is read).
-    fn of(svg: &str) -> SvgFonts {
+    /// The `@font-face` rules of `svg` with a base64 data URI source. Others are skipped (no
+    /// file or network is read) with a note in `notes`, and so are style sheets the SVG
+    /// names by URL (`@import`, `<?xml-stylesheet?>`).
+    fn of(svg: &str, notes: &mut Vec<String>) -> SvgFonts {
+        for (key, what) in [
+            ("@import", "style sheet"),
+            ("<?xml-stylesheet", "style sheet"),
+        ] {
+            if let Some(at) = svg.find(key) {
+                let rest = &svg[at..];
+                let line: String = rest
+                    .chars()
+                    .take_while(|&c| c != ';' && c != '>' && c != '\n')
+                    .collect();
+                notes.push(format!(
+                    "the external {what} of `{}` was not read (only the file's own content is compared)",
+                    crate::escape::shorten(line.trim(), 100)
+                ));
+            }
+        }
         use base64::Engine as _;
         let mut faces = Vec::new();
         let mut rest = svg;
@@ -86,6 +103,13 @@ impl SvgFonts {
                 .map(|i| &rule[i + "base64,".len()..])
                 .and_then(|d| d.split(')').next())
             else {
+                if let Some(url) = value("src:") {
+                    notes.push(format!(
+                        "the external font `{}` of font family {} was not read (only the file's own content is compared)",
+                        crate::escape::shorten(url, 100),
+                        crate::escape::shorten(family, 60)
+                    ));
+                }
                 continue;
             };
             let Ok(bytes) = base64::engine::general_purpose::STANDARD.decode(data.trim()) else {
@@ -154,7 +178,7 @@ impl AsRef<[u8]> for ArcBytes {
 
 /// The SVG `bytes` drawn at their own size (text set in the faces its `@font-face` rules
 /// embed, else in the embedded DejaVu Sans, the figures' font), within the image size
-/// limits.
+/// limits and the drawing budget ([`rasterize_svg_noted`]).
 ///
 /// ```
 /// use splinefig::diff::vector::rasterize_svg;
@@ -164,132 +188,194 @@ impl AsRef<[u8]> for ArcBytes {
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn rasterize_svg(bytes: &[u8], path: &Path) -> Result<Image> {
+    rasterize_svg_noted(bytes, path).map(|(image, _)| image)
+}
+
+/// Characters of text one SVG may hold (all its `<text>` elements together).
+pub const MAX_SVG_TEXT: usize = 100_000;
+/// Characters of one `<text>` element (laying out one run costs more than linear time).
+pub const MAX_SVG_TEXT_RUN: usize = 5_000;
+/// Pixels of layers one SVG may draw besides its canvas: every group drawn on a layer of
+/// its own (opacity, clip, mask, filter), once for the layer and once more for each filter
+/// primitive, as resvg allocates them.
+pub const MAX_SVG_LAYER_PIXELS: u64 = MAX_PIXELS;
+
+/// [`rasterize_svg`], with the notes of what was left out: every external reference the
+/// file makes (an `<image>` or `feImage` naming a file or URL, a font or style sheet by
+/// URL) is refused, never read, and named in a note. Only the SVG's own bytes are drawn
+/// (`data:` URIs inside it included).
+///
+/// # Errors
+/// [`Error::Parse`] for a file that is not SVG; [`Error::LimitExceeded`] naming the file for
+/// a canvas beyond the image limits, text beyond [`MAX_SVG_TEXT`] or [`MAX_SVG_TEXT_RUN`]
+/// characters, or layers and filter regions beyond [`MAX_SVG_LAYER_PIXELS`] (measured
+/// before any layer is drawn).
+///
+/// ```
+/// use splinefig::diff::vector::rasterize_svg_noted;
+/// let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" width="4" height="4"><image href="/etc/passwd" width="4" height="4"/></svg>"#;
+/// let (image, notes) = rasterize_svg_noted(svg, std::path::Path::new("a.svg"))?;
+/// assert_eq!(image.width, 4);
+/// assert!(notes[0].contains("/etc/passwd"));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
+pub fn rasterize_svg_noted(bytes: &[u8], path: &Path) -> Result<(Image, Vec<String>)> {
+    let limit = |what: String| Error::LimitExceeded(format!("{}: {what}", path.display()));
+    let text = std::str::from_utf8(bytes).map_err(|_| {
+        bad(
+            path,
+            "not an SVG this tool can read (not UTF-8 text)".into(),
+        )
+    })?;
+    let xml = roxmltree::Document::parse_with_options(
+        text,
+        roxmltree::ParsingOptions {
+            allow_dtd: true,
+            ..roxmltree::ParsingOptions::default()
+        },
+    )
+    .map_err(|e| bad(path, format!("not an SVG this tool can read ({e})")))?;
+    check_text(&xml).map_err(limit)?;
+    let mut notes: Vec<String> = Vec::new();
+    let fonts = SvgFonts::of(text, &mut notes);
+    let refused = std::sync::Mutex::new(Vec::<String>::new());
     let options = resvg::usvg::Options {
         font_family: "DejaVu Sans".into(),
+        // Relative references resolve nowhere: they are refused below in any case.
+        resources_dir: None,
         ..resvg::usvg::Options::default()
     };
-    let fonts = SvgFonts::of(&String::from_utf8_lossy(bytes));
     let resolvers = resvg::usvg::Resolvers {
         font: &fonts,
-        ..resvg::usvg::Resolvers::default()
+        image_href: resvg::usvg::ImageHrefResolver {
+            resolve_data: resvg::usvg::ImageHrefResolver::default_data_resolver(),
+            resolve_string: Box::new(|href, _, _| {
+                if let Ok(mut r) = refused.lock() {
+                    r.push(href.to_string());
+                }
+                None
+            }),
+        },
     };
-    let tree = resvg::usvg::Tree::from_data(bytes, &options, &resolvers)
+    let tree = resvg::usvg::Tree::from_xmltree(&xml, &options, &resolvers)
         .map_err(|e| bad(path, format!("not an SVG this tool can read ({e})")))?;
+    drop(resolvers);
+    let mut hrefs = refused.into_inner().unwrap_or_default();
+    hrefs.sort();
+    hrefs.dedup();
+    notes.extend(hrefs.iter().map(|h| {
+        format!(
+            "the external image `{}` was not read (only the file's own content is compared)",
+            crate::escape::shorten(h, 100)
+        )
+    }));
+    let notes: Vec<String> = notes
+        .into_iter()
+        .map(|n| format!("{}: {n}", path.display()))
+        .collect();
     let size = tree.size().to_int_size();
     let (w, h) = (size.width(), size.height());
     if w == 0 || h == 0 || w > MAX_SIDE || h > MAX_SIDE || u64::from(w) * u64::from(h) > MAX_PIXELS
     {
-        return Err(Error::LimitExceeded(format!(
-            "{}: an SVG of {w}x{h} pixels is beyond the limits ({MAX_SIDE} a side, {MAX_PIXELS} in all)",
-            path.display()
+        return Err(limit(format!(
+            "an SVG of {w}x{h} pixels is beyond the limits ({MAX_SIDE} a side, {MAX_PIXELS} in all)"
         )));
     }
-    let mut pixmap = tiny_skia::Pixmap::new(w, h).ok_or_else(|| {
-        Error::LimitExceeded(format!("{}: no memory for {w}x{h}", path.display()))
-    })?;
+    let layers = layer_pixels(tree.root(), (w as f32, h as f32));
+    if layers > MAX_SVG_LAYER_PIXELS {
+        return Err(limit(format!(
+            "drawing this SVG takes {layers} pixels of layers and filter regions, beyond the limit of {MAX_SVG_LAYER_PIXELS}"
+        )));
+    }
+    let mut pixmap =
+        tiny_skia::Pixmap::new(w, h).ok_or_else(|| limit(format!("no memory for {w}x{h}")))?;
     resvg::render(&tree, tiny_skia::Transform::default(), &mut pixmap.as_mut());
     let mut data = Vec::with_capacity(pixmap.data().len());
     for p in pixmap.pixels() {
         let c = p.demultiply();
         data.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
     }
-    Ok(Image {
+    let image = Image {
         width: w,
         height: h,
         data: data.into(),
-    })
+    };
+    Ok((image, notes))
 }
 
-/// `bytes` of a PDF without what changes from run to run in other writers: the values of
-/// `/CreationDate`, `/ModDate` and `/ID`.
-///
-/// ```
-/// use splinefig::diff::vector::normalize_pdf;
-/// let a = normalize_pdf(b"%PDF-1.7 /CreationDate (D:20260101) /ID [<01><02>]");
-/// let b = normalize_pdf(b"%PDF-1.7 /CreationDate (D:20261218) /ID [<03><04>]");
-/// assert_eq!(a, b);
-/// ```
-pub fn normalize_pdf(bytes: &[u8]) -> Vec<u8> {
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    'scan: while i < bytes.len() {
-        for key in [&b"/CreationDate"[..], b"/ModDate", b"/ID"] {
-            if bytes[i..].starts_with(key) {
-                out.extend_from_slice(key);
-                let mut j = i + key.len();
-                while j < bytes.len() && bytes[j].is_ascii_whitespace() {
-                    j += 1;
-                }
-                let close = match bytes.get(j) {
-                    Some(b'(') => b')',
-                    Some(b'[') => b']',
-                    _ => {
-                        i += key.len();
-                        continue 'scan;
-                    }
-                };
-                match bytes[j..].iter().position(|&c| c == close) {
-                    Some(k) => i = j + k + 1,
-                    None => i = bytes.len(),
-                }
-                continue 'scan;
-            }
+/// Refuses text beyond [`MAX_SVG_TEXT`] characters in all or [`MAX_SVG_TEXT_RUN`] in one
+/// `<text>` element, before it is laid out.
+fn check_text(xml: &roxmltree::Document) -> std::result::Result<(), String> {
+    let mut total = 0usize;
+    for text in xml.descendants().filter(|n| n.has_tag_name("text")) {
+        let run: usize = text
+            .descendants()
+            .filter_map(|n| n.text().filter(|_| n.is_text()))
+            .map(|t| t.chars().count())
+            .sum();
+        if run > MAX_SVG_TEXT_RUN {
+            return Err(format!(
+                "a <text> element of {run} characters (line {}) is beyond the limit of {MAX_SVG_TEXT_RUN}",
+                xml.text_pos_at(text.range().start).row
+            ));
         }
-        out.push(bytes[i]);
-        i += 1;
+        total += run;
+        if total > MAX_SVG_TEXT {
+            return Err(format!(
+                "more than {MAX_SVG_TEXT} characters of text, beyond the limit"
+            ));
+        }
     }
-    out
+    Ok(())
 }
 
-/// The first page of the PDF `bytes` drawn at 96 dpi by `pdftoppm` (poppler-utils).
-///
-/// # Errors
-/// When `pdftoppm` is not installed (the message says so) or cannot read the file.
-///
-/// ```
-/// use splinefig::diff::vector::rasterize_pdf;
-/// let pdf = splinefig::Figure::new().size("96x48").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_pdf()?;
-/// // Needs pdftoppm (poppler-utils); without it the error says so.
-/// match rasterize_pdf(&pdf, std::path::Path::new("fig.pdf")) {
-///     Ok(image) => assert_eq!((image.width, image.height), (96, 48)),
-///     Err(e) => assert!(e.to_string().contains("pdftoppm")),
-/// }
-/// # Ok::<(), splinefig::Error>(())
-/// ```
-pub fn rasterize_pdf(bytes: &[u8], path: &Path) -> Result<Image> {
-    let dir = tempfile::tempdir().map_err(|source| Error::Io {
-        path: std::env::temp_dir(),
-        source,
-    })?;
-    let input = dir.path().join("in.pdf");
-    std::fs::write(&input, bytes).map_err(|source| Error::Io {
-        path: input.clone(),
-        source,
-    })?;
-    let out = dir.path().join("page");
-    let status = std::process::Command::new("pdftoppm")
-        .args(["-png", "-r", "96", "-f", "1", "-l", "1", "-singlefile"])
-        .arg(&input)
-        .arg(&out)
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::null())
-        .status()
-        .map_err(|e| {
-            bad(
-                path,
-                format!("the PDFs differ and comparing their pages needs pdftoppm (poppler-utils), which did not run: {e}"),
-            )
-        })?;
-    let png = dir.path().join("page.png");
-    if !status.success() || !png.exists() {
-        return Err(bad(path, "pdftoppm could not draw this PDF".into()));
+/// The pixels resvg takes for the layers of the groups under `root` on a canvas of `canvas`
+/// pixels: a group drawn on a layer of its own (opacity, clip, mask, filter) takes its
+/// bounding box within the canvas, or, with filters, within the region resvg allows them
+/// (from twice the canvas before it to three times after), once for the layer and once
+/// per filter primitive. Clip paths, masks, patterns and nested SVG images are counted as
+/// groups of their own.
+fn layer_pixels(root: &resvg::usvg::Group, canvas: (f32, f32)) -> u64 {
+    use resvg::usvg::Node;
+    let (w, h) = canvas;
+    let area = |r: resvg::usvg::NonZeroRect, (x0, y0, x1, y1): (f32, f32, f32, f32)| -> u64 {
+        let dx = (r.right().min(x1) - r.left().max(x0)).max(0.0).ceil();
+        let dy = (r.bottom().min(y1) - r.top().max(y0)).max(0.0).ceil();
+        // f32 to u64 saturates; clamped sides keep the product small.
+        (dx as u64).saturating_mul(dy as u64)
+    };
+    let mut total = 0u64;
+    let mut stack: Vec<&resvg::usvg::Group> = vec![root];
+    while let Some(g) = stack.pop() {
+        if g.should_isolate()
+            && let Some(r) = g.abs_layer_bounding_box()
+        {
+            let primitives: u64 = g.filters().iter().map(|f| f.nodes().len() as u64).sum();
+            let pixels = if g.filters().is_empty() {
+                area(r, (0.0, 0.0, w, h))
+            } else {
+                area(r, (-2.0 * w, -2.0 * h, 3.0 * w, 3.0 * h))
+            };
+            total = total.saturating_add(pixels.saturating_mul(1 + primitives));
+        }
+        for node in g.children() {
+            match node {
+                Node::Group(child) => stack.push(child),
+                Node::Text(t) => stack.push(t.flattened()),
+                Node::Image(i) => {
+                    if let resvg::usvg::ImageKind::SVG(tree) = i.kind() {
+                        total = total.saturating_add(layer_pixels(tree.root(), canvas));
+                    }
+                }
+                Node::Path(_) => {}
+            }
+            node.subroots(|sub| total = total.saturating_add(layer_pixels(sub, canvas)));
+        }
     }
-    let data = std::fs::read(&png).map_err(|source| Error::Io {
-        path: png.clone(),
-        source,
-    })?;
-    super::decode_image(&data, &png)
+    total
 }
+
+pub use super::pdf::{normalize_pdf, page_size, rasterize_pdf, stop_helpers};
 
 /// The file `bytes` of `kind` as pixels (see the module docs).
 ///
@@ -306,17 +392,24 @@ pub fn rasterize(kind: VectorKind, bytes: &[u8], path: &Path) -> Result<Image> {
     }
 }
 
+/// [`rasterize`] with the notes of what was left out (see [`rasterize_svg_noted`]).
+///
+/// # Errors
+/// As [`rasterize_svg_noted`] and [`rasterize_pdf`].
+pub fn rasterize_noted(
+    kind: VectorKind,
+    bytes: &[u8],
+    path: &Path,
+) -> Result<(Image, Vec<String>)> {
+    match kind {
+        VectorKind::Svg => rasterize_svg_noted(bytes, path),
+        VectorKind::Pdf => rasterize_pdf(bytes, path).map(|i| (i, Vec::new())),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn pdf_dates_and_ids_are_normalised_away() {
-        let a = b"<< /CreationDate (D:20240101) /ModDate (D:2) >>\ntrailer << /ID [<ab> <cd>] >>";
-        let b = b"<< /CreationDate (D:20991231) /ModDate (D:3) >>\ntrailer << /ID [<ef> <01>] >>";
-        assert_eq!(normalize_pdf(a), normalize_pdf(b));
-        assert_ne!(normalize_pdf(b"/Contents 1"), normalize_pdf(b"/Contents 2"));
-    }
 
     #[test]
     fn an_svg_is_drawn_at_its_size_in_straight_rgba() {
