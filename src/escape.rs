@@ -1,7 +1,10 @@
 //! Text shown to people, made safe to show: one rule for every message, summary and report.
 //!
 //! - Control characters (a raw CR, ESC starting a terminal sequence, BEL) become Rust-style
-//!   escapes (`\r`, `\u{1b}`, `\u{7}`), visible and harmless.
+//!   escapes (`\r`, `\u{1b}`, `\u{7}`), visible and harmless; so do the invisible
+//!   characters that reorder or hide text (bidirectional overrides and isolates such as
+//!   U+202E, zero-width spaces and joiners, the byte-order mark), which make a name read as
+//!   another.
 //! - Bytes of a file name that are not UTF-8 become `\xNN`, so two different names never
 //!   look alike (a lossy `U+FFFD` would merge `\xff.png` and `\xfe.png`).
 //! - [`shorten`] cuts a value echoed in a message to a given number of characters.
@@ -15,18 +18,29 @@ use std::ffi::OsStr;
 /// assert_eq!(escape_controls("a\rb\u{1b}[31m"), "a\\rb\\u{1b}[31m");
 /// ```
 pub fn escape_controls(s: &str) -> String {
-    if !s.chars().any(char::is_control) {
+    if !s.chars().any(hidden) {
         return s.to_string();
     }
     let mut out = String::with_capacity(s.len() + 8);
     for c in s.chars() {
-        if c.is_control() {
+        if hidden(c) {
             out.extend(c.escape_default());
         } else {
             out.push(c);
         }
     }
     out
+}
+
+/// True for a character shown escaped: a control character, or an invisible one that
+/// changes how the text around it reads (bidirectional marks, overrides and isolates,
+/// zero-width characters, the byte-order mark).
+fn hidden(c: char) -> bool {
+    c.is_control()
+        || matches!(
+            c,
+            '\u{061C}' | '\u{200B}'..='\u{200F}' | '\u{202A}'..='\u{202E}' | '\u{2060}'..='\u{2069}' | '\u{FEFF}'
+        )
 }
 
 /// A file name (or path) as text: UTF-8 parts as [`escape_controls`] shows them, other bytes
@@ -81,6 +95,9 @@ mod tests {
     fn controls_and_bad_bytes_are_visible_and_distinct() {
         assert_eq!(escape_controls("a\u{1b}]0;x\u{7}b"), "a\\u{1b}]0;x\\u{7}b");
         assert_eq!(escape_controls("plain é"), "plain é");
+        // A right-to-left override makes "gnp.exe" read as "exe.png": shown escaped.
+        assert_eq!(escape_controls("a\u{202e}gnp.exe"), "a\\u{202e}gnp.exe");
+        assert_eq!(escape_controls("x\u{200b}y\u{feff}"), "x\\u{200b}y\\u{feff}");
         #[cfg(unix)]
         {
             use std::os::unix::ffi::OsStrExt;

@@ -292,7 +292,7 @@ fn write_table(out: &mut dyn Write, index: usize, c: &FittedCurve) -> io::Result
     let name = c
         .name
         .as_deref()
-        .map(|n| format!(" \"{n}\""))
+        .map(|n| format!(" \"{}\"", crate::escape::escape_controls(n)))
         .unwrap_or_default();
     writeln!(
         out,

@@ -403,13 +403,24 @@ pub fn read(path: &Path) -> Result<Manifest> {
         summary: None,
         entries: Vec::new(),
     };
+    // A journal cut mid-line (the run was killed while writing it) ends without a newline:
+    // its last line is dropped and the run counts as unfinished (no summary).
+    let cut = !text.ends_with('\n');
+    let count = text.lines().count();
     for (i, line) in text.lines().enumerate() {
         let line = line.trim();
         if line.is_empty() {
             continue;
         }
         let at = |e: serde_json::Error| bad(format!("line {}: {e}", i + 1));
-        let value: serde_json::Value = serde_json::from_str(line).map_err(at)?;
+        let value: serde_json::Value = match serde_json::from_str(line) {
+            Ok(v) => v,
+            Err(_) if cut && i + 1 == count => {
+                m.summary = None;
+                break;
+            }
+            Err(e) => return Err(at(e)),
+        };
         if value.get("input").is_some() {
             m.entries.push(serde_json::from_value(value).map_err(at)?);
         } else if let Some(s) = value.get("summary") {

@@ -122,8 +122,20 @@ fn parse_shard(s: &str) -> Result<(u32, u32), String> {
         k.trim().parse().map_err(|_| bad())?,
         n.trim().parse().map_err(|_| bad())?,
     );
+    if k == 0 && n > 0 {
+        return Err(format!(
+            "\"{s}\" is not a shard: shards count from 1 (K/N with 1 <= K <= N); for a 0-based array (sbatch --array=0-{}) pass $((SLURM_ARRAY_TASK_ID + 1))/{n}",
+            n - 1
+        ));
+    }
     if k == 0 || n == 0 || k > n {
         return Err(bad());
+    }
+    if n > crate::batch::manifest::MAX_SHARDS {
+        return Err(format!(
+            "\"{s}\" is not a shard: at most {} shards",
+            crate::batch::manifest::MAX_SHARDS
+        ));
     }
     Ok((k, n))
 }

@@ -70,10 +70,24 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
     let (mut accepted, mut rejected, mut skipped) = (0usize, 0usize, 0usize);
     let total = pending.len();
     for (k, name) in pending.iter().enumerate() {
-        let line = crate::golden::review_line(dir, name)?;
-        let golden = dir.join(format!("{name}.png"));
-        let new = dir.join(format!("{name}.png.new"));
+        let shown = crate::escape::escape_controls(name);
         let mut out = std::io::stdout().lock();
+        // A golden whose files leave the folder is refused: nothing of it is read or shown.
+        let (golden, new) = match crate::golden::pending_files(dir, name) {
+            Ok(files) => files,
+            Err(e) => {
+                writeln!(
+                    out,
+                    "\n[{}/{total}] {}",
+                    k + 1,
+                    crate::escape::escape_controls(&e.to_string())
+                )?;
+                writeln!(out, "skipped {shown}")?;
+                skipped += 1;
+                continue;
+            }
+        };
+        let line = crate::golden::review_line(dir, name)?;
         writeln!(
             out,
             "\n[{}/{total}] {}",
@@ -85,8 +99,15 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
                 writeln!(out, "  {label}: (none)")?;
                 continue;
             }
-            writeln!(out, "  {label}: {}", path.display())?;
-            if let Ok(png) = std::fs::read(path)
+            writeln!(
+                out,
+                "  {label}: {}",
+                crate::escape::escape_os(path.as_os_str())
+            )?;
+            // Vector goldens have no inline picture: their paths, and the review page.
+            if path.extension().is_some_and(|e| e == "png" || e == "new")
+                && crate::golden::pending_format(dir, name) == "png"
+                && let Ok(png) = std::fs::read(path)
                 && let Some(seq) = inline_image(&png, proto)
             {
                 writeln!(out, "{seq}")?;
@@ -106,16 +127,16 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
         match key {
             Some('a') => {
                 crate::golden::accept(dir, name)?;
-                writeln!(out, "accepted {name}")?;
+                writeln!(out, "accepted {shown}")?;
                 accepted += 1;
             }
             Some('r') => {
                 crate::golden::reject(dir, name)?;
-                writeln!(out, "rejected {name}")?;
+                writeln!(out, "rejected {shown}")?;
                 rejected += 1;
             }
             Some('s') => {
-                writeln!(out, "skipped {name}")?;
+                writeln!(out, "skipped {shown}")?;
                 skipped += 1;
             }
             _ => {

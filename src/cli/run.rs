@@ -625,7 +625,10 @@ fn golden(args: &super::GoldenArgs) -> anyhow::Result<()> {
             }
             let mut lines = Vec::new();
             for name in &pending {
-                lines.push(crate::golden::review_line(&dir, name)?);
+                // A golden that leaves the folder is listed as refused; nothing of it is read.
+                lines.push(escape_controls(
+                    &crate::golden::review_line(&dir, name).unwrap_or_else(|e| e.to_string()),
+                ));
             }
             if lines.is_empty() {
                 lines.push(format!("no pending goldens in {}", dir.display()));
@@ -635,14 +638,14 @@ fn golden(args: &super::GoldenArgs) -> anyhow::Result<()> {
         GoldenAction::Accept { names, all } => {
             for name in select(names, *all)? {
                 crate::golden::accept(&dir, &name)?;
-                say!("accepted {name}");
+                say!("accepted {}", escape_controls(&name));
             }
             Ok(())
         }
         GoldenAction::Reject { names, all } => {
             for name in select(names, *all)? {
                 crate::golden::reject(&dir, &name)?;
-                say!("rejected {name}");
+                say!("rejected {}", escape_controls(&name));
             }
             Ok(())
         }
@@ -667,12 +670,30 @@ fn golden_prune(dir: &std::path::Path, dry_run: bool) -> anyhow::Result<()> {
             list.display()
         ))
     })?;
-    let checked: std::collections::HashSet<String> =
-        text.lines().map(|l| l.trim().to_string()).collect();
+    let checked: std::collections::HashSet<String> = text
+        .lines()
+        .map(|l| l.trim().to_string())
+        .filter(|l| !l.is_empty())
+        .collect();
+    if checked.is_empty() {
+        return Err(UsageError(format!(
+            "{} names no golden: no recorded test run checked any, so every golden would be removed; run the tests first (every golden check appends its name there)",
+            list.display()
+        ))
+        .into());
+    }
     let unused = crate::golden::unused(dir, &checked)?;
     let mut lines = Vec::new();
     for name in &unused {
-        let path = dir.join(format!("{name}.png"));
+        // Only files inside the golden folder are removed: a folder link to elsewhere is
+        // walked for the listing, never deleted from.
+        let path = match crate::golden::golden_file(dir, name) {
+            Ok(p) => p,
+            Err(e) => {
+                lines.push(format!("skipped: {}", escape_controls(&e.to_string())));
+                continue;
+            }
+        };
         if !dry_run {
             std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
         }

@@ -362,17 +362,21 @@ pub fn golden_page(dir: &Path, pending: &[String], page: &Path, embed: bool) -> 
     let pairs: Vec<suite::Pair> = pending
         .iter()
         .map(|name| {
-            let f = crate::golden::FORMATS
-                .iter()
-                .find(|f| dir.join(format!("{name}.{f}.new")).exists())
-                .copied()
-                .unwrap_or("png");
-            let golden = dir.join(format!("{name}.{f}"));
-            suite::Pair {
-                path: format!("{name}.{f}"),
-                expected: golden.exists().then_some(golden),
-                actual: Some(dir.join(format!("{name}.{f}.new"))),
-                refused: None,
+            let f = crate::golden::pending_format(dir, name);
+            match crate::golden::pending_files(dir, name) {
+                Ok((golden, new)) => suite::Pair {
+                    path: format!("{name}.{f}"),
+                    expected: golden.exists().then_some(golden),
+                    actual: Some(new),
+                    refused: None,
+                },
+                // Leaves the golden folder: nothing of it is read, compared or embedded.
+                Err(e) => suite::Pair {
+                    path: format!("{name}.{f}"),
+                    expected: None,
+                    actual: None,
+                    refused: Some(e.to_string()),
+                },
             }
         })
         .collect();

@@ -18,6 +18,7 @@ use crate::raster::Image;
 /// use std::path::Path;
 /// assert_eq!(VectorKind::of(Path::new("fig.SVG")), Some(VectorKind::Svg));
 /// assert_eq!(VectorKind::of(Path::new("fig.png")), None);
+/// assert_eq!(VectorKind::of(Path::new("fig.pdf.new")), Some(VectorKind::Pdf));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum VectorKind {
@@ -28,9 +29,12 @@ pub enum VectorKind {
 }
 
 impl VectorKind {
-    /// The kind of `path` by its extension (any case), if it is one.
+    /// The kind of `path` by its extension (any case), if it is one; a pending golden's
+    /// `.new` suffix is passed over (`fig.svg.new` is an SVG).
     pub fn of(path: &Path) -> Option<VectorKind> {
-        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        let name = path.file_name()?.to_str()?;
+        let name = name.strip_suffix(".new").unwrap_or(name);
+        let ext = Path::new(name).extension()?.to_str()?.to_ascii_lowercase();
         match ext.as_str() {
             "svg" => Some(VectorKind::Svg),
             "pdf" => Some(VectorKind::Pdf),

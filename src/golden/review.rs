@@ -128,6 +128,39 @@ fn inside(dir: &Path, name: &str, suffix: &str) -> Result<PathBuf> {
     Ok(path)
 }
 
+/// The approved and the pending file of `name` (`<name>.<format>` and `<name>.<format>.new`,
+/// the format of its pending file), both checked to resolve inside `dir`: every golden
+/// command reads, writes and removes only through this (and [`accept`], [`reject`]).
+///
+/// # Errors
+/// [`Error::InvalidOption`] when either leaves the folder (a link to elsewhere, `..`).
+///
+/// ```
+/// use splinefig::golden::pending_files;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("c.png.new"), b"")?;
+/// let (golden, new) = pending_files(dir.path(), "c")?;
+/// assert!(golden.ends_with("c.png") && new.ends_with("c.png.new"));
+/// assert!(pending_files(dir.path(), "../c").is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn pending_files(dir: &Path, name: &str) -> Result<(PathBuf, PathBuf)> {
+    let f = pending_format(dir, name);
+    Ok((
+        inside(dir, name, &format!(".{f}"))?,
+        inside(dir, name, &format!(".{f}.new"))?,
+    ))
+}
+
+/// The approved golden `name` (`<name>.png`) when it resolves inside `dir` (see
+/// [`pending_files`]).
+///
+/// # Errors
+/// As [`pending_files`].
+pub fn golden_file(dir: &Path, name: &str) -> Result<PathBuf> {
+    inside(dir, name, ".png")
+}
+
 /// One line about a pending golden: new, or how many pixels changed.
 ///
 /// ```
@@ -140,8 +173,7 @@ fn inside(dir: &Path, name: &str, suffix: &str) -> Result<PathBuf> {
 /// ```
 pub fn review_line(dir: &Path, name: &str) -> Result<String> {
     let f = pending_format(dir, name);
-    let new_path = dir.join(format!("{name}.{f}.new"));
-    let old_path = dir.join(format!("{name}.{f}"));
+    let (old_path, new_path) = pending_files(dir, name)?;
     let read = |p: &Path| -> Result<Image> {
         let bytes = std::fs::read(p).map_err(|source| Error::Io {
             path: p.to_path_buf(),
@@ -264,7 +296,14 @@ pub fn pending_metric(dir: &Path, name: &str) -> GoldenTolerance {
 pub const FORMATS: [&str; 3] = ["png", "svg", "pdf"];
 
 /// The extension of the pending file of `name` (`png` when there is none).
-fn pending_format(dir: &Path, name: &str) -> &'static str {
+///
+/// ```
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("fig.svg.new"), "<svg/>")?;
+/// assert_eq!(splinefig::golden::pending_format(dir.path(), "fig"), "svg");
+/// # Ok::<(), std::io::Error>(())
+/// ```
+pub fn pending_format(dir: &Path, name: &str) -> &'static str {
     FORMATS
         .iter()
         .find(|f| dir.join(format!("{name}.{f}.new")).exists())

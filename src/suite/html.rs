@@ -85,13 +85,16 @@ fn percent(s: &str) -> String {
     out
 }
 
+/// The file's own extension, lowercase: for a pending golden (`fig.svg.new`) the one
+/// before `.new`.
+fn own_extension(path: &Path) -> Option<String> {
+    let name = path.file_name()?.to_str()?;
+    let name = name.strip_suffix(".new").unwrap_or(name);
+    Some(Path::new(name).extension()?.to_str()?.to_ascii_lowercase())
+}
+
 fn mime(path: &Path) -> &'static str {
-    match path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .as_deref()
-    {
+    match own_extension(path).as_deref() {
         Some("jpg" | "jpeg") => "image/jpeg",
         Some("webp") => "image/webp",
         Some("bmp") => "image/bmp",
@@ -105,7 +108,7 @@ fn mime(path: &Path) -> &'static str {
 fn src(path: &Path, page_dir: &Path, links: ImageLinks) -> Result<String> {
     use crate::diff::vector::{VectorKind, rasterize};
     // A browser shows no PDF in an <img>: its first page goes in as a PNG.
-    if VectorKind::of(path) == Some(VectorKind::Pdf) {
+    if own_extension(path).as_deref() == Some("pdf") {
         let bytes = std::fs::read(path).map_err(|source| Error::Io {
             path: path.to_path_buf(),
             source,

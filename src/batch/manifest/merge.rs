@@ -85,6 +85,12 @@ pub fn merge(paths: &[PathBuf], tree: Option<&[String]>) -> Result<Merged> {
             problems.push(format!("{name}: not a shard (made without --shard K/N)"));
             continue;
         };
+        if k == 0 || n == 0 || k > n || n > MAX_SHARDS {
+            problems.push(format!(
+                "{name}: shard {k}/{n} is impossible (K/N with 1 <= K <= N <= {MAX_SHARDS})"
+            ));
+            continue;
+        }
         if let Some((fname, f)) = &first {
             if let Some(p) = mismatch(&name, &header, fname, f) {
                 let fatal = f.shard.unwrap_or_default()[1] != n;
@@ -198,16 +204,19 @@ fn coverage_problems(
     tree: Option<&[String]>,
     problems: &mut Vec<String>,
 ) {
-    let missing: Vec<String> = (1..=n)
-        .filter(|k| !shards.contains_key(k))
-        .map(|k| format!("{k}/{n}"))
-        .collect();
-    if !missing.is_empty() {
-        problems.push(format!(
-            "missing shard{}: {}",
-            plural(missing.len()),
-            missing.join(", ")
-        ));
+    // Every shard given is one of 1..=n (checked as read): the rest are missing. Only the
+    // first few are named, so that a forged N costs nothing.
+    let count = (n as usize).saturating_sub(shards.len());
+    if count > 0 {
+        let mut named: Vec<String> = (1..=n)
+            .filter(|k| !shards.contains_key(k))
+            .take(MAX_LISTED)
+            .map(|k| format!("{k}/{n}"))
+            .collect();
+        if count > named.len() {
+            named.push(format!("and {} more", count - named.len()));
+        }
+        problems.push(format!("missing shard{}: {}", plural(count), named.join(", ")));
     }
     if let Some(tree) = tree {
         let uncovered: Vec<&String> = tree.iter().filter(|r| !seen.contains_key(*r)).collect();
@@ -221,6 +230,9 @@ fn coverage_problems(
         }
     }
 }
+
+/// The largest shard count a manifest may record: `--shard K/N` takes no more.
+pub const MAX_SHARDS: u32 = 1_000_000;
 
 fn plural(n: usize) -> &'static str {
     if n == 1 { "" } else { "s" }
