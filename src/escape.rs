@@ -97,7 +97,10 @@ mod tests {
         assert_eq!(escape_controls("plain é"), "plain é");
         // A right-to-left override makes "gnp.exe" read as "exe.png": shown escaped.
         assert_eq!(escape_controls("a\u{202e}gnp.exe"), "a\\u{202e}gnp.exe");
-        assert_eq!(escape_controls("x\u{200b}y\u{feff}"), "x\\u{200b}y\\u{feff}");
+        assert_eq!(
+            escape_controls("x\u{200b}y\u{feff}"),
+            "x\\u{200b}y\\u{feff}"
+        );
         #[cfg(unix)]
         {
             use std::os::unix::ffi::OsStrExt;

@@ -201,7 +201,7 @@ pub fn check_stdout_open() -> std::io::Result<()> {
 /// The temporary file's name prefix for `target`: `.NAME.` with NAME cut to 64 bytes, so
 /// that a target of up to 255 bytes (the longest name file systems allow) still gets a
 /// temporary name of at most 255 bytes. The target's own name is never shortened.
-fn temp_prefix(target: &Path) -> std::ffi::OsString {
+pub(crate) fn temp_prefix(target: &Path) -> std::ffi::OsString {
     const KEEP: usize = 64;
     let name = target.file_name().unwrap_or_default();
     let mut prefix = std::ffi::OsString::from(".");

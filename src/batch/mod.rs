@@ -159,11 +159,17 @@ pub struct BatchOptions {
     /// Every file the batch reads (all inputs, the style file, the font): a job whose
     /// output would replace one fails.
     pub inputs: output::Inputs,
+    /// The folder the outputs belong in (`batch --out-dir`). When set, nothing is read or
+    /// written outside it: an output that is a link to a file outside is replaced by the
+    /// figure (a note says so; the linked file is untouched), a link to an outside file is
+    /// never read back for `skip_up_to_date`, and an output whose folder is a link leading
+    /// outside fails.
+    pub out_dir: Option<PathBuf>,
 }
 
 impl Default for BatchOptions {
     /// Every core, every file rendered, each figure its own window, the default reader, fit
-    /// and style, PNG.
+    /// and style, PNG, no output folder enforced.
     fn default() -> BatchOptions {
         BatchOptions {
             jobs: None,
@@ -175,6 +181,7 @@ impl Default for BatchOptions {
             style_file: None,
             format: OutputFormat::Png,
             inputs: output::Inputs::new(),
+            out_dir: None,
         }
     }
 }
@@ -429,6 +436,155 @@ fn sha256_hex(bytes: &[u8]) -> String {
         .collect()
 }
 
+/// The largest output read back to see whether it is up to date; a larger one is
+/// rendered again (no figure of ours comes near it).
+const MAX_READ_BACK: u64 = 1 << 30;
+
+/// An error when `output` exists and is not a regular file (nor a link to one): a FIFO,
+/// a device, a socket or a folder. Opening a FIFO blocks until someone opens its other end
+/// and a device can be endless, so a batch neither reads nor writes such an output; it
+/// fails that one file and goes on.
+fn refuse_special_output(output: &Path) -> Result<()> {
+    let Ok(meta) = std::fs::metadata(output) else {
+        return Ok(());
+    };
+    if meta.is_file() {
+        return Ok(());
+    }
+    let kind = special_kind(&meta.file_type());
+    Err(Error::Output {
+        path: output.to_path_buf(),
+        source: std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!(
+                "is {kind}, not a regular file: a batch writes its figures only as regular files (remove it, or choose another --out-dir)"
+            ),
+        ),
+    })
+}
+
+/// What a file that is not a regular file is, in words.
+fn special_kind(t: &std::fs::FileType) -> &'static str {
+    if t.is_dir() {
+        return "a folder";
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return "a FIFO (named pipe)";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return "a device";
+        }
+    }
+    "not a regular file"
+}
+
+/// True when `output` may be read back: a regular file (through links only to a file
+/// inside `out_dir`, when one is given) of at most [`MAX_READ_BACK`] bytes.
+fn readable_output(output: &Path, out_dir: Option<&Path>) -> bool {
+    let Ok(own) = std::fs::symlink_metadata(output) else {
+        return false;
+    };
+    if own.file_type().is_symlink()
+        && let Some(root) = out_dir
+        && !output::resolve_symlinks(output).is_ok_and(|t| output::is_inside(&t, root))
+    {
+        return false;
+    }
+    std::fs::metadata(output).is_ok_and(|m| m.is_file() && m.len() <= MAX_READ_BACK)
+}
+
+/// Removes the temporary files an earlier run left next to `outputs` (a run killed with
+/// SIGKILL, or by a power cut, cannot remove its own): files named as
+/// [`output::write_atomic`] names them for one of these outputs, `.NAME.XXXXXX.tmp`.
+/// Only this run's own outputs count, so shards of one batch writing into the same folder
+/// never touch each other's files. Returns the files removed; one that cannot be removed
+/// is left and not listed.
+///
+/// ```
+/// use splinefig::batch::remove_stale_temporaries;
+/// let dir = tempfile::tempdir()?;
+/// let out = dir.path().join("a.png");
+/// std::fs::write(dir.path().join(".a.png.sGuO4S.tmp"), b"half a PNG")?;
+/// std::fs::write(dir.path().join(".b.png.sGuO4S.tmp"), b"someone else's")?;
+/// let removed = remove_stale_temporaries([out.as_path()]);
+/// assert_eq!(removed, [dir.path().join(".a.png.sGuO4S.tmp")]);
+/// assert!(dir.path().join(".b.png.sGuO4S.tmp").exists());
+/// # Ok::<(), std::io::Error>(())
+/// ```
+pub fn remove_stale_temporaries<'a>(outputs: impl IntoIterator<Item = &'a Path>) -> Vec<PathBuf> {
+    use std::collections::HashSet;
+    use std::ffi::OsString;
+    let mut wanted: HashMap<PathBuf, HashSet<OsString>> = HashMap::new();
+    for o in outputs {
+        let dir = match o.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        wanted
+            .entry(dir)
+            .or_default()
+            .insert(output::temp_prefix(o));
+    }
+    let mut removed = Vec::new();
+    let mut dirs: Vec<_> = wanted.into_iter().collect();
+    dirs.sort_by(|a, b| a.0.cmp(&b.0));
+    for (dir, prefixes) in dirs {
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            continue;
+        };
+        let mut found = Vec::new();
+        for e in entries.flatten() {
+            let name = e.file_name();
+            let Some(prefix) = temporary_prefix(&name) else {
+                continue;
+            };
+            if prefixes.contains(prefix.as_os_str())
+                && e.file_type().is_ok_and(|t| t.is_file())
+                && std::fs::remove_file(e.path()).is_ok()
+            {
+                found.push(e.path());
+            }
+        }
+        found.sort();
+        removed.extend(found);
+    }
+    removed
+}
+
+/// The `.NAME.` prefix of a temporary file's name `.NAME.XXXXXX.tmp` (six letters or
+/// digits, as tempfile makes them), or None for any other name.
+fn temporary_prefix(name: &std::ffi::OsStr) -> Option<std::ffi::OsString> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::{OsStrExt, OsStringExt};
+        let b = name.as_bytes();
+        let stem = b.strip_suffix(b".tmp")?;
+        if stem.len() < 9 || !b.starts_with(b".") {
+            return None;
+        }
+        let (prefix, random) = stem.split_at(stem.len() - 6);
+        (random.iter().all(u8::is_ascii_alphanumeric) && prefix.ends_with(b"."))
+            .then(|| std::ffi::OsString::from_vec(prefix.to_vec()))
+    }
+    #[cfg(not(unix))]
+    {
+        let s = name.to_str()?;
+        let stem = s.strip_suffix(".tmp")?;
+        if stem.len() < 9 || !s.starts_with('.') || !stem.is_char_boundary(stem.len() - 6) {
+            return None;
+        }
+        let (prefix, random) = stem.split_at(stem.len() - 6);
+        (random.bytes().all(|c| c.is_ascii_alphanumeric()) && prefix.ends_with('.'))
+            .then(|| prefix.into())
+    }
+}
+
 fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
     let start = Instant::now();
     let mut entry = Entry {
@@ -455,7 +611,9 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         opts.inputs.check(&job.output)?;
         let (bytes, name) = read_source(&job.input)?;
         let source = source_hash(&bytes, opts, style);
+        refuse_special_output(&job.output)?;
         if newer
+            && readable_output(&job.output, opts.out_dir.as_deref())
             && let Ok(old) = std::fs::read(&job.output)
             && recorded_source(&old, opts.format).as_deref() == Some(source.as_str())
         {
@@ -481,12 +639,37 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
             &mut Timings::default(),
         )?;
         if let Some(dir) = job.output.parent() {
+            if let Some(root) = &opts.out_dir
+                && !output::is_inside(dir, root)
+            {
+                return Err(Error::Output {
+                    path: job.output.clone(),
+                    source: std::io::Error::new(
+                        std::io::ErrorKind::PermissionDenied,
+                        format!(
+                            "a folder link leads outside {}: refusing to write through it",
+                            root.display()
+                        ),
+                    ),
+                });
+            }
             std::fs::create_dir_all(dir).map_err(|source| Error::Output {
                 path: dir.to_path_buf(),
                 source,
             })?;
         }
-        output::write_atomic(&job.output, &png)?;
+        match &opts.out_dir {
+            Some(root) => {
+                if output::write_within(root, &job.output, &png)? {
+                    said.push(format!(
+                        "note: {} was a link to a file outside {}: the link was replaced by the figure, the file it led to is untouched",
+                        job.output.display(),
+                        root.display()
+                    ));
+                }
+            }
+            None => output::write_atomic(&job.output, &png)?,
+        }
         Ok((sha256_hex(&png), source, true))
     })();
     match result {

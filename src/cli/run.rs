@@ -93,6 +93,17 @@ fn usage_error(e: &clap::Error, args: &[std::ffi::OsString]) -> u8 {
         given.push(a);
     }
     given.sort_by_key(|g| std::cmp::Reverse(g.len()));
+    // clap prints values with escape sequences removed (`'a\x1b[31mb'` as `'ab'`): put the
+    // value as given back where clap quoted it, so that it is escaped below, not hidden.
+    for g in &given {
+        let stripped: String = anstream::adapter::strip_str(g).collect();
+        if stripped != *g {
+            text = text.replace(
+                &format!("'{stripped}'"),
+                &format!("'{}'", crate::escape::shorten(g, 40)),
+            );
+        }
+    }
     for g in given {
         let short = crate::escape::shorten(&g, 40);
         if short != g && !g.is_empty() {
@@ -251,6 +262,7 @@ fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
         style_file: args.style.style_file.clone(),
         format: args.format.format(),
         inputs: crate::output::Inputs::new(),
+        out_dir: Some(args.out_dir.clone()),
     };
     // The window of the whole batch, before it is split: every shard draws the same axes as
     // a batch run on one machine.
@@ -259,6 +271,27 @@ fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
         jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
     }
     options.inputs = super::batch::batch_inputs(args, &jobs, &options)?;
+    // What a run killed with SIGKILL left behind: temporary files of this run's own outputs
+    // (and its manifest), which it would otherwise never see again.
+    let manifest_paths: Vec<std::path::PathBuf> = args
+        .manifest
+        .iter()
+        .flat_map(|m| [m.clone(), batch::manifest::journal_path(m)])
+        .collect();
+    let stale = batch::remove_stale_temporaries(
+        jobs.iter()
+            .map(|j| j.output.as_path())
+            .chain(manifest_paths.iter().map(|p| p.as_path())),
+    );
+    if let Some(first) = stale.first() {
+        say!(
+            "note: removed {} temporary file{} left by an earlier run that did not finish ({}{})",
+            stale.len(),
+            if stale.len() == 1 { "" } else { "s" },
+            crate::escape::escape_os(first.as_os_str()),
+            if stale.len() > 1 { ", ..." } else { "" }
+        );
+    }
     let cancel = Arc::new(AtomicBool::new(false));
     // Ctrl-C, and the SIGTERM a scheduler sends (scancel, a time limit): finish the files
     // being written (atomically), start no more, write the manifest.

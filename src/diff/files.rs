@@ -391,7 +391,7 @@ fn fill_counts(r: &mut DiffReport, c: &Comparison, budget: DiffBudget) {
     r.rms = Some(c.rms);
     r.psnr_db = c.psnr_db();
     let pass = budget.allows(c);
-    (r.result, r.reason) = if c.rms == 0.0 && !c.size_mismatch {
+    (r.result, r.reason) = if c.changed_pixels == 0 && !c.size_mismatch {
         (DiffResult::Identical, "identical-pixels")
     } else if pass {
         (DiffResult::Pass, "within-tolerance")

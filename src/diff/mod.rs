@@ -166,9 +166,16 @@ pub struct Comparison {
     pub total_pixels: u64,
     /// Bounding box `[x1, y1, x2, y2]` (inclusive) of the differing pixels.
     pub bbox: Option<[u32; 4]>,
-    /// Largest absolute difference of any channel (0-255) over the compared pixels.
+    /// Largest absolute difference of any channel (0-255) over the compared pixels, both
+    /// blended over the alpha background as for the counts.
     pub max_channel_delta: u8,
-    /// Root mean square channel difference (0-255 scale) over the compared pixels.
+    /// Pixels of the overlap whose stored RGBA values differ at all, even where they look
+    /// the same once blended (transparent white against opaque white over white): zero
+    /// only when the overlap is identical.
+    pub changed_pixels: u64,
+    /// Root mean square channel difference (0-255 scale) over the compared pixels, taken
+    /// as RGBA after blending over the alpha background (so alpha adds nothing): what is
+    /// seen, the same basis as the counts.
     pub rms: f64,
     /// The images have different sizes.
     pub size_mismatch: bool,
@@ -186,7 +193,8 @@ impl Comparison {
         }
     }
 
-    /// Peak signal-to-noise ratio in dB, `20 log10(255 / rms)`; `None` when identical.
+    /// Peak signal-to-noise ratio in dB, `20 log10(255 / rms)`; `None` when `rms` is 0 (the
+    /// images look the same).
     pub fn psnr_db(&self) -> Option<f64> {
         (self.rms > 0.0).then(|| 20.0 * (255.0 / self.rms).log10())
     }
@@ -395,6 +403,8 @@ struct Comparer<'a> {
     max_channel: u8,
     sq_sum: f64,
     compared: u64,
+    /// Pixels of the overlap whose stored RGBA values differ at all.
+    changed: u64,
 }
 
 impl<'a> Comparer<'a> {
@@ -426,6 +436,7 @@ impl<'a> Comparer<'a> {
             max_channel: 0,
             sq_sum: 0.0,
             compared: 0,
+            changed: 0,
         }
     }
 
@@ -516,18 +527,16 @@ impl<'a> Comparer<'a> {
             return;
         }
         if !same {
-            let m = pe
-                .iter()
-                .zip(&pa)
-                .map(|(a, b)| a.abs_diff(*b))
-                .max()
-                .unwrap_or(0);
+            // The statistics of what is seen: both pixels blended over the background, as
+            // the counts are (fully transparent white and fully transparent black are the
+            // same pixel; opaque pixels are their own values).
+            self.changed += 1;
+            let on = self.opts.alpha_background;
+            let (be, ba) = (blended(pe, x, y, on), blended(pa, x, y, on));
+            let d = [0, 1, 2].map(|k| (be[k] - ba[k]).abs());
+            let m = d[0].max(d[1]).max(d[2]).round().min(255.0) as u8;
             self.max_channel = self.max_channel.max(m);
-            self.sq_sum += pe
-                .iter()
-                .zip(&pa)
-                .map(|(a, b)| (f64::from(*a) - f64::from(*b)).powi(2))
-                .sum::<f64>();
+            self.sq_sum += d.iter().map(|v| v * v).sum::<f64>();
         }
         if ignore_here {
             self.ignored += 1;
@@ -606,6 +615,7 @@ impl<'a> Comparer<'a> {
             total_pixels: u64::from(self.uw) * u64::from(self.uh),
             bbox: self.bbox,
             max_channel_delta: self.max_channel,
+            changed_pixels: self.changed,
             rms,
             size_mismatch,
             image,

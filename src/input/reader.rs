@@ -23,6 +23,9 @@ impl<'a> Reader<'a> {
         source_name: &'a str,
         options: &'a ReadOptions,
     ) -> Result<Reader<'a>> {
+        if let Some(fmt) = &options.timefmt {
+            time::check_format(fmt).map_err(Error::InvalidOption)?;
+        }
         if let Some(pos) = memchr::memchr(0, bytes) {
             let line = 1 + memchr::memchr_iter(b'\n', &bytes[..pos]).count();
             return Err(Error::Parse {
@@ -731,7 +734,19 @@ impl<'a> Reader<'a> {
                     }
                     Err(_) => None,
                 },
-                None => time::parse_iso(raw),
+                None => match time::parse_iso(raw) {
+                    None if time::iso_out_of_range(raw) => {
+                        return Err(self.err(
+                            line,
+                            Some(c),
+                            format!(
+                                "{name}: the date \"{text}\" is out of range: dates and times from {} to {} can be read",
+                                time::FIRST, time::LAST
+                            ),
+                        ));
+                    }
+                    secs => secs,
+                },
             };
             if let Some(secs) = secs {
                 if !self.time_cols.contains(&col) {

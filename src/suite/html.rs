@@ -12,8 +12,14 @@ use std::path::{Component, Path, PathBuf};
 
 use base64::Engine as _;
 
-use super::{ItemStatus, SuiteItem, SuiteReport, escape_xml as esc};
+use super::{ItemStatus, SuiteItem, SuiteReport, escape_xml};
 use crate::error::{Error, Result};
+
+/// Text shown on the page: control and invisible characters escaped as the terminal shows
+/// them (`\u{1b}`, never dropped, so two names differing by one stay apart), then XML.
+fn esc(s: &str) -> String {
+    escape_xml(&crate::escape::escape_controls(s))
+}
 
 /// How the page refers to images.
 ///
@@ -340,7 +346,7 @@ fn figure(h: &mut String, caption: &str, url: &str, alt: &str) {
     let _ = writeln!(
         h,
         "<figure><figcaption>{caption}</figcaption><a href=\"{u}\"><img src=\"{u}\" alt=\"{a}\" loading=\"lazy\"></a></figure>",
-        u = esc(url),
+        u = escape_xml(url),
         a = esc(alt)
     );
 }

@@ -216,7 +216,11 @@ fn coverage_problems(
         if count > named.len() {
             named.push(format!("and {} more", count - named.len()));
         }
-        problems.push(format!("missing shard{}: {}", plural(count), named.join(", ")));
+        problems.push(format!(
+            "missing shard{}: {}",
+            plural(count),
+            named.join(", ")
+        ));
     }
     if let Some(tree) = tree {
         let uncovered: Vec<&String> = tree.iter().filter(|r| !seen.contains_key(*r)).collect();
