@@ -1,8 +1,9 @@
-//! `batch`'s helpers at the command line: the input check, the progress bar, the summary.
+//! `batch` at the command line: plan, render with progress, the summary, the manifest.
 
 use crate::escape::escape_controls;
 
 use super::UsageError;
+use super::run::{ExitOne, install_signal_handler};
 
 /// Every file the batch reads, as an input that no output (a figure, the manifest) may
 /// replace; a manifest named like one of the batch's figures is refused.
@@ -100,5 +101,148 @@ pub fn print_batch_summary(
     }
     if let Some(e) = manifest_error {
         say!("failed: manifest: {e}");
+    }
+}
+
+/// `batch`: plan, render in parallel with progress, summarise, write the manifest.
+pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
+    use crate::batch::{self, Status};
+    use std::io::IsTerminal;
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+    let style = args.style.style().map_err(UsageError)?;
+    style.validate()?;
+    let fit = args.fit.fit_options().map_err(UsageError)?;
+    let mut jobs = batch::plan_as(
+        &args.inputs,
+        args.recursive,
+        &args.out_dir,
+        args.format.format(),
+    )?;
+    let mut options = batch::BatchOptions {
+        jobs: args.jobs.map(|n| n as usize),
+        skip_up_to_date: args.skip_up_to_date,
+        shared_axes: args.shared_axes,
+        read: crate::ReadOptions {
+            label_column: style.labels.as_ref().and_then(|l| l.column()),
+            ..args.fit.read_options()
+        },
+        fit,
+        style,
+        style_file: args.style.style_file.clone(),
+        format: args.format.format(),
+        inputs: crate::output::Inputs::new(),
+        out_dir: Some(args.out_dir.clone()),
+    };
+    // The window of the whole batch, before it is split: every shard draws the same axes as
+    // a batch run on one machine.
+    batch::fix_shared_axes(&jobs, &mut options);
+    if let Some((k, n)) = args.shard {
+        jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
+    }
+    options.inputs = batch_inputs(args, &jobs, &options)?;
+    remove_stale_temporaries(args, &jobs);
+    let cancel = Arc::new(AtomicBool::new(false));
+    // Ctrl-C, and the SIGTERM a scheduler sends (scancel, a time limit): finish the files
+    // being written (atomically), start no more, write the manifest.
+    install_signal_handler(Some(Arc::clone(&cancel)));
+    let total = jobs.len();
+    let done = AtomicUsize::new(0);
+    let bar = (!args.quiet && std::io::stderr().is_terminal()).then(|| progress_bar(total));
+    let step = (total / 10).max(1);
+    let progress = || {
+        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+        match &bar {
+            Some(bar) => bar.inc(1),
+            // Plain lines for logs: every tenth of the batch.
+            None if !args.quiet && (n.is_multiple_of(step) || n == total) => {
+                say!("batch: {n}/{total} files");
+            }
+            None => {}
+        }
+    };
+    // Nothing of a finished file is kept but its counts, its failure and its manifest line.
+    struct Tally {
+        summary: batch::manifest::Summary,
+        failures: Vec<(usize, String, String)>,
+        writer: Option<batch::manifest::ManifestWriter>,
+    }
+    let tally = std::sync::Mutex::new(Tally {
+        summary: batch::manifest::Summary::default(),
+        failures: Vec::new(),
+        writer: args.manifest.as_ref().map(|path| {
+            batch::manifest::ManifestWriter::create(
+                path,
+                batch::manifest::Header {
+                    splinefig: env!("CARGO_PKG_VERSION").into(),
+                    shard: args.shard.map(|(k, n)| [k, n]),
+                    shards: None,
+                    options_sha256: batch::options_hash(&options),
+                    format: options.format.extension().into(),
+                    files: total,
+                },
+            )
+        }),
+    });
+    let each = |index: usize, entry: batch::Entry| {
+        progress();
+        let mut t = tally.lock().unwrap_or_else(|e| e.into_inner());
+        t.summary.add(&entry);
+        if let Some(w) = t.writer.as_mut() {
+            w.record(index, &entry);
+        }
+        if entry.status == Status::Failed {
+            let why = entry.error.unwrap_or_else(|| "unknown error".into());
+            t.failures.push((index, entry.input, why));
+        }
+    };
+    batch::run_each(&jobs, &options, &each, &cancel)?;
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    let Tally {
+        summary,
+        mut failures,
+        writer,
+    } = tally.into_inner().unwrap_or_else(|e| e.into_inner());
+    failures.sort_by_key(|f| f.0);
+    // The manifest is finished last; its failure is one more failure, never a lost summary.
+    let manifest_error = writer
+        .and_then(|w| w.finish(summary).err())
+        .map(|e| escape_controls(&e));
+    let failed = summary.failed + usize::from(manifest_error.is_some());
+    print_batch_summary(args, &summary, failed, &failures, manifest_error.as_deref());
+    if cancel.load(Ordering::Relaxed) {
+        say!("interrupted: finished files were kept");
+    }
+    if failed > 0 {
+        return Err(ExitOne.into());
+    }
+    Ok(())
+}
+
+/// Removes what a run killed with SIGKILL left behind: temporary files of this run's own
+/// outputs (and its manifest), which no later run would otherwise see; says how many.
+fn remove_stale_temporaries(args: &super::BatchArgs, jobs: &[crate::batch::Job]) {
+    use crate::batch;
+    let manifest_paths: Vec<std::path::PathBuf> = args
+        .manifest
+        .iter()
+        .flat_map(|m| [m.clone(), batch::manifest::journal_path(m)])
+        .collect();
+    let stale = batch::remove_stale_temporaries(
+        jobs.iter()
+            .map(|j| j.output.as_path())
+            .chain(manifest_paths.iter().map(|p| p.as_path())),
+    );
+    if let Some(first) = stale.first() {
+        say!(
+            "note: removed {} temporary file{} left by an earlier run that did not finish ({}{})",
+            stale.len(),
+            if stale.len() == 1 { "" } else { "s" },
+            crate::escape::escape_os(first.as_os_str()),
+            if stale.len() > 1 { ", ..." } else { "" }
+        );
     }
 }

@@ -164,7 +164,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             write_stdout(|out| crate::report::write_fit(out, &file, format))
         }
         Command::Render(args) => render(&args),
-        Command::Batch(args) => batch(&args),
+        Command::Batch(args) => super::batch::batch(&args),
         Command::MergeManifests(args) => merge_manifests(&args),
         Command::Style(_) => {
             let text = crate::options::default_style_toml();
@@ -231,145 +231,6 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             Ok(())
         }
     }
-}
-
-/// `batch`: plan, render in parallel with progress, summarise, write the manifest.
-fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
-    use crate::batch::{self, Status};
-    use std::io::IsTerminal;
-    use std::sync::Arc;
-    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-
-    let style = args.style.style().map_err(UsageError)?;
-    style.validate()?;
-    let fit = args.fit.fit_options().map_err(UsageError)?;
-    let mut jobs = batch::plan_as(
-        &args.inputs,
-        args.recursive,
-        &args.out_dir,
-        args.format.format(),
-    )?;
-    let mut options = batch::BatchOptions {
-        jobs: args.jobs.map(|n| n as usize),
-        skip_up_to_date: args.skip_up_to_date,
-        shared_axes: args.shared_axes,
-        read: crate::ReadOptions {
-            label_column: style.labels.as_ref().and_then(|l| l.column()),
-            ..args.fit.read_options()
-        },
-        fit,
-        style,
-        style_file: args.style.style_file.clone(),
-        format: args.format.format(),
-        inputs: crate::output::Inputs::new(),
-        out_dir: Some(args.out_dir.clone()),
-    };
-    // The window of the whole batch, before it is split: every shard draws the same axes as
-    // a batch run on one machine.
-    batch::fix_shared_axes(&jobs, &mut options);
-    if let Some((k, n)) = args.shard {
-        jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
-    }
-    options.inputs = super::batch::batch_inputs(args, &jobs, &options)?;
-    // What a run killed with SIGKILL left behind: temporary files of this run's own outputs
-    // (and its manifest), which it would otherwise never see again.
-    let manifest_paths: Vec<std::path::PathBuf> = args
-        .manifest
-        .iter()
-        .flat_map(|m| [m.clone(), batch::manifest::journal_path(m)])
-        .collect();
-    let stale = batch::remove_stale_temporaries(
-        jobs.iter()
-            .map(|j| j.output.as_path())
-            .chain(manifest_paths.iter().map(|p| p.as_path())),
-    );
-    if let Some(first) = stale.first() {
-        say!(
-            "note: removed {} temporary file{} left by an earlier run that did not finish ({}{})",
-            stale.len(),
-            if stale.len() == 1 { "" } else { "s" },
-            crate::escape::escape_os(first.as_os_str()),
-            if stale.len() > 1 { ", ..." } else { "" }
-        );
-    }
-    let cancel = Arc::new(AtomicBool::new(false));
-    // Ctrl-C, and the SIGTERM a scheduler sends (scancel, a time limit): finish the files
-    // being written (atomically), start no more, write the manifest.
-    install_signal_handler(Some(Arc::clone(&cancel)));
-    let total = jobs.len();
-    let done = AtomicUsize::new(0);
-    let bar =
-        (!args.quiet && std::io::stderr().is_terminal()).then(|| super::batch::progress_bar(total));
-    let step = (total / 10).max(1);
-    let progress = || {
-        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-        match &bar {
-            Some(bar) => bar.inc(1),
-            // Plain lines for logs: every tenth of the batch.
-            None if !args.quiet && (n.is_multiple_of(step) || n == total) => {
-                say!("batch: {n}/{total} files");
-            }
-            None => {}
-        }
-    };
-    // Nothing of a finished file is kept but its counts, its failure and its manifest line.
-    struct Tally {
-        summary: batch::manifest::Summary,
-        failures: Vec<(usize, String, String)>,
-        writer: Option<batch::manifest::ManifestWriter>,
-    }
-    let tally = std::sync::Mutex::new(Tally {
-        summary: batch::manifest::Summary::default(),
-        failures: Vec::new(),
-        writer: args.manifest.as_ref().map(|path| {
-            batch::manifest::ManifestWriter::create(
-                path,
-                batch::manifest::Header {
-                    splinefig: env!("CARGO_PKG_VERSION").into(),
-                    shard: args.shard.map(|(k, n)| [k, n]),
-                    shards: None,
-                    options_sha256: batch::options_hash(&options),
-                    format: options.format.extension().into(),
-                    files: total,
-                },
-            )
-        }),
-    });
-    let each = |index: usize, entry: batch::Entry| {
-        progress();
-        let mut t = tally.lock().unwrap_or_else(|e| e.into_inner());
-        t.summary.add(&entry);
-        if let Some(w) = t.writer.as_mut() {
-            w.record(index, &entry);
-        }
-        if entry.status == Status::Failed {
-            let why = entry.error.unwrap_or_else(|| "unknown error".into());
-            t.failures.push((index, entry.input, why));
-        }
-    };
-    batch::run_each(&jobs, &options, &each, &cancel)?;
-    if let Some(bar) = &bar {
-        bar.finish_and_clear();
-    }
-    let Tally {
-        summary,
-        mut failures,
-        writer,
-    } = tally.into_inner().unwrap_or_else(|e| e.into_inner());
-    failures.sort_by_key(|f| f.0);
-    // The manifest is finished last; its failure is one more failure, never a lost summary.
-    let manifest_error = writer
-        .and_then(|w| w.finish(summary).err())
-        .map(|e| escape_controls(&e));
-    let failed = summary.failed + usize::from(manifest_error.is_some());
-    super::batch::print_batch_summary(args, &summary, failed, &failures, manifest_error.as_deref());
-    if cancel.load(Ordering::Relaxed) {
-        say!("interrupted: finished files were kept");
-    }
-    if failed > 0 {
-        return Err(ExitOne.into());
-    }
-    Ok(())
 }
 
 /// `merge-manifests`: check that the shards fit together, write one manifest, summarise.
@@ -515,7 +376,9 @@ const EXIT_INTERRUPTED: i32 = 130;
 /// (`pdftoppm`) are killed and their temporary folders removed. With `cancel` (a batch),
 /// the flag is set so that no more work starts, and the process exits anyway after
 /// [`GRACE_SECONDS`] or at a second signal; without it the process exits at once.
-fn install_signal_handler(cancel: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>) {
+pub(super) fn install_signal_handler(
+    cancel: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
+) {
     use std::sync::atomic::Ordering;
     let _ = ctrlc::set_handler(move || {
         crate::diff::vector::stop_helpers();
@@ -610,7 +473,7 @@ fn diff(args: &super::DiffArgs) -> anyhow::Result<()> {
 /// Exit 1 without an error message: `diff` found a difference, or a `batch` file failed.
 #[derive(Debug, thiserror::Error)]
 #[error("exit 1")]
-struct ExitOne;
+pub(super) struct ExitOne;
 
 /// Exit 2 without a further message: the error was printed already.
 #[derive(Debug, thiserror::Error)]
