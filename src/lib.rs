@@ -35,6 +35,7 @@ mod builder;
 // The doc comments of the CLI are clap's help text (`x,y[,z]` is not a link).
 #[doc(hidden)]
 #[allow(rustdoc::broken_intra_doc_links)]
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod diff;
 mod encoding;

@@ -180,3 +180,66 @@ fn the_library_is_free_of_pyo3() {
     }
     assert!(locked_dependencies(&lock, "splinefig-python").contains("pyo3"));
 }
+
+/// A program that depends on the library alone (`default-features = false`) compiles none
+/// of the command's crates nor resvg: the CLI is the `cli` feature, SVG drawing for
+/// comparisons the `vector-diff` feature. (`.ci/run` also builds the library so.)
+#[test]
+fn the_library_alone_depends_on_no_cli_crate_and_no_resvg() {
+    let out = std::process::Command::new(env!("CARGO"))
+        .args([
+            "tree",
+            "--offline",
+            "-e",
+            "normal",
+            "--no-default-features",
+            "-p",
+            "splinefig",
+            "--prefix",
+            "none",
+        ])
+        .current_dir(common::root())
+        .output()
+        .expect("cargo tree runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let tree = String::from_utf8_lossy(&out.stdout);
+    let names: Vec<&str> = tree
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    assert!(names.contains(&"tiny-skia"), "{tree}");
+    for cli_only in [
+        "clap",
+        "clap_complete",
+        "clap_mangen",
+        "indicatif",
+        "console",
+        "ctrlc",
+        "anyhow",
+        "resvg",
+        "usvg",
+    ] {
+        assert!(!names.contains(&cli_only), "{cli_only} in:\n{tree}");
+    }
+    // With the defaults, the command's crates are there (the test can fail).
+    let out = std::process::Command::new(env!("CARGO"))
+        .args([
+            "tree",
+            "--offline",
+            "-e",
+            "normal",
+            "-p",
+            "splinefig",
+            "--prefix",
+            "none",
+        ])
+        .current_dir(common::root())
+        .output()
+        .expect("cargo tree runs");
+    let tree = String::from_utf8_lossy(&out.stdout);
+    assert!(tree.lines().any(|l| l.starts_with("clap ")), "{tree}");
+}

@@ -29,6 +29,8 @@ use vector::{VectorKind, normalize_pdf, rasterize, rasterize_noted};
 mod decode;
 mod files;
 mod pdf;
+#[cfg(feature = "vector-diff")]
+mod svg;
 
 pub use decode::*;
 pub use files::*;
