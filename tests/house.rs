@@ -243,3 +243,39 @@ fn the_library_alone_depends_on_no_cli_crate_and_no_resvg() {
     let tree = String::from_utf8_lossy(&out.stdout);
     assert!(tree.lines().any(|l| l.starts_with("clap ")), "{tree}");
 }
+
+/// The README is for users: at most 350 lines, and every page the rest moved to (docs/,
+/// python/README.md, benches/README.md, ARCHITECTURE.md, CONTRIBUTING.md, CHANGELOG.md)
+/// exists and is linked from it.
+#[test]
+fn the_readme_is_short_and_links_every_moved_page() {
+    let root = common::root();
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let lines = readme.lines().count();
+    assert!(lines <= 350, "README.md has {lines} lines");
+    let mut pages: Vec<String> = std::fs::read_dir(root.join("docs"))
+        .unwrap()
+        .map(|e| format!("docs/{}", e.unwrap().file_name().to_string_lossy()))
+        .filter(|p| p.ends_with(".md"))
+        .collect();
+    pages.sort();
+    assert!(pages.len() >= 8, "{pages:?}");
+    for fixed in [
+        "python/README.md",
+        "benches/README.md",
+        "ARCHITECTURE.md",
+        "CONTRIBUTING.md",
+        "CHANGELOG.md",
+        "LICENSE-MIT",
+        "LICENSE-APACHE",
+    ] {
+        pages.push(fixed.to_string());
+    }
+    for page in pages {
+        assert!(root.join(&page).is_file(), "{page} is missing");
+        assert!(
+            readme.contains(&format!("]({page})")),
+            "README.md does not link {page}"
+        );
+    }
+}

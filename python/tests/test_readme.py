@@ -1,5 +1,5 @@
-"""The README's Python section runs as written: each ```python block in a scratch folder
-(the pytest plugin's block as a test file, with pytester)."""
+"""The Python README (python/README.md) runs as written: each ```python block in a scratch
+folder (the pytest plugin's block as a test file, with pytester)."""
 
 import re
 import runpy
@@ -7,13 +7,13 @@ from pathlib import Path
 
 import pytest
 
-README = Path(__file__).resolve().parents[2] / "README.md"
+ROOT = Path(__file__).resolve().parents[2]
+README = ROOT / "python" / "README.md"
 
 
 def blocks():
     text = README.read_text()
-    section = text[text.index("## Python\n") : text.index("## Performance\n")]
-    return re.findall(r"```python\n(.*?)```\n", section, re.S)
+    return re.findall(r"```python\n(.*?)```\n", text, re.S)
 
 
 def test_the_section_has_its_three_blocks():
@@ -34,7 +34,7 @@ def test_the_example_draws_the_readme_picture(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     with pytest.warns(Warning):
         runpy.run_path(str(script), run_name="__main__")
-    picture = README.parent / "examples" / "python_damped.png"
+    picture = ROOT / "examples" / "python_damped.png"
     assert (tmp_path / "damped.png").read_bytes() == picture.read_bytes()
 
 
