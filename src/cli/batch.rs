@@ -3,7 +3,9 @@
 use crate::escape::escape_controls;
 
 use super::UsageError;
-use super::run::{ExitOne, install_signal_handler};
+use std::path::{Path, PathBuf};
+
+use super::run::{ExitOne, Quiet, install_signal_handler};
 
 /// Every file the batch reads, as an input that no output (a figure, the manifest) may
 /// replace; a manifest named like one of the batch's figures is refused.
@@ -245,4 +247,52 @@ fn remove_stale_temporaries(args: &super::BatchArgs, jobs: &[crate::batch::Job])
             if stale.len() > 1 { ", ..." } else { "" }
         );
     }
+}
+
+/// `merge-manifests`: check that the shards fit together, write one manifest, summarise.
+pub fn merge_manifests(args: &super::MergeManifestsArgs) -> anyhow::Result<()> {
+    use crate::batch::{self, manifest};
+    let output = args.output.clone().unwrap_or_else(|| PathBuf::from("-"));
+    let mut inputs = crate::output::Inputs::new();
+    for m in &args.manifests {
+        inputs.add(m);
+    }
+    inputs.check(&output)?;
+    let tree = if args.inputs.is_empty() {
+        None
+    } else {
+        // The relative paths `batch` gave the same inputs (the folder does not matter).
+        let jobs = batch::plan(&args.inputs, args.recursive, Path::new("."))?;
+        Some(jobs.into_iter().map(|j| j.relative).collect::<Vec<_>>())
+    };
+    let merged = match manifest::merge(&args.manifests, tree.as_deref()) {
+        Err(crate::Error::ShardsDoNotFit { problems }) => {
+            // One problem per line, each escaped on its own.
+            say!("error: the shards do not fit together:");
+            for p in &problems {
+                say!("  {}", escape_controls(p));
+            }
+            return Err(Quiet.into());
+        }
+        other => other?,
+    };
+    manifest::write(&output, &merged.header, &merged.summary, &merged.entries)?;
+    let s = merged.summary;
+    if !args.quiet {
+        say!(
+            "{} shards, {} files: {} rendered, {} up to date, {} failed",
+            merged.header.shards.unwrap_or(1),
+            merged.entries.len(),
+            s.rendered,
+            s.up_to_date,
+            s.failed
+        );
+        for shard in &merged.failed_shards {
+            say!("shard {shard} had failures");
+        }
+    }
+    if s.failed > 0 {
+        return Err(ExitOne.into());
+    }
+    Ok(())
 }

@@ -1,8 +1,12 @@
-//! `diff` and `golden`.
+//! `diff`: its arguments and its run.
 
 use std::path::PathBuf;
 
-use clap::{Args, Subcommand, ValueEnum};
+use clap::{Args, ValueEnum};
+
+use super::UsageError;
+use super::run::{ExitOne, found_differences, install_signal_handler, write_stdout};
+use crate::escape::escape_controls;
 
 /// `splinefig diff`: two images, or two folders of images.
 #[derive(Debug, Args)]
@@ -172,69 +176,6 @@ pub enum DiffFormatArg {
     Json,
 }
 
-/// `splinefig golden`.
-#[derive(Debug, Args)]
-pub struct GoldenArgs {
-    /// What to do.
-    #[command(subcommand)]
-    pub action: GoldenAction,
-
-    /// The golden folder (default: `golden/` beside the nearest Cargo.toml above the
-    /// current folder, as the library finds it; else ./golden).
-    #[arg(long, global = true)]
-    pub dir: Option<PathBuf>,
-}
-
-impl GoldenArgs {
-    /// The golden folder: `--dir`, else the package's (see the flag).
-    pub fn golden_dir(&self) -> PathBuf {
-        self.dir.clone().unwrap_or_else(|| {
-            let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
-            crate::golden::find_golden_dir(&cwd)
-        })
-    }
-}
-
-/// `golden review|accept|reject`.
-#[derive(Debug, Subcommand)]
-pub enum GoldenAction {
-    /// List pending `.png.new` files with their differences from the current goldens.
-    Review {
-        /// Also write the HTML page of `diff --report` for the pending goldens.
-        #[arg(long, value_name = "FILE.html")]
-        report: Option<PathBuf>,
-        /// With --report: put the images into the page as data URIs.
-        #[arg(long, requires = "report")]
-        report_embed: bool,
-    },
-    /// Replace goldens by their pending `.png.new`.
-    Accept {
-        /// Golden names (paths under the folder, without `.png`).
-        names: Vec<String>,
-        /// Every pending golden.
-        #[arg(long)]
-        all: bool,
-    },
-    /// With --unused: list and delete the goldens no test checked (as `cargo insta test
-    /// --unreferenced`), from the names test runs recorded in target/golden-checked.txt.
-    Prune {
-        /// Delete the goldens that no recorded test run checked.
-        #[arg(long, required = true)]
-        unused: bool,
-        /// Only list them.
-        #[arg(long)]
-        dry_run: bool,
-    },
-    /// Delete pending `.png.new` files.
-    Reject {
-        /// Golden names (paths under the folder, without `.png`).
-        names: Vec<String>,
-        /// Every pending golden.
-        #[arg(long)]
-        all: bool,
-    },
-}
-
 impl DiffArgs {
     /// The comparison options (the mask is read by the caller).
     pub fn options(&self) -> crate::DiffOptions {
@@ -261,4 +202,154 @@ impl DiffArgs {
             diff_color_alt: self.diff_color_alt,
         }
     }
+}
+
+/// `diff`: the exit code says the result; errors still map to 2.
+pub(super) fn run(args: &DiffArgs) -> anyhow::Result<()> {
+    install_signal_handler(None);
+    let e_dir = check_diff_args(args)?;
+    if let Some(out) = &args.output {
+        let inputs = [
+            Some(args.expected.as_path()),
+            Some(args.actual.as_path()),
+            args.ignore_mask.as_deref(),
+        ];
+        crate::output::refuse_overwriting_inputs(out, inputs.into_iter().flatten())?;
+    }
+    let mut options = args.options();
+    if let Some(mask) = &args.ignore_mask {
+        options.ignore_mask = Some(crate::diff::read_mask(mask)?);
+    }
+    if e_dir {
+        return if super::suite::diff_dirs(args, options)? {
+            Err(ExitOne.into())
+        } else {
+            Ok(())
+        };
+    }
+    let budget = crate::diff::DiffBudget {
+        max_diff_pixels: args.max_diff_pixels,
+        max_diff_ratio: args.max_diff_ratio,
+    };
+    let report = crate::diff_files(
+        &args.expected,
+        &args.actual,
+        &options,
+        budget,
+        args.output.as_deref(),
+    )?;
+    if report.result == crate::DiffResult::Fail {
+        found_differences();
+    }
+    for n in &report.notes {
+        say!("note: {}", escape_controls(n));
+    }
+    if !args.quiet {
+        match args.format {
+            super::DiffFormatArg::Json => {
+                let json = serde_json::to_string_pretty(&report)?;
+                write_stdout(|out| writeln!(out, "{json}"))?;
+            }
+            super::DiffFormatArg::Text => {
+                let text = crate::diff::report_text(&report);
+                write_stdout(|out| writeln!(out, "{text}"))?;
+            }
+        }
+    }
+    if report.result == crate::DiffResult::Fail {
+        // The verdict on stderr too, for callers that capture only stderr.
+        if !args.quiet {
+            say!(
+                "diff: {} and {} differ: {} of {} pixels ({})",
+                args.expected.display(),
+                args.actual.display(),
+                report.diff_pixels,
+                report.total_pixels,
+                report.reason
+            );
+        }
+        return Err(ExitOne.into());
+    }
+    Ok(())
+}
+
+/// Refuses `diff` arguments that do not fit together (a folder and a file, folder flags for
+/// two files, values out of range); returns whether folders are compared.
+fn check_diff_args(args: &DiffArgs) -> anyhow::Result<bool> {
+    let (e_dir, a_dir) = (args.expected.is_dir(), args.actual.is_dir());
+    if e_dir != a_dir {
+        let (dir, file) = if e_dir {
+            (&args.expected, &args.actual)
+        } else {
+            (&args.actual, &args.expected)
+        };
+        let what = if file.exists() {
+            "is not"
+        } else {
+            "does not exist"
+        };
+        return Err(UsageError(format!(
+            "diff compares two images or two folders: {} is a folder but {} {what}",
+            dir.display(),
+            file.display()
+        ))
+        .into());
+    }
+    if !e_dir {
+        let flags = super::suite::folder_flags(args);
+        let missing: Vec<String> = [&args.expected, &args.actual]
+            .into_iter()
+            .filter(|p| !p.exists() && p.as_os_str() != "-")
+            .map(|p| p.display().to_string())
+            .collect();
+        if !flags.is_empty() && !missing.is_empty() {
+            return Err(UsageError(format!(
+                "{} compare folders, but {} {}",
+                flags.join(", "),
+                missing.join(" and "),
+                if missing.len() == 1 {
+                    "does not exist"
+                } else {
+                    "do not exist"
+                }
+            ))
+            .into());
+        }
+        if !flags.is_empty() {
+            return Err(UsageError(format!(
+                "{} compare folders; {} and {} are files",
+                flags.join(", "),
+                args.expected.display(),
+                args.actual.display()
+            ))
+            .into());
+        }
+    } else if args.output.is_some() {
+        return Err(UsageError(
+            "-o writes the diff image of one pair; for folders use --diff-dir".into(),
+        )
+        .into());
+    }
+    if !(0.0..=1.0).contains(&args.threshold) {
+        return Err(UsageError(format!(
+            "--threshold must be between 0 and 1, got {}",
+            args.threshold
+        ))
+        .into());
+    }
+    if !(0.0..=1.0).contains(&args.alpha) {
+        return Err(UsageError(format!(
+            "--alpha must be between 0 and 1, got {}",
+            args.alpha
+        ))
+        .into());
+    }
+    if let Some(r) = args.max_diff_ratio
+        && !(0.0..=1.0).contains(&r)
+    {
+        return Err(
+            UsageError(format!("--max-diff-ratio must be between 0 and 1, got {r}")).into(),
+        );
+    }
+    Ok(e_dir)
 }

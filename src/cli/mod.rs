@@ -24,6 +24,7 @@ macro_rules! say_raw {
 pub mod batch;
 mod diff;
 mod fit;
+mod golden;
 mod render;
 pub mod review;
 mod run;
@@ -34,8 +35,9 @@ pub use run::run_args;
 
 use clap::{Parser, Subcommand};
 
-pub use diff::{DiffArgs, DiffFormatArg, GoldenAction, GoldenArgs};
+pub use diff::{DiffArgs, DiffFormatArg};
 pub use fit::{ExplainArgs, FitArgs, FitFormatArg, InputArgs, SampleArgs, SampleFormatArg};
+pub use golden::{GoldenAction, GoldenArgs};
 pub use render::{BatchArgs, MergeManifestsArgs, RenderArgs};
 pub use style::StyleCmdArgs;
 

@@ -1,9 +1,14 @@
-//! `render` and `batch`.
+//! `render` (its arguments and its run) and the arguments of `batch` and `merge-manifests`.
 
 use std::path::PathBuf;
 
-use crate::OutputFormat;
+use anyhow::Context;
 use clap::{Args, ValueEnum};
+
+use super::UsageError;
+use super::run::refuse_closed_stdout;
+use crate::OutputFormat;
+use crate::escape::escape_controls;
 
 use super::fit::{FitOpts, InputArgs};
 use super::style::StyleArgs;
@@ -160,4 +165,59 @@ impl FormatArg {
             FormatArg::Pdf => OutputFormat::Pdf,
         }
     }
+}
+
+/// `render`: fit, draw, encode, write atomically.
+pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
+    if args.output.as_os_str() == "-" {
+        refuse_closed_stdout()?;
+    }
+    // Every file the run reads is an input the figure may not replace.
+    let mut inputs = crate::output::Inputs::new();
+    for f in [
+        Some(args.input.file.as_path()),
+        args.style.style_file.as_deref(),
+    ]
+    .into_iter()
+    .flatten()
+    {
+        inputs.add(f);
+    }
+    inputs.check(&args.output)?;
+    let format = crate::OutputFormat::choose(args.format.map(|f| f.format()), &args.output)
+        .map_err(|e| UsageError(e.to_string()))?;
+    let style = args.style.style().map_err(UsageError)?;
+    style.validate()?;
+    if let Some(font) = &style.font {
+        inputs.add(font);
+        inputs.check(&args.output)?;
+    }
+    let mut read = args.input.read_options();
+    read.label_column = style.labels.as_ref().and_then(|l| l.column());
+    let mut timings = crate::timing::Timings::default();
+    let mut clock = std::time::Instant::now();
+    let options = args.input.fit_options().map_err(UsageError)?;
+    let points = crate::read_points(&args.input.file, &read)?;
+    timings.parse = crate::timing::Timings::lap(&mut clock);
+    // The library's own Figure: the CLI draws exactly what a program using it draws. On a
+    // log axis the splines go through log10 of the data (unless --fit-space data).
+    let fitted = crate::Figure::from_points_file(points)
+        .with_style(style)
+        .fit(options)
+        .into_fitted(&mut timings)?;
+    let print = |n: crate::Notice<'_>| match n {
+        crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
+        crate::Notice::Note(t) => say!("note: {}", escape_controls(t)),
+    };
+    fitted.fit_notices(print);
+    let bytes = fitted
+        .render_with(format, &mut timings, print)
+        .with_context(|| format!("rendering {}", fitted.file().source_name))?;
+    clock = std::time::Instant::now();
+    crate::output::write_atomic(&args.output, &bytes)?;
+    timings.write = crate::timing::Timings::lap(&mut clock);
+    if args.stats || std::env::var_os("SPLINEFIG_TIMING").is_some() {
+        say!("timing: {}", timings.report());
+    }
+    Ok(())
 }

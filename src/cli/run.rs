@@ -1,8 +1,8 @@
-//! The commands: arguments parsed by clap into the typed options of this module's
-//! siblings, the library called, errors mapped to exit statuses.
+//! The dispatcher: arguments parsed by clap, each command run by its own module (`fit`,
+//! `render`, `batch`, `diff`, `golden`; the small ones here), errors mapped to exit
+//! statuses; and what the commands share (writing to standard output, signals, exit 1).
 
 use std::io::{self, Write};
-use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 
@@ -163,9 +163,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             }
             write_stdout(|out| crate::report::write_fit(out, &file, format))
         }
-        Command::Render(args) => render(&args),
+        Command::Render(args) => super::render::run(&args),
         Command::Batch(args) => super::batch::batch(&args),
-        Command::MergeManifests(args) => merge_manifests(&args),
+        Command::MergeManifests(args) => super::batch::merge_manifests(&args),
         Command::Style(_) => {
             let text = crate::options::default_style_toml();
             write_stdout(|out| out.write_all(text.as_bytes()))
@@ -181,8 +181,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let cmd = <Cli as clap::CommandFactory>::command();
             write_stdout(|out| clap_mangen::Man::new(cmd).render(out))
         }
-        Command::Diff(args) => diff(&args),
-        Command::Golden(args) => golden(&args),
+        Command::Diff(args) => super::diff::run(&args),
+        Command::Golden(args) => super::golden::run(&args),
         Command::Explain(args) => {
             let file = fit_at_most(
                 &args.input,
@@ -233,137 +233,8 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
-/// `merge-manifests`: check that the shards fit together, write one manifest, summarise.
-fn merge_manifests(args: &super::MergeManifestsArgs) -> anyhow::Result<()> {
-    use crate::batch::{self, manifest};
-    let output = args.output.clone().unwrap_or_else(|| PathBuf::from("-"));
-    let mut inputs = crate::output::Inputs::new();
-    for m in &args.manifests {
-        inputs.add(m);
-    }
-    inputs.check(&output)?;
-    let tree = if args.inputs.is_empty() {
-        None
-    } else {
-        // The relative paths `batch` gave the same inputs (the folder does not matter).
-        let jobs = batch::plan(&args.inputs, args.recursive, Path::new("."))?;
-        Some(jobs.into_iter().map(|j| j.relative).collect::<Vec<_>>())
-    };
-    let merged = match manifest::merge(&args.manifests, tree.as_deref()) {
-        Err(crate::Error::ShardsDoNotFit { problems }) => {
-            // One problem per line, each escaped on its own.
-            say!("error: the shards do not fit together:");
-            for p in &problems {
-                say!("  {}", escape_controls(p));
-            }
-            return Err(Quiet.into());
-        }
-        other => other?,
-    };
-    manifest::write(&output, &merged.header, &merged.summary, &merged.entries)?;
-    let s = merged.summary;
-    if !args.quiet {
-        say!(
-            "{} shards, {} files: {} rendered, {} up to date, {} failed",
-            merged.header.shards.unwrap_or(1),
-            merged.entries.len(),
-            s.rendered,
-            s.up_to_date,
-            s.failed
-        );
-        for shard in &merged.failed_shards {
-            say!("shard {shard} had failures");
-        }
-    }
-    if s.failed > 0 {
-        return Err(ExitOne.into());
-    }
-    Ok(())
-}
-
 /// Exit code of `diff` when the images differ.
 const EXIT_DIFFERENT: u8 = 1;
-
-/// Refuses `diff` arguments that do not fit together (a folder and a file, folder flags for
-/// two files, values out of range); returns whether folders are compared.
-fn check_diff_args(args: &super::DiffArgs) -> anyhow::Result<bool> {
-    let (e_dir, a_dir) = (args.expected.is_dir(), args.actual.is_dir());
-    if e_dir != a_dir {
-        let (dir, file) = if e_dir {
-            (&args.expected, &args.actual)
-        } else {
-            (&args.actual, &args.expected)
-        };
-        let what = if file.exists() {
-            "is not"
-        } else {
-            "does not exist"
-        };
-        return Err(UsageError(format!(
-            "diff compares two images or two folders: {} is a folder but {} {what}",
-            dir.display(),
-            file.display()
-        ))
-        .into());
-    }
-    if !e_dir {
-        let flags = super::suite::folder_flags(args);
-        let missing: Vec<String> = [&args.expected, &args.actual]
-            .into_iter()
-            .filter(|p| !p.exists() && p.as_os_str() != "-")
-            .map(|p| p.display().to_string())
-            .collect();
-        if !flags.is_empty() && !missing.is_empty() {
-            return Err(UsageError(format!(
-                "{} compare folders, but {} {}",
-                flags.join(", "),
-                missing.join(" and "),
-                if missing.len() == 1 {
-                    "does not exist"
-                } else {
-                    "do not exist"
-                }
-            ))
-            .into());
-        }
-        if !flags.is_empty() {
-            return Err(UsageError(format!(
-                "{} compare folders; {} and {} are files",
-                flags.join(", "),
-                args.expected.display(),
-                args.actual.display()
-            ))
-            .into());
-        }
-    } else if args.output.is_some() {
-        return Err(UsageError(
-            "-o writes the diff image of one pair; for folders use --diff-dir".into(),
-        )
-        .into());
-    }
-    if !(0.0..=1.0).contains(&args.threshold) {
-        return Err(UsageError(format!(
-            "--threshold must be between 0 and 1, got {}",
-            args.threshold
-        ))
-        .into());
-    }
-    if !(0.0..=1.0).contains(&args.alpha) {
-        return Err(UsageError(format!(
-            "--alpha must be between 0 and 1, got {}",
-            args.alpha
-        ))
-        .into());
-    }
-    if let Some(r) = args.max_diff_ratio
-        && !(0.0..=1.0).contains(&r)
-    {
-        return Err(
-            UsageError(format!("--max-diff-ratio must be between 0 and 1, got {r}")).into(),
-        );
-    }
-    Ok(e_dir)
-}
 
 /// Seconds a batch has, after SIGINT or SIGTERM, to finish the files it is writing and its
 /// manifest; then it exits whatever it is doing (a file read that blocks, a huge figure).
@@ -401,75 +272,6 @@ pub(super) fn install_signal_handler(
     });
 }
 
-/// `diff`: the exit code says the result; errors still map to 2.
-fn diff(args: &super::DiffArgs) -> anyhow::Result<()> {
-    install_signal_handler(None);
-    let e_dir = check_diff_args(args)?;
-    if let Some(out) = &args.output {
-        let inputs = [
-            Some(args.expected.as_path()),
-            Some(args.actual.as_path()),
-            args.ignore_mask.as_deref(),
-        ];
-        crate::output::refuse_overwriting_inputs(out, inputs.into_iter().flatten())?;
-    }
-    let mut options = args.options();
-    if let Some(mask) = &args.ignore_mask {
-        options.ignore_mask = Some(crate::diff::read_mask(mask)?);
-    }
-    if e_dir {
-        return if super::suite::diff_dirs(args, options)? {
-            Err(ExitOne.into())
-        } else {
-            Ok(())
-        };
-    }
-    let budget = crate::diff::DiffBudget {
-        max_diff_pixels: args.max_diff_pixels,
-        max_diff_ratio: args.max_diff_ratio,
-    };
-    let report = crate::diff_files(
-        &args.expected,
-        &args.actual,
-        &options,
-        budget,
-        args.output.as_deref(),
-    )?;
-    if report.result == crate::DiffResult::Fail {
-        found_differences();
-    }
-    for n in &report.notes {
-        say!("note: {}", escape_controls(n));
-    }
-    if !args.quiet {
-        match args.format {
-            super::DiffFormatArg::Json => {
-                let json = serde_json::to_string_pretty(&report)?;
-                write_stdout(|out| writeln!(out, "{json}"))?;
-            }
-            super::DiffFormatArg::Text => {
-                let text = crate::diff::report_text(&report);
-                write_stdout(|out| writeln!(out, "{text}"))?;
-            }
-        }
-    }
-    if report.result == crate::DiffResult::Fail {
-        // The verdict on stderr too, for callers that capture only stderr.
-        if !args.quiet {
-            say!(
-                "diff: {} and {} differ: {} of {} pixels ({})",
-                args.expected.display(),
-                args.actual.display(),
-                report.diff_pixels,
-                report.total_pixels,
-                report.reason
-            );
-        }
-        return Err(ExitOne.into());
-    }
-    Ok(())
-}
-
 /// Exit 1 without an error message: `diff` found a difference, or a `batch` file failed.
 #[derive(Debug, thiserror::Error)]
 #[error("exit 1")]
@@ -478,190 +280,7 @@ pub(super) struct ExitOne;
 /// Exit 2 without a further message: the error was printed already.
 #[derive(Debug, thiserror::Error)]
 #[error("exit 2")]
-struct Quiet;
-
-/// `golden review|accept|reject`.
-fn golden(args: &super::GoldenArgs) -> anyhow::Result<()> {
-    install_signal_handler(None);
-    use super::GoldenAction;
-    let dir = args.golden_dir();
-    if let GoldenAction::Prune { dry_run, .. } = &args.action {
-        return golden_prune(&dir, *dry_run);
-    }
-    let pending = crate::golden::pending(&dir)?;
-    let select = |names: &[String], all: bool| -> anyhow::Result<Vec<String>> {
-        if all {
-            return Ok(pending.clone());
-        }
-        if names.is_empty() {
-            return Err(UsageError("name the goldens to act on, or pass --all".into()).into());
-        }
-        for n in names {
-            if !pending.contains(n) {
-                return Err(UsageError(format!(
-                    "no pending golden {n} in {}{}",
-                    dir.display(),
-                    crate::golden::not_pending_hint(&dir, n, &pending)
-                ))
-                .into());
-            }
-        }
-        Ok(names.to_vec())
-    };
-    match &args.action {
-        GoldenAction::Review {
-            report,
-            report_embed,
-        } => {
-            if let Some(page) = report {
-                super::suite::golden_page(&dir, &pending, page, *report_embed)?;
-            }
-            if report.is_none() && !pending.is_empty() && super::review::interactive() {
-                return super::review::run(&dir, &pending);
-            }
-            let mut lines = Vec::new();
-            for name in &pending {
-                // A golden that leaves the folder is listed as refused; nothing of it is read.
-                lines.push(escape_controls(
-                    &crate::golden::review_line(&dir, name).unwrap_or_else(|e| e.to_string()),
-                ));
-            }
-            if lines.is_empty() {
-                lines.push(format!("no pending goldens in {}", dir.display()));
-            }
-            write_stdout(|out| lines.iter().try_for_each(|l| writeln!(out, "{l}")))
-        }
-        GoldenAction::Accept { names, all } => {
-            for name in select(names, *all)? {
-                crate::golden::accept(&dir, &name)?;
-                say!("accepted {}", escape_controls(&name));
-            }
-            Ok(())
-        }
-        GoldenAction::Reject { names, all } => {
-            for name in select(names, *all)? {
-                crate::golden::reject(&dir, &name)?;
-                say!("rejected {}", escape_controls(&name));
-            }
-            Ok(())
-        }
-        GoldenAction::Prune { .. } => Ok(()),
-    }
-}
-
-/// `golden prune --unused`: the goldens no recorded test run checked, listed and (unless
-/// `dry_run`) deleted.
-fn golden_prune(dir: &std::path::Path, dry_run: bool) -> anyhow::Result<()> {
-    // The record lives in the package's target folder, beside the failure folders.
-    let list = match std::env::var_os("CARGO_TARGET_DIR") {
-        Some(t) => std::path::PathBuf::from(t).join("golden-checked.txt"),
-        None => dir
-            .parent()
-            .unwrap_or(std::path::Path::new("."))
-            .join("target/golden-checked.txt"),
-    };
-    let text = std::fs::read_to_string(&list).map_err(|e| {
-        UsageError(format!(
-            "{}: {e}: no record of the goldens tests checked; run the tests first (every golden check appends its name there)",
-            list.display()
-        ))
-    })?;
-    let checked: std::collections::HashSet<String> = text
-        .lines()
-        .map(|l| l.trim().to_string())
-        .filter(|l| !l.is_empty())
-        .collect();
-    if checked.is_empty() {
-        return Err(UsageError(format!(
-            "{} names no golden: no recorded test run checked any, so every golden would be removed; run the tests first (every golden check appends its name there)",
-            list.display()
-        ))
-        .into());
-    }
-    let unused = crate::golden::unused(dir, &checked)?;
-    let mut lines = Vec::new();
-    for name in &unused {
-        // Only files inside the golden folder are removed: a folder link to elsewhere is
-        // walked for the listing, never deleted from.
-        let path = match crate::golden::golden_file(dir, name) {
-            Ok(p) => p,
-            Err(e) => {
-                lines.push(format!("skipped: {}", escape_controls(&e.to_string())));
-                continue;
-            }
-        };
-        if !dry_run {
-            std::fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
-        }
-        lines.push(format!(
-            "{} {}",
-            if dry_run { "unused" } else { "removed" },
-            escape_controls(name)
-        ));
-    }
-    if lines.is_empty() {
-        lines.push(format!(
-            "every golden in {} was checked by a recorded test run",
-            dir.display()
-        ));
-    }
-    write_stdout(|out| lines.iter().try_for_each(|l| writeln!(out, "{l}")))
-}
-
-/// `render`: fit, draw, encode, write atomically.
-fn render(args: &super::RenderArgs) -> anyhow::Result<()> {
-    if args.output.as_os_str() == "-" {
-        refuse_closed_stdout()?;
-    }
-    // Every file the run reads is an input the figure may not replace.
-    let mut inputs = crate::output::Inputs::new();
-    for f in [
-        Some(args.input.file.as_path()),
-        args.style.style_file.as_deref(),
-    ]
-    .into_iter()
-    .flatten()
-    {
-        inputs.add(f);
-    }
-    inputs.check(&args.output)?;
-    let format = crate::OutputFormat::choose(args.format.map(|f| f.format()), &args.output)
-        .map_err(|e| UsageError(e.to_string()))?;
-    let style = args.style.style().map_err(UsageError)?;
-    style.validate()?;
-    if let Some(font) = &style.font {
-        inputs.add(font);
-        inputs.check(&args.output)?;
-    }
-    let mut read = args.input.read_options();
-    read.label_column = style.labels.as_ref().and_then(|l| l.column());
-    let mut timings = crate::timing::Timings::default();
-    let mut clock = std::time::Instant::now();
-    let options = args.input.fit_options().map_err(UsageError)?;
-    let points = crate::read_points(&args.input.file, &read)?;
-    timings.parse = crate::timing::Timings::lap(&mut clock);
-    // The library's own Figure: the CLI draws exactly what a program using it draws. On a
-    // log axis the splines go through log10 of the data (unless --fit-space data).
-    let fitted = crate::Figure::from_points_file(points)
-        .with_style(style)
-        .fit(options)
-        .into_fitted(&mut timings)?;
-    let print = |n: crate::Notice<'_>| match n {
-        crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
-        crate::Notice::Note(t) => say!("note: {}", escape_controls(t)),
-    };
-    fitted.fit_notices(print);
-    let bytes = fitted
-        .render_with(format, &mut timings, print)
-        .with_context(|| format!("rendering {}", fitted.file().source_name))?;
-    clock = std::time::Instant::now();
-    crate::output::write_atomic(&args.output, &bytes)?;
-    timings.write = crate::timing::Timings::lap(&mut clock);
-    if args.stats || std::env::var_os("SPLINEFIG_TIMING").is_some() {
-        say!("timing: {}", timings.report());
-    }
-    Ok(())
-}
+pub(super) struct Quiet;
 
 /// Reads and fits the input (through log10 of the data on `log_coords`), printing warnings
 /// to stderr.
@@ -700,7 +319,7 @@ fn fit_at_most(
 /// duplicate of the descriptor: the standard library's stdout is line-buffered, and looks
 /// for the last newline in every write (all of a one-line JSON document of 300 MB, every
 /// time).
-fn write_stdout(f: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> anyhow::Result<()> {
+pub(super) fn write_stdout(f: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> anyhow::Result<()> {
     refuse_closed_stdout()?;
     let stdout = io::stdout();
     let mut lock = stdout.lock();
@@ -722,7 +341,7 @@ fn write_stdout(f: impl FnOnce(&mut dyn Write) -> io::Result<()>) -> anyhow::Res
 }
 
 /// An error when standard output was closed at start.
-fn refuse_closed_stdout() -> anyhow::Result<()> {
+pub(super) fn refuse_closed_stdout() -> anyhow::Result<()> {
     if STDOUT_CLOSED.get().copied().unwrap_or(false) {
         anyhow::bail!("standard output is closed: nothing could be printed");
     }
