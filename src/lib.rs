@@ -31,18 +31,18 @@
 
 pub mod axes;
 pub mod batch;
-mod builder;
 // The doc comments of the CLI are clap's help text (`x,y[,z]` is not a link).
 #[doc(hidden)]
 #[allow(rustdoc::broken_intra_doc_links)]
 #[cfg(feature = "cli")]
 pub mod cli;
 pub mod diff;
+pub mod display;
 mod encoding;
 mod error;
 pub mod escape;
 pub mod explain;
-pub mod figure;
+mod figure;
 pub mod flatten;
 pub mod golden;
 pub mod input;
@@ -60,6 +60,7 @@ mod poly;
 pub mod raster;
 pub mod render;
 pub mod report;
+pub mod scene;
 pub mod spline;
 pub mod style;
 mod suggest;
@@ -73,9 +74,9 @@ pub mod view;
 pub mod walk;
 mod xml;
 
-pub use builder::{CurveData, CurveSource, CurveStyle, Figure, FittedFigure, Notice};
 pub use diff::{Comparison, DiffOptions, DiffReport, DiffResult, compare, diff_files};
 pub use error::{Error, Result};
+pub use figure::{CurveData, CurveSource, CurveStyle, Figure, FittedFigure, Notice};
 pub use input::{PointFile, ReadOptions, parse_points, read_points};
 pub use point::{Coords, IntoPoint, Point2, Point3};
 pub use raster::Image;

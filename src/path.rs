@@ -4,7 +4,7 @@
 /// One path operation in pixels (y down).
 ///
 /// ```
-/// use splinefig::figure::display::PathOp;
+/// use splinefig::display::PathOp;
 /// let triangle = [PathOp::Move([0.0, 0.0]), PathOp::Line([4.0, 0.0]), PathOp::Line([0.0, 3.0]), PathOp::Close];
 /// assert!(matches!(triangle[3], PathOp::Close));
 /// ```

@@ -2,15 +2,15 @@
 //! draw it. The glue the CLI and tools call; each step lives in its own module.
 
 use crate::error::{Error, Result};
-use crate::figure;
 use crate::input::{PointFile, ReadOptions, read_points};
 use crate::raster::Image;
 use crate::render;
+use crate::scene;
 use crate::spline::{FitOptions, FittedFile, fit_curve};
 use crate::style::{FitSpace, Scale, Style};
 use crate::timing::Timings;
 
-/// Draws every curve of a fitted file into an image: [`crate::figure::build_figure`], then [`render`].
+/// Draws every curve of a fitted file into an image: [`crate::scene::build_figure`], then [`render`].
 ///
 /// ```
 /// use splinefig::{FitOptions, Style, parse_points, pipeline::{fit_point_file, render_file}};
@@ -35,7 +35,7 @@ pub fn render_file(file: &FittedFile, style: &Style) -> Result<Image> {
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn render_file_timed(file: &FittedFile, style: &Style, timings: &mut Timings) -> Result<Image> {
-    let figure = figure::build_figure_timed(file, style, timings)?;
+    let figure = scene::build_figure_timed(file, style, timings)?;
     render::render_timed(&figure, style, timings)
 }
 

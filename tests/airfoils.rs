@@ -6,8 +6,8 @@ mod common;
 use common::*;
 
 use splinefig::{
-    FitOptions, Parameterization, ReadOptions, Style, figure::build_figure, figure::file_viewport,
-    input::FileKind, pipeline::fit_point_file, read_points, style::MarkerShape,
+    FitOptions, Parameterization, ReadOptions, Style, input::FileKind, pipeline::fit_point_file,
+    read_points, scene::build_figure, scene::file_viewport, style::MarkerShape,
 };
 
 /// The NACA 4-digit section `code` (closed trailing edge): upper and lower surface from

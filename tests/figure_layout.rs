@@ -7,10 +7,10 @@ mod common;
 
 use common::root;
 use splinefig::{
-    Color, FitOptions, ReadOptions, Style, figure::build_figure, figure::display::Item,
-    figure::display::display_list, figure::file_viewport, pipeline::fit_file, spline::FittedFile,
-    style::Dash, style::MarkerShape, style::Palette, style::PointLabels, style::Scale,
-    style::SeriesStyle, style::View, text::TextStyle,
+    Color, FitOptions, ReadOptions, Style, display::Item, display::display_list,
+    pipeline::fit_file, scene::build_figure, scene::file_viewport, spline::FittedFile, style::Dash,
+    style::MarkerShape, style::Palette, style::PointLabels, style::Scale, style::SeriesStyle,
+    style::View, text::TextStyle,
 };
 
 fn load(input: &str) -> FittedFile {
@@ -41,7 +41,7 @@ fn contains(outer: Rect, inner: Rect) -> bool {
 }
 
 /// The boxes of every text item of a display list.
-fn text_boxes(list: &splinefig::figure::display::DisplayList) -> Vec<Rect> {
+fn text_boxes(list: &splinefig::display::DisplayList) -> Vec<Rect> {
     list.items
         .iter()
         .filter_map(|i| match i {
@@ -234,7 +234,7 @@ fn overlays_fit_inside_the_plot_in_their_own_colours_above_the_markers() {
                 {
                     Some(k)
                 }
-                Item::Stroke(s) if s.color == splinefig::figure::display::TANGENT_COLOR => Some(k),
+                Item::Stroke(s) if s.color == splinefig::display::TANGENT_COLOR => Some(k),
                 _ => None,
             })
             .collect();
@@ -290,15 +290,15 @@ fn no_grid_line_lies_on_or_next_to_the_frame() {
         let mut grid = 0;
         for i in &list.items {
             if let Item::Stroke(s) = i
-                && s.color == splinefig::figure::display::GRID
+                && s.color == splinefig::display::GRID
             {
                 grid += 1;
                 let pts: Vec<[f64; 2]> = s
                     .path
                     .iter()
                     .filter_map(|op| match op {
-                        splinefig::figure::display::PathOp::Move(p)
-                        | splinefig::figure::display::PathOp::Line(p) => Some(*p),
+                        splinefig::display::PathOp::Move(p)
+                        | splinefig::display::PathOp::Line(p) => Some(*p),
                         _ => None,
                     })
                     .collect();
@@ -544,8 +544,8 @@ fn a_3d_view_with_axes_gets_a_box_and_crossings_get_halos() {
                 Item::Stroke(st) => {
                     st.path
                         == [
-                            splinefig::figure::display::PathOp::Move(*p),
-                            splinefig::figure::display::PathOp::Line(*q),
+                            splinefig::display::PathOp::Move(*p),
+                            splinefig::display::PathOp::Line(*q),
                         ]
                 }
                 _ => false,
@@ -1001,8 +1001,7 @@ fn overlays_are_listed_in_the_legend_with_their_own_samples() {
         .iter()
         .filter(|i| match i {
             Item::Stroke(s) => s.path.iter().all(|op| match op {
-                splinefig::figure::display::PathOp::Move(p)
-                | splinefig::figure::display::PathOp::Line(p) => {
+                splinefig::display::PathOp::Move(p) | splinefig::display::PathOp::Line(p) => {
                     contains(r, [p[0], p[1], p[0], p[1]])
                 }
                 _ => true,

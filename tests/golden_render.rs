@@ -608,8 +608,7 @@ mod vector {
     use super::*;
     use splinefig::golden::assert_file_matches;
     use splinefig::{
-        OutputFormat, figure::build_figure, figure::display::display_list, render::encode,
-        timing::Timings,
+        OutputFormat, display::display_list, render::encode, scene::build_figure, timing::Timings,
     };
 
     fn figure_bytes(format: OutputFormat) -> Vec<u8> {

@@ -6,8 +6,8 @@ mod common;
 
 use common::root;
 use splinefig::{
-    Color, FitOptions, ReadOptions, Style, figure::file_viewport, pipeline::fit_file,
-    pipeline::render_file, spline::FittedFile, style::MarkerShape,
+    Color, FitOptions, ReadOptions, Style, pipeline::fit_file, pipeline::render_file,
+    scene::file_viewport, spline::FittedFile, style::MarkerShape,
 };
 
 const STROKE: Color = Color::rgb(10, 20, 200);
@@ -186,7 +186,7 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
         names: vec!["coastlines".into()],
         ..Style::default()
     };
-    let fig = splinefig::figure::build_figure(&file, &style).unwrap();
+    let fig = splinefig::scene::build_figure(&file, &style).unwrap();
     assert!(fig.curves.len() > 100);
     assert!(fig.curves.iter().all(|c| c.color == fig.curves[0].color));
     assert_eq!(fig.legend_entries.len(), 1);
@@ -201,7 +201,7 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
         names: Vec::new(),
         ..style
     };
-    let fig = splinefig::figure::build_figure(&file, &style).unwrap();
+    let fig = splinefig::scene::build_figure(&file, &style).unwrap();
     let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
     assert_eq!(names, ["first", "second", "third"]);
     assert!(fig.curves[0].color != fig.curves[1].color);
@@ -263,10 +263,10 @@ fn culling_under_opaque_markers_changes_no_pixel() {
             marker_color: Some(Color::rgba(200, 30, 30, 254)),
             ..opaque.clone()
         };
-        let culled = splinefig::figure::build_figure(&file, &opaque).unwrap();
-        let whole = splinefig::figure::build_figure(&file, &translucent).unwrap();
+        let culled = splinefig::scene::build_figure(&file, &opaque).unwrap();
+        let whole = splinefig::scene::build_figure(&file, &translucent).unwrap();
         let vertices =
-            |f: &splinefig::figure::Scene| f.curves[0].paths.iter().map(Vec::len).sum::<usize>();
+            |f: &splinefig::scene::Scene| f.curves[0].paths.iter().map(Vec::len).sum::<usize>();
         if n >= 2000 {
             assert!(
                 vertices(&culled) < vertices(&whole),

@@ -8,8 +8,8 @@ mod common;
 use common::root;
 
 use splinefig::{
-    Color, FitOptions, Parameterization, ReadOptions, Style, figure::build_figure, input::Curve,
-    pipeline::fit_file, render::render, spline::FittedFile, spline::fit_curve, style::MarkerShape,
+    Color, FitOptions, Parameterization, ReadOptions, Style, input::Curve, pipeline::fit_file,
+    render::render, scene::build_figure, spline::FittedFile, spline::fit_curve, style::MarkerShape,
 };
 
 /// A uniform grid of chords for the reference's distance queries.

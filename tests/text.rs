@@ -10,7 +10,7 @@ use common::*;
 use std::path::{Path, PathBuf};
 
 use splinefig::{
-    FitOptions, ReadOptions, Style, figure::build_figure, pipeline::fit_file, text::DEFAULT_FONT,
+    FitOptions, ReadOptions, Style, pipeline::fit_file, scene::build_figure, text::DEFAULT_FONT,
     text::TextStyle,
 };
 

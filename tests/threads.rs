@@ -1,8 +1,9 @@
 //! One figure on several threads (bands of rows): the same bytes whatever the number.
 
-use splinefig::figure::{build_figure, display::display_list};
+use splinefig::display::display_list;
 use splinefig::pipeline::fit_point_file;
 use splinefig::render::raster::{PARALLEL_MARKERS, PARALLEL_VERTICES, draw_with_threads};
+use splinefig::scene::build_figure;
 use splinefig::style::{Color, MarkerShape, Style};
 use splinefig::timing::Timings;
 use splinefig::{FitOptions, Image, parse_points};
@@ -160,7 +161,7 @@ fn every_thread_count_draws_the_same_bytes() {
 #[test]
 fn the_walk_is_big_enough_to_be_shared_out() {
     // Otherwise the test above would compare one thread with one thread.
-    use splinefig::figure::display::Item;
+    use splinefig::display::Item;
     let walk = walk_csv(3000, 0x2545_f491_4f6c_dd1d);
     let points = parse_points(walk.as_bytes(), "walk.csv", &Default::default()).unwrap();
     let fitted = fit_point_file(&points, FitOptions::default()).unwrap();

@@ -21,13 +21,13 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
+use crate::display::display_list;
 use crate::error::{Error, Result};
-use crate::figure::build_figure;
-use crate::figure::display::display_list;
 use crate::input::{ReadOptions, parse_points, read_points, read_source};
 use crate::output;
 use crate::pipeline::fit_point_file_for;
 use crate::render::{OutputFormat, encode};
+use crate::scene::build_figure;
 use crate::spline::FitOptions;
 use crate::style::{Style, View};
 use crate::timing::Timings;

@@ -13,10 +13,10 @@ mod webfont;
 
 use std::path::Path;
 
+use crate::display::{DisplayList, display_list};
 use crate::error::{Error, Result};
-use crate::figure::Scene;
-use crate::figure::display::{DisplayList, display_list};
 use crate::raster::Image;
+use crate::scene::Scene;
 use crate::style::Style;
 use crate::timing::Timings;
 
@@ -24,7 +24,7 @@ use crate::timing::Timings;
 /// caps and joins), overlays, markers, then axes, labels and the legend.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
@@ -41,7 +41,7 @@ pub fn render(figure: &Scene, style: &Style) -> Result<Image> {
 /// [`render`], adding the time of strokes, markers and text to `timings`.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
@@ -59,12 +59,12 @@ pub fn render_timed(figure: &Scene, style: &Style, timings: &mut Timings) -> Res
 /// Draws a display list into an image.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
 /// let image = splinefig::render::render_display(&list)?;
 /// assert_eq!(image, splinefig::render::render(&scene, &style)?);
 /// # Ok::<(), splinefig::Error>(())
@@ -169,7 +169,8 @@ impl OutputFormat {
 /// information).
 ///
 /// ```
-/// use splinefig::figure::{build_figure, display::display_list};
+/// use splinefig::display::display_list;
+/// use splinefig::scene::build_figure;
 /// use splinefig::render::{OutputFormat, encode};
 /// use splinefig::timing::Timings;
 /// use splinefig::{Style, pipeline::fit_point_file, parse_points};

@@ -18,10 +18,10 @@ use pdf_writer::types::{
 };
 use pdf_writer::{Content, Filter, Name, Pdf, Rect, Ref, Str, TextStr};
 
-use crate::error::{Error, Result};
-use crate::figure::display::{
+use crate::display::{
     DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem, TextItem,
 };
+use crate::error::{Error, Result};
 use crate::style::Color;
 use crate::text::{self, FontId};
 
@@ -29,12 +29,12 @@ use crate::text::{self, FontId};
 /// records its source hash there).
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
 /// let doc = splinefig::render::pdf::pdf(&list, &[("Title", "run 7")])?;
 /// assert!(doc.starts_with(b"%PDF-"));
 /// assert!(doc.windows(5).any(|w| w == b"run 7"));
@@ -244,7 +244,7 @@ fn curve_run(
     i: usize,
     alphas: &mut BTreeMap<(u8, u8), String>,
 ) -> usize {
-    let (run, j) = crate::figure::display::curve_run(items, i);
+    let (run, j) = crate::display::curve_run(items, i);
     let Some(&first) = run.first() else {
         return i + 1;
     };

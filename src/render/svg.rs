@@ -11,7 +11,7 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use crate::figure::display::{
+use crate::display::{
     CurveItem, DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, TextItem,
 };
 use crate::style::{Color, SvgText};
@@ -22,12 +22,12 @@ use crate::xml::escape;
 /// into an XML comment at the top (batch records its source hash there).
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::style::SvgText;
 /// let doc = splinefig::render::svg::svg(&list, SvgText::Paths, Some("made by a test"));
 /// assert!(doc.contains("<svg") && doc.contains("<!-- made by a test -->"));
@@ -212,7 +212,7 @@ fn symbol_def(out: &mut String, id: &str, m: &MarkerItem) {
 /// The run of curve items from `items[i]` of one colour, width and clip as one path (one
 /// shape, as in the raster output); returns the index after the run.
 fn curve_run(out: &mut String, items: &[Item], i: usize) -> usize {
-    let (run, j) = crate::figure::display::curve_run(items, i);
+    let (run, j) = crate::display::curve_run(items, i);
     let Some(&first) = run.first() else {
         return i + 1;
     };
@@ -232,7 +232,7 @@ fn curve_run(out: &mut String, items: &[Item], i: usize) -> usize {
 }
 
 /// A stroked path with its caps, joins and dashes.
-fn stroke_element(out: &mut String, s: &crate::figure::display::StrokeItem) {
+fn stroke_element(out: &mut String, s: &crate::display::StrokeItem) {
     let mut attrs = format!(
         r#"fill="none" {} stroke-width="{}""#,
         paint_attrs("stroke", s.color),

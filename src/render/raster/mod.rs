@@ -20,10 +20,10 @@ use tiny_skia::{
     Rect, Stroke, StrokeDash, Transform,
 };
 
-use crate::error::{Error, Result};
-use crate::figure::display::{
+use crate::display::{
     CurveItem, DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem, TextItem,
 };
+use crate::error::{Error, Result};
 use crate::raster::{Image, Pixels};
 use crate::style::Color;
 use crate::text;
@@ -35,12 +35,12 @@ const STROKE_CHUNK: usize = 512;
 /// Draws `list` into an image, adding the time of strokes, markers and text to `timings`.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::timing::Timings;
 /// let image = splinefig::render::raster::draw(&list, &mut Timings::default())?;
 /// assert_eq!(image, splinefig::render::render_display(&list)?);
@@ -60,13 +60,13 @@ pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
 /// it saves). Everything else (axes, text, legend) is drawn on the calling thread.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let mut csv = String::from("x,y\n");
 /// # for i in 0..3000 { let t = i as f64 * 0.01; csv.push_str(&format!("{},{}\n", t.cos() * t, t.sin() * t)); }
 /// # let file = parse_points(csv.as_bytes(), "spiral.csv", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { marker: splinefig::style::MarkerShape::Circle, ..Default::default() };
-/// # let list = splinefig::figure::display::display_list(&build_figure(&fitted, &style)?, &style)?;
+/// # let list = splinefig::display::display_list(&build_figure(&fitted, &style)?, &style)?;
 /// use splinefig::{render::raster::draw_with_threads, timing::Timings};
 /// let one = draw_with_threads(&list, Some(1), &mut Timings::default())?;
 /// let three = draw_with_threads(&list, Some(3), &mut Timings::default())?;
@@ -244,7 +244,7 @@ fn draw_curve_run(
 ) -> usize {
     use rayon::prelude::*;
     let items = &list.items;
-    let (run, j) = crate::figure::display::curve_run(items, i);
+    let (run, j) = crate::display::curve_run(items, i);
     let Some(&first) = run.first() else {
         return i + 1;
     };
@@ -535,8 +535,9 @@ fn paint(c: Color) -> Paint<'static> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::figure::{build_figure, display::display_list};
+    use crate::display::display_list;
     use crate::pipeline::fit_point_file;
+    use crate::scene::build_figure;
     use crate::style::{Color, Style};
     use crate::{FitOptions, ReadOptions, parse_points};
 

@@ -13,7 +13,7 @@ pub(super) fn legend(
     let font = figure.font_px;
     let line_h = text::ascent(font) + text::descent(font);
     let pad = 0.5 * font;
-    let sample = super::super::LEGEND_SAMPLE * font;
+    let sample = crate::scene::legend::LEGEND_SAMPLE * font;
     let [x0, y0, x1, y1] = rect;
     if x1 > x0 && y1 > y0 {
         let path = vec![
@@ -52,7 +52,7 @@ pub(super) fn legend(
         } else if e.color.a > 0 {
             let (a, b) = ([x0 + pad, cy], [x0 + pad + sample, cy]);
             let paths = match e.dash.pattern() {
-                Some(p) => super::super::marks::dash_paths(&[vec![a, b]], p, style.stroke_width),
+                Some(p) => crate::scene::marks::dash_paths(&[vec![a, b]], p, style.stroke_width),
                 None => vec![vec![a, b]],
             };
             items.push(Item::Curve(CurveItem {
@@ -87,13 +87,13 @@ pub(super) fn legend(
 /// line's middle), in the overlay's own colours.
 pub(super) fn overlay_sample(
     items: &mut Vec<Item>,
-    kind: super::super::LegendOverlay,
+    kind: crate::scene::LegendOverlay,
     at: [f64; 2],
     len: f64,
     line_h: f64,
     width: f64,
 ) {
-    use super::super::LegendOverlay as O;
+    use crate::scene::LegendOverlay as O;
     let [x, y] = at;
     let stroke = |path: Vec<PathOp>, color: Color, width: f64, dash: Option<Vec<f64>>| {
         Item::Stroke(StrokeItem {

@@ -284,7 +284,7 @@ pub(super) fn flatten_mapped(
 /// Cuts polylines into the pieces of a dash pattern (`pattern` in multiples of `width`,
 /// on and off in turn; an on length of 0 is a dot, drawn by the round caps). The phase runs
 /// on across the pieces of one curve. At most 4 million pieces; beyond, the line is solid.
-pub(super) fn dash_paths(
+pub(crate) fn dash_paths(
     paths: &[Vec<[f64; 2]>],
     pattern: &[f64],
     width: f64,

@@ -15,11 +15,10 @@ use crate::view::Viewport;
 mod clip;
 mod cull;
 mod curves;
-pub mod display;
 mod layout;
-mod legend;
+pub(crate) mod legend;
 mod looks;
-mod marks;
+pub(crate) mod marks;
 mod place;
 mod point_labels;
 
@@ -37,7 +36,7 @@ use place::{LabelRequest, Obstacles, Rect};
 /// One curve of a figure, in device pixels.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
@@ -82,7 +81,7 @@ pub struct FigureCurve {
 /// What an overlay line shows.
 ///
 /// ```
-/// use splinefig::figure::{OverlayKind, build_figure};
+/// use splinefig::scene::{OverlayKind, build_figure};
 /// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file};
 /// # let file = parse_points(b"0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
@@ -106,7 +105,7 @@ pub enum OverlayKind {
 /// A thin overlay polyline, pixels.
 ///
 /// ```
-/// use splinefig::figure::{OverlayKind, build_figure};
+/// use splinefig::scene::{OverlayKind, build_figure};
 /// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file};
 /// # let file = parse_points(b"0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
@@ -127,7 +126,7 @@ pub struct Overlay {
 /// One line of the legend.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
@@ -155,7 +154,7 @@ pub struct LegendEntry {
 /// An overlay listed in the legend.
 ///
 /// ```
-/// use splinefig::figure::{LegendOverlay, build_figure};
+/// use splinefig::scene::{LegendOverlay, build_figure};
 /// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
@@ -180,7 +179,7 @@ pub enum LegendOverlay {
 /// with a background-coloured border that opens a small gap in the farther strand.
 ///
 /// ```
-/// use splinefig::figure::build_figure;
+/// use splinefig::scene::build_figure;
 /// # use splinefig::{FitOptions, Style, ReadOptions, parse_points, pipeline::fit_point_file};
 /// // A 3D curve that crosses itself on the page: the nearer strand gets a halo.
 /// let helix: String = (0..=16).map(|i| { let a = i as f64 * 0.8; format!("{} {} {}\n", a.cos(), a.sin(), 0.1 * a) }).collect();
@@ -200,7 +199,7 @@ pub struct Halo {
 /// The axis box of a 3D view, pixels.
 ///
 /// ```
-/// use splinefig::figure::build_figure;
+/// use splinefig::scene::build_figure;
 /// # use splinefig::{FitOptions, Style, ReadOptions, parse_points, pipeline::fit_point_file};
 /// let file = parse_points(b"0 0 0\n1 1 1\n2 0 2\n", "xyz.dat", &ReadOptions { three_d: true, ..Default::default() })?;
 /// let style = Style { axes: true, ..Default::default() };
@@ -227,7 +226,7 @@ pub struct Box3d {
 /// Axes, grid and titles in device pixels: what the renderer draws around the plot.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
@@ -287,7 +286,7 @@ pub struct FigureAxes {
 /// Everything to draw, in device pixels.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
@@ -336,7 +335,7 @@ pub struct Scene {
 /// `style.per_segment` steps), clipped, with palette colours unless one is given.
 ///
 /// ```
-/// use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// let file = parse_points(b"0 0\n1 1\n2 0\n", "a.dat", &Default::default())?;
 /// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &Style::default())?;
 /// let [l, t, r, b] = scene.plot;
@@ -400,12 +399,12 @@ fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> 
 /// [`build_figure`], adding the time of the view and of flattening to `timings`.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// use splinefig::{figure::build_figure_timed, timing::Timings};
+/// use splinefig::{scene::build_figure_timed, timing::Timings};
 /// let mut timings = Timings::default();
 /// assert_eq!(build_figure_timed(&fitted, &style, &mut timings)?, scene);
 /// # Ok::<(), splinefig::Error>(())
@@ -702,12 +701,12 @@ fn layout_with_overlays(
 /// and tools that map data to pixels the way the renderer does).
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// use splinefig::figure::file_viewport;
+/// use splinefig::scene::file_viewport;
 /// let v = file_viewport(&fitted, &style)?;
 /// assert_eq!(v.plot, scene.plot); // the renderer's own layout
 /// # Ok::<(), splinefig::Error>(())

@@ -13,7 +13,7 @@ use crate::error::Result;
 use crate::style::{Color, MarkerShape, Style};
 use crate::text::{self, ShapedText, TextStyle};
 
-use super::{Box3d, FigureAxes, OverlayKind, Scene};
+use crate::scene::{Box3d, FigureAxes, OverlayKind, Scene};
 
 pub use crate::path::PathOp;
 
@@ -26,13 +26,13 @@ use legend::*;
 /// How the ends of an open stroke look.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
-/// use splinefig::figure::display::{Item, LineCap};
+/// # let list = splinefig::display::display_list(&scene, &style)?;
+/// use splinefig::display::{Item, LineCap};
 /// // The control polygon and axes are strokes; their caps are one of two kinds.
 /// assert!(list.items.iter().any(|i| matches!(i, Item::Stroke(s) if s.cap == LineCap::Butt || s.cap == LineCap::Round)));
 /// # Ok::<(), splinefig::Error>(())
@@ -48,7 +48,7 @@ pub enum LineCap {
 /// How a stroke turns a corner.
 ///
 /// ```
-/// use splinefig::figure::display::{LineCap, LineJoin, StrokeItem};
+/// use splinefig::display::{LineCap, LineJoin, StrokeItem};
 /// let frame = StrokeItem { path: vec![], width: 1.0, color: splinefig::Color::BLACK, cap: LineCap::Butt,
 ///     join: LineJoin::Miter, dash: None, clipped: false };
 /// assert_eq!(frame.join, LineJoin::Miter);
@@ -64,13 +64,13 @@ pub enum LineJoin {
 /// A stroked path.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
-/// use splinefig::figure::display::Item;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
+/// use splinefig::display::Item;
 /// let strokes = list.items.iter().filter(|i| matches!(i, Item::Stroke(_))).count();
 /// assert!(strokes > 0); // the axes' frame and ticks
 /// # Ok::<(), splinefig::Error>(())
@@ -96,7 +96,7 @@ pub struct StrokeItem {
 /// A filled path (non-zero winding).
 ///
 /// ```
-/// use splinefig::figure::display::{FillItem, circle};
+/// use splinefig::display::{FillItem, circle};
 /// let dot = FillItem { path: circle([5.0, 5.0], 2.0), color: splinefig::Color::BLACK, clipped: false };
 /// assert_eq!(dot.path.len(), 6);
 /// ```
@@ -115,13 +115,13 @@ pub struct FillItem {
 /// darker overlaps where its pieces or passes cross.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
-/// use splinefig::figure::display::Item;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
+/// use splinefig::display::Item;
 /// let Some(Item::Curve(c)) = list.items.iter().find(|i| matches!(i, Item::Curve(_))) else { panic!("a curve") };
 /// assert_eq!(c.width, style.stroke_width);
 /// # Ok::<(), splinefig::Error>(())
@@ -143,13 +143,13 @@ pub struct CurveItem {
 /// One marker symbol drawn at many positions, in order.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
-/// use splinefig::figure::display::Item;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
+/// use splinefig::display::Item;
 /// let Some(Item::Markers(m)) = list.items.iter().find(|i| matches!(i, Item::Markers(_))) else { panic!("markers") };
 /// assert_eq!(m.centres.len(), 4); // run.dat's 4 points
 /// # Ok::<(), splinefig::Error>(())
@@ -233,7 +233,7 @@ impl MarkerItem {
 /// A circle of radius `r` around `c` as four cubic arcs (within 0.03 % of the radius).
 ///
 /// ```
-/// use splinefig::figure::display::{PathOp, circle};
+/// use splinefig::display::{PathOp, circle};
 /// let c = circle([10.0, 10.0], 4.0);
 /// assert_eq!(c[0], PathOp::Move([14.0, 10.0]));
 /// assert_eq!(c.last(), Some(&PathOp::Close));
@@ -255,13 +255,13 @@ pub fn circle(c: [f64; 2], r: f64) -> Vec<PathOp> {
 /// A run of shaped text.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
-/// use splinefig::figure::display::Item;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
+/// use splinefig::display::Item;
 /// let texts = list.items.iter().filter(|i| matches!(i, Item::Text(_))).count();
 /// assert!(texts >= 2); // tick labels and the legend's name
 /// # Ok::<(), splinefig::Error>(())
@@ -281,13 +281,13 @@ pub struct TextItem {
 /// One drawing primitive.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
-/// use splinefig::figure::display::Item;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
+/// use splinefig::display::Item;
 /// // Drawn in order: curves before markers, text last.
 /// let first_curve = list.items.iter().position(|i| matches!(i, Item::Curve(_))).unwrap();
 /// let first_marker = list.items.iter().position(|i| matches!(i, Item::Markers(_))).unwrap();
@@ -311,12 +311,12 @@ pub enum Item {
 /// A figure as primitives in paint order (see the module docs).
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
 /// assert_eq!((list.width, list.height, list.dpi), (style.width, style.height, style.dpi));
 /// assert_eq!(list.background, style.background);
 /// # Ok::<(), splinefig::Error>(())
@@ -369,7 +369,7 @@ fn polyline_path(pts: &[[f64; 2]]) -> Vec<PathOp> {
 /// it. Empty when `items[i]` is not a curve.
 ///
 /// ```
-/// use splinefig::figure::display::curve_run;
+/// use splinefig::display::curve_run;
 /// let (run, next) = curve_run(&[], 0);
 /// assert!(run.is_empty() && next == 0);
 /// ```
@@ -394,12 +394,12 @@ pub fn curve_run(items: &[Item], i: usize) -> (Vec<&CurveItem>, usize) {
 /// (round caps and joins), overlays, markers, then axes, point labels and the legend.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, figure::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::figure::display::display_list(&scene, &style)?;
+/// # let list = splinefig::display::display_list(&scene, &style)?;
 /// // One list, three backends: PNG, SVG and PDF draw the same items.
 /// let png = splinefig::render::render_display(&list)?;
 /// assert_eq!((png.width, png.height), (list.width, list.height));

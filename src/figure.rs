@@ -396,7 +396,7 @@ impl Figure {
             .map(|s| {
                 s.checked_sub(first_added)
                     .and_then(|k| self.curves[k].1.color)
-                    .unwrap_or_else(|| crate::figure::series_color(style, s))
+                    .unwrap_or_else(|| crate::scene::series_color(style, s))
             })
             .collect();
         style.stroke_colors = colors;
@@ -565,9 +565,9 @@ impl FittedFigure {
         &self,
         timings: &mut Timings,
         report: &mut impl FnMut(Notice<'_>),
-    ) -> Result<crate::figure::display::DisplayList> {
-        let scene = crate::figure::build_figure_timed(&self.file, &self.style, timings)?;
-        let list = crate::figure::display::display_list(&scene, &self.style)?;
+    ) -> Result<crate::display::DisplayList> {
+        let scene = crate::scene::build_figure_timed(&self.file, &self.style, timings)?;
+        let list = crate::display::display_list(&scene, &self.style)?;
         for w in &list.warnings {
             report(Notice::Warning(w));
         }
