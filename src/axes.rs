@@ -424,7 +424,7 @@ pub fn log_ticks(
         .filter(|k| k.value > 0.0)
         .map(|k| Tick {
             value: k.value.log10(),
-            label: crate::numfmt::fmt_sig6(k.value),
+            label: crate::util::numfmt::fmt_sig6(k.value),
         })
         .collect::<Vec<_>>();
     // Labels on a log axis crowd at the top: keep those that fit after the last kept one.

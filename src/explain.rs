@@ -10,11 +10,11 @@ use std::fmt::Write as _;
 use crate::error::{Error, Result};
 
 use crate::flatten::sample_per_segment;
-use crate::numfmt::fmt_sig;
 use crate::spline::{
     CubicSpline, Cyclic, EndCondition, FittedCurve, Parameterization, SplineSystem, SystemShape,
     Thomas,
 };
+use crate::util::numfmt::fmt_sig;
 
 /// Output format of `explain`.
 ///

@@ -14,7 +14,7 @@ use crate::render::OutputFormat;
 use crate::spline::typed::curve_of;
 use crate::spline::{CubicSpline, FitOptions, FittedCurve, FittedFile, POINTS_SOURCE, Spline};
 use crate::style::{Color, Style};
-use crate::timing::Timings;
+use crate::util::timing::Timings;
 
 /// How one curve added with [`Figure::curve`] looks, where it differs from the figure's
 /// style: its legend name and its colour (else the palette's colour for its place).
@@ -231,7 +231,7 @@ impl Figure {
             let known: Vec<&str> = options::OPTIONS.iter().map(|o| o.name).collect();
             Error::InvalidOption(format!(
                 "no option \"{name}\"{}",
-                crate::suggest::hint(name, known.iter().copied())
+                crate::util::suggest::hint(name, known.iter().copied())
             ))
         })?;
         def.check(value)
@@ -483,14 +483,14 @@ impl Figure {
     pub fn save(&self, path: impl AsRef<Path>) -> Result<()> {
         let path = path.as_ref();
         let format = OutputFormat::choose(None, path)?;
-        crate::output::write_atomic(path, &self.render(format)?)
+        crate::util::output::write_atomic(path, &self.render(format)?)
     }
 }
 
 /// A [`Figure`] whose curves are fitted: render it once or in several formats.
 ///
 /// ```
-/// use splinefig::{Figure, Notice, OutputFormat, timing::Timings};
+/// use splinefig::{Figure, Notice, OutputFormat, util::timing::Timings};
 ///
 /// // Fit once, draw in two formats, and hear what the figure chose.
 /// let fitted = Figure::new().legend(true).curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).fitted()?;

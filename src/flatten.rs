@@ -670,7 +670,7 @@ fn check_tolerance(tolerance: f64) -> Result<()> {
     } else {
         Err(Error::InvalidOption(format!(
             "tolerance must be a positive number, got {}",
-            crate::numfmt::fmt_num(tolerance)
+            crate::util::numfmt::fmt_num(tolerance)
         )))
     }
 }
@@ -679,7 +679,7 @@ fn check_tolerance(tolerance: f64) -> Result<()> {
 fn too_many(tolerance: f64) -> Error {
     Error::LimitExceeded(format!(
         "tolerance {} would need more than {MAX_VERTICES} vertices (the limit of a run, all curves together); use a larger tolerance",
-        crate::numfmt::fmt_num(tolerance),
+        crate::util::numfmt::fmt_num(tolerance),
     ))
 }
 

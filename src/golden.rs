@@ -18,10 +18,10 @@ use std::path::{Path, PathBuf};
 
 use crate::diff::{DiffOptions, compare, decode_image};
 use crate::error::{Error, Result};
-use crate::output::write_atomic;
 use crate::png_out::Compression;
 use crate::png_out::encode_png;
 use crate::raster::Image;
+use crate::util::output::write_atomic;
 
 pub use crate::error::GoldenFailure;
 

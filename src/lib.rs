@@ -40,18 +40,12 @@ pub mod diff;
 pub mod display;
 mod encoding;
 mod error;
-pub mod escape;
 pub mod explain;
 mod figure;
 pub mod flatten;
 pub mod golden;
 pub mod input;
-pub mod limits;
-mod memory;
-mod numfmt;
 pub mod options;
-pub mod output;
-mod parallel;
 mod path;
 pub mod pipeline;
 pub mod png_out;
@@ -63,16 +57,14 @@ pub mod report;
 pub mod scene;
 pub mod spline;
 pub mod style;
-mod suggest;
 pub mod suite;
 #[cfg(test)]
 mod test_util;
 pub mod text;
 pub mod time_axis;
-pub mod timing;
+#[doc(hidden)]
+pub mod util;
 pub mod view;
-pub mod walk;
-mod xml;
 
 pub use diff::{Comparison, DiffOptions, DiffReport, DiffResult, compare, diff_files};
 pub use error::{Error, Result};

@@ -8,7 +8,7 @@ use crate::render;
 use crate::scene;
 use crate::spline::{FitOptions, FittedFile, fit_curve};
 use crate::style::{FitSpace, Scale, Style};
-use crate::timing::Timings;
+use crate::util::timing::Timings;
 
 /// Draws every curve of a fitted file into an image: [`crate::scene::build_figure`], then [`render`].
 ///
@@ -26,7 +26,7 @@ pub fn render_file(file: &FittedFile, style: &Style) -> Result<Image> {
 /// [`render_file`], adding the time of each phase to `timings`.
 ///
 /// ```
-/// use splinefig::{FitOptions, Style, parse_points, timing::Timings};
+/// use splinefig::{FitOptions, Style, parse_points, util::timing::Timings};
 /// use splinefig::pipeline::{fit_point_file, render_file, render_file_timed};
 /// let file = parse_points(b"0 0\n1 1\n2 0\n", "a.dat", &Default::default())?;
 /// let fitted = fit_point_file(&file, FitOptions::default())?;
@@ -197,7 +197,7 @@ fn fit_logged(
                         message: format!(
                             "{} needs positive {n} values, but {n} = {}: the spline goes through log10 {n} (--fit-space data fits it in data space)",
                             flags[k],
-                            crate::numfmt::fmt_sig6(p[k]),
+                            crate::util::numfmt::fmt_sig6(p[k]),
                             n = NAMES[k],
                         ),
                     });

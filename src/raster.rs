@@ -58,9 +58,9 @@ impl Image {
         let pixels = u64::from(width) * u64::from(height);
         if width == 0
             || height == 0
-            || width > crate::limits::MAX_SIDE
-            || height > crate::limits::MAX_SIDE
-            || pixels > crate::limits::MAX_PIXELS
+            || width > crate::util::limits::MAX_SIDE
+            || height > crate::util::limits::MAX_SIDE
+            || pixels > crate::util::limits::MAX_PIXELS
         {
             return None;
         }
@@ -127,7 +127,7 @@ impl Pixels {
             // is touched until something is drawn there). Else each huge page is faulted
             // in and filled on one of rayon's threads, when the figure may use them.
             if pixel != [0; 4] {
-                crate::parallel::fill(&mut p, crate::memory::HUGE_PAGE, |_, chunk| {
+                crate::util::parallel::fill(&mut p, crate::util::memory::HUGE_PAGE, |_, chunk| {
                     fill(chunk, pixel)
                 });
             }
@@ -160,7 +160,7 @@ impl Pixels {
 
     /// `len` zero bytes in a map advised to use huge pages.
     fn mapped(len: usize) -> Option<Pixels> {
-        let (map, start) = crate::memory::huge_map(len)?;
+        let (map, start) = crate::util::memory::huge_map(len)?;
         Some(Pixels(Storage::Mapped { map, start, len }))
     }
 
@@ -259,7 +259,7 @@ mod tests {
     fn mapped_pixels_start_on_a_huge_page_and_compare_by_content() {
         let mut p = Pixels::filled(HUGE_ENOUGH, [9; 4]).unwrap();
         assert_eq!(
-            p.as_ptr() as usize % crate::memory::HUGE_PAGE,
+            p.as_ptr() as usize % crate::util::memory::HUGE_PAGE,
             0,
             "aligned for huge pages"
         );

@@ -11,9 +11,9 @@ use crate::error::{Error, Result};
 use crate::flatten::{
     Affine, FlattenStats, MAX_VERTICES, Sample, SampleMode, sample_curve, vertex_bound,
 };
-use crate::numfmt::fmt_sig;
 use crate::spline::FittedCurve;
 use crate::spline::FittedFile;
+use crate::util::numfmt::fmt_sig;
 
 mod fitout;
 mod floats;
@@ -292,7 +292,7 @@ fn write_table(out: &mut dyn Write, index: usize, c: &FittedCurve) -> io::Result
     let name = c
         .name
         .as_deref()
-        .map(|n| format!(" \"{}\"", crate::escape::escape_controls(n)))
+        .map(|n| format!(" \"{}\"", crate::util::escape::escape_controls(n)))
         .unwrap_or_default();
     writeln!(
         out,

@@ -5,7 +5,7 @@
 use crate::encoding::Compression;
 use crate::error::{Error, Result};
 use crate::flatten::DEFAULT_TOLERANCE;
-use crate::limits::{MAX_PIXELS, MAX_SIDE, MAX_TEXT};
+use crate::util::limits::{MAX_PIXELS, MAX_SIDE, MAX_TEXT};
 pub use crate::view::{Aspect, Scale, View};
 
 mod color;
@@ -510,7 +510,7 @@ impl Style {
             } else {
                 Err(Error::InvalidOption(format!(
                     "{flag} must be a positive number, got {}",
-                    crate::numfmt::fmt_num(v)
+                    crate::util::numfmt::fmt_num(v)
                 )))
             }
         };
@@ -528,7 +528,7 @@ impl Style {
             if v > side {
                 return bad(format!(
                     "{flag} {} px is larger than the {}x{} image",
-                    crate::numfmt::fmt_num(v),
+                    crate::util::numfmt::fmt_num(v),
                     self.width,
                     self.height
                 ));
@@ -537,9 +537,9 @@ impl Style {
         if self.pt(self.font_size) > side / 2.0 {
             return bad(format!(
                 "--font-size {}pt is {} px at {} dpi, too large for a {}x{} image (at most half its smaller side)",
-                crate::numfmt::fmt_num(self.font_size),
-                crate::numfmt::fmt_num(self.pt(self.font_size)),
-                crate::numfmt::fmt_num(self.dpi),
+                crate::util::numfmt::fmt_num(self.font_size),
+                crate::util::numfmt::fmt_num(self.pt(self.font_size)),
+                crate::util::numfmt::fmt_num(self.dpi),
                 self.width,
                 self.height
             ));
@@ -568,13 +568,13 @@ impl Style {
         if !(self.margin.is_finite() && self.margin >= 0.0) {
             return bad(format!(
                 "--margin must be 0 or more, got {}",
-                crate::numfmt::fmt_num(self.margin)
+                crate::util::numfmt::fmt_num(self.margin)
             ));
         }
         if 2.0 * self.margin >= f64::from(self.width.min(self.height)) {
             return bad(format!(
                 "--margin {} leaves no room for the plot in a {}x{} image",
-                crate::numfmt::fmt_num(self.margin),
+                crate::util::numfmt::fmt_num(self.margin),
                 self.width,
                 self.height
             ));
@@ -585,8 +585,8 @@ impl Style {
             {
                 return bad(format!(
                     "{flag} needs two finite numbers A,B with A < B, got {},{}",
-                    crate::numfmt::fmt_num(a),
-                    crate::numfmt::fmt_num(b)
+                    crate::util::numfmt::fmt_num(a),
+                    crate::util::numfmt::fmt_num(b)
                 ));
             }
         }

@@ -465,7 +465,7 @@ fn windows(
                     return Err(Error::InvalidOption(format!(
                         "{} log needs a window of positive values, got {}",
                         flags[k],
-                        crate::numfmt::fmt_sig6(a)
+                        crate::util::numfmt::fmt_sig6(a)
                     )));
                 }
                 None => e[k],
@@ -478,7 +478,7 @@ fn windows(
                 flags[k],
                 axis_names[k],
                 axis_names[k],
-                crate::numfmt::fmt_sig6(e[k].0)
+                crate::util::numfmt::fmt_sig6(e[k].0)
             )));
         }
         let (lo, hi) = lims[k].map_or(e[k], |[a, b]| (a, b));
@@ -487,7 +487,7 @@ fn windows(
                 return Err(Error::InvalidOption(format!(
                     "{} log needs a window of positive values, got {}",
                     flags[k],
-                    crate::numfmt::fmt_sig6(lo)
+                    crate::util::numfmt::fmt_sig6(lo)
                 )));
             }
             (lo.log10(), hi.log10())

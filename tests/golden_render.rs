@@ -608,7 +608,8 @@ mod vector {
     use super::*;
     use splinefig::golden::assert_file_matches;
     use splinefig::{
-        OutputFormat, display::display_list, render::encode, scene::build_figure, timing::Timings,
+        OutputFormat, display::display_list, render::encode, scene::build_figure,
+        util::timing::Timings,
     };
 
     fn figure_bytes(format: OutputFormat) -> Vec<u8> {

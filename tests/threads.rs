@@ -5,7 +5,7 @@ use splinefig::pipeline::fit_point_file;
 use splinefig::render::raster::{PARALLEL_MARKERS, PARALLEL_VERTICES, draw_with_threads};
 use splinefig::scene::build_figure;
 use splinefig::style::{Color, MarkerShape, Style};
-use splinefig::timing::Timings;
+use splinefig::util::timing::Timings;
 use splinefig::{FitOptions, Image, parse_points};
 
 /// A random walk of `n` points (xorshift, full-precision steps up to 1.25).

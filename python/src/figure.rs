@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 
 use splinefig::style::Color;
-use splinefig::timing::Timings;
+use splinefig::util::timing::Timings;
 use splinefig::{CurveStyle, Figure, Notice, OutputFormat, Point2, Point3, Spline};
 
 use crate::spline::{PySpline, curve_of, fit_options, read_options};

@@ -180,9 +180,9 @@ fn suite_report(
             splinefig::suite::html::ImageLinks::Embedded,
             &title,
         )?;
-        splinefig::output::write_atomic(&page_path, page.as_bytes())?;
+        splinefig::util::output::write_atomic(&page_path, page.as_bytes())?;
         let junit = splinefig::suite::junit_xml(&r, true);
-        splinefig::output::write_atomic(&out.join("junit.xml"), junit.as_bytes())?;
+        splinefig::util::output::write_atomic(&out.join("junit.xml"), junit.as_bytes())?;
         Ok(r.summary())
     })
 }

@@ -154,7 +154,9 @@ fn main(py: Python<'_>, argv: Vec<String>) -> PyResult<u8> {
 /// Writes `data` to `path` atomically (a temporary file in the same folder, then a rename).
 #[pyfunction]
 fn write_atomic(py: Python<'_>, path: std::path::PathBuf, data: Vec<u8>) -> PyResult<()> {
-    guard(py, move || splinefig::output::write_atomic(&path, &data))
+    guard(py, move || {
+        splinefig::util::output::write_atomic(&path, &data)
+    })
 }
 
 /// The names of every figure option (the CLI's `render` flags without `--`).

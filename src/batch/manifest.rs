@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{Entry, Status, shard_of};
 use crate::error::{Error, Result};
-use crate::output;
+use crate::util::output;
 
 mod merge;
 pub use merge::*;

@@ -24,13 +24,13 @@ use sha2::{Digest, Sha256};
 use crate::display::display_list;
 use crate::error::{Error, Result};
 use crate::input::{ReadOptions, parse_points, read_points, read_source};
-use crate::output;
 use crate::pipeline::fit_point_file_for;
 use crate::render::{OutputFormat, encode};
 use crate::scene::build_figure;
 use crate::spline::FitOptions;
 use crate::style::{Style, View};
-use crate::timing::Timings;
+use crate::util::output;
+use crate::util::timing::Timings;
 use crate::view::Projection;
 
 /// Extensions of point files taken from folders.
@@ -264,7 +264,7 @@ pub fn plan_as(
                 return Err(Error::InvalidOption(format!("\"{text}\" matches no files")));
             }
         } else if input.is_dir() {
-            let files = crate::walk::files(input, recursive, &is_point_file)?;
+            let files = crate::util::walk::files(input, recursive, &is_point_file)?;
             found.extend(files.into_iter().map(|p| {
                 let rel = relative(&p, input);
                 (p, rel)

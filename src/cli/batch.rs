@@ -1,6 +1,6 @@
 //! `batch` at the command line: plan, render with progress, the summary, the manifest.
 
-use crate::escape::escape_controls;
+use crate::util::escape::escape_controls;
 
 use super::UsageError;
 use std::path::{Path, PathBuf};
@@ -13,10 +13,10 @@ pub fn batch_inputs(
     args: &super::BatchArgs,
     jobs: &[crate::batch::Job],
     options: &crate::batch::BatchOptions,
-) -> anyhow::Result<crate::output::Inputs> {
+) -> anyhow::Result<crate::util::output::Inputs> {
     // Every file the batch reads is an input that no output (a figure, the manifest) may
     // replace.
-    let mut inputs = crate::output::Inputs::new();
+    let mut inputs = crate::util::output::Inputs::new();
     for j in jobs {
         inputs.add(&j.input);
     }
@@ -33,9 +33,9 @@ pub fn batch_inputs(
         let journal = crate::batch::manifest::journal_path(manifest);
         inputs.check(manifest)?;
         inputs.check(&journal)?;
-        let out_dir = crate::output::full_path(&args.out_dir);
+        let out_dir = crate::util::output::full_path(&args.out_dir);
         for path in [manifest, &journal] {
-            let full = crate::output::full_path(path);
+            let full = crate::util::output::full_path(path);
             if let Ok(rel) = full.strip_prefix(&out_dir)
                 && let Some(j) = jobs
                     .iter()
@@ -134,7 +134,7 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
         style,
         style_file: args.style.style_file.clone(),
         format: args.format.format(),
-        inputs: crate::output::Inputs::new(),
+        inputs: crate::util::output::Inputs::new(),
         out_dir: Some(args.out_dir.clone()),
     };
     // The window of the whole batch, before it is split: every shard draws the same axes as
@@ -243,7 +243,7 @@ fn remove_stale_temporaries(args: &super::BatchArgs, jobs: &[crate::batch::Job])
             "note: removed {} temporary file{} left by an earlier run that did not finish ({}{})",
             stale.len(),
             if stale.len() == 1 { "" } else { "s" },
-            crate::escape::escape_os(first.as_os_str()),
+            crate::util::escape::escape_os(first.as_os_str()),
             if stale.len() > 1 { ", ..." } else { "" }
         );
     }
@@ -253,7 +253,7 @@ fn remove_stale_temporaries(args: &super::BatchArgs, jobs: &[crate::batch::Job])
 pub fn merge_manifests(args: &super::MergeManifestsArgs) -> anyhow::Result<()> {
     use crate::batch::{self, manifest};
     let output = args.output.clone().unwrap_or_else(|| PathBuf::from("-"));
-    let mut inputs = crate::output::Inputs::new();
+    let mut inputs = crate::util::output::Inputs::new();
     for m in &args.manifests {
         inputs.add(m);
     }

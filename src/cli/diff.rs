@@ -6,7 +6,7 @@ use clap::{Args, ValueEnum};
 
 use super::UsageError;
 use super::run::{ExitOne, found_differences, install_signal_handler, write_stdout};
-use crate::escape::escape_controls;
+use crate::util::escape::escape_controls;
 
 /// `splinefig diff`: two images, or two folders of images.
 #[derive(Debug, Args)]
@@ -214,7 +214,7 @@ pub(super) fn run(args: &DiffArgs) -> anyhow::Result<()> {
             Some(args.actual.as_path()),
             args.ignore_mask.as_deref(),
         ];
-        crate::output::refuse_overwriting_inputs(out, inputs.into_iter().flatten())?;
+        crate::util::output::refuse_overwriting_inputs(out, inputs.into_iter().flatten())?;
     }
     let mut options = args.options();
     if let Some(mask) = &args.ignore_mask {

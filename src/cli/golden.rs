@@ -7,7 +7,7 @@ use clap::{Args, Subcommand};
 
 use super::UsageError;
 use super::run::{install_signal_handler, write_stdout};
-use crate::escape::escape_controls;
+use crate::util::escape::escape_controls;
 
 /// `splinefig golden`.
 #[derive(Debug, Args)]

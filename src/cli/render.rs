@@ -8,7 +8,7 @@ use clap::{Args, ValueEnum};
 use super::UsageError;
 use super::run::refuse_closed_stdout;
 use crate::OutputFormat;
-use crate::escape::escape_controls;
+use crate::util::escape::escape_controls;
 
 use super::fit::{FitOpts, InputArgs};
 use super::style::StyleArgs;
@@ -173,7 +173,7 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
         refuse_closed_stdout()?;
     }
     // Every file the run reads is an input the figure may not replace.
-    let mut inputs = crate::output::Inputs::new();
+    let mut inputs = crate::util::output::Inputs::new();
     for f in [
         Some(args.input.file.as_path()),
         args.style.style_file.as_deref(),
@@ -194,11 +194,11 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
     }
     let mut read = args.input.read_options();
     read.label_column = style.labels.as_ref().and_then(|l| l.column());
-    let mut timings = crate::timing::Timings::default();
+    let mut timings = crate::util::timing::Timings::default();
     let mut clock = std::time::Instant::now();
     let options = args.input.fit_options().map_err(UsageError)?;
     let points = crate::read_points(&args.input.file, &read)?;
-    timings.parse = crate::timing::Timings::lap(&mut clock);
+    timings.parse = crate::util::timing::Timings::lap(&mut clock);
     // The library's own Figure: the CLI draws exactly what a program using it draws. On a
     // log axis the splines go through log10 of the data (unless --fit-space data).
     let fitted = crate::Figure::from_points_file(points)
@@ -214,8 +214,8 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
         .render_with(format, &mut timings, print)
         .with_context(|| format!("rendering {}", fitted.file().source_name))?;
     clock = std::time::Instant::now();
-    crate::output::write_atomic(&args.output, &bytes)?;
-    timings.write = crate::timing::Timings::lap(&mut clock);
+    crate::util::output::write_atomic(&args.output, &bytes)?;
+    timings.write = crate::util::timing::Timings::lap(&mut clock);
     if args.stats || std::env::var_os("SPLINEFIG_TIMING").is_some() {
         say!("timing: {}", timings.report());
     }

@@ -70,7 +70,7 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
     let (mut accepted, mut rejected, mut skipped) = (0usize, 0usize, 0usize);
     let total = pending.len();
     for (k, name) in pending.iter().enumerate() {
-        let shown = crate::escape::escape_controls(name);
+        let shown = crate::util::escape::escape_controls(name);
         let mut out = std::io::stdout().lock();
         // A golden whose files leave the folder is refused: nothing of it is read or shown.
         let (golden, new) = match crate::golden::pending_files(dir, name) {
@@ -80,7 +80,7 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
                     out,
                     "\n[{}/{total}] {}",
                     k + 1,
-                    crate::escape::escape_controls(&e.to_string())
+                    crate::util::escape::escape_controls(&e.to_string())
                 )?;
                 writeln!(out, "skipped {shown}")?;
                 skipped += 1;
@@ -92,7 +92,7 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
             out,
             "\n[{}/{total}] {}",
             k + 1,
-            crate::escape::escape_controls(&line)
+            crate::util::escape::escape_controls(&line)
         )?;
         for (label, path) in [("golden", &golden), ("new", &new)] {
             if !path.exists() {
@@ -102,7 +102,7 @@ pub fn run(dir: &Path, pending: &[String]) -> anyhow::Result<()> {
             writeln!(
                 out,
                 "  {label}: {}",
-                crate::escape::escape_os(path.as_os_str())
+                crate::util::escape::escape_os(path.as_os_str())
             )?;
             // Vector goldens have no inline picture: their paths, and the review page.
             if path.extension().is_some_and(|e| e == "png" || e == "new")

@@ -38,7 +38,7 @@ where
     T: Into<std::ffi::OsString> + Clone,
 {
     let args: Vec<std::ffi::OsString> = args.into_iter().map(Into::into).collect();
-    let _ = STDOUT_CLOSED.set(crate::output::check_stdout_open().is_err());
+    let _ = STDOUT_CLOSED.set(crate::util::output::check_stdout_open().is_err());
     let cli = match <Cli as clap::Parser>::try_parse_from(&args) {
         Ok(cli) => cli,
         Err(e) => return usage_error(&e, &args),
@@ -100,12 +100,12 @@ fn usage_error(e: &clap::Error, args: &[std::ffi::OsString]) -> u8 {
         if stripped != *g {
             text = text.replace(
                 &format!("'{stripped}'"),
-                &format!("'{}'", crate::escape::shorten(g, 40)),
+                &format!("'{}'", crate::util::escape::shorten(g, 40)),
             );
         }
     }
     for g in given {
-        let short = crate::escape::shorten(&g, 40);
+        let short = crate::util::escape::shorten(&g, 40);
         if short != g && !g.is_empty() {
             text = text.replace(&g, &short);
         }
@@ -130,7 +130,7 @@ fn message(err: &anyhow::Error) -> String {
     escape_controls(&text)
 }
 
-use crate::escape::escape_controls;
+use crate::util::escape::escape_controls;
 
 use super::UsageError;
 

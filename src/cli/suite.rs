@@ -123,7 +123,7 @@ pub fn diff_dirs(args: &DiffArgs, options: crate::DiffOptions) -> anyhow::Result
     }
     if !quiet {
         for line in &lines {
-            writeln!(out, "{}", crate::escape::escape_controls(line))?;
+            writeln!(out, "{}", crate::util::escape::escape_controls(line))?;
         }
     }
     out.flush()?;
@@ -139,9 +139,9 @@ pub fn diff_dirs(args: &DiffArgs, options: crate::DiffOptions) -> anyhow::Result
 /// one path for two outputs, an output inside a folder compared.
 fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
     let (expected, actual) = (&args.expected, &args.actual);
-    let shown = |p: &Path| crate::escape::escape_os(p.as_os_str());
+    let shown = |p: &Path| crate::util::escape::escape_os(p.as_os_str());
     // Nested folders: an update or prune of one would act on the other.
-    if crate::output::full_path(actual) == crate::output::full_path(expected) {
+    if crate::util::output::full_path(actual) == crate::util::output::full_path(expected) {
         return Err(UsageError(format!(
             "{} and {} are the same folder: nothing to compare",
             shown(expected),
@@ -149,7 +149,9 @@ fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
         ))
         .into());
     }
-    if crate::output::is_inside(actual, expected) || crate::output::is_inside(expected, actual) {
+    if crate::util::output::is_inside(actual, expected)
+        || crate::util::output::is_inside(expected, actual)
+    {
         return Err(UsageError(format!(
             "{} and {} are nested (one is inside the other): compare folders side by side",
             shown(expected),
@@ -166,8 +168,8 @@ fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
     for (k, (a, fa)) in files.iter().enumerate() {
         for (b, fb) in &files[k + 1..] {
             if let (Some(a), Some(b)) = (a, b)
-                && (crate::output::full_path(a) == crate::output::full_path(b)
-                    || crate::output::same_file(a, b))
+                && (crate::util::output::full_path(a) == crate::util::output::full_path(b)
+                    || crate::util::output::same_file(a, b))
             {
                 return Err(UsageError(format!(
                     "{fa} and {fb} name the same file {}: give each its own",
@@ -180,7 +182,7 @@ fn check_paths(args: &DiffArgs) -> anyhow::Result<()> {
     for (out, flag) in files {
         if let Some(o) = out {
             for dir in [expected, actual] {
-                if crate::output::is_inside(o, dir) {
+                if crate::util::output::is_inside(o, dir) {
                     return Err(UsageError(format!(
                         "{flag} {} is inside {}: outputs must not go into the folders compared",
                         shown(o),
@@ -216,7 +218,7 @@ fn explain_failure(report: &suite::SuiteReport, rules: suite::Strictness) {
 
 /// Diff images that could not be written: a write error (exit 2), the reason once.
 fn unwritten_images(report: &suite::SuiteReport, diff_dir: Option<&Path>) -> anyhow::Result<()> {
-    let shown = |p: &Path| crate::escape::escape_os(p.as_os_str());
+    let shown = |p: &Path| crate::util::escape::escape_os(p.as_os_str());
     let mut reasons: Vec<&str> = report
         .items
         .iter()
@@ -240,16 +242,16 @@ fn unwritten_images(report: &suite::SuiteReport, diff_dir: Option<&Path>) -> any
 /// diff image's path lies inside EXPECTED or ACTUAL, unless the folder was named (`named`)
 /// inside one of them and holds none of the compared images.
 fn check_diff_dir(dir: &Path, named: bool, expected: &Path, actual: &Path) -> anyhow::Result<()> {
-    let shown = |p: &Path| crate::escape::escape_os(p.as_os_str());
-    let dir_full = crate::output::full_path(dir);
+    let shown = |p: &Path| crate::util::escape::escape_os(p.as_os_str());
+    let dir_full = crate::util::output::full_path(dir);
     for root in [expected, actual] {
-        let root_full = crate::output::full_path(root);
+        let root_full = crate::util::output::full_path(root);
         if dir_full.starts_with(&root_full) {
             // The folder may hold only this suite's own diff images (from an earlier run):
             // anything else in it could be an approved image.
             let mut ours = std::collections::HashSet::new();
             for other in [expected, actual] {
-                let other_full = crate::output::full_path(other);
+                let other_full = crate::util::output::full_path(other);
                 for rel in suite::image_files(other)? {
                     if !other_full.join(&rel).starts_with(&dir_full) {
                         ours.insert(suite::diff_path(&dir_full, &suite::display_name(&rel)));
@@ -316,7 +318,7 @@ fn item_line(i: &suite::SuiteItem) -> String {
         ItemStatus::Failed => format!(
             "{status:<8} {}  {}",
             i.path,
-            crate::escape::escape_controls(&i.reason)
+            crate::util::escape::escape_controls(&i.reason)
         ),
         _ => format!("{status:<8} {}", i.path),
     }
@@ -331,10 +333,10 @@ pub fn write_outputs(
 ) -> anyhow::Result<()> {
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&suite::reg_json(report))? + "\n";
-        crate::output::write_atomic(path, text.as_bytes())?;
+        crate::util::output::write_atomic(path, text.as_bytes())?;
     }
     if let Some(path) = junit {
-        crate::output::write_atomic(path, suite::junit_xml_under(report, rules).as_bytes())?;
+        crate::util::output::write_atomic(path, suite::junit_xml_under(report, rules).as_bytes())?;
     }
     Ok(())
 }
@@ -352,7 +354,7 @@ pub fn write_page(
         html::ImageLinks::Relative
     };
     let text = html::report_page(report, page, links, title)?;
-    crate::output::write_atomic(page, text.as_bytes())?;
+    crate::util::output::write_atomic(page, text.as_bytes())?;
     Ok(())
 }
 

@@ -201,7 +201,7 @@ pub fn diff_files(
 ) -> Result<DiffReport> {
     let (report, write_error) =
         diff_files_writing(expected, actual, opts, budget, diff_out, &|path, png| {
-            crate::output::write_atomic(path, png)
+            crate::util::output::write_atomic(path, png)
         })?;
     match write_error {
         Some(e) => Err(e),

@@ -20,8 +20,8 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::limits::{MAX_PIXELS, MAX_SIDE};
 use crate::raster::Image;
+use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
 pub mod vector;
 
 use vector::{VectorKind, normalize_pdf, rasterize, rasterize_noted};

@@ -15,8 +15,8 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use crate::error::{Error, Result};
-use crate::limits::{MAX_PIXELS, MAX_SIDE};
 use crate::raster::Image;
+use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
 
 /// Seconds `pdftoppm` may take to draw one page before it is killed.
 pub const HELPER_SECONDS: u64 = 60;

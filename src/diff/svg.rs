@@ -5,8 +5,8 @@ use std::path::Path;
 
 use super::vector::{MAX_SVG_LAYER_PIXELS, MAX_SVG_TEXT, MAX_SVG_TEXT_RUN};
 use crate::error::{Error, Result};
-use crate::limits::{MAX_PIXELS, MAX_SIDE};
 use crate::raster::Image;
+use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
 
 fn bad(path: &Path, why: String) -> Error {
     Error::Parse {
@@ -46,7 +46,7 @@ impl SvgFonts {
                     .collect();
                 notes.push(format!(
                     "the external {what} of `{}` was not read (only the file's own content is compared)",
-                    crate::escape::shorten(line.trim(), 100)
+                    crate::util::escape::shorten(line.trim(), 100)
                 ));
             }
         }
@@ -75,8 +75,8 @@ impl SvgFonts {
                 if let Some(url) = value("src:") {
                     notes.push(format!(
                         "the external font `{}` of font family {} was not read (only the file's own content is compared)",
-                        crate::escape::shorten(url, 100),
-                        crate::escape::shorten(family, 60)
+                        crate::util::escape::shorten(url, 100),
+                        crate::util::escape::shorten(family, 60)
                     ));
                 }
                 continue;
@@ -226,7 +226,7 @@ pub fn rasterize_svg_noted(bytes: &[u8], path: &Path) -> Result<(Image, Vec<Stri
     notes.extend(hrefs.iter().map(|h| {
         format!(
             "the external image `{}` was not read (only the file's own content is compared)",
-            crate::escape::shorten(h, 100)
+            crate::util::escape::shorten(h, 100)
         )
     }));
     let notes: Vec<String> = notes

@@ -10,8 +10,8 @@ use std::path::Path;
 #[cfg(not(feature = "vector-diff"))]
 use crate::error::Error;
 use crate::error::Result;
-use crate::limits::MAX_PIXELS;
 use crate::raster::Image;
+use crate::util::limits::MAX_PIXELS;
 
 /// The kinds of vector file compared as pixels.
 ///

@@ -506,15 +506,15 @@ pub(crate) fn sample_by_arc_length_limited(
             if !(step.is_finite() && step > 0.0) {
                 return Err(Error::InvalidOption(format!(
                     "--arc-step must be a positive number, got {}",
-                    crate::numfmt::fmt_num(step)
+                    crate::util::numfmt::fmt_num(step)
                 )));
             }
             let n = (total / step).floor();
             if n >= limit as f64 {
                 return Err(Error::LimitExceeded(format!(
                     "--arc-step {} would give more than {limit} samples for a curve of length {}",
-                    crate::numfmt::fmt_num(step),
-                    crate::numfmt::fmt_num(total)
+                    crate::util::numfmt::fmt_num(step),
+                    crate::util::numfmt::fmt_num(total)
                 )));
             }
             n as usize + 1

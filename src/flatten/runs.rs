@@ -34,7 +34,7 @@ pub(crate) fn flatten_fast_runs(
     let runs: Vec<std::ops::Range<usize>> =
         runs.iter().map(|r| r.start.min(n)..r.end.min(n)).collect();
     let total: usize = runs.iter().map(|r| r.len()).sum();
-    let parallel = total >= PARALLEL_SEGMENTS && crate::parallel::may_share();
+    let parallel = total >= PARALLEL_SEGMENTS && crate::util::parallel::may_share();
     if parallel && let Some(joined) = in_parallel(spline, transform, tolerance, limit, &runs) {
         return Ok(joined);
     }

@@ -35,7 +35,8 @@ pub fn find_golden_dir(cwd: &Path) -> PathBuf {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn unused(dir: &Path, checked: &std::collections::HashSet<String>) -> Result<Vec<String>> {
-    let files = crate::walk::files(dir, true, &|p| p.extension().is_some_and(|e| e == "png"))?;
+    let files =
+        crate::util::walk::files(dir, true, &|p| p.extension().is_some_and(|e| e == "png"))?;
     let mut out: Vec<String> = files
         .iter()
         .filter_map(|p| {
@@ -79,7 +80,7 @@ pub fn pending(dir: &Path) -> Result<Vec<String>> {
             ),
         });
     }
-    let files = crate::walk::files(dir, true, &|p| {
+    let files = crate::util::walk::files(dir, true, &|p| {
         p.to_str()
             .is_some_and(|s| FORMATS.iter().any(|f| s.ends_with(&format!(".{f}.new"))))
     })?;
@@ -264,7 +265,7 @@ pub fn not_pending_hint(dir: &Path, name: &str, pending: &[String]) -> String {
     if pending.is_empty() {
         return " (nothing is pending)".into();
     }
-    crate::suggest::hint(name, pending.iter().map(String::as_str))
+    crate::util::suggest::hint(name, pending.iter().map(String::as_str))
 }
 
 /// The metric a pending golden's test checks with (as `write_metric` records it); `Exact`, the

@@ -56,11 +56,11 @@ impl Bulk {
     const MIN_RUN: usize = 64 << 10;
 
     /// Bulk reads of a file of `len` bytes on rayon's pool when one figure may use it
-    /// ([`crate::parallel::may_share`]), else none (the row-by-row reader is as quick on one
+    /// ([`crate::util::parallel::may_share`]), else none (the row-by-row reader is as quick on one
     /// thread). A file too short for a run and a window ahead gets none, and does not start
     /// the pool.
     pub(super) fn for_file(len: usize) -> Option<Bulk> {
-        (len >= 2 * Bulk::MIN_RUN && crate::parallel::may_share()).then_some(Bulk {
+        (len >= 2 * Bulk::MIN_RUN && crate::util::parallel::may_share()).then_some(Bulk {
             min: Bulk::MIN_RUN,
             shared: true,
         })

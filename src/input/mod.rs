@@ -492,7 +492,7 @@ fn is_end_marker(fields: &[Field<'_>]) -> bool {
 
 /// Text for a note: control characters escaped, at most [`MAX_LABEL`] characters.
 fn shown_long(s: &str) -> String {
-    crate::escape::escape_controls(&clip_text(s))
+    crate::util::escape::escape_controls(&clip_text(s))
 }
 
 /// Longest name or label drawn from a file, characters; longer ones end in an ellipsis.

@@ -95,7 +95,7 @@ const READ_PIECES: usize = 8;
 /// threads ([`read_in_pieces`]) when it is big and one figure may use the pool; `None`
 /// otherwise.
 fn read_shared(file: &std::fs::File, len: u64, regular: bool) -> Option<std::io::Result<Vec<u8>>> {
-    (cfg!(unix) && regular && len >= SHARED_READ && crate::parallel::may_share())
+    (cfg!(unix) && regular && len >= SHARED_READ && crate::util::parallel::may_share())
         .then(|| read_in_pieces(file, len))
 }
 

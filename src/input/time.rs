@@ -87,7 +87,7 @@ pub(crate) fn check_format(format: &str) -> Result<(), String> {
                 .trim_start_matches("strptime parsing failed: ");
             format!(
                 "--timefmt '{}' is not a layout dates can be read with: {e}",
-                crate::escape::escape_controls(format)
+                crate::util::escape::escape_controls(format)
             )
         })
 }

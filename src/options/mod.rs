@@ -19,11 +19,11 @@ use std::path::Path;
 use crate::encoding::Compression;
 use crate::error::{Error, Result};
 use crate::input::{ColumnRef, shown};
-use crate::limits::{MAX_SIDE, MAX_TEXT};
 use crate::style::{
     Aspect, Color, Dash, FitSpace, Length, MarkerShape, Palette, PointLabels, Scale, SeriesStyle,
     Style, SvgText, View,
 };
+use crate::util::limits::{MAX_SIDE, MAX_TEXT};
 
 /// What an option's parser is given besides the value.
 ///
@@ -419,7 +419,7 @@ impl StyleFile {
                     format!(
                         "unknown key `{}`{} (the keys are the flags' names; `splinefig style --default` lists them)",
                         shown(key.as_bytes()),
-                        crate::suggest::hint(key, OPTIONS.iter().map(|d| d.name))
+                        crate::util::suggest::hint(key, OPTIONS.iter().map(|d| d.name))
                     ),
                 ));
             };

@@ -406,7 +406,7 @@ impl Image {
     /// [`crate::Error::Output`] when the file cannot be written.
     pub fn save(&self, path: impl AsRef<std::path::Path>) -> crate::Result<()> {
         let png = encode_png(self, 96.0, Compression::Fast)?;
-        crate::output::write_atomic(path.as_ref(), &png)
+        crate::util::output::write_atomic(path.as_ref(), &png)
     }
 }
 

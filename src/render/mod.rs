@@ -18,7 +18,7 @@ use crate::error::{Error, Result};
 use crate::raster::Image;
 use crate::scene::Scene;
 use crate::style::Style;
-use crate::timing::Timings;
+use crate::util::timing::Timings;
 
 /// Draws the figure into an image: background, control polygons (dashed), curves (round
 /// caps and joins), overlays, markers, then axes, labels and the legend.
@@ -46,7 +46,7 @@ pub fn render(figure: &Scene, style: &Style) -> Result<Image> {
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// use splinefig::{render::{render, render_timed}, timing::Timings};
+/// use splinefig::{render::{render, render_timed}, util::timing::Timings};
 /// let mut timings = Timings::default();
 /// assert_eq!(render_timed(&scene, &style, &mut timings)?, render(&scene, &style)?);
 /// # Ok::<(), splinefig::Error>(())
@@ -149,7 +149,7 @@ impl OutputFormat {
         }
         let name = path
             .file_name()
-            .map(crate::escape::escape_os)
+            .map(crate::util::escape::escape_os)
             .unwrap_or_default();
         let hint = match name.strip_prefix('.') {
             Some(ext) if OutputFormat::from_name(ext).is_some() => format!(
@@ -159,7 +159,7 @@ impl OutputFormat {
         };
         Err(Error::InvalidOption(format!(
             "{}: no output format: the name has no .png, .svg or .pdf extension; {hint}",
-            crate::escape::escape_os(path.as_os_str())
+            crate::util::escape::escape_os(path.as_os_str())
         )))
     }
 }
@@ -172,7 +172,7 @@ impl OutputFormat {
 /// use splinefig::display::display_list;
 /// use splinefig::scene::build_figure;
 /// use splinefig::render::{OutputFormat, encode};
-/// use splinefig::timing::Timings;
+/// use splinefig::util::timing::Timings;
 /// use splinefig::{Style, pipeline::fit_point_file, parse_points};
 ///
 /// // The steps the Figure builder takes, for tools that want the display list itself.

@@ -16,7 +16,7 @@ use crate::display::{
 };
 use crate::style::{Color, SvgText};
 use crate::text::{self, FontId};
-use crate::xml::escape;
+use crate::util::xml::escape;
 
 /// The SVG document of `list`, text written as `text_mode` says; `comment`, if any, goes
 /// into an XML comment at the top (batch records its source hash there).

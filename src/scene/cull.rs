@@ -59,7 +59,7 @@ pub(super) fn hidden_segments(
         markers
     } else {
         let mut px = vec![[0.0f64; 2]; knots];
-        crate::parallel::fill(&mut px, PIECE, |start, chunk| {
+        crate::util::parallel::fill(&mut px, PIECE, |start, chunk| {
             for (k, p) in (start..).zip(chunk.iter_mut()) {
                 *p = to_px(&vp.transform, s.point(k));
             }
@@ -107,7 +107,7 @@ pub(super) fn hidden_segments(
         one || both()
     };
     let mut hidden = vec![false; n];
-    crate::parallel::fill(&mut hidden, PIECE, |start, chunk| {
+    crate::util::parallel::fill(&mut hidden, PIECE, |start, chunk| {
         for (i, h) in (start..).zip(chunk.iter_mut()) {
             *h = hides(i);
         }
@@ -166,7 +166,7 @@ impl MarkerCover {
         }
         let mut bits = vec![0u64; words * height];
         let count: usize = curves.iter().map(|c| c.0.len()).sum();
-        let workers = if count >= 2048 && crate::parallel::may_share() {
+        let workers = if count >= 2048 && crate::util::parallel::may_share() {
             rayon::current_num_threads().clamp(1, 8)
         } else {
             1
@@ -249,7 +249,7 @@ impl MarkerCover {
             }
             self.covers(x0 - reach, y0 - reach, x1 + reach, y1 + reach)
         };
-        crate::parallel::fill(flags, PIECE, |start, chunk| {
+        crate::util::parallel::fill(flags, PIECE, |start, chunk| {
             for (i, h) in (start..).zip(chunk.iter_mut()) {
                 if !*h {
                     *h = hides(i);

@@ -27,7 +27,7 @@ pub(super) fn marker_points(file: &FittedFile, vp: &Viewport) -> Vec<Vec<[f64; 2
             if vp.is_linear() && !vp.clipped {
                 // Every knot maps and none is clipped: written in place.
                 let mut out = vec![[0.0f64; 2]; shown];
-                crate::parallel::fill(&mut out, 8192, |start, chunk| {
+                crate::util::parallel::fill(&mut out, 8192, |start, chunk| {
                     for (k, p) in (start..).zip(chunk.iter_mut()) {
                         let q = vp.transform.apply(s.point(k));
                         *p = [q[0], q[1]];
@@ -35,7 +35,7 @@ pub(super) fn marker_points(file: &FittedFile, vp: &Viewport) -> Vec<Vec<[f64; 2
                 });
                 return out;
             }
-            crate::parallel::pieces(shown, 8192, |r| {
+            crate::util::parallel::pieces(shown, 8192, |r| {
                 r.filter_map(|k| vp.map(s.point(k)))
                     .filter(|p| !vp.clipped || inside(*p, vp.plot))
                     .collect::<Vec<_>>()

@@ -9,7 +9,7 @@ use crate::style::{
     SeriesStyle, Style, View,
 };
 use crate::text::{self, TextStyle};
-use crate::timing::Timings;
+use crate::util::timing::Timings;
 use crate::view::Viewport;
 
 mod clip;
@@ -387,7 +387,7 @@ fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> 
                         i + 1,
                         ci + 1,
                         names[k],
-                        crate::numfmt::fmt_sig6(v)
+                        crate::util::numfmt::fmt_sig6(v)
                     )));
                 }
             }
@@ -404,7 +404,7 @@ fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> 
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
-/// use splinefig::{scene::build_figure_timed, timing::Timings};
+/// use splinefig::{scene::build_figure_timed, util::timing::Timings};
 /// let mut timings = Timings::default();
 /// assert_eq!(build_figure_timed(&fitted, &style, &mut timings)?, scene);
 /// # Ok::<(), splinefig::Error>(())

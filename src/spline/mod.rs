@@ -294,7 +294,7 @@ impl CubicSpline {
             reserve(&mut second, (n + 1) * D)?;
             reserve(&mut inv_pivots, n + 1)?;
             for v in [&mut knots, &mut values, &mut second, &mut *inv_pivots] {
-                crate::parallel::prefault(v);
+                crate::util::parallel::prefault(v);
             }
             // Pass 1: knots, values, rows, forward elimination. Row i (interior knot i) is
             // `h_{i-1} S''_{i-1} + 2 (h_{i-1} + h_i) S''_i + h_i S''_{i+1} = k_i`.
@@ -547,18 +547,22 @@ impl CubicSpline {
                 std::array::from_fn(|j| (acc[j].0.min(p[j].0), acc[j].1.max(p[j].1)))
             })
         };
-        let knot_ranges = fold(crate::parallel::pieces(self.knots.len(), PIECE, |r| {
-            let mut out = empty;
-            for i in r {
-                let p = self.point(i);
-                for (o, d) in out.iter_mut().zip(dirs) {
-                    let v = dot(p, d);
-                    *o = (o.0.min(v), o.1.max(v));
+        let knot_ranges = fold(crate::util::parallel::pieces(
+            self.knots.len(),
+            PIECE,
+            |r| {
+                let mut out = empty;
+                for i in r {
+                    let p = self.point(i);
+                    for (o, d) in out.iter_mut().zip(dirs) {
+                        let v = dot(p, d);
+                        *o = (o.0.min(v), o.1.max(v));
+                    }
                 }
-            }
-            out
-        }));
-        let segments = crate::parallel::pieces(self.segment_count(), PIECE, |r| {
+                out
+            },
+        ));
+        let segments = crate::util::parallel::pieces(self.segment_count(), PIECE, |r| {
             let mut out = empty;
             for i in r {
                 if self.dim == 2 {

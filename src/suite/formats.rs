@@ -77,7 +77,7 @@ pub fn reg_json(r: &SuiteReport) -> serde_json::Value {
 
 /// `s` escaped for XML and HTML text and attribute values (the five special characters;
 /// characters XML 1.0 cannot hold dropped): the SVG writer's rule.
-pub use crate::xml::escape as escape_xml;
+pub use crate::util::xml::escape as escape_xml;
 
 /// The suite as JUnit XML: one `testsuite`, one `testcase` per image (classname the
 /// image's folder, name its path); a changed image is a `failure` with the count, ratio,
@@ -159,7 +159,7 @@ pub fn junit_xml_under(r: &SuiteReport, rules: Strictness) -> String {
         x.push_str(&format!(
             "    <testcase classname=\"{}\" name=\"{}\" time=\"{}\"",
             escape_xml(&class),
-            escape_xml(&crate::escape::escape_controls(&i.path)),
+            escape_xml(&crate::util::escape::escape_controls(&i.path)),
             secs(i.time_ms)
         ));
         let body = match i.status {

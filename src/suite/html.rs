@@ -18,7 +18,7 @@ use crate::error::{Error, Result};
 /// Text shown on the page: control and invisible characters escaped as the terminal shows
 /// them (`\u{1b}`, never dropped, so two names differing by one stay apart), then XML.
 fn esc(s: &str) -> String {
-    escape_xml(&crate::escape::escape_controls(s))
+    escape_xml(&crate::util::escape::escape_controls(s))
 }
 
 /// How the page refers to images.

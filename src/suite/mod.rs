@@ -267,7 +267,7 @@ impl SuiteReport {
     /// The command that accepts this suite's changes (`splinefig diff E A --update`, with
     /// `--prune` when images were deleted), quoted for a POSIX shell.
     pub fn accept_command(&self) -> String {
-        let q = |p: &Path| shell_quote(&crate::escape::escape_os(p.as_os_str()));
+        let q = |p: &Path| shell_quote(&crate::util::escape::escape_os(p.as_os_str()));
         let prune = if self.count(ItemStatus::Deleted) > 0 {
             " --prune"
         } else {
@@ -356,7 +356,7 @@ pub fn image_files(dir: &Path) -> Result<Vec<PathBuf>> {
             source: std::io::Error::new(std::io::ErrorKind::NotFound, "not a folder"),
         });
     }
-    let files = crate::walk::files(dir, true, &|p| is_image(p))?;
+    let files = crate::util::walk::files(dir, true, &|p| is_image(p))?;
     let mut out: Vec<PathBuf> = files
         .iter()
         .filter_map(|p| Some(p.strip_prefix(dir).ok()?.to_path_buf()))
@@ -377,7 +377,7 @@ pub fn image_files(dir: &Path) -> Result<Vec<PathBuf>> {
 pub fn display_name(rel: &Path) -> String {
     let parts: Vec<String> = rel
         .components()
-        .map(|c| crate::escape::escape_os(c.as_os_str()))
+        .map(|c| crate::util::escape::escape_os(c.as_os_str()))
         .collect();
     parts.join("/")
 }
@@ -431,11 +431,11 @@ pub struct Pair {
 /// The reason a file found in `root` may not be read: it is a link leading outside the
 /// folder.
 fn leaves(root_full: &Path, file: &Path, which: &str) -> Option<String> {
-    let target = crate::output::full_path(file);
+    let target = crate::util::output::full_path(file);
     (!target.starts_with(root_full)).then(|| {
         format!(
             "a link leading outside the {which} folder (to {}): not read",
-            crate::escape::escape_os(target.as_os_str())
+            crate::util::escape::escape_os(target.as_os_str())
         )
     })
 }
@@ -462,10 +462,10 @@ fn leaves(root_full: &Path, file: &Path, which: &str) -> Option<String> {
 /// ```
 pub fn compare_dirs(expected: &Path, actual: &Path, opts: &SuiteOptions) -> Result<SuiteReport> {
     let (e_root, a_root) = (
-        crate::output::full_path(expected),
-        crate::output::full_path(actual),
+        crate::util::output::full_path(expected),
+        crate::util::output::full_path(actual),
     );
-    let diff_full = opts.diff_dir.as_deref().map(crate::output::full_path);
+    let diff_full = opts.diff_dir.as_deref().map(crate::util::output::full_path);
     let outside_diffs = |root: &Path, files: Vec<PathBuf>| -> Vec<PathBuf> {
         match &diff_full {
             Some(d) if d.starts_with(root) => files
@@ -574,7 +574,7 @@ fn compare_one(p: &Pair, opts: &SuiteOptions) -> SuiteItem {
             let out = opts.diff_dir.as_ref().map(|d| diff_path(d, &p.path));
             let write = |path: &Path, png: &[u8]| -> Result<()> {
                 let Some(root) = &opts.diff_dir else {
-                    return crate::output::write_atomic(path, png);
+                    return crate::util::output::write_atomic(path, png);
                 };
                 if let Some(parent) = path.parent() {
                     std::fs::create_dir_all(parent).map_err(|source| Error::Output {
@@ -582,7 +582,7 @@ fn compare_one(p: &Pair, opts: &SuiteOptions) -> SuiteItem {
                         source,
                     })?;
                 }
-                crate::output::write_within(root, path, png).map(|_| ())
+                crate::util::output::write_within(root, path, png).map(|_| ())
             };
             match diff_files_writing(e, a, &opts.diff, opts.budget, out.as_deref(), &write) {
                 Ok((r, write_error)) => {
@@ -688,7 +688,7 @@ pub fn update(r: &SuiteReport, prune: bool) -> Result<Vec<String>> {
                 source,
             })?;
         }
-        let replaced = crate::output::write_within(&r.expected_dir, &e, &bytes)?;
+        let replaced = crate::util::output::write_within(&r.expected_dir, &e, &bytes)?;
         lines.push(format!(
             "{} {}{}",
             if i.status == ItemStatus::New {

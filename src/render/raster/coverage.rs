@@ -607,7 +607,7 @@ enum Slab {
 impl Slab {
     fn new() -> Slab {
         const BYTES: usize = SLAB_TILES * TILE * TILE * 8;
-        if let Some((map, start)) = crate::memory::huge_map(BYTES)
+        if let Some((map, start)) = crate::util::memory::huge_map(BYTES)
             && bytemuck::try_cast_slice::<u8, u64>(&map[start..start + BYTES]).is_ok()
         {
             return Slab::Mapped { map, start };

@@ -27,7 +27,7 @@ use crate::error::{Error, Result};
 use crate::raster::{Image, Pixels};
 use crate::style::Color;
 use crate::text;
-use crate::timing::Timings;
+use crate::util::timing::Timings;
 
 /// Vertices per stroked chunk of a long opaque curve (tiny-skia's stroker).
 const STROKE_CHUNK: usize = 512;
@@ -41,7 +41,7 @@ const STROKE_CHUNK: usize = 512;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
-/// use splinefig::timing::Timings;
+/// use splinefig::util::timing::Timings;
 /// let image = splinefig::render::raster::draw(&list, &mut Timings::default())?;
 /// assert_eq!(image, splinefig::render::render_display(&list)?);
 /// # Ok::<(), splinefig::Error>(())
@@ -67,7 +67,7 @@ pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { marker: splinefig::style::MarkerShape::Circle, ..Default::default() };
 /// # let list = splinefig::display::display_list(&build_figure(&fitted, &style)?, &style)?;
-/// use splinefig::{render::raster::draw_with_threads, timing::Timings};
+/// use splinefig::{render::raster::draw_with_threads, util::timing::Timings};
 /// let one = draw_with_threads(&list, Some(1), &mut Timings::default())?;
 /// let three = draw_with_threads(&list, Some(3), &mut Timings::default())?;
 /// assert_eq!(one, three);

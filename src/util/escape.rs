@@ -14,7 +14,7 @@ use std::ffi::OsStr;
 /// `s` with every control character escaped (`\u{1b}`, `\r`, `\t`...).
 ///
 /// ```
-/// use splinefig::escape::escape_controls;
+/// use splinefig::util::escape::escape_controls;
 /// assert_eq!(escape_controls("a\rb\u{1b}[31m"), "a\\rb\\u{1b}[31m");
 /// ```
 pub fn escape_controls(s: &str) -> String {
@@ -47,7 +47,7 @@ fn hidden(c: char) -> bool {
 /// as `\xNN`.
 ///
 /// ```
-/// use splinefig::escape::escape_os;
+/// use splinefig::util::escape::escape_os;
 /// assert_eq!(escape_os(std::ffi::OsStr::new("plot.png")), "plot.png");
 /// ```
 pub fn escape_os(name: &OsStr) -> String {
@@ -73,7 +73,7 @@ pub fn escape_os(name: &OsStr) -> String {
 /// messages (a 100 KB argument is not repeated whole).
 ///
 /// ```
-/// use splinefig::escape::shorten;
+/// use splinefig::util::escape::shorten;
 /// assert_eq!(shorten("abcdef", 3), "abc...");
 /// ```
 pub fn shorten(s: &str, max: usize) -> String {

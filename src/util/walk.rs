@@ -42,7 +42,7 @@ fn dir_id(path: &Path) -> std::io::Result<DirId> {
 /// [`MAX_ENTRIES`] entries.
 ///
 /// ```
-/// use splinefig::walk::files;
+/// use splinefig::util::walk::files;
 /// let dir = tempfile::tempdir()?;
 /// std::fs::create_dir(dir.path().join("sub"))?;
 /// std::fs::write(dir.path().join("a.csv"), "0 0\n")?;

@@ -6,7 +6,7 @@ use std::time::Instant;
 /// Milliseconds spent in each phase of one render.
 ///
 /// ```
-/// use splinefig::{Figure, OutputFormat, timing::Timings};
+/// use splinefig::{Figure, OutputFormat, util::timing::Timings};
 /// let mut t = Timings::default();
 /// let fitted = Figure::new().curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).fitted_timed(&mut t)?;
 /// fitted.render_with(OutputFormat::Png, &mut t, |_| {})?;

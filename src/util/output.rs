@@ -23,7 +23,7 @@ const MAX_LINKS: usize = 40;
 /// The file a path finally names: symlinks followed (a dangling link names its target).
 ///
 /// ```
-/// use splinefig::output::resolve_symlinks;
+/// use splinefig::util::output::resolve_symlinks;
 /// let dir = tempfile::tempdir()?;
 /// std::fs::write(dir.path().join("real.png"), b"")?;
 /// std::os::unix::fs::symlink(dir.path().join("real.png"), dir.path().join("link.png"))?;
@@ -58,10 +58,10 @@ pub fn resolve_symlinks(path: &Path) -> std::io::Result<PathBuf> {
 /// ```
 /// let dir = tempfile::tempdir()?;
 /// let path = dir.path().join("out.txt");
-/// splinefig::output::write_atomic(&path, b"all or nothing")?;
+/// splinefig::util::output::write_atomic(&path, b"all or nothing")?;
 /// assert_eq!(std::fs::read(&path)?, b"all or nothing");
 /// // A folder that does not exist is an error naming it; nothing is left behind.
-/// assert!(splinefig::output::write_atomic(&dir.path().join("no/such.txt"), b"x").is_err());
+/// assert!(splinefig::util::output::write_atomic(&dir.path().join("no/such.txt"), b"x").is_err());
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
@@ -78,7 +78,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// use std::io::Write;
 /// let dir = tempfile::tempdir()?;
 /// let path = dir.path().join("big.csv");
-/// splinefig::output::write_atomic_with(&path, &mut |w| {
+/// splinefig::util::output::write_atomic_with(&path, &mut |w| {
 ///     for i in 0..3 { writeln!(w, "{i},{}", i * i)?; }
 ///     Ok(())
 /// })?;
@@ -182,7 +182,7 @@ fn kind_text(e: &std::io::Error) -> String {
 ///
 /// ```
 /// // Before a command that prints: refuse to run with standard output closed.
-/// splinefig::output::check_stdout_open().expect("the test harness has a standard output");
+/// splinefig::util::output::check_stdout_open().expect("the test harness has a standard output");
 /// ```
 pub fn check_stdout_open() -> std::io::Result<()> {
     #[cfg(unix)]
@@ -225,7 +225,7 @@ pub(crate) fn temp_prefix(target: &Path) -> std::ffi::OsString {
 /// links). False when either does not exist.
 ///
 /// ```
-/// use splinefig::output::same_file;
+/// use splinefig::util::output::same_file;
 /// let dir = tempfile::tempdir()?;
 /// std::fs::write(dir.path().join("a.csv"), "0 0\n")?;
 /// std::fs::hard_link(dir.path().join("a.csv"), dir.path().join("b.csv"))?;
@@ -254,7 +254,7 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
 /// Refuses an output that is one of the inputs (a PNG written over the point file).
 ///
 /// ```
-/// use splinefig::output::refuse_overwriting_inputs;
+/// use splinefig::util::output::refuse_overwriting_inputs;
 /// let dir = tempfile::tempdir()?;
 /// let points = dir.path().join("points.csv");
 /// std::fs::write(&points, "0 0\n1 1\n")?;
@@ -280,7 +280,7 @@ pub fn refuse_overwriting_inputs<'a>(
 /// input), and by their full path (so an input named twice is one).
 ///
 /// ```
-/// use splinefig::output::Inputs;
+/// use splinefig::util::output::Inputs;
 /// let dir = tempfile::tempdir()?;
 /// let style = dir.path().join("style.toml");
 /// std::fs::write(&style, "")?;
@@ -362,7 +362,7 @@ fn file_id(path: &Path) -> Option<(u64, u64)> {
 /// yet).
 ///
 /// ```
-/// use splinefig::output::full_path;
+/// use splinefig::util::output::full_path;
 /// let p = full_path(std::path::Path::new("not/yet/made.png"));
 /// assert!(p.is_absolute() && p.ends_with("not/yet/made.png"));
 /// ```
@@ -397,7 +397,7 @@ pub fn full_path(path: &Path) -> PathBuf {
 /// True when `inner` is `outer` or lies inside it, both taken as [`full_path`]s.
 ///
 /// ```
-/// use splinefig::output::is_inside;
+/// use splinefig::util::output::is_inside;
 /// use std::path::Path;
 /// assert!(is_inside(Path::new("/tmp/a/b.png"), Path::new("/tmp/a")));
 /// assert!(!is_inside(Path::new("/tmp/ab"), Path::new("/tmp/a")));
@@ -417,7 +417,7 @@ pub fn is_inside(inner: &Path, outer: &Path) -> bool {
 /// [`Error::Output`]: the path leaves `root` through a folder link, or the write failed.
 ///
 /// ```
-/// use splinefig::output::write_within;
+/// use splinefig::util::output::write_within;
 /// let dir = tempfile::tempdir()?;
 /// assert!(!write_within(dir.path(), &dir.path().join("a.png"), b"png")?); // no link replaced
 /// assert_eq!(std::fs::read(dir.path().join("a.png"))?, b"png");
