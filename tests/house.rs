@@ -279,3 +279,78 @@ fn the_readme_is_short_and_links_every_moved_page() {
         );
     }
 }
+
+/// The crate root lists the stages (and a few private ground-floor modules), nothing else:
+/// a new root module is a decision, made here. The small utilities live in `util/`.
+#[test]
+fn the_root_lists_the_stages_only() {
+    let lib = std::fs::read_to_string(common::root().join("src/lib.rs")).unwrap();
+    let mut roots: Vec<&str> = lib
+        .lines()
+        .filter_map(|l| {
+            let l = l.trim_start();
+            let l = l.strip_prefix("pub ").unwrap_or(l);
+            l.strip_prefix("mod ")?.strip_suffix(';')
+        })
+        .collect();
+    roots.sort_unstable();
+    let allowed = [
+        // the stages, in the flow's order
+        "input",
+        "spline",
+        "pipeline",
+        "flatten",
+        "view",
+        "axes",
+        "time_axis",
+        "style",
+        "options",
+        "text",
+        "scene",
+        "display",
+        "render",
+        "raster",
+        "png_out",
+        "figure",
+        "diff",
+        "golden",
+        "suite",
+        "batch",
+        "report",
+        "explain",
+        "cli",
+        // private ground floor and the hidden utilities
+        "error",
+        "point",
+        "poly",
+        "path",
+        "encoding",
+        "util",
+        "test_util",
+    ];
+    for r in &roots {
+        assert!(
+            allowed.contains(r),
+            "src/lib.rs declares `mod {r}`: not a stage (put a utility in util/)"
+        );
+    }
+    for gone in ["escape", "output", "walk", "timing", "limits", "builder"] {
+        assert!(!roots.contains(&gone), "`{gone}` is back at the root");
+    }
+}
+
+/// The layers run one way: the scene does not know the display list built from it.
+#[test]
+fn the_scene_does_not_import_the_display_list() {
+    let mut files = Vec::new();
+    rust_files(&common::root().join("src/scene"), &mut files);
+    assert!(files.len() > 5);
+    for f in files {
+        let text = std::fs::read_to_string(&f).unwrap();
+        assert!(
+            !text.contains("crate::display"),
+            "{} imports crate::display",
+            f.display()
+        );
+    }
+}
