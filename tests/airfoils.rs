@@ -2,8 +2,7 @@
 //! formula) read with no flags, in both UIUC formats, and drawn within 1 % of chord of the
 //! formula's contour.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use splinefig::{
     FitOptions, Parameterization, ReadOptions, Style, input::FileKind, pipeline::fit_point_file,

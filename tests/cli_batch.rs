@@ -1,7 +1,6 @@
 //! The `batch` command: folders of point files to PNGs, nothing lost.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::Path;
 

@@ -1,8 +1,7 @@
 //! Batches split into shards: manifests written as the batch runs, `merge-manifests`, shared
 //! axes across shards, and a batch stopped by the scheduler's SIGTERM.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::Path;
 use std::process::Output;

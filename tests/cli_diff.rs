@@ -2,8 +2,7 @@
 //! the seed figure, the same re-encoded, moved by 2 px, every point moved by 0.3 px, a
 //! different size, a transparent background), and `golden review|accept|reject`.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 const BASE: &str = "tests/data/diff/base.png";
 

@@ -1,7 +1,6 @@
 //! The `explain` command: the article's worked calculation for any point file.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn explains_the_article_example_in_text() {

@@ -1,7 +1,6 @@
 //! The `fit` and `sample` commands, run as a user would.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn fit_prints_the_article_style_table_for_the_seed_example() {

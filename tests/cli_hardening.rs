@@ -1,8 +1,7 @@
 //! Hostile inputs and options: bounded time and memory, outputs that never clobber what
 //! they should not, one exit-code rule. Each test is a case that once misbehaved.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::Path;
 use std::process::{Command, Output, Stdio};

@@ -2,8 +2,7 @@
 //! overwritten, deleted, read through a link that leaves its folder, or lost silently.
 //! Each test is a case that once misbehaved.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::Path;
 

@@ -1,7 +1,6 @@
 //! The layout and series options from the command line, as a new user types them.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 fn png(o: &std::process::Output) -> image::RgbaImage {
     assert!(o.status.success(), "{}", stderr(o));

@@ -1,7 +1,6 @@
 //! Point files as people write them (tests/data/reader/), read from the command line.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 /// `fit --format json` on a file with extra arguments; the parsed JSON and stderr.
 fn fit_json(file: &str, extra: &[&str]) -> (serde_json::Value, String) {

@@ -1,7 +1,6 @@
 //! The `render` command, run as a user would.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 fn decode(bytes: &[u8]) -> image::RgbaImage {
     image::load_from_memory(bytes).expect("a PNG").to_rgba8()

@@ -1,7 +1,6 @@
 //! Style files: `--style FILE.toml`, flags overriding it, and `splinefig style --default`.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn the_default_style_prints_as_toml_that_reads_back() {

@@ -1,8 +1,7 @@
 //! `splinefig diff EXPECTED_DIR ACTUAL_DIR`: folder suites with reg.json, JUnit, --update
 //! and the HTML page, the page checked in headless Chromium.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::{Path, PathBuf};
 

@@ -3,9 +3,7 @@
 //! frame, one-axis windows, log axes, 3D axis boxes and halos, marker density, series
 //! styles. Each test states the rule; none compares against earlier output.
 
-mod common;
-
-use common::root;
+use crate::common::root;
 use splinefig::{
     Color, FitOptions, ReadOptions, Style, display::Item, display::display_list,
     pipeline::fit_file, scene::build_figure, scene::file_viewport, spline::FittedFile, style::Dash,

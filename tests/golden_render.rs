@@ -2,11 +2,9 @@
 //! Small figures (400x300) of the shipped example and of tests/data, through the library's
 //! golden helper (`UPDATE_GOLDEN=1` or `=new` to update; see `splinefig::golden`).
 
-mod common;
-
 use std::path::Path;
 
-use common::root;
+use crate::common::root;
 use splinefig::golden::{GoldenTolerance, assert_matches};
 use splinefig::{
     Color, EndCondition, FitOptions, Parameterization, ReadOptions, Style, pipeline::fit_file,
@@ -726,7 +724,7 @@ mod vector_failures {
         let checked = std::fs::read_to_string(checked_list()).unwrap();
         assert!(checked.lines().any(|l| l == "vector/probe"), "recorded");
         // The folders read as a suite: one changed image.
-        let o = common::run(&[
+        let o = crate::common::run(&[
             "diff",
             &root_dir.join("expected").to_string_lossy(),
             &root_dir.join("actual").to_string_lossy(),
@@ -734,9 +732,9 @@ mod vector_failures {
         ]);
         assert_eq!(o.status.code(), Some(1));
         assert!(
-            common::stdout(&o).contains("changed  vector/probe.png"),
+            crate::common::stdout(&o).contains("changed  vector/probe.png"),
             "{}",
-            common::stdout(&o)
+            crate::common::stdout(&o)
         );
         // The unchanged file passes and clears the failure.
         assert!(check_file("vector/probe", &golden, "svg", GoldenTolerance::Exact).is_ok());

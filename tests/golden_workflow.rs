@@ -2,8 +2,7 @@
 //! golden folder from any folder inside it, and `golden prune --unused` removes the goldens
 //! no test run checked.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::process::Command;
 

@@ -1,8 +1,6 @@
 //! The house rules, checked on the source: no file of src/ over 800 lines, no function over
 //! 120 (counted from its `fn` line to its closing brace, strings and comments skipped).
 
-mod common;
-
 use std::path::{Path, PathBuf};
 
 const MAX_FILE_LINES: usize = 800;
@@ -89,13 +87,13 @@ fn long_functions(text: &str, max: usize) -> Vec<(String, usize, usize)> {
 #[test]
 fn no_file_over_800_lines_and_no_function_over_120() {
     let mut files = Vec::new();
-    rust_files(&common::root().join("src"), &mut files);
+    rust_files(&crate::common::root().join("src"), &mut files);
     files.sort();
     let mut broken = Vec::new();
     for f in &files {
         let text = std::fs::read_to_string(f).unwrap();
         let rel = f
-            .strip_prefix(common::root())
+            .strip_prefix(crate::common::root())
             .unwrap()
             .display()
             .to_string();
@@ -169,7 +167,7 @@ fn locked_dependencies(lock: &str, name: &str) -> std::collections::BTreeSet<Str
 /// The library does not depend on PyO3: only the binding crate (python/) does.
 #[test]
 fn the_library_is_free_of_pyo3() {
-    let lock = std::fs::read_to_string(common::root().join("Cargo.lock")).unwrap();
+    let lock = std::fs::read_to_string(crate::common::root().join("Cargo.lock")).unwrap();
     let library = locked_dependencies(&lock, "splinefig");
     assert!(
         library.contains("tiny-skia") && library.contains("png"),
@@ -198,7 +196,7 @@ fn the_library_alone_depends_on_no_cli_crate_and_no_resvg() {
             "--prefix",
             "none",
         ])
-        .current_dir(common::root())
+        .current_dir(crate::common::root())
         .output()
         .expect("cargo tree runs");
     assert!(
@@ -237,7 +235,7 @@ fn the_library_alone_depends_on_no_cli_crate_and_no_resvg() {
             "--prefix",
             "none",
         ])
-        .current_dir(common::root())
+        .current_dir(crate::common::root())
         .output()
         .expect("cargo tree runs");
     let tree = String::from_utf8_lossy(&out.stdout);
@@ -249,7 +247,7 @@ fn the_library_alone_depends_on_no_cli_crate_and_no_resvg() {
 /// exists and is linked from it.
 #[test]
 fn the_readme_is_short_and_links_every_moved_page() {
-    let root = common::root();
+    let root = crate::common::root();
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
     let lines = readme.lines().count();
     assert!(lines <= 350, "README.md has {lines} lines");
@@ -284,7 +282,7 @@ fn the_readme_is_short_and_links_every_moved_page() {
 /// a new root module is a decision, made here. The small utilities live in `util/`.
 #[test]
 fn the_root_lists_the_stages_only() {
-    let lib = std::fs::read_to_string(common::root().join("src/lib.rs")).unwrap();
+    let lib = std::fs::read_to_string(crate::common::root().join("src/lib.rs")).unwrap();
     let mut roots: Vec<&str> = lib
         .lines()
         .filter_map(|l| {
@@ -343,7 +341,7 @@ fn the_root_lists_the_stages_only() {
 #[test]
 fn the_scene_does_not_import_the_display_list() {
     let mut files = Vec::new();
-    rust_files(&common::root().join("src/scene"), &mut files);
+    rust_files(&crate::common::root().join("src/scene"), &mut files);
     assert!(files.len() > 5);
     for f in files {
         let text = std::fs::read_to_string(&f).unwrap();

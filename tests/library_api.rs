@@ -1,9 +1,7 @@
 //! The library's front door used as a program would: `Figure` draws exactly what the CLI
 //! draws, from a file or from points in memory; `Spline` fits what `fit` fits.
 
-mod common;
-
-use common::{ok, root, run_in};
+use crate::common::{ok, root, run_in};
 use splinefig::{
     Color, CurveStyle, EndCondition, Error, Figure, FitOptions, Parameterization, Point2,
     ReadOptions, Spline, read_points,

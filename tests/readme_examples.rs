@@ -4,8 +4,7 @@
 //! this build's `splinefig` first on PATH. Each must exit 0, or 1 where its comment says
 //! `exit 1`.
 
-mod common;
-use common::root;
+use crate::common::root;
 
 use std::process::Command;
 

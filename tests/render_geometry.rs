@@ -2,9 +2,7 @@
 //! curve is stroke-coloured, far pixels are background, marker centres have the marker
 //! colour.
 
-mod common;
-
-use common::root;
+use crate::common::root;
 use splinefig::{
     Color, FitOptions, ReadOptions, Style, pipeline::fit_file, pipeline::render_file,
     scene::file_viewport, spline::FittedFile, style::MarkerShape,

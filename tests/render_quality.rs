@@ -4,8 +4,7 @@
 //!
 //! Run with `--nocapture` to see the table the README quotes.
 
-mod common;
-use common::root;
+use crate::common::root;
 
 use splinefig::{
     Color, FitOptions, Parameterization, ReadOptions, Style, input::Curve, pipeline::fit_file,

@@ -4,8 +4,7 @@
 //! The font tests use fonts-droid-fallback (CJK) and fonts-liberation from Debian (.ci/run
 //! installs them); without them they fail under CI and are skipped elsewhere.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::{Path, PathBuf};
 

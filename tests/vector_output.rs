@@ -5,8 +5,7 @@
 //! The external tools come from librsvg2-bin and poppler-utils (.ci/run installs them).
 //! Without them these tests fail under CI and are skipped (with a message) elsewhere.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
