@@ -19,6 +19,8 @@ mod cli_explain;
 mod cli_fit;
 #[path = "cli_hardening.rs"]
 mod cli_hardening;
+#[path = "cli_hardening_limits.rs"]
+mod cli_hardening_limits;
 #[path = "cli_hardening_suites.rs"]
 mod cli_hardening_suites;
 #[path = "cli_layout.rs"]

@@ -84,6 +84,24 @@ fn long_functions(text: &str, max: usize) -> Vec<(String, usize, usize)> {
     out
 }
 
+/// Test files too: none over 800 lines (a long one is split by concern, its helpers in
+/// tests/common/ or the first half's `pub(crate)` items).
+#[test]
+fn no_test_file_over_800_lines() {
+    let mut files = Vec::new();
+    rust_files(&crate::common::root().join("tests"), &mut files);
+    assert!(files.len() > 20);
+    let long: Vec<String> = files
+        .iter()
+        .filter(|f| !f.components().any(|c| c.as_os_str() == "fuzz"))
+        .filter_map(|f| {
+            let n = std::fs::read_to_string(f).unwrap().lines().count();
+            (n > MAX_FILE_LINES).then(|| format!("{}: {n} lines", f.display()))
+        })
+        .collect();
+    assert!(long.is_empty(), "long test files:\n{}", long.join("\n"));
+}
+
 #[test]
 fn no_file_over_800_lines_and_no_function_over_120() {
     let mut files = Vec::new();

@@ -10,6 +10,8 @@ mod common;
 mod airfoils;
 #[path = "figure_layout.rs"]
 mod figure_layout;
+#[path = "figure_layout_axes.rs"]
+mod figure_layout_axes;
 #[path = "golden_render.rs"]
 mod golden_render;
 #[path = "render_geometry.rs"]

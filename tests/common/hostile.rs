@@ -47,15 +47,39 @@ pub fn guarded(cmd: &mut Command, what: &str) -> Output {
     finish(cmd.spawn().unwrap(), Duration::from_secs(120), what)
 }
 
-pub fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) {
+/// Writes `bytes` to `dir/name` (folders made as needed) and returns `name`.
+pub fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> String {
     let path = dir.join(name);
     if let Some(p) = path.parent() {
         std::fs::create_dir_all(p).unwrap();
     }
     std::fs::write(path, bytes).unwrap();
+    name.to_string()
 }
 
+/// Makes a FIFO (named pipe) at `path`.
 pub fn mkfifo(path: &Path) {
     let ok = Command::new("mkfifo").arg(path).status().unwrap();
     assert!(ok.success(), "mkfifo {}", path.display());
+}
+
+/// Runs the binary in `dir` through `sh` with a prefix (`ulimit -v ...`, a redirection).
+pub fn sh(dir: &Path, prefix: &str, args: &[&str]) -> Output {
+    let script = format!("{prefix} exec \"$0\" \"$@\"");
+    Command::new("sh")
+        .arg("-c")
+        .arg(script)
+        .arg(env!("CARGO_BIN_EXE_splinefig"))
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .output()
+        .unwrap()
+}
+
+/// Under a 2 GB address-space limit: never an abort, always a clean exit.
+pub fn limited(dir: &Path, args: &[&str]) -> Output {
+    sh(dir, "ulimit -v 2000000;", args)
 }
