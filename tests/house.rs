@@ -370,3 +370,23 @@ fn the_scene_does_not_import_the_display_list() {
         );
     }
 }
+
+/// One module-file convention: a module with submodules is `name/mod.rs`, never `name.rs`
+/// beside a `name/` folder.
+#[test]
+fn modules_with_submodules_are_folders_with_mod_rs() {
+    fn walk(dir: &Path, out: &mut Vec<String>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                if path.with_extension("rs").is_file() {
+                    out.push(path.with_extension("rs").display().to_string());
+                }
+                walk(&path, out);
+            }
+        }
+    }
+    let mut mixed = Vec::new();
+    walk(&crate::common::root().join("src"), &mut mixed);
+    assert!(mixed.is_empty(), "name.rs beside name/: {mixed:?}");
+}
