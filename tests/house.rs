@@ -390,3 +390,23 @@ fn modules_with_submodules_are_folders_with_mod_rs() {
     walk(&crate::common::root().join("src"), &mut mixed);
     assert!(mixed.is_empty(), "name.rs beside name/: {mixed:?}");
 }
+
+/// Explicit imports: a file shows what it uses. Only test modules (`mod tests`, indented,
+/// or a `tests.rs` file) may take their parent's items with `use super::*`.
+#[test]
+fn no_glob_imports_of_the_parent_outside_tests() {
+    let mut files = Vec::new();
+    rust_files(&crate::common::root().join("src"), &mut files);
+    let globbing: Vec<String> = files
+        .iter()
+        .filter(|f| f.file_name().is_some_and(|n| n != "tests.rs"))
+        .filter(|f| {
+            std::fs::read_to_string(f)
+                .unwrap()
+                .lines()
+                .any(|l| l == "use super::*;")
+        })
+        .map(|f| f.display().to_string())
+        .collect();
+    assert!(globbing.is_empty(), "use super::* in {globbing:?}");
+}

@@ -1,6 +1,9 @@
 //! Reading the images to compare: PNG and the image crate's formats, SVG and PDF drawn, every size checked before the pixels are.
 
-use super::*;
+use crate::Image;
+use crate::diff::{Path, VectorKind, rasterize};
+use crate::error::{Error, Result};
+use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
 
 /// Decodes an image file (PNG, JPEG, BMP, GIF, TIFF, WebP) into RGBA8.
 ///

@@ -1,6 +1,13 @@
 //! Comparing two files: the report (JSON shape of diff --json), the diff image written, the text summary, masks and ignore rectangles.
 
-use super::*;
+use crate::diff::{
+    DiffStyle, Instant, METRIC, Path, VectorKind, check_size, checked_dimensions, decode_image,
+    header_dimensions, normalize_pdf, rasterize_noted, read, vector_size,
+};
+use crate::error::{Error, Result};
+use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
+use crate::{Comparison, DiffOptions, Image, compare};
+use serde::Serialize;
 
 /// Pass/fail budget: the images are "within tolerance" when every given limit holds;
 /// with none given, when no pixel differs.

@@ -17,11 +17,7 @@
 use std::path::Path;
 use std::time::Instant;
 
-use serde::Serialize;
-
-use crate::error::{Error, Result};
 use crate::raster::Image;
-use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
 pub mod vector;
 
 use vector::{VectorKind, normalize_pdf, rasterize, rasterize_noted};

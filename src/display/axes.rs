@@ -1,6 +1,9 @@
 //! The axes, grid and 3D box as display items: lines snapped to pixels, tick labels anchored.
 
-use super::*;
+use crate::display::{GRID, HIDDEN_EDGE, INK, Item, TextItem, line_item, snap};
+use crate::scene::{Box3d, FigureAxes, Scene};
+use crate::text;
+use crate::text::{ShapedText, TextStyle};
 
 pub(super) fn grid(items: &mut Vec<Item>, axes: &FigureAxes) {
     let (Some([l, t, r, b]), true) = (axes.frame, axes.grid) else {

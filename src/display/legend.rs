@@ -1,6 +1,14 @@
 //! The legend as display items: a sample of each curve and overlay, names cut to fit.
 
-use super::*;
+use crate::display::{
+    Anchor, COMB_COLOR, COMB_ENVELOPE_COLOR, CurveItem, FillItem, GRID, Item, LineCap, LineJoin,
+    MarkerItem, POLYGON_COLOR, StrokeItem, TANGENT_COLOR, polyline_path, text_at,
+};
+use crate::path::PathOp;
+use crate::scene::Scene;
+use crate::style::MarkerShape;
+use crate::text::TextStyle;
+use crate::{Color, Style, text};
 
 /// The legend box: a line sample and the name per series.
 pub(super) fn legend(

@@ -11,9 +11,9 @@
 
 use crate::error::Result;
 use crate::style::{Color, MarkerShape, Style};
-use crate::text::{self, ShapedText, TextStyle};
+use crate::text::{ShapedText, TextStyle};
 
-use crate::scene::{Box3d, FigureAxes, OverlayKind, Scene};
+use crate::scene::{OverlayKind, Scene};
 
 pub use crate::path::PathOp;
 

@@ -1,6 +1,10 @@
 //! One segment being flattened, and the ways of cutting it.
 
-use super::*;
+use crate::error::Result;
+use crate::flatten::{
+    Cubic, DENSITY_STEPS_MIN, FlattenStats, GL3, MAX_DENSITY_STEPS, PLACEMENT_MARGIN,
+    PLACEMENT_RETRIES, VertexSink, place, refine, too_many,
+};
 
 /// The buffers the placement reuses from segment to segment.
 pub(super) struct Scratch {

@@ -1,6 +1,11 @@
 //! Samples of a spline: fixed steps per segment (the article's tables), by tolerance, by mode.
 
-use super::*;
+use crate::CubicSpline;
+use crate::error::{Error, Result};
+use crate::flatten::{
+    Affine, ArcSpacing, FlattenStats, MAX_VERTICES, Polyline, Sample, flatten_limited,
+    out_of_memory, sample_by_arc_length_limited,
+};
 
 /// Samples `per_segment` equal parameter steps on every segment, as the article's table:
 /// `t_n + j h_n / per_segment` for `j = 0 .. per_segment - 1`, then the last knot.

@@ -1,6 +1,9 @@
 //! The `splinefig golden` command's work on a golden folder: unused and pending goldens, review lines, accept and reject.
 
-use super::*;
+use crate::error::{Error, Result};
+use crate::golden::{GoldenTolerance, Path, PathBuf, as_image, exact_differences};
+use crate::util::output::write_atomic;
+use crate::{DiffOptions, Image, compare};
 
 /// The golden folder for the `splinefig golden` command run in `cwd`: `golden/` beside the
 /// nearest `Cargo.toml` above it (the package root, as the library's `CARGO_MANIFEST_DIR`),

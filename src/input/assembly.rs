@@ -1,6 +1,9 @@
 //! Curves assembled from rows (blocks, data sets, series), and the fast row reader.
 
-use super::*;
+use crate::error::{Error, Result};
+use crate::input::{
+    Delimiter, HashMap, Layout, MAX_ABS_VALUE, MAX_POINTS, Piece, Series, number, push,
+};
 
 /// Curves being assembled from rows: gnuplot's blocks, data sets and series.
 pub(super) struct Assembly {

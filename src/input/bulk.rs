@@ -15,7 +15,7 @@
 //! memory: room for a window's lines is taken only after a run as long, and a file of many
 //! short blocks (a run per block) never gets a window.
 
-use super::*;
+use crate::input::FastRow;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// How rows are read in bulk (see the module docs).
@@ -239,6 +239,8 @@ impl Bulk {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ReadOptions;
+    use crate::input::{Delimiter, Layout, Reader};
     use proptest::prelude::*;
 
     /// `bytes` read with `bulk` (`None`: row by row), as text to compare.

@@ -1,6 +1,7 @@
 //! Which columns are read: --columns, headers, label and t columns, groups.
 
-use super::*;
+use crate::error::{Error, Result};
+use crate::input::{ColumnRef, Layout, Opening, Reader, shown};
 
 impl<'a> Reader<'a> {
     /// The columns that will be read when the file has no header (0-based): the ones

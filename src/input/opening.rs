@@ -1,6 +1,10 @@
 //! The first rows of a file: header, name line, Lednicer count line.
 
-use super::*;
+use crate::error::Result;
+use crate::input::{
+    Delimiter, Kind, MAX_LABEL, MAX_POINTS, Opening, Reader, Value, classify, clip_text,
+    is_end_marker, number, time, whole_or_zero,
+};
 
 impl<'a> Reader<'a> {
     /// Looks at the first content rows: header, name line, Lednicer count line.

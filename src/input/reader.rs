@@ -1,6 +1,14 @@
 //! The reader's pass over the rows: records, values, notes and warnings.
 
-use super::*;
+use super::bulk;
+use crate::error::{Error, Result};
+use crate::input::{
+    Assembly, Curve, Delimiter, FastRow, Field, FileKind, Kind, Layout, Lexer, MAX_POINTS,
+    MISSING_WARNINGS, NameLine, NumberFormat, Opening, Reader, Value, Warning, airfoil, classify,
+    clip_text, column_label, decode, is_end_marker, lexer, number, regroup, shown, shown_long,
+    time,
+};
+use crate::{PointFile, ReadOptions};
 
 /// What the pass over the rows found, beyond the points.
 #[derive(Default)]

@@ -1,7 +1,8 @@
 //! After the pass over the rows: the data sets `--index` selects, and blocks kept as lone
 //! points.
 
-use super::*;
+use crate::error::{Error, Result};
+use crate::input::{Curve, HashMap, IndexSelection, Reader, Series, Warning, shown};
 
 impl<'a> Reader<'a> {
     /// `--index`: keeps the curves of the data sets (or the series) selected, renumbering

@@ -1,6 +1,13 @@
 //! The option table, first part: the image and its curves.
 
-use super::*;
+use crate::Color;
+use crate::options::{
+    MARKER_CHOICES, MARKERS, OptionDef, SHAPE_CHOICES, angles, choice, color_or_none, integer,
+    length, lim, number, positive, side, size_px, switch,
+};
+use crate::png_out::Compression;
+use crate::style::{Dash, FitSpace, Length, MarkerShape, Palette, SeriesStyle};
+use crate::view::{Aspect, Scale, View};
 
 /// The options of the image and its curves: size, resolution, colours, strokes, markers,
 /// view, window and scales, and the PNG's compression (30 options).

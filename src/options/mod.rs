@@ -16,13 +16,9 @@
 
 use std::path::Path;
 
-use crate::encoding::Compression;
 use crate::error::{Error, Result};
 use crate::input::{ColumnRef, shown};
-use crate::style::{
-    Aspect, Color, Dash, FitSpace, Length, MarkerShape, Palette, PointLabels, Scale, SeriesStyle,
-    Style, SvgText, View,
-};
+use crate::style::{Color, Length, MarkerShape, Style, View};
 use crate::util::limits::{MAX_SIDE, MAX_TEXT};
 
 /// What an option's parser is given besides the value.

@@ -1,6 +1,7 @@
 //! The option table, second part: axes, text, overlays, the legend and fonts.
 
-use super::*;
+use crate::options::{ColumnRef, OptionDef, choice, positive, switch, text};
+use crate::style::{PointLabels, SvgText};
 
 /// The options of the axes and the text on the figure, the overlays, the legend and the
 /// SVG text and fonts (17 options).

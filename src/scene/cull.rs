@@ -1,6 +1,10 @@
 //! Marker culling: the curve segments that markers hide entirely are not drawn.
 
-use super::*;
+use crate::scene::{Look, inside, to_px};
+use crate::spline::FittedFile;
+use crate::style::MarkerShape;
+use crate::view::Viewport;
+use crate::{Color, Style};
 
 /// The radius around a marker's centre within which every pixel is painted by the marker
 /// alone (fully covered by its opaque fill), or `None` when the marker hides nothing (no
@@ -352,6 +356,7 @@ mod tests {
     use super::*;
     use crate::input::Curve;
     use crate::pipeline::fit_point_file;
+    use crate::scene::look;
     use crate::spline::{FitOptions, fit_curve};
 
     /// A planar curve's segments are judged with their inner control points made without

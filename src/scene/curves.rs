@@ -1,6 +1,16 @@
 //! The curves in pixels: flattened, clipped to the plot, cut where markers hide them.
 
-use super::*;
+use crate::Style;
+use crate::error::{Error, Result};
+use crate::scene::{
+    COVER_WORTH_IT, FigureCurve, Look, MAX_VERTICES, MarkerCover, Overlay, clip_into,
+    clip_polyline, flatten_fast_runs, flatten_per_segment_limited, hidden_segments, inside, look,
+    marks, series_name, sparse_enough,
+};
+use crate::spline::FittedFile;
+use crate::style::{Dash, MarkerShape};
+use crate::util::timing::Timings;
+use crate::view::Viewport;
 
 /// Half the size of what is drawn at a curve's points (for keeping text off them).
 pub(super) fn marker_reach(style: &Style, c: &FigureCurve) -> f64 {

@@ -1,6 +1,10 @@
 //! The legend's entries and size, and titles and axis labels fitted to their room.
 
-use super::*;
+use crate::scene::{LegendEntry, LegendOverlay, Look, look, series_name};
+use crate::spline::FittedFile;
+use crate::style::{Dash, MarkerShape};
+use crate::text::TextStyle;
+use crate::{Color, Style, text};
 
 /// The legend's lines: one per series, as many as fit `height` pixels, the rest counted
 /// in a last line.

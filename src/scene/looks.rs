@@ -1,6 +1,10 @@
 //! How each series looks: colour, dash, markers, and its name.
 
-use super::*;
+use crate::spline::FittedFile;
+use crate::style::{
+    AUTO_MARKER_SPACING, Dash, MarkerShape, SERIES_DASHES, SERIES_MARKERS, SeriesStyle,
+};
+use crate::{Color, Style};
 
 /// How one curve is drawn: the look of its series.
 #[derive(Clone, Copy, Debug, PartialEq)]

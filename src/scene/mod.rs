@@ -4,11 +4,8 @@
 use crate::error::{Error, Result};
 use crate::flatten::{MAX_VERTICES, flatten_fast_runs, flatten_per_segment_limited};
 use crate::spline::FittedFile;
-use crate::style::{
-    AUTO_MARKER_SPACING, Color, Dash, MarkerShape, SERIES_DASHES, SERIES_MARKERS, Scale,
-    SeriesStyle, Style, View,
-};
-use crate::text::{self, TextStyle};
+use crate::style::{Color, Dash, MarkerShape, Scale, Style, View};
+use crate::text::TextStyle;
 use crate::util::timing::Timings;
 use crate::view::Viewport;
 

@@ -1,6 +1,13 @@
 //! Labels beside the control points, placed where they collide with nothing.
 
-use super::*;
+use crate::scene::{
+    Box3d, FigureAxes, FigureCurve, LabelRequest, Obstacles, Rect, TEXT_GAP, clip_text, inside,
+    marker_reach, marks, place,
+};
+use crate::spline::FittedFile;
+use crate::text::TextStyle;
+use crate::view::Viewport;
+use crate::{Style, text};
 
 /// Decimals that print every coordinate of the figure's points exactly, but no more than
 /// one beyond what tells the closest neighbours apart: one number format per figure.

@@ -1,6 +1,8 @@
 //! Fitting the curves of a point file: knots, merged duplicates, closed curves, errors with file and line.
 
-use super::*;
+use crate::error::{Error, Result};
+use crate::spline::{Cow, Curve, FitFailure, Warning, params, try_vec};
+use crate::{CubicSpline, EndCondition, FitOptions, Parameterization};
 
 /// A spline fitted to one [`Curve`] of a point file, with the source line of every knot.
 ///

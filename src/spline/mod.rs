@@ -34,7 +34,7 @@ pub use typed::{POINTS_SOURCE, Spline};
 
 use std::borrow::Cow;
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::input::{Curve, Warning};
 
 /// How to fit a spline.

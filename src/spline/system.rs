@@ -1,6 +1,8 @@
 //! The tridiagonal system of a fit: its rows and right-hand sides for every end condition, and its solution.
 
-use super::*;
+use super::solve;
+use crate::EndCondition;
+use crate::spline::{Cyclic, FitFailure, Thomas, try_vec};
 
 /// The tridiagonal system of one fit: its rows (one matrix, shared by all coordinates) and
 /// one right-hand side per coordinate, computed from the knots and points on demand so

@@ -1,6 +1,7 @@
 //! Tests of the fit against the article's arithmetic, exact answers and end conditions.
 
 use super::*;
+use crate::Error;
 use crate::test_util::assert_close;
 
 const SEED: [[f64; 3]; 6] = [

@@ -1,6 +1,6 @@
 //! The suite's machine-readable reports: reg-cli's reg.json and JUnit XML.
 
-use super::*;
+use crate::suite::{ItemStatus, METRIC, Strictness, SuiteItem, SuiteReport};
 
 /// reg-cli's `reg.json`: `failedItems` (changed and unreadable images), `newItems`,
 /// `deletedItems`, `passedItems`, `expectedItems`, `actualItems`, `diffItems` (the changed

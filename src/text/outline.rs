@@ -1,7 +1,7 @@
 //! Glyph outlines as path operations: placed in pixels, or in font units for backends that
 //! define each glyph once.
 
-use super::*;
+use crate::text::{FontId, Glyph, PathOp, font, scale_of};
 
 struct Builder<'a> {
     ops: &'a mut Vec<PathOp>,

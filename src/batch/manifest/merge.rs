@@ -1,6 +1,10 @@
 //! Joining the manifests of the shards of one batch, with every reason they do not fit.
 
-use super::*;
+use crate::batch::manifest::{BTreeMap, Header, Summary, read};
+use crate::batch::{Entry, shard_of};
+use crate::error::{Error, Result};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
 
 /// The shards of one batch joined: the header and summary of the whole, entries sorted by
 /// relative path, and what the input tree holds that no shard covered.

@@ -13,14 +13,14 @@
 //! every input once and in the shard its path hashes to, every run finished, and, given the
 //! input tree, every input covered.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::{BufWriter, Read, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::{Entry, Status, shard_of};
+use super::{Entry, Status};
 use crate::error::{Error, Result};
 use crate::util::output;
 
@@ -445,6 +445,7 @@ pub fn read(path: &Path) -> Result<Manifest> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::batch::shard_of;
 
     fn entry(relative: &str, status: Status) -> Entry {
         Entry {

@@ -3,7 +3,9 @@
 //! the speed's extrema to 1e-11 (fixed 16- or 32-point rules where they agree with the next
 //! coarser, else adaptive); and samples evenly spaced along the curve.
 
-use super::*;
+use crate::error::{Error, Result};
+use crate::flatten::{GL5, MAX_VERTICES, Sample, last_sample, norm, out_of_memory};
+use crate::{CubicSpline, Segment};
 
 mod bounded;
 

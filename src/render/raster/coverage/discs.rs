@@ -1,6 +1,6 @@
 //! Thin strokes as the union of disc stamps along the curve.
 
-use super::*;
+use crate::render::raster::coverage::{FULL, MaskCanvas, TILE, table};
 
 /// Thin-stroke chords longer than this (pixels) are filled as rectangles, not stamped.
 const LONG_CHORD: f64 = 2.0;
