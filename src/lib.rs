@@ -61,7 +61,6 @@ pub mod suite;
 #[cfg(test)]
 mod test_util;
 pub mod text;
-pub mod time_axis;
 #[doc(hidden)]
 pub mod util;
 pub mod view;

@@ -164,7 +164,7 @@ fn damaged_or_special_fonts_are_refused_once_for_every_backend() {
     let dir = tempfile::tempdir().unwrap();
     let seed = root().join("examples/seed.csv");
     let seed = seed.to_string_lossy();
-    let font = std::fs::read(root().join("src/render/fonts/DejaVuSans.ttf")).unwrap();
+    let font = std::fs::read(root().join("src/text/fonts/DejaVuSans.ttf")).unwrap();
     for cut in [font.len() / 2, font.len() * 9 / 10, font.len() - 10] {
         std::fs::write(dir.path().join("cut.ttf"), &font[..cut]).unwrap();
         for ext in ["png", "svg", "pdf"] {

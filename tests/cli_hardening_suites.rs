@@ -293,7 +293,7 @@ fn long_names_get_short_temporary_files() {
 fn no_output_replaces_a_file_the_run_reads() {
     let d = tempfile::tempdir().unwrap();
     let seed = std::fs::read(root().join("examples/seed.csv")).unwrap();
-    let font = std::fs::read(root().join("src/render/fonts/DejaVuSans.ttf")).unwrap();
+    let font = std::fs::read(root().join("src/text/fonts/DejaVuSans.ttf")).unwrap();
     std::fs::write(d.path().join("s.csv"), &seed).unwrap();
     std::fs::write(d.path().join("font.svg"), &font).unwrap();
     std::fs::write(d.path().join("st.toml"), b"title = \"x\"\n").unwrap();

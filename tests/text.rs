@@ -31,7 +31,7 @@ fn font_file(path: &str) -> Option<PathBuf> {
 
 /// The kerning of a string in DejaVu Sans from its `kern` table, in font units.
 fn kern_table_sum(s: &str) -> f64 {
-    let data = std::fs::read(root().join("src/render/fonts/DejaVuSans.ttf")).unwrap();
+    let data = std::fs::read(root().join("src/text/fonts/DejaVuSans.ttf")).unwrap();
     let face = ttf_parser::Face::parse(&data, 0).unwrap();
     let kern = face.tables().kern.expect("DejaVu Sans has a kern table");
     let ids: Vec<_> = s.chars().map(|c| face.glyph_index(c).unwrap()).collect();

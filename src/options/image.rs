@@ -523,7 +523,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &[],
         hyphen_values: true,
         apply: |s, v, _| {
-            crate::time_axis::time_zone(v).map_err(|e| e.to_string())?;
+            crate::axes::time::time_zone(v).map_err(|e| e.to_string())?;
             s.timezone = Some(v.trim().to_string());
             Ok(())
         },

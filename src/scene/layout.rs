@@ -163,7 +163,7 @@ struct Measure<'a> {
 impl<'a> Measure<'a> {
     fn new(style: &'a Style, ts: &'a TextStyle, draw_axes: bool) -> Result<Measure<'a>> {
         let zone = match style.timezone.as_deref() {
-            Some(z) => crate::time_axis::time_zone(z)?,
+            Some(z) => crate::axes::time::time_zone(z)?,
             None => jiff::tz::TimeZone::UTC,
         };
         let font = style.pt(style.font_size);
@@ -211,7 +211,7 @@ impl<'a> Measure<'a> {
         let target = ((len / (ems * self.font)).round() as usize).clamp(3, 10);
         let count = || axes::TickCount::for_axis(len, self.style.dpi, target);
         if time && !log {
-            let ticks = crate::time_axis::time_ticks(lo, hi, count(), len, gap, wf, &self.zone);
+            let ticks = crate::axes::time::time_ticks(lo, hi, count(), len, gap, wf, &self.zone);
             (ticks, Vec::new(), 0)
         } else if log {
             let (major, minor) = axes::log_ticks(lo, hi, len, gap, wf);

@@ -1,7 +1,7 @@
 //! Text: fonts, shaping, and glyph outlines in pixels.
 //!
 //! The embedded DejaVu Sans (Bitstream Vera licence, shipped beside it in
-//! `src/render/fonts/`) is the default and the fallback for any glyph another font lacks;
+//! `src/text/fonts/`) is the default and the fallback for any glyph another font lacks;
 //! no system font is ever looked up, so a figure is the same on every machine. A text run
 //! is laid out once, here, into a [`ShapedText`] (glyph ids with positions along the
 //! baseline), which every backend draws as it is. Runs are shaped with rustybuzz
@@ -19,9 +19,9 @@ use crate::style::Style;
 mod outline;
 pub use outline::*;
 
-pub(crate) static DEJAVU: &[u8] = include_bytes!("../render/fonts/DejaVuSans.ttf");
+pub(crate) static DEJAVU: &[u8] = include_bytes!("fonts/DejaVuSans.ttf");
 /// DejaVu Sans Oblique, the same version, for the Latin letters of `$...$`.
-pub(crate) static DEJAVU_OBLIQUE: &[u8] = include_bytes!("../render/fonts/DejaVuSans-Oblique.ttf");
+pub(crate) static DEJAVU_OBLIQUE: &[u8] = include_bytes!("fonts/DejaVuSans-Oblique.ttf");
 
 /// A font in the registry: its bytes (alive for the whole run) and its names.
 ///

@@ -5,6 +5,9 @@
 //! times a power of ten; ticks are the multiples of the step inside the window. Labels are
 //! printed with exactly the decimals the step needs, so 0.1 + 0.2 prints as 0.3.
 
+/// Date and time axes: calendar ticks and concise labels (`--timezone`).
+pub mod time;
+
 /// A tick: its value in data units and its label.
 ///
 /// ```

@@ -27,7 +27,7 @@ use crate::error::{Error, Result};
 /// [`Error::InvalidOption`] for a name the system does not know or a malformed offset.
 ///
 /// ```
-/// use splinefig::time_axis::time_zone;
+/// use splinefig::axes::time::time_zone;
 /// assert!(time_zone("UTC").is_ok());
 /// assert!(time_zone("+02:00").is_ok());
 /// assert!(time_zone("Nowhere/Atlantis").is_err());
@@ -270,7 +270,7 @@ fn labels(ticks: &[(f64, DateTime)], unit: Unit) -> Vec<String> {
 ///
 /// ```
 /// use splinefig::axes::TickCount;
-/// use splinefig::time_axis::{time_ticks, time_zone};
+/// use splinefig::axes::time::{time_ticks, time_zone};
 /// // One day from 2026-01-01T00:00Z, an 800 px axis: whole hours.
 /// let day = 1_767_225_600.0;
 /// let count = TickCount { target: 6, min: 3, max: 12 };
