@@ -6,7 +6,8 @@
 use crate::common::hostile::*;
 use crate::common::*;
 
-use std::process::{Command, Stdio};
+use std::path::Path;
+use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 /// A PDF of the given objects (object i+1 is `objects[i]`; object 1 the catalog), with a
@@ -114,6 +115,24 @@ fn svg(w: u32, h: u32, body: &str) -> String {
     format!(
         r#"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" width="{w}" height="{h}">{body}</svg>"#
     )
+}
+
+/// `golden review --report page.html --report-embed` of the golden folder `d/g`.
+fn review_page(d: &Path) -> Output {
+    splinefig(
+        d,
+        &[
+            "golden",
+            "--dir",
+            "g",
+            "review",
+            "--report",
+            "page.html",
+            "--report-embed",
+        ],
+    )
+    .output()
+    .unwrap()
 }
 
 #[test]
@@ -445,20 +464,7 @@ fn golden_commands_never_act_outside_their_folder() {
         svg(80, 60, r##"<rect width="80" height="60" fill="#123456"/>"##),
     );
     std::os::unix::fs::symlink("../outside/secret.svg", d.join("g/v.svg.new")).unwrap();
-    let o = splinefig(
-        d,
-        &[
-            "golden",
-            "--dir",
-            "g",
-            "review",
-            "--report",
-            "page.html",
-            "--report-embed",
-        ],
-    )
-    .output()
-    .unwrap();
+    let o = review_page(d);
     let page = std::fs::read_to_string(d.join("page.html")).unwrap_or_default();
     assert!(!page.contains("123456"), "{}", stderr(&o));
     use base64::Engine as _;
@@ -495,20 +501,7 @@ fn vector_pendings_show_in_the_review() {
         .unwrap();
         assert_eq!(code(&o), 0, "{}", stderr(&o));
     }
-    let o = splinefig(
-        d,
-        &[
-            "golden",
-            "--dir",
-            "g",
-            "review",
-            "--report",
-            "page.html",
-            "--report-embed",
-        ],
-    )
-    .output()
-    .unwrap();
+    let o = review_page(d);
     let page = std::fs::read_to_string(d.join("page.html")).unwrap();
     assert!(page.contains("data:image/svg+xml"), "{}", stderr(&o));
     assert!(

@@ -197,23 +197,21 @@ fn the_library_is_free_of_pyo3() {
     assert!(locked_dependencies(&lock, "splinefig-python").contains("pyo3"));
 }
 
-/// A program that depends on the library alone (`default-features = false`) compiles none
-/// of the command's crates nor resvg: the CLI is the `cli` feature, SVG drawing for
-/// comparisons the `vector-diff` feature. (`.ci/run` also builds the library so.)
-#[test]
-fn the_library_alone_depends_on_no_cli_crate_and_no_resvg() {
+/// `cargo tree` of the library's normal dependencies, one crate per line, with `extra`
+/// flags.
+fn cargo_tree(extra: &[&str]) -> String {
     let out = std::process::Command::new(env!("CARGO"))
         .args([
             "tree",
             "--offline",
             "-e",
             "normal",
-            "--no-default-features",
             "-p",
             "splinefig",
             "--prefix",
             "none",
         ])
+        .args(extra)
         .current_dir(crate::common::root())
         .output()
         .expect("cargo tree runs");
@@ -222,7 +220,15 @@ fn the_library_alone_depends_on_no_cli_crate_and_no_resvg() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let tree = String::from_utf8_lossy(&out.stdout);
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// A program that depends on the library alone (`default-features = false`) compiles none
+/// of the command's crates nor resvg: the CLI is the `cli` feature, SVG drawing for
+/// comparisons the `vector-diff` feature. (`.ci/run` also builds the library so.)
+#[test]
+fn the_library_alone_depends_on_no_cli_crate_and_no_resvg() {
+    let tree = cargo_tree(&["--no-default-features"]);
     let names: Vec<&str> = tree
         .lines()
         .filter_map(|l| l.split_whitespace().next())
@@ -242,21 +248,7 @@ fn the_library_alone_depends_on_no_cli_crate_and_no_resvg() {
         assert!(!names.contains(&cli_only), "{cli_only} in:\n{tree}");
     }
     // With the defaults, the command's crates are there (the test can fail).
-    let out = std::process::Command::new(env!("CARGO"))
-        .args([
-            "tree",
-            "--offline",
-            "-e",
-            "normal",
-            "-p",
-            "splinefig",
-            "--prefix",
-            "none",
-        ])
-        .current_dir(crate::common::root())
-        .output()
-        .expect("cargo tree runs");
-    let tree = String::from_utf8_lossy(&out.stdout);
+    let tree = cargo_tree(&[]);
     assert!(tree.lines().any(|l| l.starts_with("clap ")), "{tree}");
 }
 

@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
+use super::vector::bad;
 use crate::error::{Error, Result};
 use crate::raster::Image;
 use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
@@ -44,15 +45,6 @@ pub fn stop_helpers() {
         let _ = std::fs::remove_dir_all(&h.dir);
     }
     helpers.clear();
-}
-
-fn bad(path: &Path, why: String) -> Error {
-    Error::Parse {
-        source_name: path.display().to_string(),
-        line: 1,
-        column: None,
-        message: why,
-    }
 }
 
 /// Whitespace and comments skipped from `i`.

@@ -3,19 +3,10 @@
 
 use std::path::Path;
 
-use super::vector::{MAX_SVG_LAYER_PIXELS, MAX_SVG_TEXT, MAX_SVG_TEXT_RUN};
+use super::vector::{MAX_SVG_LAYER_PIXELS, MAX_SVG_TEXT, MAX_SVG_TEXT_RUN, bad};
 use crate::error::{Error, Result};
 use crate::raster::Image;
 use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
-
-fn bad(path: &Path, why: String) -> Error {
-    Error::Parse {
-        source_name: path.display().to_string(),
-        line: 1,
-        column: None,
-        message: why,
-    }
-}
 
 /// The fonts an SVG's text is drawn with: the faces its own `@font-face` rules embed (as
 /// base64 `data:` URIs; splinefig's `--svg-text text` writes them), matched by family and

@@ -45,6 +45,16 @@ impl VectorKind {
     }
 }
 
+/// The error of a vector file that cannot be read as its kind: `path`, line 1, `why`.
+pub(super) fn bad(path: &Path, why: String) -> crate::error::Error {
+    crate::error::Error::Parse {
+        source_name: path.display().to_string(),
+        line: 1,
+        column: None,
+        message: why,
+    }
+}
+
 /// Characters of text one SVG may hold (all its `<text>` elements together).
 pub const MAX_SVG_TEXT: usize = 100_000;
 /// Characters of one `<text>` element (laying out one run costs more than linear time).
