@@ -1,4 +1,4 @@
-//! PNG encoding speed (`png_out::encode_png`, `Compression::Fast`: each row unfiltered or
+//! PNG encoding speed (`image::png::encode_png`, `Compression::Fast`: each row unfiltered or
 //! Up, deflate level 2 in bands) of two 1600x1200 figures drawn by `Figure`: the article's
 //! six points of examples/seed.csv (a mostly blank image) and 10 000 random-walk points with
 //! circle markers (a dense one). `cargo bench --bench encode`.
@@ -7,7 +7,7 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use splinefig::png_out::{Compression, encode_png};
+use splinefig::image::png::{Compression, encode_png};
 use splinefig::{Figure, ReadOptions, read_points};
 
 #[path = "common/mod.rs"]

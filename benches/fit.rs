@@ -5,7 +5,7 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use splinefig::{FitOptions, Parameterization, spline::fit_curve, spline::refit_curve};
+use splinefig::{FitOptions, Parameterization, fit::fit_curve, fit::refit_curve};
 
 #[path = "common/mod.rs"]
 mod common;

@@ -8,7 +8,7 @@ use std::time::Instant;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use kurbo::{CubicBez, ParamCurveNearest, PathEl, Point};
 use splinefig::{
-    CubicSpline, FitOptions, Parameterization, flatten::Affine, flatten::flatten, spline::fit_curve,
+    CubicSpline, FitOptions, Parameterization, fit::fit_curve, flatten::Affine, flatten::flatten,
 };
 
 #[path = "common/mod.rs"]

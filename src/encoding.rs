@@ -5,7 +5,7 @@
 /// PNG compression: speed against file size.
 ///
 /// ```
-/// use splinefig::{Image, png_out::{Compression, encode_png}};
+/// use splinefig::{Image, image::png::{Compression, encode_png}};
 /// let img = Image::from_rgba8(64, 64, (0..64 * 64 * 4).map(|i| (i % 7) as u8).collect()).unwrap();
 /// let (fastest, best) = (encode_png(&img, 96.0, Compression::Fastest)?, encode_png(&img, 96.0, Compression::Best)?);
 /// assert!(best.len() <= fastest.len());
@@ -19,7 +19,7 @@ pub enum Compression {
     /// about 1.7x [`Compression::Fast`]'s.
     Fastest,
     /// Rows unfiltered or with the Up filter, and deflate level 2, in bands on all cores
-    /// (see [`crate::png_out::encode_png`]).
+    /// (see [`crate::image::png::encode_png`]).
     #[default]
     Fast,
     /// Balanced.

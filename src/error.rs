@@ -165,7 +165,7 @@ impl Error {
 /// ```
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
-/// Why a low-level fit failed; [`crate::spline::fit_curve`] turns it into an [`Error`] with line numbers.
+/// Why a low-level fit failed; [`crate::fit::fit_curve`] turns it into an [`Error`] with line numbers.
 /// It is a [`std::error::Error`], so `?` takes it into `Box<dyn Error>` or `anyhow`.
 ///
 /// ```
@@ -218,4 +218,34 @@ pub enum GoldenFailure {
         /// The file written.
         path: PathBuf,
     },
+}
+
+/// Something in the input or the fit worth telling the user that did not stop the work.
+///
+/// ```
+/// use splinefig::parse_points;
+/// let file = parse_points(b"0 0\n1 1\n2 NaN\n3 3\n4 4\n", "gaps.dat", &Default::default())?;
+/// let w = &file.warnings[0]; // column 2 is missing (NaN): the curve is broken here
+/// assert_eq!((w.source_name.as_str(), w.line, w.note), ("gaps.dat", 3, false));
+/// assert!(w.to_string().starts_with("gaps.dat:3: "));
+/// # Ok::<(), splinefig::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Warning {
+    /// File name or `<stdin>`.
+    pub source_name: String,
+    /// The 1-based line the warning is about.
+    pub line: usize,
+    /// What happened.
+    pub message: String,
+    /// A note rather than a warning: what the reader took a line for (a name line, a
+    /// header, a count line, the end of the data), said so that nothing disappears
+    /// without a word.
+    pub note: bool,
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}:{}: {}", self.source_name, self.line, self.message)
+    }
 }

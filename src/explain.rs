@@ -9,17 +9,17 @@ use std::fmt::Write as _;
 
 use crate::error::{Error, Result};
 
+use crate::fit::FittedCurve;
 use crate::flatten::sample_per_segment;
 use crate::spline::{
-    CubicSpline, Cyclic, EndCondition, FittedCurve, Parameterization, SplineSystem, SystemShape,
-    Thomas,
+    CubicSpline, Cyclic, EndCondition, Parameterization, SplineSystem, SystemShape, Thomas,
 };
 use crate::util::numfmt::fmt_sig;
 
 /// Output format of `explain`.
 ///
 /// ```
-/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, parse_points, fit::fit_point_file};
 /// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
 /// use splinefig::explain::{ExplainFormat, ExplainOptions, explain};
 /// let text = explain(&file.curves, &file.source_name, &ExplainOptions { per_segment: 2, coord: None, format: ExplainFormat::Text })?;
@@ -38,7 +38,7 @@ pub enum ExplainFormat {
 /// What to explain.
 ///
 /// ```
-/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, parse_points, fit::fit_point_file};
 /// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
 /// use splinefig::explain::{ExplainFormat, ExplainOptions, explain};
 /// let only_y = ExplainOptions { per_segment: 4, coord: Some(1), format: ExplainFormat::Markdown };
@@ -220,9 +220,9 @@ fn h(s: &str) -> String {
 ///
 /// ```
 /// use splinefig::explain::{ExplainFormat, ExplainOptions, explain};
-/// use splinefig::{parse_points, pipeline::fit_point_file};
+/// use splinefig::{parse_points, fit::fit_point_file};
 ///
-/// let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n4 1\n", "p", &Default::default())?, Default::default())?;
+/// let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n4 1\n", "p", &Default::default())?, splinefig::FitOptions::default())?;
 /// let options = ExplainOptions { per_segment: 4, coord: Some(0), format: ExplainFormat::Markdown };
 /// let text = explain(&file.curves, &file.source_name, &options)?;
 /// assert!(text.contains("|")); // Markdown tables of the system and the coefficients

@@ -6,13 +6,13 @@ use std::path::Path;
 use std::time::Instant;
 
 use crate::error::{Error, Result};
+use crate::fit::{FittedCurve, FittedFile, curve_of};
+use crate::image::Image;
 use crate::input::{Curve, Delimiter, FileKind, PointFile, Series};
 use crate::options::{self, Context, Setting, StyleFile};
 use crate::point::IntoPoint;
-use crate::raster::Image;
 use crate::render::OutputFormat;
-use crate::spline::typed::curve_of;
-use crate::spline::{CubicSpline, FitOptions, FittedCurve, FittedFile, POINTS_SOURCE, Spline};
+use crate::spline::{CubicSpline, FitOptions, POINTS_SOURCE, Spline};
 use crate::style::{Color, Style};
 use crate::util::timing::Timings;
 
@@ -322,25 +322,23 @@ impl Figure {
     /// As [`Figure::resolved_style`], and [`Error::Numeric`] for points that cannot be
     /// fitted (naming the file and line, or the point's position for points in memory).
     pub fn fitted(&self) -> Result<FittedFigure> {
-        self.fitted_timed(&mut Timings::default())
+        self.clone().into_fitted(None)
     }
 
-    /// [`Figure::fitted`], adding the time of the fit to `timings`.
-    pub fn fitted_timed(&self, timings: &mut Timings) -> Result<FittedFigure> {
-        self.clone().into_fitted(timings)
-    }
-
-    /// [`Figure::fitted_timed`], consuming the figure (no copy of its points is made).
-    pub fn into_fitted(mut self, timings: &mut Timings) -> Result<FittedFigure> {
+    /// [`Figure::fitted`], consuming the figure (no copy of its points is made), adding the
+    /// time of the fit to `timings` when given.
+    pub fn into_fitted(mut self, timings: Option<&mut Timings>) -> Result<FittedFigure> {
         let mut style = self.resolved_style()?;
         let mut clock = Instant::now();
         let file = self.file.take();
         let (points, plan) = self.point_file(file);
         self.curve_colors(&mut style, points.series.len());
-        let fitted = crate::pipeline::fit_point_file_for(&points, self.fit, &style)?;
+        let fitted = crate::fit::fit_point_file(&points, style.file_fit(self.fit, points.dim()))?;
         drop(points);
         let file = self.assemble(fitted, plan)?;
-        timings.fit += Timings::lap(&mut clock);
+        if let Some(t) = timings {
+            t.fit += Timings::lap(&mut clock);
+        }
         Ok(FittedFigure { style, file })
     }
 
@@ -490,12 +488,12 @@ impl Figure {
 /// A [`Figure`] whose curves are fitted: render it once or in several formats.
 ///
 /// ```
-/// use splinefig::{Figure, Notice, OutputFormat, util::timing::Timings};
+/// use splinefig::{Figure, Notice, OutputFormat};
 ///
 /// // Fit once, draw in two formats, and hear what the figure chose.
 /// let fitted = Figure::new().legend(true).curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).fitted()?;
 /// let mut notes = Vec::new();
-/// let png = fitted.render_with(OutputFormat::Png, &mut Timings::default(), |n| {
+/// let png = fitted.render_with(OutputFormat::Png, None, |n| {
 ///     if let Notice::Note(t) = n { notes.push(t.to_string()) }
 /// })?;
 /// let svg = fitted.render(OutputFormat::Svg)?;
@@ -539,26 +537,28 @@ impl FittedFigure {
     /// for options that cannot apply to these curves (a log axis over data that is not
     /// positive...).
     pub fn render(&self, format: OutputFormat) -> Result<Vec<u8>> {
-        self.render_with(format, &mut Timings::default(), |_| {})
+        self.render_with(format, None, |_| {})
     }
 
-    /// [`FittedFigure::render`], adding each phase's time to `timings` and giving what the
+    /// [`FittedFigure::render`], adding each phase's time to `timings` when given, and giving what the
     /// figure chose or dropped to `report` (what the CLI prints as `warning:` and `note:`).
     pub fn render_with(
         &self,
         format: OutputFormat,
-        timings: &mut Timings,
+        timings: Option<&mut Timings>,
         mut report: impl FnMut(Notice<'_>),
     ) -> Result<Vec<u8>> {
+        let mut own = Timings::default();
+        let timings = timings.unwrap_or(&mut own);
         let list = self.display_list(timings, &mut report)?;
-        crate::render::encode(&list, &self.style, format, &[], timings)
+        crate::render::encode(&list, format, &[], Some(timings))
     }
 
     /// The figure as pixels.
     pub fn render_image(&self) -> Result<Image> {
         let mut timings = Timings::default();
         let list = self.display_list(&mut timings, &mut |_| {})?;
-        crate::render::render_display(&list)
+        crate::render::render(&list, None)
     }
 
     fn display_list(
@@ -566,7 +566,7 @@ impl FittedFigure {
         timings: &mut Timings,
         report: &mut impl FnMut(Notice<'_>),
     ) -> Result<crate::display::DisplayList> {
-        let scene = crate::scene::build_figure_timed(&self.file, &self.style, timings)?;
+        let scene = crate::scene::build_figure(&self.file, &self.style, Some(timings))?;
         let list = crate::display::display_list(&scene, &self.style)?;
         for w in &list.warnings {
             report(Notice::Warning(w));

@@ -36,22 +36,22 @@ pub mod batch;
 #[allow(rustdoc::broken_intra_doc_links)]
 #[cfg(feature = "cli")]
 pub mod cli;
+mod cubic;
 pub mod diff;
 pub mod display;
 mod encoding;
 mod error;
 pub mod explain;
 mod figure;
+pub mod fit;
 pub mod flatten;
 pub mod golden;
+pub mod image;
 pub mod input;
 pub mod options;
-mod path;
-pub mod pipeline;
-pub mod png_out;
+mod outline;
+pub mod paint;
 mod point;
-mod poly;
-pub mod raster;
 pub mod render;
 pub mod report;
 pub mod scene;
@@ -65,12 +65,12 @@ pub mod text;
 pub mod util;
 pub mod view;
 
+pub use self::image::Image;
 pub use diff::{Comparison, DiffOptions, DiffReport, DiffResult, compare, diff_files};
 pub use error::{Error, Result};
 pub use figure::{CurveData, CurveSource, CurveStyle, Figure, FittedFigure, Notice};
 pub use input::{PointFile, ReadOptions, parse_points, read_points};
 pub use point::{Coords, IntoPoint, Point2, Point3};
-pub use raster::Image;
 pub use render::OutputFormat;
 pub use spline::{
     CubicSpline, EndCondition, FitOptions, POINTS_SOURCE, Parameterization, Segment, Spline,

@@ -5,7 +5,7 @@
 use crate::common::*;
 
 use splinefig::{
-    FitOptions, Parameterization, ReadOptions, Style, input::FileKind, pipeline::fit_point_file,
+    FitOptions, Parameterization, ReadOptions, Style, fit::fit_point_file, input::FileKind,
     read_points, scene::build_figure, scene::file_viewport, style::MarkerShape,
 };
 
@@ -86,7 +86,7 @@ fn rendered_deviation(file: &str, code: &str, param: Parameterization) -> f64 {
         aspect: splinefig::style::Aspect::Equal,
         ..Style::default()
     };
-    let figure = build_figure(&fitted, &style).unwrap();
+    let figure = build_figure(&fitted, &style, None).unwrap();
     let vp = file_viewport(&fitted, &style).unwrap();
     // Pixels back to data units (the xy view: a scale and a flip).
     let (s, t) = (vp.transform.linear[0][0], vp.transform.translation);
@@ -201,7 +201,7 @@ fn the_name_line_titles_a_figure_with_axes_and_names_the_legend_entry() {
         axes: true,
         ..Style::default()
     };
-    let fig = build_figure(&fitted, &style).unwrap();
+    let fig = build_figure(&fitted, &style, None).unwrap();
     assert_eq!(
         fig.axes.as_ref().and_then(|a| a.title.as_deref()),
         Some("NACA 2412")

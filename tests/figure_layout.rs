@@ -3,12 +3,12 @@
 //! frame, one-axis windows, log axes, 3D axis boxes and halos, marker density, series
 //! styles. Each test states the rule; none compares against earlier output.
 
+use crate::common::fit_file;
 use crate::common::root;
 use splinefig::{
-    Color, FitOptions, ReadOptions, Style, display::Item, display::display_list,
-    pipeline::fit_file, scene::build_figure, scene::file_viewport, spline::FittedFile, style::Dash,
-    style::MarkerShape, style::Palette, style::PointLabels, style::Scale, style::SeriesStyle,
-    style::View, text::TextStyle,
+    Color, FitOptions, ReadOptions, Style, display::Item, display::display_list, fit::FittedFile,
+    scene::build_figure, scene::file_viewport, style::Dash, style::MarkerShape, style::Palette,
+    style::PointLabels, style::Scale, style::SeriesStyle, style::View, text::TextStyle,
 };
 
 pub(crate) fn load(input: &str) -> FittedFile {
@@ -70,7 +70,7 @@ fn point_labels_overlap_nothing_and_stay_in_the_frame() {
             ylabel: Some("y".into()),
             ..axes(500, 320)
         };
-        let fig = build_figure(&file, &style).unwrap();
+        let fig = build_figure(&file, &style, None).unwrap();
         let ts = TextStyle::from_style(&style).unwrap();
         let frame = fig.axes.as_ref().unwrap().frame.unwrap();
         let mut boxes: Vec<Rect> = Vec::new();
@@ -154,7 +154,7 @@ fn coordinate_labels_keep_the_digits_that_tell_neighbours_apart() {
             ..Style::default()
         }
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let labels: Vec<&str> = fig.curves[0]
         .labels
         .iter()
@@ -194,7 +194,7 @@ fn overlays_fit_inside_the_plot_in_their_own_colours_above_the_markers() {
                 }
             }
         };
-        let fig = build_figure(&file, &style).unwrap();
+        let fig = build_figure(&file, &style, None).unwrap();
         let p = fig.plot;
         let mut n = 0;
         for c in &fig.curves {
@@ -254,7 +254,7 @@ fn overlays_fit_inside_the_plot_in_their_own_colours_above_the_markers() {
 fn the_axis_factor_keeps_a_gap_after_the_last_tick_label() {
     let file = load("tests/data/tiny_range.csv");
     let style = axes(400, 300);
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let a = fig.axes.as_ref().unwrap();
     assert!(a.x_exponent.is_some());
     let ts = TextStyle::from_style(&style).unwrap();
@@ -282,7 +282,7 @@ fn no_grid_line_lies_on_or_next_to_the_frame() {
             grid: true,
             ..axes(500, 400)
         };
-        let fig = build_figure(&file, &style).unwrap();
+        let fig = build_figure(&file, &style, None).unwrap();
         let [l, t, r, b] = fig.axes.as_ref().unwrap().frame.unwrap();
         let list = display_list(&fig, &style).unwrap();
         let mut grid = 0;
@@ -321,7 +321,7 @@ fn the_legend_shows_one_named_curve_with_its_marker_off_the_data() {
         marker: MarkerShape::Square,
         ..axes(500, 300)
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let rect = fig.legend.expect("a legend for one named curve");
     assert_eq!(fig.legend_entries[0].name, "calibration");
     let list = display_list(&fig, &style).unwrap();
@@ -354,7 +354,7 @@ fn the_legend_covers_no_curve_or_marker_and_never_leaves_the_image() {
             },
             ..axes(w, h)
         };
-        let fig = build_figure(&file, &style).unwrap();
+        let fig = build_figure(&file, &style, None).unwrap();
         let r = fig.legend.unwrap();
         assert!(
             contains([0.0, 0.0, f64::from(w), f64::from(h)], r),
@@ -418,7 +418,7 @@ fn tight_margins_fit_a_wide_short_figure() {
         axes: true,
         ..Style::default()
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let f = fig.axes.unwrap().frame.unwrap();
     assert!(f[3] - f[1] > 20.0, "{f:?}");
     // The border is the margin: the tick labels start right after it.
@@ -432,7 +432,7 @@ fn log_axes_space_decades_evenly_and_refuse_non_positive_data() {
         yscale: Scale::Log,
         ..axes(600, 400)
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let a = fig.axes.as_ref().unwrap();
     let labels: Vec<&str> = a.y_ticks.iter().map(|(_, l)| l.as_str()).collect();
     // 10000 would need five digits: the whole axis is in powers of ten.
@@ -464,6 +464,7 @@ fn log_axes_space_decades_evenly_and_refuse_non_positive_data() {
             yscale: Scale::Log,
             ..Style::default()
         },
+        None,
     );
     assert!(e.is_ok());
     let zero = load("tests/data/blocks.txt");
@@ -473,6 +474,7 @@ fn log_axes_space_decades_evenly_and_refuse_non_positive_data() {
             yscale: Scale::Log,
             ..Style::default()
         },
+        None,
     )
     .unwrap_err()
     .to_string();
@@ -486,7 +488,7 @@ fn minor_ticks_sit_between_the_labelled_ones() {
         minor_ticks: true,
         ..axes(600, 400)
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let a = fig.axes.unwrap();
     assert!(a.x_minor.len() >= 3 * (a.x_ticks.len() - 1));
     for m in &a.x_minor {
@@ -509,7 +511,7 @@ fn a_3d_view_with_axes_gets_a_box_and_crossings_get_halos() {
             ..Style::default()
         }
     };
-    let fig = build_figure(&helix, &style).unwrap();
+    let fig = build_figure(&helix, &style, None).unwrap();
     let b = fig.box3d.as_ref().expect("an axis box");
     assert_eq!(b.edges.len(), 12);
     assert_eq!(
@@ -566,21 +568,21 @@ fn a_3d_view_with_axes_gets_a_box_and_crossings_get_halos() {
         }),
         ..Style::default()
     };
-    let fig = build_figure(&knot, &style).unwrap();
+    let fig = build_figure(&knot, &style, None).unwrap();
     // A trefoil seen from above crosses itself three times.
     assert!(fig.halos.len() >= 3, "{}", fig.halos.len());
-    let flat = build_figure(&load("tests/data/world.dat"), &Style::default()).unwrap();
+    let flat = build_figure(&load("tests/data/world.dat"), &Style::default(), None).unwrap();
     assert!(flat.halos.is_empty() && flat.box3d.is_none());
 }
 
 #[test]
 fn marker_auto_leaves_dense_curves_clean() {
     let dense = load("tests/data/layout/lissajous_9612.csv");
-    let fig = build_figure(&dense, &Style::default()).unwrap();
+    let fig = build_figure(&dense, &Style::default(), None).unwrap();
     assert_eq!(fig.curves[0].marker, MarkerShape::None);
     let list = display_list(&fig, &Style::default()).unwrap();
     assert!(!list.items.iter().any(|i| matches!(i, Item::Markers(_))));
-    let sparse = build_figure(&load("examples/seed.csv"), &Style::default()).unwrap();
+    let sparse = build_figure(&load("examples/seed.csv"), &Style::default(), None).unwrap();
     assert_eq!(sparse.curves[0].marker, MarkerShape::Circle);
     // An explicit shape is kept however dense.
     let style = Style {
@@ -588,7 +590,7 @@ fn marker_auto_leaves_dense_curves_clean() {
         ..Style::default()
     };
     assert_eq!(
-        build_figure(&dense, &style).unwrap().curves[0].marker,
+        build_figure(&dense, &style, None).unwrap().curves[0].marker,
         MarkerShape::Diamond
     );
 }
@@ -602,7 +604,7 @@ fn series_styles_cycle_dashes_markers_and_colours() {
         legend: true,
         ..axes(600, 400)
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let looks: Vec<(Dash, MarkerShape, Color)> = fig
         .curves
         .iter()
@@ -628,7 +630,7 @@ fn series_styles_cycle_dashes_markers_and_colours() {
         stroke_colors: vec![Color::rgb(255, 0, 0), Color::rgb(0, 0, 255)],
         ..axes(600, 400)
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let colors: Vec<Color> = fig.curves.iter().map(|c| c.color).collect();
     assert_eq!(colors[0], colors[2]);
     assert_eq!(colors[1], Color::rgb(0, 0, 255));

@@ -3,11 +3,12 @@
 //! legend, markers clear of the frame. Each test states the rule; none compares against
 //! earlier output.
 
+use crate::common::fit_file;
 use crate::figure_layout::{axes, contains, load};
 use splinefig::{
-    FitOptions, ReadOptions, Style, display::Item, display::display_list, pipeline::fit_file,
-    scene::build_figure, spline::FittedFile, style::MarkerShape, style::PointLabels, style::Scale,
-    style::View, text::TextStyle,
+    FitOptions, ReadOptions, Style, display::Item, display::display_list, fit::FittedFile,
+    scene::build_figure, style::MarkerShape, style::PointLabels, style::Scale, style::View,
+    text::TextStyle,
 };
 
 /// The labels of an axis as numbers (the minus sign read as `-`).
@@ -60,7 +61,7 @@ fn every_axis_of_two_centimetres_or_more_has_three_to_one_per_cm_labels_in_nice_
     ];
     let ts = TextStyle::dejavu();
     for (file, style, name) in cases {
-        let fig = build_figure(&file, &style).unwrap();
+        let fig = build_figure(&file, &style, None).unwrap();
         let a = fig.axes.as_ref().unwrap();
         let frame = a.frame.unwrap();
         let font = style.pt(style.font_size);
@@ -114,7 +115,7 @@ fn three_d_box_edges_get_three_labels_and_corner_labels_keep_apart() {
         dpi: 300.0,
         ..axes(1417, 1417)
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let b = fig.box3d.as_ref().unwrap();
     // z runs 0 to 1.5: four labels where there were two.
     let z: Vec<&str> = b
@@ -154,10 +155,13 @@ fn on_a_log_axis_the_spline_is_fitted_in_the_axis_space_and_never_dips_across_de
         yscale: Scale::Log,
         ..axes(500, 400)
     };
-    let file =
-        splinefig::pipeline::fit_point_file_for(&points, FitOptions::default(), &style).unwrap();
+    let file = splinefig::fit::fit_point_file(
+        &points,
+        style.file_fit(FitOptions::default(), points.dim()),
+    )
+    .unwrap();
     assert_eq!(file.log_coords, [false, true, false]);
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let c = &fig.curves[0];
     // log10 y is linear in t: the drawn curve is the straight line through the markers.
     let (a, b) = (c.points[0], c.points[c.points.len() - 1]);
@@ -177,9 +181,10 @@ fn on_a_log_axis_the_spline_is_fitted_in_the_axis_space_and_never_dips_across_de
         ..style.clone()
     };
     let file =
-        splinefig::pipeline::fit_point_file_for(&points, FitOptions::default(), &data).unwrap();
+        splinefig::fit::fit_point_file(&points, data.file_fit(FitOptions::default(), points.dim()))
+            .unwrap();
     assert_eq!(file.log_coords, [false; 3]);
-    let fig = build_figure(&file, &data).unwrap();
+    let fig = build_figure(&file, &data, None).unwrap();
     let c = &fig.curves[0];
     // Between t = 4 and t = 7 the curve goes well below the marker at t = 4 (y down).
     let (m4, m7) = (c.points[4], c.points[7]);
@@ -196,9 +201,12 @@ fn on_a_log_axis_the_spline_is_fitted_in_the_axis_space_and_never_dips_across_de
         labels: Some(PointLabels::Coords),
         ..style.clone()
     };
-    let file =
-        splinefig::pipeline::fit_point_file_for(&points, FitOptions::default(), &labelled).unwrap();
-    let fig = build_figure(&file, &labelled).unwrap();
+    let file = splinefig::fit::fit_point_file(
+        &points,
+        labelled.file_fit(FitOptions::default(), points.dim()),
+    )
+    .unwrap();
+    let fig = build_figure(&file, &labelled, None).unwrap();
     let texts: Vec<&str> = fig.curves[0]
         .labels
         .iter()
@@ -225,9 +233,12 @@ fn a_point_that_is_not_positive_on_a_log_axis_fitted_in_its_space_is_an_error_na
         yscale: Scale::Log,
         ..axes(400, 300)
     };
-    let e = splinefig::pipeline::fit_point_file_for(&points, FitOptions::default(), &style)
-        .unwrap_err()
-        .to_string();
+    let e = splinefig::fit::fit_point_file(
+        &points,
+        style.file_fit(FitOptions::default(), points.dim()),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(
         e.starts_with("neg.csv:3: --yscale log needs positive y values, but y = -5"),
         "{e}"
@@ -246,13 +257,13 @@ fn a_date_column_gets_calendar_ticks_with_concise_labels() {
     }
     let points =
         splinefig::parse_points(text.as_bytes(), "dates.csv", &ReadOptions::default()).unwrap();
-    let file = splinefig::pipeline::fit_point_file(&points, FitOptions::default()).unwrap();
+    let file = splinefig::fit::fit_point_file(&points, FitOptions::default()).unwrap();
     assert_eq!(file.time_axes, [true, false, false]);
     let style = Style {
         aspect: splinefig::style::Aspect::Fill,
         ..axes(800, 400)
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let labels: Vec<&str> = fig
         .axes
         .as_ref()
@@ -282,7 +293,7 @@ fn a_date_column_gets_calendar_ticks_with_concise_labels() {
         timezone: Some("+01:00".into()),
         ..style.clone()
     };
-    let fig2 = build_figure(&file, &berlin).unwrap();
+    let fig2 = build_figure(&file, &berlin, None).unwrap();
     let x2: Vec<f64> = fig2
         .axes
         .as_ref()
@@ -296,7 +307,7 @@ fn a_date_column_gets_calendar_ticks_with_concise_labels() {
         timezone: Some("Mars/Olympus".into()),
         ..style
     };
-    assert!(build_figure(&file, &bad).is_err());
+    assert!(build_figure(&file, &bad, None).is_err());
 }
 
 #[test]
@@ -309,7 +320,7 @@ fn axis_labels_longer_than_their_axis_shrink_then_wrap_then_warn() {
             dpi: 150.0,
             ..axes(472, 354)
         };
-        let fig = build_figure(&file, &style).unwrap();
+        let fig = build_figure(&file, &style, None).unwrap();
         let a = fig.axes.clone().unwrap();
         let frame = a.frame.unwrap();
         (
@@ -354,7 +365,7 @@ fn overlays_are_listed_in_the_legend_with_their_own_samples() {
         names: vec!["natural spline".into()],
         ..axes(800, 560)
     };
-    let fig = build_figure(&file, &style).unwrap();
+    let fig = build_figure(&file, &style, None).unwrap();
     let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
     assert_eq!(
         names,
@@ -392,7 +403,7 @@ fn overlays_are_listed_in_the_legend_with_their_own_samples() {
         knots: false,
         ..style
     };
-    let fig = build_figure(&file, &lone).unwrap();
+    let fig = build_figure(&file, &lone, None).unwrap();
     let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
     assert_eq!(names, ["tangents"]);
     assert!(
@@ -418,7 +429,7 @@ fn markers_keep_their_radius_clear_of_the_frame() {
             marker_size: size * 96.0 / 72.0,
             ..axes(w, h)
         };
-        let fig = build_figure(&file, &style).unwrap();
+        let fig = build_figure(&file, &style, None).unwrap();
         let plot = fig.plot;
         let list = display_list(&fig, &style).unwrap();
         let mut seen = 0;

@@ -5,8 +5,8 @@
 
 use proptest::prelude::*;
 use splinefig::{
-    CubicSpline, EndCondition, FitOptions, Parameterization, flatten::Affine, flatten::flatten,
-    input::Curve, spline::fit_curve,
+    CubicSpline, EndCondition, FitOptions, Parameterization, fit::fit_curve, flatten::Affine,
+    flatten::flatten, input::Curve,
 };
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {

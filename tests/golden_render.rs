@@ -5,11 +5,11 @@
 use std::path::Path;
 
 use crate::common::root;
+use crate::common::{fit_file, render_file};
 use splinefig::golden::{GoldenTolerance, assert_matches};
 use splinefig::{
-    Color, EndCondition, FitOptions, Parameterization, ReadOptions, Style, pipeline::fit_file,
-    pipeline::fit_point_file_for, pipeline::render_file, read_points, spline::FittedFile,
-    style::Aspect, style::MarkerShape, style::View,
+    Color, EndCondition, FitOptions, Parameterization, ReadOptions, Style, fit::FittedFile,
+    fit::fit_point_file, read_points, style::Aspect, style::MarkerShape, style::View,
 };
 
 fn small() -> Style {
@@ -24,7 +24,7 @@ fn small() -> Style {
 /// Reads and fits `input` as the CLI does for `style` (in a log axis' space).
 fn fit_for(input: &str, read: &ReadOptions, fit: FitOptions, style: &Style) -> FittedFile {
     let points = read_points(&root().join(input), read).unwrap();
-    fit_point_file_for(&points, fit, style).unwrap()
+    fit_point_file(&points, style.file_fit(fit, points.dim())).unwrap()
 }
 
 fn render_case(case: &str, input: &str, fit: FitOptions, style: Style) {
@@ -605,10 +605,7 @@ fn every_golden_has_a_test() {
 mod vector {
     use super::*;
     use splinefig::golden::assert_file_matches;
-    use splinefig::{
-        OutputFormat, display::display_list, render::encode, scene::build_figure,
-        util::timing::Timings,
-    };
+    use splinefig::{OutputFormat, display::display_list, render::encode, scene::build_figure};
 
     fn figure_bytes(format: OutputFormat) -> Vec<u8> {
         let file = fit_file(
@@ -621,9 +618,9 @@ mod vector {
             axes: true,
             ..small()
         };
-        let figure = build_figure(&file, &style).unwrap();
+        let figure = build_figure(&file, &style, None).unwrap();
         let list = display_list(&figure, &style).unwrap();
-        encode(&list, &style, format, &[], &mut Timings::default()).unwrap()
+        encode(&list, format, &[], None).unwrap()
     }
 
     #[test]

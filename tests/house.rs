@@ -306,19 +306,17 @@ fn the_root_lists_the_stages_only() {
         // the stages, in the flow's order
         "input",
         "spline",
-        "pipeline",
+        "fit",
         "flatten",
         "view",
         "axes",
-        "time_axis",
         "style",
         "options",
         "text",
         "scene",
         "display",
         "render",
-        "raster",
-        "png_out",
+        "image",
         "figure",
         "diff",
         "golden",
@@ -330,8 +328,9 @@ fn the_root_lists_the_stages_only() {
         // private ground floor and the hidden utilities
         "error",
         "point",
-        "poly",
-        "path",
+        "paint",
+        "cubic",
+        "outline",
         "encoding",
         "util",
         "test_util",
@@ -342,25 +341,91 @@ fn the_root_lists_the_stages_only() {
             "src/lib.rs declares `mod {r}`: not a stage (put a utility in util/)"
         );
     }
-    for gone in ["escape", "output", "walk", "timing", "limits", "builder"] {
+    for gone in [
+        "escape",
+        "output",
+        "walk",
+        "timing",
+        "limits",
+        "builder",
+        "pipeline",
+        "time_axis",
+    ] {
         assert!(!roots.contains(&gone), "`{gone}` is back at the root");
     }
 }
 
-/// The layers run one way: the scene does not know the display list built from it.
-#[test]
-fn the_scene_does_not_import_the_display_list() {
+/// The code of a source file above its test module (`#[cfg(test)] mod tests`), where a test
+/// may build what it checks from any layer.
+fn code_above_tests(text: &str) -> &str {
+    text.find("#[cfg(test)]\nmod tests")
+        .map_or(text, |at| &text[..at])
+}
+
+/// Every file of `src/<module>` (a folder or a file) that names `crate::<forbidden>` in its
+/// code, with the line.
+fn imports_of(module: &str, forbidden: &str) -> (usize, Vec<String>) {
+    let src = crate::common::root().join("src");
     let mut files = Vec::new();
-    rust_files(&crate::common::root().join("src/scene"), &mut files);
-    assert!(files.len() > 5);
-    for f in files {
-        let text = std::fs::read_to_string(&f).unwrap();
+    if src.join(module).is_dir() {
+        rust_files(&src.join(module), &mut files);
+    } else {
+        files.push(src.join(format!("{module}.rs")));
+    }
+    let needle = format!("crate::{forbidden}");
+    let mut found = Vec::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        for (n, line) in code_above_tests(&text).lines().enumerate() {
+            let code = code_of(line);
+            let hit = code.find(&needle).is_some_and(|at| {
+                let after = code[at + needle.len()..].chars().next();
+                !after.is_some_and(|c| c.is_alphanumeric() || c == '_')
+            });
+            if hit {
+                found.push(format!("{}:{}: {}", f.display(), n + 1, line.trim()));
+            }
+        }
+    }
+    (files.len(), found)
+}
+
+/// The layers run one way (the flow's order in ARCHITECTURE.md): the scene does not know
+/// the display list built from it, the splines do not know the reader (file-level fitting
+/// is `fit`, above both), and the backends draw the display list with the paint values,
+/// never reading the option table.
+#[test]
+fn the_layers_run_one_way() {
+    for (module, forbidden, min_files) in [
+        ("scene", "display", 5),
+        ("spline", "input", 4),
+        ("spline", "fit", 4),
+        ("render", "style", 5),
+        ("render", "scene", 5),
+        ("render", "options", 5),
+        ("paint", "style", 1),
+        ("input", "spline", 5),
+        ("input", "fit", 5),
+        ("fit", "style", 2),
+        ("fit", "scene", 2),
+    ] {
+        let (files, found) = imports_of(module, forbidden);
+        assert!(files >= min_files, "src/{module} has {files} files");
         assert!(
-            !text.contains("crate::display"),
-            "{} imports crate::display",
-            f.display()
+            found.is_empty(),
+            "src/{module} imports crate::{forbidden}:\n{}",
+            found.join("\n")
         );
     }
+}
+
+#[test]
+fn the_import_check_sees_an_import_and_skips_tests_and_comments() {
+    let text = "use crate::style::Color;\n// crate::input\n#[cfg(test)]\nmod tests { use crate::input; }\n";
+    let above = code_above_tests(text);
+    assert!(above.contains("crate::style"));
+    assert!(!above.contains("mod tests"));
+    assert!(code_of("// crate::input").trim().is_empty());
 }
 
 /// One module-file convention: a module with submodules is `name/mod.rs`, never `name.rs`

@@ -3,7 +3,7 @@
 //! end condition.
 
 use proptest::prelude::*;
-use splinefig::{EndCondition, FitOptions, Parameterization, input::Curve, spline::fit_curve};
+use splinefig::{EndCondition, FitOptions, Parameterization, fit::fit_curve, input::Curve};
 
 #[derive(Clone, Debug)]
 struct Case {

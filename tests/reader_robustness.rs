@@ -2,9 +2,7 @@
 //! Longer runs: the cargo-fuzz target in tests/fuzz (see README).
 
 use proptest::prelude::*;
-use splinefig::{
-    FitOptions, ReadOptions, input::Delimiter, parse_points, pipeline::fit_point_file,
-};
+use splinefig::{FitOptions, ReadOptions, fit::fit_point_file, input::Delimiter, parse_points};
 
 const VALID: &str =
     "x,y\n2041.68,1575.59\n2830.84,2298.99 # c\n\n3685.07,1900.71\n4191.15,1353.67\n";

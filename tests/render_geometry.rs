@@ -3,9 +3,10 @@
 //! colour.
 
 use crate::common::root;
+use crate::common::{fit_file, render_file};
 use splinefig::{
-    Color, FitOptions, ReadOptions, Style, pipeline::fit_file, pipeline::render_file,
-    scene::file_viewport, spline::FittedFile, style::MarkerShape,
+    Color, FitOptions, ReadOptions, Style, fit::FittedFile, scene::file_viewport,
+    style::MarkerShape,
 };
 
 const STROKE: Color = Color::rgb(10, 20, 200);
@@ -184,7 +185,7 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
         names: vec!["coastlines".into()],
         ..Style::default()
     };
-    let fig = splinefig::scene::build_figure(&file, &style).unwrap();
+    let fig = splinefig::scene::build_figure(&file, &style, None).unwrap();
     assert!(fig.curves.len() > 100);
     assert!(fig.curves.iter().all(|c| c.color == fig.curves[0].color));
     assert_eq!(fig.legend_entries.len(), 1);
@@ -199,7 +200,7 @@ fn a_coastline_file_is_one_series_in_one_colour_with_one_legend_entry() {
         names: Vec::new(),
         ..style
     };
-    let fig = splinefig::scene::build_figure(&file, &style).unwrap();
+    let fig = splinefig::scene::build_figure(&file, &style, None).unwrap();
     let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
     assert_eq!(names, ["first", "second", "third"]);
     assert!(fig.curves[0].color != fig.curves[1].color);
@@ -239,7 +240,7 @@ fn culling_under_opaque_markers_changes_no_pixel() {
             },
             ..FitOptions::default()
         };
-        let fitted = splinefig::spline::fit_curve(&curve, "walk", options).unwrap();
+        let fitted = splinefig::fit::fit_curve(&curve, "walk", options).unwrap();
         let file = FittedFile {
             source_name: "walk".into(),
             title: None,
@@ -261,8 +262,8 @@ fn culling_under_opaque_markers_changes_no_pixel() {
             marker_color: Some(Color::rgba(200, 30, 30, 254)),
             ..opaque.clone()
         };
-        let culled = splinefig::scene::build_figure(&file, &opaque).unwrap();
-        let whole = splinefig::scene::build_figure(&file, &translucent).unwrap();
+        let culled = splinefig::scene::build_figure(&file, &opaque, None).unwrap();
+        let whole = splinefig::scene::build_figure(&file, &translucent, None).unwrap();
         let vertices =
             |f: &splinefig::scene::Scene| f.curves[0].paths.iter().map(Vec::len).sum::<usize>();
         if n >= 2000 {
@@ -271,8 +272,8 @@ fn culling_under_opaque_markers_changes_no_pixel() {
                 "{n}: something is culled"
             );
         }
-        let a = splinefig::render::render(&culled, &opaque).unwrap();
-        let b = splinefig::render::render(&whole, &opaque).unwrap();
+        let a = crate::common::render_file_scene(&culled, &opaque).unwrap();
+        let b = crate::common::render_file_scene(&whole, &opaque).unwrap();
         assert!(a == b, "{n} points: the culled figure differs");
     }
 }

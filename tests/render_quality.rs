@@ -6,9 +6,10 @@
 
 use crate::common::root;
 
+use crate::common::fit_file;
 use splinefig::{
-    Color, FitOptions, Parameterization, ReadOptions, Style, input::Curve, pipeline::fit_file,
-    render::render, scene::build_figure, spline::FittedFile, spline::fit_curve, style::MarkerShape,
+    Color, FitOptions, Parameterization, ReadOptions, Style, fit::FittedFile, fit::fit_curve,
+    input::Curve, render::render, scene::build_figure, style::MarkerShape,
 };
 
 /// A uniform grid of chords for the reference's distance queries.
@@ -79,11 +80,15 @@ fn coverage_of(v: u8, a: f64) -> f64 {
 /// (mean, max) error of ours and tiny-skia's against the exact coverage, over the pixels
 /// within 2 px of the stroke.
 fn errors(file: &FittedFile, style: &Style) -> ((f64, f64), (f64, f64)) {
-    let figure = build_figure(file, style).unwrap();
+    let figure = build_figure(file, style, None).unwrap();
     let (w, h) = (style.width as usize, style.height as usize);
     let r = style.stroke_width / 2.0;
     let alpha = f64::from(style.stroke_colors.first().map_or(255, |c| c.a)) / 255.0;
-    let ours = render(&figure, style).unwrap();
+    let ours = render(
+        &splinefig::display::display_list(&figure, style).unwrap(),
+        None,
+    )
+    .unwrap();
     // tiny-skia: the same polylines, round caps and joins, one path per curve.
     let mut pixmap = tiny_skia::Pixmap::new(w as u32, h as u32).unwrap();
     pixmap.fill(tiny_skia::Color::WHITE);

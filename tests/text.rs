@@ -8,9 +8,9 @@ use crate::common::*;
 
 use std::path::{Path, PathBuf};
 
+use crate::common::fit_file;
 use splinefig::{
-    FitOptions, ReadOptions, Style, pipeline::fit_file, scene::build_figure, text::DEFAULT_FONT,
-    text::TextStyle,
+    FitOptions, ReadOptions, Style, scene::build_figure, text::DEFAULT_FONT, text::TextStyle,
 };
 
 const DROID: &str = "/usr/share/fonts/truetype/droid/DroidSansFallbackFull.ttf";
@@ -194,7 +194,7 @@ fn ticks(style: &Style) -> Vec<String> {
         FitOptions::default(),
     )
     .unwrap();
-    let f = build_figure(&file, style).unwrap();
+    let f = build_figure(&file, style, None).unwrap();
     let a = f.axes.unwrap();
     a.x_ticks
         .into_iter()
@@ -250,7 +250,7 @@ fn a_long_title_wraps_or_shrinks_and_is_never_cut_off() {
             title: Some(title.into()),
             ..Style::default()
         };
-        let f = build_figure(&file, &style).unwrap();
+        let f = build_figure(&file, &style, None).unwrap();
         let a = f.axes.unwrap();
         assert_eq!(a.title_lines.len(), lines, "{title}");
         for line in &a.title_lines {

@@ -1,7 +1,7 @@
 //! One figure on several threads (bands of rows): the same bytes whatever the number.
 
 use splinefig::display::display_list;
-use splinefig::pipeline::fit_point_file;
+use splinefig::fit::fit_point_file;
 use splinefig::render::raster::{PARALLEL_MARKERS, PARALLEL_VERTICES, draw_with_threads};
 use splinefig::scene::build_figure;
 use splinefig::style::{Color, MarkerShape, Style};
@@ -30,7 +30,7 @@ fn walk_csv(n: usize, seed: u64) -> String {
 fn render(csv: &str, style: &Style, threads: usize) -> Image {
     let points = parse_points(csv.as_bytes(), "walk.csv", &Default::default()).unwrap();
     let fitted = fit_point_file(&points, FitOptions::default()).unwrap();
-    let list = display_list(&build_figure(&fitted, style).unwrap(), style).unwrap();
+    let list = display_list(&build_figure(&fitted, style, None).unwrap(), style).unwrap();
     draw_with_threads(&list, Some(threads), &mut Timings::default()).unwrap()
 }
 
@@ -170,7 +170,7 @@ fn the_walk_is_big_enough_to_be_shared_out() {
         (MarkerShape::Circle, 0, PARALLEL_MARKERS),
     ] {
         let style = Style { marker, ..base() };
-        let list = display_list(&build_figure(&fitted, &style).unwrap(), &style).unwrap();
+        let list = display_list(&build_figure(&fitted, &style, None).unwrap(), &style).unwrap();
         let (mut vertices, mut markers) = (0, 0);
         for item in &list.items {
             match item {
@@ -242,7 +242,7 @@ fn a_figure_made_inside_a_pool_worker_is_the_figure_made_on_every_thread() {
         let render = |csv: &str| {
             let points = parse_points(csv.as_bytes(), "walk.csv", &Default::default()).unwrap();
             let fitted = fit_point_file(&points, FitOptions::default()).unwrap();
-            let list = display_list(&build_figure(&fitted, &style).unwrap(), &style).unwrap();
+            let list = display_list(&build_figure(&fitted, &style, None).unwrap(), &style).unwrap();
             splinefig::render::raster::draw(&list, &mut Timings::default()).unwrap()
         };
         let shared = render(&walk);

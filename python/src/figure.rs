@@ -104,14 +104,14 @@ fn render<'py>(
             };
         }
         let mut timings = Timings::default();
-        let fitted = figure.into_fitted(&mut timings)?;
+        let fitted = figure.into_fitted(Some(&mut timings))?;
         let mut said: Vec<(String, bool)> = Vec::new();
         let mut note = |n: Notice<'_>| match n {
             Notice::Warning(w) => said.push((w.to_string(), false)),
             Notice::Note(w) => said.push((w.to_string(), true)),
         };
         fitted.fit_notices(&mut note);
-        let bytes = fitted.render_with(format, &mut timings, &mut note)?;
+        let bytes = fitted.render_with(format, Some(&mut timings), &mut note)?;
         Ok((bytes, said))
     })?;
     Ok((PyBytes::new(py, &bytes), said))

@@ -5,8 +5,8 @@ use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReado
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use splinefig::fit::fit_curve;
 use splinefig::input::{ColumnRef, Curve, IndexSelection};
-use splinefig::spline::fit_curve;
 use splinefig::{CubicSpline, EndCondition, FitOptions, Parameterization, ReadOptions};
 
 use crate::{OptionError, guard};

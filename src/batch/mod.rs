@@ -23,14 +23,13 @@ use sha2::{Digest, Sha256};
 
 use crate::display::display_list;
 use crate::error::{Error, Result};
+use crate::fit::fit_point_file;
 use crate::input::{ReadOptions, parse_points, read_points, read_source};
-use crate::pipeline::fit_point_file_for;
 use crate::render::{OutputFormat, encode};
 use crate::scene::build_figure;
 use crate::spline::FitOptions;
 use crate::style::{Style, View};
 use crate::util::output;
-use crate::util::timing::Timings;
 use crate::view::Projection;
 
 /// Extensions of point files taken from folders.
@@ -411,24 +410,18 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
             return Ok((sha256_hex(&old), source, false));
         }
         let file = parse_points(&bytes, &name, &opts.read)?;
-        let fitted = fit_point_file_for(&file, opts.fit, style)?;
+        let fitted = fit_point_file(&file, style.file_fit(opts.fit, file.dim()))?;
         said.extend(
             fitted
                 .warnings
                 .iter()
                 .map(|w| format!("{}: {w}", if w.note { "note" } else { "warning" })),
         );
-        let figure = build_figure(&fitted, style)?;
+        let figure = build_figure(&fitted, style, None)?;
         let list = display_list(&figure, style)?;
         said.extend(list.warnings.iter().map(|w| format!("warning: {w}")));
         said.extend(list.notes.iter().map(|n| format!("note: {n}")));
-        let png = encode(
-            &list,
-            style,
-            opts.format,
-            &[(SOURCE_KEY, &source)],
-            &mut Timings::default(),
-        )?;
+        let png = encode(&list, opts.format, &[(SOURCE_KEY, &source)], None)?;
         if let Some(dir) = job.output.parent() {
             if let Some(root) = &opts.out_dir
                 && !output::is_inside(dir, root)
@@ -485,7 +478,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
 fn shared_window(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2])> {
     let extent = |job: &Job| -> Option<([f64; 2], [f64; 2])> {
         let file = read_points(&job.input, &opts.read).ok()?;
-        let fitted = fit_point_file_for(&file, opts.fit, &opts.style).ok()?;
+        let fitted = fit_point_file(&file, opts.style.file_fit(opts.fit, file.dim())).ok()?;
         let dim = fitted.curves.first()?.spline.dim();
         let view = opts
             .style

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::time::SystemTime;
 
 use crate::error::{Error, Result};
-use crate::png_out;
+use crate::image::png;
 use crate::render::OutputFormat;
 use crate::util::output;
 
@@ -23,7 +23,7 @@ pub const SOURCE_KEY: &str = "splinefig-source";
 pub(super) fn recorded_source(bytes: &[u8], format: OutputFormat) -> Option<String> {
     match format {
         OutputFormat::Png => {
-            let info = png_out::walk_png(bytes).ok()?;
+            let info = png::walk_png(bytes).ok()?;
             info.texts
                 .into_iter()
                 .find(|(k, _)| k == SOURCE_KEY)

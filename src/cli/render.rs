@@ -204,14 +204,14 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
     let fitted = crate::Figure::from_points_file(points)
         .with_style(style)
         .fit(options)
-        .into_fitted(&mut timings)?;
+        .into_fitted(Some(&mut timings))?;
     let print = |n: crate::Notice<'_>| match n {
         crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
         crate::Notice::Note(t) => say!("note: {}", escape_controls(t)),
     };
     fitted.fit_notices(print);
     let bytes = fitted
-        .render_with(format, &mut timings, print)
+        .render_with(format, Some(&mut timings), print)
         .with_context(|| format!("rendering {}", fitted.file().source_name))?;
     clock = std::time::Instant::now();
     crate::util::output::write_atomic(&args.output, &bytes)?;

@@ -7,7 +7,7 @@ use std::io::{self, Write};
 use anyhow::Context;
 
 use super::{Cli, Command, FitFormatArg, InputArgs, SampleFormatArg};
-use crate::{report::SampleFormat, report::TableFormat, spline::FittedFile};
+use crate::{fit::FittedFile, report::SampleFormat, report::TableFormat};
 
 /// Exit code of every error: bad input, a bad option, a refused limit, a failed write (as
 /// clap uses for usage errors). 1 means only "the images differ" (`diff`) or "some files
@@ -304,7 +304,7 @@ fn fit_at_most(
             points.source_name
         );
     }
-    let file = crate::pipeline::fit_point_file_in(&points, options, log_coords)?;
+    let file = crate::fit::fit_point_file(&points, crate::fit::FileFit::log(options, log_coords))?;
     for w in &file.warnings {
         say!(
             "{}: {}",

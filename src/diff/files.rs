@@ -321,7 +321,7 @@ pub(crate) fn diff_files_writing(
     if let (Some(img), Some(path)) = (&c.image, diff_out)
         && r.result == DiffResult::Fail
     {
-        let png = crate::png_out::encode_png(img, 96.0, crate::png_out::Compression::Fast)?;
+        let png = crate::image::png::encode_png(img, 96.0, crate::image::png::Compression::Fast)?;
         match write(path, &png) {
             Ok(()) => r.diff_image = Some(path.display().to_string()),
             Err(e) => write_error = Some(e),

@@ -17,7 +17,7 @@
 use std::path::Path;
 use std::time::Instant;
 
-use crate::raster::Image;
+use crate::image::Image;
 pub mod vector;
 
 use vector::{VectorKind, normalize_pdf, rasterize, rasterize_noted};

@@ -16,7 +16,7 @@ use std::time::{Duration, Instant};
 
 use super::vector::bad;
 use crate::error::{Error, Result};
-use crate::raster::Image;
+use crate::image::Image;
 use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
 
 /// Seconds `pdftoppm` may take to draw one page before it is killed.

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use super::vector::{MAX_SVG_LAYER_PIXELS, MAX_SVG_TEXT, MAX_SVG_TEXT_RUN, bad};
 use crate::error::{Error, Result};
-use crate::raster::Image;
+use crate::image::Image;
 use crate::util::limits::{MAX_PIXELS, MAX_SIDE};
 
 /// The fonts an SVG's text is drawn with: the faces its own `@font-face` rules embed (as

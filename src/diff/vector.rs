@@ -10,7 +10,7 @@ use std::path::Path;
 #[cfg(not(feature = "vector-diff"))]
 use crate::error::Error;
 use crate::error::Result;
-use crate::raster::Image;
+use crate::image::Image;
 use crate::util::limits::MAX_PIXELS;
 
 /// The kinds of vector file compared as pixels.

@@ -4,7 +4,7 @@ use crate::display::{
     Anchor, COMB_COLOR, COMB_ENVELOPE_COLOR, CurveItem, FillItem, GRID, Item, LineCap, LineJoin,
     MarkerItem, POLYGON_COLOR, StrokeItem, TANGENT_COLOR, polyline_path, text_at,
 };
-use crate::path::PathOp;
+use crate::outline::PathOp;
 use crate::scene::Scene;
 use crate::style::MarkerShape;
 use crate::text::TextStyle;

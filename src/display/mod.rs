@@ -15,7 +15,7 @@ use crate::text::{ShapedText, TextStyle};
 
 use crate::scene::{OverlayKind, Scene};
 
-pub use crate::path::PathOp;
+pub use crate::outline::PathOp;
 
 mod axes;
 mod legend;
@@ -26,11 +26,11 @@ use legend::*;
 /// How the ends of an open stroke look.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::display::{Item, LineCap};
 /// // The control polygon and axes are strokes; their caps are one of two kinds.
@@ -64,11 +64,11 @@ pub enum LineJoin {
 /// A stroked path.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::display::Item;
 /// let strokes = list.items.iter().filter(|i| matches!(i, Item::Stroke(_))).count();
@@ -115,11 +115,11 @@ pub struct FillItem {
 /// darker overlaps where its pieces or passes cross.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::display::Item;
 /// let Some(Item::Curve(c)) = list.items.iter().find(|i| matches!(i, Item::Curve(_))) else { panic!("a curve") };
@@ -143,11 +143,11 @@ pub struct CurveItem {
 /// One marker symbol drawn at many positions, in order.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::display::Item;
 /// let Some(Item::Markers(m)) = list.items.iter().find(|i| matches!(i, Item::Markers(_))) else { panic!("markers") };
@@ -255,11 +255,11 @@ pub fn circle(c: [f64; 2], r: f64) -> Vec<PathOp> {
 /// A run of shaped text.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::display::Item;
 /// let texts = list.items.iter().filter(|i| matches!(i, Item::Text(_))).count();
@@ -281,11 +281,11 @@ pub struct TextItem {
 /// One drawing primitive.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::display::Item;
 /// // Drawn in order: curves before markers, text last.
@@ -311,11 +311,11 @@ pub enum Item {
 /// A figure as primitives in paint order (see the module docs).
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// assert_eq!((list.width, list.height, list.dpi), (style.width, style.height, style.dpi));
 /// assert_eq!(list.background, style.background);
@@ -341,6 +341,10 @@ pub struct DisplayList {
     pub warnings: Vec<String>,
     /// What the figure chose that the user might not expect (see [`Scene::notes`]).
     pub notes: Vec<String>,
+    /// The PNG compression its file is written with.
+    pub compression: crate::encoding::Compression,
+    /// How its SVG file writes text.
+    pub svg_text: crate::paint::SvgText,
 }
 
 /// Colour of frames, ticks and text.
@@ -394,14 +398,14 @@ pub fn curve_run(items: &[Item], i: usize) -> (Vec<&CurveItem>, usize) {
 /// (round caps and joins), overlays, markers, then axes, point labels and the legend.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// // One list, three backends: PNG, SVG and PDF draw the same items.
-/// let png = splinefig::render::render_display(&list)?;
+/// let png = splinefig::render::render(&list, None)?;
 /// assert_eq!((png.width, png.height), (list.width, list.height));
 /// # Ok::<(), splinefig::Error>(())
 /// ```
@@ -518,6 +522,8 @@ pub fn display_list(figure: &Scene, style: &Style) -> Result<DisplayList> {
         items,
         warnings,
         notes: figure.notes.clone(),
+        compression: style.compression,
+        svg_text: style.svg_text,
     })
 }
 

@@ -1,8 +1,8 @@
 //! Turning splines into points: fixed sampling per segment (the article's tables),
 //! flattening into polylines within a guaranteed tolerance, and arc length.
 
+use crate::cubic::cubic_range;
 use crate::error::{Error, Result};
-use crate::poly::cubic_range;
 use crate::spline::{CubicSpline, Segment};
 
 mod arc;

@@ -18,9 +18,9 @@ use std::path::{Path, PathBuf};
 
 use crate::diff::{DiffOptions, compare, decode_image};
 use crate::error::{Error, Result};
-use crate::png_out::Compression;
-use crate::png_out::encode_png;
-use crate::raster::Image;
+use crate::image::Image;
+use crate::image::png::Compression;
+use crate::image::png::encode_png;
 use crate::util::output::write_atomic;
 
 pub use crate::error::GoldenFailure;

@@ -53,6 +53,7 @@ pub(crate) mod time;
 use std::collections::HashMap;
 use std::path::Path;
 
+pub use crate::error::Warning;
 pub use lexer::Delimiter;
 pub use number::MAX_ABS_VALUE;
 pub use source::read_source;
@@ -287,36 +288,6 @@ pub struct ReadOptions {
     pub timefmt: Option<String>,
 }
 
-/// Something in the input worth telling the user that did not stop the work.
-///
-/// ```
-/// use splinefig::parse_points;
-/// let file = parse_points(b"0 0\n1 1\n2 NaN\n3 3\n4 4\n", "gaps.dat", &Default::default())?;
-/// let w = &file.warnings[0]; // column 2 is missing (NaN): the curve is broken here
-/// assert_eq!((w.source_name.as_str(), w.line, w.note), ("gaps.dat", 3, false));
-/// assert!(w.to_string().starts_with("gaps.dat:3: "));
-/// # Ok::<(), splinefig::Error>(())
-/// ```
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Warning {
-    /// File name or `<stdin>`.
-    pub source_name: String,
-    /// The 1-based line the warning is about.
-    pub line: usize,
-    /// What happened.
-    pub message: String,
-    /// A note rather than a warning: what the reader took a line for (a name line, a
-    /// header, a count line, the end of the data), said so that nothing disappears
-    /// without a word.
-    pub note: bool,
-}
-
-impl std::fmt::Display for Warning {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}:{}: {}", self.source_name, self.line, self.message)
-    }
-}
-
 /// What kind of file it was.
 ///
 /// ```
@@ -374,6 +345,13 @@ pub struct PointFile {
     pub datasets: usize,
     /// Things that did not stop reading (missing values, lone points...).
     pub warnings: Vec<Warning>,
+}
+
+impl PointFile {
+    /// The curves' dimension: 2 or 3 (2 for a file without curves).
+    pub fn dim(&self) -> usize {
+        self.curves.first().map_or(2, |c| c.dim)
+    }
 }
 
 /// A first line that was not read as data.

@@ -1,11 +1,11 @@
 //! The option table, first part: the image and its curves.
 
 use crate::Color;
+use crate::image::png::Compression;
 use crate::options::{
     MARKER_CHOICES, MARKERS, OptionDef, SHAPE_CHOICES, angles, choice, color_or_none, integer,
     length, lim, number, positive, side, size_px, switch,
 };
-use crate::png_out::Compression;
 use crate::style::{Dash, FitSpace, Length, MarkerShape, Palette, SeriesStyle};
 use crate::view::{Aspect, Scale, View};
 

@@ -13,64 +13,34 @@ mod webfont;
 
 use std::path::Path;
 
-use crate::display::{DisplayList, display_list};
+use crate::display::DisplayList;
 use crate::error::{Error, Result};
-use crate::raster::Image;
-use crate::scene::Scene;
-use crate::style::Style;
+use crate::image::Image;
 use crate::util::timing::Timings;
 
-/// Draws the figure into an image: background, control polygons (dashed), curves (round
-/// caps and joins), overlays, markers, then axes, labels and the legend.
+/// Draws a display list into an image (pixels), adding the time of strokes, markers and
+/// text to `timings` when given. [`encode`] gives the bytes of a file instead.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
-/// let image = splinefig::render::render(&scene, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
+/// use splinefig::{display::display_list, render::render, util::timing::Timings};
+/// let list = display_list(&scene, &style)?;
+/// let mut timings = Timings::default();
+/// let image = render(&list, Some(&mut timings))?;
 /// assert_eq!((image.width, image.height), (style.width, style.height));
 /// assert_eq!(image.pixel(0, 0), [255, 255, 255, 255]); // the white background
+/// assert_eq!(image, render(&list, None)?); // timing changes nothing
 /// # Ok::<(), splinefig::Error>(())
 /// ```
-pub fn render(figure: &Scene, style: &Style) -> Result<Image> {
-    render_timed(figure, style, &mut Timings::default())
-}
-
-/// [`render`], adding the time of strokes, markers and text to `timings`.
-///
-/// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
-/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
-/// # let fitted = fit_point_file(&file, FitOptions::default())?;
-/// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
-/// use splinefig::{render::{render, render_timed}, util::timing::Timings};
-/// let mut timings = Timings::default();
-/// assert_eq!(render_timed(&scene, &style, &mut timings)?, render(&scene, &style)?);
-/// # Ok::<(), splinefig::Error>(())
-/// ```
-pub fn render_timed(figure: &Scene, style: &Style, timings: &mut Timings) -> Result<Image> {
-    let list = display_list(figure, style)?;
-    raster::draw(&list, timings)
-}
-
-/// Draws a display list into an image.
-///
-/// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
-/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
-/// # let fitted = fit_point_file(&file, FitOptions::default())?;
-/// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
-/// # let list = splinefig::display::display_list(&scene, &style)?;
-/// let image = splinefig::render::render_display(&list)?;
-/// assert_eq!(image, splinefig::render::render(&scene, &style)?);
-/// # Ok::<(), splinefig::Error>(())
-/// ```
-pub fn render_display(list: &DisplayList) -> Result<Image> {
-    raster::draw(list, &mut Timings::default())
+pub fn render(list: &DisplayList, timings: Option<&mut Timings>) -> Result<Image> {
+    match timings {
+        Some(t) => raster::draw(list, t),
+        None => raster::draw(list, &mut Timings::default()),
+    }
 }
 
 /// A figure file's format.
@@ -164,39 +134,39 @@ impl OutputFormat {
     }
 }
 
-/// The bytes of `list` as a file of `format`, with `style`'s PNG compression and SVG text
-/// mode; `texts` are recorded in the file (PNG tEXt chunks, an SVG comment, PDF document
+/// The bytes of `list` as a file of `format`, with the list's PNG compression and SVG text
+/// mode, adding the time of each phase to `timings` when given; `texts` are recorded in the file (PNG tEXt chunks, an SVG comment, PDF document
 /// information).
 ///
 /// ```
 /// use splinefig::display::display_list;
 /// use splinefig::scene::build_figure;
 /// use splinefig::render::{OutputFormat, encode};
-/// use splinefig::util::timing::Timings;
-/// use splinefig::{Style, pipeline::fit_point_file, parse_points};
+/// use splinefig::{Style, fit::fit_point_file, parse_points};
 ///
 /// // The steps the Figure builder takes, for tools that want the display list itself.
 /// let file = parse_points(b"0 0\n1 1\n2 0\n", "p.txt", &Default::default())?;
-/// let fitted = fit_point_file(&file, Default::default())?;
+/// let fitted = fit_point_file(&file, splinefig::FitOptions::default())?;
 /// let style = Style::default();
-/// let list = display_list(&build_figure(&fitted, &style)?, &style)?;
-/// let pdf = encode(&list, &style, OutputFormat::Pdf, &[], &mut Timings::default())?;
+/// let list = display_list(&build_figure(&fitted, &style, None)?, &style)?;
+/// let pdf = encode(&list, OutputFormat::Pdf, &[], None)?;
 /// assert!(pdf.starts_with(b"%PDF"));
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn encode(
     list: &DisplayList,
-    style: &Style,
     format: OutputFormat,
     texts: &[(&str, &str)],
-    timings: &mut Timings,
+    timings: Option<&mut Timings>,
 ) -> Result<Vec<u8>> {
+    let mut own = Timings::default();
+    let timings = timings.unwrap_or(&mut own);
     match format {
         OutputFormat::Png => {
             let image = raster::draw(list, timings)?;
             let mut clock = std::time::Instant::now();
             let png =
-                crate::png_out::encode_png_with_text(&image, list.dpi, style.compression, texts)?;
+                crate::image::png::encode_png_with_text(&image, list.dpi, list.compression, texts)?;
             timings.encode += Timings::lap(&mut clock);
             Ok(png)
         }
@@ -206,7 +176,7 @@ pub fn encode(
             let comment = comment.join("; ");
             let svg = svg::svg(
                 list,
-                style.svg_text,
+                list.svg_text,
                 (!comment.is_empty()).then_some(comment.as_str()),
             );
             timings.encode += Timings::lap(&mut clock);

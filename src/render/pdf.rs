@@ -22,18 +22,18 @@ use crate::display::{
     DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem, TextItem,
 };
 use crate::error::{Error, Result};
-use crate::style::Color;
+use crate::paint::Color;
 use crate::text::{self, FontId};
 
 /// The PDF of `list`; `info` entries go into the document information dictionary (batch
 /// records its source hash there).
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// let doc = splinefig::render::pdf::pdf(&list, &[("Title", "run 7")])?;
 /// assert!(doc.starts_with(b"%PDF-"));

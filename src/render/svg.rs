@@ -14,7 +14,7 @@ use std::fmt::Write as _;
 use crate::display::{
     CurveItem, DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, TextItem,
 };
-use crate::style::{Color, SvgText};
+use crate::paint::{Color, SvgText};
 use crate::text::{self, FontId};
 use crate::util::xml::escape;
 
@@ -22,11 +22,11 @@ use crate::util::xml::escape;
 /// into an XML comment at the top (batch records its source hash there).
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::style::SvgText;
 /// let doc = splinefig::render::svg::svg(&list, SvgText::Paths, Some("made by a test"));

@@ -10,7 +10,7 @@ use rayon::prelude::*;
 
 use super::AXES;
 use super::floats::Floats;
-use crate::spline::{FittedCurve, FittedFile};
+use crate::fit::{FittedCurve, FittedFile};
 
 /// Segments per chunk formatted by one task.
 const CHUNK: usize = 16_384;
@@ -448,8 +448,8 @@ pub(super) fn write_json(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fit::{FileFit, fit_point_file};
     use crate::input::{ReadOptions, parse_points};
-    use crate::pipeline::{fit_point_file, fit_point_file_in};
     use crate::spline::{EndCondition, FitOptions, Parameterization};
 
     fn walk(n: usize) -> String {
@@ -543,6 +543,12 @@ mod tests {
         }
         assert!(checked >= 13, "only {checked} of 15 cases fitted");
         let decades = read("1 1\n2 100\n3 10000\n4 10\n", &plain);
-        check(&fit_point_file_in(&decades, FitOptions::default(), [false, true, false]).unwrap());
+        check(
+            &fit_point_file(
+                &decades,
+                FileFit::log(FitOptions::default(), [false, true, false]),
+            )
+            .unwrap(),
+        );
     }
 }

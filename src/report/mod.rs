@@ -8,11 +8,11 @@ use std::io::{self, Write};
 use serde::Serialize;
 
 use crate::error::{Error, Result};
+use crate::fit::FittedCurve;
+use crate::fit::FittedFile;
 use crate::flatten::{
     Affine, FlattenStats, MAX_VERTICES, Sample, SampleMode, sample_curve, vertex_bound,
 };
-use crate::spline::FittedCurve;
-use crate::spline::FittedFile;
 use crate::util::numfmt::fmt_sig;
 
 mod fitout;
@@ -21,7 +21,7 @@ mod floats;
 /// Output format of `fit`.
 ///
 /// ```
-/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, parse_points, fit::fit_point_file};
 /// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
 /// use splinefig::report::{TableFormat, write_fit};
 /// let mut json = Vec::new();
@@ -44,7 +44,7 @@ pub enum TableFormat {
 /// Output format of `sample`.
 ///
 /// ```
-/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, parse_points, fit::fit_point_file};
 /// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
 /// use splinefig::{flatten::sample_per_segment, report::{SampleFormat, write_samples}};
 /// let samples = vec![sample_per_segment(&file.curves[0].spline, 2)?];
@@ -200,9 +200,9 @@ fn curve_json<'a>(c: &'a FittedCurve, x_text: &'a [(usize, String)]) -> CurveJso
 ///
 /// ```
 /// use splinefig::report::{TableFormat, write_fit};
-/// use splinefig::{parse_points, pipeline::fit_point_file};
+/// use splinefig::{parse_points, fit::fit_point_file};
 ///
-/// let file = fit_point_file(&parse_points(b"0 0\n1 1\n2 0\n", "p", &Default::default())?, Default::default())?;
+/// let file = fit_point_file(&parse_points(b"0 0\n1 1\n2 0\n", "p", &Default::default())?, splinefig::FitOptions::default())?;
 /// let mut csv = Vec::new();
 /// write_fit(&mut csv, &file, TableFormat::Csv)?;
 /// let text = String::from_utf8(csv).unwrap();
@@ -239,9 +239,9 @@ pub fn write_fit(out: &mut dyn Write, file: &FittedFile, format: TableFormat) ->
 ///
 /// ```
 /// use splinefig::report::write_fit_json_without_arc_lengths;
-/// use splinefig::{parse_points, pipeline::fit_point_file};
+/// use splinefig::{parse_points, fit::fit_point_file};
 ///
-/// let file = fit_point_file(&parse_points(b"0 0\n1 1\n2 0\n", "p", &Default::default())?, Default::default())?;
+/// let file = fit_point_file(&parse_points(b"0 0\n1 1\n2 0\n", "p", &Default::default())?, splinefig::FitOptions::default())?;
 /// let mut json = Vec::new();
 /// write_fit_json_without_arc_lengths(&mut json, &file)?;
 /// let v: serde_json::Value = serde_json::from_slice(&json)?;
@@ -366,7 +366,7 @@ struct SampleJson {
 /// Writes sampled points of every curve: `samples[i]` belongs to curve `i` of `file`.
 ///
 /// ```
-/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, parse_points, fit::fit_point_file};
 /// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
 /// use splinefig::{flatten::sample_per_segment, report::{SampleFormat, write_samples}};
 /// let samples = vec![sample_per_segment(&file.curves[0].spline, 1)?];
@@ -397,7 +397,7 @@ pub fn write_samples(
 /// flattening statistics (for `--stats`).
 ///
 /// ```
-/// # use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, parse_points, fit::fit_point_file};
 /// # let file = fit_point_file(&parse_points(b"0 0\n1 2\n3 3\n", "p.dat", &Default::default())?, FitOptions::default())?;
 /// use splinefig::{flatten::SampleMode, report::{SampleFormat, write_sampled_file}};
 /// let mut csv = Vec::new();

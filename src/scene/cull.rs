@@ -1,7 +1,7 @@
 //! Marker culling: the curve segments that markers hide entirely are not drawn.
 
+use crate::fit::FittedFile;
 use crate::scene::{Look, inside, to_px};
-use crate::spline::FittedFile;
 use crate::style::MarkerShape;
 use crate::view::Viewport;
 use crate::{Color, Style};
@@ -354,10 +354,11 @@ pub(super) fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fit::fit_curve;
+    use crate::fit::fit_point_file;
     use crate::input::Curve;
-    use crate::pipeline::fit_point_file;
     use crate::scene::look;
-    use crate::spline::{FitOptions, fit_curve};
+    use crate::spline::FitOptions;
 
     /// A planar curve's segments are judged with their inner control points made without
     /// z and their ends from the knots' pixels: the same flags as the same walk fitted in

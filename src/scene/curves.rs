@@ -2,12 +2,12 @@
 
 use crate::Style;
 use crate::error::{Error, Result};
+use crate::fit::FittedFile;
 use crate::scene::{
     COVER_WORTH_IT, FigureCurve, Look, MAX_VERTICES, MarkerCover, Overlay, clip_into,
     clip_polyline, flatten_fast_runs, flatten_per_segment_limited, hidden_segments, inside, look,
     marks, series_name, sparse_enough,
 };
-use crate::spline::FittedFile;
 use crate::style::{Dash, MarkerShape};
 use crate::util::timing::Timings;
 use crate::view::Viewport;
@@ -170,7 +170,7 @@ fn hidden_under_markers(
     markers: &[Vec<[f64; 2]>],
     looks: &[Look],
 ) -> Vec<Option<Vec<bool>>> {
-    let cull = |c: &crate::spline::FittedCurve, l: &Look| {
+    let cull = |c: &crate::fit::FittedCurve, l: &Look| {
         vp.is_linear()
             && style.per_segment.is_none()
             && l.dash == Dash::Solid

@@ -1,7 +1,7 @@
 //! The legend's entries and size, and titles and axis labels fitted to their room.
 
+use crate::fit::FittedFile;
 use crate::scene::{LegendEntry, LegendOverlay, Look, look, series_name};
-use crate::spline::FittedFile;
 use crate::style::{Dash, MarkerShape};
 use crate::text::TextStyle;
 use crate::{Color, Style, text};

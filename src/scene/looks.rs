@@ -1,6 +1,6 @@
 //! How each series looks: colour, dash, markers, and its name.
 
-use crate::spline::FittedFile;
+use crate::fit::FittedFile;
 use crate::style::{
     AUTO_MARKER_SPACING, Dash, MarkerShape, SERIES_DASHES, SERIES_MARKERS, SeriesStyle,
 };

@@ -9,7 +9,7 @@ use crate::style::{Style, View};
 use crate::view::Viewport;
 
 use super::{FigureCurve, Halo, Overlay, OverlayKind};
-use crate::spline::FittedFile;
+use crate::fit::FittedFile;
 
 /// Length of the longest tangent arrow and comb tooth, as a fraction of the plot diagonal.
 const OVERLAY_SCALE: f64 = 0.08;

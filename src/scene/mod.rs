@@ -2,8 +2,8 @@
 //! ready to be drawn. All numerics happen here, none in the renderer.
 
 use crate::error::{Error, Result};
+use crate::fit::FittedFile;
 use crate::flatten::{MAX_VERTICES, flatten_fast_runs, flatten_per_segment_limited};
-use crate::spline::FittedFile;
 use crate::style::{Color, Dash, MarkerShape, Scale, Style, View};
 use crate::text::TextStyle;
 use crate::util::timing::Timings;
@@ -33,11 +33,11 @@ use place::{LabelRequest, Obstacles, Rect};
 /// One curve of a figure, in device pixels.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// // run.dat: one curve of 4 points, drawn with axes and a legend.
 /// let curve = &scene.curves[0];
 /// assert_eq!((curve.points.len(), curve.closed, curve.lone), (4, false, false));
@@ -79,11 +79,11 @@ pub struct FigureCurve {
 ///
 /// ```
 /// use splinefig::scene::{OverlayKind, build_figure};
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file};
 /// # let file = parse_points(b"0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// let style = Style { tangents: true, ..Default::default() };
-/// let scene = build_figure(&fitted, &style)?;
+/// let scene = build_figure(&fitted, &style, None)?;
 /// assert!(scene.curves[0].overlays.iter().any(|o| o.kind == OverlayKind::Tangent));
 /// # Ok::<(), splinefig::Error>(())
 /// ```
@@ -103,10 +103,10 @@ pub enum OverlayKind {
 ///
 /// ```
 /// use splinefig::scene::{OverlayKind, build_figure};
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file};
 /// # let file = parse_points(b"0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
-/// let scene = build_figure(&fitted, &Style { knots: true, ..Default::default() })?;
+/// let scene = build_figure(&fitted, &Style { knots: true, ..Default::default() }, None)?;
 /// let ticks: Vec<_> = scene.curves[0].overlays.iter().filter(|o| o.kind == OverlayKind::KnotTick).collect();
 /// assert_eq!(ticks.len(), 4); // one across the curve at every knot
 /// assert_eq!(ticks[0].points.len(), 2);
@@ -123,11 +123,11 @@ pub struct Overlay {
 /// One line of the legend.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// // run.dat: one series named "run 7".
 /// assert_eq!(scene.legend_entries[0].name, "run 7");
 /// assert!(scene.legend_entries[0].overlay.is_none());
@@ -152,11 +152,11 @@ pub struct LegendEntry {
 ///
 /// ```
 /// use splinefig::scene::{LegendOverlay, build_figure};
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// let style = Style { legend: true, polygon: true, ..Default::default() };
-/// let scene = build_figure(&fitted, &style)?;
+/// let scene = build_figure(&fitted, &style, None)?;
 /// assert!(scene.legend_entries.iter().any(|e| e.overlay == Some(LegendOverlay::Polygon)));
 /// # Ok::<(), splinefig::Error>(())
 /// ```
@@ -177,11 +177,11 @@ pub enum LegendOverlay {
 ///
 /// ```
 /// use splinefig::scene::build_figure;
-/// # use splinefig::{FitOptions, Style, ReadOptions, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, Style, ReadOptions, parse_points, fit::fit_point_file};
 /// // A 3D curve that crosses itself on the page: the nearer strand gets a halo.
 /// let helix: String = (0..=16).map(|i| { let a = i as f64 * 0.8; format!("{} {} {}\n", a.cos(), a.sin(), 0.1 * a) }).collect();
 /// let file = parse_points(helix.as_bytes(), "helix.dat", &ReadOptions { three_d: true, ..Default::default() })?;
-/// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &Style::default())?;
+/// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &Style::default(), None)?;
 /// assert!(scene.halos.iter().all(|h| h.points.len() >= 2));
 /// # Ok::<(), splinefig::Error>(())
 /// ```
@@ -197,10 +197,10 @@ pub struct Halo {
 ///
 /// ```
 /// use splinefig::scene::build_figure;
-/// # use splinefig::{FitOptions, Style, ReadOptions, parse_points, pipeline::fit_point_file};
+/// # use splinefig::{FitOptions, Style, ReadOptions, parse_points, fit::fit_point_file};
 /// let file = parse_points(b"0 0 0\n1 1 1\n2 0 2\n", "xyz.dat", &ReadOptions { three_d: true, ..Default::default() })?;
 /// let style = Style { axes: true, ..Default::default() };
-/// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &style)?;
+/// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &style, None)?;
 /// let b = scene.box3d.expect("3D axes are a box");
 /// assert_eq!(b.edges.len(), 12);
 /// assert_eq!(b.edges.iter().filter(|e| e.2).count(), 3); // hidden edges drawn light
@@ -223,11 +223,11 @@ pub struct Box3d {
 /// Axes, grid and titles in device pixels: what the renderer draws around the plot.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// let axes = scene.axes.as_ref().expect("asked for axes");
 /// let [left, top, right, bottom] = axes.frame.expect("a 2D frame");
 /// assert!(left < right && top < bottom);
@@ -283,11 +283,11 @@ pub struct FigureAxes {
 /// Everything to draw, in device pixels.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// assert_eq!((scene.width, scene.height), (style.width, style.height));
 /// assert_eq!(scene.curves.len(), 1);
 /// assert!(scene.warnings.is_empty());
@@ -325,23 +325,6 @@ pub struct Scene {
     /// What the figure chose where the user might expect otherwise (no legend for a lone
     /// unnamed series, ...): printed as `note:` lines.
     pub notes: Vec<String>,
-}
-
-/// Builds the figure of every curve of `file`: the viewport from their exact extent (or
-/// the style's window), each curve flattened within `style.tolerance` pixels (or at
-/// `style.per_segment` steps), clipped, with palette colours unless one is given.
-///
-/// ```
-/// use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
-/// let file = parse_points(b"0 0\n1 1\n2 0\n", "a.dat", &Default::default())?;
-/// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &Style::default())?;
-/// let [l, t, r, b] = scene.plot;
-/// // Every vertex of the curve lies in the plot area.
-/// assert!(scene.curves[0].paths[0].iter().all(|p| p[0] >= l - 1.0 && p[0] <= r + 1.0 && p[1] >= t - 1.0 && p[1] <= b + 1.0));
-/// # Ok::<(), splinefig::Error>(())
-/// ```
-pub fn build_figure(file: &FittedFile, style: &Style) -> Result<Scene> {
-    build_figure_timed(file, style, &mut Timings::default())
 }
 
 /// The control points of a log axis must be positive: the first that is not, by curve and
@@ -393,24 +376,27 @@ fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> 
     Ok(())
 }
 
-/// [`build_figure`], adding the time of the view and of flattening to `timings`.
+/// Builds the figure of every curve of `file`: the viewport from their exact extent (or
+/// the style's window), each curve flattened within `style.tolerance` pixels (or at
+/// `style.per_segment` steps), clipped, with palette colours unless one is given; the time
+/// of the view and of flattening is added to `timings` when given.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
-/// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
-/// # let fitted = fit_point_file(&file, FitOptions::default())?;
-/// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
-/// use splinefig::{scene::build_figure_timed, util::timing::Timings};
-/// let mut timings = Timings::default();
-/// assert_eq!(build_figure_timed(&fitted, &style, &mut timings)?, scene);
+/// use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
+/// let file = parse_points(b"0 0\n1 1\n2 0\n", "a.dat", &Default::default())?;
+/// let scene = build_figure(&fit_point_file(&file, FitOptions::default())?, &Style::default(), None)?;
+/// let [l, t, r, b] = scene.plot;
+/// // Every vertex of the curve lies in the plot area.
+/// assert!(scene.curves[0].paths[0].iter().all(|p| p[0] >= l - 1.0 && p[0] <= r + 1.0 && p[1] >= t - 1.0 && p[1] <= b + 1.0));
 /// # Ok::<(), splinefig::Error>(())
 /// ```
-pub fn build_figure_timed(
+pub fn build_figure(
     file: &FittedFile,
     style: &Style,
-    timings: &mut Timings,
+    timings: Option<&mut Timings>,
 ) -> Result<Scene> {
+    let mut own = Timings::default();
+    let timings = timings.unwrap_or(&mut own);
     let mut clock = std::time::Instant::now();
     style.validate()?;
     let ts = TextStyle::from_style(style)?;
@@ -698,11 +684,11 @@ fn layout_with_overlays(
 /// and tools that map data to pixels the way the renderer does).
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// use splinefig::scene::file_viewport;
 /// let v = file_viewport(&fitted, &style)?;
 /// assert_eq!(v.plot, scene.plot); // the renderer's own layout

@@ -1,10 +1,10 @@
 //! Labels beside the control points, placed where they collide with nothing.
 
+use crate::fit::FittedFile;
 use crate::scene::{
     Box3d, FigureAxes, FigureCurve, LabelRequest, Obstacles, Rect, TEXT_GAP, clip_text, inside,
     marker_reach, marks, place,
 };
-use crate::spline::FittedFile;
 use crate::text::TextStyle;
 use crate::view::Viewport;
 use crate::{Style, text};
@@ -180,7 +180,7 @@ fn label_obstacles(style: &Style, curves: &[FigureCurve], legend: Option<Rect>) 
 fn label_text(
     mode: &crate::style::PointLabels,
     file: &FittedFile,
-    c: &crate::spline::FittedCurve,
+    c: &crate::fit::FittedCurve,
     i: usize,
     decimals: usize,
     minus: &dyn Fn(String) -> String,

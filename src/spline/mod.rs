@@ -20,22 +20,18 @@
 //! input value itself, so survey-scale coordinates (1e6 with millimetre detail) lose nothing
 //! to a large common offset.
 
-mod curve;
 mod params;
 pub(crate) mod solve;
 mod system;
 pub(crate) mod typed;
 
-pub use curve::*;
-pub use params::{EndCondition, Parameterization};
+pub use params::{EndCondition, NEAR_DUPLICATE, Parameterization};
+pub(crate) use params::{curve_size, distance};
 pub(crate) use solve::{Cyclic, Thomas};
 pub use system::*;
 pub use typed::{POINTS_SOURCE, Spline};
 
-use std::borrow::Cow;
-
 use crate::error::Result;
-use crate::input::{Curve, Warning};
 
 /// How to fit a spline.
 ///
@@ -114,7 +110,7 @@ impl Segment {
     /// and the roots of the derivative, a quadratic).
     pub fn range_along(&self, dir: [f64; 3]) -> (f64, f64) {
         let dot = |v: [f64; 3]| v[0] * dir[0] + v[1] * dir[1] + v[2] * dir[2];
-        crate::poly::cubic_range(dot(self.a), dot(self.b), dot(self.c), dot(self.d), self.h())
+        crate::cubic::cubic_range(dot(self.a), dot(self.b), dot(self.c), dot(self.d), self.h())
     }
 
     /// The same cubic as Bezier control points `[P0, P1, P2, P3]` over `s = u / h` in [0, 1]:
@@ -169,7 +165,7 @@ impl CubicSpline {
     /// `knots` (one per point, strictly increasing). For [`EndCondition::Periodic`] the last
     /// point must equal the first (the closing segment is part of the input).
     ///
-    /// Use [`fit_curve`] for curves from a point file: it computes the knots, merges
+    /// Use [`crate::fit::fit_curve`] for curves from a point file: it computes the knots, merges
     /// duplicates and closes periodic curves.
     ///
     /// The spline records `options.parameterization` when `knots` are what that rule gives
@@ -213,6 +209,19 @@ impl CubicSpline {
             Err(FitFailure::NonFinite)
         }
     }
+    /// Fits the spline again, in place and reusing its buffers, through `points` (of the
+    /// spline's dimension) with natural ends and `options`' knots: the fused path of
+    /// [`CubicSpline::fit`]. `Ok(false)` when the points need the general path (merged
+    /// near-duplicates, knots that do not increase); the spline is then unusable.
+    pub(crate) fn refit_natural(
+        &mut self,
+        points: &[[f64; 3]],
+        options: FitOptions,
+        column_t: Option<&[f64]>,
+    ) -> Result<bool, FitFailure> {
+        self.options = options;
+        self.fit_natural_fused(points, self.dim, options.parameterization, column_t)
+    }
 
     /// Fits a natural spline (`S''_0 = S''_N = 0`) through all of `points` into this
     /// spline's own buffers, in two passes: the first computes each knot step, the row and
@@ -224,7 +233,7 @@ impl CubicSpline {
     /// `Ok(false)`, leaving the spline unusable, when consecutive points are closer than
     /// [`NEAR_DUPLICATE`] of the curve's size for chord-length or centripetal knots, or column
     /// knots do not increase: the general path merges or reports them.
-    fn fit_natural_fused(
+    pub(crate) fn fit_natural_fused(
         &mut self,
         points: &[[f64; 3]],
         dim: usize,
@@ -652,7 +661,7 @@ impl CubicSpline {
 
 /// True when two consecutive points lie within [`NEAR_DUPLICATE`] of the curve's size.
 fn has_near_duplicates(points: &[[f64; 3]]) -> bool {
-    let tiny = NEAR_DUPLICATE * curve::curve_size(points);
+    let tiny = NEAR_DUPLICATE * curve_size(points);
     points
         .windows(2)
         .any(|w| params::distance(&w[0], &w[1]) <= tiny)
@@ -693,7 +702,7 @@ fn back_substitute<const D: usize>(
 }
 
 /// An empty vector with room for `len` items, or [`FitFailure::OutOfMemory`].
-fn try_vec<T>(len: usize) -> Result<Vec<T>, FitFailure> {
+pub(crate) fn try_vec<T>(len: usize) -> Result<Vec<T>, FitFailure> {
     let mut v = Vec::new();
     v.try_reserve_exact(len)
         .map_err(|_| FitFailure::OutOfMemory)?;

@@ -82,7 +82,7 @@ pub enum EndCondition {
     NotAKnot,
     /// Given end tangents `dP/dt` at `t_0` and `t_N` (in data units per unit of t).
     ///
-    /// A z component of NaN means "not given": [`crate::spline::fit_curve`] refuses it for a 3D
+    /// A z component of NaN means "not given": [`crate::fit::fit_curve`] refuses it for a 3D
     /// curve, and refuses a non-zero z for a 2D one, so that no component is silently ignored.
     Clamped {
         /// `dP/dt` at the first point.
@@ -140,4 +140,22 @@ pub(crate) fn knots_follow(param: Parameterization, points: &[[f64; 3]], knots: 
         }
     }
     true
+}
+
+/// Consecutive points closer than this fraction of the curve's size (the largest side of
+/// its bounding box) are merged for chord-length and centripetal knots: a step that short
+/// is rounding noise, and its direction would bend the curve into a hook.
+pub const NEAR_DUPLICATE: f64 = 1e-9;
+
+/// The largest side of the points' bounding box.
+pub(crate) fn curve_size(points: &[[f64; 3]]) -> f64 {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in points {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
 }

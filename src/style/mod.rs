@@ -8,39 +8,7 @@ use crate::flatten::DEFAULT_TOLERANCE;
 use crate::util::limits::{MAX_PIXELS, MAX_SIDE, MAX_TEXT};
 pub use crate::view::{Aspect, Scale, View};
 
-mod color;
-
-pub use color::*;
-
-/// The shape drawn at each control point.
-///
-/// ```
-/// use splinefig::{Figure, style::MarkerShape};
-/// let f = Figure::new().set("marker", "diamond")?;
-/// assert_eq!(f.resolved_style()?.marker, MarkerShape::Diamond);
-/// # Ok::<(), splinefig::Error>(())
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum MarkerShape {
-    /// A filled disc.
-    Circle,
-    /// A filled axis-aligned square.
-    Square,
-    /// A filled square on its corner.
-    Diamond,
-    /// A filled triangle, point up.
-    Triangle,
-    /// Two diagonal strokes.
-    Cross,
-    /// A horizontal and a vertical stroke.
-    Plus,
-    /// Nothing (lone points still get a dot).
-    None,
-    /// Decided by density: the style's shape where consecutive points are on average at
-    /// least [`AUTO_MARKER_SPACING`] marker widths apart on the page, else none. A figure
-    /// resolves it before drawing; a backend never sees it.
-    Auto,
-}
+pub use crate::paint::{Color, Dash, MarkerShape, Palette, SvgText};
 
 /// With `--marker auto`, markers are drawn when the mean distance between consecutive
 /// control points on the page is at least this many marker widths.
@@ -55,39 +23,6 @@ pub const SERIES_MARKERS: [MarkerShape; 6] = [
     MarkerShape::Cross,
     MarkerShape::Plus,
 ];
-
-/// The line pattern of a curve.
-///
-/// ```
-/// use splinefig::style::Dash;
-/// assert_eq!(Dash::Solid.pattern(), None);
-/// assert_eq!(Dash::Dashed.pattern(), Some(&[3.0, 2.6][..])); // multiples of the line width
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum Dash {
-    /// A continuous line.
-    #[default]
-    Solid,
-    /// Dashes 3.7 line widths long with gaps of 1.6 (matplotlib's proportions).
-    Dashed,
-    /// Round dots one line width across, 2 line widths apart.
-    Dotted,
-    /// Dash, dot, dash, dot.
-    DashDot,
-}
-
-impl Dash {
-    /// The on/off pattern in multiples of the line width (on lengths are measured without
-    /// the round caps, which add half a width at each end), `None` for solid.
-    pub fn pattern(self) -> Option<&'static [f64]> {
-        match self {
-            Dash::Solid => None,
-            Dash::Dashed => Some(&[3.0, 2.6]),
-            Dash::Dotted => Some(&[0.0, 2.2]),
-            Dash::DashDot => Some(&[3.0, 2.2, 0.0, 2.2]),
-        }
-    }
-}
 
 /// The dash patterns `--series-style auto` cycles through.
 pub const SERIES_DASHES: [Dash; 4] = [Dash::Solid, Dash::Dashed, Dash::Dotted, Dash::DashDot];
@@ -126,26 +61,6 @@ pub enum FitSpace {
     Axis,
     /// In data space, drawn through the log mapping (what splinefig did before 0.2).
     Data,
-}
-
-/// How SVG output writes text.
-///
-/// ```
-/// use splinefig::{Figure, style::SvgText};
-/// let text = Figure::new().set("svg-text", "text")?;
-/// assert_eq!(text.resolved_style()?.svg_text, SvgText::Text);
-/// let svg = String::from_utf8(text.title("Run 7").curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).render_svg()?).unwrap();
-/// assert!(svg.contains("Run 7")); // selectable text, not glyph outlines
-/// # Ok::<(), splinefig::Error>(())
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum SvgText {
-    /// Glyph outlines: the figure looks the same everywhere, with or without the font.
-    #[default]
-    Paths,
-    /// `<text>` elements, for editing the words (Inkscape, Illustrator); the viewer needs
-    /// the font.
-    Text,
 }
 
 /// A length: pixels, or points, millimetres, centimetres or inches (converted at the dpi).
@@ -426,6 +341,57 @@ impl Style {
             xscale: self.xscale,
             yscale: self.yscale,
             fitted_log: [false, false],
+        }
+    }
+
+    /// The coordinates (x, y, z) this style fits in log space: those shown on a log axis of
+    /// a flat view (`--xscale log` is the view's horizontal coordinate: x for xy and xz, y
+    /// for yz), unless `--fit-space data`.
+    ///
+    /// ```
+    /// use splinefig::{Style, style::FitSpace, view::Scale};
+    /// let log_y = Style { yscale: Scale::Log, ..Default::default() };
+    /// assert_eq!(log_y.log_fit_coords(2), [false, true, false]); // fitted through log10 y
+    /// let linear_fit = Style { fit_space: FitSpace::Data, ..log_y };
+    /// assert_eq!(linear_fit.log_fit_coords(2), [false; 3]);
+    /// ```
+    pub fn log_fit_coords(&self, dim: usize) -> [bool; 3] {
+        let mut coords = [false; 3];
+        if self.fit_space != FitSpace::Axis {
+            return coords;
+        }
+        let (view, _) = crate::view::projection(self.view, dim);
+        // Log axes need a flat view; the figure says so.
+        let Some((h, v)) = crate::view::flat_axes(view) else {
+            return coords;
+        };
+        coords[h] = self.xscale == Scale::Log;
+        coords[v] = self.yscale == Scale::Log;
+        coords
+    }
+
+    /// How a file of `dim`-dimensional curves is fitted for this style: `options`, in the
+    /// space of the axes ([`Style::log_fit_coords`]), an error about a value that is not
+    /// positive naming the flag that made its axis logarithmic.
+    ///
+    /// ```
+    /// use splinefig::{FitOptions, Style, fit::fit_point_file, parse_points, view::Scale};
+    /// let file = parse_points(b"1 1\n2 100\n3 10000\n", "decades.dat", &Default::default())?;
+    /// let style = Style { yscale: Scale::Log, ..Default::default() };
+    /// let fitted = fit_point_file(&file, style.file_fit(FitOptions::default(), file.dim()))?;
+    /// assert_eq!(fitted.log_coords, [false, true, false]);
+    /// # Ok::<(), splinefig::Error>(())
+    /// ```
+    pub fn file_fit(&self, options: crate::spline::FitOptions, dim: usize) -> crate::fit::FileFit {
+        let mut log_flags = ["a log axis"; 3];
+        if let Some((h, v)) = crate::view::flat_axes(crate::view::projection(self.view, dim).0) {
+            log_flags[h] = "--xscale log";
+            log_flags[v] = "--yscale log";
+        }
+        crate::fit::FileFit {
+            spline: options,
+            log_coords: self.log_fit_coords(dim),
+            log_flags,
         }
     }
 

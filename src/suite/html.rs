@@ -120,7 +120,8 @@ fn src(path: &Path, page_dir: &Path, links: ImageLinks) -> Result<String> {
             source,
         })?;
         let image = rasterize(VectorKind::Pdf, &bytes, path)?;
-        let png = crate::png_out::encode_png(&image, 96.0, crate::png_out::Compression::Fast)?;
+        let png =
+            crate::image::png::encode_png(&image, 96.0, crate::image::png::Compression::Fast)?;
         return Ok(format!(
             "data:image/png;base64,{}",
             base64::engine::general_purpose::STANDARD.encode(png)

@@ -13,7 +13,7 @@ pub mod markup;
 use std::sync::{Mutex, OnceLock};
 
 use crate::error::{Error, Result};
-use crate::path::PathOp;
+use crate::outline::PathOp;
 use crate::style::Style;
 
 mod outline;

@@ -1,5 +1,5 @@
 //! Big zeroed buffers taken from the system in transparent huge pages where it offers them
-//! (the image, [`crate::raster::Pixels`], and the rasteriser's tile slabs).
+//! (the image, [`crate::image::Pixels`], and the rasteriser's tile slabs).
 //!
 //! Touching fresh memory costs a page fault per 4 KiB page (about 1.5 µs each on the
 //! machines measured): a 1600 x 1200 image is 1 900 of them, more than drawing a small

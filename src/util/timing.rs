@@ -8,8 +8,8 @@ use std::time::Instant;
 /// ```
 /// use splinefig::{Figure, OutputFormat, util::timing::Timings};
 /// let mut t = Timings::default();
-/// let fitted = Figure::new().curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).fitted_timed(&mut t)?;
-/// fitted.render_with(OutputFormat::Png, &mut t, |_| {})?;
+/// let fitted = Figure::new().curve([[0.0, 0.0], [1.0, 1.0]], Default::default()).into_fitted(Some(&mut t))?;
+/// fitted.render_with(OutputFormat::Png, Some(&mut t), |_| {})?;
 /// assert!(t.report().contains("encode"));
 /// # Ok::<(), splinefig::Error>(())
 /// ```

@@ -91,3 +91,29 @@ pub fn headless(browser: &str, extra: &[&str], page: &Path) -> std::process::Out
         .output()
         .unwrap()
 }
+
+/// Reads a point file and fits every curve of it in data space (the library's two steps).
+pub fn fit_file(
+    path: &Path,
+    read: &splinefig::ReadOptions,
+    options: splinefig::FitOptions,
+) -> splinefig::Result<splinefig::fit::FittedFile> {
+    splinefig::fit::fit_point_file(&splinefig::read_points(path, read)?, options)
+}
+
+/// Draws a fitted file into pixels: the scene, its display list, the raster backend.
+pub fn render_file(
+    file: &splinefig::fit::FittedFile,
+    style: &splinefig::Style,
+) -> splinefig::Result<splinefig::Image> {
+    let scene = splinefig::scene::build_figure(file, style, None)?;
+    splinefig::render::render(&splinefig::display::display_list(&scene, style)?, None)
+}
+
+/// Draws a scene into pixels.
+pub fn render_file_scene(
+    scene: &splinefig::scene::Scene,
+    style: &splinefig::Style,
+) -> splinefig::Result<splinefig::Image> {
+    splinefig::render::render(&splinefig::display::display_list(scene, style)?, None)
+}

@@ -2,7 +2,7 @@
 
 use tiny_skia::{Path, PathBuilder, Rect};
 
-use crate::style::MarkerShape;
+use crate::paint::MarkerShape;
 
 /// How a marker is painted.
 pub(super) enum MarkerPaint {

@@ -24,8 +24,8 @@ use crate::display::{
     CurveItem, DisplayList, Item, LineCap, LineJoin, MarkerItem, PathOp, StrokeItem, TextItem,
 };
 use crate::error::{Error, Result};
-use crate::raster::{Image, Pixels};
-use crate::style::Color;
+use crate::image::{Image, Pixels};
+use crate::paint::Color;
 use crate::text;
 use crate::util::timing::Timings;
 
@@ -35,15 +35,15 @@ const STROKE_CHUNK: usize = 512;
 /// Draws `list` into an image, adding the time of strokes, markers and text to `timings`.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let file = parse_points(b"# name: run 7\n0 0\n1 1\n2 0\n3 1\n", "run.dat", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
-/// # let scene = build_figure(&fitted, &style)?;
+/// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
 /// use splinefig::util::timing::Timings;
 /// let image = splinefig::render::raster::draw(&list, &mut Timings::default())?;
-/// assert_eq!(image, splinefig::render::render_display(&list)?);
+/// assert_eq!(image, splinefig::render::render(&list, None)?);
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
@@ -60,13 +60,13 @@ pub fn draw(list: &DisplayList, timings: &mut Timings) -> Result<Image> {
 /// it saves). Everything else (axes, text, legend) is drawn on the calling thread.
 ///
 /// ```
-/// # use splinefig::{FitOptions, Style, parse_points, pipeline::fit_point_file, scene::build_figure};
+/// # use splinefig::{FitOptions, Style, parse_points, fit::fit_point_file, scene::build_figure};
 /// # let mut csv = String::from("x,y\n");
 /// # for i in 0..3000 { let t = i as f64 * 0.01; csv.push_str(&format!("{},{}\n", t.cos() * t, t.sin() * t)); }
 /// # let file = parse_points(csv.as_bytes(), "spiral.csv", &Default::default())?;
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { marker: splinefig::style::MarkerShape::Circle, ..Default::default() };
-/// # let list = splinefig::display::display_list(&build_figure(&fitted, &style)?, &style)?;
+/// # let list = splinefig::display::display_list(&build_figure(&fitted, &style, None)?, &style)?;
 /// use splinefig::{render::raster::draw_with_threads, util::timing::Timings};
 /// let one = draw_with_threads(&list, Some(1), &mut Timings::default())?;
 /// let three = draw_with_threads(&list, Some(3), &mut Timings::default())?;
@@ -536,7 +536,7 @@ fn paint(c: Color) -> Paint<'static> {
 mod tests {
     use super::*;
     use crate::display::display_list;
-    use crate::pipeline::fit_point_file;
+    use crate::fit::fit_point_file;
     use crate::scene::build_figure;
     use crate::style::{Color, Style};
     use crate::{FitOptions, ReadOptions, parse_points};
@@ -554,7 +554,7 @@ mod tests {
         }
         let points = parse_points(csv.as_bytes(), "dense.csv", &ReadOptions::default()).unwrap();
         let fitted = fit_point_file(&points, FitOptions::default()).unwrap();
-        display_list(&build_figure(&fitted, style).unwrap(), style).unwrap()
+        display_list(&build_figure(&fitted, style, None).unwrap(), style).unwrap()
     }
 
     fn markers_only(list: &DisplayList, front_to_back: bool) -> Vec<u8> {

@@ -10,7 +10,7 @@ use tiny_skia::{FillRule, Mask, Paint, Pixmap, PixmapMut, Stroke, Transform};
 use super::bands::{BAND_ROWS, Bands, Share};
 use super::blend;
 use super::marker::{MarkerPaint, marker_path};
-use crate::style::{Color, MarkerShape};
+use crate::paint::{Color, MarkerShape};
 
 /// Sub-pixel phases per axis.
 const PHASES: usize = 4;

@@ -2,7 +2,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use splinefig::{FitOptions, ReadOptions, pipeline::fit_point_file, parse_points};
+use splinefig::{FitOptions, ReadOptions, fit::fit_point_file, parse_points};
 
 fuzz_target!(|data: &[u8]| {
     for (t_column, three_d) in [(false, false), (true, false), (false, true)] {

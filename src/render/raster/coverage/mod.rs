@@ -42,7 +42,7 @@
 
 use super::bands::{BAND_ROWS, Bands, Share};
 use super::blend;
-use crate::style::Color;
+use crate::paint::Color;
 
 /// Directions in the half-plane table, over the full turn.
 const ANGLES: usize = 256;

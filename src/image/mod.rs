@@ -1,4 +1,10 @@
-//! A plain RGBA8 image, the hand-off between the renderer, PNG output and image diffs.
+//! A plain RGBA8 image, the hand-off between the renderer, PNG output and image diffs:
+//! the type and its pixels (here), PNG encoding with resolution and metadata ([`png`]),
+//! and reading images back ([`decode`]: PNG and the image crate's formats, sizes checked
+//! before pixels are decoded).
+
+pub mod decode;
+pub mod png;
 
 use std::fmt;
 use std::ops::{Deref, DerefMut};
@@ -100,7 +106,7 @@ const HUGE_ENOUGH: usize = 4 << 20;
 /// contents and [`Clone`] look at the bytes only.
 ///
 /// ```
-/// use splinefig::raster::Pixels;
+/// use splinefig::image::Pixels;
 /// let px = Pixels::filled(8, [1, 2, 3, 4]).expect("memory for 2 pixels (8 bytes)");
 /// assert_eq!(px.into_vec(), [1, 2, 3, 4, 1, 2, 3, 4]);
 /// assert_eq!(Pixels::zeroed(4).map(Pixels::into_vec), Some(vec![0; 4]));

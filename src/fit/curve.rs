@@ -1,13 +1,19 @@
 //! Fitting the curves of a point file: knots, merged duplicates, closed curves, errors with file and line.
 
 use crate::error::{Error, Result};
-use crate::spline::{Cow, Curve, FitFailure, Warning, params, try_vec};
-use crate::{CubicSpline, EndCondition, FitOptions, Parameterization};
+use std::borrow::Cow;
+
+use crate::error::{FitFailure, Warning};
+use crate::input::Curve;
+use crate::spline::{
+    CubicSpline, EndCondition, FitOptions, NEAR_DUPLICATE, Parameterization, curve_size, distance,
+    try_vec,
+};
 
 /// A spline fitted to one [`Curve`] of a point file, with the source line of every knot.
 ///
 /// ```
-/// use splinefig::{FitOptions, Parameterization, input::Curve, spline::fit_curve};
+/// use splinefig::{FitOptions, Parameterization, input::Curve, fit::fit_curve};
 /// // Two equal points in a row are merged (chord-length knots need distinct points), said in a warning.
 /// let curve = Curve::new(vec![[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0]], 2);
 /// let chord = FitOptions { parameterization: Parameterization::ChordLength, ..Default::default() };
@@ -37,11 +43,6 @@ pub struct FittedCurve {
     pub block: usize,
 }
 
-/// Consecutive points closer than this fraction of the curve's size (the largest side of
-/// its bounding box) are merged for chord-length and centripetal knots: a step that short
-/// is rounding noise, and its direction would bend the curve into a hook.
-pub const NEAR_DUPLICATE: f64 = 1e-9;
-
 /// Fits one curve of a point file: computes the knots for the parameterization, merges
 /// consecutive points that coincide or lie closer than 1e-9 (`NEAR_DUPLICATE`) of the curve's
 /// size where chord-length or centripetal knots need distinct points (with a warning naming
@@ -49,7 +50,7 @@ pub const NEAR_DUPLICATE: f64 = 1e-9;
 /// and maps failures to errors that name the file and line.
 ///
 /// ```
-/// use splinefig::{EndCondition, FitOptions, input::Curve, spline::fit_curve};
+/// use splinefig::{EndCondition, FitOptions, input::Curve, fit::fit_curve};
 /// let square = Curve::new(vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]], 2);
 /// let closed = FitOptions { end_condition: EndCondition::Periodic, ..Default::default() };
 /// let fitted = fit_curve(&square, "square.csv", closed)?;
@@ -102,7 +103,7 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
 
     // Points closer than this are one point.
     let eps = NEAR_DUPLICATE * curve_size(&curve.points);
-    let close = |p: &[f64; 3], q: &[f64; 3]| p == q || params::distance(p, q) <= eps;
+    let close = |p: &[f64; 3], q: &[f64; 3]| p == q || distance(p, q) <= eps;
     let kept = kept_points(curve, param, eps, &mut |line, message| {
         warnings.push(Warning {
             source_name: source_name.to_string(),
@@ -280,19 +281,6 @@ fn check_tangents(
     Ok(())
 }
 
-/// The largest side of the points' bounding box.
-pub(super) fn curve_size(points: &[[f64; 3]]) -> f64 {
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for p in points {
-        for k in 0..3 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
-}
-
 /// The indices of the points kept when `param` needs distinct points and some neighbours
 /// lie within `eps` of each other (each merge is given to `warn` with its line); `None`
 /// when every point is kept.
@@ -302,7 +290,7 @@ fn kept_points(
     eps: f64,
     warn: &mut dyn FnMut(usize, String),
 ) -> Option<Vec<usize>> {
-    let close = |p: &[f64; 3], q: &[f64; 3]| p == q || params::distance(p, q) <= eps;
+    let close = |p: &[f64; 3], q: &[f64; 3]| p == q || distance(p, q) <= eps;
     let merge =
         param.needs_distinct_points() && curve.points.windows(2).any(|w| close(&w[0], &w[1]));
     if !merge {
@@ -318,7 +306,7 @@ fn kept_points(
                 } else {
                     format!(
                         "is {:.1e} from the point (closer than {NEAR_DUPLICATE:e} of the curve's size)",
-                        params::distance(q, p)
+                        distance(q, p)
                     )
                 };
                 warn(
@@ -377,7 +365,7 @@ fn fit_error(f: FitFailure, source_name: &str, first_line: usize, points: usize)
 /// The result is the one [`fit_curve`] gives.
 ///
 /// ```
-/// use splinefig::{FitOptions, input::Curve, spline::{fit_curve, refit_curve}};
+/// use splinefig::{FitOptions, input::Curve, fit::{fit_curve, refit_curve}};
 /// let a = Curve::new(vec![[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0]], 2);
 /// let b = Curve::new(vec![[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [2.0, 1.0, 0.0]], 2);
 /// let mut fitted = fit_curve(&a, "a.csv", FitOptions::default())?;
@@ -399,83 +387,31 @@ pub fn refit_curve(
     if options.end_condition == EndCondition::Natural
         && column_ok
         && !curve.is_lone_point()
-        && fitted.spline.dim == curve.dim
+        && fitted.spline.dim() == curve.dim
+        && let Ok(true) = fitted
+            .spline
+            .refit_natural(&curve.points, options, column_t)
     {
-        fitted.spline.options = options;
-        if let Ok(true) = fitted.spline.fit_natural_fused(
-            &curve.points,
-            curve.dim,
-            options.parameterization,
-            column_t,
-        ) {
-            fitted.lines.clear();
-            fitted
-                .lines
-                .try_reserve(curve.lines.len())
-                .map_err(|_| out_of_memory(source_name, curve.lines[0], curve.points.len()))?;
-            fitted.lines.extend_from_slice(&curve.lines);
-            fitted.labels.clone_from(&curve.labels);
-            fitted.name.clone_from(&curve.name);
-            fitted.warnings.clear();
-            fitted.series = curve.series;
-            fitted.dataset = curve.dataset;
-            fitted.block = curve.block;
-            return Ok(());
-        }
+        fitted.lines.clear();
+        fitted
+            .lines
+            .try_reserve(curve.lines.len())
+            .map_err(|_| out_of_memory(source_name, curve.lines[0], curve.points.len()))?;
+        fitted.lines.extend_from_slice(&curve.lines);
+        fitted.labels.clone_from(&curve.labels);
+        fitted.name.clone_from(&curve.name);
+        fitted.warnings.clear();
+        fitted.series = curve.series;
+        fitted.dataset = curve.dataset;
+        fitted.block = curve.block;
+        return Ok(());
     }
     *fitted = fit_curve(curve, source_name, options)?;
     Ok(())
 }
 
-pub(super) fn out_of_memory(source_name: &str, line: usize, points: usize) -> Error {
+pub(crate) fn out_of_memory(source_name: &str, line: usize, points: usize) -> Error {
     Error::LimitExceeded(format!(
         "{source_name}:{line}: not enough memory to fit {points} points"
     ))
-}
-/// A point file with every curve fitted.
-///
-/// ```
-/// use splinefig::{FitOptions, parse_points, pipeline::fit_point_file};
-/// let file = parse_points(b"x y\n0 0\n1 1\n2 0\n", "a.dat", &Default::default())?;
-/// let fitted = fit_point_file(&file, FitOptions::default())?;
-/// assert_eq!((fitted.source_name.as_str(), fitted.curves.len()), ("a.dat", 1));
-/// assert_eq!(fitted.to_data([1.0, 2.0, 0.0]), [1.0, 2.0, 0.0]); // fitted in data space
-/// # Ok::<(), splinefig::Error>(())
-/// ```
-#[derive(Clone, Debug)]
-pub struct FittedFile {
-    /// File name or `<stdin>`.
-    pub source_name: String,
-    /// The file's name line, if any (a default title).
-    pub title: Option<String>,
-    /// The first line when it was not data (a name line or a header), and what it was.
-    pub name_line: Option<crate::input::NameLine>,
-    /// Which coordinates were read from dates or times (seconds since 1970 UTC).
-    pub time_axes: [bool; 3],
-    /// The original text of each x value read from a date or time, by source line.
-    pub x_text: Vec<(usize, String)>,
-    /// The series of the file (each curve names its own by index).
-    pub series: Vec<crate::input::Series>,
-    /// One fitted spline per curve (piece of a series) of the file, lone points included.
-    pub curves: Vec<FittedCurve>,
-    /// Everything worth telling the user, in file order (reader and fit warnings).
-    pub warnings: Vec<crate::input::Warning>,
-    /// The coordinates (x, y, z) whose splines were fitted through log10 of the data (for a
-    /// log axis, `--fit-space axis`): on these the splines' values and coefficients are
-    /// log10 of data units. All `false` for a fit in data space.
-    pub log_coords: [bool; 3],
-}
-
-impl FittedFile {
-    /// Point `p` of a spline of this file in data units: 10^v on the coordinates fitted in
-    /// log space ([`FittedFile::log_coords`]), rounded to 15 significant digits so that a
-    /// data value comes back as it was read (100, not 99.99999999999997).
-    pub fn to_data(&self, p: [f64; 3]) -> [f64; 3] {
-        let mut q = p;
-        for k in (0..3).filter(|&k| self.log_coords[k]) {
-            let v = 10f64.powf(p[k]);
-            q[k] = format!("{v:.14e}").parse().unwrap_or(v);
-        }
-        q
-    }
 }

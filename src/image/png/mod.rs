@@ -4,7 +4,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use crate::error::{Error, Result};
-use crate::raster::Image;
+use crate::image::Image;
 
 mod filter;
 
@@ -19,7 +19,7 @@ pub use crate::encoding::Compression;
 /// `cargo bench --bench encode` measure it; the README has the tables).
 ///
 /// ```
-/// use splinefig::png_out::{Compression, encode_png};
+/// use splinefig::image::png::{Compression, encode_png};
 /// let img = splinefig::Image::from_rgba8(2, 2, vec![255; 16]).unwrap();
 /// let a = encode_png(&img, 300.0, Compression::Fast)?;
 /// assert_eq!(a, encode_png(&img, 300.0, Compression::Fast)?); // the same bytes every run
@@ -34,7 +34,7 @@ pub fn encode_png(image: &Image, dpi: f64, compression: Compression) -> Result<V
 /// characters), after `Software`.
 ///
 /// ```
-/// use splinefig::{Image, png_out::{Compression, encode_png_with_text}};
+/// use splinefig::{Image, image::png::{Compression, encode_png_with_text}};
 /// let png = encode_png_with_text(&Image::new(1, 1).unwrap(), 300.0, Compression::Fast, &[("Source", "run.csv")])?;
 /// assert!(png.windows(14).any(|w| w == b"Source\0run.csv"));
 /// # Ok::<(), splinefig::Error>(())
