@@ -26,12 +26,15 @@ use crate::util::numfmt::fmt_sig;
 /// assert!(text.contains("p.dat") && !text.contains("| "));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ExplainFormat {
     /// Aligned plain-text tables.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "Aligned text tables"))]
     Text,
     /// Markdown tables and LaTeX-style formulas, to paste into a report.
+    #[cfg_attr(feature = "cli", value(help = "Markdown tables with LaTeX formulas"))]
     Markdown,
 }
 

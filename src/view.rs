@@ -11,12 +11,15 @@ use crate::spline::CubicSpline;
 /// use splinefig::view::Scale;
 /// assert_eq!(Scale::default(), Scale::Linear);
 /// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Scale {
     /// Equal steps of data are equal steps on the page.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "Linear"))]
     Linear,
     /// Base-10 logarithmic: equal ratios are equal steps; data must be positive.
+    #[cfg_attr(feature = "cli", value(help = "Base-10 logarithmic"))]
     Log,
 }
 

@@ -467,3 +467,27 @@ fn no_glob_imports_of_the_parent_outside_tests() {
         .collect();
     assert!(globbing.is_empty(), "use super::* in {globbing:?}");
 }
+
+/// The command's value enums are the library's (they derive clap's `ValueEnum` under the
+/// `cli` feature): an enum of its own only where the command has a value the library has
+/// no variant for (`--delimiter auto`, `--bc clamped` without its tangents, `explain
+/// --coord all`, the diff report's text or JSON).
+#[test]
+fn the_command_mirrors_no_library_enum() {
+    let mut files = Vec::new();
+    rust_files(&crate::common::root().join("src/cli"), &mut files);
+    let mut own = Vec::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        for line in text.lines() {
+            if let Some(rest) = line.trim_start().strip_prefix("pub enum ") {
+                let name = rest.trim_end_matches(" {");
+                if name.ends_with("Arg") {
+                    own.push(name.to_string());
+                }
+            }
+        }
+    }
+    own.sort();
+    assert_eq!(own, ["BcArg", "CoordArg", "DelimiterArg", "DiffFormatArg"]);
+}

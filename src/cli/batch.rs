@@ -116,12 +116,7 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
     let style = args.style.style().map_err(UsageError)?;
     style.validate()?;
     let fit = args.fit.fit_options().map_err(UsageError)?;
-    let mut jobs = batch::plan_as(
-        &args.inputs,
-        args.recursive,
-        &args.out_dir,
-        args.format.format(),
-    )?;
+    let mut jobs = batch::plan_as(&args.inputs, args.recursive, &args.out_dir, args.format)?;
     let mut options = batch::BatchOptions {
         jobs: args.jobs.map(|n| n as usize),
         skip_up_to_date: args.skip_up_to_date,
@@ -133,7 +128,7 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
         fit,
         style,
         style_file: args.style.style_file.clone(),
-        format: args.format.format(),
+        format: args.format,
         inputs: crate::util::output::Inputs::new(),
         out_dir: Some(args.out_dir.clone()),
     };

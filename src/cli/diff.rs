@@ -50,8 +50,8 @@ pub struct DiffArgs {
     pub allow_size_mismatch: bool,
 
     /// How the diff image shows the differences.
-    #[arg(long, value_enum, default_value_t = DiffStyleArg::Overlay)]
-    pub diff_style: DiffStyleArg,
+    #[arg(long, value_enum, default_value_t = crate::diff::DiffStyle::Overlay)]
+    pub diff_style: crate::diff::DiffStyle,
 
     /// The diff image shows only the differences, transparent elsewhere (pixelmatch's
     /// diffMask; the same as --diff-style mask).
@@ -60,8 +60,8 @@ pub struct DiffArgs {
 
     /// What translucent pixels are blended over: white (pixelmatch's rule, the default) or a
     /// grey checkerboard (a transparent pixel then differs from an opaque white one).
-    #[arg(long, value_enum, default_value_t = AlphaBackgroundArg::White)]
-    pub alpha_background: AlphaBackgroundArg,
+    #[arg(long, value_enum, default_value_t = crate::diff::AlphaBackground::White)]
+    pub alpha_background: crate::diff::AlphaBackground,
 
     /// How strongly unchanged pixels show in the diff image, 0 to 1 (pixelmatch's alpha).
     #[arg(long, value_name = "A", default_value_t = 0.1)]
@@ -139,26 +139,6 @@ pub struct DiffArgs {
     pub prune: bool,
 }
 
-/// `diff --diff-style`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum DiffStyleArg {
-    /// Faded image with differences in --diff-color, anti-aliasing in --aa-color (pixelmatch's picture).
-    Overlay,
-    /// Differences only, transparent elsewhere.
-    Mask,
-    /// Expected | overlay | actual.
-    SideBySide,
-}
-
-/// `diff --alpha-background`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum AlphaBackgroundArg {
-    /// White, as pixelmatch.
-    White,
-    /// An 8-pixel grey checkerboard.
-    Checkerboard,
-}
-
 fn rgb(s: &str) -> Result<[u8; 3], String> {
     let c = crate::Color::parse(s)?;
     if c.a != 255 {
@@ -185,17 +165,9 @@ impl DiffArgs {
             ignore: self.ignore.clone(),
             ignore_mask: None,
             allow_size_mismatch: self.allow_size_mismatch,
-            style: match self.diff_style {
-                _ if self.diff_mask => crate::diff::DiffStyle::Mask,
-                DiffStyleArg::Overlay => crate::diff::DiffStyle::Overlay,
-                DiffStyleArg::Mask => crate::diff::DiffStyle::Mask,
-                DiffStyleArg::SideBySide => crate::diff::DiffStyle::SideBySide,
-            },
+            style: self.diff_style,
             want_image: self.output.is_some(),
-            alpha_background: match self.alpha_background {
-                AlphaBackgroundArg::White => crate::diff::AlphaBackground::White,
-                AlphaBackgroundArg::Checkerboard => crate::diff::AlphaBackground::Checkerboard,
-            },
+            alpha_background: self.alpha_background,
             fade: self.alpha,
             aa_color: self.aa_color,
             diff_color: self.diff_color,

@@ -2,6 +2,9 @@
 
 use std::path::PathBuf;
 
+use crate::report::{SampleFormat, TableFormat};
+use crate::style::FitSpace;
+use crate::view::Scale;
 use crate::{
     EndCondition, FitOptions, Parameterization, ReadOptions, input::ColumnRef, input::Delimiter,
     input::IndexSelection,
@@ -23,8 +26,8 @@ pub struct ExplainArgs {
     pub coord: CoordArg,
 
     /// Plain text, or Markdown with LaTeX formulas for reports.
-    #[arg(long, value_enum, default_value_t = ExplainFormatArg::Text)]
-    pub format: ExplainFormatArg,
+    #[arg(long, value_enum, default_value_t = crate::explain::ExplainFormat::Text)]
+    pub format: crate::explain::ExplainFormat,
 }
 
 /// `explain --coord`.
@@ -40,15 +43,6 @@ pub enum CoordArg {
     All,
 }
 
-/// `explain --format`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ExplainFormatArg {
-    /// Aligned text tables.
-    Text,
-    /// Markdown tables with LaTeX formulas.
-    Markdown,
-}
-
 impl ExplainArgs {
     /// The explain options.
     pub fn options(&self) -> crate::explain::ExplainOptions {
@@ -60,10 +54,7 @@ impl ExplainArgs {
                 CoordArg::Z => Some(2),
                 CoordArg::All => None,
             },
-            format: match self.format {
-                ExplainFormatArg::Text => crate::explain::ExplainFormat::Text,
-                ExplainFormatArg::Markdown => crate::explain::ExplainFormat::Markdown,
-            },
+            format: self.format,
         }
     }
 }
@@ -135,8 +126,8 @@ pub struct FitOpts {
 
     /// Parameterization: t_i = i (uniform), cumulative chord length, its square root
     /// (centripetal), or the file's `t` column.
-    #[arg(long, value_enum, default_value_t = ParamArg::Uniform)]
-    pub param: ParamArg,
+    #[arg(long, value_enum, default_value_t = Parameterization::Uniform)]
+    pub param: Parameterization,
 
     /// End condition ("boundary"): natural (S'' = 0), not-a-knot, clamped (needs
     /// --start-tangent/--end-tangent) or periodic (a closed curve) [default: natural;
@@ -184,19 +175,6 @@ pub enum DelimiterArg {
     Whitespace,
 }
 
-/// `--param`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ParamArg {
-    /// t_i = i (the article's choice).
-    Uniform,
-    /// t_i = t_{i-1} + |P_i - P_{i-1}|.
-    Chord,
-    /// t_i = t_{i-1} + |P_i - P_{i-1}|^0.5.
-    Centripetal,
-    /// t from the column named t.
-    Column,
-}
-
 /// `--bc`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum BcArg {
@@ -220,8 +198,8 @@ pub struct FitArgs {
     pub scales: ScaleArgs,
 
     /// Output format.
-    #[arg(long, value_enum, default_value_t = FitFormatArg::Table)]
-    pub format: FitFormatArg,
+    #[arg(long, value_enum, default_value_t = TableFormat::Table)]
+    pub format: TableFormat,
 
     /// With --format json: leave out the arc_length fields (per curve and segment), a third
     /// of the time of a big fit.
@@ -235,57 +213,28 @@ pub struct FitArgs {
 pub struct ScaleArgs {
     /// Fit x as a log axis shows it: through log10 x (fit and sample write it as log10_x /
     /// `log10_axes`; sample writes data units).
-    #[arg(long, value_enum, default_value_t = ScaleArg::Linear)]
-    pub xscale: ScaleArg,
+    #[arg(long, value_enum, default_value_t = Scale::Linear)]
+    pub xscale: Scale,
 
     /// Fit y as a log axis shows it: through log10 y.
-    #[arg(long, value_enum, default_value_t = ScaleArg::Linear)]
-    pub yscale: ScaleArg,
+    #[arg(long, value_enum, default_value_t = Scale::Linear)]
+    pub yscale: Scale,
 
     /// Where splines are fitted on a log axis: axis (through log10 of the data) or data.
-    #[arg(long, value_enum, default_value_t = FitSpaceArg::Axis)]
-    pub fit_space: FitSpaceArg,
-}
-
-/// `--xscale`, `--yscale`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ScaleArg {
-    /// Linear.
-    Linear,
-    /// Base-10 logarithmic.
-    Log,
-}
-
-/// `--fit-space`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum FitSpaceArg {
-    /// Through log10 of the data on a log axis.
-    Axis,
-    /// In data space.
-    Data,
+    #[arg(long, value_enum, default_value_t = FitSpace::Axis)]
+    pub fit_space: FitSpace,
 }
 
 impl ScaleArgs {
     /// The coordinates fitted in log space.
     pub fn log_coords(&self) -> [bool; 3] {
-        let axis = self.fit_space == FitSpaceArg::Axis;
+        let axis = self.fit_space == FitSpace::Axis;
         [
-            axis && self.xscale == ScaleArg::Log,
-            axis && self.yscale == ScaleArg::Log,
+            axis && self.xscale == Scale::Log,
+            axis && self.yscale == Scale::Log,
             false,
         ]
     }
-}
-
-/// `fit --format`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum FitFormatArg {
-    /// Readable tables, one per curve and coordinate.
-    Table,
-    /// One JSON object with every curve's knots, S'' and segment coefficients.
-    Json,
-    /// One row per segment and coordinate.
-    Csv,
 }
 
 /// `splinefig sample`.
@@ -331,8 +280,8 @@ pub struct SampleArgs {
     pub derivatives: bool,
 
     /// Output format.
-    #[arg(long, value_enum, default_value_t = SampleFormatArg::Csv)]
-    pub format: SampleFormatArg,
+    #[arg(long, value_enum, default_value_t = SampleFormat::Csv)]
+    pub format: SampleFormat,
 }
 
 impl SampleArgs {
@@ -351,21 +300,12 @@ impl SampleArgs {
     }
 }
 
-/// `sample --format`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum SampleFormatArg {
-    /// curve,segment,t,x,y[,z][,dx,dy[,dz]]
-    Csv,
-    /// {"curves":[{"curve":0,"samples":[...]}]}
-    Json,
-}
-
 impl FitOpts {
     /// How to read the files.
     pub fn read_options(&self) -> ReadOptions {
         ReadOptions {
             columns: self.columns.clone(),
-            t_column: self.param == ParamArg::Column,
+            t_column: self.param == Parameterization::Column,
             label_column: None,
             three_d: self.three_d,
             missing: self.missing.clone(),
@@ -385,12 +325,7 @@ impl FitOpts {
 
     /// The fit options, or a usage error naming the flags that do not fit together.
     pub fn fit_options(&self) -> Result<FitOptions, String> {
-        let parameterization = match self.param {
-            ParamArg::Uniform => Parameterization::Uniform,
-            ParamArg::Chord => Parameterization::ChordLength,
-            ParamArg::Centripetal => Parameterization::Centripetal,
-            ParamArg::Column => Parameterization::Column,
-        };
+        let parameterization = self.param;
         let bc = match (self.bc, self.closed) {
             (None, true) | (Some(BcArg::Periodic), _) => BcArg::Periodic,
             (Some(other), true) => {

@@ -36,7 +36,7 @@ pub use run::run_args;
 use clap::{Parser, Subcommand};
 
 pub use diff::{DiffArgs, DiffFormatArg};
-pub use fit::{ExplainArgs, FitArgs, FitFormatArg, InputArgs, SampleArgs, SampleFormatArg};
+pub use fit::{ExplainArgs, FitArgs, InputArgs, SampleArgs};
 pub use golden::{GoldenAction, GoldenArgs};
 pub use render::{BatchArgs, MergeManifestsArgs, RenderArgs};
 pub use style::StyleCmdArgs;

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use anyhow::Context;
-use clap::{Args, ValueEnum};
+use clap::Args;
 
 use super::UsageError;
 use super::run::refuse_closed_stdout;
@@ -29,7 +29,7 @@ pub struct RenderArgs {
 
     /// Output format, over the output's extension.
     #[arg(long, value_enum, help_heading = "Output")]
-    pub format: Option<FormatArg>,
+    pub format: Option<OutputFormat>,
 
     /// Print where the time went (parse, fit, view, flatten, canvas, stroke, markers, text,
     /// encode, write) to stderr; the variable SPLINEFIG_TIMING=1 does the same.
@@ -55,8 +55,8 @@ pub struct BatchArgs {
     pub out_dir: PathBuf,
 
     /// The figures' format: png (the default), svg or pdf; the outputs' extension follows.
-    #[arg(long, value_enum, default_value_t = FormatArg::Png)]
-    pub format: FormatArg,
+    #[arg(long, value_enum, default_value_t = OutputFormat::Png)]
+    pub format: OutputFormat,
 
     /// Worker threads (default: all cores).
     #[arg(short = 'j', long = "jobs", value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1024))]
@@ -145,28 +145,6 @@ fn parse_shard(s: &str) -> Result<(u32, u32), String> {
     Ok((k, n))
 }
 
-/// `--format` of figures.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum FormatArg {
-    /// PNG image.
-    Png,
-    /// SVG 1.1 vector image.
-    Svg,
-    /// PDF document.
-    Pdf,
-}
-
-impl FormatArg {
-    /// The library's format.
-    pub fn format(self) -> OutputFormat {
-        match self {
-            FormatArg::Png => OutputFormat::Png,
-            FormatArg::Svg => OutputFormat::Svg,
-            FormatArg::Pdf => OutputFormat::Pdf,
-        }
-    }
-}
-
 /// `render`: fit, draw, encode, write atomically.
 pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
     if args.output.as_os_str() == "-" {
@@ -184,7 +162,7 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
         inputs.add(f);
     }
     inputs.check(&args.output)?;
-    let format = crate::OutputFormat::choose(args.format.map(|f| f.format()), &args.output)
+    let format = crate::OutputFormat::choose(args.format, &args.output)
         .map_err(|e| UsageError(e.to_string()))?;
     let style = args.style.style().map_err(UsageError)?;
     style.validate()?;

@@ -6,8 +6,8 @@ use std::io::{self, Write};
 
 use anyhow::Context;
 
-use super::{Cli, Command, FitFormatArg, InputArgs, SampleFormatArg};
-use crate::{fit::FittedFile, report::SampleFormat, report::TableFormat};
+use super::{Cli, Command, InputArgs};
+use crate::{fit::FittedFile, report::TableFormat};
 
 /// Exit code of every error: bad input, a bad option, a refused limit, a failed write (as
 /// clap uses for usage errors). 1 means only "the images differ" (`diff`) or "some files
@@ -144,11 +144,7 @@ fn is_broken_pipe(err: &anyhow::Error) -> bool {
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Fit(args) => {
-            let format = match args.format {
-                FitFormatArg::Table => TableFormat::Table,
-                FitFormatArg::Json => TableFormat::Json,
-                FitFormatArg::Csv => TableFormat::Csv,
-            };
+            let format = args.format;
             if args.no_arc_length && format != TableFormat::Json {
                 return Err(UsageError(
                     "--no-arc-length goes with --format json (the table and the CSV have no arc lengths)".into(),
@@ -201,10 +197,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Sample(args) => {
             let file = fit(&args.input, args.scales.log_coords())?;
-            let format = match args.format {
-                SampleFormatArg::Csv => SampleFormat::Csv,
-                SampleFormatArg::Json => SampleFormat::Json,
-            };
+            let format = args.format;
             refuse_closed_stdout()?;
             let stdout = io::stdout();
             let mut out = io::BufWriter::new(stdout.lock());

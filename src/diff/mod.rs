@@ -52,15 +52,27 @@ pub const MAX_YIQ_DELTA: f64 = 35215.0;
 /// assert_eq!(Image::open(&d)?.width, 12); // expected | overlay | actual
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum DiffStyle {
     /// Unchanged pixels faded grey, differences red (or `diff_color_alt` where ACTUAL is
     /// darker), anti-aliasing yellow: pixelmatch's picture.
     #[default]
+    #[cfg_attr(
+        feature = "cli",
+        value(
+            help = "Faded image with differences in --diff-color, anti-aliasing in --aa-color (pixelmatch's picture)"
+        )
+    )]
     Overlay,
     /// Only the differences, transparent elsewhere.
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "Differences only, transparent elsewhere")
+    )]
     Mask,
     /// EXPECTED | overlay | ACTUAL.
+    #[cfg_attr(feature = "cli", value(help = "Expected | overlay | actual"))]
     SideBySide,
 }
 
@@ -74,12 +86,15 @@ pub enum DiffStyle {
 /// assert_eq!(color_delta_on(clear, white, 0, 0, AlphaBackground::White), 0.0);
 /// assert_ne!(color_delta_on(clear, white, 8, 0, AlphaBackground::Checkerboard), 0.0);
 /// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum AlphaBackground {
     /// White, as pixelmatch: a transparent pixel equals an opaque white one.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "White, as pixelmatch"))]
     White,
     /// An 8-pixel checkerboard of 255 and 204 grey: transparency itself shows.
+    #[cfg_attr(feature = "cli", value(help = "An 8-pixel grey checkerboard"))]
     Checkerboard,
 }
 

@@ -53,13 +53,17 @@ pub fn render(list: &DisplayList, timings: Option<&mut Timings>) -> Result<Image
 /// assert!(OutputFormat::choose(None, Path::new("figure")).is_err()); // never guessed
 /// # Ok::<(), splinefig::Error>(())
 /// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum OutputFormat {
     /// PNG (the raster backend).
+    #[cfg_attr(feature = "cli", value(help = "PNG image"))]
     Png,
     /// SVG 1.1.
+    #[cfg_attr(feature = "cli", value(help = "SVG 1.1 vector image"))]
     Svg,
     /// PDF.
+    #[cfg_attr(feature = "cli", value(help = "PDF document"))]
     Pdf,
 }
 

@@ -30,14 +30,24 @@ mod floats;
 /// assert_eq!(v["curves"][0]["segments"].as_array().map(Vec::len), Some(2));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum TableFormat {
     /// One readable table per curve and coordinate, like the article's.
     #[default]
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "Readable tables, one per curve and coordinate")
+    )]
     Table,
     /// `{"curves":[...]}`, see [`write_fit`].
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "One JSON object with every curve's knots, S'' and segment coefficients")
+    )]
     Json,
     /// `curve,segment,coordinate,t0,t1,a,b,c,d`.
+    #[cfg_attr(feature = "cli", value(help = "One row per segment and coordinate"))]
     Csv,
 }
 
@@ -55,12 +65,18 @@ pub enum TableFormat {
 /// assert_eq!(text.lines().count(), 1 + 5);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum SampleFormat {
     /// `curve,segment,t,x,y[,z][,dx,dy[,dz]],dataset,block`.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "curve,segment,t,x,y[,z][,dx,dy[,dz]]"))]
     Csv,
     /// `{"curves":[{"curve":0,"dataset":0,"block":0,"samples":[{"segment":0,"t":0.0,"point":[..],"derivative":[..]}]}]}`.
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "{\"curves\":[{\"curve\":0,\"samples\":[...]}]}")
+    )]
     Json,
 }
 

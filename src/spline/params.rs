@@ -15,18 +15,26 @@
 /// assert_eq!(Spline::fit(&pts, centripetal)?.knots()[2], 5f64.sqrt() + 1.0);
 /// # Ok::<(), splinefig::Error>(())
 /// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Parameterization {
     /// `t_i = i`, the reference article's choice. Every `h_i = 1`.
     #[default]
+    #[cfg_attr(feature = "cli", value(help = "t_i = i (the article's choice)"))]
     Uniform,
     /// `t_i = t_{i-1} + |P_i - P_{i-1}|`: parameter proportional to chord length, so the
     /// parametric speed is close to constant on evenly curved data.
+    #[cfg_attr(
+        feature = "cli",
+        value(name = "chord", help = "t_i = t_{i-1} + |P_i - P_{i-1}|")
+    )]
     ChordLength,
     /// `t_i = t_{i-1} + |P_i - P_{i-1}|^(1/2)` (Lee 1989): avoids cusps, self-intersections
     /// and overshoot on unevenly spaced points (Yuksel, Schaefer and Keyser 2011).
+    #[cfg_attr(feature = "cli", value(help = "t_i = t_{i-1} + |P_i - P_{i-1}|^0.5"))]
     Centripetal,
     /// `t_i` from the point file's `t` column; must increase strictly.
+    #[cfg_attr(feature = "cli", value(help = "t from the column named t"))]
     Column,
 }
 

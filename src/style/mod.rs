@@ -53,13 +53,19 @@ pub enum SeriesStyle {
 /// assert_eq!(Figure::new().set("fit-space", "data")?.resolved_style()?.fit_space, FitSpace::Data);
 /// # Ok::<(), splinefig::Error>(())
 /// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum FitSpace {
     /// In the axis' own space: through log10 of the data on a log axis (the default), so
     /// the curve never dips across decades between its points nor reaches zero.
     #[default]
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "Through log10 of the data on a log axis")
+    )]
     Axis,
     /// In data space, drawn through the log mapping (what splinefig did before 0.2).
+    #[cfg_attr(feature = "cli", value(help = "In data space"))]
     Data,
 }
 
