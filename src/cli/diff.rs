@@ -165,7 +165,11 @@ impl DiffArgs {
             ignore: self.ignore.clone(),
             ignore_mask: None,
             allow_size_mismatch: self.allow_size_mismatch,
-            style: self.diff_style,
+            style: if self.diff_mask {
+                crate::diff::DiffStyle::Mask
+            } else {
+                self.diff_style
+            },
             want_image: self.output.is_some(),
             alpha_background: self.alpha_background,
             fade: self.alpha,
