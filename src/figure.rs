@@ -222,7 +222,7 @@ impl Figure {
     /// use splinefig::Figure;
     ///
     /// let f = Figure::new().set("dpi", "300")?.set("size", "8cmx6cm")?;
-    /// assert_eq!(f.resolved_style()?.width, 945); // 8 cm at 300 dpi
+    /// assert_eq!(f.resolved_style()?.view.width, 945); // 8 cm at 300 dpi
     /// assert!(Figure::new().set("strok-color", "red").is_err()); // did you mean stroke-color?
     /// # Ok::<(), splinefig::Error>(())
     /// ```

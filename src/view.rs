@@ -56,7 +56,7 @@ pub enum View {
 /// ```
 /// use splinefig::Style;
 /// use splinefig::view::Aspect;
-/// assert_eq!(Style::default().view_options().aspect, Aspect::Auto);
+/// assert_eq!(Style::default().view.aspect, Aspect::Auto);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Aspect {
@@ -158,7 +158,7 @@ impl Projection {
 /// use splinefig::{Style, prelude::*};
 /// use splinefig::view::viewport;
 /// let s = Spline::fit([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
-/// let v = viewport(&[s.as_inner()], 2, &Style::default().view_options())?;
+/// let v = viewport(&[s.as_inner()], 2, &Style::default().view)?;
 /// let [left, top, right, bottom] = v.plot;
 /// assert!(left < right && top < bottom);
 /// # Ok::<(), splinefig::Error>(())
@@ -186,12 +186,14 @@ pub struct Viewport {
 }
 
 /// What the geometry of a figure depends on: its size, margins, projection, aspect,
-/// window and scales (the geometric part of a figure's style: `Style::view_options`).
+/// window and scales, in pixels and data units: the geometric part of a figure's style
+/// ([`Style::view`](crate::Style::view)), which the view stage takes alone.
 ///
 /// ```
-/// use splinefig::Style;
-/// let opts = Style::default().view_options();
-/// assert_eq!((opts.width, opts.height), (Style::default().width, Style::default().height));
+/// use splinefig::{Style, view::ViewOptions};
+/// let style = Style { view: ViewOptions { width: 800, height: 600, ..Default::default() }, ..Default::default() };
+/// assert_eq!((style.view.width, style.view.height), (800, 600));
+/// assert_eq!(ViewOptions::default(), Style::default().view); // one set of defaults
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViewOptions {
@@ -202,7 +204,7 @@ pub struct ViewOptions {
     /// Empty border, pixels.
     pub margin: f64,
     /// Projection; `None` for xy (2D data) or iso (3D data).
-    pub view: Option<View>,
+    pub projection: Option<View>,
     /// Axis scales.
     pub aspect: Aspect,
     /// Fixed window along the horizontal axis, data units.
@@ -216,6 +218,25 @@ pub struct ViewOptions {
     /// The splines' values along the horizontal and vertical axis are log10 of the data
     /// already (fitted in a log axis' space): they are drawn linearly in axis coordinates.
     pub fitted_log: [bool; 2],
+}
+
+impl Default for ViewOptions {
+    /// 1600 x 1200 pixels, a margin of 32/3 pixels (8 pt at 96 dpi), the data's own
+    /// projection and window, linear scales.
+    fn default() -> ViewOptions {
+        ViewOptions {
+            width: 1600,
+            height: 1200,
+            margin: 32.0 / 3.0,
+            projection: None,
+            aspect: Aspect::Auto,
+            xlim: None,
+            ylim: None,
+            xscale: Scale::Linear,
+            yscale: Scale::Linear,
+            fitted_log: [false, false],
+        }
+    }
 }
 
 impl Viewport {
@@ -285,7 +306,7 @@ pub fn flat_axes(view: View) -> Option<(usize, usize)> {
 /// use splinefig::{Style, prelude::*};
 /// use splinefig::view::viewport;
 /// let s = Spline::fit([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
-/// let v = viewport(&[s.as_inner()], 2, &Style::default().view_options())?;
+/// let v = viewport(&[s.as_inner()], 2, &Style::default().view)?;
 /// // The data's left end maps to the plot area's left edge or inside it.
 /// let p = v.map([0.0, 0.0, 0.0]).expect("a linear view maps every point");
 /// assert!(p[0] >= v.plot[0] - 1e-9);
@@ -317,7 +338,7 @@ pub fn projection(view: Option<View>, dim: usize) -> (View, Projection) {
 /// use splinefig::view::viewport_in;
 /// let s = Spline::fit([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], FitOptions::default())?;
 /// let plot = [10.0, 10.0, 210.0, 110.0];
-/// let v = viewport_in(&[s.as_inner()], 2, &Style::default().view_options(), plot, &[])?;
+/// let v = viewport_in(&[s.as_inner()], 2, &Style::default().view, plot, &[])?;
 /// assert_eq!(v.plot, plot);
 /// # Ok::<(), splinefig::Error>(())
 /// ```
@@ -342,7 +363,7 @@ pub(crate) fn viewport_in_cached(
     extra: &[[f64; 3]],
     cache: &mut Option<[(f64, f64); 2]>,
 ) -> Result<Viewport> {
-    let (view, proj) = projection(opts.view, dim);
+    let (view, proj) = projection(opts.projection, dim);
     let plane = matches!(view, View::Xy | View::Xz | View::Yz);
     let log = [opts.xscale == Scale::Log, opts.yscale == Scale::Log];
     if log != [false, false] && !plane {
@@ -524,12 +545,15 @@ mod tests {
         let pts = [[0.0, 0.0, 0.0], [10.0, 5.0, 0.0], [20.0, 0.0, 0.0]];
         let s = CubicSpline::fit(&pts, 2, vec![0.0, 1.0, 2.0], FitOptions::default()).unwrap();
         let style = Style {
-            width: 400,
-            height: 300,
-            margin: 20.0,
+            view: crate::view::ViewOptions {
+                width: 400,
+                height: 300,
+                margin: 20.0,
+                ..Default::default()
+            },
             ..Style::default()
         };
-        let v = viewport(&[&s], 2, &style.view_options()).unwrap();
+        let v = viewport(&[&s], 2, &style.view).unwrap();
         let (lo, hi) = (
             v.transform.apply([0.0, 0.0, 0.0]),
             v.transform.apply([20.0, 0.0, 0.0]),

@@ -83,7 +83,10 @@ fn rendered_deviation(file: &str, code: &str, param: Parameterization) -> f64 {
     // One scale on both axes: pixels map back to data units by one factor.
     let style = Style {
         marker: MarkerShape::None,
-        aspect: splinefig::style::Aspect::Equal,
+        view: splinefig::view::ViewOptions {
+            aspect: splinefig::view::Aspect::Equal,
+            ..Default::default()
+        },
         ..Style::default()
     };
     let figure = build_figure(&fitted, &style, None).unwrap();

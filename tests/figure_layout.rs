@@ -8,7 +8,7 @@ use crate::common::root;
 use splinefig::{
     Color, FitOptions, ReadOptions, Style, display::Item, display::display_list, fit::FittedFile,
     scene::build_figure, scene::file_viewport, style::Dash, style::MarkerShape, style::Palette,
-    style::PointLabels, style::Scale, style::SeriesStyle, style::View, text::TextStyle,
+    style::PointLabels, style::SeriesStyle, text::TextStyle, view::Scale, view::View,
 };
 
 pub(crate) fn load(input: &str) -> FittedFile {
@@ -21,9 +21,12 @@ pub(crate) fn load_with(input: &str, read: &ReadOptions, fit: FitOptions) -> Fit
 
 pub(crate) fn axes(width: u32, height: u32) -> Style {
     Style {
-        width,
-        height,
         axes: true,
+        view: splinefig::view::ViewOptions {
+            width,
+            height,
+            ..Default::default()
+        },
         ..Style::default()
     }
 }
@@ -149,8 +152,11 @@ fn coordinate_labels_keep_the_digits_that_tell_neighbours_apart() {
     let style = Style {
         labels: Some(PointLabels::Coords),
         ..Style {
-            width: 1200,
-            height: 900,
+            view: splinefig::view::ViewOptions {
+                width: 1200,
+                height: 900,
+                ..Default::default()
+            },
             ..Style::default()
         }
     };
@@ -188,8 +194,11 @@ fn overlays_fit_inside_the_plot_in_their_own_colours_above_the_markers() {
                 axes(600, 400)
             } else {
                 Style {
-                    width: 600,
-                    height: 400,
+                    view: splinefig::view::ViewOptions {
+                        width: 600,
+                        height: 400,
+                        ..Default::default()
+                    },
                     ..Style::default()
                 }
             }
@@ -267,7 +276,7 @@ fn the_axis_factor_keeps_a_gap_after_the_last_tick_label() {
     );
     // ...and stays inside the image.
     let w = ts.width_plain(a.x_exponent.as_deref().unwrap(), a.font_px);
-    assert!(a.x_exponent_x + w <= f64::from(style.width));
+    assert!(a.x_exponent_x + w <= f64::from(style.view.width));
 }
 
 #[test]
@@ -389,7 +398,10 @@ fn the_legend_covers_no_curve_or_marker_and_never_leaves_the_image() {
 fn a_window_on_one_axis_is_shown_exactly_and_the_other_adapts() {
     let file = load("examples/seed.csv");
     let style = Style {
-        xlim: Some([2500.0, 4500.0]),
+        view: splinefig::view::ViewOptions {
+            xlim: Some([2500.0, 4500.0]),
+            ..(axes(600, 400)).view
+        },
         ..axes(600, 400)
     };
     let vp = file_viewport(&file, &style).unwrap();
@@ -399,7 +411,10 @@ fn a_window_on_one_axis_is_shown_exactly_and_the_other_adapts() {
         "{x:?}"
     );
     let style = Style {
-        ylim: Some([1500.0, 2000.0]),
+        view: splinefig::view::ViewOptions {
+            ylim: Some([1500.0, 2000.0]),
+            ..(axes(600, 400)).view
+        },
         ..axes(600, 400)
     };
     let (_, y) = file_viewport(&file, &style).unwrap().window();
@@ -413,9 +428,12 @@ fn a_window_on_one_axis_is_shown_exactly_and_the_other_adapts() {
 fn tight_margins_fit_a_wide_short_figure() {
     let file = load("examples/seed.csv");
     let style = Style {
-        width: 576,
-        height: 96,
         axes: true,
+        view: splinefig::view::ViewOptions {
+            width: 576,
+            height: 96,
+            ..Default::default()
+        },
         ..Style::default()
     };
     let fig = build_figure(&file, &style, None).unwrap();
@@ -429,7 +447,10 @@ fn tight_margins_fit_a_wide_short_figure() {
 fn log_axes_space_decades_evenly_and_refuse_non_positive_data() {
     let file = load("tests/data/layout/decay.csv");
     let style = Style {
-        yscale: Scale::Log,
+        view: splinefig::view::ViewOptions {
+            yscale: Scale::Log,
+            ..(axes(600, 400)).view
+        },
         ..axes(600, 400)
     };
     let fig = build_figure(&file, &style, None).unwrap();
@@ -461,7 +482,10 @@ fn log_axes_space_decades_evenly_and_refuse_non_positive_data() {
     let e = build_figure(
         &load("examples/seed.csv"),
         &Style {
-            yscale: Scale::Log,
+            view: splinefig::view::ViewOptions {
+                yscale: Scale::Log,
+                ..Default::default()
+            },
             ..Style::default()
         },
         None,
@@ -471,7 +495,10 @@ fn log_axes_space_decades_evenly_and_refuse_non_positive_data() {
     let e = build_figure(
         &zero,
         &Style {
-            yscale: Scale::Log,
+            view: splinefig::view::ViewOptions {
+                yscale: Scale::Log,
+                ..Default::default()
+            },
             ..Style::default()
         },
         None,
@@ -506,8 +533,11 @@ fn a_3d_view_with_axes_gets_a_box_and_crossings_get_halos() {
     let style = Style {
         axes: true,
         ..Style {
-            width: 600,
-            height: 600,
+            view: splinefig::view::ViewOptions {
+                width: 600,
+                height: 600,
+                ..Default::default()
+            },
             ..Style::default()
         }
     };
@@ -562,10 +592,13 @@ fn a_3d_view_with_axes_gets_a_box_and_crossings_get_halos() {
         },
     );
     let style = Style {
-        view: Some(View::Angles {
-            azimuth: 30.0,
-            elevation: 70.0,
-        }),
+        view: splinefig::view::ViewOptions {
+            projection: Some(View::Angles {
+                azimuth: 30.0,
+                elevation: 70.0,
+            }),
+            ..Default::default()
+        },
         ..Style::default()
     };
     let fig = build_figure(&knot, &style, None).unwrap();

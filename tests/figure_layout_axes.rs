@@ -7,8 +7,8 @@ use crate::common::fit_file;
 use crate::figure_layout::{axes, contains, load};
 use splinefig::{
     FitOptions, ReadOptions, Style, display::Item, display::display_list, fit::FittedFile,
-    scene::build_figure, style::MarkerShape, style::PointLabels, style::Scale, style::View,
-    text::TextStyle,
+    scene::build_figure, style::MarkerShape, style::PointLabels, text::TextStyle, view::Scale,
+    view::View,
 };
 
 /// The labels of an axis as numbers (the minus sign read as `-`).
@@ -34,7 +34,10 @@ fn every_axis_of_two_centimetres_or_more_has_three_to_one_per_cm_labels_in_nice_
     let cm = |px: f64, dpi: f64| px / (dpi / 2.54);
     let at = |w: u32, h: u32, dpi: f64| Style {
         dpi,
-        aspect: splinefig::style::Aspect::Fill,
+        view: splinefig::view::ViewOptions {
+            aspect: splinefig::view::Aspect::Fill,
+            ..(axes(w, h)).view
+        },
         ..axes(w, h)
     };
     let cases: Vec<(FittedFile, Style, &str)> = vec![
@@ -42,7 +45,10 @@ fn every_axis_of_two_centimetres_or_more_has_three_to_one_per_cm_labels_in_nice_
         (
             load("tests/data/airfoils/naca2412_selig.dat"),
             Style {
-                aspect: splinefig::style::Aspect::Equal,
+                view: splinefig::view::ViewOptions {
+                    aspect: splinefig::view::Aspect::Equal,
+                    ..(at(945, 709, 300.0)).view
+                },
                 ..at(945, 709, 300.0)
             },
             "airfoil 8x6 cm",
@@ -111,8 +117,11 @@ fn every_axis_of_two_centimetres_or_more_has_three_to_one_per_cm_labels_in_nice_
 fn three_d_box_edges_get_three_labels_and_corner_labels_keep_apart() {
     let file = load("tests/data/helix.txt");
     let style = Style {
-        view: Some(View::Iso),
         dpi: 300.0,
+        view: splinefig::view::ViewOptions {
+            projection: Some(View::Iso),
+            ..(axes(1417, 1417)).view
+        },
         ..axes(1417, 1417)
     };
     let fig = build_figure(&file, &style, None).unwrap();
@@ -152,7 +161,10 @@ fn decades() -> splinefig::PointFile {
 fn on_a_log_axis_the_spline_is_fitted_in_the_axis_space_and_never_dips_across_decades() {
     let points = decades();
     let style = Style {
-        yscale: Scale::Log,
+        view: splinefig::view::ViewOptions {
+            yscale: Scale::Log,
+            ..(axes(500, 400)).view
+        },
         ..axes(500, 400)
     };
     let file = splinefig::fit::fit_point_file(
@@ -177,7 +189,10 @@ fn on_a_log_axis_the_spline_is_fitted_in_the_axis_space_and_never_dips_across_de
     // In data space the same points dip between the knots far below their neighbours.
     let data = Style {
         fit_space: splinefig::style::FitSpace::Data,
-        ylim: Some([1e-9, 1e7]),
+        view: splinefig::view::ViewOptions {
+            ylim: Some([1e-9, 1e7]),
+            ..(style.clone()).view
+        },
         ..style.clone()
     };
     let file =
@@ -230,7 +245,10 @@ fn a_point_that_is_not_positive_on_a_log_axis_fitted_in_its_space_is_an_error_na
     )
     .unwrap();
     let style = Style {
-        yscale: Scale::Log,
+        view: splinefig::view::ViewOptions {
+            yscale: Scale::Log,
+            ..(axes(400, 300)).view
+        },
         ..axes(400, 300)
     };
     let e = splinefig::fit::fit_point_file(
@@ -260,7 +278,10 @@ fn a_date_column_gets_calendar_ticks_with_concise_labels() {
     let file = splinefig::fit::fit_point_file(&points, FitOptions::default()).unwrap();
     assert_eq!(file.time_axes, [true, false, false]);
     let style = Style {
-        aspect: splinefig::style::Aspect::Fill,
+        view: splinefig::view::ViewOptions {
+            aspect: splinefig::view::Aspect::Fill,
+            ..(axes(800, 400)).view
+        },
         ..axes(800, 400)
     };
     let fig = build_figure(&file, &style, None).unwrap();

@@ -9,14 +9,17 @@ use crate::common::{fit_file, render_file};
 use splinefig::golden::{GoldenTolerance, assert_matches};
 use splinefig::{
     Color, EndCondition, FitOptions, Parameterization, ReadOptions, Style, fit::FittedFile,
-    fit::fit_point_file, read_points, style::Aspect, style::MarkerShape, style::View,
+    fit::fit_point_file, read_points, style::MarkerShape, view::Aspect, view::View,
 };
 
 fn small() -> Style {
     Style {
-        width: 400,
-        height: 300,
-        margin: 20.0,
+        view: splinefig::view::ViewOptions {
+            width: 400,
+            height: 300,
+            margin: 20.0,
+            ..Default::default()
+        },
         ..Style::default()
     }
 }
@@ -131,8 +134,11 @@ mod render {
             fit,
             Style {
                 // Shapes compared across parameterizations: one scale on both axes.
-                aspect: Aspect::Equal,
                 polygon: true,
+                view: splinefig::view::ViewOptions {
+                    aspect: Aspect::Equal,
+                    ..small().view
+                },
                 ..small()
             },
         );
@@ -154,8 +160,11 @@ mod render {
     #[test]
     fn helix_iso() {
         let style = Style {
-            view: Some(View::Iso),
             marker_size: 8.0,
+            view: splinefig::view::ViewOptions {
+                projection: Some(View::Iso),
+                ..(small()).view
+            },
             ..small()
         };
         render_case("helix_iso", "tests/data/helix.txt", natural(), style);
@@ -205,7 +214,10 @@ mod render {
             natural(),
             // A map: one scale on both axes.
             Style {
-                aspect: Aspect::Equal,
+                view: splinefig::view::ViewOptions {
+                    aspect: Aspect::Equal,
+                    ..(small()).view
+                },
                 ..small()
             },
         );
@@ -214,8 +226,11 @@ mod render {
     #[test]
     fn fixed_window_clips() {
         let style = Style {
-            xlim: Some([2500.0, 4500.0]),
-            ylim: Some([1200.0, 2400.0]),
+            view: splinefig::view::ViewOptions {
+                xlim: Some([2500.0, 4500.0]),
+                ylim: Some([1200.0, 2400.0]),
+                ..(small()).view
+            },
             ..small()
         };
         render_case("fixed_window_clips", "examples/seed.csv", natural(), style);
@@ -264,7 +279,10 @@ mod axes {
             "tests/data/survey.csv",
             Style {
                 xlabel: Some("east (m)".into()),
-                aspect: Aspect::Equal,
+                view: splinefig::view::ViewOptions {
+                    aspect: Aspect::Equal,
+                    ..(with_axes()).view
+                },
                 ..with_axes()
             },
         );
@@ -322,7 +340,10 @@ mod axes {
                 tangents: true,
                 axes: false,
                 grid: false,
-                aspect: Aspect::Equal,
+                view: splinefig::view::ViewOptions {
+                    aspect: Aspect::Equal,
+                    ..(with_axes()).view
+                },
                 ..with_axes()
             },
         );
@@ -352,7 +373,10 @@ mod axes {
                 marker: MarkerShape::None,
                 axes: false,
                 grid: false,
-                aspect: Aspect::Equal,
+                view: splinefig::view::ViewOptions {
+                    aspect: Aspect::Equal,
+                    ..(with_axes()).view
+                },
                 ..with_axes()
             },
         );
@@ -375,12 +399,15 @@ mod axes {
     fn dpi_300() {
         let style = Style {
             dpi: 300.0,
-            width: 1200,
-            height: 900,
-            margin: 60.0,
             stroke_width: 6.0,
             marker_size: 24.0,
             title: Some("300 dpi".into()),
+            view: splinefig::view::ViewOptions {
+                width: 1200,
+                height: 900,
+                margin: 60.0,
+                ..(with_axes()).view
+            },
             ..with_axes()
         };
         case("dpi_300", "examples/seed.csv", style);
@@ -392,7 +419,7 @@ mod axes {
 mod layout {
     use super::*;
     use splinefig::{
-        style::Dash, style::Palette, style::PointLabels, style::Scale, style::SeriesStyle,
+        style::Dash, style::Palette, style::PointLabels, style::SeriesStyle, view::Scale,
     };
 
     fn case_with(name: &str, input: &str, read: ReadOptions, fit: FitOptions, style: Style) {
@@ -407,8 +434,11 @@ mod layout {
 
     fn sized(width: u32, height: u32) -> Style {
         Style {
-            width,
-            height,
+            view: splinefig::view::ViewOptions {
+                width,
+                height,
+                ..Default::default()
+            },
             ..Style::default()
         }
     }
@@ -469,13 +499,16 @@ mod layout {
                 ..natural()
             },
             Style {
-                view: Some(View::Angles {
-                    azimuth: 30.0,
-                    elevation: 70.0,
-                }),
                 marker: MarkerShape::None,
                 stroke_width: 4.0,
                 axes: true,
+                view: splinefig::view::ViewOptions {
+                    projection: Some(View::Angles {
+                        azimuth: 30.0,
+                        elevation: 70.0,
+                    }),
+                    ..(sized(500, 500)).view
+                },
                 ..sized(500, 500)
             },
         );
@@ -489,9 +522,12 @@ mod layout {
             Style {
                 axes: true,
                 grid: true,
-                yscale: Scale::Log,
                 xlabel: Some("time (s)".into()),
                 ylabel: Some("counts".into()),
+                view: splinefig::view::ViewOptions {
+                    yscale: Scale::Log,
+                    ..(sized(500, 360)).view
+                },
                 ..sized(500, 360)
             },
         );
@@ -543,7 +579,10 @@ mod layout {
             "tests/data/negative.csv",
             Style {
                 axes: true,
-                aspect: splinefig::style::Aspect::Fill,
+                view: splinefig::view::ViewOptions {
+                    aspect: splinefig::view::Aspect::Fill,
+                    ..(sized(576, 96)).view
+                },
                 ..sized(576, 96)
             },
         );
@@ -570,7 +609,10 @@ mod layout {
             Style {
                 axes: true,
                 grid: true,
-                xlim: Some([2500.0, 4500.0]),
+                view: splinefig::view::ViewOptions {
+                    xlim: Some([2500.0, 4500.0]),
+                    ..(sized(500, 360)).view
+                },
                 ..sized(500, 360)
             },
         );

@@ -48,14 +48,17 @@ fn curve_pixels(file: &FittedFile, style: &Style) -> Vec<[f64; 2]> {
 fn check_file(input: &str) {
     let file = load(input);
     let style = Style {
-        width: 400,
-        height: 300,
-        margin: 25.0,
         stroke_colors: vec![STROKE],
         stroke_width: 3.0,
         marker_color: Some(MARKER),
         marker_size: 10.0,
         marker_outline: None,
+        view: splinefig::view::ViewOptions {
+            width: 400,
+            height: 300,
+            margin: 25.0,
+            ..Default::default()
+        },
         ..Style::default()
     };
     let img = render_file(&file, &style).unwrap();
@@ -143,10 +146,13 @@ fn the_whole_curve_is_inside_the_margins_even_where_it_overshoots() {
     // The uneven points overshoot between control points: the exact bbox keeps it inside.
     let file = load("tests/data/uneven.csv");
     let style = Style {
-        width: 400,
-        height: 300,
-        margin: 30.0,
         marker: MarkerShape::None,
+        view: splinefig::view::ViewOptions {
+            width: 400,
+            height: 300,
+            margin: 30.0,
+            ..Default::default()
+        },
         ..Style::default()
     };
     let curve = curve_pixels(&file, &style);

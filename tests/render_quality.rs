@@ -81,7 +81,7 @@ fn coverage_of(v: u8, a: f64) -> f64 {
 /// within 2 px of the stroke.
 fn errors(file: &FittedFile, style: &Style) -> ((f64, f64), (f64, f64)) {
     let figure = build_figure(file, style, None).unwrap();
-    let (w, h) = (style.width as usize, style.height as usize);
+    let (w, h) = (style.view.width as usize, style.view.height as usize);
     let r = style.stroke_width / 2.0;
     let alpha = f64::from(style.stroke_colors.first().map_or(255, |c| c.a)) / 255.0;
     let ours = render(
@@ -162,11 +162,14 @@ fn errors(file: &FittedFile, style: &Style) -> ((f64, f64), (f64, f64)) {
 
 fn style(w: u32, h: u32) -> Style {
     Style {
-        width: w,
-        height: h,
-        margin: 20.0,
         marker: MarkerShape::None,
         stroke_colors: vec![Color::BLACK],
+        view: splinefig::view::ViewOptions {
+            width: w,
+            height: h,
+            margin: 20.0,
+            ..Default::default()
+        },
         ..Style::default()
     }
 }

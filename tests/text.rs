@@ -244,10 +244,13 @@ fn a_long_title_wraps_or_shrinks_and_is_never_cut_off() {
         ),
     ] {
         let style = Style {
-            width: 400,
-            height: 300,
             axes: true,
             title: Some(title.into()),
+            view: splinefig::view::ViewOptions {
+                width: 400,
+                height: 300,
+                ..Default::default()
+            },
             ..Style::default()
         };
         let f = build_figure(&file, &style, None).unwrap();
@@ -255,7 +258,10 @@ fn a_long_title_wraps_or_shrinks_and_is_never_cut_off() {
         assert_eq!(a.title_lines.len(), lines, "{title}");
         for line in &a.title_lines {
             let w = ts.width(line, a.title_px);
-            assert!(w <= 400.0 - 2.0 * style.margin + 1e-6, "{line}: {w} px");
+            assert!(
+                w <= 400.0 - 2.0 * style.view.margin + 1e-6,
+                "{line}: {w} px"
+            );
         }
         let joined = a.title_lines.join(" ");
         assert_eq!(joined, title, "nothing is dropped");

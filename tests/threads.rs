@@ -36,10 +36,13 @@ fn render(csv: &str, style: &Style, threads: usize) -> Image {
 
 fn base() -> Style {
     Style {
-        width: 640,
-        height: 480,
         axes: true,
         grid: true,
+        view: splinefig::view::ViewOptions {
+            width: 640,
+            height: 480,
+            ..Default::default()
+        },
         ..Style::default()
     }
 }
@@ -235,8 +238,11 @@ fn a_figure_made_inside_a_pool_worker_is_the_figure_made_on_every_thread() {
     for marker in [MarkerShape::Circle, MarkerShape::None, MarkerShape::Square] {
         let style = Style {
             marker,
-            width: 900,
-            height: 700,
+            view: splinefig::view::ViewOptions {
+                width: 900,
+                height: 700,
+                ..(base()).view
+            },
             ..base()
         };
         let render = |csv: &str| {

@@ -28,9 +28,10 @@ use crate::input::{ReadOptions, parse_points, read_points, read_source};
 use crate::render::{OutputFormat, encode};
 use crate::scene::build_figure;
 use crate::spline::FitOptions;
-use crate::style::{Style, View};
+use crate::style::Style;
 use crate::util::output;
 use crate::view::Projection;
+use crate::view::View;
 
 /// Extensions of point files taken from folders.
 pub const POINT_EXTENSIONS: [&str; 4] = ["csv", "tsv", "txt", "dat"];
@@ -66,7 +67,7 @@ pub struct Job {
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// use splinefig::batch::Status;
 /// // a.csv and b.csv in one folder, rendered into out/.
@@ -93,7 +94,7 @@ pub enum Status {
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// // a.csv and b.csv in one folder, rendered into out/.
 /// let e = &entries[0];
@@ -480,10 +481,11 @@ fn shared_window(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2
         let file = read_points(&job.input, &opts.read).ok()?;
         let fitted = fit_point_file(&file, opts.style.file_fit(opts.fit, file.dim())).ok()?;
         let dim = fitted.curves.first()?.spline.dim();
-        let view = opts
-            .style
-            .view
-            .unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
+        let view =
+            opts.style
+                .view
+                .projection
+                .unwrap_or(if dim == 3 { View::Iso } else { View::Xy });
         let proj = Projection::of(view);
         let mut x = [f64::INFINITY, f64::NEG_INFINITY];
         let mut y = x;
@@ -530,7 +532,7 @@ fn shared_window(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// // a.csv and b.csv in one folder, rendered into out/ in parallel, entries in job order.
 /// assert_eq!(entries.len(), 2);
@@ -569,7 +571,7 @@ pub fn run(
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// use splinefig::batch::run_each;
 /// let done = std::sync::Mutex::new(Vec::new());
@@ -598,8 +600,8 @@ pub fn run_each(
         if opts.shared_axes
             && let Some((x, y)) = shared_limits(jobs, opts)
         {
-            style.xlim = Some(x);
-            style.ylim = Some(y);
+            style.view.xlim = Some(x);
+            style.view.ylim = Some(y);
         }
         jobs.par_iter().enumerate().for_each(|(index, job)| {
             let entry = if cancel.load(Ordering::Relaxed) {
@@ -626,7 +628,7 @@ pub fn run_each(
 /// The data window shared by all `jobs` (unless the style fixes either limit): the union of
 /// every curve's exact extent, x and y.
 fn shared_limits(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2])> {
-    if opts.style.xlim.is_some() || opts.style.ylim.is_some() {
+    if opts.style.view.xlim.is_some() || opts.style.view.ylim.is_some() {
         return None;
     }
     shared_window(jobs, opts).filter(|(x, y)| x[0] < x[1] && y[0] < y[1])
@@ -643,21 +645,21 @@ fn shared_limits(jobs: &[Job], opts: &BatchOptions) -> Option<([f64; 2], [f64; 2
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// use splinefig::batch::fix_shared_axes;
 /// let mut shared = BatchOptions { shared_axes: true, ..Default::default() };
 /// fix_shared_axes(&jobs, &mut shared);
 /// // a.csv spans x 0..2, b.csv 0..3: both figures get the window of the whole batch.
-/// assert_eq!(shared.style.xlim.map(|x| x[1] >= 3.0), Some(true));
+/// assert_eq!(shared.style.view.xlim.map(|x| x[1] >= 3.0), Some(true));
 /// assert!(!shared.shared_axes);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn fix_shared_axes(jobs: &[Job], opts: &mut BatchOptions) {
     if opts.shared_axes {
         if let Some((x, y)) = shared_limits(jobs, opts) {
-            opts.style.xlim = Some(x);
-            opts.style.ylim = Some(y);
+            opts.style.view.xlim = Some(x);
+            opts.style.view.ylim = Some(y);
         }
         opts.shared_axes = false;
     }
@@ -674,7 +676,7 @@ pub fn fix_shared_axes(jobs: &[Job], opts: &mut BatchOptions) {
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// use splinefig::batch::manifest_json;
 /// let v: serde_json::Value = serde_json::from_str(&manifest_json(&entries))?;

@@ -317,7 +317,7 @@ pub enum Item {
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style, None)?;
 /// # let list = splinefig::display::display_list(&scene, &style)?;
-/// assert_eq!((list.width, list.height, list.dpi), (style.width, style.height, style.dpi));
+/// assert_eq!((list.width, list.height, list.dpi), (style.view.width, style.view.height, style.dpi));
 /// assert_eq!(list.background, style.background);
 /// # Ok::<(), splinefig::Error>(())
 /// ```

@@ -22,7 +22,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &["size"],
         hyphen_values: false,
         apply: |s, v, _| {
-            s.width = side(v)?;
+            s.view.width = side(v)?;
             Ok(())
         },
     },
@@ -36,7 +36,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &["size"],
         hyphen_values: false,
         apply: |s, v, _| {
-            s.height = side(v)?;
+            s.view.height = side(v)?;
             Ok(())
         },
     },
@@ -51,8 +51,8 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         hyphen_values: false,
         apply: |s, v, cx| {
             let (w, h) = Length::parse_size(v)?;
-            s.width = size_px(w, cx)?;
-            s.height = size_px(h, cx)?;
+            s.view.width = size_px(w, cx)?;
+            s.view.height = size_px(h, cx)?;
             s.page = (w.inches > 0.0 && h.inches > 0.0)
                 .then_some([w.value * w.inches, h.value * h.inches]);
             Ok(())
@@ -86,7 +86,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &[],
         hyphen_values: true,
         apply: |s, v, cx| {
-            s.margin = length(v, cx, true)?;
+            s.view.margin = length(v, cx, true)?;
             Ok(())
         },
     },
@@ -344,7 +344,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &["azimuth", "elevation"],
         hyphen_values: false,
         apply: |s, v, _| {
-            s.view = Some(choice(
+            s.view.projection = Some(choice(
                 v,
                 &[
                     ("xy", View::Xy),
@@ -368,7 +368,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         hyphen_values: true,
         apply: |s, v, _| {
             let (_, elevation) = angles(s);
-            s.view = Some(View::Angles {
+            s.view.projection = Some(View::Angles {
                 azimuth: number(v)?,
                 elevation,
             });
@@ -386,7 +386,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         hyphen_values: true,
         apply: |s, v, _| {
             let (azimuth, _) = angles(s);
-            s.view = Some(View::Angles {
+            s.view.projection = Some(View::Angles {
                 azimuth,
                 elevation: number(v)?,
             });
@@ -413,7 +413,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &[],
         hyphen_values: false,
         apply: |s, v, _| {
-            s.aspect = choice(
+            s.view.aspect = choice(
                 v,
                 &[
                     ("auto", Aspect::Auto),
@@ -435,7 +435,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &[],
         hyphen_values: true,
         apply: |s, v, _| {
-            s.xlim = lim(v)?;
+            s.view.xlim = lim(v)?;
             Ok(())
         },
     },
@@ -449,7 +449,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &[],
         hyphen_values: true,
         apply: |s, v, _| {
-            s.ylim = lim(v)?;
+            s.view.ylim = lim(v)?;
             Ok(())
         },
     },
@@ -463,7 +463,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &[],
         hyphen_values: false,
         apply: |s, v, _| {
-            s.xscale = choice(
+            s.view.xscale = choice(
                 v,
                 &[("linear", Scale::Linear), ("log", Scale::Log)],
                 "a scale",
@@ -481,7 +481,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
         conflicts: &[],
         hyphen_values: false,
         apply: |s, v, _| {
-            s.yscale = choice(
+            s.view.yscale = choice(
                 v,
                 &[("linear", Scale::Linear), ("log", Scale::Log)],
                 "a scale",

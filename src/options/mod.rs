@@ -18,8 +18,9 @@ use std::path::Path;
 
 use crate::error::{Error, Result};
 use crate::input::{ColumnRef, shown};
-use crate::style::{Color, Length, MarkerShape, Style, View};
+use crate::style::{Color, Length, MarkerShape, Style};
 use crate::util::limits::{MAX_SIDE, MAX_TEXT};
+use crate::view::View;
 
 /// What an option's parser is given besides the value.
 ///
@@ -249,7 +250,7 @@ fn lim(v: &str) -> std::result::Result<Option<[f64; 2]>, String> {
 }
 
 fn angles(s: &Style) -> (f64, f64) {
-    match s.view {
+    match s.view.projection {
         Some(View::Angles { azimuth, elevation }) => (azimuth, elevation),
         _ => (45.0, (1.0 / 2f64.sqrt()).atan().to_degrees()),
     }
@@ -528,7 +529,7 @@ pub(crate) fn apply_all(style: &mut Style, settings: &[Setting], cx: Context) ->
 /// let flag = |name, value: &str| Setting { name, value: value.into(), origin: format!("--{name}") };
 /// let style = resolve(&[flag("margin", "1cm")], &[flag("dpi", "300")])?;
 /// assert_eq!(style.dpi, 300.0);
-/// assert!((style.margin - 300.0 / 2.54).abs() < 1e-9); // the file's 1 cm at the flags' dpi
+/// assert!((style.view.margin - 300.0 / 2.54).abs() < 1e-9); // the file's 1 cm at the flags' dpi
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn resolve(file: &[Setting], flags: &[Setting]) -> Result<Style> {
@@ -683,7 +684,7 @@ mod tests {
         assert_eq!(at300.marker_size, 9.0 * 300.0 / 72.0);
         let flag = resolve(&[set("stroke-width", "1.5pt")], &[set("dpi", "144")]).unwrap();
         assert_eq!(flag.stroke_width, 3.0);
-        assert_eq!(flag.margin, 16.0);
+        assert_eq!(flag.view.margin, 16.0);
     }
 
     #[test]
@@ -717,7 +718,7 @@ mod tests {
         .unwrap();
         let s = resolve(&f.settings, &[]).unwrap();
         assert_eq!(
-            (s.width, s.marker, s.xlim),
+            (s.view.width, s.marker, s.view.xlim),
             (800, MarkerShape::Plus, Some([0.0, 2.0]))
         );
         assert_eq!(s.stroke_width, 2.0);

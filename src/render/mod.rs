@@ -31,7 +31,7 @@ use crate::util::timing::Timings;
 /// let list = display_list(&scene, &style)?;
 /// let mut timings = Timings::default();
 /// let image = render(&list, Some(&mut timings))?;
-/// assert_eq!((image.width, image.height), (style.width, style.height));
+/// assert_eq!((image.width, image.height), (style.view.width, style.view.height));
 /// assert_eq!(image.pixel(0, 0), [255, 255, 255, 255]); // the white background
 /// assert_eq!(image, render(&list, None)?); // timing changes nothing
 /// # Ok::<(), splinefig::Error>(())

@@ -146,7 +146,7 @@ impl MarkerCover {
         markers: &[Vec<[f64; 2]>],
         looks: &[Look],
     ) -> Option<MarkerCover> {
-        let (width, height) = (style.width as usize, style.height as usize);
+        let (width, height) = (style.view.width as usize, style.view.height as usize);
         let words = width.div_ceil(64);
         // Each curve's markers with the radius of their cores (the first marker's own).
         let curves: Vec<CoverCurve<'_>> = file

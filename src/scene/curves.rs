@@ -153,8 +153,8 @@ fn clip_bounds(style: &Style, vp: &Viewport) -> [f64; 4] {
         [
             -pad,
             -pad,
-            f64::from(style.width) + pad,
-            f64::from(style.height) + pad,
+            f64::from(style.view.width) + pad,
+            f64::from(style.view.height) + pad,
         ]
     }
 }

@@ -4,8 +4,9 @@
 use crate::axes;
 use crate::error::Result;
 use crate::spline::CubicSpline;
-use crate::style::{Style, View};
+use crate::style::Style;
 use crate::text::{self, TextStyle};
+use crate::view::View;
 use crate::view::{Viewport, viewport_in_cached};
 
 use super::{Box3d, FigureAxes};
@@ -46,16 +47,16 @@ pub(super) fn layout(
 ) -> Result<(Viewport, Option<FigureAxes>, Option<Box3d>)> {
     let opts = crate::view::ViewOptions {
         fitted_log: room.fitted_log,
-        ..style.view_options()
+        ..style.view
     };
-    let (view, proj) = crate::view::projection(style.view, dim);
+    let (view, proj) = crate::view::projection(style.view.projection, dim);
     let plane = matches!(view, View::Xy | View::Xz | View::Yz);
     let wants_axes = style.axes || style.grid;
     let draw_box = wants_axes && !plane;
     let has_text = wants_axes || style.title.is_some();
     let mx = Measure::new(style, ts, wants_axes && plane)?;
-    let (w, h) = (f64::from(style.width), f64::from(style.height));
-    let m = style.margin;
+    let (w, h) = (f64::from(style.view.width), f64::from(style.view.height));
+    let m = style.view.margin;
     let pad = marker_pad(style, &room);
     let inner_of = |plot: [f64; 4], extra: f64| {
         [
@@ -112,7 +113,7 @@ pub(super) fn layout(
             return Err(crate::error::Error::InvalidOption(format!(
                 "no room left for the plot in a {}x{} image (the labels and titles take it all; \
                  try a smaller --font-size or --margin)",
-                style.width, style.height
+                style.view.width, style.view.height
             )));
         }
     }
@@ -137,8 +138,8 @@ fn marker_pad(style: &Style, room: &Room) -> [f64; 2] {
         0.5 * style.marker_size.max(style.stroke_width) + 2.0
     };
     [
-        if style.xlim.is_some() { 0.0 } else { base },
-        if style.ylim.is_some() { 0.0 } else { base },
+        if style.view.xlim.is_some() { 0.0 } else { base },
+        if style.view.ylim.is_some() { 0.0 } else { base },
     ]
 }
 
@@ -353,8 +354,8 @@ impl<'a> Measure<'a> {
         room: &Room,
     ) -> [f64; 4] {
         let (style, gap, line) = (self.style, self.gap, self.line);
-        let m = style.margin;
-        let (w, h) = (f64::from(style.width), f64::from(style.height));
+        let m = style.view.margin;
+        let (w, h) = (f64::from(style.view.width), f64::from(style.view.height));
         let axes = self.draw_axes;
         let label_w = yt.as_ref().map_or(0.0, |t| {
             t.0.iter().map(|k| self.width(&k.label)).fold(0.0, f64::max)

@@ -89,7 +89,7 @@ pub(super) fn legend_size(entries: &[LegendEntry], style: &Style, ts: &TextStyle
         .iter()
         .map(|e| ts.width(&e.name, font))
         .fold(0.0, f64::max)
-        .min(LEGEND_NAME_SHARE * f64::from(style.width));
+        .min(LEGEND_NAME_SHARE * f64::from(style.view.width));
     let w = 3.0 * pad + LEGEND_SAMPLE * font + widest;
     let h = 2.0 * pad + entries.len() as f64 * (line + 0.3 * font) - 0.3 * font;
     (w, h)

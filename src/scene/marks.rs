@@ -5,7 +5,8 @@
 use crate::error::Result;
 use crate::flatten::{Affine, flatten_limited};
 use crate::spline::{CubicSpline, Segment};
-use crate::style::{Style, View};
+use crate::style::Style;
+use crate::view::View;
 use crate::view::Viewport;
 
 use super::{FigureCurve, Halo, Overlay, OverlayKind};
@@ -368,7 +369,7 @@ pub(super) fn halos(
     dim: usize,
     curves: &[FigureCurve],
 ) -> Result<Vec<Halo>> {
-    let (view, proj) = crate::view::projection(style.view, dim);
+    let (view, proj) = crate::view::projection(style.view.projection, dim);
     if matches!(view, View::Xy | View::Xz | View::Yz) || !vp.is_linear() {
         return Ok(Vec::new());
     }
@@ -406,8 +407,8 @@ pub(super) fn halos(
     // A grid of segments, 16 px cells.
     let cell = 16.0;
     let (cols, rows) = (
-        (f64::from(style.width) / cell).ceil() as usize + 1,
-        (f64::from(style.height) / cell).ceil() as usize + 1,
+        (f64::from(style.view.width) / cell).ceil() as usize + 1,
+        (f64::from(style.view.height) / cell).ceil() as usize + 1,
     );
     let mut grid: Vec<Vec<(u32, u32)>> = vec![Vec::new(); cols * rows];
     let cell_of = |v: f64, n: usize| ((v / cell).floor().max(0.0) as usize).min(n - 1);

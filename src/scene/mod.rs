@@ -4,10 +4,11 @@
 use crate::error::{Error, Result};
 use crate::fit::FittedFile;
 use crate::flatten::{MAX_VERTICES, flatten_fast_runs, flatten_per_segment_limited};
-use crate::style::{Color, Dash, MarkerShape, Scale, Style, View};
+use crate::style::{Color, Dash, MarkerShape, Style};
 use crate::text::TextStyle;
 use crate::util::timing::Timings;
 use crate::view::Viewport;
+use crate::view::{Scale, View};
 
 mod clip;
 mod cull;
@@ -288,7 +289,7 @@ pub struct FigureAxes {
 /// # let fitted = fit_point_file(&file, FitOptions::default())?;
 /// # let style = Style { axes: true, legend: true, ..Default::default() };
 /// # let scene = build_figure(&fitted, &style, None)?;
-/// assert_eq!((scene.width, scene.height), (style.width, style.height));
+/// assert_eq!((scene.width, scene.height), (style.view.width, style.view.height));
 /// assert_eq!(scene.curves.len(), 1);
 /// assert!(scene.warnings.is_empty());
 /// # Ok::<(), splinefig::Error>(())
@@ -330,8 +331,8 @@ pub struct Scene {
 /// The control points of a log axis must be positive: the first that is not, by curve and
 /// point, as an error.
 fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> {
-    let (view, proj) = crate::view::projection(style.view, dim);
-    let log = style.xscale == Scale::Log || style.yscale == Scale::Log;
+    let (view, proj) = crate::view::projection(style.view.projection, dim);
+    let log = style.view.xscale == Scale::Log || style.view.yscale == Scale::Log;
     if log && !matches!(view, View::Xy | View::Xz | View::Yz) {
         return Err(Error::InvalidOption(
             "--xscale log and --yscale log need a flat view (xy, xz or yz), not a 3D projection"
@@ -343,15 +344,22 @@ fn check_log_points(file: &FittedFile, style: &Style, dim: usize) -> Result<()> 
         View::Yz => ["y", "z"],
         _ => ["x", "y"],
     };
-    for (k, (scale, flag)) in [(style.xscale, "--xscale"), (style.yscale, "--yscale")]
-        .into_iter()
-        .enumerate()
+    for (k, (scale, flag)) in [
+        (style.view.xscale, "--xscale"),
+        (style.view.yscale, "--yscale"),
+    ]
+    .into_iter()
+    .enumerate()
     {
         if scale != Scale::Log || fitted_axes(file, style, dim)[k] {
             continue; // linear, or fitted through log10 of positive data
         }
         let dir = if k == 0 { proj.right } else { proj.up };
-        let lim = if k == 0 { style.xlim } else { style.ylim };
+        let lim = if k == 0 {
+            style.view.xlim
+        } else {
+            style.view.ylim
+        };
         if lim.is_some() {
             continue; // a window of positive values is checked, and the rest clipped
         }
@@ -485,8 +493,8 @@ pub fn build_figure(
         let halos = marks::halos(file, &vp, style, dim, &curves)?;
         timings.flatten += Timings::lap(&mut clock);
         return Ok(Scene {
-            width: style.width,
-            height: style.height,
+            width: style.view.width,
+            height: style.view.height,
             plot: vp.plot,
             clipped: vp.clipped,
             curves,
@@ -531,7 +539,7 @@ fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
             }
         }
     }
-    if style.aspect == crate::style::Aspect::Auto
+    if style.view.aspect == crate::view::Aspect::Auto
         && !t.vp.equal_scales
         && t.vp.log == [false, false]
     {
@@ -559,7 +567,7 @@ fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
         ));
     }
     if t.legend_drawn {
-        let cut = LEGEND_NAME_SHARE * f64::from(style.width);
+        let cut = LEGEND_NAME_SHARE * f64::from(style.view.width);
         for (s, e) in t
             .entries
             .iter()
@@ -597,7 +605,11 @@ fn legend_obstacles(
     box3d: Option<&Box3d>,
 ) -> Obstacles {
     let font = style.pt(style.font_size);
-    let mut obstacles = Obstacles::new(f64::from(style.width), f64::from(style.height), 32.0);
+    let mut obstacles = Obstacles::new(
+        f64::from(style.view.width),
+        f64::from(style.view.height),
+        32.0,
+    );
     for c in curves {
         for p in &c.paths {
             obstacles.add_polyline(p);
@@ -638,7 +650,7 @@ fn layout_with_overlays(
         return Ok(result);
     }
     // A fixed window is shown as given: the overlays are clipped there instead.
-    let free = [style.xlim.is_none(), style.ylim.is_none()];
+    let free = [style.view.xlim.is_none(), style.view.ylim.is_none()];
     for _ in 0..8 {
         let vp = &result.0;
         let mut ext = [
@@ -713,7 +725,7 @@ fn fitted_axes(file: &FittedFile, style: &Style, dim: usize) -> [bool; 2] {
 
 /// Per-coordinate flags (x, y, z) as flags of the view's horizontal and vertical axis.
 fn axes_of(coords: [bool; 3], style: &Style, dim: usize) -> [bool; 2] {
-    let (view, _) = crate::view::projection(style.view, dim);
+    let (view, _) = crate::view::projection(style.view.projection, dim);
     crate::view::flat_axes(view).map_or([false, false], |(h, v)| [coords[h], coords[v]])
 }
 

@@ -62,7 +62,7 @@ pub(super) fn place_point_labels(
     };
     let font = style.pt(style.font_size);
     let line = text::ascent(font) + text::descent(font);
-    let (iw, ih) = (f64::from(style.width), f64::from(style.height));
+    let (iw, ih) = (f64::from(style.view.width), f64::from(style.view.height));
     let mut obstacles = label_obstacles(style, curves, legend);
     let frame = axes.and_then(|a| a.frame);
     // Inside the frame (so clear of ticks, tick labels, axis labels and title), else inside
@@ -156,7 +156,11 @@ pub(super) fn place_point_labels(
 
 /// What a point label may not cover: markers, curves, overlays, the legend.
 fn label_obstacles(style: &Style, curves: &[FigureCurve], legend: Option<Rect>) -> Obstacles {
-    let mut obstacles = Obstacles::new(f64::from(style.width), f64::from(style.height), 32.0);
+    let mut obstacles = Obstacles::new(
+        f64::from(style.view.width),
+        f64::from(style.view.height),
+        32.0,
+    );
     for c in curves {
         let r = marker_reach(style, c);
         for p in &c.points {

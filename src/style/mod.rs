@@ -6,7 +6,7 @@ use crate::encoding::Compression;
 use crate::error::{Error, Result};
 use crate::flatten::DEFAULT_TOLERANCE;
 use crate::util::limits::{MAX_PIXELS, MAX_SIDE, MAX_TEXT};
-pub use crate::view::{Aspect, Scale, View};
+use crate::view::{Scale, View};
 
 pub use crate::paint::{Color, Dash, MarkerShape, Palette, SvgText};
 
@@ -204,24 +204,21 @@ impl<'de> serde::Deserialize<'de> for Length {
 /// Every visual option of a figure.
 ///
 /// ```
-/// let style = splinefig::Style { axes: true, width: 800, height: 600, ..Default::default() };
+/// let style = splinefig::Style { axes: true, view: splinefig::view::ViewOptions { width: 800, height: 600, ..Default::default() }, ..Default::default() };
 /// assert!(style.validate().is_ok());
-/// assert!(splinefig::Style { width: 0, ..Default::default() }.validate().is_err());
+/// assert!(splinefig::Style { view: splinefig::view::ViewOptions { width: 0, ..Default::default() }, ..Default::default() }.validate().is_err());
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Style {
-    /// Image width, pixels.
-    pub width: u32,
-    /// Image height, pixels.
-    pub height: u32,
+    /// The geometry: image size (pixels), margin, projection, aspect, data window and axis
+    /// scales. The view stage takes this part alone.
+    pub view: crate::view::ViewOptions,
     /// Resolution written into the PNG (pHYs), dots per inch.
     pub dpi: f64,
     /// The size asked in physical units (`--size 8cmx6cm`), inches, width and height: the
     /// PDF page is exactly this size, where the pixels are whole (945x709 at 300 dpi).
     /// `None` for sizes in pixels.
     pub page: Option<[f64; 2]>,
-    /// Space left empty around the plot area on every side, pixels.
-    pub margin: f64,
     /// Background; [`Color::TRANSPARENT`] for none.
     pub background: Color,
     /// Curve colours, taken by the series in turn (cycling); empty takes the palette's.
@@ -250,18 +247,6 @@ pub struct Style {
     pub mark_start: Option<MarkerShape>,
     /// Draw the control polygon (thin dashed lines through the points).
     pub polygon: bool,
-    /// Projection; `None` for xy (2D data) or iso (3D data).
-    pub view: Option<View>,
-    /// Axis scales.
-    pub aspect: Aspect,
-    /// Fixed data window along the image's horizontal axis (projected units).
-    pub xlim: Option<[f64; 2]>,
-    /// Fixed data window along the image's vertical axis (projected units).
-    pub ylim: Option<[f64; 2]>,
-    /// Scale of the horizontal axis (2D views).
-    pub xscale: Scale,
-    /// Scale of the vertical axis (2D views).
-    pub yscale: Scale,
     /// Minor ticks between the labelled ones (with axes).
     pub minor_ticks: bool,
     /// PNG compression.
@@ -334,29 +319,13 @@ impl PointLabels {
 }
 
 impl Style {
-    /// The geometric part of the style: size, margin, view, aspect, window, scales.
-    pub fn view_options(&self) -> crate::view::ViewOptions {
-        crate::view::ViewOptions {
-            width: self.width,
-            height: self.height,
-            margin: self.margin,
-            view: self.view,
-            aspect: self.aspect,
-            xlim: self.xlim,
-            ylim: self.ylim,
-            xscale: self.xscale,
-            yscale: self.yscale,
-            fitted_log: [false, false],
-        }
-    }
-
     /// The coordinates (x, y, z) this style fits in log space: those shown on a log axis of
     /// a flat view (`--xscale log` is the view's horizontal coordinate: x for xy and xz, y
     /// for yz), unless `--fit-space data`.
     ///
     /// ```
     /// use splinefig::{Style, style::FitSpace, view::Scale};
-    /// let log_y = Style { yscale: Scale::Log, ..Default::default() };
+    /// let log_y = Style { view: splinefig::view::ViewOptions { yscale: Scale::Log, ..Default::default() }, ..Default::default() };
     /// assert_eq!(log_y.log_fit_coords(2), [false, true, false]); // fitted through log10 y
     /// let linear_fit = Style { fit_space: FitSpace::Data, ..log_y };
     /// assert_eq!(linear_fit.log_fit_coords(2), [false; 3]);
@@ -366,13 +335,13 @@ impl Style {
         if self.fit_space != FitSpace::Axis {
             return coords;
         }
-        let (view, _) = crate::view::projection(self.view, dim);
+        let (view, _) = crate::view::projection(self.view.projection, dim);
         // Log axes need a flat view; the figure says so.
         let Some((h, v)) = crate::view::flat_axes(view) else {
             return coords;
         };
-        coords[h] = self.xscale == Scale::Log;
-        coords[v] = self.yscale == Scale::Log;
+        coords[h] = self.view.xscale == Scale::Log;
+        coords[v] = self.view.yscale == Scale::Log;
         coords
     }
 
@@ -383,14 +352,16 @@ impl Style {
     /// ```
     /// use splinefig::{FitOptions, Style, fit::fit_point_file, parse_points, view::Scale};
     /// let file = parse_points(b"1 1\n2 100\n3 10000\n", "decades.dat", &Default::default())?;
-    /// let style = Style { yscale: Scale::Log, ..Default::default() };
+    /// let style = Style { view: splinefig::view::ViewOptions { yscale: Scale::Log, ..Default::default() }, ..Default::default() };
     /// let fitted = fit_point_file(&file, style.file_fit(FitOptions::default(), file.dim()))?;
     /// assert_eq!(fitted.log_coords, [false, true, false]);
     /// # Ok::<(), splinefig::Error>(())
     /// ```
     pub fn file_fit(&self, options: crate::spline::FitOptions, dim: usize) -> crate::fit::FileFit {
         let mut log_flags = ["a log axis"; 3];
-        if let Some((h, v)) = crate::view::flat_axes(crate::view::projection(self.view, dim).0) {
+        if let Some((h, v)) =
+            crate::view::flat_axes(crate::view::projection(self.view.projection, dim).0)
+        {
             log_flags[h] = "--xscale log";
             log_flags[v] = "--yscale log";
         }
@@ -410,14 +381,12 @@ impl Style {
 impl Default for Style {
     fn default() -> Style {
         Style {
-            width: 1600,
+            view: crate::view::ViewOptions::default(),
             page: None,
             names: Vec::new(),
             fit_space: FitSpace::Axis,
             timezone: None,
-            height: 1200,
             dpi: 96.0,
-            margin: 32.0 / 3.0,
             background: Color::WHITE,
             stroke_colors: Vec::new(),
             dash: Dash::Solid,
@@ -432,12 +401,6 @@ impl Default for Style {
             marker_outline: Some(Color::WHITE),
             mark_start: None,
             polygon: false,
-            view: None,
-            aspect: Aspect::Auto,
-            xlim: None,
-            ylim: None,
-            xscale: Scale::Linear,
-            yscale: Scale::Linear,
             minor_ticks: false,
             compression: Compression::Fast,
             axes: false,
@@ -462,18 +425,22 @@ impl Style {
     /// Checks every value for its domain, naming the flag of the first that is not.
     pub fn validate(&self) -> Result<()> {
         let bad = |m: String| Err(Error::InvalidOption(m));
-        if self.width == 0 || self.height == 0 || self.width > MAX_SIDE || self.height > MAX_SIDE {
+        if self.view.width == 0
+            || self.view.height == 0
+            || self.view.width > MAX_SIDE
+            || self.view.height > MAX_SIDE
+        {
             return bad(format!(
                 "--width and --height must be between 1 and {MAX_SIDE} pixels, got {}x{}",
-                self.width, self.height
+                self.view.width, self.view.height
             ));
         }
-        if u64::from(self.width) * u64::from(self.height) > MAX_PIXELS {
+        if u64::from(self.view.width) * u64::from(self.view.height) > MAX_PIXELS {
             return bad(format!(
                 "{}x{} is {} pixels, more than the limit of {MAX_PIXELS} (16384x16384)",
-                self.width,
-                self.height,
-                u64::from(self.width) * u64::from(self.height)
+                self.view.width,
+                self.view.height,
+                u64::from(self.view.width) * u64::from(self.view.height)
             ));
         }
         let positive = |v: f64, flag: &str| -> Result<()> {
@@ -492,7 +459,7 @@ impl Style {
         positive(self.tolerance, "--tolerance")?;
         positive(self.font_size, "--font-size")?;
         // Lengths are bounded by the image: nothing drawn may be bigger than the figure.
-        let side = f64::from(self.width.min(self.height));
+        let side = f64::from(self.view.width.min(self.view.height));
         for (v, flag) in [
             (self.stroke_width, "--stroke-width"),
             (self.marker_size, "--marker-size"),
@@ -501,8 +468,8 @@ impl Style {
                 return bad(format!(
                     "{flag} {} px is larger than the {}x{} image",
                     crate::util::numfmt::fmt_num(v),
-                    self.width,
-                    self.height
+                    self.view.width,
+                    self.view.height
                 ));
             }
         }
@@ -512,8 +479,8 @@ impl Style {
                 crate::util::numfmt::fmt_num(self.font_size),
                 crate::util::numfmt::fmt_num(self.pt(self.font_size)),
                 crate::util::numfmt::fmt_num(self.dpi),
-                self.width,
-                self.height
+                self.view.width,
+                self.view.height
             ));
         }
         if let Some(n) = self.per_segment
@@ -537,21 +504,21 @@ impl Style {
                 ));
             }
         }
-        if !(self.margin.is_finite() && self.margin >= 0.0) {
+        if !(self.view.margin.is_finite() && self.view.margin >= 0.0) {
             return bad(format!(
                 "--margin must be 0 or more, got {}",
-                crate::util::numfmt::fmt_num(self.margin)
+                crate::util::numfmt::fmt_num(self.view.margin)
             ));
         }
-        if 2.0 * self.margin >= f64::from(self.width.min(self.height)) {
+        if 2.0 * self.view.margin >= f64::from(self.view.width.min(self.view.height)) {
             return bad(format!(
                 "--margin {} leaves no room for the plot in a {}x{} image",
-                crate::util::numfmt::fmt_num(self.margin),
-                self.width,
-                self.height
+                crate::util::numfmt::fmt_num(self.view.margin),
+                self.view.width,
+                self.view.height
             ));
         }
-        for (lim, flag) in [(self.xlim, "--xlim"), (self.ylim, "--ylim")] {
+        for (lim, flag) in [(self.view.xlim, "--xlim"), (self.view.ylim, "--ylim")] {
             if let Some([a, b]) = lim
                 && !(a.is_finite() && b.is_finite() && a < b)
             {
@@ -562,7 +529,7 @@ impl Style {
                 ));
             }
         }
-        if let Some(View::Angles { azimuth, elevation }) = self.view
+        if let Some(View::Angles { azimuth, elevation }) = self.view.projection
             && !(azimuth.is_finite() && elevation.is_finite())
         {
             return bad("--azimuth and --elevation must be finite numbers".into());

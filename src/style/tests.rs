@@ -3,13 +3,19 @@ use super::*;
 #[test]
 fn absurd_sizes_are_refused() {
     let s = Style {
-        width: 40_000,
+        view: crate::view::ViewOptions {
+            width: 40_000,
+            ..Default::default()
+        },
         ..Style::default()
     };
     assert!(s.validate().is_err());
     let s = Style {
-        width: 20_000,
-        height: 20_000,
+        view: crate::view::ViewOptions {
+            width: 20_000,
+            height: 20_000,
+            ..Default::default()
+        },
         ..Style::default()
     };
     assert!(

@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// use splinefig::batch::manifest::{Header, Summary, merge, write};
 /// let mut paths = Vec::new();

@@ -64,7 +64,7 @@ pub struct Header {
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// use splinefig::batch::manifest::Summary;
 /// let mut s = Summary::default();
@@ -114,7 +114,7 @@ impl Summary {
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// use splinefig::batch::manifest::{Header, Summary, read, write};
 /// let header = Header { splinefig: "0.1.0".into(), shard: None, shards: None,
@@ -169,7 +169,7 @@ pub fn journal_path(manifest: &Path) -> PathBuf {
 /// # std::fs::write(dir.path().join("b.csv"), "0 0\n1 2\n2 0\n3 1\n")?;
 /// # let out = dir.path().join("out");
 /// # let jobs = plan(&[dir.path().to_path_buf()], false, &out)?;
-/// # let opts = BatchOptions { style: splinefig::Style { width: 64, height: 48, ..Default::default() }, ..Default::default() };
+/// # let opts = BatchOptions { style: splinefig::Style { view: splinefig::view::ViewOptions { width: 64, height: 48, ..Default::default() }, ..Default::default() }, ..Default::default() };
 /// # let entries = run(&jobs, &opts, &|_| {}, &std::sync::atomic::AtomicBool::new(false))?;
 /// use splinefig::batch::manifest::{Header, ManifestWriter, Summary, journal_path, read};
 /// let path = dir.path().join("m.json");

@@ -584,10 +584,13 @@ mod tests {
             }),
         ] {
             let style = Style {
-                width: 300,
-                height: 240,
                 marker_color: fill,
                 marker: crate::style::MarkerShape::Circle,
+                view: crate::view::ViewOptions {
+                    width: 300,
+                    height: 240,
+                    ..Default::default()
+                },
                 ..Style::default()
             };
             let list = dense_list(&style);
