@@ -14,9 +14,16 @@
 //! [`IntoPoint`]), [`Spline`] and its [`FitOptions`], the [`Figure`] builder, [`Image`],
 //! [`compare`] with [`DiffOptions`], and the one [`Error`]; `use splinefig::prelude::*`
 //! brings them in. The named modules go further: [`input`] (the point-file reader),
-//! [`flatten`] (tessellation with a guaranteed error), [`render`] (the backends),
-//! [`golden`] (image tests), [`suite`] (folder comparisons), [`options`] (the option table
-//! every front end shares).
+//! [`fit`] (a file's curves fitted, with their lines), [`spline`] (the splines and their
+//! systems), [`flatten`] (tessellation with a guaranteed error), [`view`] (the data-to-pixel
+//! map), [`style`] and [`options`] (the typed options and the option table every front end
+//! shares), [`paint`], [`render`] (the backends), [`image`] (pixels, PNG, decoding),
+//! [`diff`], [`golden`] (image tests), [`suite`] (folder comparisons), [`batch`].
+//!
+//! The stages between the options and the backends (`scene`, `display`, `axes`, `text`,
+//! `report`, `explain`) and the small utilities (`util`) are public for the command, the
+//! Python package and the tests, but hidden from these pages: they are not API and change
+//! without notice.
 //!
 //! ```
 //! use splinefig::{CurveStyle, Figure, FitOptions, Point2, Spline};
@@ -29,6 +36,7 @@
 //! # Ok::<(), splinefig::Error>(())
 //! ```
 
+#[doc(hidden)]
 pub mod axes;
 pub mod batch;
 // The doc comments of the CLI are clap's help text (`x,y[,z]` is not a link).
@@ -38,9 +46,11 @@ pub mod batch;
 pub mod cli;
 mod cubic;
 pub mod diff;
+#[doc(hidden)]
 pub mod display;
 mod encoding;
 mod error;
+#[doc(hidden)]
 pub mod explain;
 mod figure;
 pub mod fit;
@@ -53,13 +63,16 @@ mod outline;
 pub mod paint;
 mod point;
 pub mod render;
+#[doc(hidden)]
 pub mod report;
+#[doc(hidden)]
 pub mod scene;
 pub mod spline;
 pub mod style;
 pub mod suite;
 #[cfg(test)]
 mod test_util;
+#[doc(hidden)]
 pub mod text;
 #[doc(hidden)]
 pub mod util;

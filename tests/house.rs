@@ -491,3 +491,36 @@ fn the_command_mirrors_no_library_enum() {
     own.sort();
     assert_eq!(own, ["BcArg", "CoordArg", "DelimiterArg", "DiffFormatArg"]);
 }
+
+/// The documented surface: the root's re-exports and these modules. Every other root module
+/// is private or `#[doc(hidden)]` (the stages' insides the command, the Python crate and the
+/// tests reach): a new documented module is a decision, made here.
+#[test]
+fn the_documented_modules_are_the_front_door() {
+    let lib = std::fs::read_to_string(crate::common::root().join("src/lib.rs")).unwrap();
+    let mut documented = Vec::new();
+    let mut hidden = false;
+    for line in lib.lines().map(str::trim) {
+        if line == "#[doc(hidden)]" {
+            hidden = true;
+            continue;
+        }
+        if let Some(m) = line
+            .strip_prefix("pub mod ")
+            .and_then(|m| m.strip_suffix(';'))
+            && !hidden
+        {
+            documented.push(m);
+        }
+        if !line.starts_with("#[") {
+            hidden = false;
+        }
+    }
+    assert_eq!(
+        documented,
+        [
+            "batch", "diff", "fit", "flatten", "golden", "image", "input", "options", "paint",
+            "render", "spline", "style", "suite", "view"
+        ]
+    );
+}
