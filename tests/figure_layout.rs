@@ -369,21 +369,33 @@ fn the_legend_covers_no_curve_or_marker_and_never_leaves_the_image() {
             contains([0.0, 0.0, f64::from(w), f64::from(h)], r),
             "{input}: legend {r:?} leaves the image"
         );
-        for c in &fig.curves {
-            for p in c.paths.iter().flatten() {
-                assert!(
-                    !contains(r, [p[0], p[1], p[0], p[1]]),
-                    "{input}: curve under the legend"
-                );
-            }
-            for p in &c.points {
-                let m = style.marker_size / 2.0;
-                assert!(
-                    !overlap(r, [p[0] - m, p[1] - m, p[0] + m, p[1] + m]),
-                    "{input}: marker under the legend"
-                );
-            }
-        }
+        let m = style.marker_size / 2.0;
+        let covers = fig.curves.iter().any(|c| {
+            c.paths
+                .iter()
+                .flatten()
+                .any(|p| contains(r, [p[0], p[1], p[0], p[1]]))
+                || c.points
+                    .iter()
+                    .any(|p| overlap(r, [p[0] - m, p[1] - m, p[0] + m, p[1] + m]))
+        });
+        // Covering data is allowed only where going outside would shrink the plot below
+        // 60 % of the figure, and then a note says so.
+        let said = fig
+            .notes
+            .iter()
+            .any(|n| n.contains("the legend is drawn inside where it covers the least"));
+        assert_eq!(
+            covers, said,
+            "{input}: covers data {covers}, notes {:?}",
+            fig.notes
+        );
+        let [pl, _, pr, _] = fig.plot;
+        assert!(
+            pr - pl >= 0.6 * f64::from(w) - 1.0,
+            "{input}: plot {:?}",
+            fig.plot
+        );
         if input.contains("many") {
             let last = &fig.legend_entries.last().unwrap().name;
             assert!(

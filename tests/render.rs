@@ -12,6 +12,8 @@ mod airfoils;
 mod figure_layout;
 #[path = "figure_layout_axes.rs"]
 mod figure_layout_axes;
+#[path = "figure_round4.rs"]
+mod figure_round4;
 #[path = "golden_render.rs"]
 mod golden_render;
 #[path = "render_geometry.rs"]

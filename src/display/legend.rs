@@ -20,8 +20,8 @@ pub(super) fn legend(
 ) {
     let font = figure.font_px;
     let line_h = text::ascent(font) + text::descent(font);
-    let pad = 0.5 * font;
-    let sample = crate::scene::legend::LEGEND_SAMPLE * font;
+    let layout = figure.legend_layout;
+    let (pad, sample) = (layout.pad, layout.sample);
     let [x0, y0, x1, y1] = rect;
     if x1 > x0 && y1 > y0 {
         let path = vec![
@@ -47,18 +47,11 @@ pub(super) fn legend(
         }));
     }
     for (i, e) in figure.legend_entries.iter().enumerate() {
-        let cy = y0 + pad + line_h / 2.0 + i as f64 * (line_h + 0.3 * font);
+        let [ex, cy] = layout.entry_at([x0, y0], i, font);
         if let Some(kind) = e.overlay {
-            overlay_sample(
-                items,
-                kind,
-                [x0 + pad, cy],
-                sample,
-                line_h,
-                figure.overlay_width,
-            );
+            overlay_sample(items, kind, [ex, cy], sample, line_h, figure.overlay_width);
         } else if e.color.a > 0 {
-            let (a, b) = ([x0 + pad, cy], [x0 + pad + sample, cy]);
+            let (a, b) = ([ex, cy], [ex + sample, cy]);
             let paths = match e.dash.pattern() {
                 Some(p) => crate::scene::marks::dash_paths(&[vec![a, b]], p, style.stroke_width),
                 None => vec![vec![a, b]],
@@ -76,15 +69,21 @@ pub(super) fn legend(
                     size: style.marker_size.min(line_h),
                     fill: style.marker_color.unwrap_or(e.color),
                     outline: style.marker_outline,
-                    centres: vec![[x0 + pad + sample / 2.0, cy]],
+                    centres: vec![[ex + sample / 2.0, cy]],
                     clipped: false,
                 }));
             }
         }
-        let name = fit_width(ts, &e.name, font, x1 - (x0 + 2.0 * pad + sample) - pad);
+        let name_x = ex + sample + pad;
+        let room = if layout.columns > 1 {
+            (ex + layout.cell - name_x).min(x1 - pad - name_x)
+        } else {
+            x1 - pad - name_x
+        };
+        let name = fit_width(ts, &e.name, font, room);
         items.push(text_at(
             ts.shape(&name, font),
-            [x0 + 2.0 * pad + sample, cy],
+            [name_x, cy],
             Anchor::MiddleLeft,
             false,
         ));

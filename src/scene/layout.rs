@@ -22,6 +22,8 @@ pub(super) struct Room {
     pub inset: [f64; 4],
     /// Pixels right of the plot area (a legend outside it).
     pub right: f64,
+    /// Pixels below the axis labels (a legend below the plot).
+    pub bottom: f64,
     /// No markers are drawn (`--marker auto` on points too close for them): no room is
     /// kept for them.
     pub no_markers: bool,
@@ -77,7 +79,7 @@ pub(super) fn layout(
     } else {
         0.0
     };
-    let mut plot = [m, m, w - m - room.right, h - m];
+    let mut plot = [m, m, w - m - room.right, h - m - room.bottom];
     if !has_text {
         let mut vp = viewport_in_cached(
             splines,
@@ -368,6 +370,7 @@ impl<'a> Measure<'a> {
             + when(axes, self.tick_len + gap + label_w)
             + when(axes && style.ylabel.is_some(), lines_h(y_lab) + gap);
         let bottom = m
+            + room.bottom
             + when(axes, self.tick_len + gap + line)
             + when(axes && style.xlabel.is_some(), lines_h(x_lab) + gap);
         let title_rows = title.0.len().max(1) as f64;

@@ -79,20 +79,92 @@ pub(super) fn overlay_entries(style: &Style) -> Vec<LegendEntry> {
     .collect()
 }
 
-/// Width and height of the legend box, pixels: a sample, then the longest name (names cut
-/// to fit 40 % of the image's width).
-pub(super) fn legend_size(entries: &[LegendEntry], style: &Style, ts: &TextStyle) -> (f64, f64) {
-    let font = style.pt(style.font_size);
-    let line = text::ascent(font) + text::descent(font);
-    let pad = 0.5 * font;
-    let widest = entries
-        .iter()
-        .map(|e| ts.width(&e.name, font))
-        .fold(0.0, f64::max)
-        .min(LEGEND_NAME_SHARE * f64::from(style.view.width));
-    let w = 3.0 * pad + LEGEND_SAMPLE * font + widest;
-    let h = 2.0 * pad + entries.len() as f64 * (line + 0.3 * font) - 0.3 * font;
-    (w, h)
+/// How the legend's entries are laid out in its box, pixels: the padding, the length of a
+/// line sample, the gap between rows, and the entries per row (1: one column, beside or
+/// inside the plot; more: rows of entries, for a legend below the plot).
+///
+/// The regular layout pads by half an em and draws samples 2.5 em long; the compact one
+/// (tried inside the plot before the legend goes outside) pads by 0.3 em and draws
+/// samples 1.6 em long.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegendLayout {
+    /// Space inside the frame and between a sample and its name, pixels.
+    pub pad: f64,
+    /// Length of a line sample, pixels.
+    pub sample: f64,
+    /// Space between rows, pixels.
+    pub row_gap: f64,
+    /// Entries per row.
+    pub columns: usize,
+    /// Width of one entry (sample, pad, name), pixels.
+    pub cell: f64,
+}
+
+impl LegendLayout {
+    /// The regular layout at `font` pixels, one column.
+    pub fn regular(font: f64) -> LegendLayout {
+        LegendLayout {
+            pad: 0.5 * font,
+            sample: LEGEND_SAMPLE * font,
+            row_gap: 0.3 * font,
+            columns: 1,
+            cell: 0.0,
+        }
+    }
+
+    /// The compact layout at `font` pixels, one column.
+    pub fn compact(font: f64) -> LegendLayout {
+        LegendLayout {
+            pad: 0.3 * font,
+            sample: 1.6 * font,
+            row_gap: 0.15 * font,
+            columns: 1,
+            cell: 0.0,
+        }
+    }
+
+    /// This layout with `columns` entries per row for `entries`, its cell width set.
+    pub(super) fn sized(
+        self,
+        entries: &[LegendEntry],
+        style: &Style,
+        ts: &TextStyle,
+        columns: usize,
+    ) -> LegendLayout {
+        let font = style.pt(style.font_size);
+        let widest = entries
+            .iter()
+            .map(|e| ts.width(&e.name, font))
+            .fold(0.0, f64::max)
+            .min(LEGEND_NAME_SHARE * f64::from(style.view.width));
+        LegendLayout {
+            columns: columns.clamp(1, entries.len().max(1)),
+            cell: self.sample + self.pad + widest,
+            ..self
+        }
+    }
+
+    /// Width and height of the box for `count` entries with text `font` pixels high.
+    pub fn size(&self, count: usize, font: f64) -> (f64, f64) {
+        let line = text::ascent(font) + text::descent(font);
+        let cols = self.columns.clamp(1, count.max(1)) as f64;
+        let rows = count.div_ceil(self.columns.max(1)).max(1) as f64;
+        let w = 2.0 * self.pad + cols * self.cell + (cols - 1.0) * 2.0 * self.pad;
+        let h = 2.0 * self.pad + rows * line + (rows - 1.0) * self.row_gap;
+        (w, h)
+    }
+
+    /// The left end of entry `i`'s sample, on the middle of its line, in a box whose top
+    /// left corner is `origin`.
+    pub fn entry_at(&self, origin: [f64; 2], i: usize, font: f64) -> [f64; 2] {
+        let line = text::ascent(font) + text::descent(font);
+        let cols = self.columns.max(1);
+        let (row, col) = ((i / cols) as f64, (i % cols) as f64);
+        [
+            origin[0] + self.pad + col * (self.cell + 2.0 * self.pad),
+            origin[1] + self.pad + line / 2.0 + row * (line + self.row_gap),
+        ]
+    }
 }
 
 /// The widest legend name, as a share of the image's width: longer names are cut.

@@ -15,6 +15,8 @@ mod cull;
 mod curves;
 mod layout;
 pub(crate) mod legend;
+mod legend_place;
+pub use legend::LegendLayout;
 mod looks;
 pub(crate) mod marks;
 mod place;
@@ -24,6 +26,7 @@ use clip::*;
 use cull::*;
 use curves::*;
 use legend::*;
+use legend_place::{LegendPlace, LegendSide, legend_obstacles, place_legend};
 pub(crate) use looks::series_color;
 use looks::*;
 use point_labels::*;
@@ -313,10 +316,14 @@ pub struct Scene {
     /// Depth cues where curves cross in a 3D view.
     pub halos: Vec<Halo>,
     /// The legend box `[left, top, right, bottom]`: inside the plot where it covers no
-    /// curve and no marker, else right of the plot.
+    /// curve and no marker (in the regular layout, else the compact one), else outside it on
+    /// the side that keeps the plot largest (right, or below in rows), unless that leaves
+    /// the plot less than 60 % of the figure: then inside, where it covers the least.
     pub legend: Option<[f64; 4]>,
     /// The legend's entries: one per series shown.
     pub legend_entries: Vec<LegendEntry>,
+    /// How the entries are laid out in the legend box.
+    pub legend_layout: LegendLayout,
     /// Text size for labels and the legend, pixels per em.
     pub font_px: f64,
     /// Width of overlay lines, pixels.
@@ -429,46 +436,48 @@ pub fn build_figure(
         time_axes: axes_of(file.time_axes, style, dim),
         ..Room::default()
     };
-    let mut legend_outside = false;
+    let mut legend_side: Option<LegendSide> = None;
+    let mut markers_decided = false;
     loop {
         let (vp, axes, box3d) = layout_with_overlays(file, &splines, dim, style, &ts, &mut room)?;
         timings.view += Timings::lap(&mut clock);
         // Room for markers only when they are drawn: `--marker auto` on close points draws
-        // none, and then the figure is the one `--marker none` gives. Decided once.
-        if !room.no_markers && auto_markers_off(file, style, &vp) {
-            room.no_markers = true;
-            continue;
+        // none, and then the figure is the one `--marker none` gives. Decided once, on the
+        // plot before any room is given to a legend outside it: where the legend goes never
+        // turns the markers off.
+        if !markers_decided {
+            markers_decided = true;
+            if auto_markers_off(file, style, &vp) {
+                room.no_markers = true;
+                continue;
+            }
         }
         let (mut curves, looks) =
             build_curves(file, style, &vp, room.no_markers, timings, &mut clock)?;
-        // The legend: inside the plot where it covers nothing, else outside on the right.
         let plot_h = vp.plot[3] - vp.plot[1];
-        // A lone series without a name has nothing to tell apart: no "curve 1" line (the
-        // overlays drawn are still listed).
-        let lone_unnamed = series_count == 1 && given_name(file, style, 0).is_none();
-        let mut entries = if lone_unnamed {
-            Vec::new()
-        } else {
-            legend_entries(file, style, &looks, series_count, plot_h, font)
-        };
-        entries.extend(overlay_entries(style));
+        let (lone_unnamed, entries) = legend_lines(file, style, &looks, series_count, plot_h);
         let mut legend = None;
+        let mut legend_layout = LegendLayout::regular(font).sized(&entries, style, &ts, 1);
+        let mut legend_note = None;
         if style.legend && !entries.is_empty() {
-            let (w, h) = legend_size(&entries, style, &ts);
             let obstacles = legend_obstacles(style, &ts, &curves, box3d.as_ref());
-            let pad = 0.5 * font;
-            if !legend_outside && let Some(r) = place::free_spot(w, h, vp.plot, pad, &obstacles) {
-                legend = Some(r);
-            } else if !legend_outside {
-                legend_outside = true;
-                room.right = w + pad;
-                continue;
-            } else {
-                let x = vp.plot[2] + pad;
-                legend = Some([x, vp.plot[1], x + w, vp.plot[1] + h]);
+            match place_legend(legend_side, &entries, style, &ts, &vp, &obstacles) {
+                LegendPlace::Outside(side, need) => {
+                    legend_side = Some(side);
+                    match side {
+                        LegendSide::Right => room.right = need,
+                        LegendSide::Below => room.bottom = need,
+                    }
+                    continue;
+                }
+                LegendPlace::At(l, r, note) => {
+                    legend_layout = l;
+                    legend = r;
+                    legend_note = note;
+                }
             }
         }
-        let (mut warnings, notes) = messages(&Told {
+        let (mut warnings, mut notes) = messages(&Told {
             style,
             ts: &ts,
             vp: &vp,
@@ -490,6 +499,7 @@ pub fn build_figure(
             &mut curves,
             &mut warnings,
         );
+        notes.extend(legend_note);
         let halos = marks::halos(file, &vp, style, dim, &curves)?;
         timings.flatten += Timings::lap(&mut clock);
         return Ok(Scene {
@@ -503,12 +513,33 @@ pub fn build_figure(
             halos,
             legend,
             legend_entries: entries,
+            legend_layout,
             font_px: font,
             overlay_width: style.pt(0.75).max(1.0),
             warnings,
             notes,
         });
     }
+}
+
+/// The legend's lines, and whether the figure is a lone unnamed series: that has nothing to
+/// tell apart, so no "curve 1" line (the overlays drawn are still listed).
+fn legend_lines(
+    file: &FittedFile,
+    style: &Style,
+    looks: &[Look],
+    series_count: usize,
+    plot_h: f64,
+) -> (bool, Vec<LegendEntry>) {
+    let lone_unnamed = series_count == 1 && given_name(file, style, 0).is_none();
+    let font = style.pt(style.font_size);
+    let mut entries = if lone_unnamed {
+        Vec::new()
+    } else {
+        legend_entries(file, style, looks, series_count, plot_h, font)
+    };
+    entries.extend(overlay_entries(style));
+    (lone_unnamed, entries)
 }
 
 /// What a figure tells about itself: the parts `messages` reads.
@@ -594,45 +625,6 @@ fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
         }
     }
     (warnings, notes)
-}
-
-/// What the legend may not cover: the curves, markers and overlays, the 3D box and its
-/// labels.
-fn legend_obstacles(
-    style: &Style,
-    ts: &TextStyle,
-    curves: &[FigureCurve],
-    box3d: Option<&Box3d>,
-) -> Obstacles {
-    let font = style.pt(style.font_size);
-    let mut obstacles = Obstacles::new(
-        f64::from(style.view.width),
-        f64::from(style.view.height),
-        32.0,
-    );
-    for c in curves {
-        for p in &c.paths {
-            obstacles.add_polyline(p);
-        }
-        let r = marker_reach(style, c);
-        for p in &c.points {
-            obstacles.add_box([p[0] - r, p[1] - r, p[0] + r, p[1] + r]);
-        }
-        for o in &c.overlays {
-            obstacles.add_polyline(&o.points);
-        }
-    }
-    // The 3D axis box and its labels are data too.
-    if let Some(b) = box3d {
-        for (p, q, _) in &b.edges {
-            obstacles.add_polyline(&[*p, *q]);
-        }
-        for (c, t) in b.labels.iter().chain(&b.names) {
-            let w = ts.width_plain(t, font) / 2.0;
-            obstacles.add_box([c[0] - w, c[1] - font, c[0] + w, c[1] + font]);
-        }
-    }
-    obstacles
 }
 
 /// The layout, grown inside the plot until the overlays (tangent arrows, the comb) fit in

@@ -1,6 +1,6 @@
 //! Placing text and boxes so that nothing collides: point labels (candidate positions
 //! around each point, dropped when none is free) and the legend (a free spot inside the
-//! plot, else outside it on the right).
+//! plot, else the spot that covers the least).
 
 use super::clip_segment;
 
@@ -107,6 +107,36 @@ impl Obstacles {
                     .any(|&i| overlaps(self.boxes[i as usize], r))
             })
         })
+    }
+
+    /// How much of the data `r` covers, pixels: the length of the segments inside it,
+    /// and the side of every box (marker) it overlaps.
+    pub fn coverage(&self, r: Rect) -> f64 {
+        let Some((x0, x1, y0, y1)) = self.span(r) else {
+            return f64::INFINITY;
+        };
+        let mut seen_seg = vec![false; self.segments.len()];
+        let mut seen_box = vec![false; self.boxes.len()];
+        let mut total = 0.0;
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                for &i in &self.seg_cells[y * self.cols + x] {
+                    if !std::mem::replace(&mut seen_seg[i as usize], true) {
+                        let (a, b) = self.segments[i as usize];
+                        if let Some((p, q)) = clip_segment(a, b, r) {
+                            total += (q[0] - p[0]).hypot(q[1] - p[1]);
+                        }
+                    }
+                }
+                for &i in &self.cells[y * self.cols + x] {
+                    let bx = self.boxes[i as usize];
+                    if !std::mem::replace(&mut seen_box[i as usize], true) && overlaps(bx, r) {
+                        total += (bx[2] - bx[0]).max(bx[3] - bx[1]);
+                    }
+                }
+            }
+        }
+        total
     }
 
     /// True when a segment crosses `r`.
@@ -218,6 +248,34 @@ pub(super) fn free_spot(
     pad: f64,
     obstacles: &Obstacles,
 ) -> Option<Rect> {
+    spots(w, h, plot, pad).into_iter().find(|r| {
+        let grown = [r[0] - 2.0, r[1] - 2.0, r[2] + 2.0, r[3] + 2.0];
+        !obstacles.hits_box(grown) && !obstacles.hits_segment(grown)
+    })
+}
+
+/// The spot of [`spots`] that covers the least of the data (matplotlib's `loc="best"`),
+/// the first of equals; `None` when the box does not fit the plot at all.
+pub(super) fn least_covered_spot(
+    w: f64,
+    h: f64,
+    plot: Rect,
+    pad: f64,
+    obstacles: &Obstacles,
+) -> Option<Rect> {
+    let mut best: Option<(f64, Rect)> = None;
+    for r in spots(w, h, plot, pad) {
+        let c = obstacles.coverage(r);
+        if best.is_none_or(|(b, _)| c < b) {
+            best = Some((c, r));
+        }
+    }
+    best.map(|(_, r)| r)
+}
+
+/// The places a `w` x `h` box may take inside `plot`, `pad` from its edges, in the order
+/// they are preferred: the four corners (upper right first), then the four edge centres.
+fn spots(w: f64, h: f64, plot: Rect, pad: f64) -> Vec<Rect> {
     let [l, t, r, b] = plot;
     let (xl, xr, xm) = (l + pad, r - pad - w, (l + r - w) / 2.0);
     let (yt, yb, ym) = (t + pad, b - pad - h, (t + b - h) / 2.0);
@@ -235,10 +293,7 @@ pub(super) fn free_spot(
         .iter()
         .map(|s| [s[0], s[1], s[0] + w, s[1] + h])
         .filter(|r| within(*r, plot))
-        .find(|r| {
-            let grown = [r[0] - 2.0, r[1] - 2.0, r[2] + 2.0, r[3] + 2.0];
-            !obstacles.hits_box(grown) && !obstacles.hits_segment(grown)
-        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -1,0 +1,195 @@
+//! Figures, round 4 (issue 41): the rules an editor's send-backs asked for, each checked on
+//! the geometry of the scene (none compares against earlier output).
+
+use splinefig::{Figure, FitOptions, Style, fit::fit_point_file, parse_points, scene::Scene};
+
+/// The scene of `text` (a point file) drawn with `flags` (the CLI's names and values).
+fn scene(text: &str, flags: &[(&str, &str)]) -> (Scene, Style) {
+    let mut figure = Figure::new();
+    for (k, v) in flags {
+        figure = figure.set(k, v).unwrap();
+    }
+    let style = figure.resolved_style().unwrap();
+    let file = parse_points(text.as_bytes(), "round4.dat", &Default::default()).unwrap();
+    let fitted = fit_point_file(&file, style.file_fit(FitOptions::default(), file.dim())).unwrap();
+    let scene = splinefig::scene::build_figure(&fitted, &style, None).unwrap();
+    (scene, style)
+}
+
+/// Two named series of a damped oscillation, 12 points each: the editor's figure.
+fn two_series() -> String {
+    let mut s = String::from("# name: measured\n");
+    for i in 0..12 {
+        let x = f64::from(i) * 0.5;
+        s += &format!("{x} {}\n", (-0.3 * x).exp() * (2.0 * x).cos());
+    }
+    s += "\n\n# name: model\n";
+    for i in 0..12 {
+        let x = f64::from(i) * 0.5;
+        s += &format!("{x} {}\n", 0.8 * (-0.25 * x).exp() * (2.0 * x + 0.2).cos());
+    }
+    s
+}
+
+const SINGLE_COLUMN: [(&str, &str); 6] = [
+    ("size", "8.5cmx6cm"),
+    ("dpi", "300"),
+    ("axes", "true"),
+    ("xlabel", "time (s)"),
+    ("ylabel", "amplitude (V)"),
+    ("title", "Damped response"),
+];
+
+fn with(extra: &[(&'static str, &'static str)]) -> Vec<(&'static str, &'static str)> {
+    SINGLE_COLUMN.iter().chain(extra).copied().collect()
+}
+
+fn covers(scene: &Scene, r: [f64; 4], marker: f64) -> bool {
+    let inside = |p: &[f64; 2], m: f64| {
+        p[0] + m > r[0] && p[0] - m < r[2] && p[1] + m > r[1] && p[1] - m < r[3]
+    };
+    scene.curves.iter().any(|c| {
+        c.paths.iter().flatten().any(|p| inside(p, 0.0))
+            || c.points.iter().any(|p| inside(p, marker / 2.0))
+    })
+}
+
+/// Send-back 1: the legend of a small two-series figure with a title sits inside where it
+/// covers nothing (compact if need be), instead of squeezing the plot to a third of the
+/// figure; the plot keeps its width and its markers.
+#[test]
+fn a_single_column_legend_does_not_squeeze_the_plot() {
+    let (plain, style) = scene(&two_series(), &with(&[]));
+    let (legend, _) = scene(&two_series(), &with(&[("legend", "true")]));
+    let r = legend.legend.expect("a legend for two named series");
+    let width = f64::from(style.view.width);
+    let plot_w = legend.plot[2] - legend.plot[0];
+    assert!(plot_w >= 0.6 * width, "plot {plot_w} of {width}");
+    assert!(
+        !covers(&legend, r, style.marker_size),
+        "legend {r:?} covers data"
+    );
+    assert!(
+        r[0] >= legend.plot[0]
+            && r[2] <= legend.plot[2]
+            && r[1] >= legend.plot[1]
+            && r[3] <= legend.plot[3],
+        "inside the plot: {r:?} {:?}",
+        legend.plot
+    );
+    // The marker decision does not depend on the legend.
+    for (a, b) in plain.curves.iter().zip(&legend.curves) {
+        assert_eq!(a.marker, b.marker);
+    }
+    assert!(
+        legend.notes.iter().all(|n| !n.contains("--legend")),
+        "{:?}",
+        legend.notes
+    );
+}
+
+/// A zigzag through the whole plot, one series per row of `names`: no inside spot is free.
+fn dense(names: &[&str], points: usize) -> String {
+    let mut s = String::new();
+    for (k, n) in names.iter().enumerate() {
+        s += &format!("# name: {n}\n");
+        for i in 0..points {
+            let y = if (i + k) % 2 == 0 { 0.0 } else { 1.0 };
+            s += &format!("{} {}\n", i as f64 / (points - 1) as f64, y);
+        }
+        s += "\n\n";
+    }
+    s
+}
+
+/// Outside, the legend takes the side that keeps the plot largest: long names make a
+/// legend on the right too wide (the plot would drop below 60 % of the width), and one row
+/// below costs little height.
+#[test]
+fn outside_the_legend_takes_the_side_that_keeps_the_plot_largest() {
+    let names = ["specimen A, annealed at 450 °C", "specimen B, quenched"];
+    let flags = [("axes", "true"), ("legend", "true"), ("marker", "none")];
+    let (s, style) = scene(&dense(&names, 41), &flags);
+    let r = s.legend.expect("a legend");
+    let (w, h) = (f64::from(style.view.width), f64::from(style.view.height));
+    assert!(
+        r[1] > s.plot[3],
+        "below the plot: legend {r:?}, plot {:?}",
+        s.plot
+    );
+    assert!(r[3] <= h && r[0] >= 0.0 && r[2] <= w);
+    assert!(s.plot[3] - s.plot[1] >= 0.6 * h && s.plot[2] - s.plot[0] >= 0.6 * w);
+    // One row: both entries side by side.
+    assert_eq!(s.legend_layout.columns, 2);
+}
+
+/// Where no side keeps 60 % of the figure, the legend goes inside where it covers the
+/// least, and a note says so.
+#[test]
+fn a_legend_that_fits_nowhere_goes_inside_with_a_note() {
+    let names = [
+        "first run",
+        "second run",
+        "third run",
+        "fourth run",
+        "fifth run",
+    ];
+    let flags = [
+        ("size", "6cmx4cm"),
+        ("dpi", "300"),
+        ("axes", "true"),
+        ("legend", "true"),
+        ("marker", "none"),
+    ];
+    let (s, style) = scene(&dense(&names, 41), &flags);
+    let r = s.legend.expect("a legend");
+    let (w, h) = (f64::from(style.view.width), f64::from(style.view.height));
+    assert!(s.plot[2] - s.plot[0] >= 0.6 * w - 1.0, "{:?}", s.plot);
+    assert!(s.plot[3] - s.plot[1] >= 0.5 * h, "{:?}", s.plot);
+    assert!(
+        r[0] >= s.plot[0] && r[2] <= s.plot[2],
+        "inside: {r:?} {:?}",
+        s.plot
+    );
+    assert!(
+        s.notes.iter().any(|n| n.contains("covers the least")),
+        "{:?}",
+        s.notes
+    );
+}
+
+/// Two nearly flat named series, 12 points each: on the full plot the markers are far
+/// enough apart for `--marker auto`, on a plot squeezed to a third they would not be.
+fn flat_series() -> String {
+    let mut s = String::new();
+    for (k, name) in ["measured", "model"].iter().enumerate() {
+        s += &format!("# name: {name}\n");
+        for i in 0..12 {
+            let x = f64::from(i) * 0.5;
+            s += &format!(
+                "{x} {}\n",
+                0.05 * (f64::from(i) + k as f64).sin() + 0.3 * k as f64
+            );
+        }
+        s += "\n\n";
+    }
+    s
+}
+
+/// With `--marker auto`, markers are decided on the plot as it is before a legend takes
+/// room outside it: the legend never turns them off.
+#[test]
+fn the_legend_never_turns_the_markers_off() {
+    let (plain, _) = scene(&flat_series(), &with(&[]));
+    let (legend, _) = scene(&flat_series(), &with(&[("legend", "true")]));
+    assert!(legend.legend.is_some());
+    for (a, b) in plain.curves.iter().zip(&legend.curves) {
+        assert_ne!(
+            a.marker,
+            splinefig::style::MarkerShape::None,
+            "markers without a legend"
+        );
+        assert_eq!(a.marker, b.marker);
+        assert_eq!(a.points.len(), b.points.len());
+    }
+}
