@@ -183,6 +183,10 @@ pub struct Viewport {
     /// One data unit is as long on both axes (`--aspect equal`, or `auto` where equal
     /// scales fill the plot well enough).
     pub equal_scales: bool,
+    /// A 3D view's scale of x, y and z before the projection ([`ViewOptions::box_aspect`]):
+    /// the data point `p` is drawn where `[p.x * s.x, p.y * s.y, p.z * s.z]` projects. All 1
+    /// for flat views and for `--aspect equal`.
+    pub box_scale: [f64; 3],
 }
 
 /// What the geometry of a figure depends on: its size, margins, projection, aspect,
@@ -218,6 +222,10 @@ pub struct ViewOptions {
     /// The splines' values along the horizontal and vertical axis are log10 of the data
     /// already (fitted in a log axis' space): they are drawn linearly in axis coordinates.
     pub fitted_log: [bool; 2],
+    /// The proportions of a 3D view's axis box, x : y : z (`--box-aspect`, 4:4:3 by
+    /// default, matplotlib's): each axis is scaled so that the data's extent along it is
+    /// this long, unless [`Aspect::Equal`] keeps one scale for x, y and z.
+    pub box_aspect: [f64; 3],
 }
 
 impl Default for ViewOptions {
@@ -235,9 +243,13 @@ impl Default for ViewOptions {
             xscale: Scale::Linear,
             yscale: Scale::Linear,
             fitted_log: [false, false],
+            box_aspect: DEFAULT_BOX_ASPECT,
         }
     }
 }
+
+/// The default proportions of a 3D axis box, x : y : z (matplotlib's).
+pub const DEFAULT_BOX_ASPECT: [f64; 3] = [4.0, 4.0, 3.0];
 
 impl Viewport {
     /// Pixels of data point `p`: the projection, the log of a log axis, the transform.
@@ -361,10 +373,11 @@ pub(crate) fn viewport_in_cached(
     opts: &ViewOptions,
     plot: [f64; 4],
     extra: &[[f64; 3]],
-    cache: &mut Option<[(f64, f64); 2]>,
+    cache: &mut Option<ViewCache>,
 ) -> Result<Viewport> {
     let (view, proj) = projection(opts.projection, dim);
     let plane = matches!(view, View::Xy | View::Xz | View::Yz);
+    let boxed = !plane && opts.aspect != Aspect::Equal;
     let log = [opts.xscale == Scale::Log, opts.yscale == Scale::Log];
     if log != [false, false] && !plane {
         return Err(Error::InvalidOption(
@@ -378,12 +391,20 @@ pub(crate) fn viewport_in_cached(
         _ => ["x", "y"],
     };
     // Both axes' exact extents in one pass over each spline's segments.
-    let need_extent = opts.xlim.is_none() || opts.ylim.is_none() || log != [false, false];
-    let e = if need_extent {
-        *cache.get_or_insert_with(|| extents(splines, extra, proj))
+    let need_extent = boxed || opts.xlim.is_none() || opts.ylim.is_none() || log != [false, false];
+    let (e, box_scale) = if need_extent {
+        *cache.get_or_insert_with(|| {
+            let scale = if boxed {
+                box_scale(splines, extra, opts.box_aspect)
+            } else {
+                [1.0; 3]
+            };
+            (extents(splines, extra, scaled(proj, scale)), scale)
+        })
     } else {
-        [(f64::INFINITY, f64::NEG_INFINITY); 2]
+        ([(f64::INFINITY, f64::NEG_INFINITY); 2], [1.0; 3])
     };
+    let proj_scaled = scaled(proj, box_scale);
     let pre = [log[0] && opts.fitted_log[0], log[1] && opts.fitted_log[1]];
     let window = windows(opts, log, pre, e, axis_names)?;
     let [x, y] = window;
@@ -429,7 +450,7 @@ pub(crate) fn viewport_in_cached(
     let (cx, cy) = (plot[0] + 0.5 * pw, plot[1] + 0.5 * ph);
     let linear = (0..2).all(|k| !log[k] || pre[k]);
     let (right, up) = if linear {
-        (proj.right, proj.up)
+        (proj_scaled.right, proj_scaled.up)
     } else {
         ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
     };
@@ -446,6 +467,63 @@ pub(crate) fn viewport_in_cached(
         prelogged: pre,
         projection: proj,
         equal_scales: equal,
+        box_scale,
+    })
+}
+
+/// What a layout's passes share: the data's extents along the (scaled) projection and the
+/// 3D box scale, both fixed by the splines and the options.
+pub(crate) type ViewCache = ([(f64, f64); 2], [f64; 3]);
+
+/// `proj` with its directions scaled by `s` per data axis (the composite of the box scale
+/// and the projection).
+fn scaled(proj: Projection, s: [f64; 3]) -> Projection {
+    Projection {
+        right: [0, 1, 2].map(|k| proj.right[k] * s[k]),
+        up: [0, 1, 2].map(|k| proj.up[k] * s[k]),
+    }
+}
+
+/// The scale of x, y and z that gives the data's extents the proportions `aspect`: axis k
+/// scaled by `aspect[k] / extent_k`, in units of the largest extent (an axis the data does
+/// not extend along keeps the scale of that largest extent).
+fn box_scale(splines: &[&CubicSpline], extra: &[[f64; 3]], aspect: [f64; 3]) -> [f64; 3] {
+    let mut span = [0.0f64; 3];
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for s in splines {
+        let [a, b] = s.ranges_along([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
+        let [c, _] = s.ranges_along([[0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]);
+        for (k, r) in [a, b, c].into_iter().enumerate() {
+            lo[k] = lo[k].min(r.0);
+            hi[k] = hi[k].max(r.1);
+        }
+    }
+    for p in extra {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    for k in 0..3 {
+        span[k] = hi[k] - lo[k];
+    }
+    let largest = span
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    if largest <= 0.0 {
+        return [1.0; 3];
+    }
+    let top = aspect.iter().copied().fold(0.0, f64::max);
+    [0, 1, 2].map(|k| {
+        let unit = aspect[k] / top;
+        if span[k] > 0.0 && span[k].is_finite() {
+            unit * largest / span[k]
+        } else {
+            1.0
+        }
     })
 }
 

@@ -193,3 +193,140 @@ fn the_legend_never_turns_the_markers_off() {
         assert_eq!(a.points.len(), b.points.len());
     }
 }
+
+/// A 600 m x 300 m x 20 m survey path (x, y, z in metres).
+fn survey() -> String {
+    let mut s = String::from("x,y,z\n");
+    for i in 0..25 {
+        let t = f64::from(i) / 24.0;
+        let y = 150.0 + 150.0 * (std::f64::consts::TAU * t).sin();
+        s += &format!("{},{y},{}\n", 600.0 * t, 10.0 + 10.0 * (5.0 * t).sin());
+    }
+    s
+}
+
+/// A GPS track: 0.002 degrees of longitude and latitude against 50 m of altitude.
+fn gps() -> String {
+    let mut s = String::from("lon,lat,alt\n");
+    for i in 0..30 {
+        let t = f64::from(i) / 29.0;
+        s += &format!(
+            "{:.6},{:.6},{:.1}\n",
+            8.54 + 0.002 * t,
+            47.37 + 0.002 * (3.0 * t).sin(),
+            400.0 + 50.0 * t * t
+        );
+    }
+    s
+}
+
+fn scene3d(text: &str, flags: &[(&str, &str)]) -> Scene {
+    let mut figure = Figure::new();
+    for (k, v) in flags {
+        figure = figure.set(k, v).unwrap();
+    }
+    let style = figure.resolved_style().unwrap();
+    let read = splinefig::ReadOptions {
+        three_d: true,
+        ..Default::default()
+    };
+    let file = parse_points(text.as_bytes(), "track.csv", &read).unwrap();
+    let fitted = fit_point_file(&file, FitOptions::default()).unwrap();
+    splinefig::scene::build_figure(&fitted, &style, None).unwrap()
+}
+
+/// The page lengths of the box's vertical (z) edges and of its slanted (x, y) edges in an
+/// isometric view: (shortest vertical, shortest slanted).
+fn edge_lengths(scene: &Scene) -> (f64, f64) {
+    let b = scene.box3d.as_ref().expect("a 3D axis box");
+    let mut vertical = f64::INFINITY;
+    let mut slanted = f64::INFINITY;
+    for (p, q, _) in &b.edges {
+        let len = (q[0] - p[0]).hypot(q[1] - p[1]);
+        if (q[0] - p[0]).abs() < 1e-6 {
+            vertical = vertical.min(len);
+        } else {
+            slanted = slanted.min(len);
+        }
+    }
+    (vertical, slanted)
+}
+
+const BOXED: [(&str, &str); 3] = [("axes", "true"), ("size", "16cmx12cm"), ("dpi", "150")];
+
+/// Send-back 2: by default each axis of the 3D box is scaled to the box (4:4:3), so a
+/// survey path is a box, not a slab; `--aspect equal` keeps one scale for geometry, and
+/// `--box-aspect` sets the proportions (1:1:1 on an isometric view: three equal edges).
+#[test]
+fn a_3d_box_scales_each_axis_to_its_edge() {
+    let (z, xy) = edge_lengths(&scene3d(&survey(), &BOXED));
+    assert!(z >= 0.5 * xy, "z edge {z} px against {xy} px");
+    let mut equal = BOXED.to_vec();
+    equal.push(("aspect", "equal"));
+    let (z, xy) = edge_lengths(&scene3d(&survey(), &equal));
+    assert!(
+        z < 0.1 * xy,
+        "one scale: 20 m against 300 m: z {z} px, {xy} px"
+    );
+    let mut cube = BOXED.to_vec();
+    cube.push(("box-aspect", "1:1:1"));
+    let s = scene3d(&survey(), &cube);
+    let b = s.box3d.as_ref().unwrap();
+    let lens: Vec<f64> = b
+        .edges
+        .iter()
+        .map(|(p, q, _)| (q[0] - p[0]).hypot(q[1] - p[1]))
+        .collect();
+    let (lo, hi) = lens
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &l| (a.min(l), b.max(l)));
+    assert!(
+        hi - lo < 0.01 * hi,
+        "an isometric cube has equal edges: {lens:?}"
+    );
+}
+
+/// Every labelled box edge of 2 cm or more gets at least 3 labelled ticks: the GPS track's
+/// latitude edge included (its corner label met the longitude's and was dropped).
+#[test]
+fn every_long_box_edge_has_three_labelled_ticks() {
+    let s = scene3d(&gps(), &BOXED);
+    let labels = &s.box3d.as_ref().unwrap().labels;
+    for prefix in ["8.54", "47.37", "4"] {
+        let n = labels.iter().filter(|(_, t)| t.starts_with(prefix)).count();
+        assert!(n >= 3, "{prefix}: {n} labels in {labels:?}");
+    }
+    let s = scene3d(&survey(), &BOXED);
+    let labels = &s.box3d.as_ref().unwrap().labels;
+    let z = labels
+        .iter()
+        .filter(|(_, t)| t.parse::<f64>().is_ok_and(|v| v > 0.0 && v < 20.0))
+        .count();
+    assert!(z >= 3, "z labels: {labels:?}");
+}
+
+/// An axis name never sits level with a tick label beside it, where "z" and "10" read as
+/// one label "z 10".
+#[test]
+fn an_axis_name_never_reads_as_part_of_a_tick_label() {
+    for text in [survey(), gps()] {
+        for flags in [
+            BOXED.to_vec(),
+            [BOXED.as_slice(), &[("size", "8.5cmx6cm")]].concat(),
+        ] {
+            let s = scene3d(&text, &flags);
+            let b = s.box3d.as_ref().unwrap();
+            let em = s.font_px;
+            for (c, name) in &b.names {
+                for (l, label) in &b.labels {
+                    let level = (l[1] - c[1]).abs() < 0.8 * em;
+                    let near = (l[0] - c[0]).abs() < (label.len() as f64 * 0.35 + 2.0) * em;
+                    assert!(
+                        !(level && near),
+                        "{name:?} at {c:?} reads with {label:?} at {l:?}"
+                    );
+                }
+            }
+        }
+    }
+}

@@ -50,8 +50,8 @@ fn help_of(def: &OptionDef) -> String {
 fn heading_of(name: &str) -> &'static str {
     match name {
         "compression" | "svg-text" => "Output",
-        "width" | "height" | "size" | "dpi" | "margin" | "background" | "aspect" | "view"
-        | "azimuth" | "elevation" => "Size and layout",
+        "width" | "height" | "size" | "dpi" | "margin" | "background" | "aspect" | "box-aspect"
+        | "view" | "azimuth" | "elevation" => "Size and layout",
         "stroke-color" | "palette" | "stroke-width" | "dash" | "series-style" | "tolerance"
         | "per-segment" => "Curves",
         "marker" | "marker-size" | "marker-color" | "marker-outline" | "mark-start" => "Markers",

@@ -3,15 +3,15 @@
 use crate::Color;
 use crate::image::png::Compression;
 use crate::options::{
-    MARKER_CHOICES, MARKERS, OptionDef, SHAPE_CHOICES, angles, choice, color_or_none, integer,
-    length, lim, number, positive, side, size_px, switch,
+    MARKER_CHOICES, MARKERS, OptionDef, SHAPE_CHOICES, angles, box_aspect, choice, color_or_none,
+    integer, length, lim, number, positive, side, size_px, switch,
 };
 use crate::style::{Dash, FitSpace, Length, MarkerShape, Palette, SeriesStyle};
 use crate::view::{Aspect, Scale, View};
 
 /// The options of the image and its curves: size, resolution, colours, strokes, markers,
 /// view, window and scales, and the PNG's compression (30 options).
-pub(super) const OPTIONS: [OptionDef; 30] = [
+pub(super) const OPTIONS: [OptionDef; 31] = [
     OptionDef {
         name: "width",
         value_name: Some("PX"),
@@ -406,7 +406,7 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
             ),
             (
                 "equal",
-                "One data unit is as long on both axes (a window given on one axis only fixes that axis; the other adapts)",
+                "One data unit is as long on both axes, and in 3D on x, y and z (a window given on one axis only fixes that axis; the other adapts)",
             ),
             ("fill", "Fill the plot area"),
         ],
@@ -422,6 +422,20 @@ pub(super) const OPTIONS: [OptionDef; 30] = [
                 ],
                 "an aspect",
             )?;
+            Ok(())
+        },
+    },
+    OptionDef {
+        name: "box-aspect",
+        value_name: Some("X:Y:Z"),
+        default: Some("4:4:3"),
+        example: "1:1:1",
+        help: "3D views: the proportions of the axis box; each axis is scaled to its edge (--aspect equal keeps one scale for x, y and z)",
+        choices: &[],
+        conflicts: &[],
+        hyphen_values: false,
+        apply: |s, v, _| {
+            s.view.box_aspect = box_aspect(v)?;
             Ok(())
         },
     },

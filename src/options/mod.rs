@@ -220,6 +220,29 @@ const SHAPE_CHOICES: [(&str, &str); 7] = [
     ("none", "No markers"),
 ];
 
+/// `X:Y:Z`: three positive numbers, the proportions of a 3D axis box.
+pub(super) fn box_aspect(v: &str) -> std::result::Result<[f64; 3], String> {
+    let parts: Vec<&str> = v.split(':').collect();
+    let bad = || {
+        format!(
+            "takes three positive numbers X:Y:Z (as 4:4:3), got \"{}\"",
+            shown(v.as_bytes())
+        )
+    };
+    if parts.len() != 3 {
+        return Err(bad());
+    }
+    let mut out = [0.0; 3];
+    for (o, p) in out.iter_mut().zip(&parts) {
+        let x = number(p).map_err(|_| bad())?;
+        if !(x > 0.0 && x.is_finite() && x < 1e6) {
+            return Err(bad());
+        }
+        *o = x;
+    }
+    Ok(out)
+}
+
 fn lim(v: &str) -> std::result::Result<Option<[f64; 2]>, String> {
     let parts: Vec<&str> = v.split(',').collect();
     if parts.len() != 2 {

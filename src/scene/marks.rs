@@ -380,7 +380,11 @@ pub(super) fn halos(
         r[0] * u[1] - r[1] * u[0],
     ];
     let depth_map = Affine {
-        linear: [vp.transform.linear[0], vp.transform.linear[1], toward],
+        linear: [
+            vp.transform.linear[0],
+            vp.transform.linear[1],
+            [0, 1, 2].map(|k| toward[k] * vp.box_scale[k]),
+        ],
         translation: [
             vp.transform.translation[0],
             vp.transform.translation[1],
