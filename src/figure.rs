@@ -394,7 +394,7 @@ impl Figure {
             .map(|s| {
                 s.checked_sub(first_added)
                     .and_then(|k| self.curves[k].1.color)
-                    .unwrap_or_else(|| crate::scene::series_color(style, s))
+                    .unwrap_or_else(|| crate::scene::series_color(style, s, series))
             })
             .collect();
         style.stroke_colors = colors;

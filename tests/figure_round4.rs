@@ -330,3 +330,57 @@ fn an_axis_name_never_reads_as_part_of_a_tick_label() {
         }
     }
 }
+
+/// Rule 5: dates and times are written with the ASCII hyphen (a PDF search for 2026-03-01
+/// finds it); the minus sign U+2212 stays for negative numbers.
+#[test]
+fn dates_keep_the_ascii_hyphen_and_negative_numbers_the_minus_sign() {
+    let text = "date,value\n2026-03-01,-1\n2026-04-01,3\n2026-05-01,-2\n2026-06-01,5\n";
+    let (s, _) = scene(text, &[("axes", "true")]);
+    let axes = s.axes.as_ref().unwrap();
+    let dated: Vec<&String> = axes
+        .x_ticks
+        .iter()
+        .map(|(_, l)| l)
+        .filter(|l| l.contains("2026"))
+        .collect();
+    assert!(!dated.is_empty(), "{:?}", axes.x_ticks);
+    for l in &dated {
+        assert!(l.contains("2026-") && !l.contains('\u{2212}'), "{l:?}");
+    }
+    assert!(
+        axes.y_ticks.iter().any(|(_, l)| l.starts_with('\u{2212}')),
+        "{:?}",
+        axes.y_ticks
+    );
+}
+
+/// Rule 10: `--palette grey` is a monotone ramp spread over the series drawn (no grey twice,
+/// each series lighter than the one before), and Okabe-Ito's faint yellow comes last.
+#[test]
+fn grey_print_is_a_monotone_ramp_and_yellow_comes_last() {
+    for n in [2usize, 3, 5, 8] {
+        let names: Vec<String> = (0..n).map(|i| format!("run {i}")).collect();
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        let (s, _) = scene(&dense(&refs, 5), &[("palette", "grey"), ("axes", "true")]);
+        let greys: Vec<u8> = s.curves.iter().map(|c| c.color.r).collect();
+        assert_eq!(greys.len(), n);
+        assert!(
+            greys.windows(2).all(|w| w[0] < w[1]),
+            "{n} series: {greys:?}"
+        );
+        assert_eq!(greys[0], 0);
+        assert!(
+            *greys.last().unwrap() <= 176,
+            "light enough to see: {greys:?}"
+        );
+        assert!(
+            s.curves
+                .iter()
+                .all(|c| c.color.r == c.color.g && c.color.g == c.color.b)
+        );
+    }
+    let yellow = splinefig::Color::hex(0xf0e442);
+    let first7 = &splinefig::style::Palette::OkabeIto.colors()[..7];
+    assert!(!first7.contains(&yellow));
+}

@@ -130,7 +130,10 @@ pub(super) const OPTIONS: [OptionDef; 31] = [
         choices: &[
             ("okabe-ito", "Okabe and Ito's colour-blind-safe eight"),
             ("tableau10", "Tableau 10 (matplotlib's default cycle)"),
-            ("grey", "Greys, for greyscale print"),
+            (
+                "grey",
+                "A ramp of greys from black, spread over the series, for greyscale print",
+            ),
         ],
         conflicts: &[],
         hyphen_values: false,

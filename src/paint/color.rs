@@ -109,8 +109,9 @@ pub const PALETTE: [Color; 8] = [
     Color::hex(0xe69f00),
     Color::hex(0xcc79a7),
     Color::hex(0x56b4e9),
-    Color::hex(0xf0e442),
     Color::hex(0x000000),
+    // Okabe-Ito's yellow is faint on white: last, taken by an eighth series only.
+    Color::hex(0xf0e442),
 ];
 /// The colours series take in turn (unless `--stroke-color` names them).
 ///
@@ -126,7 +127,8 @@ pub enum Palette {
     OkabeIto,
     /// Tableau 10 (matplotlib's default cycle).
     Tableau10,
-    /// Five greys from black to light grey, for greyscale print.
+    /// Greys from black to light grey for greyscale print: a monotone ramp spread over
+    /// the series drawn (see [`Palette::color`]).
     Grey,
 }
 
@@ -139,7 +141,35 @@ impl Palette {
             Palette::Grey => &GREYS,
         }
     }
+
+    /// The colour of series `s` of `count`: the colours in turn (cycling), except for
+    /// [`Palette::Grey`], a ramp from black to [`LIGHTEST_GREY`] spread evenly over the
+    /// `count` series, darkest first, so that greys never repeat and always darken with
+    /// the series' order.
+    ///
+    /// ```
+    /// use splinefig::{Color, style::Palette};
+    /// assert_eq!(Palette::Grey.color(0, 3), Color::rgb(0, 0, 0));
+    /// assert_eq!(Palette::Grey.color(2, 3), splinefig::paint::LIGHTEST_GREY);
+    /// assert_eq!(Palette::OkabeIto.color(9, 3), Palette::OkabeIto.colors()[1]);
+    /// ```
+    pub fn color(self, s: usize, count: usize) -> Color {
+        match self {
+            Palette::Grey if count > 1 && s < count => {
+                let v = (f64::from(LIGHTEST_GREY.r) * s as f64 / (count - 1) as f64).round() as u8;
+                Color::rgb(v, v, v)
+            }
+            Palette::Grey if count <= 1 => GREYS[0],
+            _ => {
+                let p = self.colors();
+                p[s % p.len()]
+            }
+        }
+    }
 }
+
+/// The lightest grey of the grey ramp: still dark enough for a line on white paper.
+pub const LIGHTEST_GREY: Color = Color::rgb(176, 176, 176);
 
 /// Tableau 10, as matplotlib's `tab10`.
 pub const TABLEAU10: [Color; 10] = [
@@ -155,13 +185,14 @@ pub const TABLEAU10: [Color; 10] = [
     Color::hex(0x17becf),
 ];
 
-/// Greys for print, darkest first.
+/// Five greys for print, a monotone ramp from black to [`LIGHTEST_GREY`] (a figure spreads
+/// the ramp over the series it draws: [`Palette::color`]).
 pub const GREYS: [Color; 5] = [
     Color::hex(0x000000),
-    Color::hex(0x555555),
-    Color::hex(0x888888),
-    Color::hex(0x333333),
-    Color::hex(0xaaaaaa),
+    Color::hex(0x2c2c2c),
+    Color::hex(0x585858),
+    Color::hex(0x848484),
+    Color::hex(0xb0b0b0),
 ];
 /// CSS Color Module Level 4 named colours, sorted by name.
 pub(super) const CSS_COLORS: [(&str, u32); 148] = [

@@ -390,7 +390,7 @@ mod tests {
                 ..Style::default()
             };
             let vp = super::super::file_viewport(&file, &style).unwrap();
-            let look = look(&style, 0, true);
+            let look = look(&style, 0, 1, true);
             let markers = super::super::curves::marker_points(&file, &vp);
             assert_eq!(markers[0].len(), n);
             let planar = hidden_segments(&file.curves[0].spline, &vp, &style, &look, &markers[0]);

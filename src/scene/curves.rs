@@ -80,10 +80,11 @@ pub(super) fn build_curves(
     let markers = marker_points(file, vp);
     let sparse = !markers_off
         && (style.marker != MarkerShape::Auto || sparse_enough(&markers, style.marker_size));
+    let count = file.curves.iter().map(|c| c.series + 1).max().unwrap_or(0);
     let looks: Vec<Look> = file
         .curves
         .iter()
-        .map(|c| look(style, c.series, sparse))
+        .map(|c| look(style, c.series, count, sparse))
         .collect();
     let hidden = hidden_under_markers(file, style, vp, &markers, &looks);
     timings.view += Timings::lap(clock);

@@ -182,12 +182,13 @@ impl<'a> Measure<'a> {
         })
     }
 
-    /// A tick label with the minus sign (U+2212), as it is drawn, unless ASCII is asked for.
+    /// A tick label with the minus sign (U+2212), as it is drawn, unless ASCII is asked for;
+    /// a date's hyphens stay ASCII.
     fn minus(&self, s: &str) -> String {
         if self.style.ascii_minus {
             s.to_string()
         } else {
-            s.replace('-', "\u{2212}")
+            crate::text::minus_signs(s)
         }
     }
 

@@ -29,7 +29,7 @@ pub(super) fn legend_entries(
             .zip(looks)
             .find(|(c, _)| c.series == s)
             .map(|(_, l)| *l)
-            .unwrap_or_else(|| look(style, s, true))
+            .unwrap_or_else(|| look(style, s, series_count, true))
     };
     let mut entries: Vec<LegendEntry> = (0..shown)
         .map(|s| {

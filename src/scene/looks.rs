@@ -15,11 +15,11 @@ pub(crate) struct Look {
     pub first_marker: MarkerShape,
 }
 
-/// The look of series `s`: colour from `--stroke-color` or the palette; dash and marker
+/// The look of series `s` of `count`: colour from `--stroke-color` or the palette; dash and marker
 /// from the style, or cycled with `--series-style auto`; `--marker auto` already decided
 /// (`sparse`: the points are far enough apart for markers).
-pub(super) fn look(style: &Style, s: usize, sparse: bool) -> Look {
-    let color = series_color(style, s);
+pub(super) fn look(style: &Style, s: usize, count: usize, sparse: bool) -> Look {
+    let color = series_color(style, s, count);
     let auto = style.series_style == SeriesStyle::Auto;
     let dash = if auto {
         SERIES_DASHES[s % SERIES_DASHES.len()]
@@ -40,11 +40,11 @@ pub(super) fn look(style: &Style, s: usize, sparse: bool) -> Look {
     }
 }
 
-/// The colour of series `s`: the style's (cycling), or the palette's.
-pub(crate) fn series_color(style: &Style, s: usize) -> Color {
+/// The colour of series `s` of `count`: the style's (cycling), or the palette's
+/// ([`crate::style::Palette::color`]: the grey ramp is spread over the `count` series).
+pub(crate) fn series_color(style: &Style, s: usize, count: usize) -> Color {
     if style.stroke_colors.is_empty() {
-        let p = style.palette.colors();
-        p[s % p.len()]
+        style.palette.color(s, count)
     } else {
         style.stroke_colors[s % style.stroke_colors.len()]
     }

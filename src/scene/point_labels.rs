@@ -96,7 +96,7 @@ pub(super) fn place_point_labels(
         if style.ascii_minus {
             s
         } else {
-            s.replace('-', "\u{2212}")
+            crate::text::minus_signs(&s)
         }
     };
     let (mut total, mut dropped) = (0usize, 0usize);
