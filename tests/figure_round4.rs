@@ -384,3 +384,33 @@ fn grey_print_is_a_monotone_ramp_and_yellow_comes_last() {
     let first7 = &splinefig::style::Palette::OkabeIto.colors()[..7];
     assert!(!first7.contains(&yellow));
 }
+
+/// Rule 3: at least 3 labelled ticks on any axis of 2 cm or more, never fewer than 2 on any
+/// drawn axis: finer steps, then smaller tick labels (down to 5 pt), before giving up.
+#[test]
+fn small_figures_keep_their_ticks() {
+    for (size, labels) in [
+        ("4cmx3cm", false),
+        ("5cmx4cm", true),
+        ("8.5cmx6cm", true),
+        ("6cmx4.5cm", false),
+    ] {
+        let mut flags = vec![("size", size), ("dpi", "300"), ("axes", "true")];
+        if labels {
+            flags.extend([("xlabel", "t"), ("ylabel", "v")]);
+        }
+        let (s, style) = scene(&two_series(), &flags);
+        let a = s.axes.as_ref().unwrap();
+        let f = a.frame.unwrap();
+        for (ticks, len) in [(&a.x_ticks, f[2] - f[0]), (&a.y_ticks, f[3] - f[1])] {
+            let cm = len / style.dpi * 2.54;
+            let want = if cm >= 2.0 { 3 } else { 2 };
+            assert!(
+                ticks.len() >= want,
+                "{size}: {} ticks on {cm:.2} cm: {ticks:?}",
+                ticks.len()
+            );
+        }
+        assert!(a.font_px >= style.pt(5.0) - 1e-9);
+    }
+}

@@ -222,8 +222,9 @@ fn step_decimals(step: f64) -> usize {
 /// Ticks for the window `[lo, hi]` on an axis `length` pixels long, as many as `count`
 /// asks: the step is 1, 2, 2.5 or 5 times a power of ten, chosen among those whose labels
 /// do not overlap (`width(label)` pixels, `gap` between) so that the count is within
-/// `count.min ..= count.max` and nearest `count.target`; when no step allows `min` labels
-/// that fit, the most that fit. A common exponent as in [`ticks`].
+/// `count.min ..= count.max` and nearest `count.target`; else the fewest from `count.min` on
+/// that fit (a short axis keeps its minimum even where the next step gives one label more
+/// than `max`); when no step allows `min` labels that fit, the most that fit. A common exponent as in [`ticks`].
 ///
 /// ```
 /// use splinefig::axes::{TickCount, ticks_counted};
@@ -289,6 +290,14 @@ pub fn ticks_counted(
         // Nearest the target; on a tie the more labels; of equal counts the first step
         // (1, 2 and 5 before 2.5 of the same decade).
         .min_by_key(|c| (n(c).abs_diff(count.target), std::cmp::Reverse(n(c))))
+        .or_else(|| {
+            // No count in range fits (a short axis whose steps jump past `max`): the
+            // fewest labels from `min` on that fit, so the axis keeps its minimum.
+            candidates
+                .iter()
+                .filter(|c| c.2 && n(c) >= count.min)
+                .min_by_key(|c| n(c))
+        })
         .or_else(|| {
             // Too short for `min` labels that fit: the most that fit, up to `max`.
             candidates

@@ -10,6 +10,7 @@ use crate::util::timing::Timings;
 use crate::view::Viewport;
 use crate::view::{Scale, View};
 
+mod box3d;
 mod clip;
 mod cull;
 mod curves;
