@@ -414,3 +414,45 @@ fn small_figures_keep_their_ticks() {
         assert!(a.font_px >= style.pt(5.0) - 1e-9);
     }
 }
+
+/// Rule 8: the math report labels use is drawn (`\varepsilon \ell \hbar \AA \to \sim
+/// \propto \langle \vartheta`...), spaces inside `$...$` are not drawn, and a command the
+/// markup does not know is named in a warning instead of being drawn silently.
+#[test]
+fn math_labels_are_drawn_and_unknown_commands_are_named() {
+    use splinefig::text::markup::{parse_pieces, unknown_commands};
+    let text = r"$\varepsilon \ell \hbar \AA \to \sim \propto \langle \vartheta \rangle$";
+    assert!(
+        unknown_commands(text).is_empty(),
+        "{:?}",
+        unknown_commands(text)
+    );
+    let drawn: String = parse_pieces(text).iter().map(|p| p.text.as_str()).collect();
+    assert!(
+        !drawn.contains('\\') && drawn.contains('ε') && drawn.contains('ℓ'),
+        "{drawn}"
+    );
+    let dt: String = parse_pieces(r"$\Delta T$")
+        .iter()
+        .map(|p| p.text.as_str())
+        .collect();
+    assert_eq!(dt, "ΔT");
+    let mut warnings = Vec::new();
+    Figure::new()
+        .title(r"$\mathcal{L}$ against $\varepsilon$")
+        .curve([[0.0, 0.0], [1.0, 1.0]], Default::default())
+        .fitted()
+        .unwrap()
+        .render_with(splinefig::OutputFormat::Svg, None, |n| {
+            if let splinefig::Notice::Warning(w) = n {
+                warnings.push(w.to_string());
+            }
+        })
+        .unwrap();
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.contains(r"\mathcal") && !w.contains("varepsilon")),
+        "{warnings:?}"
+    );
+}

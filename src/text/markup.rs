@@ -3,18 +3,22 @@
 //! - `^{...}` and `_{...}` set what is between the braces as a superscript or subscript
 //!   (one level; inside, the markup is read again, so `x^{\alpha}` works); `^c` and `_c`
 //!   for one character;
-//! - `\alpha` ... `\omega` and `\Gamma` ... `\Omega` for the Greek letters, `\mu \Delta \pm
-//!   \times \cdot \deg` and `\infty \approx \leq \geq \neq \sqrt \partial \nabla \circ`;
-//! - `$...$` for math: Latin letters in italic (DejaVu Sans Oblique), digits, operators,
-//!   spaces and `\alpha`-style names upright, scripts as outside; a `$` without a partner
-//!   is a dollar sign;
+//! - `\alpha` ... `\omega`, `\Gamma` ... `\Omega` and the var- forms (`\varepsilon
+//!   \vartheta \varpi \varrho \varsigma \varphi`) for the Greek letters; `\pm \mp \times
+//!   \cdot \div \deg \degree \ell \hbar \AA \infty \approx \sim \simeq \propto \le \leq
+//!   \ge \geq \ne \neq \sqrt \partial \nabla \circ \to \rightarrow \leftarrow \Rightarrow
+//!   \Leftarrow \leftrightarrow \langle \rangle \prime \ldots \perp \parallel \sum \prod
+//!   \int`;
+//! - `$...$` for math: Latin letters and lowercase Greek in italic (DejaVu Sans Oblique),
+//!   digits, operators and the other names upright, spaces not drawn (as in TeX: `$\Delta
+//!   T$` is "ΔT"), scripts as outside; a `$` without a partner is a dollar sign;
 //! - `\$ \^ \_ \\ \{ \}` for the characters themselves.
 //!
 //! A name ends at the first character that is not a letter, and spaces are kept: `5 \mu
 //! s` is "5 μ s"; `{}` ends a name before letters: `5 \mu{}s` is "5 μs".
 //!
-//! Anything else stays as written: an unknown `\name`, a `^` or `_` at the end, an
-//! unclosed `{`.
+//! Anything else stays as written: an unknown `\name` (named in a warning:
+//! [`unknown_commands`]), a `^` or `_` at the end, an unclosed `{`.
 
 /// Where a span sits.
 ///
@@ -79,20 +83,40 @@ pub fn parse(text: &str) -> Vec<(String, Level)> {
 /// assert_eq!((p[0].text.as_str(), p[1].text.as_str(), p[1].level), ("E = mc", "2", Level::Super));
 /// ```
 pub fn parse_pieces(text: &str) -> Vec<Piece> {
+    parse_with_unknown(text).0
+}
+
+/// The `\names` of `text` that the markup does not know, in order, each once: they are
+/// drawn as written (a backslash and the name), and worth a warning.
+///
+/// ```
+/// use splinefig::text::markup::unknown_commands;
+/// assert_eq!(unknown_commands(r"$\varepsilon$ and $\alpha$"), Vec::<String>::new());
+/// assert_eq!(unknown_commands(r"$\mathcal{L}$, \foo"), ["mathcal", "foo"]);
+/// ```
+pub fn unknown_commands(text: &str) -> Vec<String> {
+    parse_with_unknown(text).1
+}
+
+fn parse_with_unknown(text: &str) -> (Vec<Piece>, Vec<String>) {
     let Some(closes) = match_braces(text) else {
-        return vec![Piece {
+        let piece = Piece {
             text: text.to_string(),
             level: Level::Base,
             italic: false,
-        }];
+        };
+        return (vec![piece], Vec::new());
     };
     let mut state = State {
         closes,
         dollars: math_dollars(text),
         math: false,
         out: Vec::new(),
+        unknown: Vec::new(),
+        math_len: 0,
     };
     parse_into(text, 0, Level::Base, &mut state);
+    let unknown = std::mem::take(&mut state.unknown);
     let mut out = state.out;
     out.retain(|p| !p.text.is_empty());
     if out.is_empty() {
@@ -102,16 +126,19 @@ pub fn parse_pieces(text: &str) -> Vec<Piece> {
             italic: false,
         });
     }
-    out
+    (out, unknown)
 }
 
 /// What the parse carries along: the groups, the `$` that open or close math, whether it
-/// is in math now, and the pieces so far.
+/// is in math now, the pieces so far and the names it did not know.
 struct State {
     closes: std::collections::HashMap<usize, usize>,
     dollars: std::collections::HashSet<usize>,
     math: bool,
     out: Vec<Piece>,
+    unknown: Vec<String>,
+    /// The characters set before the current math began.
+    math_len: usize,
 }
 
 /// The byte offsets of the unescaped `$` that pair up (first with second, third with
@@ -160,27 +187,95 @@ fn match_braces(text: &str) -> Option<std::collections::HashMap<usize, usize>> {
     Some(closes)
 }
 
-/// Adds `s` at `level`; in math, each Latin letter is italic.
-fn push(state: &mut State, s: &str, level: Level) {
-    let mut add = |text: &str, italic: bool| match state.out.last_mut() {
+/// Adds `text` at `level` to `out`, merged into the last piece when it is set alike.
+fn add(out: &mut Vec<Piece>, text: &str, level: Level, italic: bool) {
+    match out.last_mut() {
         Some(p) if p.level == level && p.italic == italic => p.text.push_str(text),
-        _ => state.out.push(Piece {
+        _ => out.push(Piece {
             text: text.to_string(),
             level,
             italic,
         }),
-    };
-    if !state.math {
-        add(s, false);
-        return;
-    }
-    for (i, c) in s.char_indices() {
-        add(&s[i..i + c.len_utf8()], c.is_ascii_alphabetic());
     }
 }
 
-/// Adds a name's symbol: upright, in math too.
+/// Adds `s` at `level`; in math, each Latin letter is italic.
+fn push(state: &mut State, s: &str, level: Level) {
+    if !state.math {
+        add(&mut state.out, s, level, false);
+        return;
+    }
+    // In math, as in TeX, the spaces typed are not drawn (`$\Delta T$` is "ΔT"); binary
+    // operators and relations get a space on either side instead, but for a sign at the
+    // start or after an operator or an opening bracket (`$-x$`, `$a = -b$`).
+    for (i, c) in s.char_indices().filter(|(_, c)| *c != ' ') {
+        let one = &s[i..i + c.len_utf8()];
+        if math_operator(c) && state.after_operand(level) {
+            add(&mut state.out, " ", level, false);
+            add(&mut state.out, one, level, false);
+            add(&mut state.out, " ", level, false);
+        } else {
+            add(&mut state.out, one, level, c.is_ascii_alphabetic());
+        }
+    }
+}
+
+/// The binary operators and relations that math spaces on either side.
+fn math_operator(c: char) -> bool {
+    "+-=<>±∓×·÷≤≥≈≠∼≃∝→←⇒⇐↔\u{2212}".contains(c)
+}
+
+impl State {
+    /// True when the last thing set in this math, at this `level`, is an operand (a letter,
+    /// digit, closing bracket...), so that an operator after it is binary, not a sign (a
+    /// script's first character is a sign: `x^{-2}`).
+    fn after_operand(&self, level: Level) -> bool {
+        let Some(p) = self.out.iter().rev().find(|p| !p.text.trim().is_empty()) else {
+            return false;
+        };
+        let last = p.text.chars().rev().find(|c| *c != ' ');
+        let operand = last.is_some_and(|c| !math_operator(c) && !"([{⟨".contains(c));
+        self.math_started()
+            && match (p.level, level) {
+                // A script just ended: it belongs to the operand before the operator.
+                (Level::Super | Level::Sub, Level::Base) => true,
+                (a, b) if a == b => operand,
+                // A script's first character.
+                _ => false,
+            }
+    }
+
+    /// True once something was set inside the current math (`$` opened it).
+    fn math_started(&self) -> bool {
+        self.math_len
+            < self
+                .out
+                .iter()
+                .map(|p| p.text.chars().count())
+                .sum::<usize>()
+    }
+}
+
+/// True for the lowercase Greek letters (TeX sets them italic in math).
+fn lowercase_greek(c: char) -> bool {
+    ('\u{3b1}'..='\u{3c9}').contains(&c) || matches!(c, 'ϑ' | 'ϖ' | 'ϱ' | 'ϕ' | 'ϵ')
+}
+
+/// Adds a name's symbol: upright, in math too, but for the lowercase Greek letters, which
+/// math sets italic as TeX does.
 fn push_symbol(state: &mut State, s: &str, level: Level) {
+    if state.math && s.chars().all(lowercase_greek) {
+        let italic = Piece {
+            text: s.to_string(),
+            level,
+            italic: true,
+        };
+        match state.out.last_mut() {
+            Some(p) if p.level == level && p.italic => p.text.push_str(s),
+            _ => state.out.push(italic),
+        }
+        return;
+    }
     let math = std::mem::replace(&mut state.math, false);
     push(state, s, level);
     state.math = math;
@@ -195,6 +290,7 @@ fn parse_into(text: &str, base: usize, level: Level, state: &mut State) {
         match c {
             '$' if state.dollars.contains(&at) => {
                 state.math = !state.math;
+                state.math_len = state.out.iter().map(|p| p.text.chars().count()).sum();
                 rest = after;
             }
             '\\' => {
@@ -220,6 +316,9 @@ fn parse_into(text: &str, base: usize, level: Level, state: &mut State) {
                     // `{}` ends a name before letters: `\mu{}m`.
                     rest = rest.strip_prefix("{}").unwrap_or(rest);
                 } else {
+                    if !state.unknown.contains(&name) {
+                        state.unknown.push(name.clone());
+                    }
                     push(state, "\\", level);
                     rest = after;
                 }
@@ -324,6 +423,39 @@ fn symbol(name: &str) -> Option<&'static str> {
         "partial" => "∂",
         "nabla" => "∇",
         "circ" => "∘",
+        "varepsilon" => "ε",
+        "vartheta" => "ϑ",
+        "varpi" => "ϖ",
+        "varrho" => "ϱ",
+        "varsigma" => "ς",
+        "varphi" => "ϕ",
+        "ell" => "ℓ",
+        "hbar" => "ℏ",
+        "AA" => "Å",
+        "degree" => "°",
+        "mp" => "∓",
+        "div" => "÷",
+        "le" => "≤",
+        "ge" => "≥",
+        "ne" => "≠",
+        "sim" => "∼",
+        "simeq" => "≃",
+        "propto" => "∝",
+        "to" => "→",
+        "rightarrow" => "→",
+        "leftarrow" => "←",
+        "Rightarrow" => "⇒",
+        "Leftarrow" => "⇐",
+        "leftrightarrow" => "↔",
+        "langle" => "⟨",
+        "rangle" => "⟩",
+        "prime" => "′",
+        "ldots" => "…",
+        "perp" => "⊥",
+        "parallel" => "∥",
+        "sum" => "∑",
+        "prod" => "∏",
+        "int" => "∫",
         _ => return None,
     })
 }
@@ -414,9 +546,15 @@ mod tests {
             m(&[("x", Base, true), ("max", Sub, true)])
         );
         // Names stay upright, in math too; outside math nothing is italic.
+        // Lowercase Greek is italic, as in TeX, and the spaces typed are not drawn.
+        assert_eq!(math("$\\alpha t$"), m(&[("αt", Base, true)]));
         assert_eq!(
-            math("$\\alpha t$"),
-            m(&[("α ", Base, false), ("t", Base, true)])
+            math("$\\Delta T$"),
+            m(&[("Δ", Base, false), ("T", Base, true)])
+        );
+        assert_eq!(
+            math("$a = -b$"),
+            m(&[("a", Base, true), (" = -", Base, false), ("b", Base, true)])
         );
         assert_eq!(math("x y"), m(&[("x y", Base, false)]));
         // `\$` is a dollar, and so is a `$` without a partner.

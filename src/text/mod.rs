@@ -9,6 +9,9 @@
 //! ([`markup`]).
 
 pub mod markup;
+mod minus;
+pub use minus::minus_signs;
+use minus::script_minus;
 
 use std::sync::{Mutex, OnceLock};
 
@@ -261,6 +264,8 @@ fn with_shaper<R>(font: FontId, f: impl FnOnce(Option<&rustybuzz::Face<'static>>
 pub struct TextStyle {
     fonts: Vec<FontId>,
     missing: std::cell::RefCell<std::collections::BTreeSet<char>>,
+    /// The `\names` of the markup met that it does not know, in order.
+    unknown: std::cell::RefCell<Vec<String>>,
     /// Keep the ASCII hyphen-minus before digits in scripts (`--ascii-minus`).
     ascii_minus: bool,
 }
@@ -271,6 +276,7 @@ impl TextStyle {
         TextStyle {
             fonts: vec![DEFAULT_FONT],
             missing: Default::default(),
+            unknown: Default::default(),
             ascii_minus: false,
         }
     }
@@ -296,6 +302,14 @@ impl TextStyle {
     /// tick labels (`m s^{-2}`), unless the style keeps ASCII (`--ascii-minus`). The Latin
     /// letters of `$...$` are set in DejaVu Sans Oblique, whatever `--font` is.
     pub fn shape(&self, text: &str, size: f64) -> ShapedText {
+        if text.contains('\\') {
+            let mut unknown = self.unknown.borrow_mut();
+            for name in markup::unknown_commands(text) {
+                if !unknown.contains(&name) {
+                    unknown.push(name);
+                }
+            }
+        }
         let mut pieces = markup::parse_pieces(text);
         if !self.ascii_minus {
             for p in &mut pieces {
@@ -396,18 +410,26 @@ impl TextStyle {
         self.fonts[0]
     }
 
-    /// What went wrong while setting text so far: each character no font has, once.
+    /// What went wrong while setting text so far: each character no font has, and each
+    /// markup command it does not know (drawn as written), once.
     pub fn warnings(&self) -> Vec<String> {
-        self.missing
+        let mut out: Vec<String> = self
+            .unknown
             .borrow()
             .iter()
-            .map(|c| {
+            .map(|name| {
                 format!(
-                    "no font has a glyph for {c:?} (U+{:04X}): it is drawn as the font's missing-glyph box",
-                    u32::from(*c)
+                    "label markup: \\{name} is not a command splinefig knows, so it is drawn as written (docs/styles.md lists the markup)"
                 )
             })
-            .collect()
+            .collect();
+        out.extend(self.missing.borrow().iter().map(|c| {
+            format!(
+                "no font has a glyph for {c:?} (U+{:04X}): it is drawn as the font's missing-glyph box",
+                u32::from(*c)
+            )
+        }));
+        out
     }
 
     /// Width of `text` (with the markup) at `size`, pixels.
@@ -469,52 +491,6 @@ fn shape_run(run: &str, font: FontId, size: f64, rise: f64, pen: f64, out: &mut 
         }
         pen
     })
-}
-
-/// A number's or a tick label's text with the minus sign U+2212 for every hyphen that is a
-/// minus: at the start or after a character that is not a digit (`-0.5`, `1e-6`, `(3, -2)`),
-/// before a digit or a decimal point. A hyphen between digits is a date's separator
-/// (`2026-06-01`, ISO 8601) and stays ASCII, so a PDF or SVG search for the date finds it.
-///
-/// ```
-/// use splinefig::text::minus_signs;
-/// assert_eq!(minus_signs("-0.5"), "\u{2212}0.5");
-/// assert_eq!(minus_signs("×1e-6"), "×1e\u{2212}6");
-/// assert_eq!(minus_signs("2026-06-01"), "2026-06-01");
-/// assert_eq!(minus_signs("(3, -2)"), "(3, \u{2212}2)");
-/// ```
-pub fn minus_signs(text: &str) -> String {
-    let chars: Vec<char> = text.chars().collect();
-    chars
-        .iter()
-        .enumerate()
-        .map(|(i, &c)| {
-            let next = chars.get(i + 1).copied().unwrap_or(' ');
-            let after_digit = i > 0 && chars[i - 1].is_ascii_digit();
-            if c == '-' && !after_digit && (next.is_ascii_digit() || next == '.') {
-                '\u{2212}'
-            } else {
-                c
-            }
-        })
-        .collect()
-}
-
-/// `text` with each hyphen that stands before a digit or a decimal point as U+2212.
-fn script_minus(text: &str) -> String {
-    let chars: Vec<char> = text.chars().collect();
-    chars
-        .iter()
-        .enumerate()
-        .map(|(i, &c)| {
-            let next = chars.get(i + 1).copied().unwrap_or(' ');
-            if c == '-' && (next.is_ascii_digit() || next == '.') {
-                '\u{2212}'
-            } else {
-                c
-            }
-        })
-        .collect()
 }
 
 /// True when `font` has a glyph for `c`.
