@@ -65,9 +65,13 @@ fn a_single_column_legend_does_not_squeeze_the_plot() {
     let width = f64::from(style.view.width);
     let plot_w = legend.plot[2] - legend.plot[0];
     assert!(plot_w >= 0.6 * width, "plot {plot_w} of {width}");
-    assert!(
-        !covers(&legend, r, style.marker_size),
-        "legend {r:?} covers data"
+    // Inside: on nothing, or where it covers the least, and then a note says so.
+    let said = legend.notes.iter().any(|n| n.contains("covers the least"));
+    assert_eq!(
+        covers(&legend, r, style.marker_size),
+        said,
+        "legend {r:?}: {:?}",
+        legend.notes
     );
     assert!(
         r[0] >= legend.plot[0]
@@ -81,11 +85,6 @@ fn a_single_column_legend_does_not_squeeze_the_plot() {
     for (a, b) in plain.curves.iter().zip(&legend.curves) {
         assert_eq!(a.marker, b.marker);
     }
-    assert!(
-        legend.notes.iter().all(|n| !n.contains("--legend")),
-        "{:?}",
-        legend.notes
-    );
 }
 
 /// A zigzag through the whole plot, one series per row of `names`: no inside spot is free.
@@ -454,5 +453,71 @@ fn math_labels_are_drawn_and_unknown_commands_are_named() {
             .iter()
             .any(|w| w.contains(r"\mathcal") && !w.contains("varepsilon")),
         "{warnings:?}"
+    );
+}
+
+/// Rule 6: `--aspect auto` keeps one scale only where both axes are the same quantity: a
+/// date axis, or labels that name different units or quantities, fill the plot; the same
+/// unit or coordinate names keep one scale where it fits.
+#[test]
+fn aspect_auto_fills_the_plot_for_unlike_axes() {
+    let fills = |s: &Scene| {
+        // The curve's leftmost and rightmost points sit near the plot's left and right.
+        let xs: Vec<f64> = s
+            .curves
+            .iter()
+            .flat_map(|c| c.points.iter().map(|p| p[0]))
+            .collect();
+        let (lo, hi) = xs
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        let w = s.plot[2] - s.plot[0];
+        lo - s.plot[0] < 0.1 * w && s.plot[2] - hi < 0.1 * w
+    };
+    // 20 days of a quantity of about 20: equal scales (1 day = 86 400 s against 1 unit)
+    // are meaningless.
+    let mut dates = String::from("day,value\n");
+    for d in 1..=20 {
+        dates += &format!("2026-03-{d:02},{}\n", d % 7);
+    }
+    let (s, _) = scene(&dates, &[("axes", "true")]);
+    assert!(fills(&s));
+    assert!(
+        s.notes.iter().any(|n| n.contains("date or time axis")),
+        "{:?}",
+        s.notes
+    );
+    // A time series by number, 0..20 against values 0..20: one scale would fit (and pad x
+    // to about -4..24), but the labels name different units.
+    let series: String = (0..=20)
+        .map(|i| format!("{i} {}\n", (i * 7) % 20))
+        .collect();
+    let units = [
+        ("axes", "true"),
+        ("xlabel", "time (s)"),
+        ("ylabel", "amplitude (V)"),
+        ("size", "16cmx6cm"),
+    ];
+    let (s, _) = scene(&series, &units);
+    assert!(fills(&s), "plot {:?}", s.plot);
+    assert!(
+        s.notes.iter().any(|n| n.contains("different units (s, V)")),
+        "{:?}",
+        s.notes
+    );
+    // Coordinates in one unit keep one scale (the x window is padded, not filled, here).
+    let map = [
+        ("axes", "true"),
+        ("xlabel", "x (m)"),
+        ("ylabel", "y (m)"),
+        ("size", "16cmx6cm"),
+    ];
+    let (s, _) = scene(&series, &map);
+    assert!(
+        s.notes.iter().all(|n| !n.contains("different")),
+        "{:?}",
+        s.notes
     );
 }

@@ -47,12 +47,19 @@ pub(super) fn layout(
     ts: &TextStyle,
     room: Room,
 ) -> Result<(Viewport, Option<FigureAxes>, Option<Box3d>)> {
-    let opts = crate::view::ViewOptions {
+    let mut opts = crate::view::ViewOptions {
         fitted_log: room.fitted_log,
         ..style.view
     };
     let (view, proj) = crate::view::projection(style.view.projection, dim);
     let plane = matches!(view, View::Xy | View::Xz | View::Yz);
+    // `--aspect auto` keeps one scale only where both axes are the same quantity.
+    if plane
+        && opts.aspect == crate::view::Aspect::Auto
+        && unlike_axes(style, room.time_axes).is_some()
+    {
+        opts.aspect = crate::view::Aspect::Fill;
+    }
     let wants_axes = style.axes || style.grid;
     let draw_box = wants_axes && !plane;
     let has_text = wants_axes || style.title.is_some();
@@ -150,6 +157,70 @@ pub(super) fn layout(
     let minus = |s: &str| mx.minus(s);
     let box3d = draw_box.then(|| super::box3d::axis_box(&vp, &corners, proj, style, ts, &minus));
     Ok((vp, Some(a), box3d))
+}
+
+/// Why the two axes of a flat view are not the same quantity, so that `--aspect auto`
+/// fills the plot instead of keeping one scale: a date or time axis, or axis labels that
+/// name different units (`time (s)` against `amplitude (V)`), or different names that are
+/// not coordinates (`strain` against `stress`; `x`, `y`, `easting`, `northing`, `lon`, `lat`
+/// and their like are coordinates). `None` when one scale may suit (no labels, the same
+/// unit, coordinate names).
+///
+/// ```text
+/// unlike_axes(time (s), amplitude (V)) = "the axes name different units (s, V)"
+/// ```
+pub(super) fn unlike_axes(style: &Style, time_axes: [bool; 2]) -> Option<String> {
+    if let Some(k) = (0..2).find(|&k| time_axes[k]) {
+        return Some(format!("{} is a date or time axis", ["x", "y"][k]));
+    }
+    let (Some(a), Some(b)) = (style.xlabel.as_deref(), style.ylabel.as_deref()) else {
+        return None;
+    };
+    let unit = |l: &str| {
+        let l = l.trim_end();
+        let (open, close) = match l.chars().last()? {
+            ')' => ('(', ')'),
+            ']' => ('[', ']'),
+            _ => return None,
+        };
+        let start = l.rfind(open)?;
+        let inner = l[start + 1..l.len() - close.len_utf8()].trim();
+        Some((inner.to_string(), l[..start].trim().to_string()))
+    };
+    let name_of = |l: &str| unit(l).map_or_else(|| l.trim().to_string(), |(_, n)| n);
+    const COORDINATES: [&str; 14] = [
+        "x",
+        "y",
+        "z",
+        "east",
+        "north",
+        "easting",
+        "northing",
+        "lon",
+        "lat",
+        "longitude",
+        "latitude",
+        "x position",
+        "y position",
+        "distance",
+    ];
+    let coordinate = |l: &str| {
+        let n = name_of(l).to_lowercase().replace('$', "");
+        COORDINATES.contains(&n.as_str()) || n.chars().count() == 1
+    };
+    match (unit(a), unit(b)) {
+        (Some((u, _)), Some((v, _))) if u != v => {
+            Some(format!("the axes name different units ({u}, {v})"))
+        }
+        (Some(_), Some(_)) => None,
+        _ if coordinate(a) && coordinate(b) => None,
+        _ if name_of(a) != name_of(b) => Some(format!(
+            "the axes name different quantities ({}, {})",
+            name_of(a),
+            name_of(b)
+        )),
+        _ => None,
+    }
 }
 
 /// The smallest tick-label size, points, that a short axis may shrink its labels to.

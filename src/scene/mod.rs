@@ -488,6 +488,7 @@ pub fn build_figure(
             series_count,
             entries: &entries,
             curves: &curves,
+            unlike: layout::unlike_axes(style, room.time_axes),
         });
         place_point_labels(
             file,
@@ -554,6 +555,8 @@ struct Told<'a> {
     series_count: usize,
     entries: &'a [LegendEntry],
     curves: &'a [FigureCurve],
+    /// Why the axes are not one quantity, when they are not (`--aspect auto` fills).
+    unlike: Option<String>,
 }
 
 /// The figure's warnings (something cannot be shown as asked) and notes (a choice made).
@@ -575,10 +578,13 @@ fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
         && !t.vp.equal_scales
         && t.vp.log == [false, false]
     {
-        notes.push(
-            "--aspect auto: equal scales would leave more than half of the plot empty, so each axis fills it (--aspect equal keeps one scale)"
+        notes.push(match &t.unlike {
+            Some(why) => format!(
+                "--aspect auto: {why}, so each axis fills the plot (--aspect equal keeps one scale)"
+            ),
+            None => "--aspect auto: equal scales would leave more than half of the plot empty, so each axis fills it (--aspect equal keeps one scale)"
                 .to_string(),
-        );
+        });
     }
     if style.legend && t.lone_unnamed && !t.legend_drawn {
         notes.push(
