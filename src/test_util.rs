@@ -40,3 +40,13 @@ pub(crate) fn random_walk(n: usize, seed: u64) -> Vec<[f64; 3]> {
         })
         .collect()
 }
+
+/// The reference article's six points (its worked example), z = 0.
+pub(crate) const SEED: [[f64; 3]; 6] = [
+    [2041.68, 1575.59, 0.0],
+    [2830.84, 2298.99, 0.0],
+    [3685.07, 1900.71, 0.0],
+    [4191.15, 1353.67, 0.0],
+    [4889.14, 1648.74, 0.0],
+    [5403.39, 2536.84, 0.0],
+];

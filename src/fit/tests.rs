@@ -4,16 +4,7 @@
 use super::*;
 use crate::input::Curve;
 use crate::spline::{EndCondition, FitOptions, Parameterization, SplineSystem};
-use crate::test_util::assert_close;
-
-const SEED: [[f64; 3]; 6] = [
-    [2041.68, 1575.59, 0.0],
-    [2830.84, 2298.99, 0.0],
-    [3685.07, 1900.71, 0.0],
-    [4191.15, 1353.67, 0.0],
-    [4889.14, 1648.74, 0.0],
-    [5403.39, 2536.84, 0.0],
-];
+use crate::test_util::{SEED, assert_close};
 
 fn curve(points: &[[f64; 2]]) -> Curve {
     Curve {

@@ -14,31 +14,26 @@
 /// assert_eq!(minus_signs("(3, -2)"), "(3, \u{2212}2)");
 /// ```
 pub fn minus_signs(text: &str) -> String {
-    let chars: Vec<char> = text.chars().collect();
-    chars
-        .iter()
-        .enumerate()
-        .map(|(i, &c)| {
-            let next = chars.get(i + 1).copied().unwrap_or(' ');
-            let after_digit = i > 0 && chars[i - 1].is_ascii_digit();
-            if c == '-' && !after_digit && (next.is_ascii_digit() || next == '.') {
-                '\u{2212}'
-            } else {
-                c
-            }
-        })
-        .collect()
+    replace_minus(text, true)
 }
 
-/// `text` with each hyphen that stands before a digit or a decimal point as U+2212.
+/// `text` with each hyphen that stands before a digit or a decimal point as U+2212 (a
+/// script's text: `m s^{-2}`).
 pub(super) fn script_minus(text: &str) -> String {
+    replace_minus(text, false)
+}
+
+/// The hyphens before a digit or a decimal point as U+2212; with `keep_dates`, not those
+/// right after a digit (a date's separators).
+fn replace_minus(text: &str, keep_dates: bool) -> String {
     let chars: Vec<char> = text.chars().collect();
     chars
         .iter()
         .enumerate()
         .map(|(i, &c)| {
             let next = chars.get(i + 1).copied().unwrap_or(' ');
-            if c == '-' && (next.is_ascii_digit() || next == '.') {
+            let after_digit = keep_dates && i > 0 && chars[i - 1].is_ascii_digit();
+            if c == '-' && !after_digit && (next.is_ascii_digit() || next == '.') {
                 '\u{2212}'
             } else {
                 c
