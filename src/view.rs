@@ -493,7 +493,7 @@ fn box_scale(splines: &[&CubicSpline], extra: &[[f64; 3]], aspect: [f64; 3]) -> 
     let mut hi = [f64::NEG_INFINITY; 3];
     for s in splines {
         let [a, b] = s.ranges_along([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
-        let [c, _] = s.ranges_along([[0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]);
+        let c = s.range_along([0.0, 0.0, 1.0]);
         for (k, r) in [a, b, c].into_iter().enumerate() {
             lo[k] = lo[k].min(r.0);
             hi[k] = hi[k].max(r.1);

@@ -145,20 +145,8 @@ pub fn ticks(
         let first = (lo / step - 1e-9).ceil() as i64;
         let last = (hi / step + 1e-9).floor() as i64;
         let decimals = (-(step / scale).log10().floor()).max(0.0) as usize;
-        let ticks: Vec<Tick> = (first..=last)
-            .map(|k| {
-                let value = k as f64 * step;
-                Tick {
-                    value,
-                    label: fixed(value / scale, decimals),
-                }
-            })
-            .collect();
-        // Spacing in pixels between neighbours vs. their half-widths.
-        let px_per_step = length / (hi - lo) * step;
-        let fits = ticks
-            .windows(2)
-            .all(|w| (width(&w[0].label) + width(&w[1].label)) / 2.0 + gap <= px_per_step);
+        let ticks = step_ticks(first, last, step, scale, decimals);
+        let fits = labels_fit(&ticks, length / (hi - lo) * step, gap, width);
         if fits || ticks.len() <= 2 {
             return AxisTicks {
                 ticks,
@@ -207,6 +195,27 @@ impl TickCount {
             max,
         }
     }
+}
+
+/// The ticks `first * step ..= last * step`, labelled in units of `scale` with `decimals`.
+fn step_ticks(first: i64, last: i64, step: f64, scale: f64, decimals: usize) -> Vec<Tick> {
+    (first..=last)
+        .map(|k| {
+            let value = k as f64 * step;
+            Tick {
+                value,
+                label: fixed(value / scale, decimals),
+            }
+        })
+        .collect()
+}
+
+/// True when neighbouring labels, `px_per_step` pixels apart, keep `gap` between their
+/// half-widths.
+fn labels_fit(ticks: &[Tick], px_per_step: f64, gap: f64, width: &dyn Fn(&str) -> f64) -> bool {
+    ticks
+        .windows(2)
+        .all(|w| (width(&w[0].label) + width(&w[1].label)) / 2.0 + gap <= px_per_step)
 }
 
 /// The decimals that print every multiple of `step` exactly (0 to 12).
@@ -267,19 +276,8 @@ pub fn ticks_counted(
                 continue;
             }
             let decimals = step_decimals(step / scale);
-            let ticks: Vec<Tick> = (first..=last)
-                .map(|k| {
-                    let value = k as f64 * step;
-                    Tick {
-                        value,
-                        label: fixed(value / scale, decimals),
-                    }
-                })
-                .collect();
-            let px_per_step = length / (hi - lo) * step;
-            let fits = ticks
-                .windows(2)
-                .all(|w| (width(&w[0].label) + width(&w[1].label)) / 2.0 + gap <= px_per_step);
+            let ticks = step_ticks(first, last, step, scale, decimals);
+            let fits = labels_fit(&ticks, length / (hi - lo) * step, gap, width);
             candidates.push((step, ticks, fits));
         }
     }
