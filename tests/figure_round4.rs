@@ -521,3 +521,78 @@ fn aspect_auto_fills_the_plot_for_unlike_axes() {
         s.notes
     );
 }
+
+/// Rule 4: log axes as a careful hand draws them: a major tick on every decade, the
+/// labelled ones on a regular stride, minor ticks at 2..9 always; under two decades the
+/// multiples 2, 3 and 5 are labelled too.
+#[test]
+fn log_axes_tick_every_decade_and_label_a_regular_stride() {
+    // Log-log over 1e-3 .. 1e5 by 1e-2 .. 1e9 (a power law), single column.
+    let power: String = (0..=16)
+        .map(|i| {
+            let x = 10f64.powf(-3.0 + 0.5 * f64::from(i));
+            format!(
+                "{x:e} {:e}\n",
+                1e-2 * 10f64.powf(11.0 * f64::from(i) / 16.0)
+            )
+        })
+        .collect();
+    let flags = [
+        ("size", "8.5cmx6cm"),
+        ("dpi", "300"),
+        ("axes", "true"),
+        ("xscale", "log"),
+        ("yscale", "log"),
+    ];
+    let (s, _) = scene(&power, &flags);
+    let a = s.axes.as_ref().unwrap();
+    for (ticks, minor, decades) in [(&a.x_ticks, &a.x_minor, 9), (&a.y_ticks, &a.y_minor, 12)] {
+        assert_eq!(ticks.len(), decades, "a tick on every decade: {ticks:?}");
+        let labelled: Vec<usize> = (0..ticks.len())
+            .filter(|&i| !ticks[i].1.is_empty())
+            .collect();
+        assert!(labelled.len() >= 3, "{ticks:?}");
+        let stride = labelled[1] - labelled[0];
+        assert!(
+            labelled.windows(2).all(|w| w[1] - w[0] == stride),
+            "irregular: {ticks:?}"
+        );
+        // Minor ticks in every decade (2..9, or 2 and 5 where decades are tight).
+        let between = |i: usize| {
+            let (a, b) = (ticks[i].0, ticks[i + 1].0);
+            minor
+                .iter()
+                .filter(|m| (a.min(b)..a.max(b)).contains(m))
+                .count()
+        };
+        assert!(
+            (0..decades - 1).all(|i| [2, 8].contains(&between(i))),
+            "{minor:?}"
+        );
+    }
+    // Semilog over 2 .. 30: 2, 3 and 5 are labelled below 10, and minor ticks are drawn.
+    let semi: String = (0..=14)
+        .map(|i| {
+            format!(
+                "{} {}\n",
+                f64::from(i),
+                2.0 * 15f64.powf(f64::from(i) / 14.0)
+            )
+        })
+        .collect();
+    let (s, _) = scene(
+        &semi,
+        &[
+            ("size", "8.5cmx6cm"),
+            ("dpi", "300"),
+            ("axes", "true"),
+            ("yscale", "log"),
+        ],
+    );
+    let a = s.axes.as_ref().unwrap();
+    let labels: Vec<&str> = a.y_ticks.iter().map(|t| t.1.as_str()).collect();
+    for want in ["2", "3", "5", "10", "20"] {
+        assert!(labels.contains(&want), "{labels:?}");
+    }
+    assert!(!a.y_minor.is_empty());
+}

@@ -8,6 +8,9 @@
 /// Date and time axes: calendar ticks and concise labels (`--timezone`).
 pub mod time;
 
+mod log;
+pub use log::{decade_label, log_ticks};
+
 /// A tick: its value in data units and its label.
 ///
 /// ```
@@ -343,142 +346,6 @@ pub fn minor_ticks(lo: f64, hi: f64, step: f64) -> Vec<f64> {
         .collect()
 }
 
-/// The ticks of a log axis. `lo` and `hi` are log10 of the window's ends; every tick value
-/// returned is log10 of its data value. With two or more decades inside the window the
-/// labelled ticks are decades (every one, or every 2nd, 3rd, ... when their labels would
-/// overlap; the first and last always), in one notation per axis: `10⁻⁵`, `10⁶` when the
-/// window spans more than 3 decades or a label would need more than 4 digits, else `0.01` to
-/// `1000`; the minor ticks are 2 to 9 times each decade. With fewer, nice linear ticks of the data are labelled (and no minor
-/// ones).
-///
-/// ```
-/// use splinefig::axes::log_ticks;
-/// // log10 of the window 1 .. 1000: decades labelled, 2..9 times each decade as minors.
-/// let (major, minor) = log_ticks(0.0, 3.0, 600.0, 4.0, &|s: &str| 7.0 * s.len() as f64);
-/// let labels: Vec<&str> = major.iter().map(|t| t.label.as_str()).collect();
-/// assert_eq!(labels, ["1", "10", "100", "1000"]);
-/// assert_eq!(minor.len(), 3 * 8);
-/// ```
-pub fn log_ticks(
-    lo: f64,
-    hi: f64,
-    length: f64,
-    gap: f64,
-    width: &dyn Fn(&str) -> f64,
-) -> (Vec<Tick>, Vec<f64>) {
-    if !(lo.is_finite() && hi.is_finite() && hi > lo) {
-        return (Vec::new(), Vec::new());
-    }
-    let first = (lo - 1e-9).ceil() as i64;
-    let last = (hi + 1e-9).floor() as i64;
-    let px_per_decade = length / (hi - lo);
-    if last - first + 1 >= 2 {
-        // One notation per axis: powers of ten when the window spans more than 3 decades
-        // or a decimal label would need more than 4 digits (10000, 0.0001), else decimals.
-        let powers = hi - lo > 3.0 + 1e-9 || first < -3 || last > 3;
-        let label = |k: i64| decade_label(k, powers);
-        let mut every = 1i64;
-        loop {
-            // Every `every`th decade from the first, and the last one always: both end
-            // decades are labelled (the one before the last gives way when they crowd).
-            let mut ticks: Vec<i64> = (first..=last)
-                .filter(|k| (k - first).rem_euclid(every) == 0)
-                .collect();
-            if ticks.last() != Some(&last) {
-                let crowded = ticks.last().is_some_and(|&p| {
-                    (width(&label(p)) + width(&label(last))) / 2.0 + gap
-                        > px_per_decade * (last - p) as f64
-                });
-                if crowded && ticks.len() > 1 {
-                    ticks.pop();
-                }
-                ticks.push(last);
-            }
-            let fits = ticks.windows(2).all(|w| {
-                (width(&label(w[0])) + width(&label(w[1]))) / 2.0 + gap
-                    <= px_per_decade * (w[1] - w[0]) as f64
-            });
-            if fits || ticks.len() <= 2 || every > 1000 {
-                let major = ticks
-                    .iter()
-                    .map(|&k| Tick {
-                        value: k as f64,
-                        label: label(k),
-                    })
-                    .collect();
-                // Minor ticks only where a decade is long enough to hold them apart.
-                let minor = if px_per_decade >= 24.0 && every == 1 {
-                    (first - 1..=last)
-                        .flat_map(|k| (2..=9).map(move |m| k as f64 + f64::from(m).log10()))
-                        .filter(|v| *v >= lo - 1e-12 && *v <= hi + 1e-12)
-                        .collect()
-                } else {
-                    Vec::new()
-                };
-                return (major, minor);
-            }
-            every = match every {
-                1 => 2,
-                2 => 3,
-                3 => 5,
-                e => e * 2,
-            };
-        }
-    }
-    // Less than two decades: nice ticks of the data values themselves.
-    let (a, b) = (10f64.powf(lo), 10f64.powf(hi));
-    let t = ticks(a, b, 5, length, gap, &|_| 0.0);
-    let major = t
-        .ticks
-        .iter()
-        .filter(|k| k.value > 0.0)
-        .map(|k| Tick {
-            value: k.value.log10(),
-            label: crate::util::numfmt::fmt_sig6(k.value),
-        })
-        .collect::<Vec<_>>();
-    // Labels on a log axis crowd at the top: keep those that fit after the last kept one.
-    let mut kept: Vec<Tick> = Vec::new();
-    for k in major {
-        let px = |v: f64| (v - lo) * px_per_decade;
-        if kept.last().is_none_or(|l| {
-            px(k.value) - px(l.value) >= (width(&l.label) + width(&k.label)) / 2.0 + gap
-        }) {
-            kept.push(k);
-        }
-    }
-    (kept, Vec::new())
-}
-
-/// The label of the decade 10^k: 10 with a raised exponent when `powers`, else plain
-/// (`0.001` to `1000`; the axis chooses one notation for all its labels).
-///
-/// ```
-/// use splinefig::axes::decade_label;
-/// assert_eq!(decade_label(-2, false), "0.01");
-/// assert_eq!(decade_label(3, false), "1000");
-/// assert_eq!(decade_label(6, true), "10⁶");
-/// ```
-pub fn decade_label(k: i64, powers: bool) -> String {
-    if !powers {
-        if k >= 0 {
-            format!("1{}", "0".repeat(k as usize))
-        } else {
-            format!("0.{}1", "0".repeat((-k - 1) as usize))
-        }
-    } else {
-        const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
-        let mut s = String::from("10");
-        if k < 0 {
-            s.push('⁻');
-        }
-        for d in k.unsigned_abs().to_string().bytes() {
-            s.push(SUP[usize::from(d - b'0')]);
-        }
-        s
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -548,40 +415,6 @@ mod tests {
             ));
         }
         insta::assert_snapshot!(out);
-    }
-
-    #[test]
-    fn log_axes_have_decades_and_minor_ticks() {
-        // Five decades: powers of ten for every label, none in decimals.
-        let (major, minor) = log_ticks(-2.0, 3.0, 500.0, 4.0, &|l| 8.0 * l.len() as f64);
-        let labels: Vec<&str> = major.iter().map(|t| t.label.as_str()).collect();
-        assert_eq!(labels, ["10⁻²", "10⁻¹", "10⁰", "10¹", "10²", "10³"]);
-        assert_eq!(minor.len(), 5 * 8);
-        assert!((minor[0] - 2f64.log10() + 2.0).abs() < 1e-12);
-        // Three decades within 4 digits: decimals for every label.
-        let (major, _) = log_ticks(-3.0, 0.0, 500.0, 4.0, &|l| 8.0 * l.len() as f64);
-        let labels: Vec<&str> = major.iter().map(|t| t.label.as_str()).collect();
-        assert_eq!(labels, ["0.001", "0.01", "0.1", "1"]);
-        // Two decades, but 10000 needs five digits: powers for all.
-        let (major, _) = log_ticks(2.0, 4.0, 500.0, 4.0, &|l| 8.0 * l.len() as f64);
-        let labels: Vec<&str> = major.iter().map(|t| t.label.as_str()).collect();
-        assert_eq!(labels, ["10²", "10³", "10⁴"]);
-        assert_eq!(decade_label(-7, true), "10⁻⁷");
-        assert_eq!(decade_label(12, true), "10¹²");
-        // Twelve decades in a short axis: thinned, but both end decades are labelled.
-        let (major, _) = log_ticks(-6.0, 6.0, 150.0, 4.0, &|l| 6.0 * l.chars().count() as f64);
-        assert_eq!(major.first().map(|t| t.value), Some(-6.0));
-        assert_eq!(major.last().map(|t| t.value), Some(6.0));
-        assert!(major.len() < 13, "{major:?}");
-        // Forty decades in 200 px: every 5th or so is labelled, and none overlap.
-        let (major, minor) =
-            log_ticks(-20.0, 20.0, 200.0, 4.0, &|l| 6.0 * l.chars().count() as f64);
-        assert!(major.len() < 10 && major.len() >= 2, "{major:?}");
-        assert!(minor.is_empty());
-        // Less than two decades: linear ticks of the values.
-        let (major, _) = log_ticks(0.0, 0.5, 300.0, 4.0, &|_| 10.0);
-        assert!(major.iter().all(|t| t.value >= 0.0 && t.value <= 0.5));
-        assert!(major.len() >= 2);
     }
 
     #[test]

@@ -93,6 +93,10 @@ pub(super) fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Scen
                 w,
                 INK,
             ));
+            if label.is_empty() {
+                // A major tick whose label gives way (a log axis' skipped decade).
+                continue;
+            }
             items.push(text_at(
                 ts.shape_plain(label, font),
                 [*x, cb + axes.tick_len + gap],
@@ -124,6 +128,9 @@ pub(super) fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Scen
                 w,
                 INK,
             ));
+            if label.is_empty() {
+                continue;
+            }
             let shaped = ts.shape_plain(label, font);
             widest = widest.max(shaped.width);
             items.push(text_at(

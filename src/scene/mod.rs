@@ -243,7 +243,8 @@ pub struct Box3d {
 pub struct FigureAxes {
     /// The frame `[left, top, right, bottom]` (the plot area), or `None` without axes.
     pub frame: Option<[f64; 4]>,
-    /// Ticks along the bottom: pixel column and label.
+    /// Major ticks along the bottom: pixel column and label (empty where a log axis skips
+    /// the label of a decade).
     pub x_ticks: Vec<(f64, String)>,
     /// Ticks along the left: pixel row and label.
     pub y_ticks: Vec<(f64, String)>,
