@@ -334,19 +334,13 @@ fn an_axis_name_never_reads_as_part_of_a_tick_label() {
 /// finds it); the minus sign U+2212 stays for negative numbers.
 #[test]
 fn dates_keep_the_ascii_hyphen_and_negative_numbers_the_minus_sign() {
-    let text = "date,value\n2026-03-01,-1\n2026-04-01,3\n2026-05-01,-2\n2026-06-01,5\n";
+    let text = "date,value\n2026-03-01T00:00,-1\n2026-03-01T08:00,3\n2026-03-01T16:00,-2\n2026-03-02T00:00,5\n";
     let (s, _) = scene(text, &[("axes", "true")]);
     let axes = s.axes.as_ref().unwrap();
-    let dated: Vec<&String> = axes
-        .x_ticks
-        .iter()
-        .map(|(_, l)| l)
-        .filter(|l| l.contains("2026"))
-        .collect();
-    assert!(!dated.is_empty(), "{:?}", axes.x_ticks);
-    for l in &dated {
-        assert!(l.contains("2026-") && !l.contains('\u{2212}'), "{l:?}");
-    }
+    // The date is the axis' offset, written once.
+    let offset = axes.x_offset.as_deref().unwrap_or_default();
+    assert_eq!(offset, "2026-03-01", "{:?}", axes.x_ticks);
+    assert!(axes.x_ticks.iter().all(|(_, l)| !l.contains('\u{2212}')));
     assert!(
         axes.y_ticks.iter().any(|(_, l)| l.starts_with('\u{2212}')),
         "{:?}",
@@ -595,4 +589,51 @@ fn log_axes_tick_every_decade_and_label_a_regular_stride() {
         assert!(labels.contains(&want), "{labels:?}");
     }
     assert!(!a.y_minor.is_empty());
+}
+
+/// Rule 5: date axes dense enough: 5 to 9 ticks on 16 cm on calendar steps, the context
+/// (year or date) written once as the axis' offset instead of widening the first label,
+/// and half-monthly ticks that start every month with its name.
+#[test]
+fn date_axes_get_five_to_nine_ticks_on_calendar_steps() {
+    let series = |start: i64, step: i64, n: i64| {
+        let mut s = String::from("time,value\n");
+        for i in 0..n {
+            let t = jiff::Timestamp::from_second(start + i * step).unwrap();
+            s += &format!("{},{}\n", t.strftime("%Y-%m-%dT%H:%M:%S"), (i * 7) % 13);
+        }
+        s
+    };
+    let start = 1_773_014_400; // 2026-03-09T00:00:00Z
+    let wide = [("size", "16cmx6cm"), ("dpi", "150"), ("axes", "true")];
+    // 3 days of hourly data; 90 minutes of data every 10 s.
+    for text in [series(start, 3600, 72), series(start + 36_000, 10, 540)] {
+        let (s, _) = scene(&text, &wide);
+        let a = s.axes.as_ref().unwrap();
+        let n = a.x_ticks.len();
+        assert!((5..=9).contains(&n), "{n} ticks: {:?}", a.x_ticks);
+        assert_eq!(a.x_offset.as_deref(), Some("2026-03-09"), "{:?}", a.x_ticks);
+        // No label repeats the date the offset carries.
+        assert!(
+            a.x_ticks.iter().all(|t| !t.1.contains("2026")),
+            "{:?}",
+            a.x_ticks
+        );
+        // One calendar step (hours and minutes are uniform in UTC): equal pixel gaps.
+        let gaps: Vec<f64> = a.x_ticks.windows(2).map(|w| w[1].0 - w[0].0).collect();
+        assert!(gaps.iter().all(|g| (g - gaps[0]).abs() < 0.5), "{gaps:?}");
+    }
+    // Four months of days: ticks on the 1st and 15th, the months named.
+    let (s, _) = scene(&series(1_772_323_200, 86_400, 120), &wide);
+    let labels: Vec<&str> = s
+        .axes
+        .as_ref()
+        .unwrap()
+        .x_ticks
+        .iter()
+        .map(|t| t.1.as_str())
+        .collect();
+    for want in ["Mar", "15", "Apr", "May", "Jun"] {
+        assert!(labels.contains(&want), "{labels:?}");
+    }
 }

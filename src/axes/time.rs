@@ -1,7 +1,8 @@
 //! Calendar ticks for axes of dates and times (values in seconds since 1970-01-01 UTC).
 //!
 //! The step is a calendar unit chosen for the span: years (1, 2, 5, 10, 20, 50, 100),
-//! months (1, 2, 3, 6), days (1, 2, 7, 14), hours (1, 2, 3, 6, 12), minutes (1, 2, 5, 10,
+//! months (1, 2, 3, 6), days (1, 2; weekly on the 1st, 8th, 15th and 22nd; half-monthly on
+//! the 1st and 15th), hours (1, 2, 3, 6, 12), minutes (1, 2, 5, 10,
 //! 15, 30) or seconds (1, 2, 5, 10, 15, 30), in the time zone asked (UTC unless
 //! `--timezone`). Ticks fall on the unit's boundaries in that zone (midnight, the first of a
 //! month, 1 January), so months of different lengths and daylight-saving days are spaced as
@@ -10,8 +11,11 @@
 //! Labels are concise, as matplotlib's ConciseDateFormatter writes them: each tick says only
 //! what changes at its level (`Feb`, `Mar`; `2`, `3`; `06:00`), a tick where the next level up
 //! changes says that instead (`2013` on 1 January of month ticks, `Mar` on the 1st of day
-//! ticks, `Mar 2` at midnight of hour ticks), and the first tick carries the whole date once
-//! (`2012`, `Feb 2012`, `2012-02-01`, `2012-02-01 06:00`).
+//! ticks, `Mar 2` at midnight of hour ticks). The first tick of month ticks carries the year
+//! (`Feb 2012`) and that of day ticks its month (`Feb 27`); what the labels still leave out
+//! is the axis' **offset**, written once at the end of the axis (the year `2012` for days,
+//! the date `2012-02-27` for hours, minutes and seconds), so the first label is no wider
+//! than the others and does not thin the ticks. Dates use the ASCII hyphen.
 
 use jiff::civil::DateTime;
 use jiff::tz::TimeZone;
@@ -150,7 +154,7 @@ fn civil_ticks(
             0,
             0,
         ),
-        Unit::Day if n == 7 || n == 14 => DateTime::new(d.year(), d.month(), 1, 0, 0, 0, 0),
+        Unit::Day if n == 7 || n == 14 => return month_day_ticks(lo, hi, d, n, tz, limit),
         Unit::Day => DateTime::new(d.year(), d.month(), d.day(), 0, 0, 0, 0),
         Unit::Hour => DateTime::new(
             d.year(),
@@ -189,7 +193,6 @@ fn civil_ticks(
         let t = match unit {
             Unit::Year => first.checked_add(step.years()),
             Unit::Month => first.checked_add(step.months()),
-            // Weekly steps count from the 1st of the month the window starts in.
             Unit::Day => first.checked_add(step.days()),
             Unit::Hour => first.checked_add(step.hours()),
             Unit::Minute => first.checked_add(step.minutes()),
@@ -211,6 +214,46 @@ fn civil_ticks(
     out
 }
 
+/// Weekly and half-monthly ticks on fixed days of each month (1, 8, 15, 22 or 1, 15), as
+/// matplotlib's `DayLocator(bymonthday=...)`: every month starts with a tick, so the
+/// month's name is on the axis.
+fn month_day_ticks(
+    lo: f64,
+    hi: f64,
+    d: DateTime,
+    n: i64,
+    tz: &TimeZone,
+    limit: usize,
+) -> Vec<(f64, DateTime)> {
+    let days: &[i8] = if n == 7 { &[1, 8, 15, 22] } else { &[1, 15] };
+    let Ok(mut month) = DateTime::new(d.year(), d.month(), 1, 0, 0, 0, 0) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    while out.len() <= limit {
+        for &day in days {
+            let Ok(t) = month.checked_add(i64::from(day - 1).days()) else {
+                return out;
+            };
+            let Ok(z) = t.to_zoned(tz.clone()) else {
+                return out;
+            };
+            let s = z.timestamp().as_second() as f64;
+            if s > hi + 1e-6 {
+                return out;
+            }
+            if s >= lo - 1e-6 {
+                out.push((s, t));
+            }
+        }
+        let Ok(next) = month.checked_add(1.months()) else {
+            return out;
+        };
+        month = next;
+    }
+    out
+}
+
 const MONTHS: [&str; 12] = [
     "Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec",
 ];
@@ -219,48 +262,52 @@ fn month(t: &DateTime) -> &'static str {
     MONTHS[(t.month() - 1) as usize]
 }
 
-/// The concise labels of ticks of `unit` (see the module documentation).
-fn labels(ticks: &[(f64, DateTime)], unit: Unit) -> Vec<String> {
-    ticks
+/// The concise labels of ticks of `unit` (see the module documentation), and the axis'
+/// offset: the context the labels leave out (the year for days, the date for hours,
+/// minutes and seconds), written once at the end of the axis as matplotlib's
+/// `ConciseDateFormatter` does, so the first label is no wider than the others.
+fn labels(ticks: &[(f64, DateTime)], unit: Unit) -> (Vec<String>, Option<String>) {
+    let texts = ticks
         .iter()
         .enumerate()
         .map(|(i, (_, t))| {
             let first = i == 0;
+            let midnight = t.hour() == 0 && t.minute() == 0 && t.second() == 0;
             match unit {
                 Unit::Year => t.year().to_string(),
                 Unit::Month if t.month() == 1 => t.year().to_string(),
                 Unit::Month if first => format!("{} {}", month(t), t.year()),
                 Unit::Month => month(t).to_string(),
-                Unit::Day if first => format!("{:04}-{:02}-{:02}", t.year(), t.month(), t.day()),
                 Unit::Day if t.day() == 1 && t.month() == 1 => t.year().to_string(),
                 Unit::Day if t.day() == 1 => month(t).to_string(),
+                Unit::Day if first => format!("{} {}", month(t), t.day()),
                 Unit::Day => t.day().to_string(),
-                Unit::Hour | Unit::Minute if first => format!(
-                    "{:04}-{:02}-{:02} {:02}:{:02}",
-                    t.year(),
-                    t.month(),
-                    t.day(),
-                    t.hour(),
-                    t.minute()
-                ),
-                Unit::Hour | Unit::Minute if t.hour() == 0 && t.minute() == 0 => {
-                    format!("{} {}", month(t), t.day())
-                }
+                Unit::Hour | Unit::Minute if midnight => format!("{} {}", month(t), t.day()),
                 Unit::Hour | Unit::Minute => format!("{:02}:{:02}", t.hour(), t.minute()),
-                Unit::Second if first => format!(
-                    "{:04}-{:02}-{:02} {:02}:{:02}:{:02}",
-                    t.year(),
-                    t.month(),
-                    t.day(),
-                    t.hour(),
-                    t.minute(),
-                    t.second()
-                ),
+                Unit::Second if midnight => format!("{} {}", month(t), t.day()),
                 Unit::Second if t.second() == 0 => format!("{:02}:{:02}", t.hour(), t.minute()),
                 Unit::Second => format!("{:02}:{:02}:{:02}", t.hour(), t.minute(), t.second()),
             }
         })
-        .collect()
+        .collect();
+    let offset = ticks.first().and_then(|(_, t)| match unit {
+        Unit::Year | Unit::Month => None,
+        Unit::Day => Some(t.year().to_string()),
+        Unit::Hour | Unit::Minute | Unit::Second => {
+            Some(format!("{:04}-{:02}-{:02}", t.year(), t.month(), t.day()))
+        }
+    });
+    (texts, offset)
+}
+
+/// The ticks of a date axis and its offset (the year or date the concise labels leave
+/// out, `None` when they carry it).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TimeTicks {
+    /// Ticks on calendar boundaries, increasing; `value` in seconds since 1970 UTC.
+    pub ticks: Vec<Tick>,
+    /// The context written once at the end of the axis: `2026` or `2026-03-09`.
+    pub offset: Option<String>,
 }
 
 /// Calendar ticks for the window `[lo, hi]` (seconds since 1970 UTC) on an axis `length`
@@ -276,8 +323,9 @@ fn labels(ticks: &[(f64, DateTime)], unit: Unit) -> Vec<String> {
 /// let count = TickCount { target: 6, min: 3, max: 12 };
 /// let t = time_ticks(day, day + 86_400.0, count, 800.0, 4.0, &|s: &str| 7.0 * s.len() as f64,
 ///     &time_zone("UTC")?);
-/// assert!(t.len() >= 3);
-/// assert!(t.iter().all(|k| (k.value - day) % 3600.0 == 0.0));
+/// assert!(t.ticks.len() >= 3);
+/// assert!(t.ticks.iter().all(|k| (k.value - day) % 3600.0 == 0.0));
+/// assert_eq!(t.offset.as_deref(), Some("2026-01-01")); // the date, once, at the end
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn time_ticks(
@@ -288,12 +336,12 @@ pub fn time_ticks(
     gap: f64,
     width: &dyn Fn(&str) -> f64,
     tz: &TimeZone,
-) -> Vec<Tick> {
+) -> TimeTicks {
     if !(lo.is_finite() && hi.is_finite()) || hi - lo < 1.0 {
-        return Vec::new();
+        return TimeTicks::default();
     }
     let span = hi - lo;
-    let mut candidates: Vec<(Vec<Tick>, bool)> = Vec::new();
+    let mut candidates: Vec<(TimeTicks, bool)> = Vec::new();
     for (unit, n) in STEPS {
         let per = approx_seconds(unit, n);
         if span / per > 200.0 || span / per < 0.5 {
@@ -303,7 +351,7 @@ pub fn time_ticks(
         if ticks.is_empty() {
             continue;
         }
-        let texts = labels(&ticks, unit);
+        let (texts, offset) = labels(&ticks, unit);
         let px = |s: f64| (s - lo) / span * length;
         let fits = ticks
             .windows(2)
@@ -314,9 +362,9 @@ pub fn time_ticks(
             .zip(texts)
             .map(|((s, _), label)| Tick { value: *s, label })
             .collect();
-        candidates.push((ticks, fits));
+        candidates.push((TimeTicks { ticks, offset }, fits));
     }
-    let n = |c: &(Vec<Tick>, bool)| c.0.len();
+    let n = |c: &(TimeTicks, bool)| c.0.ticks.len();
     candidates
         .iter()
         .filter(|c| c.1 && (count.min..=count.max).contains(&n(c)))
@@ -354,6 +402,7 @@ mod tests {
             &|l| 7.0 * l.len() as f64,
             &TimeZone::UTC,
         )
+        .ticks
         .into_iter()
         .map(|t| t.label)
         .collect()
@@ -370,12 +419,9 @@ mod tests {
         let across = texts("2012-10-10", "2013-04-20", 6);
         assert_eq!(across, ["Nov 2012", "Dec", "2013", "Feb", "Mar", "Apr"]);
         let days = texts("2012-02-27", "2012-03-04", 6);
-        assert_eq!(days, ["2012-02-27", "28", "29", "Mar", "2", "3", "4"]);
+        assert_eq!(days, ["Feb 27", "28", "29", "Mar", "2", "3", "4"]);
         let hours = texts("2012-02-27T18:00", "2012-02-28T06:00", 5);
-        assert_eq!(
-            hours,
-            ["2012-02-27 18:00", "21:00", "Feb 28", "03:00", "06:00"]
-        );
+        assert_eq!(hours, ["18:00", "21:00", "Feb 28", "03:00", "06:00"]);
     }
 
     #[test]
@@ -396,7 +442,7 @@ mod tests {
             &|l| 7.0 * l.len() as f64,
             &tz,
         );
-        let march = t.iter().find(|t| t.label == "Mar").unwrap();
+        let march = t.ticks.iter().find(|t| t.label == "Mar").unwrap();
         assert_eq!(march.value, secs("2012-02-29T23:00:00Z"));
         assert!(time_zone("Mars/Olympus").is_err());
         assert!(time_zone("+25:00").is_err());

@@ -40,6 +40,8 @@ pub(super) enum Anchor {
     Centre,
     /// Left end at the position, centred vertically.
     MiddleLeft,
+    /// Right end at the position, top at the position.
+    TopRight,
 }
 
 /// A text item placed by its box's `anchor` at `at`; `vertical` reads bottom to top.
@@ -54,6 +56,7 @@ pub(super) fn text_at(text: ShapedText, at: [f64; 2], anchor: Anchor, vertical: 
         Anchor::BottomLeft => (0.0, -desc),
         Anchor::Centre => (-w / 2.0, asc - h / 2.0),
         Anchor::MiddleLeft => (0.0, asc - h / 2.0),
+        Anchor::TopRight => (-w, asc),
     };
     let (origin, angle) = if vertical {
         // Reading bottom to top: the text's x runs up the image, its y runs right.
@@ -148,6 +151,15 @@ pub(super) fn axes_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Scen
                 false,
             ));
         }
+        if let Some(o) = &axes.x_offset {
+            // The date the concise labels leave out, once, under the right end.
+            items.push(text_at(
+                ts.shape_plain(o, font),
+                [r, cb + axes.tick_len + gap + line_h],
+                Anchor::TopRight,
+                false,
+            ));
+        }
         if let Some(e) = &axes.y_exponent {
             items.push(text_at(
                 ts.shape_plain(e, font),
@@ -178,7 +190,8 @@ fn axis_labels(
     if axes.xlabel.is_some() {
         let (lines, px) = &axes.label_lines[0];
         let row = text::ascent(*px) + text::descent(*px);
-        let y = cb + axes.tick_len + 2.0 * gap + line_h;
+        let offset_line = if axes.x_offset.is_some() { line_h } else { 0.0 };
+        let y = cb + axes.tick_len + 2.0 * gap + line_h + offset_line;
         for (i, line) in lines.iter().enumerate() {
             items.push(text_at(
                 ts.shape(line, *px),

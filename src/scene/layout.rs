@@ -260,8 +260,9 @@ fn marker_pad(style: &Style, room: &Room) -> [f64; 2] {
     ]
 }
 
-/// An axis' ticks: major (value and label), minor values, and the factor's exponent.
-type AxisTicks = (Vec<axes::Tick>, Vec<f64>, i32);
+/// An axis' ticks: major (value and label), minor values, the factor's exponent, and a
+/// date axis' offset (the year or date its concise labels leave out).
+type AxisTicks = (Vec<axes::Tick>, Vec<f64>, i32, Option<String>);
 
 /// The text measures of one layout: font sizes in pixels and the gaps between things.
 struct Measure<'a> {
@@ -345,11 +346,11 @@ impl<'a> Measure<'a> {
         let target = ((len / (ems * self.font)).round() as usize).clamp(3, 10);
         let count = || axes::TickCount::for_axis(len, self.style.dpi, target);
         if time && !log {
-            let ticks = crate::axes::time::time_ticks(lo, hi, count(), len, gap, wf, &self.zone);
-            (ticks, Vec::new(), 0)
+            let t = crate::axes::time::time_ticks(lo, hi, count(), len, gap, wf, &self.zone);
+            (t.ticks, Vec::new(), 0, t.offset)
         } else if log {
             let (major, minor) = axes::log_ticks(lo, hi, len, gap, wf);
-            (major, minor, 0)
+            (major, minor, 0, None)
         } else {
             let t = axes::ticks_counted(lo, hi, count(), len, gap, wf);
             let minor = if self.style.minor_ticks {
@@ -357,7 +358,7 @@ impl<'a> Measure<'a> {
             } else {
                 Vec::new()
             };
-            (t.ticks, minor, t.exponent)
+            (t.ticks, minor, t.exponent, None)
         }
     }
 
@@ -412,7 +413,7 @@ impl<'a> Measure<'a> {
         let (x_lab, x_fits) = self.fit_label(&style.xlabel, x_len);
         let (y_lab, y_fits) = self.fit_label(&style.ylabel, y_len);
         let (right_need, x_exp_x) = self.right_need(&vp, plot, &xt);
-        let next = self.plot_rect(&yt, [&x_lab, &y_lab], title, right_need, room);
+        let next = self.plot_rect([&xt, &yt], [&x_lab, &y_lab], title, right_need, room);
         let to_px =
             |t: &Option<AxisTicks>, f: &dyn Fn(f64) -> f64| -> (Vec<(f64, String)>, Vec<f64>) {
                 t.as_ref().map_or_else(Default::default, |t| {
@@ -431,6 +432,8 @@ impl<'a> Measure<'a> {
                 .filter(|t| t.2 != 0)
                 .map(|t| self.minus(&exponent_text(t.2)))
         };
+        // A y date axis writes its offset where a factor goes (above the frame).
+        let y_exponent = exp_of(&yt).or_else(|| yt.as_ref().and_then(|t| t.3.clone()));
         let draw_axes = self.draw_axes;
         let fig_axes = FigureAxes {
             frame: draw_axes.then_some(plot),
@@ -440,7 +443,8 @@ impl<'a> Measure<'a> {
             y_minor,
             x_exponent: exp_of(&xt),
             x_exponent_x: x_exp_x,
-            y_exponent: exp_of(&yt),
+            y_exponent,
+            x_offset: xt.as_ref().and_then(|t| t.3.clone()),
             grid: style.grid && draw_axes,
             font_px: font,
             tick_len: self.tick_len,
@@ -463,7 +467,7 @@ impl<'a> Measure<'a> {
     fn right_need(&self, vp: &Viewport, plot: [f64; 4], xt: &Option<AxisTicks>) -> (f64, f64) {
         let gap = self.gap;
         let (mut right_need, mut x_exp_x) = (0.0f64, plot[2] + gap);
-        if let Some((ticks, _, exponent)) = xt {
+        if let Some((ticks, _, exponent, _)) = xt {
             if let Some(k) = ticks.last() {
                 right_need = vp.x_px(k.value) + self.width(&k.label) / 2.0 - plot[2];
             }
@@ -476,11 +480,11 @@ impl<'a> Measure<'a> {
         (right_need, x_exp_x)
     }
 
-    /// The plot rectangle that the tick labels (`yt` for the widest y label), the axis
-    /// labels and the title leave in the image.
+    /// The plot rectangle that the tick labels (`yt` for the widest y label, `xt` for a
+    /// date offset's line), the axis labels and the title leave in the image.
     fn plot_rect(
         &self,
-        yt: &Option<AxisTicks>,
+        [xt, yt]: [&Option<AxisTicks>; 2],
         [x_lab, y_lab]: [&(Vec<String>, f64); 2],
         title: &(Vec<String>, f64),
         right_need: f64,
@@ -490,6 +494,7 @@ impl<'a> Measure<'a> {
         let m = style.view.margin;
         let (w, h) = (f64::from(style.view.width), f64::from(style.view.height));
         let axes = self.draw_axes;
+        let x_offset = xt.as_ref().is_some_and(|t| t.3.is_some());
         let label_w = yt.as_ref().map_or(0.0, |t| {
             t.0.iter().map(|k| self.width(&k.label)).fold(0.0, f64::max)
         });
@@ -503,10 +508,11 @@ impl<'a> Measure<'a> {
         let bottom = m
             + room.bottom
             + when(axes, self.tick_len + gap + line)
+            + when(axes && x_offset, line)
             + when(axes && style.xlabel.is_some(), lines_h(x_lab) + gap);
         let title_rows = title.0.len().max(1) as f64;
         let title_line = text::ascent(title.1) + text::descent(title.1);
-        let y_exp = yt.as_ref().is_some_and(|t| t.2 != 0);
+        let y_exp = yt.as_ref().is_some_and(|t| t.2 != 0 || t.3.is_some());
         let top = m
             + when(style.title.is_some(), title_rows * title_line + gap)
             + when(axes, 0.5 * line)

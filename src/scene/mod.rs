@@ -256,6 +256,9 @@ pub struct FigureAxes {
     pub x_exponent: Option<String>,
     /// Pixel column where the x factor starts (a gap right of the last tick label).
     pub x_exponent_x: f64,
+    /// A date x axis' offset (the year or date its concise labels leave out), drawn once
+    /// below the tick labels at the frame's right end.
+    pub x_offset: Option<String>,
     /// A common factor of the y labels.
     pub y_exponent: Option<String>,
     /// Grid lines at the ticks.
