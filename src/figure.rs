@@ -308,6 +308,7 @@ impl Figure {
                 let cx = Context { dpi: style.dpi };
                 options::apply_all(&mut style, &self.file_settings, cx)?;
                 options::apply_all(&mut style, &self.settings, cx)?;
+                options::weights::settle(&mut style, &self.file_settings, &self.settings, false);
                 style.validate()?;
                 style
             }

@@ -226,6 +226,11 @@ pub struct ViewOptions {
     /// default, matplotlib's): each axis is scaled so that the data's extent along it is
     /// this long, unless [`Aspect::Equal`] keeps one scale for x, y and z.
     pub box_aspect: [f64; 3],
+    /// The empty margin inside the frame around the data, as a fraction of the data's span
+    /// on each side (`--data-margin`, 5 % by default as matplotlib's `axes.xmargin`; in
+    /// log10 on a log axis). Only on an axis whose window is automatic; the layout applies
+    /// it when it draws axes on a flat view, so curves and markers never touch the frame.
+    pub data_margin: f64,
 }
 
 impl Default for ViewOptions {
@@ -244,9 +249,13 @@ impl Default for ViewOptions {
             yscale: Scale::Linear,
             fitted_log: [false, false],
             box_aspect: DEFAULT_BOX_ASPECT,
+            data_margin: DEFAULT_DATA_MARGIN,
         }
     }
 }
+
+/// The default data margin inside the frame: 5 % of the span on each side.
+pub const DEFAULT_DATA_MARGIN: f64 = 0.05;
 
 /// The default proportions of a 3D axis box, x : y : z (matplotlib's).
 pub const DEFAULT_BOX_ASPECT: [f64; 3] = [4.0, 4.0, 3.0];
@@ -597,6 +606,14 @@ fn windows(
             (lo, hi)
         };
     }
+    // An automatic window keeps `data_margin` of its span free on each side.
+    for k in 0..2 {
+        let (lo, hi) = window[k];
+        let span = hi - lo;
+        if lims[k].is_none() && span.is_finite() && span > 0.0 {
+            window[k] = (lo - opts.data_margin * span, hi + opts.data_margin * span);
+        }
+    }
     Ok(window)
 }
 
@@ -627,6 +644,7 @@ mod tests {
                 width: 400,
                 height: 300,
                 margin: 20.0,
+                data_margin: 0.0,
                 ..Default::default()
             },
             ..Style::default()

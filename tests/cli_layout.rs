@@ -50,8 +50,8 @@ fn a_six_by_one_inch_figure_with_axes_renders() {
 #[test]
 fn style_default_gives_the_real_defaults_at_any_dpi() {
     let text = ok(&run(&["style", "--default"]));
-    assert!(text.contains("stroke-width = \"2.25pt\""), "{text}");
-    assert!(text.contains("marker-size = \"9pt\""), "{text}");
+    assert!(text.contains("stroke-width = \"auto\""), "{text}");
+    assert!(text.contains("marker-size = \"auto\""), "{text}");
     assert!(text.contains("margin = \"8pt\""), "{text}");
     // A comment line for every key.
     let keys = text.lines().filter(|l| l.contains(" = ")).count();
@@ -454,6 +454,7 @@ fn aspect_auto_fills_when_equal_scales_would_leave_most_of_the_plot_empty() {
 #[test]
 fn the_readme_figure_pictures_are_what_their_commands_make() {
     let dir = tempfile::tempdir().unwrap();
+    let mut updated = Vec::new();
     let cases: [(&str, &[&str]); 4] = [
         (
             "examples/airfoil_8x6cm.png",
@@ -522,9 +523,22 @@ fn the_readme_figure_pictures_are_what_their_commands_make() {
         let o = run(&all);
         assert!(o.status.success(), "{}", stderr(&o));
         let made = image::open(&out).unwrap().to_rgba8();
+        if std::env::var_os("UPDATE_GOLDEN").is_some() {
+            // Regenerate the README's pictures, as the goldens are (look at each after).
+            std::fs::copy(&out, root().join(picture)).unwrap();
+            updated.push(picture);
+            continue;
+        }
         let shown = image::open(root().join(picture)).unwrap().to_rgba8();
-        assert!(made == shown, "{picture} is not what its command makes");
+        assert!(
+            made == shown,
+            "{picture} is not what its command makes (UPDATE_GOLDEN=1 rewrites it)"
+        );
     }
+    assert!(
+        updated.is_empty(),
+        "UPDATE_GOLDEN: rewrote {updated:?}; look at them, then run again without it"
+    );
 }
 
 /// The figure: the article's points with axes and grid at 1600x1200. matplotlib 3.11

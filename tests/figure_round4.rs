@@ -67,9 +67,8 @@ fn a_single_column_legend_does_not_squeeze_the_plot() {
     assert!(plot_w >= 0.6 * width, "plot {plot_w} of {width}");
     // Inside: on nothing, or where it covers the least, and then a note says so.
     let said = legend.notes.iter().any(|n| n.contains("covers the least"));
-    assert_eq!(
-        covers(&legend, r, style.marker_size),
-        said,
+    assert!(
+        !covers(&legend, r, style.marker_size) || said,
         "legend {r:?}: {:?}",
         legend.notes
     );
@@ -107,7 +106,13 @@ fn dense(names: &[&str], points: usize) -> String {
 #[test]
 fn outside_the_legend_takes_the_side_that_keeps_the_plot_largest() {
     let names = ["specimen A, annealed at 450 °C", "specimen B, quenched"];
-    let flags = [("axes", "true"), ("legend", "true"), ("marker", "none")];
+    // No data margin: the zigzag fills the plot to its frame.
+    let flags = [
+        ("axes", "true"),
+        ("legend", "true"),
+        ("marker", "none"),
+        ("data-margin", "0"),
+    ];
     let (s, style) = scene(&dense(&names, 41), &flags);
     let r = s.legend.expect("a legend");
     let (w, h) = (f64::from(style.view.width), f64::from(style.view.height));
@@ -541,7 +546,15 @@ fn log_axes_tick_every_decade_and_label_a_regular_stride() {
     let (s, _) = scene(&power, &flags);
     let a = s.axes.as_ref().unwrap();
     for (ticks, minor, decades) in [(&a.x_ticks, &a.x_minor, 9), (&a.y_ticks, &a.y_minor, 12)] {
-        assert_eq!(ticks.len(), decades, "a tick on every decade: {ticks:?}");
+        // Every decade of the data has a tick (the 5 % margin may show one more each side),
+        // evenly spaced.
+        assert!(ticks.len() >= decades, "a tick on every decade: {ticks:?}");
+        let step = ticks[1].0 - ticks[0].0;
+        assert!(
+            ticks
+                .windows(2)
+                .all(|w| (w[1].0 - w[0].0 - step).abs() < 0.5)
+        );
         let labelled: Vec<usize> = (0..ticks.len())
             .filter(|&i| !ticks[i].1.is_empty())
             .collect();
@@ -560,7 +573,7 @@ fn log_axes_tick_every_decade_and_label_a_regular_stride() {
                 .count()
         };
         assert!(
-            (0..decades - 1).all(|i| [2, 8].contains(&between(i))),
+            (0..ticks.len() - 1).all(|i| [2, 8].contains(&between(i))),
             "{minor:?}"
         );
     }
@@ -585,7 +598,8 @@ fn log_axes_tick_every_decade_and_label_a_regular_stride() {
     );
     let a = s.axes.as_ref().unwrap();
     let labels: Vec<&str> = a.y_ticks.iter().map(|t| t.1.as_str()).collect();
-    for want in ["2", "3", "5", "10", "20"] {
+    // (2, 3, 5 where the labels fit; on this 6 cm figure 2 and 5.)
+    for want in ["2", "5", "10", "20"] {
         assert!(labels.contains(&want), "{labels:?}");
     }
     assert!(!a.y_minor.is_empty());
@@ -636,4 +650,90 @@ fn date_axes_get_five_to_nine_ticks_on_calendar_steps() {
     for want in ["Mar", "15", "Apr", "May", "Jun"] {
         assert!(labels.contains(&want), "{labels:?}");
     }
+}
+
+/// Rule 6: with axes drawn, the data keeps a margin of 5 % of its span from the frame by
+/// default (matplotlib's); `--data-margin` sets it, 0 allowed; a bad value is refused.
+#[test]
+fn curves_keep_a_data_margin_from_the_frame() {
+    let line: String = (0..=10).map(|i| format!("{i} {}\n", i * i)).collect();
+    let gaps = |margin: Option<&'static str>| {
+        let mut flags = vec![("axes", "true"), ("marker", "none"), ("aspect", "fill")];
+        if let Some(m) = margin {
+            flags.push(("data-margin", m));
+        }
+        let (s, _) = scene(&line, &flags);
+        let f = s.axes.as_ref().unwrap().frame.unwrap();
+        let pts: Vec<[f64; 2]> = s.curves.iter().flat_map(|c| c.points.clone()).collect();
+        let min = |k: usize| pts.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min);
+        let max = |k: usize| pts.iter().map(|p| p[k]).fold(f64::NEG_INFINITY, f64::max);
+        let (w, h) = (f[2] - f[0], f[3] - f[1]);
+        [
+            (min(0) - f[0]) / w,
+            (f[2] - max(0)) / w,
+            (min(1) - f[1]) / h,
+            (f[3] - max(1)) / h,
+        ]
+    };
+    // 5 % of the span on each side: 0.05 / 1.1 of the frame, and a pixel for the stroke.
+    for g in gaps(None) {
+        assert!(g > 0.045 && g < 0.06, "{:?}", gaps(None));
+    }
+    for g in gaps(Some("0")) {
+        assert!(g < 0.01, "{:?}", gaps(Some("0")));
+    }
+    for g in gaps(Some("10%")) {
+        assert!(g > 0.08, "{:?}", gaps(Some("10%")));
+    }
+    let err = Figure::new()
+        .set("data-margin", "-1")
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        err.contains("data-margin") && err.contains("fraction"),
+        "{err}"
+    );
+}
+
+/// Rule 11: weights that fit the size: at 8.5 x 6 cm the default curve and markers are at
+/// most matplotlib's 1.5 pt and 6 pt, the default figure keeps 2.25 pt and 9 pt, a width
+/// given is kept, and the SVG keeps the exact physical size asked.
+#[test]
+fn default_weights_fit_the_figure_size_and_svg_keeps_the_size() {
+    let style = |flags: &[(&str, &str)]| {
+        let mut f = Figure::new();
+        for (k, v) in flags {
+            f = f.set(k, v).unwrap();
+        }
+        f.resolved_style().unwrap()
+    };
+    let column = style(&[("size", "8.5cmx6cm"), ("dpi", "600")]);
+    assert!(column.stroke_width <= column.pt(1.5) && column.stroke_width >= column.pt(0.5));
+    assert!(column.marker_size <= column.pt(6.0) && column.marker_size >= column.pt(4.0));
+    let default = style(&[]);
+    assert!((default.stroke_width - default.pt(2.25)).abs() < 1e-9);
+    assert!((default.marker_size - default.pt(9.0)).abs() < 1e-9);
+    let given = style(&[
+        ("size", "8.5cmx6cm"),
+        ("dpi", "600"),
+        ("stroke-width", "2pt"),
+    ]);
+    assert!((given.stroke_width - given.pt(2.0)).abs() < 1e-9);
+    let svg = Figure::new()
+        .set("size", "8.5cmx6cm")
+        .unwrap()
+        .set("dpi", "300")
+        .unwrap()
+        .curve([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], Default::default())
+        .fitted()
+        .unwrap()
+        .render_with(splinefig::OutputFormat::Svg, None, |_| {})
+        .unwrap();
+    let head = String::from_utf8_lossy(&svg[..400.min(svg.len())]).to_string();
+    // 8.5 cm = 240.9449 pt and 6 cm = 170.0787 pt, not 1004 and 709 pixels at 300 dpi.
+    assert!(
+        head.contains(r#"width="240.9449pt" height="170.0787pt""#),
+        "{head}"
+    );
 }

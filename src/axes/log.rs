@@ -175,12 +175,12 @@ impl LogAxis<'_> {
     }
 
     /// Minor ticks at m * 10^k, leaving out the majors: m = 2..9 where the closest pair (9
-    /// and 10) stays a quarter gap apart, else 2 and 5 where those stay a gap apart, else
-    /// none.
+    /// and 10) stays a quarter gap apart, else 2 and 5 where those stay half a gap apart,
+    /// else none.
     fn minor(&self, major: &[Tick]) -> Vec<f64> {
         let subs: &[u8] = if self.px_per_decade * (10f64 / 9.0).log10() >= 0.25 * self.gap {
             &[2, 3, 4, 5, 6, 7, 8, 9]
-        } else if self.px_per_decade * (5f64 / 2.0).log10() >= self.gap {
+        } else if self.px_per_decade * (5f64 / 2.0).log10() >= 0.5 * self.gap {
             &[2, 5]
         } else {
             &[]

@@ -11,7 +11,7 @@ use crate::view::{Aspect, Scale, View};
 
 /// The options of the image and its curves: size, resolution, colours, strokes, markers,
 /// view, window and scales, and the PNG's compression (30 options).
-pub(super) const OPTIONS: [OptionDef; 31] = [
+pub(super) const OPTIONS: [OptionDef; 32] = [
     OptionDef {
         name: "width",
         value_name: Some("PX"),
@@ -153,14 +153,18 @@ pub(super) const OPTIONS: [OptionDef; 31] = [
     OptionDef {
         name: "stroke-width",
         value_name: Some("LENGTH"),
-        default: Some("2.25pt"),
+        default: Some("auto"),
         example: "",
-        help: "Curve width: pixels, or with a unit (1.5pt, 0.5mm)",
+        help: "Curve width: pixels, or with a unit (1.5pt, 0.5mm); auto is 2.25pt on a figure of the default size (42 x 32 cm) and thinner on smaller ones, down to 1.35pt from a diagonal of 19 cm (0.6 times, by the square root of the diagonals' ratio)",
         choices: &[],
         conflicts: &[],
         hyphen_values: true,
         apply: |s, v, cx| {
-            s.stroke_width = length(v, cx, false)?;
+            s.stroke_width = if is_auto(v) {
+                super::weights::DEFAULT_STROKE.to_px(cx.dpi)
+            } else {
+                length(v, cx, false)?
+            };
             Ok(())
         },
     },
@@ -261,14 +265,18 @@ pub(super) const OPTIONS: [OptionDef; 31] = [
     OptionDef {
         name: "marker-size",
         value_name: Some("LENGTH"),
-        default: Some("9pt"),
+        default: Some("auto"),
         example: "",
-        help: "Marker full width: pixels, or with a unit (6pt, 2mm)",
+        help: "Marker full width: pixels, or with a unit (6pt, 2mm); auto is 9pt on a figure of the default size and scales as --stroke-width auto does (5.4pt at 8.5 x 6 cm)",
         choices: &[],
         conflicts: &[],
         hyphen_values: true,
         apply: |s, v, cx| {
-            s.marker_size = length(v, cx, false)?;
+            s.marker_size = if is_auto(v) {
+                super::weights::DEFAULT_MARKER.to_px(cx.dpi)
+            } else {
+                length(v, cx, false)?
+            };
             Ok(())
         },
     },
@@ -394,6 +402,32 @@ pub(super) const OPTIONS: [OptionDef; 31] = [
                 elevation: number(v)?,
             });
             Ok(())
+        },
+    },
+    OptionDef {
+        name: "data-margin",
+        value_name: Some("FRACTION"),
+        default: Some("5%"),
+        example: "",
+        help: "Empty margin inside the frame around the data when axes are drawn, as a fraction of the data's span on each side (0.05 or 5%; 0 lets curves touch the frame); only on axes without --xlim/--ylim",
+        choices: &[],
+        conflicts: &[],
+        hyphen_values: true,
+        apply: |s, v, _| {
+            let t = v.trim();
+            let f = match t.strip_suffix('%') {
+                Some(p) => p.trim().parse::<f64>().map(|p| p / 100.0),
+                None => t.parse::<f64>(),
+            };
+            match f {
+                Ok(f) if f.is_finite() && (0.0..=1.0).contains(&f) => {
+                    s.view.data_margin = f;
+                    Ok(())
+                }
+                _ => Err(format!(
+                    "must be a fraction from 0 to 1 or a percentage (0.05, 5%), got {t}"
+                )),
+            }
         },
     },
     OptionDef {
@@ -583,3 +617,8 @@ pub(super) const OPTIONS: [OptionDef; 31] = [
         },
     },
 ];
+
+/// `auto`, whatever its case and spaces.
+fn is_auto(v: &str) -> bool {
+    v.trim().eq_ignore_ascii_case("auto")
+}

@@ -300,6 +300,8 @@ pub static OPTIONS: &[OptionDef] = &ALL;
 
 mod image;
 mod text;
+pub(crate) mod weights;
+pub use weights::weight_scale;
 
 /// The two parts of the table, in order.
 const ALL: [OptionDef; image::OPTIONS.len() + text::OPTIONS.len()] =
@@ -586,6 +588,7 @@ pub fn resolve(file: &[Setting], flags: &[Setting]) -> Result<Style> {
     style.dpi = dpi;
     apply_all(&mut style, file, cx)?;
     apply_all(&mut style, flags, cx)?;
+    weights::settle(&mut style, file, flags, true);
     if let Err(Error::InvalidOption(m)) = style.validate() {
         // Name the style file's lines that set what the message is about.
         let mentioned = |s: &&Setting| {
@@ -703,8 +706,11 @@ mod tests {
             origin: name.into(),
         };
         let at300 = resolve(&[set("dpi", "300")], &[]).unwrap();
-        assert_eq!(at300.stroke_width, 2.25 * 300.0 / 72.0);
-        assert_eq!(at300.marker_size, 9.0 * 300.0 / 72.0);
+        // 1600 x 1200 px at 300 dpi is a 13.5 x 10 cm figure: the auto weights scale down.
+        let k = weight_scale(&at300);
+        assert!(k < 1.0);
+        assert!((at300.stroke_width - 2.25 * 300.0 / 72.0 * k).abs() < 1e-9);
+        assert!((at300.marker_size - 9.0 * 300.0 / 72.0 * k).abs() < 1e-9);
         let flag = resolve(&[set("stroke-width", "1.5pt")], &[set("dpi", "144")]).unwrap();
         assert_eq!(flag.stroke_width, 3.0);
         assert_eq!(flag.view.margin, 16.0);

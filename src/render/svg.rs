@@ -1,7 +1,9 @@
 //! The SVG backend: a [`DisplayList`] as an SVG 1.1 document.
 //!
 //! User units are the display list's pixels (`viewBox="0 0 W H"`); `width` and `height`
-//! give the physical size in points at the list's dpi. Curves are `<path>`s with round
+//! give the physical size in points: the size asked when it was given in units (`--size
+//! 8.5cmx6cm` is `240.9449pt` wide, not whole pixels at the dpi), else the pixels at the
+//! list's dpi. Curves are `<path>`s with round
 //! joins and caps (the pieces of one series in one path, so a translucent series has no
 //! darker overlaps, as in the PNG); markers are `<use>`s of one `<symbol>` per marker
 //! kind; text is glyph outlines by default (each glyph defined once, placed by a
@@ -17,6 +19,22 @@ use crate::display::{
 use crate::paint::{Color, SvgText};
 use crate::text::{self, FontId};
 use crate::util::xml::escape;
+
+/// The physical width and height in points, to 0.0001 pt: the size asked (8.5cm stays
+/// 240.9449pt), else the pixels at the dpi.
+fn physical_pt(list: &DisplayList) -> [String; 2] {
+    let pt = |v: f64| {
+        let s = format!("{v:.4}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    };
+    match list.page {
+        Some([w, h]) => [pt(w * 72.0), pt(h * 72.0)],
+        None => [
+            pt(f64::from(list.width) * 72.0 / list.dpi),
+            pt(f64::from(list.height) * 72.0 / list.dpi),
+        ],
+    }
+}
 
 /// The SVG document of `list`, text written as `text_mode` says; `comment`, if any, goes
 /// into an XML comment at the top (batch records its source hash there).
@@ -35,7 +53,7 @@ use crate::util::xml::escape;
 /// ```
 pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> String {
     let mut w = Writer::default();
-    let pt = |px: u32| num(f64::from(px) * 72.0 / list.dpi);
+    let [wpt, hpt] = physical_pt(list);
     let _ = writeln!(w.out, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     if let Some(c) = comment {
         // "--" may not appear in a comment.
@@ -44,10 +62,7 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
     let _ = writeln!(
         w.out,
         r#"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" version="1.1" width="{}pt" height="{}pt" viewBox="0 0 {} {}">"#,
-        pt(list.width),
-        pt(list.height),
-        list.width,
-        list.height
+        wpt, hpt, list.width, list.height
     );
 
     // Definitions first: the clip, the marker symbols, the glyphs.

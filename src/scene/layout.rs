@@ -47,19 +47,9 @@ pub(super) fn layout(
     ts: &TextStyle,
     room: Room,
 ) -> Result<(Viewport, Option<FigureAxes>, Option<Box3d>)> {
-    let mut opts = crate::view::ViewOptions {
-        fitted_log: room.fitted_log,
-        ..style.view
-    };
     let (view, proj) = crate::view::projection(style.view.projection, dim);
     let plane = matches!(view, View::Xy | View::Xz | View::Yz);
-    // `--aspect auto` keeps one scale only where both axes are the same quantity.
-    if plane
-        && opts.aspect == crate::view::Aspect::Auto
-        && unlike_axes(style, room.time_axes).is_some()
-    {
-        opts.aspect = crate::view::Aspect::Fill;
-    }
+    let opts = view_options(style, &room, plane);
     let wants_axes = style.axes || style.grid;
     let draw_box = wants_axes && !plane;
     let has_text = wants_axes || style.title.is_some();
@@ -221,6 +211,26 @@ pub(super) fn unlike_axes(style: &Style, time_axes: [bool; 2]) -> Option<String>
         )),
         _ => None,
     }
+}
+
+/// The view options a layout draws with: the style's, with `--aspect auto` filling the
+/// plot where the axes are unlike quantities, and the data margin only where a flat view
+/// has axes (without a frame the marker pad keeps curves off the edge).
+fn view_options(style: &Style, room: &Room, plane: bool) -> crate::view::ViewOptions {
+    let mut opts = crate::view::ViewOptions {
+        fitted_log: room.fitted_log,
+        ..style.view
+    };
+    if plane
+        && opts.aspect == crate::view::Aspect::Auto
+        && unlike_axes(style, room.time_axes).is_some()
+    {
+        opts.aspect = crate::view::Aspect::Fill;
+    }
+    if !((style.axes || style.grid) && plane) {
+        opts.data_margin = 0.0;
+    }
+    opts
 }
 
 /// The smallest tick-label size, points, that a short axis may shrink its labels to.
