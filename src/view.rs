@@ -94,8 +94,7 @@ impl Viewport {
 
     /// The data window shown by the pixel rectangle `[left, top, right, bottom]`.
     pub fn window_of(&self, rect: [f64; 4]) -> ([f64; 2], [f64; 2]) {
-        let sx = norm(self.transform.linear[0]);
-        let sy = norm(self.transform.linear[1]);
+        let [sx, sy] = self.scales();
         let (tx, ty) = (self.transform.translation[0], self.transform.translation[1]);
         (
             [(rect[0] - tx) / sx, (rect[2] - tx) / sx],
@@ -105,12 +104,21 @@ impl Viewport {
 
     /// Pixel column of data value `v` along the right axis.
     pub fn x_px(&self, v: f64) -> f64 {
-        self.transform.translation[0] + norm(self.transform.linear[0]) * v
+        self.transform.translation[0] + self.scales()[0] * v
     }
 
     /// Pixel row of data value `v` along the up axis.
     pub fn y_px(&self, v: f64) -> f64 {
-        self.transform.translation[1] - norm(self.transform.linear[1]) * v
+        self.transform.translation[1] - self.scales()[1] * v
+    }
+
+    /// Pixels per axis unit along the right and up axes, negative on a reversed axis.
+    fn scales(&self) -> [f64; 2] {
+        let sign = |r: bool| if r { -1.0 } else { 1.0 };
+        [
+            sign(self.reversed[0]) * norm(self.transform.linear[0]),
+            sign(self.reversed[1]) * norm(self.transform.linear[1]),
+        ]
     }
 }
 
@@ -187,6 +195,9 @@ pub struct Viewport {
     /// the data point `p` is drawn where `[p.x * s.x, p.y * s.y, p.z * s.z]` projects. All 1
     /// for flat views and for `--aspect equal`.
     pub box_scale: [f64; 3],
+    /// The horizontal and vertical axis run reversed: values fall to the right or upwards
+    /// ([`ViewOptions::reversed`]). [`Viewport::window`] then gives the larger bound first.
+    pub reversed: [bool; 2],
 }
 
 /// What the geometry of a figure depends on: its size, margins, projection, aspect,
@@ -231,6 +242,11 @@ pub struct ViewOptions {
     /// log10 on a log axis). Only on an axis whose window is automatic; the layout applies
     /// it when it draws axes on a flat view, so curves and markers never touch the frame.
     pub data_margin: f64,
+    /// Draw the horizontal and vertical axis reversed (`--invert-x`, `--invert-y`): on an
+    /// automatic window, and on a given one whose bounds are increasing. A window given
+    /// with its larger bound first (`--xlim 0,-60`) is drawn reversed without it (both
+    /// reverse it twice). Flat views only.
+    pub reversed: [bool; 2],
 }
 
 impl Default for ViewOptions {
@@ -250,6 +266,7 @@ impl Default for ViewOptions {
             fitted_log: [false, false],
             box_aspect: DEFAULT_BOX_ASPECT,
             data_margin: DEFAULT_DATA_MARGIN,
+            reversed: [false, false],
         }
     }
 }
@@ -455,6 +472,10 @@ pub(crate) fn viewport_in_cached(
             Aspect::Auto => !plane || (w * s >= 0.5 * pw - 1e-9 && h * s >= 0.5 * ph - 1e-9),
         };
     let (sx, sy) = if equal { (s, s) } else { (pw / w, ph / h) };
+    // A reversed axis: the same scale, negative (flat views only).
+    let reversed = reversed_axes(opts, plane);
+    let sign = |r: bool| if r { -1.0 } else { 1.0 };
+    let (sx, sy) = (sx * sign(reversed[0]), sy * sign(reversed[1]));
     let (xc, yc) = (0.5 * (x.0 + x.1), 0.5 * (y.0 + y.1));
     let (cx, cy) = (plot[0] + 0.5 * pw, plot[1] + 0.5 * ph);
     let linear = (0..2).all(|k| !log[k] || pre[k]);
@@ -477,7 +498,18 @@ pub(crate) fn viewport_in_cached(
         projection: proj,
         equal_scales: equal,
         box_scale,
+        reversed,
     })
+}
+
+/// Which axes of a flat view run reversed: a window given with its larger bound first,
+/// or `reversed` asked, not both.
+fn reversed_axes(opts: &ViewOptions, plane: bool) -> [bool; 2] {
+    let given = |lim: Option<[f64; 2]>| lim.is_some_and(|[a, b]| a > b);
+    [
+        plane && (given(opts.xlim) != opts.reversed[0]),
+        plane && (given(opts.ylim) != opts.reversed[1]),
+    ]
 }
 
 /// What a layout's passes share: the data's extents along the (scaled) projection and the
@@ -571,12 +603,12 @@ fn windows(
         if pre[k] {
             // The extent is in the axis' coordinates already; a window is in data units.
             window[k] = match lims[k] {
-                Some([a, b]) if a > 0.0 => (a.log10(), b.log10()),
-                Some([a, _]) => {
+                Some([a, b]) if a > 0.0 && b > 0.0 => (a.min(b).log10(), a.max(b).log10()),
+                Some([a, b]) => {
                     return Err(Error::InvalidOption(format!(
                         "{} log needs a window of positive values, got {}",
                         flags[k],
-                        crate::util::numfmt::fmt_sig6(a)
+                        crate::util::numfmt::fmt_sig6(a.min(b))
                     )));
                 }
                 None => e[k],
@@ -592,7 +624,7 @@ fn windows(
                 crate::util::numfmt::fmt_sig6(e[k].0)
             )));
         }
-        let (lo, hi) = lims[k].map_or(e[k], |[a, b]| (a, b));
+        let (lo, hi) = lims[k].map_or(e[k], |[a, b]| (a.min(b), a.max(b)));
         window[k] = if log[k] {
             if lo <= 0.0 {
                 return Err(Error::InvalidOption(format!(

@@ -155,7 +155,7 @@ fn bad_render_options_are_usage_errors_naming_the_flag() {
         ("zero_height", &["--height", "0"]),
         ("negative_stroke", &["--stroke-width", "-1"]),
         ("huge_margin", &["--margin", "700"]),
-        ("bad_xlim", &["--xlim", "5,1"]),
+        ("bad_xlim", &["--xlim", "5,5"]),
         ("xlim_one_number", &["--xlim", "5"]),
         ("bad_tolerance", &["--tolerance", "0"]),
         ("view_and_azimuth", &["--view", "xy", "--azimuth", "10"]),

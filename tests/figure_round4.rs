@@ -737,3 +737,61 @@ fn default_weights_fit_the_figure_size_and_svg_keeps_the_size() {
         "{head}"
     );
 }
+
+/// Rule 9: a window whose first bound is larger draws that axis reversed, and
+/// `--invert-x`/`--invert-y` reverse an automatic window, on linear, log and date axes.
+#[test]
+fn reversed_axes_run_the_other_way() {
+    let num = |l: &str| l.replace('\u{2212}', "-").parse::<f64>().unwrap();
+    // Labelled values along the axis, in pixel order (left to right, top to bottom).
+    let along = |ticks: &[(f64, String)]| {
+        let mut t: Vec<(f64, String)> = ticks.iter().filter(|t| !t.1.is_empty()).cloned().collect();
+        t.sort_by(|a, b| a.0.total_cmp(&b.0));
+        t
+    };
+    let depth: String = (0..=20)
+        .map(|i| format!("{} {}\n", -3 * i, (i * 7) % 11))
+        .collect();
+    let (s, _) = scene(&depth, &[("axes", "true"), ("xlim", "0,-60")]);
+    let a = s.axes.as_ref().unwrap();
+    let x: Vec<f64> = along(&a.x_ticks).iter().map(|t| num(&t.1)).collect();
+    assert!(
+        x.windows(2).all(|w| w[1] < w[0]),
+        "falling to the right: {x:?}"
+    );
+    assert_eq!((x[0], x[x.len() - 1]), (0.0, -60.0));
+    // The first point (x = 0) is drawn at the left.
+    let p0 = s.curves[0].points[0][0];
+    assert!(s.curves[0].points.iter().all(|p| p[0] >= p0 - 1e-9));
+    // The same axis by flag on the automatic window.
+    let (s, _) = scene(&depth, &[("axes", "true"), ("invert-x", "true")]);
+    let x: Vec<f64> = along(&s.axes.as_ref().unwrap().x_ticks)
+        .iter()
+        .map(|t| num(&t.1))
+        .collect();
+    assert!(x.windows(2).all(|w| w[1] < w[0]), "{x:?}");
+    // A log y axis inverted: decades grow downwards.
+    let power: String = (0..=8)
+        .map(|i| format!("{i} {:e}\n", 10f64.powi(i)))
+        .collect();
+    let (s, _) = scene(
+        &power,
+        &[("axes", "true"), ("yscale", "log"), ("invert-y", "true")],
+    );
+    let y = along(&s.axes.as_ref().unwrap().y_ticks);
+    assert!(
+        y.first().unwrap().1.contains('⁰') || y.first().unwrap().1 == "1",
+        "{y:?}"
+    );
+    // A date x axis reversed: the last day on the left.
+    let mut dates = String::from("day,value\n");
+    for d in 1..=20 {
+        dates += &format!("2026-03-{d:02},{}\n", d % 7);
+    }
+    let (s, _) = scene(&dates, &[("axes", "true"), ("invert-x", "true")]);
+    let pts = &s.curves[0].points;
+    assert!(pts[0][0] > pts[pts.len() - 1][0]);
+    // Equal bounds are refused, naming the rule.
+    let err = Figure::new().set("xlim", "5,5").err().unwrap().to_string();
+    assert!(err.contains("reversed"), "{err}");
+}

@@ -11,7 +11,7 @@ use crate::view::{Aspect, Scale, View};
 
 /// The options of the image and its curves: size, resolution, colours, strokes, markers,
 /// view, window and scales, and the PNG's compression (30 options).
-pub(super) const OPTIONS: [OptionDef; 32] = [
+pub(super) const OPTIONS: [OptionDef; 34] = [
     OptionDef {
         name: "width",
         value_name: Some("PX"),
@@ -481,7 +481,7 @@ pub(super) const OPTIONS: [OptionDef; 32] = [
         value_name: Some("A,B"),
         default: None,
         example: "-0.02,0.1",
-        help: "Fixed data window along the image's horizontal axis; what is outside is clipped",
+        help: "Fixed data window along the image's horizontal axis; what is outside is clipped; A > B draws the axis reversed",
         choices: &[],
         conflicts: &[],
         hyphen_values: true,
@@ -495,12 +495,40 @@ pub(super) const OPTIONS: [OptionDef; 32] = [
         value_name: Some("C,D"),
         default: None,
         example: "0,1",
-        help: "Fixed data window along the image's vertical axis; what is outside is clipped",
+        help: "Fixed data window along the image's vertical axis; what is outside is clipped; C > D draws the axis reversed",
         choices: &[],
         conflicts: &[],
         hyphen_values: true,
         apply: |s, v, _| {
             s.view.ylim = lim(v)?;
+            Ok(())
+        },
+    },
+    OptionDef {
+        name: "invert-x",
+        value_name: None,
+        default: Some("false"),
+        example: "",
+        help: "Draw the horizontal axis reversed, values falling to the right (as --xlim B,A with the larger bound first does)",
+        choices: &[],
+        conflicts: &[],
+        hyphen_values: false,
+        apply: |s, v, _| {
+            s.view.reversed[0] = switch(v)?;
+            Ok(())
+        },
+    },
+    OptionDef {
+        name: "invert-y",
+        value_name: None,
+        default: Some("false"),
+        example: "",
+        help: "Draw the vertical axis reversed, values falling upwards (depth, magnitudes, ranks; as --ylim D,C does)",
+        choices: &[],
+        conflicts: &[],
+        hyphen_values: false,
+        apply: |s, v, _| {
+            s.view.reversed[1] = switch(v)?;
             Ok(())
         },
     },

@@ -252,20 +252,24 @@ fn lim(v: &str) -> std::result::Result<Option<[f64; 2]>, String> {
         ));
     }
     let (a, b) = (number(parts[0])?, number(parts[1])?);
-    let span = b - a;
-    if a < b && !span.is_finite() {
+    // A first bound above the second draws the axis reversed (as matplotlib's
+    // set_xlim(0, -60) and gnuplot's [0:-60] do).
+    let (lo, hi) = (a.min(b), a.max(b));
+    let span = hi - lo;
+    if a != b && !span.is_finite() {
         Err(format!(
             "the window {a:e},{b:e} is wider than the largest number (its span is not finite): give a narrower one"
         ))
-    } else if a < b && (span / 1000.0 < f64::MIN_POSITIVE || span < 1e-12 * a.abs().max(b.abs())) {
+    } else if a != b && (span / 1000.0 < f64::MIN_POSITIVE || span < 1e-12 * lo.abs().max(hi.abs()))
+    {
         Err(format!(
             "the window {a:e},{b:e} is too narrow for ticks: its span {span:e} is below the smallest tick step the numbers can represent"
         ))
-    } else if a < b {
+    } else if a != b {
         Ok(Some([a, b]))
     } else {
         Err(format!(
-            "needs A < B, got {},{}",
+            "needs two different bounds A,B (A > B draws the axis reversed), got {},{}",
             parts[0].trim(),
             parts[1].trim()
         ))
@@ -761,8 +765,8 @@ mod tests {
                 "s.toml:1: style file: key axes: expected true or false",
             ),
             (
-                "xlim = [2, 1]\n",
-                "s.toml:1: style file: key xlim: needs A < B",
+                "xlim = [2, 2]\n",
+                "s.toml:1: style file: key xlim: needs two different bounds",
             ),
         ] {
             let e = StyleFile::parse(text, "s.toml").unwrap_err().to_string();

@@ -393,7 +393,12 @@ impl<'a> Measure<'a> {
         room: &Room,
     ) -> (Viewport, FigureAxes, [f64; 4]) {
         let (style, font, gap, line) = (self.style, self.font, self.gap, self.line);
+        // Ticks of the window low to high, whichever way an axis runs.
         let (xw, yw) = vp.window_of(plot);
+        let (xw, yw) = (
+            [xw[0].min(xw[1]), xw[0].max(xw[1])],
+            [yw[0].min(yw[1]), yw[0].max(yw[1])],
+        );
         let (x_len, y_len) = (plot[2] - plot[0], plot[3] - plot[1]);
         let width = |s: &str| self.width(s);
         let (xt, yt) = if self.draw_axes {
@@ -478,7 +483,12 @@ impl<'a> Measure<'a> {
         let gap = self.gap;
         let (mut right_need, mut x_exp_x) = (0.0f64, plot[2] + gap);
         if let Some((ticks, _, exponent, _)) = xt {
-            if let Some(k) = ticks.last() {
+            // The rightmost label (the last tick, or the first on a reversed axis).
+            if let Some(k) = if vp.reversed[0] {
+                ticks.first()
+            } else {
+                ticks.last()
+            } {
                 right_need = vp.x_px(k.value) + self.width(&k.label) / 2.0 - plot[2];
             }
             if *exponent != 0 {

@@ -520,10 +520,10 @@ impl Style {
         }
         for (lim, flag) in [(self.view.xlim, "--xlim"), (self.view.ylim, "--ylim")] {
             if let Some([a, b]) = lim
-                && !(a.is_finite() && b.is_finite() && a < b)
+                && !(a.is_finite() && b.is_finite() && a != b)
             {
                 return bad(format!(
-                    "{flag} needs two finite numbers A,B with A < B, got {},{}",
+                    "{flag} needs two different finite numbers A,B (A > B draws the axis reversed), got {},{}",
                     crate::util::numfmt::fmt_num(a),
                     crate::util::numfmt::fmt_num(b)
                 ));
