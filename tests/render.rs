@@ -14,6 +14,8 @@ mod figure_layout;
 mod figure_layout_axes;
 #[path = "figure_round4.rs"]
 mod figure_round4;
+#[path = "figure_round4_axes.rs"]
+mod figure_round4_axes;
 #[path = "golden_render.rs"]
 mod golden_render;
 #[path = "render_geometry.rs"]

@@ -233,7 +233,7 @@ fn title_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Scene, ts: &Te
         };
         let size = axes.title_px;
         let title_line = text::ascent(size) + text::descent(size);
-        let bottom = top - gap - 0.5 * line_h - exp_line;
+        let bottom = top - gap - axes.top_need - exp_line;
         let n = axes.title_lines.len();
         for (k, line) in axes.title_lines.iter().enumerate() {
             items.push(text_at(

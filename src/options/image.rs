@@ -81,7 +81,7 @@ pub(super) const OPTIONS: [OptionDef; 34] = [
         value_name: Some("LENGTH"),
         default: Some("8pt"),
         example: "",
-        help: "Empty border around everything drawn (the plot, its labels and titles): pixels, or with a unit (pt, mm, cm, in)",
+        help: "Empty border around everything drawn (the plot, its labels and titles): pixels, or with a unit (pt, mm, cm, in); the default is at most a twelfth of the shorter side",
         choices: &[],
         conflicts: &[],
         hyphen_values: true,

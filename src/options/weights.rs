@@ -13,6 +13,9 @@
 //! cm): 1 at the default size and larger (weights never grow), 0.87 at 30 x 30 cm, and
 //! 0.6 from a diagonal of 19 cm down (16 x 10 cm, 8.5 x 6 cm: 1.35 pt lines, 5.4 pt
 //! markers). A width given in pixels or units is taken as it is.
+//!
+//! The default `--margin` (8 pt) is likewise at most a twelfth of the figure's shorter side
+//! (4.7 pt on a 2 cm strip); a margin given is kept.
 
 use crate::style::{Length, Style};
 
@@ -60,6 +63,13 @@ pub(crate) fn settle(style: &mut Style, file: &[Setting], flags: &[Setting], uns
                 s.value.trim().eq_ignore_ascii_case("auto")
             })
     };
+    let given = |name: &str| flags.iter().chain(file).any(|s| s.name == name);
+    if unset_is_auto && !given("margin") {
+        // The default border is at most a twelfth of the shorter side, so a 16 x 2 cm
+        // strip or a 2 x 1 cm inset keeps room for its plot.
+        let side = f64::from(style.view.width.min(style.view.height));
+        style.view.margin = style.view.margin.min(side / 12.0);
+    }
     let k = weight_scale(style);
     if auto("stroke-width") {
         style.stroke_width = DEFAULT_STROKE.to_px(style.dpi) * k;

@@ -57,12 +57,16 @@ pub(super) fn layout(
     let (w, h) = (f64::from(style.view.width), f64::from(style.view.height));
     let m = style.view.margin;
     let pad = marker_pad(style, &room);
+    // The marker pad takes at most a quarter of a side: a 1 cm tall plot keeps half of
+    // itself for the data.
     let inner_of = |plot: [f64; 4], extra: f64| {
+        let px = pad[0].min(0.25 * (plot[2] - plot[0]));
+        let py = pad[1].min(0.25 * (plot[3] - plot[1]));
         [
-            plot[0] + pad[0] + room.inset[0] + extra,
-            plot[1] + pad[1] + room.inset[1] + extra,
-            plot[2] - pad[0] - room.inset[2] - extra,
-            plot[3] - pad[1] - room.inset[3] - extra,
+            plot[0] + px + room.inset[0] + extra,
+            plot[1] + py + room.inset[1] + extra,
+            plot[2] - px - room.inset[2] - extra,
+            plot[3] - py - room.inset[3] - extra,
         ]
     };
     // The 3D axis box: the data's bounding box, its corners inside the window.
@@ -94,7 +98,7 @@ pub(super) fn layout(
         .title
         .as_deref()
         .map_or((Vec::new(), 1.2 * mx.base), |t| {
-            super::fit_title(ts, t, 1.2 * mx.base, w - 2.0 * m)
+            super::fit_title(ts, t, 1.2 * mx.base, w - 2.0 * m, mx.base)
         });
     let mut extents = None;
     // A few passes: the labels' size moves the plot area, which moves the ticks.
@@ -122,27 +126,8 @@ pub(super) fn layout(
         }
         Ok(result.expect("the layout loop runs at least once"))
     };
-    // Tick labels at the style's size; smaller, a tenth at a time down to MIN_TICK_PT, while
-    // an axis has fewer labelled ticks than its length asks for; at the floor, the style's
-    // size after all.
-    let first = settle(mx.base)?;
-    let (vp, a) = if enough_ticks(&first.1, &first.0, style) {
-        first
-    } else {
-        let floor = style.pt(MIN_TICK_PT).min(mx.base);
-        let mut found = None;
-        for tenth in (1..10).rev() {
-            let font = mx.base * f64::from(tenth) / 10.0;
-            if font < floor - 1e-9 {
-                break;
-            }
-            let r = settle(font)?;
-            if enough_ticks(&r.1, &r.0, style) {
-                found = Some(r);
-                break;
-            }
-        }
-        found.unwrap_or(first)
+    let Some((vp, a)) = fit_tick_font(&mut settle, mx.base, style)? else {
+        return Err(no_room(style, &room));
     };
     let minus = |s: &str| mx.minus(s);
     let box3d = draw_box.then(|| super::box3d::axis_box(&vp, &corners, proj, style, ts, &minus));
@@ -211,6 +196,83 @@ pub(super) fn unlike_axes(style: &Style, time_axes: [bool; 2]) -> Option<String>
         )),
         _ => None,
     }
+}
+
+/// Tick labels at the style's size; smaller, a tenth at a time down to MIN_TICK_PT, while
+/// the figure has no room for its plot or an axis has fewer labelled ticks than its length
+/// asks for; at the floor, of the sizes that laid out the one with the most labelled ticks
+/// (the style's size when smaller labels win none). `None` when no size leaves room.
+fn fit_tick_font(
+    settle: &mut dyn FnMut(f64) -> Result<(Viewport, FigureAxes)>,
+    base: f64,
+    style: &Style,
+) -> Result<Option<(Viewport, FigureAxes)>> {
+    let floor = style.pt(MIN_TICK_PT).min(base);
+    let mut laid_out: Option<(Viewport, FigureAxes)> = None;
+    let labelled = |a: &FigureAxes| {
+        a.x_ticks
+            .iter()
+            .chain(&a.y_ticks)
+            .filter(|t| !t.1.is_empty())
+            .count()
+    };
+    for tenth in (1..=10).rev() {
+        let font = base * f64::from(tenth) / 10.0;
+        if font < floor - 1e-9 {
+            break;
+        }
+        match settle(font) {
+            Ok(r) if enough_ticks(&r.1, &r.0, style) => return Ok(Some(r)),
+            Ok(r) => {
+                if laid_out
+                    .as_ref()
+                    .is_none_or(|(_, best)| labelled(&r.1) > labelled(best))
+                {
+                    laid_out = Some(r);
+                }
+            }
+            Err(crate::error::Error::InvalidOption(m)) if m.starts_with("no room left") => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(laid_out)
+}
+
+/// The refusal of a figure too small for its plot, naming what takes the room: the border,
+/// the tick labels (at their floor), the axis labels, the title, a legend outside.
+fn no_room(style: &Style, room: &Room) -> crate::error::Error {
+    let cm = |px: u32| {
+        crate::util::numfmt::fmt_sig6((f64::from(px) / style.dpi * 2.54 * 100.0).round() / 100.0)
+    };
+    let mut parts = vec![format!(
+        "the border (--margin {} pt)",
+        crate::util::numfmt::fmt_sig6((style.view.margin * 72.0 / style.dpi * 10.0).round() / 10.0)
+    )];
+    if style.axes || style.grid {
+        parts.push(format!("the tick labels (even at {MIN_TICK_PT} pt)"));
+    }
+    for (l, name) in [
+        (&style.xlabel, "the x label"),
+        (&style.ylabel, "the y label"),
+        (&style.title, "the title"),
+    ] {
+        if l.is_some() {
+            parts.push(name.to_string());
+        }
+    }
+    if room.right > 0.0 || room.bottom > 0.0 {
+        parts.push("the legend outside the plot".to_string());
+    }
+    crate::error::Error::InvalidOption(format!(
+        "no room left for the plot in a {} x {} cm figure ({}x{} px at {} dpi): {} take it all; \
+         make the figure larger (--size), or leave some of them out (a smaller --margin or --font-size)",
+        cm(style.view.width),
+        cm(style.view.height),
+        style.view.width,
+        style.view.height,
+        crate::util::numfmt::fmt_sig6(style.dpi),
+        parts.join(", ")
+    ))
 }
 
 /// The view options a layout draws with: the style's, with `--aspect auto` filling the
@@ -319,6 +381,7 @@ impl<'a> Measure<'a> {
             font,
             line: text::ascent(font) + text::descent(font),
             gap: TEXT_GAP * font,
+            tick_len: 0.5 * font,
             ..*self
         }
     }
@@ -428,7 +491,18 @@ impl<'a> Measure<'a> {
         let (x_lab, x_fits) = self.fit_label(&style.xlabel, x_len);
         let (y_lab, y_fits) = self.fit_label(&style.ylabel, y_len);
         let (right_need, x_exp_x) = self.right_need(&vp, plot, &xt);
-        let next = self.plot_rect([&xt, &yt], [&x_lab, &y_lab], title, right_need, room);
+        let top_need = if self.draw_axes {
+            self.top_need(&vp, plot, &yt)
+        } else {
+            0.0
+        };
+        let next = self.plot_rect(
+            [&xt, &yt],
+            [&x_lab, &y_lab],
+            title,
+            [right_need, top_need],
+            room,
+        );
         let to_px =
             |t: &Option<AxisTicks>, f: &dyn Fn(f64) -> f64| -> (Vec<(f64, String)>, Vec<f64>) {
                 t.as_ref().map_or_else(Default::default, |t| {
@@ -467,6 +541,7 @@ impl<'a> Measure<'a> {
             title: style.title.clone(),
             title_lines: title.0.clone(),
             title_px: title.1,
+            top_need,
             xlabel: style.xlabel.clone().filter(|_| draw_axes),
             ylabel: style.ylabel.clone().filter(|_| draw_axes),
             label_lines: [x_lab, y_lab],
@@ -500,6 +575,17 @@ impl<'a> Measure<'a> {
         (right_need, x_exp_x)
     }
 
+    /// Above the frame: what the top y tick label reaches past it (half a line when it
+    /// sits on the frame's top edge, nothing when it is half a line or more below).
+    fn top_need(&self, vp: &Viewport, plot: [f64; 4], yt: &Option<AxisTicks>) -> f64 {
+        yt.as_ref().map_or(0.0, |t| {
+            t.0.iter()
+                .filter(|k| !k.label.is_empty())
+                .map(|k| 0.5 * self.line - (vp.y_px(k.value) - plot[1]))
+                .fold(0.0, f64::max)
+        })
+    }
+
     /// The plot rectangle that the tick labels (`yt` for the widest y label, `xt` for a
     /// date offset's line), the axis labels and the title leave in the image.
     fn plot_rect(
@@ -507,7 +593,7 @@ impl<'a> Measure<'a> {
         [xt, yt]: [&Option<AxisTicks>; 2],
         [x_lab, y_lab]: [&(Vec<String>, f64); 2],
         title: &(Vec<String>, f64),
-        right_need: f64,
+        [right_need, top_need]: [f64; 2],
         room: &Room,
     ) -> [f64; 4] {
         let (style, gap, line) = (self.style, self.gap, self.line);
@@ -535,7 +621,7 @@ impl<'a> Measure<'a> {
         let y_exp = yt.as_ref().is_some_and(|t| t.2 != 0 || t.3.is_some());
         let top = m
             + when(style.title.is_some(), title_rows * title_line + gap)
-            + when(axes, 0.5 * line)
+            + when(axes, top_need)
             + when(y_exp, line);
         let right = m + room.right + right_need.max(0.0);
         [left, top, w - right, h - bottom]

@@ -172,15 +172,36 @@ pub(super) const LEGEND_NAME_SHARE: f64 = 0.4;
 
 /// Length of a legend line sample, ems.
 pub(crate) const LEGEND_SAMPLE: f64 = 2.5;
-/// The lines of a title and their size: `title` at `size` when it fits `avail` pixels,
-/// else on two lines broken at the space nearest its middle (outside markup groups), else
-/// smaller until it fits.
-pub(super) fn fit_title(ts: &TextStyle, title: &str, size: f64, avail: f64) -> (Vec<String>, f64) {
+
+/// A title set to fit `avail` pixels: on one line at `size`, else broken in two at the
+/// space nearest its middle, smaller if need be, but never below `floor` (the tick labels'
+/// size): there it is wrapped on as many lines as it takes instead (only a word wider than
+/// the figure at the floor is set smaller still, so that nothing is cut off). Breaks fall only at
+/// spaces outside markup groups (`{...}`, `$...$`).
+pub(super) fn fit_title(
+    ts: &TextStyle,
+    title: &str,
+    size: f64,
+    avail: f64,
+    floor: f64,
+) -> (Vec<String>, f64) {
     let avail = avail.max(1.0);
     if ts.width(title, size) <= avail {
         return (vec![title.to_string()], size);
     }
     let lines = break_in_two(title);
+    let widest = lines.iter().map(|l| ts.width(l, size)).fold(0.0, f64::max);
+    if widest <= avail {
+        return (lines, size);
+    }
+    let smaller = size * avail / widest;
+    if smaller >= floor || lines.len() < 2 {
+        // (One word: smaller, below the floor if need be, never cut off.)
+        return (lines, smaller);
+    }
+    let size = floor.min(size);
+    let lines = wrap(ts, title, size, avail);
+    // A word wider than the figure even at the floor: smaller after all, never cut off.
     let widest = lines.iter().map(|l| ts.width(l, size)).fold(0.0, f64::max);
     let size = if widest > avail {
         size * avail / widest
@@ -188,6 +209,60 @@ pub(super) fn fit_title(ts: &TextStyle, title: &str, size: f64, avail: f64) -> (
         size
     };
     (lines, size)
+}
+
+/// `text` on lines of at most `avail` pixels at `size`, greedily, broken at the spaces
+/// outside markup groups (a word wider than `avail` gets a line of its own).
+fn wrap(ts: &TextStyle, text: &str, size: f64, avail: f64) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut start = 0;
+    let mut last_fit: Option<usize> = None;
+    for i in break_points(text).into_iter().chain([text.len()]) {
+        if ts.width(text[start..i].trim(), size) <= avail {
+            last_fit = Some(i);
+            continue;
+        }
+        match last_fit {
+            Some(j) if j > start => {
+                lines.push(text[start..j].trim().to_string());
+                start = j;
+                last_fit = (ts.width(text[start..i].trim(), size) <= avail).then_some(i);
+                if last_fit.is_none() {
+                    lines.push(text[start..i].trim().to_string());
+                    start = i;
+                }
+            }
+            _ => {
+                lines.push(text[start..i].trim().to_string());
+                start = i;
+                last_fit = None;
+            }
+        }
+    }
+    if start < text.len() && !text[start..].trim().is_empty() {
+        lines.push(text[start..].trim().to_string());
+    }
+    lines
+}
+
+/// The byte offsets of the spaces where `text` may break: outside `{...}` and `$...$`.
+fn break_points(text: &str) -> Vec<usize> {
+    let mut depth = 0i32;
+    let mut escaped = false;
+    let mut math = false;
+    let mut spaces = Vec::new();
+    for (i, c) in text.char_indices() {
+        match c {
+            _ if escaped => escaped = false,
+            '\\' => escaped = true,
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            '$' => math = !math,
+            ' ' if depth == 0 && !math => spaces.push(i),
+            _ => {}
+        }
+    }
+    spaces
 }
 
 /// An axis label set to fit `avail` pixels: at `size`, else at 80 % of it, else on two lines
@@ -209,24 +284,10 @@ pub(super) fn fit_axis_label(
     (lines, small, fits)
 }
 
-/// `text` broken at the space nearest its middle outside markup groups (`{...}`), or as it
-/// is when it has none.
+/// `text` broken at the space nearest its middle outside markup groups (`{...}`, `$...$`),
+/// or as it is when it has none.
 pub(super) fn break_in_two(title: &str) -> Vec<String> {
-    // Spaces outside `{...}`, where a break cannot split a group of the markup.
-    let mut depth = 0i32;
-    let mut escaped = false;
-    let mut spaces = Vec::new();
-    for (i, c) in title.char_indices() {
-        match c {
-            _ if escaped => escaped = false,
-            '\\' => escaped = true,
-            '{' => depth += 1,
-            '}' => depth -= 1,
-            ' ' if depth == 0 => spaces.push(i),
-            _ => {}
-        }
-    }
-    match spaces
+    match break_points(title)
         .iter()
         .min_by_key(|&&i| (2 * i).abs_diff(title.len()))
     {

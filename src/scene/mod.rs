@@ -259,6 +259,8 @@ pub struct FigureAxes {
     /// A date x axis' offset (the year or date its concise labels leave out), drawn once
     /// below the tick labels at the frame's right end.
     pub x_offset: Option<String>,
+    /// Pixels above the frame that the top y tick label reaches (the title sits above).
+    pub top_need: f64,
     /// A common factor of the y labels.
     pub y_exponent: Option<String>,
     /// Grid lines at the ticks.
