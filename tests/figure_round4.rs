@@ -520,3 +520,33 @@ fn aspect_auto_fills_the_plot_for_unlike_axes() {
         s.notes
     );
 }
+
+/// Rule 8, the constructions: `\mathrm{..}` upright, `\mathit{..}` italic, `\mathbf{..}`
+/// bold (DejaVu Sans Bold), `\frac{a}{b}` inline as a/b and `\sqrt{x}` as √x, each part in
+/// brackets when it is more than one term; none named as unknown, none drawn literally.
+#[test]
+fn math_constructions_are_drawn() {
+    use splinefig::text::markup::{parse_pieces, unknown_commands};
+    let text = r"$\mathrm{d}x/\mathrm{d}t$ $\frac{a+b}{2}$ $\sqrt{x}$ $\sqrt{x+1}$ $\mathbf{F}_{\mathrm{max}}$ $\mathit{eff}$";
+    assert!(
+        unknown_commands(text).is_empty(),
+        "{:?}",
+        unknown_commands(text)
+    );
+    let pieces = parse_pieces(text);
+    let drawn: String = pieces.iter().map(|p| p.text.as_str()).collect();
+    assert!(!drawn.contains('\\') && !drawn.contains('{'), "{drawn}");
+    assert!(
+        drawn.contains("(a + b)/2") && drawn.contains("√x") && drawn.contains("√(x + 1)"),
+        "{drawn}"
+    );
+    let piece = |t: &str| pieces.iter().find(|p| p.text.contains(t)).unwrap();
+    assert!(!piece("d").italic, "\\mathrm is upright: {pieces:?}");
+    assert!(piece("F").bold && !piece("F").italic);
+    assert!(piece("max").level == splinefig::text::markup::Level::Sub && !piece("max").italic);
+    assert!(piece("eff").italic);
+    // The bold letter is set in the bold face.
+    let ts = splinefig::text::TextStyle::dejavu();
+    let shaped = ts.shape(r"$\mathbf{F}$", 20.0);
+    assert_eq!(shaped.glyphs[0].font, splinefig::text::BOLD_FONT);
+}

@@ -12,6 +12,10 @@
 //! - `$...$` for math: Latin letters and lowercase Greek in italic (DejaVu Sans Oblique),
 //!   digits, operators and the other names upright, spaces not drawn (as in TeX: `$\Delta
 //!   T$` is "ΔT"), scripts as outside; a `$` without a partner is a dollar sign;
+//! - `\mathrm{...}` (also `\text`, `\operatorname`) upright, `\mathit{...}` italic,
+//!   `\mathbf{...}` bold (DejaVu Sans Bold); `\frac{a}{b}` set inline as `a/b` and
+//!   `\sqrt{x}` as `√x`, each part in brackets when it is more than one term (`(a+b)/2`,
+//!   `√(x+1)`): a label has one line;
 //! - `\$ \^ \_ \\ \{ \}` for the characters themselves.
 //!
 //! A name ends at the first character that is not a letter, and spaces are kept: `5 \mu
@@ -55,8 +59,10 @@ pub struct Piece {
     pub text: String,
     /// Where they sit.
     pub level: Level,
-    /// Italic (the Latin letters of `$...$`).
+    /// Italic (the Latin letters of `$...$`, and what `\mathit{...}` holds).
     pub italic: bool,
+    /// Bold (what `\mathbf{...}` holds).
+    pub bold: bool,
 }
 
 /// The spans of `text`: its characters (names replaced) and their level, neighbours of
@@ -104,6 +110,7 @@ fn parse_with_unknown(text: &str) -> (Vec<Piece>, Vec<String>) {
             text: text.to_string(),
             level: Level::Base,
             italic: false,
+            bold: false,
         };
         return (vec![piece], Vec::new());
     };
@@ -114,6 +121,7 @@ fn parse_with_unknown(text: &str) -> (Vec<Piece>, Vec<String>) {
         out: Vec::new(),
         unknown: Vec::new(),
         math_len: 0,
+        face: Face::Default,
     };
     parse_into(text, 0, Level::Base, &mut state);
     let unknown = std::mem::take(&mut state.unknown);
@@ -124,6 +132,7 @@ fn parse_with_unknown(text: &str) -> (Vec<Piece>, Vec<String>) {
             text: String::new(),
             level: Level::Base,
             italic: false,
+            bold: false,
         });
     }
     (out, unknown)
@@ -139,6 +148,21 @@ struct State {
     unknown: Vec<String>,
     /// The characters set before the current math began.
     math_len: usize,
+    /// The face `\mathrm`, `\mathit` or `\mathbf` asked for the group being read.
+    face: Face,
+}
+
+/// The face of a `\mathrm{...}`, `\mathit{...}` or `\mathbf{...}` group.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Face {
+    /// Math's own: Latin letters and lowercase Greek italic in `$...$`, upright outside.
+    Default,
+    /// Upright, in math too (`\mathrm{max}`).
+    Roman,
+    /// Italic letters and digits (`\mathit{eff}`).
+    Italic,
+    /// Bold, upright (`\mathbf{F}`).
+    Bold,
 }
 
 /// The byte offsets of the unescaped `$` that pair up (first with second, third with
@@ -188,34 +212,45 @@ fn match_braces(text: &str) -> Option<std::collections::HashMap<usize, usize>> {
 }
 
 /// Adds `text` at `level` to `out`, merged into the last piece when it is set alike.
-fn add(out: &mut Vec<Piece>, text: &str, level: Level, italic: bool) {
+fn add(out: &mut Vec<Piece>, text: &str, level: Level, italic: bool, bold: bool) {
     match out.last_mut() {
-        Some(p) if p.level == level && p.italic == italic => p.text.push_str(text),
+        Some(p) if p.level == level && p.italic == italic && p.bold == bold => {
+            p.text.push_str(text)
+        }
         _ => out.push(Piece {
             text: text.to_string(),
             level,
             italic,
+            bold,
         }),
     }
 }
 
 /// Adds `s` at `level`; in math, each Latin letter is italic.
 fn push(state: &mut State, s: &str, level: Level) {
+    let bold = state.face == Face::Bold;
     if !state.math {
-        add(&mut state.out, s, level, false);
+        for (i, c) in s.char_indices() {
+            let one = &s[i..i + c.len_utf8()];
+            let italic = state.face == Face::Italic && c.is_alphanumeric();
+            add(&mut state.out, one, level, italic, bold);
+        }
         return;
     }
+    let letters_italic = matches!(state.face, Face::Default | Face::Italic);
     // In math, as in TeX, the spaces typed are not drawn (`$\Delta T$` is "ΔT"); binary
     // operators and relations get a space on either side instead, but for a sign at the
     // start or after an operator or an opening bracket (`$-x$`, `$a = -b$`).
     for (i, c) in s.char_indices().filter(|(_, c)| *c != ' ') {
         let one = &s[i..i + c.len_utf8()];
         if math_operator(c) && state.after_operand(level) {
-            add(&mut state.out, " ", level, false);
-            add(&mut state.out, one, level, false);
-            add(&mut state.out, " ", level, false);
+            add(&mut state.out, " ", level, false, bold);
+            add(&mut state.out, one, level, false, bold);
+            add(&mut state.out, " ", level, false, bold);
         } else {
-            add(&mut state.out, one, level, c.is_ascii_alphabetic());
+            let italic = (letters_italic && c.is_ascii_alphabetic())
+                || (state.face == Face::Italic && c.is_alphanumeric());
+            add(&mut state.out, one, level, italic, bold);
         }
     }
 }
@@ -264,16 +299,13 @@ fn lowercase_greek(c: char) -> bool {
 /// Adds a name's symbol: upright, in math too, but for the lowercase Greek letters, which
 /// math sets italic as TeX does.
 fn push_symbol(state: &mut State, s: &str, level: Level) {
-    if state.math && s.chars().all(lowercase_greek) {
-        let italic = Piece {
-            text: s.to_string(),
-            level,
-            italic: true,
-        };
-        match state.out.last_mut() {
-            Some(p) if p.level == level && p.italic => p.text.push_str(s),
-            _ => state.out.push(italic),
-        }
+    let italic_face = match state.face {
+        Face::Default => state.math,
+        Face::Italic => true,
+        Face::Roman | Face::Bold => false,
+    };
+    if italic_face && s.chars().all(lowercase_greek) {
+        add(&mut state.out, s, level, true, false);
         return;
     }
     let math = std::mem::replace(&mut state.math, false);
@@ -310,6 +342,10 @@ fn parse_into(text: &str, base: usize, level: Level, state: &mut State) {
                             rest = after;
                         }
                     }
+                } else if let Some(used) =
+                    construction(&name, after, base + text.len() - after.len(), level, state)
+                {
+                    rest = &after[used..];
                 } else if let Some(symbol) = symbol(&name) {
                     push_symbol(state, symbol, level);
                     rest = &after[name.len()..];
@@ -369,6 +405,81 @@ fn parse_into(text: &str, base: usize, level: Level, state: &mut State) {
                 rest = after;
             }
         }
+    }
+}
+
+/// The group `{...}` that starts `text` (at byte `at` of the whole text): its inside and
+/// the bytes it takes, braces included.
+fn group<'t>(text: &'t str, at: usize, state: &State) -> Option<(&'t str, usize, usize)> {
+    text.strip_prefix('{')?;
+    let close = *state.closes.get(&at)?;
+    let end = close - at;
+    Some((&text[1..end], at + 1, end + 1))
+}
+
+/// True when a group's text is more than one term: it gets brackets in `a/b` and `√(...)`.
+fn compound(inner: &str) -> bool {
+    let plain = inner.trim();
+    plain.chars().count() > 1
+        && plain
+            .chars()
+            .any(|c| c == ' ' || c == '\\' || math_operator(c) || "+-/*^_".contains(c))
+}
+
+/// The constructions `\mathrm{..}`, `\mathit{..}`, `\mathbf{..}`, `\frac{a}{b}` and
+/// `\sqrt{x}`, their name just read and `after` the text that follows it (at byte `at`):
+/// the bytes of `after` they took, or `None` when `name` is none of them or its groups are
+/// missing (then it is an unknown name, or `\sqrt`'s symbol). A fraction is set inline as
+/// `a/b`, and a root as `√x`, each part in brackets when it is more than one term
+/// (`(a+b)/c`, `√(x+1)`): labels have one line.
+fn construction(
+    name: &str,
+    after: &str,
+    at: usize,
+    level: Level,
+    state: &mut State,
+) -> Option<usize> {
+    let rest = &after[name.len()..];
+    let at = at + name.len();
+    let face = match name {
+        "mathrm" | "text" | "textrm" | "operatorname" => Some(Face::Roman),
+        "mathit" | "textit" => Some(Face::Italic),
+        "mathbf" | "textbf" | "boldsymbol" => Some(Face::Bold),
+        _ => None,
+    };
+    if let Some(face) = face {
+        let (inner, start, used) = group(rest, at, state)?;
+        let outer = std::mem::replace(&mut state.face, face);
+        parse_into(inner, start, level, state);
+        state.face = outer;
+        return Some(name.len() + used);
+    }
+    let bracketed = |state: &mut State, inner: &str, start: usize| {
+        let wrap = compound(inner);
+        if wrap {
+            push_symbol(state, "(", level);
+        }
+        parse_into(inner, start, level, state);
+        if wrap {
+            push_symbol(state, ")", level);
+        }
+    };
+    match name {
+        "frac" | "tfrac" | "dfrac" => {
+            let (num, nstart, nused) = group(rest, at, state)?;
+            let (den, dstart, dused) = group(&rest[nused..], at + nused, state)?;
+            bracketed(state, num, nstart);
+            push_symbol(state, "/", level);
+            bracketed(state, den, dstart);
+            Some(name.len() + nused + dused)
+        }
+        "sqrt" => {
+            let (inner, start, used) = group(rest, at, state)?;
+            push_symbol(state, "√", level);
+            bracketed(state, inner, start);
+            Some(name.len() + used)
+        }
+        _ => None,
     }
 }
 

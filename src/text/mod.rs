@@ -25,6 +25,8 @@ pub use outline::*;
 pub(crate) static DEJAVU: &[u8] = include_bytes!("fonts/DejaVuSans.ttf");
 /// DejaVu Sans Oblique, the same version, for the Latin letters of `$...$`.
 pub(crate) static DEJAVU_OBLIQUE: &[u8] = include_bytes!("fonts/DejaVuSans-Oblique.ttf");
+/// DejaVu Sans Bold, the same version, for `\mathbf{...}`.
+pub(crate) static DEJAVU_BOLD: &[u8] = include_bytes!("fonts/DejaVuSans-Bold.ttf");
 
 /// A font in the registry: its bytes (alive for the whole run) and its names.
 ///
@@ -54,8 +56,8 @@ impl FontData {
     }
 }
 
-/// A font of the registry, by index: 0 is the embedded DejaVu Sans, 1 its oblique, then
-/// the fonts of `--font` in the order they were loaded.
+/// A font of the registry, by index: 0 is the embedded DejaVu Sans, 1 its oblique, 2 its
+/// bold, then the fonts of `--font` in the order they were loaded.
 ///
 /// ```
 /// use splinefig::text::{FontId, MATH_ITALIC_FONT, font};
@@ -70,6 +72,9 @@ pub const DEFAULT_FONT: FontId = FontId(0);
 
 /// The embedded DejaVu Sans Oblique: the italic letters of math (`$x$`).
 pub const MATH_ITALIC_FONT: FontId = FontId(1);
+
+/// The embedded DejaVu Sans Bold: what `\mathbf{...}` holds.
+pub const BOLD_FONT: FontId = FontId(2);
 
 fn registry() -> &'static Mutex<Vec<&'static FontData>> {
     static REGISTRY: OnceLock<Mutex<Vec<&'static FontData>>> = OnceLock::new();
@@ -86,7 +91,13 @@ fn registry() -> &'static Mutex<Vec<&'static FontData>> {
             postscript_name: "DejaVuSans-Oblique".into(),
             family: "DejaVu Sans".into(),
         }));
-        Mutex::new(vec![dejavu, oblique])
+        let bold: &'static FontData = Box::leak(Box::new(FontData {
+            data: DEJAVU_BOLD,
+            index: 0,
+            postscript_name: "DejaVuSans-Bold".into(),
+            family: "DejaVu Sans".into(),
+        }));
+        Mutex::new(vec![dejavu, oblique, bold])
     })
 }
 
@@ -328,6 +339,7 @@ impl TextStyle {
                 text: text.to_string(),
                 level: markup::Level::Base,
                 italic: false,
+                bold: false,
             }],
             size,
         )
@@ -361,7 +373,7 @@ impl TextStyle {
                     size: sz,
                 }),
             }
-            for (run, font) in self.font_runs(&piece.text, piece.italic) {
+            for (run, font) in self.font_runs(&piece.text, piece.italic, piece.bold) {
                 pen = shape_run(run, font, sz, rise, pen, &mut out.glyphs);
             }
             out.ascent = out.ascent.max(rise + ascent(sz));
@@ -374,13 +386,15 @@ impl TextStyle {
     /// `text` cut into runs of one font: each character in the first font that has it (the
     /// one asked for, then DejaVu Sans); one that none has stays in the first font, which
     /// draws its .notdef box, and is remembered for a warning.
-    fn font_runs<'t>(&self, text: &'t str, italic: bool) -> Vec<(&'t str, FontId)> {
+    fn font_runs<'t>(&self, text: &'t str, italic: bool, bold: bool) -> Vec<(&'t str, FontId)> {
         let mut runs: Vec<(&'t str, FontId)> = Vec::new();
         let mut start = 0;
         let mut current: Option<FontId> = None;
         for (i, c) in text.char_indices() {
             let font = if italic && has_glyph(MATH_ITALIC_FONT, c) {
                 MATH_ITALIC_FONT
+            } else if bold && has_glyph(BOLD_FONT, c) {
+                BOLD_FONT
             } else {
                 self.font_for(c)
             };
