@@ -455,7 +455,75 @@ fn aspect_auto_fills_when_equal_scales_would_leave_most_of_the_plot_empty() {
 fn the_readme_figure_pictures_are_what_their_commands_make() {
     let dir = tempfile::tempdir().unwrap();
     let mut updated = Vec::new();
-    let cases: [(&str, &[&str]); 4] = [
+    let cases: [(&str, &[&str]); 8] = [
+        (
+            "examples/journal_8x6cm.png",
+            &[
+                "examples/response.dat",
+                "--size",
+                "8.5cmx6cm",
+                "--dpi",
+                "300",
+                "--axes",
+                "--legend",
+                "--title",
+                "Damped response, $\\zeta = 0.15$",
+                "--xlabel",
+                "$t$ (s)",
+                "--ylabel",
+                "$u/u_{0}$",
+            ],
+        ),
+        (
+            "examples/survey_3d.png",
+            &[
+                "examples/survey3d.csv",
+                "--3d",
+                "--axes",
+                "--xlabel",
+                "easting (m)",
+                "--ylabel",
+                "northing (m)",
+                "--size",
+                "12cmx9cm",
+                "--dpi",
+                "150",
+            ],
+        ),
+        (
+            "examples/power_loglog.png",
+            &[
+                "examples/power.csv",
+                "--axes",
+                "--grid",
+                "--xscale",
+                "log",
+                "--yscale",
+                "log",
+                "--xlabel",
+                "frequency (Hz)",
+                "--ylabel",
+                "power (W)",
+                "--size",
+                "12cmx9cm",
+                "--dpi",
+                "150",
+            ],
+        ),
+        (
+            "examples/hourly_3days.png",
+            &[
+                "examples/hourly.csv",
+                "--axes",
+                "--grid",
+                "--ylabel",
+                "temperature (°C)",
+                "--size",
+                "16cmx6cm",
+                "--dpi",
+                "150",
+            ],
+        ),
         (
             "examples/airfoil_8x6cm.png",
             &[

@@ -343,3 +343,47 @@ fn small_and_thin_figures_lay_out() {
     );
     assert!(a.title_lines.len() >= 2, "{:?}", a.title_lines);
 }
+
+/// Send-back 2, long axis names on a 3D box: each sits beyond its own edge's labels (not
+/// both past the corner their edges share, where they met and left the figure).
+#[test]
+fn long_3d_axis_names_stay_apart_and_inside() {
+    let path: String = (0..=12)
+        .map(|i| {
+            let u = f64::from(i) / 12.0;
+            let n = 300.0 * (std::f64::consts::PI * u).sin() * (0.6 + 0.4 * u);
+            let z = 10.0 + 10.0 * (2.5 * std::f64::consts::PI * u).sin();
+            format!("{} {n} {z}\n", 600.0 * u)
+        })
+        .collect();
+    let flags = [
+        ("axes", "true"),
+        ("xlabel", "easting (m)"),
+        ("ylabel", "northing (m)"),
+        ("size", "12cmx9cm"),
+        ("dpi", "150"),
+    ];
+    let (s, style) = scene(&format!("x y z\n{path}"), &flags);
+    let b = s.box3d.as_ref().expect("a 3D box");
+    let (w, h) = (f64::from(style.view.width), f64::from(style.view.height));
+    let ts = splinefig::text::TextStyle::dejavu();
+    let font = style.pt(style.font_size);
+    let rect = |(c, t): &([f64; 2], String)| {
+        let hw = ts.width(t, font) / 2.0;
+        [c[0] - hw, c[1] - font / 2.0, c[0] + hw, c[1] + font / 2.0]
+    };
+    let names: Vec<[f64; 4]> = b.names.iter().map(rect).collect();
+    for r in &names {
+        assert!(
+            r[0] >= 0.0 && r[2] <= w && r[1] >= 0.0 && r[3] <= h,
+            "{:?}",
+            b.names
+        );
+    }
+    let (x, y) = (names[0], names[1]);
+    assert!(
+        x[2] < y[0] || y[2] < x[0] || x[3] < y[1] || y[3] < x[1],
+        "{:?}",
+        b.names
+    );
+}

@@ -194,21 +194,29 @@ fn label_box_axis(
         .map(|tick| (tick.value - lo) / (hi - lo))
         .collect();
     let name_w = ts.width(name, font);
-    let f = name_fraction(&fractions, edge.len, line, |f| {
-        // How far the name at fraction f keeps from being level with a tick label of this
-        // edge: their extents across `out` (along the edge), pixels (negative: level).
-        let p = edge.at(f);
-        let at = [p[0] + out[0] * d, p[1] + out[1] * d];
-        let across = [-out[1], out[0]];
-        let half = |w: f64| (across[0].abs() * w + across[1].abs() * line) / 2.0;
-        let pos = |q: [f64; 2]| q[0] * across[0] + q[1] * across[1];
-        b.labels[first_label..]
-            .iter()
-            .map(|(lc, lt)| {
-                (pos(*lc) - pos(at)).abs() - half(ts.width_plain(lt, font)) - half(name_w)
-            })
-            .fold(f64::INFINITY, f64::min)
-    });
+    // A name reads as part of a tick label only beside it (an edge whose labels go left or
+    // right, as z's): below or above its labels, as on the x and y edges of most views, it
+    // takes the middle of its edge, as matplotlib's axis labels do.
+    let beside = out[0].abs() > out[1].abs();
+    let f = if !beside {
+        0.5
+    } else {
+        name_fraction(&fractions, edge.len, line, |f| {
+            // How far the name at fraction f keeps from being level with a tick label of this
+            // edge: their extents across `out` (along the edge), pixels (negative: level).
+            let p = edge.at(f);
+            let at = [p[0] + out[0] * d, p[1] + out[1] * d];
+            let across = [-out[1], out[0]];
+            let half = |w: f64| (across[0].abs() * w + across[1].abs() * line) / 2.0;
+            let pos = |q: [f64; 2]| q[0] * across[0] + q[1] * across[1];
+            b.labels[first_label..]
+                .iter()
+                .map(|(lc, lt)| {
+                    (pos(*lc) - pos(at)).abs() - half(ts.width_plain(lt, font)) - half(name_w)
+                })
+                .fold(f64::INFINITY, f64::min)
+        })
+    };
     let p = [a[0] + f * (c[0] - a[0]), a[1] + f * (c[1] - a[1])];
     b.names
         .push(([p[0] + out[0] * d, p[1] + out[1] * d], name.to_string()));
