@@ -380,6 +380,9 @@ fn long_3d_axis_names_stay_apart_and_inside() {
             b.names
         );
     }
+    // Three edges of 2 cm or more, each with at least 3 labelled ticks (the z edge's
+    // labels set smaller to get them).
+    assert!(b.labels.len() >= 9, "{:?}", b.labels);
     let (x, y) = (names[0], names[1]);
     assert!(
         x[2] < y[0] || y[2] < x[0] || x[3] < y[1] || y[3] < x[1],

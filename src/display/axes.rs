@@ -268,7 +268,11 @@ pub(super) fn box_labels(items: &mut Vec<Item>, b: &Box3d, figure: &Scene, ts: &
     for (p, q) in &b.ticks {
         items.push(line_item(*p, *q, b.line_width, INK));
     }
-    let font = figure.font_px;
+    let font = if b.font_px > 0.0 {
+        b.font_px
+    } else {
+        figure.font_px
+    };
     for (c, t) in &b.labels {
         items.push(text_at(ts.shape_plain(t, font), *c, Anchor::Centre, false));
     }

@@ -18,8 +18,12 @@ pub(super) fn axis_box(
     style: &Style,
     ts: &TextStyle,
     minus: &dyn Fn(&str) -> String,
+    font: f64,
 ) -> Box3d {
-    let mut b = Box3d::default();
+    let mut b = Box3d {
+        font_px: font,
+        ..Box3d::default()
+    };
     if corners.len() != 8 {
         return b;
     }
@@ -38,18 +42,34 @@ pub(super) fn axis_box(
         style.ylabel.clone().unwrap_or_else(|| "y".into()),
         "z".to_string(),
     ];
-    let font = style.pt(style.font_size);
     // Two labelled edges that meet share a corner: the later one keeps its ticks clear of
     // it, so that no label there is dropped and every edge keeps its count.
     let mut used: Vec<usize> = Vec::new();
+    // Each edge's labels (their range in b.labels) and the fewest it should keep.
+    let mut spans: Vec<(usize, usize, usize)> = Vec::new();
     for (k, name) in names.iter().enumerate() {
         if let Some((i, j)) = view.edge_of(k) {
             let clear = [used.contains(&i), used.contains(&j)];
-            label_box_axis(&mut b, &view, (i, j, k), clear, name, style, ts, minus);
+            let start = b.labels.len();
+            let min = label_box_axis(
+                &mut b,
+                &view,
+                (i, j, k),
+                clear,
+                name,
+                (style, font),
+                ts,
+                minus,
+            );
+            spans.push((start, b.labels.len(), min));
             used.extend([i, j]);
         }
     }
-    drop_colliding_labels(&mut b, ts, font);
+    let keep = drop_colliding_labels(&mut b, ts, font);
+    b.short = spans.iter().any(|&(start, end, min)| {
+        keep.get(start..end)
+            .is_some_and(|k| k.iter().filter(|k| **k).count() < min)
+    });
     b.line_width = style.pt(0.75).max(1.0);
     b
 }
@@ -129,18 +149,17 @@ fn label_box_axis(
     (i, j, k): (usize, usize, usize),
     clear: [bool; 2],
     name: &str,
-    style: &Style,
+    (style, font): (&Style, f64),
     ts: &TextStyle,
     minus: &dyn Fn(&str) -> String,
-) {
-    let font = style.pt(style.font_size);
+) -> usize {
     let gap = TEXT_GAP * font;
     let tick_len = 0.5 * font;
     let line = text::ascent(font) + text::descent(font);
     let (a, c) = (view.px[i], view.px[j]);
     let len = (c[0] - a[0]).hypot(c[1] - a[1]);
     if len < 2.0 * font {
-        return;
+        return 0;
     }
     let (lo, hi) = (view.corners[i][k], view.corners[j][k]);
     // Outwards: from the box's centre to the edge's middle, made perpendicular-ish.
@@ -162,9 +181,9 @@ fn label_box_axis(
         hi,
         out,
     };
-    let t = edge_ticks(&edge, clear, &b.labels, style, ts, minus);
+    let t = edge_ticks(&edge, clear, &b.labels, (style, font), ts, minus);
+    let min = axes::TickCount::for_axis(len, style.dpi, 2).min;
     let mut reach = 0.0f64;
-    let first_label = b.labels.len();
     for tick in &t.ticks {
         let f = if hi > lo {
             (tick.value - lo) / (hi - lo)
@@ -194,32 +213,40 @@ fn label_box_axis(
         .map(|tick| (tick.value - lo) / (hi - lo))
         .collect();
     let name_w = ts.width(name, font);
-    // A name reads as part of a tick label only beside it (an edge whose labels go left or
-    // right, as z's): below or above its labels, as on the x and y edges of most views, it
-    // takes the middle of its edge, as matplotlib's axis labels do.
-    let beside = out[0].abs() > out[1].abs();
-    let f = if !beside {
-        0.5
-    } else {
-        name_fraction(&fractions, edge.len, line, |f| {
-            // How far the name at fraction f keeps from being level with a tick label of this
-            // edge: their extents across `out` (along the edge), pixels (negative: level).
-            let p = edge.at(f);
-            let at = [p[0] + out[0] * d, p[1] + out[1] * d];
-            let across = [-out[1], out[0]];
-            let half = |w: f64| (across[0].abs() * w + across[1].abs() * line) / 2.0;
-            let pos = |q: [f64; 2]| q[0] * across[0] + q[1] * across[1];
-            b.labels[first_label..]
-                .iter()
-                .map(|(lc, lt)| {
-                    (pos(*lc) - pos(at)).abs() - half(ts.width_plain(lt, font)) - half(name_w)
-                })
-                .fold(f64::INFINITY, f64::min)
-        })
-    };
+    // On the page, a name reads as part of a tick label ("z 10") when it sits level with it
+    // and near it; and it must not meet a name placed before. The clearance is how far the
+    // name at fraction f keeps from both, pixels (negative: it reads with a label or meets
+    // a name).
+    let f = name_fraction(&fractions, edge.len, line, |f| {
+        let p = edge.at(f);
+        let at = [p[0] + out[0] * d, p[1] + out[1] * d];
+        let reads = b
+            .labels
+            .iter()
+            .map(|(lc, lt)| {
+                // (In ems of the figure's font, also where the box's labels are smaller.)
+                let em = style.pt(style.font_size).max(font);
+                let level = (lc[1] - at[1]).abs() - 0.8 * em;
+                let near =
+                    (lc[0] - at[0]).abs() - (ts.width_plain(lt, font) + name_w) / 2.0 - 2.0 * em;
+                level.max(near)
+            })
+            .fold(f64::INFINITY, f64::min);
+        let meets = b
+            .names
+            .iter()
+            .map(|(nc, nt)| {
+                let apart_y = (nc[1] - at[1]).abs() - line - gap;
+                let apart_x = (nc[0] - at[0]).abs() - (ts.width(nt, font) + name_w) / 2.0 - gap;
+                apart_y.max(apart_x)
+            })
+            .fold(f64::INFINITY, f64::min);
+        reads.min(meets)
+    });
     let p = [a[0] + f * (c[0] - a[0]), a[1] + f * (c[1] - a[1])];
     b.names
         .push(([p[0] + out[0] * d, p[1] + out[1] * d], name.to_string()));
+    min
 }
 
 /// One labelled edge of the 3D box on the page: from `a` to `c` (pixels, `len` long), the
@@ -252,11 +279,10 @@ fn edge_ticks(
     edge: &Edge,
     clear: [bool; 2],
     earlier: &[([f64; 2], String)],
-    style: &Style,
+    (style, font): (&Style, f64),
     ts: &TextStyle,
     minus: &dyn Fn(&str) -> String,
 ) -> axes::AxisTicks {
-    let font = style.pt(style.font_size);
     let gap = TEXT_GAP * font;
     let tick_len = 0.5 * font;
     let line = text::ascent(font) + text::descent(font);
@@ -359,8 +385,9 @@ fn name_fraction(ticks: &[f64], len: f64, line: f64, clearance: impl Fn(f64) -> 
 }
 
 /// Tick labels of two axes can meet at the corner they share: keeps the first of any two
-/// that come closer than two label gaps (names are kept).
-fn drop_colliding_labels(b: &mut Box3d, ts: &TextStyle, font: f64) {
+/// that come closer than two label gaps (names are kept); which labels were kept, in
+/// their order before.
+fn drop_colliding_labels(b: &mut Box3d, ts: &TextStyle, font: f64) -> Vec<bool> {
     let gap = TEXT_GAP * font;
     let line = text::ascent(font) + text::descent(font);
     let boxes: Vec<[f64; 4]> = b
@@ -384,4 +411,5 @@ fn drop_colliding_labels(b: &mut Box3d, ts: &TextStyle, font: f64) {
     }
     let mut k = keep.iter();
     b.labels.retain(|_| *k.next().unwrap_or(&true));
+    keep
 }

@@ -130,7 +130,20 @@ pub(super) fn layout(
         return Err(no_room(style, &room));
     };
     let minus = |s: &str| mx.minus(s);
-    let box3d = draw_box.then(|| super::box3d::axis_box(&vp, &corners, proj, style, ts, &minus));
+    // The box's labels: at the style's size, smaller (a tenth at a time, down to
+    // MIN_TICK_PT) while an edge keeps fewer labelled ticks than its length asks for.
+    let box3d = draw_box.then(|| {
+        let floor = style.pt(MIN_TICK_PT).min(mx.base);
+        let mut tenth = 10;
+        loop {
+            let font = (mx.base * f64::from(tenth) / 10.0).max(floor);
+            let b = super::box3d::axis_box(&vp, &corners, proj, style, ts, &minus, font);
+            if !b.short || font <= floor + 1e-9 {
+                break b;
+            }
+            tenth -= 1;
+        }
+    });
     Ok((vp, Some(a), box3d))
 }
 

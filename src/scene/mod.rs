@@ -223,6 +223,11 @@ pub struct Box3d {
     pub names: Vec<([f64; 2], String)>,
     /// Line width, pixels.
     pub line_width: f64,
+    /// The size of the tick labels and names, pixels (the figure's font, or smaller when an
+    /// edge of 2 cm or more would keep fewer than 3 labelled ticks at it).
+    pub font_px: f64,
+    /// Some edge keeps fewer labelled ticks than its length asks for, even at this size.
+    pub short: bool,
 }
 
 /// Axes, grid and titles in device pixels: what the renderer draws around the plot.
