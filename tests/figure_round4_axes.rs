@@ -302,7 +302,43 @@ fn small_and_thin_figures_lay_out() {
     // A 2 x 1 cm inset lays out.
     let inset = [("size", "2cmx1cm"), ("dpi", "300"), ("axes", "true")];
     let (s, _) = scene(&two_series(), &inset);
-    assert!(s.axes.as_ref().unwrap().frame.is_some());
+    let a = s.axes.as_ref().unwrap();
+    assert!(a.frame.is_some());
+    // Even its 0.4 cm y axis keeps 2 labelled ticks (rule 3's floor).
+    for t in [&a.x_ticks, &a.y_ticks] {
+        assert!(t.iter().filter(|t| !t.1.is_empty()).count() >= 2, "{t:?}");
+    }
+    // With a title and both axis labels the words shrink with the tick labels: a 3 x 2 cm
+    // inset keeps 2 labelled ticks a side and its labels fit; at 2 x 1.5 cm, where the
+    // text at its floor leaves the y axis one tick, a warning says so.
+    let words = [
+        ("dpi", "600"),
+        ("axes", "true"),
+        ("title", "Response"),
+        ("xlabel", "time (s)"),
+        ("ylabel", "amp"),
+    ];
+    let with = |size: &'static str| {
+        let opts: Vec<(&str, &str)> = words.iter().copied().chain([("size", size)]).collect();
+        scene(&two_series(), &opts).0
+    };
+    let s = with("3cmx2cm");
+    let a = s.axes.as_ref().unwrap();
+    assert_eq!(a.label_too_long, [false, false]);
+    // The title came down from 12 pt (at 600 dpi, 100 px) to make room.
+    assert!(a.title_px < 90.0, "title {} px", a.title_px);
+    for t in [&a.x_ticks, &a.y_ticks] {
+        assert!(t.iter().filter(|t| !t.1.is_empty()).count() >= 2, "{t:?}");
+    }
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    let s = with("2cmx1.5cm");
+    assert!(
+        s.warnings
+            .iter()
+            .any(|w| w.contains("the y axis has room for 1 labelled tick")),
+        "{:?}",
+        s.warnings
+    );
     // Too much text for 2 x 1 cm: the refusal names what takes the room.
     let mut figure = Figure::new();
     for (k, v) in inset

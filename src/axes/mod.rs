@@ -307,14 +307,38 @@ pub fn ticks_counted(
                 .max_by_key(|c| n(c))
         });
     match within {
-        Some((step, ticks, _)) => AxisTicks {
+        Some((step, ticks, _)) if ticks.len() >= 2 || count.min < 2 => AxisTicks {
             ticks: ticks.clone(),
             step: *step,
             exponent,
         },
-        // Nothing fits at all: the old rule's answer.
-        None => ticks(lo, hi, count.target, length, gap, width),
+        // Fewer than 2 labels fit on any regular step: the first and last tick of the
+        // coarsest grid that has two whose labels fit, so a drawn axis keeps 2 (rule 3).
+        _ => end_ticks(&candidates, length / (hi - lo), gap, width, exponent)
+            .unwrap_or_else(|| ticks(lo, hi, count.target, length, gap, width)),
     }
+}
+
+/// The first and last tick of the coarsest candidate grid with two or more ticks whose two
+/// labels fit `px_per_unit * (last - first)` pixels apart.
+fn end_ticks(
+    candidates: &[(f64, Vec<Tick>, bool)],
+    px_per_unit: f64,
+    gap: f64,
+    width: &dyn Fn(&str) -> f64,
+    exponent: i32,
+) -> Option<AxisTicks> {
+    candidates.iter().rev().find_map(|(step, ticks, _)| {
+        let (first, last) = (ticks.first()?, ticks.last()?);
+        let ends = vec![first.clone(), last.clone()];
+        (ticks.len() >= 2
+            && labels_fit(&ends, px_per_unit * (last.value - first.value), gap, width))
+        .then_some(AxisTicks {
+            ticks: ends,
+            step: *step,
+            exponent,
+        })
+    })
 }
 
 /// Minor tick values between the ticks of a linear axis with major `step`: fifths of a

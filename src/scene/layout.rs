@@ -93,40 +93,53 @@ pub(super) fn layout(
         vp.plot = plot;
         return Ok((vp, None, None));
     }
-    // A title wider than the image is set on two lines, or smaller, never cut off.
-    let title = style
-        .title
-        .as_deref()
-        .map_or((Vec::new(), 1.2 * mx.base), |t| {
-            super::fit_title(ts, t, 1.2 * mx.base, w - 2.0 * m, mx.base)
-        });
     let mut extents = None;
-    // A few passes: the labels' size moves the plot area, which moves the ticks.
-    let mut settle = |font: f64| -> Result<(Viewport, FigureAxes)> {
-        let tick_mx = mx.with_tick_font(font);
-        let mut plot = plot;
-        let mut result = None;
-        for _ in 0..4 {
-            let inner = inner_of(plot, box_room);
-            let vp = viewport_in_cached(splines, dim, &opts, inner, &corners, &mut extents)?;
-            let (vp, fig_axes, next) = tick_mx.pass(vp, plot, &title, &room);
-            let settled = next.iter().zip(&plot).all(|(a, b)| (a - b).abs() < 0.5);
-            result = Some((vp, fig_axes));
-            if settled {
-                break;
+    // The layout with the title and axis labels at `base` pixels per em: a few passes,
+    // since the labels' size moves the plot area, which moves the ticks.
+    let mut attempt = |base: f64| -> Result<Option<(Measure, Viewport, FigureAxes)>> {
+        let mx = mx.with_base(base);
+        // A title wider than the image is set on two lines, or smaller, never cut off.
+        let title = style
+            .title
+            .as_deref()
+            .map_or((Vec::new(), 1.2 * base), |t| {
+                super::fit_title(ts, t, 1.2 * base, w - 2.0 * m, base)
+            });
+        let mut settle = |font: f64| -> Result<(Viewport, FigureAxes)> {
+            let tick_mx = mx.with_tick_font(font);
+            let mut plot = plot;
+            // The smallest plot any pass asked for: where passes keep disagreeing (ticks
+            // that change with the room), the last pass lays out in it, so every label has
+            // its room.
+            let mut tightest = plot;
+            let mut pass = 0;
+            loop {
+                let inner = inner_of(plot, box_room);
+                let vp = viewport_in_cached(splines, dim, &opts, inner, &corners, &mut extents)?;
+                let (vp, fig_axes, next) = tick_mx.pass(vp, plot, &title, &room);
+                let settled = next.iter().zip(&plot).all(|(a, b)| (a - b).abs() < 0.5);
+                if settled || pass == 4 {
+                    return Ok((vp, fig_axes));
+                }
+                tightest = [
+                    tightest[0].max(next[0]),
+                    tightest[1].max(next[1]),
+                    tightest[2].min(next[2]),
+                    tightest[3].min(next[3]),
+                ];
+                plot = if pass == 3 { tightest } else { next };
+                pass += 1;
+                if !(plot[2] - plot[0] > 1.0 && plot[3] - plot[1] > 1.0) {
+                    return Err(crate::error::Error::InvalidOption(
+                        "no room left for the plot".to_string(),
+                    ));
+                }
             }
-            plot = next;
-            if !(plot[2] - plot[0] > 1.0 && plot[3] - plot[1] > 1.0) {
-                return Err(crate::error::Error::InvalidOption(format!(
-                    "no room left for the plot in a {}x{} image (the labels and titles take it all; \
-                     try a smaller --font-size or --margin)",
-                    style.view.width, style.view.height
-                )));
-            }
-        }
-        Ok(result.expect("the layout loop runs at least once"))
+        };
+        Ok(fit_tick_font(&mut settle, base, style)?.map(|(vp, a)| (mx, vp, a)))
     };
-    let Some((vp, a)) = fit_tick_font(&mut settle, mx.base, style)? else {
+    let found = shrink_words(&mut attempt, mx.base, style)?;
+    let Some((mx, vp, a)) = found else {
         return Err(no_room(style, &room));
     };
     let minus = |s: &str| mx.minus(s);
@@ -213,8 +226,8 @@ pub(super) fn unlike_axes(style: &Style, time_axes: [bool; 2]) -> Option<String>
 
 /// Tick labels at the style's size; smaller, a tenth at a time down to MIN_TICK_PT, while
 /// the figure has no room for its plot or an axis has fewer labelled ticks than its length
-/// asks for; at the floor, of the sizes that laid out the one with the most labelled ticks
-/// (the style's size when smaller labels win none). `None` when no size leaves room.
+/// asks for; at the floor, of the sizes that laid out the one whose poorer axis has the most
+/// labelled ticks, then the most in all (the style's size when smaller labels win none). `None` when no size leaves room.
 fn fit_tick_font(
     settle: &mut dyn FnMut(f64) -> Result<(Viewport, FigureAxes)>,
     base: f64,
@@ -222,13 +235,7 @@ fn fit_tick_font(
 ) -> Result<Option<(Viewport, FigureAxes)>> {
     let floor = style.pt(MIN_TICK_PT).min(base);
     let mut laid_out: Option<(Viewport, FigureAxes)> = None;
-    let labelled = |a: &FigureAxes| {
-        a.x_ticks
-            .iter()
-            .chain(&a.y_ticks)
-            .filter(|t| !t.1.is_empty())
-            .count()
-    };
+    let labelled = layout_rank;
     for tenth in (1..=10).rev() {
         let font = base * f64::from(tenth) / 10.0;
         if font < floor - 1e-9 {
@@ -251,6 +258,54 @@ fn fit_tick_font(
     Ok(laid_out)
 }
 
+/// The layout with the words (title, axis labels) at the style's size; where that leaves
+/// no room or too few ticks, the words shrink too, a fifth at a time down to the tick
+/// labels' floor, before the figure is refused (rule 7). Of layouts that all miss, the best
+/// by [`layout_rank`].
+fn shrink_words<'a>(
+    attempt: &mut dyn FnMut(f64) -> Result<Option<(Measure<'a>, Viewport, FigureAxes)>>,
+    base: f64,
+    style: &Style,
+) -> Result<Option<(Measure<'a>, Viewport, FigureAxes)>> {
+    let floor = style.pt(MIN_TICK_PT).min(base);
+    let words = style.title.is_some() || style.xlabel.is_some() || style.ylabel.is_some();
+    let mut found: Option<(Measure, Viewport, FigureAxes)> = None;
+    for fifth in (0..=5).rev() {
+        let size = (base * f64::from(fifth) / 5.0).max(floor);
+        if let Some(r) = attempt(size)? {
+            let good = enough_ticks(&r.2, &r.1, style);
+            if good
+                || found
+                    .as_ref()
+                    .is_none_or(|f| layout_rank(&r.2) > layout_rank(&f.2))
+            {
+                found = Some(r);
+            }
+            if good {
+                break;
+            }
+        }
+        if !words || size <= floor + 1e-9 {
+            break;
+        }
+    }
+    Ok(found)
+}
+
+/// How well a layout that missed a rule did, to pick the best of several: an axis with
+/// 2 labelled ticks first, then axis labels that fit, then the poorer axis' labelled ticks
+/// (2 + 2 beats 1 + 4), then all of them together.
+fn layout_rank(a: &FigureAxes) -> (usize, bool, usize, usize) {
+    let n = |t: &[(f64, String)]| t.iter().filter(|t| !t.1.is_empty()).count();
+    let (x, y) = (n(&a.x_ticks), n(&a.y_ticks));
+    (
+        x.min(y).min(2),
+        !a.label_too_long.contains(&true),
+        x.min(y),
+        x + y,
+    )
+}
+
 /// The refusal of a figure too small for its plot, naming what takes the room: the border,
 /// the tick labels (at their floor), the axis labels, the title, a legend outside.
 fn no_room(style: &Style, room: &Room) -> crate::error::Error {
@@ -264,14 +319,17 @@ fn no_room(style: &Style, room: &Room) -> crate::error::Error {
     if style.axes || style.grid {
         parts.push(format!("the tick labels (even at {MIN_TICK_PT} pt)"));
     }
-    for (l, name) in [
+    let words: Vec<&str> = [
         (&style.xlabel, "the x label"),
         (&style.ylabel, "the y label"),
         (&style.title, "the title"),
-    ] {
-        if l.is_some() {
-            parts.push(name.to_string());
-        }
+    ]
+    .iter()
+    .filter(|(l, _)| l.is_some())
+    .map(|(_, name)| *name)
+    .collect();
+    if !words.is_empty() {
+        parts.push(format!("{} (even at {MIN_TICK_PT} pt)", words.join(", ")));
     }
     if room.right > 0.0 || room.bottom > 0.0 {
         parts.push("the legend outside the plot".to_string());
@@ -388,6 +446,15 @@ impl<'a> Measure<'a> {
     }
 
     /// These measures with tick labels at `font` pixels (the gap between them scaled alike).
+    /// The same measures with the title and axis labels at `base` pixels per em.
+    fn with_base(&self, base: f64) -> Measure<'a> {
+        Measure {
+            zone: self.zone.clone(),
+            base,
+            ..*self
+        }
+    }
+
     fn with_tick_font(&self, font: f64) -> Measure<'a> {
         Measure {
             zone: self.zone.clone(),

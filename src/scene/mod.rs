@@ -584,6 +584,17 @@ fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
                 ));
             }
         }
+        for (ticks, name) in [(&a.x_ticks, "x"), (&a.y_ticks, "y")] {
+            let n = ticks.iter().filter(|t| !t.1.is_empty()).count();
+            if a.frame.is_some() && n < 2 {
+                warnings.push(format!(
+                    "the {name} axis has room for {n} labelled tick{} even with the text at {} pt: \
+                     make the figure larger (--size) or leave out a title or axis label",
+                    if n == 1 { "" } else { "s" },
+                    layout::MIN_TICK_PT
+                ));
+            }
+        }
     }
     if style.view.aspect == crate::view::Aspect::Auto
         && !t.vp.equal_scales
