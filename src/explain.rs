@@ -325,6 +325,10 @@ fn parameter_note(out: &mut Out, p: Parameterization) {
             "t_0 = 0, \\quad t_{n+1} = t_n + |P_{n+1} - P_n|^{1/2}",
         ),
         Parameterization::Column => ("Knots from the file's t column.", "t_n = t(\\text{row } n)"),
+        Parameterization::X => (
+            "Knots at the x values: x(t) = t, so the curve is y as a function of x.",
+            "t_n = x_n",
+        ),
     };
     out.para(text, formula);
 }

@@ -86,7 +86,8 @@ pub use input::{PointFile, ReadOptions, parse_points, read_points};
 pub use point::{Coords, IntoPoint, Point2, Point3};
 pub use render::OutputFormat;
 pub use spline::{
-    CubicSpline, EndCondition, FitOptions, POINTS_SOURCE, Parameterization, Segment, Spline,
+    CubicSpline, EndCondition, FitOptions, POINTS_SOURCE, Parameterization, Segment, Smoothing,
+    Spline,
 };
 pub use style::{Color, Style};
 

@@ -26,9 +26,10 @@ fn parameterization(name: &str) -> PyResult<Parameterization> {
         "chord" | "chord-length" | "chord_length" => Parameterization::ChordLength,
         "centripetal" => Parameterization::Centripetal,
         "column" | "t" => Parameterization::Column,
+        "x" => Parameterization::X,
         _ => {
             return Err(OptionError::new_err(format!(
-                "param \"{name}\" is not one of uniform, chord, centripetal (or column, with t=)"
+                "param \"{name}\" is not one of uniform, chord, centripetal, x (or column, with t=)"
             )));
         }
     })

@@ -139,7 +139,7 @@ pub struct FitOpts {
     #[arg(long)]
     pub closed: bool,
 
-    /// dP/dt at the first point, for --bc clamped.
+    /// dP/dt at the first point, for --bc clamped (with --param x, one number: dy/dx).
     #[arg(
         long,
         value_delimiter = ',',
@@ -149,7 +149,7 @@ pub struct FitOpts {
     )]
     pub start_tangent: Option<Vec<f64>>,
 
-    /// dP/dt at the last point, for --bc clamped.
+    /// dP/dt at the last point, for --bc clamped (with --param x, one number: dy/dx).
     #[arg(
         long,
         value_delimiter = ',',
@@ -343,6 +343,14 @@ impl FitOpts {
         let tangent = |flag: &str, v: &Option<Vec<f64>>| -> Result<[f64; 3], String> {
             match v {
                 None => Err(format!("--bc clamped needs {flag} X,Y[,Z]")),
+                // y(x): one number is the slope dy/dx.
+                Some(v) if v.len() == 1 && parameterization == Parameterization::X => {
+                    if v[0].is_finite() {
+                        Ok([1.0, v[0], f64::NAN])
+                    } else {
+                        Err(format!("{flag} must be a finite number"))
+                    }
+                }
                 Some(v) if !(2..=3).contains(&v.len()) => Err(format!(
                     "{flag} takes 2 or 3 numbers (X,Y[,Z]), got {}",
                     v.len()

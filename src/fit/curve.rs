@@ -80,6 +80,15 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         block: curve.block,
     };
 
+    if param == Parameterization::X && !curve.is_lone_point() {
+        let spline = super::function::fit_function(curve, source_name, options)?;
+        return Ok(done(
+            spline,
+            curve.lines.clone(),
+            curve.labels.clone(),
+            warnings,
+        ));
+    }
     if curve.is_lone_point() {
         return Ok(done(
             CubicSpline::lone_point(curve.points[0], curve.dim, t_at(0), options),
@@ -339,7 +348,12 @@ fn distinct_up_to_3<'p>(points: impl Iterator<Item = &'p [f64; 3]> + Clone) -> u
 }
 
 /// The error of a low-level fit failure, for the curve's file and first line.
-fn fit_error(f: FitFailure, source_name: &str, first_line: usize, points: usize) -> Error {
+pub(super) fn fit_error(
+    f: FitFailure,
+    source_name: &str,
+    first_line: usize,
+    points: usize,
+) -> Error {
     match f {
         FitFailure::TooFewPoints => Error::TooFewPoints {
             source_name: source_name.to_string(),
@@ -383,7 +397,11 @@ pub fn refit_curve(
         (Parameterization::Column, Some(t)) => Some(t.as_slice()),
         _ => None,
     };
-    let column_ok = options.parameterization != Parameterization::Column || column_t.is_some();
+    let column_ok = match options.parameterization {
+        Parameterization::Column => column_t.is_some(),
+        Parameterization::X => false, // y(x) has its own path
+        _ => true,
+    };
     if options.end_condition == EndCondition::Natural
         && column_ok
         && !curve.is_lone_point()

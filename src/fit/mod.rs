@@ -11,6 +11,7 @@
 //! The spline module knows nothing of files: it takes points and knots.
 
 mod curve;
+mod function;
 mod points;
 
 pub use curve::*;

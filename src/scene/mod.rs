@@ -500,6 +500,7 @@ pub fn build_figure(
             entries: &entries,
             curves: &curves,
             unlike: layout::unlike_axes(style, room.time_axes),
+            y_of_x: y_of_x_fits(file),
         });
         place_point_labels(
             file,
@@ -568,6 +569,26 @@ struct Told<'a> {
     curves: &'a [FigureCurve],
     /// Why the axes are not one quantity, when they are not (`--aspect auto` fills).
     unlike: Option<String>,
+    /// Every curve of a 2D file, fitted in a parameter t, has x increasing strictly: the
+    /// curve y(x) (`--param x`) may be the one meant.
+    y_of_x: bool,
+}
+
+/// True when a 2D file was fitted in a parameter other than x although every curve of 3
+/// points or more has x increasing strictly (and there is one).
+fn y_of_x_fits(file: &FittedFile) -> bool {
+    let curves: Vec<_> = file
+        .curves
+        .iter()
+        .filter(|c| c.spline.knots().len() >= 3)
+        .collect();
+    !curves.is_empty()
+        && curves.iter().all(|c| {
+            let s = &c.spline;
+            s.dim() == 2
+                && s.options().parameterization != crate::spline::Parameterization::X
+                && (1..s.knots().len()).all(|i| s.point(i)[0] > s.point(i - 1)[0])
+        })
 }
 
 /// The figure's warnings (something cannot be shown as asked) and notes (a choice made).
@@ -595,6 +616,13 @@ fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
                 ));
             }
         }
+    }
+    if t.y_of_x && t.axes.is_some_and(|a| a.frame.is_some()) {
+        notes.push(
+            "x increases along every curve: --param x draws y as a function of x (the curve \
+             scipy's CubicSpline(x, y) gives); the default --param uniform fits x and y in t = 0, 1, 2, ..."
+                .to_string(),
+        );
     }
     if style.view.aspect == crate::view::Aspect::Auto
         && !t.vp.equal_scales

@@ -21,12 +21,14 @@
 //! to a large common offset.
 
 mod params;
+pub mod smooth;
 pub(crate) mod solve;
 mod system;
 pub(crate) mod typed;
 
 pub use params::{EndCondition, NEAR_DUPLICATE, Parameterization};
 pub(crate) use params::{curve_size, distance};
+pub use smooth::Smoothing;
 pub(crate) use solve::{Cyclic, Thomas};
 pub use system::*;
 pub use typed::{POINTS_SOURCE, Spline};
@@ -409,6 +411,22 @@ impl CubicSpline {
                     && (h * (2.0 * m[k] + m[dim + k])).is_finite()
             })
         })
+    }
+
+    /// This spline, fitted with x held at 0, as the function of x its knots are: the x
+    /// values become the knots (so `x(t) = t` exactly, with `S''_x = 0`) and the options
+    /// record `options` (with [`Parameterization::X`]).
+    pub(crate) fn into_function_of_x(mut self, options: FitOptions) -> CubicSpline {
+        let dim = self.dim;
+        for (i, &t) in self.knots.iter().enumerate() {
+            self.values[i * dim] = t;
+            self.second[i * dim] = 0.0;
+        }
+        self.options = FitOptions {
+            parameterization: Parameterization::X,
+            ..options
+        };
+        self
     }
 
     /// A spline of one knot and no segments: a lone point, drawn as a marker only.

@@ -36,16 +36,26 @@ pub enum Parameterization {
     /// `t_i` from the point file's `t` column; must increase strictly.
     #[cfg_attr(feature = "cli", value(help = "t from the column named t"))]
     Column,
+    /// `t_i = x_i`: y (and z) as a function of x, the curve `CubicSpline(x, y)` of scipy
+    /// draws. The x values must increase strictly; then `x(t) = t` exactly and the end
+    /// condition applies to y (and z) only ([`crate::fit::fit_curve`] does this).
+    #[cfg_attr(
+        feature = "cli",
+        value(help = "t_i = x_i: y as a function of x (x must increase strictly)")
+    )]
+    X,
 }
 
 impl Parameterization {
-    /// The name used on the command line and in JSON (`uniform`, `chord`, `centripetal`, `column`).
+    /// The name used on the command line and in JSON (`uniform`, `chord`, `centripetal`,
+    /// `column`, `x`).
     pub fn name(self) -> &'static str {
         match self {
             Parameterization::Uniform => "uniform",
             Parameterization::ChordLength => "chord",
             Parameterization::Centripetal => "centripetal",
             Parameterization::Column => "column",
+            Parameterization::X => "x",
         }
     }
 
@@ -60,7 +70,7 @@ impl Parameterization {
     /// The parameter step between two consecutive points.
     pub(crate) fn step(self, p: &[f64; 3], q: &[f64; 3]) -> f64 {
         match self {
-            Parameterization::Uniform | Parameterization::Column => 1.0,
+            Parameterization::Uniform | Parameterization::Column | Parameterization::X => 1.0,
             Parameterization::ChordLength => distance(p, q),
             Parameterization::Centripetal => distance(p, q).sqrt(),
         }
@@ -137,6 +147,7 @@ pub(crate) fn knots_follow(param: Parameterization, points: &[[f64; 3]], knots: 
             Parameterization::ChordLength => Some(distance(&points[i], &points[i + 1])),
             Parameterization::Centripetal => Some(distance(&points[i], &points[i + 1]).sqrt()),
             Parameterization::Column => None,
+            Parameterization::X => Some(points[i + 1][0] - points[i][0]),
         }
     };
     let mut t = *first;
