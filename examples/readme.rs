@@ -13,6 +13,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let options = FitOptions {
         parameterization: Parameterization::Centripetal,
         end_condition: EndCondition::NotAKnot,
+        ..FitOptions::default()
     };
     let spline = Spline::fit(&[[0.0, 0.0], [1.0, 2.0], [2.5, 3.0], [4.0, 1.5]], options)?;
     let (p, v) = (spline.eval(1.5), spline.deriv(1.5)); // Point2 in data units, dP/dt

@@ -359,6 +359,7 @@ impl Figure {
             series: Vec::new(),
             datasets: 0,
             warnings: Vec::new(),
+            weights: None,
         });
         let mut plan = Vec::with_capacity(self.curves.len());
         for (source, look) in &self.curves {
@@ -430,6 +431,7 @@ impl Figure {
                 name: look.name.clone(),
                 labels: None,
                 warnings: Vec::new(),
+                smoothing: None,
                 series,
                 dataset: fitted.series[series].dataset,
                 block: 0,

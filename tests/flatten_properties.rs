@@ -118,6 +118,7 @@ proptest! {
                 }
                 _ => EndCondition::Periodic,
             },
+            ..FitOptions::default()
         };
         let Ok(fitted) = fit_curve(&curve, "random", options) else { return Ok(()) };
         let s = &fitted.spline;
@@ -182,6 +183,7 @@ fn total_count_on_spline_like_data_is_within_1_15_of_optimal() {
                     EndCondition::NotAKnot,
                     EndCondition::Periodic,
                 ][((seed / 3) % 3) as usize],
+                ..FitOptions::default()
             };
             let s = fit_curve(&curve, "r", options).unwrap().spline;
             let (line, _) = flatten(&s, &Affine::IDENTITY, tol).unwrap();

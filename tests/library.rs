@@ -16,3 +16,5 @@ mod library_api;
 mod properties;
 #[path = "reader_robustness.rs"]
 mod reader_robustness;
+#[path = "smoothing.rs"]
+mod smoothing;

@@ -57,6 +57,7 @@ fn a_figure_of_a_file_is_the_cli_render_byte_for_byte() {
         let mut figure = Figure::from_points_file(file).fit(FitOptions {
             parameterization: Parameterization::Centripetal,
             end_condition: EndCondition::NotAKnot,
+            ..FitOptions::default()
         });
         for (name, value) in [
             ("axes", "true"),

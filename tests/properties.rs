@@ -114,7 +114,7 @@ proptest! {
             lines: (1..=c.points.len()).collect(),
             ..Curve::default()
         };
-        let options = FitOptions { parameterization: c.param, end_condition: c.end };
+        let options = FitOptions { parameterization: c.param, end_condition: c.end, ..FitOptions::default() };
         let fitted = fit_curve(&curve, "random", options).unwrap();
         let s = &fitted.spline;
         let n = s.segment_count();

@@ -139,6 +139,19 @@ pub struct FitOpts {
     #[arg(long)]
     pub closed: bool,
 
+    /// Smooth instead of interpolating: auto (lambda by generalised cross-validation),
+    /// lambda=V (the penalty's weight, >= 0), df=V (effective degrees of freedom, 2 < V <= n,
+    /// as R's smooth.spline) or rms=V (the root-mean-square residual, a known noise level).
+    /// Minimises sum w_i |P_i - f(t_i)|^2 + lambda * integral |f''|^2 dt, as scipy's
+    /// make_smoothing_spline; natural ends.
+    #[arg(long, value_name = "auto|lambda=V|df=V|rms=V", value_parser = parse_smoothing)]
+    pub smooth: Option<crate::Smoothing>,
+
+    /// Weights of the points for --smooth, from this column (header name or 1-based
+    /// number): positive finite numbers (1 / variance for measurements of known error).
+    #[arg(long, value_name = "COLUMN")]
+    pub weights: Option<ColumnRef>,
+
     /// dP/dt at the first point, for --bc clamped (with --param x, one number: dy/dx).
     #[arg(
         long,
@@ -158,6 +171,11 @@ pub struct FitOpts {
         allow_negative_numbers = true
     )]
     pub end_tangent: Option<Vec<f64>>,
+}
+
+/// `--smooth`'s value.
+fn parse_smoothing(s: &str) -> Result<crate::Smoothing, String> {
+    s.parse()
 }
 
 /// `--delimiter`.
@@ -320,6 +338,7 @@ impl FitOpts {
             index: self.index.clone(),
             group: self.group.clone(),
             timefmt: self.timefmt.clone(),
+            weights: self.weights.clone(),
         }
     }
 
@@ -374,9 +393,16 @@ impl FitOpts {
         if bc != BcArg::Clamped && (self.start_tangent.is_some() || self.end_tangent.is_some()) {
             return Err("--start-tangent and --end-tangent need --bc clamped".into());
         }
+        if self.weights.is_some() && self.smooth.is_none() {
+            return Err(
+                "--weights weights the points of a smoothing spline: give --smooth too (an interpolating spline goes through every point whatever its weight)"
+                    .into(),
+            );
+        }
         Ok(FitOptions {
             parameterization,
             end_condition,
+            smoothing: self.smooth.unwrap_or_default(),
         })
     }
 }

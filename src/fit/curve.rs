@@ -6,8 +6,8 @@ use std::borrow::Cow;
 use crate::error::{FitFailure, Warning};
 use crate::input::Curve;
 use crate::spline::{
-    CubicSpline, EndCondition, FitOptions, NEAR_DUPLICATE, Parameterization, curve_size, distance,
-    try_vec,
+    CubicSpline, EndCondition, FitOptions, NEAR_DUPLICATE, Parameterization, Smoothing, curve_size,
+    distance, try_vec,
 };
 
 /// A spline fitted to one [`Curve`] of a point file, with the source line of every knot.
@@ -35,6 +35,9 @@ pub struct FittedCurve {
     pub labels: Option<Vec<String>>,
     /// What was adjusted (merged duplicates...).
     pub warnings: Vec<Warning>,
+    /// What a smoothing fit (`--smooth`) chose, with the measured points; `None` for an
+    /// interpolating spline (which goes through its points).
+    pub smoothing: Option<Box<super::SmoothingReport>>,
     /// Index of its series in the file ([`crate::PointFile::series`]).
     pub series: usize,
     /// The data set it came from (0-based, gnuplot's `index`).
@@ -75,10 +78,14 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         name: curve.name.clone(),
         labels,
         warnings,
+        smoothing: None,
         series: curve.series,
         dataset: curve.dataset,
         block: curve.block,
     };
+    if options.smoothing != Smoothing::Interpolate {
+        return smoothed_curve(curve, source_name, options, None);
+    }
 
     if param == Parameterization::X && !curve.is_lone_point() {
         let spline = super::function::fit_function(curve, source_name, options)?;
@@ -189,6 +196,27 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
     });
     Ok(done(spline, lines, labels, warnings))
 }
+/// The smoothing spline of one curve (`--smooth`), with the file's weights by line.
+pub(super) fn smoothed_curve(
+    curve: &Curve,
+    source_name: &str,
+    options: FitOptions,
+    weights: Option<&[(usize, f64)]>,
+) -> Result<FittedCurve> {
+    let (spline, report) = super::smoothed::fit_smoothed(curve, source_name, options, weights)?;
+    Ok(FittedCurve {
+        spline,
+        lines: curve.lines.clone(),
+        name: curve.name.clone(),
+        labels: curve.labels.clone(),
+        warnings: Vec::new(),
+        smoothing: Some(Box::new(report)),
+        series: curve.series,
+        dataset: curve.dataset,
+        block: curve.block,
+    })
+}
+
 /// The file's t values when the knots come from them (`--param column`), which needs them.
 fn column_knots(curve: &Curve, param: Parameterization) -> Result<Option<&[f64]>> {
     match (param, &curve.t) {
@@ -403,6 +431,7 @@ pub fn refit_curve(
         _ => true,
     };
     if options.end_condition == EndCondition::Natural
+        && options.smoothing == Smoothing::Interpolate
         && column_ok
         && !curve.is_lone_point()
         && fitted.spline.dim() == curve.dim

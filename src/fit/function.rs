@@ -105,6 +105,7 @@ mod tests {
         FitOptions {
             parameterization: Parameterization::X,
             end_condition,
+            ..FitOptions::default()
         }
     }
 

@@ -13,9 +13,11 @@
 mod curve;
 mod function;
 mod points;
+mod smoothed;
 
 pub use curve::*;
 pub(crate) use points::curve_of;
+pub use smoothed::SmoothingReport;
 
 use crate::error::{Error, Result};
 use crate::input::PointFile;
@@ -110,7 +112,11 @@ fn fit_in_data_space(file: &PointFile, options: FitOptions) -> Result<FittedFile
     let mut warnings = file.warnings.clone();
     let mut curves = Vec::with_capacity(file.curves.len());
     for curve in &file.curves {
-        let fitted = fit_curve(curve, &file.source_name, options)?;
+        let fitted = if options.smoothing == crate::Smoothing::Interpolate {
+            fit_curve(curve, &file.source_name, options)?
+        } else {
+            curve::smoothed_curve(curve, &file.source_name, options, file.weights.as_deref())?
+        };
         warnings.extend(fitted.warnings.iter().cloned());
         curves.push(fitted);
     }

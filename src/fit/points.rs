@@ -32,6 +32,7 @@ impl<P: Coords> Spline<P> {
     /// let options = FitOptions {
     ///     parameterization: Parameterization::Centripetal,
     ///     end_condition: EndCondition::NotAKnot,
+    ///     ..FitOptions::default()
     /// };
     /// let s = Spline::fit(&helix, options)?;
     /// assert_eq!(s.segment_count(), 8);
@@ -108,6 +109,7 @@ mod tests {
                 let options = FitOptions {
                     parameterization: param,
                     end_condition: end,
+                    ..FitOptions::default()
                 };
                 let s = Spline::fit(pts, options).unwrap();
                 let curve = curve_of(pts);

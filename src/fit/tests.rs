@@ -105,6 +105,7 @@ fn chord_length_fits_match_scipy() {
         let opts = FitOptions {
             parameterization: Parameterization::ChordLength,
             end_condition: end,
+            ..FitOptions::default()
         };
         let s = fit_curve(&c, "seed.csv", opts).unwrap().spline;
         let g = s.segment(2);

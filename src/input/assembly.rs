@@ -182,6 +182,18 @@ impl FastRow {
         if layout.label.is_some() || layout.group.is_some() || layout.needed > 32 {
             return None;
         }
+        // One slot per column: a column read twice (`--columns 3,3`, the weights' second
+        // reading) takes the general path, which reads each coordinate on its own.
+        let mut used: Vec<usize> = layout
+            .coords
+            .iter()
+            .chain(layout.t.iter())
+            .copied()
+            .collect();
+        used.sort_unstable();
+        if used.windows(2).any(|w| w[0] == w[1]) {
+            return None;
+        }
         let mut slot = [FastRow::NONE; 32];
         for (k, &c) in layout.coords.iter().enumerate() {
             slot[c] = k as u8;

@@ -286,6 +286,9 @@ pub struct ReadOptions {
     /// Read time columns with this strftime format (`--timefmt '%d/%m/%Y %H:%M'`, as
     /// gnuplot's `set timefmt`); without it ISO 8601 dates and times are recognised.
     pub timefmt: Option<String>,
+    /// Read a weight for every point from this column (`--weights`, for smoothing):
+    /// positive finite numbers, kept by line in [`PointFile::weights`].
+    pub weights: Option<ColumnRef>,
 }
 
 /// What kind of file it was.
@@ -345,6 +348,9 @@ pub struct PointFile {
     pub datasets: usize,
     /// Things that did not stop reading (missing values, lone points...).
     pub warnings: Vec<Warning>,
+    /// The weight of every point by source line, in line order, when
+    /// [`ReadOptions::weights`] names a column.
+    pub weights: Option<Vec<(usize, f64)>>,
 }
 
 impl PointFile {
@@ -545,7 +551,73 @@ const MISSING_WARNINGS: usize = 10;
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> Result<PointFile> {
-    Reader::new(bytes, source_name, options)?.read()
+    let mut file = Reader::new(bytes, source_name, options)?.read()?;
+    if let Some(column) = &options.weights {
+        file.weights = Some(read_weights(bytes, source_name, options, column, &file)?);
+    }
+    Ok(file)
+}
+
+/// The weight column's value on every line that gave a point: the file read again with
+/// the weight column as its only coordinate, so quoting, missing values and data sets are
+/// read exactly as for the points. A point without a weight, or a weight that is not a
+/// positive finite number, is an error naming its line.
+fn read_weights(
+    bytes: &[u8],
+    source_name: &str,
+    options: &ReadOptions,
+    column: &ColumnRef,
+    file: &PointFile,
+) -> Result<Vec<(usize, f64)>> {
+    let again = ReadOptions {
+        columns: Some(vec![column.clone(), column.clone()]),
+        t_column: false,
+        label_column: None,
+        three_d: false,
+        group: None,
+        weights: None,
+        ..options.clone()
+    };
+    let read = Reader::new(bytes, source_name, &again)?
+        .read()
+        .map_err(|e| match e {
+            Error::Column {
+                source_name,
+                message,
+            } => Error::Column {
+                source_name,
+                message: format!("--weights: {message}"),
+            },
+            other => other,
+        })?;
+    let mut weights: Vec<(usize, f64)> = read
+        .curves
+        .iter()
+        .flat_map(|c| c.lines.iter().copied().zip(c.points.iter().map(|p| p[0])))
+        .collect();
+    weights.sort_by_key(|w| w.0);
+    for c in &file.curves {
+        for &line in &c.lines {
+            match weights.binary_search_by_key(&line, |w| w.0) {
+                Ok(i) if weights[i].1 > 0.0 && weights[i].1.is_finite() => {}
+                found => {
+                    return Err(Error::Parse {
+                        source_name: source_name.to_string(),
+                        line,
+                        column: None,
+                        message: match found {
+                            Ok(i) => format!(
+                                "--weights needs positive finite weights, but this point's is {}",
+                                crate::util::numfmt::fmt_sig6(weights[i].1)
+                            ),
+                            Err(_) => "--weights: this point has no weight (the field is missing or not a number)".to_string(),
+                        },
+                    });
+                }
+            }
+        }
+    }
+    Ok(weights)
 }
 
 struct Reader<'a> {

@@ -205,6 +205,7 @@ impl<'a> Reader<'a> {
             series,
             datasets,
             warnings: self.warnings,
+            weights: None,
         })
     }
 

@@ -204,7 +204,15 @@ fn par_write(
 
 /// `curve,segment,coordinate,t0,t1,a,b,c,d,dataset,block` rows.
 pub(super) fn write_csv(w: &mut dyn Write, file: &FittedFile) -> io::Result<()> {
-    w.write_all(b"curve,segment,coordinate,t0,t1,a,b,c,d,dataset,block\n")?;
+    let smoothed = file.curves.iter().any(|c| c.smoothing.is_some());
+    w.write_all(b"curve,segment,coordinate,t0,t1,a,b,c,d,dataset,block")?;
+    // Smoothing splines: lambda, df, GCV and RSS of the curve, and the measured value and
+    // residual of the coordinate at both ends of the segment (so every point has its own).
+    w.write_all(if smoothed {
+        &b",lambda,df,gcv,rss,measured0,residual0,measured1,residual1\n"[..]
+    } else {
+        b"\n"
+    })?;
     for (ci, c) in file.curves.iter().enumerate() {
         let s = &c.spline;
         // A coordinate fitted in log space is named as such: log10_y.
@@ -246,12 +254,34 @@ pub(super) fn write_csv(w: &mut dyn Write, file: &FittedFile) -> io::Result<()> 
                     out.int(c.dataset);
                     out.raw(b",");
                     out.int(c.block);
+                    if smoothed {
+                        smoothing_columns(out, c, si, k);
+                    }
                     out.raw(b"\n");
                 }
             }
         })?;
     }
     Ok(())
+}
+
+/// A smoothing spline's CSV columns on the row of segment `si`, coordinate `k` (empty
+/// fields for an interpolating curve of a file that has smoothed ones).
+fn smoothing_columns(out: &mut Out, c: &crate::fit::FittedCurve, si: usize, k: usize) {
+    let Some(sm) = &c.smoothing else {
+        out.raw(b",,,,,,,,");
+        return;
+    };
+    for v in [sm.lambda, sm.df, sm.gcv, sm.rss] {
+        out.raw(b",");
+        out.csv_f64(v);
+    }
+    for i in [si, si + 1] {
+        out.raw(b",");
+        out.csv_f64(sm.measured[i][k]);
+        out.raw(b",");
+        out.csv_f64(sm.residual(&c.spline, i)[k]);
+    }
 }
 
 /// `[v,...]` of `n` coordinate triples given by `at(i)`.
@@ -391,6 +421,26 @@ fn write_curve(
         t.raw(b"]");
         w.write_all(t.bytes())?;
     }
+    if let Some(sm) = &c.smoothing {
+        let mut t = Out::with_capacity(256);
+        t.raw(b",\"smoothing\":{\"method\":");
+        t.json_str(sm.method);
+        for (key, v) in [
+            (&b",\"lambda\":"[..], sm.lambda),
+            (b",\"df\":", sm.df),
+            (b",\"gcv\":", sm.gcv),
+            (b",\"rss\":", sm.rss),
+            (b",\"rms\":", sm.rms),
+        ] {
+            t.raw(key);
+            t.json_f64(v);
+        }
+        t.raw(b"},\"measured\":");
+        w.write_all(t.bytes())?;
+        json_rows(w, knots.len(), dim, &|i| sm.measured[i])?;
+        w.write_all(b",\"residuals\":")?;
+        json_rows(w, knots.len(), dim, &|i| sm.residual(s, i))?;
+    }
     w.write_all(b"}")
 }
 
@@ -528,10 +578,12 @@ mod tests {
                 FitOptions {
                     parameterization: Parameterization::Centripetal,
                     end_condition: EndCondition::NotAKnot,
+                    ..FitOptions::default()
                 },
                 FitOptions {
                     parameterization: Parameterization::ChordLength,
                     end_condition: EndCondition::Periodic,
+                    ..FitOptions::default()
                 },
             ] {
                 // The 3-point-per-block first file cannot close its lone point: skipped.

@@ -324,6 +324,18 @@ fn write_table(out: &mut dyn Write, index: usize, c: &FittedCurve) -> io::Result
         c.block,
         c.lines.first().copied().unwrap_or(0),
     )?;
+    if let Some(sm) = &c.smoothing {
+        writeln!(
+            out,
+            "  smoothing spline ({}): lambda = {}, df = {}, GCV = {}, RSS = {}, rms residual = {}; the spline passes near the measured points, not through them",
+            sm.method,
+            fmt_sig(sm.lambda),
+            fmt_sig(sm.df),
+            fmt_sig(sm.gcv),
+            fmt_sig(sm.rss),
+            fmt_sig(sm.rms)
+        )?;
+    }
     if n == 0 {
         let p = s.point(0);
         let coords: Vec<String> = p[..s.dim()].iter().map(|&v| fmt_sig(v)).collect();

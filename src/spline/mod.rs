@@ -43,6 +43,7 @@ use crate::error::Result;
 /// let closed = FitOptions {
 ///     parameterization: Parameterization::Centripetal,
 ///     end_condition: EndCondition::Periodic, // a closed curve
+///     ..FitOptions::default()
 /// };
 /// assert_eq!(FitOptions::default().parameterization, Parameterization::Uniform);
 /// assert_eq!(closed.end_condition.name(), "periodic");
@@ -53,6 +54,9 @@ pub struct FitOptions {
     pub parameterization: Parameterization,
     /// What happens at the ends.
     pub end_condition: EndCondition,
+    /// Interpolate (the default), or smooth with a penalty on the curvature
+    /// ([`Smoothing`], module [`smooth`]): natural ends only.
+    pub smoothing: Smoothing,
 }
 
 /// One segment of a spline in power basis: `v(t) = a u^3 + b u^2 + c u + d`, `u = t - t0`.
@@ -426,6 +430,13 @@ impl CubicSpline {
             parameterization: Parameterization::X,
             ..options
         };
+        self
+    }
+
+    /// The same spline recording `options` (a smoothing spline's request, which a fit
+    /// through the smoothed values cannot tell).
+    pub(crate) fn with_options(mut self, options: FitOptions) -> CubicSpline {
+        self.options = options;
         self
     }
 
