@@ -169,7 +169,9 @@ fn smoothing_knots(curve: &Curve, param: Parameterization, source_name: &str) ->
                 .collect()
         }
     };
-    if let Some(i) = (1..knots.len()).find(|&i| !(knots[i] > knots[i - 1])) {
+    if let Some(i) = (1..knots.len())
+        .find(|&i| knots[i].partial_cmp(&knots[i - 1]) != Some(std::cmp::Ordering::Greater))
+    {
         let what = match param {
             Parameterization::X => "x",
             Parameterization::Column => "t",
