@@ -29,6 +29,8 @@ mod cli_layout;
 mod cli_reader;
 #[path = "cli_render.rs"]
 mod cli_render;
+#[path = "cli_smoothing.rs"]
+mod cli_smoothing;
 #[path = "cli_style.rs"]
 mod cli_style;
 #[path = "cli_suite.rs"]

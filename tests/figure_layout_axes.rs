@@ -428,7 +428,11 @@ fn overlays_are_listed_in_the_legend_with_their_own_samples() {
     let names: Vec<&str> = fig.legend_entries.iter().map(|e| e.name.as_str()).collect();
     assert_eq!(names, ["tangents"]);
     assert!(
-        fig.legend.is_some() && fig.notes.is_empty(),
+        fig.legend.is_some()
+            && fig
+                .notes
+                .iter()
+                .all(|n| n.starts_with("x increases along every curve")),
         "{:?}",
         fig.notes
     );

@@ -213,3 +213,56 @@ fn auto_df_and_rms_on_a_real_series() {
     assert!((sm.df - 40.0).abs() < 1e-6 * 40.0);
     assert_eq!(sm.measured.len(), 309);
 }
+
+/// A smoothed curve is drawn with its markers at the measured points (not on the curve),
+/// named in the legend with its df, and with `--residuals` a segment from each measured
+/// point to its fitted point; the window shows the outlying points too.
+#[test]
+fn the_figure_marks_the_measured_points_and_their_residuals() {
+    let options = FitOptions {
+        parameterization: Parameterization::X,
+        smoothing: Smoothing::Df(5.0),
+        ..FitOptions::default()
+    };
+    let fitted = fit("tests/data/real/nile.csv", &ReadOptions::default(), options);
+    let style = splinefig::Style {
+        axes: true,
+        legend: true,
+        residuals: true,
+        marker: splinefig::style::MarkerShape::Circle,
+        ..Default::default()
+    };
+    let scene = splinefig::scene::build_figure(&fitted, &style, None).unwrap();
+    let vp = splinefig::scene::file_viewport(&fitted, &style).unwrap();
+    let c = &scene.curves[0];
+    let sm = fitted.curves[0].smoothing.as_ref().unwrap();
+    assert_eq!(c.points.len(), 100);
+    for (p, m) in c.points.iter().zip(&sm.measured) {
+        let q = vp.map(*m).unwrap();
+        assert!((p[0] - q[0]).abs() < 1e-9 && (p[1] - q[1]).abs() < 1e-9);
+        let plot = scene.plot;
+        assert!(
+            q[1] >= plot[1] - 1e-9 && q[1] <= plot[3] + 1e-9,
+            "{q:?} outside {plot:?}"
+        );
+    }
+    let residuals: Vec<_> = c
+        .overlays
+        .iter()
+        .filter(|o| o.kind == splinefig::scene::OverlayKind::Residual)
+        .collect();
+    assert_eq!(residuals.len(), 100);
+    for (o, (k, m)) in residuals.iter().zip(sm.measured.iter().enumerate()) {
+        let (a, b) = (
+            vp.map(*m).unwrap(),
+            vp.map(fitted.curves[0].spline.point(k)).unwrap(),
+        );
+        assert!((o.points[0][1] - a[1]).abs() < 1e-6 && (o.points[1][1] - b[1]).abs() < 1e-6);
+    }
+    let names: Vec<&str> = scene
+        .legend_entries
+        .iter()
+        .map(|e| e.name.as_str())
+        .collect();
+    assert_eq!(names, ["smoothing spline, df = 5.0"]);
+}

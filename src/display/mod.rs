@@ -481,6 +481,7 @@ pub fn display_list(figure: &Scene, style: &Style) -> Result<DisplayList> {
                 OverlayKind::CombTooth => (COMB_COLOR, figure.overlay_width),
                 OverlayKind::CombEnvelope => (COMB_ENVELOPE_COLOR, figure.overlay_width),
                 OverlayKind::KnotTick => (TANGENT_COLOR, figure.overlay_width * 1.5),
+                OverlayKind::Residual => (c.color, figure.overlay_width * 1.5),
             };
             items.push(Item::Stroke(StrokeItem {
                 path: polyline_path(&ov.points),

@@ -65,14 +65,28 @@ pub struct FittedCurve {
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Result<FittedCurve> {
-    let mut warnings: Vec<Warning> = Vec::new();
-    let param = options.parameterization;
-    let closed = options.end_condition == EndCondition::Periodic;
-    let first_line = curve.lines.first().copied().unwrap_or(0);
-    let column_t = column_knots(curve, param)?;
-    let t_at = |i: usize| column_t.map_or(0.0, |t| t[i]);
-    check_tangents(curve, options, source_name, first_line)?;
-    let done = |spline: CubicSpline, lines: Vec<usize>, labels, warnings| FittedCurve {
+    if options.smoothing != Smoothing::Interpolate {
+        return smoothed_curve(curve, source_name, options, None);
+    }
+    if options.parameterization == Parameterization::X && !curve.is_lone_point() {
+        let first_line = curve.lines.first().copied().unwrap_or(0);
+        check_tangents(curve, options, source_name, first_line)?;
+        let spline = super::function::fit_function(curve, source_name, options)?;
+        let (lines, labels) = (curve.lines.clone(), curve.labels.clone());
+        return Ok(fitted(curve, spline, lines, labels, Vec::new()));
+    }
+    interpolating_curve(curve, source_name, options)
+}
+
+/// A curve's fit, with its name, series, data set and block.
+fn fitted(
+    curve: &Curve,
+    spline: CubicSpline,
+    lines: Vec<usize>,
+    labels: Option<Vec<String>>,
+    warnings: Vec<Warning>,
+) -> FittedCurve {
+    FittedCurve {
         spline,
         lines,
         name: curve.name.clone(),
@@ -82,20 +96,23 @@ pub fn fit_curve(curve: &Curve, source_name: &str, options: FitOptions) -> Resul
         series: curve.series,
         dataset: curve.dataset,
         block: curve.block,
-    };
-    if options.smoothing != Smoothing::Interpolate {
-        return smoothed_curve(curve, source_name, options, None);
     }
+}
 
-    if param == Parameterization::X && !curve.is_lone_point() {
-        let spline = super::function::fit_function(curve, source_name, options)?;
-        return Ok(done(
-            spline,
-            curve.lines.clone(),
-            curve.labels.clone(),
-            warnings,
-        ));
-    }
+/// [`fit_curve`] for a curve in a parameter t: knots, merged duplicates, closing.
+fn interpolating_curve(
+    curve: &Curve,
+    source_name: &str,
+    options: FitOptions,
+) -> Result<FittedCurve> {
+    let mut warnings: Vec<Warning> = Vec::new();
+    let param = options.parameterization;
+    let closed = options.end_condition == EndCondition::Periodic;
+    let first_line = curve.lines.first().copied().unwrap_or(0);
+    let column_t = column_knots(curve, param)?;
+    let t_at = |i: usize| column_t.map_or(0.0, |t| t[i]);
+    check_tangents(curve, options, source_name, first_line)?;
+    let done = |spline, lines, labels, warnings| fitted(curve, spline, lines, labels, warnings);
     if curve.is_lone_point() {
         return Ok(done(
             CubicSpline::lone_point(curve.points[0], curve.dim, t_at(0), options),
@@ -204,16 +221,10 @@ pub(super) fn smoothed_curve(
     weights: Option<&[(usize, f64)]>,
 ) -> Result<FittedCurve> {
     let (spline, report) = super::smoothed::fit_smoothed(curve, source_name, options, weights)?;
+    let (lines, labels) = (curve.lines.clone(), curve.labels.clone());
     Ok(FittedCurve {
-        spline,
-        lines: curve.lines.clone(),
-        name: curve.name.clone(),
-        labels: curve.labels.clone(),
-        warnings: Vec::new(),
         smoothing: Some(Box::new(report)),
-        series: curve.series,
-        dataset: curve.dataset,
-        block: curve.block,
+        ..fitted(curve, spline, lines, labels, Vec::new())
     })
 }
 

@@ -5,7 +5,7 @@ use crate::style::{PointLabels, SvgText};
 
 /// The options of the axes and the text on the figure, the overlays, the legend and the
 /// SVG text and fonts (17 options).
-pub(super) const OPTIONS: [OptionDef; 17] = [
+pub(super) const OPTIONS: [OptionDef; 18] = [
     OptionDef {
         name: "axes",
         value_name: None,
@@ -143,6 +143,20 @@ pub(super) const OPTIONS: [OptionDef; 17] = [
         hyphen_values: false,
         apply: |s, v, _| {
             s.knots = switch(v)?;
+            Ok(())
+        },
+    },
+    OptionDef {
+        name: "residuals",
+        value_name: None,
+        default: Some("false"),
+        example: "",
+        help: "With --smooth: each point's residual as a short segment from the measured point to its fitted point on the curve",
+        choices: &[],
+        conflicts: &[],
+        hyphen_values: false,
+        apply: |s, v, _| {
+            s.residuals = switch(v)?;
             Ok(())
         },
     },

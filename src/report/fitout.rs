@@ -406,6 +406,15 @@ fn write_curve(
         }
     })?;
     w.write_all(b"]")?;
+    write_extras(w, c, x_text)?;
+    w.write_all(b"}")
+}
+
+/// The fields a curve has only sometimes: the text of date x values, and a smoothing
+/// spline's figures, measured points and residuals.
+fn write_extras(w: &mut dyn Write, c: &FittedCurve, x_text: &[(usize, String)]) -> io::Result<()> {
+    let s = &c.spline;
+    let (n, dim) = (s.knots().len(), s.dim());
     if !x_text.is_empty() {
         let mut t = Out::with_capacity(64 * c.lines.len());
         t.raw(b",\"x_text\":[");
@@ -437,11 +446,11 @@ fn write_curve(
         }
         t.raw(b"},\"measured\":");
         w.write_all(t.bytes())?;
-        json_rows(w, knots.len(), dim, &|i| sm.measured[i])?;
+        json_rows(w, n, dim, &|i| sm.measured[i])?;
         w.write_all(b",\"residuals\":")?;
-        json_rows(w, knots.len(), dim, &|i| sm.residual(s, i))?;
+        json_rows(w, n, dim, &|i| sm.residual(s, i))?;
     }
-    w.write_all(b"}")
+    Ok(())
 }
 
 /// The fit as one line of JSON (see [`super::write_fit`]); without the `arc_length` fields

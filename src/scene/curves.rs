@@ -34,19 +34,25 @@ pub(super) fn marker_points(file: &FittedFile, vp: &Viewport) -> Vec<Vec<[f64; 2
             let s = &c.spline;
             let knots = s.knots().len();
             let shown = if s.is_closed() { knots - 1 } else { knots };
+            // A smoothing spline's markers are the measured points, off the curve.
+            let point = |k: usize| {
+                c.smoothing
+                    .as_ref()
+                    .map_or_else(|| s.point(k), |m| m.measured[k])
+            };
             if vp.is_linear() && !vp.clipped {
                 // Every knot maps and none is clipped: written in place.
                 let mut out = vec![[0.0f64; 2]; shown];
                 crate::util::parallel::fill(&mut out, 8192, |start, chunk| {
                     for (k, p) in (start..).zip(chunk.iter_mut()) {
-                        let q = vp.transform.apply(s.point(k));
+                        let q = vp.transform.apply(point(k));
                         *p = [q[0], q[1]];
                     }
                 });
                 return out;
             }
             crate::util::parallel::pieces(shown, 8192, |r| {
-                r.filter_map(|k| vp.map(s.point(k)))
+                r.filter_map(|k| vp.map(point(k)))
                     .filter(|p| !vp.clipped || inside(*p, vp.plot))
                     .collect::<Vec<_>>()
             })
@@ -113,6 +119,18 @@ pub(super) fn build_curves(
         }
         budget -= needed;
         let mut overlays = Vec::new();
+        if let (true, Some(sm)) = (style.residuals, &c.smoothing) {
+            for (k, m) in sm.measured.iter().enumerate() {
+                if let (Some(a), Some(b)) = (vp.map(*m), vp.map(s.point(k))) {
+                    for piece in clip_polyline(&[a, b], vp.plot) {
+                        overlays.push(Overlay {
+                            kind: crate::scene::OverlayKind::Residual,
+                            points: piece,
+                        });
+                    }
+                }
+            }
+        }
         for o in made {
             for piece in clip_polyline(&o.points, vp.plot) {
                 overlays.push(Overlay {
@@ -176,6 +194,8 @@ fn hidden_under_markers(
             && style.per_segment.is_none()
             && l.dash == Dash::Solid
             && c.spline.segment_count() > 0
+            // Markers away from the curve hide none of it.
+            && c.smoothing.is_none()
     };
     let mut hidden: Vec<Option<Vec<bool>>> = file
         .curves

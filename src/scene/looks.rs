@@ -68,14 +68,26 @@ pub(super) fn series_name(file: &FittedFile, style: &Style, s: usize) -> String 
     given_name(file, style, s).unwrap_or_else(|| format!("curve {}", s + 1))
 }
 
-/// The name series `s` was given, on the command line or in the file.
+/// The name series `s` was given, on the command line or in the file; a smoothed series
+/// says so, with its degrees of freedom ("run 2 (smoothing spline, df = 7.3)", or
+/// "smoothing spline, df = 7.3" alone).
 pub(super) fn given_name(file: &FittedFile, style: &Style, s: usize) -> Option<String> {
-    style.names.get(s).cloned().or_else(|| {
+    let name = style.names.get(s).cloned().or_else(|| {
         file.series
             .get(s)
             .and_then(|x| x.name.as_deref())
             .map(clip_text)
-    })
+    });
+    let smoothed = file
+        .curves
+        .iter()
+        .find(|c| c.series == s)
+        .and_then(|c| c.smoothing.as_ref());
+    match (name, smoothed) {
+        (name, None) => name,
+        (None, Some(sm)) => Some(format!("smoothing spline, df = {:.1}", sm.df)),
+        (Some(n), Some(sm)) => Some(format!("{n} (smoothing spline, df = {:.1})", sm.df)),
+    }
 }
 
 pub(super) use crate::input::clip_text;

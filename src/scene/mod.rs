@@ -19,6 +19,8 @@ pub(crate) mod legend;
 mod legend_place;
 pub use legend::LegendLayout;
 mod looks;
+mod messages;
+use messages::{Told, messages, y_of_x_fits};
 pub(crate) mod marks;
 mod place;
 mod point_labels;
@@ -100,6 +102,9 @@ pub enum OverlayKind {
     CombTooth,
     /// The envelope through the comb's tips.
     CombEnvelope,
+    /// A smoothed point's residual: from the measured point to its fitted point, in the
+    /// curve's colour.
+    Residual,
     /// A tick across the curve at a knot.
     KnotTick,
 }
@@ -438,7 +443,8 @@ pub fn build_figure(
     } else {
         style
     };
-    let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
+    let measured = measured_polylines(file);
+    let splines = window_splines(file, &measured);
     let dim = splines.first().map_or(2, |s| s.dim());
     check_log_points(file, style, dim)?;
     let font = style.pt(style.font_size);
@@ -556,134 +562,6 @@ fn legend_lines(
     (lone_unnamed, entries)
 }
 
-/// What a figure tells about itself: the parts `messages` reads.
-struct Told<'a> {
-    style: &'a Style,
-    ts: &'a TextStyle,
-    vp: &'a Viewport,
-    axes: Option<&'a FigureAxes>,
-    lone_unnamed: bool,
-    legend_drawn: bool,
-    series_count: usize,
-    entries: &'a [LegendEntry],
-    curves: &'a [FigureCurve],
-    /// Why the axes are not one quantity, when they are not (`--aspect auto` fills).
-    unlike: Option<String>,
-    /// Every curve of a 2D file, fitted in a parameter t, has x increasing strictly: the
-    /// curve y(x) (`--param x`) may be the one meant.
-    y_of_x: bool,
-}
-
-/// True when a 2D file was fitted in a parameter other than x although every curve of 3
-/// points or more has x increasing strictly (and there is one).
-fn y_of_x_fits(file: &FittedFile) -> bool {
-    let curves: Vec<_> = file
-        .curves
-        .iter()
-        .filter(|c| c.spline.knots().len() >= 3)
-        .collect();
-    !curves.is_empty()
-        && curves.iter().all(|c| {
-            let s = &c.spline;
-            s.dim() == 2
-                && s.options().parameterization != crate::spline::Parameterization::X
-                && (1..s.knots().len()).all(|i| s.point(i)[0] > s.point(i - 1)[0])
-        })
-}
-
-/// The figure's warnings (something cannot be shown as asked) and notes (a choice made).
-fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
-    let style = t.style;
-    let font = style.pt(style.font_size);
-    let mut warnings = Vec::new();
-    let mut notes = Vec::new();
-    if let Some(a) = t.axes {
-        for (k, (label, name)) in [(&a.xlabel, "x"), (&a.ylabel, "y")].into_iter().enumerate() {
-            if let (Some(l), true) = (label, a.label_too_long[k]) {
-                warnings.push(format!(
-                    "the {name} axis label \"{l}\" is longer than its axis even at 80 % of the font size on two lines: it overflows"
-                ));
-            }
-        }
-        for (ticks, name) in [(&a.x_ticks, "x"), (&a.y_ticks, "y")] {
-            let n = ticks.iter().filter(|t| !t.1.is_empty()).count();
-            if a.frame.is_some() && n < 2 {
-                warnings.push(format!(
-                    "the {name} axis has room for {n} labelled tick{} even with the text at {} pt: \
-                     make the figure larger (--size) or leave out a title or axis label",
-                    if n == 1 { "" } else { "s" },
-                    layout::MIN_TICK_PT
-                ));
-            }
-        }
-    }
-    if t.y_of_x && t.axes.is_some_and(|a| a.frame.is_some()) {
-        notes.push(
-            "x increases along every curve: --param x draws y as a function of x (the curve \
-             scipy's CubicSpline(x, y) gives); the default --param uniform fits x and y in t = 0, 1, 2, ..."
-                .to_string(),
-        );
-    }
-    if style.view.aspect == crate::view::Aspect::Auto
-        && !t.vp.equal_scales
-        && t.vp.log == [false, false]
-    {
-        notes.push(match &t.unlike {
-            Some(why) => format!(
-                "--aspect auto: {why}, so each axis fills the plot (--aspect equal keeps one scale)"
-            ),
-            None => "--aspect auto: equal scales would leave more than half of the plot empty, so each axis fills it (--aspect equal keeps one scale)"
-                .to_string(),
-        });
-    }
-    if style.legend && t.lone_unnamed && !t.legend_drawn {
-        notes.push(
-            "--legend: one series and no name for it, so no legend is drawn (name it with --name or a `# name:` line)"
-                .to_string(),
-        );
-    }
-    if style.names.len() > t.series_count {
-        warnings.push(format!(
-            "--names gives {} names for {} series: {} not used",
-            style.names.len(),
-            t.series_count,
-            style.names[t.series_count..]
-                .iter()
-                .map(|n| format!("\"{n}\""))
-                .collect::<Vec<_>>()
-                .join(", ")
-        ));
-    }
-    if t.legend_drawn {
-        let cut = LEGEND_NAME_SHARE * f64::from(style.view.width);
-        for (s, e) in t
-            .entries
-            .iter()
-            .filter(|e| e.overlay.is_none())
-            .enumerate()
-            .take(t.series_count)
-        {
-            if t.ts.width(&e.name, font) > cut + 1.0 {
-                warnings.push(format!(
-                    "legend: the name of series {} (\"{}\") is cut to fit 40 % of the figure's width",
-                    s + 1,
-                    e.name
-                ));
-            }
-        }
-    }
-    for (i, c) in t.curves.iter().enumerate() {
-        if c.overlay_stride > 1 {
-            warnings.push(format!(
-                "curve {}: more knots than pixels along it: the overlays are drawn at every {}th knot",
-                i + 1,
-                c.overlay_stride
-            ));
-        }
-    }
-    (warnings, notes)
-}
-
 /// The layout, grown inside the plot until the overlays (tangent arrows, the comb) fit in
 /// it: they are part of the automatic data window.
 fn layout_with_overlays(
@@ -741,6 +619,31 @@ fn layout_with_overlays(
     Ok(result)
 }
 
+/// The measured points of the smoothing splines of `file`, as polylines: the data window
+/// shows them as well as the curves (a smoothed curve does not reach its outlying points).
+fn measured_polylines(file: &FittedFile) -> Vec<crate::spline::CubicSpline> {
+    file.curves
+        .iter()
+        .filter_map(|c| {
+            c.smoothing
+                .as_ref()
+                .map(|m| c.spline.polyline_at_knots(&m.measured))
+        })
+        .collect()
+}
+
+/// The splines whose extent makes the data window: the curves, then `measured`.
+fn window_splines<'a>(
+    file: &'a FittedFile,
+    measured: &'a [crate::spline::CubicSpline],
+) -> Vec<&'a crate::spline::CubicSpline> {
+    file.curves
+        .iter()
+        .map(|c| &c.spline)
+        .chain(measured)
+        .collect()
+}
+
 /// The viewport of a file's curves under a style, as the renderer lays it out (for tests
 /// and tools that map data to pixels the way the renderer does).
 ///
@@ -756,7 +659,8 @@ fn layout_with_overlays(
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn file_viewport(file: &FittedFile, style: &Style) -> Result<Viewport> {
-    let splines: Vec<_> = file.curves.iter().map(|c| &c.spline).collect();
+    let measured = measured_polylines(file);
+    let splines = window_splines(file, &measured);
     let ts = TextStyle::from_style(style)?;
     let dim = splines.first().map_or(2, |s| s.dim());
     let room = Room {

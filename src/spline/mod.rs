@@ -440,6 +440,20 @@ impl CubicSpline {
         self
     }
 
+    /// The polyline through `points` (one per knot) at this spline's knots: straight
+    /// segments (`S'' = 0`), so its extent is the points' own. A smoothing spline's measured
+    /// points, for the data window.
+    pub(crate) fn polyline_at_knots(&self, points: &[[f64; 3]]) -> CubicSpline {
+        let dim = self.dim;
+        CubicSpline {
+            dim,
+            options: self.options,
+            knots: self.knots.clone(),
+            values: points.iter().flat_map(|p| p[..dim].to_vec()).collect(),
+            second: vec![0.0; self.second.len()],
+        }
+    }
+
     /// A spline of one knot and no segments: a lone point, drawn as a marker only.
     pub fn lone_point(point: [f64; 3], dim: usize, t: f64, options: FitOptions) -> CubicSpline {
         CubicSpline {

@@ -269,6 +269,9 @@ pub struct Style {
     pub curvature_comb: bool,
     /// Small ticks across the curve at the knots.
     pub knots: bool,
+    /// Each smoothed point's residual drawn as a short segment from the measured point to
+    /// the curve (`--residuals`; only smoothing splines have residuals).
+    pub residuals: bool,
     /// A label next to each control point.
     pub labels: Option<PointLabels>,
     /// A legend of the curves (names from `# name:` lines, else "curve N").
@@ -412,6 +415,7 @@ impl Default for Style {
             tangents: false,
             curvature_comb: false,
             knots: false,
+            residuals: false,
             labels: None,
             legend: false,
             svg_text: SvgText::Paths,
