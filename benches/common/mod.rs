@@ -55,3 +55,27 @@ pub fn random_walk_csv(n: usize, full: bool) -> Vec<u8> {
     }
     out
 }
+
+/// `n` noisy measurements of sin(x), x evenly spaced on [0, 10]: y = sin x + 0.3 u with u
+/// from the xorshift64 generator of [`random_walk`] (uniform in [-0.5, 0.5]), the data of
+/// the smoothing benches; benches/peers/smoothing.py makes the same numbers for scipy.
+#[allow(dead_code)]
+pub fn noisy_sine(n: usize) -> Curve {
+    let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
+    let points = (0..n)
+        .map(|i| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let u = (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            let x = 10.0 * i as f64 / (n - 1) as f64;
+            [x, x.sin() + 0.3 * u, 0.0]
+        })
+        .collect();
+    Curve {
+        points,
+        dim: 2,
+        lines: (1..=n).collect(),
+        ..Curve::default()
+    }
+}

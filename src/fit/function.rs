@@ -22,23 +22,34 @@ pub(super) fn fit_function(
     source_name: &str,
     options: FitOptions,
 ) -> Result<CubicSpline> {
-    let first_line = curve.lines.first().copied().unwrap_or(0);
-    let oom = |_| super::curve::out_of_memory(source_name, first_line, curve.points.len());
-    let mut knots: Vec<f64> = try_vec(curve.points.len()).map_err(oom)?;
-    knots.extend(curve.points.iter().map(|p| p[0]));
+    function_spline(&curve.points, &curve.lines, curve.dim, source_name, options)
+}
+
+/// [`fit_function`] of `points` (`dim` coordinates, on source `lines`).
+pub(super) fn function_spline(
+    points: &[[f64; 3]],
+    lines: &[usize],
+    dim: usize,
+    source_name: &str,
+    options: FitOptions,
+) -> Result<CubicSpline> {
+    let first_line = lines.first().copied().unwrap_or(0);
+    let oom = |_| super::curve::out_of_memory(source_name, first_line, points.len());
+    let mut knots: Vec<f64> = try_vec(points.len()).map_err(oom)?;
+    knots.extend(points.iter().map(|p| p[0]));
     if let Some(i) = (1..knots.len())
         .find(|&i| knots[i].partial_cmp(&knots[i - 1]) != Some(std::cmp::Ordering::Greater))
     {
         return Err(Error::Parse {
             source_name: source_name.to_string(),
-            line: curve.lines[i],
+            line: lines[i],
             column: None,
             message: format!(
                 "--param x needs x to increase strictly, but x = {} follows x = {} (line {}); \
                  a curve that turns back is drawn with a parametric --param (uniform, chord, centripetal)",
                 crate::util::numfmt::fmt_sig6(knots[i]),
                 crate::util::numfmt::fmt_sig6(knots[i - 1]),
-                curve.lines[i - 1]
+                lines[i - 1]
             ),
         });
     }
@@ -55,12 +66,12 @@ pub(super) fn fit_function(
             }
         }
         EndCondition::Periodic => {
-            let (first, last) = (curve.points[0], curve.points[curve.points.len() - 1]);
-            let size = crate::spline::curve_size(&curve.points).max(f64::MIN_POSITIVE);
-            if let Some(k) = (1..curve.dim).find(|&k| (last[k] - first[k]).abs() > 1e-12 * size) {
+            let (first, last) = (points[0], points[points.len() - 1]);
+            let size = crate::spline::curve_size(points).max(f64::MIN_POSITIVE);
+            if let Some(k) = (1..dim).find(|&k| (last[k] - first[k]).abs() > 1e-12 * size) {
                 return Err(Error::Numeric {
                     source_name: source_name.to_string(),
-                    line: curve.lines[curve.lines.len() - 1],
+                    line: lines[lines.len() - 1],
                     message: format!(
                         "--param x with --bc periodic needs {n} to end where it starts ({n} = {} on line {first_line}, {} here): the period is x's range",
                         crate::util::numfmt::fmt_sig6(first[k]),
@@ -72,23 +83,33 @@ pub(super) fn fit_function(
         }
         EndCondition::Natural | EndCondition::NotAKnot => {}
     }
-    let mut flat = try_vec(curve.points.len()).map_err(oom)?;
-    flat.extend(curve.points.iter().map(|p| [0.0, p[1], p[2]]));
+    let mut flat = try_vec(points.len()).map_err(oom)?;
+    flat.extend(points.iter().map(|p| [0.0, p[1], p[2]]));
     if end_condition == EndCondition::Periodic {
         // The last point repeats the first exactly, as the periodic system takes it.
         let n = flat.len() - 1;
         flat[n] = flat[0];
     }
-    let fitted = CubicSpline::fit(
-        &flat,
-        curve.dim,
-        knots,
-        FitOptions {
-            end_condition,
-            ..options
-        },
-    )
-    .map_err(|f| super::curve::fit_error(f, source_name, first_line, flat.len()))?;
+    let fit_error = |f| super::curve::fit_error(f, source_name, first_line, flat.len());
+    let options_used = FitOptions {
+        end_condition,
+        ..options
+    };
+    if end_condition == EndCondition::Natural {
+        // The fused two-pass path, with the x values as the knots.
+        let mut s = CubicSpline::lone_point([0.0; 3], dim, 0.0, options_used);
+        if s.fit_natural_fused(
+            &flat,
+            dim,
+            crate::spline::Parameterization::Column,
+            Some(&knots),
+        )
+        .map_err(fit_error)?
+        {
+            return Ok(s.into_function_of_x(options));
+        }
+    }
+    let fitted = CubicSpline::fit(&flat, dim, knots, options_used).map_err(fit_error)?;
     Ok(fitted.into_function_of_x(options))
 }
 

@@ -114,8 +114,8 @@ pub(super) fn fit_smoothed(
         values.extend_from_slice(&p[first..curve.dim]);
     }
     let system = Penalised::new(&knots, &values, coords, w.as_deref());
-    let (chosen, table) = system.choose(options.smoothing)?;
-    let (smoothed, fit) = system.smoothed(chosen.lambda)?;
+    let (smoothed, fit, table) = system.fit(options.smoothing)?;
+    drop(system);
     let mut points = try_vec(n).map_err(oom)?;
     for (i, p) in curve.points.iter().enumerate() {
         let mut q = *p;
@@ -127,9 +127,7 @@ pub(super) fn fit_smoothed(
         ..options
     };
     let spline = if function {
-        let mut c = curve.clone();
-        c.points = points;
-        super::function::fit_function(&c, source_name, natural)?
+        super::function::function_spline(&points, &curve.lines, curve.dim, source_name, natural)?
     } else {
         CubicSpline::fit(&points, curve.dim, knots, natural)
             .map_err(|f| super::curve::fit_error(f, source_name, first_line, n))?

@@ -128,11 +128,12 @@ pub struct SmoothEval {
 
 /// The penalised system of one curve, built once and solved for any lambda.
 pub struct Penalised<'a> {
+    knots: &'a [f64],
     /// Values at the knots, `dim` per knot, interleaved.
     values: &'a [f64],
     dim: usize,
-    /// `h_i`.
-    h: Vec<f64>,
+    /// `1 / h_i`.
+    inv_h: Vec<f64>,
     /// `1 / w_i`.
     inv_w: Vec<f64>,
     /// `R`: diagonal and first superdiagonal (interior index a = knot a + 1).
@@ -149,6 +150,7 @@ pub struct Penalised<'a> {
 /// Scratch of one evaluation, reused between lambdas.
 #[derive(Default)]
 struct Work {
+    /// `1 / D[a]`.
     d: Vec<f64>,
     l1: Vec<f64>,
     l2: Vec<f64>,
@@ -161,7 +163,7 @@ impl<'a> Penalised<'a> {
     /// with `weights` (positive, finite; `None`: all 1). Needs at least
     /// [`MIN_SMOOTHING_POINTS`] knots (checked by the caller).
     pub fn new(
-        knots: &[f64],
+        knots: &'a [f64],
         values: &'a [f64],
         dim: usize,
         weights: Option<&[f64]>,
@@ -169,52 +171,67 @@ impl<'a> Penalised<'a> {
         let n = knots.len();
         let m = n - 2;
         let h: Vec<f64> = knots.windows(2).map(|w| w[1] - w[0]).collect();
+        let inv_h: Vec<f64> = h.iter().map(|h| 1.0 / h).collect();
         let inv_w: Vec<f64> = match weights {
             Some(w) => w.iter().map(|w| 1.0 / w).collect(),
             None => vec![1.0; n],
         };
+        // Column a of Q: 1/h_a, -(1/h_a + 1/h_{a+1}), 1/h_{a+1} at rows a, a+1, a+2.
+        let q = |a: usize| [inv_h[a], -inv_h[a] - inv_h[a + 1], inv_h[a + 1]];
+        let band = |a: usize| -> [f64; 5] {
+            let qa = q(a);
+            let iw = [inv_w[a], inv_w[a + 1], inv_w[a + 2]];
+            let p0 = qa[0] * qa[0] * iw[0] + qa[1] * qa[1] * iw[1] + qa[2] * qa[2] * iw[2];
+            let (r1, p1) = if a + 1 < m {
+                let qb = q(a + 1);
+                (
+                    h[a + 1] / 6.0,
+                    qa[1] * qb[0] * iw[1] + qa[2] * qb[1] * iw[2],
+                )
+            } else {
+                (0.0, 0.0)
+            };
+            let p2 = if a + 2 < m {
+                qa[2] * inv_h[a + 2] * iw[2]
+            } else {
+                0.0
+            };
+            [(h[a] + h[a + 1]) / 3.0, r1, p0, p1, p2]
+        };
         let mut s = Penalised {
+            knots,
             values,
             dim,
-            r0: Vec::with_capacity(m),
-            r1: Vec::with_capacity(m),
-            p0: Vec::with_capacity(m),
-            p1: Vec::with_capacity(m),
-            p2: Vec::with_capacity(m),
+            r0: vec![0.0; m],
+            r1: vec![0.0; m],
+            p0: vec![0.0; m],
+            p1: vec![0.0; m],
+            p2: vec![0.0; m],
             qty: Vec::with_capacity(m * dim),
-            h,
-            inv_w,
+            inv_h: Vec::new(),
+            inv_w: Vec::new(),
         };
-        let q = |h: &[f64], a: usize| [1.0 / h[a], -1.0 / h[a] - 1.0 / h[a + 1], 1.0 / h[a + 1]];
         for a in 0..m {
-            let qa = q(&s.h, a);
-            let iw = &s.inv_w[a..a + 3];
-            s.r0.push((s.h[a] + s.h[a + 1]) / 3.0);
-            s.r1.push(if a + 1 < m { s.h[a + 1] / 6.0 } else { 0.0 });
-            s.p0.push(qa[0] * qa[0] * iw[0] + qa[1] * qa[1] * iw[1] + qa[2] * qa[2] * iw[2]);
-            s.p1.push(if a + 1 < m {
-                let qb = q(&s.h, a + 1);
-                qa[1] * qb[0] * iw[1] + qa[2] * qb[1] * iw[2]
-            } else {
-                0.0
-            });
-            s.p2.push(if a + 2 < m {
-                qa[2] * q(&s.h, a + 2)[0] * iw[2]
-            } else {
-                0.0
-            });
+            [s.r0[a], s.r1[a], s.p0[a], s.p1[a], s.p2[a]] = band(a);
+        }
+        for a in 0..m {
             for k in 0..dim {
-                let y = |i: usize| values[i * dim + k];
-                let slope = |i: usize| (y(i + 1) - y(i)) / s.h[i];
-                s.qty.push(slope(a + 1) - slope(a));
+                let (y0, y1, y2) = (
+                    values[a * dim + k],
+                    values[(a + 1) * dim + k],
+                    values[(a + 2) * dim + k],
+                );
+                s.qty.push((y2 - y1) * inv_h[a + 1] - (y1 - y0) * inv_h[a]);
             }
         }
+        s.inv_h = inv_h;
+        s.inv_w = inv_w;
         s
     }
 
     /// Number of knots.
     pub fn knot_count(&self) -> usize {
-        self.h.len() + 1
+        self.inv_w.len()
     }
 
     /// The lambda where the roughness and the fit weigh alike (`tr R / tr P`): the scale
@@ -225,105 +242,6 @@ impl<'a> Penalised<'a> {
         if p > 0.0 { r / p } else { 1.0 }
     }
 
-    /// Factorises `M = R + lambda P = L D L^T` and solves for gamma into `w`.
-    fn solve(&self, lambda: f64, w: &mut Work) -> Result<()> {
-        let m = self.r0.len();
-        let dim = self.dim;
-        w.d.clear();
-        w.l1.clear();
-        w.l2.clear();
-        w.z.clear();
-        w.z.extend_from_slice(&self.qty);
-        for a in 0..m {
-            let (d1p, l1p) = if a >= 1 {
-                (w.d[a - 1], w.l1[a - 1])
-            } else {
-                (0.0, 0.0)
-            };
-            let (d2p, l2p) = if a >= 2 {
-                (w.d[a - 2], w.l2[a - 2])
-            } else {
-                (0.0, 0.0)
-            };
-            let d = self.r0[a] + lambda * self.p0[a] - d1p * l1p * l1p - d2p * l2p * l2p;
-            if !(d > 0.0 && d.is_finite()) {
-                return Err(Error::Fit(crate::error::FitFailure::NonFinite));
-            }
-            // L[a+1][a] and L[a+2][a].
-            let l2_prev = if a >= 1 { w.l2[a - 1] } else { 0.0 };
-            let l1 = (self.r1[a] + lambda * self.p1[a] - l2_prev * d1p * l1p) / d;
-            let l2 = lambda * self.p2[a] / d;
-            w.d.push(d);
-            w.l1.push(l1);
-            w.l2.push(l2);
-            for k in 0..dim {
-                let mut z = w.z[a * dim + k];
-                if a >= 1 {
-                    z -= l1p * w.z[(a - 1) * dim + k];
-                }
-                if a >= 2 {
-                    z -= w.l2[a - 2] * w.z[(a - 2) * dim + k];
-                }
-                w.z[a * dim + k] = z;
-            }
-        }
-        for a in (0..m).rev() {
-            for k in 0..dim {
-                let mut g = w.z[a * dim + k] / w.d[a];
-                if a + 1 < m {
-                    g -= w.l1[a] * w.z[(a + 1) * dim + k];
-                }
-                if a + 2 < m {
-                    g -= w.l2[a] * w.z[(a + 2) * dim + k];
-                }
-                w.z[a * dim + k] = g;
-            }
-        }
-        Ok(())
-    }
-
-    /// `tr(M^-1 P)` from the factors in `w` (Hutchinson and de Hoog): the band of
-    /// `S = M^-1` from the bottom up, `S[a][b] = delta_ab / D[a] - L1[a] S[a+1][b] -
-    /// L2[a] S[a+2][b]` for `b = a+2, a+1, a`.
-    fn trace(&self, w: &Work) -> f64 {
-        let m = self.r0.len();
-        // S[a+1][a+1], S[a+1][a+2] and S[a+2][a+2] of the rows below.
-        let (mut s11, mut s12, mut s22) = (0.0, 0.0, 0.0);
-        let mut tr = 0.0;
-        for a in (0..m).rev() {
-            let (l1, l2) = (w.l1[a], w.l2[a]);
-            let s02 = -l1 * s12 - l2 * s22;
-            let s01 = -l1 * s11 - l2 * s12;
-            let s00 = 1.0 / w.d[a] - l1 * s01 - l2 * s02;
-            tr += s00 * self.p0[a] + 2.0 * (s01 * self.p1[a] + s02 * self.p2[a]);
-            (s22, s11, s12) = (s11, s00, s01);
-        }
-        tr
-    }
-
-    /// `(W^-1 Q gamma)_i` for gamma in `w` (zero at the ends), knot i, coordinate k.
-    fn q_gamma(&self, w: &Work, i: usize, k: usize) -> f64 {
-        let n = self.knot_count();
-        let dim = self.dim;
-        let g = |j: usize| {
-            if j == 0 || j + 1 >= n {
-                0.0
-            } else {
-                w.z[(j - 1) * dim + k]
-            }
-        };
-        let mut v = -g(i)
-            * (if i >= 1 { 1.0 / self.h[i - 1] } else { 0.0 }
-                + if i + 1 < n { 1.0 / self.h[i] } else { 0.0 });
-        if i >= 1 {
-            v += g(i - 1) / self.h[i - 1];
-        }
-        if i + 1 < n {
-            v += g(i + 1) / self.h[i];
-        }
-        v * self.inv_w[i]
-    }
-
     /// The fit at `lambda`: df, RSS, rms and GCV; the smoothed values into `out` when
     /// given (`dim` per knot).
     fn eval_into(
@@ -332,33 +250,123 @@ impl<'a> Penalised<'a> {
         w: &mut Work,
         out: Option<&mut Vec<f64>>,
     ) -> Result<SmoothEval> {
-        let n = self.knot_count();
-        let dim = self.dim;
-        self.solve(lambda, w)?;
-        let df = n as f64 - lambda * self.trace(w);
-        let (mut rss, mut sq) = (0.0, 0.0);
+        match self.dim {
+            1 => self.eval_dim::<1>(lambda, w, out),
+            2 => self.eval_dim::<2>(lambda, w, out),
+            _ => self.eval_dim::<3>(lambda, w, out),
+        }
+    }
+
+    /// [`Penalised::eval_into`] for `D` coordinates, in three passes over the knots:
+    ///
+    /// 1. factorise `M = R + lambda P = L D L^T` (`L` unit lower triangular with two
+    ///    subdiagonals `l1`, `l2`) and forward-substitute every coordinate's `Q^T y`;
+    /// 2. back-substitute for gamma and, in the same pass, run the Hutchinson-de Hoog
+    ///    recurrence for the band of `S = M^-1` from the bottom up
+    ///    (`S[a][b] = delta_ab / D[a] - L1[a] S[a+1][b] - L2[a] S[a+2][b]`), summing
+    ///    `tr(S P)`;
+    /// 3. the residuals `lambda W^-1 Q gamma`, their sums, and the smoothed values.
+    fn eval_dim<const D: usize>(
+        &self,
+        lambda: f64,
+        w: &mut Work,
+        out: Option<&mut Vec<f64>>,
+    ) -> Result<SmoothEval> {
+        let m = self.r0.len();
+        let n = m + 2;
+        w.d.resize(m, 0.0);
+        w.l1.resize(m, 0.0);
+        w.l2.resize(m, 0.0);
+        w.z.resize(m * D, 0.0);
+        let (d, l1, l2) = (&mut w.d[..], &mut w.l1[..], &mut w.l2[..]);
+        let z = &mut w.z[..];
+        // Pass 1, carrying the two rows above: D[a-1], D[a-2], L[a][a-1], L[a][a-2] and
+        // L[a+1][a-1] (the row above's second subdiagonal, needed by this row's L1).
+        let (mut d1, mut d2) = (0.0f64, 0.0f64);
+        let (mut l1p, mut l2p, mut l2_above) = (0.0f64, 0.0f64, 0.0f64);
+        let (mut z1, mut z2) = ([0.0f64; D], [0.0f64; D]);
+        for a in 0..m {
+            let da = self.r0[a] + lambda * self.p0[a] - d1 * l1p * l1p - d2 * l2p * l2p;
+            if !(da > 0.0 && da.is_finite()) {
+                return Err(Error::Fit(crate::error::FitFailure::NonFinite));
+            }
+            let inv = 1.0 / da;
+            let la1 = (self.r1[a] + lambda * self.p1[a] - l2_above * d1 * l1p) * inv;
+            let la2 = lambda * self.p2[a] * inv;
+            let mut za = [0.0f64; D];
+            for k in 0..D {
+                za[k] = self.qty[a * D + k] - l1p * z1[k] - l2p * z2[k];
+            }
+            z[a * D..(a + 1) * D].copy_from_slice(&za);
+            (d[a], l1[a], l2[a]) = (inv, la1, la2);
+            // Row a + 1: L[a+1][a] = la1, L[a+1][a-1] = the row above's l2 (l2_above);
+            // and row a + 2's L[a+2][a] = la2.
+            l2p = l2_above;
+            l2_above = la2;
+            l1p = la1;
+            (d2, d1) = (d1, da);
+            (z2, z1) = (z1, za);
+        }
+        // Pass 2.
+        let (mut g1, mut g2) = ([0.0f64; D], [0.0f64; D]);
+        let (mut s11, mut s12, mut s22) = (0.0f64, 0.0f64, 0.0f64);
+        let mut tr = 0.0;
+        for a in (0..m).rev() {
+            let (la1, la2, inv_d) = (l1[a], l2[a], d[a]);
+            let mut ga = [0.0f64; D];
+            for k in 0..D {
+                ga[k] = z[a * D + k] * inv_d - la1 * g1[k] - la2 * g2[k];
+            }
+            z[a * D..(a + 1) * D].copy_from_slice(&ga);
+            (g2, g1) = (g1, ga);
+            let s02 = -la1 * s12 - la2 * s22;
+            let s01 = -la1 * s11 - la2 * s12;
+            let s00 = inv_d - la1 * s01 - la2 * s02;
+            tr += s00 * self.p0[a] + 2.0 * (s01 * self.p1[a] + s02 * self.p2[a]);
+            (s22, s11, s12) = (s11, s00, s01);
+        }
+        // Pass 3: r_i = lambda / w_i (g_{i-1} / h_{i-1} - g_i (1/h_{i-1} + 1/h_i) +
+        // g_{i+1} / h_i), gamma zero at both ends.
+        let gamma = |i: usize| -> [f64; D] {
+            let mut g = [0.0; D];
+            if i >= 1 && i + 1 < n {
+                g.copy_from_slice(&z[(i - 1) * D..i * D]);
+            }
+            g
+        };
+        let (mut rss, mut sq) = (0.0f64, 0.0f64);
         let mut out = out;
         if let Some(o) = out.as_deref_mut() {
             o.clear();
         }
+        let (mut before, mut here) = ([0.0f64; D], [0.0f64; D]);
+        let mut inv_h_before = 0.0;
         for i in 0..n {
-            for k in 0..dim {
-                let r = lambda * self.q_gamma(w, i, k);
-                rss += r * r / self.inv_w[i];
-                sq += r * r;
+            let after = gamma(i + 1);
+            let inv_h = if i + 1 < n { self.inv_h[i] } else { 0.0 };
+            let scale = lambda * self.inv_w[i];
+            let mut r2 = 0.0;
+            for k in 0..D {
+                let r = scale
+                    * (before[k] * inv_h_before - here[k] * (inv_h_before + inv_h)
+                        + after[k] * inv_h);
+                r2 += r * r;
                 if let Some(o) = out.as_deref_mut() {
-                    o.push(self.values[i * dim + k] - r);
+                    o.push(self.values[i * D + k] - r);
                 }
             }
+            rss += r2 / self.inv_w[i];
+            sq += r2;
+            (before, here, inv_h_before) = (here, after, inv_h);
         }
         let n_f = n as f64;
-        let gcv = (rss / n_f) / (1.0 - df / n_f).powi(2);
+        let df = n_f - lambda * tr;
         Ok(SmoothEval {
             lambda,
             df,
             rss,
             rms: (sq / n_f).sqrt(),
-            gcv,
+            gcv: (rss / n_f) / (1.0 - df / n_f).powi(2),
         })
     }
 
@@ -378,14 +386,47 @@ impl<'a> Penalised<'a> {
     /// The lambda that `target` asks for, with its figures, and the GCV table of the
     /// search (lambda, GCV) for `--smooth auto` (empty otherwise).
     pub fn choose(&self, target: Smoothing) -> Result<(SmoothEval, Vec<SmoothEval>)> {
-        let n = self.knot_count();
+        self.choose_with(target, &mut Work::default())
+    }
+
+    /// The smoothed values (`dim` per knot) of the lambda `target` asks for, its figures,
+    /// and the GCV table of `--smooth auto`: [`Penalised::choose`] and
+    /// [`Penalised::smoothed`] in one, sharing their scratch memory.
+    pub fn fit(&self, target: Smoothing) -> Result<(Vec<f64>, SmoothEval, Vec<SmoothEval>)> {
         let mut w = Work::default();
+        let (lambda, table) = match target {
+            Smoothing::Interpolate => (0.0, Vec::new()),
+            Smoothing::Lambda(l) => (l, Vec::new()),
+            _ => {
+                let (e, table) = self.choose_with(target, &mut w)?;
+                (e.lambda, table)
+            }
+        };
+        let mut out = Vec::with_capacity(self.values.len());
+        let e = self.eval_into(lambda, &mut w, Some(&mut out))?;
+        Ok((out, e, table))
+    }
+
+    fn choose_with(
+        &self,
+        target: Smoothing,
+        w: &mut Work,
+    ) -> Result<(SmoothEval, Vec<SmoothEval>)> {
+        let n = self.knot_count();
         let scale = self.scale();
-        // log10 lambda from scale 1e-6 (df near n) to where df is within 1e-3 of the line
-        // (the band of interest grows as n^4: a long series needs a large lambda to bend).
+        // log10 lambda from scale 1e-6 (df near n) to where df is near the line's 2 (the
+        // band of interest grows as n^4: a long series needs a large lambda to bend).
         let lo = scale.log10() - 6.0;
         let hi = scale.log10() + 4.0 * (n as f64).log10() + 6.0;
-        let mut at = |x: f64| self.eval_into(10f64.powf(x), &mut w, None);
+        let mut at = |x: f64| self.eval_into(10f64.powf(x), w, None);
+        let beyond = |what: String, e: &SmoothEval| {
+            Error::InvalidOption(format!(
+                "--smooth {what} asks for a smoother curve than double precision can solve for these {n} points: the smoothest it reaches has df = {}, rms residual {} (lambda = {}); give a larger df or smaller rms, or fewer points",
+                crate::util::numfmt::fmt_sig6(e.df),
+                crate::util::numfmt::fmt_sig6(e.rms),
+                crate::util::numfmt::fmt_sig6(e.lambda)
+            ))
+        };
         match target {
             Smoothing::Interpolate => Ok((self.eval(0.0)?, Vec::new())),
             Smoothing::Lambda(l) => Ok((self.eval(l)?, Vec::new())),
@@ -399,23 +440,84 @@ impl<'a> Penalised<'a> {
                     return Ok((self.eval(0.0)?, Vec::new()));
                 }
                 // df falls from n to 2 as lambda grows.
-                let e = root(&mut at, lo, hi, |e| e.df - v, -1.0)?;
-                Ok((e, Vec::new()))
+                let (top, smoothest) = reachable(&mut at, lo, hi)?;
+                if v < smoothest.df {
+                    return Err(beyond(format!("df={v}"), &smoothest));
+                }
+                Ok((root(&mut at, lo, top, |e| e.df - v, -1.0)?, Vec::new()))
             }
             Smoothing::Rms(v) => {
-                let line = at(hi + 6.0)?;
-                if v >= line.rms {
+                let line = self.line_rms();
+                if v >= line {
                     return Err(Error::InvalidOption(format!(
                         "--smooth rms={v} is at least the straight line's rms residual ({}): no curve is that rough",
-                        crate::util::numfmt::fmt_sig6(line.rms)
+                        crate::util::numfmt::fmt_sig6(line)
                     )));
                 }
-                let e = root(&mut at, lo, hi + 6.0, |e| (e.rms / v).ln(), 1.0)?;
+                let (top, smoothest) = reachable(&mut at, lo, hi + 6.0)?;
+                if v > smoothest.rms {
+                    return Err(beyond(format!("rms={v}"), &smoothest));
+                }
+                let e = root(&mut at, lo, top, |e| (e.rms / v).ln(), 1.0)?;
                 Ok((e, Vec::new()))
             }
             Smoothing::Gcv => gcv_search(&mut at, lo, hi),
         }
     }
+
+    /// The rms residual of the weighted least-squares line of every coordinate, the limit
+    /// of `lambda -> infinity`.
+    fn line_rms(&self) -> f64 {
+        let n = self.knot_count();
+        let t = self.knots;
+        let sw: f64 = self.inv_w.iter().map(|iw| 1.0 / iw).sum();
+        let mean = |f: &dyn Fn(usize) -> f64| -> f64 {
+            (0..n).map(|i| f(i) / self.inv_w[i]).sum::<f64>() / sw
+        };
+        let mt = mean(&|i| t[i]);
+        let stt: f64 = (0..n).map(|i| (t[i] - mt).powi(2) / self.inv_w[i]).sum();
+        let mut sq = 0.0;
+        for k in 0..self.dim {
+            let y = |i: usize| self.values[i * self.dim + k];
+            let my = mean(&|i| y(i));
+            let sty: f64 = (0..n)
+                .map(|i| (t[i] - mt) * (y(i) - my) / self.inv_w[i])
+                .sum();
+            let slope = sty / stt;
+            sq += (0..n)
+                .map(|i| (y(i) - my - slope * (t[i] - mt)).powi(2))
+                .sum::<f64>();
+        }
+        (sq / n as f64).sqrt()
+    }
+}
+
+/// The largest log10 lambda up to `hi` whose system double precision still solves, and
+/// its fit: `hi` itself, or the boundary found by bisection from `lo` (to 0.01 decade).
+/// Past it the penalty's rows swamp the fit's in the factorisation (the system's condition
+/// grows as lambda n^4), and a pivot is lost.
+fn reachable(
+    at: &mut dyn FnMut(f64) -> Result<SmoothEval>,
+    lo: f64,
+    hi: f64,
+) -> Result<(f64, SmoothEval)> {
+    let lost = |e: &Error| matches!(e, Error::Fit(crate::error::FitFailure::NonFinite));
+    match at(hi) {
+        Ok(e) => return Ok((hi, e)),
+        Err(e) if !lost(&e) => return Err(e),
+        Err(_) => {}
+    }
+    let (mut good, mut bad) = (lo, hi);
+    let mut best = at(lo)?;
+    while bad - good > 0.01 {
+        let mid = 0.5 * (good + bad);
+        match at(mid) {
+            Ok(e) => (good, best) = (mid, e),
+            Err(e) if lost(&e) => bad = mid,
+            Err(e) => return Err(e),
+        }
+    }
+    Ok((good, best))
 }
 
 /// The root in log10 lambda of `f(eval)`, increasing (`sign` 1) or decreasing (-1) in
@@ -471,48 +573,60 @@ fn root(
     Ok(best)
 }
 
-/// The GCV minimum: GCV on a grid of half decades of lambda, then golden-section search
-/// between the neighbours of the grid's least, to 1e-6 in log10 lambda. The table is the
-/// grid and the search points, by lambda.
+/// The GCV minimum: GCV at every decade of lambda from `lo` up, until df is within 0.01
+/// of the straight line's 2 (or `hi`, or the last lambda double precision solves), then golden-section search between the neighbours
+/// of the least, to 1e-4 in log10 lambda (GCV is flat there: its value is then within
+/// about 1e-8 of the minimum's). The table is every lambda tried, by lambda.
 fn gcv_search(
     at: &mut dyn FnMut(f64) -> Result<SmoothEval>,
     lo: f64,
     hi: f64,
 ) -> Result<(SmoothEval, Vec<SmoothEval>)> {
-    let steps = ((hi - lo) / 0.5).ceil() as usize;
-    let mut table = Vec::with_capacity(steps + 40);
-    for s in 0..=steps {
-        table.push(at(lo + (hi - lo) * s as f64 / steps as f64)?);
+    let mut grid: Vec<(f64, SmoothEval)> = Vec::new();
+    let mut x = lo;
+    loop {
+        let e = match at(x) {
+            Ok(e) => e,
+            // Past what double precision solves: the search ends at the last it did.
+            Err(Error::Fit(crate::error::FitFailure::NonFinite)) if !grid.is_empty() => break,
+            Err(e) => return Err(e),
+        };
+        let last = e.df < 2.01 || x >= hi;
+        grid.push((x, e));
+        if last {
+            break;
+        }
+        x += 1.0;
     }
-    let least = (0..table.len())
-        .min_by(|&i, &j| table[i].gcv.total_cmp(&table[j].gcv))
+    let least = (0..grid.len())
+        .min_by(|&i, &j| grid[i].1.gcv.total_cmp(&grid[j].1.gcv))
         .unwrap_or(0);
-    let x = |i: usize| lo + (hi - lo) * i as f64 / steps as f64;
-    let (mut a, mut b) = (x(least.saturating_sub(1)), x((least + 1).min(steps)));
+    let (mut a, mut b) = (
+        grid[least.saturating_sub(1)].0,
+        grid[(least + 1).min(grid.len() - 1)].0,
+    );
+    let mut table: Vec<SmoothEval> = grid.iter().map(|g| g.1.clone()).collect();
     const PHI: f64 = 0.618_033_988_749_894_8;
     let mut c = b - PHI * (b - a);
     let mut d = a + PHI * (b - a);
     let (mut ec, mut ed) = (at(c)?, at(d)?);
-    while b - a > 1e-6 {
+    table.extend([ec.clone(), ed.clone()]);
+    while b - a > 1e-4 {
         if ec.gcv <= ed.gcv {
-            b = d;
-            d = c;
-            ed = ec;
+            (b, d, ed) = (d, c, ec);
             c = b - PHI * (b - a);
             ec = at(c)?;
             table.push(ec.clone());
         } else {
-            a = c;
-            c = d;
-            ec = ed;
+            (a, c, ec) = (c, d, ed);
             d = a + PHI * (b - a);
             ed = at(d)?;
             table.push(ed.clone());
         }
     }
     let mut best = if ec.gcv <= ed.gcv { ec } else { ed };
-    if table[least].gcv < best.gcv {
-        best = table[least].clone();
+    if grid[least].1.gcv < best.gcv {
+        best = grid[least].1.clone();
     }
     table.sort_by(|p, q| p.lambda.total_cmp(&q.lambda));
     Ok((best, table))
