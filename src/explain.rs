@@ -292,6 +292,9 @@ fn explain_curve(out: &mut Out, ci: usize, c: &FittedCurve, source: &str, o: &Ex
         return;
     };
     parameter_note(out, opts.parameterization);
+    if let Some(sm) = &c.smoothing {
+        smoothing_section(out, sm, s.knots().len());
+    }
     if is_article_example(s) {
         out.note(
             "these are the reference article's six points. Its worked example solves only the first \
@@ -331,6 +334,59 @@ fn parameter_note(out: &mut Out, p: Parameterization) {
         ),
     };
     out.para(text, formula);
+}
+
+/// `--smooth`: the penalised problem, its banded system, the chosen lambda and, for
+/// `--smooth auto`, the GCV table of the search.
+fn smoothing_section(out: &mut Out, sm: &crate::fit::SmoothingReport, n: usize) {
+    let f = crate::util::numfmt::fmt_sig6;
+    out.heading(1, "Smoothing");
+    out.para(
+        "A smoothing spline: the cubic spline with knots at every t_n that minimises the weighted \
+         squared distance to the points plus lambda times its roughness (scipy's \
+         make_smoothing_spline; every coordinate shares one lambda).",
+        "\\sum_n w_n |P_n - f(t_n)|^2 + \\lambda \\int |f''(t)|^2 dt",
+    );
+    out.para(
+        "Its second derivatives gamma at the interior knots solve a pentadiagonal system \
+         (Reinsch 1967), with Q the second divided differences (1/h_{n-1}, -1/h_{n-1} - 1/h_n, \
+         1/h_n down column n), R tridiagonal ((h_{n-1} + h_n)/3 on the diagonal, h_n/6 beside it) \
+         and W the weights; the smoothed values are g. df is the trace of the influence matrix, \
+         from the band of the inverse (Hutchinson and de Hoog 1985).",
+        "(R + \\lambda Q^T W^{-1} Q) \\gamma = Q^T y, \\quad g = y - \\lambda W^{-1} Q \\gamma, \\quad GCV = \\frac{RSS/N}{(1 - df/N)^2}",
+    );
+    out.table(
+        &["method", "lambda", "df", "GCV", "RSS", "rms residual", "N"].map(String::from),
+        &[vec![
+            sm.method.to_string(),
+            f(sm.lambda),
+            f(sm.df),
+            f(sm.gcv),
+            f(sm.rss),
+            f(sm.rms),
+            n.to_string(),
+        ]],
+    );
+    if !sm.table.is_empty() {
+        out.para(
+            "GCV over the lambdas the search tried (a decade apart, then Brent's steps around \
+             the least); the chosen lambda (<) has the least GCV.",
+            "\\lambda^* = \\arg\\min_\\lambda GCV(\\lambda)",
+        );
+        let rows: Vec<Vec<String>> = sm
+            .table
+            .iter()
+            .map(|e| {
+                let mark = if e.lambda == sm.lambda { " <" } else { "" };
+                vec![f(e.lambda), f(e.df), format!("{}{mark}", f(e.gcv))]
+            })
+            .collect();
+        out.table(&["lambda", "df", "GCV"].map(String::from), &rows);
+    }
+    out.note(
+        "the system below is the natural interpolating spline through the smoothed values g: \
+         the smoothing spline itself.",
+    );
 }
 
 fn is_article_example(s: &CubicSpline) -> bool {

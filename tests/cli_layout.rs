@@ -455,7 +455,7 @@ fn aspect_auto_fills_when_equal_scales_would_leave_most_of_the_plot_empty() {
 fn the_readme_figure_pictures_are_what_their_commands_make() {
     let dir = tempfile::tempdir().unwrap();
     let mut updated = Vec::new();
-    let cases: [(&str, &[&str]); 8] = [
+    let cases: [(&str, &[&str]); 9] = [
         (
             "examples/journal_8x6cm.png",
             &[
@@ -520,6 +520,29 @@ fn the_readme_figure_pictures_are_what_their_commands_make() {
                 "temperature (°C)",
                 "--size",
                 "16cmx6cm",
+                "--dpi",
+                "150",
+            ],
+        ),
+        (
+            "examples/nile_smooth.png",
+            &[
+                "examples/nile.csv",
+                "--param",
+                "x",
+                "--smooth",
+                "auto",
+                "--residuals",
+                "--axes",
+                "--legend",
+                "--xlabel",
+                "year",
+                "--ylabel",
+                "flow ($10^8$ m$^3$)",
+                "--title",
+                "Nile at Aswan, smoothed by GCV",
+                "--size",
+                "16cmx8cm",
                 "--dpi",
                 "150",
             ],

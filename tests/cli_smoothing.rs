@@ -218,3 +218,38 @@ fn a_column_read_twice_reads_on_every_row() {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// `explain --smooth auto` shows the penalised system, the chosen lambda and the GCV table
+/// whose least is marked.
+#[test]
+fn explain_shows_the_penalised_system_and_the_gcv_table() {
+    let out = ok(&run(&[
+        "explain",
+        "examples/nile.csv",
+        "--param",
+        "x",
+        "--smooth",
+        "auto",
+    ]));
+    assert!(
+        out.contains("(R + lambda Q^T W^{-1} Q) gamma = Q^T y"),
+        "{out}"
+    );
+    assert!(out.contains("method   lambda"), "{out}");
+    let marked: Vec<&str> = out.lines().filter(|l| l.ends_with(" <")).collect();
+    assert_eq!(marked.len(), 1, "{out}");
+    let out = ok(&run(&[
+        "explain",
+        "examples/nile.csv",
+        "--param",
+        "x",
+        "--smooth",
+        "df=5",
+        "--format",
+        "markdown",
+    ]));
+    assert!(
+        out.contains("## Smoothing") || out.contains("### Smoothing"),
+        "{out}"
+    );
+}

@@ -110,6 +110,18 @@ class Spline:
         return self._s.coefficients
 
     @property
+    def smoothing(self) -> Optional[dict]:
+        """A smoothing spline's figures: ``method``, ``lambda``, ``df``, ``gcv``, ``rss``,
+        ``rms``; ``None`` for an interpolating spline."""
+        return self._s.smoothing
+
+    @property
+    def residuals(self) -> Optional[np.ndarray]:
+        """A smoothing spline's residuals (measured minus fitted), shape (N, dim); ``None``
+        for an interpolating spline (which goes through its points)."""
+        return self._s.residuals
+
+    @property
     def segments(self) -> int:
         """The number of segments N."""
         return len(self._s.knots) - 1
@@ -178,14 +190,22 @@ def fit(
     start_tangent: Optional[Sequence[float]] = None,
     end_tangent: Optional[Sequence[float]] = None,
     t: Optional[Sequence[float]] = None,
+    smooth: Optional[str] = None,
+    weights: Optional[Sequence[float]] = None,
 ) -> Spline:
     """Fits a parametric cubic spline through ``points`` ((N, 2) or (N, 3)).
 
-    ``param``: ``uniform`` (t = 0..N-1), ``chord``, ``centripetal``; or give the knots as
+    ``param``: ``uniform`` (t = 0..N-1), ``chord``, ``centripetal``, ``x`` (y as a function
+    of x, scipy's ``CubicSpline(x, y)``: x must increase strictly); or give the knots as
     ``t``. ``bc``: ``natural``, ``not-a-knot``, ``clamped`` (with ``start_tangent`` and
     ``end_tangent``, dP/dt at the ends) or ``periodic`` (the same as ``closed=True``: a
     closed curve, the last point joined to the first). Consecutive duplicate points are
     merged where chord or centripetal knots need distinct points, with a warning.
+
+    ``smooth``: a smoothing spline instead of interpolation, as ``--smooth``: ``"auto"``
+    (lambda by generalised cross-validation), ``"lambda=V"``, ``"df=V"`` or ``"rms=V"``;
+    ``weights`` (one positive number per point) weight it. The result's
+    :attr:`Spline.smoothing` and :attr:`Spline.residuals` say what was chosen.
     """
     a = _points(points)
     native, said = _native.fit(
@@ -196,6 +216,8 @@ def fit(
         None if start_tangent is None else [float(x) for x in start_tangent],
         None if end_tangent is None else [float(x) for x in end_tangent],
         None if t is None else [float(x) for x in t],
+        smooth,
+        None if weights is None else [float(x) for x in weights],
     )
     _say(((w, False) for w in said))
     return Spline(native)
@@ -254,9 +276,10 @@ class Figure:
     Every figure option of the CLI is a keyword (``size="16cmx12cm"``, ``dpi=300``,
     ``axes=True``, ``marker="none"``, ``xlim=(0, 10)``, ``stroke_width="1pt"``...: the same
     table, defaults and checks; ``splinefig style --default`` lists them). ``style`` is a
-    style file; ``param``, ``bc`` and ``closed`` say how points are fitted, with the CLI's
-    defaults (``uniform``, ``natural``: the same options give the same bytes as
-    ``splinefig render``; :func:`fit` defaults to ``centripetal``). In Jupyter a figure
+    style file; ``param``, ``bc``, ``closed`` and ``smooth`` (as ``--smooth``: ``"auto"``,
+    ``"df=7"``...) say how points are fitted, with the CLI's defaults (``uniform``,
+    ``natural``, no smoothing: the same options give the same bytes as ``splinefig
+    render``; :func:`fit` defaults to ``centripetal``). In Jupyter a figure
     shows itself.
     """
 
@@ -267,12 +290,13 @@ class Figure:
         param: str = "uniform",
         bc: str = "natural",
         closed: bool = False,
+        smooth: Optional[str] = None,
         **options: Any,
     ) -> None:
         self._curves: list = []
         self._settings: list = []
         self._style = None if style is None else os.fspath(style)
-        self._fit = (param, bc, bool(closed))
+        self._fit = (param, bc, bool(closed), smooth)
         self._file: Optional[str] = None
         self._read: dict = {}
         self.set(**options)
@@ -324,7 +348,7 @@ class Figure:
 
     def render(self, format: str = "png") -> bytes:
         """The figure's bytes: ``png``, ``svg`` or ``pdf``."""
-        param, bc, closed = self._fit
+        param, bc, closed, smooth = self._fit
         data, said = _native.render(
             self._curves,
             self._settings,
@@ -335,6 +359,7 @@ class Figure:
             param=param,
             bc=bc,
             closed=closed,
+            smooth=smooth,
         )
         _say(said)
         return data

@@ -58,7 +58,7 @@ fn format_of(name: &str) -> PyResult<OutputFormat> {
 /// file `points_file` (read with `read`'s options) first if given. Returns the bytes of
 /// `format` and what the figure said as (text, is_note).
 #[pyfunction]
-#[pyo3(signature = (curves, settings, format, style_file=None, points_file=None, read=None, param="uniform", bc="natural", closed=false))]
+#[pyo3(signature = (curves, settings, format, style_file=None, points_file=None, read=None, param="uniform", bc="natural", closed=false, smooth=None))]
 #[allow(clippy::too_many_arguments)]
 fn render<'py>(
     py: Python<'py>,
@@ -71,10 +71,16 @@ fn render<'py>(
     param: &str,
     bc: &str,
     closed: bool,
+    smooth: Option<String>,
 ) -> PyResult<Rendered<'py>> {
     let format = format_of(format)?;
     let read = read_options(read)?;
-    let fit = fit_options(param, bc, closed, None, None, 2)?;
+    let mut fit = fit_options(param, bc, closed, None, None, 2)?;
+    if let Some(spec) = &smooth {
+        fit.smoothing = spec
+            .parse()
+            .map_err(|e: String| crate::OptionError::new_err(e.replace("--smooth", "smooth=")))?;
+    }
     let mut given = Vec::with_capacity(curves.len());
     for (data, name, color) in &curves {
         given.push((curve_in(data)?, style_of(name.clone(), color.clone())?));

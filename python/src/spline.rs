@@ -18,6 +18,8 @@ const SOURCE: &str = "points";
 #[pyclass(name = "_Spline", module = "splinefig._splinefig", frozen)]
 pub struct PySpline {
     pub(crate) inner: CubicSpline,
+    /// What a smoothing fit chose, with the measured points.
+    pub(crate) smoothing: Option<splinefig::fit::SmoothingReport>,
 }
 
 fn parameterization(name: &str) -> PyResult<Parameterization> {
@@ -84,6 +86,7 @@ pub(crate) fn fit_options(
     Ok(FitOptions {
         parameterization: parameterization(param)?,
         end_condition,
+        ..FitOptions::default()
     })
 }
 
@@ -106,7 +109,7 @@ pub(crate) fn curve_of(points: &PyReadonlyArray2<'_, f64>) -> PyResult<Curve> {
 }
 
 #[pyfunction]
-#[pyo3(signature = (points, param, bc, closed, start_tangent=None, end_tangent=None, t=None))]
+#[pyo3(signature = (points, param, bc, closed, start_tangent=None, end_tangent=None, t=None, smooth=None, weights=None))]
 #[allow(clippy::too_many_arguments)]
 fn fit(
     py: Python<'_>,
@@ -117,6 +120,8 @@ fn fit(
     start_tangent: Option<Vec<f64>>,
     end_tangent: Option<Vec<f64>>,
     t: Option<Vec<f64>>,
+    smooth: Option<String>,
+    weights: Option<Vec<f64>>,
 ) -> PyResult<(PySpline, Vec<String>)> {
     let mut curve = curve_of(&points)?;
     // Knots given as t= are the parameterization: with the default param they replace it,
@@ -130,7 +135,16 @@ fn fit(
         }
         (None, p) => p,
     };
-    let options = fit_options(param, bc, closed, start_tangent, end_tangent, curve.dim)?;
+    let mut options = fit_options(param, bc, closed, start_tangent, end_tangent, curve.dim)?;
+    if let Some(spec) = &smooth {
+        options.smoothing = spec
+            .parse()
+            .map_err(|e: String| OptionError::new_err(e.replace("--smooth", "smooth=")))?;
+    } else if weights.is_some() {
+        return Err(OptionError::new_err(
+            "weights= weights the points of a smoothing spline: give smooth= too",
+        ));
+    }
     if let Some(t) = t {
         if t.len() != curve.points.len() {
             return Err(OptionError::new_err(format!(
@@ -143,11 +157,15 @@ fn fit(
     } else if options.parameterization == Parameterization::Column {
         return Err(OptionError::new_err("param=\"column\" needs t="));
     }
-    let fitted = guard(py, move || fit_curve(&curve, SOURCE, options))?;
+    let fitted = guard(py, move || match smooth {
+        Some(_) => splinefig::fit::smooth_curve(&curve, SOURCE, options, weights.as_deref()),
+        None => fit_curve(&curve, SOURCE, options),
+    })?;
     let warnings = fitted.warnings.iter().map(|w| w.to_string()).collect();
     Ok((
         PySpline {
             inner: fitted.spline,
+            smoothing: fitted.smoothing.map(|b| *b),
         },
         warnings,
     ))
@@ -165,6 +183,36 @@ fn rows_to_array<'py>(py: Python<'py>, rows: &[[f64; 3]], dim: usize) -> Bound<'
 
 #[pymethods]
 impl PySpline {
+    /// A smoothing spline's figures (method, lambda, df, gcv, rss, rms), or None.
+    #[getter]
+    fn smoothing<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(sm) = &self.smoothing else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("method", sm.method)?;
+        for (k, v) in [
+            ("lambda", sm.lambda),
+            ("df", sm.df),
+            ("gcv", sm.gcv),
+            ("rss", sm.rss),
+            ("rms", sm.rms),
+        ] {
+            d.set_item(k, v)?;
+        }
+        Ok(Some(d))
+    }
+
+    /// A smoothing spline's residuals, measured minus fitted, (N, dim); None otherwise.
+    #[getter]
+    fn residuals<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
+        let sm = self.smoothing.as_ref()?;
+        let rows: Vec<[f64; 3]> = (0..sm.measured.len())
+            .map(|i| sm.residual(&self.inner, i))
+            .collect();
+        Some(rows_to_array(py, &rows, self.inner.dim()))
+    }
+
     /// 2 or 3.
     #[getter]
     fn dim(&self) -> usize {

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.interpolate import CubicSpline
+from scipy.interpolate import CubicSpline, make_smoothing_spline
 
 import splinefig
 
@@ -140,3 +140,22 @@ def test_bad_input_raises_splinefig_errors():
         splinefig.fit([[0, 0], [np.nan, 1], [2, 0]])
     with pytest.raises(splinefig.LimitError):
         splinefig.fit([[0, 0], [1e6, 1e6], [2e6, 0]]).flatten(1e-300)
+
+
+def test_smoothing_matches_scipy_and_reports_what_it_chose():
+    """smooth="lambda=V" with param="x" is scipy's make_smoothing_spline(x, y, w, lam)."""
+    rng = np.random.default_rng(7)
+    x = np.sort(rng.uniform(0, 5, 50))
+    y = np.sin(2 * x) + rng.normal(0, 0.1, 50)
+    w = rng.uniform(0.5, 2.0, 50)
+    s = splinefig.fit(np.column_stack([x, y]), param="x", smooth="lambda=0.01", weights=w)
+    want = make_smoothing_spline(x, y, w=w, lam=0.01)(x)
+    got = s(x)[:, 1]
+    assert np.max(np.abs(got - want)) < 1e-9 * np.ptp(y)
+    assert s.smoothing["method"] == "lambda" and s.smoothing["lambda"] == 0.01
+    assert np.allclose(s.residuals[:, 1], y - got, atol=1e-12)
+    auto = splinefig.fit(np.column_stack([x, y]), param="x", smooth="df=6")
+    assert abs(auto.smoothing["df"] - 6) < 1e-6
+    assert splinefig.fit(np.column_stack([x, y]), param="x").smoothing is None
+    with pytest.raises(splinefig.OptionError):
+        splinefig.fit(np.column_stack([x, y]), smooth="df=1")

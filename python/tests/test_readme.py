@@ -16,8 +16,18 @@ def blocks():
     return re.findall(r"```python\n(.*?)```\n", text, re.S)
 
 
-def test_the_section_has_its_three_blocks():
-    assert len(blocks()) == 3
+def test_the_section_has_its_four_blocks():
+    assert len(blocks()) == 4
+
+
+def test_the_smoothing_block_runs(tmp_path, monkeypatch, capsys):
+    script = tmp_path / "noisy.py"
+    script.write_text(blocks()[3])
+    monkeypatch.chdir(tmp_path)
+    runpy.run_path(str(script), run_name="__main__")
+    assert (tmp_path / "noisy.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    out = capsys.readouterr().out
+    assert "df = " in out and "largest residual" in out
 
 
 def test_the_matplotlib_block_runs(tmp_path, monkeypatch):

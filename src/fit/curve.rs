@@ -213,6 +213,63 @@ fn interpolating_curve(
     });
     Ok(done(spline, lines, labels, warnings))
 }
+/// The smoothing spline of `curve` (`options.smoothing` says which lambda) with a weight
+/// per point (`None`: all 1), as [`fit_curve`] makes it for unit weights.
+///
+/// # Errors
+/// As [`fit_curve`]; also a weight count other than the points', and a weight that is not
+/// a positive finite number.
+///
+/// ```
+/// use splinefig::{FitOptions, Parameterization, Smoothing, input::Curve, fit::smooth_curve};
+/// let pts: Vec<[f64; 3]> = (0..20).map(|i| [i as f64, (i % 3) as f64, 0.0]).collect();
+/// let curve = Curve::new(pts, 2);
+/// let options = FitOptions { parameterization: Parameterization::X, smoothing: Smoothing::Df(4.0), ..Default::default() };
+/// let w = vec![1.0; 20];
+/// let fitted = smooth_curve(&curve, "pts", options, Some(&w))?;
+/// assert!((fitted.smoothing.unwrap().df - 4.0).abs() < 1e-6);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
+pub fn smooth_curve(
+    curve: &Curve,
+    source_name: &str,
+    options: FitOptions,
+    weights: Option<&[f64]>,
+) -> Result<FittedCurve> {
+    let by_line: Option<Vec<(usize, f64)>> = match weights {
+        None => None,
+        Some(w) if w.len() != curve.points.len() => {
+            return Err(Error::InvalidOption(format!(
+                "{source_name}: {} weights for {} points",
+                w.len(),
+                curve.points.len()
+            )));
+        }
+        Some(w) => {
+            if let Some(i) = w.iter().position(|w| !(*w > 0.0 && w.is_finite())) {
+                return Err(Error::Numeric {
+                    source_name: source_name.to_string(),
+                    line: curve.lines.get(i).copied().unwrap_or(i + 1),
+                    message: format!("weights must be positive finite numbers, not {}", w[i]),
+                });
+            }
+            let mut v: Vec<(usize, f64)> =
+                curve.lines.iter().copied().zip(w.iter().copied()).collect();
+            v.sort_by_key(|p| p.0);
+            Some(v)
+        }
+    };
+    let options = if options.smoothing == Smoothing::Interpolate {
+        FitOptions {
+            smoothing: Smoothing::Lambda(0.0),
+            ..options
+        }
+    } else {
+        options
+    };
+    smoothed_curve(curve, source_name, options, by_line.as_deref())
+}
+
 /// The smoothing spline of one curve (`--smooth`), with the file's weights by line.
 pub(super) fn smoothed_curve(
     curve: &Curve,

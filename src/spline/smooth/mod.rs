@@ -439,12 +439,17 @@ impl<'a> Penalised<'a> {
                 if v >= n as f64 - 1e-12 {
                     return Ok((self.eval(0.0)?, Vec::new()));
                 }
-                // df falls from n to 2 as lambda grows.
+                // df falls from n to 2 as lambda grows; a df near n needs a smaller lambda
+                // than the usual lower end.
                 let (top, smoothest) = reachable(&mut at, lo, hi)?;
                 if v < smoothest.df {
                     return Err(beyond(format!("df={v}"), &smoothest));
                 }
-                Ok((root(&mut at, lo, top, |e| e.df - v, -1.0)?, Vec::new()))
+                let mut low = lo;
+                while at(low)?.df < v && low > lo - 60.0 {
+                    low -= 6.0;
+                }
+                Ok((root(&mut at, low, top, |e| e.df - v, -1.0)?, Vec::new()))
             }
             Smoothing::Rms(v) => {
                 let line = self.line_rms();
@@ -461,7 +466,9 @@ impl<'a> Penalised<'a> {
                 let e = root(&mut at, lo, top, |e| (e.rms / v).ln(), 1.0)?;
                 Ok((e, Vec::new()))
             }
-            Smoothing::Gcv => gcv_search(&mut at, lo, hi),
+            // Below scale 1e-3 df is within a few per cent of n: no minimum lies there
+            // that the grid's first point does not stand for.
+            Smoothing::Gcv => gcv_search(&mut at, lo + 3.0, hi),
         }
     }
 
@@ -601,35 +608,92 @@ fn gcv_search(
     let least = (0..grid.len())
         .min_by(|&i, &j| grid[i].1.gcv.total_cmp(&grid[j].1.gcv))
         .unwrap_or(0);
-    let (mut a, mut b) = (
+    let (a, b) = (
         grid[least.saturating_sub(1)].0,
         grid[(least + 1).min(grid.len() - 1)].0,
     );
     let mut table: Vec<SmoothEval> = grid.iter().map(|g| g.1.clone()).collect();
-    const PHI: f64 = 0.618_033_988_749_894_8;
-    let mut c = b - PHI * (b - a);
-    let mut d = a + PHI * (b - a);
-    let (mut ec, mut ed) = (at(c)?, at(d)?);
-    table.extend([ec.clone(), ed.clone()]);
-    while b - a > 1e-4 {
-        if ec.gcv <= ed.gcv {
-            (b, d, ed) = (d, c, ec);
-            c = b - PHI * (b - a);
-            ec = at(c)?;
-            table.push(ec.clone());
-        } else {
-            (a, c, ec) = (c, d, ed);
-            d = a + PHI * (b - a);
-            ed = at(d)?;
-            table.push(ed.clone());
-        }
-    }
-    let mut best = if ec.gcv <= ed.gcv { ec } else { ed };
-    if grid[least].1.gcv < best.gcv {
-        best = grid[least].1.clone();
-    }
+    let best = brent(at, a, b, grid[least].clone(), &mut table)?;
     table.sort_by(|p, q| p.lambda.total_cmp(&q.lambda));
     Ok((best, table))
+}
+
+/// Brent's minimisation of GCV over log10 lambda in `[a, b]`, from the best point so far
+/// (`x0`, evaluated), to 1e-4; every evaluation is added to `table`.
+fn brent(
+    at: &mut dyn FnMut(f64) -> Result<SmoothEval>,
+    a: f64,
+    b: f64,
+    x0: (f64, SmoothEval),
+    table: &mut Vec<SmoothEval>,
+) -> Result<SmoothEval> {
+    const CGOLD: f64 = 0.381_966_011_250_105;
+    const TOL: f64 = 1e-4;
+    let (mut a, mut b) = (a, b);
+    let (mut x, mut best) = x0;
+    let (mut w, mut v) = (x, x);
+    let (mut fx, mut fw, mut fv) = (best.gcv, best.gcv, best.gcv);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    for _ in 0..100 {
+        let xm = 0.5 * (a + b);
+        if (x - xm).abs() <= 2.0 * TOL - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > TOL {
+            let r = (x - w) * (fx - fv);
+            let q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            let mut q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            let e_before = e;
+            e = d;
+            if p.abs() < (0.5 * q * e_before).abs() && p > q * (a - x) && p < q * (b - x) {
+                d = p / q;
+                let u = x + d;
+                if u - a < 2.0 * TOL || b - u < 2.0 * TOL {
+                    d = TOL.copysign(xm - x);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x >= xm { a - x } else { b - x };
+            d = CGOLD * e;
+        }
+        let u = if d.abs() >= TOL {
+            x + d
+        } else {
+            x + TOL.copysign(d)
+        };
+        let eu = at(u)?;
+        let fu = eu.gcv;
+        table.push(eu.clone());
+        if fu <= fx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, fv, w, fw) = (w, fw, x, fx);
+            (x, fx, best) = (u, fu, eu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
+    Ok(best)
 }
 
 #[cfg(test)]
