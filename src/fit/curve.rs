@@ -342,11 +342,15 @@ fn knots_of(
     Ok(knots)
 }
 
+/// The first index whose knot is not greater than the one before it (NaN included).
+pub(super) fn first_not_increasing(knots: &[f64]) -> Option<usize> {
+    (1..knots.len())
+        .find(|&i| knots[i].partial_cmp(&knots[i - 1]) != Some(std::cmp::Ordering::Greater))
+}
+
 /// Refuses knots that do not increase strictly, naming the line.
 fn check_increasing(knots: &[f64], lines: &[usize], source_name: &str) -> Result<()> {
-    if let Some(i) = (1..knots.len())
-        .find(|&i| knots[i].partial_cmp(&knots[i - 1]) != Some(std::cmp::Ordering::Greater))
-    {
+    if let Some(i) = first_not_increasing(knots) {
         return Err(Error::Parse {
             source_name: source_name.to_string(),
             line: lines[i],

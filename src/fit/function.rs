@@ -37,9 +37,7 @@ pub(super) fn function_spline(
     let oom = |_| super::curve::out_of_memory(source_name, first_line, points.len());
     let mut knots: Vec<f64> = try_vec(points.len()).map_err(oom)?;
     knots.extend(points.iter().map(|p| p[0]));
-    if let Some(i) = (1..knots.len())
-        .find(|&i| knots[i].partial_cmp(&knots[i - 1]) != Some(std::cmp::Ordering::Greater))
-    {
+    if let Some(i) = super::curve::first_not_increasing(&knots) {
         return Err(Error::Parse {
             source_name: source_name.to_string(),
             line: lines[i],

@@ -113,7 +113,7 @@ pub(super) fn fit_smoothed(
     for p in &curve.points {
         values.extend_from_slice(&p[first..curve.dim]);
     }
-    let system = Penalised::new(&knots, &values, coords, w.as_deref());
+    let system = Penalised::new(&knots, &values, coords, w.as_deref())?;
     let (smoothed, fit, table) = system.fit(options.smoothing)?;
     drop(system);
     let mut points = try_vec(n).map_err(oom)?;
@@ -167,9 +167,7 @@ fn smoothing_knots(curve: &Curve, param: Parameterization, source_name: &str) ->
                 .collect()
         }
     };
-    if let Some(i) = (1..knots.len())
-        .find(|&i| knots[i].partial_cmp(&knots[i - 1]) != Some(std::cmp::Ordering::Greater))
-    {
+    if let Some(i) = super::curve::first_not_increasing(&knots) {
         let what = match param {
             Parameterization::X => "x",
             Parameterization::Column => "t",

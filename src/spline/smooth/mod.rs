@@ -162,13 +162,27 @@ impl<'a> Penalised<'a> {
     /// The system of `values` (`dim` per knot, interleaved) at strictly increasing `knots`
     /// with `weights` (positive, finite; `None`: all 1). Needs at least
     /// [`MIN_SMOOTHING_POINTS`] knots (checked by the caller).
+    ///
+    /// # Errors
+    /// [`Error::InvalidOption`] for fewer knots than that, values or weights that are not
+    /// one per knot, or a `dim` other than 1 to 3.
     pub fn new(
         knots: &'a [f64],
         values: &'a [f64],
         dim: usize,
         weights: Option<&[f64]>,
-    ) -> Penalised<'a> {
+    ) -> Result<Penalised<'a>> {
         let n = knots.len();
+        if n < MIN_SMOOTHING_POINTS
+            || !(1..=3).contains(&dim)
+            || values.len() != n * dim
+            || weights.is_some_and(|w| w.len() != n)
+        {
+            return Err(Error::InvalidOption(format!(
+                "a smoothing spline needs at least {MIN_SMOOTHING_POINTS} knots, 1 to 3 values and one weight per knot ({n} knots, {} values, dim {dim})",
+                values.len()
+            )));
+        }
         let m = n - 2;
         let h: Vec<f64> = knots.windows(2).map(|w| w[1] - w[0]).collect();
         let inv_h: Vec<f64> = h.iter().map(|h| 1.0 / h).collect();
@@ -226,7 +240,7 @@ impl<'a> Penalised<'a> {
         }
         s.inv_h = inv_h;
         s.inv_w = inv_w;
-        s
+        Ok(s)
     }
 
     /// Number of knots.

@@ -100,7 +100,7 @@ fn banded_solve_and_trace_match_the_dense_influence_matrix() {
         .flat_map(|i| [t[i].sin() + e[2 * i], 0.3 * t[i] + e[2 * i + 1]])
         .collect();
     let w: Vec<f64> = noise(5, n).iter().map(|u| 1.0 + u).collect();
-    let sys = Penalised::new(&t, &values, 2, Some(&w));
+    let sys = Penalised::new(&t, &values, 2, Some(&w)).unwrap();
     for lambda in [0.0, 1e-3, 0.4, 7.0, 1e4] {
         let a = dense_influence(&t, &w, lambda);
         let (g, fit) = sys.smoothed(lambda).unwrap();
@@ -146,7 +146,7 @@ fn the_limits_are_the_interpolant_and_the_weighted_line() {
     let e = noise(11, n);
     let values: Vec<f64> = (0..n).map(|i| (0.7 * t[i]).cos() + 0.2 * e[i]).collect();
     let w: Vec<f64> = noise(13, n).iter().map(|u| 1.5 + u).collect();
-    let sys = Penalised::new(&t, &values, 1, Some(&w));
+    let sys = Penalised::new(&t, &values, 1, Some(&w)).unwrap();
     let (g, fit) = sys.smoothed(0.0).unwrap();
     assert_eq!(g, values);
     assert!((fit.df - n as f64).abs() < 1e-9);
@@ -172,7 +172,7 @@ fn targets_are_met_and_gcv_is_a_minimum() {
     let t: Vec<f64> = (0..n).map(|i| i as f64 * 0.05).collect();
     let e = noise(17, n);
     let values: Vec<f64> = (0..n).map(|i| t[i].sin() + 0.3 * e[i]).collect();
-    let sys = Penalised::new(&t, &values, 1, None);
+    let sys = Penalised::new(&t, &values, 1, None).unwrap();
     let (fit, _) = sys.choose(Smoothing::Df(7.3)).unwrap();
     assert!((fit.df - 7.3).abs() < 1e-6 * 7.3, "df {}", fit.df);
     let (fit, _) = sys.choose(Smoothing::Rms(0.08)).unwrap();
@@ -206,8 +206,8 @@ fn smoothing_a_curve_is_rotation_invariant() {
         .iter()
         .flat_map(|p| [c * p[0] - s * p[1], s * p[0] + c * p[1]])
         .collect();
-    let a = Penalised::new(&t, &flat, 2, None);
-    let b = Penalised::new(&t, &turned, 2, None);
+    let a = Penalised::new(&t, &flat, 2, None).unwrap();
+    let b = Penalised::new(&t, &turned, 2, None).unwrap();
     let (ea, _) = a.choose(Smoothing::Gcv).unwrap();
     let (eb, _) = b.choose(Smoothing::Gcv).unwrap();
     assert!(
@@ -227,6 +227,14 @@ fn smoothing_a_curve_is_rotation_invariant() {
 
 #[test]
 fn smoothing_parses_its_forms_and_refuses_the_rest() {
+    let t = [0.0, 1.0, 2.0, 3.0];
+    assert!(Penalised::new(&t, &[0.0; 4], 1, None).is_err(), "4 knots");
+    let t = [0.0, 1.0, 2.0, 3.0, 4.0];
+    assert!(Penalised::new(&t, &[0.0; 4], 1, None).is_err(), "4 values");
+    assert!(
+        Penalised::new(&t, &[0.0; 5], 1, Some(&[1.0; 4])).is_err(),
+        "4 weights"
+    );
     assert_eq!("lambda=0".parse(), Ok(Smoothing::Lambda(0.0)));
     assert_eq!("rms=0.5".parse(), Ok(Smoothing::Rms(0.5)));
     assert_eq!("gcv".parse(), Ok(Smoothing::Gcv));
