@@ -253,3 +253,64 @@ fn explain_shows_the_penalised_system_and_the_gcv_table() {
         "{out}"
     );
 }
+
+/// `--closed --smooth`: a closed smoothing spline, C2 across the seam, with df met and a
+/// residual per point; y(x) with periodic ends needs y to end where it starts.
+#[test]
+fn closed_curves_are_smoothed_around_their_seam() {
+    let dir = temp("closed");
+    let mut s = String::from("x,y\n");
+    for i in 0..30 {
+        let a = std::f64::consts::TAU * f64::from(i) / 30.0;
+        let e = if i % 2 == 0 { 0.03 } else { -0.03 };
+        s += &format!("{},{}\n", a.cos() + e, a.sin() - e);
+    }
+    let ring = dir.join("ring.csv");
+    std::fs::write(&ring, s).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&ok(&run(&[
+        "fit",
+        ring.to_str().unwrap(),
+        "--closed",
+        "--param",
+        "chord",
+        "--smooth",
+        "df=6",
+        "--format",
+        "json",
+    ])))
+    .unwrap();
+    let c = &v["curves"][0];
+    assert_eq!(c["closed"], true);
+    assert!((c["smoothing"]["df"].as_f64().unwrap() - 6.0).abs() < 1e-6);
+    assert_eq!(
+        c["knots"].as_array().unwrap().len(),
+        31,
+        "30 points and the closing knot"
+    );
+    assert_eq!(c["residuals"].as_array().unwrap().len(), 31);
+    // C1 and C2 across the seam: the last segment's end matches the first's start.
+    let seg = c["segments"].as_array().unwrap();
+    let (first, last) = (&seg[0], &seg[seg.len() - 1]);
+    let h = last["t1"].as_f64().unwrap() - last["t0"].as_f64().unwrap();
+    for k in 0..2 {
+        let f = |s: &serde_json::Value, key: &str| s[key][k].as_f64().unwrap();
+        let d1 = 3.0 * f(last, "a") * h * h + 2.0 * f(last, "b") * h + f(last, "c");
+        let d2 = 6.0 * f(last, "a") * h + 2.0 * f(last, "b");
+        assert!((d1 - f(first, "c")).abs() < 1e-9, "dP/dt at the seam");
+        assert!(
+            (d2 - 2.0 * f(first, "b")).abs() < 1e-8,
+            "d2P/dt2 at the seam"
+        );
+    }
+    let o = run(&[
+        "fit",
+        ring.to_str().unwrap(),
+        "--closed",
+        "--param",
+        "x",
+        "--smooth",
+        "auto",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(dir);
+}

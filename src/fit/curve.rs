@@ -277,8 +277,14 @@ pub(super) fn smoothed_curve(
     options: FitOptions,
     weights: Option<&[(usize, f64)]>,
 ) -> Result<FittedCurve> {
-    let (spline, report) = super::smoothed::fit_smoothed(curve, source_name, options, weights)?;
-    let (lines, labels) = (curve.lines.clone(), curve.labels.clone());
+    let (spline, report, lines) =
+        super::smoothed::fit_smoothed(curve, source_name, options, weights)?;
+    // Labels follow the knots (a closed curve's added closing knot is its first point).
+    let labels = curve.labels.as_ref().map(|all| {
+        (0..lines.len())
+            .map(|j| all[if j < all.len() { j } else { 0 }].clone())
+            .collect()
+    });
     Ok(FittedCurve {
         smoothing: Some(Box::new(report)),
         ..fitted(curve, spline, lines, labels, Vec::new())

@@ -58,43 +58,48 @@ pub(super) fn fit_smoothed(
     source_name: &str,
     options: FitOptions,
     weights: Option<&[(usize, f64)]>,
-) -> Result<(CubicSpline, SmoothingReport)> {
+) -> Result<(CubicSpline, SmoothingReport, Vec<usize>)> {
     let first_line = curve.lines.first().copied().unwrap_or(0);
     let at = |line: usize, message: String| Error::Numeric {
         source_name: source_name.to_string(),
         line,
         message,
     };
-    match options.end_condition {
-        EndCondition::Natural => {}
-        EndCondition::Periodic => {
-            return Err(Error::InvalidOption(format!(
-                "{source_name}:{first_line}: --smooth on a closed curve (--closed, --bc periodic) is not built yet: smooth the open curve, or interpolate the closed one"
-            )));
-        }
+    let closed = match options.end_condition {
+        EndCondition::Natural => false,
+        EndCondition::Periodic => true,
         other => {
             return Err(Error::InvalidOption(format!(
-                "{source_name}:{first_line}: --smooth makes natural ends (S'' = 0: the penalty leaves nothing else to choose), so --bc {} cannot apply",
+                "{source_name}:{first_line}: --smooth makes natural ends (S'' = 0: the penalty leaves nothing else to choose), so --bc {} cannot apply (--closed smooths a closed curve)",
                 other.name()
             )));
         }
-    }
+    };
     let n = curve.points.len();
-    if n < MIN_SMOOTHING_POINTS {
+    let function = options.parameterization == Parameterization::X;
+    let oom = |_| super::curve::out_of_memory(source_name, first_line, n);
+    let mut knots = smoothing_knots(curve, options.parameterization, source_name)?;
+    // A closed curve's distinct points: the last is dropped when it repeats the first (its
+    // knot closes the period), else the closing step is added.
+    let m = if closed {
+        closed_count(curve, &mut knots, options, source_name)?
+    } else {
+        n
+    };
+    if m < MIN_SMOOTHING_POINTS {
         return Err(at(
             first_line,
             format!(
-                "a smoothing spline needs at least {MIN_SMOOTHING_POINTS} points, this curve has {n}"
+                "a smoothing spline needs at least {MIN_SMOOTHING_POINTS} points, this curve has {m}{}",
+                if closed { " distinct ones" } else { "" }
             ),
         ));
     }
-    let oom = |_| super::curve::out_of_memory(source_name, first_line, n);
-    let knots = smoothing_knots(curve, options.parameterization, source_name)?;
     let w: Option<Vec<f64>> = match weights {
         None => None,
         Some(all) => {
-            let mut w = try_vec(n).map_err(oom)?;
-            for &line in &curve.lines {
+            let mut w = try_vec(m).map_err(oom)?;
+            for &line in &curve.lines[..m] {
                 match all.binary_search_by_key(&line, |p| p.0) {
                     Ok(i) => w.push(all[i].1),
                     Err(_) => {
@@ -106,30 +111,53 @@ pub(super) fn fit_smoothed(
         }
     };
     // y(x) smooths y (and z); a parametric curve every coordinate.
-    let function = options.parameterization == Parameterization::X;
     let first = usize::from(function);
     let coords = curve.dim - first;
-    let mut values = try_vec(n * coords).map_err(oom)?;
-    for p in &curve.points {
+    let mut values = try_vec(m * coords).map_err(oom)?;
+    for p in &curve.points[..m] {
         values.extend_from_slice(&p[first..curve.dim]);
     }
-    let system = Penalised::new(&knots, &values, coords, w.as_deref())?;
+    let system = if closed {
+        Penalised::new_closed(&knots, &values, coords, w.as_deref())?
+    } else {
+        Penalised::new(&knots, &values, coords, w.as_deref())?
+    };
     let (smoothed, fit, table) = system.fit(options.smoothing)?;
     drop(system);
-    let mut points = try_vec(n).map_err(oom)?;
-    for (i, p) in curve.points.iter().enumerate() {
+    let mut points = try_vec(m + 1).map_err(oom)?;
+    for (i, p) in curve.points[..m].iter().enumerate() {
         let mut q = *p;
         q[first..curve.dim].copy_from_slice(&smoothed[i * coords..(i + 1) * coords]);
         points.push(q);
     }
-    let natural = FitOptions {
-        end_condition: EndCondition::Natural,
+    let mut lines = curve.lines[..m].to_vec();
+    let mut measured = curve.points[..m].to_vec();
+    if closed {
+        // The closing knot: the first point again (at x_N for y(x)).
+        let mut q = points[0];
+        if function {
+            q[0] = knots[m];
+        }
+        points.push(q);
+        lines.push(lines[0]);
+        measured.push(if function {
+            curve.points[m]
+        } else {
+            curve.points[0]
+        });
+    }
+    let ends = FitOptions {
+        end_condition: if closed {
+            EndCondition::Periodic
+        } else {
+            EndCondition::Natural
+        },
         ..options
     };
     let spline = if function {
-        super::function::function_spline(&points, &curve.lines, curve.dim, source_name, natural)?
+        super::function::function_spline(&points, &lines, curve.dim, source_name, ends)?
     } else {
-        CubicSpline::fit(&points, curve.dim, knots, natural)
+        CubicSpline::fit(&points, curve.dim, knots, ends)
             .map_err(|f| super::curve::fit_error(f, source_name, first_line, n))?
     }
     .with_options(options);
@@ -140,10 +168,44 @@ pub(super) fn fit_smoothed(
         gcv: fit.gcv,
         rss: fit.rss,
         rms: fit.rms,
-        measured: curve.points.clone(),
+        measured,
         table,
     };
-    Ok((spline, report))
+    Ok((spline, report, lines))
+}
+
+/// A closed curve's count of distinct points, its knots made `count + 1` long: a last
+/// point that repeats the first keeps its knot as the closing one (y(x) needs it: x cannot
+/// close, and y must end where it starts); else the closing step is added.
+fn closed_count(
+    curve: &Curve,
+    knots: &mut Vec<f64>,
+    options: FitOptions,
+    source_name: &str,
+) -> Result<usize> {
+    let n = curve.points.len();
+    let (p0, pl) = (curve.points[0], curve.points[n - 1]);
+    let size = crate::spline::curve_size(&curve.points).max(f64::MIN_POSITIVE);
+    let function = options.parameterization == Parameterization::X;
+    let from = usize::from(function);
+    let repeats = (from..curve.dim).all(|k| (pl[k] - p0[k]).abs() <= 1e-12 * size);
+    if repeats {
+        return Ok(n - 1);
+    }
+    let last_line = curve.lines[n - 1];
+    let refuse = |why: &str| Error::InvalidOption(format!("{source_name}:{last_line}: {why}"));
+    match options.parameterization {
+        Parameterization::X => Err(refuse(
+            "--param x with --closed needs y to end where it starts (the period is x's range)",
+        )),
+        Parameterization::Column => Err(refuse(
+            "a closed curve with --param column needs its last row to repeat the first point (its t closes the period)",
+        )),
+        param => {
+            knots.push(knots[n - 1] + param.step(&pl, &p0));
+            Ok(n)
+        }
+    }
 }
 
 /// The knots of a curve to smooth: its parameterization's, which must increase strictly

@@ -145,6 +145,8 @@ pub struct Penalised<'a> {
     p2: Vec<f64>,
     /// `Q^T y`, `dim` per interior knot.
     qty: Vec<f64>,
+    /// A closed curve: the arrays are cyclic, n long ([`Penalised::new_closed`]).
+    closed: bool,
 }
 
 /// Scratch of one evaluation, reused between lambdas.
@@ -224,6 +226,7 @@ impl<'a> Penalised<'a> {
             qty: Vec::with_capacity(m * dim),
             inv_h: Vec::new(),
             inv_w: Vec::new(),
+            closed: false,
         };
         for a in 0..m {
             [s.r0[a], s.r1[a], s.p0[a], s.p1[a], s.p2[a]] = band(a);
@@ -264,6 +267,9 @@ impl<'a> Penalised<'a> {
         w: &mut Work,
         out: Option<&mut Vec<f64>>,
     ) -> Result<SmoothEval> {
+        if self.closed {
+            return self.eval_cyclic(lambda, out);
+        }
         match self.dim {
             1 => self.eval_dim::<1>(lambda, w, out),
             2 => self.eval_dim::<2>(lambda, w, out),
@@ -466,7 +472,11 @@ impl<'a> Penalised<'a> {
                 Ok((root(&mut at, low, top, |e| e.df - v, -1.0)?, Vec::new()))
             }
             Smoothing::Rms(v) => {
-                let line = self.line_rms();
+                let line = if self.closed {
+                    self.mean_rms()
+                } else {
+                    self.line_rms()
+                };
                 if v >= line {
                     return Err(Error::InvalidOption(format!(
                         "--smooth rms={v} is at least the straight line's rms residual ({}): no curve is that rough",
@@ -482,7 +492,9 @@ impl<'a> Penalised<'a> {
             }
             // Below scale 1e-3 df is within a few per cent of n: no minimum lies there
             // that the grid's first point does not stand for.
-            Smoothing::Gcv => gcv_search(&mut at, lo + 3.0, hi),
+            Smoothing::Gcv => {
+                gcv_search(&mut at, lo + 3.0, hi, if self.closed { 1.0 } else { 2.0 })
+            }
         }
     }
 
@@ -595,13 +607,14 @@ fn root(
 }
 
 /// The GCV minimum: GCV at every decade of lambda from `lo` up, until df is within 0.01
-/// of the straight line's 2 (or `hi`, or the last lambda double precision solves), then golden-section search between the neighbours
+/// of `floor` (the straight line's 2, a closed curve's mean point's 1; or `hi`, or the last lambda double precision solves), then golden-section search between the neighbours
 /// of the least, to 1e-4 in log10 lambda (GCV is flat there: its value is then within
 /// about 1e-8 of the minimum's). The table is every lambda tried, by lambda.
 fn gcv_search(
     at: &mut dyn FnMut(f64) -> Result<SmoothEval>,
     lo: f64,
     hi: f64,
+    floor: f64,
 ) -> Result<(SmoothEval, Vec<SmoothEval>)> {
     let mut grid: Vec<(f64, SmoothEval)> = Vec::new();
     let mut x = lo;
@@ -612,7 +625,7 @@ fn gcv_search(
             Err(Error::Fit(crate::error::FitFailure::NonFinite)) if !grid.is_empty() => break,
             Err(e) => return Err(e),
         };
-        let last = e.df < 2.01 || x >= hi;
+        let last = e.df < floor + 0.01 || x >= hi;
         grid.push((x, e));
         if last {
             break;
@@ -709,6 +722,8 @@ fn brent(
     }
     Ok(best)
 }
+
+mod cyclic;
 
 #[cfg(test)]
 mod tests;

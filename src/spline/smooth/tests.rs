@@ -250,3 +250,83 @@ fn smoothing_parses_its_forms_and_refuses_the_rest() {
         assert!(bad.parse::<Smoothing>().is_err(), "{bad}");
     }
 }
+
+/// The closed curve's influence matrix, formed densely from the cyclic Q and R.
+fn dense_influence_cyclic(t: &[f64], w: &[f64], lambda: f64) -> Vec<Vec<f64>> {
+    let n = t.len() - 1;
+    let h: Vec<f64> = t.windows(2).map(|p| p[1] - p[0]).collect();
+    let mut q = vec![vec![0.0; n]; n];
+    let mut r = vec![vec![0.0; n]; n];
+    for j in 0..n {
+        let p = (j + n - 1) % n;
+        q[p][j] += 1.0 / h[p];
+        q[j][j] += -1.0 / h[p] - 1.0 / h[j];
+        q[(j + 1) % n][j] += 1.0 / h[j];
+        r[j][j] += (h[p] + h[j]) / 3.0;
+        r[j][(j + 1) % n] += h[j] / 6.0;
+        r[(j + 1) % n][j] += h[j] / 6.0;
+    }
+    let ri = inverse(r);
+    let mut sys = vec![vec![0.0; n]; n];
+    for i in 0..n {
+        for j in 0..n {
+            let mut k = 0.0;
+            for a in 0..n {
+                for b in 0..n {
+                    k += q[i][a] * ri[a][b] * q[j][b];
+                }
+            }
+            sys[i][j] = lambda * k + if i == j { w[i] } else { 0.0 };
+        }
+    }
+    let si = inverse(sys);
+    (0..n)
+        .map(|i| (0..n).map(|j| si[i][j] * w[j]).collect())
+        .collect()
+}
+
+/// A closed curve: the cyclic banded solve, its bordered factors and the trace agree with
+/// the dense influence matrix (5, 6 and 13 points, uneven steps, weights, two coordinates);
+/// a huge lambda gives the weighted mean point.
+#[test]
+fn closed_curves_match_the_dense_cyclic_influence_matrix() {
+    for n in [5usize, 6, 13] {
+        let t = uneven_knots(n + 1);
+        let e = noise(23 + n as u64, 2 * n);
+        let values: Vec<f64> = (0..n)
+            .flat_map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                [a.cos() + 0.1 * e[2 * i], a.sin() + 0.1 * e[2 * i + 1]]
+            })
+            .collect();
+        let w: Vec<f64> = noise(29, n).iter().map(|u| 1.0 + u).collect();
+        let sys = Penalised::new_closed(&t, &values, 2, Some(&w)).unwrap();
+        for lambda in [0.0, 1e-3, 0.5, 30.0] {
+            let a = dense_influence_cyclic(&t, &w, lambda);
+            let (g, fit) = sys.smoothed(lambda).unwrap();
+            let df: f64 = (0..n).map(|i| a[i][i]).sum();
+            assert!(
+                (fit.df - df).abs() < 1e-9 * n as f64,
+                "n {n} lambda {lambda}: df {} vs {df}",
+                fit.df
+            );
+            for k in 0..2 {
+                for i in 0..n {
+                    let gi: f64 = (0..n).map(|j| a[i][j] * values[j * 2 + k]).sum();
+                    assert!(
+                        (g[i * 2 + k] - gi).abs() < 1e-9,
+                        "n {n}: g[{i}][{k}] {} vs {gi}",
+                        g[i * 2 + k]
+                    );
+                }
+            }
+        }
+        let (g, fit) = sys.smoothed(1e12 * sys.scale()).unwrap();
+        let sw: f64 = w.iter().sum();
+        for k in 0..2 {
+            let mean = (0..n).map(|i| w[i] * values[2 * i + k]).sum::<f64>() / sw;
+            assert!((g[k] - mean).abs() < 1e-6, "{} vs {mean}", g[k]);
+        }
+        assert!((fit.df - 1.0).abs() < 1e-3, "df {}", fit.df);
+    }
+}
