@@ -532,7 +532,7 @@ fn the_readme_figure_pictures_are_what_their_commands_make() {
                 "x",
                 "--smooth",
                 "auto",
-                "--residuals",
+                "--interpolant",
                 "--axes",
                 "--legend",
                 "--xlabel",

@@ -266,3 +266,46 @@ fn the_figure_marks_the_measured_points_and_their_residuals() {
         .collect();
     assert_eq!(names, ["smoothing spline, df = 5.0"]);
 }
+
+/// `--interpolant`: the interpolating spline through the measured points is drawn beside
+/// the smoothing spline (through every measured point), and listed in the legend.
+#[test]
+fn the_interpolant_goes_through_the_measured_points() {
+    let options = FitOptions {
+        parameterization: Parameterization::X,
+        smoothing: Smoothing::Gcv,
+        ..FitOptions::default()
+    };
+    let fitted = fit("tests/data/real/nile.csv", &ReadOptions::default(), options);
+    let style = splinefig::Style {
+        axes: true,
+        legend: true,
+        interpolant: true,
+        ..Default::default()
+    };
+    let scene = splinefig::scene::build_figure(&fitted, &style, None).unwrap();
+    let vp = splinefig::scene::file_viewport(&fitted, &style).unwrap();
+    let paths: Vec<&Vec<[f64; 2]>> = scene.curves[0]
+        .overlays
+        .iter()
+        .filter(|o| o.kind == splinefig::scene::OverlayKind::Interpolant)
+        .map(|o| &o.points)
+        .collect();
+    assert!(!paths.is_empty());
+    let sm = fitted.curves[0].smoothing.as_ref().unwrap();
+    for m in &sm.measured {
+        let q = vp.map(*m).unwrap();
+        let near = paths
+            .iter()
+            .flat_map(|p| p.iter())
+            .map(|p| (p[0] - q[0]).hypot(p[1] - q[1]))
+            .fold(f64::INFINITY, f64::min);
+        assert!(near < 0.5, "{m:?} is {near} px from the interpolant");
+    }
+    let names: Vec<&str> = scene
+        .legend_entries
+        .iter()
+        .map(|e| e.name.as_str())
+        .collect();
+    assert!(names.contains(&"interpolating spline"), "{names:?}");
+}

@@ -177,6 +177,12 @@ pub(super) fn overlay_sample(
                 ));
             }
         }
+        O::Interpolant => items.push(stroke(
+            polyline_path(&[[x, y], [x + len, y]]),
+            super::INTERPOLANT_COLOR,
+            width,
+            None,
+        )),
     }
 }
 

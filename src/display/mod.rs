@@ -357,6 +357,8 @@ pub const POLYGON_COLOR: Color = Color::rgba(96, 96, 96, 200);
 pub const TANGENT_COLOR: Color = Color::rgb(40, 40, 40);
 /// Colour of the curvature comb's teeth: light and translucent.
 pub const COMB_COLOR: Color = Color::rgba(120, 120, 120, 110);
+/// Colour of the interpolating spline drawn beside a smoothing spline (`--interpolant`).
+pub const INTERPOLANT_COLOR: Color = Color::rgba(120, 120, 120, 170);
 /// Colour of the comb's envelope.
 pub const COMB_ENVELOPE_COLOR: Color = Color::rgba(90, 90, 90, 200);
 /// Colour of the hidden edges of a 3D axis box.
@@ -482,6 +484,7 @@ pub fn display_list(figure: &Scene, style: &Style) -> Result<DisplayList> {
                 OverlayKind::CombEnvelope => (COMB_ENVELOPE_COLOR, figure.overlay_width),
                 OverlayKind::KnotTick => (TANGENT_COLOR, figure.overlay_width * 1.5),
                 OverlayKind::Residual => (c.color, figure.overlay_width * 1.5),
+                OverlayKind::Interpolant => (INTERPOLANT_COLOR, figure.overlay_width * 1.5),
             };
             items.push(Item::Stroke(StrokeItem {
                 path: polyline_path(&ov.points),

@@ -5,7 +5,7 @@ use crate::style::{PointLabels, SvgText};
 
 /// The options of the axes and the text on the figure, the overlays, the legend and the
 /// SVG text and fonts (17 options).
-pub(super) const OPTIONS: [OptionDef; 18] = [
+pub(super) const OPTIONS: [OptionDef; 19] = [
     OptionDef {
         name: "axes",
         value_name: None,
@@ -157,6 +157,20 @@ pub(super) const OPTIONS: [OptionDef; 18] = [
         hyphen_values: false,
         apply: |s, v, _| {
             s.residuals = switch(v)?;
+            Ok(())
+        },
+    },
+    OptionDef {
+        name: "interpolant",
+        value_name: None,
+        default: Some("false"),
+        example: "",
+        help: "With --smooth: the interpolating spline through the measured points too, thin and grey, to compare with the smoothing spline",
+        choices: &[],
+        conflicts: &[],
+        hyphen_values: false,
+        apply: |s, v, _| {
+            s.interpolant = switch(v)?;
             Ok(())
         },
     },

@@ -119,6 +119,9 @@ pub(super) fn build_curves(
         }
         budget -= needed;
         let mut overlays = Vec::new();
+        if let (true, Some(sm)) = (style.interpolant, &c.smoothing) {
+            budget -= interpolant_overlays(s, sm, style, vp, bounds, budget, &mut overlays)?;
+        }
         if let (true, Some(sm)) = (style.residuals, &c.smoothing) {
             for (k, m) in sm.measured.iter().enumerate() {
                 if let (Some(a), Some(b)) = (vp.map(*m), vp.map(s.point(k))) {
@@ -155,6 +158,40 @@ pub(super) fn build_curves(
         });
     }
     Ok((curves, looks))
+}
+
+/// The interpolating spline through a smoothed curve's measured points (the smoothing
+/// spline's knots and ends), flattened as the curves are, as overlays; returns the
+/// vertices used.
+fn interpolant_overlays(
+    s: &crate::spline::CubicSpline,
+    sm: &crate::fit::SmoothingReport,
+    style: &Style,
+    vp: &Viewport,
+    bounds: [f64; 4],
+    budget: usize,
+    overlays: &mut Vec<Overlay>,
+) -> Result<usize> {
+    let ends = crate::FitOptions {
+        end_condition: if s.is_closed() {
+            crate::EndCondition::Periodic
+        } else {
+            crate::EndCondition::Natural
+        },
+        ..crate::FitOptions::default()
+    };
+    let Ok(through) =
+        crate::spline::CubicSpline::fit(&sm.measured, s.dim(), s.knots().to_vec(), ends)
+    else {
+        return Ok(0);
+    };
+    let mut paths = Vec::new();
+    let used = curve_paths(&through, style, vp, None, bounds, budget, &mut paths)?;
+    overlays.extend(paths.into_iter().map(|points| Overlay {
+        kind: crate::scene::OverlayKind::Interpolant,
+        points,
+    }));
+    Ok(used)
 }
 
 /// The rectangle curves are clipped to, pixels: the plot (or the image) with room for a

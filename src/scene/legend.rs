@@ -66,6 +66,11 @@ pub(super) fn overlay_entries(style: &Style) -> Vec<LegendEntry> {
             LegendOverlay::CurvatureComb,
         ),
         (style.knots, "knots", LegendOverlay::Knots),
+        (
+            style.interpolant,
+            "interpolating spline",
+            LegendOverlay::Interpolant,
+        ),
     ]
     .into_iter()
     .filter(|(on, _, _)| *on)

@@ -105,6 +105,9 @@ pub enum OverlayKind {
     /// A smoothed point's residual: from the measured point to its fitted point, in the
     /// curve's colour.
     Residual,
+    /// The interpolating spline through a smoothed curve's measured points (a stretch of
+    /// its flattened polyline), for comparison.
+    Interpolant,
     /// A tick across the curve at a knot.
     KnotTick,
 }
@@ -180,6 +183,8 @@ pub enum LegendOverlay {
     CurvatureComb,
     /// Knot ticks.
     Knots,
+    /// The interpolating spline beside a smoothing spline.
+    Interpolant,
 }
 
 /// A piece of a curve drawn again over a strand that passes behind it in a 3D view,

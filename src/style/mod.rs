@@ -272,6 +272,9 @@ pub struct Style {
     /// Each smoothed point's residual drawn as a short segment from the measured point to
     /// the curve (`--residuals`; only smoothing splines have residuals).
     pub residuals: bool,
+    /// The interpolating spline through a smoothed curve's measured points, drawn thin and
+    /// grey for comparison (`--interpolant`).
+    pub interpolant: bool,
     /// A label next to each control point.
     pub labels: Option<PointLabels>,
     /// A legend of the curves (names from `# name:` lines, else "curve N").
@@ -416,6 +419,7 @@ impl Default for Style {
             curvature_comb: false,
             knots: false,
             residuals: false,
+            interpolant: false,
             labels: None,
             legend: false,
             svg_text: SvgText::Paths,
