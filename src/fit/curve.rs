@@ -292,7 +292,7 @@ pub(super) fn smoothed_curve(
 }
 
 /// The file's t values when the knots come from them (`--param column`), which needs them.
-fn column_knots(curve: &Curve, param: Parameterization) -> Result<Option<&[f64]>> {
+pub(super) fn column_knots(curve: &Curve, param: Parameterization) -> Result<Option<&[f64]>> {
     match (param, &curve.t) {
         (Parameterization::Column, Some(t)) => Ok(Some(t.as_slice())),
         (Parameterization::Column, None) => Err(Error::InvalidOption(

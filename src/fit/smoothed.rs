@@ -211,14 +211,10 @@ fn closed_count(
 /// The knots of a curve to smooth: its parameterization's, which must increase strictly
 /// (a repeated point has no step of its own under chord or centripetal knots).
 fn smoothing_knots(curve: &Curve, param: Parameterization, source_name: &str) -> Result<Vec<f64>> {
-    let knots: Vec<f64> = match (param, &curve.t) {
+    let column = super::curve::column_knots(curve, param)?;
+    let knots: Vec<f64> = match (param, column) {
         (Parameterization::X, _) => curve.points.iter().map(|p| p[0]).collect(),
-        (Parameterization::Column, Some(t)) => t.clone(),
-        (Parameterization::Column, None) => {
-            return Err(Error::InvalidOption(
-                "--param column needs parameter values from a column named t".into(),
-            ));
-        }
+        (_, Some(t)) => t.to_vec(),
         _ => {
             let mut acc = 0.0;
             std::iter::once(0.0)

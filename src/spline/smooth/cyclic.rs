@@ -9,13 +9,13 @@
 //! lambda, as for an open curve. `lambda -> infinity` gives the weighted mean point (the
 //! constants are all that a cyclic second difference leaves unpenalised).
 
-use super::{MIN_SMOOTHING_POINTS, Penalised, SmoothEval};
+use super::{Penalised, SmoothEval};
 use crate::error::{Error, Result};
 
 impl<'a> Penalised<'a> {
     /// The system of a closed curve: `knots` the `n + 1` parameter values with the closing
     /// one last, `values` the `n` distinct points (`dim` per knot), `weights` one per
-    /// point. Needs at least [`MIN_SMOOTHING_POINTS`] distinct points.
+    /// point. Needs at least [`super::MIN_SMOOTHING_POINTS`] distinct points.
     ///
     /// # Errors
     /// As [`Penalised::new`].
@@ -26,16 +26,7 @@ impl<'a> Penalised<'a> {
         weights: Option<&[f64]>,
     ) -> Result<Penalised<'a>> {
         let n = knots.len().saturating_sub(1);
-        if n < MIN_SMOOTHING_POINTS
-            || !(1..=3).contains(&dim)
-            || values.len() != n * dim
-            || weights.is_some_and(|w| w.len() != n)
-        {
-            return Err(Error::InvalidOption(format!(
-                "a closed smoothing spline needs at least {MIN_SMOOTHING_POINTS} points, 1 to 3 values and one weight per point ({n} points, {} values, dim {dim})",
-                values.len()
-            )));
-        }
+        super::check_shape(n, values, dim, weights)?;
         let h: Vec<f64> = knots.windows(2).map(|w| w[1] - w[0]).collect();
         let inv_h: Vec<f64> = h.iter().map(|h| 1.0 / h).collect();
         let inv_w: Vec<f64> =
@@ -103,7 +94,8 @@ impl<'a> Penalised<'a> {
             }
             for i in (0..n).rev() {
                 let mut g = z[i] / f.d[i];
-                for r in f.below(i) {
+                let (rows, count) = f.below(i);
+                for &r in &rows[..count] {
                     g -= f.l(r, i) * gamma[r * dim + k];
                 }
                 gamma[i * dim + k] = g;
@@ -192,18 +184,19 @@ impl Factors {
         };
         let lost = || Error::Fit(crate::error::FitFailure::NonFinite);
         for j in 0..n - 2 {
-            let left: Vec<usize> = f.left(j).collect();
+            let left = f.left(j);
             let mut d = m0(j);
-            for &k in &left {
+            for k in left.clone() {
                 d -= f.l(j, k).powi(2) * f.d[k];
             }
             if !(d > 0.0 && d.is_finite()) {
                 return Err(lost());
             }
             f.d[j] = d;
-            for r in f.below(j) {
+            let (rows, count) = f.below(j);
+            for &r in &rows[..count] {
                 let mut v = m(r, j);
-                for &k in &left {
+                for k in left.clone() {
                     v -= f.l(r, k) * f.l(j, k) * f.d[k];
                 }
                 f.set(r, j, v / d);
@@ -230,26 +223,28 @@ impl Factors {
         Ok(f)
     }
 
-    /// The rows below `j` where column j of L may be non-zero: j + 1, j + 2, n - 2, n - 1.
-    fn below(&self, j: usize) -> impl Iterator<Item = usize> + use<> {
+    /// The rows below `j` where column j of L may be non-zero (j + 1, j + 2, n - 2, n - 1,
+    /// each once, in order), and how many there are.
+    fn below(&self, j: usize) -> ([usize; 4], usize) {
         let n = self.n;
-        let mut rows = [j + 1, j + 2, n - 2, n - 1];
-        rows.sort_unstable();
-        let mut last = usize::MAX;
-        rows.into_iter().filter(move |&r| {
-            let keep = r > j && r < n && r != last;
-            last = r;
-            keep
-        })
+        let mut rows = [0usize; 4];
+        let mut count = 0;
+        for r in [j + 1, j + 2, n - 2, n - 1] {
+            if r > j && r < n && (count == 0 || rows[count - 1] < r) {
+                rows[count] = r;
+                count += 1;
+            }
+        }
+        (rows, count)
     }
 
     /// The columns left of row `i` where it may be non-zero: i - 2 and i - 1 for a band
     /// row, every column for the two border rows.
-    fn left(&self, i: usize) -> Box<dyn Iterator<Item = usize>> {
+    fn left(&self, i: usize) -> std::ops::Range<usize> {
         if i + 2 >= self.n {
-            Box::new(0..i)
+            0..i
         } else {
-            Box::new(i.saturating_sub(2)..i)
+            i.saturating_sub(2)..i
         }
     }
 
@@ -306,11 +301,12 @@ impl Factors {
                 }
             };
         for i in (0..n).rev() {
-            let rows: Vec<usize> = self.below(i).collect();
+            let (all, count) = self.below(i);
+            let rows = &all[..count];
             let mut off = [0.0f64; 4];
             for (slot, &c) in rows.iter().enumerate() {
                 let mut v = 0.0;
-                for &r in &rows {
+                for &r in rows {
                     v -= self.l(r, i) * get(&s0, &s1, &s2, &sb2, &sb1, r, c);
                 }
                 off[slot] = v;

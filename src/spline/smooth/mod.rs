@@ -175,16 +175,7 @@ impl<'a> Penalised<'a> {
         weights: Option<&[f64]>,
     ) -> Result<Penalised<'a>> {
         let n = knots.len();
-        if n < MIN_SMOOTHING_POINTS
-            || !(1..=3).contains(&dim)
-            || values.len() != n * dim
-            || weights.is_some_and(|w| w.len() != n)
-        {
-            return Err(Error::InvalidOption(format!(
-                "a smoothing spline needs at least {MIN_SMOOTHING_POINTS} knots, 1 to 3 values and one weight per knot ({n} knots, {} values, dim {dim})",
-                values.len()
-            )));
-        }
+        check_shape(n, values, dim, weights)?;
         let m = n - 2;
         let h: Vec<f64> = knots.windows(2).map(|w| w[1] - w[0]).collect();
         let inv_h: Vec<f64> = h.iter().map(|h| 1.0 / h).collect();
@@ -523,6 +514,22 @@ impl<'a> Penalised<'a> {
         }
         (sq / n as f64).sqrt()
     }
+}
+
+/// Refuses a system of fewer than [`MIN_SMOOTHING_POINTS`] points, values or weights that
+/// are not one per point, or a `dim` outside 1..=3.
+fn check_shape(n: usize, values: &[f64], dim: usize, weights: Option<&[f64]>) -> Result<()> {
+    if n < MIN_SMOOTHING_POINTS
+        || !(1..=3).contains(&dim)
+        || values.len() != n * dim
+        || weights.is_some_and(|w| w.len() != n)
+    {
+        return Err(Error::InvalidOption(format!(
+            "a smoothing spline needs at least {MIN_SMOOTHING_POINTS} points, 1 to 3 values and one weight per point ({n} points, {} values, dim {dim})",
+            values.len()
+        )));
+    }
+    Ok(())
 }
 
 /// The largest log10 lambda up to `hi` whose system double precision still solves, and

@@ -70,6 +70,12 @@ fn dense_influence(t: &[f64], w: &[f64], lambda: f64) -> Vec<Vec<f64>> {
             r[a + 1][a] = h[a + 1] / 6.0;
         }
     }
+    influence(&q, r, w, lambda)
+}
+
+/// `A = (W + lambda K)^-1 W` with `K = Q R^-1 Q^T`, from dense `Q` (n x m) and `R` (m x m).
+fn influence(q: &[Vec<f64>], r: Vec<Vec<f64>>, w: &[f64], lambda: f64) -> Vec<Vec<f64>> {
+    let (n, m) = (q.len(), r.len());
     let ri = inverse(r);
     let mut sys = vec![vec![0.0; n]; n];
     for i in 0..n {
@@ -266,23 +272,7 @@ fn dense_influence_cyclic(t: &[f64], w: &[f64], lambda: f64) -> Vec<Vec<f64>> {
         r[j][(j + 1) % n] += h[j] / 6.0;
         r[(j + 1) % n][j] += h[j] / 6.0;
     }
-    let ri = inverse(r);
-    let mut sys = vec![vec![0.0; n]; n];
-    for i in 0..n {
-        for j in 0..n {
-            let mut k = 0.0;
-            for a in 0..n {
-                for b in 0..n {
-                    k += q[i][a] * ri[a][b] * q[j][b];
-                }
-            }
-            sys[i][j] = lambda * k + if i == j { w[i] } else { 0.0 };
-        }
-    }
-    let si = inverse(sys);
-    (0..n)
-        .map(|i| (0..n).map(|j| si[i][j] * w[j]).collect())
-        .collect()
+    influence(&q, r, w, lambda)
 }
 
 /// A closed curve: the cyclic banded solve, its bordered factors and the trace agree with
