@@ -228,7 +228,11 @@ impl Figure {
     /// ```
     pub fn set(mut self, name: &str, value: &str) -> Result<Figure> {
         let def = options::option(name).ok_or_else(|| {
-            let known: Vec<&str> = options::OPTIONS.iter().map(|o| o.name).collect();
+            let known: Vec<&str> = options::OPTIONS
+                .iter()
+                .chain(options::FIT_KEYS)
+                .map(|o| o.name)
+                .collect();
             Error::InvalidOption(format!(
                 "no option \"{name}\"{}",
                 crate::util::suggest::hint(name, known.iter().copied())
@@ -334,7 +338,13 @@ impl Figure {
         let file = self.file.take();
         let (points, plan) = self.point_file(file);
         self.curve_colors(&mut style, points.series.len());
-        let fitted = crate::fit::fit_point_file(&points, style.file_fit(self.fit, points.dim()))?;
+        if style.weights.is_some() && points.weights.is_none() {
+            return Err(Error::InvalidOption(
+                "the weights key names a column of the point file, read with it: read the points with ReadOptions { weights: Some(..), .. }".into(),
+            ));
+        }
+        let options = style.fit_options(self.fit);
+        let fitted = crate::fit::fit_point_file(&points, style.file_fit(options, points.dim()))?;
         drop(points);
         let file = self.assemble(fitted, plan)?;
         if let Some(t) = timings {

@@ -314,3 +314,103 @@ fn closed_curves_are_smoothed_around_their_seam() {
     assert_eq!(o.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// A style file's fit keys (`param`, `smooth`, `weights`) draw what the flags draw, in
+/// `render` and `batch`; a flag given overrides its key; a bad key names its line.
+#[test]
+fn style_files_set_the_fit_keys_and_flags_override_them() {
+    let dir = temp("style");
+    let f = noisy(&dir);
+    let f = f.to_str().unwrap();
+    let style = dir.join("fit.toml");
+    std::fs::write(
+        &style,
+        "axes = true\nparam = \"x\"\nsmooth = \"df=6\"\nweights = \"w\"\n",
+    )
+    .unwrap();
+    let style = style.to_str().unwrap();
+    let png = |name: &str, extra: &[&str]| -> Vec<u8> {
+        let out = dir.join(name);
+        let mut args = vec!["render", f, "-o", out.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        ok(&run(&args));
+        std::fs::read(&out).unwrap()
+    };
+    let flags = [
+        "--axes",
+        "--param",
+        "x",
+        "--smooth",
+        "df=6",
+        "--weights",
+        "w",
+    ];
+    let by_flags = png("flags.png", &flags);
+    assert!(png("style.png", &["--style", style]) == by_flags);
+    assert!(
+        png("plain.png", &["--axes"]) != by_flags,
+        "the keys change the fit"
+    );
+    let overridden = ["--style", style, "--smooth", "lambda=0.5"];
+    let mut expected = flags.to_vec();
+    expected[4] = "lambda=0.5";
+    assert!(png("over.png", &overridden) == png("over-flags.png", &expected));
+    // batch reads the same keys (its PNGs name their batch, so batch is compared with batch).
+    let batch = |name: &str, extra: &[&str]| -> Vec<u8> {
+        let out = dir.join(name);
+        let mut args = vec!["batch", f, "--out-dir", out.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        ok(&run(&args));
+        std::fs::read(out.join("noisy.png")).unwrap()
+    };
+    assert!(batch("b-style", &["--style", style]) == batch("b-flags", &flags));
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "grid = true\nsmooth = \"df=1\"\n").unwrap();
+    let o = run(&["render", f, "--style", bad.to_str().unwrap(), "-o", "-"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("bad.toml:2: style file: key smooth: --smooth df= must be more than 2"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `--smooth auto` on points without noise says so: cross-validation then chooses the
+/// smallest lambda it searched, and the curve all but interpolates. Noisy data say nothing.
+#[test]
+fn auto_smoothing_of_noise_free_points_warns() {
+    let dir = temp("clean");
+    let clean = dir.join("clean.csv");
+    let mut s = String::from("x,y\n");
+    for i in 0..31 {
+        s += &format!("{i},{}\n", i * i);
+    }
+    std::fs::write(&clean, s).unwrap();
+    // The same parabola with pseudo-random noise (a linear congruential generator).
+    let noisy = dir.join("noisy.csv");
+    let (mut s, mut state) = (String::from("x,y\n"), 12345u64);
+    for i in 0..31 {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let noise = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        s += &format!("{i},{}\n", f64::from(i * i) + 40.0 * noise);
+    }
+    std::fs::write(&noisy, s).unwrap();
+    let warned = |f: &std::path::Path| {
+        let o = run(&[
+            "fit",
+            f.to_str().unwrap(),
+            "--param",
+            "x",
+            "--smooth",
+            "auto",
+        ]);
+        ok(&o);
+        stderr(&o).contains("cross-validation is least at the smallest lambda it searched")
+    };
+    assert!(warned(&clean));
+    assert!(!warned(&noisy));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

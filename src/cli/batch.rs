@@ -113,9 +113,11 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
     use std::sync::Arc;
     use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-    let style = args.style.style().map_err(UsageError)?;
+    let mut style = args.style.style().map_err(UsageError)?;
     style.validate()?;
-    let fit = args.fit.fit_options().map_err(UsageError)?;
+    let mut fit_args = args.fit.clone();
+    fit_args.take_style_keys(&mut style);
+    let fit = fit_args.fit_options().map_err(UsageError)?;
     let mut jobs = batch::plan_as(&args.inputs, args.recursive, &args.out_dir, args.format)?;
     let mut options = batch::BatchOptions {
         jobs: args.jobs.map(|n| n as usize),
@@ -123,7 +125,7 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
         shared_axes: args.shared_axes,
         read: crate::ReadOptions {
             label_column: style.labels.as_ref().and_then(|l| l.column()),
-            ..args.fit.read_options()
+            ..fit_args.read_options()
         },
         fit,
         style,

@@ -82,7 +82,7 @@ impl InputArgs {
 }
 
 /// How to read columns and fit: shared by every command that fits.
-#[derive(Debug, Args)]
+#[derive(Clone, Debug, Args)]
 pub struct FitOpts {
     /// Columns for x,y[,z]: header names or 1-based numbers (default: the columns named x and
     /// y, and z when the header names one; else the first two).
@@ -125,9 +125,9 @@ pub struct FitOpts {
     pub delimiter: DelimiterArg,
 
     /// Parameterization: t_i = i (uniform), cumulative chord length, its square root
-    /// (centripetal), or the file's `t` column.
-    #[arg(long, value_enum, default_value_t = Parameterization::Uniform)]
-    pub param: Parameterization,
+    /// (centripetal), the file's `t` column, or x (y as a function of x) [default: uniform]
+    #[arg(long, value_enum)]
+    pub param: Option<Parameterization>,
 
     /// End condition ("boundary"): natural (S'' = 0), not-a-knot, clamped (needs
     /// --start-tangent/--end-tangent) or periodic (a closed curve) [default: natural;
@@ -319,11 +319,27 @@ impl SampleArgs {
 }
 
 impl FitOpts {
+    /// Takes the style file's fit keys (`param`, `smooth`, `weights`) for the flags not
+    /// given, and clears them from `style`: a flag overrides its key, and the fit options
+    /// then say everything about the fit.
+    pub fn take_style_keys(&mut self, style: &mut crate::Style) {
+        if self.param.is_none() {
+            self.param = style.param;
+        }
+        if self.smooth.is_none() {
+            self.smooth = style.smooth;
+        }
+        if self.weights.is_none() {
+            self.weights = style.weights.clone();
+        }
+        (style.param, style.smooth, style.weights) = (None, None, None);
+    }
+
     /// How to read the files.
     pub fn read_options(&self) -> ReadOptions {
         ReadOptions {
             columns: self.columns.clone(),
-            t_column: self.param == Parameterization::Column,
+            t_column: self.param == Some(Parameterization::Column),
             label_column: None,
             three_d: self.three_d,
             missing: self.missing.clone(),
@@ -344,7 +360,7 @@ impl FitOpts {
 
     /// The fit options, or a usage error naming the flags that do not fit together.
     pub fn fit_options(&self) -> Result<FitOptions, String> {
-        let parameterization = self.param;
+        let parameterization = self.param.unwrap_or_default();
         let bc = match (self.bc, self.closed) {
             (None, true) | (Some(BcArg::Periodic), _) => BcArg::Periodic,
             (Some(other), true) => {

@@ -164,17 +164,19 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
     inputs.check(&args.output)?;
     let format = crate::OutputFormat::choose(args.format, &args.output)
         .map_err(|e| UsageError(e.to_string()))?;
-    let style = args.style.style().map_err(UsageError)?;
+    let mut style = args.style.style().map_err(UsageError)?;
     style.validate()?;
+    let mut fit_args = args.input.fit.clone();
+    fit_args.take_style_keys(&mut style);
     if let Some(font) = &style.font {
         inputs.add(font);
         inputs.check(&args.output)?;
     }
-    let mut read = args.input.read_options();
+    let mut read = fit_args.read_options();
     read.label_column = style.labels.as_ref().and_then(|l| l.column());
     let mut timings = crate::util::timing::Timings::default();
     let mut clock = std::time::Instant::now();
-    let options = args.input.fit_options().map_err(UsageError)?;
+    let options = fit_args.fit_options().map_err(UsageError)?;
     let points = crate::read_points(&args.input.file, &read)?;
     timings.parse = crate::util::timing::Timings::lap(&mut clock);
     // The library's own Figure: the CLI draws exactly what a program using it draws. On a

@@ -285,9 +285,26 @@ pub(super) fn smoothed_curve(
             .map(|j| all[if j < all.len() { j } else { 0 }].clone())
             .collect()
     });
+    let mut warnings = Vec::new();
+    // GCV least at the low end of its search: noise-free points, nothing to smooth away.
+    if let (Smoothing::Gcv, Some(low)) = (options.smoothing, report.table.first())
+        && report.lambda <= low.lambda * 10f64.powf(1e-3)
+    {
+        warnings.push(Warning {
+            source_name: source_name.to_string(),
+            line: curve.lines.first().copied().unwrap_or(0),
+            message: format!(
+                "--smooth auto: cross-validation is least at the smallest lambda it searched ({}, df = {} of {} points): the points look free of noise, so the curve all but interpolates them (--smooth df=V or rms=V sets how smooth)",
+                crate::util::numfmt::fmt_sig6(report.lambda),
+                crate::util::numfmt::fmt_sig6(report.df),
+                curve.points.len()
+            ),
+            note: false,
+        });
+    }
     Ok(FittedCurve {
         smoothing: Some(Box::new(report)),
-        ..fitted(curve, spline, lines, labels, Vec::new())
+        ..fitted(curve, spline, lines, labels, warnings)
     })
 }
 

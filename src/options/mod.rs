@@ -89,7 +89,12 @@ impl OptionDef {
 /// assert!(splinefig::options::option("colour").is_none());
 /// ```
 pub fn option(name: &str) -> Option<&'static OptionDef> {
-    OPTIONS.iter().find(|o| o.name == name)
+    every_key().find(|o| o.name == name)
+}
+
+/// Every key a style file may set: the figure options, then the fit keys.
+pub(crate) fn every_key() -> impl Iterator<Item = &'static OptionDef> {
+    OPTIONS.iter().chain(FIT_KEYS.iter())
 }
 
 fn switch(v: &str) -> std::result::Result<bool, String> {
@@ -302,6 +307,12 @@ fn size_px(l: Length, cx: Context) -> std::result::Result<u32, String> {
 /// Every figure option, in the order of `--help` and `style --default`.
 pub static OPTIONS: &[OptionDef] = &ALL;
 
+/// The fit keys of a style file (`param`, `smooth`, `weights`): their flags are the fit
+/// flags of every fitting command, not figure flags; they set [`Style::param`],
+/// [`Style::smooth`] and [`Style::weights`].
+pub static FIT_KEYS: &[OptionDef] = &fit::OPTIONS;
+
+mod fit;
 mod image;
 mod text;
 pub(crate) mod weights;
@@ -445,7 +456,7 @@ impl StyleFile {
                     format!(
                         "unknown key `{}`{} (the keys are the flags' names; `splinefig style --default` lists them)",
                         shown(key.as_bytes()),
-                        crate::util::suggest::hint(key, OPTIONS.iter().map(|d| d.name))
+                        crate::util::suggest::hint(key, every_key().map(|d| d.name))
                     ),
                 ));
             };
@@ -644,7 +655,12 @@ pub fn default_style_toml() -> String {
         "# splinefig style file: every key is optional; flags given on the command line override it.\n\
          # Lengths are pixels, or take a unit: pt (1/72 in), mm, cm or in, converted at the dpi.\n",
     );
-    for def in OPTIONS {
+    for (i, def) in every_key().enumerate() {
+        if i == OPTIONS.len() {
+            out.push_str(
+                "\n# How the curves are fitted (the flags of the same names override these).\n",
+            );
+        }
         out.push('\n');
         let mut help = def.help.to_string();
         if !def.choices.is_empty() {

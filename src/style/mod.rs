@@ -295,6 +295,15 @@ pub struct Style {
     /// Tick labels and raised or lowered numbers (`^{-2}`) with the ASCII hyphen-minus
     /// instead of the minus sign U+2212.
     pub ascii_minus: bool,
+    /// The style file's `param` key: the parameterization of the fit, where the fit
+    /// options do not set one (`--param` on the command line); `None` leaves them as they are.
+    pub param: Option<crate::spline::Parameterization>,
+    /// The style file's `smooth` key: a smoothing spline, where the fit options do not ask
+    /// for one (`--smooth`); `None` leaves them as they are.
+    pub smooth: Option<crate::spline::Smoothing>,
+    /// The style file's `weights` key: the column of a smoothing spline's weights, read
+    /// with the file (`--weights`); it needs a smoothing spline.
+    pub weights: Option<crate::input::ColumnRef>,
 }
 
 /// What `--labels` writes next to each control point.
@@ -378,6 +387,24 @@ impl Style {
         }
     }
 
+    /// The style's fit keys over `options`: `param` sets the parameterization and `smooth`
+    /// the smoothing, where they are set; `weights` is read with the file
+    /// ([`crate::ReadOptions::weights`]), so it does not change the options.
+    ///
+    /// ```
+    /// use splinefig::{FitOptions, Parameterization, Smoothing, Style};
+    /// let style = Style { smooth: Some(Smoothing::Gcv), ..Default::default() };
+    /// let options = style.fit_options(FitOptions { parameterization: Parameterization::X, ..Default::default() });
+    /// assert_eq!((options.parameterization, options.smoothing), (Parameterization::X, Smoothing::Gcv));
+    /// ```
+    pub fn fit_options(&self, options: crate::spline::FitOptions) -> crate::spline::FitOptions {
+        crate::spline::FitOptions {
+            parameterization: self.param.unwrap_or(options.parameterization),
+            smoothing: self.smooth.unwrap_or(options.smoothing),
+            ..options
+        }
+    }
+
     /// Points to pixels at this style's resolution.
     pub fn pt(&self, points: f64) -> f64 {
         points * self.dpi / 72.0
@@ -425,6 +452,9 @@ impl Default for Style {
             svg_text: SvgText::Paths,
             font: None,
             ascii_minus: false,
+            param: None,
+            smooth: None,
+            weights: None,
         }
     }
 }
