@@ -343,6 +343,17 @@ impl Figure {
                 "the weights key names a column of the point file, read with it: read the points with ReadOptions { weights: Some(..), .. }".into(),
             ));
         }
+        // A units row under the header names the axes (`time (s)`) unless labels are given.
+        if let Some((h, v)) =
+            crate::view::flat_axes(crate::view::projection(style.view.projection, points.dim()).0)
+        {
+            if style.xlabel.is_none() {
+                style.xlabel = points.axis_labels[h].clone();
+            }
+            if style.ylabel.is_none() {
+                style.ylabel = points.axis_labels[v].clone();
+            }
+        }
         let options = style.fit_options(self.fit);
         let fitted = crate::fit::fit_point_file(&points, style.file_fit(options, points.dim()))?;
         drop(points);
@@ -370,6 +381,7 @@ impl Figure {
             datasets: 0,
             warnings: Vec::new(),
             weights: None,
+            axis_labels: Default::default(),
         });
         let mut plan = Vec::with_capacity(self.curves.len());
         for (source, look) in &self.curves {

@@ -27,6 +27,8 @@ mod cli_hardening_suites;
 mod cli_layout;
 #[path = "cli_reader.rs"]
 mod cli_reader;
+#[path = "cli_reader4.rs"]
+mod cli_reader4;
 #[path = "cli_render.rs"]
 mod cli_render;
 #[path = "cli_smoothing.rs"]

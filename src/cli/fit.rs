@@ -120,6 +120,11 @@ pub struct FitOpts {
     #[arg(long)]
     pub decimal_comma: bool,
 
+    /// Skip this many lines at the top of the file before reading (an instrument's
+    /// settings, a preamble); messages keep the file's line numbers.
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub skip_rows: usize,
+
     /// Field separator (default: detected from the data lines).
     #[arg(long, value_enum, default_value_t = DelimiterArg::Auto)]
     pub delimiter: DelimiterArg,
@@ -355,6 +360,7 @@ impl FitOpts {
             group: self.group.clone(),
             timefmt: self.timefmt.clone(),
             weights: self.weights.clone(),
+            skip_rows: self.skip_rows,
         }
     }
 

@@ -55,7 +55,7 @@ impl Delimiter {
         matches!(self, Delimiter::Whitespace | Delimiter::Tab)
     }
 
-    fn byte(self) -> Option<u8> {
+    pub(crate) fn byte(self) -> Option<u8> {
         match self {
             Delimiter::Comma => Some(b','),
             Delimiter::Semicolon => Some(b';'),

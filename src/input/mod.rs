@@ -41,10 +41,12 @@
 mod airfoil;
 mod assembly;
 mod bulk;
+mod hints;
 mod layout;
 mod lexer;
 mod number;
 mod opening;
+mod preamble;
 mod reader;
 mod select;
 mod source;
@@ -289,6 +291,10 @@ pub struct ReadOptions {
     /// Read a weight for every point from this column (`--weights`, for smoothing):
     /// positive finite numbers, kept by line in [`PointFile::weights`].
     pub weights: Option<ColumnRef>,
+    /// Skip this many lines at the top of the file before reading anything (`--skip-rows`:
+    /// an instrument's settings, a preamble), with a note; messages keep the file's line
+    /// numbers.
+    pub skip_rows: usize,
 }
 
 /// What kind of file it was.
@@ -351,6 +357,9 @@ pub struct PointFile {
     /// The weight of every point by source line, in line order, when
     /// [`ReadOptions::weights`] names a column.
     pub weights: Option<Vec<(usize, f64)>>,
+    /// Default axis labels of x, y and z: a coordinate's header name with its unit, from
+    /// a units row under the header (`time (s)`); `None` without one.
+    pub axis_labels: [Option<String>; 3],
 }
 
 impl PointFile {
@@ -633,6 +642,9 @@ struct Reader<'a> {
     x_col: Option<usize>,
     time_cols: Vec<usize>,
     x_text: Vec<(usize, String)>,
+    /// Where reading starts: the byte offset and the count of lines skipped before it
+    /// (`--skip-rows`).
+    skip: (usize, usize),
     /// Plain rows in bulk, when they may be read on several threads.
     bulk: Option<bulk::Bulk>,
 }
@@ -654,6 +666,27 @@ struct Opening {
     box_line: Option<usize>,
     /// The header's first column is an index (pandas' `to_csv`, R's `write.csv`).
     index_column: bool,
+    /// How a header of another length than the data rows goes with their fields.
+    header_fit: Option<HeaderFit>,
+    /// A row of units under the header: its line and its fields.
+    units: Option<(usize, Vec<String>)>,
+}
+
+/// How a header whose field count is not the data rows' goes with their fields.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum HeaderFit {
+    /// One name fewer than the fields: the first field of each row is its row name (R's
+    /// `write.table`), skipped.
+    RowNames,
+    /// Trailing empty names (a spreadsheet's trailing comma) over absent fields.
+    TrailingEmpty,
+    /// Any other count: the names go with the first columns, by position.
+    ByPosition {
+        /// How many names the header has.
+        names: usize,
+        /// How many fields the first data row has.
+        fields: usize,
+    },
 }
 
 /// Pushes with a fallible reservation: running out of memory is an error, not an abort.

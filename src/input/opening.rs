@@ -2,25 +2,28 @@
 
 use crate::error::Result;
 use crate::input::{
-    Delimiter, Kind, MAX_LABEL, MAX_POINTS, Opening, Reader, Value, classify, clip_text,
-    is_end_marker, number, time, whole_or_zero,
+    Delimiter, HeaderFit, Kind, Layout, MAX_LABEL, MAX_POINTS, NameLine, Opening, Reader, Value,
+    classify, clip_text, is_end_marker, number, shown, shown_long, time, whole_or_zero,
 };
 
 impl<'a> Reader<'a> {
     /// Looks at the first content rows: header, name line, Lednicer count line.
     pub(super) fn opening(&mut self) -> Result<Opening> {
-        let (rows, blank_after_second) = self.first_rows()?;
+        let (rows, blank_after_second, first_quoted) = self.first_rows()?;
         let mut out = Opening::default();
         let Some((line0, first)) = rows.first() else {
             return Ok(out);
         };
         out.first_line = *line0;
         let values: Vec<Value> = first.iter().map(|f| classify(f, &self.format)).collect();
+        let data_count = rows.get(1).map(|r| r.1.len());
+        if self.header_of_odd_rows(&rows, first_quoted, &mut out) {
+            return Ok(out);
+        }
         if !values.contains(&Value::Text) {
             out.first_data = Some((*line0, first.len()));
             return Ok(out);
         }
-        let data_count = rows.get(1).map(|r| r.1.len());
         // A first line whose columns being read are numbers, with the data rows' field count,
         // is data, whatever its other fields hold (a label, a hex colour, a date).
         if let Some(selected) = self.selected_columns()
@@ -74,6 +77,10 @@ impl<'a> Reader<'a> {
                 .map(|f| self.text(number::trim(f), *line0))
                 .collect();
             out.index_column = self.is_index_column(&names, &rows);
+            out.units = self.units_row(&rows, &names);
+            if out.units.is_some() {
+                out.first_data = rows.get(2).map(|(l, r)| (*l, r.len()));
+            }
             out.header = Some(names);
             return Ok(out);
         }
@@ -115,14 +122,132 @@ impl<'a> Reader<'a> {
         Ok(out)
     }
 
-    /// Up to three content records of the file, and whether a blank line followed the
-    /// second.
+    /// A header the usual rules miss: pandas' numbered column names over an index, or a
+    /// header whose field count is not the data rows'. True when `out` holds it.
+    fn header_of_odd_rows(
+        &mut self,
+        rows: &[(usize, Vec<Vec<u8>>)],
+        first_quoted: bool,
+        out: &mut Opening,
+    ) -> bool {
+        let (line0, first) = (&rows[0].0, &rows[0].1);
+        let data_count = rows.get(1).map(|r| r.1.len());
+        // pandas' `to_csv()` of a matrix: an empty name over the index, then the columns
+        // numbered 0, 1, 2... (or 1, 2, 3...).
+        if data_count == Some(first.len()) && numbered_names(first, &self.format) {
+            let names: Vec<String> = first
+                .iter()
+                .map(|f| self.text(number::trim(f), *line0))
+                .collect();
+            if self.is_index_column(&names, rows) {
+                out.index_column = true;
+                out.header = Some(names);
+                out.first_data = rows.get(1).map(|(l, r)| (*l, r.len()));
+                return true;
+            }
+        }
+        if let Some(n) = data_count
+            && let Some((names, fit)) = self.header_of_other_length(first, n, first_quoted)
+        {
+            let names: Vec<String> = names
+                .iter()
+                .map(|f| self.text(number::trim(f), *line0))
+                .collect();
+            out.index_column = fit == HeaderFit::RowNames;
+            out.header_fit = Some(fit);
+            out.header = Some(names);
+            out.first_data = rows.get(1).map(|(l, r)| (*l, r.len()));
+            return true;
+        }
+        false
+    }
+
+    /// A first row that names the columns but has a field count other than the data
+    /// rows' `n`: the names as they go with the rows' fields (an empty first name for R's
+    /// row names), and how they fit; `None` when it does not look like names (a title).
+    fn header_of_other_length(
+        &self,
+        first: &[Vec<u8>],
+        n: usize,
+        quoted: bool,
+    ) -> Option<(Vec<Vec<u8>>, HeaderFit)> {
+        let k = first.len();
+        if k == n {
+            return None;
+        }
+        // Names, apart from trailing empty fields (a spreadsheet's trailing comma).
+        let named = first.iter().rposition(|f| !number::trim(f).is_empty())? + 1;
+        let names = &first[..named];
+        if named < 2
+            || !distinct_identifiers(names)
+            || names
+                .iter()
+                .any(|f| !matches!(classify(f, &self.format), Value::Text))
+        {
+            return None;
+        }
+        // A whitespace file's title line can be words too: there only R's quoted names.
+        let whitespace = self.delimiter == Delimiter::Whitespace;
+        if named + 1 == n && (!whitespace || quoted) {
+            let mut with_row_names = vec![Vec::new()];
+            with_row_names.extend_from_slice(names);
+            return Some((with_row_names, HeaderFit::RowNames));
+        }
+        if named == n {
+            return Some((names.to_vec(), HeaderFit::TrailingEmpty));
+        }
+        if whitespace {
+            return None;
+        }
+        Some((
+            names.to_vec(),
+            HeaderFit::ByPosition {
+                names: named,
+                fields: n,
+            },
+        ))
+    }
+
+    /// A units row: the row after the header when none of its fields is a number, each
+    /// looks like a unit (`s`, `[V]`, `deg C`) or is empty, and a data row follows with
+    /// a number in the columns read.
+    fn units_row(
+        &self,
+        rows: &[(usize, Vec<Vec<u8>>)],
+        names: &[String],
+    ) -> Option<(usize, Vec<String>)> {
+        let ((line, units), (_, data)) = (rows.get(1)?, rows.get(2)?);
+        if units.len() != names.len() && units.len() != data.len() {
+            return None;
+        }
+        let texts: Vec<String> = units
+            .iter()
+            .map(|f| String::from_utf8_lossy(number::trim(f)).into_owned())
+            .collect();
+        let unit_or_empty = |t: &String| t.is_empty() || super::preamble::looks_like_unit(t);
+        if !texts.iter().all(unit_or_empty) || texts.iter().all(String::is_empty) {
+            return None;
+        }
+        let numbers = |r: &[Vec<u8>]| {
+            r.iter()
+                .filter(|f| matches!(classify(f, &self.format), Value::Number(_)))
+                .count()
+        };
+        if numbers(units) > 0 || numbers(data) < 2.min(data.len()) {
+            return None;
+        }
+        Some((*line, texts))
+    }
+
+    /// Up to three content records of the file, whether a blank line followed the second,
+    /// and whether every field of the first was quoted.
     #[allow(clippy::type_complexity)]
-    fn first_rows(&mut self) -> Result<(Vec<(usize, Vec<Vec<u8>>)>, bool)> {
+    fn first_rows(&mut self) -> Result<(Vec<(usize, Vec<Vec<u8>>)>, bool, bool)> {
         let mut lx = self.lexer();
         let mut fields = Vec::new();
         let mut rows: Vec<(usize, Vec<Vec<u8>>)> = Vec::new();
         let mut blank_after_second = false;
+        let mut first_quoted = false;
         while rows.len() < 3 {
             let Some(rec) = self.next(&mut lx, &mut fields)? else {
                 break;
@@ -131,12 +256,15 @@ impl<'a> Reader<'a> {
                 Kind::Blank if rows.len() == 2 => blank_after_second = true,
                 Kind::Data if is_end_marker(&fields) => break,
                 Kind::Data => {
+                    if rows.is_empty() {
+                        first_quoted = fields.iter().all(|f| self.bytes.get(f.at) == Some(&b'"'));
+                    }
                     rows.push((rec.line, fields.iter().map(|f| f.text.to_vec()).collect()))
                 }
                 _ => {}
             }
         }
-        Ok((rows, blank_after_second))
+        Ok((rows, blank_after_second, first_quoted))
     }
 
     /// An index column: an empty (or `rownames`, `Unnamed: 0`) first name over rows
@@ -220,9 +348,94 @@ impl<'a> Reader<'a> {
             _ => None,
         }
     }
+
+    /// Says what the opening rows were taken for (an index column, a header, a name line,
+    /// a Lednicer count line, a plotting box), and returns the name line.
+    pub(super) fn announce_opening(
+        &mut self,
+        opening: &Opening,
+        layout: &Layout,
+    ) -> Option<NameLine> {
+        let first = opening.first_line;
+        self.announce_preamble(opening.units.as_ref());
+        if let Some(fit) = opening.header_fit {
+            self.header_fit_note(first, fit, opening.header.as_deref().unwrap_or_default());
+        }
+        if opening.index_column
+            && opening.header_fit.is_none()
+            && self.options.columns.is_none()
+            && !layout.coords.contains(&0)
+        {
+            let name = opening
+                .header
+                .as_ref()
+                .and_then(|h| h.first())
+                .filter(|n| !n.is_empty())
+                .map_or("an empty name".to_string(), |n| {
+                    format!("\"{}\"", shown(n.as_bytes()))
+                });
+            self.note(
+                first,
+                format!(
+                    "column 1 ({name}, rows numbered 0, 1, 2...) is an index column (as pandas and R write it): it is skipped; --columns chooses others"
+                ),
+            );
+        }
+        let mut name_line = None;
+        if let Some(h) = &opening.header {
+            let text = clip_text(&h.join(", "));
+            self.note(
+                first,
+                format!("line {first} is a header: {}", shown_long(&text)),
+            );
+            name_line = Some(NameLine {
+                line: first,
+                text,
+                kind: "header",
+            });
+        } else if let Some(t) = &opening.title {
+            self.note(
+                first,
+                format!("line {first} \"{}\" is the curve's name", shown_long(t)),
+            );
+            name_line = Some(NameLine {
+                line: first,
+                text: t.clone(),
+                kind: "name",
+            });
+        }
+        if let Some((a, b)) = opening.lednicer {
+            self.note(
+                opening.count_line,
+                format!(
+                    "line {} is a Lednicer count line: {a} points on the upper surface, {b} on the lower",
+                    opening.count_line
+                ),
+            );
+        }
+        if let Some(l) = opening.box_line {
+            self.note(
+                l,
+                format!("line {l} has more numbers than the rows after it (a plotting box): it is not a point"),
+            );
+        }
+        name_line
+    }
 }
 
 /// True when the fields are distinct identifiers (column names), none with parentheses.
+/// An empty first field, then whole numbers counting up by one from 0 or 1.
+fn numbered_names(first: &[Vec<u8>], format: &crate::input::NumberFormat) -> bool {
+    if first.len() < 3 || !number::trim(&first[0]).is_empty() {
+        return false;
+    }
+    let numbers: Option<Vec<usize>> = first[1..]
+        .iter()
+        .map(|f| whole_or_zero(f, format))
+        .collect();
+    numbers.is_some_and(|v| v[0] <= 1 && v.windows(2).all(|w| w[1] == w[0] + 1))
+}
+
 fn distinct_identifiers(first: &[Vec<u8>]) -> bool {
     let ident = |f: &[u8]| {
         let f = number::trim(f);
@@ -235,4 +448,15 @@ fn distinct_identifiers(first: &[Vec<u8>]) -> bool {
     seen.sort_unstable();
     seen.dedup();
     first.iter().all(|f| ident(f)) && seen.len() == first.len()
+}
+
+impl Opening {
+    /// The opening rows that are not data: a header or name line, a units row, a Lednicer
+    /// count line, a plotting box.
+    pub(super) fn rows_before_data(&self) -> usize {
+        usize::from(self.header.is_some() || self.title.is_some())
+            + usize::from(self.lednicer.is_some())
+            + usize::from(self.box_line.is_some())
+            + usize::from(self.units.is_some())
+    }
 }

@@ -1,12 +1,12 @@
 //! The reader's pass over the rows: records, values, notes and warnings.
 
 use super::bulk;
+use super::preamble::{axis_labels, skip_lines};
 use crate::error::{Error, Result};
 use crate::input::{
     Assembly, Curve, Delimiter, FastRow, Field, FileKind, Kind, Layout, Lexer, MAX_POINTS,
-    MISSING_WARNINGS, NameLine, NumberFormat, Opening, Reader, Value, Warning, airfoil, classify,
-    clip_text, column_label, decode, is_end_marker, lexer, number, regroup, shown, shown_long,
-    time,
+    MISSING_WARNINGS, NumberFormat, Opening, Reader, Value, Warning, airfoil, classify, clip_text,
+    column_label, decode, is_end_marker, lexer, number, regroup, shown, shown_long, time,
 };
 use crate::{PointFile, ReadOptions};
 
@@ -46,6 +46,7 @@ impl<'a> Reader<'a> {
         }
         let bytes = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
         let eol = lexer::line_end(bytes);
+        let skip = skip_lines(bytes, eol, options.skip_rows, source_name)?;
         let delimiter = match options.delimiter {
             Some(Delimiter::Comma) if options.decimal_comma => {
                 return Err(Error::InvalidOption(
@@ -53,7 +54,7 @@ impl<'a> Reader<'a> {
                 ));
             }
             Some(d) => d,
-            None => lexer::detect(bytes, eol, options.decimal_comma),
+            None => lexer::detect(&bytes[skip.0..], eol, options.decimal_comma),
         };
         Ok(Reader {
             bytes,
@@ -75,6 +76,7 @@ impl<'a> Reader<'a> {
             x_col: None,
             time_cols: Vec::new(),
             x_text: Vec::new(),
+            skip,
             bulk: bulk::Bulk::for_file(bytes.len()),
         })
     }
@@ -120,7 +122,9 @@ impl<'a> Reader<'a> {
     }
 
     pub(super) fn lexer(&self) -> Lexer<'a> {
-        Lexer::new(self.bytes, self.delimiter, self.eol, 1)
+        let mut lx = Lexer::new(self.bytes, self.delimiter, self.eol, 1);
+        lx.skip_lines(self.skip.1, self.skip.0);
+        lx
     }
 
     /// The next record, with lexing errors turned into messages.
@@ -143,6 +147,13 @@ impl<'a> Reader<'a> {
         let opening = self.opening()?;
         let layout = self.layout(&opening)?;
         self.x_col = layout.coords.first().copied();
+        // A --timefmt of digits alone (`%Y`, `%Y%m%d`, `%s`) reads x, whose values look
+        // like numbers: x is its time column from the first row.
+        if let (Some(fmt), Some(x)) = (&self.options.timefmt, self.x_col)
+            && time::digits_only(fmt)
+        {
+            self.time_cols.push(x);
+        }
         let name_line = self.announce_opening(&opening, &layout);
         let dim = layout.coords.len();
         let mut asm = Assembly::new(opening.title.clone(), &layout);
@@ -192,6 +203,7 @@ impl<'a> Reader<'a> {
         for (k, c) in layout.coords.iter().enumerate() {
             time_axes[k] = self.time_cols.contains(c);
         }
+        let axis_labels = axis_labels(opening.units.as_ref(), &layout, opening.header.as_deref());
         Ok(PointFile {
             source_name: self.source_name.to_string(),
             header: opening.header,
@@ -206,68 +218,8 @@ impl<'a> Reader<'a> {
             datasets,
             warnings: self.warnings,
             weights: None,
+            axis_labels,
         })
-    }
-
-    /// Says what the opening rows were taken for (an index column, a header, a name line,
-    /// a Lednicer count line, a plotting box), and returns the name line.
-    fn announce_opening(&mut self, opening: &Opening, layout: &Layout) -> Option<NameLine> {
-        let first = opening.first_line;
-        if opening.index_column && self.options.columns.is_none() && !layout.coords.contains(&0) {
-            let name = opening
-                .header
-                .as_ref()
-                .and_then(|h| h.first())
-                .filter(|n| !n.is_empty())
-                .map_or("an empty name".to_string(), |n| {
-                    format!("\"{}\"", shown(n.as_bytes()))
-                });
-            self.note(
-                first,
-                format!(
-                    "column 1 ({name}, rows numbered 0, 1, 2...) is an index column (as pandas and R write it): it is skipped; --columns chooses others"
-                ),
-            );
-        }
-        let mut name_line = None;
-        if let Some(h) = &opening.header {
-            let text = clip_text(&h.join(", "));
-            self.note(
-                first,
-                format!("line {first} is a header: {}", shown_long(&text)),
-            );
-            name_line = Some(NameLine {
-                line: first,
-                text,
-                kind: "header",
-            });
-        } else if let Some(t) = &opening.title {
-            self.note(
-                first,
-                format!("line {first} \"{}\" is the curve's name", shown_long(t)),
-            );
-            name_line = Some(NameLine {
-                line: first,
-                text: t.clone(),
-                kind: "name",
-            });
-        }
-        if let Some((a, b)) = opening.lednicer {
-            self.note(
-                opening.count_line,
-                format!(
-                    "line {} is a Lednicer count line: {a} points on the upper surface, {b} on the lower",
-                    opening.count_line
-                ),
-            );
-        }
-        if let Some(l) = opening.box_line {
-            self.note(
-                l,
-                format!("line {l} has more numbers than the rows after it (a plotting box): it is not a point"),
-            );
-        }
-        name_line
     }
 
     /// Reads every row after the opening into `asm`, with the notes and warnings they call
@@ -278,13 +230,11 @@ impl<'a> Reader<'a> {
         let dim = layout.coords.len();
         let mut lx = self.lexer();
         let mut fields: Vec<Field<'a>> = Vec::new();
-        // The opening rows that are not data: a header or name line, a Lednicer count line.
-        let skip = usize::from(opening.header.is_some() || opening.title.is_some())
-            + usize::from(opening.lednicer.is_some())
-            + usize::from(opening.box_line.is_some());
+        let skip = opening.rows_before_data();
         let titled = opening.title.is_some() && opening.lednicer.is_none();
         let mut st = Rows::default();
-        let fast = FastRow::new(layout, self.delimiter, self.options.decimal_comma);
+        let fast = FastRow::new(layout, self.delimiter, self.options.decimal_comma)
+            .filter(|_| self.time_cols.is_empty());
         let mut values = [0.0f64; 4];
         // Where the run of plain rows up to here began.
         let mut run: Option<usize> = None;
@@ -773,24 +723,7 @@ impl<'a> Reader<'a> {
                 format!("{name}: value {text} is too large: expected a magnitude of at most 1e150")
             }
             _ => {
-                let hint = if !self.format.decimal_comma
-                    && f.text.contains(&b',')
-                    && matches!(
-                        classify(
-                            &f.text,
-                            &NumberFormat {
-                                decimal_comma: true,
-                                missing: Vec::new()
-                            }
-                        ),
-                        Value::Number(_)
-                    ) {
-                    " (a decimal comma? use --decimal-comma)"
-                } else if !self.delimiter.comments_anywhere() && f.text.contains(&b'#') {
-                    " (in CSV only a line that starts with # is a comment)"
-                } else {
-                    ""
-                };
+                let hint = self.not_a_number_hint(&f.text, col, rec.start);
                 format!("{name}: expected a number, found \"{text}\"{hint}")
             }
         };

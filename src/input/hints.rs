@@ -1,0 +1,100 @@
+//! What a field that is not a number looks like: the hint of "expected a number".
+
+use crate::input::{HeaderFit, NumberFormat, Reader, Value, classify, number, shown, time};
+
+/// How many lines below a refused field are looked at to guess a date's layout.
+const DATE_SAMPLE_LINES: usize = 20;
+
+impl Reader<'_> {
+    /// The hint after "expected a number, found ...": the flag that reads the field when it
+    /// looks like a date (its layout guessed from the column's next values), a decimal
+    /// comma or a `#` comment; empty when nothing fits. `start` is the byte offset of the
+    /// field's row.
+    pub(super) fn not_a_number_hint(&self, text: &[u8], col: usize, start: usize) -> String {
+        if self.options.timefmt.is_none()
+            && let Ok(first) = std::str::from_utf8(number::trim(text))
+        {
+            let mut samples = vec![first.to_string()];
+            samples.extend(self.fields_below(start, col));
+            let samples: Vec<&str> = samples.iter().map(String::as_str).collect();
+            match time::guess_formats(&samples).as_slice() {
+                [] => {}
+                [one] => {
+                    return format!(" (it looks like a date: --timefmt '{one}' reads it)");
+                }
+                [month_first, day_first, ..] => {
+                    return format!(
+                        " (it looks like a date, day and month either way round: --timefmt '{month_first}' reads it month first, --timefmt '{day_first}' day first)"
+                    );
+                }
+            }
+        }
+        let with_comma = NumberFormat {
+            decimal_comma: true,
+            missing: Vec::new(),
+        };
+        if !self.format.decimal_comma
+            && text.contains(&b',')
+            && matches!(classify(text, &with_comma), Value::Number(_))
+        {
+            " (a decimal comma? use --decimal-comma)".into()
+        } else if !self.delimiter.comments_anywhere() && text.contains(&b'#') {
+            " (in CSV only a line that starts with # is a comment)".into()
+        } else {
+            String::new()
+        }
+    }
+
+    /// The note on a header whose field count is not the data rows': how its names go
+    /// with their fields (`names` as the reader takes them).
+    pub(super) fn header_fit_note(&mut self, line: usize, fit: HeaderFit, names: &[String]) {
+        let message = match fit {
+            HeaderFit::RowNames => format!(
+                "line {line} names {} columns and the rows have {} fields: the first field of each row is its row name (as R's write.table writes them), skipped; the names go with the fields after it",
+                names.len() - 1,
+                names.len()
+            ),
+            HeaderFit::TrailingEmpty => return,
+            HeaderFit::ByPosition { names: k, fields } => {
+                let pairs: Vec<String> = names
+                    .iter()
+                    .take(fields)
+                    .enumerate()
+                    .map(|(i, n)| format!("{} = column {}", shown(n.as_bytes()), i + 1))
+                    .collect();
+                let rest = if k < fields {
+                    format!("; columns {} to {fields} have no name", k + 1)
+                } else {
+                    format!("; {} of the names have no column", k - fields)
+                };
+                format!(
+                    "line {line} names {k} columns but the first data row has {fields} fields: the names go with the columns by position ({}){rest}",
+                    pairs.join(", ")
+                )
+            }
+        };
+        self.note(line, message);
+    }
+
+    /// Field `col` of the rows below the one at byte `start` (split at the delimiter
+    /// byte, quotes removed; none for whitespace columns, where a date's own spaces
+    /// would split it), up to [`DATE_SAMPLE_LINES`], the empty ones left out.
+    fn fields_below(&self, start: usize, col: usize) -> Vec<String> {
+        let Some(sep) = self.delimiter.byte() else {
+            return Vec::new();
+        };
+        let rest = &self.bytes[start.min(self.bytes.len())..];
+        rest.split(|&b| b == b'\n')
+            .skip(1)
+            .take(DATE_SAMPLE_LINES)
+            .filter_map(|line| line.split(|&b| b == sep).nth(col))
+            .map(|f| {
+                String::from_utf8_lossy(number::trim(f))
+                    .trim_matches('"')
+                    .trim()
+                    .to_string()
+            })
+            .filter(|f| !f.is_empty())
+            .collect()
+    }
+}

@@ -1,0 +1,173 @@
+//! Point files, round 4 (tests/data/reader4/): the files instruments, R, pandas and
+//! spreadsheets write, each written from its format's documentation, read from the command
+//! line with the flags a user would pass.
+
+use crate::common::*;
+
+/// `fit --format json` of a reader4 file: the points of every curve and stderr.
+fn read(file: &str, extra: &[&str]) -> (Vec<Vec<[f64; 2]>>, String) {
+    let path = format!("tests/data/reader4/{file}");
+    let mut args = vec!["fit", path.as_str(), "--format", "json"];
+    args.extend_from_slice(extra);
+    let o = run(&args);
+    let out = ok(&o);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let curves = v["curves"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            c["points"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()])
+                .collect()
+        })
+        .collect();
+    (curves, stderr(&o))
+}
+
+/// Exit code 2 and stderr of a refused file.
+fn refused(file: &str, extra: &[&str]) -> String {
+    let path = format!("tests/data/reader4/{file}");
+    let mut args = vec!["fit", path.as_str()];
+    args.extend_from_slice(extra);
+    let o = run(&args);
+    assert_eq!(o.status.code(), Some(2), "{file}: {}", stderr(&o));
+    stderr(&o)
+}
+
+/// Seconds since 1970 of a UTC date.
+fn day(y: i16, m: i8, d: i8) -> f64 {
+    jiff::civil::date(y, m, d)
+        .to_zoned(jiff::tz::TimeZone::UTC)
+        .unwrap()
+        .timestamp()
+        .as_second() as f64
+}
+
+#[test]
+fn year_month_dates_are_the_first_of_the_month() {
+    let (c, _) = read("monthly_year_month.csv", &["--columns", "Date,Mean"]);
+    assert_eq!(c[0][0], [day(2016, 12, 1), 0.7895]);
+    assert_eq!(c[0][4], [day(2016, 8, 1), 0.8998]);
+    // A --timefmt without a day reads the same; one of digits alone reads x as dates.
+    let (f, _) = read(
+        "monthly_year_month.csv",
+        &["--columns", "Date,Mean", "--timefmt", "%Y-%m"],
+    );
+    assert_eq!(f, c);
+}
+
+#[test]
+fn dates_that_need_a_format_name_the_flag_that_reads_them() {
+    let e = refused("unpadded_dates.csv", &[]);
+    assert!(e.contains("unpadded_dates.csv:2:1: column 1 \"date\": expected a number, found \"2014-7-1\" (it looks like a date: --timefmt '%Y-%m-%d' reads it)"), "{e}");
+    let (c, _) = read("unpadded_dates.csv", &["--timefmt", "%Y-%m-%d"]);
+    assert_eq!(c[0][2][0], day(2014, 7, 13));
+    // Day and month either way round in the first rows: both layouts are named.
+    let e = refused("us_dates.csv", &[]);
+    assert!(
+        e.contains("--timefmt '%m/%d/%Y' reads it month first, --timefmt '%d/%m/%Y' day first"),
+        "{e}"
+    );
+    let (c, _) = read("us_dates.csv", &["--timefmt", "%m/%d/%Y"]);
+    assert_eq!(c[0][1], [day(1948, 2, 1), 3.8]);
+    // A later row (6/13) settles the order, and the 12-hour clock is read.
+    let e = refused("logger_ampm.csv", &[]);
+    let flag = "--timefmt '%m/%d/%Y %I:%M:%S %p' reads it)";
+    assert!(e.contains(flag), "{e}");
+    let (c, _) = read("logger_ampm.csv", &["--timefmt", "%m/%d/%Y %I:%M:%S %p"]);
+    assert_eq!(c[0][2][0], day(2001, 6, 11) + 13.0 * 3600.0);
+}
+
+#[test]
+fn a_header_one_name_short_is_over_r_row_names() {
+    let (c, e) = read("r_write_table.txt", &[]);
+    assert_eq!(
+        c[0],
+        [
+            [4.0, 2.0],
+            [4.0, 10.0],
+            [7.0, 4.0],
+            [7.0, 22.0],
+            [8.0, 16.0]
+        ]
+    );
+    assert!(e.contains("r_write_table.txt:1: line 1 names 2 columns and the rows have 3 fields: the first field of each row is its row name"), "{e}");
+    let (c, _) = read("r_write_table_names.csv", &["--columns", "wt,mpg"]);
+    assert_eq!(c[0][0], [2.62, 21.0]);
+    assert_eq!(c[0].len(), 4);
+}
+
+#[test]
+fn trailing_empty_and_short_headers_read_by_position() {
+    let (c, e) = read("trailing_comma_header.csv", &["--columns", "y,x"]);
+    assert_eq!(c[0], [[1.0, 0.0], [3.0, 1.0], [2.0, 2.0], [5.0, 3.0]]);
+    assert!(e.contains("line 1 is a header: x, y"), "{e}");
+    let (c, e) = read("short_header.csv", &["--columns", "time,ch1"]);
+    assert_eq!(c[0], [[0.0, 1.0], [0.1, 2.0], [0.2, 1.5]]);
+    assert!(e.contains("line 1 names 2 columns but the first data row has 4 fields: the names go with the columns by position (time = column 1, ch1 = column 2); columns 3 to 4 have no name"), "{e}");
+}
+
+#[test]
+fn a_units_row_is_skipped_and_names_the_axes() {
+    let (c, e) = read("scope_units_row.csv", &[]);
+    assert_eq!(c[0][0], [-1.2e-3, 0.04]);
+    assert_eq!(c[0].len(), 4);
+    assert!(
+        e.contains("scope_units_row.csv:2: line 2 is a units row (Second, Volt, Volt): skipped"),
+        "{e}"
+    );
+    let (c, _) = read("bracket_units_row.csv", &["--columns", "time,current"]);
+    assert_eq!(c[0][1], [0.5, 0.3]);
+    // The units go to the axis labels: `time (s)` is drawn, as --xlabel would draw it.
+    let dir = tempfile::tempdir().unwrap();
+    let png = |name: &str, extra: &[&str]| {
+        let out = dir.path().join(name);
+        let mut args = vec![
+            "render",
+            "tests/data/reader4/bracket_units_row.csv",
+            "--axes",
+            "-o",
+        ];
+        args.push(out.to_str().unwrap());
+        args.extend_from_slice(extra);
+        ok(&run(&args));
+        std::fs::read(out).unwrap()
+    };
+    let labelled = png(
+        "a.png",
+        &["--xlabel", "time (s)", "--ylabel", "voltage (V)"],
+    );
+    assert!(png("b.png", &[]) == labelled);
+    assert!(
+        png("c.png", &["--xlabel", "t"]) != labelled,
+        "a flag's label wins"
+    );
+}
+
+#[test]
+fn a_numbered_header_over_an_index_is_a_header() {
+    let (c, e) = read("pandas_matrix.csv", &[]);
+    assert_eq!(c[0][0], [10.0, 1.0]);
+    assert_eq!(c[0][3], [14.0, 4.0]);
+    assert!(e.contains("is an index column"), "{e}");
+}
+
+#[test]
+fn skip_rows_skips_what_a_user_names() {
+    let (c, e) = read("settings_then_data.csv", &["--skip-rows", "3"]);
+    assert_eq!(c[0], [[0.0, 0.5], [1.0, 0.7], [2.0, 0.4]]);
+    assert!(
+        e.contains("settings_then_data.csv:1: --skip-rows 3: lines 1 to 3 skipped"),
+        "{e}"
+    );
+    assert!(
+        e.contains("settings_then_data.csv:4: line 4 is a header: t, v"),
+        "{e}"
+    );
+    let e = refused("settings_then_data.csv", &["--skip-rows", "7"]);
+    assert!(e.contains("--skip-rows 7 skips the whole of"), "{e}");
+}
