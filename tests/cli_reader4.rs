@@ -171,3 +171,34 @@ fn skip_rows_skips_what_a_user_names() {
     let e = refused("settings_then_data.csv", &["--skip-rows", "7"]);
     assert!(e.contains("--skip-rows 7 skips the whole of"), "{e}");
 }
+
+#[test]
+fn digits_grouped_by_three_read_with_their_separator() {
+    // Quoted in a comma-separated file (a spreadsheet's export), without a final newline.
+    let (c, e) = read("quoted_thousands.csv", &[]);
+    assert_eq!(c[0][0], [1990.0, 248_709_873.0]);
+    assert_eq!(c[0][3], [2020.0, 331_449_281.0]);
+    assert!(
+        e.contains("\"248,709,873\" has its digits grouped by three with commas"),
+        "{e}"
+    );
+    // Elsewhere --thousands names the separator, and the refusal names the flag.
+    let e = refused("european_grouped.csv", &["--decimal-comma"]);
+    assert!(
+        e.contains(
+            "found \"1.234.567,5\" (digits grouped by three: --thousands '.' reads it as 1234567.5)"
+        ),
+        "{e}"
+    );
+    let (c, _) = read(
+        "european_grouped.csv",
+        &["--decimal-comma", "--thousands", "."],
+    );
+    assert_eq!(
+        c[0].iter().map(|p| p[1]).collect::<Vec<_>>(),
+        [1_234_567.5, 2_345_678.25, 3000.5, 2500.0]
+    );
+    let (c, _) = read("swiss_grouped.tsv", &["--thousands", "'"]);
+    assert_eq!(c[0][0], [1.0, 1234.5]);
+    assert_eq!(c[0][2], [3.0, 1500.25]);
+}

@@ -125,6 +125,12 @@ pub struct FitOpts {
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub skip_rows: usize,
 
+    /// The thousands separator of numbers whose digits are grouped by three: `,` `.` `'`
+    /// `_` or ' ' (`1.234.567,5` with `.` and --decimal-comma). Without it, quoted fields
+    /// of a comma-separated file with grouping commas (`"25,649"`) are read so, with a note.
+    #[arg(long, value_name = "SEP", value_parser = parse_thousands)]
+    pub thousands: Option<u8>,
+
     /// Field separator (default: detected from the data lines).
     #[arg(long, value_enum, default_value_t = DelimiterArg::Auto)]
     pub delimiter: DelimiterArg,
@@ -176,6 +182,20 @@ pub struct FitOpts {
         allow_negative_numbers = true
     )]
     pub end_tangent: Option<Vec<f64>>,
+}
+
+/// `--thousands`' value: one separator character.
+fn parse_thousands(s: &str) -> Result<u8, String> {
+    match s {
+        "," | "." | "'" | "_" | " " => Ok(s.as_bytes()[0]),
+        "comma" => Ok(b','),
+        "dot" | "point" => Ok(b'.'),
+        "apostrophe" => Ok(b'\''),
+        "space" => Ok(b' '),
+        _ => Err(format!(
+            "expected one of , . ' _ or a space (or comma, dot, apostrophe, space), not \"{s}\""
+        )),
+    }
 }
 
 /// `--smooth`'s value.
@@ -361,6 +381,7 @@ impl FitOpts {
             timefmt: self.timefmt.clone(),
             weights: self.weights.clone(),
             skip_rows: self.skip_rows,
+            thousands: self.thousands,
         }
     }
 

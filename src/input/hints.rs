@@ -1,6 +1,8 @@
 //! What a field that is not a number looks like: the hint of "expected a number".
 
-use crate::input::{HeaderFit, NumberFormat, Reader, Value, classify, number, shown, time};
+use crate::input::{
+    Delimiter, HeaderFit, NumberFormat, Reader, Value, classify, number, shown, time,
+};
 
 /// How many lines below a refused field are looked at to guess a date's layout.
 const DATE_SAMPLE_LINES: usize = 20;
@@ -33,7 +35,29 @@ impl Reader<'_> {
             decimal_comma: true,
             missing: Vec::new(),
         };
-        if !self.format.decimal_comma
+        let point = if self.format.decimal_comma {
+            b','
+        } else {
+            b'.'
+        };
+        if let Some(sep) = [b',', b'.', b'\'', b' ', b'_']
+            .into_iter()
+            .filter(|&s| s != point)
+            .find(|&s| number::ungrouped(text, s, self.format.decimal_comma).is_some())
+        {
+            let read = number::ungrouped(text, sep, self.format.decimal_comma).unwrap_or_default();
+            let mut hint = format!(
+                " (digits grouped by three: --thousands '{}' reads it as {read}",
+                sep as char,
+            );
+            if sep == b',' && matches!(classify(text, &with_comma), Value::Number(_)) {
+                hint.push_str(
+                    "; if the comma is a decimal comma, --decimal-comma reads it as a fraction",
+                );
+            }
+            hint.push(')');
+            hint
+        } else if !self.format.decimal_comma
             && text.contains(&b',')
             && matches!(classify(text, &with_comma), Value::Number(_))
         {
@@ -43,6 +67,27 @@ impl Reader<'_> {
         } else {
             String::new()
         }
+    }
+
+    /// The number in a field written with its digits grouped by three: with the
+    /// `--thousands` separator, or a comma inside a quoted field of a comma-separated file
+    /// (noted once). `at` is the field's first byte, `line` its line.
+    pub(super) fn grouped(&mut self, text: &[u8], at: usize, line: usize) -> Option<f64> {
+        let quoted = self.bytes.get(at) == Some(&b'"');
+        let auto = quoted && self.delimiter == Delimiter::Comma && !self.format.decimal_comma;
+        let sep = self.options.thousands.or(auto.then_some(b','))?;
+        let x = number::ungrouped(text, sep, self.format.decimal_comma)?;
+        if self.options.thousands.is_none() && !self.grouped_noted {
+            self.grouped_noted = true;
+            self.note(
+                line,
+                format!(
+                    "\"{}\" has its digits grouped by three with commas (a thousands separator): read as {x}, and so is every such quoted field",
+                    shown(number::trim(text)),
+                ),
+            );
+        }
+        Some(x)
     }
 
     /// The note on a header whose field count is not the data rows': how its names go

@@ -295,6 +295,11 @@ pub struct ReadOptions {
     /// an instrument's settings, a preamble), with a note; messages keep the file's line
     /// numbers.
     pub skip_rows: usize,
+    /// The thousands separator of numbers written with their digits grouped by three
+    /// (`--thousands`: `,` `.` `'` `_` or a space; `1.234.567,5` with `.` and a decimal
+    /// comma). Without it, a quoted field of a comma-separated file whose digits are grouped
+    /// with commas (`"25,649"`, as spreadsheets export them) is read so, with a note.
+    pub thousands: Option<u8>,
 }
 
 /// What kind of file it was.
@@ -645,6 +650,8 @@ struct Reader<'a> {
     /// Where reading starts: the byte offset and the count of lines skipped before it
     /// (`--skip-rows`).
     skip: (usize, usize),
+    /// Whether the note on a number with grouped digits was given.
+    grouped_noted: bool,
     /// Plain rows in bulk, when they may be read on several threads.
     bulk: Option<bulk::Bulk>,
 }

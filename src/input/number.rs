@@ -242,6 +242,51 @@ pub(crate) fn parse_f64(b: &[u8]) -> Option<f64> {
     }
 }
 
+/// The number in `text` written with digits grouped by three and `sep` between the
+/// groups (`25,649`, `1.234.567,5` with a decimal comma, `1'234.5`): the first group has 1
+/// to 3 digits, every other exactly 3, then perhaps a fraction after the decimal mark and
+/// an exponent; a sign may lead. `None` when `text` is not written so (one group alone is
+/// not grouped: that is a plain number).
+pub(crate) fn ungrouped(text: &[u8], sep: u8, decimal_comma: bool) -> Option<f64> {
+    let t = trim(text);
+    let (sign, digits) = match t.first() {
+        Some(b'-') => (b"-".as_slice(), &t[1..]),
+        Some(b'+') => (b"".as_slice(), &t[1..]),
+        _ => (b"".as_slice(), t),
+    };
+    let point = if decimal_comma { b',' } else { b'.' };
+    if sep == point {
+        return None;
+    }
+    let int_end = digits
+        .iter()
+        .position(|&b| b != sep && !b.is_ascii_digit())
+        .unwrap_or(digits.len());
+    let (int, rest) = digits.split_at(int_end);
+    let groups: Vec<&[u8]> = int.split(|&b| b == sep).collect();
+    if groups.len() < 2
+        || !(1..=3).contains(&groups[0].len())
+        || groups[1..].iter().any(|g| g.len() != 3)
+        || !groups.iter().all(|g| g.iter().all(u8::is_ascii_digit))
+    {
+        return None;
+    }
+    let mut plain: Vec<u8> = sign.to_vec();
+    for g in &groups {
+        plain.extend_from_slice(g);
+    }
+    match rest.first() {
+        None => {}
+        Some(&b) if b == point => {
+            plain.push(b'.');
+            plain.extend_from_slice(&rest[1..]);
+        }
+        Some(b'e' | b'E') => plain.extend_from_slice(rest),
+        Some(_) => return None,
+    }
+    parse_f64(&plain).filter(|v| v.is_finite())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -331,5 +376,39 @@ mod tests {
                 "{s}"
             );
         }
+    }
+
+    #[test]
+    fn digits_grouped_by_three_read_as_numbers() {
+        assert_eq!(ungrouped(b"25,649", b',', false), Some(25649.0));
+        assert_eq!(
+            ungrouped(b"-1,234,567.25", b',', false),
+            Some(-1_234_567.25)
+        );
+        assert_eq!(ungrouped(b"1.234.567,5", b'.', true), Some(1_234_567.5));
+        assert_eq!(ungrouped(b"1'234.5", b'\'', false), Some(1234.5));
+        assert_eq!(ungrouped(b"12 345", b' ', false), Some(12345.0));
+        assert_eq!(ungrouped(b"1,234e3", b',', false), Some(1.234e6));
+        for not in [
+            &b"25,64"[..],
+            b"1234",
+            b"1,2345",
+            b",123",
+            b"1,,234",
+            b"12,345x",
+            b"1,234.5.6",
+        ] {
+            assert_eq!(
+                ungrouped(not, b',', false),
+                None,
+                "{}",
+                String::from_utf8_lossy(not)
+            );
+        }
+        assert_eq!(
+            ungrouped(b"1,234", b',', true),
+            None,
+            "the decimal mark is no separator"
+        );
     }
 }

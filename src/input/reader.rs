@@ -56,6 +56,11 @@ impl<'a> Reader<'a> {
             Some(d) => d,
             None => lexer::detect(&bytes[skip.0..], eol, options.decimal_comma),
         };
+        if delimiter == Delimiter::Whitespace && options.thousands == Some(b' ') {
+            return Err(Error::InvalidOption(
+                "--thousands ' ' needs columns separated by something else than spaces (--delimiter): a space would split the number".into(),
+            ));
+        }
         Ok(Reader {
             bytes,
             source_name,
@@ -77,6 +82,7 @@ impl<'a> Reader<'a> {
             time_cols: Vec::new(),
             x_text: Vec::new(),
             skip,
+            grouped_noted: false,
             bulk: bulk::Bulk::for_file(bytes.len()),
         })
     }
@@ -234,7 +240,7 @@ impl<'a> Reader<'a> {
         let titled = opening.title.is_some() && opening.lednicer.is_none();
         let mut st = Rows::default();
         let fast = FastRow::new(layout, self.delimiter, self.options.decimal_comma)
-            .filter(|_| self.time_cols.is_empty());
+            .filter(|_| self.time_cols.is_empty() && self.options.thousands.is_none());
         let mut values = [0.0f64; 4];
         // Where the run of plain rows up to here began.
         let mut run: Option<usize> = None;
@@ -664,6 +670,12 @@ impl<'a> Reader<'a> {
         names: Option<&[String]>,
         rec: &lexer::Record<'_>,
     ) -> Result<Option<f64>> {
+        // --thousands first: `2.500` with `.` is 2500, not 2.5.
+        if let Some(sep) = self.options.thousands
+            && let Some(x) = number::ungrouped(&f.text, sep, self.format.decimal_comma)
+        {
+            return Ok(Some(x));
+        }
         let v = classify(&f.text, &self.format);
         if let Value::Number(x) = v
             && (self.options.timefmt.is_none() || !self.time_cols.contains(&col))
@@ -672,6 +684,11 @@ impl<'a> Reader<'a> {
         }
         if matches!(v, Value::Missing | Value::NaN) {
             return Ok(None);
+        }
+        if v == Value::Text
+            && let Some(x) = self.grouped(&f.text, f.at, rec.line)
+        {
+            return Ok(Some(x));
         }
         let (line, c) = lexer::position(self.bytes, self.eol, rec.start, rec.line, f.at);
         let name = column_label(names, col);
