@@ -343,6 +343,10 @@ impl Figure {
                 "the weights key names a column of the point file, read with it: read the points with ReadOptions { weights: Some(..), .. }".into(),
             ));
         }
+        // A molecule keeps its shape: one scale for x, y and z unless --aspect says.
+        if points.kind == FileKind::Xyz && style.view.aspect == crate::view::Aspect::Auto {
+            style.view.aspect = crate::view::Aspect::Equal;
+        }
         // A units row under the header names the axes (`time (s)`) unless labels are given.
         if let Some((h, v)) =
             crate::view::flat_axes(crate::view::projection(style.view.projection, points.dim()).0)

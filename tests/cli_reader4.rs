@@ -202,3 +202,120 @@ fn digits_grouped_by_three_read_with_their_separator() {
     assert_eq!(c[0][0], [1.0, 1234.5]);
     assert_eq!(c[0][2], [3.0, 1500.25]);
 }
+
+#[test]
+fn groups_go_in_order_of_first_appearance_even_when_it_is_missing() {
+    let path = "tests/data/reader4/group_first_row_missing.csv";
+    let o = run(&[
+        "fit",
+        path,
+        "--group",
+        "run",
+        "--columns",
+        "time,value",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&ok(&o)).unwrap();
+    let names: Vec<&str> = v["curves"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        ["B", "A"],
+        "B's first row (line 2) comes first, though its value is missing"
+    );
+    assert_eq!(v["curves"][0]["points"][0][1], 2.0);
+}
+
+/// `fit --format json` of a 3D reader4 file: the points of every curve, their labels.
+fn read3(file: &str, extra: &[&str]) -> (Vec<Vec<[f64; 3]>>, String) {
+    let path = format!("tests/data/reader4/{file}");
+    let mut args = vec!["fit", path.as_str(), "--format", "json"];
+    args.extend_from_slice(extra);
+    let o = run(&args);
+    let v: serde_json::Value = serde_json::from_str(&ok(&o)).unwrap();
+    let curves = v["curves"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            assert_eq!(c["dimension"], 3, "{file}: {c}");
+            c["points"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| [0, 1, 2].map(|k| p[k].as_f64().unwrap()))
+                .collect()
+        })
+        .collect();
+    (curves, stderr(&o))
+}
+
+#[test]
+fn xyz_molecule_files_read_in_3d_one_curve_per_frame() {
+    let (c, e) = read3("water.xyz", &[]);
+    assert_eq!(
+        c,
+        [vec![
+            [0.0, 0.0, 0.1173],
+            [0.0, 0.7572, -0.4692],
+            [0.0, -0.7572, -0.4692]
+        ]]
+    );
+    assert!(
+        e.contains("water.xyz:1: an XYZ molecule file: 3 atoms in 1 frame"),
+        "{e}"
+    );
+    // Extended XYZ: frames, extra columns after x y z.
+    let (c, _) = read3("trajectory.extxyz", &[]);
+    assert_eq!(c.len(), 2);
+    assert_eq!(c[1][0], [0.0, 0.0, 0.1273]);
+    let (c, _) = read3("atomic_numbers.xyz", &[]);
+    assert_eq!(c[0][3], [-0.36, -0.51, 0.89]);
+    // --columns 2,3,4 as a user passes it reads the same.
+    assert_eq!(
+        read3("water.xyz", &["--columns", "2,3,4"]).0,
+        read3("water.xyz", &[]).0
+    );
+    let e = refused("truncated_frame.xyz", &[]);
+    assert!(e.contains("truncated_frame.xyz:5: an XYZ file: line 1 says the frame has 3 atoms, but atom 3 (element x y z) is \"3\""), "{e}");
+}
+
+#[test]
+fn xyz_elements_label_the_atoms_and_the_molecule_keeps_its_shape() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = |name: &str, extra: &[&str]| {
+        let out = dir.path().join(name);
+        let mut args = vec!["render", "tests/data/reader4/water.xyz", "-o"];
+        args.push(out.to_str().unwrap());
+        args.extend_from_slice(extra);
+        ok(&run(&args));
+        std::fs::read(out).unwrap()
+    };
+    assert!(png("a.png", &[]) == png("b.png", &["--aspect", "equal"]));
+    assert!(png("c.png", &[]) != png("d.png", &["--aspect", "fill"]));
+    let o = run(&["fit", "tests/data/reader4/water.xyz", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&ok(&o)).unwrap();
+    assert_eq!(
+        v["curves"][0]["name"],
+        "water, from the Open Babel XYZ format page layout"
+    );
+    let o = run(&[
+        "render",
+        "tests/data/reader4/water.xyz",
+        "--labels",
+        "1",
+        "-o",
+        dir.path().join("l.png").to_str().unwrap(),
+    ]);
+    ok(&o);
+    assert!(
+        stderr(&o).contains("the elements as labels"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -25,6 +25,9 @@ pub(super) struct Assembly {
     pub(super) has_t: bool,
     pub(super) has_labels: bool,
     pub(super) has_groups: bool,
+    /// `--group` values by first appearance (rows with a missing value included): value
+    /// to rank.
+    pub(super) group_order: HashMap<String, usize>,
 }
 
 impl Assembly {
@@ -45,7 +48,14 @@ impl Assembly {
             has_t: layout.t.is_some(),
             has_labels: layout.label.is_some(),
             has_groups: layout.group.is_some(),
+            group_order: HashMap::new(),
         }
+    }
+
+    /// Notes that a row of group `value` was read (whether or not it made a point).
+    pub(super) fn saw_group(&mut self, value: String) {
+        let rank = self.group_order.len();
+        self.group_order.entry(value).or_insert(rank);
     }
 
     pub(super) fn end_piece(&mut self) {

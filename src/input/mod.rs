@@ -51,6 +51,7 @@ mod reader;
 mod select;
 mod source;
 pub(crate) mod time;
+mod xyz;
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -319,6 +320,8 @@ pub enum FileKind {
     Titled,
     /// A Lednicer airfoil file: name line, count line, upper and lower surface.
     Lednicer,
+    /// An XYZ molecule file: frames of an atom count, a comment and `El x y z` lines.
+    Xyz,
 }
 
 /// The contents of a point file.
@@ -431,7 +434,7 @@ fn decode(b: &[u8]) -> (String, bool) {
 /// `--group`: one piece and one series per distinct group value, in order of first
 /// appearance, each series named by its value and holding that value's points in file
 /// order.
-fn regroup(pieces: Vec<Piece>) -> (Vec<Piece>, Vec<Series>) {
+fn regroup(pieces: Vec<Piece>, order: &HashMap<String, usize>) -> (Vec<Piece>, Vec<Series>) {
     let mut out: Vec<Piece> = Vec::new();
     let mut by_value: HashMap<String, usize> = HashMap::new();
     let mut names: Vec<String> = Vec::new();
@@ -463,13 +466,23 @@ fn regroup(pieces: Vec<Piece>) -> (Vec<Piece>, Vec<Series>) {
             }
         }
     }
-    let series = names
+    // In order of first appearance in the file, not of first point.
+    let mut ranked: Vec<(usize, String, Piece)> = names
         .into_iter()
-        .map(|n| Series {
+        .zip(out)
+        .map(|(n, p)| (order.get(&n).copied().unwrap_or(usize::MAX), n, p))
+        .collect();
+    ranked.sort_by_key(|(rank, _, _)| *rank);
+    let mut out = Vec::with_capacity(ranked.len());
+    let mut series = Vec::with_capacity(ranked.len());
+    for (k, (_, n, mut p)) in ranked.into_iter().enumerate() {
+        p.series = k;
+        out.push(p);
+        series.push(Series {
             name: Some(n),
             dataset: 0,
-        })
-        .collect();
+        });
+    }
     (out, series)
 }
 
@@ -565,6 +578,11 @@ const MISSING_WARNINGS: usize = 10;
 /// # Ok::<(), splinefig::Error>(())
 /// ```
 pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> Result<PointFile> {
+    if options.skip_rows == 0
+        && let Some(file) = xyz::read_xyz(bytes, source_name, options)
+    {
+        return file;
+    }
     let mut file = Reader::new(bytes, source_name, options)?.read()?;
     if let Some(column) = &options.weights {
         file.weights = Some(read_weights(bytes, source_name, options, column, &file)?);

@@ -169,13 +169,14 @@ impl<'a> Reader<'a> {
         let Assembly {
             mut pieces,
             mut series,
+            group_order: asm_groups,
             ..
         } = asm;
         if pieces.is_empty() {
             return Err(self.no_data(&opening, rows.content, started));
         }
         if layout.group.is_some() {
-            (pieces, series) = regroup(pieces);
+            (pieces, series) = regroup(pieces, &asm_groups);
         }
         let mut kind = if opening.title.is_some() {
             FileKind::Titled
@@ -311,6 +312,7 @@ impl<'a> Reader<'a> {
                 continue;
             }
             self.warn_wide(&fields, line, dim, &mut st);
+            self.saw_group(&fields, layout, line, asm);
             let Some((p, t)) = self.row_values(&fields, &rec, layout, names, asm, &mut st)? else {
                 continue;
             };
@@ -346,6 +348,19 @@ impl<'a> Reader<'a> {
             );
         }
         Ok(st)
+    }
+
+    /// Groups go in order of first appearance, rows with a missing value included.
+    fn saw_group(
+        &mut self,
+        fields: &[Field<'_>],
+        layout: &Layout,
+        line: usize,
+        asm: &mut Assembly,
+    ) {
+        if let Some(g) = layout.group.and_then(|c| fields.get(c)) {
+            asm.saw_group(clip_text(&self.text(number::trim(&g.text), line)));
+        }
     }
 
     /// After a plain row, in a run of them from byte `run_start`: the plain rows ahead in
