@@ -319,3 +319,33 @@ fn xyz_elements_label_the_atoms_and_the_molecule_keeps_its_shape() {
         stderr(&o)
     );
 }
+
+#[test]
+fn labview_measurement_files_read_every_segment() {
+    let (c, e) = read("scope_one_segment.lvm", &[]);
+    assert_eq!(c[0].len(), 5);
+    assert_eq!(c[0][2], [0.002, 1.24]);
+    assert!(e.contains("scope_one_segment.lvm:1: a LabVIEW measurement file: 1 segment (tab separated), its 22 header lines skipped"), "{e}");
+    // Decimal commas, an empty X_Value (x from X0 and Delta_X), two segments.
+    let (c, e) = read(
+        "logger_decimal_comma.lvm",
+        &["--columns", "X_Value,Untitled"],
+    );
+    assert_eq!(c.len(), 2, "one curve per segment");
+    assert_eq!(
+        c[0],
+        [
+            [0.0, 1.5],
+            [0.1, 1.75],
+            [0.2, 2.5],
+            [0.30000000000000004, 3.75]
+        ]
+    );
+    assert_eq!(c[1][0], [0.5, 2.5]);
+    assert!(
+        e.contains("x is X0 + k * Delta_X where X_Value is empty"),
+        "{e}"
+    );
+    let (c, _) = read("comma_separated.lvm", &[]);
+    assert_eq!(c[0], [[0.0, 20.0], [0.5, 20.5], [1.0, 22.0]]);
+}

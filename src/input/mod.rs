@@ -44,6 +44,7 @@ mod bulk;
 mod hints;
 mod layout;
 mod lexer;
+mod lvm;
 mod number;
 mod opening;
 mod preamble;
@@ -582,6 +583,11 @@ pub fn parse_points(bytes: &[u8], source_name: &str, options: &ReadOptions) -> R
         && let Some(file) = xyz::read_xyz(bytes, source_name, options)
     {
         return file;
+    }
+    if options.skip_rows == 0
+        && let Some(table) = lvm::lvm_table(bytes)
+    {
+        return lvm::read_lvm(&table, source_name, options);
     }
     let mut file = Reader::new(bytes, source_name, options)?.read()?;
     if let Some(column) = &options.weights {
