@@ -349,3 +349,17 @@ fn labview_measurement_files_read_every_segment() {
     let (c, _) = read("comma_separated.lvm", &[]);
     assert_eq!(c[0], [[0.0, 20.0], [0.5, 20.5], [1.0, 22.0]]);
 }
+
+#[test]
+fn instrument_settings_above_the_data_are_found_and_skipped() {
+    let (c, e) = read("settings_then_data.csv", &[]);
+    assert_eq!(c[0], [[0.0, 0.5], [1.0, 0.7], [2.0, 0.4]]);
+    assert!(e.contains("settings_then_data.csv:1: lines 1 to 3 are settings above the data (key, value: Model, Serial, Sample rate): skipped"), "{e}");
+    let (c, e) = read("logger_settings_semicolon.csv", &["--decimal-comma"]);
+    assert_eq!(c[0][3], [180.0, 21.9]);
+    assert!(e.contains("lines 1 to 5 are settings above the data (key, value: Gerät, Seriennummer, Intervall, Start)"), "{e}");
+    assert!(
+        e.contains("logger_settings_semicolon.csv:6: line 6 is a header: Zeit, Temperatur"),
+        "{e}"
+    );
+}

@@ -674,6 +674,9 @@ struct Reader<'a> {
     /// Where reading starts: the byte offset and the count of lines skipped before it
     /// (`--skip-rows`).
     skip: (usize, usize),
+    /// The keys of the instrument settings found above the data and skipped (empty when
+    /// none were).
+    settings: Vec<String>,
     /// Whether the note on a number with grouped digits was given.
     grouped_noted: bool,
     /// Plain rows in bulk, when they may be read on several threads.

@@ -71,11 +71,94 @@ pub(super) fn axis_labels(
     out
 }
 
+/// How many lines at the top of a file [`settings_block`] looks through.
+const SETTINGS_LINES: usize = 200;
+
+/// A block of instrument settings above the data (`Model,DSO1022`, `Sample rate,1e6`,
+/// as scopes and loggers write them): the byte offset and line count to skip, and the
+/// settings' keys. Found when the first run of three numeric rows (at least two numbers
+/// each) has a header of names right above it and at least two lines of
+/// `key,value...` above that, each key text; `None` otherwise, and for whitespace columns (a title line there is a
+/// name, not a setting).
+pub(super) fn settings_block(
+    bytes: &[u8],
+    eol: u8,
+    delimiter: crate::input::Delimiter,
+    format: &crate::input::NumberFormat,
+) -> Option<(usize, usize, Vec<String>)> {
+    use crate::input::{Value, classify};
+    let sep = delimiter.byte()?;
+    // Each of the first lines: its start, its fields (quotes trimmed), blank or comment.
+    let mut lines: Vec<(usize, Vec<&[u8]>)> = Vec::new();
+    let mut at = 0;
+    for raw in bytes.split(|&b| b == eol).take(SETTINGS_LINES) {
+        let fields = raw
+            .split(|&b| b == sep)
+            .map(|f| {
+                let f = crate::input::number::trim(f);
+                let f = f.strip_prefix(b"\"").unwrap_or(f);
+                f.strip_suffix(b"\"").unwrap_or(f)
+            })
+            .collect();
+        lines.push((at, fields));
+        at += raw.len() + 1;
+    }
+    let blank = |f: &[&[u8]]| f.iter().all(|x| x.is_empty());
+    let numeric = |f: &[&[u8]]| {
+        let numbers = f
+            .iter()
+            .filter(|x| matches!(classify(x, format), Value::Number(_)))
+            .count();
+        let texts = f
+            .iter()
+            .filter(|x| matches!(classify(x, format), Value::Text))
+            .count();
+        numbers >= 2 && texts == 0
+    };
+    let data =
+        (0..lines.len().saturating_sub(2)).find(|&d| (d..d + 3).all(|k| numeric(&lines[k].1)))?;
+    // The data's header: names only, right above the data.
+    let names_only = |f: &[&[u8]]| {
+        f.len() >= 2
+            && f.iter()
+                .all(|x| !matches!(classify(x, format), Value::Number(_)))
+    };
+    let header = data.checked_sub(1).filter(|&h| names_only(&lines[h].1))?;
+    let above: Vec<&(usize, Vec<&[u8]>)> = lines[..header]
+        .iter()
+        .filter(|(_, f)| !blank(f) && !f[0].starts_with(b"#"))
+        .collect();
+    // A setting is a text key and a value.
+    let setting = |f: &[&[u8]]| {
+        f.len() >= 2 && matches!(classify(f[0], format), Value::Text) && f[0].len() <= 64
+    };
+    if above.len() < 2 || !above.iter().all(|(_, f)| setting(f)) {
+        return None;
+    }
+    let keys = above
+        .iter()
+        .map(|(_, f)| String::from_utf8_lossy(f[0]).into_owned())
+        .collect();
+    Some((lines[header].0, header, keys))
+}
+
 impl crate::input::Reader<'_> {
     /// The notes on what was skipped before the data: `--skip-rows` and a units row.
     pub(super) fn announce_preamble(&mut self, units: Option<&(usize, Vec<String>)>) {
         let (_, skipped) = self.skip;
-        if skipped > 0 {
+        if !self.settings.is_empty() {
+            let mut keys: Vec<&str> = self.settings.iter().take(4).map(String::as_str).collect();
+            if self.settings.len() > 4 {
+                keys.push("...");
+            }
+            self.note(
+                1,
+                format!(
+                    "lines 1 to {skipped} are settings above the data (key, value: {}): skipped; --skip-rows N says where the data starts",
+                    crate::input::shown(keys.join(", ").as_bytes())
+                ),
+            );
+        } else if skipped > 0 {
             let lines = if skipped == 1 {
                 "line 1".to_string()
             } else {
@@ -128,5 +211,31 @@ mod tests {
                 && !looks_like_unit("")
                 && !looks_like_unit("the value measured here")
         );
+    }
+
+    #[test]
+    fn settings_are_found_above_a_header_only() {
+        use crate::input::{Delimiter, NumberFormat};
+        let f = NumberFormat::default();
+        let scope = b"Model,DSO1022\nSample rate,1e6\nt,v\n0,1\n1,2\n2,3\n";
+        let (at, lines, keys) = settings_block(scope, b'\n', Delimiter::Comma, &f).unwrap();
+        assert_eq!(
+            (at, lines, keys),
+            (30, 2, vec!["Model".to_string(), "Sample rate".into()])
+        );
+        // Labelled data rows are no settings (found by a property test against the csv crate).
+        let labelled = b"label,x,y\na,0,0\na,0,0\n0,0,0\n,0,0\n0,0,0\n";
+        assert!(settings_block(labelled, b'\n', Delimiter::Comma, &f).is_none());
+        // One line above a header is a title or a name, not a block of settings.
+        assert!(
+            settings_block(
+                b"Run 4,ok\nt,v\n0,1\n1,2\n2,3\n",
+                b'\n',
+                Delimiter::Comma,
+                &f
+            )
+            .is_none()
+        );
+        assert!(settings_block(scope, b'\n', Delimiter::Whitespace, &f).is_none());
     }
 }

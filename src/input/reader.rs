@@ -1,7 +1,7 @@
 //! The reader's pass over the rows: records, values, notes and warnings.
 
 use super::bulk;
-use super::preamble::{axis_labels, skip_lines};
+use super::preamble::{axis_labels, settings_block, skip_lines};
 use crate::error::{Error, Result};
 use crate::input::{
     Assembly, Curve, Delimiter, FastRow, Field, FileKind, Kind, Layout, Lexer, MAX_POINTS,
@@ -56,6 +56,20 @@ impl<'a> Reader<'a> {
             Some(d) => d,
             None => lexer::detect(&bytes[skip.0..], eol, options.decimal_comma),
         };
+        let format = NumberFormat {
+            decimal_comma: options.decimal_comma,
+            missing: options
+                .missing
+                .iter()
+                .map(|m| number::trim(m.as_bytes()).to_vec())
+                .filter(|m| !m.is_empty())
+                .collect(),
+        };
+        // Instrument settings above the data are found when no --skip-rows is given.
+        let (skip, settings) = match settings_block(bytes, eol, delimiter, &format) {
+            Some((at, lines, keys)) if options.skip_rows == 0 => ((at, lines), keys),
+            _ => (skip, Vec::new()),
+        };
         if delimiter == Delimiter::Whitespace && options.thousands == Some(b' ') {
             return Err(Error::InvalidOption(
                 "--thousands ' ' needs columns separated by something else than spaces (--delimiter): a space would split the number".into(),
@@ -67,21 +81,14 @@ impl<'a> Reader<'a> {
             options,
             eol,
             delimiter,
-            format: NumberFormat {
-                decimal_comma: options.decimal_comma,
-                missing: options
-                    .missing
-                    .iter()
-                    .map(|m| number::trim(m.as_bytes()).to_vec())
-                    .filter(|m| !m.is_empty())
-                    .collect(),
-            },
+            format,
             warnings: Vec::new(),
             latin1_warned: false,
             x_col: None,
             time_cols: Vec::new(),
             x_text: Vec::new(),
             skip,
+            settings,
             grouped_noted: false,
             bulk: bulk::Bulk::for_file(bytes.len()),
         })
