@@ -202,7 +202,7 @@ fn bad_inputs_get_clear_errors_and_exit_code_2() {
         ("header_only", "header.csv", b"x,y\n", &[]),
         ("comments_only", "comments.csv", b"# nothing\n# here\n", &[]),
         ("non_numeric_field", "bad.csv", b"x,y\n1,2\n3,abc\n", &[]),
-        ("nan_value", "nan.csv", b"x,y\n1,2\nNaN,3\n4,5\n", &[]),
+        ("nan_value", "nan.csv", b"x,y\n1,2\nNaN,3\n", &[]),
         ("inf_value", "inf.csv", b"1 2\n3 inf\n", &[]),
         ("ragged_row", "ragged.csv", b"x,y\n1,2\n3\n4,5\n", &[]),
         ("one_point", "one.csv", b"x,y\n1,2\n", &[]),

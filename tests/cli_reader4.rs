@@ -363,3 +363,41 @@ fn instrument_settings_above_the_data_are_found_and_skipped() {
         "{e}"
     );
 }
+
+#[test]
+fn messages_that_used_to_be_false_say_what_is_there() {
+    // A text column read by default: not "a name line but no data rows".
+    let e = refused("text_first_column.txt", &[]);
+    assert!(e.contains("column 1 holds text (\"SEA\" on line 2), not numbers: --columns 2,3 reads the numeric columns"), "{e}");
+    let (c, _) = read("text_first_column.txt", &["--columns", "lon,lat"]);
+    assert_eq!(c[0][0], [-122.31, 47.45]);
+    // A NIST file's prose: one note for the run of lines, not one per line.
+    let (c, e) = read("nist_norris_layout.dat", &[]);
+    assert_eq!(c[0].len(), 36);
+    assert_eq!(e.matches("title line").count(), 1, "{e}");
+    assert!(
+        e.contains("nist_norris_layout.dat:2: lines 2 to 61: 29 more title lines"),
+        "{e}"
+    );
+    // Placeholder rows inside an airfoil contour are skipped and the contour goes on.
+    let (c, e) = read("airfoil_placeholders.dat", &[]);
+    assert_eq!(c[0].len(), 8, "both surfaces: {e}");
+    assert_eq!(c[0][7], [1.0, -0.00126]);
+    assert!(
+        e.contains("line 7 \"0.25000 .......\" is a placeholder row: skipped"),
+        "{e}"
+    );
+    // Every other value missing: lone points with a warning, or a joined curve.
+    let (c, e) = read("every_other_day.csv", &[]);
+    assert_eq!(c.len(), 4);
+    assert!(
+        e.contains(
+            "missing values leave no two points together (4 lone points, broken on line 3, 5, 7)"
+        ),
+        "{e}"
+    );
+    let (c, e) = read("every_other_day.csv", &["--gaps", "join"]);
+    assert_eq!(c.len(), 1);
+    assert_eq!(c[0].len(), 4);
+    assert!(e.contains("every_other_day.csv:3: column 2 \"rain_mm\" is missing (an empty field): the row is left out and the curve joined across it (--gaps join)"), "{e}");
+}

@@ -116,6 +116,11 @@ pub struct FitOpts {
     #[arg(long, value_name = "STR")]
     pub missing: Vec<String>,
 
+    /// What a row with a missing coordinate does to its curve: break it there (the
+    /// default), or join the curve across it (the row is left out).
+    #[arg(long, value_enum, default_value_t = crate::input::Gaps::Break)]
+    pub gaps: crate::input::Gaps,
+
     /// Numbers use a decimal comma (`1,5`), as European spreadsheets export them with `;`.
     #[arg(long)]
     pub decimal_comma: bool,
@@ -382,6 +387,7 @@ impl FitOpts {
             weights: self.weights.clone(),
             skip_rows: self.skip_rows,
             thousands: self.thousands,
+            gaps: self.gaps,
         }
     }
 

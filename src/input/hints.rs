@@ -31,6 +31,9 @@ impl Reader<'_> {
                 }
             }
         }
+        if let Some(hint) = self.text_column_hint() {
+            return format!(" ({hint})");
+        }
         let with_comma = NumberFormat {
             decimal_comma: true,
             missing: Vec::new(),
@@ -67,6 +70,80 @@ impl Reader<'_> {
         } else {
             String::new()
         }
+    }
+
+    /// When the columns read by default hold text on rows whose other columns are numbers
+    /// (`alpha 1 2`, a station name before its coordinates): what to say, naming the text
+    /// column and the `--columns` that reads the numeric ones. `None` when `--columns` is
+    /// given or no such column is found in the first rows.
+    pub(super) fn text_column_hint(&self) -> Option<String> {
+        if self.options.columns.is_some() {
+            return None;
+        }
+        let mut lx = self.lexer();
+        let mut fields = Vec::new();
+        // Per column: all numbers so far, and the first text with its line.
+        let mut numeric: Vec<bool> = Vec::new();
+        let mut text: Vec<Option<(usize, String)>> = Vec::new();
+        // Per column: text on every row so far (a column of names, not one typo).
+        let mut all_text: Vec<bool> = Vec::new();
+        let mut rows = 0;
+        while rows < 20 {
+            let Ok(Some(rec)) = lx.next_record(&mut fields) else {
+                break;
+            };
+            if rec.kind != crate::input::Kind::Data {
+                continue;
+            }
+            // A row without a number is a header or a title, not data.
+            if !fields
+                .iter()
+                .any(|f| classify(&f.text, &self.format).is_numeric())
+            {
+                continue;
+            }
+            rows += 1;
+            for (i, f) in fields.iter().enumerate() {
+                if numeric.len() <= i {
+                    numeric.push(true);
+                    all_text.push(rows == 1);
+                    text.push(None);
+                }
+                if classify(&f.text, &self.format).is_numeric() {
+                    all_text[i] = false;
+                } else {
+                    numeric[i] = false;
+                    text[i].get_or_insert_with(|| {
+                        (
+                            rec.line,
+                            String::from_utf8_lossy(number::trim(&f.text)).into_owned(),
+                        )
+                    });
+                }
+            }
+        }
+        let numbers: Vec<usize> = (0..numeric.len()).filter(|&i| numeric[i]).collect();
+        let (i, (line, first)) = text
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| all_text[i])
+            .find_map(|(i, t)| t.clone().map(|t| (i, t)))?;
+        let wanted = if self.options.three_d { 3 } else { 2 };
+        if numbers.len() < wanted || numeric[..wanted].iter().all(|&n| n) {
+            return None;
+        }
+        let pick: Vec<String> = numbers
+            .iter()
+            .take(wanted)
+            .map(|c| (c + 1).to_string())
+            .collect();
+        Some(format!(
+            "column {} holds text (\"{}\" on line {line}), not numbers: --columns {} reads the numeric columns (render's --labels {} writes the text at the points)",
+            i + 1,
+            shown(first.as_bytes()),
+            pick.join(","),
+            i + 1
+        ))
     }
 
     /// The number in a field written with its digits grouped by three: with the

@@ -302,6 +302,29 @@ pub struct ReadOptions {
     /// comma). Without it, a quoted field of a comma-separated file whose digits are grouped
     /// with commas (`"25,649"`, as spreadsheets export them) is read so, with a note.
     pub thousands: Option<u8>,
+    /// What a row with a missing coordinate does to its curve (`--gaps`).
+    pub gaps: Gaps,
+}
+
+/// What a row with a missing coordinate does to its curve.
+///
+/// ```
+/// use splinefig::{ReadOptions, input::Gaps, parse_points};
+/// let text = b"x,y\n0,0\n1,\n2,1\n3,3\n";
+/// let broken = parse_points(text, "gap.csv", &ReadOptions::default())?;
+/// assert_eq!(broken.curves.len(), 2); // a lone point, then a curve of two
+/// let joined = parse_points(text, "gap.csv", &ReadOptions { gaps: Gaps::Join, ..Default::default() })?;
+/// assert_eq!(joined.curves[0].points.len(), 3);
+/// # Ok::<(), splinefig::Error>(())
+/// ```
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Gaps {
+    /// The curve breaks at the row: the points before and after it are separate pieces.
+    #[default]
+    Break,
+    /// The row is left out and the curve goes on across it.
+    Join,
 }
 
 /// What kind of file it was.
@@ -677,6 +700,8 @@ struct Reader<'a> {
     /// The keys of the instrument settings found above the data and skipped (empty when
     /// none were).
     settings: Vec<String>,
+    /// More title lines of a titled file, skipped before its data: line and text.
+    titles_skipped: Vec<(usize, String)>,
     /// Whether the note on a number with grouped digits was given.
     grouped_noted: bool,
     /// Plain rows in bulk, when they may be read on several threads.

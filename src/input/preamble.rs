@@ -143,6 +143,33 @@ pub(super) fn settings_block(
 }
 
 impl crate::input::Reader<'_> {
+    /// The note on the title lines skipped before a titled file's data: one per line for
+    /// a few, one for the whole run of them when there are more (a NIST file's prose).
+    pub(super) fn announce_titles_skipped(&mut self) {
+        let titles = std::mem::take(&mut self.titles_skipped);
+        match titles.as_slice() {
+            [] => {}
+            few if few.len() <= 3 => {
+                for (line, text) in few {
+                    self.note(
+                        *line,
+                        format!("line {line} \"{text}\" is another title line: skipped"),
+                    );
+                }
+            }
+            [(first, from), .., (last, to)] => {
+                self.note(
+                    *first,
+                    format!(
+                        "lines {first} to {last}: {} more title lines (text before the data, from \"{from}\" to \"{to}\") skipped",
+                        titles.len()
+                    ),
+                );
+            }
+            _ => {}
+        }
+    }
+
     /// The notes on what was skipped before the data: `--skip-rows` and a units row.
     pub(super) fn announce_preamble(&mut self, units: Option<&(usize, Vec<String>)>) {
         let (_, skipped) = self.skip;

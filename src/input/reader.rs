@@ -89,6 +89,7 @@ impl<'a> Reader<'a> {
             x_text: Vec::new(),
             skip,
             settings,
+            titles_skipped: Vec::new(),
             grouped_noted: false,
             bulk: bulk::Bulk::for_file(bytes.len()),
         })
@@ -212,6 +213,7 @@ impl<'a> Reader<'a> {
             series = self.select_index(sel, &mut curves, series, datasets)?;
         }
         self.keep_lone_points(&mut curves)?;
+        self.announce_titles_skipped();
         self.warnings.sort_by_key(|w| w.line);
         let mut time_axes = [false; 3];
         for (k, c) in layout.coords.iter().enumerate() {
@@ -455,10 +457,15 @@ impl<'a> Reader<'a> {
     /// A text row of a titled file: true (and said) when it is skipped, a placeholder of
     /// dots or another title line before the contour; false when it ends the contour.
     fn title_row_skipped(&mut self, fields: &[Field<'_>], line: usize, asm: &Assembly) -> bool {
-        let dots = fields.iter().all(|f| {
+        // Dots in a field stand for a value not given (`......`, `0.00 .......`).
+        let is_dots = |f: &Field<'_>| {
             let t = number::trim(&f.text);
-            !t.is_empty() && t.iter().all(|&c| c == b'.')
-        });
+            t.len() >= 2 && t.iter().all(|&c| c == b'.')
+        };
+        let dots = fields.iter().any(is_dots)
+            && fields
+                .iter()
+                .all(|f| is_dots(f) || classify(&f.text, &self.format).is_numeric());
         let text: Vec<String> = fields
             .iter()
             .map(|f| self.text(number::trim(&f.text), line))
@@ -472,10 +479,8 @@ impl<'a> Reader<'a> {
             return true;
         }
         if !asm.started {
-            self.note(
-                line,
-                format!("line {line} \"{text}\" is another title line: skipped"),
-            );
+            // Said together once the data starts (a NIST file has dozens).
+            self.titles_skipped.push((line, text));
             return true;
         }
         false
@@ -613,16 +618,21 @@ impl<'a> Reader<'a> {
         let Some((col, what)) = gap else {
             return Ok(Some((p, t)));
         };
-        // A missing value breaks the curve here.
-        asm.end_piece();
+        // A missing value breaks the curve here (--gaps join: the row is left out).
+        let join = self.options.gaps == crate::input::Gaps::Join;
+        if !join {
+            asm.end_piece();
+        }
         let line = rec.line;
         if st.missing_warned < MISSING_WARNINGS {
             st.missing_warned += 1;
             let name = column_label(names, col);
-            self.warn(
-                line,
-                format!("{name} is missing ({what}): the curve is broken here"),
-            );
+            let what_then = if join {
+                "the row is left out and the curve joined across it (--gaps join)"
+            } else {
+                "the curve is broken here"
+            };
+            self.warn(line, format!("{name} is missing ({what}): {what_then}"));
         } else {
             let (n, _) = st.missing_more.unwrap_or((0, line));
             st.missing_more = Some((n + 1, line));
@@ -632,17 +642,20 @@ impl<'a> Reader<'a> {
 
     /// The error of a file without a point: what it held instead.
     fn no_data(&self, opening: &Opening, content: usize, started: bool) -> Error {
-        let message = if content > 0 && !started && opening.header.is_some() {
-            "a header row but no data rows: expected rows of numbers".to_string()
-        } else if content > 0 && !started && opening.title.is_some() {
-            "a name line but no data rows: expected rows of numbers".to_string()
-        } else if started {
-            "every row has a missing value: nothing to draw".to_string()
-        } else if memchr::memchr(b'#', self.bytes).is_some() {
-            "only comments, no data rows: expected rows of numbers".to_string()
-        } else {
-            "the file is empty: expected rows of numbers (x y, or x y z)".to_string()
-        };
+        let message =
+            if let (true, false, Some(hint)) = (content > 0, started, self.text_column_hint()) {
+                hint
+            } else if content > 0 && !started && opening.header.is_some() {
+                "a header row but no data rows: expected rows of numbers".to_string()
+            } else if content > 0 && !started && opening.title.is_some() {
+                "a name line but no data rows: expected rows of numbers".to_string()
+            } else if started {
+                "every row has a missing value: nothing to draw".to_string()
+            } else if memchr::memchr(b'#', self.bytes).is_some() {
+                "only comments, no data rows: expected rows of numbers".to_string()
+            } else {
+                "the file is empty: expected rows of numbers (x y, or x y z)".to_string()
+            };
         Error::NoData {
             source_name: self.source_name.to_string(),
             message,

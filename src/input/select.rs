@@ -61,14 +61,29 @@ impl<'a> Reader<'a> {
     /// warning; an error when every curve is one (naming the lines where missing values
     /// broke the curve).
     pub(super) fn keep_lone_points(&mut self, curves: &mut [Curve]) -> Result<()> {
-        if curves.iter().all(Curve::is_lone_point) {
+        let broken: Vec<String> = self
+            .warnings
+            .iter()
+            .filter(|w| w.message.contains("is missing"))
+            .map(|w| w.line.to_string())
+            .collect();
+        // Missing values that leave only lone points: they are kept, and said (a series
+        // with every other value missing is still data).
+        let all_lone = curves.iter().all(Curve::is_lone_point);
+        if all_lone && !broken.is_empty() && curves.len() > 1 {
+            self.warnings.push(Warning {
+                source_name: self.source_name.to_string(),
+                line: curves[0].lines[0],
+                message: format!(
+                    "missing values leave no two points together ({} lone points, broken on line {}{}): they are drawn as markers; --gaps join joins the curve across the missing values",
+                    curves.len(),
+                    broken.iter().take(8).cloned().collect::<Vec<_>>().join(", "),
+                    if broken.len() > 8 { ", ..." } else { "" }
+                ),
+                note: false,
+            });
+        } else if all_lone {
             let first = &curves[0];
-            let broken: Vec<String> = self
-                .warnings
-                .iter()
-                .filter(|w| w.message.contains("is missing"))
-                .map(|w| w.line.to_string())
-                .collect();
             return Err(Error::TooFewPoints {
                 source_name: self.source_name.to_string(),
                 line: first.lines[0],
