@@ -243,7 +243,8 @@ def read(path: PathLike, **reader_options: Any) -> list:
     """The curves of a point file (CSV, TSV, whitespace columns, airfoil files...), each
     with its series name, points (N, 2|3) and source lines. Options are the CLI's reading
     flags with ``_`` for ``-``: ``columns``, ``t_column``, ``labels``, ``three_d``,
-    ``missing``, ``decimal_comma``, ``delimiter``, ``index``, ``group``, ``timefmt``.
+    ``missing``, ``decimal_comma``, ``delimiter``, ``index``, ``group``, ``timefmt``,
+    ``skip_rows``, ``thousands``, ``gaps`` (``"break"`` or ``"join"``).
     What the reader guessed or dropped is said as a :class:`SplinefigWarning` (or
     :class:`SplinefigNote`)."""
     curves, said, _title = _native.read(os.fspath(path), **reader_options)

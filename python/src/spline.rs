@@ -388,10 +388,34 @@ pub(crate) fn read_options(kw: Option<&Bound<'_, PyDict>>) -> PyResult<ReadOptio
             }
             "group" => o.group = Some(column(&v.extract::<String>()?)?),
             "timefmt" => o.timefmt = Some(v.extract()?),
+            "skip_rows" => o.skip_rows = v.extract()?,
+            "thousands" => {
+                let sep: String = v.extract()?;
+                o.thousands = match sep.as_str() {
+                    "," | "." | "'" | "_" | " " => Some(sep.as_bytes()[0]),
+                    _ => {
+                        return Err(OptionError::new_err(format!(
+                            "thousands \"{sep}\" is not one of , . ' _ or a space"
+                        )));
+                    }
+                };
+            }
+            "gaps" => {
+                let g: String = v.extract()?;
+                o.gaps = match g.as_str() {
+                    "break" => splinefig::input::Gaps::Break,
+                    "join" => splinefig::input::Gaps::Join,
+                    _ => {
+                        return Err(OptionError::new_err(format!(
+                            "gaps \"{g}\" is not break or join"
+                        )));
+                    }
+                };
+            }
             other => {
                 return Err(OptionError::new_err(format!(
                     "no reader option \"{other}\" (columns, t_column, labels, three_d, missing, \
-                     decimal_comma, delimiter, index, group, timefmt)"
+                     decimal_comma, delimiter, index, group, timefmt, skip_rows, thousands, gaps)"
                 )));
             }
         }

@@ -53,3 +53,35 @@ def test_read_errors_name_file_line_and_column(tmp_path):
         splinefig.read(tmp_path / "missing.csv")
     with pytest.raises(splinefig.OptionError, match="no reader option"):
         splinefig.read(f, colums="1,2")
+
+
+READER4 = DATA / "reader4"
+
+
+def test_round4_files_read_as_the_cli_reads_them():
+    # Instrument settings above the data, R's row names, a LabVIEW file, an XYZ molecule.
+    with pytest.warns(splinefig.SplinefigNote, match="settings above the data"):
+        c = splinefig.read(READER4 / "settings_then_data.csv")
+    assert c[0].points.tolist() == [[0.0, 0.5], [1.0, 0.7], [2.0, 0.4]]
+    with pytest.warns(splinefig.SplinefigNote, match="row name"):
+        c = splinefig.read(READER4 / "r_write_table.txt")
+    assert c[0].points[0].tolist() == [4.0, 2.0]
+    with pytest.warns(splinefig.SplinefigNote, match="LabVIEW"):
+        c = splinefig.read(READER4 / "logger_decimal_comma.lvm")
+    assert len(c) == 2 and c[1].points[0].tolist() == [0.5, 2.5]
+    with pytest.warns(splinefig.SplinefigNote, match="XYZ"):
+        c = splinefig.read(READER4 / "water.xyz")
+    assert c[0].points.shape == (3, 3)
+
+
+def test_round4_reader_options(tmp_path):
+    with pytest.warns(splinefig.SplinefigNote, match="skip-rows"):
+        c = splinefig.read(READER4 / "settings_then_data.csv", skip_rows=3)
+    assert len(c[0].points) == 3
+    c = splinefig.read(READER4 / "european_grouped.csv", decimal_comma=True, thousands=".")
+    assert c[0].points[:, 1].tolist() == [1234567.5, 2345678.25, 3000.5, 2500.0]
+    with pytest.warns(splinefig.SplinefigWarning, match="joined across"):
+        c = splinefig.read(READER4 / "every_other_day.csv", gaps="join")
+    assert len(c) == 1 and len(c[0].points) == 4
+    with pytest.raises(splinefig.OptionError, match="break or join"):
+        splinefig.read(READER4 / "every_other_day.csv", gaps="bridge")
