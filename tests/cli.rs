@@ -13,6 +13,8 @@ mod cli_batch;
 mod cli_batch_shards;
 #[path = "cli_diff.rs"]
 mod cli_diff;
+#[path = "cli_doors.rs"]
+mod cli_doors;
 #[path = "cli_explain.rs"]
 mod cli_explain;
 #[path = "cli_fit.rs"]

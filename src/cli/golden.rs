@@ -124,14 +124,22 @@ pub(super) fn run(args: &GoldenArgs) -> anyhow::Result<()> {
             write_stdout(|out| lines.iter().try_for_each(|l| writeln!(out, "{l}")))
         }
         GoldenAction::Accept { names, all } => {
-            for name in select(names, *all)? {
+            let chosen = select(names, *all)?;
+            if chosen.is_empty() {
+                say!("nothing to accept: no pending goldens in {}", dir.display());
+            }
+            for name in chosen {
                 crate::golden::accept(&dir, &name)?;
                 say!("accepted {}", escape_controls(&name));
             }
             Ok(())
         }
         GoldenAction::Reject { names, all } => {
-            for name in select(names, *all)? {
+            let chosen = select(names, *all)?;
+            if chosen.is_empty() {
+                say!("nothing to reject: no pending goldens in {}", dir.display());
+            }
+            for name in chosen {
                 crate::golden::reject(&dir, &name)?;
                 say!("rejected {}", escape_controls(&name));
             }

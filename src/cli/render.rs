@@ -36,6 +36,11 @@ pub struct RenderArgs {
     #[arg(long, help_heading = "Output")]
     pub stats: bool,
 
+    /// No notes (what lines were taken for, the scales chosen); warnings, which say what
+    /// was dropped, skipped or cannot be drawn as asked, and errors still print.
+    #[arg(short, long, help_heading = "Output")]
+    pub quiet: bool,
+
     #[command(flatten)]
     pub style: StyleArgs,
 
@@ -187,6 +192,7 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
         .into_fitted(Some(&mut timings))?;
     let print = |n: crate::Notice<'_>| match n {
         crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
+        crate::Notice::Note(_) if args.quiet => {}
         crate::Notice::Note(t) => say!("note: {}", escape_controls(t)),
     };
     fitted.fit_notices(print);

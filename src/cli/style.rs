@@ -74,10 +74,22 @@ fn heading_rank(heading: &str) -> usize {
     }
 }
 
+/// The names people type first for a figure option (matplotlib's and gnuplot's words):
+/// accepted as the flag, shown in help, and met by the suggestions of a mistyped flag.
+fn aliases_of(name: &str) -> &'static [&'static str] {
+    match name {
+        "stroke-color" => &["color", "colour"],
+        "stroke-width" => &["linewidth"],
+        "name" => &["label"],
+        _ => &[],
+    }
+}
+
 fn arg_of(def: &'static OptionDef) -> Arg {
     let heading = heading_of(def.name);
     let arg = Arg::new(def.name)
         .long(def.name)
+        .visible_aliases(aliases_of(def.name))
         .help(help_of(def))
         .help_heading(heading);
     let Some(value_name) = def.value_name else {

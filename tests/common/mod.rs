@@ -17,6 +17,8 @@ pub fn run_in(dir: &Path, args: &[&str], stdin: Option<&[u8]>) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_splinefig"))
         .args(args)
         .current_dir(dir)
+        // Help is wrapped to the terminal: the tests read it at the default width.
+        .env_remove("COLUMNS")
         .stdin(if stdin.is_some() {
             Stdio::piped()
         } else {
