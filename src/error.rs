@@ -40,8 +40,10 @@ pub enum Error {
     #[error("{0}")]
     Fit(#[from] FitFailure),
 
-    /// An input file could not be read.
-    #[error("{}: {source}", path.display())]
+    /// An input file could not be read. From a bare [`std::io::Error`] (`?` on `std::fs`
+    /// in a function returning this error) the path is empty and the message the
+    /// operating system's alone.
+    #[error("{}{source}", path_prefix(path))]
     Io {
         /// The file.
         path: PathBuf,
@@ -247,5 +249,32 @@ pub struct Warning {
 impl std::fmt::Display for Warning {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{}:{}: {}", self.source_name, self.line, self.message)
+    }
+}
+
+/// `path: ` before a message, or nothing for an empty path.
+fn path_prefix(path: &std::path::Path) -> String {
+    if path.as_os_str().is_empty() {
+        String::new()
+    } else {
+        format!("{}: ", path.display())
+    }
+}
+
+/// `?` on `std::fs` and `std::io` in a function that returns [`Error`].
+///
+/// ```
+/// fn size(path: &str) -> splinefig::Result<u64> {
+///     Ok(std::fs::metadata(path)?.len())
+/// }
+/// let e = size("no/such/file.csv").unwrap_err();
+/// assert!(matches!(e, splinefig::Error::Io { .. }));
+/// ```
+impl From<std::io::Error> for Error {
+    fn from(source: std::io::Error) -> Error {
+        Error::Io {
+            path: PathBuf::new(),
+            source,
+        }
     }
 }

@@ -6,17 +6,8 @@
 //! so they make no figure flag of their own. A flag given on the command line overrides the
 //! style file's key, as for every other key.
 
-use crate::options::{ColumnRef, OptionDef, choice};
+use crate::options::{ColumnRef, OptionDef};
 use crate::spline::{Parameterization, Smoothing};
-
-/// The parameterizations by their command-line names.
-const PARAMS: [(&str, Parameterization); 5] = [
-    ("uniform", Parameterization::Uniform),
-    ("chord", Parameterization::ChordLength),
-    ("centripetal", Parameterization::Centripetal),
-    ("column", Parameterization::Column),
-    ("x", Parameterization::X),
-];
 
 /// The fit keys (3 options), after the figure options in `style --default`.
 pub(super) const OPTIONS: [OptionDef; 3] = [
@@ -36,7 +27,7 @@ pub(super) const OPTIONS: [OptionDef; 3] = [
         conflicts: &[],
         hyphen_values: false,
         apply: |s, v, _| {
-            s.param = Some(choice(v, &PARAMS, "a parameterization")?);
+            s.param = Some(v.parse::<Parameterization>()?);
             Ok(())
         },
     },

@@ -46,6 +46,41 @@ pub enum Parameterization {
     X,
 }
 
+/// The names of the command line and Python (`uniform`, `chord`, `centripetal`, `column`,
+/// `x`), any case, and `chord-length` / `chord_length` / `chordlength` as the Rust name
+/// reads.
+///
+/// ```
+/// use splinefig::Parameterization;
+/// assert_eq!("chord".parse(), Ok(Parameterization::ChordLength));
+/// assert_eq!("ChordLength".parse(), Ok(Parameterization::ChordLength));
+/// assert_eq!("centripetal".parse(), Ok(Parameterization::Centripetal));
+/// assert!("chordal".parse::<Parameterization>().unwrap_err().contains("uniform, chord"));
+/// ```
+impl std::str::FromStr for Parameterization {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Parameterization, String> {
+        let key: String = s
+            .trim()
+            .chars()
+            .filter(|c| !matches!(c, '-' | '_' | ' '))
+            .map(|c| c.to_ascii_lowercase())
+            .collect();
+        match key.as_str() {
+            "uniform" => Ok(Parameterization::Uniform),
+            "chord" | "chordlength" => Ok(Parameterization::ChordLength),
+            "centripetal" => Ok(Parameterization::Centripetal),
+            "column" => Ok(Parameterization::Column),
+            "x" => Ok(Parameterization::X),
+            _ => Err(format!(
+                "\"{}\" is not a parameterization: expected uniform, chord, centripetal, column or x",
+                s.trim()
+            )),
+        }
+    }
+}
+
 impl Parameterization {
     /// The name used on the command line and in JSON (`uniform`, `chord`, `centripetal`,
     /// `column`, `x`).
