@@ -66,9 +66,12 @@ impl<'a> Reader<'a> {
                 .collect(),
         };
         // Instrument settings above the data are found when no --skip-rows is given.
-        let (skip, settings) = match settings_block(bytes, eol, delimiter, &format) {
-            Some((at, lines, keys)) if options.skip_rows == 0 => ((at, lines), keys),
-            _ => (skip, Vec::new()),
+        let found = (options.skip_rows == 0)
+            .then(|| settings_block(bytes, eol, delimiter, &format))
+            .flatten();
+        let (skip, settings) = match found {
+            Some((at, lines, keys)) => ((at, lines), keys),
+            None => (skip, Vec::new()),
         };
         if delimiter == Delimiter::Whitespace && options.thousands == Some(b' ') {
             return Err(Error::InvalidOption(
