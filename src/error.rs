@@ -244,6 +244,9 @@ pub struct Warning {
     /// header, a count line, the end of the data), said so that nothing disappears
     /// without a word.
     pub note: bool,
+    /// A routine note: a reading that is the ordinary one (a header row of names, a
+    /// name line), said only when asked (the CLI's `-v`). Always a note.
+    pub routine: bool,
 }
 
 impl std::fmt::Display for Warning {

@@ -121,8 +121,12 @@ enum Source {
 pub enum Notice<'a> {
     /// Something was dropped, cut or cannot be shown as asked.
     Warning(&'a str),
-    /// A choice the figure made (a header row taken, a scale chosen).
+    /// A choice the figure made that the user might not expect (a legend moved outside,
+    /// a line taken for a count line).
     Note(&'a str),
+    /// A default taken in the ordinary way (a first line of names read as the header, the
+    /// aspect `auto` chose): the CLI says it under `-v` only.
+    Routine(&'a str),
 }
 
 /// A figure under construction: curves and options, drawn when it is rendered.
@@ -551,7 +555,9 @@ impl FittedFigure {
     pub fn fit_notices(&self, mut report: impl FnMut(Notice<'_>)) {
         for w in &self.file.warnings {
             let text = w.to_string();
-            report(if w.note {
+            report(if w.routine {
+                Notice::Routine(&text)
+            } else if w.note {
                 Notice::Note(&text)
             } else {
                 Notice::Warning(&text)
@@ -602,6 +608,9 @@ impl FittedFigure {
         }
         for n in &list.notes {
             report(Notice::Note(n));
+        }
+        for n in &list.routine {
+            report(Notice::Routine(n));
         }
         Ok(list)
     }

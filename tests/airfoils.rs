@@ -69,7 +69,7 @@ fn distance_to_polyline(p: [f64; 2], poly: &[[f64; 2]]) -> f64 {
 /// The two-sided distance (chord = 1) between the rendered contour of `file` and the
 /// formula's contour of `code`.
 fn rendered_deviation(file: &str, code: &str, param: Parameterization) -> f64 {
-    let points = read_points(&root().join(file), &ReadOptions::default()).unwrap();
+    let points = read_points(root().join(file), &ReadOptions::default()).unwrap();
     let fitted = fit_point_file(
         &points,
         FitOptions {
@@ -194,7 +194,7 @@ fn the_name_line_titles_a_figure_with_axes_and_names_the_legend_entry() {
     ]);
     ok(&o);
     let points = read_points(
-        &root().join("tests/data/airfoils/naca2412_selig.dat"),
+        root().join("tests/data/airfoils/naca2412_selig.dat"),
         &ReadOptions::default(),
     )
     .unwrap();
@@ -288,13 +288,15 @@ fn chord_and_centripetal_knots_follow_airfoils_however_their_points_are_spaced()
     println!("{table}");
 }
 
-/// `fit --format json` of a file in tests/data/airfoils, and stderr.
+/// `fit --format json -v` of a file in tests/data/airfoils, and stderr (with the notes of
+/// an ordinary reading: the name line).
 fn airfoil(file: &str) -> (serde_json::Value, String) {
     let o = run(&[
         "fit",
         &format!("tests/data/airfoils/{file}"),
         "--format",
         "json",
+        "-v",
     ]);
     let out = ok(&o);
     (serde_json::from_str(&out).unwrap(), stderr(&o))

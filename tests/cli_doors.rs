@@ -39,9 +39,9 @@ fn the_flags_people_type_first_are_aliases() {
 
 #[test]
 fn a_quiet_render_keeps_its_warnings() {
-    let (_, said) = render("loud.png", &[]);
+    let (_, said) = render("loud.png", &["-v", "--legend"]);
     assert!(said.contains("note:"), "{said}");
-    let (_, quiet) = render("quiet.png", &["-q"]);
+    let (_, quiet) = render("quiet.png", &["-q", "-v", "--legend"]);
     assert!(quiet.is_empty(), "{quiet}");
     // What is dropped stays loud.
     let dir = tempfile::tempdir().unwrap();
@@ -97,4 +97,116 @@ fn help_is_wrapped_to_the_terminal() {
         .max()
         .unwrap();
     assert!(widest <= 100, "{widest}");
+}
+
+#[test]
+fn an_ordinary_reading_is_silent_unless_asked() {
+    // A header of names, the aspect auto chose, a hint that --param x exists: routine.
+    let (plain, said) = render("plain.png", &["--axes"]);
+    assert!(said.is_empty(), "an ordinary render said: {said}");
+    let (told, verbose) = render("verbose.png", &["--axes", "-v"]);
+    assert!(plain == told, "-v changes what is drawn");
+    for routine in [
+        "note: examples/seed.csv:1: line 1 is a header: x, y",
+        "note: x increases along every curve: --param x draws y as a function of x",
+    ] {
+        assert!(verbose.contains(routine), "{verbose}");
+    }
+    // fit and sample say the same under -v only.
+    for cmd in ["fit", "sample"] {
+        let o = run(&[cmd, "examples/seed.csv"]);
+        ok(&o);
+        assert!(stderr(&o).is_empty(), "{cmd}: {}", stderr(&o));
+        let o = run(&[cmd, "examples/seed.csv", "-v"]);
+        assert!(
+            stderr(&o).contains("line 1 is a header"),
+            "{cmd} -v: {}",
+            stderr(&o)
+        );
+    }
+    // What the reader skipped or guessed stays loud: a units row, R's row names.
+    let dir = tempfile::tempdir().unwrap();
+    let units = dir.path().join("units.csv");
+    std::fs::write(&units, "t,v\ns,V\n0,1\n1,2\n2,1\n").unwrap();
+    let png = dir.path().join("units.png");
+    let o = run(&[
+        "render",
+        units.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    ok(&o);
+    assert!(
+        stderr(&o).contains("is a units row (s, V): skipped"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!stderr(&o).contains("is a header"), "{}", stderr(&o));
+}
+
+/// The README's table of defaults: its CLI column is what the CLI lists and parses, and
+/// its Rust column what the library's defaults are.
+#[test]
+fn the_readme_defaults_table_is_what_the_cli_and_rust_do() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let row = |what: &str| -> Vec<String> {
+        readme
+            .lines()
+            .find(|l| l.starts_with(&format!("| {what} |")))
+            .unwrap_or_else(|| panic!("the README's defaults table has no row {what}"))
+            .trim_matches('|')
+            .split('|')
+            .map(|c| c.trim().trim_matches('`').to_string())
+            .collect()
+    };
+    let fit = splinefig::FitOptions::default();
+    let style = splinefig::Style::default();
+    assert_eq!(
+        row("knots")[2],
+        format!("Parameterization::{:?}", fit.parameterization)
+    );
+    assert_eq!(
+        row("ends")[2],
+        format!("EndCondition::{:?}", fit.end_condition)
+    );
+    assert_eq!(
+        row("smoothing")[2],
+        format!("Smoothing::{:?}", fit.smoothing)
+    );
+    assert_eq!(
+        row("markers")[2],
+        format!("MarkerShape::{:?}", style.marker)
+    );
+    assert_eq!(row("aspect")[2], format!("Aspect::{:?}", style.view.aspect));
+    assert_eq!(
+        row("tolerance")[2],
+        format!("tolerance: {}", style.tolerance)
+    );
+    // The CLI: `style --default` lists the figure's, the help the fit's.
+    let listed = ok(&run(&["style", "--default"]));
+    for what in ["markers", "aspect", "tolerance"] {
+        let cell = &row(what)[1];
+        let (flag, value) = cell.trim_start_matches("--").split_once(' ').unwrap();
+        assert!(
+            listed
+                .lines()
+                .any(|l| l == format!("{flag} = \"{value}\"") || l == format!("{flag} = {value}")),
+            "{cell} is not in style --default"
+        );
+    }
+    let size = row("size")[1].clone();
+    for pair in size.split("--").filter(|p| !p.trim().is_empty()) {
+        let (flag, value) = pair.trim().split_once(' ').unwrap();
+        assert!(
+            listed.lines().any(|l| l == format!("{flag} = {value}")),
+            "{pair}"
+        );
+    }
+    // A fit with no flags is the fit with the table's flags.
+    let plain = ok(&run(&["fit", "examples/seed.csv", "--format", "json"]));
+    let mut args = vec!["fit", "examples/seed.csv", "--format", "json"];
+    let (knots, ends) = (row("knots")[1].clone(), row("ends")[1].clone());
+    args.extend(knots.split(' '));
+    args.extend(ends.split(' '));
+    assert_eq!(plain, ok(&run(&args)));
 }

@@ -409,7 +409,7 @@ fn aspect_auto_fills_when_equal_scales_would_leave_most_of_the_plot_empty() {
         .collect();
     std::fs::write(&series, text).unwrap();
     let s = series.to_str().unwrap();
-    let auto = render(&[s, "--size", "6inx3in", "--axes"]);
+    let auto = render(&[s, "--size", "6inx3in", "--axes", "-v"]);
     let fill = render(&[s, "--size", "6inx3in", "--axes", "--aspect", "fill"]);
     let equal = render(&[s, "--size", "6inx3in", "--axes", "--aspect", "equal"]);
     assert!(png(&auto) == png(&fill), "auto chose fill");

@@ -325,7 +325,7 @@ fn a_first_row_whose_read_columns_are_numbers_is_data() {
     assert_eq!(points(&v)[0].len(), 4);
     assert_eq!(points(&v)[0][0], vec![10.5, 11.0]);
     // A name line is still a name line, and said so, in JSON too.
-    let (v, err) = fit_json("../airfoils/naca0012_selig.dat", &[]);
+    let (v, err) = fit_json("../airfoils/naca0012_selig.dat", &["-v"]);
     assert_eq!(v["name_line"]["kind"], "name", "{err}");
     assert!(err.contains("is the curve's name"), "{err}");
 }
@@ -338,7 +338,11 @@ fn name_lines_and_headers_are_reported_in_a_note_and_in_json() {
         b"NACA 0012\n1 0\n0.5 0.06\n0 0\n0.5 -0.06\n1 0\n",
     )
     .unwrap();
-    let o = run_in(dir.path(), &["fit", "naca.dat", "--format", "json"], None);
+    let o = run_in(
+        dir.path(),
+        &["fit", "naca.dat", "--format", "json", "-v"],
+        None,
+    );
     let v: serde_json::Value = serde_json::from_str(&ok(&o)).unwrap();
     assert!(
         stderr(&o).contains("note: naca.dat:1: line 1 \"NACA 0012\" is the curve's name"),
@@ -348,7 +352,7 @@ fn name_lines_and_headers_are_reported_in_a_note_and_in_json() {
     assert_eq!(v["name_line"]["line"], 1);
     assert_eq!(v["name_line"]["text"], "NACA 0012");
     assert_eq!(v["name_line"]["kind"], "name");
-    let (v, err) = fit_json("hash_in_field.csv", &[]);
+    let (v, err) = fit_json("hash_in_field.csv", &["-v"]);
     assert!(err.contains("line 1 is a header: incident, x, y"), "{err}");
     assert_eq!(v["name_line"]["kind"], "header");
 }
@@ -474,6 +478,7 @@ fn a_group_column_makes_one_named_series_per_value() {
             "dataset",
             "--manifest",
             "m.json",
+            "-v",
         ],
         None,
     );

@@ -7,7 +7,8 @@ use crate::common::*;
 /// `fit --format json` of a reader4 file: the points of every curve and stderr.
 fn read(file: &str, extra: &[&str]) -> (Vec<Vec<[f64; 2]>>, String) {
     let path = format!("tests/data/reader4/{file}");
-    let mut args = vec!["fit", path.as_str(), "--format", "json"];
+    // -v: the notes of an ordinary reading (the header row) are part of what is tested.
+    let mut args = vec!["fit", path.as_str(), "--format", "json", "-v"];
     args.extend_from_slice(extra);
     let o = run(&args);
     let out = ok(&o);

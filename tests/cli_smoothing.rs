@@ -178,7 +178,7 @@ fn y_of_x_takes_slopes_and_the_render_mentions_it() {
     let h = seg[last]["t1"].as_f64().unwrap() - seg[last]["t0"].as_f64().unwrap();
     assert!((slope(&seg[last], h) + 0.5).abs() < 1e-10);
     let png = dir.join("a.png");
-    let o = run(&["render", f, "--axes", "-o", png.to_str().unwrap()]);
+    let o = run(&["render", f, "--axes", "-v", "-o", png.to_str().unwrap()]);
     assert!(o.status.success());
     assert!(
         stderr(&o).contains("--param x draws y as a function of x"),

@@ -17,10 +17,11 @@ fn run_script(script: &str, args: &[&str]) {
     assert!(out.status.success(), "{script} failed:\n{err}");
     // What it did is said on its last line: passed, or skipped with the reason.
     let last = err.lines().last().unwrap_or_default();
-    assert!(
-        last.contains("passed") || (last.contains("skipped") && std::env::var_os("CI").is_none()),
-        "{last}"
-    );
+    if last.contains("skipped") {
+        crate::common::skip(last);
+    } else {
+        assert!(last.contains("passed"), "{last}");
+    }
 }
 
 #[test]

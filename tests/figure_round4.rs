@@ -484,9 +484,9 @@ fn aspect_auto_fills_the_plot_for_unlike_axes() {
     let (s, _) = scene(&dates, &[("axes", "true")]);
     assert!(fills(&s));
     assert!(
-        s.notes.iter().any(|n| n.contains("date or time axis")),
+        s.routine.iter().any(|n| n.contains("date or time axis")),
         "{:?}",
-        s.notes
+        s.routine
     );
     // A time series by number, 0..20 against values 0..20: one scale would fit (and pad x
     // to about -4..24), but the labels name different units.
@@ -502,9 +502,11 @@ fn aspect_auto_fills_the_plot_for_unlike_axes() {
     let (s, _) = scene(&series, &units);
     assert!(fills(&s), "plot {:?}", s.plot);
     assert!(
-        s.notes.iter().any(|n| n.contains("different units (s, V)")),
+        s.routine
+            .iter()
+            .any(|n| n.contains("different units (s, V)")),
         "{:?}",
-        s.notes
+        s.routine
     );
     // Coordinates in one unit keep one scale (the x window is padded, not filled, here).
     let map = [
@@ -515,9 +517,9 @@ fn aspect_auto_fills_the_plot_for_unlike_axes() {
     ];
     let (s, _) = scene(&series, &map);
     assert!(
-        s.notes.iter().all(|n| !n.contains("different")),
+        s.routine.iter().all(|n| !n.contains("different")),
         "{:?}",
-        s.notes
+        s.routine
     );
 }
 

@@ -26,7 +26,7 @@ fn small() -> Style {
 
 /// Reads and fits `input` as the CLI does for `style` (in a log axis' space).
 fn fit_for(input: &str, read: &ReadOptions, fit: FitOptions, style: &Style) -> FittedFile {
-    let points = read_points(&root().join(input), read).unwrap();
+    let points = read_points(root().join(input), read).unwrap();
     fit_point_file(&points, style.file_fit(fit, points.dim())).unwrap()
 }
 

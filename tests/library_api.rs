@@ -53,7 +53,7 @@ fn a_figure_of_a_file_is_the_cli_render_byte_for_byte() {
         let mut args = vec!["render", "p.csv", "-o", &out];
         args.extend(flags);
         ok(&run_in(&dir, &args, None));
-        let file = read_points(&dir.join("p.csv"), &ReadOptions::default()).unwrap();
+        let file = read_points(dir.join("p.csv"), &ReadOptions::default()).unwrap();
         let mut figure = Figure::from_points_file(file).fit(FitOptions {
             parameterization: Parameterization::Centripetal,
             end_condition: EndCondition::NotAKnot,

@@ -21,11 +21,9 @@ fn font_file(path: &str) -> Option<PathBuf> {
     if p.exists() {
         return Some(p);
     }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "{path} is needed (apt-get install fonts-droid-fallback fonts-liberation)"
-    );
-    eprintln!("skipped: {path} is not installed");
+    crate::common::skip(&format!(
+        "{path} is not installed (apt-get install fonts-droid-fallback fonts-liberation)"
+    ));
     None
 }
 

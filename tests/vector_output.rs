@@ -19,11 +19,9 @@ fn have(tool: &str) -> bool {
         .output()
         .is_ok_and(|o| o.status.success() || !o.stderr.is_empty() || !o.stdout.is_empty());
     if !found {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "{tool} is needed by this test (apt-get install librsvg2-bin poppler-utils)"
-        );
-        eprintln!("skipped: {tool} is not installed");
+        crate::common::skip(&format!(
+            "{tool} is not installed (apt-get install librsvg2-bin poppler-utils)"
+        ));
     }
     found
 }

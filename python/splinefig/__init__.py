@@ -18,6 +18,8 @@ from __future__ import annotations
 import difflib
 import json
 import os
+import re
+import sys
 import warnings
 from typing import Any, Iterable, Optional, Sequence, Union
 
@@ -66,9 +68,77 @@ class SplinefigNote(SplinefigWarning):
     """A choice splinefig made and says so: a first line taken as a header, a scale chosen."""
 
 
-def _say(said: Iterable[tuple], stacklevel: int = 3) -> None:
-    for text, is_note in said:
-        warnings.warn(text, SplinefigNote if is_note else SplinefigWarning, stacklevel=stacklevel)
+def _say(said: Iterable[tuple], verbose: bool = False) -> None:
+    """Warns of what was said, as (text, kind): ``warning``, ``note``, or ``routine`` (a
+    note of the ordinary reading, said only with ``verbose``), at the user's line."""
+    level = _user_stacklevel()
+    for text, kind in said:
+        if kind == "routine" and not verbose:
+            continue
+        category = SplinefigWarning if kind == "warning" else SplinefigNote
+        warnings.warn(_pythonic(text), category, stacklevel=level)
+
+
+_PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
+
+
+def _user_stacklevel() -> int:
+    """The ``stacklevel`` of the first frame outside this package, counted from the
+    function that calls this one: a warning points at the user's line."""
+    frame = sys._getframe(1)
+    level = 1
+    while frame is not None and os.path.dirname(os.path.abspath(frame.f_code.co_filename)) == _PACKAGE_DIR:
+        frame = frame.f_back
+        level += 1
+    return level
+
+
+# Words that follow a flag in a message without being its value (`--columns chooses others`).
+_PROSE = frozenset(
+    "a an and are as cannot chooses draws expects first for gives in is joins keeps lists "
+    "makes must needs of on or overrides reads says selects sets smooths takes that the to "
+    "with".split()
+)
+# Reading and fitting keywords by flag, with True for those without a value.
+_READ_FLAGS = {
+    "columns": False, "t-column": False, "labels": False, "3d": True, "missing": False,
+    "decimal-comma": True, "delimiter": False, "index": False, "group": False,
+    "timefmt": False, "skip-rows": False, "thousands": False, "gaps": False,
+    "weights": False, "param": False, "bc": False, "closed": True, "smooth": False,
+    "start-tangent": False, "end-tangent": False,
+}
+_FLAG = re.compile(r"--([a-z0-9][a-z0-9-]*)(?: ('[^']*'|\"[^\"]*\"|[^\s`);]+))?")
+
+
+def _keyword(m: "re.Match[str]") -> str:
+    flag, value = m.group(1), m.group(2)
+    if flag in _READ_FLAGS:
+        switch = _READ_FLAGS[flag]
+    elif flag in _OPTIONS:
+        switch = flag in _SWITCHES
+    else:
+        return m.group(0)
+    name = "three_d" if flag == "3d" else flag.replace("-", "_")
+    if switch:
+        return f"{name}=True" + (f" {value}" if value else "")
+    if value is None:
+        return f"{name}="
+    tail = ""
+    while value and value[-1] in ":.,":
+        value, tail = value[:-1], value[-1] + tail
+    if not value or value.lower() in _PROSE or value.startswith("("):
+        return f"{name}= {m.group(2)}"
+    if value[0] in "'\"":
+        value = value[1:-1]
+    if re.fullmatch(r"-?[0-9]+(\.[0-9]+)?", value):
+        return f"{name}={value}{tail}"
+    return f'{name}="{value}"{tail}'
+
+
+def _pythonic(text: str) -> str:
+    """A message of the library in Python's words: ``--aspect equal`` as
+    ``aspect="equal"``, ``--3d`` as ``three_d=True``."""
+    return _FLAG.sub(_keyword, text)
 
 
 def _points(points: Any) -> np.ndarray:
@@ -184,7 +254,7 @@ class Spline:
 
 def fit(
     points: Any,
-    param: str = "centripetal",
+    param: str = "uniform",
     bc: str = "natural",
     closed: bool = False,
     start_tangent: Optional[Sequence[float]] = None,
@@ -195,7 +265,8 @@ def fit(
 ) -> Spline:
     """Fits a parametric cubic spline through ``points`` ((N, 2) or (N, 3)).
 
-    ``param``: ``uniform`` (t = 0..N-1), ``chord``, ``centripetal``, ``x`` (y as a function
+    ``param``: ``uniform`` (t = 0..N-1, the default of every door: the CLI, Rust and
+    :class:`Figure`), ``chord``, ``centripetal``, ``x`` (y as a function
     of x, scipy's ``CubicSpline(x, y)``: x must increase strictly); or give the knots as
     ``t``. ``bc``: ``natural``, ``not-a-knot``, ``clamped`` (with ``start_tangent`` and
     ``end_tangent``, dP/dt at the ends) or ``periodic`` (the same as ``closed=True``: a
@@ -219,7 +290,7 @@ def fit(
         smooth,
         None if weights is None else [float(x) for x in weights],
     )
-    _say(((w, False) for w in said))
+    _say((w, "warning") for w in said)
     return Spline(native)
 
 
@@ -239,16 +310,17 @@ class Curve:
         )
 
 
-def read(path: PathLike, **reader_options: Any) -> list:
+def read(path: PathLike, *, verbose: bool = False, **reader_options: Any) -> list:
     """The curves of a point file (CSV, TSV, whitespace columns, airfoil files...), each
     with its series name, points (N, 2|3) and source lines. Options are the CLI's reading
     flags with ``_`` for ``-``: ``columns``, ``t_column``, ``labels``, ``three_d``,
     ``missing``, ``decimal_comma``, ``delimiter``, ``index``, ``group``, ``timefmt``,
     ``skip_rows``, ``thousands``, ``gaps`` (``"break"`` or ``"join"``).
     What the reader guessed or dropped is said as a :class:`SplinefigWarning` (or
-    :class:`SplinefigNote`)."""
+    :class:`SplinefigNote`); ``verbose=True`` adds the notes of an ordinary reading (the
+    line read as the header), as the CLI's ``-v``."""
     curves, said, _title = _native.read(os.fspath(path), **reader_options)
-    _say(said)
+    _say(said, verbose)
     return [Curve(c) for c in curves]
 
 
@@ -271,6 +343,44 @@ def _flag_value(name: str, value: Any) -> str:
     return str(value)
 
 
+# matplotlib's keywords with an obvious figure option, and their values.
+_MPL_FIGURE = {"linewidth": "stroke_width", "lw": "stroke_width", "linestyle": "dash",
+               "ls": "dash", "markersize": "marker_size", "ms": "marker_size"}
+_MPL_DASH = {"-": "solid", "solid": "solid", "--": "dashed", "dashed": "dashed",
+             ":": "dotted", "dotted": "dotted", "-.": "dashdot", "dashdot": "dashdot"}
+
+
+def _mpl_figure_option(key: str, value: Any) -> tuple:
+    """A matplotlib keyword of a figure as its option: ``linewidth=1`` as
+    ``stroke_width=1``, ``linestyle="--"`` as ``dash="dashed"``."""
+    name = _MPL_FIGURE[key]
+    if name == "dash":
+        if value not in _MPL_DASH:
+            raise OptionError(
+                f"{key}={value!r}: the dashes are dash= solid, dashed, dotted or dashdot "
+                f"(matplotlib's '-', '--', ':', '-.')"
+            )
+        value = _MPL_DASH[value]
+    return name, value
+
+
+def _curve_hint(key: str) -> str:
+    """What a keyword curve() does not take is, and where it goes."""
+    option = _MPL_FIGURE.get(key, key)
+    if option.replace("_", "-") in _OPTIONS:
+        return (
+            f"curve() takes name= (or label=) and color=; {key!r} is a figure option, for every curve: "
+            f"Figure({key}=...) or fig.set({option}=...), and series_style=\"auto\" cycles "
+            f"dashes and markers per curve"
+        )
+    near = difflib.get_close_matches(key, ["name", "label", "color"], n=1)
+    return (
+        f"curve() takes name= (or label=) and color=; {key!r} is no option"
+        + (f" (did you mean {near[0]}=?)" if near else "")
+        + "; splinefig.option_names() lists the figure's"
+    )
+
+
 class Figure:
     """A figure of curves, drawn as ``splinefig render`` draws it.
 
@@ -279,8 +389,9 @@ class Figure:
     table, defaults and checks; ``splinefig style --default`` lists them). ``style`` is a
     style file; ``param``, ``bc``, ``closed`` and ``smooth`` (as ``--smooth``: ``"auto"``,
     ``"df=7"``...) say how points are fitted, with the CLI's defaults (``uniform``,
-    ``natural``, no smoothing: the same options give the same bytes as ``splinefig
-    render``; :func:`fit` defaults to ``centripetal``). In Jupyter a figure
+    ``natural``, no smoothing, as :func:`fit`: the same options give the same bytes as
+    ``splinefig render``). ``verbose=True`` also says the notes of an ordinary reading
+    (the header row read, the aspect chosen), as the CLI's ``-v``. In Jupyter a figure
     shows itself.
     """
 
@@ -292,9 +403,11 @@ class Figure:
         bc: str = "natural",
         closed: bool = False,
         smooth: Optional[str] = None,
+        verbose: bool = False,
         **options: Any,
     ) -> None:
         self._curves: list = []
+        self._verbose = bool(verbose)
         self._settings: list = []
         self._style = None if style is None else os.fspath(style)
         self._fit = (param, bc, bool(closed), smooth)
@@ -314,8 +427,16 @@ class Figure:
         return f
 
     def set(self, **options: Any) -> "Figure":
-        """Sets figure options (see the class); returns the figure."""
+        """Sets figure options (see the class); returns the figure. matplotlib's
+        ``linewidth``/``lw``, ``linestyle``/``ls`` (``"--"``...), ``markersize``/``ms`` and
+        ``figsize=(w, h)`` (inches) are taken as ``stroke_width``, ``dash``,
+        ``marker_size`` and ``size``."""
         for key, value in options.items():
+            if key in _MPL_FIGURE:
+                key, value = _mpl_figure_option(key, value)
+            if key == "figsize":
+                w, h = value
+                key, value = "size", f"{w}inx{h}in"
             name = key.replace("_", "-")
             if name not in _OPTIONS:
                 near = difflib.get_close_matches(name, sorted(_OPTIONS), n=1)
@@ -327,25 +448,82 @@ class Figure:
         return self
 
     def curve(
-        self, data: Any, name: Optional[str] = None, color: Optional[str] = None, **other: Any
+        self,
+        data: Any,
+        y: Any = None,
+        name: Optional[str] = None,
+        color: Optional[str] = None,
+        *,
+        label: Optional[str] = None,
+        **other: Any,
     ) -> "Figure":
-        """Adds a curve: points ((N, 2|3) array or sequence), fitted when drawn with the
-        figure's fit options and in its axes' space, or a :class:`Spline` drawn as it is.
-        ``name`` is its legend entry, ``color`` any CSS colour (else the palette's).
+        """Adds a curve: points ((N, 2|3) array or sequence), or x and y as two arrays
+        (``curve(x, y)``, as matplotlib's ``plot``), fitted when drawn with the figure's fit
+        options and in its axes' space; or a :class:`Spline` drawn as it is. ``name`` (or
+        ``label=``, matplotlib's word) is its legend entry; ``color`` a CSS colour,
+        ``#rrggbb``, or matplotlib's ``C0``-``C9``, ``tab:blue`` and ``r``/``g``/``b``/``k``
+        (else the palette's).
 
         Markers, dashes and widths are the figure's options, for every curve
-        (``marker=``, ``dash=``, ``stroke_width=``; ``series_style="auto"`` cycles dashes
-        and markers per curve); a curve of its own takes only a name and a colour."""
+        (``Figure(marker=..., dash="dashed", stroke_width="1pt")``, or matplotlib's
+        ``linestyle="--"`` and ``linewidth=1``; ``series_style="auto"`` cycles dashes and
+        markers per curve); a curve of its own takes only a name and a colour."""
+        if isinstance(y, str):  # curve(points, "name"): the name given by position
+            y, name = None, y if name is None else name
+        if label is not None:
+            if name is not None and name != label:
+                raise OptionError(f"curve(): name={name!r} and label={label!r} disagree: give one")
+            name = label
         if other:
-            key = sorted(other)[0]
-            where = "a figure option (for every curve)" if key.replace("_", "-") in _OPTIONS else "no option"
-            raise OptionError(
-                f"curve() takes name= and color=; {key!r} is {where}: "
-                f"Figure({key}=...) or series_style=\"auto\""
-            )
+            raise OptionError(_curve_hint(sorted(other)[0]))
+        if y is not None:
+            if isinstance(data, Spline):
+                raise OptionError("curve(spline, y): a Spline is drawn as it is; y is for x and y arrays")
+            x_arr = np.asarray(data, dtype=np.float64)
+            y_arr = np.asarray(y, dtype=np.float64)
+            if x_arr.ndim != 1 or x_arr.shape != y_arr.shape:
+                raise OptionError(
+                    f"curve(x, y): x and y must be 1-D arrays of one length, got shapes "
+                    f"{x_arr.shape} and {y_arr.shape}"
+                )
+            data = np.column_stack([x_arr, y_arr])
         native = data._s if isinstance(data, Spline) else _points(data)
         self._curves.append((native, name, color))
         return self
+
+    def plot(self, x: Any, y: Any = None, *, label: Optional[str] = None,
+             color: Optional[str] = None, **other: Any) -> "Figure":
+        """matplotlib's word for :meth:`curve`: ``plot(x, y, label=..., color=...)`` (or
+        ``plot(points)``), a smooth curve through the points, with their markers."""
+        return self.curve(x, y, color=color, label=label, **other)
+
+    def scatter(self, *args: Any, **kwargs: Any) -> "Figure":
+        """Not built: splinefig draws a curve through points, with a marker at each. Raises
+        an :class:`OptionError` that names what does exist."""
+        raise OptionError(
+            "scatter(): splinefig draws curves through points, with a marker at every point; "
+            "markers alone are not built. curve(x, y) or plot(x, y) draws the points with "
+            "their curve; Figure(marker=\"circle\") sets the markers"
+        )
+
+    def savefig(self, path: PathLike, dpi: Optional[float] = None,
+                format: Optional[str] = None) -> None:
+        """matplotlib's word for :meth:`save`: the format from ``format`` or the
+        extension; ``dpi`` draws at that resolution (lengths with units follow it) without
+        changing the figure."""
+        if dpi is None and format is None:
+            return self.save(path)
+        p = os.fspath(path)
+        ext = (format or os.path.splitext(p)[1].lstrip(".")).lower()
+        if ext not in ("png", "svg", "pdf"):
+            raise OptionError(f"{p}: the format must be png, svg or pdf")
+        saved = list(self._settings)
+        try:
+            if dpi is not None:
+                self.set(dpi=dpi)
+            _native.write_atomic(p, self.render(ext))
+        finally:
+            self._settings = saved
 
     def render(self, format: str = "png") -> bytes:
         """The figure's bytes: ``png``, ``svg`` or ``pdf``."""
@@ -362,7 +540,7 @@ class Figure:
             closed=closed,
             smooth=smooth,
         )
-        _say(said)
+        _say(said, self._verbose)
         return data
 
     def to_png(self) -> bytes:
@@ -450,10 +628,12 @@ def diff(
     alpha_background: str = "white",
     style: str = "overlay",
     ignore: Sequence[Sequence[int]] = (),
+    diff_out: Optional[PathLike] = None,
 ) -> DiffReport:
     """Compares two images, paths or (H, W, 4) uint8 arrays, with pixelmatch's metric
     (YIQ distance above ``threshold``, anti-aliased pixels told apart unless
-    ``include_aa``): the counts ``splinefig diff`` reports and the diff image."""
+    ``include_aa``): the counts ``splinefig diff`` reports and the diff image (also
+    written to ``diff_out`` as a PNG when given)."""
     return DiffReport(
         _native.diff(
             _image(expected),
@@ -463,6 +643,7 @@ def diff(
             alpha_background=alpha_background,
             style=style,
             ignore=[list(map(int, r)) for r in ignore],
+            diff_out=None if diff_out is None else os.fspath(diff_out),
         )
     )
 
@@ -513,3 +694,8 @@ def diff_dirs(
         diff_dir=None if diff_dir is None else os.fspath(diff_dir),
     )
     return SuiteResult(json.loads(text))
+
+
+def __dir__() -> list:
+    """The API alone (not the modules this one imports)."""
+    return sorted(__all__ + ["__version__"])

@@ -39,7 +39,7 @@ def fit(
     end_tangent: Optional[Sequence[float]] = None,
     t: Optional[Sequence[float]] = None,
 ) -> tuple[_Spline, list[str]]: ...
-def read(path: str, **options: Any) -> tuple[list[dict], list[tuple[str, bool]], Optional[str]]: ...
+def read(path: str, **options: Any) -> tuple[list[dict], list[tuple[str, str]], Optional[str]]: ...
 def render(
     curves: list[tuple[Any, Optional[str], Optional[str]]],
     settings: list[tuple[str, str]],
@@ -50,7 +50,7 @@ def render(
     param: str = "uniform",
     bc: str = "natural",
     closed: bool = False,
-) -> tuple[bytes, list[tuple[str, bool]]]: ...
+) -> tuple[bytes, list[tuple[str, str]]]: ...
 def diff(
     expected: Any,
     actual: Any,
@@ -59,6 +59,7 @@ def diff(
     alpha_background: str = "white",
     style: str = "overlay",
     ignore: Sequence[Sequence[int]] = ...,
+    diff_out: Optional[str] = None,
 ) -> dict: ...
 def diff_dirs(
     expected: str,
@@ -69,7 +70,15 @@ def diff_dirs(
     jobs: Optional[int] = None,
     diff_dir: Optional[str] = None,
 ) -> str: ...
-def suite_report(expected: str, actual: str, out: str, title: str) -> str: ...
+def suite_report(
+    expected: str,
+    actual: str,
+    out: str,
+    title: str,
+    threshold: float = 0.1,
+    include_aa: bool = False,
+    accept: Optional[str] = None,
+) -> str: ...
 def main(argv: list[str]) -> int: ...
 def write_atomic(path: str, data: bytes) -> None: ...
 def option_names() -> list[str]: ...

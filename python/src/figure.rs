@@ -56,7 +56,8 @@ fn format_of(name: &str) -> PyResult<OutputFormat> {
 /// Draws a figure: `curves` as (data, name, color) with data an (N, 2|3) float array or a
 /// `_Spline`; `settings` the figure options as (name, value in flag syntax); the point
 /// file `points_file` (read with `read`'s options) first if given. Returns the bytes of
-/// `format` and what the figure said as (text, is_note).
+/// `format` and what the figure said as (text, kind): kind `warning`, `note` or `routine`
+/// (a default taken in the ordinary way, said only when asked).
 #[pyfunction]
 #[pyo3(signature = (curves, settings, format, style_file=None, points_file=None, read=None, param="uniform", bc="natural", closed=false, smooth=None))]
 #[allow(clippy::too_many_arguments)]
@@ -111,10 +112,11 @@ fn render<'py>(
         }
         let mut timings = Timings::default();
         let fitted = figure.into_fitted(Some(&mut timings))?;
-        let mut said: Vec<(String, bool)> = Vec::new();
+        let mut said: Vec<(String, &'static str)> = Vec::new();
         let mut note = |n: Notice<'_>| match n {
-            Notice::Warning(w) => said.push((w.to_string(), false)),
-            Notice::Note(w) => said.push((w.to_string(), true)),
+            Notice::Warning(w) => said.push((w.to_string(), "warning")),
+            Notice::Note(w) => said.push((w.to_string(), "note")),
+            Notice::Routine(w) => said.push((w.to_string(), "routine")),
         };
         fitted.fit_notices(&mut note);
         let bytes = fitted.render_with(format, Some(&mut timings), &mut note)?;
@@ -123,8 +125,8 @@ fn render<'py>(
     Ok((PyBytes::new(py, &bytes), said))
 }
 
-/// The figure's bytes and what it said, as (text, is_note).
-type Rendered<'py> = (Bound<'py, PyBytes>, Vec<(String, bool)>);
+/// The figure's bytes and what it said, as (text, kind).
+type Rendered<'py> = (Bound<'py, PyBytes>, Vec<(String, &'static str)>);
 
 fn unfit() -> splinefig::Error {
     splinefig::Error::InvalidOption("a spline of another dimension".into())

@@ -87,9 +87,9 @@ fn diff_options(
 }
 
 /// Compares two images (paths or arrays): a dict of the counts `splinefig diff` reports
-/// and the diff image as an (H, W, 4) array.
+/// and the diff image as an (H, W, 4) array, also written to `diff_out` as a PNG if given.
 #[pyfunction]
-#[pyo3(signature = (expected, actual, threshold=0.1, include_aa=false, alpha_background="white", style="overlay", ignore=Vec::new()))]
+#[pyo3(signature = (expected, actual, threshold=0.1, include_aa=false, alpha_background="white", style="overlay", ignore=Vec::new(), diff_out=None))]
 #[allow(clippy::too_many_arguments)]
 fn diff<'py>(
     py: Python<'py>,
@@ -100,10 +100,18 @@ fn diff<'py>(
     alpha_background: &str,
     style: &str,
     ignore: Vec<[u32; 4]>,
+    diff_out: Option<std::path::PathBuf>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let opts = diff_options(threshold, include_aa, alpha_background, style, ignore)?;
     let (e, a) = (image_of(expected)?, image_of(actual)?);
-    let c = guard(py, || Ok(compare(&e, &a, &opts)))?;
+    let c = guard(py, || {
+        let c = compare(&e, &a, &opts);
+        // The diff image as a PNG file too, written atomically (the pytest plugin's failures).
+        if let (Some(path), Some(img)) = (&diff_out, &c.image) {
+            img.save(path)?;
+        }
+        Ok(c)
+    })?;
     let d = PyDict::new(py);
     d.set_item("diff_pixels", c.diff_pixels)?;
     d.set_item("aa_pixels", c.aa_pixels)?;
@@ -156,29 +164,39 @@ fn diff_dirs(
     })
 }
 
-/// Compares `expected` and `actual` folders and writes `out/index.html` (the page of
-/// `splinefig diff --html`, images embedded) and `out/junit.xml`; returns the summary
-/// line. What the pytest plugin's `--splinefig-report` makes.
+/// Compares `expected` and `actual` folders with pixelmatch's `threshold` (anti-aliased
+/// pixels counted with `include_aa`) and writes `out/index.html` (the page of
+/// `splinefig diff --report`, images embedded; `accept` the command it shows) and
+/// `out/junit.xml`; returns the summary line. What the pytest plugin's
+/// `--splinefig-report` makes.
 #[pyfunction]
+#[pyo3(signature = (expected, actual, out, title, threshold=0.1, include_aa=false, accept=None))]
+#[allow(clippy::too_many_arguments)]
 fn suite_report(
     py: Python<'_>,
     expected: std::path::PathBuf,
     actual: std::path::PathBuf,
     out: std::path::PathBuf,
     title: String,
+    threshold: f64,
+    include_aa: bool,
+    accept: Option<String>,
 ) -> PyResult<String> {
+    let diff = diff_options(threshold, include_aa, "white", "overlay", Vec::new())?;
     guard(py, move || {
         let opts = SuiteOptions {
+            diff,
             diff_dir: Some(out.join("diff")),
             ..SuiteOptions::default()
         };
         let r = compare_dirs(&expected, &actual, &opts)?;
         let page_path = out.join("index.html");
-        let page = splinefig::suite::html::report_page(
+        let page = splinefig::suite::html::report_page_accepting(
             &r,
             &page_path,
             splinefig::suite::html::ImageLinks::Embedded,
             &title,
+            accept.as_deref(),
         )?;
         splinefig::util::output::write_atomic(&page_path, page.as_bytes())?;
         let junit = splinefig::suite::junit_xml(&r, true);

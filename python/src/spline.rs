@@ -127,7 +127,7 @@ fn fit(
     // Knots given as t= are the parameterization: with the default param they replace it,
     // with another one named the two would disagree.
     let param = match (&t, param) {
-        (Some(_), "centripetal" | "column") => "column",
+        (Some(_), "uniform" | "column") => "column",
         (Some(_), other) => {
             return Err(OptionError::new_err(format!(
                 "t= gives the knots; param=\"{other}\" would give others (leave param out)"
@@ -157,9 +157,13 @@ fn fit(
     } else if options.parameterization == Parameterization::Column {
         return Err(OptionError::new_err("param=\"column\" needs t="));
     }
-    let fitted = guard(py, move || match smooth {
-        Some(_) => splinefig::fit::smooth_curve(&curve, SOURCE, options, weights.as_deref()),
-        None => fit_curve(&curve, SOURCE, options),
+    // The checks of the Rust `Spline::fit`: one point is an error, not an empty spline.
+    let fitted = guard(py, move || {
+        splinefig::fit::check_points(&curve)?;
+        match smooth {
+            Some(_) => splinefig::fit::smooth_curve(&curve, SOURCE, options, weights.as_deref()),
+            None => fit_curve(&curve, SOURCE, options),
+        }
     })?;
     let warnings = fitted.warnings.iter().map(|w| w.to_string()).collect();
     Ok((
@@ -424,7 +428,7 @@ pub(crate) fn read_options(kw: Option<&Bound<'_, PyDict>>) -> PyResult<ReadOptio
 }
 
 /// Reads a point file: its curves as dicts (name, points, lines, series, dataset, block,
-/// t, labels) and what the reader said (text, is_note).
+/// t, labels) and what the reader said (text, kind).
 #[pyfunction]
 #[pyo3(signature = (path, **options))]
 fn read<'py>(
@@ -450,13 +454,26 @@ fn read<'py>(
     let said = file
         .warnings
         .iter()
-        .map(|w| (w.to_string(), w.note))
+        .map(|w| (w.to_string(), said_kind(w)))
         .collect();
     Ok((curves, said, file.title.clone()))
 }
 
-/// A point file's curves, what the reader said (text, is_note) and its title.
-type FileRead<'py> = (Vec<Bound<'py, PyDict>>, Vec<(String, bool)>, Option<String>);
+/// `warning`, `note` or `routine` (a note of the ordinary reading, said only when asked).
+pub(crate) fn said_kind(w: &splinefig::input::Warning) -> &'static str {
+    match (w.routine, w.note) {
+        (true, _) => "routine",
+        (false, true) => "note",
+        (false, false) => "warning",
+    }
+}
+
+/// A point file's curves, what the reader said (text, kind) and its title.
+type FileRead<'py> = (
+    Vec<Bound<'py, PyDict>>,
+    Vec<(String, &'static str)>,
+    Option<String>,
+);
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySpline>()?;

@@ -38,7 +38,7 @@ def test_header_columns_and_notes(tmp_path):
     f = tmp_path / "survey.csv"
     f.write_text("site,east,north\nA,1.5,2\nB,2.5,3\nC,4,1\n")
     with pytest.warns(splinefig.SplinefigNote, match="header"):
-        curves = splinefig.read(f, columns="east,north", labels="site")
+        curves = splinefig.read(f, columns="east,north", labels="site", verbose=True)
     assert curves[0].points.tolist() == [[1.5, 2.0], [2.5, 3.0], [4.0, 1.0]]
     assert curves[0].labels == ["A", "B", "C"]
 
@@ -75,7 +75,7 @@ def test_round4_files_read_as_the_cli_reads_them():
 
 
 def test_round4_reader_options(tmp_path):
-    with pytest.warns(splinefig.SplinefigNote, match="skip-rows"):
+    with pytest.warns(splinefig.SplinefigNote, match="skip_rows=3"):
         c = splinefig.read(READER4 / "settings_then_data.csv", skip_rows=3)
     assert len(c[0].points) == 3
     c = splinefig.read(READER4 / "european_grouped.csv", decimal_comma=True, thousands=".")

@@ -42,8 +42,7 @@ def test_the_example_draws_the_readme_picture(tmp_path, monkeypatch):
     script = tmp_path / "example.py"
     script.write_text(blocks()[0])
     monkeypatch.chdir(tmp_path)
-    with pytest.warns(Warning):
-        runpy.run_path(str(script), run_name="__main__")
+    runpy.run_path(str(script), run_name="__main__")
     picture = ROOT / "examples" / "python_damped.png"
     assert (tmp_path / "damped.png").read_bytes() == picture.read_bytes()
 
@@ -51,7 +50,7 @@ def test_the_example_draws_the_readme_picture(tmp_path, monkeypatch):
 def test_the_plugin_block(pytester):
     pytester.makepyfile(test_readme_plugin=blocks()[2])
     pytester.runpytest().assert_outcomes(failed=1)  # no golden yet
-    pytester.runpytest("--splinefig-update").assert_outcomes(passed=1)
+    pytester.runpytest("--splinefig-update").assert_outcomes(failed=1)  # written, and said
     assert (pytester.path / "tests" / "golden" / "damped.png").is_file()
     pytester.runpytest().assert_outcomes(passed=1)
 

@@ -169,6 +169,9 @@ pub struct BatchOptions {
     /// never read back for `skip_up_to_date`, and an output whose folder is a link leading
     /// outside fails.
     pub out_dir: Option<PathBuf>,
+    /// Keep the routine notes (a header row read, the aspect chosen) in what each file
+    /// said (`batch -v`); without it they are left out of the counts and the manifest.
+    pub verbose: bool,
 }
 
 impl Default for BatchOptions {
@@ -186,6 +189,7 @@ impl Default for BatchOptions {
             format: OutputFormat::Png,
             inputs: output::Inputs::new(),
             out_dir: None,
+            verbose: false,
         }
     }
 }
@@ -413,15 +417,20 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         let file = parse_points(&bytes, &name, &opts.read)?;
         let fitted = fit_point_file(&file, style.file_fit(opts.fit, file.dim()))?;
         said.extend(
+            // Routine notes (a header row read) are left out unless asked (`-v`).
             fitted
                 .warnings
                 .iter()
+                .filter(|w| opts.verbose || !w.routine)
                 .map(|w| format!("{}: {w}", if w.note { "note" } else { "warning" })),
         );
         let figure = build_figure(&fitted, style, None)?;
         let list = display_list(&figure, style)?;
         said.extend(list.warnings.iter().map(|w| format!("warning: {w}")));
         said.extend(list.notes.iter().map(|n| format!("note: {n}")));
+        if opts.verbose {
+            said.extend(list.routine.iter().map(|n| format!("note: {n}")));
+        }
         let png = encode(&list, opts.format, &[(SOURCE_KEY, &source)], None)?;
         if let Some(dir) = job.output.parent() {
             if let Some(root) = &opts.out_dir

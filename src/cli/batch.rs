@@ -133,6 +133,7 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
         format: args.format,
         inputs: crate::util::output::Inputs::new(),
         out_dir: Some(args.out_dir.clone()),
+        verbose: fit_args.verbose,
     };
     // The window of the whole batch, before it is split: every shard draws the same axes as
     // a batch run on one machine.

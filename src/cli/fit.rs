@@ -136,6 +136,11 @@ pub struct FitOpts {
     #[arg(long, value_name = "SEP", value_parser = parse_thousands)]
     pub thousands: Option<u8>,
 
+    /// Also print the routine notes: the line read as the header, the aspect chosen, a
+    /// hint that `--param x` exists. What was dropped, skipped or guessed prints always.
+    #[arg(short, long, help_heading = "Output")]
+    pub verbose: bool,
+
     /// Field separator (default: detected from the data lines).
     #[arg(long, value_enum, default_value_t = DelimiterArg::Auto)]
     pub delimiter: DelimiterArg,

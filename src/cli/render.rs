@@ -36,7 +36,7 @@ pub struct RenderArgs {
     #[arg(long, help_heading = "Output")]
     pub stats: bool,
 
-    /// No notes (what lines were taken for, the scales chosen); warnings, which say what
+    /// No notes (what lines were taken for, the choices made); warnings, which say what
     /// was dropped, skipped or cannot be drawn as asked, and errors still print.
     #[arg(short, long, help_heading = "Output")]
     pub quiet: bool,
@@ -192,8 +192,11 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
         .into_fitted(Some(&mut timings))?;
     let print = |n: crate::Notice<'_>| match n {
         crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
-        crate::Notice::Note(_) if args.quiet => {}
-        crate::Notice::Note(t) => say!("note: {}", escape_controls(t)),
+        crate::Notice::Note(_) | crate::Notice::Routine(_) if args.quiet => {}
+        crate::Notice::Routine(_) if !fit_args.verbose => {}
+        crate::Notice::Note(t) | crate::Notice::Routine(t) => {
+            say!("note: {}", escape_controls(t))
+        }
     };
     fitted.fit_notices(print);
     let bytes = fitted

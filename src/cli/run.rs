@@ -298,7 +298,11 @@ fn fit_at_most(
         );
     }
     let file = crate::fit::fit_point_file(&points, crate::fit::FileFit::log(options, log_coords))?;
-    for w in &file.warnings {
+    for w in file
+        .warnings
+        .iter()
+        .filter(|w| input.fit.verbose || !w.routine)
+    {
         say!(
             "{}: {}",
             if w.note { "note" } else { "warning" },

@@ -341,6 +341,8 @@ pub struct DisplayList {
     pub warnings: Vec<String>,
     /// What the figure chose that the user might not expect (see [`Scene::notes`]).
     pub notes: Vec<String>,
+    /// Defaults taken in the ordinary way (see [`Scene::routine`]).
+    pub routine: Vec<String>,
     /// The PNG compression its file is written with.
     pub compression: crate::encoding::Compression,
     /// How its SVG file writes text.
@@ -526,6 +528,7 @@ pub fn display_list(figure: &Scene, style: &Style) -> Result<DisplayList> {
         items,
         warnings,
         notes: figure.notes.clone(),
+        routine: figure.routine.clone(),
         compression: style.compression,
         svg_text: style.svg_text,
     })

@@ -143,6 +143,7 @@ fn interpolating_curve(
             line,
             message,
             note: false,
+            routine: false,
         })
     });
     let idx = |j: usize| kept.as_ref().map_or(j, |k| k[j]);
@@ -300,6 +301,7 @@ pub(super) fn smoothed_curve(
                 curve.points.len()
             ),
             note: false,
+            routine: false,
         });
     }
     Ok(FittedCurve {

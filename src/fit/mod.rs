@@ -16,6 +16,7 @@ mod points;
 mod smoothed;
 
 pub use curve::*;
+pub use points::check_points;
 pub(crate) use points::curve_of;
 pub use smoothed::SmoothingReport;
 

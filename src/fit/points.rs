@@ -48,33 +48,44 @@ impl<P: Coords> Spline<P> {
         I::Item: IntoPoint<Point = P>,
     {
         let curve = curve_of(points);
-        if curve.points.len() < 2 {
-            return Err(Error::Numeric {
-                source_name: POINTS_SOURCE.into(),
-                line: curve.points.len(),
-                message: format!("{} point(s): a spline needs at least 2", curve.points.len()),
-            });
-        }
-        for (i, p) in curve.points.iter().enumerate() {
-            if let Some(k) = (0..curve.dim).find(|&k| !p[k].is_finite()) {
-                return Err(Error::Numeric {
-                    source_name: POINTS_SOURCE.into(),
-                    line: i + 1,
-                    message: format!(
-                        "point {} has {} = {}: every coordinate must be a finite number",
-                        i + 1,
-                        ["x", "y", "z"][k],
-                        p[k]
-                    ),
-                });
-            }
-        }
+        check_points(&curve)?;
         let fitted = fit_curve(&curve, POINTS_SOURCE, options)?;
         Ok(Spline {
             inner: fitted.spline,
             point: PhantomData,
         })
     }
+}
+
+/// What [`Spline::fit`] asks of points given in memory (the Python package's `fit` asks
+/// the same): at least 2, every coordinate finite.
+///
+/// # Errors
+/// [`Error::Numeric`] naming the count or the first point that is not finite (its 1-based
+/// position as the line, [`POINTS_SOURCE`] as the file).
+pub fn check_points(curve: &Curve) -> Result<()> {
+    if curve.points.len() < 2 {
+        return Err(Error::Numeric {
+            source_name: POINTS_SOURCE.into(),
+            line: curve.points.len(),
+            message: format!("{} point(s): a spline needs at least 2", curve.points.len()),
+        });
+    }
+    for (i, p) in curve.points.iter().enumerate() {
+        if let Some(k) = (0..curve.dim).find(|&k| !p[k].is_finite()) {
+            return Err(Error::Numeric {
+                source_name: POINTS_SOURCE.into(),
+                line: i + 1,
+                message: format!(
+                    "point {} has {} = {}: every coordinate must be a finite number",
+                    i + 1,
+                    ["x", "y", "z"][k],
+                    p[k]
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// A curve of `points`, lines 1, 2, ... (their positions).

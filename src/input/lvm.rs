@@ -209,6 +209,7 @@ pub(super) fn read_lvm(
                 if table.computed_x { "; x is X0 + k * Delta_X where X_Value is empty" } else { "" }
             ),
             note: true,
+            routine: false,
         },
     );
     Ok(file)

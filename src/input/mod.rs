@@ -41,6 +41,7 @@
 mod airfoil;
 mod assembly;
 mod bulk;
+mod curve;
 mod hints;
 mod layout;
 mod lexer;
@@ -58,6 +59,7 @@ use std::collections::HashMap;
 use std::path::Path;
 
 pub use crate::error::Warning;
+pub use curve::{Curve, Series};
 pub use lexer::Delimiter;
 pub use number::MAX_ABS_VALUE;
 pub use source::read_source;
@@ -70,72 +72,6 @@ use number::{NumberFormat, Value, classify};
 /// Largest number of points read from one file (about 1.2 GB of coordinates); a bigger
 /// file is refused before its memory is taken.
 pub const MAX_POINTS: usize = 50_000_000;
-
-/// One curve read from a point file: a piece of a series (a block, or the part of a block
-/// between missing values).
-///
-/// ```
-/// use splinefig::input::Curve;
-/// let c = Curve::new(vec![[0.0, 0.0, 0.0], [1.0, 2.0, 0.0]], 2);
-/// assert_eq!((c.lines.clone(), c.series), (vec![1, 2], 0));
-/// assert!(!c.is_lone_point());
-/// ```
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Curve {
-    /// The name of its series, if the file names it.
-    pub name: Option<String>,
-    /// The points in file order, in data units; `z` is 0 for 2D curves.
-    pub points: Vec<[f64; 3]>,
-    /// 2 or 3.
-    pub dim: usize,
-    /// Parameter values from the file's `t` column, when asked for.
-    pub t: Option<Vec<f64>>,
-    /// The text of the label column for every point, when asked for (`--labels COLUMN`).
-    pub labels: Option<Vec<String>>,
-    /// The 1-based source line of every point.
-    pub lines: Vec<usize>,
-    /// Index of its series in [`PointFile::series`].
-    pub series: usize,
-    /// Its data set (0-based, as gnuplot's `index` counts).
-    pub dataset: usize,
-    /// Its block within the data set (0-based).
-    pub block: usize,
-}
-
-impl Curve {
-    /// A 2D or 3D curve of `points` on lines 1, 2, ..., in series 0.
-    pub fn new(points: Vec<[f64; 3]>, dim: usize) -> Curve {
-        Curve {
-            lines: (1..=points.len()).collect(),
-            points,
-            dim,
-            ..Curve::default()
-        }
-    }
-
-    /// True when the curve is a lone point: one point, or points that all coincide.
-    /// It has no segments; the renderer draws only its marker.
-    pub fn is_lone_point(&self) -> bool {
-        self.points.len() < 2 || self.points.iter().all(|p| *p == self.points[0])
-    }
-}
-
-/// A series: what gets one colour and one legend entry.
-///
-/// ```
-/// use splinefig::parse_points;
-/// let file = parse_points(b"# name: left\n0 0\n1 1\n\n\n# name: right\n0 1\n1 0\n", "two.dat", &Default::default())?;
-/// let names: Vec<_> = file.series.iter().map(|s| s.name.as_deref()).collect();
-/// assert_eq!(names, [Some("left"), Some("right")]);
-/// # Ok::<(), splinefig::Error>(())
-/// ```
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Series {
-    /// From a `# name:` line, a header row opening a block, or the file's name line.
-    pub name: Option<String>,
-    /// The data set it starts in.
-    pub dataset: usize,
-}
 
 /// A column of the point file, as given to `--columns`.
 ///
@@ -431,8 +367,8 @@ pub struct NameLine {
 /// assert!(splinefig::read_points(&dir.path().join("none.csv"), &Default::default()).is_err());
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn read_points(path: &Path, options: &ReadOptions) -> Result<PointFile> {
-    let (bytes, name) = read_source(path)?;
+pub fn read_points(path: impl AsRef<Path>, options: &ReadOptions) -> Result<PointFile> {
+    let (bytes, name) = read_source(path.as_ref())?;
     parse_points(&bytes, &name, options)
 }
 

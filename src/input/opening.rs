@@ -384,7 +384,7 @@ impl<'a> Reader<'a> {
         let mut name_line = None;
         if let Some(h) = &opening.header {
             let text = clip_text(&h.join(", "));
-            self.note(
+            self.routine_note(
                 first,
                 format!("line {first} is a header: {}", shown_long(&text)),
             );
@@ -394,7 +394,7 @@ impl<'a> Reader<'a> {
                 kind: "header",
             });
         } else if let Some(t) = &opening.title {
-            self.note(
+            self.routine_note(
                 first,
                 format!("line {first} \"{}\" is the curve's name", shown_long(t)),
             );

@@ -78,8 +78,8 @@ const SETTINGS_LINES: usize = 200;
 /// as scopes and loggers write them): the byte offset and line count to skip, and the
 /// settings' keys. Found when the first run of three numeric rows (at least two numbers
 /// each) has a header of names right above it and at least two lines of
-/// `key,value...` above that, each key text; `None` otherwise, and for whitespace columns (a title line there is a
-/// name, not a setting).
+/// `key,value...` above that, each key text; `None` otherwise, for whitespace columns (a
+/// title line there is a name, not a setting), and when a quoted field spans lines.
 pub(super) fn settings_block(
     bytes: &[u8],
     eol: u8,
@@ -92,6 +92,10 @@ pub(super) fn settings_block(
     let mut lines: Vec<(usize, Vec<&[u8]>)> = Vec::new();
     let mut at = 0;
     for raw in bytes.split(|&b| b == eol).take(SETTINGS_LINES) {
+        // A quoted field across lines cannot be judged line by line: no settings block.
+        if raw.iter().filter(|&&b| b == b'"').count() % 2 == 1 {
+            return None;
+        }
         let fields = raw
             .split(|&b| b == sep)
             .map(|f| {
@@ -119,7 +123,7 @@ pub(super) fn settings_block(
         (0..lines.len().saturating_sub(2)).find(|&d| (d..d + 3).all(|k| numeric(&lines[k].1)))?;
     // The data's header: names only, right above the data.
     let names_only = |f: &[&[u8]]| {
-        f.len() >= 2
+        f.iter().filter(|x| !x.is_empty()).count() >= 2
             && f.iter()
                 .all(|x| !matches!(classify(x, format), Value::Number(_)))
     };
@@ -253,6 +257,9 @@ mod tests {
         // Labelled data rows are no settings (found by a property test against the csv crate).
         let labelled = b"label,x,y\na,0,0\na,0,0\n0,0,0\n,0,0\n0,0,0\n";
         assert!(settings_block(labelled, b'\n', Delimiter::Comma, &f).is_none());
+        // Nor a quoted label across lines (`",<LF>"`), which a scan of lines cuts in two.
+        let quoted = b"label,x,y\na,0,0\n\",\n\",0,0\n0,0,0\n0,0,0\n";
+        assert!(settings_block(quoted, b'\n', Delimiter::Comma, &f).is_none());
         // One line above a header is a title or a name, not a block of settings.
         assert!(
             settings_block(

@@ -113,7 +113,16 @@ impl<'a> Reader<'a> {
             line,
             message,
             note,
+            routine: false,
         });
+    }
+
+    /// A note of the ordinary reading (a header row of names): said under `-v` only.
+    pub(super) fn routine_note(&mut self, line: usize, message: String) {
+        self.say(line, message, true);
+        if let Some(w) = self.warnings.last_mut() {
+            w.routine = true;
+        }
     }
 
     pub(super) fn warn(&mut self, line: usize, message: String) {

@@ -81,6 +81,7 @@ impl<'a> Reader<'a> {
                     if broken.len() > 8 { ", ..." } else { "" }
                 ),
                 note: false,
+                routine: false,
             });
         } else if all_lone {
             let first = &curves[0];
@@ -109,6 +110,7 @@ impl<'a> Reader<'a> {
                 line: curve.lines[0],
                 message: format!("{what} is kept as a lone point (marker only, no curve)"),
                 note: false,
+                routine: false,
             });
             curve.points.truncate(1);
             curve.lines.truncate(1);

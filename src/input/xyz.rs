@@ -169,6 +169,7 @@ fn read_frames(lines: &[&str], source_name: &str, options: &ReadOptions) -> Resu
             }
         ),
         note: true,
+        routine: false,
     }];
     Ok(PointFile {
         source_name: source_name.to_string(),

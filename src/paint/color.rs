@@ -49,9 +49,22 @@ impl Color {
         Color::rgb((v >> 16) as u8, (v >> 8) as u8, v as u8)
     }
 
-    /// Parses `#rgb`, `#rrggbb`, `#rrggbbaa`, a CSS named colour (any case) or `transparent`.
+    /// Parses `#rgb`, `#rrggbb`, `#rrggbbaa`, a CSS named colour (any case) or
+    /// `transparent`, and matplotlib's names: `C0`-`C9` (its default cycle, Tableau 10),
+    /// `tab:blue` ... `tab:cyan`, and the letters `b g r c m y k w`.
+    ///
+    /// ```
+    /// use splinefig::Color;
+    /// assert_eq!(Color::parse("C1"), Ok(Color::hex(0xff7f0e)));
+    /// assert_eq!(Color::parse("tab:blue"), Color::parse("C0"));
+    /// assert_eq!(Color::parse("k"), Ok(Color::BLACK));
+    /// assert_eq!(Color::parse("g"), Ok(Color::rgb(0, 128, 0))); // matplotlib's, not CSS lime
+    /// ```
     pub fn parse(s: &str) -> std::result::Result<Color, String> {
         let t = s.trim();
+        if let Some(c) = matplotlib_color(t) {
+            return Ok(c);
+        }
         if let Some(hex) = t.strip_prefix('#') {
             let digits: Option<Vec<u8>> = hex
                 .chars()
@@ -79,7 +92,7 @@ impl Color {
             .binary_search_by(|(name, _)| name.cmp(&lower.as_str()))
             .map(|i| Color::hex(CSS_COLORS[i].1))
             .map_err(|_| {
-                format!("\"{s}\" is not a colour: expected #rgb, #rrggbb, #rrggbbaa or a CSS colour name")
+                format!("\"{s}\" is not a colour: expected #rgb, #rrggbb, #rrggbbaa, a CSS colour name or matplotlib's C0-C9, tab:NAME or b g r c m y k w")
             })
     }
 
@@ -98,6 +111,31 @@ impl std::str::FromStr for Color {
     fn from_str(s: &str) -> std::result::Result<Color, String> {
         Color::parse(s)
     }
+}
+
+/// matplotlib's colour names: `C0`-`C9`, `tab:NAME` and the one-letter colours.
+fn matplotlib_color(t: &str) -> Option<Color> {
+    const TAB: [&str; 10] = [
+        "blue", "orange", "green", "red", "purple", "brown", "pink", "gray", "olive", "cyan",
+    ];
+    if let Some(d) = t.strip_prefix('C').and_then(|d| d.parse::<usize>().ok()) {
+        return TABLEAU10.get(d).copied();
+    }
+    if let Some(name) = t.strip_prefix("tab:") {
+        let name = if name == "grey" { "gray" } else { name };
+        return TAB.iter().position(|n| *n == name).map(|i| TABLEAU10[i]);
+    }
+    Some(match t {
+        "b" => Color::rgb(0, 0, 255),
+        "g" => Color::rgb(0, 128, 0),
+        "r" => Color::rgb(255, 0, 0),
+        "c" => Color::rgb(0, 191, 191),
+        "m" => Color::rgb(191, 0, 191),
+        "y" => Color::rgb(191, 191, 0),
+        "k" => Color::BLACK,
+        "w" => Color::WHITE,
+        _ => return None,
+    })
 }
 
 /// The Okabe-Ito colour-blind-safe palette (Okabe and Ito 2008), in the order curves get

@@ -41,11 +41,24 @@ pub(super) fn y_of_x_fits(file: &FittedFile) -> bool {
         })
 }
 
-/// The figure's warnings (something cannot be shown as asked) and notes (a choice made).
-pub(super) fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
+/// What a figure says about itself, in three kinds.
+pub(super) struct Said {
+    /// Something cannot be shown as asked.
+    pub(super) warnings: Vec<String>,
+    /// A choice made that the user might not expect.
+    pub(super) notes: Vec<String>,
+    /// A default taken in the ordinary way (the aspect `auto` chose, a hint that
+    /// `--param x` exists): said only when asked (`-v`).
+    pub(super) routine: Vec<String>,
+}
+
+/// The figure's warnings (something cannot be shown as asked), notes (a choice made) and
+/// routine notes (a default taken in the ordinary way).
+pub(super) fn messages(t: &Told<'_>) -> Said {
     let style = t.style;
     let font = style.pt(style.font_size);
     let mut warnings = Vec::new();
+    let mut routine = Vec::new();
     let mut notes = Vec::new();
     if let Some(a) = t.axes {
         for (k, (label, name)) in [(&a.xlabel, "x"), (&a.ylabel, "y")].into_iter().enumerate() {
@@ -68,7 +81,7 @@ pub(super) fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
         }
     }
     if t.y_of_x && t.axes.is_some_and(|a| a.frame.is_some()) {
-        notes.push(
+        routine.push(
             "x increases along every curve: --param x draws y as a function of x (the curve \
              scipy's CubicSpline(x, y) gives); the default --param uniform fits x and y in t = 0, 1, 2, ..."
                 .to_string(),
@@ -78,7 +91,7 @@ pub(super) fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
         && !t.vp.equal_scales
         && t.vp.log == [false, false]
     {
-        notes.push(match &t.unlike {
+        routine.push(match &t.unlike {
             Some(why) => format!(
                 "--aspect auto: {why}, so each axis fills the plot (--aspect equal keeps one scale)"
             ),
@@ -131,5 +144,9 @@ pub(super) fn messages(t: &Told<'_>) -> (Vec<String>, Vec<String>) {
             ));
         }
     }
-    (warnings, notes)
+    Said {
+        warnings,
+        notes,
+        routine,
+    }
 }

@@ -355,6 +355,9 @@ pub struct Scene {
     /// What the figure chose where the user might expect otherwise (no legend for a lone
     /// unnamed series, ...): printed as `note:` lines.
     pub notes: Vec<String>,
+    /// Defaults taken in the ordinary way (the aspect `auto` chose...): said only when
+    /// asked (`-v`), as [`crate::Notice::Routine`].
+    pub routine: Vec<String>,
 }
 
 /// The control points of a log axis must be positive: the first that is not, by curve and
@@ -500,7 +503,7 @@ pub fn build_figure(
                 }
             }
         }
-        let (mut warnings, mut notes) = messages(&Told {
+        let mut said = messages(&Told {
             style,
             ts: &ts,
             vp: &vp,
@@ -522,9 +525,9 @@ pub fn build_figure(
             box3d.as_ref(),
             legend,
             &mut curves,
-            &mut warnings,
+            &mut said.warnings,
         );
-        notes.extend(legend_note);
+        said.notes.extend(legend_note);
         let halos = marks::halos(file, &vp, style, dim, &curves)?;
         timings.flatten += Timings::lap(&mut clock);
         return Ok(Scene {
@@ -541,8 +544,9 @@ pub fn build_figure(
             legend_layout,
             font_px: font,
             overlay_width: style.pt(0.75).max(1.0),
-            warnings,
-            notes,
+            warnings: said.warnings,
+            notes: said.notes,
+            routine: said.routine,
         });
     }
 }

@@ -231,6 +231,19 @@ pub fn report_page(
     links: ImageLinks,
     title: &str,
 ) -> Result<String> {
+    report_page_accepting(report, page, links, title, None)
+}
+
+/// [`report_page`] with the command that accepts the changes given: the folders compared
+/// may be copies (the pytest plugin's report compares copies of the goldens, and its
+/// changes are accepted into the tests' own golden folder).
+pub fn report_page_accepting(
+    report: &SuiteReport,
+    page: &Path,
+    links: ImageLinks,
+    title: &str,
+    accept: Option<&str>,
+) -> Result<String> {
     let page_dir = page
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
@@ -251,7 +264,9 @@ pub fn report_page(
         .any(|i| i.status != super::ItemStatus::Passed)
     {
         // The command that accepts what is shown (pending goldens sit beside their goldens).
-        let accept = if report.expected_dir == report.actual_dir {
+        let accept = if let Some(given) = accept {
+            given.to_string()
+        } else if report.expected_dir == report.actual_dir {
             format!(
                 "splinefig golden accept --all   (or name them: splinefig golden accept NAME; --dir {})",
                 super::shell_quote(&report.expected_dir.display().to_string())

@@ -56,6 +56,23 @@ pub fn ok(o: &Output) -> String {
     stdout(o)
 }
 
+/// Says that the running test skips and why, where `cargo test` shows it: a line
+/// `SKIPPED <test>: <why>` written to the standard error itself, which the test runner does
+/// not capture (it captures `eprintln!`, and would show an `ok` alone). Under CI a skip is
+/// a failure: CI installs every tool.
+pub fn skip(why: &str) {
+    use std::io::Write;
+    assert!(
+        std::env::var_os("CI").is_none(),
+        "under CI this test may not skip: {why}"
+    );
+    let name = std::thread::current()
+        .name()
+        .unwrap_or("a test")
+        .to_string();
+    let _ = writeln!(std::io::stderr(), "SKIPPED {name}: {why}");
+}
+
 /// A headless browser: chromium (CI installs it); `None` (the test skips) outside CI.
 pub fn chromium() -> Option<String> {
     for name in ["chromium", "chromium-browser", "google-chrome"] {
@@ -67,10 +84,7 @@ pub fn chromium() -> Option<String> {
             return Some(name.to_string());
         }
     }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "CI needs chromium for the browser tests (apt-get install chromium)"
-    );
+    skip("no chromium for the browser check (apt-get install chromium)");
     None
 }
 
