@@ -524,3 +524,30 @@ fn the_documented_modules_are_the_front_door() {
         ]
     );
 }
+
+/// A test that cannot run skips through `common::skip`, which prints `SKIPPED test: why`
+/// where `cargo test` shows it and fails under CI: no test decides on `CI` itself or says
+/// "skipped" with `eprintln!` (captured, so the run shows a bare `ok`).
+#[test]
+fn every_skip_goes_through_common_skip() {
+    let dir = crate::common::root().join("tests");
+    let mut found = Vec::new();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "rs") || path.ends_with("house.rs") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let quiet_skip = line.contains("eprintln!") && line.to_lowercase().contains("skip");
+            if quiet_skip || line.contains("var_os(\"CI\")") {
+                found.push(format!("{}:{}: {}", path.display(), n + 1, line.trim()));
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "skips outside common::skip:\n{}",
+        found.join("\n")
+    );
+}

@@ -298,3 +298,25 @@ fn every_command_in_the_docs_names_real_flags_and_the_readmes_real_files() {
     assert!(checked >= 100, "only {checked} commands found in the pages");
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
+
+/// The README's install lines are the ones its Install section times: `--locked` (the
+/// versions CI tests) and `pip -v` (cargo's progress, not "still running...").
+#[test]
+fn the_readme_installs_locked_and_verbose() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let install =
+        &readme[readme.find("## Install\n").unwrap()..readme.find("## Two commands").unwrap()];
+    assert!(
+        install.contains("    cargo install --locked --path ."),
+        "{install}"
+    );
+    assert!(install.contains("    pip install -v ./python"), "{install}");
+    assert!(
+        !readme.contains("cargo install --path"),
+        "an install line without --locked"
+    );
+    let flat = install.replace('\n', " ");
+    for timed in ["about 5 minutes", "about 4.5 minutes", "about 11 minutes"] {
+        assert!(flat.contains(timed), "{timed} is not said");
+    }
+}
