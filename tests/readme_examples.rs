@@ -316,7 +316,7 @@ fn the_readme_installs_locked_and_verbose() {
         "an install line without --locked"
     );
     let flat = install.replace('\n', " ");
-    for timed in ["about 5 minutes", "about 4.5 minutes", "about 11 minutes"] {
+    for timed in ["about 5 minutes", "about 4.5 minutes", "about 6 minutes"] {
         assert!(flat.contains(timed), "{timed} is not said");
     }
 }
