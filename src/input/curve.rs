@@ -27,7 +27,7 @@ pub struct Curve {
     pub labels: Option<Vec<String>>,
     /// The 1-based source line of every point.
     pub lines: Vec<usize>,
-    /// Index of its series in [`PointFile::series`].
+    /// Index of its series in [`PointFile::series`](super::PointFile::series).
     pub series: usize,
     /// Its data set (0-based, as gnuplot's `index` counts).
     pub dataset: usize,
