@@ -17,7 +17,8 @@
 //! [`fit`] (a file's curves fitted, with their lines), [`spline`] (the splines and their
 //! systems), [`flatten`] (tessellation with a guaranteed error), [`view`] (the data-to-pixel
 //! map), [`style`] and [`options`] (the typed options and the option table every front end
-//! shares), [`paint`], [`render`] (the backends), [`image`] (pixels, PNG, decoding),
+//! shares), [`paint`], [`panels`] (multi-panel figures), [`render`] (the backends),
+//! [`image`] (pixels, PNG, decoding),
 //! [`diff`], [`golden`] (image tests), [`suite`] (folder comparisons), [`batch`].
 //!
 //! The stages between the options and the backends (`scene`, `display`, `axes`, `text`,
@@ -61,6 +62,7 @@ pub mod input;
 pub mod options;
 mod outline;
 pub mod paint;
+pub mod panels;
 mod point;
 pub mod render;
 #[doc(hidden)]

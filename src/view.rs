@@ -247,6 +247,10 @@ pub struct ViewOptions {
     /// with its larger bound first (`--xlim 0,-60`) is drawn reversed without it (both
     /// reverse it twice). Flat views only.
     pub reversed: [bool; 2],
+    /// The plot area `[left, top, right, bottom]`, pixels, when it is fixed: the frame
+    /// goes there instead of where the labels around it leave room (the panels of a
+    /// figure, whose frames line up in rows and columns). `None`: the layout fits it.
+    pub plot: Option<[f64; 4]>,
 }
 
 impl Default for ViewOptions {
@@ -267,6 +271,7 @@ impl Default for ViewOptions {
             box_aspect: DEFAULT_BOX_ASPECT,
             data_margin: DEFAULT_DATA_MARGIN,
             reversed: [false, false],
+            plot: None,
         }
     }
 }

@@ -27,6 +27,8 @@ mod cli_hardening_limits;
 mod cli_hardening_suites;
 #[path = "cli_layout.rs"]
 mod cli_layout;
+#[path = "cli_panels.rs"]
+mod cli_panels;
 #[path = "cli_reader.rs"]
 mod cli_reader;
 #[path = "cli_reader4.rs"]

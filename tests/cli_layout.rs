@@ -455,7 +455,7 @@ fn aspect_auto_fills_when_equal_scales_would_leave_most_of_the_plot_empty() {
 fn the_readme_figure_pictures_are_what_their_commands_make() {
     let dir = tempfile::tempdir().unwrap();
     let mut updated = Vec::new();
-    let cases: [(&str, &[&str]); 9] = [
+    let cases: [(&str, &[&str]); 10] = [
         (
             "examples/journal_8x6cm.png",
             &[
@@ -592,6 +592,29 @@ fn the_readme_figure_pictures_are_what_their_commands_make() {
                 "800",
                 "--height",
                 "360",
+            ],
+        ),
+        (
+            "examples/panels_2x2.png",
+            &[
+                "tests/data/panels/strain.csv",
+                "tests/data/panels/stress.csv",
+                "tests/data/panels/temperature.csv",
+                "tests/data/panels/load.csv",
+                "--panels",
+                "2x2",
+                "--share-x",
+                "column",
+                "--axes",
+                "--grid",
+                "--size",
+                "16cmx12cm",
+                "--dpi",
+                "100",
+                "--title",
+                "Four quantities of one test",
+                "--xlabel",
+                "time (s)",
             ],
         ),
         (

@@ -318,6 +318,7 @@ fn the_root_lists_the_stages_only() {
         "render",
         "image",
         "figure",
+        "panels",
         "diff",
         "golden",
         "suite",
@@ -520,7 +521,7 @@ fn the_documented_modules_are_the_front_door() {
         documented,
         [
             "batch", "diff", "fit", "flatten", "golden", "image", "input", "options", "paint",
-            "render", "spline", "style", "suite", "view"
+            "panels", "render", "spline", "style", "suite", "view"
         ]
     );
 }

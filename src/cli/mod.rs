@@ -25,6 +25,7 @@ pub mod batch;
 mod diff;
 mod fit;
 mod golden;
+mod panels;
 mod render;
 pub mod review;
 mod run;

@@ -46,6 +46,13 @@ pub struct RenderArgs {
 
     #[command(flatten)]
     pub input: InputArgs,
+
+    /// More point files: with the first, one panel each of one figure (see --panels).
+    #[arg(value_name = "MORE")]
+    pub more: Vec<PathBuf>,
+
+    #[command(flatten)]
+    pub panel: super::panels::PanelArgs,
 }
 
 /// `splinefig batch`.
@@ -163,12 +170,17 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
     ]
     .into_iter()
     .flatten()
+    .chain(args.more.iter().map(PathBuf::as_path))
     {
         inputs.add(f);
     }
     inputs.check(&args.output)?;
     let format = crate::OutputFormat::choose(args.format, &args.output)
         .map_err(|e| UsageError(e.to_string()))?;
+    if super::panels::wanted(args) {
+        return super::panels::run(args, format);
+    }
+    super::panels::refuse_lone_flags(args)?;
     let mut style = args.style.style().map_err(UsageError)?;
     style.validate()?;
     let mut fit_args = args.input.fit.clone();

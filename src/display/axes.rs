@@ -27,7 +27,7 @@ pub(super) fn grid(items: &mut Vec<Item>, axes: &FigureAxes) {
 
 /// Anchor of a text box relative to its position.
 #[derive(Clone, Copy)]
-pub(super) enum Anchor {
+pub(crate) enum Anchor {
     /// Centred horizontally, top at the position.
     TopCentre,
     /// Right end at the position, centred vertically.
@@ -45,7 +45,7 @@ pub(super) enum Anchor {
 }
 
 /// A text item placed by its box's `anchor` at `at`; `vertical` reads bottom to top.
-pub(super) fn text_at(text: ShapedText, at: [f64; 2], anchor: Anchor, vertical: bool) -> Item {
+pub(crate) fn text_at(text: ShapedText, at: [f64; 2], anchor: Anchor, vertical: bool) -> Item {
     let (w, asc, desc) = (text.width, text.ascent, text.descent);
     let h = asc + desc;
     // Baseline origin in the text's own frame, then rotated for vertical text.

@@ -21,6 +21,7 @@ mod axes;
 mod legend;
 
 use axes::*;
+pub(crate) use axes::{Anchor, text_at};
 use legend::*;
 
 /// How the ends of an open stroke look.

@@ -80,7 +80,8 @@ pub(super) fn layout(
     } else {
         0.0
     };
-    let plot = [m, m, w - m - room.right, h - m - room.bottom];
+    let fixed = style.view.plot; // a panel's frame, aligned with its row and column
+    let plot = fixed.unwrap_or([m, m, w - m - room.right, h - m - room.bottom]);
     if !has_text {
         let mut vp = viewport_in_cached(
             splines,
@@ -118,7 +119,7 @@ pub(super) fn layout(
                 let vp = viewport_in_cached(splines, dim, &opts, inner, &corners, &mut extents)?;
                 let (vp, fig_axes, next) = tick_mx.pass(vp, plot, &title, &room);
                 let settled = next.iter().zip(&plot).all(|(a, b)| (a - b).abs() < 0.5);
-                if settled || pass == 4 {
+                if settled || pass == 4 || fixed.is_some() {
                     return Ok((vp, fig_axes));
                 }
                 tightest = [

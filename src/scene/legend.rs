@@ -183,7 +183,7 @@ pub(crate) const LEGEND_SAMPLE: f64 = 2.5;
 /// size): there it is wrapped on as many lines as it takes instead (only a word wider than
 /// the figure at the floor is set smaller still, so that nothing is cut off). Breaks fall only at
 /// spaces outside markup groups (`{...}`, `$...$`).
-pub(super) fn fit_title(
+pub(crate) fn fit_title(
     ts: &TextStyle,
     title: &str,
     size: f64,

@@ -1,0 +1,178 @@
+//! `render A B C D --panels 2x2`: the panel flags and the run that draws several point
+//! files as one figure.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::Args;
+
+use super::UsageError;
+use super::render::RenderArgs;
+use crate::panels::{Panel, PanelGrid, PanelLabels, PanelOrder, Share};
+use crate::style::Length;
+use crate::util::escape::escape_controls;
+
+/// The flags of a panel figure.
+#[derive(Clone, Debug, Args)]
+pub struct PanelArgs {
+    /// Draw the point files as the panels of one figure, in a grid of ROWSxCOLS cells
+    /// (2x2, 1x3); several files without it get a grid as square as it can be.
+    #[arg(long, value_name = "ROWSxCOLS", help_heading = "Panels")]
+    pub panels: Option<PanelGrid>,
+
+    /// The order the files fill the cells in: row by row (reading order) or column by
+    /// column.
+    #[arg(long, value_enum, value_name = "ORDER", default_value_t = PanelOrder::Row, help_heading = "Panels")]
+    pub panel_order: PanelOrder,
+
+    /// Panels sharing the x axis (one window, tick labels on the bottom panels):
+    /// none, all, or each row or column.
+    #[arg(long, value_enum, value_name = "PANELS", default_value_t = Share::None, help_heading = "Panels")]
+    pub share_x: Share,
+
+    /// Panels sharing the y axis (one window, tick labels on the left panels).
+    #[arg(long, value_enum, value_name = "PANELS", default_value_t = Share::None, help_heading = "Panels")]
+    pub share_y: Share,
+
+    /// Extra space between panels: pixels, or with a unit (2mm) [default: 0; each panel
+    /// keeps its own margin]
+    #[arg(long, value_name = "LENGTH", help_heading = "Panels", value_parser = Length::parse)]
+    pub panel_gap: Option<Length>,
+
+    /// The panels' letters, at each panel's top left: (a), (A), (i), or none.
+    #[arg(long, value_enum, value_name = "LETTERS", default_value_t = PanelLabels::Lower, help_heading = "Panels")]
+    pub panel_labels: PanelLabels,
+
+    /// Each panel's title, in panel order, separated by commas (default: the file's name;
+    /// an empty one leaves the panel untitled). --title titles the whole figure.
+    #[arg(
+        long,
+        value_name = "T1,T2,...",
+        value_delimiter = ',',
+        help_heading = "Panels"
+    )]
+    pub panel_titles: Option<Vec<String>>,
+}
+
+impl PanelArgs {
+    /// True when a panel flag other than the defaults was given.
+    fn any_given(&self) -> bool {
+        self.panels.is_some()
+            || self.panel_order != PanelOrder::Row
+            || self.share_x != Share::None
+            || self.share_y != Share::None
+            || self.panel_gap.is_some()
+            || self.panel_labels != PanelLabels::Lower
+            || self.panel_titles.is_some()
+    }
+}
+
+/// True when `render` draws panels: more than one file, or `--panels`.
+pub(super) fn wanted(args: &RenderArgs) -> bool {
+    !args.more.is_empty() || args.panel.panels.is_some()
+}
+
+/// A usage error for panel flags given to a render of one file without `--panels`.
+pub(super) fn refuse_lone_flags(args: &RenderArgs) -> Result<(), UsageError> {
+    if args.panel.any_given() {
+        return Err(UsageError(
+            "the panel flags (--share-x, --panel-labels...) need --panels ROWSxCOLS or more than one point file"
+                .into(),
+        ));
+    }
+    Ok(())
+}
+
+/// `render FILE MORE... [--panels RxC]`: each file a panel, one figure.
+pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Result<()> {
+    let files: Vec<&PathBuf> = std::iter::once(&args.input.file)
+        .chain(&args.more)
+        .collect();
+    let mut grid = match args.panel.panels.clone() {
+        Some(g) => g,
+        None => {
+            let g = PanelGrid::for_count(files.len());
+            if !args.quiet {
+                say!(
+                    "note: {} point files: a {}x{} grid of panels (--panels ROWSxCOLS chooses another)",
+                    files.len(),
+                    g.rows,
+                    g.cols
+                );
+            }
+            g
+        }
+    };
+    if files.len() > grid.rows * grid.cols {
+        return Err(UsageError(format!(
+            "{} point files for --panels {}x{}, which has {} cells",
+            files.len(),
+            grid.rows,
+            grid.cols,
+            grid.rows * grid.cols
+        ))
+        .into());
+    }
+    if let Some(titles) = &args.panel.panel_titles
+        && titles.len() > files.len()
+    {
+        return Err(UsageError(format!(
+            "--panel-titles gives {} titles for {} panels",
+            titles.len(),
+            files.len()
+        ))
+        .into());
+    }
+    let mut page = args.style.style().map_err(UsageError)?;
+    page.validate()?;
+    let mut fit_args = args.input.fit.clone();
+    fit_args.take_style_keys(&mut page);
+    grid.order = args.panel.panel_order;
+    grid.share_x = args.panel.share_x;
+    grid.share_y = args.panel.share_y;
+    grid.labels = args.panel.panel_labels;
+    grid.gap = args.panel.panel_gap.map_or(0.0, |g| g.to_px(page.dpi));
+    let mut read = fit_args.read_options();
+    read.label_column = page.labels.as_ref().and_then(|l| l.column());
+    let options = fit_args.fit_options().map_err(UsageError)?;
+    let print = |n: crate::Notice<'_>| match n {
+        crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
+        crate::Notice::Note(_) | crate::Notice::Routine(_) if args.quiet => {}
+        crate::Notice::Routine(_) if !fit_args.verbose => {}
+        crate::Notice::Note(t) | crate::Notice::Routine(t) => {
+            say!("note: {}", escape_controls(t))
+        }
+    };
+    let mut panels = Vec::with_capacity(files.len());
+    for (i, file) in files.iter().enumerate() {
+        let points = crate::read_points(file, &read)?;
+        let mut style = page.clone();
+        style.title = match &args.panel.panel_titles {
+            Some(t) => t.get(i).filter(|t| !t.is_empty()).cloned(),
+            None => file
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .filter(|s| !s.is_empty() && s != "-"),
+        };
+        let fitted = crate::Figure::from_points_file(points)
+            .with_style(style)
+            .fit(options)
+            .into_fitted(None)?;
+        fitted.fit_notices(print);
+        panels.push(Panel { figure: fitted });
+    }
+    let figure = crate::panels::layout(&panels, &grid, &page)
+        .with_context(|| format!("laying out {} panels", panels.len()))?;
+    for w in &figure.list.warnings {
+        print(crate::Notice::Warning(w));
+    }
+    for n in &figure.list.notes {
+        print(crate::Notice::Note(n));
+    }
+    for n in &figure.list.routine {
+        print(crate::Notice::Routine(n));
+    }
+    let bytes = figure.encode(format)?;
+    crate::util::output::write_atomic(&args.output, &bytes)?;
+    Ok(())
+}

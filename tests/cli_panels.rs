@@ -1,0 +1,329 @@
+//! Multi-panel figures: `render A B C D --panels 2x2`, frames aligned in rows and columns,
+//! shared axes, panel letters, errors; golden images in golden/panels/.
+
+use crate::common::*;
+
+use splinefig::golden::{GoldenTolerance, assert_matches};
+use splinefig::panels::{Panel, PanelGrid, Share};
+
+const FOUR: [&str; 4] = ["strain", "stress", "temperature", "load"];
+
+fn data(name: &str) -> String {
+    format!("tests/data/panels/{name}.csv")
+}
+
+/// The library's layout of `names` at 16 x 12 cm, 150 dpi, with axes.
+fn library_layout(names: &[&str], grid: &PanelGrid) -> splinefig::panels::PanelFigure {
+    let page = splinefig::Figure::new()
+        .size("16cmx12cm")
+        .dpi(150.0)
+        .axes(true)
+        .resolved_style()
+        .unwrap();
+    let panels: Vec<Panel> = names
+        .iter()
+        .map(|n| {
+            let points = splinefig::read_points(root().join(data(n)), &Default::default()).unwrap();
+            let figure = splinefig::Figure::from_points_file(points)
+                .size("16cmx12cm")
+                .dpi(150.0)
+                .axes(true)
+                .fitted()
+                .unwrap();
+            Panel { figure }
+        })
+        .collect();
+    splinefig::panels::layout(&panels, grid, &page).unwrap()
+}
+
+#[test]
+fn a_2x2_of_four_files_aligns_its_frames_to_the_pixel() {
+    let mut grid = PanelGrid::new(2, 2);
+    grid.share_x = Share::Column;
+    let fig = library_layout(&FOUR, &grid);
+    let f = &fig.frames;
+    // Columns share their left and right edges, rows their top and bottom edges, although
+    // the y tick labels run from 0.001 to 25000.
+    for (a, b) in [(0, 2), (1, 3)] {
+        assert_eq!(
+            (f[a][0], f[a][2]),
+            (f[b][0], f[b][2]),
+            "column of {a} and {b}"
+        );
+    }
+    for (a, b) in [(0, 1), (2, 3)] {
+        assert_eq!((f[a][1], f[a][3]), (f[b][1], f[b][3]), "row of {a} and {b}");
+    }
+    assert!(f.iter().flatten().all(|v| v.fract() == 0.0), "{f:?}");
+    // --share-x column: only the bottom row keeps its x tick labels.
+    assert_eq!(
+        fig.tick_labels,
+        [[false, true], [false, true], [true, true], [true, true]]
+    );
+    // Unshared, every panel keeps them.
+    let fig = library_layout(&FOUR, &PanelGrid::new(2, 2));
+    assert!(fig.tick_labels.iter().all(|k| *k == [true, true]));
+}
+
+#[test]
+fn the_letters_are_in_the_pdfs_text_in_reading_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("fig.pdf");
+    let files: Vec<String> = FOUR.iter().map(|n| data(n)).collect();
+    let mut args: Vec<&str> = vec!["render"];
+    args.extend(files.iter().map(String::as_str));
+    args.extend([
+        "--panels",
+        "2x2",
+        "--share-x",
+        "column",
+        "--axes",
+        "--size",
+        "16cmx12cm",
+        "--dpi",
+        "150",
+        "--title",
+        "Four quantities",
+        "-o",
+    ]);
+    args.push(out.to_str().unwrap());
+    let o = run(&args);
+    ok(&o);
+    if !std::process::Command::new("pdftotext")
+        .arg("-v")
+        .output()
+        .is_ok_and(|o| o.status.success() || !o.stderr.is_empty())
+    {
+        skip("pdftotext is not installed (apt-get install poppler-utils)");
+        return;
+    }
+    let text = std::process::Command::new("pdftotext")
+        .args([out.to_str().unwrap(), "-"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&text.stdout).to_string();
+    let at: Vec<usize> = ["(a)", "(b)", "(c)", "(d)"]
+        .iter()
+        .map(|l| {
+            text.find(l)
+                .unwrap_or_else(|| panic!("{l} is not in the PDF's text:\n{text}"))
+        })
+        .collect();
+    assert!(at.windows(2).all(|w| w[0] < w[1]), "{at:?}\n{text}");
+    assert!(
+        text.contains("Four quantities") && text.contains("strain"),
+        "{text}"
+    );
+}
+
+#[test]
+fn svg_draws_the_same_panels_with_their_letters() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("fig.svg");
+    let files: Vec<String> = FOUR.iter().map(|n| data(n)).collect();
+    let mut args: Vec<&str> = vec!["render"];
+    args.extend(files.iter().map(String::as_str));
+    args.extend(["--panels", "2x2", "--axes", "--svg-text", "text", "-o"]);
+    args.push(out.to_str().unwrap());
+    ok(&run(&args));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    let at: Vec<usize> = [">(a)<", ">(b)<", ">(c)<", ">(d)<"]
+        .iter()
+        .map(|l| {
+            svg.find(l)
+                .unwrap_or_else(|| panic!("{l} is not in the SVG"))
+        })
+        .collect();
+    assert!(at.windows(2).all(|w| w[0] < w[1]), "{at:?}");
+    assert!(
+        svg.contains(">temperature<"),
+        "the panel titles are the files' names"
+    );
+}
+
+#[test]
+fn panel_errors_name_what_is_wrong_and_write_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("fig.png");
+    let o = out.to_str().unwrap();
+    let five: Vec<String> = (1..=5).map(|k| data(&format!("run{k}"))).collect();
+    let mut too_many: Vec<&str> = vec!["render"];
+    too_many.extend(five.iter().map(String::as_str));
+    too_many.extend(["--panels", "2x2", "-o", o]);
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            too_many,
+            "5 point files for --panels 2x2, which has 4 cells",
+        ),
+        (
+            vec!["render", "examples/seed.csv", "--panels", "2by2", "-o", o],
+            "\"2by2\" is not a grid: expected ROWSxCOLS",
+        ),
+        (
+            vec!["render", "examples/seed.csv", "--panels", "0x3", "-o", o],
+            "is not a grid",
+        ),
+        (
+            vec!["render", "examples/seed.csv", "--share-x", "all", "-o", o],
+            "need --panels ROWSxCOLS or more than one point file",
+        ),
+        (
+            vec![
+                "render",
+                "examples/seed.csv",
+                "examples/data.csv",
+                "--panel-titles",
+                "a,b,c",
+                "-o",
+                o,
+            ],
+            "--panel-titles gives 3 titles for 2 panels",
+        ),
+        (
+            vec![
+                "render",
+                "examples/seed.csv",
+                "--panels",
+                "2x2",
+                "--share-x",
+                "diagonal",
+                "-o",
+                o,
+            ],
+            "invalid value 'diagonal' for '--share-x",
+        ),
+    ];
+    for (args, want) in cases {
+        let r = run(&args);
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {}", stderr(&r));
+        assert!(stderr(&r).contains(want), "{args:?}: {}", stderr(&r));
+        assert!(!out.exists(), "{args:?} left an output");
+    }
+    // Cells too small to draw in are an error too.
+    let r = run(&[
+        "render",
+        "examples/seed.csv",
+        "--panels",
+        "20x20",
+        "--size",
+        "400x300",
+        "-o",
+        o,
+    ]);
+    assert_eq!(r.status.code(), Some(2), "{}", stderr(&r));
+    assert!(
+        stderr(&r).contains("leaves cells of 20x15 pixels"),
+        "{}",
+        stderr(&r)
+    );
+    assert!(!out.exists());
+}
+
+#[test]
+fn several_files_without_a_grid_get_one_and_say_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("fig.png");
+    let files: Vec<String> = (1..=5).map(|k| data(&format!("run{k}"))).collect();
+    let mut args: Vec<&str> = vec!["render"];
+    args.extend(files.iter().map(String::as_str));
+    args.extend(["--size", "800x600", "-o", out.to_str().unwrap()]);
+    let o = run(&args);
+    ok(&o);
+    assert!(
+        stderr(&o).contains("note: 5 point files: a 2x3 grid of panels"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(out.is_file());
+}
+
+/// The PNG `args` render, checked against golden/panels/`case`.png.
+fn golden_case(case: &str, files: &[String], flags: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join(format!("{case}.png"));
+    let mut args: Vec<&str> = vec!["render"];
+    args.extend(files.iter().map(String::as_str));
+    args.extend_from_slice(flags);
+    args.extend(["-o", out.to_str().unwrap()]);
+    let o = run(&args);
+    ok(&o);
+    let bytes = std::fs::read(&out).unwrap();
+    let image = splinefig::diff::decode_image(&bytes, &out).unwrap();
+    assert_matches(&format!("panels/{case}"), &image, GoldenTolerance::Exact);
+}
+
+#[test]
+fn golden_two_by_two_shared() {
+    let files: Vec<String> = FOUR.iter().map(|n| data(n)).collect();
+    golden_case(
+        "two_by_two_shared",
+        &files,
+        &[
+            "--panels",
+            "2x2",
+            "--share-x",
+            "column",
+            "--axes",
+            "--grid",
+            "--size",
+            "16cmx12cm",
+            "--dpi",
+            "100",
+            "--title",
+            "Four quantities of one test",
+            "--xlabel",
+            "time (s)",
+        ],
+    );
+}
+
+#[test]
+fn golden_strip_of_a_3d_and_two_2d_panels() {
+    let files = [
+        "examples/helix.txt",
+        "examples/seed.csv",
+        "examples/data.csv",
+    ]
+    .map(String::from);
+    golden_case(
+        "strip_3d_and_2d",
+        &files,
+        &[
+            "--panels",
+            "1x3",
+            "--axes",
+            "--size",
+            "24cmx8cm",
+            "--dpi",
+            "100",
+            "--panel-titles",
+            "helix,seed,data",
+        ],
+    );
+}
+
+#[test]
+fn golden_small_multiples() {
+    let files: Vec<String> = (1..=6).map(|k| data(&format!("run{k}"))).collect();
+    golden_case(
+        "small_multiples",
+        &files,
+        &[
+            "--panels",
+            "3x2",
+            "--share-x",
+            "all",
+            "--share-y",
+            "all",
+            "--axes",
+            "--size",
+            "12cmx15cm",
+            "--dpi",
+            "100",
+            "--title",
+            "Six runs",
+            "--panel-labels",
+            "A",
+        ],
+    );
+}
