@@ -10,7 +10,6 @@ use super::UsageError;
 use super::render::RenderArgs;
 use crate::panels::{Panel, PanelGrid, PanelLabels, PanelOrder, Share};
 use crate::style::Length;
-use crate::util::escape::escape_controls;
 
 /// The flags of a panel figure.
 #[derive(Clone, Debug, Args)]
@@ -135,14 +134,7 @@ pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Res
     let mut read = fit_args.read_options();
     read.label_column = page.labels.as_ref().and_then(|l| l.column());
     let options = fit_args.fit_options().map_err(UsageError)?;
-    let print = |n: crate::Notice<'_>| match n {
-        crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
-        crate::Notice::Note(_) | crate::Notice::Routine(_) if args.quiet => {}
-        crate::Notice::Routine(_) if !fit_args.verbose => {}
-        crate::Notice::Note(t) | crate::Notice::Routine(t) => {
-            say!("note: {}", escape_controls(t))
-        }
-    };
+    let print = |n: crate::Notice<'_>| super::render::say_notice(n, args.quiet, fit_args.verbose);
     let mut panels = Vec::with_capacity(files.len());
     for (i, file) in files.iter().enumerate() {
         let points = crate::read_points(file, &read)?;

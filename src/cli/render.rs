@@ -157,6 +157,19 @@ fn parse_shard(s: &str) -> Result<(u32, u32), String> {
     Ok((k, n))
 }
 
+/// Prints what a figure said: warnings always, notes unless `quiet`, routine notes only
+/// when `verbose` (and not `quiet`).
+pub(super) fn say_notice(n: crate::Notice<'_>, quiet: bool, verbose: bool) {
+    match n {
+        crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
+        crate::Notice::Note(_) | crate::Notice::Routine(_) if quiet => {}
+        crate::Notice::Routine(_) if !verbose => {}
+        crate::Notice::Note(t) | crate::Notice::Routine(t) => {
+            say!("note: {}", escape_controls(t))
+        }
+    }
+}
+
 /// `render`: fit, draw, encode, write atomically.
 pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
     if args.output.as_os_str() == "-" {
@@ -202,14 +215,7 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
         .with_style(style)
         .fit(options)
         .into_fitted(Some(&mut timings))?;
-    let print = |n: crate::Notice<'_>| match n {
-        crate::Notice::Warning(t) => say!("warning: {}", escape_controls(t)),
-        crate::Notice::Note(_) | crate::Notice::Routine(_) if args.quiet => {}
-        crate::Notice::Routine(_) if !fit_args.verbose => {}
-        crate::Notice::Note(t) | crate::Notice::Routine(t) => {
-            say!("note: {}", escape_controls(t))
-        }
-    };
+    let print = |n: crate::Notice<'_>| say_notice(n, args.quiet, fit_args.verbose);
     fitted.fit_notices(print);
     let bytes = fitted
         .render_with(format, Some(&mut timings), print)
