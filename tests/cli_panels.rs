@@ -327,3 +327,95 @@ fn golden_small_multiples() {
         ],
     );
 }
+
+#[test]
+fn panel_by_group_draws_what_one_file_per_group_draws() {
+    let dir = tempfile::tempdir().unwrap();
+    let (by_group, by_file) = (dir.path().join("g.png"), dir.path().join("f.png"));
+    let common = [
+        "--share-x",
+        "all",
+        "--share-y",
+        "all",
+        "--axes",
+        "--size",
+        "12cmx15cm",
+        "--dpi",
+        "80",
+        "--stroke-color",
+        "#0072b2",
+        "--panels",
+        "3x2",
+    ];
+    let mut args = vec![
+        "render",
+        "tests/data/panels/six_groups.csv",
+        "--group",
+        "run",
+    ];
+    args.extend(["--panel-by", "group"]);
+    args.extend(common);
+    args.extend(["-o", by_group.to_str().unwrap()]);
+    ok(&run(&args));
+    let files: Vec<String> = (1..=6).map(|k| data(&format!("run{k}"))).collect();
+    let mut args: Vec<&str> = vec!["render"];
+    args.extend(files.iter().map(String::as_str));
+    args.extend(common);
+    args.extend(["-o", by_file.to_str().unwrap()]);
+    ok(&run(&args));
+    assert!(
+        std::fs::read(&by_group).unwrap() == std::fs::read(&by_file).unwrap(),
+        "--panel-by group and one file per group differ"
+    );
+    // Without --panels the grid is chosen and said; each group keeps its colour.
+    let out = dir.path().join("chosen.png");
+    let o = run(&[
+        "render",
+        "tests/data/panels/six_groups.csv",
+        "--group",
+        "run",
+        "--panel-by",
+        "group",
+        "--share-y",
+        "all",
+        "--axes",
+        "--size",
+        "800x600",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    ok(&o);
+    assert!(
+        stderr(&o).contains("note: 6 groups: a 2x3 grid of panels"),
+        "{}",
+        stderr(&o)
+    );
+    // The errors: no --group, or several files.
+    for (args, want) in [
+        (
+            vec![
+                "render",
+                "tests/data/panels/six_groups.csv",
+                "--panel-by",
+                "group",
+            ],
+            "--panel-by group needs --group COLUMN",
+        ),
+        (
+            vec![
+                "render",
+                "examples/seed.csv",
+                "examples/data.csv",
+                "--panel-by",
+                "series",
+            ],
+            "--panel-by series makes the panels of one point file, and 2 were given",
+        ),
+    ] {
+        let mut args = args.clone();
+        args.extend(["-o", out.to_str().unwrap()]);
+        let r = run(&args);
+        assert_eq!(r.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&r).contains(want), "{}", stderr(&r));
+    }
+}

@@ -8,7 +8,7 @@ use clap::Args;
 
 use super::UsageError;
 use super::render::RenderArgs;
-use crate::panels::{Panel, PanelGrid, PanelLabels, PanelOrder, Share};
+use crate::panels::{Panel, PanelBy, PanelGrid, PanelLabels, PanelOrder, Share, split_by_series};
 use crate::style::Length;
 
 /// The flags of a panel figure.
@@ -18,6 +18,11 @@ pub struct PanelArgs {
     /// (2x2, 1x3); several files without it get a grid as square as it can be.
     #[arg(long, value_name = "ROWSxCOLS", help_heading = "Panels")]
     pub panels: Option<PanelGrid>,
+
+    /// What makes a panel: each point file (the default), or each series of one file, or
+    /// each value of its --group column; without --panels the grid is chosen (in a note).
+    #[arg(long, value_enum, value_name = "WHAT", help_heading = "Panels")]
+    pub panel_by: Option<PanelBy>,
 
     /// The order the files fill the cells in: row by row (reading order) or column by
     /// column.
@@ -57,6 +62,7 @@ impl PanelArgs {
     /// True when a panel flag other than the defaults was given.
     fn any_given(&self) -> bool {
         self.panels.is_some()
+            || self.panel_by.is_some()
             || self.panel_order != PanelOrder::Row
             || self.share_x != Share::None
             || self.share_y != Share::None
@@ -68,7 +74,7 @@ impl PanelArgs {
 
 /// True when `render` draws panels: more than one file, or `--panels`.
 pub(super) fn wanted(args: &RenderArgs) -> bool {
-    !args.more.is_empty() || args.panel.panels.is_some()
+    !args.more.is_empty() || args.panel.panels.is_some() || args.panel.panel_by.is_some()
 }
 
 /// A usage error for panel flags given to a render of one file without `--panels`.
@@ -82,19 +88,73 @@ pub(super) fn refuse_lone_flags(args: &RenderArgs) -> Result<(), UsageError> {
     Ok(())
 }
 
-/// `render FILE MORE... [--panels RxC]`: each file a panel, one figure.
-pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Result<()> {
+/// One panel's points, the title it takes by default, and its colour when it is one series
+/// of a file (the colour that series has in the whole file).
+struct Source {
+    points: crate::PointFile,
+    title: Option<String>,
+    series: Option<usize>,
+}
+
+/// The panels' points: one per file, or one per series (or `--group` value) of one file.
+fn sources(args: &RenderArgs, read: &crate::ReadOptions) -> anyhow::Result<Vec<Source>> {
     let files: Vec<&PathBuf> = std::iter::once(&args.input.file)
         .chain(&args.more)
         .collect();
-    let mut grid = match args.panel.panels.clone() {
+    let by = args.panel.panel_by.unwrap_or_default();
+    if by == PanelBy::File {
+        return files
+            .iter()
+            .map(|f| {
+                Ok(Source {
+                    points: crate::read_points(f, read)?,
+                    title: f
+                        .file_stem()
+                        .map(|s| s.to_string_lossy().into_owned())
+                        .filter(|s| !s.is_empty() && s != "-"),
+                    series: None,
+                })
+            })
+            .collect();
+    }
+    let what = if by == PanelBy::Group {
+        "group"
+    } else {
+        "series"
+    };
+    if files.len() > 1 {
+        return Err(UsageError(format!(
+            "--panel-by {what} makes the panels of one point file, and {} were given (--panel-by file makes one panel per file)",
+            files.len()
+        ))
+        .into());
+    }
+    if by == PanelBy::Group && read.group.is_none() {
+        return Err(UsageError(
+            "--panel-by group needs --group COLUMN: the column whose values make the panels".into(),
+        )
+        .into());
+    }
+    let file = crate::read_points(files[0], read)?;
+    Ok(split_by_series(&file)
+        .into_iter()
+        .map(|(name, k, points)| Source {
+            points,
+            title: Some(name),
+            series: Some(k),
+        })
+        .collect())
+}
+
+/// The grid given, or one chosen for `n` panels (said in a note).
+fn grid_for(args: &RenderArgs, n: usize, what: &str) -> anyhow::Result<PanelGrid> {
+    let grid = match args.panel.panels.clone() {
         Some(g) => g,
         None => {
-            let g = PanelGrid::for_count(files.len());
+            let g = PanelGrid::for_count(n);
             if !args.quiet {
                 say!(
-                    "note: {} point files: a {}x{} grid of panels (--panels ROWSxCOLS chooses another)",
-                    files.len(),
+                    "note: {n} {what}: a {}x{} grid of panels (--panels ROWSxCOLS chooses another)",
                     g.rows,
                     g.cols
                 );
@@ -102,10 +162,9 @@ pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Res
             g
         }
     };
-    if files.len() > grid.rows * grid.cols {
+    if n > grid.rows * grid.cols {
         return Err(UsageError(format!(
-            "{} point files for --panels {}x{}, which has {} cells",
-            files.len(),
+            "{n} {what} for --panels {}x{}, which has {} cells",
             grid.rows,
             grid.cols,
             grid.rows * grid.cols
@@ -113,40 +172,59 @@ pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Res
         .into());
     }
     if let Some(titles) = &args.panel.panel_titles
-        && titles.len() > files.len()
+        && titles.len() > n
     {
         return Err(UsageError(format!(
-            "--panel-titles gives {} titles for {} panels",
-            titles.len(),
-            files.len()
+            "--panel-titles gives {} titles for {n} panels",
+            titles.len()
         ))
         .into());
     }
+    Ok(grid)
+}
+
+/// `render FILE MORE... [--panels RxC]`: each file (or each series of one file) a panel
+/// of one figure.
+pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Result<()> {
     let mut page = args.style.style().map_err(UsageError)?;
     page.validate()?;
     let mut fit_args = args.input.fit.clone();
     fit_args.take_style_keys(&mut page);
+    let mut read = fit_args.read_options();
+    read.label_column = page.labels.as_ref().and_then(|l| l.column());
+    let options = fit_args.fit_options().map_err(UsageError)?;
+    let sources = sources(args, &read)?;
+    let what = match args.panel.panel_by.unwrap_or_default() {
+        PanelBy::File => "point files",
+        PanelBy::Series => "series",
+        PanelBy::Group => "groups",
+    };
+    let mut grid = grid_for(args, sources.len(), what)?;
     grid.order = args.panel.panel_order;
     grid.share_x = args.panel.share_x;
     grid.share_y = args.panel.share_y;
     grid.labels = args.panel.panel_labels;
     grid.gap = args.panel.panel_gap.map_or(0.0, |g| g.to_px(page.dpi));
-    let mut read = fit_args.read_options();
-    read.label_column = page.labels.as_ref().and_then(|l| l.column());
-    let options = fit_args.fit_options().map_err(UsageError)?;
     let print = |n: crate::Notice<'_>| super::render::say_notice(n, args.quiet, fit_args.verbose);
-    let mut panels = Vec::with_capacity(files.len());
-    for (i, file) in files.iter().enumerate() {
-        let points = crate::read_points(file, &read)?;
+    let mut panels = Vec::with_capacity(sources.len());
+    for (i, source) in sources.into_iter().enumerate() {
         let mut style = page.clone();
         style.title = match &args.panel.panel_titles {
             Some(t) => t.get(i).filter(|t| !t.is_empty()).cloned(),
-            None => file
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .filter(|s| !s.is_empty() && s != "-"),
+            None => source.title,
         };
-        let fitted = crate::Figure::from_points_file(points)
+        // A series keeps its colour of the whole file: panel k is drawn as series k was.
+        if let Some(k) = source.series {
+            let colors = if page.stroke_colors.is_empty() {
+                page.palette.colors()
+            } else {
+                &page.stroke_colors
+            };
+            if page.palette != crate::style::Palette::Grey || !page.stroke_colors.is_empty() {
+                style.stroke_colors = vec![colors[k % colors.len()]];
+            }
+        }
+        let fitted = crate::Figure::from_points_file(source.points)
             .with_style(style)
             .fit(options)
             .into_fitted(None)?;

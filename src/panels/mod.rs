@@ -36,6 +36,8 @@ use crate::text::{self, TextStyle};
 use crate::view::{Aspect, Scale};
 
 mod share;
+mod split;
+pub use split::{PanelBy, split_by_series};
 
 /// The order the panels fill the grid in.
 #[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
