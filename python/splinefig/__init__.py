@@ -38,6 +38,7 @@ from ._splinefig import (
 
 __all__ = [
     "Curve",
+    "Panel",
     "DiffReport",
     "Error",
     "Figure",
@@ -413,6 +414,8 @@ class Figure:
         self._fit = (param, bc, bool(closed), smooth)
         self._file: Optional[str] = None
         self._read: dict = {}
+        self._panels: Optional[list] = None
+        self._grid: tuple = ()
         self.set(**options)
 
     @classmethod
@@ -525,8 +528,52 @@ class Figure:
         finally:
             self._settings = saved
 
+    def subplots(
+        self,
+        nrows: int = 1,
+        ncols: int = 1,
+        *,
+        sharex: Union[bool, str] = False,
+        sharey: Union[bool, str] = False,
+        labels: str = "a",
+        order: str = "row",
+        gap: float = 0.0,
+        squeeze: bool = True,
+    ) -> Any:
+        """Makes the figure a grid of ``nrows`` x ``ncols`` panels, as matplotlib's
+        ``plt.subplots``, and returns them: a :class:`Panel` (1x1), a list (one row or
+        column) or a list of rows. Each panel takes curves, a title, labels and limits;
+        the figure's options (size, dpi, axes...) apply to every panel, its ``title`` is
+        the whole figure's. ``sharex``/``sharey``: ``True`` or ``"all"``, ``"row"``,
+        ``"col"``/``"column"``, ``False`` or ``"none"`` (one window per group, tick labels
+        on the outer panels); ``labels``: ``"a"``, ``"A"``, ``"i"`` or ``"none"`` (the
+        panels' letters); ``gap``: pixels between cells. Frames line up in rows and
+        columns, as the CLI's ``render --panels`` draws them."""
+        def share(v: Union[bool, str], name: str) -> str:
+            if v is True:
+                return "all"
+            if v is False or v is None:
+                return "none"
+            word = {"col": "column"}.get(str(v), str(v))
+            if word not in ("none", "all", "row", "column"):
+                raise OptionError(f"{name}={v!r}: True, False, 'all', 'row', 'col' or 'none'")
+            return word
+        rows, cols = int(nrows), int(ncols)
+        if rows < 1 or cols < 1:
+            raise OptionError(f"subplots({nrows}, {ncols}): a grid needs a row and a column")
+        self._grid = (rows, cols, share(sharex, "sharex"), share(sharey, "sharey"),
+                      str(labels), str(order), float(gap))
+        self._panels = [Panel(self) for _ in range(rows * cols)]
+        if squeeze and rows * cols == 1:
+            return self._panels[0]
+        if squeeze and (rows == 1 or cols == 1):
+            return list(self._panels)
+        return [self._panels[r * cols:(r + 1) * cols] for r in range(rows)]
+
     def render(self, format: str = "png") -> bytes:
         """The figure's bytes: ``png``, ``svg`` or ``pdf``."""
+        if self._panels is not None:
+            return self._render_panels(format)
         param, bc, closed, smooth = self._fit
         data, said = _native.render(
             self._curves,
@@ -540,6 +587,25 @@ class Figure:
             closed=closed,
             smooth=smooth,
         )
+        _say(said, self._verbose)
+        return data
+
+    def _render_panels(self, format: str) -> bytes:
+        # Panels without curves after the last one with curves are empty cells; every
+        # panel takes the figure's options, then its own.
+        used = [p for p in self._panels if p._curves or p._file]
+        if not used:
+            raise OptionError("subplots(): no panel has a curve")
+        last = max(i for i, p in enumerate(self._panels) if p._curves or p._file)
+        panels = []
+        for p in self._panels[: last + 1]:
+            param, bc, closed, smooth = p._fit
+            # The figure's title is the figure's; its size and dpi resolve the panels'
+            # lengths (auto widths follow the whole figure's size, as in the CLI).
+            settings = [kv for kv in self._settings if kv[0] != "title"] + p._settings
+            panels.append((p._curves, settings, self._style, p._file, p._read,
+                           (param, bc, closed, smooth)))
+        data, said = _native.render_panels(panels, self._settings, self._grid, format)
         _say(said, self._verbose)
         return data
 
@@ -572,6 +638,48 @@ class Figure:
 
     def __repr__(self) -> str:
         return f"Figure(curves={len(self._curves)}, options={dict(self._settings)!r})"
+
+
+class Panel(Figure):
+    """One panel of a :meth:`Figure.subplots` grid: curves (:meth:`curve`, :meth:`plot`)
+    and its own options (:meth:`set`), with matplotlib's axes words for its title, labels
+    and limits. Drawn by its figure (``fig.save``), never alone."""
+
+    def __init__(self, figure: Figure) -> None:
+        super().__init__(param=figure._fit[0], bc=figure._fit[1], closed=figure._fit[2],
+                         smooth=figure._fit[3])
+        self._figure = figure
+
+    def title(self, text: str) -> "Panel":
+        """The panel's title, above its frame."""
+        return self.set(title=text)
+
+    def set_title(self, text: str) -> "Panel":
+        """matplotlib's word for :meth:`title`."""
+        return self.title(text)
+
+    def set_xlabel(self, text: str) -> "Panel":
+        """The x axis label (a shared x axis shows it on the bottom panels only)."""
+        return self.set(xlabel=text)
+
+    def set_ylabel(self, text: str) -> "Panel":
+        """The y axis label (a shared y axis shows it on the left panels only)."""
+        return self.set(ylabel=text)
+
+    def set_xlim(self, lo: float, hi: float) -> "Panel":
+        """A fixed x window, data units."""
+        return self.set(xlim=(lo, hi))
+
+    def set_ylim(self, lo: float, hi: float) -> "Panel":
+        """A fixed y window, data units."""
+        return self.set(ylim=(lo, hi))
+
+    def render(self, format: str = "png") -> bytes:
+        """The whole figure this panel belongs to."""
+        return self._figure.render(format)
+
+    def __repr__(self) -> str:
+        return f"Panel(curves={len(self._curves)}, options={dict(self._settings)!r})"
 
 
 def _image(v: Any) -> Any:

@@ -51,6 +51,12 @@ def render(
     bc: str = "natural",
     closed: bool = False,
 ) -> tuple[bytes, list[tuple[str, str]]]: ...
+def render_panels(
+    panels: list[tuple[Any, ...]],
+    page: list[tuple[str, str]],
+    grid: tuple[int, int, str, str, str, str, float],
+    format: str,
+) -> tuple[bytes, list[tuple[str, str]]]: ...
 def diff(
     expected: Any,
     actual: Any,

@@ -8,7 +8,7 @@ use pyo3::types::{PyBytes, PyDict};
 
 use splinefig::style::Color;
 use splinefig::util::timing::Timings;
-use splinefig::{CurveStyle, Figure, Notice, OutputFormat, Point2, Point3, Spline};
+use splinefig::{CurveStyle, Figure, FittedFigure, Notice, OutputFormat, Point2, Point3, Spline};
 
 use crate::spline::{PySpline, curve_of, fit_options, read_options};
 use crate::{OptionError, guard};
@@ -53,6 +53,92 @@ fn format_of(name: &str) -> PyResult<OutputFormat> {
         .ok_or_else(|| OptionError::new_err(format!("format \"{name}\" is not png, svg or pdf")))
 }
 
+/// One figure (or panel) as Python describes it, converted before the GIL is released.
+struct Spec {
+    curves: Vec<(CurveIn, CurveStyle)>,
+    settings: Vec<(String, String)>,
+    style_file: Option<std::path::PathBuf>,
+    points_file: Option<std::path::PathBuf>,
+    read: splinefig::ReadOptions,
+    fit: splinefig::FitOptions,
+}
+
+/// A figure's Python description: curves as (data, name, color) with data an (N, 2|3)
+/// float array or a `_Spline`; settings as (name, value in flag syntax).
+type SpecIn<'py> = (
+    Vec<(Bound<'py, PyAny>, Option<String>, Option<String>)>,
+    Vec<(String, String)>,
+    Option<std::path::PathBuf>,
+    Option<std::path::PathBuf>,
+    Option<Bound<'py, PyDict>>,
+    (String, String, bool, Option<String>),
+);
+
+fn spec_of(given: SpecIn<'_>) -> PyResult<Spec> {
+    let (curves, settings, style_file, points_file, read, (param, bc, closed, smooth)) = given;
+    let read = read_options(read.as_ref())?;
+    let mut fit = fit_options(&param, &bc, closed, None, None, 2)?;
+    if let Some(spec) = &smooth {
+        fit.smoothing = spec
+            .parse()
+            .map_err(|e: String| crate::OptionError::new_err(e.replace("--smooth", "smooth=")))?;
+    }
+    let mut converted = Vec::with_capacity(curves.len());
+    for (data, name, color) in &curves {
+        converted.push((curve_in(data)?, style_of(name.clone(), color.clone())?));
+    }
+    Ok(Spec {
+        curves: converted,
+        settings,
+        style_file,
+        points_file,
+        read,
+        fit,
+    })
+}
+
+/// The fitted figure of `spec`, and what fitting said.
+fn fitted_of(
+    spec: Spec,
+    said: &mut Vec<(String, &'static str)>,
+) -> splinefig::Result<FittedFigure> {
+    let mut figure = match &spec.points_file {
+        Some(path) => Figure::from_points_file(splinefig::read_points(path, &spec.read)?),
+        None => Figure::new(),
+    };
+    if let Some(path) = &spec.style_file {
+        figure = figure.style_file(path)?;
+    }
+    for (name, value) in &spec.settings {
+        figure = figure.set(name, value)?;
+    }
+    figure = figure.fit(spec.fit);
+    for (data, style) in spec.curves {
+        figure = match data {
+            CurveIn::Points2(p) => figure.curve(p, style),
+            CurveIn::Points3(p) => figure.curve(p, style),
+            CurveIn::Fitted(s) if s.dim() == 3 => {
+                figure.curve(Spline::<Point3>::from_inner(s).ok_or_else(unfit)?, style)
+            }
+            CurveIn::Fitted(s) => {
+                figure.curve(Spline::<Point2>::from_inner(s).ok_or_else(unfit)?, style)
+            }
+        };
+    }
+    let mut timings = Timings::default();
+    let fitted = figure.into_fitted(Some(&mut timings))?;
+    fitted.fit_notices(|n| said.push(said_of(n)));
+    Ok(fitted)
+}
+
+fn said_of(n: Notice<'_>) -> (String, &'static str) {
+    match n {
+        Notice::Warning(w) => (w.to_string(), "warning"),
+        Notice::Note(w) => (w.to_string(), "note"),
+        Notice::Routine(w) => (w.to_string(), "routine"),
+    }
+}
+
 /// Draws a figure: `curves` as (data, name, color) with data an (N, 2|3) float array or a
 /// `_Spline`; `settings` the figure options as (name, value in flag syntax); the point
 /// file `points_file` (read with `read`'s options) first if given. Returns the bytes of
@@ -68,59 +154,107 @@ fn render<'py>(
     format: &str,
     style_file: Option<std::path::PathBuf>,
     points_file: Option<std::path::PathBuf>,
-    read: Option<&Bound<'py, PyDict>>,
+    read: Option<Bound<'py, PyDict>>,
     param: &str,
     bc: &str,
     closed: bool,
     smooth: Option<String>,
 ) -> PyResult<Rendered<'py>> {
     let format = format_of(format)?;
-    let read = read_options(read)?;
-    let mut fit = fit_options(param, bc, closed, None, None, 2)?;
-    if let Some(spec) = &smooth {
-        fit.smoothing = spec
-            .parse()
-            .map_err(|e: String| crate::OptionError::new_err(e.replace("--smooth", "smooth=")))?;
-    }
-    let mut given = Vec::with_capacity(curves.len());
-    for (data, name, color) in &curves {
-        given.push((curve_in(data)?, style_of(name.clone(), color.clone())?));
-    }
+    let fit = (param.to_string(), bc.to_string(), closed, smooth);
+    let spec = spec_of((curves, settings, style_file, points_file, read, fit))?;
     let (bytes, said) = guard(py, move || {
-        let mut figure = match &points_file {
-            Some(path) => Figure::from_points_file(splinefig::read_points(path, &read)?),
-            None => Figure::new(),
-        };
-        if let Some(path) = &style_file {
-            figure = figure.style_file(path)?;
+        let mut said = Vec::new();
+        let fitted = fitted_of(spec, &mut said)?;
+        let mut timings = Timings::default();
+        let bytes = fitted.render_with(format, Some(&mut timings), |n| said.push(said_of(n)))?;
+        Ok((bytes, said))
+    })?;
+    Ok((PyBytes::new(py, &bytes), said))
+}
+
+/// Draws panels as one figure: each panel described as [`render`]'s arguments are, the
+/// page (size, dpi, fonts, `--title`) by its settings, the grid as (rows, cols, share_x,
+/// share_y, labels, order, gap in pixels) with shares `none|all|row|column`, labels
+/// `a|A|i|none`, order `row|column`. Returns the bytes and what was said.
+#[pyfunction]
+fn render_panels<'py>(
+    py: Python<'py>,
+    panels: Vec<SpecIn<'py>>,
+    page: Vec<(String, String)>,
+    grid: (usize, usize, String, String, String, String, f64),
+    format: &str,
+) -> PyResult<Rendered<'py>> {
+    use splinefig::panels::{Panel, PanelGrid, PanelLabels, PanelOrder, Share};
+    let format = format_of(format)?;
+    let share = |s: &str| match s {
+        "none" => Ok(Share::None),
+        "all" => Ok(Share::All),
+        "row" => Ok(Share::Row),
+        "column" => Ok(Share::Column),
+        o => Err(OptionError::new_err(format!(
+            "share \"{o}\" is not none, all, row or column"
+        ))),
+    };
+    let (rows, cols, sx, sy, labels, order, gap) = grid;
+    if rows == 0 || cols == 0 || rows * cols > splinefig::panels::MAX_PANELS {
+        return Err(OptionError::new_err(format!(
+            "subplots({rows}, {cols}): a grid has 1 to {} cells",
+            splinefig::panels::MAX_PANELS
+        )));
+    }
+    let mut g = PanelGrid::new(rows, cols);
+    g.share_x = share(&sx)?;
+    g.share_y = share(&sy)?;
+    g.labels = match labels.as_str() {
+        "a" => PanelLabels::Lower,
+        "A" => PanelLabels::Upper,
+        "i" => PanelLabels::Roman,
+        "none" => PanelLabels::None,
+        o => {
+            return Err(OptionError::new_err(format!(
+                "labels \"{o}\" is not a, A, i or none"
+            )));
         }
-        for (name, value) in &settings {
+    };
+    g.order = match order.as_str() {
+        "row" => PanelOrder::Row,
+        "column" => PanelOrder::Column,
+        o => {
+            return Err(OptionError::new_err(format!(
+                "order \"{o}\" is not row or column"
+            )));
+        }
+    };
+    g.gap = gap;
+    let specs = panels
+        .into_iter()
+        .map(spec_of)
+        .collect::<PyResult<Vec<_>>>()?;
+    let (bytes, said) = guard(py, move || {
+        let mut said = Vec::new();
+        let mut figure = Figure::new();
+        for (name, value) in &page {
             figure = figure.set(name, value)?;
         }
-        figure = figure.fit(fit);
-        for (data, style) in given {
-            figure = match data {
-                CurveIn::Points2(p) => figure.curve(p, style),
-                CurveIn::Points3(p) => figure.curve(p, style),
-                CurveIn::Fitted(s) if s.dim() == 3 => {
-                    figure.curve(Spline::<Point3>::from_inner(s).ok_or_else(unfit)?, style)
-                }
-                CurveIn::Fitted(s) => {
-                    figure.curve(Spline::<Point2>::from_inner(s).ok_or_else(unfit)?, style)
-                }
-            };
+        let page_style = figure.resolved_style()?;
+        let mut built = Vec::with_capacity(specs.len());
+        for spec in specs {
+            built.push(Panel {
+                figure: fitted_of(spec, &mut said)?,
+            });
         }
-        let mut timings = Timings::default();
-        let fitted = figure.into_fitted(Some(&mut timings))?;
-        let mut said: Vec<(String, &'static str)> = Vec::new();
-        let mut note = |n: Notice<'_>| match n {
-            Notice::Warning(w) => said.push((w.to_string(), "warning")),
-            Notice::Note(w) => said.push((w.to_string(), "note")),
-            Notice::Routine(w) => said.push((w.to_string(), "routine")),
-        };
-        fitted.fit_notices(&mut note);
-        let bytes = fitted.render_with(format, Some(&mut timings), &mut note)?;
-        Ok((bytes, said))
+        let laid = splinefig::panels::layout(&built, &g, &page_style)?;
+        for w in &laid.list.warnings {
+            said.push((w.clone(), "warning"));
+        }
+        for n in &laid.list.notes {
+            said.push((n.clone(), "note"));
+        }
+        for n in &laid.list.routine {
+            said.push((n.clone(), "routine"));
+        }
+        Ok((laid.encode(format)?, said))
     })?;
     Ok((PyBytes::new(py, &bytes), said))
 }
@@ -134,5 +268,6 @@ fn unfit() -> splinefig::Error {
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(render, m)?)?;
+    m.add_function(wrap_pyfunction!(render_panels, m)?)?;
     Ok(())
 }

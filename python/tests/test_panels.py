@@ -1,0 +1,67 @@
+"""Figure.subplots: panels in Python, as the CLI's render --panels draws them."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import splinefig
+from conftest import run_cli
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data" / "panels"
+FOUR = ["strain", "stress", "temperature", "load"]
+
+
+def test_subplots_draw_what_render_panels_draws(tmp_path):
+    fig = splinefig.Figure(size="16cmx12cm", dpi=100, axes=True, grid=True,
+                           title="Four quantities of one test", xlabel="time (s)")
+    grid = fig.subplots(2, 2, sharex="col")
+    assert len(grid) == 2 and len(grid[0]) == 2
+    for panel, name in zip([p for row in grid for p in row], FOUR):
+        points = splinefig.read(DATA / f"{name}.csv")[0].points
+        panel.curve(points).set_title(name)
+    ours = fig.to_png()
+    out = tmp_path / "cli.png"
+    run_cli("render", *[str(DATA / f"{n}.csv") for n in FOUR], "--panels", "2x2",
+            "--share-x", "column", "--axes", "--grid", "--size", "16cmx12cm", "--dpi", "100",
+            "--title", "Four quantities of one test", "--xlabel", "time (s)", "-o", str(out))
+    assert ours == out.read_bytes()
+    # The same picture as the README's.
+    assert ours == (ROOT / "examples" / "panels_2x2.png").read_bytes()
+
+
+def test_subplots_shapes_limits_and_errors(tmp_path):
+    fig = splinefig.Figure(size="800x300")
+    a, b, c = fig.subplots(1, 3, sharey=True, labels="i")
+    a.plot(np.arange(4.0), np.array([0, 1, 0, 1.0]))
+    b.curve([[0, 0], [1, 2], [2, 1]]).set_xlim(-1, 3).set_ylabel("y")
+    c.curve([[0, 5], [1, 4], [2, 6]], name="c")
+    fig.save(tmp_path / "strip.svg")
+    svg = (tmp_path / "strip.svg").read_bytes()
+    assert svg.count(b"<svg") == 1
+    one = splinefig.Figure(size="400x300").subplots(1, 1)
+    assert isinstance(one, splinefig.Panel)
+    with pytest.raises(splinefig.OptionError, match="sharex='diagonal'"):
+        splinefig.Figure().subplots(2, 2, sharex="diagonal")
+    with pytest.raises(splinefig.OptionError, match="no panel has a curve"):
+        f = splinefig.Figure()
+        f.subplots(2, 2)
+        f.to_png()
+    with pytest.raises(splinefig.OptionError, match="a grid needs a row and a column"):
+        splinefig.Figure().subplots(0, 2)
+
+
+def test_the_readme_python_panel_block_draws_the_readme_picture(tmp_path, monkeypatch):
+    text = (ROOT / "README.md").read_text()
+    start = text.index("    fig = splinefig.Figure(size=\"16cmx12cm\"")
+    block = []
+    for line in text[start:].splitlines():
+        if not line.startswith("    "):
+            break
+        block.append(line[4:])
+    monkeypatch.chdir(ROOT)
+    out = tmp_path / "panels.png"
+    code = "\n".join(block).replace('"panels.png"', repr(str(out)))
+    exec(compile("import splinefig\n" + code, "README.md", "exec"), {})
+    assert out.read_bytes() == (ROOT / "examples" / "panels_2x2.png").read_bytes()
