@@ -419,3 +419,79 @@ fn panel_by_group_draws_what_one_file_per_group_draws() {
         assert!(stderr(&r).contains(want), "{}", stderr(&r));
     }
 }
+
+#[test]
+fn a_style_files_panel_sections_set_one_panels_options() {
+    let dir = tempfile::tempdir().unwrap();
+    let style = dir.path().join("panels.toml");
+    let out = dir.path().join("fig.svg");
+    let files: Vec<String> = FOUR.iter().map(|n| data(n)).collect();
+    let render = |extra: &[&str]| {
+        let mut args: Vec<&str> = vec!["render"];
+        args.extend(files.iter().map(String::as_str));
+        args.extend(["--panels", "2x2", "--axes", "--svg-text", "text", "--style"]);
+        args.push(style.to_str().unwrap());
+        args.extend_from_slice(extra);
+        args.extend(["-o", out.to_str().unwrap()]);
+        run(&args)
+    };
+    std::fs::write(
+        &style,
+        "grid = true\n\n[panel.2]\ntitle = \"stress (MPa)\"\nmarker = \"square\"\nstroke-color = \"C3\"\n",
+    )
+    .unwrap();
+    ok(&render(&[]));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        svg.contains(">stress (MPa)<") && svg.contains(">strain<"),
+        "panel 2's title"
+    );
+    assert!(svg.contains("#d62728"), "panel 2's colour, C3");
+    // The errors name the file, the line and the section.
+    for (text, want) in [
+        (
+            "[panel.2]\ncolour = \"red\"\n",
+            "panels.toml:2: style file: [panel.2]: unknown key `colour`",
+        ),
+        (
+            "[panel.5]\ngrid = true\n",
+            "[panel.5], but the figure has 4 panels",
+        ),
+        (
+            "[panel.x]\ngrid = true\n",
+            "panels.toml:1: style file: [panel.x] is not a panel",
+        ),
+        (
+            "[panel.1]\n\ndpi = 300\n",
+            "panels.toml:3: style file: [panel.1]: unknown key `dpi` (a panel's size is the grid's",
+        ),
+        (
+            "[panel.1]\nmarker = \"blob\"\n",
+            "panels.toml:2: style file: [panel.1] key marker",
+        ),
+    ] {
+        std::fs::write(&style, text).unwrap();
+        let _ = std::fs::remove_file(&out);
+        let r = render(&[]);
+        assert_eq!(r.status.code(), Some(2), "{text}: {}", stderr(&r));
+        assert!(stderr(&r).contains(want), "{text}: {}", stderr(&r));
+        assert!(!out.exists());
+    }
+    // One plot does not use them, and says so.
+    std::fs::write(&style, "[panel.1]\ngrid = true\n").unwrap();
+    let png = dir.path().join("one.png");
+    let r = run(&[
+        "render",
+        "examples/seed.csv",
+        "--style",
+        style.to_str().unwrap(),
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    ok(&r);
+    assert!(
+        stderr(&r).contains("its [panel.N] sections apply to the panels"),
+        "{}",
+        stderr(&r)
+    );
+}

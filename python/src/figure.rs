@@ -239,7 +239,15 @@ fn render_panels<'py>(
         }
         let page_style = figure.resolved_style()?;
         let mut built = Vec::with_capacity(specs.len());
-        for spec in specs {
+        for (i, mut spec) in specs.into_iter().enumerate() {
+            // The style file's [panel.N] section of this panel, over its other options.
+            if let Some(path) = &spec.style_file {
+                let file = splinefig::options::StyleFile::read(path)?;
+                if let Some((_, keys)) = file.panels.iter().find(|(n, _)| *n == i + 1) {
+                    spec.settings
+                        .extend(keys.iter().map(|s| (s.name.to_string(), s.value.clone())));
+                }
+            }
             built.push(Panel {
                 figure: fitted_of(spec, &mut said)?,
             });

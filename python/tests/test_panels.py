@@ -65,3 +65,17 @@ def test_the_readme_python_panel_block_draws_the_readme_picture(tmp_path, monkey
     code = "\n".join(block).replace('"panels.png"', repr(str(out)))
     exec(compile("import splinefig\n" + code, "README.md", "exec"), {})
     assert out.read_bytes() == (ROOT / "examples" / "panels_2x2.png").read_bytes()
+
+
+def test_a_style_files_panel_section_sets_one_panel(tmp_path):
+    style = tmp_path / "panels.toml"
+    style.write_text('axes = true\n\n[panel.2]\ntitle = "second"\n')
+    fig = splinefig.Figure(style=style, size="600x300")
+    a, b = fig.subplots(1, 2)
+    a.curve([[0, 0], [1, 1], [2, 0]])
+    b.curve([[0, 1], [1, 0], [2, 1]])
+    plain = splinefig.Figure(size="600x300", axes=True)
+    c, d = plain.subplots(1, 2)
+    c.curve([[0, 0], [1, 1], [2, 0]])
+    d.curve([[0, 1], [1, 0], [2, 1]]).set_title("second")
+    assert fig.to_png() == plain.to_png()

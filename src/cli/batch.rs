@@ -114,6 +114,7 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
     use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
     let mut style = args.style.style().map_err(UsageError)?;
+    super::panels::warn_unused_sections(args.style.style_file.as_deref(), "batch");
     style.validate()?;
     let mut fit_args = args.fit.clone();
     fit_args.take_style_keys(&mut style);

@@ -10,6 +10,7 @@ use super::UsageError;
 use super::render::RenderArgs;
 use crate::panels::{Panel, PanelBy, PanelGrid, PanelLabels, PanelOrder, Share, split_by_series};
 use crate::style::Length;
+use crate::util::escape::escape_controls;
 
 /// The flags of a panel figure.
 #[derive(Clone, Debug, Args)]
@@ -146,6 +147,50 @@ fn sources(args: &RenderArgs, read: &crate::ReadOptions) -> anyhow::Result<Vec<S
         .collect())
 }
 
+/// Warns that a style file's `[panel.N]` sections do nothing where no panels are drawn.
+pub(super) fn warn_unused_sections(style_file: Option<&std::path::Path>, command: &str) {
+    let Some(path) = style_file else { return };
+    if let Ok(file) = crate::options::StyleFile::read(path)
+        && !file.panels.is_empty()
+    {
+        say!(
+            "warning: {}: its [panel.N] sections apply to the panels of a panel figure (render --panels), not to {command}: not used",
+            escape_controls(&path.display().to_string())
+        );
+    }
+}
+
+/// The style file's `[panel.N]` sections, each with the file's own keys; an error for a
+/// section past the `n` panels.
+#[allow(clippy::type_complexity)]
+fn panel_sections(
+    args: &RenderArgs,
+    n: usize,
+) -> anyhow::Result<
+    Vec<(
+        usize,
+        (Vec<crate::options::Setting>, Vec<crate::options::Setting>),
+    )>,
+> {
+    let Some(path) = &args.style.style_file else {
+        return Ok(Vec::new());
+    };
+    let file = crate::options::StyleFile::read(path)?;
+    if let Some((k, _)) = file.panels.iter().find(|(k, _)| *k > n) {
+        return Err(UsageError(format!(
+            "{}: [panel.{k}], but the figure has {n} panel{}",
+            path.display(),
+            if n == 1 { "" } else { "s" }
+        ))
+        .into());
+    }
+    Ok(file
+        .panels
+        .iter()
+        .map(|(k, keys)| (*k, (file.settings.clone(), keys.clone())))
+        .collect())
+}
+
 /// The grid given, or one chosen for `n` panels (said in a note).
 fn grid_for(args: &RenderArgs, n: usize, what: &str) -> anyhow::Result<PanelGrid> {
     let grid = match args.panel.panels.clone() {
@@ -206,12 +251,28 @@ pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Res
     grid.labels = args.panel.panel_labels;
     grid.gap = args.panel.panel_gap.map_or(0.0, |g| g.to_px(page.dpi));
     let print = |n: crate::Notice<'_>| super::render::say_notice(n, args.quiet, fit_args.verbose);
+    let sections = panel_sections(args, sources.len())?;
     let mut panels = Vec::with_capacity(sources.len());
     for (i, source) in sources.into_iter().enumerate() {
-        let mut style = page.clone();
-        style.title = match &args.panel.panel_titles {
-            Some(t) => t.get(i).filter(|t| !t.is_empty()).cloned(),
-            None => source.title,
+        let section = sections.iter().find(|(n, _)| *n == i + 1);
+        let mut style = match section {
+            // A [panel.N] section over the file's keys and the flags.
+            Some((_, (file, keys))) => {
+                let flags = [args.style.settings.clone(), keys.clone()].concat();
+                crate::options::resolve(file, &flags)?
+            }
+            None => page.clone(),
+        };
+        let own_title = section.and_then(|(_, (_, keys))| {
+            keys.iter()
+                .rev()
+                .find(|s| s.name == "title")
+                .map(|s| s.value.clone())
+        });
+        style.title = match (&args.panel.panel_titles, own_title) {
+            (_, Some(t)) => Some(t),
+            (Some(t), None) => t.get(i).filter(|t| !t.is_empty()).cloned(),
+            (None, None) => source.title,
         };
         // A series keeps its colour of the whole file: panel k is drawn as series k was.
         if let Some(k) = source.series {

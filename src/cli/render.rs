@@ -194,6 +194,7 @@ pub(super) fn run(args: &RenderArgs) -> anyhow::Result<()> {
         return super::panels::run(args, format);
     }
     super::panels::refuse_lone_flags(args)?;
+    super::panels::warn_unused_sections(args.style.style_file.as_deref(), "one plot");
     let mut style = args.style.style().map_err(UsageError)?;
     style.validate()?;
     let mut fit_args = args.input.fit.clone();

@@ -314,6 +314,7 @@ pub static FIT_KEYS: &[OptionDef] = &fit::OPTIONS;
 
 mod fit;
 mod image;
+mod panel;
 mod text;
 pub(crate) mod weights;
 pub use weights::weight_scale;
@@ -371,6 +372,9 @@ pub struct Setting {
 pub struct StyleFile {
     /// The keys in file order.
     pub settings: Vec<Setting>,
+    /// The `[panel.N]` sections, by panel number (1-based): the options of one panel of a
+    /// panel figure, over the file's own keys.
+    pub panels: Vec<(usize, Vec<Setting>)>,
 }
 
 impl StyleFile {
@@ -423,27 +427,20 @@ impl StyleFile {
             column: None,
             message: format!("style file: {message}"),
         };
-        let table: toml::Table = toml::from_str(text).map_err(|e| {
+        let mut table: toml::Table = toml::from_str(text).map_err(|e| {
             let line = e
                 .span()
                 .map(|s| 1 + text[..s.start.min(text.len())].matches('\n').count())
                 .unwrap_or(1);
             err(line, e.message().trim().to_string())
         })?;
-        // The line of each key, from one pass over the text (keys are bare or quoted,
-        // before the first `=`): linear however many keys the file has.
-        let mut lines: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
-        for (i, l) in text.lines().enumerate() {
-            if let Some((k, _)) = l.split_once('=') {
-                let k = k.trim();
-                let k = k
-                    .strip_prefix('"')
-                    .and_then(|k| k.strip_suffix('"'))
-                    .unwrap_or(k);
-                lines.entry(k).or_insert(i + 1);
-            }
-        }
+        // The line of each key above the first section, from one pass over the text.
+        let lines = panel::key_lines(text, 0);
         let line_of = |key: &str| lines.get(key).copied().unwrap_or(1);
+        let panels = match table.remove("panel") {
+            Some(v) => panel::sections(text, name, &v)?,
+            None => Vec::new(),
+        };
         let mut settings = Vec::new();
         // In file order: the keys sorted by their line; the first error stops the reading.
         let mut keys: Vec<(usize, &String, &toml::Value)> =
@@ -472,7 +469,7 @@ impl StyleFile {
             });
         }
         check_conflicts(&settings)?;
-        Ok(StyleFile { settings })
+        Ok(StyleFile { settings, panels })
     }
 
     /// Applies the file's keys over `style`, lengths at `style.dpi` (or the file's own
