@@ -139,6 +139,26 @@ fn svg_draws_the_same_panels_with_their_letters() {
         svg.contains(">temperature<"),
         "the panel titles are the files' names"
     );
+    // Each panel is a group of its own, holding its letter and its title.
+    for (id, inside) in [
+        ("a", ">strain<"),
+        ("b", ">stress<"),
+        ("c", ">temperature<"),
+        ("d", ">load<"),
+    ] {
+        let open = format!("<g id=\"panel-{id}\">");
+        let start = svg.find(&open).unwrap_or_else(|| panic!("no {open}"));
+        let group = &svg[start..start + svg[start..].find("</g>").unwrap()];
+        assert!(
+            group.contains(&format!(">({id})<")) && group.contains(inside),
+            "{open}"
+        );
+    }
+    assert_eq!(
+        svg.matches("<g").count(),
+        svg.matches("</g>").count(),
+        "groups close"
+    );
 }
 
 #[test]

@@ -338,6 +338,9 @@ pub struct DisplayList {
     pub clip: Option<[f64; 4]>,
     /// The primitives, back to front.
     pub items: Vec<Item>,
+    /// Named runs of the items (the panels of a panel figure: `panel-a`, ...), none
+    /// clipped: SVG wraps each in a `<g id="...">`; the other backends draw them as the rest.
+    pub groups: Vec<(String, std::ops::Range<usize>)>,
     /// What the user should hear about (glyphs no font has, ...), each once.
     pub warnings: Vec<String>,
     /// What the figure chose that the user might not expect (see [`Scene::notes`]).
@@ -515,8 +518,7 @@ pub fn display_list(figure: &Scene, style: &Style) -> Result<DisplayList> {
     if let Some(rect) = figure.legend {
         legend(&mut items, figure, style, rect, &text_style);
     }
-    let mut warnings = figure.warnings.clone();
-    warnings.extend(text_style.warnings());
+    let warnings = [figure.warnings.clone(), text_style.warnings()].concat();
     // Overlays are clipped to the plot area always; curves and markers with a fixed window.
     let overlays = figure.curves.iter().any(|c| !c.overlays.is_empty());
     Ok(DisplayList {
@@ -527,6 +529,7 @@ pub fn display_list(figure: &Scene, style: &Style) -> Result<DisplayList> {
         background: style.background,
         clip: (figure.clipped || overlays).then_some(figure.plot),
         items,
+        groups: Vec::new(),
         warnings,
         notes: figure.notes.clone(),
         routine: figure.routine.clone(),

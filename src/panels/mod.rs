@@ -344,11 +344,13 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
     let mut items = Vec::new();
     let mut said = Said::default();
     let mut frames = Vec::with_capacity(panels.len());
+    let mut groups = Vec::with_capacity(panels.len());
     for (i, (scene, s)) in scenes.iter().zip(&styles).enumerate() {
         let list = display_list(scene, s)?;
         let origin = [cells_at[i].0[0], title_h + cells_at[i].0[1]];
         let name = grid.labels.label(i).unwrap_or_else(|| format!("{}", i + 1));
         said.take(&name, &list);
+        let start = items.len();
         items.extend(placed(list, origin, &name)?);
         let f = scene.plot;
         if let Some(label) = grid.labels.label(i) {
@@ -365,6 +367,8 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
             f[2] + origin[0],
             f[3] + origin[1],
         ]);
+        let id = format!("panel-{}", name.trim_matches(['(', ')']));
+        groups.push((id, start..items.len()));
     }
     if let Some((lines, size)) = title {
         let line_h = text::ascent(size) + text::descent(size);
@@ -386,6 +390,7 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
         background: page.background,
         clip: None,
         items,
+        groups,
         warnings: said.warnings,
         notes: said.notes,
         routine: said.routine,

@@ -117,11 +117,16 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
 
     let items = &list.items;
     let mut i = 0;
+    // The named groups (a panel figure's panels), in order; a curve run stops at a group's end.
+    let mut groups = list.groups.iter().peekable();
+    let mut open: Option<usize> = None;
     while i < items.len() {
-        w.clip(clipped(&items[i]));
+        group_at(&mut w, &mut groups, &mut open, i);
+        w.clip(clipped(&items[i]) && open.is_none());
         match &items[i] {
             Item::Curve(_) => {
-                i = curve_run(&mut w.out, items, i);
+                let limit = open.unwrap_or(items.len()).min(items.len());
+                i = curve_run(&mut w.out, &items[..limit], i);
                 continue;
             }
             Item::Stroke(s) => stroke_element(&mut w.out, s),
@@ -154,9 +159,32 @@ pub fn svg(list: &DisplayList, text_mode: SvgText, comment: Option<&str>) -> Str
         }
         i += 1;
     }
+    group_at(&mut w, &mut groups, &mut open, usize::MAX);
     w.clip(false);
     w.out.push_str("</svg>\n");
     w.out
+}
+
+/// At item `i`: closes the open group when `i` is past its end, and opens the next group
+/// when it starts here (groups are never clipped).
+fn group_at<'a>(
+    w: &mut Writer,
+    groups: &mut std::iter::Peekable<impl Iterator<Item = &'a (String, std::ops::Range<usize>)>>,
+    open: &mut Option<usize>,
+    i: usize,
+) {
+    if open.is_some_and(|end| i >= end) {
+        w.out.push_str("</g>\n");
+        *open = None;
+    }
+    if open.is_none()
+        && i != usize::MAX
+        && let Some((id, range)) = groups.next_if(|(_, r)| r.start <= i)
+    {
+        w.clip(false);
+        let _ = writeln!(w.out, "<g id=\"{}\">", escape(id));
+        *open = Some(range.end);
+    }
 }
 
 /// The `<defs>`: the @font-face rules, the clip, the marker symbols and the glyphs.
