@@ -515,3 +515,73 @@ fn a_style_files_panel_sections_set_one_panels_options() {
         stderr(&r)
     );
 }
+
+#[test]
+fn golden_six_groups_one_legend() {
+    golden_case(
+        "six_groups_one_legend",
+        &["tests/data/panels/six_groups.csv".to_string()],
+        &[
+            "--group",
+            "run",
+            "--panel-by",
+            "group",
+            "--share-y",
+            "all",
+            "--panel-legend",
+            "figure",
+            "--axes",
+            "--size",
+            "16cmx11cm",
+            "--dpi",
+            "80",
+        ],
+    );
+}
+
+#[test]
+fn one_figure_legend_names_each_series_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("fig.svg");
+    let o = run(&[
+        "render",
+        "tests/data/panels/six_groups.csv",
+        "--group",
+        "run",
+        "--panel-by",
+        "group",
+        "--share-y",
+        "all",
+        "--panel-legend",
+        "figure",
+        "--legend",
+        "--axes",
+        "--svg-text",
+        "text",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    ok(&o);
+    let svg = std::fs::read_to_string(&out).unwrap();
+    // Each run's name: once as its panel's title, once in the one legend (the panels draw
+    // none of their own, --legend or not).
+    for k in 1..=6 {
+        assert_eq!(svg.matches(&format!(">run{k}<")).count(), 2, "run{k}");
+    }
+    // Files whose series have no names: no legend, and a note says why.
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "examples/data.csv",
+        "--panel-legend",
+        "figure",
+        "-o",
+        dir.path().join("f.png").to_str().unwrap(),
+    ]);
+    ok(&o);
+    assert!(
+        stderr(&o).contains("no panel names a series"),
+        "{}",
+        stderr(&o)
+    );
+}

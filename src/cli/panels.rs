@@ -8,7 +8,9 @@ use clap::Args;
 
 use super::UsageError;
 use super::render::RenderArgs;
-use crate::panels::{Panel, PanelBy, PanelGrid, PanelLabels, PanelOrder, Share, split_by_series};
+use crate::panels::{
+    Panel, PanelBy, PanelGrid, PanelLabels, PanelLegend, PanelOrder, Share, split_by_series,
+};
 use crate::style::Length;
 use crate::util::escape::escape_controls;
 
@@ -44,6 +46,11 @@ pub struct PanelArgs {
     #[arg(long, value_name = "LENGTH", help_heading = "Panels", value_parser = Length::parse)]
     pub panel_gap: Option<Length>,
 
+    /// A legend per panel (as --legend draws it), or one legend below the panels for the
+    /// whole figure, each series name once.
+    #[arg(long, value_enum, value_name = "WHERE", default_value_t = PanelLegend::Panel, help_heading = "Panels")]
+    pub panel_legend: PanelLegend,
+
     /// The panels' letters, at each panel's top left: (a), (A), (i), or none.
     #[arg(long, value_enum, value_name = "LETTERS", default_value_t = PanelLabels::Lower, help_heading = "Panels")]
     pub panel_labels: PanelLabels,
@@ -69,6 +76,7 @@ impl PanelArgs {
             || self.share_y != Share::None
             || self.panel_gap.is_some()
             || self.panel_labels != PanelLabels::Lower
+            || self.panel_legend != PanelLegend::Panel
             || self.panel_titles.is_some()
     }
 }
@@ -249,6 +257,7 @@ pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Res
     grid.share_x = args.panel.share_x;
     grid.share_y = args.panel.share_y;
     grid.labels = args.panel.panel_labels;
+    grid.legend = args.panel.panel_legend;
     grid.gap = args.panel.panel_gap.map_or(0.0, |g| g.to_px(page.dpi));
     let print = |n: crate::Notice<'_>| super::render::say_notice(n, args.quiet, fit_args.verbose);
     let sections = panel_sections(args, sources.len())?;

@@ -35,8 +35,10 @@ use crate::style::Style;
 use crate::text::{self, TextStyle};
 use crate::view::{Aspect, Scale};
 
+mod legend;
 mod share;
 mod split;
+pub use legend::PanelLegend;
 pub use split::{PanelBy, split_by_series};
 
 /// The order the panels fill the grid in.
@@ -173,6 +175,8 @@ pub struct PanelGrid {
     pub labels: PanelLabels,
     /// The figure's title, above every panel.
     pub title: Option<String>,
+    /// A legend per panel, or one for the figure.
+    pub legend: PanelLegend,
 }
 
 impl PanelGrid {
@@ -188,6 +192,7 @@ impl PanelGrid {
             gap: 0.0,
             labels: PanelLabels::Lower,
             title: None,
+            legend: PanelLegend::Panel,
         }
     }
 
@@ -316,6 +321,7 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
             s.view.width = cell[0] as u32;
             s.view.height = cell[1] as u32;
             s.view.plot = None;
+            s.legend &= grid.legend == PanelLegend::Panel;
             // One axis label per shared row or column: the outer panels'.
             if !keep[0] {
                 s.xlabel = None;
@@ -327,8 +333,13 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
         })
         .collect();
     let notes = share::windows(panels, &at, grid, &mut styles);
-    let rooms = rooms(panels, &styles, &keeps, grid, page, cell)?;
-    let cells_at = constrained(&rooms, &at, grid, [w, h - title_h], grid.gap.max(0.0))?;
+    let (rooms, mut entries) = rooms(panels, &styles, &keeps, grid, page, cell)?;
+    if grid.legend == PanelLegend::Panel {
+        entries.clear();
+    }
+    let legend_h = legend::height(&entries, &ts, page);
+    let area = [w, h - title_h - legend_h];
+    let cells_at = constrained(&rooms, &at, grid, area, grid.gap.max(0.0))?;
     // Pass 2: each panel in its own cell, its frame fixed.
     let mut scenes = Vec::with_capacity(panels.len());
     for (i, (p, s)) in panels.iter().zip(styles.iter_mut()).enumerate() {
@@ -382,6 +393,8 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
         }
     }
     said.notes.extend(notes);
+    said.notes
+        .extend(legend::draw(&entries, grid.legend, &ts, page, &mut items));
     let list = DisplayList {
         width: page.view.width,
         height: page.view.height,
@@ -463,10 +476,11 @@ fn rooms(
     grid: &PanelGrid,
     page: &Style,
     cell: [f64; 2],
-) -> Result<Vec<[f64; 4]>> {
+) -> Result<(Vec<[f64; 4]>, Vec<crate::scene::LegendEntry>)> {
     let font = page.pt(page.font_size);
     let letter_room = page.view.margin + text::ascent(font) + text::descent(font) + 0.4 * font;
     let mut rooms = Vec::with_capacity(panels.len());
+    let mut scenes = Vec::with_capacity(panels.len());
     for (i, (p, s)) in panels.iter().zip(styles).enumerate() {
         let scene = build_figure(p.figure.file(), s, None)?;
         let f = scene.plot;
@@ -484,8 +498,9 @@ fn rooms(
             room[1] = room[1].max(letter_room);
         }
         rooms.push(room.map(f64::ceil));
+        scenes.push(scene);
     }
-    Ok(rooms)
+    Ok((rooms, legend::entries(&scenes)))
 }
 
 /// What the panels said, each line naming its panel.
@@ -712,75 +727,4 @@ fn fill_for_sharing(style: &mut Style) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn grids_parse_and_refuse() {
-        assert_eq!(
-            "1X3".parse::<PanelGrid>().map(|g| (g.rows, g.cols)),
-            Ok((1, 3))
-        );
-        for bad in ["2", "2x", "x2", "0x1", "2x-1", "a x b"] {
-            assert!(bad.parse::<PanelGrid>().is_err(), "{bad}");
-        }
-        assert!(
-            "30x30"
-                .parse::<PanelGrid>()
-                .unwrap_err()
-                .contains("at most 400")
-        );
-    }
-
-    #[test]
-    fn cells_fill_by_row_or_column() {
-        let mut g = PanelGrid::new(2, 3);
-        assert_eq!(
-            (0..6).map(|i| g.cell(i)).collect::<Vec<_>>()[..4],
-            [(0, 0), (0, 1), (0, 2), (1, 0)]
-        );
-        g.order = PanelOrder::Column;
-        assert_eq!(
-            (0..4).map(|i| g.cell(i)).collect::<Vec<_>>(),
-            [(0, 0), (1, 0), (0, 1), (1, 1)]
-        );
-    }
-
-    #[test]
-    fn frames_align_in_rows_and_columns_and_share_one_size() {
-        let g = PanelGrid::new(2, 2);
-        let at = [(0, 0), (0, 1), (1, 0), (1, 1)];
-        let rooms = [
-            [40.0, 10.0, 5.0, 30.0],
-            [55.0, 12.0, 8.0, 20.0],
-            [61.0, 9.0, 4.0, 35.0],
-            [38.0, 20.0, 6.0, 31.0],
-        ];
-        let cells = constrained(&rooms, &at, &g, [600.0, 400.0], 10.0).unwrap();
-        let abs = |i: usize| {
-            let (o, _, f) = cells[i];
-            [o[0] + f[0], o[1] + f[1], o[0] + f[2], o[1] + f[3]]
-        };
-        let f: Vec<[f64; 4]> = (0..4).map(abs).collect();
-        assert_eq!((f[0][0], f[0][2]), (f[2][0], f[2][2])); // a column shares its left and right
-        assert_eq!((f[1][0], f[1][2]), (f[3][0], f[3][2]));
-        assert_eq!((f[0][1], f[0][3]), (f[1][1], f[1][3])); // a row its top and bottom
-        assert_eq!((f[2][1], f[2][3]), (f[3][1], f[3][3]));
-        // One frame size; the rooms are the most of each column and row.
-        let size = |f: [f64; 4]| (f[2] - f[0], f[3] - f[1]);
-        assert!(f.iter().all(|&x| size(x) == size(f[0])));
-        assert_eq!(f[0][0], 61.0);
-        assert_eq!(f[1][0], 61.0 + 5.0 + size(f[0]).0 + 10.0 + 55.0);
-        // Everything fits in the area.
-        assert!(f[3][2] + 8.0 <= 600.0 && f[3][3] + 35.0 <= 400.0);
-        assert!(constrained(&rooms, &at, &g, [150.0, 100.0], 10.0).is_err());
-    }
-
-    #[test]
-    fn roman_numerals() {
-        assert_eq!(
-            [roman(1), roman(4), roman(9), roman(14), roman(40)],
-            ["i", "iv", "ix", "xiv", "xl"]
-        );
-    }
-}
+mod tests;
