@@ -324,6 +324,18 @@ impl Figure {
         Ok(style)
     }
 
+    /// A copy with the options alone: no curves, no point file, no title (the page's
+    /// options a panel of [`Figure::panels`] starts from).
+    pub(crate) fn panel_base(&self) -> Figure {
+        let mut base = Figure {
+            file: None,
+            curves: Vec::new(),
+            ..self.clone()
+        };
+        base.settings.retain(|s| s.name != "title");
+        base
+    }
+
     /// Fits every curve given as points (in the space of the axes: through log10 of the
     /// data on a log axis unless `fit-space` is `data`), ready to render.
     ///

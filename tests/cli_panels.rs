@@ -585,3 +585,33 @@ fn one_figure_legend_names_each_series_once() {
         stderr(&o)
     );
 }
+
+#[test]
+fn the_librarys_panels_builder_draws_what_the_cli_draws() {
+    use splinefig::{CurveStyle, Figure};
+    let points = |n: &str| {
+        let f = splinefig::read_points(root().join(data(n)), &Default::default()).unwrap();
+        f.curves[0].points_2d().unwrap()
+    };
+    let mut grid = Figure::new()
+        .size("16cmx12cm")
+        .dpi(100.0)
+        .axes(true)
+        .grid(true)
+        .title("Four quantities of one test")
+        .xlabel("time (s)")
+        .panels(2, 2)
+        .share_x(Share::Column);
+    for name in FOUR {
+        let pts = points(name);
+        grid = grid.panel(|p| p.title(name).curve(&pts, CurveStyle::default()));
+    }
+    let png = grid.render_png().unwrap();
+    let shown = std::fs::read(root().join("examples/panels_2x2.png")).unwrap();
+    assert!(
+        png == shown,
+        "Figure::panels and the README's render --panels differ"
+    );
+    let layout = grid.layout().unwrap();
+    assert_eq!(layout.frames[0][0], layout.frames[2][0]);
+}

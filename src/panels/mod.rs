@@ -35,9 +35,11 @@ use crate::style::Style;
 use crate::text::{self, TextStyle};
 use crate::view::{Aspect, Scale};
 
+mod grid;
 mod legend;
 mod share;
 mod split;
+pub use grid::FigureGrid;
 pub use legend::PanelLegend;
 pub use split::{PanelBy, split_by_series};
 
