@@ -33,7 +33,6 @@ use crate::render::OutputFormat;
 use crate::scene::{Scene, build_figure};
 use crate::style::Style;
 use crate::text::{self, TextStyle};
-use crate::view::{Aspect, Scale};
 
 mod grid;
 mod legend;
@@ -707,25 +706,6 @@ fn shift(item: &mut Item, d: [f64; 2]) {
         }
         Item::Text(t) => mv(&mut t.origin),
     }
-}
-
-/// The shared-axis scale of a style's axis `k` (0 x, 1 y).
-fn scale_of(style: &Style, k: usize) -> Scale {
-    if k == 0 {
-        style.view.xscale
-    } else {
-        style.view.yscale
-    }
-}
-
-/// A shared flat panel fills its plot: [`Aspect::Equal`] would widen each panel's window
-/// to its own scale again.
-fn fill_for_sharing(style: &mut Style) -> bool {
-    if style.view.aspect == Aspect::Fill {
-        return false;
-    }
-    style.view.aspect = Aspect::Fill;
-    true
 }
 
 #[cfg(test)]

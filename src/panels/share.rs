@@ -1,8 +1,8 @@
 //! Shared axes: which panels keep their tick labels, and the window of each group.
 
-use super::{Panel, PanelGrid, Share, fill_for_sharing, scale_of};
+use super::{Panel, PanelGrid, Share};
 use crate::style::Style;
-use crate::view::Scale;
+use crate::view::{Aspect, Scale};
 
 /// Whether each panel keeps its x and its y tick labels: a shared x axis (all, or by
 /// column) keeps them on the lowest panel of each column, a shared y axis (all, or by row)
@@ -119,6 +119,25 @@ fn extent(panel: &Panel, style: &Style, k: usize) -> Option<[f64; 2]> {
         }
     }
     range
+}
+
+/// The shared-axis scale of a style's axis `k` (0 x, 1 y).
+fn scale_of(style: &Style, k: usize) -> Scale {
+    if k == 0 {
+        style.view.xscale
+    } else {
+        style.view.yscale
+    }
+}
+
+/// A shared flat panel fills its plot: [`Aspect::Equal`] would widen each panel's window
+/// to its own scale again.
+fn fill_for_sharing(style: &mut Style) -> bool {
+    if style.view.aspect == Aspect::Fill {
+        return false;
+    }
+    style.view.aspect = Aspect::Fill;
+    true
 }
 
 #[cfg(test)]
