@@ -615,3 +615,70 @@ fn the_librarys_panels_builder_draws_what_the_cli_draws() {
     let layout = grid.layout().unwrap();
     assert_eq!(layout.frames[0][0], layout.frames[2][0]);
 }
+
+#[test]
+fn legend_figure_and_legend_panel_are_the_legends_place() {
+    let dir = tempfile::tempdir().unwrap();
+    let draw = |name: &str, legend: &[&str]| {
+        let out = dir.path().join(name);
+        let mut args = vec![
+            "render",
+            "tests/data/panels/six_groups.csv",
+            "--group",
+            "run",
+            "--panel-by",
+            "group",
+            "--svg-text",
+            "text",
+        ];
+        args.extend_from_slice(legend);
+        args.extend_from_slice(&["-o", out.to_str().unwrap()]);
+        ok(&run(&args));
+        std::fs::read_to_string(&out).unwrap()
+    };
+    // The spelling, with a space or an `=`, draws what --panel-legend draws.
+    let spelled = draw("a.svg", &["--legend", "figure"]);
+    assert_eq!(spelled, draw("b.svg", &["--legend=figure"]));
+    assert_eq!(
+        spelled,
+        draw("c.svg", &["--legend", "--panel-legend", "figure"])
+    );
+    assert_eq!(spelled.matches(">run3<").count(), 2, "title and one legend");
+    // --legend panel: a legend in each panel, the switch as it always was.
+    let per_panel = draw("d.svg", &["--legend", "panel"]);
+    assert_eq!(per_panel, draw("e.svg", &["--legend"]));
+    assert_ne!(per_panel, spelled);
+    // A point file after --legend is still a point file.
+    let o = run(&[
+        "render",
+        "--legend",
+        "examples/seed.csv",
+        "-o",
+        dir.path().join("one.png").to_str().unwrap(),
+    ]);
+    ok(&o);
+    // One plot has no figure legend: the panel flags' error, naming the spelling.
+    let o = run(&[
+        "render",
+        "examples/seed.csv",
+        "--legend",
+        "figure",
+        "-o",
+        dir.path().join("two.png").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--legend figure"), "{}", stderr(&o));
+    // A point file named `figure` beside the word: the word wins, and a note says how to
+    // name the file.
+    std::fs::copy(root().join("examples/seed.csv"), dir.path().join("figure")).unwrap();
+    std::fs::copy(root().join("examples/data.csv"), dir.path().join("b.csv")).unwrap();
+    let o = run_in(
+        dir.path(),
+        &[
+            "render", "b.csv", "b.csv", "--legend", "figure", "-o", "f.png",
+        ],
+        None,
+    );
+    ok(&o);
+    assert!(stderr(&o).contains("write ./figure"), "{}", stderr(&o));
+}

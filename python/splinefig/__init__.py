@@ -538,6 +538,7 @@ class Figure:
         labels: str = "a",
         order: str = "row",
         gap: float = 0.0,
+        legend: str = "panel",
         squeeze: bool = True,
     ) -> Any:
         """Makes the figure a grid of ``nrows`` x ``ncols`` panels, as matplotlib's
@@ -547,8 +548,10 @@ class Figure:
         the whole figure's. ``sharex``/``sharey``: ``True`` or ``"all"``, ``"row"``,
         ``"col"``/``"column"``, ``False`` or ``"none"`` (one window per group, tick labels
         on the outer panels); ``labels``: ``"a"``, ``"A"``, ``"i"`` or ``"none"`` (the
-        panels' letters); ``gap``: pixels between cells. Frames line up in rows and
-        columns, as the CLI's ``render --panels`` draws them."""
+        panels' letters); ``gap``: pixels between cells; ``legend``: ``"panel"`` (each
+        panel's own, where ``legend=True`` asks for one) or ``"figure"`` (one legend below
+        the panels, each series name once: the CLI's ``--legend figure``). Frames line up
+        in rows and columns, as the CLI's ``render --panels`` draws them."""
         def share(v: Union[bool, str], name: str) -> str:
             if v is True:
                 return "all"
@@ -561,8 +564,10 @@ class Figure:
         rows, cols = int(nrows), int(ncols)
         if rows < 1 or cols < 1:
             raise OptionError(f"subplots({nrows}, {ncols}): a grid needs a row and a column")
+        if legend not in ("panel", "figure"):
+            raise OptionError(f"legend={legend!r}: 'panel' or 'figure'")
         self._grid = (rows, cols, share(sharex, "sharex"), share(sharey, "sharey"),
-                      str(labels), str(order), float(gap))
+                      str(labels), str(order), float(gap), str(legend))
         self._panels = [Panel(self) for _ in range(rows * cols)]
         if squeeze and rows * cols == 1:
             return self._panels[0]

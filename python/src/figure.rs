@@ -175,17 +175,18 @@ fn render<'py>(
 
 /// Draws panels as one figure: each panel described as [`render`]'s arguments are, the
 /// page (size, dpi, fonts, `--title`) by its settings, the grid as (rows, cols, share_x,
-/// share_y, labels, order, gap in pixels) with shares `none|all|row|column`, labels
-/// `a|A|i|none`, order `row|column`. Returns the bytes and what was said.
+/// share_y, labels, order, gap in pixels, legend) with shares `none|all|row|column`, labels
+/// `a|A|i|none`, order `row|column`, legend `panel|figure`. Returns the bytes and what was
+/// said.
 #[pyfunction]
 fn render_panels<'py>(
     py: Python<'py>,
     panels: Vec<SpecIn<'py>>,
     page: Vec<(String, String)>,
-    grid: (usize, usize, String, String, String, String, f64),
+    grid: (usize, usize, String, String, String, String, f64, String),
     format: &str,
 ) -> PyResult<Rendered<'py>> {
-    use splinefig::panels::{Panel, PanelGrid, PanelLabels, PanelOrder, Share};
+    use splinefig::panels::{Panel, PanelGrid, PanelLabels, PanelLegend, PanelOrder, Share};
     let format = format_of(format)?;
     let share = |s: &str| match s {
         "none" => Ok(Share::None),
@@ -196,7 +197,7 @@ fn render_panels<'py>(
             "share \"{o}\" is not none, all, row or column"
         ))),
     };
-    let (rows, cols, sx, sy, labels, order, gap) = grid;
+    let (rows, cols, sx, sy, labels, order, gap, legend) = grid;
     if rows == 0 || cols == 0 || rows * cols > splinefig::panels::MAX_PANELS {
         return Err(OptionError::new_err(format!(
             "subplots({rows}, {cols}): a grid has 1 to {} cells",
@@ -227,6 +228,15 @@ fn render_panels<'py>(
         }
     };
     g.gap = gap;
+    g.legend = match legend.as_str() {
+        "panel" => PanelLegend::Panel,
+        "figure" => PanelLegend::Figure,
+        o => {
+            return Err(OptionError::new_err(format!(
+                "legend \"{o}\" is not panel or figure"
+            )));
+        }
+    };
     let specs = panels
         .into_iter()
         .map(spec_of)

@@ -79,3 +79,18 @@ def test_a_style_files_panel_section_sets_one_panel(tmp_path):
     c.curve([[0, 0], [1, 1], [2, 0]])
     d.curve([[0, 1], [1, 0], [2, 1]]).set_title("second")
     assert fig.to_png() == plain.to_png()
+
+
+def test_one_figure_legend_as_the_clis_legend_figure(tmp_path):
+    def draw(**grid):
+        fig = splinefig.Figure(size="16cmx8cm", dpi=80, axes=True, legend=True,
+                               svg_text="text")
+        for panel, k in zip(fig.subplots(1, 2, sharey=True, **grid), (1, 2)):
+            points = splinefig.read(DATA / f"{FOUR[k]}.csv")[0].points
+            panel.curve(points, label="measured").curve(points * [1, 0.5], label="model")
+        return fig.to_svg()
+    # One legend below the panels, each name once; the default: a legend per panel.
+    assert draw(legend="figure").count(b">measured<") == 1
+    assert draw().count(b">measured<") == 2
+    with pytest.raises(splinefig.OptionError, match="legend='corner'"):
+        splinefig.Figure().subplots(1, 2, legend="corner")

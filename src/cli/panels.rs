@@ -81,6 +81,59 @@ impl PanelArgs {
     }
 }
 
+/// The spelling of the legend's place, `--legend figure` and `--legend panel`
+/// (also `--legend=figure`), in the `render` and `batch` arguments: `--legend` itself is a
+/// switch, so the word after it is taken as the place before clap reads it, as
+/// `--legend --panel-legend WORD`. Arguments after `--` are left alone. A point file named
+/// `figure` or `panel` beside such a word is said in a note (write `./figure` for it).
+pub(super) fn legend_words(args: Vec<std::ffi::OsString>) -> Vec<std::ffi::OsString> {
+    const WORDS: [&str; 2] = ["figure", "panel"];
+    let command = args.get(1).and_then(|a| a.to_str());
+    if !matches!(command, Some("render" | "batch")) {
+        return args;
+    }
+    let mut out = Vec::with_capacity(args.len() + 1);
+    let mut rest = args.into_iter().peekable();
+    let place = |word: &str, out: &mut Vec<std::ffi::OsString>| {
+        if std::path::Path::new(word).exists() {
+            say!(
+                "note: `--legend {word}` is read as the legend's place (--panel-legend {word}); write ./{word} for the point file named {word}"
+            );
+        }
+        out.push("--legend".into());
+        out.push(format!("--panel-legend={word}").into());
+    };
+    while let Some(a) = rest.next() {
+        let word = match a.to_str() {
+            Some("--") => {
+                out.push(a);
+                out.extend(rest.by_ref());
+                break;
+            }
+            Some("--legend") => rest
+                .peek()
+                .and_then(|n| n.to_str())
+                .filter(|w| WORDS.contains(w))
+                .map(str::to_string),
+            Some(s) => s
+                .strip_prefix("--legend=")
+                .filter(|w| WORDS.contains(w))
+                .map(str::to_string),
+            None => None,
+        };
+        match word {
+            Some(w) => {
+                if a.to_str() == Some("--legend") {
+                    rest.next();
+                }
+                place(&w, &mut out);
+            }
+            None => out.push(a),
+        }
+    }
+    out
+}
+
 /// True when `render` draws panels: more than one file, or `--panels`.
 pub(super) fn wanted(args: &RenderArgs) -> bool {
     !args.more.is_empty() || args.panel.panels.is_some() || args.panel.panel_by.is_some()
@@ -90,7 +143,7 @@ pub(super) fn wanted(args: &RenderArgs) -> bool {
 pub(super) fn refuse_lone_flags(args: &RenderArgs) -> Result<(), UsageError> {
     if args.panel.any_given() {
         return Err(UsageError(
-            "the panel flags (--share-x, --panel-labels...) need --panels ROWSxCOLS or more than one point file"
+            "the panel flags (--share-x, --panel-labels, --legend figure...) need --panels ROWSxCOLS or more than one point file"
                 .into(),
         ));
     }

@@ -38,6 +38,7 @@ where
     T: Into<std::ffi::OsString> + Clone,
 {
     let args: Vec<std::ffi::OsString> = args.into_iter().map(Into::into).collect();
+    let args = super::panels::legend_words(args);
     let _ = STDOUT_CLOSED.set(crate::util::output::check_stdout_open().is_err());
     let cli = match <Cli as clap::Parser>::try_parse_from(&args) {
         Ok(cli) => cli,

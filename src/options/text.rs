@@ -197,7 +197,7 @@ pub(super) const OPTIONS: [OptionDef; 19] = [
         value_name: None,
         default: Some("false"),
         example: "",
-        help: "A legend of the curves (names from --name/--names or `# name:` lines, else \"curve N\"; none for a lone unnamed series)",
+        help: "A legend of the curves (names from --name/--names or `# name:` lines, else \"curve N\"; none for a lone unnamed series); in a panel figure `--legend figure` draws one legend below the panels and `--legend panel` one per panel",
         choices: &[],
         conflicts: &[],
         hyphen_values: false,
