@@ -29,6 +29,8 @@ mod cli_hardening_suites;
 mod cli_layout;
 #[path = "cli_panels.rs"]
 mod cli_panels;
+#[path = "cli_panels_sheets.rs"]
+mod cli_panels_sheets;
 #[path = "cli_reader.rs"]
 mod cli_reader;
 #[path = "cli_reader4.rs"]

@@ -539,6 +539,7 @@ class Figure:
         order: str = "row",
         gap: float = 0.0,
         legend: str = "panel",
+        label_weight: str = "bold",
         squeeze: bool = True,
     ) -> Any:
         """Makes the figure a grid of ``nrows`` x ``ncols`` panels, as matplotlib's
@@ -551,7 +552,8 @@ class Figure:
         panels' letters); ``gap``: pixels between cells; ``legend``: ``"panel"`` (each
         panel's own, where ``legend=True`` asks for one) or ``"figure"`` (one legend below
         the panels, each series name once: the CLI's ``--legend figure``). Frames line up
-        in rows and columns, as the CLI's ``render --panels`` draws them."""
+        in rows and columns, as the CLI's ``render --panels`` draws them;
+        ``label_weight``: ``"bold"`` or ``"normal"`` letters."""
         def share(v: Union[bool, str], name: str) -> str:
             if v is True:
                 return "all"
@@ -566,8 +568,10 @@ class Figure:
             raise OptionError(f"subplots({nrows}, {ncols}): a grid needs a row and a column")
         if legend not in ("panel", "figure"):
             raise OptionError(f"legend={legend!r}: 'panel' or 'figure'")
+        if label_weight not in ("bold", "normal"):
+            raise OptionError(f"label_weight={label_weight!r}: 'bold' or 'normal'")
         self._grid = (rows, cols, share(sharex, "sharex"), share(sharey, "sharey"),
-                      str(labels), str(order), float(gap), str(legend))
+                      str(labels), str(order), float(gap), str(legend), str(label_weight))
         self._panels = [Panel(self) for _ in range(rows * cols)]
         if squeeze and rows * cols == 1:
             return self._panels[0]

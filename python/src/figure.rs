@@ -175,15 +175,26 @@ fn render<'py>(
 
 /// Draws panels as one figure: each panel described as [`render`]'s arguments are, the
 /// page (size, dpi, fonts, `--title`) by its settings, the grid as (rows, cols, share_x,
-/// share_y, labels, order, gap in pixels, legend) with shares `none|all|row|column`, labels
-/// `a|A|i|none`, order `row|column`, legend `panel|figure`. Returns the bytes and what was
+/// share_y, labels, order, gap in pixels, legend, label weight) with shares
+/// `none|all|row|column`, labels `a|A|i|none`, order `row|column`, legend `panel|figure`,
+/// weight `bold|normal`. Returns the bytes and what was
 /// said.
 #[pyfunction]
 fn render_panels<'py>(
     py: Python<'py>,
     panels: Vec<SpecIn<'py>>,
     page: Vec<(String, String)>,
-    grid: (usize, usize, String, String, String, String, f64, String),
+    grid: (
+        usize,
+        usize,
+        String,
+        String,
+        String,
+        String,
+        f64,
+        String,
+        String,
+    ),
     format: &str,
 ) -> PyResult<Rendered<'py>> {
     use splinefig::panels::{Panel, PanelGrid, PanelLabels, PanelLegend, PanelOrder, Share};
@@ -197,7 +208,7 @@ fn render_panels<'py>(
             "share \"{o}\" is not none, all, row or column"
         ))),
     };
-    let (rows, cols, sx, sy, labels, order, gap, legend) = grid;
+    let (rows, cols, sx, sy, labels, order, gap, legend, weight) = grid;
     if rows == 0 || cols == 0 || rows * cols > splinefig::panels::MAX_PANELS {
         return Err(OptionError::new_err(format!(
             "subplots({rows}, {cols}): a grid has 1 to {} cells",
@@ -228,6 +239,15 @@ fn render_panels<'py>(
         }
     };
     g.gap = gap;
+    g.label_weight = match weight.as_str() {
+        "bold" => splinefig::panels::LabelWeight::Bold,
+        "normal" => splinefig::panels::LabelWeight::Normal,
+        o => {
+            return Err(OptionError::new_err(format!(
+                "label_weight \"{o}\" is not bold or normal"
+            )));
+        }
+    };
     g.legend = match legend.as_str() {
         "panel" => PanelLegend::Panel,
         "figure" => PanelLegend::Figure,

@@ -8,6 +8,7 @@
 
 pub mod manifest;
 mod outputs;
+pub mod sheets;
 
 pub use outputs::{SOURCE_KEY, remove_stale_temporaries};
 use outputs::{modified, readable_output, recorded_source, refuse_special_output};
@@ -132,6 +133,23 @@ pub struct Entry {
     /// (`note: ...`, what a line was taken for), as `render` prints them.
     #[serde(default)]
     pub warnings: Vec<String>,
+}
+
+impl Entry {
+    /// The entry of a job that failed (or has not run yet) for `why`.
+    fn failed(input: &Path, relative: &str, output: &Path, why: Option<String>) -> Entry {
+        Entry {
+            input: input.display().to_string(),
+            relative: relative.to_string(),
+            output: output.display().to_string(),
+            status: Status::Failed,
+            error: why,
+            sha256: None,
+            source_sha256: None,
+            ms: 0.0,
+            warnings: Vec::new(),
+        }
+    }
 }
 
 /// How to run a batch.
@@ -382,17 +400,7 @@ fn sha256_hex(bytes: &[u8]) -> String {
 
 fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
     let start = Instant::now();
-    let mut entry = Entry {
-        input: job.input.display().to_string(),
-        relative: job.relative.clone(),
-        output: job.output.display().to_string(),
-        status: Status::Failed,
-        error: None,
-        sha256: None,
-        source_sha256: None,
-        ms: 0.0,
-        warnings: Vec::new(),
-    };
+    let mut entry = Entry::failed(&job.input, &job.relative, &job.output, None);
     let mut said: Vec<String> = Vec::new();
     // Make's rule first (an output older than its input or style file is out of date; file
     // times are coarse, so one written in the same tick counts as newer), then what the
@@ -432,38 +440,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
             said.extend(list.routine.iter().map(|n| format!("note: {n}")));
         }
         let png = encode(&list, opts.format, &[(SOURCE_KEY, &source)], None)?;
-        if let Some(dir) = job.output.parent() {
-            if let Some(root) = &opts.out_dir
-                && !output::is_inside(dir, root)
-            {
-                return Err(Error::Output {
-                    path: job.output.clone(),
-                    source: std::io::Error::new(
-                        std::io::ErrorKind::PermissionDenied,
-                        format!(
-                            "a folder link leads outside {}: refusing to write through it",
-                            root.display()
-                        ),
-                    ),
-                });
-            }
-            std::fs::create_dir_all(dir).map_err(|source| Error::Output {
-                path: dir.to_path_buf(),
-                source,
-            })?;
-        }
-        match &opts.out_dir {
-            Some(root) => {
-                if output::write_within(root, &job.output, &png)? {
-                    said.push(format!(
-                        "note: {} was a link to a file outside {}: the link was replaced by the figure, the file it led to is untouched",
-                        job.output.display(),
-                        root.display()
-                    ));
-                }
-            }
-            None => output::write_atomic(&job.output, &png)?,
-        }
+        write_figure(&job.output, &png, opts, &mut said)?;
         Ok((sha256_hex(&png), source, true))
     })();
     match result {
@@ -481,6 +458,50 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
     entry.warnings = said;
     entry.ms = start.elapsed().as_secs_f64() * 1e3;
     entry
+}
+
+/// Writes a figure to `output` atomically, inside [`BatchOptions::out_dir`] when one is set:
+/// a folder link leading outside is refused, and a link to a file outside is replaced by
+/// the figure (said in `said`; the linked file is untouched).
+fn write_figure(
+    output: &Path,
+    png: &[u8],
+    opts: &BatchOptions,
+    said: &mut Vec<String>,
+) -> Result<()> {
+    if let Some(dir) = output.parent() {
+        if let Some(root) = &opts.out_dir
+            && !output::is_inside(dir, root)
+        {
+            return Err(Error::Output {
+                path: output.to_path_buf(),
+                source: std::io::Error::new(
+                    std::io::ErrorKind::PermissionDenied,
+                    format!(
+                        "a folder link leads outside {}: refusing to write through it",
+                        root.display()
+                    ),
+                ),
+            });
+        }
+        std::fs::create_dir_all(dir).map_err(|source| Error::Output {
+            path: dir.to_path_buf(),
+            source,
+        })?;
+    }
+    match &opts.out_dir {
+        Some(root) => {
+            if output::write_within(root, output, png)? {
+                said.push(format!(
+                        "note: {} was a link to a file outside {}: the link was replaced by the figure, the file it led to is untouched",
+                        output.display(),
+                        root.display()
+                    ));
+            }
+        }
+        None => output::write_atomic(output, png)?,
+    }
+    Ok(())
 }
 
 /// The data window shared by all inputs: the union of every curve's exact extent along
@@ -597,14 +618,7 @@ pub fn run_each(
     cancel: &AtomicBool,
 ) -> Result<()> {
     opts.style.validate()?;
-    let mut builder = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = opts.jobs {
-        builder = builder.num_threads(n);
-    }
-    let pool = builder.build().map_err(|e| {
-        Error::InvalidOption(format!("cannot start {:?} worker threads: {e}", opts.jobs))
-    })?;
-    pool.install(|| {
+    pool(opts)?.install(|| {
         let mut style = opts.style.clone();
         if opts.shared_axes
             && let Some((x, y)) = shared_limits(jobs, opts)
@@ -614,23 +628,29 @@ pub fn run_each(
         }
         jobs.par_iter().enumerate().for_each(|(index, job)| {
             let entry = if cancel.load(Ordering::Relaxed) {
-                Entry {
-                    input: job.input.display().to_string(),
-                    relative: job.relative.clone(),
-                    output: job.output.display().to_string(),
-                    status: Status::Failed,
-                    error: Some("interrupted before rendering".into()),
-                    sha256: None,
-                    source_sha256: None,
-                    ms: 0.0,
-                    warnings: Vec::new(),
-                }
+                Entry::failed(
+                    &job.input,
+                    &job.relative,
+                    &job.output,
+                    Some("interrupted before rendering".into()),
+                )
             } else {
                 render_job(job, opts, &style)
             };
             each(index, entry);
         });
         Ok(())
+    })
+}
+
+/// The batch's thread pool: `opts.jobs` threads, or one per core.
+fn pool(opts: &BatchOptions) -> Result<rayon::ThreadPool> {
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = opts.jobs {
+        builder = builder.num_threads(n);
+    }
+    builder.build().map_err(|e| {
+        Error::InvalidOption(format!("cannot start {:?} worker threads: {e}", opts.jobs))
     })
 }
 

@@ -7,17 +7,19 @@ use std::path::{Path, PathBuf};
 
 use super::run::{ExitOne, Quiet, install_signal_handler};
 
-/// Every file the batch reads, as an input that no output (a figure, the manifest) may
-/// replace; a manifest named like one of the batch's figures is refused.
+/// Every file the batch reads (`files`), as an input that no output (a figure, the
+/// manifest) may replace; a manifest named like one of the batch's figures (`jobs`) is
+/// refused.
 pub fn batch_inputs(
     args: &super::BatchArgs,
+    files: &[crate::batch::Job],
     jobs: &[crate::batch::Job],
     options: &crate::batch::BatchOptions,
 ) -> anyhow::Result<crate::util::output::Inputs> {
     // Every file the batch reads is an input that no output (a figure, the manifest) may
-    // replace.
+    // replace; `jobs` are the figures (a file each, or a contact sheet each).
     let mut inputs = crate::util::output::Inputs::new();
-    for j in jobs {
+    for j in files {
         inputs.add(&j.input);
     }
     for f in [
@@ -54,12 +56,12 @@ pub fn batch_inputs(
 }
 
 /// The batch's progress bar at a terminal.
-pub fn progress_bar(total: usize) -> indicatif::ProgressBar {
+pub fn progress_bar(total: usize, unit: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(total as u64);
     bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos}/{len} files, {per_sec}, ETA {eta} {msg}",
-        )
+        indicatif::ProgressStyle::with_template(&format!(
+            "{{bar:40}} {{pos}}/{{len}} {unit}, {{per_sec}}, ETA {{eta}} {{msg}}"
+        ))
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     bar
@@ -142,15 +144,40 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
     if let Some((k, n)) = args.shard {
         jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
     }
-    options.inputs = batch_inputs(args, &jobs, &options)?;
-    remove_stale_temporaries(args, &jobs);
+    // Contact sheets: a figure per folder (or per page of one), each listed as a job whose
+    // input is the folder.
+    let sheets = match super::panels::contact_sheets(
+        &args.panel,
+        args.shard.is_some(),
+        options.style.dpi,
+    )? {
+        Some((fixed, grid)) => {
+            let sheets = batch::sheets::plan_sheets(&jobs, fixed, &args.out_dir, args.format)?;
+            Some((sheets, grid))
+        }
+        None => None,
+    };
+    let figures: Vec<batch::Job> = match &sheets {
+        Some((sheets, _)) => sheets
+            .iter()
+            .map(|s| batch::Job {
+                input: s.folder.clone(),
+                relative: s.relative.clone(),
+                output: s.output.clone(),
+            })
+            .collect(),
+        None => jobs.clone(),
+    };
+    options.inputs = batch_inputs(args, &jobs, &figures, &options)?;
+    remove_stale_temporaries(args, &figures);
+    let unit = if sheets.is_some() { "sheets" } else { "files" };
     let cancel = Arc::new(AtomicBool::new(false));
     // Ctrl-C, and the SIGTERM a scheduler sends (scancel, a time limit): finish the files
     // being written (atomically), start no more, write the manifest.
     install_signal_handler(Some(Arc::clone(&cancel)));
-    let total = jobs.len();
+    let total = figures.len();
     let done = AtomicUsize::new(0);
-    let bar = (!args.quiet && std::io::stderr().is_terminal()).then(|| progress_bar(total));
+    let bar = (!args.quiet && std::io::stderr().is_terminal()).then(|| progress_bar(total, unit));
     let step = (total / 10).max(1);
     let progress = || {
         let n = done.fetch_add(1, Ordering::Relaxed) + 1;
@@ -158,7 +185,7 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
             Some(bar) => bar.inc(1),
             // Plain lines for logs: every tenth of the batch.
             None if !args.quiet && (n.is_multiple_of(step) || n == total) => {
-                say!("batch: {n}/{total} files");
+                say!("batch: {n}/{total} {unit}");
             }
             None => {}
         }
@@ -198,7 +225,10 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
             t.failures.push((index, entry.input, why));
         }
     };
-    batch::run_each(&jobs, &options, &each, &cancel)?;
+    match &sheets {
+        Some((sheets, grid)) => batch::sheets::run_sheets(sheets, grid, &options, &each, &cancel)?,
+        None => batch::run_each(&jobs, &options, &each, &cancel)?,
+    }
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }

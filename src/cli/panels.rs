@@ -9,7 +9,8 @@ use clap::Args;
 use super::UsageError;
 use super::render::RenderArgs;
 use crate::panels::{
-    Panel, PanelBy, PanelGrid, PanelLabels, PanelLegend, PanelOrder, Share, split_by_series,
+    LabelWeight, Panel, PanelBy, PanelGrid, PanelLabels, PanelLegend, PanelOrder, Share,
+    split_by_series,
 };
 use crate::style::Length;
 use crate::util::escape::escape_controls;
@@ -55,6 +56,11 @@ pub struct PanelArgs {
     #[arg(long, value_enum, value_name = "LETTERS", default_value_t = PanelLabels::Lower, help_heading = "Panels")]
     pub panel_labels: PanelLabels,
 
+    /// The letters' weight: bold (as journals letter panels) or the weight of the other
+    /// text.
+    #[arg(long, value_enum, value_name = "WEIGHT", default_value_t = LabelWeight::Bold, help_heading = "Panels")]
+    pub panel_label_weight: LabelWeight,
+
     /// Each panel's title, in panel order, separated by commas (default: the file's name;
     /// an empty one leaves the panel untitled). --title titles the whole figure.
     #[arg(
@@ -67,6 +73,18 @@ pub struct PanelArgs {
 }
 
 impl PanelArgs {
+    /// Sets `grid`'s order, sharing, letters, legend and gap (`dpi` turns the gap into
+    /// pixels) from the flags.
+    fn set_grid(&self, grid: &mut PanelGrid, dpi: f64) {
+        grid.order = self.panel_order;
+        grid.share_x = self.share_x;
+        grid.share_y = self.share_y;
+        grid.labels = self.panel_labels;
+        grid.label_weight = self.panel_label_weight;
+        grid.legend = self.panel_legend;
+        grid.gap = self.panel_gap.map_or(0.0, |g| g.to_px(dpi));
+    }
+
     /// True when a panel flag other than the defaults was given.
     fn any_given(&self) -> bool {
         self.panels.is_some()
@@ -77,6 +95,7 @@ impl PanelArgs {
             || self.panel_gap.is_some()
             || self.panel_labels != PanelLabels::Lower
             || self.panel_legend != PanelLegend::Panel
+            || self.panel_label_weight != LabelWeight::Bold
             || self.panel_titles.is_some()
     }
 }
@@ -148,6 +167,53 @@ pub(super) fn refuse_lone_flags(args: &RenderArgs) -> Result<(), UsageError> {
         ));
     }
     Ok(())
+}
+
+/// What `batch` makes of the panel flags: `None` (one figure per file) without
+/// `--panel-by file` or `--panels`, where the other panel flags are an error; else contact
+/// sheets, with the grid `--panels` fixes (if any) and the sharing, letters, order, legend
+/// and gap every sheet takes (`dpi` turns `--panel-gap` into pixels).
+#[allow(clippy::type_complexity)]
+pub(super) fn contact_sheets(
+    args: &PanelArgs,
+    sharded: bool,
+    dpi: f64,
+) -> Result<Option<(Option<(usize, usize)>, PanelGrid)>, UsageError> {
+    let sheets = match args.panel_by {
+        Some(PanelBy::File) => true,
+        Some(by @ (PanelBy::Series | PanelBy::Group)) => {
+            let what = if by == PanelBy::Group {
+                "group"
+            } else {
+                "series"
+            };
+            return Err(UsageError(format!(
+                "batch --panel-by {what} is not built: batch --panel-by file draws each folder's files as one contact sheet, and render FILE --panel-by {what} draws one file's {what} as panels"
+            )));
+        }
+        None => args.panels.is_some(),
+    };
+    if !sheets {
+        if args.any_given() {
+            return Err(UsageError(
+                "the panel flags (--share-x, --panel-labels, --legend figure...) of batch need --panel-by file: one contact sheet of the files of each folder".into(),
+            ));
+        }
+        return Ok(None);
+    }
+    if args.panel_titles.is_some() {
+        return Err(UsageError(
+            "--panel-titles does not go with batch --panel-by file: each panel of a contact sheet is titled with its file's name".into(),
+        ));
+    }
+    if sharded {
+        return Err(UsageError(
+            "--shard does not go with --panel-by file: a contact sheet draws a whole folder, and shards split its files".into(),
+        ));
+    }
+    let mut grid = PanelGrid::new(1, 1);
+    args.set_grid(&mut grid, dpi);
+    Ok(Some((args.panels.as_ref().map(|g| (g.rows, g.cols)), grid)))
 }
 
 /// One panel's points, the title it takes by default, and its colour when it is one series
@@ -306,12 +372,7 @@ pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Res
         PanelBy::Group => "groups",
     };
     let mut grid = grid_for(args, sources.len(), what)?;
-    grid.order = args.panel.panel_order;
-    grid.share_x = args.panel.share_x;
-    grid.share_y = args.panel.share_y;
-    grid.labels = args.panel.panel_labels;
-    grid.legend = args.panel.panel_legend;
-    grid.gap = args.panel.panel_gap.map_or(0.0, |g| g.to_px(page.dpi));
+    args.panel.set_grid(&mut grid, page.dpi);
     let print = |n: crate::Notice<'_>| super::render::say_notice(n, args.quiet, fit_args.verbose);
     let sections = panel_sections(args, sources.len())?;
     let mut panels = Vec::with_capacity(sources.len());

@@ -105,6 +105,11 @@ pub struct BatchArgs {
 
     #[command(flatten)]
     pub style: StyleArgs,
+
+    /// Contact sheets (`--panel-by file`): the files of each folder as the panels of one
+    /// figure.
+    #[command(flatten)]
+    pub panel: super::panels::PanelArgs,
 }
 
 /// `merge-manifests`: the manifests of `batch --shard K/N` joined into one.

@@ -75,6 +75,12 @@ impl FigureGrid {
         self
     }
 
+    /// The letters' weight (bold by default).
+    pub fn label_weight(mut self, weight: super::LabelWeight) -> FigureGrid {
+        self.grid.label_weight = weight;
+        self
+    }
+
     /// The order the panels fill the cells in.
     pub fn order(mut self, order: PanelOrder) -> FigureGrid {
         self.grid.order = order;

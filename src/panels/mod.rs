@@ -119,6 +119,17 @@ impl PanelLabels {
     }
 }
 
+/// The weight of the panels' letters.
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LabelWeight {
+    /// Bold (the embedded DejaVu Sans Bold), as journals letter panels.
+    #[default]
+    Bold,
+    /// The weight of the other text.
+    Normal,
+}
+
 /// `n` in lowercase Roman numerals.
 fn roman(mut n: usize) -> String {
     const PARTS: [(usize, &str); 13] = [
@@ -174,6 +185,11 @@ pub struct PanelGrid {
     pub gap: f64,
     /// The panels' letters.
     pub labels: PanelLabels,
+    /// The place of the first panel's letter: 0 letters the panels (a), (b), ...; 3
+    /// starts at (d), as the second sheet of a contact sheet of three panels a sheet does.
+    pub first_label: usize,
+    /// The letters' weight.
+    pub label_weight: LabelWeight,
     /// The figure's title, above every panel.
     pub title: Option<String>,
     /// A legend per panel, or one for the figure.
@@ -192,6 +208,8 @@ impl PanelGrid {
             share_y: Share::None,
             gap: 0.0,
             labels: PanelLabels::Lower,
+            first_label: 0,
+            label_weight: LabelWeight::Bold,
             title: None,
             legend: PanelLegend::Panel,
         }
@@ -360,14 +378,19 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
     for (i, (scene, s)) in scenes.iter().zip(&styles).enumerate() {
         let list = display_list(scene, s)?;
         let origin = [cells_at[i].0[0], title_h + cells_at[i].0[1]];
-        let name = grid.labels.label(i).unwrap_or_else(|| format!("{}", i + 1));
+        let k = i + grid.first_label;
+        let name = grid.labels.label(k).unwrap_or_else(|| format!("{}", k + 1));
         said.take(&name, &list);
         let start = items.len();
         items.extend(placed(list, origin, &name)?);
         let f = scene.plot;
-        if let Some(label) = grid.labels.label(i) {
+        if let Some(label) = grid.labels.label(k) {
+            let shaped = match grid.label_weight {
+                LabelWeight::Bold => ts.shape_bold(&label, font),
+                LabelWeight::Normal => ts.shape_plain(&label, font),
+            };
             items.push(text_at(
-                ts.shape(&label, font),
+                shaped,
                 [origin[0] + page.view.margin, origin[1] + f[1] - 0.4 * font],
                 Anchor::BottomLeft,
                 false,

@@ -345,6 +345,20 @@ impl TextStyle {
         )
     }
 
+    /// Lays out `text` as it is (no markup) in bold at `size` pixels per em: DejaVu Sans
+    /// Bold for the characters it has, the other fonts for the rest.
+    pub fn shape_bold(&self, text: &str, size: f64) -> ShapedText {
+        self.shape_pieces(
+            &[markup::Piece {
+                text: text.to_string(),
+                level: markup::Level::Base,
+                italic: false,
+                bold: true,
+            }],
+            size,
+        )
+    }
+
     fn shape_pieces(&self, pieces: &[markup::Piece], size: f64) -> ShapedText {
         let mut out = ShapedText {
             glyphs: Vec::new(),
