@@ -129,6 +129,9 @@ pub enum Notice<'a> {
     Routine(&'a str),
 }
 
+/// A style file's path and its `[panel.N]` sections (each a panel number and its keys).
+type PanelSections = (std::path::PathBuf, Vec<(usize, Vec<Setting>)>);
+
 /// A figure under construction: curves and options, drawn when it is rendered.
 ///
 /// Options are those of `splinefig render`, by their flag names without `--`
@@ -154,6 +157,9 @@ pub enum Notice<'a> {
 pub struct Figure {
     style: Option<Style>,
     file_settings: Vec<Setting>,
+    /// The style file's `[panel.N]` sections and the file's path: each applies to one
+    /// panel of [`Figure::panels`]; a figure of one plot warns that they are unused.
+    panel_sections: Option<PanelSections>,
     settings: Vec<Setting>,
     fit: FitOptions,
     file: Option<PointFile>,
@@ -205,13 +211,18 @@ impl Figure {
     }
 
     /// Takes the options of a style file (TOML, `splinefig style --default` writes one);
-    /// options set with [`Figure::set`] win over them.
+    /// options set with [`Figure::set`] win over them. Its `[panel.N]` sections set the
+    /// options of panel N of [`Figure::panels`] (over the page's options, under the
+    /// panel's own); a figure of one plot draws without them and warns.
     ///
     /// # Errors
     /// [`Error::Io`] or [`Error::Parse`] for a file that cannot be read or a key that is
     /// not an option, naming the line.
     pub fn style_file(mut self, path: impl AsRef<Path>) -> Result<Figure> {
-        self.file_settings = StyleFile::read(path.as_ref())?.settings;
+        let file = StyleFile::read(path.as_ref())?;
+        self.file_settings = file.settings;
+        self.panel_sections =
+            (!file.panels.is_empty()).then(|| (path.as_ref().to_path_buf(), file.panels));
         Ok(self)
     }
 
@@ -326,14 +337,51 @@ impl Figure {
 
     /// A copy with the options alone: no curves, no point file, no title (the page's
     /// options a panel of [`Figure::panels`] starts from).
-    pub(crate) fn panel_base(&self) -> Figure {
+    /// The start of panel `number` (1-based) of this page: its options without its title
+    /// or curves, with the style file's `[panel.N]` section of that panel after them.
+    pub(crate) fn panel_base(&self, number: usize) -> Figure {
         let mut base = Figure {
             file: None,
             curves: Vec::new(),
             ..self.clone()
         };
         base.settings.retain(|s| s.name != "title");
-        base
+        base.panel_section(number)
+    }
+
+    /// This figure as panel `number` (1-based) of a panel figure: the style file's
+    /// `[panel.N]` section of that panel applies after the options set so far, and the
+    /// other sections are forgotten (no warning that they are unused).
+    /// [`FigureGrid::panel`](crate::panels::FigureGrid::panel) does this for each panel.
+    pub fn panel_section(mut self, number: usize) -> Figure {
+        if let Some((_, sections)) = self.panel_sections.take()
+            && let Some((_, keys)) = sections.into_iter().find(|(n, _)| *n == number)
+        {
+            self.settings.extend(keys);
+        }
+        self
+    }
+
+    /// The warning of a figure of one plot whose style file has `[panel.N]` sections.
+    fn unused_sections(&self) -> Option<crate::error::Warning> {
+        let (path, sections) = self.panel_sections.as_ref()?;
+        // The origin of a section's key: `FILE:LINE: [panel.N] key K`.
+        let line = sections
+            .iter()
+            .flat_map(|(_, keys)| keys.first())
+            .filter_map(|k| {
+                let (at, _) = k.origin.split_once(": [panel.")?;
+                at.rsplit_once(':')?.1.parse::<usize>().ok()
+            })
+            .min()
+            .unwrap_or(1);
+        Some(crate::error::Warning {
+            source_name: path.display().to_string(),
+            line,
+            message: "its [panel.N] sections apply to the panels of a panel figure (Figure::panels), not to one plot: not used".into(),
+            note: false,
+            routine: false,
+        })
     }
 
     /// Fits every curve given as points (in the space of the axes: through log10 of the
@@ -377,7 +425,8 @@ impl Figure {
         let options = style.fit_options(self.fit);
         let fitted = crate::fit::fit_point_file(&points, style.file_fit(options, points.dim()))?;
         drop(points);
-        let file = self.assemble(fitted, plan)?;
+        let mut file = self.assemble(fitted, plan)?;
+        file.warnings.extend(self.unused_sections());
         if let Some(t) = timings {
             t.fit += Timings::lap(&mut clock);
         }

@@ -363,3 +363,79 @@ fn the_letters_are_bold_unless_asked() {
     let bytes = std::fs::read(&pdf).unwrap();
     assert!(bytes.windows(15).any(|w| w == b"DejaVuSans-Bold"));
 }
+
+#[test]
+fn the_librarys_style_file_sections_set_panels_and_warn_for_one_plot() {
+    use splinefig::{CurveStyle, Figure, Notice};
+    let dir = tempfile::tempdir().unwrap();
+    let style = dir.path().join("panels.toml");
+    std::fs::write(
+        &style,
+        "axes = true\n\n[panel.2]\nstroke-color = \"C3\"\nmarker = \"square\"\n",
+    )
+    .unwrap();
+    let points = [[0.0, 0.0], [1.0, 2.0], [2.0, 1.0], [3.0, 3.0]];
+    let page = Figure::new()
+        .size("400x200")
+        .set("svg-text", "text")
+        .unwrap();
+    let grid = |page: Figure| {
+        page.panels(1, 2)
+            .panel(|p| p.curve(points, CurveStyle::default()))
+            .panel(|p| p.curve(points, CurveStyle::default()))
+            .render_svg()
+            .unwrap()
+    };
+    let with_file = grid(page.clone().style_file(&style).unwrap());
+    let text = String::from_utf8(with_file).unwrap();
+    // Panel 2 in C3 (#d62728); panel 1 in the palette's first colour.
+    let (a, b) = text.split_at(text.find("<g id=\"panel-b\">").unwrap());
+    // (The markers' symbols are defined once, at the top.)
+    let red = "stroke=\"#d62728\"";
+    assert!(b.contains(red) && !a.contains(red), "{text}");
+    // The CLI draws the same figure from the same file.
+    let out = dir.path().join("cli.svg");
+    let csv = dir.path().join("p.csv");
+    std::fs::write(&csv, "0 0\n1 2\n2 1\n3 3\n").unwrap();
+    let c = csv.to_str().unwrap();
+    ok(&run(&[
+        "render",
+        c,
+        c,
+        "--panels",
+        "1x2",
+        "--size",
+        "400x200",
+        "--svg-text",
+        "text",
+        "--panel-titles",
+        ",",
+        "--style",
+        style.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+    ]));
+    let cli = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(
+        cli.matches("#d62728").count(),
+        text.matches("#d62728").count()
+    );
+    // One plot draws without the sections, and says so with the file and line.
+    let one = page
+        .style_file(&style)
+        .unwrap()
+        .curve(points, CurveStyle::default())
+        .fitted()
+        .unwrap();
+    let mut said = Vec::new();
+    one.fit_notices(|n| {
+        if let Notice::Warning(w) = n {
+            said.push(w.to_string())
+        }
+    });
+    assert!(
+        said.iter()
+            .any(|w| w.contains("panels.toml:4:") && w.contains("not to one plot")),
+        "{said:?}"
+    );
+}

@@ -97,9 +97,11 @@ fn spec_of(given: SpecIn<'_>) -> PyResult<Spec> {
     })
 }
 
-/// The fitted figure of `spec`, and what fitting said.
+/// The fitted figure of `spec` (as panel `panel` of a panel figure, 1-based, when given:
+/// its style file's `[panel.N]` section applies), and what fitting said.
 fn fitted_of(
     spec: Spec,
+    panel: Option<usize>,
     said: &mut Vec<(String, &'static str)>,
 ) -> splinefig::Result<FittedFigure> {
     let mut figure = match &spec.points_file {
@@ -111,6 +113,9 @@ fn fitted_of(
     }
     for (name, value) in &spec.settings {
         figure = figure.set(name, value)?;
+    }
+    if let Some(number) = panel {
+        figure = figure.panel_section(number);
     }
     figure = figure.fit(spec.fit);
     for (data, style) in spec.curves {
@@ -165,7 +170,7 @@ fn render<'py>(
     let spec = spec_of((curves, settings, style_file, points_file, read, fit))?;
     let (bytes, said) = guard(py, move || {
         let mut said = Vec::new();
-        let fitted = fitted_of(spec, &mut said)?;
+        let fitted = fitted_of(spec, None, &mut said)?;
         let mut timings = Timings::default();
         let bytes = fitted.render_with(format, Some(&mut timings), |n| said.push(said_of(n)))?;
         Ok((bytes, said))
@@ -269,17 +274,10 @@ fn render_panels<'py>(
         }
         let page_style = figure.resolved_style()?;
         let mut built = Vec::with_capacity(specs.len());
-        for (i, mut spec) in specs.into_iter().enumerate() {
+        for (i, spec) in specs.into_iter().enumerate() {
             // The style file's [panel.N] section of this panel, over its other options.
-            if let Some(path) = &spec.style_file {
-                let file = splinefig::options::StyleFile::read(path)?;
-                if let Some((_, keys)) = file.panels.iter().find(|(n, _)| *n == i + 1) {
-                    spec.settings
-                        .extend(keys.iter().map(|s| (s.name.to_string(), s.value.clone())));
-                }
-            }
             built.push(Panel {
-                figure: fitted_of(spec, &mut said)?,
+                figure: fitted_of(spec, Some(i + 1), &mut said)?,
             });
         }
         let laid = splinefig::panels::layout(&built, &g, &page_style)?;

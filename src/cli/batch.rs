@@ -144,30 +144,7 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
     if let Some((k, n)) = args.shard {
         jobs.retain(|j| batch::shard_of(&j.relative, n) == k);
     }
-    // Contact sheets: a figure per folder (or per page of one), each listed as a job whose
-    // input is the folder.
-    let sheets = match super::panels::contact_sheets(
-        &args.panel,
-        args.shard.is_some(),
-        options.style.dpi,
-    )? {
-        Some((fixed, grid)) => {
-            let sheets = batch::sheets::plan_sheets(&jobs, fixed, &args.out_dir, args.format)?;
-            Some((sheets, grid))
-        }
-        None => None,
-    };
-    let figures: Vec<batch::Job> = match &sheets {
-        Some((sheets, _)) => sheets
-            .iter()
-            .map(|s| batch::Job {
-                input: s.folder.clone(),
-                relative: s.relative.clone(),
-                output: s.output.clone(),
-            })
-            .collect(),
-        None => jobs.clone(),
-    };
+    let (sheets, figures) = contact_sheets(args, &jobs, &options)?;
     options.inputs = batch_inputs(args, &jobs, &figures, &options)?;
     remove_stale_temporaries(args, &figures);
     let unit = if sheets.is_some() { "sheets" } else { "files" };
@@ -251,6 +228,44 @@ pub fn batch(args: &super::BatchArgs) -> anyhow::Result<()> {
         return Err(ExitOne.into());
     }
     Ok(())
+}
+
+/// The contact sheets of `batch --panel-by file` (a figure per folder, or per page of
+/// one) with the grid they take, and the batch's figures as jobs: one per file, or one per
+/// sheet whose input is the folder.
+#[allow(clippy::type_complexity)]
+fn contact_sheets(
+    args: &super::BatchArgs,
+    jobs: &[crate::batch::Job],
+    options: &crate::batch::BatchOptions,
+) -> anyhow::Result<(
+    Option<(Vec<crate::batch::sheets::Sheet>, crate::panels::PanelGrid)>,
+    Vec<crate::batch::Job>,
+)> {
+    use crate::batch;
+    let sheets = match super::panels::contact_sheets(
+        &args.panel,
+        args.shard.is_some(),
+        options.style.dpi,
+    )? {
+        Some((fixed, grid)) => {
+            let sheets = batch::sheets::plan_sheets(jobs, fixed, &args.out_dir, args.format)?;
+            Some((sheets, grid))
+        }
+        None => None,
+    };
+    let figures: Vec<batch::Job> = match &sheets {
+        Some((sheets, _)) => sheets
+            .iter()
+            .map(|s| batch::Job {
+                input: s.folder.clone(),
+                relative: s.relative.clone(),
+                output: s.output.clone(),
+            })
+            .collect(),
+        None => jobs.to_vec(),
+    };
+    Ok((sheets, figures))
 }
 
 /// Removes what a run killed with SIGKILL left behind: temporary files of this run's own

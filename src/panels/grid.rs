@@ -51,9 +51,11 @@ impl Figure {
 
 impl FigureGrid {
     /// Adds the next panel: `build` gets a figure with the page's options (not its title
-    /// or its curves) and returns the panel.
+    /// or its curves) and the page's style file's `[panel.N]` section of this panel, and
+    /// returns the panel.
     pub fn panel(mut self, build: impl FnOnce(Figure) -> Figure) -> FigureGrid {
-        self.panels.push(build(self.page.panel_base()));
+        let number = self.panels.len() + 1;
+        self.panels.push(build(self.page.panel_base(number)));
         self
     }
 

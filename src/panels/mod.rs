@@ -130,6 +130,16 @@ pub enum LabelWeight {
     Normal,
 }
 
+impl LabelWeight {
+    /// `label` laid out at `size` pixels per em in this weight.
+    fn shape(self, ts: &TextStyle, label: &str, size: f64) -> text::ShapedText {
+        match self {
+            LabelWeight::Bold => ts.shape_bold(label, size),
+            LabelWeight::Normal => ts.shape_plain(label, size),
+        }
+    }
+}
+
 /// `n` in lowercase Roman numerals.
 fn roman(mut n: usize) -> String {
     const PARTS: [(usize, &str); 13] = [
@@ -385,12 +395,8 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
         items.extend(placed(list, origin, &name)?);
         let f = scene.plot;
         if let Some(label) = grid.labels.label(k) {
-            let shaped = match grid.label_weight {
-                LabelWeight::Bold => ts.shape_bold(&label, font),
-                LabelWeight::Normal => ts.shape_plain(&label, font),
-            };
             items.push(text_at(
-                shaped,
+                grid.label_weight.shape(&ts, &label, font),
                 [origin[0] + page.view.margin, origin[1] + f[1] - 0.4 * font],
                 Anchor::BottomLeft,
                 false,
