@@ -94,3 +94,16 @@ def test_one_figure_legend_as_the_clis_legend_figure(tmp_path):
     assert draw().count(b">measured<") == 2
     with pytest.raises(splinefig.OptionError, match="legend='corner'"):
         splinefig.Figure().subplots(1, 2, legend="corner")
+
+
+def test_the_letters_are_bold_unless_asked():
+    def draw(**grid):
+        fig = splinefig.Figure(size="400x200", svg_text="text")
+        for panel in fig.subplots(1, 2, **grid):
+            panel.curve([[0, 0], [1, 2], [2, 1]])
+        return fig.to_svg()
+    assert b'font-weight="700">(a)<' in draw()
+    normal = draw(label_weight="normal")
+    assert b">(a)<" in normal and b'font-weight="700">(a)<' not in normal
+    with pytest.raises(splinefig.OptionError, match="label_weight='heavy'"):
+        splinefig.Figure().subplots(1, 2, label_weight="heavy")
