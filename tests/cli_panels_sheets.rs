@@ -439,3 +439,33 @@ fn the_librarys_style_file_sections_set_panels_and_warn_for_one_plot() {
         "{said:?}"
     );
 }
+
+#[test]
+fn render_takes_a_folder_or_a_pattern_as_its_files() {
+    let dir = tempfile::tempdir().unwrap();
+    runs(dir.path());
+    let draw = |inputs: &[&str], out: &str| {
+        let mut args = vec!["render"];
+        args.extend_from_slice(inputs);
+        args.extend(["--axes", "--size", "400x300", "-o", out]);
+        let o = run_in(dir.path(), &args, None);
+        ok(&o);
+        (std::fs::read(dir.path().join(out)).unwrap(), stderr(&o))
+    };
+    // A folder: its point files (not its subfolders'), in the order of their names.
+    let (folder, said) = draw(&["runs"], "a.png");
+    assert!(said.contains("runs: 4 point files as panels"), "{said}");
+    let files: Vec<String> = FOUR.iter().map(|n| format!("runs/{n}.csv")).collect();
+    let listed: Vec<&str> = files.iter().map(String::as_str).collect();
+    assert!(folder == draw(&listed, "b.png").0);
+    // A pattern the shell did not expand, beside a file.
+    let (pattern, said) = draw(&["runs/s*.csv", "runs/temperature.csv"], "c.png");
+    assert!(said.contains("runs/s*.csv: 2 point files"), "{said}");
+    assert!(pattern == draw(&listed[1..], "d.png").0);
+    // A folder without point files is an error that says so.
+    std::fs::create_dir(dir.path().join("empty")).unwrap();
+    let o = run_in(dir.path(), &["render", "empty", "-o", "e.png"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no point files"), "{}", stderr(&o));
+    assert!(!dir.path().join("e.png").exists());
+}

@@ -230,41 +230,25 @@ fn relative(path: &Path, base: &Path) -> String {
         .join("/")
 }
 
-/// The jobs for `inputs` (files, folders, glob patterns), outputs under `out_dir`.
+/// The point files of `inputs` (files, folders and glob patterns), each with its path
+/// relative to the folder (or glob base) it was found under, `/`-separated: a folder gives
+/// its .csv .tsv .txt .dat files (and its subfolders' with `recursive`), sorted by path.
+///
+/// ```
+/// use splinefig::batch::point_files;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("b.csv"), "0 0\n1 1\n")?;
+/// std::fs::write(dir.path().join("a.dat"), "0 0\n1 1\n")?;
+/// std::fs::write(dir.path().join("notes.md"), "not points")?;
+/// let found = point_files(&[dir.path().to_path_buf()], false)?;
+/// assert_eq!(found.iter().map(|(_, rel)| rel.as_str()).collect::<Vec<_>>(), ["a.dat", "b.csv"]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 ///
 /// # Errors
-/// An input that names nothing, a glob that matches nothing, no point files at all, or two
-/// inputs with the same output ([`Error::InvalidOption`], a usage error).
-///
-/// ```
-/// use splinefig::batch::plan;
-/// let dir = tempfile::tempdir()?;
-/// std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n")?;
-/// std::fs::write(dir.path().join("notes.md"), "not points")?;
-/// let jobs = plan(&[dir.path().to_path_buf()], false, &dir.path().join("out"))?;
-/// assert_eq!(jobs.len(), 1); // .csv .tsv .txt .dat are point files
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-pub fn plan(inputs: &[PathBuf], recursive: bool, out_dir: &Path) -> Result<Vec<Job>> {
-    plan_as(inputs, recursive, out_dir, OutputFormat::Png)
-}
-
-/// [`plan`] for figures of `format`: `data/a/x.csv` -> `OUT/a/x.svg` for SVG.
-///
-/// ```
-/// use splinefig::{OutputFormat, batch::plan_as};
-/// let dir = tempfile::tempdir()?;
-/// std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n")?;
-/// let jobs = plan_as(&[dir.path().join("a.csv")], false, std::path::Path::new("out"), OutputFormat::Svg)?;
-/// assert_eq!(jobs[0].output, std::path::Path::new("out/a.svg"));
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-pub fn plan_as(
-    inputs: &[PathBuf],
-    recursive: bool,
-    out_dir: &Path,
-    format: OutputFormat,
-) -> Result<Vec<Job>> {
+/// An input that names nothing, a glob that matches nothing, or no point files at all
+/// ([`Error::InvalidOption`]).
+pub fn point_files(inputs: &[PathBuf], recursive: bool) -> Result<Vec<(PathBuf, String)>> {
     let mut found: Vec<(PathBuf, String)> = Vec::new();
     for input in inputs {
         let text = input.to_string_lossy();
@@ -310,6 +294,45 @@ pub fn plan_as(
             POINT_EXTENSIONS.map(|e| format!(".{e}")).join(" ")
         )));
     }
+    Ok(found)
+}
+
+/// The jobs for `inputs` (files, folders, glob patterns), outputs under `out_dir`.
+///
+/// # Errors
+/// An input that names nothing, a glob that matches nothing, no point files at all, or two
+/// inputs with the same output ([`Error::InvalidOption`], a usage error).
+///
+/// ```
+/// use splinefig::batch::plan;
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n")?;
+/// std::fs::write(dir.path().join("notes.md"), "not points")?;
+/// let jobs = plan(&[dir.path().to_path_buf()], false, &dir.path().join("out"))?;
+/// assert_eq!(jobs.len(), 1); // .csv .tsv .txt .dat are point files
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn plan(inputs: &[PathBuf], recursive: bool, out_dir: &Path) -> Result<Vec<Job>> {
+    plan_as(inputs, recursive, out_dir, OutputFormat::Png)
+}
+
+/// [`plan`] for figures of `format`: `data/a/x.csv` -> `OUT/a/x.svg` for SVG.
+///
+/// ```
+/// use splinefig::{OutputFormat, batch::plan_as};
+/// let dir = tempfile::tempdir()?;
+/// std::fs::write(dir.path().join("a.csv"), "0 0\n1 1\n")?;
+/// let jobs = plan_as(&[dir.path().join("a.csv")], false, std::path::Path::new("out"), OutputFormat::Svg)?;
+/// assert_eq!(jobs[0].output, std::path::Path::new("out/a.svg"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn plan_as(
+    inputs: &[PathBuf],
+    recursive: bool,
+    out_dir: &Path,
+    format: OutputFormat,
+) -> Result<Vec<Job>> {
+    let found = point_files(inputs, recursive)?;
     let mut seen: HashMap<PathBuf, PathBuf> = HashMap::new();
     let mut jobs = Vec::with_capacity(found.len());
     for (input, rel) in found {

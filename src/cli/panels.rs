@@ -153,9 +153,38 @@ pub(super) fn legend_words(args: Vec<std::ffi::OsString>) -> Vec<std::ffi::OsStr
     out
 }
 
-/// True when `render` draws panels: more than one file, or `--panels`.
+/// True when `render` draws panels: more than one file, a folder, or `--panels`.
 pub(super) fn wanted(args: &RenderArgs) -> bool {
-    !args.more.is_empty() || args.panel.panels.is_some() || args.panel.panel_by.is_some()
+    !args.more.is_empty()
+        || args.panel.panels.is_some()
+        || args.panel.panel_by.is_some()
+        || args.input.file.is_dir()
+}
+
+/// The point files `render` was given: each file as it is (`-` too), each folder's point
+/// files and each glob pattern's matches as `batch` takes them, in order; a folder is said
+/// in a note with its count.
+fn listed_files(args: &RenderArgs) -> anyhow::Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for input in std::iter::once(&args.input.file).chain(&args.more) {
+        let text = input.to_string_lossy();
+        let pattern = !input.exists() && text.contains(['*', '?', '[']);
+        if !input.is_dir() && !pattern {
+            files.push(input.clone());
+            continue;
+        }
+        let found = crate::batch::point_files(std::slice::from_ref(input), false)?;
+        if !args.quiet {
+            say!(
+                "note: {}: {} point file{} as panels, in the order of their names",
+                escape_controls(&text),
+                found.len(),
+                if found.len() == 1 { "" } else { "s" }
+            );
+        }
+        files.extend(found.into_iter().map(|(path, _)| path));
+    }
+    Ok(files)
 }
 
 /// A usage error for panel flags given to a render of one file without `--panels`.
@@ -226,9 +255,7 @@ struct Source {
 
 /// The panels' points: one per file, or one per series (or `--group` value) of one file.
 fn sources(args: &RenderArgs, read: &crate::ReadOptions) -> anyhow::Result<Vec<Source>> {
-    let files: Vec<&PathBuf> = std::iter::once(&args.input.file)
-        .chain(&args.more)
-        .collect();
+    let files = listed_files(args)?;
     let by = args.panel.panel_by.unwrap_or_default();
     if by == PanelBy::File {
         return files
@@ -263,7 +290,7 @@ fn sources(args: &RenderArgs, read: &crate::ReadOptions) -> anyhow::Result<Vec<S
         )
         .into());
     }
-    let file = crate::read_points(files[0], read)?;
+    let file = crate::read_points(&files[0], read)?;
     Ok(split_by_series(&file)
         .into_iter()
         .map(|(name, k, points)| Source {
