@@ -150,6 +150,32 @@ impl Entry {
             warnings: Vec::new(),
         }
     }
+
+    /// The entry once its job is done: rendered or up to date, with the figure's and its
+    /// source's hashes (`result`: and whether it was drawn), or failed with the error; what
+    /// the job said and the time since `start`.
+    fn finished(
+        mut self,
+        result: Result<(String, String, bool)>,
+        said: Vec<String>,
+        start: Instant,
+    ) -> Entry {
+        match result {
+            Ok((sha, source, rendered)) => {
+                self.status = if rendered {
+                    Status::Rendered
+                } else {
+                    Status::UpToDate
+                };
+                self.sha256 = Some(sha);
+                self.source_sha256 = Some(source);
+            }
+            Err(e) => self.error = Some(e.to_string()),
+        }
+        self.warnings = said;
+        self.ms = start.elapsed().as_secs_f64() * 1e3;
+        self
+    }
 }
 
 /// How to run a batch.
@@ -423,7 +449,7 @@ fn sha256_hex(bytes: &[u8]) -> String {
 
 fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
     let start = Instant::now();
-    let mut entry = Entry::failed(&job.input, &job.relative, &job.output, None);
+    let entry = Entry::failed(&job.input, &job.relative, &job.output, None);
     let mut said: Vec<String> = Vec::new();
     // Make's rule first (an output older than its input or style file is out of date; file
     // times are coarse, so one written in the same tick counts as newer), then what the
@@ -466,21 +492,7 @@ fn render_job(job: &Job, opts: &BatchOptions, style: &Style) -> Entry {
         write_figure(&job.output, &png, opts, &mut said)?;
         Ok((sha256_hex(&png), source, true))
     })();
-    match result {
-        Ok((sha, source, rendered)) => {
-            entry.status = if rendered {
-                Status::Rendered
-            } else {
-                Status::UpToDate
-            };
-            entry.sha256 = Some(sha);
-            entry.source_sha256 = Some(source);
-        }
-        Err(e) => entry.error = Some(e.to_string()),
-    }
-    entry.warnings = said;
-    entry.ms = start.elapsed().as_secs_f64() * 1e3;
-    entry
+    entry.finished(result, said, start)
 }
 
 /// Writes a figure to `output` atomically, inside [`BatchOptions::out_dir`] when one is set:

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use super::{
-    BatchOptions, Entry, Job, Status, modified, readable_output, recorded_source,
+    BatchOptions, Entry, Job, modified, readable_output, recorded_source,
     refuse_special_output, sha256_hex, source_hash, write_figure,
 };
 use crate::error::{Error, Result};
@@ -169,7 +169,7 @@ fn folder_name(folder: &Path) -> String {
 /// the sheet's own ([`Sheet::title`]). The entry's input is the folder.
 pub fn render_sheet(sheet: &Sheet, template: &PanelGrid, opts: &BatchOptions) -> Entry {
     let start = Instant::now();
-    let mut entry = Entry::failed(&sheet.folder, &sheet.relative, &sheet.output, None);
+    let entry = Entry::failed(&sheet.folder, &sheet.relative, &sheet.output, None);
     let mut said = Vec::new();
     let mut grid = template.clone();
     (grid.rows, grid.cols) = (sheet.rows, sheet.cols);
@@ -178,21 +178,8 @@ pub fn render_sheet(sheet: &Sheet, template: &PanelGrid, opts: &BatchOptions) ->
     if grid.title.is_none() {
         grid.title = Some(sheet.title.clone());
     }
-    match draw(sheet, &grid, opts, &mut said) {
-        Ok((sha, source, rendered)) => {
-            entry.status = if rendered {
-                Status::Rendered
-            } else {
-                Status::UpToDate
-            };
-            entry.sha256 = Some(sha);
-            entry.source_sha256 = Some(source);
-        }
-        Err(e) => entry.error = Some(e.to_string()),
-    }
-    entry.warnings = said;
-    entry.ms = start.elapsed().as_secs_f64() * 1e3;
-    entry
+    let result = draw(sheet, &grid, opts, &mut said);
+    entry.finished(result, said, start)
 }
 
 /// The sheet's figure hash, source hash, and whether it was drawn (not up to date).
