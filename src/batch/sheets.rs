@@ -15,8 +15,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use super::{
-    BatchOptions, Entry, Job, modified, readable_output, recorded_source,
-    refuse_special_output, sha256_hex, source_hash, write_figure,
+    BatchOptions, Entry, Job, modified, readable_output, recorded_source, refuse_special_output,
+    sha256_hex, source_hash, write_figure,
 };
 use crate::error::{Error, Result};
 use crate::panels::{Panel, PanelGrid};
