@@ -251,6 +251,14 @@ pub struct ViewOptions {
     /// goes there instead of where the labels around it leave room (the panels of a
     /// figure, whose frames line up in rows and columns). `None`: the layout fits it.
     pub plot: Option<[f64; 4]>,
+    /// The largest tick-label size, pixels per em, when it is capped: the layout starts
+    /// from the smaller of this and the style's size (and may still go smaller on a short
+    /// axis). The panels of a figure share one size this way. `None`: the style's size.
+    pub tick_font_max: Option<f64>,
+    /// Room kept clear on each side of the title, pixels: the title wraps (or shrinks)
+    /// within the width less twice this (a panel's letter sits at its top left). 0 by
+    /// default.
+    pub title_inset: f64,
 }
 
 impl Default for ViewOptions {
@@ -272,6 +280,8 @@ impl Default for ViewOptions {
             data_margin: DEFAULT_DATA_MARGIN,
             reversed: [false, false],
             plot: None,
+            tick_font_max: None,
+            title_inset: 0.0,
         }
     }
 }

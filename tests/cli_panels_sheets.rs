@@ -469,3 +469,163 @@ fn render_takes_a_folder_or_a_pattern_as_its_files() {
     assert!(stderr(&o).contains("no point files"), "{}", stderr(&o));
     assert!(!dir.path().join("e.png").exists());
 }
+
+/// Each `<tspan x="x1 x2 ..." y="y">text</tspan>` of the SVG group `<g id="panel-ID">`:
+/// the first and last glyph's x, the baseline and the text.
+fn spans_of(svg: &str, id: &str) -> Vec<(f64, f64, f64, String)> {
+    let open = format!("<g id=\"panel-{id}\">");
+    let start = svg.find(&open).unwrap_or_else(|| panic!("no {open}"));
+    let group = &svg[start..start + svg[start..].find("</g>").unwrap()];
+    let attr = |t: &str, name: &str| -> String {
+        let at = t.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+        t[at..at + t[at..].find('"').unwrap()].to_string()
+    };
+    group
+        .split("<tspan")
+        .skip(1)
+        .map(|t| {
+            let xs: Vec<f64> = attr(t, "x")
+                .split(' ')
+                .map(|v| v.parse().unwrap())
+                .collect();
+            let y: f64 = attr(t, "y").parse().unwrap();
+            let text = t[t.find('>').unwrap() + 1..t.find("</tspan>").unwrap()].to_string();
+            (xs[0], *xs.last().unwrap(), y, text)
+        })
+        .collect()
+}
+
+#[test]
+fn long_titles_keep_clear_of_the_letters_which_share_a_line_per_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("f.svg");
+    let files: Vec<String> = ["run1", "run2", "run3"]
+        .iter()
+        .map(|n| format!("tests/data/panels/{n}.csv"))
+        .collect();
+    let mut args: Vec<&str> = vec!["render"];
+    args.extend(files.iter().map(String::as_str));
+    args.extend([
+        "--panels",
+        "1x3",
+        "--axes",
+        "--size",
+        "14cmx6cm",
+        "--dpi",
+        "100",
+        "--svg-text",
+        "text",
+        "--panel-titles",
+        "the first run of the morning in the long tunnel,short,third run in the tunnel",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    ok(&run(&args));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    let mut letter_lines = Vec::new();
+    for (id, letter) in [("a", "(a)"), ("b", "(b)"), ("c", "(c)")] {
+        let spans = spans_of(&svg, id);
+        let l = spans.iter().find(|s| s.3 == letter).unwrap().clone();
+        letter_lines.push(l.2);
+        // A title line on the letter's line starts right of the letter's last glyph (a
+        // glyph is under 1 em = 16 px wide).
+        let words = ["first", "run", "short", "third", "tunnel", "morning", "the"];
+        for t in spans
+            .iter()
+            .filter(|s| words.iter().any(|w| s.3.contains(w)))
+        {
+            if (t.2 - l.2).abs() < 12.0 {
+                assert!(t.0 > l.1 + 12.0, "panel {id}: {t:?} runs into {l:?}");
+            }
+        }
+    }
+    // One line for the row's letters.
+    assert!(
+        letter_lines
+            .iter()
+            .all(|y| (y - letter_lines[0]).abs() < 0.01),
+        "{letter_lines:?}"
+    );
+}
+
+#[test]
+fn every_panel_sets_its_tick_labels_at_one_size() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("f.svg");
+    let files: Vec<String> = (1..=6)
+        .map(|k| format!("tests/data/panels/run{k}.csv"))
+        .collect();
+    let mut args: Vec<&str> = vec!["render"];
+    args.extend(files.iter().map(String::as_str));
+    // Small cells: some panels' short axes would shrink their labels on their own.
+    args.extend([
+        "--panels",
+        "2x3",
+        "--axes",
+        "--size",
+        "12cmx9cm",
+        "--dpi",
+        "100",
+        "--svg-text",
+        "text",
+        "-o",
+    ]);
+    args.push(out.to_str().unwrap());
+    ok(&run(&args));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    let mut sizes = std::collections::BTreeSet::new();
+    for t in svg.split("<tspan").skip(1) {
+        let text = &t[t.find('>').unwrap() + 1..t.find("</tspan>").unwrap()];
+        // Tick labels: numbers (with the minus sign).
+        if text
+            .chars()
+            .all(|c| c.is_ascii_digit() || c == '.' || c == '\u{2212}')
+        {
+            let at = t.find("font-size=\"").unwrap() + 11;
+            sizes.insert(t[at..at + t[at..].find('"').unwrap()].to_string());
+        }
+    }
+    assert_eq!(sizes.len(), 1, "tick label sizes {sizes:?}");
+}
+
+#[test]
+fn names_name_the_series_that_make_the_panels() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("f.svg");
+    let draw = |names: &str| {
+        run(&[
+            "render",
+            "tests/data/panels/six_groups.csv",
+            "--group",
+            "run",
+            "--panel-by",
+            "group",
+            "--legend",
+            "figure",
+            "--names",
+            names,
+            "--svg-text",
+            "text",
+            "-o",
+            out.to_str().unwrap(),
+        ])
+    };
+    let o = draw("north,south,east,west,up,down");
+    ok(&o);
+    assert!(!stderr(&o).contains("not used"), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    // Each name twice: its panel's title and its entry in the one legend.
+    for n in ["north", "south", "east", "west", "up", "down"] {
+        assert_eq!(svg.matches(&format!(">{n}<")).count(), 2, "{n}");
+    }
+    assert!(!svg.contains(">run1<"));
+    // A name too many is said once, for the file.
+    let o = draw("north,south,east,west,up,down,sideways");
+    ok(&o);
+    assert_eq!(
+        stderr(&o).matches("\"sideways\" not used").count(),
+        1,
+        "{}",
+        stderr(&o)
+    );
+}

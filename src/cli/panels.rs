@@ -253,8 +253,13 @@ struct Source {
     series: Option<usize>,
 }
 
-/// The panels' points: one per file, or one per series (or `--group` value) of one file.
-fn sources(args: &RenderArgs, read: &crate::ReadOptions) -> anyhow::Result<Vec<Source>> {
+/// The panels' points: one per file, or one per series (or `--group` value) of one file,
+/// titled by `names` (`--names`) where given.
+fn sources(
+    args: &RenderArgs,
+    read: &crate::ReadOptions,
+    names: &[String],
+) -> anyhow::Result<Vec<Source>> {
     let files = listed_files(args)?;
     let by = args.panel.panel_by.unwrap_or_default();
     if by == PanelBy::File {
@@ -291,11 +296,12 @@ fn sources(args: &RenderArgs, read: &crate::ReadOptions) -> anyhow::Result<Vec<S
         .into());
     }
     let file = crate::read_points(&files[0], read)?;
+    // --names renames the file's series: their panels' titles too.
     Ok(split_by_series(&file)
         .into_iter()
         .map(|(name, k, points)| Source {
             points,
-            title: Some(name),
+            title: Some(names.get(k).cloned().unwrap_or(name)),
             series: Some(k),
         })
         .collect())
@@ -392,7 +398,7 @@ pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Res
     let mut read = fit_args.read_options();
     read.label_column = page.labels.as_ref().and_then(|l| l.column());
     let options = fit_args.fit_options().map_err(UsageError)?;
-    let sources = sources(args, &read)?;
+    let sources = sources(args, &read, &page.names)?;
     let what = match args.panel.panel_by.unwrap_or_default() {
         PanelBy::File => "point files",
         PanelBy::Series => "series",
@@ -402,6 +408,18 @@ pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Res
     args.panel.set_grid(&mut grid, page.dpi);
     let print = |n: crate::Notice<'_>| super::render::say_notice(n, args.quiet, fit_args.verbose);
     let sections = panel_sections(args, sources.len())?;
+    if sources.iter().any(|s| s.series.is_some()) && page.names.len() > sources.len() {
+        let unused: Vec<String> = page.names[sources.len()..]
+            .iter()
+            .map(|n| format!("\"{}\"", escape_controls(n)))
+            .collect();
+        print(crate::Notice::Warning(&format!(
+            "--names gives {} names for {} series: {} not used",
+            page.names.len(),
+            sources.len(),
+            unused.join(", ")
+        )));
+    }
     let mut panels = Vec::with_capacity(sources.len());
     for (i, source) in sources.into_iter().enumerate() {
         let section = sections.iter().find(|(n, _)| *n == i + 1);
@@ -424,7 +442,14 @@ pub(super) fn run(args: &RenderArgs, format: crate::OutputFormat) -> anyhow::Res
             (Some(t), None) => t.get(i).filter(|t| !t.is_empty()).cloned(),
             (None, None) => source.title,
         };
-        // A series keeps its colour of the whole file: panel k is drawn as series k was.
+        // A series keeps its name (--names names the file's series) and its colour of the
+        // whole file: panel k is drawn as series k was.
+        if let Some(k) = source.series
+            && !page.names.is_empty()
+            && style.names == page.names
+        {
+            style.names = page.names.get(k).cloned().into_iter().collect();
+        }
         if let Some(k) = source.series {
             let colors = if page.stroke_colors.is_empty() {
                 page.palette.colors()

@@ -221,32 +221,41 @@ fn axis_labels(
 
 /// The title above the plot, its lines set from the bottom up.
 fn title_items(items: &mut Vec<Item>, axes: &FigureAxes, figure: &Scene, ts: &TextStyle) {
-    let font = axes.font_px;
-    let gap = 0.4 * font;
-    let line_h = text::ascent(font) + text::descent(font);
     if axes.title.is_some() {
-        let top = axes.frame.map_or(figure.plot[1], |f| f[1]);
-        let exp_line = if axes.y_exponent.is_some() {
-            line_h
-        } else {
-            0.0
-        };
         let size = axes.title_px;
-        let title_line = text::ascent(size) + text::descent(size);
-        let bottom = top - gap - axes.top_need - exp_line;
-        let n = axes.title_lines.len();
-        for (k, line) in axes.title_lines.iter().enumerate() {
+        for (line, bottom) in axes.title_lines.iter().zip(title_bottoms(axes, figure)) {
+            if line.is_empty() {
+                continue; // the line a panel's letter takes
+            }
             items.push(text_at(
                 ts.shape(line, size),
-                [
-                    f64::from(figure.width) / 2.0,
-                    bottom - (n - 1 - k) as f64 * title_line,
-                ],
+                [f64::from(figure.width) / 2.0, bottom],
                 Anchor::BottomCentre,
                 false,
             ));
         }
     }
+}
+
+/// The bottom of each line of the title, pixels, first line first (the lines are set from
+/// the bottom up, the last one a gap above the tick labels' reach).
+pub(crate) fn title_bottoms(axes: &FigureAxes, figure: &Scene) -> Vec<f64> {
+    let font = axes.font_px;
+    let gap = 0.4 * font;
+    let line_h = text::ascent(font) + text::descent(font);
+    let top = axes.frame.map_or(figure.plot[1], |f| f[1]);
+    let exp_line = if axes.y_exponent.is_some() {
+        line_h
+    } else {
+        0.0
+    };
+    let size = axes.title_px;
+    let title_line = text::ascent(size) + text::descent(size);
+    let bottom = top - gap - axes.top_need - exp_line;
+    let n = axes.title_lines.len();
+    (0..n)
+        .map(|k| bottom - (n - 1 - k) as f64 * title_line)
+        .collect()
 }
 
 /// The lines of a 3D axis box: hidden edges light, the rest in ink.

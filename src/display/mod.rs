@@ -18,6 +18,7 @@ use crate::scene::{OverlayKind, Scene};
 pub use crate::outline::PathOp;
 
 mod axes;
+pub(crate) use axes::title_bottoms;
 mod legend;
 
 use axes::*;

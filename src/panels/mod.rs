@@ -34,6 +34,7 @@ use crate::scene::{Scene, build_figure};
 use crate::style::Style;
 use crate::text::{self, TextStyle};
 
+mod align;
 mod grid;
 mod legend;
 mod share;
@@ -342,25 +343,7 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
     let cell = cell_size(panels.len(), grid, page, title_h)?;
     let at: Vec<(usize, usize)> = (0..panels.len()).map(|i| grid.cell(i)).collect();
     let keeps = share::tick_labels(&at, grid);
-    let mut styles: Vec<Style> = panels
-        .iter()
-        .zip(&keeps)
-        .map(|(p, keep)| {
-            let mut s = p.figure.style().clone();
-            s.view.width = cell[0] as u32;
-            s.view.height = cell[1] as u32;
-            s.view.plot = None;
-            s.legend &= grid.legend == PanelLegend::Panel;
-            // One axis label per shared row or column: the outer panels'.
-            if !keep[0] {
-                s.xlabel = None;
-            }
-            if !keep[1] {
-                s.ylabel = None;
-            }
-            s
-        })
-        .collect();
+    let mut styles = panel_styles(panels, &keeps, grid, &ts, font, cell);
     let notes = share::windows(panels, &at, grid, &mut styles);
     let (rooms, mut entries) = rooms(panels, &styles, &keeps, grid, page, cell)?;
     if grid.legend == PanelLegend::Panel {
@@ -376,15 +359,18 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
         s.view.width = size[0] as u32;
         s.view.height = size[1] as u32;
         s.view.plot = Some(plot);
-        let mut scene = build_figure(p.figure.file(), s, None)?;
-        hide_tick_labels(&mut scene, keeps[i]);
-        scenes.push(scene);
+        scenes.push(build_figure(p.figure.file(), s, None)?);
     }
-    align_titles(&mut scenes, &at, grid.rows);
+    align::one_tick_size(panels, &mut styles, &mut scenes)?;
+    for (scene, keep) in scenes.iter_mut().zip(&keeps) {
+        hide_tick_labels(scene, *keep);
+    }
+    align::align_titles(&mut scenes, &at, grid.rows);
     let mut items = Vec::new();
     let mut said = Said::default();
     let mut frames = Vec::with_capacity(panels.len());
     let mut groups = Vec::with_capacity(panels.len());
+    let letter_at = align::letter_lines(&scenes, &at, grid.rows, font);
     for (i, (scene, s)) in scenes.iter().zip(&styles).enumerate() {
         let list = display_list(scene, s)?;
         let origin = [cells_at[i].0[0], title_h + cells_at[i].0[1]];
@@ -397,7 +383,7 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
         if let Some(label) = grid.labels.label(k) {
             items.push(text_at(
                 grid.label_weight.shape(&ts, &label, font),
-                [origin[0] + page.view.margin, origin[1] + f[1] - 0.4 * font],
+                [origin[0] + page.view.margin, origin[1] + letter_at[at[i].0]],
                 Anchor::BottomLeft,
                 false,
             ));
@@ -425,6 +411,12 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
     said.notes.extend(notes);
     said.notes
         .extend(legend::draw(&entries, grid.legend, &ts, page, &mut items));
+    if legend_h > 0.25 * h {
+        said.notes.push(format!(
+            "--legend figure: the legend takes {:.0} % of the figure's height, below the panels: a wider figure or shorter names give the panels more",
+            100.0 * legend_h / h
+        ));
+    }
     let list = DisplayList {
         width: page.view.width,
         height: page.view.height,
@@ -494,6 +486,45 @@ fn cell_size(count: usize, grid: &PanelGrid, page: &Style, title_h: f64) -> Resu
         )));
     }
     Ok([cell_w, cell_h])
+}
+
+/// Each panel's style for its first layout: a cell of `cell` pixels, no legend of its own
+/// under one figure legend, the axis labels only where its panel keeps the tick labels,
+/// and the title clear of the letter.
+fn panel_styles(
+    panels: &[Panel],
+    keeps: &[[bool; 2]],
+    grid: &PanelGrid,
+    ts: &TextStyle,
+    font: f64,
+    cell: [f64; 2],
+) -> Vec<Style> {
+    // A title keeps clear of the letter at its panel's top left (both sides: it is
+    // centred).
+    let letters = (0..panels.len())
+        .filter_map(|i| grid.labels.label(i + grid.first_label))
+        .map(|l| grid.label_weight.shape(ts, &l, font).width + 0.4 * font)
+        .fold(0.0, f64::max);
+    panels
+        .iter()
+        .zip(keeps)
+        .map(|(p, keep)| {
+            let mut s = p.figure.style().clone();
+            s.view.width = cell[0] as u32;
+            s.view.height = cell[1] as u32;
+            s.view.plot = None;
+            s.view.title_inset = letters;
+            s.legend &= grid.legend == PanelLegend::Panel;
+            // One axis label per shared row or column: the outer panels'.
+            if !keep[0] {
+                s.xlabel = None;
+            }
+            if !keep[1] {
+                s.ylabel = None;
+            }
+            s
+        })
+        .collect()
 }
 
 /// Pass 1: each panel laid out in a cell of the first size, for the room `[left, top,
@@ -603,31 +634,6 @@ fn constrained(
             )
         })
         .collect())
-}
-
-/// The panel titles of one row on one line: each title sits above its frame, past what the
-/// top y tick label and the axis factor reach; the row takes the highest of them.
-fn align_titles(scenes: &mut [Scene], at: &[(usize, usize)], rows: usize) {
-    let reach = |s: &Scene| {
-        s.axes.as_ref().map_or(0.0, |a| {
-            let line = text::ascent(a.font_px) + text::descent(a.font_px);
-            a.top_need + if a.y_exponent.is_some() { line } else { 0.0 }
-        })
-    };
-    for r in 0..rows {
-        let most = scenes
-            .iter()
-            .zip(at)
-            .filter(|(_, p)| p.0 == r)
-            .map(|(s, _)| reach(s))
-            .fold(0.0, f64::max);
-        for (s, _) in scenes.iter_mut().zip(at).filter(|(_, p)| p.0 == r) {
-            let own = reach(s);
-            if let Some(a) = s.axes.as_mut() {
-                a.top_need += most - own;
-            }
-        }
-    }
 }
 
 /// Leaves out the tick labels (and the axis' factor or offset) of an axis whose labels the

@@ -104,7 +104,7 @@ pub(super) fn layout(
             .title
             .as_deref()
             .map_or((Vec::new(), 1.2 * base), |t| {
-                super::fit_title(ts, t, 1.2 * base, w - 2.0 * m, base)
+                title_lines(ts, t, base, w - 2.0 * m, style.view.title_inset)
             });
         let mut settle = |font: f64| -> Result<(Viewport, FigureAxes)> {
             let tick_mx = mx.with_tick_font(font);
@@ -225,6 +225,30 @@ pub(super) fn unlike_axes(style: &Style, time_axes: [bool; 2]) -> Option<String>
     }
 }
 
+/// The title's lines and size in `room` pixels at `base` pixels per em (the title 1.2
+/// times it): clear of `inset` pixels at each side (a panel's letter) on one or two lines
+/// at its size where it can be; else in the whole room under an empty first line, which
+/// the letter takes.
+fn title_lines(
+    ts: &TextStyle,
+    title: &str,
+    base: f64,
+    room: f64,
+    inset: f64,
+) -> (Vec<String>, f64) {
+    let inset = inset.max(0.0);
+    if inset == 0.0 {
+        return super::fit_title(ts, title, 1.2 * base, room, base);
+    }
+    let clear = super::fit_title(ts, title, 1.2 * base, room - 2.0 * inset, base);
+    if clear.0.len() <= 2 && clear.1 >= 1.2 * base - 1e-9 {
+        return clear;
+    }
+    let (mut lines, size) = super::fit_title(ts, title, 1.2 * base, room, base);
+    lines.insert(0, String::new());
+    (lines, size)
+}
+
 /// Tick labels at the style's size; smaller, a tenth at a time down to MIN_TICK_PT, while
 /// the figure has no room for its plot or an axis has fewer labelled ticks than its length
 /// asks for; at the floor, of the sizes that laid out the one whose poorer axis has the most
@@ -235,6 +259,11 @@ fn fit_tick_font(
     style: &Style,
 ) -> Result<Option<(Viewport, FigureAxes)>> {
     let floor = style.pt(MIN_TICK_PT).min(base);
+    // A cap (the panels of one figure share a size) lowers the first size tried.
+    let base = style
+        .view
+        .tick_font_max
+        .map_or(base, |cap| base.min(cap.max(floor)));
     let mut laid_out: Option<(Viewport, FigureAxes)> = None;
     let labelled = layout_rank;
     for tenth in (1..=10).rev() {
