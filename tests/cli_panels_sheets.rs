@@ -629,3 +629,33 @@ fn names_name_the_series_that_make_the_panels() {
         stderr(&o)
     );
 }
+
+#[test]
+fn the_librarys_panels_say_what_fitting_each_panel_said() {
+    use splinefig::{CurveStyle, Figure};
+    // Panel (b) smooths points free of noise: the fit says the curve all but interpolates.
+    let sine: Vec<[f64; 2]> = (0..12)
+        .map(|i| [f64::from(i), (f64::from(i) / 2.0).sin()])
+        .collect();
+    let laid = Figure::new()
+        .size("400x200")
+        .panels(1, 2)
+        .panel(|p| p.curve(sine.clone(), CurveStyle::default()))
+        .panel(|p| {
+            p.set("param", "x")
+                .and_then(|p| p.set("smooth", "auto"))
+                .unwrap()
+                .curve(sine.clone(), CurveStyle::default())
+        })
+        .layout()
+        .unwrap();
+    let said: Vec<&String> = laid.list.warnings.iter().chain(&laid.list.notes).collect();
+    assert!(
+        said.iter().any(|m| m.starts_with("panel (b): ")),
+        "{said:?}"
+    );
+    assert!(
+        !said.iter().any(|m| m.starts_with("panel (a): ")),
+        "{said:?}"
+    );
+}

@@ -55,8 +55,15 @@ pub struct RenderArgs {
     pub panel: super::panels::PanelArgs,
 }
 
-/// `splinefig batch`.
+/// `splinefig batch`. The panel flags make contact sheets here: their help says so.
 #[derive(Debug, Args)]
+#[command(mut_arg("panels", |a| a.help(
+    "Contact sheets of ROWSxCOLS panels: each folder's point files as one figure, in pages of \
+     ROWSxCOLS files (runs-1.png, runs-2.png...); implies --panel-by file")))]
+#[command(mut_arg("panel_by", |a| a.help(
+    "file: each folder's point files as the panels of one figure (a contact sheet, \
+     OUT/FOLDER.png; up to 36 a sheet without --panels)")))]
+#[command(mut_arg("panel_titles", |a| a.hide(true)))]
 pub struct BatchArgs {
     /// Point files, folders (their .csv .tsv .txt .dat files) or glob patterns.
     #[arg(required = true, value_name = "INPUT")]

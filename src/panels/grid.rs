@@ -6,7 +6,7 @@ use std::path::Path;
 
 use super::{Panel, PanelFigure, PanelGrid, PanelLabels, PanelLegend, PanelOrder, Share, layout};
 use crate::error::Result;
-use crate::figure::Figure;
+use crate::figure::{Figure, Notice};
 use crate::render::OutputFormat;
 
 /// A panel figure under construction: the page (its size, dpi, title and the options every
@@ -101,7 +101,8 @@ impl FigureGrid {
         self
     }
 
-    /// The panels laid out: the display list, each frame, which tick labels each kept.
+    /// The panels laid out: the display list, each frame, which tick labels each kept. The
+    /// list's warnings and notes hold what fitting each panel said too, naming the panel.
     ///
     /// # Errors
     /// As [`layout`], and the errors of fitting a panel's curves.
@@ -124,7 +125,27 @@ impl FigureGrid {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
-        layout(&panels, &self.grid, &page)
+        let mut laid = layout(&panels, &self.grid, &page)?;
+        // What reading and fitting each panel said (merged points, an unused name...),
+        // before what the layout said, each naming its panel.
+        let (mut warnings, mut notes, mut routine) = (Vec::new(), Vec::new(), Vec::new());
+        for (i, p) in panels.iter().enumerate() {
+            let k = i + self.grid.first_label;
+            let name = self
+                .grid
+                .labels
+                .label(k)
+                .unwrap_or_else(|| format!("{}", k + 1));
+            p.figure.fit_notices(|n| match n {
+                Notice::Warning(w) => warnings.push(format!("panel {name}: {w}")),
+                Notice::Note(w) => notes.push(format!("panel {name}: {w}")),
+                Notice::Routine(w) => routine.push(format!("panel {name}: {w}")),
+            });
+        }
+        laid.list.warnings.splice(0..0, warnings);
+        laid.list.notes.splice(0..0, notes);
+        laid.list.routine.splice(0..0, routine);
+        Ok(laid)
     }
 
     /// The figure as bytes of `format`.
