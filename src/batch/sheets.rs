@@ -232,11 +232,11 @@ fn draw(
             .with_style(style)
             .fit(opts.fit)
             .into_fitted(None)?;
-        let file = job.relative.as_str();
+        // (Each names its file and line.)
         figure.fit_notices(|n| match n {
-            crate::Notice::Warning(w) => said.push(format!("warning: {file}: {w}")),
-            crate::Notice::Note(w) => said.push(format!("note: {file}: {w}")),
-            crate::Notice::Routine(w) if opts.verbose => said.push(format!("note: {file}: {w}")),
+            crate::Notice::Warning(w) => said.push(format!("warning: {w}")),
+            crate::Notice::Note(w) => said.push(format!("note: {w}")),
+            crate::Notice::Routine(w) if opts.verbose => said.push(format!("note: {w}")),
             crate::Notice::Routine(_) => {}
         });
         panels.push(Panel { figure });
