@@ -238,7 +238,8 @@ impl Default for BatchOptions {
     }
 }
 
-fn has_glob(s: &str) -> bool {
+/// True when `s` holds a glob pattern's characters (`*`, `?`, `[`).
+pub(crate) fn has_glob(s: &str) -> bool {
     s.contains(['*', '?', '['])
 }
 

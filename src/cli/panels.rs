@@ -168,7 +168,7 @@ fn listed_files(args: &RenderArgs) -> anyhow::Result<Vec<PathBuf>> {
     let mut files = Vec::new();
     for input in std::iter::once(&args.input.file).chain(&args.more) {
         let text = input.to_string_lossy();
-        let pattern = !input.exists() && text.contains(['*', '?', '[']);
+        let pattern = !input.exists() && crate::batch::has_glob(&text);
         if !input.is_dir() && !pattern {
             files.push(input.clone());
             continue;
@@ -211,11 +211,7 @@ pub(super) fn contact_sheets(
     let sheets = match args.panel_by {
         Some(PanelBy::File) => true,
         Some(by @ (PanelBy::Series | PanelBy::Group)) => {
-            let what = if by == PanelBy::Group {
-                "group"
-            } else {
-                "series"
-            };
+            let what = by.word();
             return Err(UsageError(format!(
                 "batch --panel-by {what} is not built: batch --panel-by file draws each folder's files as one contact sheet, and render FILE --panel-by {what} draws one file's {what} as panels"
             )));
@@ -277,11 +273,7 @@ fn sources(
             })
             .collect();
     }
-    let what = if by == PanelBy::Group {
-        "group"
-    } else {
-        "series"
-    };
+    let what = by.word();
     if files.len() > 1 {
         return Err(UsageError(format!(
             "--panel-by {what} makes the panels of one point file, and {} were given (--panel-by file makes one panel per file)",

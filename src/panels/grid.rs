@@ -130,12 +130,7 @@ impl FigureGrid {
         // before what the layout said, each naming its panel.
         let (mut warnings, mut notes, mut routine) = (Vec::new(), Vec::new(), Vec::new());
         for (i, p) in panels.iter().enumerate() {
-            let k = i + self.grid.first_label;
-            let name = self
-                .grid
-                .labels
-                .label(k)
-                .unwrap_or_else(|| format!("{}", k + 1));
+            let name = self.grid.panel_name(i);
             p.figure.fit_notices(|n| match n {
                 Notice::Warning(w) => warnings.push(format!("panel {name}: {w}")),
                 Notice::Note(w) => notes.push(format!("panel {name}: {w}")),

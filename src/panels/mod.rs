@@ -226,6 +226,13 @@ impl PanelGrid {
         }
     }
 
+    /// The name of the panel at `index` in messages and SVG ids: its letter, `(b)` (after
+    /// [`PanelGrid::first_label`]), else its number.
+    pub(crate) fn panel_name(&self, index: usize) -> String {
+        let k = index + self.first_label;
+        self.labels.label(k).unwrap_or_else(|| format!("{}", k + 1))
+    }
+
     /// The cell `(row, column)` of the panel at `index` in the fill order.
     pub fn cell(&self, index: usize) -> (usize, usize) {
         match self.order {
@@ -375,7 +382,7 @@ pub fn layout(panels: &[Panel], grid: &PanelGrid, page: &Style) -> Result<PanelF
         let list = display_list(scene, s)?;
         let origin = [cells_at[i].0[0], title_h + cells_at[i].0[1]];
         let k = i + grid.first_label;
-        let name = grid.labels.label(k).unwrap_or_else(|| format!("{}", k + 1));
+        let name = grid.panel_name(i);
         said.take(&name, &list);
         let start = items.len();
         items.extend(placed(list, origin, &name)?);

@@ -15,6 +15,17 @@ pub enum PanelBy {
     Group,
 }
 
+impl PanelBy {
+    /// The flag's word: `file`, `series` or `group`.
+    pub fn word(self) -> &'static str {
+        match self {
+            PanelBy::File => "file",
+            PanelBy::Series => "series",
+            PanelBy::Group => "group",
+        }
+    }
+}
+
 /// One point file per series of `file`, in the series' order, each with the series' name
 /// (`series N` for an unnamed one) and its index among the file's series (the colour it
 /// has in the whole file's palette).
